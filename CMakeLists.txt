@@ -1,0 +1,38 @@
+# Tailor: customised graphics pipelines for FPGAs, written once in C++.
+cmake_minimum_required(VERSION 3.25)
+project(tailor LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# GNU extensions: unsigned __int128 is an integral type in gnu++20.
+set(CMAKE_CXX_EXTENSIONS ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(verilator REQUIRED HINTS /usr/share/verilator)
+find_package(Threads REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(TailorVerilator)
+
+enable_testing()
+
+add_subdirectory(hls)
+add_subdirectory(examples)
+add_subdirectory(tb)
+add_subdirectory(tools)
+add_subdirectory(tests)
+add_subdirectory(bench)

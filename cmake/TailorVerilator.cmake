@@ -1,0 +1,55 @@
+# Verilated models from Verilog that the generator writes at build time.
+#
+# Verilator's own verilate() runs Verilator at configure time, before our generator exists;
+# here Verilator runs at build time (--cc --build) and each model is a static archive. The
+# Verilator runtime is compiled once (tailor_verilated) and shared by every model.
+
+find_package(ZLIB REQUIRED)
+find_program(VERILATOR_EXECUTABLE verilator REQUIRED)
+
+set(TAILOR_VERILATOR_INCLUDE /usr/share/verilator/include)
+if(DEFINED verilator_DIR AND EXISTS "${verilator_DIR}/include/verilated.cpp")
+  set(TAILOR_VERILATOR_INCLUDE "${verilator_DIR}/include")
+endif()
+
+add_library(tailor_verilated STATIC
+  ${TAILOR_VERILATOR_INCLUDE}/verilated.cpp
+  ${TAILOR_VERILATOR_INCLUDE}/verilated_threads.cpp
+  ${TAILOR_VERILATOR_INCLUDE}/verilated_fst_c.cpp)
+target_include_directories(tailor_verilated SYSTEM PUBLIC ${TAILOR_VERILATOR_INCLUDE} ${TAILOR_VERILATOR_INCLUDE}/vltstd)
+target_compile_definitions(tailor_verilated PUBLIC VM_COVERAGE=0 VM_SC=0 VM_TRACE=1 VM_TRACE_FST=1 VM_TRACE_VCD=0)
+target_compile_options(tailor_verilated PRIVATE -w -faligned-new)
+target_link_libraries(tailor_verilated PUBLIC ZLIB::ZLIB Threads::Threads)
+
+# tailor_verilated_model(<target> <prefix> <verilog file>): links the Verilated model
+# <prefix> of <verilog file> (which may be generated) into <target>; its header is <prefix>.h.
+function(tailor_verilated_model target prefix verilog)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/verilated/${prefix})
+  file(MAKE_DIRECTORY ${dir})
+  add_custom_command(
+    OUTPUT ${dir}/${prefix}__ALL.a
+    COMMAND ${PROJECT_SOURCE_DIR}/cmake/quiet.sh ${dir}/verilator.log
+            ${VERILATOR_EXECUTABLE} --cc --build -j 2 --trace-fst --prefix ${prefix} --Mdir ${dir}
+            -MAKEFLAGS "OPT_FAST=-O2 OPT_SLOW=-O0" ${verilog}
+    DEPENDS ${verilog}
+    COMMENT "Verilating ${prefix}"
+    VERBATIM)
+  add_custom_target(${prefix}_verilated DEPENDS ${dir}/${prefix}__ALL.a)
+  add_library(${prefix} STATIC IMPORTED)
+  set_target_properties(${prefix} PROPERTIES
+    IMPORTED_LOCATION ${dir}/${prefix}__ALL.a
+    INTERFACE_INCLUDE_DIRECTORIES ${dir})
+  add_dependencies(${target} ${prefix}_verilated)
+  target_link_libraries(${target} PRIVATE ${prefix} tailor_verilated)
+endfunction()
+
+# tailor_emit(<output .v> <adapter .hpp> <model prefix> <generator target> <block> [-p k=v ...])
+# runs the generator at build time: all modules of the block in one file, plus the port adapter.
+function(tailor_emit verilog adapter prefix generator block)
+  add_custom_command(
+    OUTPUT ${verilog} ${adapter}
+    COMMAND ${generator} emit ${block} ${ARGN} --single-file ${verilog} --adapter ${adapter} --model-class ${prefix}
+    DEPENDS ${generator}
+    COMMENT "Emitting ${block} ${ARGN}"
+    VERBATIM)
+endfunction()

@@ -1,0 +1,185 @@
+// A block: the unit that is simulated cycle by cycle and emitted as one Verilog module.
+//
+// A block derives from hls::block<D>, declares its ports, registers, memories, pipelines and
+// child instances as members (each registers itself with the block), and describes one
+// clock cycle in tick(). In the value domain tick() runs every cycle and commit() then
+// clocks the state; in the traced domain tick() runs once and records the netlist.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hls/leaves.hpp"
+
+namespace hls {
+
+// Thrown by the value domain when a block breaks a documented rule (a memory
+// read-during-write that is undefined, an address out of range).
+struct rule_violation : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Type-erased access to one integer leaf, for harnesses and tracing.
+class leaf_access {
+ public:
+  virtual ~leaf_access() = default;
+  virtual int width() const = 0;
+  virtual bool is_signed() const = 0;
+  virtual void poke(u128 bits) = 0;       // value domain
+  virtual u128 peek() const = 0;          // value domain
+  virtual void set_node(std::uint32_t) = 0;  // traced domain
+  virtual std::uint32_t node() const = 0;    // traced domain (materialises a lazy zero)
+  virtual void clear() = 0;                  // zero (traced: the lazy zero, born at depth 0)
+};
+
+template <class N>
+class leaf_ref final : public leaf_access {
+ public:
+  explicit leaf_ref(N& n) : n_(&n) {}
+  int width() const override { return N::width; }
+  bool is_signed() const override { return N::is_signed; }
+  void poke(u128 bits) override {
+    if constexpr (std::is_same_v<typename N::domain, value_domain>) *n_ = N::from_bits(bits);
+    else throw std::logic_error("hls: poke on a traced leaf");
+  }
+  u128 peek() const override {
+    if constexpr (std::is_same_v<typename N::domain, value_domain>) return n_->to_bits();
+    else throw std::logic_error("hls: peek on a traced leaf");
+  }
+  void set_node(std::uint32_t id) override {
+    if constexpr (std::is_same_v<typename N::domain, traced_domain>) {
+      n_->set(id);
+      n_->rebirth();
+    } else {
+      throw std::logic_error("hls: set_node on a value leaf");
+    }
+  }
+  std::uint32_t node() const override {
+    if constexpr (std::is_same_v<typename N::domain, traced_domain>) return n_->node();
+    else throw std::logic_error("hls: node() on a value leaf");
+  }
+  void clear() override {
+    if constexpr (std::is_same_v<typename N::domain, traced_domain>) {
+      n_->reset_to_zero();
+      n_->rebirth();
+    } else {
+      *n_ = N{};
+    }
+  }
+
+ private:
+  N* n_;
+};
+
+// Leaves of an object, with their name suffixes and formats.
+struct leaf_entry {
+  std::string suffix;
+  std::string format;
+  std::unique_ptr<leaf_access> access;
+};
+
+template <class T>
+std::vector<leaf_entry> leaves_of(T& v) {
+  std::vector<leaf_entry> out;
+  for_each_leaf(v, [&](auto& leaf, const std::string& suffix, const std::string& format) {
+    using N = std::remove_cvref_t<decltype(leaf)>;
+    out.push_back({suffix, format, std::make_unique<leaf_ref<N>>(leaf)});
+  });
+  return out;
+}
+
+namespace net {
+class builder;
+struct design;
+}  // namespace net
+
+class block_base;
+
+// A member of a block: a port, register, memory, pipeline or instance.
+class member_base {
+ public:
+  virtual ~member_base() = default;
+  // Value domain: the clock edge (reset: the cycle had rst high).
+  virtual void commit(bool /*reset*/) {}
+  // Traced domain: create this member's nodes before tick(), record drivers after it.
+  virtual void bind(net::builder&) {}
+  virtual void record(net::builder&) {}
+  // Instances: the child block, traced as a module of its own before its parent.
+  virtual block_base* child() { return nullptr; }
+  virtual void set_child_module(const std::string&) {}
+};
+
+// One leaf of a port, as the harness and the emitter see it.
+struct port_leaf {
+  std::string name;
+  std::string format;
+  bool output = false;
+  leaf_access* access = nullptr;
+};
+
+class block_base {
+ public:
+  block_base() = default;
+  block_base(const block_base&) = delete;
+  block_base& operator=(const block_base&) = delete;
+  virtual ~block_base() = default;
+
+  // One clock cycle's combinational behaviour.
+  virtual void tick() = 0;
+
+  // Name of the emitted module (parameters included), and the lines of its header comment.
+  virtual std::string module_name() const = 0;
+  virtual std::string purpose() const { return {}; }
+  virtual std::string timing() const { return {}; }
+  virtual std::vector<std::string> notes() const { return {}; }
+
+  // Value domain: the clock edge for this block and its children.
+  void commit(bool reset = false) {
+    for (auto* m : members_) m->commit(reset);
+  }
+
+  const std::vector<port_leaf>& inputs() const { return inputs_; }
+  const std::vector<port_leaf>& outputs() const { return outputs_; }
+  const std::vector<member_base*>& members() const { return members_; }
+  bool is_child() const { return parent_ != nullptr; }
+  const std::string& instance_name() const { return instance_name_; }
+
+  // Registration, called by the members' constructors.
+  void add_member(member_base* m) { members_.push_back(m); }
+  void add_port_leaf(port_leaf p) { (p.output ? outputs_ : inputs_).push_back(std::move(p)); }
+  void attach_to(block_base* parent, std::string name) {
+    parent_ = parent;
+    instance_name_ = std::move(name);
+  }
+
+ private:
+  std::vector<member_base*> members_;
+  std::vector<port_leaf> inputs_;
+  std::vector<port_leaf> outputs_;
+  block_base* parent_ = nullptr;
+  std::string instance_name_;
+};
+
+template <class D>
+class block : public block_base {
+  static_assert(is_domain<D>, "hls::block<D>: D must be hls::value_domain or hls::traced_domain");
+
+ public:
+  using domain = D;
+};
+
+}  // namespace hls
+
+// Inside a block template over domain D: short names for the types of that domain.
+#define HLS_BLOCK_TYPES(D)                                 \
+  template <int W_>                                        \
+  using uint = ::hls::uint<W_, D>;                         \
+  template <int W_>                                        \
+  using sint = ::hls::sint<W_, D>;                         \
+  template <int W_, int I_>                                \
+  using ufixed = ::hls::ufixed<W_, I_, D>;                 \
+  template <int W_, int I_>                                \
+  using sfixed = ::hls::sfixed<W_, I_, D>;                 \
+  using bit = ::hls::uint<1, D>

@@ -1,0 +1,263 @@
+// Node construction for tracing: sharing of equal nodes, folding, balancing across stages.
+#include "hls/builder.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "hls/net_eval.hpp"
+
+namespace hls::net {
+
+namespace {
+thread_local builder* innermost = nullptr;
+thread_local int next_serial = 1;
+}  // namespace
+
+builder::builder(module& m) : m_(m), serial_(next_serial++), outer_(innermost) { innermost = this; }
+
+builder::~builder() { innermost = outer_; }
+
+builder& builder::current() {
+  if (!innermost) throw trace_error("hls: a traced value was used outside tracing (no active builder)");
+  return *innermost;
+}
+
+builder* builder::active() { return innermost; }
+
+int builder::active_depth() { return innermost ? innermost->depth() : 0; }
+
+std::string builder::key_of(const node& n) const {
+  std::string k = fmt::format("{}:{}:{}:{}:{}:{:x}:{:x}", static_cast<int>(n.kind), n.width, n.is_signed ? 1 : 0,
+                              n.param, n.param2, static_cast<std::uint64_t>(n.value >> 64),
+                              static_cast<std::uint64_t>(n.value));
+  for (auto i : n.in) k += fmt::format(",{}", i);
+  return k;
+}
+
+std::uint32_t builder::intern(node n) {
+  const std::string k = key_of(n);
+  if (auto it = table_.find(k); it != table_.end()) return it->second;
+  const auto id = static_cast<std::uint32_t>(m_.nodes.size());
+  m_.nodes.push_back(std::move(n));
+  table_.emplace(k, id);
+  return id;
+}
+
+std::uint32_t builder::constant(int width, bool is_signed, u128 bits) {
+  node n;
+  n.kind = op::constant;
+  n.width = static_cast<std::uint16_t>(width);
+  n.is_signed = is_signed;
+  n.value = bits & mask(width);
+  return intern(std::move(n));
+}
+
+std::uint32_t builder::source(op kind, int width, bool is_signed, int param, int param2, std::string name) {
+  node n;
+  n.kind = kind;
+  n.width = static_cast<std::uint16_t>(width);
+  n.is_signed = is_signed;
+  n.param = param;
+  n.param2 = param2;
+  n.name = std::move(name);
+  if (pipe_.active) {
+    n.pipeline = pipe_.id;
+    n.stage = pipe_.stage;
+  }
+  const auto id = static_cast<std::uint32_t>(m_.nodes.size());
+  m_.nodes.push_back(std::move(n));
+  return id;
+}
+
+int builder::stage_of(std::uint32_t x) const {
+  const node& n = m_.nodes[x];
+  if (n.kind == op::constant) return -1;
+  return (pipe_.active && n.pipeline == pipe_.id) ? n.stage : 0;
+}
+
+std::uint32_t builder::make(op kind, int width, bool is_signed, std::vector<std::uint32_t> in, int param) {
+  if (width < 1 || width > max_width) throw trace_error(fmt::format("hls: node width {} out of range", width));
+  for (auto i : in) {
+    if (i >= m_.nodes.size()) throw trace_error("hls: operand from another module used in '" + m_.name + "'");
+  }
+  if (pipe_.active) {
+    for (auto& i : in) {
+      const int s = stage_of(i);
+      if (s >= 0 && s < pipe_.stage) i = delay_to_stage(i, pipe_.stage);
+    }
+  }
+  node n;
+  n.kind = kind;
+  n.width = static_cast<std::uint16_t>(width);
+  n.is_signed = is_signed;
+  n.param = param;
+  n.in = std::move(in);
+
+  const bool all_constant =
+      !n.in.empty() && std::all_of(n.in.begin(), n.in.end(), [&](auto i) { return m_.nodes[i].kind == op::constant; });
+  if (all_constant) {
+    // Evaluate on a copy whose operands are renumbered 0..k-1, so folding costs O(k).
+    std::vector<node> operands;
+    std::vector<u128> values;
+    node local = n;
+    for (std::size_t i = 0; i < n.in.size(); ++i) {
+      operands.push_back(m_.nodes[n.in[i]]);
+      values.push_back(m_.nodes[n.in[i]].value);
+      local.in[i] = static_cast<std::uint32_t>(i);
+    }
+    return constant(width, is_signed, evaluate(local, operands, values.data()));
+  }
+  if (auto s = simplify(n); s != none) return s;
+  if (kind == op::mux && width == 1 && !is_signed && m_.nodes[n.in[1]].kind == op::constant &&
+      m_.nodes[n.in[2]].kind == op::constant && m_.nodes[n.in[1]].value == 0 && m_.nodes[n.in[2]].value == 1) {
+    return logic_not(n.in[0]);
+  }
+  if (pipe_.active) {
+    n.pipeline = pipe_.id;
+    n.stage = pipe_.stage;
+  }
+  return intern(std::move(n));
+}
+
+// Identities that keep the netlist small and readable; each returns an existing node
+// of exactly the node's width and signedness.
+std::uint32_t builder::simplify(const node& n) {
+  auto is_const = [&](std::uint32_t i, u128 v) {
+    const node& c = m_.nodes[i];
+    return c.kind == op::constant && c.value == (v & mask(c.width));
+  };
+  auto same_type = [&](std::uint32_t i) {
+    const node& x = m_.nodes[i];
+    return x.width == n.width && x.is_signed == n.is_signed;
+  };
+  const u128 ones = mask(n.width);
+  switch (n.kind) {
+    case op::mux:
+      if (m_.nodes[n.in[0]].kind == op::constant) return m_.nodes[n.in[0]].value ? n.in[1] : n.in[2];
+      if (n.in[1] == n.in[2]) return n.in[1];
+      if (n.width == 1 && !n.is_signed && is_const(n.in[1], 1) && is_const(n.in[2], 0)) return n.in[0];
+      break;
+    case op::bit_and:
+      if (is_const(n.in[0], 0)) return n.in[0];
+      if (is_const(n.in[1], 0)) return n.in[1];
+      if (is_const(n.in[0], ones)) return n.in[1];
+      if (is_const(n.in[1], ones)) return n.in[0];
+      if (n.in[0] == n.in[1]) return n.in[0];
+      break;
+    case op::bit_or:
+      if (is_const(n.in[0], 0)) return n.in[1];
+      if (is_const(n.in[1], 0)) return n.in[0];
+      if (is_const(n.in[0], ones)) return n.in[0];
+      if (is_const(n.in[1], ones)) return n.in[1];
+      if (n.in[0] == n.in[1]) return n.in[0];
+      break;
+    case op::bit_xor:
+      if (is_const(n.in[0], 0)) return n.in[1];
+      if (is_const(n.in[1], 0)) return n.in[0];
+      break;
+    case op::add:
+      if (is_const(n.in[0], 0)) return n.in[1];
+      if (is_const(n.in[1], 0)) return n.in[0];
+      break;
+    case op::sub:
+      if (is_const(n.in[1], 0)) return n.in[0];
+      break;
+    case op::mul:
+      if (is_const(n.in[0], 0)) return n.in[0];
+      if (is_const(n.in[1], 0)) return n.in[1];
+      if (is_const(n.in[0], 1)) return n.in[1];
+      if (is_const(n.in[1], 1)) return n.in[0];
+      break;
+    case op::shl:
+    case op::shr:
+      if (n.param == 0) return n.in[0];
+      break;
+    case op::resize:
+    case op::slice:
+      if (n.param == 0 && same_type(n.in[0])) return n.in[0];
+      break;
+    default: break;
+  }
+  return none;
+}
+
+std::uint32_t builder::resize(std::uint32_t x, int width, bool is_signed) {
+  const node& n = m_.nodes[x];
+  if (n.width == width && n.is_signed == is_signed) return x;
+  return make(op::resize, width, is_signed, {x});
+}
+
+std::uint32_t builder::mux(std::uint32_t sel, std::uint32_t a, std::uint32_t b, int width, bool is_signed) {
+  return make(op::mux, width, is_signed, {sel, resize(a, width, is_signed), resize(b, width, is_signed)});
+}
+
+std::uint32_t builder::logic_and(std::uint32_t a, std::uint32_t b) { return make(op::bit_and, 1, false, {a, b}); }
+
+std::uint32_t builder::logic_not(std::uint32_t a) { return make(op::bit_not, 1, false, {a}); }
+
+std::uint32_t builder::condition_since(int depth) {
+  std::uint32_t c = constant(1, false, 1);
+  for (std::size_t i = static_cast<std::size_t>(depth); i < conditions_.size(); ++i) c = logic_and(c, conditions_[i]);
+  return c;
+}
+
+void builder::begin_pipeline(int id, std::uint32_t enable) {
+  if (pipe_.active) throw trace_error("hls: pipelines do not nest");
+  pipe_ = pipeline_frame{};
+  pipe_.active = true;
+  pipe_.id = id;
+  pipe_.enable = enable;
+  pipe_.barrier = depth();
+}
+
+void builder::next_stage() {
+  if (!pipe_.active) throw trace_error("hls: stage() outside a pipeline body");
+  ++pipe_.stage;
+}
+
+int builder::end_pipeline() {
+  const int stages = pipe_.stage;
+  pipe_ = pipeline_frame{};
+  return stages;
+}
+
+std::uint32_t builder::delay_to_stage(std::uint32_t x, int stage) {
+  const int from = stage_of(x);
+  if (from < 0 || from >= stage) return x;
+  if (auto it = pipe_.delays.find({x, stage}); it != pipe_.delays.end()) return it->second;
+  const std::uint32_t prev = delay_to_stage(x, stage - 1);
+  const int width = m_.nodes[x].width;
+  const bool is_signed = m_.nodes[x].is_signed;
+  reg r;
+  r.width = width;
+  r.is_signed = is_signed;
+  r.next = prev;
+  r.enable = pipe_.enable;
+  r.has_reset = false;
+  r.stage = stage;
+  r.delayed = x;
+  const auto index = static_cast<int>(m_.regs.size());
+  const int saved_stage = pipe_.stage;
+  pipe_.stage = stage;
+  const std::uint32_t q = source(op::reg, width, is_signed, index, 0, "");
+  pipe_.stage = saved_stage;
+  r.q = q;
+  m_.regs.push_back(r);
+  pipe_.delays.emplace(std::make_pair(x, stage), q);
+  return q;
+}
+
+std::string builder::scoped(const std::string& name) const {
+  std::string s;
+  for (const auto& scope : scopes_) s += scope + "_";
+  return s + name;
+}
+
+void builder::set_name(std::uint32_t id, const std::string& name) {
+  node& n = m_.nodes[id];
+  if (n.kind == op::constant || !n.name.empty()) return;  // constants print as literals; first name wins
+  n.name = scoped(name);
+}
+
+}  // namespace hls::net

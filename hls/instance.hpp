@@ -1,0 +1,73 @@
+// A child block inside a parent: a Verilog instance in the emitted design.
+//
+//   hls::instance<mac<D>> m{this, "m"};
+//   m->a = x;  m.tick();  auto y = m->acc;   // drive inputs, tick once, read outputs
+//
+// tick() must be called once per cycle, outside when() and pipeline bodies. Inputs the
+// parent leaves undriven read zero.
+#pragma once
+
+#include "hls/block.hpp"
+#include "hls/builder.hpp"
+
+namespace hls {
+
+template <class B>
+class instance : public member_base {
+ public:
+  instance(block_base* owner, std::string name) : name_(std::move(name)) {
+    owner->add_member(this);
+    inner_.attach_to(owner, name_);
+  }
+  instance(const instance&) = delete;
+
+  B* operator->() { return &inner_; }
+  const B* operator->() const { return &inner_; }
+  B& operator*() { return inner_; }
+
+  void tick() {
+    if constexpr (std::is_same_v<typename B::domain, value_domain>) {
+      inner_.tick();
+    } else {
+      auto& b = net::builder::current();
+      if (b.depth() != 0 || b.in_pipeline()) {
+        throw net::trace_error("hls::instance '" + name_ + "': tick() inside when() or a pipeline body");
+      }
+      if (ticked_) throw net::trace_error("hls::instance '" + name_ + "': tick() called twice in a cycle");
+      net::instance inst;
+      inst.name = name_;
+      inst.module_name = module_;
+      for (const auto& p : inner_.inputs()) inst.inputs.push_back(p.access->node());
+      const int index = static_cast<int>(b.mod().instances.size());
+      for (std::size_t k = 0; k < inner_.outputs().size(); ++k) {
+        const auto& p = inner_.outputs()[k];
+        const auto id = b.source(net::op::inst_out, p.access->width(), p.access->is_signed(), index,
+                                 static_cast<int>(k), name_ + "_" + p.name);
+        inst.outputs.push_back(id);
+        p.access->set_node(id);
+      }
+      b.mod().instances.push_back(std::move(inst));
+      ticked_ = true;
+    }
+  }
+
+  void commit(bool reset) override { inner_.commit(reset); }
+  void bind(net::builder&) override {
+    for (const auto& p : inner_.inputs()) p.access->clear();
+    for (const auto& p : inner_.outputs()) p.access->clear();
+    ticked_ = false;
+  }
+  void record(net::builder&) override {
+    if (!ticked_) throw net::trace_error("hls::instance '" + name_ + "': tick() was not called");
+  }
+  block_base* child() override { return &inner_; }
+  void set_child_module(const std::string& m) override { module_ = m; }
+
+ private:
+  std::string name_;
+  std::string module_;
+  bool ticked_ = false;
+  B inner_;
+};
+
+}  // namespace hls

@@ -1,0 +1,132 @@
+// Block ports: in<T>, out<T> (T a number, array, tuple or HLS_FIELDS struct), and valid/ready
+// streams built from them.
+//
+// A port is a T, so it reads like any value. Outputs read zero in a cycle that does not
+// assign them, in every view; so do a child's inputs that its parent leaves undriven.
+#pragma once
+
+#include "hls/block.hpp"
+#include "hls/builder.hpp"
+
+namespace hls {
+
+namespace detail {
+
+template <class T>
+class port : public T, public member_base {
+ public:
+  port(block_base* owner, std::string name, bool output) : owner_(owner), name_(std::move(name)), output_(output) {
+    owner->add_member(this);
+    leaves_ = leaves_of(static_cast<T&>(*this));
+    for (auto& l : leaves_) owner->add_port_leaf({name_ + l.suffix, l.format, output_, l.access.get()});
+  }
+  port(const port&) = delete;
+  port& operator=(const port&) = delete;
+
+  const std::string& name() const { return name_; }
+  const std::vector<leaf_entry>& leaves() const { return leaves_; }
+
+  void commit(bool) override {
+    if (output_ || owner_->is_child()) {
+      for (auto& l : leaves_) l.access->clear();
+    }
+  }
+  void bind(net::builder& b) override {
+    for (auto& l : leaves_) {
+      if (output_) {
+        l.access->clear();
+      } else {
+        const std::string n = name_ + l.suffix;
+        const auto id = b.source(net::op::input, l.access->width(), l.access->is_signed(), 0, 0, n);
+        b.mod().inputs.push_back({n, l.access->width(), l.access->is_signed(), l.format, id});
+        l.access->set_node(id);
+      }
+    }
+  }
+  void record(net::builder& b) override {
+    if (!output_) return;
+    for (auto& l : leaves_) {
+      b.mod().outputs.push_back(
+          {name_ + l.suffix, l.access->width(), l.access->is_signed(), l.format, l.access->node()});
+    }
+  }
+
+ protected:
+  void assign(const T& v) { T::operator=(v); }
+
+ private:
+  block_base* owner_;
+  std::string name_;
+  bool output_;
+  std::vector<leaf_entry> leaves_;
+};
+
+}  // namespace detail
+
+template <class T>
+class in : public detail::port<T> {
+ public:
+  in(block_base* owner, std::string name) : detail::port<T>(owner, std::move(name), false) {}
+  // Port to port (a parent wiring one child's output into another's input) copies the value.
+  in& operator=(const in& other) {
+    this->assign(static_cast<const T&>(other));
+    return *this;
+  }
+  in& operator=(const T& v) {
+    this->assign(v);
+    return *this;
+  }
+  template <class X>
+    requires(!std::is_same_v<std::remove_cvref_t<X>, T>)
+  in& operator=(const X& x) {
+    this->assign(T(x));
+    return *this;
+  }
+};
+
+template <class T>
+class out : public detail::port<T> {
+ public:
+  out(block_base* owner, std::string name) : detail::port<T>(owner, std::move(name), true) {}
+  // Port to port (a parent wiring one child's output into another's input) copies the value.
+  out& operator=(const out& other) {
+    this->assign(static_cast<const T&>(other));
+    return *this;
+  }
+  out& operator=(const T& v) {
+    this->assign(v);
+    return *this;
+  }
+  template <class X>
+    requires(!std::is_same_v<std::remove_cvref_t<X>, T>)
+  out& operator=(const X& x) {
+    this->assign(T(x));
+    return *this;
+  }
+};
+
+// A stream into the block: <name>_valid and <name>_data in, <name>_ready out.
+template <class T>
+struct stream_in {
+  using D = domain_of_t<T>;
+  stream_in(block_base* owner, const std::string& name)
+      : valid(owner, name + "_valid"), data(owner, name + "_data"), ready(owner, name + "_ready") {}
+  in<uint<1, D>> valid;
+  in<T> data;
+  out<uint<1, D>> ready;
+  uint<1, D> fire() const { return valid & ready; }
+};
+
+// A stream out of the block: <name>_valid and <name>_data out, <name>_ready in.
+template <class T>
+struct stream_out {
+  using D = domain_of_t<T>;
+  stream_out(block_base* owner, const std::string& name)
+      : valid(owner, name + "_valid"), data(owner, name + "_data"), ready(owner, name + "_ready") {}
+  out<uint<1, D>> valid;
+  out<T> data;
+  in<uint<1, D>> ready;
+  uint<1, D> fire() const { return valid & ready; }
+};
+
+}  // namespace hls

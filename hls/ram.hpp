@@ -1,0 +1,167 @@
+// Synchronous-read RAMs in the forms Yosys maps to iCE40 block RAM and SPRAM.
+//
+//   hls::ram<uint<16>, 512> mem{this, "mem"};          // block RAM, one read and one write port
+//   mem.read(addr);              // q() holds mem[addr] from the next cycle on
+//   mem.write(addr, data);       // at the clock edge
+//
+// Block RAM: a read and a write per cycle; the read-during-write rule is a parameter:
+// read_first, write_first, or undefined (emitted with (* no_rw_check *); the value domain
+// throws hls::rule_violation if it happens). SPRAM: one port, a read or a write per cycle
+// (both is a violation); q() keeps its value across writes. An address beyond the depth
+// is a violation. Contents are not reset; q() is valid in the cycle after a read.
+#pragma once
+
+#include <fmt/format.h>
+
+#include "hls/block.hpp"
+#include "hls/builder.hpp"
+
+namespace hls {
+
+constexpr int clog2(long long n) {
+  int b = 0;
+  while ((1LL << b) < n) ++b;
+  return b;
+}
+
+using net::memory_kind;
+using net::read_during_write;
+
+template <class T, int Depth>
+class ram : public member_base {
+  static_assert(is_number_v<T>, "hls::ram: the word type must be an integer or fixed-point type");
+  static_assert(Depth >= 2, "hls::ram: depth must be at least 2");
+  using D = domain_of_t<T>;
+
+ public:
+  static constexpr int depth = Depth;
+  static constexpr int addr_width = clog2(Depth);
+  using addr_type = uint<addr_width, D>;
+  using word_type = T;
+  using value_word = rebind_t<T, value_domain>;
+
+  ram(block_base* owner, std::string name, memory_kind kind = memory_kind::block_ram,
+      read_during_write rdw = read_during_write::read_first)
+      : name_(std::move(name)), kind_(kind), rdw_(rdw) {
+    owner->add_member(this);
+    if constexpr (std::is_same_v<D, value_domain>) words_.assign(Depth, value_word{});
+  }
+  ram(const ram&) = delete;
+
+  void read(const addr_type& a) {
+    raddr_ = a;
+    ren_ = uint<1, value_domain>::from_raw(1);
+  }
+  void write(const addr_type& a, const T& d) {
+    waddr_ = a;
+    wdata_ = d;
+    wen_ = uint<1, value_domain>::from_raw(1);
+  }
+  const T& q() const { return q_; }
+
+  // Initial contents (a ROM, a texture): loaded in the value domain, emitted in the traced one.
+  void set_contents(const std::vector<value_word>& words) {
+    if (words.size() > static_cast<std::size_t>(Depth)) {
+      throw std::invalid_argument(fmt::format("hls::ram '{}': {} initial words exceed the depth {}", name_,
+                                              words.size(), Depth));
+    }
+    initial_ = words;
+    if constexpr (std::is_same_v<D, value_domain>) std::copy(words.begin(), words.end(), words_.begin());
+  }
+
+  // Value domain: direct access for harnesses and checks.
+  const value_word& word(std::size_t i) const { return words_.at(i); }
+  void poke_word(std::size_t i, const value_word& w) { words_.at(i) = w; }
+
+  const std::string& name() const { return name_; }
+  memory_kind kind() const { return kind_; }
+
+  void commit(bool) override {
+    if constexpr (std::is_same_v<D, value_domain>) {
+      const bool ren = static_cast<bool>(ren_), wen = static_cast<bool>(wen_);
+      const auto ra = static_cast<std::size_t>(raddr_.to_uint64());
+      const auto wa = static_cast<std::size_t>(waddr_.to_uint64());
+      if (ren && ra >= static_cast<std::size_t>(Depth)) violation(fmt::format("read of address {}", ra));
+      if (wen && wa >= static_cast<std::size_t>(Depth)) violation(fmt::format("write of address {}", wa));
+      if (kind_ == memory_kind::spram) {
+        if (ren && wen) violation("read and write in the same cycle on a single-port SPRAM");
+        if (wen) words_[wa] = wdata_;
+        else if (ren) q_ = words_[ra];
+      } else {
+        const bool same = ren && wen && ra == wa;
+        if (same && rdw_ == read_during_write::undefined) {
+          violation(fmt::format("read and write of address {} in the same cycle (undefined for this RAM)", ra));
+        }
+        if (ren) q_ = (same && rdw_ == read_during_write::write_first) ? value_word(wdata_) : words_[ra];
+        if (wen) words_[wa] = wdata_;
+      }
+      raddr_ = {};
+      waddr_ = {};
+      wdata_ = {};
+      ren_ = {};
+      wen_ = {};
+    }
+  }
+
+  void bind(net::builder& b) override {
+    index_ = static_cast<int>(b.mod().memories.size());
+    net::memory m;
+    m.name = name_;
+    m.width = T::width;
+    m.is_signed = T::is_signed;
+    m.depth = Depth;
+    m.addr_width = addr_width;
+    m.kind = kind_;
+    m.rdw = rdw_;
+    for (const auto& w : initial_) m.init.push_back(leaf_bits(w).front());
+    auto& raw_q = raw_of(q_);
+    m.rdata = b.source(net::op::mem_rdata, T::width, T::is_signed, index_, 0, name_ + "_q");
+    b.mod().memories.push_back(m);
+    if constexpr (std::is_same_v<D, traced_domain>) {
+      raw_q.set(m.rdata);
+      for (auto* x : {&raddr_, &waddr_}) {
+        x->reset_to_zero();
+        x->rebirth();
+      }
+      raw_of(wdata_).reset_to_zero();
+      raw_of(wdata_).rebirth();
+      for (auto* x : {&ren_, &wen_}) {
+        x->reset_to_zero();
+        x->rebirth();
+      }
+    }
+  }
+  void record(net::builder& b) override {
+    if constexpr (std::is_same_v<D, traced_domain>) {
+      auto& m = b.mod().memories[static_cast<std::size_t>(index_)];
+      m.raddr = raddr_.node();
+      m.ren = ren_.node();
+      m.waddr = waddr_.node();
+      m.wdata = raw_of(wdata_).node();
+      m.wen = wen_.node();
+    }
+  }
+
+ private:
+  template <class X>
+  static auto& raw_of(X& x) {
+    if constexpr (is_fixed<X>::value) return x.raw_int();
+    else return x;
+  }
+  [[noreturn]] void violation(const std::string& what) const {
+    throw rule_violation(fmt::format("hls::ram '{}' ({} words): {}", name_, Depth, what));
+  }
+
+  std::string name_;
+  memory_kind kind_;
+  read_during_write rdw_;
+  addr_type raddr_{}, waddr_{};
+  uint<1, D> ren_{}, wen_{};
+  T wdata_{};
+  T q_{};
+  std::vector<value_word> words_;
+  std::vector<value_word> initial_;
+  int index_ = 0;
+};
+
+}  // namespace hls

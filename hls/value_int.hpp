@@ -1,0 +1,162 @@
+// The value domain's integer: a native word holding W bits, canonically sign- or zero-extended.
+#pragma once
+
+#include <concepts>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "hls/int_fwd.hpp"
+
+namespace hls {
+
+namespace detail {
+
+template <class T>
+struct unsigned_of;
+template <>
+struct unsigned_of<std::int64_t> { using type = std::uint64_t; };
+template <>
+struct unsigned_of<std::uint64_t> { using type = std::uint64_t; };
+template <>
+struct unsigned_of<i128> { using type = u128; };
+template <>
+struct unsigned_of<u128> { using type = u128; };
+
+// One native word up to 64 bits, two above; the invariant is that bits above W copy
+// bit W-1 (signed) or are zero (unsigned), so widening needs no work at all.
+template <int W, bool S>
+using storage_t = std::conditional_t<(W <= 64), std::conditional_t<S, std::int64_t, std::uint64_t>,
+                                     std::conditional_t<S, i128, u128>>;
+
+template <int W, bool S, class R>
+constexpr storage_t<W, S> canonical(R raw) {
+  using St = storage_t<W, S>;
+  using U = typename unsigned_of<St>::type;
+  constexpr int bits = static_cast<int>(sizeof(St) * 8);
+  const U u = static_cast<U>(raw);
+  if constexpr (W == bits) {
+    return static_cast<St>(u);
+  } else if constexpr (S) {
+    return static_cast<St>(static_cast<St>(u << (bits - W)) >> (bits - W));
+  } else {
+    return static_cast<St>(u & ((U{1} << W) - 1));
+  }
+}
+
+template <int W, bool S>
+constexpr i128 min_value() {
+  if constexpr (!S) return 0;
+  else if constexpr (W == 128) return static_cast<i128>(u128{1} << 127);
+  else return -(static_cast<i128>(1) << (W - 1));
+}
+template <int W, bool S>
+constexpr u128 max_value() {
+  if constexpr (S) return (u128{1} << (W - 1)) - 1;
+  else if constexpr (W == 128) return ~u128{0};
+  else return (u128{1} << W) - 1;
+}
+
+template <int W, bool S, std::integral T>
+constexpr bool fits(T x) {
+  if constexpr (std::is_signed_v<T>) {
+    if (x < 0) return S && static_cast<i128>(x) >= min_value<W, S>();
+  }
+  return static_cast<u128>(x) <= max_value<W, S>();
+}
+
+}  // namespace detail
+
+template <int W, bool S>
+class int_t<W, S, value_domain> {
+  static_assert(checked_width<W>::value == W);
+
+ public:
+  using storage = detail::storage_t<W, S>;
+  using domain = value_domain;
+  static constexpr int width = W;
+  static constexpr bool is_signed = S;
+
+  constexpr int_t() = default;
+
+  // Widening is implicit: every value of the source is kept.
+  template <int W2, bool S2>
+    requires(rules::lossless(W2, S2, W, S))
+  constexpr int_t(int_t<W2, S2, value_domain> other) : v_(static_cast<storage>(other.raw())) {}
+
+  // A conversion that can lose a value must name its policy.
+  template <int W2, bool S2>
+    requires(!rules::lossless(W2, S2, W, S))
+  int_t(int_t<W2, S2, value_domain>) {
+    static_assert(always_false_v<W2>,
+                  "hls: implicit conversion could lose a value (narrower, or signed to unsigned); "
+                  "write hls::wrap<T>(x), hls::saturate<T>(x) or hls::resize<T, quantisation, overflow>(x)");
+  }
+
+  template <long long V>
+  constexpr int_t(constant<V>) : v_(static_cast<storage>(V)) {
+    static_assert(detail::fits<W, S>(V), "hls: the constant does not fit this integer type");
+  }
+
+  // From a native integer: explicit, and checked, because a host value out of range
+  // is a caller's bug that must not be wrapped silently.
+  template <std::integral T>
+  explicit constexpr int_t(T x) : v_(static_cast<storage>(x)) {
+    if (!detail::fits<W, S>(x)) {
+      throw std::out_of_range("hls: " + std::to_string(static_cast<long long>(x)) + " does not fit " +
+                              (S ? "sint<" : "uint<") + std::to_string(W) + ">");
+    }
+  }
+
+  // Raw bits, wrapped to W bits: the door for harnesses and memories.
+  static constexpr int_t from_bits(u128 bits) {
+    int_t r;
+    r.v_ = detail::canonical<W, S>(bits);
+    return r;
+  }
+  // A storage word already in canonical form (no check): used by the operators.
+  static constexpr int_t from_raw(storage raw) {
+    int_t r;
+    r.v_ = raw;
+    return r;
+  }
+
+  constexpr storage raw() const { return v_; }
+  // The W bits as an unsigned number.
+  constexpr u128 to_bits() const { return static_cast<u128>(v_) & detail::max_value<W, false>(); }
+  constexpr std::uint64_t to_uint64() const { return static_cast<std::uint64_t>(v_); }
+  constexpr std::int64_t to_int64() const { return static_cast<std::int64_t>(v_); }
+  constexpr double to_double() const { return static_cast<double>(v_); }
+
+  // Only a single bit tests as a condition, as in hardware.
+  constexpr explicit operator bool() const
+    requires(W == 1)
+  {
+    return v_ != 0;
+  }
+
+  // Compile-time slice [Hi:Lo], unsigned.
+  template <int Hi, int Lo>
+  constexpr int_t<Hi - Lo + 1, false, value_domain> bits() const {
+    static_assert(0 <= Lo && Lo <= Hi && Hi < W, "hls: slice bounds out of range");
+    return int_t<Hi - Lo + 1, false, value_domain>::from_bits(static_cast<u128>(v_) >> Lo);
+  }
+  template <int I>
+  constexpr int_t<1, false, value_domain> bit() const {
+    static_assert(0 <= I && I < W, "hls: bit index out of range");
+    return int_t<1, false, value_domain>::from_raw((static_cast<u128>(v_) >> I) & 1);
+  }
+  // Runtime bit index (a multiplexer in hardware).
+  constexpr int_t<1, false, value_domain> operator[](int i) const {
+    if (i < 0 || i >= W) throw std::out_of_range("hls: bit index out of range");
+    return int_t<1, false, value_domain>::from_raw((static_cast<u128>(v_) >> i) & 1);
+  }
+
+  static constexpr int_t min() { return from_raw(static_cast<storage>(detail::min_value<W, S>())); }
+  static constexpr int_t max() { return from_raw(static_cast<storage>(detail::max_value<W, S>())); }
+
+ private:
+  storage v_ = 0;
+};
+
+}  // namespace hls

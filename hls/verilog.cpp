@@ -1,0 +1,705 @@
+// Verilog emission: names from the source, explicit widths and extension, one continuous
+// assignment per operator, clocked always blocks for registers and memories.
+#include "hls/verilog.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "hls/net_eval.hpp"
+
+namespace hls::net {
+
+namespace {
+
+const std::set<std::string>& verilog_keywords() {
+  static const std::set<std::string> words = {
+      "always", "and", "assign", "automatic", "begin", "buf", "case", "casex", "casez", "cell", "cmos", "config",
+      "deassign", "default", "defparam", "design", "disable", "edge", "else", "end", "endcase", "endconfig",
+      "endfunction", "endgenerate", "endmodule", "endprimitive", "endspecify", "endtable", "endtask", "event",
+      "for", "force", "forever", "fork", "function", "generate", "genvar", "highz0", "highz1", "if", "ifnone",
+      "incdir", "include", "initial", "inout", "input", "instance", "integer", "join", "large", "liblist",
+      "library", "localparam", "macromodule", "medium", "module", "nand", "negedge", "nmos", "nor",
+      "noshowcancelled", "not", "notif0", "notif1", "or", "output", "parameter", "pmos", "posedge", "primitive",
+      "pull0", "pull1", "pulldown", "pullup", "pulsestyle_onevent", "pulsestyle_ondetect", "rcmos", "real",
+      "realtime", "reg", "release", "repeat", "rnmos", "rpmos", "rtran", "rtranif0", "rtranif1", "scalared",
+      "showcancelled", "signed", "small", "specify", "specparam", "strong0", "strong1", "supply0", "supply1",
+      "table", "task", "time", "tran", "tranif0", "tranif1", "tri", "tri0", "tri1", "triand", "trior", "trireg",
+      "unsigned", "use", "uwire", "vectored", "wait", "wand", "weak0", "weak1", "while", "wire", "wor", "xnor",
+      "xor", "bit", "logic", "byte", "int", "clk", "rst"};
+  return words;
+}
+
+std::string sanitize(const std::string& raw) {
+  std::string s;
+  for (char c : raw) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) s = "n_" + s;
+  return s;
+}
+
+std::string range_text(int width) { return width == 1 ? "" : fmt::format("[{}:0]", width - 1); }
+
+// Negative values of signed nodes print as negative numbers; everything else as its bits.
+std::string literal(int width, u128 bits, bool is_signed = false) {
+  bits &= mask(width);
+  if (is_signed && width > 1 && (bits >> (width - 1)) & 1) {
+    const u128 magnitude = (~bits + 1) & mask(width);
+    if (magnitude <= 1024) {
+      return fmt::format("-{}'sd{}", width, static_cast<unsigned>(magnitude));
+    }
+  }
+  if (bits < 1024) return fmt::format("{}'d{}", width, static_cast<unsigned>(bits));
+  const auto hi = static_cast<std::uint64_t>(bits >> 64);
+  const auto lo = static_cast<std::uint64_t>(bits);
+  return hi ? fmt::format("{}'h{:x}{:016x}", width, hi, lo) : fmt::format("{}'h{:x}", width, lo);
+}
+
+const char* binary_symbol(op kind) {
+  switch (kind) {
+    case op::add: return "+";
+    case op::sub: return "-";
+    case op::mul: return "*";
+    case op::bit_and: return "&";
+    case op::bit_or: return "|";
+    case op::bit_xor: return "^";
+    case op::eq: return "==";
+    case op::ne: return "!=";
+    case op::lt: return "<";
+    case op::le: return "<=";
+    default: return nullptr;
+  }
+}
+
+// Records which bits of each declared signal are read, for the lint sink of unused bits.
+class bit_usage {
+ public:
+  void declare(const std::string& name, int width) {
+    if (!used_.count(name)) order_.push_back(name);
+    used_[name].assign(static_cast<std::size_t>(width), false);
+  }
+  void mark(const std::string& name, int lo, int hi) {
+    auto it = used_.find(name);
+    if (it == used_.end()) return;
+    for (int i = lo; i <= hi; ++i) it->second[static_cast<std::size_t>(i)] = true;
+  }
+  void mark_all(const std::string& name) {
+    auto it = used_.find(name);
+    if (it == used_.end()) return;
+    std::fill(it->second.begin(), it->second.end(), true);
+  }
+  // Unread bits as Verilog primaries, in declaration order.
+  std::vector<std::string> unused_parts() const {
+    std::vector<std::string> parts;
+    for (const auto& name : order_) {
+      const auto& bits = used_.at(name);
+      const int w = static_cast<int>(bits.size());
+      if (std::none_of(bits.begin(), bits.end(), [](bool b) { return b; })) {
+        parts.push_back(name);
+        continue;
+      }
+      for (int i = w - 1; i >= 0;) {
+        if (bits[static_cast<std::size_t>(i)]) {
+          --i;
+          continue;
+        }
+        int lo = i;
+        while (lo > 0 && !bits[static_cast<std::size_t>(lo - 1)]) --lo;
+        parts.push_back(lo == i ? fmt::format("{}[{}]", name, i) : fmt::format("{}[{}:{}]", name, i, lo));
+        i = lo - 1;
+      }
+    }
+    return parts;
+  }
+
+ private:
+  std::map<std::string, std::vector<bool>> used_;
+  std::vector<std::string> order_;
+};
+
+class module_emitter {
+ public:
+  module_emitter(const design& d, const module& m, const emit_options& o, int& fault_counter)
+      : d_(d), m_(m), opt_(o), fault_counter_(fault_counter) {}
+
+  std::string run() {
+    analyse();
+    name_signals();
+    std::string body = render_body();
+    return header() + "`default_nettype none\n\n" + module_head() + body + "endmodule\n\n`default_nettype wire\n";
+  }
+
+ private:
+  // ---- analysis ----
+
+  void analyse() {
+    const std::size_t n = m_.nodes.size();
+    reachable_.assign(n, false);
+    users_.assign(n, {});
+    std::vector<std::uint32_t> stack;
+    auto root = [&](std::uint32_t id) {
+      if (id != none) stack.push_back(id);
+    };
+    for (const auto& p : m_.outputs) root(p.node);
+    for (const auto& r : m_.regs) {
+      root(r.next);
+      root(r.enable);
+      root(r.q);
+    }
+    for (const auto& mem : m_.memories) {
+      for (auto id : {mem.raddr, mem.ren, mem.waddr, mem.wdata, mem.wen, mem.rdata}) root(id);
+    }
+    for (const auto& inst : m_.instances) {
+      for (auto id : inst.inputs) root(id);
+      for (auto id : inst.outputs) root(id);
+    }
+    for (const auto& p : m_.inputs) root(p.node);
+    while (!stack.empty()) {
+      const auto id = stack.back();
+      stack.pop_back();
+      if (reachable_[id]) continue;
+      reachable_[id] = true;
+      for (auto operand : m_.nodes[id].in) stack.push_back(operand);
+    }
+    for (std::size_t id = 0; id < n; ++id) {
+      if (!reachable_[id]) continue;
+      for (auto operand : m_.nodes[id].in) users_[operand].push_back(static_cast<std::uint32_t>(id));
+    }
+  }
+
+  bool is_wire_backed(std::uint32_t id) const { return !name_[id].empty(); }
+
+  bool used_as_register_input(std::uint32_t id) const {
+    for (const auto& r : m_.regs)
+      if (r.next == id || r.enable == id) return true;
+    for (const auto& mem : m_.memories)
+      for (auto x : {mem.raddr, mem.ren, mem.waddr, mem.wdata, mem.wen})
+        if (x == id) return true;
+    for (const auto& inst : m_.instances)
+      for (auto x : inst.inputs)
+        if (x == id) return true;
+    return false;
+  }
+
+  // Resizes and slices of a named signal print inline; everything else gets a wire.
+  bool inlinable(std::uint32_t id) const {
+    const node& nd = m_.nodes[id];
+    if (nd.kind == op::constant) return true;
+    if (nd.kind != op::resize && nd.kind != op::slice) return false;
+    if (!nd.name.empty()) return false;
+    if (!is_wire_backed(nd.in[0])) return false;
+    for (auto u : users_[id]) {
+      const op k = m_.nodes[u].kind;
+      if (k == op::resize || k == op::slice) return false;
+    }
+    return true;
+  }
+
+  std::string claim(const std::string& wanted) {
+    std::string base = sanitize(wanted);
+    if (verilog_keywords().count(base)) base += "_";
+    std::string s = base;
+    for (int k = 2; taken_.count(s); ++k) s = fmt::format("{}_{}", base, k);
+    taken_.insert(s);
+    return s;
+  }
+
+  std::string pipeline_reg_name(const reg& r) {
+    const node& src = m_.nodes[r.delayed];
+    std::string base;
+    if (!src.name.empty()) base = src.name;
+    else if (src.kind == op::reg && !m_.regs[static_cast<std::size_t>(src.param)].name.empty())
+      base = m_.regs[static_cast<std::size_t>(src.param)].name;
+    else base = fmt::format("{}{}", op_name(src.kind), r.delayed);
+    // A value delayed through several stages keeps its base name: p1_x, p2_x.
+    if (base.size() > 3 && base[0] == 'p' && std::isdigit(static_cast<unsigned char>(base[1]))) {
+      const auto underscore = base.find('_');
+      if (underscore != std::string::npos) base = base.substr(underscore + 1);
+    }
+    return fmt::format("p{}_{}", r.stage, base);
+  }
+
+  void name_signals() {
+    name_.assign(m_.nodes.size(), "");
+    taken_ = {"clk", "rst", "_unused"};
+    for (const auto& p : m_.inputs) {
+      name_[p.node] = sanitize(p.name);
+      taken_.insert(name_[p.node]);
+      usage_.declare(name_[p.node], p.width);
+    }
+    for (const auto& p : m_.outputs) taken_.insert(sanitize(p.name));
+    reg_names_.resize(m_.regs.size());
+    for (std::size_t i = 0; i < m_.regs.size(); ++i) {
+      const reg& r = m_.regs[i];
+      reg_names_[i] = claim(r.stage >= 0 && r.delayed != none ? pipeline_reg_name(r) : r.name);
+      name_[r.q] = reg_names_[i];
+      usage_.declare(reg_names_[i], r.width);
+    }
+    for (const auto& mem : m_.memories) {
+      mem_names_.push_back(claim(mem.name));
+      name_[mem.rdata] = claim(mem.name + "_q");
+      usage_.declare(name_[mem.rdata], mem.width);
+    }
+    for (const auto& inst : m_.instances) {
+      inst_names_.push_back(claim(inst.name));
+      for (auto id : inst.outputs) {
+        name_[id] = claim(m_.nodes[id].name);
+        usage_.declare(name_[id], m_.nodes[id].width);
+      }
+    }
+    // An unnamed operator that only drives one output is printed as that output's assign.
+    std::map<std::uint32_t, int> output_uses;
+    for (const auto& p : m_.outputs) ++output_uses[p.node];
+    for (const auto& p : m_.outputs) {
+      const node& nd = m_.nodes[p.node];
+      if (nd.name.empty() && !is_source(nd.kind) && !inlinable(p.node) && users_[p.node].empty() &&
+          output_uses[p.node] == 1 && !used_as_register_input(p.node)) {
+        name_[p.node] = sanitize(p.name);
+        output_assigns_.insert(p.node);
+      }
+    }
+    // Preferred names for other unnamed wires: the register they load.
+    std::map<std::uint32_t, std::string> preferred;
+    for (std::size_t i = 0; i < m_.regs.size(); ++i) {
+      const reg& r = m_.regs[i];
+      if (r.stage < 0 && r.next != none && !preferred.count(r.next)) preferred[r.next] = reg_names_[i] + "_next";
+    }
+    for (std::uint32_t id = 0; id < m_.nodes.size(); ++id) {
+      const node& nd = m_.nodes[id];
+      if (!reachable_[id] || is_source(nd.kind) || inlinable(id) || output_assigns_.count(id)) continue;
+      std::string wanted = nd.name;
+      if (wanted.empty()) {
+        auto it = preferred.find(id);
+        wanted = it != preferred.end() ? it->second : fmt::format("_{}_{}", op_name(nd.kind), id);
+      }
+      name_[id] = claim(wanted);
+      wires_.push_back(id);
+      usage_.declare(name_[id], nd.width);
+    }
+  }
+
+  // ---- expressions ----
+
+  // A self-contained primary of exactly the node's width.
+  std::string primary(std::uint32_t id) {
+    const node& nd = m_.nodes[id];
+    if (nd.kind == op::constant) return literal(nd.width, nd.value, nd.is_signed);
+    if (is_wire_backed(id)) {
+      usage_.mark_all(name_[id]);
+      return name_[id];
+    }
+    const node& x = m_.nodes[nd.in[0]];
+    const std::string& xn = name_[nd.in[0]];
+    if (nd.kind == op::slice) return part(xn, x.width, nd.param + nd.width - 1, nd.param);
+    // resize
+    if (nd.width <= x.width) return part(xn, x.width, nd.width - 1, 0);
+    usage_.mark_all(xn);
+    const int k = nd.width - x.width;
+    const std::string fill =
+        x.is_signed ? (x.width == 1 ? xn : fmt::format("{}[{}]", xn, x.width - 1)) : std::string("1'b0");
+    if (k == 1) return fmt::format("{{{}, {}}}", fill, xn);
+    return fmt::format("{{{{{}{{{}}}}}, {}}}", k, fill, xn);
+  }
+
+  std::string part(const std::string& name, int width, int hi, int lo) {
+    usage_.mark(name, lo, hi);
+    if (lo == 0 && hi == width - 1) return name;
+    if (hi == lo) return fmt::format("{}[{}]", name, hi);
+    return fmt::format("{}[{}:{}]", name, hi, lo);
+  }
+
+  std::string as_signed(std::uint32_t id) {
+    const std::string p = primary(id);
+    if (is_wire_backed(id) && m_.nodes[id].is_signed) return p;
+    return "$signed(" + p + ")";
+  }
+
+  // A multiplier operand at its natural width, so that synthesis sees the real multiply.
+  std::string mul_operand(std::uint32_t id, int natural_width, bool want_signed) {
+    const node& nd = m_.nodes[id];
+    if (nd.kind == op::constant) {
+      const std::string lit = literal(natural_width, nd.value);
+      return want_signed ? "$signed(" + lit + ")" : lit;
+    }
+    if (nd.kind == op::resize && nd.width > m_.nodes[nd.in[0]].width) {
+      const std::uint32_t x = nd.in[0];
+      const node& xn = m_.nodes[x];
+      if (!want_signed) return primary(x);
+      if (xn.is_signed) return as_signed(x);
+      return "$signed({1'b0, " + primary(x) + "})";
+    }
+    return want_signed ? as_signed(id) : primary(id);
+  }
+
+  int natural_width(std::uint32_t id) const {
+    const node& nd = m_.nodes[id];
+    if (nd.kind == op::resize && nd.width > m_.nodes[nd.in[0]].width) {
+      const node& x = m_.nodes[nd.in[0]];
+      return x.width + ((nd.is_signed && !x.is_signed) ? 1 : 0);
+    }
+    return nd.width;
+  }
+
+  op faulted(op kind) {
+    if (opt_.fault && opt_.fault->from == kind) {
+      if (fault_counter_++ == opt_.fault->occurrence) return opt_.fault->to;
+    }
+    return kind;
+  }
+
+  std::string expression(std::uint32_t id) {
+    const node& nd = m_.nodes[id];
+    auto in = [&](int i) { return nd.in[static_cast<std::size_t>(i)]; };
+    const op kind = faulted(nd.kind);
+    switch (nd.kind) {
+      case op::add:
+      case op::sub:
+      case op::bit_and:
+      case op::bit_or:
+      case op::bit_xor:
+      case op::eq:
+      case op::ne:
+        return fmt::format("{} {} {}", primary(in(0)), binary_symbol(kind), primary(in(1)));
+      case op::lt:
+      case op::le: {
+        const bool s = m_.nodes[in(0)].is_signed;
+        return s ? fmt::format("{} {} {}", as_signed(in(0)), binary_symbol(kind), as_signed(in(1)))
+                 : fmt::format("{} {} {}", primary(in(0)), binary_symbol(kind), primary(in(1)));
+      }
+      case op::mul: {
+        // Operands print at natural widths; a folded constant takes the width left over.
+        int wa = natural_width(in(0)), wb = natural_width(in(1));
+        if (m_.nodes[in(0)].kind == op::constant) wa = std::max(1, nd.width - wb);
+        if (m_.nodes[in(1)].kind == op::constant) wb = std::max(1, nd.width - wa);
+        return fmt::format("{} {} {}", mul_operand(in(0), wa, nd.is_signed), binary_symbol(kind),
+                           mul_operand(in(1), wb, nd.is_signed));
+      }
+      case op::neg: return "-" + primary(in(0));
+      case op::bit_not: return "~" + primary(in(0));
+      case op::shl: return fmt::format("{} << {}", primary(in(0)), nd.param);
+      case op::shr:
+        return nd.is_signed ? fmt::format("{} >>> {}", as_signed(in(0)), nd.param)
+                            : fmt::format("{} >> {}", primary(in(0)), nd.param);
+      case op::shl_var: return fmt::format("{} << {}", primary(in(0)), primary(in(1)));
+      case op::shr_var:
+        return nd.is_signed ? fmt::format("{} >>> {}", as_signed(in(0)), primary(in(1)))
+                            : fmt::format("{} >> {}", primary(in(0)), primary(in(1)));
+      case op::mux: return fmt::format("{} ? {} : {}", primary(in(0)), primary(in(1)), primary(in(2)));
+      case op::concat: {
+        std::string s = "{";
+        for (std::size_t i = 0; i < nd.in.size(); ++i) s += (i ? ", " : "") + primary(nd.in[i]);
+        return s + "}";
+      }
+      case op::slice:
+      case op::resize: {
+        // A wire of its own (named, or its operand is not a plain signal).
+        // Its operand is always a signal: an inlinable operand is not inlined under a resize.
+        const std::uint32_t x = in(0);
+        const node& xn = m_.nodes[x];
+        if (!is_wire_backed(x)) throw std::logic_error("hls emitter: resize or slice of an expression");
+        if (nd.kind == op::slice || nd.width <= xn.width) {
+          const int lo = nd.kind == op::slice ? nd.param : 0;
+          return part(name_[x], xn.width, lo + nd.width - 1, lo);
+        }
+        const int k = nd.width - xn.width;
+        const std::string fill = xn.is_signed ? part(name_[x], xn.width, xn.width - 1, xn.width - 1) : "1'b0";
+        const std::string xs = primary(x);
+        return k == 1 ? fmt::format("{{{}, {}}}", fill, xs) : fmt::format("{{{{{}{{{}}}}}, {}}}", k, fill, xs);
+      }
+      case op::reduce_and: return "&" + primary(in(0));
+      case op::reduce_or: return "|" + primary(in(0));
+      case op::reduce_xor: return "^" + primary(in(0));
+      default: break;
+    }
+    throw std::logic_error(std::string("hls emitter: no expression for ") + op_name(nd.kind));
+  }
+
+  // ---- text ----
+
+  static std::string decl_type(int width, bool is_signed) {
+    return fmt::format("{:<7}{:<8}", is_signed ? "signed" : "", range_text(width));
+  }
+
+  std::string header() const {
+    std::string h = "// " + std::string(78, '=') + "\n";
+    h += fmt::format("// {}{}\n", m_.name, m_.purpose.empty() ? "" : ": " + m_.purpose);
+    h += "//\n// Generated by tailor-gen from the C++ block";
+    if (!m_.source.empty()) h += " in " + m_.source;
+    h += ". Do not edit: change the source and\n// regenerate";
+    h += opt_.command.empty() ? ".\n" : " with `" + opt_.command + "`.\n";
+    h += "//\n";
+    if (!m_.timing.empty()) h += "// Timing: " + m_.timing + "\n";
+    if (needs_clock(d_, m_)) h += "// Clock: clk, rising edge. Reset: rst, synchronous, active high.\n";
+    else h += "// Combinational: no clock, no state.\n";
+    for (const auto& note : m_.notes) h += "// " + note + "\n";
+    h += "//\n// Ports (fixed-point formats: S<integer bits>.<fraction bits> after the sign):\n";
+    std::size_t wn = 4;
+    for (const auto* list : {&m_.inputs, &m_.outputs})
+      for (const auto& p : *list) wn = std::max(wn, p.name.size());
+    for (const auto& p : m_.inputs) h += fmt::format("//   input  {:<{}}  {}\n", p.name, wn, p.format);
+    for (const auto& p : m_.outputs) h += fmt::format("//   output {:<{}}  {}\n", p.name, wn, p.format);
+    long long reg_bits = 0, mem_bits = 0;
+    for (const auto& r : m_.regs) reg_bits += r.width;
+    for (const auto& mem : m_.memories) mem_bits += static_cast<long long>(mem.width) * mem.depth;
+    h += fmt::format("//\n// State: {} register bits", reg_bits);
+    if (!m_.memories.empty()) h += fmt::format(", {} memory bits", mem_bits);
+    h += ".\n";
+    for (const auto& pl : m_.pipelines) {
+      h += fmt::format("// Pipeline {}: {} stage{}, one item per cycle, all stages advance together.\n", pl.name,
+                       pl.stages, pl.stages == 1 ? "" : "s");
+    }
+    h += "// " + std::string(78, '=') + "\n";
+    return h;
+  }
+
+  std::string module_head() const {
+    std::vector<std::string> lines;
+    if (needs_clock(d_, m_)) {
+      lines.push_back(fmt::format("  input  wire {}clk", decl_type(1, false)));
+      lines.push_back(fmt::format("  input  wire {}rst", decl_type(1, false)));
+    }
+    for (const auto& p : m_.inputs)
+      lines.push_back(fmt::format("  input  wire {}{}", decl_type(p.width, p.is_signed), sanitize(p.name)));
+    for (const auto& p : m_.outputs)
+      lines.push_back(fmt::format("  output wire {}{}", decl_type(p.width, p.is_signed), sanitize(p.name)));
+    std::string s = "module " + m_.name + " (\n";
+    for (std::size_t i = 0; i < lines.size(); ++i) s += lines[i] + (i + 1 < lines.size() ? ",\n" : "\n");
+    return s + ");\n\n";
+  }
+
+  std::string render_body() {
+    std::string state, logic, clocked, tail;
+
+    // State declarations.
+    for (std::size_t i = 0; i < m_.regs.size(); ++i) {
+      const reg& r = m_.regs[i];
+      state += fmt::format("  reg  {}{};\n", decl_type(r.width, r.is_signed), reg_names_[i]);
+    }
+    for (std::size_t i = 0; i < m_.memories.size(); ++i) {
+      const memory& mem = m_.memories[i];
+      state += fmt::format("  // memory {}: {} x {} bits, {}{}\n", mem.name, mem.depth, mem.width,
+                           mem.kind == memory_kind::spram ? "single-port SPRAM (no-change read)" : "block RAM",
+                           mem.kind == memory_kind::spram ? ""
+                           : mem.rdw == read_during_write::read_first ? ", read-first"
+                           : mem.rdw == read_during_write::write_first ? ", write-first"
+                                                                      : ", read-during-write undefined");
+      if (mem.kind == memory_kind::block_ram && mem.rdw == read_during_write::undefined) state += "  (* no_rw_check *)\n";
+      state += fmt::format("  reg  {}{} [0:{}];\n", decl_type(mem.width, mem.is_signed), mem_names_[i], mem.depth - 1);
+      state += fmt::format("  reg  {}{};\n", decl_type(mem.width, mem.is_signed), name_[mem.rdata]);
+    }
+    for (const auto& inst : m_.instances) {
+      for (auto id : inst.outputs) {
+        const node& nd = m_.nodes[id];
+        state += fmt::format("  wire {}{};\n", decl_type(nd.width, nd.is_signed), name_[id]);
+      }
+    }
+
+    // Combinational logic, in dependency order.
+    for (auto id : wires_) {
+      const node& nd = m_.nodes[id];
+      logic += fmt::format("  wire {}{} = {};\n", decl_type(nd.width, nd.is_signed), name_[id], expression(id));
+    }
+
+    // Registers with reset, then pipeline registers grouped by enable.
+    std::vector<std::size_t> with_reset, without_reset;
+    for (std::size_t i = 0; i < m_.regs.size(); ++i) (m_.regs[i].has_reset ? with_reset : without_reset).push_back(i);
+    auto load = [&](std::size_t i, const std::string& indent) {
+      const reg& r = m_.regs[i];
+      const std::string assign = fmt::format("{} <= {};", reg_names_[i], primary(r.next));
+      if (r.enable == none) return indent + assign + "\n";
+      const node& en = m_.nodes[r.enable];
+      if (en.kind == op::constant) return en.value ? indent + assign + "\n" : std::string();
+      return fmt::format("{}if ({}) {}\n", indent, primary(r.enable), assign);
+    };
+    if (!with_reset.empty()) {
+      clocked += "  always @(posedge clk) begin\n    if (rst) begin\n";
+      for (auto i : with_reset)
+        clocked += fmt::format("      {} <= {};\n", reg_names_[i], literal(m_.regs[i].width, m_.regs[i].init));
+      clocked += "    end else begin\n";
+      for (auto i : with_reset) clocked += load(i, "      ");
+      clocked += "    end\n  end\n\n";
+    }
+    if (!without_reset.empty()) {
+      clocked += "  // pipeline registers (no reset: only their valid bits are reset)\n";
+      clocked += "  always @(posedge clk) begin\n";
+      for (auto i : without_reset) clocked += load(i, "    ");
+      clocked += "  end\n\n";
+    }
+
+    // Memories, in the forms Yosys maps to block RAM and SPRAM.
+    for (std::size_t i = 0; i < m_.memories.size(); ++i) {
+      const memory& mem = m_.memories[i];
+      const std::string& mn = mem_names_[i];
+      const std::string& q = name_[mem.rdata];
+      if (!mem.init.empty()) {
+        clocked += "  initial begin\n";
+        for (std::size_t a = 0; a < mem.init.size(); ++a) {
+          if (mem.init[a] != 0) clocked += fmt::format("    {}[{}] = {};\n", mn, a, literal(mem.width, mem.init[a]));
+        }
+        clocked += "  end\n";
+      }
+      if (mem.kind == memory_kind::spram) {
+        const std::string addr = claim(mem.name + "_addr");
+        usage_.declare(addr, mem.addr_width);
+        usage_.mark_all(addr);
+        logic += fmt::format("  wire {}{} = {} ? {} : {};\n", decl_type(mem.addr_width, false), addr, primary(mem.wen),
+                             primary(mem.waddr), primary(mem.raddr));
+        clocked += fmt::format("  always @(posedge clk) begin\n    if ({}) {}[{}] <= {};\n    else if ({}) {} <= {}[{}];\n  end\n\n",
+                               primary(mem.wen), mn, addr, primary(mem.wdata), primary(mem.ren), q, mn, addr);
+      } else {
+        std::string read = fmt::format("{}[{}]", mn, primary(mem.raddr));
+        if (mem.rdw == read_during_write::write_first) {
+          read = fmt::format("({} && {} == {}) ? {} : {}", primary(mem.wen), primary(mem.waddr), primary(mem.raddr),
+                             primary(mem.wdata), read);
+        }
+        // A constant-1 enable drops its `if`; a write that never happens (a ROM) is left out.
+        auto guarded = [&](std::uint32_t enable, const std::string& assignment) {
+          const node& en = m_.nodes[enable];
+          if (en.kind == op::constant && en.value) return "    " + assignment + "\n";
+          if (en.kind == op::constant && enable == mem.wen) return std::string();
+          return fmt::format("    if ({}) {}\n", primary(enable), assignment);
+        };
+        clocked += "  always @(posedge clk) begin\n";
+        clocked += guarded(mem.wen, fmt::format("{}[{}] <= {};", mn, primary(mem.waddr), primary(mem.wdata)));
+        clocked += guarded(mem.ren, fmt::format("{} <= {};", q, read));
+        clocked += "  end\n\n";
+      }
+    }
+
+    // Instances.
+    for (std::size_t k = 0; k < m_.instances.size(); ++k) {
+      const instance& inst = m_.instances[k];
+      const module* child = d_.find(inst.module_name);
+      if (!child) throw std::logic_error("hls emitter: unknown module " + inst.module_name);
+      std::vector<std::pair<std::string, std::string>> conns;
+      if (needs_clock(d_, *child)) {
+        conns.emplace_back("clk", "clk");
+        conns.emplace_back("rst", "rst");
+      }
+      for (std::size_t i = 0; i < inst.inputs.size(); ++i) conns.emplace_back(sanitize(child->inputs[i].name), primary(inst.inputs[i]));
+      for (std::size_t i = 0; i < inst.outputs.size(); ++i) conns.emplace_back(sanitize(child->outputs[i].name), name_[inst.outputs[i]]);
+      std::size_t w = 0;
+      for (const auto& c : conns) w = std::max(w, c.first.size());
+      clocked += fmt::format("  {} {} (\n", inst.module_name, inst_names_[k]);
+      for (std::size_t i = 0; i < conns.size(); ++i)
+        clocked += fmt::format("    .{:<{}} ({}){}\n", conns[i].first, w, conns[i].second, i + 1 < conns.size() ? "," : "");
+      clocked += "  );\n\n";
+    }
+
+    // Outputs.
+    for (const auto& p : m_.outputs) {
+      const std::string rhs = output_assigns_.count(p.node) ? expression(p.node) : primary(p.node);
+      tail += fmt::format("  assign {} = {};\n", sanitize(p.name), rhs);
+    }
+
+    // Every computed bit that nothing reads, so that -Wall reports no unused signal.
+    if (needs_clock(d_, m_)) {
+      usage_.declare("clk", 1);
+      usage_.mark_all("clk");
+      usage_.declare("rst", 1);
+      if (std::any_of(m_.regs.begin(), m_.regs.end(), [](const reg& r) { return r.has_reset; })) usage_.mark_all("rst");
+      for (const auto& inst : m_.instances) {
+        if (needs_clock(d_, *d_.find(inst.module_name))) usage_.mark_all("rst");
+      }
+    }
+    const auto unused = usage_.unused_parts();
+    std::string sink;
+    if (!unused.empty()) {
+      sink = "\n  // Bits that are computed but not read (kept so that lint shows nothing else is unused).\n";
+      sink += "  wire _unused = &{1'b0";
+      for (const auto& u : unused) sink += ", " + u;
+      sink += ", 1'b0};\n";
+    }
+
+    std::string body;
+    if (!state.empty()) body += "  // ---- state ----\n" + state + "\n";
+    if (!logic.empty()) body += "  // ---- combinational logic ----\n" + logic + "\n";
+    body += clocked;
+    body += tail + sink + "\n";
+    return body;
+  }
+
+  const design& d_;
+  const module& m_;
+  const emit_options& opt_;
+  int& fault_counter_;
+  std::vector<bool> reachable_;
+  std::vector<std::vector<std::uint32_t>> users_;
+  std::vector<std::string> name_;
+  std::set<std::string> taken_;
+  std::vector<std::string> reg_names_, mem_names_, inst_names_;
+  std::vector<std::uint32_t> wires_;
+  std::set<std::uint32_t> output_assigns_;
+  bit_usage usage_;
+};
+
+}  // namespace
+
+bool needs_clock(const design& d, const module& m) {
+  if (!m.regs.empty() || !m.memories.empty()) return true;
+  for (const auto& inst : m.instances) {
+    const module* child = d.find(inst.module_name);
+    if (child && needs_clock(d, *child)) return true;
+  }
+  return false;
+}
+
+std::vector<emitted_file> emit_verilog(const design& d, const emit_options& options) {
+  std::vector<emitted_file> files;
+  int fault_counter = 0;
+  for (const auto& m : d.modules) {
+    module_emitter e(d, m, options, fault_counter);
+    files.push_back({m.name + ".v", m.name, e.run()});
+  }
+  return files;
+}
+
+std::string emit_rtl_adapter(const design& d, const std::string& model_class, const std::string& adapter_name) {
+  const module& m = d.top();
+  std::string s = fmt::format(
+      "// Port access by index for the Verilated model {} of module {}; generated by tailor-gen.\n"
+      "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n#include \"{}.h\"\n\n"
+      "struct {} {{\n  using model = {};\n  static constexpr bool has_clock = {};\n"
+      "  static constexpr std::size_t input_count = {};\n  static constexpr std::size_t output_count = {};\n\n",
+      model_class, m.name, model_class, adapter_name, model_class, needs_clock(d, m) ? "true" : "false",
+      m.inputs.size(), m.outputs.size());
+  s += "  static void poke(model& v, std::size_t i, unsigned __int128 bits) {\n    switch (i) {\n";
+  for (std::size_t i = 0; i < m.inputs.size(); ++i) {
+    const port& p = m.inputs[i];
+    const std::string n = sanitize(p.name);
+    if (p.width <= 64) {
+      s += fmt::format("      case {}: v.{} = static_cast<std::uint64_t>(bits); break;\n", i, n);
+    } else {
+      s += fmt::format("      case {}:\n", i);
+      for (int w = 0; w < (p.width + 31) / 32; ++w) s += fmt::format("        v.{}[{}] = static_cast<std::uint32_t>(bits >> {});\n", n, w, 32 * w);
+      s += "        break;\n";
+    }
+  }
+  s += "      default: break;\n    }\n  }\n\n";
+  s += "  static unsigned __int128 peek(const model& v, std::size_t i) {\n    switch (i) {\n";
+  for (std::size_t i = 0; i < m.outputs.size(); ++i) {
+    const port& p = m.outputs[i];
+    const std::string n = sanitize(p.name);
+    if (p.width <= 64) {
+      s += fmt::format("      case {}: return static_cast<unsigned __int128>(v.{}) & {};\n", i, n,
+                       p.width == 64 ? "~std::uint64_t{0}" : fmt::format("((std::uint64_t{{1}} << {}) - 1)", p.width));
+    } else {
+      s += fmt::format("      case {}: {{\n        unsigned __int128 r = 0;\n", i);
+      for (int w = (p.width + 31) / 32 - 1; w >= 0; --w) s += fmt::format("        r = (r << 32) | v.{}[{}];\n", n, w);
+      s += fmt::format("        return r & (~static_cast<unsigned __int128>(0) >> {});\n      }}\n", 128 - p.width);
+    }
+  }
+  s += "      default: return 0;\n    }\n  }\n\n";
+  if (needs_clock(d, m)) {
+    s += "  static void set_clock(model& v, bool c) { v.clk = c; }\n";
+    s += "  static void set_reset(model& v, bool r) { v.rst = r; }\n";
+  } else {
+    s += "  static void set_clock(model&, bool) {}\n  static void set_reset(model&, bool) {}\n";
+  }
+  s += "};\n";
+  return s;
+}
+
+}  // namespace hls::net

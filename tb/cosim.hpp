@@ -1,0 +1,141 @@
+// The co-simulation harness: several views of one block on the same stimulus, every
+// output compared every cycle; on a mismatch it reports cycle, port and values, and
+// replays the run with an FST waveform of the RTL.
+//
+//   auto result = tailor::tb::block_cosim<my_block>()
+//                     .with_rtl<Vmy_block_adapter>()
+//                     .run({.cycles = 100000, .fst_on_mismatch = "my_block.fst"});
+//   EXPECT_TRUE(result.passed()) << result.report();
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "hls/trace.hpp"
+#include "tb/view.hpp"
+
+namespace tailor::tb {
+
+// Sets every input for a cycle; `previous` holds the cycle model's outputs of the cycle before.
+using stimulus = std::function<void(std::uint64_t cycle, std::vector<u128>& inputs, const std::vector<u128>& previous)>;
+
+// Random bits on every input; 1-bit inputs named *_valid or *_ready are high with the given
+// probability (back-pressure and bubbles).
+struct random_options {
+  std::uint64_t seed = 1;
+  double valid_probability = 0.7;
+  double ready_probability = 0.7;
+};
+stimulus random_stimulus(const std::vector<port_info>& inputs, random_options options = {});
+
+using view_factory = std::function<std::unique_ptr<view>(const std::string& fst_path)>;
+
+// Outputs are compared from the first cycle after reset. Reset lasts at least reset_cycles,
+// and at least one cycle more than the deepest pipeline: its data registers have no reset
+// and hold real data only once every stage has advanced (the stages advance during reset).
+struct cosim_options {
+  std::uint64_t cycles = 100000;
+  int reset_cycles = 2;
+  std::string fst_on_mismatch;  // where to write the waveform of the first mismatch; empty: none
+  std::size_t max_reported = 8;
+};
+
+struct mismatch {
+  std::uint64_t cycle = 0;
+  std::string port;
+  std::vector<std::pair<std::string, u128>> values;  // view name, value
+};
+
+struct cosim_result {
+  std::uint64_t cycles = 0;
+  std::vector<mismatch> mismatches;
+  std::string waveform;
+  double seconds = 0;
+  std::size_t views = 0;
+  bool passed() const { return mismatches.empty(); }
+  double cycles_per_second() const { return seconds > 0 ? static_cast<double>(cycles) / seconds : 0; }
+  std::string report() const;
+};
+
+class cosim {
+ public:
+  cosim(std::vector<port_info> inputs, std::vector<port_info> outputs)
+      : inputs_(std::move(inputs)), outputs_(std::move(outputs)) {}
+  void add_view(view_factory f) { factories_.push_back(std::move(f)); }
+  void set_minimum_reset(int cycles) { minimum_reset_ = cycles; }
+  int reset_cycles(const cosim_options& o) const { return std::max(o.reset_cycles, minimum_reset_); }
+  const std::vector<port_info>& inputs() const { return inputs_; }
+  const std::vector<port_info>& outputs() const { return outputs_; }
+  cosim_result run(const cosim_options& options, const stimulus& stim) const;
+
+ private:
+  cosim_result run_once(const cosim_options& options, stimulus stim, const std::string& fst,
+                        std::uint64_t stop_after) const;
+  std::vector<port_info> inputs_, outputs_;
+  std::vector<view_factory> factories_;
+  int minimum_reset_ = 0;
+};
+
+// Cycles of reset that fill every pipeline of the design: its deepest pipeline plus one.
+int reset_to_fill_pipelines(const hls::net::design& d);
+
+std::vector<port_info> ports_of(const std::vector<hls::net::port>& ports);
+
+// A block's cycle model and netlist, and optionally its Verilated RTL, ready to run.
+template <template <class> class B>
+class block_cosim {
+ public:
+  template <class... Args>
+  explicit block_cosim(const Args&... args)
+      : design_(hls::trace<B>(args...)),
+        harness_(ports_of(design_.top().inputs), ports_of(design_.top().outputs)) {
+    harness_.add_view([args...](const std::string&) {
+      auto b = std::make_unique<B<hls::value_domain>>(args...);
+      return std::make_unique<value_view>(std::move(b));
+    });
+    check_port_order(B<hls::value_domain>(args...));
+    harness_.set_minimum_reset(reset_to_fill_pipelines(design_));
+    harness_.add_view([d = design_](const std::string&) { return std::make_unique<netlist_view>(d); });
+  }
+
+  // Adds the Verilated model (an rtl_view<Adapter>); include tb/rtl_view.hpp first.
+  template <class Adapter, template <class> class RtlView>
+  block_cosim& with_rtl() {
+    static_assert(Adapter::input_count > 0 || Adapter::output_count > 0);
+    if (Adapter::input_count != design_.top().inputs.size() || Adapter::output_count != design_.top().outputs.size()) {
+      throw std::logic_error("block_cosim: the RTL adapter's ports do not match the block's");
+    }
+    harness_.add_view([](const std::string& fst) { return std::make_unique<RtlView<Adapter>>(fst); });
+    return *this;
+  }
+  block_cosim& with_view(view_factory f) {
+    harness_.add_view(std::move(f));
+    return *this;
+  }
+
+  cosim_result run(const cosim_options& options, std::optional<stimulus> stim = std::nullopt,
+                   random_options random = {}) const {
+    return harness_.run(options, stim ? *stim : random_stimulus(harness_.inputs(), random));
+  }
+  const hls::net::design& design() const { return design_; }
+  const cosim& harness() const { return harness_; }
+
+ private:
+  void check_port_order(const B<hls::value_domain>& b) const {
+    const auto& ins = design_.top().inputs;
+    const auto& outs = design_.top().outputs;
+    bool same = b.inputs().size() == ins.size() && b.outputs().size() == outs.size();
+    for (std::size_t i = 0; same && i < ins.size(); ++i) same = b.inputs()[i].name == ins[i].name;
+    for (std::size_t i = 0; same && i < outs.size(); ++i) same = b.outputs()[i].name == outs[i].name;
+    if (!same) throw std::logic_error("block_cosim: the value and traced domains list different ports");
+  }
+  hls::net::design design_;
+  cosim harness_;
+};
+
+}  // namespace tailor::tb

@@ -1,0 +1,91 @@
+# Tests: unit (native, fast), cosim (three views with Verilated RTL), synth (lint and Yosys
+# on the shipped Verilog), and compile-time misuse checks.
+include(GoogleTest)
+
+# ---- unit ----
+add_executable(unit_tests
+  hls/block_test.cpp
+  hls/fixed_test.cpp
+  hls/int_exhaustive_signed_test.cpp
+  hls/int_exhaustive_unsigned_test.cpp
+  hls/int_random_test.cpp
+  hls/netlist_test.cpp
+  hls/traced_test.cpp
+  hls/verilog_golden_test.cpp
+  examples/divider_test.cpp
+  examples/fifo_test.cpp
+  examples/mac_test.cpp
+  examples/uart_tx_test.cpp
+)
+target_link_libraries(unit_tests PRIVATE tailor_examples tailor_tb GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# ---- misuse rejected at compile time, with a readable message ----
+function(compile_fail name expect)
+  add_test(NAME compile_fail.${name}
+    COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE=${PROJECT_SOURCE_DIR}
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/${name}.cpp "-DEXPECT=${expect}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/run.cmake)
+  set_tests_properties(compile_fail.${name} PROPERTIES LABELS unit)
+endfunction()
+compile_fail(width_out_of_range "integer width must be at most 128 bits")
+compile_fail(zero_width "integer width must be at least 1 bit")
+compile_fail(result_too_wide "would be wider than 128 bits")
+compile_fail(lossy_narrowing "implicit conversion could lose a value")
+compile_fail(lossy_sign "implicit conversion could lose a value")
+compile_fail(lossy_sum "implicit conversion could lose a value")
+compile_fail(lossy_fixed "implicit fixed-point conversion could lose a value")
+compile_fail(constant_does_not_fit "the constant does not fit")
+compile_fail(if_on_traced "a traced value cannot be a C++ condition")
+compile_fail(ternary_on_traced "a traced value cannot be a C++ condition")
+
+# ---- cosim: Verilog emitted at build time, Verilated, run beside the other views ----
+add_executable(tailor-gen-test support/test_generator.cpp)
+target_link_libraries(tailor-gen-test PRIVATE tailor_catalogue tailor_generator)
+
+set(GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
+add_executable(cosim_tests cosim/examples_cosim_test.cpp cosim/zoo_cosim_test.cpp)
+target_link_libraries(cosim_tests PRIVATE tailor_examples tailor_tb GTest::gtest_main)
+target_include_directories(cosim_tests PRIVATE ${GEN})
+
+function(cosim_model prefix block)
+  tailor_emit(${GEN}/${prefix}.v ${GEN}/${prefix}_adapter.hpp ${prefix} tailor-gen-test ${block} ${ARGN})
+  target_sources(cosim_tests PRIVATE ${GEN}/${prefix}_adapter.hpp)
+  tailor_verilated_model(cosim_tests ${prefix} ${GEN}/${prefix}.v)
+endfunction()
+cosim_model(Vuart_tx_c4 uart_tx)
+cosim_model(Vuart_tx_c4_fault uart_tx --inject-fault eq:ne)
+cosim_model(Vfifo_w16_d512 fifo)
+cosim_model(Vmac16 mac16)
+cosim_model(Vmac16_fault mac16 --inject-fault add:sub)
+cosim_model(Vdivider_w16_n4 divider -p width=16 -p stages=4)
+cosim_model(Vdivider_w8_n8 divider -p width=8 -p stages=8)
+cosim_model(Vzoo_s7_u9 zoo_s7_u9)
+cosim_model(Vzoo_u1_s3 zoo_u1_s3)
+cosim_model(Vzoo_s33_s31 zoo_s33_s31)
+cosim_model(Vzoo_u64_u64 zoo_u64_u64)
+cosim_model(Vzoo_s65_u40 zoo_s65_u40)
+cosim_model(Vzoo_u100_s127 zoo_u100_s127)
+cosim_model(Vcounter counter)
+cosim_model(Vchooser chooser)
+cosim_model(Vscaler scaler)
+cosim_model(Vmemories memories)
+cosim_model(Vcounter_pair counter_pair)
+gtest_discover_tests(cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
+
+# ---- the shipped Verilog: up to date, lint-clean, synthesisable ----
+add_test(NAME rtl.up_to_date COMMAND tailor-gen check --rtl-dir ${PROJECT_SOURCE_DIR}/rtl)
+set_tests_properties(rtl.up_to_date PROPERTIES LABELS unit)
+file(GLOB shipped_verilog CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rtl/*.v)
+foreach(v ${shipped_verilog})
+  get_filename_component(module ${v} NAME_WE)
+  set(expect "")
+  if(module STREQUAL "mac16")
+    set(expect --expect SB_MAC16=1)
+  elseif(module STREQUAL "fifo_w16_d512")
+    set(expect --expect SB_RAM40_4K=2)
+  endif()
+  add_test(NAME rtl.${module} COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-verilog ${v} ${expect})
+  set_tests_properties(rtl.${module} PROPERTIES LABELS synth)
+endforeach()

@@ -1,0 +1,241 @@
+// Block semantics in the value domain, and the same blocks traced and interpreted.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "hls/hls.hpp"
+#include "hls/interpreter.hpp"
+#include "tb/cosim.hpp"
+#include "tests/support/small_blocks.hpp"
+
+namespace {
+
+using namespace tailor::test;
+using hls::value_domain;
+
+template <template <class> class B>
+void expect_views_agree(std::uint64_t cycles = 20000) {
+  const auto result = tailor::tb::block_cosim<B>().run({.cycles = cycles});
+  EXPECT_TRUE(result.passed()) << result.report();
+}
+
+}  // namespace
+
+TEST(Block, RegisterHoldsResetsAndLastAssignmentWins) {
+  counter<value_domain> c;
+  EXPECT_EQ(c.count.to_uint64(), 5u);  // the reset value before any cycle
+  c.up = hls::uint<1>(1);
+  c.down = hls::uint<1>(1);
+  c.tick();
+  c.commit();
+  EXPECT_EQ(c.count.to_uint64(), 6u);  // up wins: it comes first in the chain
+  c.up = hls::uint<1>(0);
+  c.tick();
+  c.commit();
+  EXPECT_EQ(c.count.to_uint64(), 5u);
+  c.down = hls::uint<1>(0);
+  c.tick();
+  c.commit();
+  EXPECT_EQ(c.count.to_uint64(), 5u);  // hold
+  c.tick();
+  c.commit(true);
+  EXPECT_EQ(c.count.to_uint64(), 5u);  // reset value
+  for (int i = 0; i < 20; ++i) {
+    c.up = hls::uint<1>(1);
+    c.tick();
+    c.commit();
+  }
+  EXPECT_EQ(c.count.to_uint64(), 15u);  // saturates
+  c.tick();
+  EXPECT_EQ(c.at_limit.to_uint64(), 1u);
+}
+
+TEST(Block, OutputsReadZeroWhenNotAssigned) {
+  counter<value_domain> c;
+  c.tick();
+  EXPECT_EQ(c.at_limit.to_uint64(), 0u);  // count is 5: neither branch assigns it
+}
+
+TEST(Block, CountersAgreeInAllViews) { expect_views_agree<counter>(); }
+TEST(Block, LocalVariablesInWhenAgreeInAllViews) { expect_views_agree<chooser>(); }
+TEST(Block, PipelinesAgreeInAllViews) { expect_views_agree<scaler>(); }
+TEST(Block, MemoriesAgreeInAllViewsWhenLegal) {
+  // memories reads the SPRAM only when not writing it; random stimulus is legal.
+  expect_views_agree<memories>();
+}
+TEST(Block, InstancesAgreeInAllViews) { expect_views_agree<counter_pair>(); }
+
+TEST(Block, LocalVariableSemantics) {
+  chooser<value_domain> c;
+  auto run = [&](int sel, int a, int b) {
+    c.sel = hls::uint<2>(sel);
+    c.a = hls::sint<8>(a);
+    c.b = hls::sint<8>(b);
+    c.tick();
+    const auto y = c.y.to_int64();
+    c.commit();
+    return y;
+  };
+  EXPECT_EQ(run(0, 5, 7), 5);
+  EXPECT_EQ(run(1, 5, 7), 7);
+  EXPECT_EQ(run(2, 100, 100), 200);
+  EXPECT_EQ(run(3, 5, 7), -5);
+  EXPECT_EQ(run(3, -128, 7), 0);
+}
+
+TEST(Block, PipelineDelaysAndBalances) {
+  scaler<value_domain> s;
+  std::vector<std::uint64_t> seen;
+  for (int t = 0; t < 6; ++t) {
+    s.in.valid = hls::uint<1>(t < 3);
+    s.in.data = hls::uint<8>(10 + t);
+    s.gain = hls::uint<4>(3);
+    s.out.ready = hls::uint<1>(1);
+    s.tick();
+    if (s.out.valid.to_uint64()) seen.push_back(s.out.data.to_uint64());
+    s.commit();
+  }
+  // ((10*3)>>1) + 10 = 25, then 11 -> 27, 12 -> 30; two cycles after entry.
+  EXPECT_EQ(seen, (std::vector<std::uint64_t>{25, 27, 30}));
+  const auto d = hls::trace<scaler>();
+  int pipeline_regs = 0;
+  for (const auto& r : d.top().regs) pipeline_regs += !r.has_reset;
+  EXPECT_EQ(pipeline_regs, 4);  // p1_scaled, p1_in_data, p2_halved, p2_in_data
+}
+
+TEST(Block, RamReadDuringWriteRuleIsChecked) {
+  memories<value_domain> m;
+  m.addr = hls::uint<4>(3);
+  m.data = hls::uint<8>(42);
+  m.write = hls::uint<1>(1);
+  m.tick();
+  m.commit();  // writes bram[4] and spram[3]
+  m.write = hls::uint<1>(0);
+  m.addr = hls::uint<4>(4);
+  m.tick();
+  m.commit();
+  m.tick();
+  EXPECT_EQ(m.from_bram.to_uint64(), 42u);
+  m.commit();
+  m.addr = hls::uint<4>(3);
+  m.tick();
+  m.commit();
+  m.tick();
+  EXPECT_EQ(m.from_spram.to_uint64(), 42u);
+}
+
+namespace {
+template <class D>
+struct bad_spram : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<3>> addr{this, "addr"};
+  hls::ram<uint<8>, 6> mem{this, "mem", hls::memory_kind::spram};
+  hls::ram<uint<8>, 8> undefined_rdw{this, "undefined_rdw", hls::memory_kind::block_ram,
+                                     hls::read_during_write::undefined};
+  hls::out<uint<8>> q{this, "q"};
+  std::string module_name() const override { return "bad_spram"; }
+  void tick() override {
+    mem.read(addr);
+    mem.write(addr, uint<8>(1));
+    q = mem.q();
+  }
+};
+template <class D>
+struct bad_rdw : bad_spram<D> {
+  void tick() override {
+    this->undefined_rdw.read(this->addr);
+    this->undefined_rdw.write(this->addr, hls::uint<8, D>(7));
+  }
+};
+template <class D>
+struct bad_address : bad_spram<D> {
+  void tick() override { this->mem.read(this->addr); }
+};
+}  // namespace
+
+TEST(Block, RamViolationsAreReportedWithTheirName) {
+  bad_spram<value_domain> a;
+  a.tick();
+  try {
+    a.commit();
+    FAIL() << "expected a violation";
+  } catch (const hls::rule_violation& e) {
+    EXPECT_STREQ(e.what(), "hls::ram 'mem' (6 words): read and write in the same cycle on a single-port SPRAM");
+  }
+  bad_rdw<value_domain> b;
+  b.addr = hls::uint<3>(5);
+  b.tick();
+  try {
+    b.commit();
+    FAIL() << "expected a violation";
+  } catch (const hls::rule_violation& e) {
+    EXPECT_STREQ(e.what(),
+                 "hls::ram 'undefined_rdw' (8 words): read and write of address 5 in the same cycle (undefined for "
+                 "this RAM)");
+  }
+  bad_address<value_domain> c;
+  c.addr = hls::uint<3>(7);
+  c.tick();
+  try {
+    c.commit();
+    FAIL() << "expected a violation";
+  } catch (const hls::rule_violation& e) {
+    EXPECT_STREQ(e.what(), "hls::ram 'mem' (6 words): read of address 7");
+  }
+}
+
+namespace {
+template <class D>
+struct impure_pipeline : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<8>> x{this, "x"};
+  hls::reg<uint<8>> r{this, "r"};
+  hls::pipeline<D> pipe{this, "p", 1};
+  std::string module_name() const override { return "impure"; }
+  void tick() override {
+    pipe.run(1_c, 1_c, [&](auto& p) {
+      r.next = x;  // block state written from a body: an error
+      p.stage();
+      return +x;
+    });
+  }
+};
+template <class D>
+struct miscounted_pipeline : impure_pipeline<D> {
+  void tick() override {
+    this->pipe.run(hls::uint<1, D>(1_c), hls::uint<1, D>(1_c), [&](auto&) { return +this->x; });
+  }
+};
+}  // namespace
+
+TEST(Block, PipelineMisuseIsReported) {
+  try {
+    hls::trace<impure_pipeline>();
+    FAIL() << "expected a trace error";
+  } catch (const hls::net::trace_error& e) {
+    EXPECT_NE(std::string(e.what()).find("pipeline body assigned a value born outside it"), std::string::npos);
+  }
+  miscounted_pipeline<value_domain> m;
+  try {
+    m.tick();
+    FAIL() << "expected a stage count error";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(), "hls::pipeline 'p': the body has 0 stage() calls but 1 stages were declared");
+  }
+}
+
+TEST(Block, IdenticalChildrenShareOneModule) {
+  const auto d = hls::trace<counter_pair>();
+  ASSERT_EQ(d.modules.size(), 2u);
+  EXPECT_EQ(d.modules[0].name, "counter");
+  EXPECT_EQ(d.top().instances.size(), 2u);
+  EXPECT_EQ(d.top().instances[0].module_name, "counter");
+  EXPECT_EQ(d.top().instances[1].module_name, "counter");
+}
+
+TEST(Block, NamesAndScopesReachTheNetlist) {
+  const auto d = hls::trace<chooser>();
+  bool found = false;
+  for (const auto& n : d.top().nodes) found = found || n.name == "pick_sum";
+  EXPECT_TRUE(found) << hls::net::to_text(d);
+}

@@ -1,0 +1,113 @@
+// Fixed-point corner cases: formats of results, quantisation ties, saturation, doubles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hls/types.hpp"
+
+namespace {
+
+using hls::overflow;
+using hls::quant;
+
+template <class T>
+double to_d(const T& x) {
+  return x.to_double();
+}
+
+template <quant Q>
+double quantised(double v) {  // v in a format with 4 fraction bits, converted to 1 fraction bit
+  const auto x = hls::from_double<hls::sfixed<12, 8>, quant::truncate, overflow::wrap>(v);
+  return to_d(hls::resize<hls::sfixed<10, 9>, Q, overflow::saturate>(x));
+}
+
+}  // namespace
+
+TEST(Fixed, ResultFormats) {
+  using A = hls::sfixed<18, 3>;
+  using B = hls::ufixed<10, 6>;
+  using Sum = decltype(A{} + B{});
+  static_assert(Sum::frac_bits == 15 && Sum::int_bits == 8 && Sum::is_signed);  // max(3, 6 + 1) + 1
+  using Product = decltype(A{} * B{});
+  static_assert(Product::width == 28 && Product::int_bits == 9);
+  using Difference = decltype(B{} - B{});
+  static_assert(Difference::is_signed && Difference::int_bits == 7);
+  using Negated = decltype(-B{});
+  static_assert(Negated::width == 11 && Negated::int_bits == 7 && Negated::is_signed);
+  EXPECT_EQ((hls::sfixed<18, 3>::notation()), "S2.15");
+  EXPECT_EQ((hls::ufixed<16, 8>::notation()), "U8.8");
+}
+
+TEST(Fixed, ExactArithmetic) {
+  const auto a = hls::from_double<hls::sfixed<16, 8>, quant::truncate, overflow::wrap>(-3.25);
+  const auto b = hls::from_double<hls::ufixed<8, 4>, quant::truncate, overflow::wrap>(1.5625);
+  EXPECT_DOUBLE_EQ(to_d(a + b), -3.25 + 1.5625);
+  EXPECT_DOUBLE_EQ(to_d(a - b), -3.25 - 1.5625);
+  EXPECT_DOUBLE_EQ(to_d(a * b), -3.25 * 1.5625);
+  EXPECT_DOUBLE_EQ(to_d(-a), 3.25);
+  EXPECT_TRUE(static_cast<bool>(a < b));
+  EXPECT_TRUE(static_cast<bool>(b == hls::from_double<hls::ufixed<12, 4>, quant::truncate, overflow::wrap>(1.5625)));
+  EXPECT_DOUBLE_EQ(to_d(a >> 2), -3.25 / 4);
+  // Integers take part exactly, as fixed<W, W>.
+  EXPECT_DOUBLE_EQ(to_d(a + hls::sint<4>(-2)), -5.25);
+}
+
+TEST(Fixed, TruncateIsFloor) {
+  EXPECT_DOUBLE_EQ(quantised<quant::truncate>(2.75), 2.5);
+  EXPECT_DOUBLE_EQ(quantised<quant::truncate>(-2.75), -3.0);
+  EXPECT_DOUBLE_EQ(quantised<quant::truncate>(-0.0625), -0.5);
+}
+
+TEST(Fixed, RoundHalfUpTies) {
+  EXPECT_DOUBLE_EQ(quantised<quant::round_half_up>(2.25), 2.5);    // tie: up
+  EXPECT_DOUBLE_EQ(quantised<quant::round_half_up>(-2.25), -2.0);  // tie: toward +inf
+  EXPECT_DOUBLE_EQ(quantised<quant::round_half_up>(2.1875), 2.0);
+  EXPECT_DOUBLE_EQ(quantised<quant::round_half_up>(-2.3125), -2.5);
+}
+
+TEST(Fixed, RoundEvenTies) {
+  EXPECT_DOUBLE_EQ(quantised<quant::round_even>(2.25), 2.0);   // 4.5 halves -> 4
+  EXPECT_DOUBLE_EQ(quantised<quant::round_even>(2.75), 3.0);   // 5.5 halves -> 6
+  EXPECT_DOUBLE_EQ(quantised<quant::round_even>(-2.25), -2.0); // -4.5 -> -4
+  EXPECT_DOUBLE_EQ(quantised<quant::round_even>(-2.75), -3.0); // -5.5 -> -6
+  EXPECT_DOUBLE_EQ(quantised<quant::round_even>(2.3125), 2.5);
+}
+
+TEST(Fixed, SaturationBounds) {
+  using T = hls::sfixed<8, 4>;  // -8 .. 7.9375
+  EXPECT_DOUBLE_EQ(to_d(hls::from_double<T, quant::round_even, overflow::saturate>(100.0)), 7.9375);
+  EXPECT_DOUBLE_EQ(to_d(hls::from_double<T, quant::round_even, overflow::saturate>(-100.0)), -8.0);
+  EXPECT_DOUBLE_EQ(to_d(hls::from_double<T, quant::round_even, overflow::saturate>(7.97)), 7.9375);
+  EXPECT_DOUBLE_EQ(to_d(hls::from_double<T, quant::round_half_up, overflow::wrap>(8.0)), -8.0);
+  using U = hls::ufixed<8, 4>;
+  EXPECT_DOUBLE_EQ(to_d(hls::from_double<U, quant::truncate, overflow::saturate>(-1.0)), 0.0);
+  EXPECT_DOUBLE_EQ(to_d(hls::from_double<U, quant::truncate, overflow::saturate>(1e300)), 15.9375);
+  // Resize of a wide value, both bounds.
+  const auto big = hls::from_double<hls::sfixed<32, 16>, quant::truncate, overflow::wrap>(-1000.5);
+  EXPECT_DOUBLE_EQ(to_d(hls::resize<T, quant::truncate, overflow::saturate>(big)), -8.0);
+  EXPECT_DOUBLE_EQ(to_d(hls::resize<U, quant::truncate, overflow::saturate>(-big)), 15.9375);
+  EXPECT_DOUBLE_EQ(to_d(hls::resize<hls::sint<12>, quant::truncate, overflow::saturate>(big)), -1001.0);
+  EXPECT_DOUBLE_EQ(to_d(hls::resize<hls::sint<12>, quant::round_half_up, overflow::saturate>(big)), -1000.0);
+}
+
+TEST(Fixed, FromDouble) {
+  using T = hls::sfixed<16, 4>;  // 12 fraction bits
+  for (double v : {0.0, 1.0, -1.0, 3.14159265, -7.999, 0.000244140625, -0.000122}) {
+    const double back = to_d(hls::from_double<T, quant::round_even, overflow::saturate>(v));
+    EXPECT_NEAR(back, v, std::ldexp(1.0, -13) + 1e-15) << v;
+  }
+  EXPECT_DOUBLE_EQ(to_d(hls::from_double<T, quant::round_even, overflow::saturate>(0x1p-13)), 0.0);   // tie to even
+  EXPECT_DOUBLE_EQ(to_d(hls::from_double<T, quant::round_even, overflow::saturate>(3 * 0x1p-13)), 0x1p-11);
+  EXPECT_DOUBLE_EQ(to_d(hls::from_double<T, quant::round_half_up, overflow::saturate>(-0x1p-13)), 0.0);
+  EXPECT_THROW((hls::from_double<T, quant::truncate, overflow::wrap>(NAN)), std::domain_error);
+  EXPECT_EQ((hls::from_double<hls::sint<8>, quant::truncate, overflow::wrap>(300.0)).to_int64(), 44);
+  EXPECT_EQ((hls::from_double<hls::uint<8>, quant::truncate, overflow::wrap>(-1.0)).to_int64(), 255);
+}
+
+TEST(Fixed, WideningIsImplicit) {
+  const auto a = hls::from_double<hls::ufixed<8, 4>, quant::truncate, overflow::wrap>(3.5);
+  const hls::sfixed<16, 8> b = a;  // more bits on both sides, signed
+  EXPECT_DOUBLE_EQ(to_d(b), 3.5);
+  const hls::sfixed<12, 6> c = hls::sint<5>(-9);
+  EXPECT_DOUBLE_EQ(to_d(c), -9.0);
+}

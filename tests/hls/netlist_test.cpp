@@ -1,0 +1,76 @@
+// The netlist as data: sharing of equal nodes, constant folding, text form, metrics.
+#include <gtest/gtest.h>
+
+#include "hls/hls.hpp"
+#include "hls/metrics.hpp"
+#include "tests/support/small_blocks.hpp"
+
+namespace {
+
+using T8 = hls::uint<8, hls::traced_domain>;
+using namespace hls::literals;
+
+struct traced_inputs {
+  hls::net::module m;
+  hls::net::builder b{m};
+  T8 x = T8::from_node(b.source(hls::net::op::input, 8, false, 0, 0, "x"));
+  T8 y = T8::from_node(b.source(hls::net::op::input, 8, false, 0, 0, "y"));
+};
+
+}  // namespace
+
+TEST(Netlist, EqualExpressionsShareANode) {
+  traced_inputs t;
+  const auto a = t.x + t.y;
+  const auto b = t.x + t.y;
+  EXPECT_EQ(a.node(), b.node());
+  const auto c = t.y + t.x;  // operands in another order: another node
+  EXPECT_NE(a.node(), c.node());
+}
+
+TEST(Netlist, ConstantsFold) {
+  traced_inputs t;
+  const std::size_t before = t.m.nodes.size();
+  const auto k = hls::uint<8, hls::traced_domain>(3_c) * hls::uint<8, hls::traced_domain>(5_c) + 1_c;
+  const auto& n = t.m.nodes[k.node()];
+  EXPECT_EQ(n.kind, hls::net::op::constant);
+  EXPECT_EQ(static_cast<int>(n.value), 16);
+  for (std::size_t i = before; i < t.m.nodes.size(); ++i) {
+    EXPECT_EQ(t.m.nodes[i].kind, hls::net::op::constant) << "node " << i << " is not folded";
+  }
+}
+
+TEST(Netlist, IdentitiesSimplify) {
+  traced_inputs t;
+  EXPECT_EQ((t.x & hls::uint<8>(255)).node(), t.b.resize(t.x.node(), 8, false));
+  EXPECT_EQ((t.x | 0_c).node(), t.x.node());
+  EXPECT_EQ((t.x ^ hls::uint<8>(0)).node(), t.x.node());
+  EXPECT_EQ((t.x << 0).node(), t.x.node());
+  EXPECT_EQ(hls::select(hls::uint<1>(1), t.x, t.y).node(), t.x.node());
+  EXPECT_EQ(hls::select(t.x == t.y, t.x, t.x).node(), t.x.node());
+}
+
+TEST(Netlist, TextForm) {
+  const auto d = hls::trace<tailor::test::counter>();
+  const std::string text = hls::net::to_text(d);
+  EXPECT_NE(text.find("module counter"), std::string::npos);
+  EXPECT_NE(text.find("input up : u1"), std::string::npos);
+  EXPECT_NE(text.find("reg[0] count : u4"), std::string::npos);
+  EXPECT_NE(text.find("init=0x5"), std::string::npos);
+  EXPECT_NE(text.find("output value : u4"), std::string::npos);
+}
+
+TEST(Netlist, Metrics) {
+  const auto d = hls::trace<tailor::test::scaler>();
+  const auto m = hls::net::measure(d);
+  ASSERT_EQ(m.modules.size(), 1u);
+  EXPECT_EQ(m.modules[0].nodes_by_op.at("mul"), 1);
+  // Registers: two valid bits, p1_scaled (12), p1_in_data (8), p2_halved (12), p2_in_data (8).
+  EXPECT_EQ(m.modules[0].register_bits, 2 + 12 + 8 + 12 + 8);
+  EXPECT_EQ(m.modules[0].pipeline_register_bits, 40);
+  EXPECT_GE(m.longest_path, 3);  // the multiplier
+  const auto mem = hls::net::measure(hls::trace<tailor::test::memories>());
+  EXPECT_EQ(mem.total_memory_bits, 2 * 16 * 8);
+  const auto pair = hls::net::measure(hls::trace<tailor::test::counter_pair>());
+  EXPECT_EQ(pair.total_register_bits, 8);  // two counters of 4 bits
+}

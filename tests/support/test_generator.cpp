@@ -1,0 +1,44 @@
+// tailor-gen-test: the generator over the project's blocks plus the tests' own blocks.
+#include "tests/support/op_zoo.hpp"
+#include "tests/support/small_blocks.hpp"
+#include "tools/catalogue.hpp"
+#include "tools/generator.hpp"
+
+namespace {
+
+template <int W1, bool S1, int W2, bool S2>
+struct zoo {
+  template <class D>
+  using type = tailor::test::op_zoo<W1, S1, W2, S2, D>;
+};
+
+template <int W1, bool S1, int W2, bool S2>
+void add_zoo(hls::registry& r, const std::string& name) {
+  r.add({name, "every operator on two operands (test block)", "tests/support/op_zoo.hpp", {},
+         [](const hls::param_values&) { return hls::trace<zoo<W1, S1, W2, S2>::template type>(); }, {}});
+}
+
+template <template <class> class B>
+void add_small(hls::registry& r, const std::string& name) {
+  r.add({name, "small block (test)", "tests/support/small_blocks.hpp", {},
+         [](const hls::param_values&) { return hls::trace<B>(); }, {}});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  hls::registry r;
+  tailor::register_all_blocks(r);
+  add_zoo<7, true, 9, false>(r, "zoo_s7_u9");
+  add_zoo<1, false, 3, true>(r, "zoo_u1_s3");
+  add_zoo<33, true, 31, true>(r, "zoo_s33_s31");
+  add_zoo<64, false, 64, false>(r, "zoo_u64_u64");
+  add_zoo<65, true, 40, false>(r, "zoo_s65_u40");
+  add_zoo<100, false, 127, true>(r, "zoo_u100_s127");
+  add_small<tailor::test::counter>(r, "counter");
+  add_small<tailor::test::chooser>(r, "chooser");
+  add_small<tailor::test::scaler>(r, "scaler");
+  add_small<tailor::test::memories>(r, "memories");
+  add_small<tailor::test::counter_pair>(r, "counter_pair");
+  return tailor::run_generator(argc, argv, r);
+}

@@ -1,0 +1,10 @@
+// Collects the block catalogues of every part of the project.
+#include "tools/catalogue.hpp"
+
+#include "examples/catalogue.hpp"
+
+namespace tailor {
+
+void register_all_blocks(hls::registry& r) { examples::register_blocks(r); }
+
+}  // namespace tailor

@@ -1,0 +1,231 @@
+// The generator command line: lists blocks, emits Verilog of a block with its parameters,
+// and regenerates (or checks) the shipped Verilog in rtl/.
+#include "tools/generator.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "hls/metrics.hpp"
+#include "hls/registry.hpp"
+#include "hls/verilog.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  if (p.has_parent_path()) fs::create_directories(p.parent_path());
+  std::ofstream out(p, std::ios::binary);
+  if (!out) throw std::runtime_error("cannot write " + p.string());
+  out << text;
+}
+
+hls::net::op parse_op(const std::string& s) {
+  for (int k = 0; k <= static_cast<int>(hls::net::op::reduce_xor); ++k) {
+    const auto o = static_cast<hls::net::op>(k);
+    if (s == hls::net::op_name(o)) return o;
+  }
+  throw std::invalid_argument("unknown operator '" + s + "' in --inject-fault");
+}
+
+// The files that `regen` writes: file name -> (text, origin).
+std::map<std::string, std::pair<std::string, std::string>> shipped_files(const hls::registry& r) {
+  std::map<std::string, std::pair<std::string, std::string>> files;
+  hls::net::emit_options options;
+  options.command = "tailor-gen regen";
+  for (const auto& e : r.entries()) {
+    for (const auto& values : e.shipped) {
+      const auto design = r.build(e, values);
+      const std::string origin = fmt::format("{} {}", e.name, hls::registry::describe(values));
+      for (auto& f : hls::net::emit_verilog(design, options)) {
+        auto it = files.find(f.file_name);
+        if (it != files.end() && it->second.first != f.text) {
+          throw std::runtime_error(fmt::format("module {} is emitted differently by '{}' and '{}'", f.module_name,
+                                               it->second.second, origin));
+        }
+        if (it == files.end()) files[f.file_name] = {f.text, origin};
+      }
+    }
+  }
+  return files;
+}
+
+std::string manifest_text(const std::map<std::string, std::pair<std::string, std::string>>& files) {
+  std::string s = "# Emitted Verilog in this folder, written by `tailor-gen regen` (do not edit).\n"
+                  "# file  block and parameters that emit it\n";
+  for (const auto& [name, f] : files) s += fmt::format("{}  {}\n", name, f.second);
+  return s;
+}
+
+std::vector<std::string> manifest_files(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::istringstream in(read_file(dir / "MANIFEST"));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    out.push_back(line.substr(0, line.find(' ')));
+  }
+  return out;
+}
+
+}  // namespace
+
+namespace tailor {
+
+int run_generator(int argc, char** argv, const hls::registry& reg) {
+  CLI::App app{"tailor-gen: emit Verilog from Tailor's C++ blocks"};
+  app.require_subcommand(1);
+
+  auto* list = app.add_subcommand("list", "list the blocks, their parameters and shipped configurations");
+
+  std::string block;
+  std::vector<std::string> params;
+  std::string out_dir = ".", single_file, adapter_file, model_class, fault;
+  auto* emit = app.add_subcommand("emit", "emit the Verilog of a block");
+  emit->add_option("block", block, "block name (see `tailor-gen list`)")->required();
+  emit->add_option("-p,--param", params, "parameter as name=value (repeatable)");
+  emit->add_option("-o,--out-dir", out_dir, "folder for one file per module (default: .)");
+  emit->add_option("--single-file", single_file, "write all modules into this one file instead");
+  emit->add_option("--adapter", adapter_file, "also write the C++ port adapter for the Verilated model");
+  emit->add_option("--model-class", model_class, "class name of the Verilated model (with --adapter)");
+  emit->add_option("--inject-fault", fault, "test only: print the n-th operator FROM as TO, as FROM:TO[:n]");
+
+  auto* netlist = app.add_subcommand("netlist", "print the traced netlist of a block as text");
+  netlist->add_option("block", block)->required();
+  netlist->add_option("-p,--param", params);
+
+  auto* metrics = app.add_subcommand("metrics", "print node counts, state bits and the longest path of a block");
+  metrics->add_option("block", block)->required();
+  metrics->add_option("-p,--param", params);
+
+  std::string rtl_dir = "rtl";
+  auto* regen = app.add_subcommand("regen", "regenerate the shipped Verilog in rtl/");
+  regen->add_option("--rtl-dir", rtl_dir, "folder of the shipped Verilog (default: rtl)");
+  auto* check = app.add_subcommand("check", "exit 1 if rtl/ differs from what regen would write");
+  check->add_option("--rtl-dir", rtl_dir, "folder of the shipped Verilog (default: rtl)");
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*list) {
+      for (const auto& e : reg.entries()) {
+        fmt::print("{}\n  {}\n", e.name, e.help);
+        for (const auto& p : e.params) {
+          if (p.choices.empty()) {
+            fmt::print("  -p {}=<{}..{}>  {} (default {})\n", p.name, p.min_value, p.max_value, p.help, p.default_value);
+          } else {
+            fmt::print("  -p {}=<{}>  {} (default {})\n", p.name, fmt::join(p.choices, "|"), p.help, p.default_value);
+          }
+        }
+        for (const auto& s : e.shipped) fmt::print("  shipped: {}\n", s.empty() ? "(no parameters)" : hls::registry::describe(s));
+      }
+      return 0;
+    }
+    if (*emit || *netlist || *metrics) {
+      const auto& e = reg.find(block);
+      const auto values = reg.resolve(e, params);
+      const auto design = reg.build(e, values);
+      if (*netlist) {
+        fmt::print("{}", hls::net::to_text(design));
+        return 0;
+      }
+      if (*metrics) {
+        fmt::print("{}", hls::net::to_text(hls::net::measure(design)));
+        return 0;
+      }
+      hls::net::emit_options options;
+      options.command = fmt::format("tailor-gen emit {}{}", block, values.empty() ? "" : " -p ");
+      for (auto it = values.begin(); it != values.end(); ++it)
+        options.command += fmt::format("{}{}={}", it == values.begin() ? "" : " -p ", it->first, it->second);
+      if (!fault.empty()) {
+        std::vector<std::string> parts;
+        std::stringstream ss(fault);
+        for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
+        if (parts.size() < 2) throw std::invalid_argument("--inject-fault expects FROM:TO[:n]");
+        options.fault = hls::net::injected_fault{parse_op(parts[0]), parse_op(parts[1]),
+                                                 parts.size() > 2 ? std::stoi(parts[2]) : 0};
+      }
+      const auto files = hls::net::emit_verilog(design, options);
+      if (!single_file.empty()) {
+        std::string all;
+        for (const auto& f : files) all += f.text + "\n";
+        write_file(single_file, all);
+        fmt::print("{}\n", single_file);
+      } else {
+        for (const auto& f : files) {
+          write_file(fs::path(out_dir) / f.file_name, f.text);
+          fmt::print("{}\n", (fs::path(out_dir) / f.file_name).string());
+        }
+      }
+      if (!adapter_file.empty()) {
+        if (model_class.empty()) throw std::invalid_argument("--adapter needs --model-class");
+        write_file(adapter_file, hls::net::emit_rtl_adapter(design, model_class, model_class + "_adapter"));
+      }
+      return 0;
+    }
+    if (*regen || *check) {
+      const auto files = shipped_files(reg);
+      const fs::path dir(rtl_dir);
+      if (*regen) {
+        if (fs::exists(dir / "MANIFEST")) {
+          for (const auto& old : manifest_files(dir)) {
+            if (!files.count(old) && fs::exists(dir / old)) {
+              fs::remove(dir / old);
+              fmt::print("removed {}\n", (dir / old).string());
+            }
+          }
+        }
+        for (const auto& [name, f] : files) {
+          const fs::path p = dir / name;
+          if (!fs::exists(p) || read_file(p) != f.first) {
+            write_file(p, f.first);
+            fmt::print("wrote {}  ({})\n", p.string(), f.second);
+          }
+        }
+        write_file(dir / "MANIFEST", manifest_text(files));
+        fmt::print("{} files in {} are up to date\n", files.size(), dir.string());
+        return 0;
+      }
+      int stale = 0;
+      for (const auto& [name, f] : files) {
+        const fs::path p = dir / name;
+        if (!fs::exists(p)) {
+          fmt::print(stderr, "missing: {} ({})\n", p.string(), f.second);
+          ++stale;
+        } else if (read_file(p) != f.first) {
+          fmt::print(stderr, "stale: {} differs from what {} emits\n", p.string(), f.second);
+          ++stale;
+        }
+      }
+      if (!fs::exists(dir / "MANIFEST") || read_file(dir / "MANIFEST") != manifest_text(files)) {
+        fmt::print(stderr, "stale: {}\n", (dir / "MANIFEST").string());
+        ++stale;
+      }
+      if (stale) {
+        fmt::print(stderr, "{} file(s) in {} are stale: run `tailor-gen regen --rtl-dir {}`\n", stale, dir.string(),
+                   dir.string());
+        return 1;
+      }
+      fmt::print("{} files in {} match the generator\n", files.size(), dir.string());
+      return 0;
+    }
+  } catch (const std::exception& ex) {
+    fmt::print(stderr, "tailor-gen: {}\n", ex.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace tailor
