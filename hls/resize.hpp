@@ -84,13 +84,28 @@ constexpr auto quantise(const int_t<W, S, D>& r) {
   }
 }
 
+// Out of line and cold, so that the compiler branches to it instead of selecting with a
+// conditional move on the data path.
+template <int W, bool S>
+[[gnu::cold, gnu::noinline]] int_t<W, S, value_domain> wrap_slow(std::uint64_t raw) {
+  return int_t<W, S, value_domain>::from_bits(static_cast<u128>(raw));
+}
+
 template <int W, bool S, overflow O, int WQ, bool SQ, class D>
 constexpr int_t<W, S, D> fit(const int_t<WQ, SQ, D>& q) {
   using T = int_t<W, S, D>;
   if constexpr (rules::lossless(WQ, SQ, W, S)) {
     return q;
   } else if constexpr (O == overflow::wrap) {
-    if constexpr (std::is_same_v<D, value_domain>) {
+    if constexpr (std::is_same_v<D, value_domain> && WQ <= 64 && W < 64) {
+      // Test "already in range" beside the data path and wrap only on a real overflow: an
+      // accumulator's loop-carried chain is then one add, not an add and a shift pair.
+      using St = typename int_t<W, S, value_domain>::storage;
+      const auto raw = static_cast<std::uint64_t>(q.raw());
+      const std::uint64_t biased = S ? raw + (std::uint64_t{1} << (W - 1)) : raw;
+      if (biased < (std::uint64_t{1} << W)) [[likely]] return T::from_raw(static_cast<St>(q.raw()));
+      return wrap_slow<W, S>(raw);
+    } else if constexpr (std::is_same_v<D, value_domain>) {
       return T::from_bits(static_cast<u128>(q.raw()));
     } else {
       return T::from_node(net::builder::current().resize(q.node(), W, S));

@@ -139,7 +139,15 @@ class int_t<W, S, value_domain> {
   template <int Hi, int Lo>
   constexpr int_t<Hi - Lo + 1, false, value_domain> bits() const {
     static_assert(0 <= Lo && Lo <= Hi && Hi < W, "hls: slice bounds out of range");
-    return int_t<Hi - Lo + 1, false, value_domain>::from_bits(static_cast<u128>(v_) >> Lo);
+    using R = int_t<Hi - Lo + 1, false, value_domain>;
+    if constexpr (W <= 64) {
+      // One native word: a shift and a mask (the mask vanishes when the slice ends at the top).
+      const auto word = static_cast<std::uint64_t>(v_) >> Lo;
+      if constexpr (Hi - Lo + 1 == 64) return R::from_raw(word);
+      else return R::from_raw(word & ((std::uint64_t{1} << (Hi - Lo + 1)) - 1));
+    } else {
+      return R::from_bits(static_cast<u128>(v_) >> Lo);
+    }
   }
   template <int I>
   constexpr int_t<1, false, value_domain> bit() const {
