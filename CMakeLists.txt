@@ -32,6 +32,8 @@ enable_testing()
 
 add_subdirectory(hls)
 add_subdirectory(examples)
+add_subdirectory(host)
+add_subdirectory(reference)
 add_subdirectory(tb)
 add_subdirectory(tools)
 add_subdirectory(tests)

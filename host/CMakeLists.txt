@@ -1,0 +1,22 @@
+# Host software: scenes, primitives, geometry (transform, clip, project), images.
+find_package(tinyobjloader REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# OpenImageIO's config lists an opencv4 include folder that does not exist (toolchain.md).
+get_target_property(oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER oiio_includes EXCLUDE REGEX "opencv4")
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${oiio_includes}")
+
+file(READ ${PROJECT_SOURCE_DIR}/scenes/ir_flyby.scene SCENE_TEXT)
+configure_file(builtin_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/ir_flyby.scene)
+
+add_library(tailor_host
+  scene.cpp
+  primitives.cpp
+  geometry.cpp
+  image.cpp
+  to_fixed.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp
+)
+target_include_directories(tailor_host PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tailor_host PUBLIC tailor_hls fmt::fmt OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader)

@@ -1,0 +1,329 @@
+// The scene text format: a line-oriented parser with errors that name the file and line.
+#include "host/scene.hpp"
+
+#include <fmt/format.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "host/primitives.hpp"
+
+namespace tailor::host {
+
+namespace {
+
+bool is_power_of_two(int v) { return v > 0 && (v & (v - 1)) == 0; }
+
+class line_parser {
+ public:
+  line_parser(std::vector<std::string> tokens, std::string where) : t_(std::move(tokens)), where_(std::move(where)) {}
+
+  [[noreturn]] void fail(const std::string& message) const { throw scene_error(where_ + ": " + message); }
+  const std::string& where() const { return where_; }
+  bool done() const { return i_ >= t_.size(); }
+  const std::string& keyword() const { return t_[0]; }
+
+  std::string word(const char* what) {
+    if (done()) fail(fmt::format("'{}' needs {}", t_[0], what));
+    return t_[i_++];
+  }
+  double number(const char* what) {
+    const std::string s = word(what);
+    double v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(v)) {
+      fail(fmt::format("'{}' expects a number for {}, got '{}'", t_[0], what, s));
+    }
+    return v;
+  }
+  double number_in(const char* what, double lo, double hi) {
+    const double v = number(what);
+    if (v < lo || v > hi) fail(fmt::format("{} must be in {}..{}, got {}", what, lo, hi, v));
+    return v;
+  }
+  int integer_in(const char* what, int lo, int hi) {
+    const double v = number(what);
+    if (v != std::floor(v) || v < lo || v > hi) fail(fmt::format("{} must be an integer in {}..{}, got {}", what, lo, hi, v));
+    return static_cast<int>(v);
+  }
+  glm::dvec3 vec3(const char* what) {
+    glm::dvec3 v;
+    v.x = number(what);
+    v.y = number(what);
+    v.z = number(what);
+    return v;
+  }
+  // name value pairs after the fixed arguments: calls f(name) for each name.
+  template <class F>
+  void options(F&& f) {
+    while (!done()) f(word("an option"));
+  }
+
+ private:
+  std::vector<std::string> t_;
+  std::string where_;
+  std::size_t i_ = 1;
+};
+
+std::vector<std::string> tokens_of(const std::string& line) {
+  std::vector<std::string> t;
+  std::istringstream in(line.substr(0, line.find('#')));
+  for (std::string s; in >> s;) t.push_back(s);
+  return t;
+}
+
+texture load_texture_file(const std::string& name, const std::string& path, const std::string& where) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw scene_error(fmt::format("{}: cannot read texture image {}: {}", where, path, OIIO::geterror()));
+  const auto& spec = in->spec();
+  if (!is_power_of_two(spec.width) || !is_power_of_two(spec.height) || spec.width > 256 || spec.height > 256) {
+    throw scene_error(fmt::format("{}: texture {} is {}x{}; sides must be powers of two up to 256", where, path,
+                                  spec.width, spec.height));
+  }
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data())) {
+    throw scene_error(fmt::format("{}: cannot decode texture image {}: {}", where, path, in->geterror()));
+  }
+  texture t{name, spec.width, spec.height, {}};
+  for (std::size_t i = 0; i < pixels.size(); i += static_cast<std::size_t>(spec.nchannels)) {
+    int sum = 0;
+    const int channels = std::min(spec.nchannels, 3);
+    for (int c = 0; c < channels; ++c) sum += pixels[i + static_cast<std::size_t>(c)];
+    t.texels.push_back(static_cast<std::uint8_t>(sum / channels));
+  }
+  return t;
+}
+
+}  // namespace
+
+std::size_t scene::triangles() const {
+  std::size_t n = 0;
+  for (const auto& m : meshes) n += m.triangles();
+  return n;
+}
+
+camera_key scene::camera_at(double frame) const {
+  if (path.empty()) return {};
+  if (path.size() == 1 || frame <= path.front().time) return path.front();
+  if (frame >= path.back().time) return path.back();
+  std::size_t k = 0;
+  while (k + 2 < path.size() && frame > path[k + 1].time) ++k;
+  const auto& p1 = path[k];
+  const auto& p2 = path[k + 1];
+  const auto& p0 = k > 0 ? path[k - 1] : p1;
+  const auto& p3 = k + 2 < path.size() ? path[k + 2] : p2;
+  const double t = (frame - p1.time) / (p2.time - p1.time);
+  auto spline = [t](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+    return 0.5 * ((2.0 * b) + (-a + c) * t + (2.0 * a - 5.0 * b + 4.0 * c - d) * t * t + (-a + 3.0 * b - 3.0 * c + d) * t * t * t);
+  };
+  return {frame, spline(p0.position, p1.position, p2.position, p3.position),
+          spline(p0.target, p1.target, p2.target, p3.target)};
+}
+
+scene parse_scene(const std::string& text, const std::string& file_name, const std::string& base_dir) {
+  scene s;
+  s.file = file_name;
+  std::map<std::string, int> texture_index, material_index;
+  struct terrain_params {
+    double size, height;
+    int cells;
+    std::uint32_t seed;
+    placement place;
+  };
+  std::map<std::string, terrain_params> terrains;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  bool has_frames = false;
+  while (std::getline(in, line)) {
+    ++number;
+    auto tokens = tokens_of(line);
+    if (tokens.empty()) continue;
+    line_parser p(std::move(tokens), fmt::format("{}:{}", file_name, number));
+    const std::string& k = p.keyword();
+    auto resolve = [&](const std::string& f) { return std::filesystem::path(f).is_absolute() ? f : (std::filesystem::path(base_dir) / f).string(); };
+    if (k == "scene") {
+      s.name = p.word("a name");
+    } else if (k == "frames") {
+      s.frames = p.integer_in("frames", 1, 100000);
+      has_frames = true;
+    } else if (k == "camera") {
+      p.options([&](const std::string& o) {
+        if (o == "fov") s.fov_degrees = p.number_in("fov", 5, 170);
+        else if (o == "near") s.near_plane = p.number_in("near", 1e-3, 1e6);
+        else if (o == "far") s.far_plane = p.number_in("far", 1e-3, 1e9);
+        else p.fail("unknown camera option '" + o + "' (fov, near, far)");
+      });
+      if (s.far_plane <= s.near_plane) p.fail("camera far must be beyond near");
+    } else if (k == "key") {
+      camera_key key;
+      key.time = p.number_in("the key's frame", 0, 1e6);
+      bool pos = false, target = false;
+      p.options([&](const std::string& o) {
+        if (o == "pos") key.position = p.vec3("a position"), pos = true;
+        else if (o == "target") key.target = p.vec3("a target"), target = true;
+        else p.fail("unknown key option '" + o + "' (pos, target)");
+      });
+      if (!pos || !target) p.fail("a key needs pos and target");
+      if (!s.path.empty() && key.time <= s.path.back().time) p.fail("keys must be in increasing frame order");
+      if (glm::length(key.target - key.position) < 1e-9) p.fail("a key's target must differ from its position");
+      s.path.push_back(key);
+    } else if (k == "radiance") {
+      auto& r = s.radiance;
+      p.options([&](const std::string& o) {
+        if (o == "ambient") r.ambient_temperature = p.number_in("ambient", 1, 2000);
+        else if (o == "zero") r.zero_counts = p.number_in("zero", 0, 16383);
+        else if (o == "gain") r.counts_per_kelvin = p.number_in("gain", 0, 16383);
+        else if (o == "sun") r.sun_direction = p.vec3("a sun direction");
+        else if (o == "sun_counts") r.sun_counts = p.number_in("sun_counts", 0, 16383);
+        else if (o == "sky") r.sky_counts = p.number_in("sky", 0, 16383);
+        else if (o == "atmosphere") r.atmosphere_counts = p.number_in("atmosphere", 0, 16383);
+        else if (o == "cue_distance") r.cue_distance = p.number_in("cue_distance", 1e-3, 1e9);
+        else if (o == "cue_far") r.cue_far_transmittance = p.number_in("cue_far", 0, 1);
+        else p.fail("unknown radiance option '" + o + "'");
+      });
+      if (glm::length(r.sun_direction) == 0) p.fail("the sun direction must not be zero");
+      r.sun_direction = glm::normalize(r.sun_direction);
+    } else if (k == "sensor") {
+      p.options([&](const std::string& o) {
+        if (o == "seed") s.sensor_seed = static_cast<std::uint32_t>(p.integer_in("seed", 0, 2147483647));
+        else p.fail("unknown sensor option '" + o + "' (seed)");
+      });
+    } else if (k == "texture") {
+      const std::string name = p.word("a name");
+      if (texture_index.count(name)) p.fail("texture '" + name + "' is defined twice");
+      const std::string kind = p.word("'file' or 'checker'");
+      texture t;
+      if (kind == "file") {
+        t = load_texture_file(name, resolve(p.word("a file name")), p.where());
+      } else if (kind == "checker") {
+        t.name = name;
+        t.width = p.integer_in("width", 1, 256);
+        t.height = p.integer_in("height", 1, 256);
+        if (!is_power_of_two(t.width) || !is_power_of_two(t.height)) p.fail("texture sides must be powers of two");
+        const int cell = p.integer_in("cell size", 1, 256);
+        const int lo = p.integer_in("low texel", 0, 255), hi = p.integer_in("high texel", 0, 255);
+        for (int y = 0; y < t.height; ++y)
+          for (int x = 0; x < t.width; ++x) t.texels.push_back(static_cast<std::uint8_t>(((x / cell + y / cell) % 2) ? hi : lo));
+      } else {
+        p.fail("unknown texture kind '" + kind + "' (file, checker)");
+      }
+      if (!p.done()) p.fail("unexpected '" + p.word("") + "' after the texture");
+      texture_index[name] = static_cast<int>(s.textures.size());
+      s.textures.push_back(std::move(t));
+    } else if (k == "material") {
+      material m;
+      m.name = p.word("a name");
+      if (material_index.count(m.name)) p.fail("material '" + m.name + "' is defined twice");
+      p.options([&](const std::string& o) {
+        if (o == "emissivity") m.emissivity = p.number_in("emissivity", 0, 1);
+        else if (o == "temperature") m.temperature = p.number_in("temperature", 1, 5000);
+        else if (o == "texture") {
+          const std::string t = p.word("a texture name");
+          if (!texture_index.count(t)) p.fail("unknown texture '" + t + "'");
+          m.texture = texture_index[t];
+        } else p.fail("unknown material option '" + o + "' (emissivity, temperature, texture)");
+      });
+      material_index[m.name] = static_cast<int>(s.materials.size());
+      s.materials.push_back(m);
+    } else if (k == "heat") {
+      heat_source h;
+      h.name = p.word("a name");
+      bool at = false;
+      p.options([&](const std::string& o) {
+        if (o == "at") h.position = p.vec3("a position"), at = true;
+        else if (o == "on") {
+          const std::string g = p.word("a terrain object name");
+          if (!terrains.count(g)) p.fail("'on " + g + "': no terrain object of that name before this line");
+          const auto& t = terrains[g];
+          h.position.y += terrain_height(t.size, t.cells, t.height, t.seed, t.place, h.position.x, h.position.z);
+        }
+        else if (o == "radius") h.radius = p.number_in("radius", 1e-3, 1e6);
+        else if (o == "power") h.power = p.number_in("power", 0, 65535);
+        else p.fail("unknown heat option '" + o + "' (at, radius, power)");
+      });
+      if (!at) p.fail("a heat source needs 'at x y z'");
+      s.heat.push_back(h);
+    } else if (k == "object") {
+      const std::string name = p.word("a name");
+      const std::string kind = p.word("a primitive");
+      placement place;
+      std::string material_name;
+      glm::dvec3 size{1};
+      double radius = 1, height = 1, terrain_size = 100;
+      int segments = 8, cells = 8;
+      std::uint32_t seed = 1;
+      std::string file, ground;
+      p.options([&](const std::string& o) {
+        if (o == "at") place.at = p.vec3("a position");
+        else if (o == "rotate") place.rotate_degrees = p.number("an angle in degrees");
+        else if (o == "scale") place.scale = p.number_in("scale", 1e-6, 1e6);
+        else if (o == "texels_per_metre") place.texels_per_metre = p.number_in("texels_per_metre", 0, 1e6);
+        else if (o == "material") material_name = p.word("a material name");
+        else if (o == "size" && kind == "terrain") terrain_size = p.number_in("size", 1e-3, 1e6);
+        else if (o == "size") size = p.vec3("a size"), size = glm::max(size, glm::dvec3(0));
+        else if (o == "radius") radius = p.number_in("radius", 1e-6, 1e6);
+        else if (o == "height") height = p.number_in("height", 0, 1e6);
+        else if (o == "segments") segments = p.integer_in("segments", 3, 256);
+        else if (o == "cells") cells = p.integer_in("cells", 1, 64);
+        else if (o == "seed") seed = static_cast<std::uint32_t>(p.integer_in("seed", 0, 2147483647));
+        else if (o == "file") file = p.word("a file name");
+        else if (o == "on") {
+          ground = p.word("a terrain object name");
+          if (!terrains.count(ground)) p.fail("'on " + ground + "': no terrain object of that name before this line");
+        }
+        else p.fail("unknown object option '" + o + "'");
+      });
+      if (material_name.empty()) p.fail("object '" + name + "' needs a material");
+      if (!material_index.count(material_name)) p.fail("unknown material '" + material_name + "'");
+      if (!ground.empty()) {
+        // `at x y z on T`: y is the height of the object's base above terrain T.
+        const auto& t = terrains[ground];
+        const double lift = kind == "box" || kind == "pyramid" ? size.y * place.scale / 2
+                            : kind == "cylinder"                 ? height * place.scale / 2
+                                                                 : 0;
+        place.at.y += terrain_height(t.size, t.cells, t.height, t.seed, t.place, place.at.x, place.at.z) + lift;
+      }
+      mesh m;
+      if (kind == "box") m = make_box(size, place);
+      else if (kind == "cylinder") m = make_cylinder(radius, height, segments, place);
+      else if (kind == "pyramid") m = make_pyramid(size, place);
+      else if (kind == "terrain") {
+        m = make_terrain(terrain_size, cells, height, seed, place);
+        terrains[name] = {terrain_size, height, cells, seed, place};
+      }
+      else if (kind == "obj") {
+        if (file.empty()) p.fail("an obj object needs 'file <name>'");
+        m = load_obj(resolve(file), place, p.where());
+      } else p.fail("unknown primitive '" + kind + "' (box, cylinder, pyramid, terrain, obj)");
+      m.name = name;
+      m.material = material_index[material_name];
+      s.meshes.push_back(std::move(m));
+    } else {
+      p.fail("unknown keyword '" + k + "'");
+    }
+  }
+  const std::string where = file_name;
+  if (s.path.empty()) throw scene_error(where + ": the scene has no camera key");
+  if (s.meshes.empty()) throw scene_error(where + ": the scene has no object");
+  if (!has_frames) s.frames = static_cast<int>(std::floor(s.path.back().time)) + 1;
+  return s;
+}
+
+scene builtin_ir_flyby() { return parse_scene(builtin_ir_flyby_text(), "scenes/ir_flyby.scene (built in)", "."); }
+
+scene load_scene(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw scene_error(path + ": cannot open the scene file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace tailor::host

@@ -1,0 +1,98 @@
+// Quantisation of screen triangles: round to nearest, clamp to each format's range.
+#include "host/to_fixed.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tailor::host {
+
+namespace {
+
+using C = raster::ir_config;
+using V = hls::value_domain;
+
+long long round_clamp(double v, long long lo, long long hi) {
+  const double r = std::nearbyint(v);
+  if (!(r > static_cast<double>(lo))) return lo;
+  if (r > static_cast<double>(hi)) return hi;
+  return static_cast<long long>(r);
+}
+
+int log2_of(int v) {
+  int l = 0;
+  while ((1 << l) < v) ++l;
+  return l;
+}
+
+}  // namespace
+
+texture_placement place_textures(const scene& s, std::uint32_t base) {
+  texture_placement p;
+  p.base = base;
+  for (const auto& t : s.textures) {
+    p.start.push_back(base + static_cast<std::uint32_t>(p.words.size()));
+    const std::size_t n = t.texels.size();
+    for (std::size_t i = 0; i < n; i += 4) {
+      std::uint32_t w = 0;
+      for (std::size_t b = 0; b < 4 && i + b < n; ++b) w |= static_cast<std::uint32_t>(t.texels[i + b]) << (8 * b);
+      p.words.push_back(w);
+    }
+  }
+  return p;
+}
+
+raster::frame_job<C> to_fixed(const scene& s, const frame_geometry& g, const texture_placement& t, quantise_stats& stats) {
+  raster::frame_job<C> job;
+  job.texture_base = t.base;
+  job.texture_words = t.words;
+  job.constants.sky = hls::uint<14>(round_clamp(g.sky, 0, 16383));
+  job.constants.atmosphere = hls::uint<14>(round_clamp(g.atmosphere, 0, 16383));
+  job.constants.tau_far = hls::uint<11>(round_clamp(g.tau_far * 1024, 0, 1024));
+  job.constants.tau_slope = hls::uint<24>(round_clamp(g.tau_slope * 1024, 0, (1 << 24) - 1));
+  constexpr long long coord_max = (1LL << (C::coord_bits - 1)) - 1;
+  constexpr long long r_max = (1LL << (raster::formats<C>::r - 1)) - 1;
+  for (const auto& tri : g.triangles) {
+    raster::input_triangle<C, V> f;
+    double u_offset = 0, v_offset = 0;
+    if (tri.texture >= 0) {
+      // Repeat textures: move u and v near zero by whole texture sizes.
+      const auto& tex = s.textures[static_cast<std::size_t>(tri.texture)];
+      const double umin = std::min({tri.v[0].u, tri.v[1].u, tri.v[2].u});
+      const double vmin = std::min({tri.v[0].v, tri.v[1].v, tri.v[2].v});
+      u_offset = std::floor(umin / tex.width) * tex.width;
+      v_offset = std::floor(vmin / tex.height) * tex.height;
+      f.textured = hls::uint<1>(1);
+      f.tex_log2_width = hls::uint<4>(log2_of(tex.width));
+      f.tex_log2_height = hls::uint<4>(log2_of(tex.height));
+      f.tex_base = hls::uint<20>(t.start[static_cast<std::size_t>(tri.texture)]);
+    }
+    f.heat = hls::uint<14>(round_clamp(tri.heat, 0, 16383));
+    raster::tri_vertex<C, V>* out[3] = {&f.v0, &f.v1, &f.v2};
+    long long sx[3], sy[3];
+    for (int k = 0; k < 3; ++k) {
+      const auto& v = tri.v[k];
+      auto& o = *out[k];
+      sx[k] = round_clamp(v.x * 16, -coord_max - 1, coord_max);
+      sy[k] = round_clamp(v.y * 16, -coord_max - 1, coord_max);
+      o.x = hls::sint<C::coord_bits>(sx[k]);
+      o.y = hls::sint<C::coord_bits>(sy[k]);
+      o.a[raster::attr_q] = hls::sint<raster::attribute_width>(round_clamp(v.q * 16777216.0, 0, (1 << 24) - 1));
+      o.a[raster::attr_intensity] = hls::sint<raster::attribute_width>(round_clamp(v.intensity, 0, 16383));
+      o.a[raster::attr_u] = hls::sint<raster::attribute_width>(round_clamp((v.u - u_offset) * 64, -32768, 32767));
+      o.a[raster::attr_v] = hls::sint<raster::attribute_width>(round_clamp((v.v - v_offset) * 64, -32768, 32767));
+      o.a[raster::attr_rx] = hls::sint<raster::attribute_width>(round_clamp(v.r.x * 4096, -r_max - 1, r_max));
+      o.a[raster::attr_ry] = hls::sint<raster::attribute_width>(round_clamp(v.r.y * 4096, -r_max - 1, r_max));
+      o.a[raster::attr_rz] = hls::sint<raster::attribute_width>(round_clamp(v.r.z * 4096, -r_max - 1, r_max));
+    }
+    // Twice the area on the sub-pixel grid (counter-clockwise with y down is positive).
+    const long long area = -((sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]));
+    if (area <= 0) {
+      ++stats.degenerate;
+      continue;
+    }
+    job.triangles.push_back(f);
+  }
+  return job;
+}
+
+}  // namespace tailor::host

@@ -1,0 +1,114 @@
+// The untimed C-sim: every stage's datapath functions called from plain loops, in the order
+// the hardware runs them, so its frames are the hardware's frames bit for bit.
+#pragma once
+
+#include <vector>
+
+#include "raster/frame.hpp"
+#include "raster/sensor.hpp"
+#include "raster/setup.hpp"
+
+namespace tailor::raster {
+
+template <class C>
+class csim {
+ public:
+  using V = hls::value_domain;
+
+  // Renders a frame into `pixels` (row-major, C::width x C::height).
+  raster_counts render(const frame_job<C>& job, std::vector<std::uint16_t>& pixels) {
+    raster_counts n;
+    pixels.assign(static_cast<std::size_t>(C::width) * C::height, 0);
+    records_.clear();
+    for (auto& line : lines_) line.clear();
+    auto natural = [](const auto& a, const auto& b) { return a * b; };
+    // Setup and span insertion, in triangle order.
+    for (std::size_t i = 0; i < job.triangles.size(); ++i) {
+      ++n.triangles;
+      const auto rec = run_setup<C>(job.triangles[i]);
+      records_.push_back(rec);
+      if (!static_cast<bool>(rec.valid)) continue;
+      ++n.valid_triangles;
+      const triangle_id<C, V> id(static_cast<long long>(i));
+      for (auto w = walk_start<C>(rec, natural); !static_cast<bool>(walk_done<C>(rec, w)); w = walk_next<C>(rec, w)) {
+        hls::uint<1> nonempty;
+        const auto s = walk_span<C>(rec, w, id, nonempty);
+        if (!static_cast<bool>(nonempty)) continue;
+        ++n.spans;
+        if (!lines_[s.y.to_uint64()].insert(entry_of<C>(s))) ++n.spans_dropped;
+      }
+    }
+    // Fill: every line's visible spans, left to right.
+    for (int y = 0; y < C::height; ++y) {
+      const auto& line = lines_[static_cast<std::size_t>(y)];
+      n.db_peak = std::max<long long>(n.db_peak, line.peak);
+      for (int i = 0; i < line.count; ++i) {
+        const auto& e = line.entry[static_cast<std::size_t>(i)];
+        ++n.visible_spans;
+        fill_span(job, e, static_cast<int>(y), pixels, n);
+      }
+    }
+    return n;
+  }
+
+  // The sensor stage over a rendered frame (edges repeat the border pixels).
+  static std::vector<std::uint16_t> sensor(const std::vector<std::uint16_t>& frame, std::uint32_t seed, int frame_index) {
+    std::vector<std::uint16_t> out(frame.size());
+    auto at = [&](int x, int y) {
+      x = std::clamp(x, 0, C::width - 1);
+      y = std::clamp(y, 0, C::height - 1);
+      return hls::uint<C::pixel_bits>(frame[static_cast<std::size_t>(y) * C::width + x]);
+    };
+    for (int y = 0; y < C::height; ++y) {
+      for (int x = 0; x < C::width; ++x) {
+        std::array<hls::uint<C::pixel_bits>, 9> w;
+        for (int j = 0; j < 3; ++j)
+          for (int i = 0; i < 3; ++i) w[static_cast<std::size_t>(3 * j + i)] = at(x + i - 1, y + j - 1);
+        const auto h = sensor_hash<V>(hls::uint<32>(seed), hls::uint<16>(frame_index & 0xffff), hls::uint<10>(x), hls::uint<10>(y));
+        out[static_cast<std::size_t>(y) * C::width + x] = static_cast<std::uint16_t>(sensor_pixel<C>(w, h).to_uint64());
+      }
+    }
+    return out;
+  }
+
+ private:
+  void fill_span(const frame_job<C>& job, const db_entry<C, V>& e, int y, std::vector<std::uint16_t>& pixels,
+                 raster_counts& n) {
+    const int x0 = static_cast<int>(e.x0.to_uint64()), x1 = static_cast<int>(e.x1.to_uint64());
+    n.pixels += x1 - x0 + 1;
+    if (e.tri.to_uint64() == static_cast<std::uint64_t>(background_id<C>)) {
+      n.background_pixels += x1 - x0 + 1;
+      for (int x = x0; x <= x1; ++x) pixels[static_cast<std::size_t>(y) * C::width + x] = static_cast<std::uint16_t>(job.constants.sky.to_uint64());
+      return;
+    }
+    const auto& rec = records_[e.tri.to_uint64()];
+    auto natural = [](const auto& a, const auto& b) { return a * b; };
+    const bool textured = static_cast<bool>(rec.textured);
+    // Lane 0 of the group holding x0, as the fill unit evaluates it; lanes step a group at a time.
+    const int first_group = x0 / C::lanes, last_group = x1 / C::lanes;
+    auto lane0 = values_at_group<C>(rec.planes, hls::uint<C::x_bits>(first_group * C::lanes), line_y<C, V>(y), natural);
+    for (int g = first_group; g <= last_group; ++g) {
+      for (int lane = 0; lane < C::lanes; ++lane) {
+        const int x = g * C::lanes + lane;
+        if (x < x0 || x > x1) continue;
+        const auto v = values_in_lane<C>(lane0, rec.planes, lane);
+        hls::uint<8> texel;
+        if (textured) {
+          ++n.textured_pixels;
+          const auto a = texel_of<C>(v, rec.tex_log2_width, rec.tex_log2_height, rec.tex_base);
+          const auto index = static_cast<std::size_t>(a.word.to_uint64()) - job.texture_base;
+          const std::uint32_t word = index < job.texture_words.size() ? job.texture_words[index] : 0;
+          texel = texel_from_word<C>(hls::uint<32>(word), a.byte);
+        }
+        const auto p = shade<C>(v, texel, rec.textured, rec.heat, job.constants);
+        pixels[static_cast<std::size_t>(y) * C::width + x] = static_cast<std::uint16_t>(p.to_uint64());
+      }
+      lane0 = values_step<C>(lane0, rec.planes, C::lanes);
+    }
+  }
+
+  std::vector<triangle_record<C, V>> records_;
+  std::array<line_db<C>, C::height> lines_;
+};
+
+}  // namespace tailor::raster

@@ -1,0 +1,38 @@
+// The sensor stage after the frame: optics blur (3x3 binomial), noise from a counter-based
+// generator seeded per scene and frame, and quantisation to 14 bits.
+#pragma once
+
+#include <array>
+
+#include "raster/config.hpp"
+#include "hls/hls.hpp"
+
+namespace tailor::raster {
+
+// A 32-bit hash of (seed, frame, x, y): the same noise in every view and in any pixel order.
+template <class D>
+hls::uint<32, D> sensor_hash(const hls::uint<32, D>& seed, const hls::uint<16, D>& frame, const hls::uint<10, D>& x,
+                             const hls::uint<10, D>& y) {
+  auto h = seed ^ (hls::uint<32, D>(frame) << 20) ^ (hls::uint<32, D>(y) << 10) ^ hls::uint<32, D>(x);
+  for (int round = 0; round < 3; ++round) {
+    h = h ^ (h << 13);
+    h = h ^ (h >> 17);
+    h = h ^ (h << 5);
+    h = h ^ hls::uint<32, D>(0x9e3779b9u);
+  }
+  return h;
+}
+
+// window[3 * row + column], the pixel at the centre; triangular noise of -63..63 counts.
+template <class C, class D>
+hls::uint<C::pixel_bits, D> sensor_pixel(const std::array<hls::uint<C::pixel_bits, D>, 9>& w, const hls::uint<32, D>& hash) {
+  using namespace hls::literals;
+  const auto corners = w[0] + w[2] + w[6] + w[8];
+  const auto edges = w[1] + w[3] + w[5] + w[7];
+  const auto blur = (corners + (hls::uint<C::pixel_bits + 3, D>(edges) << 1) + (hls::uint<C::pixel_bits + 2, D>(w[4]) << 2)) >> 4;
+  // Triangular noise in -63..63 counts.
+  const auto noise = (hls::bits<5, 0>(hash) + hls::bits<11, 6>(hash)) - 63_c;
+  return hls::saturate<hls::uint<C::pixel_bits>>(blur + noise);
+}
+
+}  // namespace tailor::raster

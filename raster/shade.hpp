@@ -1,0 +1,119 @@
+// Fill arithmetic: planes evaluated per pixel group, texel addresses, and the per-pixel
+// infrared model (base radiance x texture + point-source heat, then depth cueing).
+//
+//   heat   = amplitude * max(0, 1 - |r|^2)                 r: offset from the heat source / radius
+//   S      = min(16383, base * (texel + 1) / 256 + heat)     (texel only on textured triangles)
+//   tau    = min(1, tau_far + tau_slope * q)                 q = near/w: 1/distance, linear on screen
+//   pixel  = atmosphere + tau * (S - atmosphere), clamped to 0..16383
+#pragma once
+
+#include <array>
+
+#include "raster/span_db.hpp"
+
+namespace tailor::raster {
+
+// Per-frame constants that the host loads into the rasteriser.
+template <class C, class D>
+struct frame_constants {
+  hls::uint<14, D> sky;         // counts of background pixels
+  hls::uint<14, D> atmosphere;  // counts that depth cueing blends towards
+  hls::uint<11, D> tau_far;     // 10 fraction bits (1024 = 1)
+  hls::uint<24, D> tau_slope;   // transmittance per unit q, 10 fraction bits
+  HLS_FIELDS(sky, atmosphere, tau_far, tau_slope)
+};
+
+// Attribute values at one pixel (F fraction bits below each attribute's unit).
+template <class C, class D>
+using attribute_values = std::array<hls::sint<formats<C>::plane, D>, attribute_count>;
+
+// Planes at lane 0 of pixel group g on line y: a + dx (g L) + dy y (two multiplies each).
+template <class C, class D, class Mul>
+attribute_values<C, D> values_at_group(const std::array<plane_eq<C, D>, attribute_count>& planes,
+                                       const hls::uint<C::x_bits, D>& group_x, const line_y<C, D>& y, Mul&& mul) {
+  attribute_values<C, D> v;
+  for (int a = 0; a < attribute_count; ++a) {
+    v[a] = hls::wrap<hls::sint<formats<C>::plane>>(planes[a].a + mul(planes[a].dx, group_x) + mul(planes[a].dy, y));
+  }
+  return v;
+}
+
+// The value in lane l, l pixels right of lane 0 (constant multiples: shifts and adds).
+template <class C, class D>
+attribute_values<C, D> values_in_lane(const attribute_values<C, D>& lane0,
+                                      const std::array<plane_eq<C, D>, attribute_count>& planes, int lane) {
+  attribute_values<C, D> v;
+  for (int a = 0; a < attribute_count; ++a) {
+    v[a] = hls::wrap<hls::sint<formats<C>::plane>>(lane0[a] + planes[a].dx * hls::uint<4, D>(lane));
+  }
+  return v;
+}
+
+// Values one step of `pixels` to the right (a group step, or one pixel for textures).
+template <class C, class D>
+attribute_values<C, D> values_step(const attribute_values<C, D>& v, const std::array<plane_eq<C, D>, attribute_count>& planes,
+                                   int pixels) {
+  attribute_values<C, D> n;
+  for (int a = 0; a < attribute_count; ++a) {
+    n[a] = hls::wrap<hls::sint<formats<C>::plane>>(v[a] + planes[a].dx * hls::uint<4, D>(pixels));
+  }
+  return n;
+}
+
+// Bank word and byte of the texel under a pixel (textures repeat; four texels a word).
+template <class C, class D>
+struct texel_address {
+  hls::uint<20, D> word;
+  hls::uint<2, D> byte;
+  HLS_FIELDS(word, byte)
+};
+
+template <class C, class D>
+texel_address<C, D> texel_of(const attribute_values<C, D>& v, const hls::uint<4, D>& log2_width,
+                             const hls::uint<4, D>& log2_height, const hls::uint<20, D>& base) {
+  using namespace hls::literals;
+  constexpr int drop = formats<C>::F + formats<C>::uv_frac;
+  const auto u = hls::as_unsigned(hls::bits<drop + 7, drop>(v[attr_u]));  // texel column, 8 bits
+  const auto t = hls::as_unsigned(hls::bits<drop + 7, drop>(v[attr_v]));  // texel row, 8 bits
+  const auto u_mask = hls::wrap<hls::uint<8>>((hls::uint<9, D>(1_c) << log2_width) - 1_c);
+  const auto v_mask = hls::wrap<hls::uint<8>>((hls::uint<9, D>(1_c) << log2_height) - 1_c);
+  const auto column = u & u_mask;
+  const auto row = t & v_mask;
+  const auto index = (hls::uint<16, D>(row) << log2_width) | column;
+  texel_address<C, D> a;
+  a.word = hls::wrap<hls::uint<20>>(base + (index >> 2));
+  a.byte = hls::bits<1, 0>(index);
+  return a;
+}
+
+template <class C, class D>
+hls::uint<8, D> texel_from_word(const hls::uint<32, D>& word, const hls::uint<2, D>& byte) {
+  return hls::bits<7, 0>(word >> (hls::uint<5, D>(byte) << 3));
+}
+
+// One pixel of a triangle from its attribute values (and texel, when textured).
+template <class C, class D>
+hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
+                                   const hls::uint<1, D>& textured, const hls::uint<14, D>& heat_amplitude,
+                                   const frame_constants<C, D>& k) {
+  using namespace hls::literals;
+  constexpr int F = formats<C>::F;
+  const auto base = hls::saturate<hls::uint<14>>(v[attr_intensity] >> F);
+  const auto textured_base = hls::wrap<hls::uint<14>>((base * (texel + 1_c)) >> 8);
+  const auto surface = hls::select(textured, textured_base, base);
+  // |r|^2 with 24 fraction bits; r saturates at +-8, far beyond the reach of any source.
+  auto component = [&](int a) { return hls::saturate<hls::sint<16>>(v[a] >> F); };
+  const auto rx = component(attr_rx), ry = component(attr_ry), rz = component(attr_rz);
+  const auto r2 = rx * rx + ry * ry + rz * rz;
+  const auto falloff = hls::saturate<hls::uint<25>>(hls::constant<(1LL << 24)>{} - r2);
+  const auto heat = hls::wrap<hls::uint<14>>((heat_amplitude * falloff) >> 24);
+  const auto radiance = hls::saturate<hls::uint<14>>(surface + heat);
+  // Depth cue from q = near/w (24 fraction bits).
+  const auto q = hls::saturate<hls::uint<24>>(v[attr_q] >> F);
+  const auto tau = hls::saturate<hls::uint<11>>(k.tau_far + ((k.tau_slope * q) >> 24));
+  const auto tau_clamped = hls::select(tau > 1024_c, hls::uint<11>(1024), tau);
+  const auto blended = k.atmosphere + ((tau_clamped * (radiance - k.atmosphere)) >> 10);
+  return hls::saturate<hls::uint<C::pixel_bits>>(blended);
+}
+
+}  // namespace tailor::raster

@@ -1,0 +1,67 @@
+// The fixed-point triangle that enters setup, and the record that setup makes of it.
+#pragma once
+
+#include <array>
+
+#include "hls/hls.hpp"
+#include "raster/config.hpp"
+
+namespace tailor::raster {
+
+// Attributes interpolated in screen space, in one common signed width for the datapath:
+// q = near/w (uint 24 fraction bits), base radiance (counts), u and v (texels, 6 fraction
+// bits), and the heat offset r (12 fraction bits).
+enum attribute : int { attr_q, attr_intensity, attr_u, attr_v, attr_rx, attr_ry, attr_rz, attribute_count };
+inline constexpr int attribute_width = 26;
+
+template <class C, class D>
+struct tri_vertex {
+  hls::sint<C::coord_bits, D> x, y;  // sub-pixels (y down); pixel centres at +8
+  std::array<hls::sint<attribute_width, D>, attribute_count> a;
+  HLS_FIELDS(x, y, a)
+};
+
+template <class C, class D>
+struct input_triangle {
+  tri_vertex<C, D> v0, v1, v2;  // counter-clockwise on screen
+  hls::uint<1, D> textured;
+  hls::uint<4, D> tex_log2_width, tex_log2_height;  // texture sides are 1 << log2 (at most 256)
+  hls::uint<20, D> tex_base;                        // first word of the texture in its bank
+  hls::uint<14, D> heat;                            // heat amplitude where r = 0, counts
+  HLS_FIELDS(v0, v1, v2, textured, tex_log2_width, tex_log2_height, tex_base, heat)
+};
+
+// a(x, y) = a + dx * x + dy * y at the centre of pixel (x, y), F fraction bits below the
+// attribute's own unit.
+template <class C, class D>
+struct plane_eq {
+  hls::sint<formats<C>::plane, D> a;
+  hls::sint<formats<C>::gradient, D> dx, dy;
+  HLS_FIELDS(a, dx, dy)
+};
+
+// An edge stepped line by line: x at the centre of `line` (sub-pixels, 16 more fraction
+// bits), and the step per line.
+template <class C, class D>
+struct edge_walk {
+  hls::sint<formats<C>::edge_x, D> x;
+  hls::sint<formats<C>::slope, D> step;
+  HLS_FIELDS(x, step)
+};
+
+template <class C, class D>
+struct triangle_record {
+  hls::uint<1, D> valid;  // positive area and at least one line on screen
+  hls::sint<11, D> first_line, mid_line, end_line;  // lines [first, end) on screen; the short side switches at mid
+  hls::uint<1, D> long_is_left;
+  edge_walk<C, D> long_edge, upper_edge, lower_edge;  // at first_line, first_line and mid_line
+  std::array<plane_eq<C, D>, attribute_count> planes;
+  hls::uint<1, D> textured;
+  hls::uint<4, D> tex_log2_width, tex_log2_height;
+  hls::uint<20, D> tex_base;
+  hls::uint<14, D> heat;
+  HLS_FIELDS(valid, first_line, mid_line, end_line, long_is_left, long_edge, upper_edge, lower_edge, planes,
+             textured, tex_log2_width, tex_log2_height, tex_base, heat)
+};
+
+}  // namespace tailor::raster
