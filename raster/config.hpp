@@ -12,7 +12,7 @@ struct ir_config {
   static constexpr const char* name = "ir";
   static constexpr int width = 128;
   static constexpr int height = 128;
-  static constexpr int subpixel_bits = 4;   // vertex coordinates: 1/16 pixel
+  static constexpr int subpixel_bits = 6;   // vertex coordinates: 1/64 pixel
   static constexpr int guard_bits = 9;      // vertex coordinates span [-256, 256) pixels
   static constexpr int frac_bits = 9;       // fraction bits of every interpolated attribute
   static constexpr int pixel_bits = 14;     // grey14
@@ -36,7 +36,7 @@ struct formats {
   static constexpr int F = C::frac_bits;
   static constexpr int coord = C::coord_bits;  // vertex x, y: sint, S fraction bits
   static constexpr int depth = 24;             // q = near/w: uint, 24 fraction bits
-  static constexpr int uv = 16, uv_frac = 6;   // texel coordinates: sint, 6 fraction bits
+  static constexpr int uv = 18, uv_frac = 8;   // texel coordinates: sint, 8 fraction bits
   static constexpr int r = 18, r_frac = 12;    // heat offset components: sint, 12 fraction bits
   static constexpr int weight_frac = 24;       // barycentric gradients per pixel
   static constexpr int gradient = 34;          // attribute gradients per pixel: sint, F fraction bits

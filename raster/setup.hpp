@@ -8,7 +8,7 @@
 //
 // Arithmetic (docs/ir-model.md): twice the area D and the three edge heights are
 // normalised and inverted by Newton-Raphson (three iterations from a linear estimate, no
-// divider); barycentric gradients w = (dy2, -dy1, -dx2, dx1) * 16 / D per pixel give every
+// divider); barycentric gradients w = (-dy2, dy1, dx2, -dx1) * 2^S / D per pixel give every
 // attribute's plane; edges are walked line by line from their first line on screen.
 #pragma once
 
@@ -37,7 +37,7 @@ struct setup_state {
   ui<1> positive, long_is_left;
   // Reciprocals: [0] the area, [1..3] the heights of the long, upper and lower edges.
   std::array<ui<29>, 4> m;  // mantissa in [2^28, 2^29): the value is m >> z
-  std::array<ui<5>, 4> z;
+  std::array<si<8>, 4> z;
   std::array<si<32>, 4> r;  // 1/m, 30 fraction bits
   std::array<si<32>, 4> f;  // 2 - m r
   std::array<si<34>, 4> w;  // barycentric gradients per pixel, 24 fraction bits
@@ -74,17 +74,18 @@ inline constexpr std::array<int, 14> phase_start = {prelude, products, normalise
 
 namespace detail {
 
-// Leading-bit normalisation: m = v << z with bit 28 of m set (v = 0 gives m = 0, z = 0).
+// Leading-bit normalisation of a W-bit value: m holds its top 29 bits with bit 28 set, and
+// v = (m / 2^28) * 2^(28 - z); z is negative when v has more than 29 bits. v = 0 gives m = 0.
 template <int W, class D>
-void normalise29(const hls::uint<W, D>& v, hls::uint<29, D>& m, hls::uint<5, D>& z) {
-  static_assert(W <= 29);
-  hls::uint<5, D> shift = hls::uint<5, D>(0);
+void normalise29(const hls::uint<W, D>& v, hls::uint<29, D>& m, hls::sint<8, D>& z) {
+  static_assert(W >= 29 && W <= 64);
+  hls::uint<7, D> leading = hls::uint<7, D>(0);
   for (int i = 0; i < W; ++i) {
     // The highest set bit wins (later iterations override).
-    hls::when(hls::bit_at(v, hls::uint<5, D>(i)), [&] { shift = hls::uint<5, D>(28 - i); });
+    hls::when(v[i], [&] { leading = hls::uint<7, D>(W - 1 - i); });
   }
-  z = shift;
-  m = hls::wrap<hls::uint<29, D>>(hls::uint<29, D>(v) << shift);
+  z = hls::wrap<hls::sint<8>>(leading - hls::constant<W - 29>{});
+  m = hls::bits<W - 1, W - 29>(v << leading);
 }
 
 template <class T, class X>
@@ -133,8 +134,10 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
       s.da1[a] = v1.a[a] - v0.a[a];
       s.da2[a] = v2.a[a] - v0.a[a];
     }
-    // Pixel centres at +8 sub-pixels: the first line whose centre is at or below y.
-    auto line_of = [](const auto& y) { return detail::fit<decltype(s.top_line)>((y + 7_c) >> Fm::S); };
+    // Pixel centres at +1/2: the first line whose centre is at or below y.
+    auto line_of = [](const auto& y) {
+      return detail::fit<decltype(s.top_line)>((y + hls::constant<(1 << (Fm::S - 1)) - 1>{}) >> Fm::S);
+    };
     s.top_line = line_of(s.ty);
     s.mid_line = line_of(s.my);
     s.bot_line = line_of(s.by);
@@ -154,8 +157,8 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
     const auto area = s.p2 - s.p1;
     s.positive = area > 0_c;
     s.long_is_left = (s.s1 - s.s2) > 0_c;
-    const auto area_bits = detail::clamp_to<hls::uint<29>>(area);
-    detail::normalise29(area_bits, s.m[0], s.z[0]);
+    constexpr int area_width = 2 * st::cw + 2;
+    detail::normalise29(detail::clamp_to<hls::uint<area_width>>(area), s.m[0], s.z[0]);
     detail::normalise29(detail::clamp_to<hls::uint<29>>(s.by - s.ty), s.m[1], s.z[1]);
     detail::normalise29(detail::clamp_to<hls::uint<29>>(s.my - s.ty), s.m[2], s.z[2]);
     detail::normalise29(detail::clamp_to<hls::uint<29>>(s.by - s.my), s.m[3], s.z[3]);
@@ -182,11 +185,11 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
     return;
   }
   if (k >= ss::weights && k < ss::slopes) {
-    // w = delta * 16 / D per pixel with 24 fraction bits = delta * r >> (30 - z).
+    // w = delta * 2^S / D per pixel with 24 fraction bits = delta * r >> (34 - S - z).
     const int i = k - ss::weights;
     const auto& delta = i == 0 ? s.dy2 : i == 1 ? s.dy1 : i == 2 ? s.dx2 : s.dx1;
     const auto product = mul(delta, s.r[0]);
-    const auto scaled = product >> detail::fit<hls::uint<5>>(30_c - s.z[0]);
+    const auto scaled = product >> detail::fit<hls::uint<7>>(hls::constant<34 - Fm::S>{} - s.z[0]);
     // area = -(dx1 dy2 - dx2 dy1), so the gradients are (-dy2, dy1, dx2, -dx1) / area.
     const auto signed_scaled = (i == 0 || i == 3) ? detail::fit<decltype(scaled)>(-scaled) : scaled;
     s.w[i] = detail::clamp_to<decltype(s.w[i])>(signed_scaled);
@@ -197,7 +200,7 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
     const int e = k - ss::slopes;
     const auto dx = e == 0 ? s.bx - s.tx : e == 1 ? s.mx - s.tx : s.bx - s.mx;
     const auto product = mul(detail::fit<decltype(s.dx1)>(dx), s.r[e + 1]);
-    s.slope[e] = detail::clamp_to<decltype(s.slope[e])>(product >> detail::fit<hls::uint<6>>(42_c - s.z[e + 1]));
+    s.slope[e] = detail::clamp_to<decltype(s.slope[e])>(product >> detail::fit<hls::uint<7>>(42_c - s.z[e + 1]));
     return;
   }
   if (k >= ss::edge_starts && k < ss::gradients) {
@@ -207,7 +210,7 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
     const auto& from_y = e == 2 ? s.my : s.ty;
     const auto& first = e == 2 ? s.mid_line : s.top_line;
     const auto line = hls::select(first < 0_c, hls::sint<12>(0), first);
-    const auto centre = (line << Fm::S) + hls::constant<(1 << (Fm::S - 1))>{};
+    const auto centre = (hls::sint<Fm::coord + 1>(line) << Fm::S) + hls::constant<(1 << (Fm::S - 1))>{};
     const auto product = mul(s.slope[e], detail::fit<decltype(s.dx1)>(centre - from_y));
     s.edge_line[e] = detail::fit<decltype(s.edge_line[e])>(line);
     s.edge_x[e] = detail::fit<decltype(s.edge_x[e])>((hls::sint<Fm::edge_x>(from_x) << Fm::edge_frac) + product);

@@ -9,14 +9,14 @@
 namespace tailor::raster {
 
 // Attributes interpolated in screen space, in one common signed width for the datapath:
-// q = near/w (uint 24 fraction bits), base radiance (counts), u and v (texels, 6 fraction
+// q = near/w (uint 24 fraction bits), base radiance (counts), u and v (texels, 8 fraction
 // bits), and the heat offset r (12 fraction bits).
 enum attribute : int { attr_q, attr_intensity, attr_u, attr_v, attr_rx, attr_ry, attr_rz, attribute_count };
 inline constexpr int attribute_width = 26;
 
 template <class C, class D>
 struct tri_vertex {
-  hls::sint<C::coord_bits, D> x, y;  // sub-pixels (y down); pixel centres at +8
+  hls::sint<C::coord_bits, D> x, y;  // sub-pixels (y down); pixel centres at +1/2
   std::array<hls::sint<attribute_width, D>, attribute_count> a;
   HLS_FIELDS(x, y, a)
 };
