@@ -18,6 +18,13 @@ constexpr auto bit(const int_t<W, S, D>& x) {
   return x.template bit<I>();
 }
 
+// x in W bits, same signedness and domain (a widening, so nothing is lost).
+template <int W, int W0, bool S, class D>
+constexpr int_t<W, S, D> widen(const int_t<W0, S, D>& x) {
+  static_assert(W >= W0, "hls::widen: the target is narrower; use hls::wrap or hls::saturate");
+  return x;
+}
+
 // The same bits read as signed, or as unsigned (no change in hardware).
 template <int W, bool S, class D>
 constexpr int_t<W, true, D> as_signed(const int_t<W, S, D>& x) {

@@ -103,6 +103,11 @@ class member_base {
   virtual ~member_base() = default;
   // Value domain: the clock edge (reset: the cycle had rst high).
   virtual void commit(bool /*reset*/) {}
+  // Value domain: back to the start of the cycle before another evaluation pass (outputs
+  // zero, registers' next equal to their value, no memory access, no pipeline run).
+  virtual void begin_pass() {}
+  // Value domain: the values of the ports, of this member and of any child block.
+  virtual void snapshot(std::vector<u128>& /*out*/) const {}
   // Traced domain: create this member's nodes before tick(), record drivers after it.
   virtual void bind(net::builder&) {}
   virtual void record(net::builder&) {}
@@ -140,6 +145,36 @@ class block_base {
     for (auto* m : members_) m->commit(reset);
   }
 
+  // Value domain: one cycle's combinational evaluation. A block without children is one
+  // tick(). With children, a parent may read a child's outputs before it has set that
+  // child's inputs (valid/ready both ways), so the hierarchy is evaluated again until no
+  // port changes; each pass starts from the beginning of the cycle, and nothing takes effect
+  // before commit(). A hierarchy that does not settle has a combinational loop.
+  void evaluate() {
+    if (!has_children_) {
+      begin_pass();
+      tick();
+      return;
+    }
+    std::vector<u128> before, after;
+    for (int pass = 0; pass < max_passes; ++pass) {
+      begin_pass();
+      tick();
+      after.clear();
+      snapshot(after);
+      if (pass > 0 && after == before) return;
+      before.swap(after);
+    }
+    throw std::logic_error("hls: block '" + module_name() + "' does not settle: a combinational loop through its instances");
+  }
+  void begin_pass() {
+    for (auto* m : members_) m->begin_pass();
+  }
+  void snapshot(std::vector<u128>& out) const {
+    for (auto* m : members_) m->snapshot(out);
+  }
+  static constexpr int max_passes = 16;
+
   const std::vector<port_leaf>& inputs() const { return inputs_; }
   const std::vector<port_leaf>& outputs() const { return outputs_; }
   const std::vector<member_base*>& members() const { return members_; }
@@ -148,6 +183,7 @@ class block_base {
 
   // Registration, called by the members' constructors.
   void add_member(member_base* m) { members_.push_back(m); }
+  void add_child() { has_children_ = true; }
   void add_port_leaf(port_leaf p) { (p.output ? outputs_ : inputs_).push_back(std::move(p)); }
   void attach_to(block_base* parent, std::string name) {
     parent_ = parent;
@@ -160,6 +196,7 @@ class block_base {
   std::vector<port_leaf> outputs_;
   block_base* parent_ = nullptr;
   std::string instance_name_;
+  bool has_children_ = false;
 };
 
 template <class D>

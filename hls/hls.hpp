@@ -1,6 +1,7 @@
 // Tailor's HLS core: bit-accurate types and blocks, simulated natively and traced to Verilog.
 #pragma once
 
+#include "hls/assign_changed.hpp"
 #include "hls/block.hpp"
 #include "hls/instance.hpp"
 #include "hls/name.hpp"

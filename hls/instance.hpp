@@ -3,7 +3,9 @@
 //   hls::instance<mac<D>> m{this, "m"};
 //   m->a = x;  m.tick();  auto y = m->acc;   // drive inputs, tick once, read outputs
 //
-// tick() must be called once per cycle, outside when() and pipeline bodies. Inputs the
+// tick() must be called once per cycle, outside when() and pipeline bodies. The parent may
+// read outputs after tick() and set inputs later in its own tick (the inputs are taken when
+// the parent's tick ends), as valid/ready handshakes between siblings need. Inputs the
 // parent leaves undriven read zero.
 #pragma once
 
@@ -17,6 +19,7 @@ class instance : public member_base {
  public:
   instance(block_base* owner, std::string name) : name_(std::move(name)) {
     owner->add_member(this);
+    owner->add_child();
     inner_.attach_to(owner, name_);
   }
   instance(const instance&) = delete;
@@ -37,7 +40,6 @@ class instance : public member_base {
       net::instance inst;
       inst.name = name_;
       inst.module_name = module_;
-      for (const auto& p : inner_.inputs()) inst.inputs.push_back(p.access->node());
       const int index = static_cast<int>(b.mod().instances.size());
       for (std::size_t k = 0; k < inner_.outputs().size(); ++k) {
         const auto& p = inner_.outputs()[k];
@@ -47,6 +49,7 @@ class instance : public member_base {
         p.access->set_node(id);
       }
       b.mod().instances.push_back(std::move(inst));
+      index_ = index;
       ticked_ = true;
     }
   }
@@ -57,9 +60,13 @@ class instance : public member_base {
     for (const auto& p : inner_.outputs()) p.access->clear();
     ticked_ = false;
   }
-  void record(net::builder&) override {
+  void record(net::builder& b) override {
     if (!ticked_) throw net::trace_error("hls::instance '" + name_ + "': tick() was not called");
+    auto& inst = b.mod().instances[static_cast<std::size_t>(index_)];
+    for (const auto& p : inner_.inputs()) inst.inputs.push_back(p.access->node());
   }
+  void begin_pass() override { inner_.begin_pass(); }
+  void snapshot(std::vector<u128>& out) const override { inner_.snapshot(out); }
   block_base* child() override { return &inner_; }
   void set_child_module(const std::string& m) override { module_ = m; }
 
@@ -67,6 +74,7 @@ class instance : public member_base {
   std::string name_;
   std::string module_;
   bool ticked_ = false;
+  int index_ = 0;
   B inner_;
 };
 

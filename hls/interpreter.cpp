@@ -47,7 +47,23 @@ struct interpreter::state {
     c.eval();
   }
 
+  // With instances, a parent may drive a child's input from a node made after the child's
+  // outputs (valid/ready both ways): evaluate again until nothing changes.
   void eval() {
+    if (children.empty()) {
+      eval_pass();
+      return;
+    }
+    std::vector<u128> before;
+    for (int pass = 0; pass < 16; ++pass) {
+      eval_pass();
+      if (pass > 0 && values == before) return;
+      before = values;
+    }
+    throw std::logic_error("hls: module " + m->name + " does not settle: a combinational loop through its instances");
+  }
+
+  void eval_pass() {
     const auto& nodes = m->nodes;
     for (std::size_t id = 0; id < nodes.size(); ++id) {
       const node& n = nodes[id];

@@ -113,6 +113,13 @@ struct rebind<S<D0>, D> {
   using type = S<D>;
 };
 
+// Structs templated on a configuration and the domain.
+template <template <class, class> class S, class C, class D0, class D>
+  requires is_domain<D0>
+struct rebind<S<C, D0>, D> {
+  using type = S<C, D>;
+};
+
 template <class T, class D>
 using rebind_t = typename rebind<std::remove_cvref_t<T>, D>::type;
 
@@ -142,6 +149,7 @@ struct domain_of<S<D>> {
 };
 
 namespace detail {
+// The domain of a type, found from its first leaf.
 template <class T>
 struct domain_of_any {
   using type = typename domain_of<T>::type;
@@ -151,7 +159,14 @@ template <class T>
 struct domain_of_any<T> {
   using type = typename number_base_t<T>::domain;
 };
-// A struct with HLS_FIELDS: the domain of its first field.
+template <class T, std::size_t N>
+struct domain_of_any<std::array<T, N>> {
+  using type = typename domain_of_any<T>::type;
+};
+template <class T, class... Ts>
+struct domain_of_any<std::tuple<T, Ts...>> {
+  using type = typename domain_of_any<std::remove_cvref_t<T>>::type;
+};
 template <class T>
   requires(!is_number_v<T> && has_fields<T>)
 struct domain_of_any<T> {

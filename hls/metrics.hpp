@@ -18,7 +18,7 @@ namespace hls::net {
 
 struct module_metrics {
   std::string name;
-  long long nodes = 0;             // operator nodes (sources and constants excluded)
+  long long nodes = 0;             // live operator nodes (sources, constants and dead logic excluded)
   std::map<std::string, long long> nodes_by_op;
   long long register_bits = 0;
   long long pipeline_register_bits = 0;

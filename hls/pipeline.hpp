@@ -45,6 +45,13 @@ class pipeline : public member_base {
   pipeline(const pipeline&) = delete;
 
   int stages() const { return stages_; }
+
+  // Whether any stage holds a valid item (for idle detection).
+  bit occupied() const {
+    bit any{};
+    for (const auto& v : valid_) any = any | v;
+    return any;
+  }
   const std::string& name() const { return name_; }
 
   // Called by the body between stages.
@@ -99,6 +106,8 @@ class pipeline : public member_base {
       return result;
     }
   }
+
+  void begin_pass() override { ran_ = false; }
 
   void commit(bool reset) override {
     if constexpr (std::is_same_v<D, value_domain>) {

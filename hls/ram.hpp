@@ -9,6 +9,8 @@
 // throws hls::rule_violation if it happens). SPRAM: one port, a read or a write per cycle
 // (both is a violation); q() keeps its value across writes. An address beyond the depth
 // is a violation. Contents are not reset; q() is valid in the cycle after a read.
+// The word may be a composite (array, tuple, HLS_FIELDS struct): it is emitted as one
+// memory per leaf, sharing the address and enable ports.
 #pragma once
 
 #include <fmt/format.h>
@@ -29,7 +31,6 @@ using net::read_during_write;
 
 template <class T, int Depth>
 class ram : public member_base {
-  static_assert(is_number_v<T>, "hls::ram: the word type must be an integer or fixed-point type");
   static_assert(Depth >= 2, "hls::ram: depth must be at least 2");
   using D = domain_of_t<T>;
 
@@ -95,6 +96,11 @@ class ram : public member_base {
         if (ren) q_ = (same && rdw_ == read_during_write::write_first) ? value_word(wdata_) : words_[ra];
         if (wen) words_[wa] = wdata_;
       }
+      begin_pass();
+    }
+  }
+  void begin_pass() override {
+    if constexpr (std::is_same_v<D, value_domain>) {
       raddr_ = {};
       waddr_ = {};
       wdata_ = {};
@@ -104,27 +110,34 @@ class ram : public member_base {
   }
 
   void bind(net::builder& b) override {
-    index_ = static_cast<int>(b.mod().memories.size());
-    net::memory m;
-    m.name = name_;
-    m.width = T::width;
-    m.is_signed = T::is_signed;
-    m.depth = Depth;
-    m.addr_width = addr_width;
-    m.kind = kind_;
-    m.rdw = rdw_;
-    for (const auto& w : initial_) m.init.push_back(leaf_bits(w).front());
-    auto& raw_q = raw_of(q_);
-    m.rdata = b.source(net::op::mem_rdata, T::width, T::is_signed, index_, 0, name_ + "_q");
-    b.mod().memories.push_back(m);
+    first_memory_ = static_cast<int>(b.mod().memories.size());
+    auto q_leaves = leaves_of(q_);
+    std::vector<std::vector<u128>> init(q_leaves.size());
+    for (const auto& w : initial_) {
+      const auto bits = leaf_bits(w);
+      for (std::size_t i = 0; i < bits.size(); ++i) init[i].push_back(bits[i]);
+    }
+    for (std::size_t i = 0; i < q_leaves.size(); ++i) {
+      net::memory m;
+      m.name = name_ + q_leaves[i].suffix;
+      m.width = q_leaves[i].access->width();
+      m.is_signed = q_leaves[i].access->is_signed();
+      m.depth = Depth;
+      m.addr_width = addr_width;
+      m.kind = kind_;
+      m.rdw = rdw_;
+      m.init = init[i];
+      const int index = static_cast<int>(b.mod().memories.size());
+      m.rdata = b.source(net::op::mem_rdata, m.width, m.is_signed, index, 0, m.name + "_q");
+      b.mod().memories.push_back(m);
+      if constexpr (std::is_same_v<D, traced_domain>) q_leaves[i].access->set_node(m.rdata);
+    }
     if constexpr (std::is_same_v<D, traced_domain>) {
-      raw_q.set(m.rdata);
       for (auto* x : {&raddr_, &waddr_}) {
         x->reset_to_zero();
         x->rebirth();
       }
-      raw_of(wdata_).reset_to_zero();
-      raw_of(wdata_).rebirth();
+      for (auto& l : leaves_of(wdata_)) l.access->clear();
       for (auto* x : {&ren_, &wen_}) {
         x->reset_to_zero();
         x->rebirth();
@@ -133,21 +146,19 @@ class ram : public member_base {
   }
   void record(net::builder& b) override {
     if constexpr (std::is_same_v<D, traced_domain>) {
-      auto& m = b.mod().memories[static_cast<std::size_t>(index_)];
-      m.raddr = raddr_.node();
-      m.ren = ren_.node();
-      m.waddr = waddr_.node();
-      m.wdata = raw_of(wdata_).node();
-      m.wen = wen_.node();
+      auto w_leaves = leaves_of(wdata_);
+      for (std::size_t i = 0; i < w_leaves.size(); ++i) {
+        auto& m = b.mod().memories[static_cast<std::size_t>(first_memory_) + i];
+        m.raddr = raddr_.node();
+        m.ren = ren_.node();
+        m.waddr = waddr_.node();
+        m.wdata = w_leaves[i].access->node();
+        m.wen = wen_.node();
+      }
     }
   }
 
  private:
-  template <class X>
-  static auto& raw_of(X& x) {
-    if constexpr (is_fixed<X>::value) return x.raw_int();
-    else return x;
-  }
   [[noreturn]] void violation(const std::string& what) const {
     throw rule_violation(fmt::format("hls::ram '{}' ({} words): {}", name_, Depth, what));
   }
@@ -161,7 +172,7 @@ class ram : public member_base {
   T q_{};
   std::vector<value_word> words_;
   std::vector<value_word> initial_;
-  int index_ = 0;
+  int first_memory_ = 0;
 };
 
 }  // namespace hls

@@ -46,6 +46,10 @@ class reg : public T, public member_base {
     }
   }
 
+  void begin_pass() override {
+    if constexpr (std::is_same_v<domain_of_t<T>, value_domain>) next = static_cast<const T&>(*this);
+  }
+
   void bind(net::builder& b) override {
     first_reg_ = static_cast<int>(b.mod().regs.size());
     for (std::size_t i = 0; i < q_leaves_.size(); ++i) {

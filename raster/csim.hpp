@@ -51,6 +51,11 @@ class csim {
     return n;
   }
 
+  // What the last render computed on the way: setup records and each line's span database
+  // (the host side of the partition where setup and insertion run in software).
+  const std::vector<triangle_record<C, V>>& records() const { return records_; }
+  const line_db<C>& line(int y) const { return lines_[static_cast<std::size_t>(y)]; }
+
   // The sensor stage over a rendered frame (edges repeat the border pixels).
   static std::vector<std::uint16_t> sensor(const std::vector<std::uint16_t>& frame, std::uint32_t seed, int frame_index) {
     std::vector<std::uint16_t> out(frame.size());

@@ -209,11 +209,11 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
     const auto& from_x = e == 2 ? s.mx : s.tx;
     const auto& from_y = e == 2 ? s.my : s.ty;
     const auto& first = e == 2 ? s.mid_line : s.top_line;
-    const auto line = hls::select(first < 0_c, hls::sint<12>(0), first);
-    const auto centre = (hls::sint<Fm::coord + 1>(line) << Fm::S) + hls::constant<(1 << (Fm::S - 1))>{};
+    const auto line = hls::select(first < 0_c, 0_c, first);
+    const auto centre = (hls::widen<Fm::coord + 1>(line) << Fm::S) + hls::constant<(1 << (Fm::S - 1))>{};
     const auto product = mul(s.slope[e], detail::fit<decltype(s.dx1)>(centre - from_y));
     s.edge_line[e] = detail::fit<decltype(s.edge_line[e])>(line);
-    s.edge_x[e] = detail::fit<decltype(s.edge_x[e])>((hls::sint<Fm::edge_x>(from_x) << Fm::edge_frac) + product);
+    s.edge_x[e] = detail::fit<decltype(s.edge_x[e])>((hls::widen<Fm::edge_x>(from_x) << Fm::edge_frac) + product);
     return;
   }
   if (k >= ss::gradients && k < ss::combine) {
@@ -248,7 +248,7 @@ triangle_record<C, D> setup_result(const setup_state<C, D>& s) {
   using namespace hls::literals;
   using Fm = formats<C>;
   triangle_record<C, D> t;
-  const auto first = hls::select(s.top_line < 0_c, hls::sint<12>(0), s.top_line);
+  const auto first = hls::select(s.top_line < 0_c, 0_c, s.top_line);
   const auto end = hls::select(s.bot_line > hls::constant<C::height>{}, hls::sint<12, D>(hls::constant<C::height>{}), s.bot_line);
   t.first_line = detail::fit<decltype(t.first_line)>(first);
   t.end_line = detail::fit<decltype(t.end_line)>(end);
@@ -258,14 +258,14 @@ triangle_record<C, D> setup_result(const setup_state<C, D>& s) {
   auto walk = [&](int e) {
     edge_walk<C, D> w;
     w.x = s.edge_x[e];
-    w.step = detail::fit<decltype(w.step)>(hls::sint<Fm::slope>(s.slope[e]) << Fm::S);
+    w.step = detail::fit<decltype(w.step)>(hls::widen<Fm::slope>(s.slope[e]) << Fm::S);
     return w;
   };
   t.long_edge = walk(0);
   t.upper_edge = walk(1);
   t.lower_edge = walk(2);
   for (int a = 0; a < attribute_count; ++a) {
-    t.planes[a].a = detail::fit<decltype(t.planes[a].a)>((hls::sint<Fm::plane>(s.in.v0.a[a]) << Fm::F) + (s.offset[a] >> Fm::S));
+    t.planes[a].a = detail::fit<decltype(t.planes[a].a)>((hls::widen<Fm::plane>(s.in.v0.a[a]) << Fm::F) + (s.offset[a] >> Fm::S));
     t.planes[a].dx = s.dx[a];
     t.planes[a].dy = s.dy[a];
   }

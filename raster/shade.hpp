@@ -92,10 +92,34 @@ hls::uint<8, D> texel_from_word(const hls::uint<32, D>& word, const hls::uint<2,
 }
 
 // One pixel of a triangle from its attribute values (and texel, when textured).
+// The shading record: what the fill needs of a setup record.
 template <class C, class D>
+struct shading_record {
+  std::array<plane_eq<C, D>, attribute_count> planes;
+  hls::uint<1, D> textured;
+  hls::uint<4, D> tex_log2_width, tex_log2_height;
+  hls::uint<20, D> tex_base;
+  hls::uint<14, D> heat;
+  HLS_FIELDS(planes, textured, tex_log2_width, tex_log2_height, tex_base, heat)
+};
+
+template <class C, class D>
+shading_record<C, D> shading_of(const triangle_record<C, D>& t) {
+  shading_record<C, D> s;
+  s.planes = t.planes;
+  s.textured = t.textured;
+  s.tex_log2_width = t.tex_log2_width;
+  s.tex_log2_height = t.tex_log2_height;
+  s.tex_base = t.tex_base;
+  s.heat = t.heat;
+  return s;
+}
+
+// `cut()` marks where the fill unit's shading pipeline registers (after the products).
+template <class C, class D, class Cut>
 hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
                                    const hls::uint<1, D>& textured, const hls::uint<14, D>& heat_amplitude,
-                                   const frame_constants<C, D>& k) {
+                                   const frame_constants<C, D>& k, Cut&& cut) {
   using namespace hls::literals;
   constexpr int F = formats<C>::F;
   const auto base = hls::saturate<hls::uint<14>>(v[attr_intensity] >> F);
@@ -107,6 +131,7 @@ hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::ui
   const auto r2 = rx * rx + ry * ry + rz * rz;
   const auto falloff = hls::saturate<hls::uint<25>>(hls::constant<(1LL << 24)>{} - r2);
   const auto heat = hls::wrap<hls::uint<14>>((heat_amplitude * falloff) >> 24);
+  cut();
   const auto radiance = hls::saturate<hls::uint<14>>(surface + heat);
   // Depth cue from q = near/w (24 fraction bits).
   const auto q = hls::saturate<hls::uint<24>>(v[attr_q] >> F);
@@ -114,6 +139,13 @@ hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::ui
   const auto tau_clamped = hls::select(tau > 1024_c, hls::uint<11>(1024), tau);
   const auto blended = k.atmosphere + ((tau_clamped * (radiance - k.atmosphere)) >> 10);
   return hls::saturate<hls::uint<C::pixel_bits>>(blended);
+}
+
+template <class C, class D>
+hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
+                                   const hls::uint<1, D>& textured, const hls::uint<14, D>& heat_amplitude,
+                                   const frame_constants<C, D>& k) {
+  return shade<C>(v, texel, textured, heat_amplitude, k, [] {});
 }
 
 }  // namespace tailor::raster
