@@ -32,6 +32,7 @@ enable_testing()
 
 add_subdirectory(hls)
 add_subdirectory(examples)
+add_subdirectory(raster)
 add_subdirectory(host)
 add_subdirectory(reference)
 add_subdirectory(tb)

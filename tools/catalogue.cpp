@@ -2,9 +2,13 @@
 #include "tools/catalogue.hpp"
 
 #include "examples/catalogue.hpp"
+#include "raster/catalogue.hpp"
 
 namespace tailor {
 
-void register_all_blocks(hls::registry& r) { examples::register_blocks(r); }
+void register_all_blocks(hls::registry& r) {
+  examples::register_blocks(r);
+  raster::register_blocks(r);
+}
 
 }  // namespace tailor

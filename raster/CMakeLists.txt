@@ -1,0 +1,3 @@
+# The span-buffer rasteriser: datapaths and blocks (header templates) and its catalogue.
+add_library(tailor_raster catalogue.cpp)
+target_link_libraries(tailor_raster PUBLIC tailor_hls)

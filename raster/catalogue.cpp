@@ -1,0 +1,42 @@
+// The rasteriser blocks as the generator lists them; the infrared configuration is shipped.
+#include "raster/catalogue.hpp"
+
+#include "raster/top.hpp"
+
+namespace tailor::raster {
+
+namespace {
+template <class D>
+using setup_parallel_ir = setup_parallel<ir_config, D>;
+template <class D>
+using setup_serial_ir = setup_serial<ir_config, D>;
+template <class D>
+using walker_ir = span_walker<ir_config, D>;
+template <class D>
+using inserter_ir = span_inserter<ir_config, D>;
+template <class D>
+using filler_ir = span_filler<ir_config, D>;
+template <class D>
+using raster_ir = raster_top<ir_config, false, D>;
+template <class D>
+using raster_ir_serial = raster_top<ir_config, true, D>;
+
+template <template <class> class B>
+hls::block_entry entry(const char* name, const char* help, bool shipped) {
+  hls::block_entry e{name, help, "raster/top.hpp", {}, [](const hls::param_values&) { return hls::trace<B>(); }, {}};
+  if (shipped) e.shipped.push_back({});
+  return e;
+}
+}  // namespace
+
+void register_blocks(hls::registry& r) {
+  r.add(entry<raster_ir>("raster_ir", "infrared rasteriser: parallel setup, span buffer, 6-lane fill (top)", true));
+  r.add(entry<raster_ir_serial>("raster_ir_serial", "infrared rasteriser with the serial (one-multiplier) setup (top)", true));
+  r.add(entry<setup_parallel_ir>("setup_parallel_ir", "polygon setup, pipelined: one triangle a cycle", false));
+  r.add(entry<setup_serial_ir>("setup_serial_ir", "polygon setup, one micro-step a cycle through one multiplier", false));
+  r.add(entry<walker_ir>("span_walker_ir", "span walker: a triangle's spans, one line a cycle", false));
+  r.add(entry<inserter_ir>("span_inserter_ir", "span insertion unit: span databases of every Nth line", false));
+  r.add(entry<filler_ir>("span_filler_ir", "6-lane span fill with texture, heat and depth cue", false));
+}
+
+}  // namespace tailor::raster
