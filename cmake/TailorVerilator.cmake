@@ -35,7 +35,7 @@ function(tailor_verilated_model target prefix verilog)
     COMMENT "Verilating ${prefix}"
     VERBATIM)
   add_custom_target(${prefix}_verilated DEPENDS ${dir}/${prefix}__ALL.a)
-  add_library(${prefix} STATIC IMPORTED)
+  add_library(${prefix} STATIC IMPORTED GLOBAL)
   set_target_properties(${prefix} PROPERTIES
     IMPORTED_LOCATION ${dir}/${prefix}__ALL.a
     INTERFACE_INCLUDE_DIRECTORIES ${dir})

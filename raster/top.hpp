@@ -40,9 +40,10 @@ struct raster_status {
   hls::uint<32, D> cycles;
   hls::uint<32, D> triangles, spans, spans_dropped, visible_spans, pixels, textured_pixels;
   hls::uint<8, D> db_peak;
+  hls::uint<32, D> build_cycles, fill_cycles;  // in the build or load phase, in the fill phase
   stage_cycles<D> fetch, setup, walk, insert, fill;
-  HLS_FIELDS(done, cycles, triangles, spans, spans_dropped, visible_spans, pixels, textured_pixels, db_peak, fetch,
-             setup, walk, insert, fill)
+  HLS_FIELDS(done, cycles, triangles, spans, spans_dropped, visible_spans, pixels, textured_pixels, db_peak,
+             build_cycles, fill_cycles, fetch, setup, walk, insert, fill)
 };
 
 template <class C, class D>
@@ -350,6 +351,8 @@ struct raster_top : hls::block<D> {
       count(s.idle, running & !busy & !stalled);
     };
     hls::when(running, [&] { next.cycles = hls::wrap<hls::uint<32>>(next.cycles + 1_c); });
+    count(next.build_cycles, fetching | clearing);
+    count(next.fill_cycles, filling);
     count(next.triangles, setup->in.fire());
     count(next.spans, walker->out.valid & taken);
     count(next.spans_dropped, dropped_now);
@@ -360,8 +363,9 @@ struct raster_top : hls::block<D> {
     stage(next.fetch, fetching & (fetch_index < items), item_waiting & !consume);
     stage(next.setup, !setup->in.ready | setup->out.valid, setup->out.valid & !setup->out.ready);
     stage(next.walk, !walker->idle, walker->out.valid & !taken);
+    // The insertion units and the fill have no next stage that could stall them.
     stage(next.insert, !all_idle | !queues_empty, 0_c);
-    stage(next.fill, filling & !filler->idle, item_valid & !filler->spans.ready);
+    stage(next.fill, filling & !filler->idle, 0_c);
     next.done = at(done_state);
     counters.next = next;
     status = next;

@@ -74,17 +74,13 @@ cosim_model(Vmemories memories)
 cosim_model(Vcounter_pair counter_pair)
 gtest_discover_tests(cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
 
-# The rasteriser in every view (its own executable: the Verilated tops are large).
+# The rasteriser in every view (its own executable: the Verilated tops are large; they are
+# built once, for tailor-ir, and linked here).
 add_executable(raster_cosim_tests cosim/raster_cosim_test.cpp)
-target_link_libraries(raster_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster GTest::gtest_main)
-target_include_directories(raster_cosim_tests PRIVATE ${GEN})
-function(raster_model prefix block)
-  tailor_emit(${GEN}/${prefix}.v ${GEN}/${prefix}_adapter.hpp ${prefix} tailor-gen-test ${block} ${ARGN})
-  target_sources(raster_cosim_tests PRIVATE ${GEN}/${prefix}_adapter.hpp)
-  tailor_verilated_model(raster_cosim_tests ${prefix} ${GEN}/${prefix}.v)
-endfunction()
-raster_model(Vraster_ir raster_ir)
-raster_model(Vraster_ir_serial raster_ir_serial)
+target_link_libraries(raster_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster GTest::gtest_main
+                      Vraster_ir Vraster_ir_serial tailor_verilated)
+target_include_directories(raster_cosim_tests PRIVATE ${PROJECT_BINARY_DIR}/apps/ir/gen)
+add_dependencies(raster_cosim_tests Vraster_ir_verilated Vraster_ir_serial_verilated)
 gtest_discover_tests(raster_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
 
 # ---- the shipped Verilog: up to date, lint-clean, synthesisable ----

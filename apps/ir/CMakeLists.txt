@@ -1,0 +1,10 @@
+# tailor-ir: the main job. Its RTL views are the tops emitted at build time and Verilated.
+set(IR_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
+add_executable(tailor-ir main.cpp ir_job.cpp)
+target_link_libraries(tailor-ir PRIVATE tailor_host tailor_reference tailor_tb tailor_raster nlohmann_json::nlohmann_json CLI11::CLI11)
+target_include_directories(tailor-ir PRIVATE ${IR_GEN})
+foreach(top raster_ir raster_ir_serial)
+  tailor_emit(${IR_GEN}/V${top}.v ${IR_GEN}/V${top}_adapter.hpp V${top} tailor-gen ${top})
+  target_sources(tailor-ir PRIVATE ${IR_GEN}/V${top}_adapter.hpp)
+  tailor_verilated_model(tailor-ir V${top} ${IR_GEN}/V${top}.v)
+endforeach()
