@@ -18,6 +18,15 @@ add_executable(unit_tests
   examples/uart_tx_test.cpp
 )
 target_link_libraries(unit_tests PRIVATE tailor_examples tailor_tb GTest::gtest_main)
+
+add_executable(raster_unit_tests
+  raster/raster_test.cpp
+  raster/scene_test.cpp
+  raster/setup_test.cpp
+  raster/span_db_test.cpp
+)
+target_link_libraries(raster_unit_tests PRIVATE tailor_host tailor_reference tailor_tb tailor_raster GTest::gtest_main)
+gtest_discover_tests(raster_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 target_compile_definitions(unit_tests PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -1,0 +1,110 @@
+// The scene format: every malformed input gets an error that names the file and the line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "host/geometry.hpp"
+#include "host/scene.hpp"
+
+namespace {
+
+using tailor::host::parse_scene;
+using tailor::host::scene_error;
+
+const std::string minimal = "key 0 pos 0 5 -20 target 0 0 0\nmaterial m\nobject b box size 1 1 1 material m\n";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scene(text, "bad.scene", ".");
+  } catch (const scene_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(Scene, BuiltinParsesAndCounts) {
+  const auto s = tailor::host::builtin_ir_flyby();
+  EXPECT_EQ(s.frames, 60);
+  EXPECT_GE(s.triangles(), 150u);
+  EXPECT_LE(s.triangles(), 400u);
+  EXPECT_EQ(s.heat.size(), 4u);
+  EXPECT_EQ(s.path.size(), 4u);
+}
+
+TEST(Scene, ErrorsNameFileAndLine) {
+  EXPECT_EQ(error_of("frobnicate 3\n"), "bad.scene:1: unknown keyword 'frobnicate'");
+  EXPECT_EQ(error_of(minimal + "frames ten\n"), "bad.scene:4: 'frames' expects a number for frames, got 'ten'");
+  EXPECT_EQ(error_of(minimal + "frames 0\n"), "bad.scene:4: frames must be an integer in 1..100000, got 0");
+  EXPECT_EQ(error_of("key 0 pos 0 0 0\n"), "bad.scene:1: a key needs pos and target");
+  EXPECT_EQ(error_of("key 0 pos 1 2\n"), "bad.scene:1: 'key' needs a position");
+  EXPECT_EQ(error_of("key 0 pos 1 2 x target 0 0 0\n"), "bad.scene:1: 'key' expects a number for a position, got 'x'");
+  EXPECT_EQ(error_of("key 0 pos 0 1 0 target 0 1 0\n"), "bad.scene:1: a key's target must differ from its position");
+  EXPECT_EQ(error_of("key 5 pos 0 1 0 target 0 0 1\nkey 2 pos 0 1 0 target 0 0 1\n"),
+            "bad.scene:2: keys must be in increasing frame order");
+  EXPECT_EQ(error_of(minimal + "object c box size 1 1 1 material steel\n"), "bad.scene:4: unknown material 'steel'");
+  EXPECT_EQ(error_of(minimal + "object c box size 1 1 1\n"), "bad.scene:4: object 'c' needs a material");
+  EXPECT_EQ(error_of(minimal + "object c sphere material m\n"),
+            "bad.scene:4: unknown primitive 'sphere' (box, cylinder, pyramid, terrain, obj)");
+  EXPECT_EQ(error_of(minimal + "material m\n"), "bad.scene:4: material 'm' is defined twice");
+  EXPECT_EQ(error_of(minimal + "material n emissivity 1.5\n"), "bad.scene:4: emissivity must be in 0..1, got 1.5");
+  EXPECT_EQ(error_of(minimal + "texture t checker 30 32 4 0 255\n"), "bad.scene:4: texture sides must be powers of two");
+  EXPECT_EQ(error_of(minimal + "material n texture nothing\n"), "bad.scene:4: unknown texture 'nothing'");
+  EXPECT_EQ(error_of(minimal + "heat h radius 3\n"), "bad.scene:4: a heat source needs 'at x y z'");
+  EXPECT_EQ(error_of(minimal + "object c box at 0 0 0 on hills material m\n"),
+            "bad.scene:4: 'on hills': no terrain object of that name before this line");
+  EXPECT_EQ(error_of(minimal + "camera fov 200\n"), "bad.scene:4: fov must be in 5..170, got 200");
+  EXPECT_EQ(error_of(minimal + "camera near 10 far 5\n"), "bad.scene:4: camera far must be beyond near");
+  EXPECT_EQ(error_of("material m\n"), "bad.scene: the scene has no camera key");
+  EXPECT_EQ(error_of("key 0 pos 0 5 -20 target 0 0 0\n"), "bad.scene: the scene has no object");
+  EXPECT_EQ(error_of(minimal + "object o obj material m\n"), "bad.scene:4: an obj object needs 'file <name>'");
+  const std::string obj = error_of(minimal + "object o obj file missing.obj material m\n");
+  EXPECT_EQ(obj.rfind("bad.scene:4: cannot read OBJ mesh ./missing.obj", 0), 0u) << obj;
+  const std::string png = error_of(minimal + "texture t file missing.png\n");
+  EXPECT_EQ(png.rfind("bad.scene:4: cannot read texture image ./missing.png", 0), 0u) << png;
+}
+
+TEST(Scene, LoadsObjMeshesAndFiles) {
+  const auto dir = std::filesystem::temp_directory_path() / "tailor_scene_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\nf 4 5 6\n";
+  std::ofstream(dir / "s.scene") << "key 0 pos 0 0 -5 target 0 0 0\nmaterial m\nobject t obj file tri.obj material m\n";
+  const auto s = tailor::host::load_scene((dir / "s.scene").string());
+  EXPECT_EQ(s.triangles(), 1u);  // the degenerate face of the file is skipped
+  EXPECT_THROW(tailor::host::load_scene((dir / "none.scene").string()), scene_error);
+}
+
+TEST(Geometry, CullsAndClipsAndCounts) {
+  // One triangle in front, one facing away, one behind the camera, one degenerate, one
+  // crossing the near plane, one far outside the guard band.
+  const std::string text = R"(key 0 pos 0 0 -10 target 0 0 0
+camera near 1 far 1000
+material m
+object a box size 2 2 2 at 0 0 0 material m
+object behind box size 1 1 1 at 0 0 -30 material m
+object huge box size 400 1 1 at 0 0 10 material m
+object floor box size 20 0.2 20 at 0 -1 -5 material m
+)";
+  const auto s = parse_scene(text, "g.scene", ".");
+  const auto g = tailor::host::project_frame(s, 0);
+  EXPECT_EQ(g.stats.input, 48);  // four boxes
+  EXPECT_GT(g.stats.back_facing, 0);
+  EXPECT_GT(g.stats.off_screen, 0);
+  EXPECT_GT(g.stats.near_clipped, 0);
+  EXPECT_GT(g.stats.guard_clipped, 0);
+  EXPECT_EQ(g.stats.output, static_cast<long long>(g.triangles.size()));
+  EXPECT_GT(g.stats.output, 0);
+  // Every input triangle is accounted for: culled, or passed on (clipping may split one).
+  EXPECT_LE(g.stats.back_facing + g.stats.off_screen, g.stats.input);
+  for (const auto& t : g.triangles) {
+    for (const auto& v : t.v) {
+      EXPECT_GE(v.x, -128 - 1e-6);
+      EXPECT_LE(v.x, 128 + 127 + 1e-6);
+      EXPECT_GT(v.q, 0);
+      EXPECT_LE(v.q, 1.0 + 1e-9);
+    }
+    EXPECT_GT(tailor::host::twice_area(t.v[0], t.v[1], t.v[2]), 0);
+  }
+}
