@@ -17,6 +17,8 @@ using inserter_ir = span_inserter<ir_config, D>;
 template <class D>
 using filler_ir = span_filler<ir_config, D>;
 template <class D>
+using span_fifo_ir = hls::reg_fifo<span<ir_config, D>, 4, D>;
+template <class D>
 using raster_ir = raster_top<ir_config, false, D>;
 template <class D>
 using raster_ir_serial = raster_top<ir_config, true, D>;
@@ -37,6 +39,7 @@ void register_blocks(hls::registry& r) {
   r.add(entry<walker_ir>("span_walker_ir", "span walker: a triangle's spans, one line a cycle", false));
   r.add(entry<inserter_ir>("span_inserter_ir", "span insertion unit: span databases of every Nth line", false));
   r.add(entry<filler_ir>("span_filler_ir", "6-lane span fill with texture, heat and depth cue", false));
+  r.add(entry<span_fifo_ir>("span_fifo_ir", "4-entry register FIFO of spans, ahead of each insertion unit", false));
 }
 
 }  // namespace tailor::raster

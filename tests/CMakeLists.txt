@@ -90,6 +90,23 @@ target_link_libraries(raster_cosim_tests PRIVATE tailor_host tailor_tb tailor_ra
                       Vraster_ir Vraster_ir_serial tailor_verilated)
 target_include_directories(raster_cosim_tests PRIVATE ${PROJECT_BINARY_DIR}/apps/ir/gen)
 add_dependencies(raster_cosim_tests Vraster_ir_verilated Vraster_ir_serial_verilated)
+add_executable(raster_blocks_cosim_tests cosim/raster_blocks_cosim_test.cpp)
+target_link_libraries(raster_blocks_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster GTest::gtest_main)
+target_include_directories(raster_blocks_cosim_tests PRIVATE ${GEN})
+foreach(block setup_parallel_ir setup_serial_ir span_walker_ir span_inserter_ir span_filler_ir)
+  tailor_emit(${GEN}/V${block}.v ${GEN}/V${block}_adapter.hpp V${block} tailor-gen-test ${block})
+  target_sources(raster_blocks_cosim_tests PRIVATE ${GEN}/V${block}_adapter.hpp)
+  tailor_verilated_model(raster_blocks_cosim_tests V${block} ${GEN}/V${block}.v)
+endforeach()
+tailor_emit(${GEN}/Vfifo_d4.v ${GEN}/Vfifo_d4_adapter.hpp Vfifo_d4 tailor-gen-test span_fifo_ir)
+target_sources(raster_blocks_cosim_tests PRIVATE ${GEN}/Vfifo_d4_adapter.hpp)
+tailor_verilated_model(raster_blocks_cosim_tests Vfifo_d4 ${GEN}/Vfifo_d4.v)
+gtest_discover_tests(raster_blocks_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
+
+# The whole fly-by through the main job: every frame in every view and both partitions.
+add_test(NAME ir.flyby_every_view COMMAND tailor-ir --netlist-every 20 --no-frames -o ${CMAKE_CURRENT_BINARY_DIR}/ir_flyby)
+set_tests_properties(ir.flyby_every_view PROPERTIES LABELS cosim TIMEOUT 1200)
+
 gtest_discover_tests(raster_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
 
 # ---- the shipped Verilog: up to date, lint-clean, synthesisable ----
