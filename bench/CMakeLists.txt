@@ -1,3 +1,12 @@
 # Benchmarks: they print figures (ratios, cycles, rates); tests never assert speed.
 add_executable(hls_types_bench hls_types_bench.cpp)
 target_link_libraries(hls_types_bench PRIVATE tailor_hls benchmark::benchmark)
+
+# The infrared pipeline: exact cycle figures, and timed views beside Mesa's llvmpipe.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_executable(raster_bench raster_bench.cpp)
+target_link_libraries(raster_bench PRIVATE tailor_host tailor_tb tailor_raster benchmark::benchmark PkgConfig::OSMESA
+                      Vraster_ir tailor_verilated)
+target_include_directories(raster_bench PRIVATE ${PROJECT_BINARY_DIR}/apps/ir/gen)
+add_dependencies(raster_bench Vraster_ir_verilated)

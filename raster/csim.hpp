@@ -92,11 +92,24 @@ class csim {
     // Lane 0 of the group holding x0, as the fill unit evaluates it; lanes step a group at a time.
     const int first_group = x0 / C::lanes, last_group = x1 / C::lanes;
     auto lane0 = values_at_group<C>(rec.planes, hls::uint<C::x_bits>(first_group * C::lanes), line_y<C, V>(y), natural);
+    // Within a group, each pixel is the previous one plus dx: the same integers as the
+    // fill unit's lane offsets (exact arithmetic), at one add per attribute.
+    // Only the attributes this triangle uses are stepped, and a part of the model whose
+    // result is known is skipped: without a heat source the heat term is 0.
+    const bool heated = rec.heat.to_uint64() != 0;
+    auto step = [&](attribute_values<C, V>& v, int pixels) {
+      for (int a = 0; a < attribute_count; ++a) {
+        const bool used = a == attr_q || a == attr_intensity || ((a == attr_u || a == attr_v) && textured) ||
+                          (a >= attr_rx && heated);
+        if (used) v[a] = hls::wrap<hls::sint<formats<C>::plane>>(v[a] + rec.planes[a].dx * hls::uint<4>(pixels));
+      }
+    };
     for (int g = first_group; g <= last_group; ++g) {
+      auto v = lane0;
       for (int lane = 0; lane < C::lanes; ++lane) {
         const int x = g * C::lanes + lane;
+        if (lane > 0) step(v, 1);
         if (x < x0 || x > x1) continue;
-        const auto v = values_in_lane<C>(lane0, rec.planes, lane);
         hls::uint<8> texel;
         if (textured) {
           ++n.textured_pixels;
@@ -105,10 +118,12 @@ class csim {
           const std::uint32_t word = index < job.texture_words.size() ? job.texture_words[index] : 0;
           texel = texel_from_word<C>(hls::uint<32>(word), a.byte);
         }
-        const auto p = shade<C>(v, texel, rec.textured, rec.heat, job.constants);
+        const auto surface = surface_term<C>(v, texel, rec.textured);
+        const auto heat = heated ? heat_term<C>(v, rec.heat) : hls::uint<14>();
+        const auto p = depth_cue<C>(v, hls::saturate<hls::uint<14>>(surface + heat), job.constants);
         pixels[static_cast<std::size_t>(y) * C::width + x] = static_cast<std::uint16_t>(p.to_uint64());
       }
-      lane0 = values_step<C>(lane0, rec.planes, C::lanes);
+      step(lane0, C::lanes);
     }
   }
 

@@ -115,30 +115,51 @@ shading_record<C, D> shading_of(const triangle_record<C, D>& t) {
   return s;
 }
 
+// The parts of the model, each written once; shade() composes them. (The C-sim calls them
+// too, and skips a part whose result it knows: no heat source gives heat 0.)
+
+// Base radiance, scaled by the texel on textured triangles.
+template <class C, class D>
+hls::uint<14, D> surface_term(const attribute_values<C, D>& v, const hls::uint<8, D>& texel, const hls::uint<1, D>& textured) {
+  using namespace hls::literals;
+  const auto base = hls::saturate<hls::uint<14>>(v[attr_intensity] >> formats<C>::F);
+  const auto textured_base = hls::wrap<hls::uint<14>>((base * (texel + 1_c)) >> 8);
+  return hls::select(textured, textured_base, base);
+}
+
+// amplitude * max(0, 1 - |r|^2), |r|^2 with 24 fraction bits; r saturates at +-8, far
+// beyond the reach of any source.
+template <class C, class D>
+hls::uint<14, D> heat_term(const attribute_values<C, D>& v, const hls::uint<14, D>& heat_amplitude) {
+  constexpr int F = formats<C>::F;
+  auto component = [&](int a) { return hls::saturate<hls::sint<16>>(v[a] >> F); };
+  const auto rx = component(attr_rx), ry = component(attr_ry), rz = component(attr_rz);
+  const auto r2 = rx * rx + ry * ry + rz * rz;
+  const auto falloff = hls::saturate<hls::uint<25>>(hls::constant<(1LL << 24)>{} - r2);
+  return hls::wrap<hls::uint<14>>((heat_amplitude * falloff) >> 24);
+}
+
+// Depth cue: blend towards the atmosphere with transmittance min(1, tau_far + slope q).
+template <class C, class D>
+hls::uint<C::pixel_bits, D> depth_cue(const attribute_values<C, D>& v, const hls::uint<14, D>& radiance,
+                                      const frame_constants<C, D>& k) {
+  using namespace hls::literals;
+  const auto q = hls::saturate<hls::uint<24>>(v[attr_q] >> formats<C>::F);
+  const auto tau = hls::saturate<hls::uint<11>>(k.tau_far + ((k.tau_slope * q) >> 24));
+  const auto tau_clamped = hls::select(tau > 1024_c, hls::uint<11>(1024), tau);
+  const auto blended = k.atmosphere + ((tau_clamped * (radiance - k.atmosphere)) >> 10);
+  return hls::saturate<hls::uint<C::pixel_bits>>(blended);
+}
+
 // `cut()` marks where the fill unit's shading pipeline registers (after the products).
 template <class C, class D, class Cut>
 hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
                                    const hls::uint<1, D>& textured, const hls::uint<14, D>& heat_amplitude,
                                    const frame_constants<C, D>& k, Cut&& cut) {
-  using namespace hls::literals;
-  constexpr int F = formats<C>::F;
-  const auto base = hls::saturate<hls::uint<14>>(v[attr_intensity] >> F);
-  const auto textured_base = hls::wrap<hls::uint<14>>((base * (texel + 1_c)) >> 8);
-  const auto surface = hls::select(textured, textured_base, base);
-  // |r|^2 with 24 fraction bits; r saturates at +-8, far beyond the reach of any source.
-  auto component = [&](int a) { return hls::saturate<hls::sint<16>>(v[a] >> F); };
-  const auto rx = component(attr_rx), ry = component(attr_ry), rz = component(attr_rz);
-  const auto r2 = rx * rx + ry * ry + rz * rz;
-  const auto falloff = hls::saturate<hls::uint<25>>(hls::constant<(1LL << 24)>{} - r2);
-  const auto heat = hls::wrap<hls::uint<14>>((heat_amplitude * falloff) >> 24);
+  const auto surface = surface_term<C>(v, texel, textured);
+  const auto heat = heat_term<C>(v, heat_amplitude);
   cut();
-  const auto radiance = hls::saturate<hls::uint<14>>(surface + heat);
-  // Depth cue from q = near/w (24 fraction bits).
-  const auto q = hls::saturate<hls::uint<24>>(v[attr_q] >> F);
-  const auto tau = hls::saturate<hls::uint<11>>(k.tau_far + ((k.tau_slope * q) >> 24));
-  const auto tau_clamped = hls::select(tau > 1024_c, hls::uint<11>(1024), tau);
-  const auto blended = k.atmosphere + ((tau_clamped * (radiance - k.atmosphere)) >> 10);
-  return hls::saturate<hls::uint<C::pixel_bits>>(blended);
+  return depth_cue<C>(v, hls::saturate<hls::uint<14>>(surface + heat), k);
 }
 
 template <class C, class D>

@@ -152,26 +152,43 @@ struct line_db {
     count = 1;
   }
   bool insert(const db_entry<C, hls::value_domain>& n) {
-    std::array<db_entry<C, hls::value_domain>, C::db_entries + 4> out;
+    // Entries are sorted, adjacent and cover the line: only the run that overlaps the new
+    // span changes (resolve() leaves any other entry as it is), so resolve just that run.
+    const auto nx0 = n.x0.to_uint64(), nx1 = n.x1.to_uint64();
+    int first = 0;
+    while (first < count && entry[static_cast<std::size_t>(first)].x1.to_uint64() < nx0) ++first;
+    int last = first;
+    while (last + 1 < count && entry[static_cast<std::size_t>(last + 1)].x0.to_uint64() <= nx1) ++last;
+    // The new entries from the one before the run to the end, merged as the insertion
+    // units merge: an entry that continues the previous one extends it.
+    const int from = first > 0 ? first - 1 : 0;
+    auto& out = scratch_;  // kept between calls: not cleared, every slot used is written first
     int size = 0;
-    for (int i = 0; i < count; ++i) {
-      const auto r = resolve<C>(entry[i], n);
-      for (int p = 0; p < 4; ++p) {
-        if (!static_cast<bool>(r.used[p])) continue;
-        if (size > 0 && static_cast<bool>(continues<C>(out[size - 1], r.piece[p]))) {
-          out[size - 1].x1 = r.piece[p].x1;
-        } else {
-          if (size == C::db_entries + 4) return false;
-          out[size++] = r.piece[p];
-        }
+    auto append = [&](const db_entry<C, hls::value_domain>& e) {
+      if (size > 0 && static_cast<bool>(continues<C>(out[static_cast<std::size_t>(size - 1)], e))) {
+        out[static_cast<std::size_t>(size - 1)].x1 = e.x1;
+      } else {
+        out[static_cast<std::size_t>(size++)] = e;
       }
-      if (size > C::db_entries) return false;
+    };
+    for (int i = from; i < first; ++i) append(entry[static_cast<std::size_t>(i)]);
+    for (int i = first; i <= last; ++i) {
+      const auto r = resolve<C>(entry[static_cast<std::size_t>(i)], n);
+      for (int p = 0; p < 4; ++p) {
+        if (static_cast<bool>(r.used[p])) append(r.piece[p]);
+      }
     }
-    for (int i = 0; i < size; ++i) entry[i] = out[i];
-    count = size;
+    for (int i = last + 1; i < count; ++i) append(entry[static_cast<std::size_t>(i)]);
+    const int total = from + size;
+    if (total > C::db_entries) return false;
+    for (int i = 0; i < size; ++i) entry[static_cast<std::size_t>(from + i)] = out[static_cast<std::size_t>(i)];
+    count = total;
     peak = std::max(peak, count);
     return true;
   }
+
+ private:
+  std::array<db_entry<C, hls::value_domain>, 5 * C::db_entries> scratch_;
 };
 
 }  // namespace tailor::raster
