@@ -16,7 +16,9 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+# -Wno-parentheses: in datapath code `!valid & ready` is the bit-level idiom on 1-bit types
+# (`!` is a one-bit not there), which GCC's warning takes for a mistaken `&&`.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Wno-parentheses)
 
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)

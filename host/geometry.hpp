@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "host/scene.hpp"
+#include "raster/config.hpp"
 
 namespace tailor::host {
 
@@ -42,7 +43,7 @@ struct geometry_stats {
 struct geometry_options {
   int width = 128, height = 128;
   double guard = 128;     // screen coordinates are kept within [-guard, size + guard)
-  int max_triangles = 1024;
+  int max_triangles = raster::ir_config::max_triangles;  // beyond: dropped, counted as over_limit
 };
 
 struct frame_geometry {

@@ -104,7 +104,6 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
   using namespace hls::literals;
   using Fm = formats<C>;
   using st = setup_state<C, D>;
-  template_alias:;
   using bit = hls::uint<1, D>;
   namespace ss = setup_steps;
   const auto& v0 = s.in.v0;

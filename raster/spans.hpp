@@ -106,7 +106,7 @@ walk_state<C, D> walk_next(const triangle_record<C, D>& t, const walk_state<C, D
   n.long_x = hls::wrap<hls::sint<Fm::edge_x>>(w.long_x + t.long_edge.step);
   const auto upper_next = hls::wrap<hls::sint<Fm::edge_x>>(w.short_x + t.upper_edge.step);
   const auto lower_next = hls::wrap<hls::sint<Fm::edge_x>>(w.short_x + t.lower_edge.step);
-  const hls::uint<1, D> switching = !w.on_lower & (n.y == t.mid_line);
+  const hls::uint<1, D> switching = (!w.on_lower) & (n.y == t.mid_line);
   n.on_lower = w.on_lower | switching;
   n.short_x = hls::select(switching, t.lower_edge.x, hls::select(w.on_lower, lower_next, upper_next));
   n.c = hls::wrap<hls::sint<Fm::plane>>(w.c + t.planes[attr_q].dy);

@@ -39,9 +39,9 @@ struct span_walker : hls::block<D> {
     const bit finished = walk_done<C>(t, w);
     out.valid = busy & !finished & nonempty;
     out.data = s;
-    in.ready = !busy | finished;
+    in.ready = (!busy) | finished;
     idle = !busy;
-    const bit advance = busy & !finished & (!nonempty | out.ready);
+    const bit advance = busy & !finished & ((!nonempty) | out.ready);
     hls::when(advance, [&] { walk.next = walk_next<C>(t, w); });
     hls::when(busy & finished, [&] { busy.next = 0_c; });
     hls::when(in.fire(), [&] {

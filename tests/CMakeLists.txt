@@ -127,10 +127,10 @@ endforeach()
 
 # ---- the examples in docs/ compile and run, so the docs cannot rot ----
 add_executable(extract_examples docs/extract_examples.cpp)
-foreach(doc hls generator)
+foreach(doc hls generator scene ir-model banks report raster)
   add_test(NAME docs.${doc}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.sh $<TARGET_FILE:extract_examples>
             ${PROJECT_SOURCE_DIR}/docs/${doc}.md ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
-            $<TARGET_FILE_DIR:tailor-gen> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_hls> -lfmt)
+            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_hls> -lfmt)
   set_tests_properties(docs.${doc} PROPERTIES LABELS unit)
 endforeach()

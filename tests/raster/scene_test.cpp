@@ -6,6 +6,8 @@
 
 #include "host/geometry.hpp"
 #include "host/scene.hpp"
+#include "host/to_fixed.hpp"
+#include "tb/raster_run.hpp"
 
 namespace {
 
@@ -107,4 +109,21 @@ object floor box size 20 0.2 20 at 0 -1 -5 material m
     }
     EXPECT_GT(tailor::host::twice_area(t.v[0], t.v[1], t.v[2]), 0);
   }
+}
+
+TEST(Geometry, TrianglesBeyondTheIdsAreDroppedAndCounted) {
+  // A 64x64-cell terrain seen from above: 8192 triangles, far more than 1023 ids.
+  const std::string text = R"(key 0 pos 0 40 -1 target 0 0 0
+camera fov 120
+material m
+object land terrain size 60 cells 64 height 0 material m
+)";
+  const auto s = parse_scene(text, "many.scene", ".");
+  const auto g = tailor::host::project_frame(s, 0);
+  EXPECT_EQ(g.triangles.size(), static_cast<std::size_t>(tailor::raster::ir_config::max_triangles));
+  EXPECT_GT(g.stats.over_limit, 0);
+  // The job that reaches the board fits the configuration's triangle count.
+  tailor::host::quantise_stats q;
+  const auto job = tailor::host::to_fixed(s, g, tailor::host::place_textures(s), q);
+  EXPECT_NO_THROW(tailor::tb::prepare(job, tailor::tb::partition::all_hardware));
 }
