@@ -21,8 +21,9 @@ target_compile_definitions(tailor_verilated PUBLIC VM_COVERAGE=0 VM_SC=0 VM_TRAC
 target_compile_options(tailor_verilated PRIVATE -w -faligned-new)
 target_link_libraries(tailor_verilated PUBLIC ZLIB::ZLIB Threads::Threads)
 
-# tailor_verilated_model(<target> <prefix> <verilog file>): links the Verilated model
-# <prefix> of <verilog file> (which may be generated) into <target>; its header is <prefix>.h.
+# tailor_verilated_model(<target> <prefix> <verilog files> [verilator options...]): links the
+# Verilated model <prefix> of <verilog files> (a list; they may be generated) into <target>;
+# its header is <prefix>.h.
 function(tailor_verilated_model target prefix verilog)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/verilated/${prefix})
   file(MAKE_DIRECTORY ${dir})
@@ -30,7 +31,7 @@ function(tailor_verilated_model target prefix verilog)
     OUTPUT ${dir}/${prefix}__ALL.a
     COMMAND ${PROJECT_SOURCE_DIR}/cmake/quiet.sh ${dir}/verilator.log
             ${VERILATOR_EXECUTABLE} --cc --build -j 2 --trace-fst --prefix ${prefix} --Mdir ${dir}
-            -MAKEFLAGS "OPT_FAST=-O2 OPT_SLOW=-O0" ${verilog}
+            -MAKEFLAGS "OPT_FAST=-O2 OPT_SLOW=-O0" ${ARGN} ${verilog}
     DEPENDS ${verilog}
     COMMENT "Verilating ${prefix}"
     VERBATIM)

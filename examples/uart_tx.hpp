@@ -29,6 +29,7 @@ struct uart_tx : hls::block<D> {
 
   hls::reg<uint<2>> state{this, "state", idle};
   hls::reg<uint<16>> cycles_left{this, "cycles_left", 0_c};
+  hls::reg<bit> bit_done{this, "bit_done", 0_c};  // cycles_left == 0, registered (keeps the compare off the enables)
   hls::reg<uint<3>> bit_index{this, "bit_index", 0_c};
   hls::reg<uint<8>> shift{this, "shift", 0_c};
 
@@ -41,8 +42,9 @@ struct uart_tx : hls::block<D> {
 
   void tick() override {
     const uint<16> last_cycle(cycles_per_bit_ - 1);
-    const bit bit_done = cycles_left == 0_c;
     const uint<16> countdown = hls::wrap<uint<16>>(cycles_left - 1_c);
+    // bit_done follows cycles_left: reloads are at least 1, so only a countdown reaches 0.
+    bit_done.next = 0_c;
 
     byte.ready = state == idle;
     busy = state != idle;
@@ -60,7 +62,10 @@ struct uart_tx : hls::block<D> {
         state.next = data;
         cycles_left.next = last_cycle;
         bit_index.next = 0_c;
-      }).otherwise([&] { cycles_left.next = countdown; });
+      }).otherwise([&] {
+        cycles_left.next = countdown;
+        bit_done.next = cycles_left == 1_c;
+      });
     }).elsewhen(state == data, [&] {
       tx = hls::bit<0>(shift);
       hls::when(bit_done, [&] {
@@ -69,9 +74,15 @@ struct uart_tx : hls::block<D> {
         hls::when(bit_index == 7_c, [&] { state.next = stop; }).otherwise([&] {
           bit_index.next = hls::wrap<uint<3>>(bit_index + 1_c);
         });
-      }).otherwise([&] { cycles_left.next = countdown; });
+      }).otherwise([&] {
+        cycles_left.next = countdown;
+        bit_done.next = cycles_left == 1_c;
+      });
     }).otherwise([&] {
-      hls::when(bit_done, [&] { state.next = idle; }).otherwise([&] { cycles_left.next = countdown; });
+      hls::when(bit_done, [&] { state.next = idle; }).otherwise([&] {
+        cycles_left.next = countdown;
+        bit_done.next = cycles_left == 1_c;
+      });
     });
   }
 

@@ -17,7 +17,10 @@ namespace hls {
 template <class B>
 class instance : public member_base {
  public:
-  instance(block_base* owner, std::string name) : name_(std::move(name)) {
+  // Extra arguments go to the child's constructor (its run-time parameters).
+  template <class... Args>
+  instance(block_base* owner, std::string name, Args&&... args)
+      : name_(std::move(name)), inner_(std::forward<Args>(args)...) {
     owner->add_member(this);
     owner->add_child();
     inner_.attach_to(owner, name_);

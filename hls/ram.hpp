@@ -3,6 +3,7 @@
 //   hls::ram<uint<16>, 512> mem{this, "mem"};          // block RAM, one read and one write port
 //   mem.read(addr);              // q() holds mem[addr] from the next cycle on
 //   mem.write(addr, data);       // at the clock edge
+//   mem.access(addr, read_enable, write_enable, data);  // both, with explicit enables
 //
 // Block RAM: a read and a write per cycle; the read-during-write rule is a parameter:
 // read_first, write_first, or undefined (emitted with (* no_rw_check *); the value domain
@@ -57,6 +58,16 @@ class ram : public member_base {
     waddr_ = a;
     wdata_ = d;
     wen_ = uint<1, value_domain>::from_raw(1);
+  }
+  // Both ports at once with explicit enables, called outside when(): the address and data
+  // then reach the memory without the enable muxes that read()/write() imply (an SPRAM's
+  // address is a long route on iCE40; this keeps the logic in front of it one level deep).
+  void access(const addr_type& a, const uint<1, D>& read_enable, const uint<1, D>& write_enable, const T& d) {
+    raddr_ = a;
+    waddr_ = a;
+    wdata_ = d;
+    ren_ = read_enable;
+    wen_ = write_enable;
   }
   const T& q() const { return q_; }
 

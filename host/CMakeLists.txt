@@ -16,6 +16,8 @@ add_library(tailor_host
   geometry.cpp
   image.cpp
   to_fixed.cpp
+  link.cpp
+  render_frame.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp
 )
 target_include_directories(tailor_host PUBLIC ${PROJECT_SOURCE_DIR})

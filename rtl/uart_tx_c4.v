@@ -14,7 +14,7 @@
 //   output tx          uint<1> U1.0
 //   output busy        uint<1> U1.0
 //
-// State: 29 register bits.
+// State: 30 register bits.
 // ==============================================================================
 `default_nettype none
 
@@ -31,72 +31,78 @@ module uart_tx_c4 (
   // ---- state ----
   reg         [1:0]   state;
   reg         [15:0]  cycles_left;
+  reg                 bit_done;
   reg         [2:0]   bit_index;
   reg         [7:0]   shift;
 
   // ---- combinational logic ----
-  wire                _eq_9 = cycles_left == 16'd0;
-  wire signed [16:0]  _sub_13 = {1'b0, cycles_left} - 17'd1;
-  wire                _eq_16 = state == 2'd0;
-  wire                _and_18 = _eq_16 & byte_valid;
-  wire        [7:0]   _mux_19 = _and_18 ? byte_data : shift;
-  wire        [1:0]   _mux_21 = _and_18 ? 2'd1 : state;
-  wire        [15:0]  _mux_22 = _and_18 ? 16'd3 : cycles_left;
-  wire                _eq_23 = state == 2'd1;
-  wire                _not_24 = ~_eq_16;
-  wire                _and_25 = _not_24 & _eq_23;
-  wire                _not_26 = ~_and_25;
-  wire                _and_28 = _and_25 & _eq_9;
-  wire        [1:0]   _mux_29 = _and_28 ? 2'd2 : _mux_21;
-  wire        [15:0]  _mux_30 = _and_28 ? 16'd3 : _mux_22;
-  wire        [2:0]   _mux_32 = _and_28 ? 3'd0 : bit_index;
-  wire                _not_33 = ~_eq_9;
-  wire                _and_34 = _and_25 & _not_33;
-  wire        [15:0]  _mux_35 = _and_34 ? _sub_13[15:0] : _mux_30;
-  wire                _or_36 = _eq_16 | _eq_23;
-  wire                _eq_37 = state == 2'd2;
-  wire                _not_38 = ~_or_36;
-  wire                _and_39 = _not_38 & _eq_37;
-  wire        [7:0]   _shr_42 = shift >> 1;
-  wire                _and_43 = _and_39 & _eq_9;
-  wire        [7:0]   shift_next = _and_43 ? _shr_42 : _mux_19;
-  wire        [15:0]  _mux_45 = _and_43 ? 16'd3 : _mux_35;
-  wire                _eq_47 = bit_index == 3'd7;
-  wire                _and_49 = _and_43 & _eq_47;
-  wire        [1:0]   _mux_50 = _and_49 ? 2'd3 : _mux_29;
-  wire                _not_51 = ~_eq_47;
-  wire        [3:0]   _add_54 = {1'b0, bit_index} + 4'd1;
-  wire                _and_56 = _and_43 & _not_51;
-  wire        [2:0]   bit_index_next = _and_56 ? _add_54[2:0] : _mux_32;
-  wire                _and_58 = _and_39 & _not_33;
-  wire        [15:0]  _mux_59 = _and_58 ? _sub_13[15:0] : _mux_45;
-  wire                _or_60 = _or_36 | _eq_37;
-  wire                _not_61 = ~_or_60;
-  wire                _and_62 = _not_61 & _eq_9;
-  wire        [1:0]   state_next = _and_62 ? 2'd0 : _mux_50;
-  wire                _and_64 = _not_61 & _not_33;
-  wire        [15:0]  cycles_left_next = _and_64 ? _sub_13[15:0] : _mux_59;
+  wire signed [16:0]  _sub_11 = {1'b0, cycles_left} - 17'd1;
+  wire                _eq_15 = state == 2'd0;
+  wire                _and_17 = _eq_15 & byte_valid;
+  wire        [7:0]   _mux_18 = _and_17 ? byte_data : shift;
+  wire        [1:0]   _mux_20 = _and_17 ? 2'd1 : state;
+  wire        [15:0]  _mux_21 = _and_17 ? 16'd3 : cycles_left;
+  wire                _eq_22 = state == 2'd1;
+  wire                _not_23 = ~_eq_15;
+  wire                _and_24 = _not_23 & _eq_22;
+  wire                _not_25 = ~_and_24;
+  wire                _and_27 = _and_24 & bit_done;
+  wire        [1:0]   _mux_28 = _and_27 ? 2'd2 : _mux_20;
+  wire        [15:0]  _mux_29 = _and_27 ? 16'd3 : _mux_21;
+  wire        [2:0]   _mux_31 = _and_27 ? 3'd0 : bit_index;
+  wire                _not_32 = ~bit_done;
+  wire                _and_33 = _and_24 & _not_32;
+  wire        [15:0]  _mux_34 = _and_33 ? _sub_11[15:0] : _mux_29;
+  wire                _eq_36 = cycles_left == 16'd1;
+  wire                _mux_37 = _and_33 ? _eq_36 : 1'd0;
+  wire                _or_38 = _eq_15 | _eq_22;
+  wire                _eq_39 = state == 2'd2;
+  wire                _not_40 = ~_or_38;
+  wire                _and_41 = _not_40 & _eq_39;
+  wire        [7:0]   _shr_44 = shift >> 1;
+  wire                _and_45 = _and_41 & bit_done;
+  wire        [7:0]   shift_next = _and_45 ? _shr_44 : _mux_18;
+  wire        [15:0]  _mux_47 = _and_45 ? 16'd3 : _mux_34;
+  wire                _eq_49 = bit_index == 3'd7;
+  wire                _and_51 = _and_45 & _eq_49;
+  wire        [1:0]   _mux_52 = _and_51 ? 2'd3 : _mux_28;
+  wire                _not_53 = ~_eq_49;
+  wire        [3:0]   _add_56 = {1'b0, bit_index} + 4'd1;
+  wire                _and_58 = _and_45 & _not_53;
+  wire        [2:0]   bit_index_next = _and_58 ? _add_56[2:0] : _mux_31;
+  wire                _and_60 = _and_41 & _not_32;
+  wire        [15:0]  _mux_61 = _and_60 ? _sub_11[15:0] : _mux_47;
+  wire                _mux_62 = _and_60 ? _eq_36 : _mux_37;
+  wire                _or_63 = _or_38 | _eq_39;
+  wire                _not_64 = ~_or_63;
+  wire                _and_65 = _not_64 & bit_done;
+  wire        [1:0]   state_next = _and_65 ? 2'd0 : _mux_52;
+  wire                _and_67 = _not_64 & _not_32;
+  wire        [15:0]  cycles_left_next = _and_67 ? _sub_11[15:0] : _mux_61;
+  wire                bit_done_next = _and_67 ? _eq_36 : _mux_62;
 
   always @(posedge clk) begin
     if (rst) begin
       state <= 2'd0;
       cycles_left <= 16'd0;
+      bit_done <= 1'd0;
       bit_index <= 3'd0;
       shift <= 8'd0;
     end else begin
       state <= state_next;
       cycles_left <= cycles_left_next;
+      bit_done <= bit_done_next;
       bit_index <= bit_index_next;
       shift <= shift_next;
     end
   end
 
-  assign byte_ready = _eq_16;
-  assign tx = _and_39 ? shift[0] : _not_26;
+  assign byte_ready = _eq_15;
+  assign tx = _and_41 ? shift[0] : _not_25;
   assign busy = state != 2'd0;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _sub_13[16], _add_54[3], 1'b0};
+  wire _unused = &{1'b0, _sub_11[16], _add_56[3], 1'b0};
 
 endmodule
 

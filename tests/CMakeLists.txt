@@ -54,8 +54,8 @@ add_executable(tailor-gen-test support/test_generator.cpp)
 target_link_libraries(tailor-gen-test PRIVATE tailor_catalogue tailor_generator)
 
 set(GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
-add_executable(cosim_tests cosim/examples_cosim_test.cpp cosim/zoo_cosim_test.cpp)
-target_link_libraries(cosim_tests PRIVATE tailor_examples tailor_tb GTest::gtest_main)
+add_executable(cosim_tests cosim/examples_cosim_test.cpp cosim/zoo_cosim_test.cpp cosim/board_cosim_test.cpp)
+target_link_libraries(cosim_tests PRIVATE tailor_examples tailor_host tailor_tb GTest::gtest_main)
 target_include_directories(cosim_tests PRIVATE ${GEN})
 
 function(cosim_model prefix block)
@@ -81,6 +81,8 @@ cosim_model(Vchooser chooser)
 cosim_model(Vscaler scaler)
 cosim_model(Vmemories memories)
 cosim_model(Vcounter_pair counter_pair)
+cosim_model(Vuart_rx_c4 uart_rx -p cycles_per_bit=4)
+cosim_model(Vdisplay_board_c4 display_board -p cycles_per_bit=4)
 gtest_discover_tests(cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
 
 # The rasteriser in every view (its own executable: the Verilated tops are large; they are
@@ -134,3 +136,11 @@ foreach(doc hls generator scene ir-model banks report raster)
             $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_hls> -lfmt)
   set_tests_properties(docs.${doc} PROPERTIES LABELS unit)
 endforeach()
+
+# ---- the iCEBreaker build: emitted board core inside the hand-written glue, in Verilator ----
+tailor_emit(${GEN}/Vdisplay_board.v ${GEN}/Vdisplay_board_adapter.hpp Vdisplay_board tailor-gen-test display_board)
+add_executable(board_sim_tests board/board_sim_test.cpp)
+target_link_libraries(board_sim_tests PRIVATE tailor_host GTest::gtest_main)
+tailor_verilated_model(board_sim_tests Vicebreaker_top "${GEN}/Vdisplay_board.v;${PROJECT_SOURCE_DIR}/bitgen/icebreaker/icebreaker_top.v"
+                       --top-module icebreaker_top)
+gtest_discover_tests(board_sim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,3 @@
+# The board blocks: host link, frame buffers and video out of the iCEBreaker build.
+add_library(tailor_board catalogue.cpp)
+target_link_libraries(tailor_board PUBLIC tailor_examples tailor_hls)

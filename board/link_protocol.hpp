@@ -1,0 +1,21 @@
+// The host link's bytes (docs/board.md): command codes and sizes, shared by the board core
+// that decodes them and the host code that encodes them, so the two cannot drift.
+#pragma once
+
+namespace tailor::board::link_command {
+
+inline constexpr int write = 'W';   // addr16 count16, then count pixels (16 bits, little-endian)
+inline constexpr int swap = 'S';    // show the back buffer from the next vertical blank; reply 'K'
+inline constexpr int read = 'R';    // addr16 count16; reply count pixels of the front buffer
+inline constexpr int status = 'Q';  // reply 8 bytes: frames shown, bad commands, dropped, framing errors
+inline constexpr int swapped = 'K';
+inline constexpr int status_bytes = 8;
+inline constexpr int frame_pixels = 128 * 128;  // addresses 0..16383: y * 128 + x
+
+// The shipped iCEBreaker build: the pixel clock is the board's clock, and the line runs at
+// 25.125 MHz / 25 = 1.005 Mbaud (the FTDI's 1 Mbaud, 0.5% off).
+inline constexpr double board_clock_hz = 25.125e6;
+inline constexpr int shipped_cycles_per_bit = 25;
+inline constexpr double shipped_baud = board_clock_hz / shipped_cycles_per_bit;
+
+}  // namespace tailor::board::link_command

@@ -1,0 +1,168 @@
+// The iCEBreaker build in Verilator, board glue and emitted core together: a host model
+// sends a frame's commands over the UART link, a DVI sink model captures what the board
+// shows, and every captured pixel must be the C-sim frame scaled up.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "Vicebreaker_top.h"
+#include "board/link_protocol.hpp"
+#include "board/video_mode.hpp"
+#include "host/link.hpp"
+#include "host/render_frame.hpp"
+#include "host/scene.hpp"
+#include "tb/uart_line.hpp"
+#include "tb/video_sink.hpp"
+
+namespace {
+
+namespace cmd = tailor::board::link_command;
+namespace link = tailor::host::link;
+using tailor::board::video_mode;
+
+class board_sim {
+ public:
+  board_sim() : driver(cmd::shipped_cycles_per_bit), receiver(cmd::shipped_cycles_per_bit), sink(video_mode::width, video_mode::height) {
+    top.CLK = 0;
+    top.RX = 1;
+    top.eval();
+    for (int i = 0; i < 64; ++i) cycle();  // past the power-on reset before the host talks
+  }
+  void cycle() {
+    top.RX = driver.step();
+    top.CLK = 1;
+    top.eval();
+    receiver.step(top.TX);
+    sink.step(top.dvi_de, top.dvi_hsync, top.dvi_vsync, top.dvi_r, top.dvi_g, top.dvi_b);
+    top.CLK = 0;
+    top.eval();
+    ++cycles;
+  }
+  template <class Done>
+  bool run_until(Done done, std::uint64_t limit) {
+    for (std::uint64_t i = 0; i < limit; ++i) {
+      if (done()) return true;
+      cycle();
+    }
+    return done();
+  }
+  // Sends bytes and waits for `reply_bytes` bytes of reply.
+  std::vector<std::uint8_t> transact(const link::bytes& out, std::size_t reply_bytes) {
+    const std::size_t start = receiver.bytes.size();
+    driver.send(out);
+    const auto limit = (out.size() + reply_bytes + 4) * 10 * cmd::shipped_cycles_per_bit + 2 * video_mode::h_total * video_mode::v_total;
+    run_until([&] { return receiver.bytes.size() >= start + reply_bytes && driver.idle(); }, limit);
+    return {receiver.bytes.begin() + static_cast<std::ptrdiff_t>(start), receiver.bytes.end()};
+  }
+  // The next whole frame the sink captures from now on.
+  tailor::tb::captured_frame next_frame() {
+    const auto seen = sink.frames.size();
+    run_until([&] { return sink.frames.size() > seen + 1; }, 3ull * video_mode::h_total * video_mode::v_total);
+    return sink.frames.back();
+  }
+
+  Vicebreaker_top top;
+  tailor::tb::uart_driver driver;
+  tailor::tb::uart_receiver receiver;
+  tailor::tb::video_sink sink;
+  std::uint64_t cycles = 0;
+};
+
+// What the display must show: the frame scaled to the 480x480 window, grey14 to RGB444.
+std::vector<std::uint16_t> scaled_up(const std::vector<std::uint16_t>& frame) {
+  std::vector<std::uint16_t> out(static_cast<std::size_t>(video_mode::width) * video_mode::height, 0);
+  for (int y = 0; y < video_mode::height; ++y) {
+    for (int x = video_mode::left; x < video_mode::left + video_mode::window; ++x) {
+      const int sx = (x - video_mode::left) * video_mode::frame_side / video_mode::window;
+      const int sy = y * video_mode::frame_side / video_mode::window;
+      const int g = frame[static_cast<std::size_t>(sy) * video_mode::frame_side + static_cast<std::size_t>(sx)] >> 10;
+      out[static_cast<std::size_t>(y) * video_mode::width + static_cast<std::size_t>(x)] = static_cast<std::uint16_t>((g << 8) | (g << 4) | g);
+    }
+  }
+  return out;
+}
+
+// Pixels that differ, and the first one.
+std::pair<long, std::string> differences(const std::vector<std::uint16_t>& got, const std::vector<std::uint16_t>& want) {
+  long n = 0;
+  std::string first;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    if (i >= got.size() || got[i] != want[i]) {
+      if (n++ == 0) {
+        first = fmt::format("first at x={} y={}: got {:03x}, expected {:03x}", i % video_mode::width, i / video_mode::width,
+                            i < got.size() ? got[i] : 0, want[i]);
+      }
+    }
+  }
+  return {n, first};
+}
+
+TEST(BoardSim, UploadedFrameIsShownScaledUpAfterTheSwap) {
+  const auto frame = tailor::host::render_frame(tailor::host::builtin_ir_flyby(), 0);
+  board_sim b;
+  const auto reply = b.transact(link::frame_upload(frame), 1);
+  ASSERT_EQ(reply.size(), 1u) << "no reply to the swap after " << b.cycles << " cycles";
+  EXPECT_EQ(reply[0], cmd::swapped);
+  EXPECT_EQ(b.top.LEDG_N, 0) << "buffer 1 is shown after one swap";
+
+  const auto shown = b.next_frame();
+  ASSERT_EQ(shown.line_lengths.size(), static_cast<std::size_t>(video_mode::height));
+  for (int len : shown.line_lengths) ASSERT_EQ(len, video_mode::width);
+  EXPECT_EQ(b.sink.clocks_per_line, video_mode::h_total);
+  EXPECT_EQ(b.sink.lines_per_frame, video_mode::v_total);
+  const auto [count, first] = differences(shown.rgb, scaled_up(frame));
+  EXPECT_EQ(count, 0) << count << " captured pixels differ from the C-sim frame scaled up; " << first;
+
+  // Read-back of the front buffer: a run across two lines.
+  const std::uint16_t at = 64 * 128 + 100;
+  const auto back = link::parse_pixels(b.transact(link::read_pixels(at, 60), 120));
+  ASSERT_EQ(back.size(), 60u);
+  for (std::size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i], frame[at + i]) << "pixel " << at + i;
+
+  const auto st = link::parse_status(b.transact(link::status(), cmd::status_bytes));
+  EXPECT_EQ(st.frames_shown, 1);
+  EXPECT_EQ(st.bad_commands, 0);
+  EXPECT_EQ(st.dropped_pixels, 0);
+  EXPECT_EQ(st.framing_errors, 0);
+  EXPECT_EQ(b.receiver.framing_errors, 0);
+  std::printf("board sim: frame upload of %zu bytes, swap, one captured frame, read-back and status in %llu cycles (%.2f s at 25.125 MHz)\n",
+              link::frame_upload(frame).size(), static_cast<unsigned long long>(b.cycles), static_cast<double>(b.cycles) / cmd::board_clock_hz);
+}
+
+TEST(BoardSim, ComparisonSeesOnePixel) {
+  // The check above can fail: one pixel of the expected image changed is one difference.
+  const std::vector<std::uint16_t> frame(cmd::frame_pixels, 5000);
+  auto want = scaled_up(frame);
+  const auto got = want;
+  want[static_cast<std::size_t>(200) * video_mode::width + 300] ^= 1;
+  EXPECT_EQ(differences(got, want).first, 1);
+}
+
+TEST(BoardSim, BadInputIsCountedAndNothingIsOverwritten) {
+  board_sim b;
+  // An unknown command, then a write that runs past the last pixel: 4 in, 4 dropped.
+  const std::vector<std::uint16_t> pixels{11, 22, 33, 44, 55, 66, 77, 88};
+  link::bytes out{static_cast<std::uint8_t>('X')};
+  const auto w = link::write_pixels(cmd::frame_pixels - 4, pixels);
+  out.insert(out.end(), w.begin(), w.end());
+  const auto st = link::parse_status(b.transact([&] {
+    auto o = out;
+    const auto q = link::status();
+    o.insert(o.end(), q.begin(), q.end());
+    return o;
+  }(), cmd::status_bytes));
+  EXPECT_EQ(st.bad_commands, 1);
+  EXPECT_EQ(st.dropped_pixels, 4);
+  // The write went to the back buffer: after the swap it is shown, and nothing wrapped to 0.
+  ASSERT_EQ(b.transact(link::swap(), 1).size(), 1u);
+  const auto tail = link::parse_pixels(b.transact(link::read_pixels(cmd::frame_pixels - 4, 4), 8));
+  EXPECT_EQ(tail, (std::vector<std::uint16_t>{11, 22, 33, 44}));
+  const auto head = link::parse_pixels(b.transact(link::read_pixels(0, 4), 8));
+  EXPECT_EQ(head, (std::vector<std::uint16_t>{0, 0, 0, 0}));
+  // Reads past the end return zeros and are counted too.
+  const auto past = link::parse_pixels(b.transact(link::read_pixels(cmd::frame_pixels - 1, 2), 4));
+  EXPECT_EQ(past[1], 0);
+  EXPECT_EQ(link::parse_status(b.transact(link::status(), cmd::status_bytes)).dropped_pixels, 5);
+}
+
+}  // namespace
