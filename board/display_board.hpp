@@ -1,7 +1,8 @@
-// The board core of the iCEBreaker build: a UART host link, two 128x128x16 frame buffers in
-// SPRAM (double-buffered, swapped only at vertical blank) and 640x480 video out that shows
-// the front buffer scaled up to 480x480 (as InfiniteReality's display hardware resizes a
-// smaller frame buffer to the display format).
+// The board core of the iCEBreaker build: a UART host link, an upload buffer and two
+// 128x128x16 frame buffers in SPRAM (double-buffered, swapped only at vertical blank), the
+// infrared sensor stage (raster/sensor.hpp, the C-sim's own datapath) from the upload buffer
+// into the back buffer, and 640x480 video out that shows the front buffer scaled up to
+// 480x480 (as InfiniteReality's display hardware resizes a smaller frame buffer).
 //
 // One clock, the pixel clock. The front buffer's SPRAM serves the video inside the 480x480
 // window and link read-back in the cycles outside it, so the two never contend; the host
@@ -13,6 +14,7 @@
 
 #include "board/link_protocol.hpp"
 #include "board/uart_rx.hpp"
+#include "raster/sensor.hpp"
 #include "board/video_mode.hpp"
 #include "examples/uart_tx.hpp"
 
@@ -28,7 +30,9 @@ struct display_board : hls::block<D> {
   using pixel_addr = uint<14>;
 
   // Link states.
-  static constexpr auto l_command = 0_c, l_arguments = 1_c, l_write = 2_c, l_read = 3_c, l_swap = 4_c, l_reply = 5_c;
+  static constexpr auto l_command = 0_c, l_arguments = 1_c, l_write = 2_c, l_read = 3_c, l_swap = 4_c, l_reply = 5_c,
+                        l_process = 6_c;
+  static constexpr int process_steps = 11;  // a pixel: 9 neighbour reads, the last read's data, into the pipeline
 
   explicit display_board(int cycles_per_bit = 25) : cycles_per_bit_(cycles_per_bit), rx_unit(this, "rx_unit", cycles_per_bit),
                                                      tx_unit(this, "tx_unit", cycles_per_bit) {}
@@ -51,6 +55,7 @@ struct display_board : hls::block<D> {
   hls::instance<examples::uart_tx<D>> tx_unit;
   std::array<hls::ram<uint<16>, pixels>, 2> buffer{{{this, "buffer0", hls::memory_kind::spram},
                                                     {this, "buffer1", hls::memory_kind::spram}}};
+  hls::ram<uint<16>, pixels> upload{this, "upload", hls::memory_kind::spram};  // what 'W' writes
 
   // Video.
   hls::reg<uint<10>> h{this, "h", 0_c};
@@ -77,8 +82,8 @@ struct display_board : hls::block<D> {
   // Link.
   hls::reg<uint<3>> link{this, "link", l_command};
   hls::reg<uint<8>> command{this, "command", 0_c};
-  hls::reg<uint<2>> argument_index{this, "argument_index", 0_c};
-  hls::reg<uint<24>> arguments{this, "arguments", 0_c};
+  hls::reg<uint<3>> argument_index{this, "argument_index", 0_c};
+  hls::reg<uint<48>> arguments{this, "arguments", 0_c};  // the bytes before the last, newest on top
   hls::reg<uint<16>> address{this, "address", 0_c};
   hls::reg<uint<16>> remaining{this, "remaining", 0_c};
   hls::reg<bit> high_byte{this, "high_byte", 0_c};
@@ -97,11 +102,24 @@ struct display_board : hls::block<D> {
   hls::reg<bit> tx_full{this, "tx_full", 0_c};
   hls::reg<uint<8>> tx_byte{this, "tx_byte", 0_c};
   hls::reg<uint<16>> bad{this, "bad", 0_c};
+  // The sensor stage: pixel (px, py), neighbour step, the 3x3 window, the noise hash.
+  hls::reg<uint<7>> px{this, "px", 0_c};
+  hls::reg<uint<7>> py{this, "py", 0_c};
+  hls::reg<uint<4>> step{this, "step", 0_c};
+  hls::reg<std::array<uint<14>, 9>> window{this, "window"};
+  hls::reg<bit> finishing{this, "finishing", 0_c};  // the last pixel is in the sensor pipeline
+  hls::pipeline<D> sensing{this, "sensing", 3};
+  hls::reg<uint<32>> seed{this, "seed", 0_c};
+  hls::reg<uint<16>> frame_number{this, "frame_number", 0_c};
+  hls::reg<bit> sensor_on{this, "sensor_on", 0_c};
+  hls::reg<bit> out_go{this, "out_go", 0_c};  // a processed pixel for the back buffer, this cycle
+  hls::reg<pixel_addr> out_address{this, "out_address", 0_c};
+  hls::reg<uint<16>> out_pixel{this, "out_pixel", 0_c};
   hls::reg<uint<16>> dropped{this, "dropped", 0_c};
 
   std::string module_name() const override { return "display_board_c" + std::to_string(cycles_per_bit_); }
   std::string purpose() const override {
-    return "board core: UART host link, double-buffered 128x128 SPRAM frame, 640x480 video scaled up";
+    return "board core: UART host link, sensor stage, double-buffered 128x128 SPRAM frame, 640x480 video scaled up";
   }
   std::string timing() const override {
     return "clk is the pixel clock; the video outputs are 2 cycles behind the raster counters; the link runs at clk / " +
@@ -148,11 +166,24 @@ struct display_board : hls::block<D> {
     // SPRAM requests are registered first, so each enable and address is a function of
     // registers only (the SPRAMs sit far from the logic on the UP5K).
     write_go.next = 0_c;
+    // The sensor stage's datapath, pipelined: the noise hash, then raster::sensor_pixel with
+    // its own cut points. A pixel enters when its window is complete (every 11 cycles).
+    const bit window_complete = (link == l_process) & (step == hls::constant<process_steps - 1>{});
+    const auto& win = static_cast<const std::array<uint<14>, 9>&>(window);
+    const auto sensed = sensing.run(window_complete, 1_c, [&](auto& p) {
+      const auto h = raster::sensor_hash<D>(seed, frame_number, px, py);
+      p.stage();
+      const auto noisy = raster::sensor_pixel<raster::ir_config>(win, h, [&] { p.stage(); });
+      return hls::select(sensor_on, noisy, win[4]);
+    });
+    out_go.next = sensed.valid;
+    out_pixel.next = sensed.data;
     const bit read_now = read_go & !video_reads;  // read-back takes the cycles the video leaves
     hls::when(link == l_command, [&] {
       hls::when(byte_in, [&] {
         command.next = byte;
-        hls::when((byte == hls::constant<link_command::write>{}) | (byte == hls::constant<link_command::read>{}), [&] {
+        hls::when((byte == hls::constant<link_command::write>{}) | (byte == hls::constant<link_command::read>{}) |
+                      (byte == hls::constant<link_command::process>{}), [&] {
           link.next = l_arguments;
           argument_index.next = 0_c;
         }).elsewhen(byte == hls::constant<link_command::swap>{}, [&] {
@@ -173,18 +204,35 @@ struct display_board : hls::block<D> {
       });
     }).elsewhen(link == l_arguments, [&] {
       hls::when(byte_in, [&] {
-        arguments.next = hls::cat(byte, hls::bits<23, 8>(arguments));
-        argument_index.next = hls::wrap<uint<2>>(argument_index + 1_c);
-        hls::when(argument_index == 3_c, [&] {
-          // The four bytes, little-endian: address, then count.
-          const auto count = hls::cat(byte, hls::bits<23, 16>(arguments));
-          address.next = hls::bits<15, 0>(arguments);
+        // Bytes shift in from the top; the last one is not stored (it is `byte`).
+        arguments.next = hls::cat(byte, hls::bits<47, 8>(arguments));
+        argument_index.next = hls::wrap<uint<3>>(argument_index + 1_c);
+        const bit is_process = command == hls::constant<link_command::process>{};
+        hls::when(!is_process & (argument_index == 3_c), [&] {
+          // W and R: address, then count (little-endian).
+          const auto count = hls::cat(byte, hls::bits<47, 40>(arguments));
+          address.next = hls::bits<39, 24>(arguments);
           remaining.next = count;
           high_byte.next = 0_c;
           word_held.next = 0_c;
           hls::when(count == 0_c, [&] { link.next = l_command; })
               .elsewhen(command == hls::constant<link_command::write>{}, [&] { link.next = l_write; })
               .otherwise([&] { link.next = l_read; });
+        });
+        hls::when(is_process & (argument_index == 6_c), [&] {
+          // P: seed (4 bytes), frame number (2), mode (1).
+          seed.next = hls::bits<31, 0>(arguments);
+          frame_number.next = hls::bits<47, 32>(arguments);
+          sensor_on.next = byte == hls::constant<link_command::mode_sensor>{};
+          hls::when((byte == hls::constant<link_command::mode_copy>{}) | (byte == hls::constant<link_command::mode_sensor>{}), [&] {
+            px.next = 0_c;
+            py.next = 0_c;
+            step.next = 0_c;
+            link.next = l_process;
+          }).otherwise([&] {
+            bad.next = hls::saturate<uint<16>>(bad + 1_c);
+            link.next = l_command;
+          });
         });
       });
     }).elsewhen(link == l_write, [&] {
@@ -194,7 +242,7 @@ struct display_board : hls::block<D> {
           high_byte.next = 1_c;
         }).otherwise([&] {
           high_byte.next = 0_c;
-          // Only the back buffer is written; beyond the frame the pixel is dropped, counted.
+          // Into the upload buffer; beyond the frame the pixel is dropped, counted.
           hls::when(address_ok, [&] {
             const auto pixel = hls::cat(byte, low_byte);
             write_go.next = 1_c;
@@ -238,15 +286,29 @@ struct display_board : hls::block<D> {
           });
         });
       });
-    }).elsewhen(link == l_swap, [&] {
-      hls::when(!swap_pending, [&] {
-        std::array<uint<8>, 8> r = reply;
-        r[0] = uint<8>(hls::constant<link_command::swapped>{});
-        reply.next = r;
-        reply_last.next = 0_c;
-        reply_index.next = 0_c;
-        link.next = l_reply;
+    }).elsewhen(link == l_process, [&] {
+      // The sensor stage, a pixel every 11 cycles: the 3x3 neighbours (edges repeat the
+      // border) read from the upload buffer, the noise hash, then raster::sensor_pixel.
+      std::array<uint<14>, 9> w = window;
+      for (int k = 1; k <= 9; ++k) {
+        hls::when(step == uint<4>(k), [&] { w[static_cast<std::size_t>(k - 1)] = hls::bits<13, 0>(upload.q()); });
+      }
+      window.next = w;
+      step.next = hls::wrap<uint<4>>(step + 1_c);
+      hls::when(step == hls::constant<process_steps - 1>{}, [&] {
+        step.next = 0_c;
+        out_address.next = hls::cat(py, px);
+        px.next = hls::wrap<uint<7>>(px + 1_c);
+        hls::when(px == 127_c, [&] { py.next = hls::wrap<uint<7>>(py + 1_c); });
+        hls::when((px == 127_c) & (py == 127_c), [&] { finishing.next = 1_c; });
       });
+      // The last pixel has left the sensor pipeline: done.
+      hls::when(finishing & sensed.valid, [&] {
+        finishing.next = 0_c;
+        reply_one_byte(link_command::processed);
+      });
+    }).elsewhen(link == l_swap, [&] {
+      hls::when(!swap_pending, [&] { reply_one_byte(link_command::swapped); });
     }).otherwise([&] {
       const auto& r = static_cast<const std::array<uint<8>, 8>&>(reply);
       uint<8> out = r[0];
@@ -258,15 +320,33 @@ struct display_board : hls::block<D> {
       });
     });
     // The SPRAMs: the front one reads for the video inside the window and for the link
-    // outside it; the back one takes the link's writes. Each address is a mux of registers.
+    // outside it; the back one takes the processed pixels; the upload buffer takes the
+    // link's writes and serves the sensor stage's reads. Each address is a mux of registers.
     for (int b = 0; b < 2; ++b) {
       const bit is_front = b == 1 ? bit(front) : bit(!front);
-      const auto addr = hls::select(is_front, hls::select(video_reads, source, address_low), write_address);
+      const auto addr = hls::select(is_front, hls::select(video_reads, source, address_low), out_address);
       auto& ram = buffer[static_cast<std::size_t>(b)];
-      ram.access(addr, is_front & (video_reads | read_now), !is_front & write_go, write_pixel);
+      ram.access(addr, is_front & (video_reads | read_now), !is_front & out_go, out_pixel);
     }
-    // A byte that arrives while the link is replying or waiting for the swap is lost: counted.
-    hls::when(byte_in & ((link == l_read) | (link == l_swap) | (link == l_reply)), [&] {
+    {
+      const auto xm = hls::select(px == 0_c, px, hls::wrap<uint<7>>(px - 1_c));
+      const auto xp = hls::select(px == 127_c, px, hls::wrap<uint<7>>(px + 1_c));
+      const auto ym = hls::select(py == 0_c, py, hls::wrap<uint<7>>(py - 1_c));
+      const auto yp = hls::select(py == 127_c, py, hls::wrap<uint<7>>(py + 1_c));
+      const std::array<uint<7>, 3> xs{xm, px, xp}, ys{ym, py, yp};
+      uint<7> nx = px, ny = py;
+      for (int k = 0; k < 9; ++k) {
+        hls::when(step == uint<4>(k), [&] {
+          nx = xs[static_cast<std::size_t>(k % 3)];
+          ny = ys[static_cast<std::size_t>(k / 3)];
+        });
+      }
+      const bit neighbour_read = (link == l_process) & (step < 9_c);
+      upload.access(hls::select(neighbour_read, hls::cat(ny, nx), write_address), neighbour_read, write_go, write_pixel);
+    }
+    // A byte that arrives while the link is replying, processing or waiting for the swap is
+    // lost: counted.
+    hls::when(byte_in & ((link == l_read) | (link == l_swap) | (link == l_reply) | (link == l_process)), [&] {
       bad.next = hls::saturate<uint<16>>(bad + 1_c);
     });
 
@@ -285,6 +365,16 @@ struct display_board : hls::block<D> {
   }
 
  private:
+  // Answers the host with one byte, then takes commands again.
+  void reply_one_byte(int code) {
+    std::array<uint<8>, 8> r = reply;
+    r[0] = uint<8>(static_cast<unsigned>(code));
+    reply.next = r;
+    reply_last.next = 0_c;
+    reply_index.next = 0_c;
+    link.next = l_reply;
+  }
+
   // One pixel clock: h, v and the source pixel under them (col * 480 + rem = (x - 80) * 128).
   // The tests are on h and v, not on h + 1 and v + 1, to keep the adders off the enables.
   void advance_video() {

@@ -4,11 +4,15 @@
 
 namespace tailor::board::link_command {
 
-inline constexpr int write = 'W';   // addr16 count16, then count pixels (16 bits, little-endian)
+inline constexpr int write = 'W';    // addr16 count16, then count pixels (16 bits, little-endian) into the upload buffer
+inline constexpr int process = 'P';  // seed32 frame16 mode8: upload buffer -> back buffer; reply 'D'
 inline constexpr int swap = 'S';    // show the back buffer from the next vertical blank; reply 'K'
 inline constexpr int read = 'R';    // addr16 count16; reply count pixels of the front buffer
 inline constexpr int status = 'Q';  // reply 8 bytes: frames shown, bad commands, dropped, framing errors
 inline constexpr int swapped = 'K';
+inline constexpr int processed = 'D';
+inline constexpr int mode_copy = 0;    // 'P' modes: the frame as it is,
+inline constexpr int mode_sensor = 1;  // or through the sensor stage (blur, noise, 14 bits)
 inline constexpr int status_bytes = 8;
 inline constexpr int frame_pixels = 128 * 128;  // addresses 0..16383: y * 128 + x
 

@@ -30,6 +30,15 @@ bytes write_pixels(std::uint16_t address, std::span<const std::uint16_t> pixels)
   return b;
 }
 
+bytes process(std::uint32_t seed, std::uint16_t frame_index, bool sensor) {
+  bytes b{static_cast<std::uint8_t>(cmd::process)};
+  put16(b, static_cast<std::uint16_t>(seed & 0xffff));
+  put16(b, static_cast<std::uint16_t>(seed >> 16));
+  put16(b, frame_index);
+  b.push_back(static_cast<std::uint8_t>(sensor ? cmd::mode_sensor : cmd::mode_copy));
+  return b;
+}
+
 bytes swap() { return {static_cast<std::uint8_t>(cmd::swap)}; }
 
 bytes read_pixels(std::uint16_t address, std::uint16_t count) {
@@ -41,14 +50,15 @@ bytes read_pixels(std::uint16_t address, std::uint16_t count) {
 
 bytes status() { return {static_cast<std::uint8_t>(cmd::status)}; }
 
-bytes frame_upload(std::span<const std::uint16_t> frame) {
+std::vector<transaction> show_frame(std::span<const std::uint16_t> frame, std::uint32_t seed, std::uint16_t frame_index,
+                                    bool sensor) {
   if (frame.size() != static_cast<std::size_t>(cmd::frame_pixels)) {
     throw std::invalid_argument(fmt::format("link: a frame is {} pixels, got {}", cmd::frame_pixels, frame.size()));
   }
-  auto b = write_pixels(0, frame);
-  const auto s = swap();
-  b.insert(b.end(), s.begin(), s.end());
-  return b;
+  auto upload = write_pixels(0, frame);
+  const auto p = process(seed, frame_index, sensor);
+  upload.insert(upload.end(), p.begin(), p.end());
+  return {{upload, 1}, {swap(), 1}};
 }
 
 board_status parse_status(std::span<const std::uint8_t> reply) {

@@ -11,8 +11,11 @@ namespace tailor::host::link {
 
 using bytes = std::vector<std::uint8_t>;
 
-// 'W': pixels into the back buffer from `address` (y * 128 + x).
+// 'W': pixels into the upload buffer from `address` (y * 128 + x).
 bytes write_pixels(std::uint16_t address, std::span<const std::uint16_t> pixels);
+// 'P': the upload buffer into the back buffer, through the sensor stage (noise from `seed`
+// and `frame_index`) or as it is; the board answers 'D' when done.
+bytes process(std::uint32_t seed, std::uint16_t frame_index, bool sensor);
 // 'S': show the back buffer from the next vertical blank; the board answers 'K'.
 bytes swap();
 // 'R': `count` pixels of the front buffer from `address`; the board answers 2 * count bytes.
@@ -20,8 +23,14 @@ bytes read_pixels(std::uint16_t address, std::uint16_t count);
 // 'Q': the board answers status_bytes bytes.
 bytes status();
 
-// A whole 128x128 frame into the back buffer, then the swap.
-bytes frame_upload(std::span<const std::uint16_t> frame);
+// A command and the reply bytes to wait for before the next one.
+struct transaction {
+  bytes out;
+  std::size_t reply_bytes = 0;
+};
+// Showing a 128x128 frame: upload and process (reply 'D'), then swap (reply 'K').
+std::vector<transaction> show_frame(std::span<const std::uint16_t> frame, std::uint32_t seed, std::uint16_t frame_index,
+                                    bool sensor);
 
 struct board_status {
   std::uint16_t frames_shown = 0, bad_commands = 0, dropped_pixels = 0, framing_errors = 0;

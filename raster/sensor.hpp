@@ -24,15 +24,25 @@ hls::uint<32, D> sensor_hash(const hls::uint<32, D>& seed, const hls::uint<16, D
 }
 
 // window[3 * row + column], the pixel at the centre; triangular noise of -63..63 counts.
-template <class C, class D>
-hls::uint<C::pixel_bits, D> sensor_pixel(const std::array<hls::uint<C::pixel_bits, D>, 9>& w, const hls::uint<32, D>& hash) {
+// `cut()` marks where a pipelined implementation registers (after the sums of the corners
+// and edges, after the blur).
+template <class C, class D, class Cut>
+hls::uint<C::pixel_bits, D> sensor_pixel(const std::array<hls::uint<C::pixel_bits, D>, 9>& w, const hls::uint<32, D>& hash,
+                                         Cut&& cut) {
   using namespace hls::literals;
   const auto corners = w[0] + w[2] + w[6] + w[8];
   const auto edges = w[1] + w[3] + w[5] + w[7];
+  cut();
   const auto blur = (corners + (hls::uint<C::pixel_bits + 3, D>(edges) << 1) + (hls::uint<C::pixel_bits + 2, D>(w[4]) << 2)) >> 4;
   // Triangular noise in -63..63 counts.
   const auto noise = (hls::bits<5, 0>(hash) + hls::bits<11, 6>(hash)) - 63_c;
+  cut();
   return hls::saturate<hls::uint<C::pixel_bits>>(blur + noise);
+}
+
+template <class C, class D>
+hls::uint<C::pixel_bits, D> sensor_pixel(const std::array<hls::uint<C::pixel_bits, D>, 9>& w, const hls::uint<32, D>& hash) {
+  return sensor_pixel<C>(w, hash, [] {});
 }
 
 }  // namespace tailor::raster

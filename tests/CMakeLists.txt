@@ -129,11 +129,11 @@ endforeach()
 
 # ---- the examples in docs/ compile and run, so the docs cannot rot ----
 add_executable(extract_examples docs/extract_examples.cpp)
-foreach(doc hls generator scene ir-model banks report raster)
+foreach(doc hls generator scene ir-model banks report raster board bitgen)
   add_test(NAME docs.${doc}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.sh $<TARGET_FILE:extract_examples>
             ${PROJECT_SOURCE_DIR}/docs/${doc}.md ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
-            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_hls> -lfmt)
+            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_hls> -lfmt)
   set_tests_properties(docs.${doc} PROPERTIES LABELS unit)
 endforeach()
 
@@ -144,3 +144,8 @@ target_link_libraries(board_sim_tests PRIVATE tailor_host GTest::gtest_main)
 tailor_verilated_model(board_sim_tests Vicebreaker_top "${GEN}/Vdisplay_board.v;${PROJECT_SOURCE_DIR}/bitgen/icebreaker/icebreaker_top.v"
                        --top-module icebreaker_top)
 gtest_discover_tests(board_sim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
+
+# The FPGA flow: the iCEBreaker bitstream (fails if the clock goal is missed after routing)
+# and the resources of the shipped rasterisers on ECP5 and Xilinx 7-series.
+add_test(NAME bitgen.icebreaker_and_large_fpgas COMMAND tailor-bitgen -o ${CMAKE_BINARY_DIR}/bitgen)
+set_tests_properties(bitgen.icebreaker_and_large_fpgas PROPERTIES LABELS synth TIMEOUT 1800)

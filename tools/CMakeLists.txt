@@ -7,3 +7,9 @@ target_link_libraries(tailor_generator PUBLIC tailor_hls PRIVATE CLI11::CLI11)
 
 add_executable(tailor-gen tailor_gen_main.cpp)
 target_link_libraries(tailor-gen PRIVATE tailor_catalogue tailor_generator)
+
+# The FPGA flow (docs/bitgen.md).
+add_executable(tailor-bitgen tailor_bitgen.cpp)
+target_include_directories(tailor-bitgen PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(tailor-bitgen PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(tailor-bitgen PRIVATE fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)

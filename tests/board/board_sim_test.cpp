@@ -1,6 +1,7 @@
 // The iCEBreaker build in Verilator, board glue and emitted core together: a host model
-// sends a frame's commands over the UART link, a DVI sink model captures what the board
-// shows, and every captured pixel must be the C-sim frame scaled up.
+// sends a frame's commands over the UART link, the board runs the sensor stage on it, a DVI
+// sink model captures what the board shows, and every captured pixel must be the C-sim's
+// frame after its sensor stage, scaled up.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include "host/link.hpp"
 #include "host/render_frame.hpp"
 #include "host/scene.hpp"
+#include "raster/csim.hpp"
 #include "tb/uart_line.hpp"
 #include "tb/video_sink.hpp"
 
@@ -97,12 +99,24 @@ std::pair<long, std::string> differences(const std::vector<std::uint16_t>& got, 
   return {n, first};
 }
 
-TEST(BoardSim, UploadedFrameIsShownScaledUpAfterTheSwap) {
-  const auto frame = tailor::host::render_frame(tailor::host::builtin_ir_flyby(), 0);
+// Sends the transactions of one frame; returns the replies ('D', 'K').
+std::string show(board_sim& b, const std::vector<link::transaction>& ts) {
+  std::string replies;
+  for (const auto& t : ts) {
+    const auto r = b.transact(t.out, t.reply_bytes);
+    replies.append(r.begin(), r.end());
+  }
+  return replies;
+}
+
+TEST(BoardSim, FrameThroughTheSensorStageIsShownScaledUpAfterTheSwap) {
+  const auto scene = tailor::host::builtin_ir_flyby();
+  const int f = 0;
+  const auto frame = tailor::host::render_frame(scene, f);
+  const auto sensor = tailor::raster::csim<tailor::raster::ir_config>::sensor(frame, scene.sensor_seed, f);
+  ASSERT_NE(sensor, frame);
   board_sim b;
-  const auto reply = b.transact(link::frame_upload(frame), 1);
-  ASSERT_EQ(reply.size(), 1u) << "no reply to the swap after " << b.cycles << " cycles";
-  EXPECT_EQ(reply[0], cmd::swapped);
+  ASSERT_EQ(show(b, link::show_frame(frame, scene.sensor_seed, f, true)), "DK") << "after " << b.cycles << " cycles";
   EXPECT_EQ(b.top.LEDG_N, 0) << "buffer 1 is shown after one swap";
 
   const auto shown = b.next_frame();
@@ -110,14 +124,14 @@ TEST(BoardSim, UploadedFrameIsShownScaledUpAfterTheSwap) {
   for (int len : shown.line_lengths) ASSERT_EQ(len, video_mode::width);
   EXPECT_EQ(b.sink.clocks_per_line, video_mode::h_total);
   EXPECT_EQ(b.sink.lines_per_frame, video_mode::v_total);
-  const auto [count, first] = differences(shown.rgb, scaled_up(frame));
-  EXPECT_EQ(count, 0) << count << " captured pixels differ from the C-sim frame scaled up; " << first;
+  const auto [count, first] = differences(shown.rgb, scaled_up(sensor));
+  EXPECT_EQ(count, 0) << count << " captured pixels differ from the C-sim's sensor frame scaled up; " << first;
 
-  // Read-back of the front buffer: a run across two lines.
+  // Read-back of the front buffer: a run across two lines, bit for bit the C-sim's 14 bits.
   const std::uint16_t at = 64 * 128 + 100;
   const auto back = link::parse_pixels(b.transact(link::read_pixels(at, 60), 120));
   ASSERT_EQ(back.size(), 60u);
-  for (std::size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i], frame[at + i]) << "pixel " << at + i;
+  for (std::size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i], sensor[at + i]) << "pixel " << at + i;
 
   const auto st = link::parse_status(b.transact(link::status(), cmd::status_bytes));
   EXPECT_EQ(st.frames_shown, 1);
@@ -125,8 +139,16 @@ TEST(BoardSim, UploadedFrameIsShownScaledUpAfterTheSwap) {
   EXPECT_EQ(st.dropped_pixels, 0);
   EXPECT_EQ(st.framing_errors, 0);
   EXPECT_EQ(b.receiver.framing_errors, 0);
-  std::printf("board sim: frame upload of %zu bytes, swap, one captured frame, read-back and status in %llu cycles (%.2f s at 25.125 MHz)\n",
-              link::frame_upload(frame).size(), static_cast<unsigned long long>(b.cycles), static_cast<double>(b.cycles) / cmd::board_clock_hz);
+  std::printf("board sim: upload, sensor stage, swap, one captured frame, read-back and status in %llu cycles (%.2f s at 25.125 MHz)\n",
+              static_cast<unsigned long long>(b.cycles), static_cast<double>(b.cycles) / cmd::board_clock_hz);
+}
+
+TEST(BoardSim, CopiedFrameIsShownAsItIs) {
+  const auto frame = tailor::host::render_frame(tailor::host::builtin_ir_flyby(), 30);
+  board_sim b;
+  ASSERT_EQ(show(b, link::show_frame(frame, 1, 30, false)), "DK");
+  const auto [count, first] = differences(b.next_frame().rgb, scaled_up(frame));
+  EXPECT_EQ(count, 0) << first;
 }
 
 TEST(BoardSim, ComparisonSeesOnePixel) {
@@ -153,7 +175,8 @@ TEST(BoardSim, BadInputIsCountedAndNothingIsOverwritten) {
   }(), cmd::status_bytes));
   EXPECT_EQ(st.bad_commands, 1);
   EXPECT_EQ(st.dropped_pixels, 4);
-  // The write went to the back buffer: after the swap it is shown, and nothing wrapped to 0.
+  // The write went to the upload buffer: copied, swapped and shown; nothing wrapped to 0.
+  ASSERT_EQ(b.transact(link::process(0, 0, false), 1).size(), 1u);
   ASSERT_EQ(b.transact(link::swap(), 1).size(), 1u);
   const auto tail = link::parse_pixels(b.transact(link::read_pixels(cmd::frame_pixels - 4, 4), 8));
   EXPECT_EQ(tail, (std::vector<std::uint16_t>{11, 22, 33, 44}));

@@ -1,6 +1,6 @@
 // The board blocks in three views (cycle model, netlist interpreter, Verilated RTL): random
-// line noise, and a directed session of link commands (write, status, swap at vertical
-// blank, read-back, bad input) at 4 clocks a bit.
+// line noise, and a directed session of link commands (write, status, the sensor stage,
+// swap at vertical blank, read-back, bad input) at 4 clocks a bit.
 #include <gtest/gtest.h>
 
 #include "Vdisplay_board_c4_adapter.hpp"
@@ -64,8 +64,11 @@ TEST(BoardCosim, DisplayBoardLinkSession) {
   add(link::write_pixels(0, pixels));
   add(link::write_pixels(60 * 128 + 10, pixels));
   add(link::status());
-  add(link::swap());
+  add(link::process(12345, 7, true));
   auto levels = line_levels(session, 4, 20);
+  levels.resize(levels.size() + 16384 * 11 + 200, true);  // the sensor stage: 11 cycles a pixel, then 'D'
+  const auto sw = line_levels(link::swap(), 4, 0);
+  levels.insert(levels.end(), sw.begin(), sw.end());
   levels.resize(levels.size() + 430000, true);  // the swap waits for vertical blank, then 'K'
   link::bytes after;
   after.push_back('X');

@@ -1,0 +1,275 @@
+// tailor-bitgen: the FPGA flow. Yosys, nextpnr-ice40 and icepack turn the emitted board core
+// (rtl/) and the iCEBreaker glue into a bitstream; Yosys synth_ecp5 and synth_xilinx give the
+// resources of every shipped everything-in-hardware rasteriser. Writes report.json and
+// summary.txt (docs/bitgen.md).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "board/link_protocol.hpp"
+#include "board/video_mode.hpp"
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+struct options {
+  std::string source_dir = TAILOR_SOURCE_DIR;
+  std::string out_dir = "out/bitgen";
+  bool large_fpgas = true;
+  int seed = 1;
+};
+
+// The board build: the shipped core and its children, the glue, the pins, the clock goal.
+struct board_build {
+  std::string name = "icebreaker";
+  std::string device = "iCE40UP5K-SG48";
+  std::string top = "icebreaker_top";
+  std::vector<std::string> rtl = {"display_board_c25.v", "uart_rx_c25.v", "uart_tx_c25.v"};
+  std::string glue = "bitgen/icebreaker/icebreaker_top.v";
+  std::string pcf = "constraints/icebreaker.pcf";
+  double clock_goal_mhz = tailor::board::video_mode::pixel_mhz;  // the video clock: the board's only clock
+};
+
+// Shipped rasterisers with every stage in hardware, by top module in rtl/.
+struct large_config {
+  std::string name, top;
+};
+const std::vector<large_config> large_configs = {{"raster_ir", "raster_ir_parallel_setup"},
+                                                 {"raster_ir_serial", "raster_ir_serial_setup"}};
+
+class step_timer {
+ public:
+  step_timer(int index, int total, std::string what) : what_(std::move(what)), start_(clock::now()) {
+    std::cerr << fmt::format("[{}/{}] {} ...", index, total, what_) << std::flush;
+  }
+  double done() {
+    const double s = std::chrono::duration<double>(clock::now() - start_).count();
+    std::cerr << fmt::format(" {:.1f} s\n", s);
+    return s;
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  std::string what_;
+  clock::time_point start_;
+};
+
+std::string quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+// Runs a command with its output in `log`; a failure names the log.
+void run(const std::string& command, const fs::path& log, bool allow_failure = false, int* status = nullptr) {
+  const int rc = std::system((command + " > " + quote(log) + " 2>&1").c_str());
+  const int code = WIFEXITED(rc) ? WEXITSTATUS(rc) : 1;
+  if (status) *status = code;
+  if (code != 0 && !allow_failure) {
+    throw std::runtime_error(fmt::format("tailor-bitgen: command failed (exit {}), see {}:\n  {}", code, log.string(), command));
+  }
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) throw std::runtime_error("tailor-bitgen: cannot read " + p.string());
+  return json::parse(in);
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  out << text;
+  if (!out) throw std::runtime_error("tailor-bitgen: cannot write " + p.string());
+}
+
+// Yosys script for a synthesis, with the statistics as JSON.
+fs::path yosys_script(const fs::path& dir, const std::string& name, const std::vector<fs::path>& files,
+                      const std::string& synth, const fs::path& stat_json) {
+  std::ostringstream s;
+  for (const auto& f : files) s << "read_verilog " << f.string() << "\n";
+  s << synth << "\n";
+  s << "tee -q -o " << stat_json.string() << " stat -json\n";
+  const auto script = dir / (name + ".ys");
+  write_text(script, s.str());
+  return script;
+}
+
+json used_of(const json& utilization, const std::string& kind) {
+  const auto& u = utilization.at(kind);
+  return {{"used", u.at("used")}, {"available", u.at("available")}};
+}
+
+int run_flow(const options& o) {
+  const fs::path src = o.source_dir;
+  const fs::path out = o.out_dir;
+  fs::create_directories(out);
+  const board_build board;
+  const int steps = 3 + (o.large_fpgas ? 2 * static_cast<int>(large_configs.size()) : 0);
+  int step = 0;
+  json report;
+  report["tool"] = "tailor-bitgen";
+  report["board"] = board.name;
+  report["device"] = board.device;
+
+  // ---- the board: synthesis, place and route, bitstream ----
+  std::vector<fs::path> files;
+  for (const auto& f : board.rtl) files.push_back(src / "rtl" / f);
+  files.push_back(src / board.glue);
+  for (const auto& f : files) {
+    if (!fs::exists(f)) throw std::runtime_error("tailor-bitgen: missing " + f.string() + " (run tailor-gen regen)");
+  }
+  const auto netlist = out / (board.name + ".json");
+  const auto stat_json = out / (board.name + "_yosys_stat.json");
+  {
+    step_timer t(++step, steps, "yosys synth_ice40 -dsp -spram (" + board.top + ")");
+    const auto script = yosys_script(out, board.name + "_synth", files,
+                                     "synth_ice40 -dsp -spram -top " + board.top + " -json " + netlist.string(), stat_json);
+    run("yosys -q -s " + quote(script), out / (board.name + "_yosys.log"));
+    report["seconds"]["yosys"] = t.done();
+  }
+  const auto asc = out / (board.name + ".asc");
+  const auto pnr_report = out / (board.name + "_nextpnr_report.json");
+  int pnr_status = 0;
+  {
+    step_timer t(++step, steps, fmt::format("nextpnr-ice40 --up5k --package sg48 --freq {}", board.clock_goal_mhz));
+    run(fmt::format("nextpnr-ice40 --up5k --package sg48 --json {} --pcf {} --asc {} --freq {} --seed {} --report {}",
+                    quote(netlist), quote(src / board.pcf), quote(asc), board.clock_goal_mhz, o.seed, quote(pnr_report)),
+        out / (board.name + "_nextpnr.log"), true, &pnr_status);
+    report["seconds"]["nextpnr"] = t.done();
+  }
+  if (!fs::exists(pnr_report)) {
+    throw std::runtime_error("tailor-bitgen: nextpnr failed, see " + (out / (board.name + "_nextpnr.log")).string());
+  }
+  const auto pnr = read_json(pnr_report);
+  const auto bin = out / (board.name + ".bin");
+  {
+    step_timer t(++step, steps, "icepack");
+    run("icepack " + quote(asc) + " " + quote(bin), out / (board.name + "_icepack.log"));
+    report["seconds"]["icepack"] = t.done();
+  }
+
+  const auto& util = pnr.at("utilization");
+  report["utilization"] = {{"logic_cells", used_of(util, "ICESTORM_LC")},
+                           {"dsp", used_of(util, "ICESTORM_DSP")},
+                           {"block_ram", used_of(util, "ICESTORM_RAM")},
+                           {"spram", used_of(util, "ICESTORM_SPRAM")},
+                           {"pll", used_of(util, "ICESTORM_PLL")},
+                           {"io", used_of(util, "SB_IO")}};
+  json clocks = json::array();
+  bool timing_met = pnr_status == 0;
+  for (const auto& [name, f] : pnr.at("fmax").items()) {
+    const double achieved = f.at("achieved"), goal = f.at("constraint");
+    clocks.push_back({{"clock", name}, {"role", "pixel clock (the board's only clock)"}, {"goal_mhz", goal}, {"fmax_mhz", achieved},
+                      {"met", achieved >= goal}});
+    timing_met = timing_met && achieved >= goal;
+  }
+  report["clocks"] = clocks;
+  report["timing_met"] = timing_met;
+  report["bitstream"] = bin.string();
+  report["bitstream_bytes"] = fs::exists(bin) ? static_cast<long long>(fs::file_size(bin)) : 0;
+  report["yosys_cells"] = read_json(stat_json).at("design").at("num_cells_by_type");
+
+  // The frame rate this build reaches: the pipeline runs on the host (its C-sim), the link
+  // carries each frame (write of 16384 pixels and the swap), the display refreshes at 59.8 Hz.
+  namespace cmd = tailor::board::link_command;
+  using tailor::board::video_mode;
+  const double frame_bytes = 5 + 2.0 * cmd::frame_pixels + 8 + 1;  // write, process, swap
+  const double refresh = cmd::board_clock_hz / (video_mode::h_total * video_mode::v_total);
+  report["partition"] = {
+      {"in_the_fpga", {"host link", "upload buffer and double-buffered frame buffers (SPRAM)", "sensor stage (blur, noise, 14 bits)",
+                       "video out, scaled 128x128 to 480x480"}},
+      {"on_the_host", {"geometry", "setup", "span insertion", "span fill and shading (the C-sim, bit-identical to the RTL)"}},
+      {"why", "the everything-in-hardware rasteriser needs about ten times the UP5K's logic and DSPs (see large_fpgas)"}};
+  report["link"] = {{"kind", "UART 8N1 over the FTDI"},
+                    {"baud", cmd::shipped_baud},
+                    {"bytes_per_second", cmd::shipped_baud / 10},
+                    {"bytes_per_frame", frame_bytes},
+                    {"frames_per_second", cmd::shipped_baud / 10 / frame_bytes}};
+  report["video"] = {{"mode", "640x480, 800x525 clocks"},
+                     {"pixel_clock_mhz", cmd::board_clock_hz / 1e6},
+                     {"refresh_hz", refresh},
+                     {"frame_window", "480x480, 128x128 scaled by 3.75, centred"}};
+
+  // ---- larger FPGAs: the shipped everything-in-hardware rasterisers ----
+  if (o.large_fpgas) {
+    std::vector<fs::path> rtl_files;
+    for (const auto& e : fs::directory_iterator(src / "rtl")) {
+      if (e.path().extension() == ".v") rtl_files.push_back(e.path());
+    }
+    std::sort(rtl_files.begin(), rtl_files.end());
+    for (const auto& c : large_configs) {
+      for (const auto& [family, synth] : {std::pair<std::string, std::string>{"ecp5", "synth_ecp5 -noflatten"},
+                                          std::pair<std::string, std::string>{"xilinx", "synth_xilinx -family xc7"}}) {
+        step_timer t(++step, steps, fmt::format("yosys {} ({})", synth, c.name));
+        const auto stat = out / fmt::format("{}_{}_stat.json", c.name, family);
+        const auto script = yosys_script(out, c.name + "_" + family, rtl_files, synth + " -top " + c.top, stat);
+        run("yosys -q -s " + quote(script), out / fmt::format("{}_{}_yosys.log", c.name, family));
+        report["large_fpgas"][c.name][family] = read_json(stat).at("design").at("num_cells_by_type");
+        report["seconds"][c.name + "_" + family] = t.done();
+      }
+    }
+  }
+
+  // ---- report ----
+  write_text(out / "report.json", report.dump(2) + "\n");
+  std::ostringstream s;
+  s << fmt::format("tailor-bitgen: {} ({})\n", board.name, board.device);
+  for (const auto& [k, v] : report["utilization"].items()) {
+    s << fmt::format("  {:<12} {:>5} of {:>5}\n", k, v["used"].get<int>(), v["available"].get<int>());
+  }
+  for (const auto& c : clocks) {
+    s << fmt::format("  clock {:<6} fmax {:.2f} MHz after routing, goal {:.3f} MHz: {}\n", c["clock"].get<std::string>(),
+                     c["fmax_mhz"].get<double>(), c["goal_mhz"].get<double>(), c["met"].get<bool>() ? "met" : "MISSED");
+  }
+  s << fmt::format("  bitstream    {} ({} bytes)\n", bin.string(), report["bitstream_bytes"].get<long long>());
+  s << fmt::format("  link         {:.0f} baud: {:.0f} bytes a frame, {:.2f} frames/s; video {:.2f} Hz\n", cmd::shipped_baud,
+                   frame_bytes, cmd::shipped_baud / 10 / frame_bytes, refresh);
+  s << "  partition    link, sensor stage, frame buffers and video in the FPGA; the rasteriser on the host\n";
+  if (o.large_fpgas) {
+    for (const auto& c : large_configs) {
+      for (const auto& family : {"ecp5", "xilinx"}) {
+        const auto& cells = report["large_fpgas"][c.name][family];
+        std::string line;
+        for (const auto& [cell, n] : cells.items()) {
+          if (n.get<long long>() >= 1) line += fmt::format(" {} {}", cell, n.get<long long>());
+        }
+        s << fmt::format("  {} on {}:{}\n", c.name, family, line);
+      }
+    }
+  }
+  write_text(out / "summary.txt", s.str());
+  std::cout << s.str() << "report: " << (out / "report.json").string() << "\n";
+  if (!timing_met) {
+    std::cerr << "tailor-bitgen: timing goal missed (see " << (out / (board.name + "_nextpnr.log")).string() << ")\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tailor-bitgen: Yosys, nextpnr-ice40 and icepack for the iCEBreaker build; resources on larger FPGAs"};
+  options o;
+  app.add_option("-o,--out", o.out_dir, "output folder (default: out/bitgen)");
+  app.add_option("--source-dir", o.source_dir, "the project's source folder (rtl/, bitgen/, constraints/)");
+  app.add_option("--seed", o.seed, "nextpnr placement seed (default: 1)");
+  bool no_large = false;
+  app.add_flag("--no-large-fpgas", no_large, "skip synth_ecp5 and synth_xilinx of the shipped rasterisers");
+  CLI11_PARSE(app, argc, argv);
+  o.large_fpgas = !no_large;
+  try {
+    return run_flow(o);
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+}
