@@ -5,8 +5,9 @@
 // 480x480 (as InfiniteReality's display hardware resizes a smaller frame buffer).
 //
 // One clock, the pixel clock. The front buffer's SPRAM serves the video inside the 480x480
-// window and link read-back in the cycles outside it, so the two never contend; the host
-// writes only the back buffer. Link protocol: docs/board.md.
+// window and link read-back in the cycles outside it, so the two never contend; the link
+// writes only the upload buffer, and only the sensor stage (or a copy) writes the back
+// buffer. Link protocol: docs/board.md.
 #pragma once
 
 #include <array>
@@ -14,14 +15,13 @@
 
 #include "board/link_protocol.hpp"
 #include "board/uart_rx.hpp"
-#include "raster/sensor.hpp"
 #include "board/video_mode.hpp"
 #include "examples/uart_tx.hpp"
+#include "raster/sensor.hpp"
 
 namespace tailor::board {
 
 using namespace hls::literals;
-
 
 template <class D>
 struct display_board : hls::block<D> {
@@ -32,10 +32,10 @@ struct display_board : hls::block<D> {
   // Link states.
   static constexpr auto l_command = 0_c, l_arguments = 1_c, l_write = 2_c, l_read = 3_c, l_swap = 4_c, l_reply = 5_c,
                         l_process = 6_c;
-  static constexpr int process_steps = 11;  // a pixel: 9 neighbour reads, the last read's data, into the pipeline
+  static constexpr int process_steps = link_command::sensor_cycles_per_pixel;
 
-  explicit display_board(int cycles_per_bit = 25) : cycles_per_bit_(cycles_per_bit), rx_unit(this, "rx_unit", cycles_per_bit),
-                                                     tx_unit(this, "tx_unit", cycles_per_bit) {}
+  explicit display_board(int cycles_per_bit = 25)
+      : rx_unit(this, "rx_unit", cycles_per_bit), tx_unit(this, "tx_unit", cycles_per_bit), cycles_per_bit_(cycles_per_bit) {}
 
   hls::in<bit> rx{this, "rx"};
   hls::out<bit> tx{this, "tx"};
@@ -102,7 +102,7 @@ struct display_board : hls::block<D> {
   hls::reg<bit> tx_full{this, "tx_full", 0_c};
   hls::reg<uint<8>> tx_byte{this, "tx_byte", 0_c};
   hls::reg<uint<16>> bad{this, "bad", 0_c};
-  // The sensor stage: pixel (px, py), neighbour step, the 3x3 window, the noise hash.
+  // The sensor stage: pixel (px, py), neighbour step, the 3x3 window, its parameters.
   hls::reg<uint<7>> px{this, "px", 0_c};
   hls::reg<uint<7>> py{this, "py", 0_c};
   hls::reg<uint<4>> step{this, "step", 0_c};

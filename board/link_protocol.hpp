@@ -14,6 +14,7 @@ inline constexpr int processed = 'D';
 inline constexpr int mode_copy = 0;    // 'P' modes: the frame as it is,
 inline constexpr int mode_sensor = 1;  // or through the sensor stage (blur, noise, 14 bits)
 inline constexpr int status_bytes = 8;
+inline constexpr int sensor_cycles_per_pixel = 11;  // 'P': nine neighbour reads, the last read's data, the pipeline entry
 inline constexpr int frame_pixels = 128 * 128;  // addresses 0..16383: y * 128 + x
 
 // The shipped iCEBreaker build: the pixel clock is the board's clock, and the line runs at

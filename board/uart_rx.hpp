@@ -42,7 +42,8 @@ struct uart_rx : hls::block<D> {
   std::string purpose() const override { return "8N1 UART receiver, bits sampled mid-bit, framing errors counted"; }
   std::string timing() const override {
     return "one bit every " + std::to_string(cycles_per_bit_) +
-           " cycles; byte_valid pulses for one cycle 3 cycles after the middle of the stop bit";
+           " cycles, sampled mid-bit on the line seen through two flops; byte_valid pulses for one cycle after the "
+           "stop bit's sample";
   }
 
   void tick() override {

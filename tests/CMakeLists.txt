@@ -148,4 +148,5 @@ gtest_discover_tests(board_sim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 6
 # The FPGA flow: the iCEBreaker bitstream (fails if the clock goal is missed after routing)
 # and the resources of the shipped rasterisers on ECP5 and Xilinx 7-series.
 add_test(NAME bitgen.icebreaker_and_large_fpgas COMMAND tailor-bitgen -o ${CMAKE_BINARY_DIR}/bitgen)
-set_tests_properties(bitgen.icebreaker_and_large_fpgas PROPERTIES LABELS synth TIMEOUT 1800)
+# COST: the longest test (minutes of Yosys); ctest starts it first so the rest run beside it.
+set_tests_properties(bitgen.icebreaker_and_large_fpgas PROPERTIES LABELS synth TIMEOUT 1800 COST 10000)

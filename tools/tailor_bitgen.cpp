@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -102,6 +104,47 @@ fs::path yosys_script(const fs::path& dir, const std::string& name, const std::v
   return script;
 }
 
+// The "modules" object of a `stat -json` file. Yosys 0.23 appends its text hierarchy inside
+// the JSON when modules nest below several tops, so only that object is parsed.
+json read_stat_modules(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) throw std::runtime_error("tailor-bitgen: cannot read " + p.string());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto key = text.find("\"modules\"");
+  const auto open = key == std::string::npos ? key : text.find('{', key);
+  if (open == std::string::npos) throw std::runtime_error("tailor-bitgen: no modules in " + p.string());
+  int depth = 0;
+  for (std::size_t i = open; i < text.size(); ++i) {
+    if (text[i] == '{') ++depth;
+    else if (text[i] == '}' && --depth == 0) return json::parse(text.substr(open, i - open + 1));
+  }
+  throw std::runtime_error("tailor-bitgen: unterminated statistics in " + p.string());
+}
+
+// Cells of a module and everything below it, by type: a cell whose type is a module counts
+// as that module's cells (Yosys's stat lists each module once, its instances as cells).
+json hierarchy_cells(const json& modules, const std::string& top) {
+  auto key = [&](const std::string& name) -> std::string {
+    if (modules.contains(name)) return name;
+    if (modules.contains("\\" + name)) return "\\" + name;
+    return "";
+  };
+  std::map<std::string, long long> total;
+  std::function<void(const std::string&, long long)> add = [&](const std::string& name, long long times) {
+    const auto k = key(name);
+    if (k.empty()) throw std::runtime_error("tailor-bitgen: module " + name + " missing from the statistics");
+    for (const auto& [type, n] : modules.at(k).at("num_cells_by_type").items()) {
+      const std::string t = !type.empty() && type[0] == '\\' ? type.substr(1) : type;
+      if (!key(t).empty()) add(t, times * n.get<long long>());
+      else total[t] += times * n.get<long long>();
+    }
+  };
+  add(top, 1);
+  json j = json::object();
+  for (const auto& [t, n] : total) j[t] = n;
+  return j;
+}
+
 json used_of(const json& utilization, const std::string& kind) {
   const auto& u = utilization.at(kind);
   return {{"used", u.at("used")}, {"available", u.at("available")}};
@@ -112,7 +155,7 @@ int run_flow(const options& o) {
   const fs::path out = o.out_dir;
   fs::create_directories(out);
   const board_build board;
-  const int steps = 3 + (o.large_fpgas ? 2 * static_cast<int>(large_configs.size()) : 0);
+  const int steps = 3 + (o.large_fpgas ? 2 : 0);
   int step = 0;
   json report;
   report["tool"] = "tailor-bitgen";
@@ -193,28 +236,44 @@ int run_flow(const options& o) {
                     {"bytes_per_second", cmd::shipped_baud / 10},
                     {"bytes_per_frame", frame_bytes},
                     {"frames_per_second", cmd::shipped_baud / 10 / frame_bytes}};
+  // The pipeline's cycles in the FPGA: the sensor stage, 11 cycles a pixel.
+  double fmax = 0;
+  for (const auto& c : clocks) fmax = c["fmax_mhz"].get<double>();
+  const double sensor_cycles = static_cast<double>(cmd::sensor_cycles_per_pixel) * cmd::frame_pixels;
+  report["fpga_pipeline"] = {{"stages", {"sensor stage"}},
+                             {"cycles_per_frame", sensor_cycles},
+                             {"fps_at_board_clock", cmd::board_clock_hz / sensor_cycles},
+                             {"fps_at_fmax", fmax * 1e6 / sensor_cycles}};
   report["video"] = {{"mode", "640x480, 800x525 clocks"},
                      {"pixel_clock_mhz", cmd::board_clock_hz / 1e6},
                      {"refresh_hz", refresh},
                      {"frame_window", "480x480, 128x128 scaled by 3.75, centred"}};
 
   // ---- larger FPGAs: the shipped everything-in-hardware rasterisers ----
+  // One hierarchical synthesis per family covers every configuration: a wrapper instantiates
+  // each top, every module is synthesised once (the configurations share all but their setup
+  // unit), and each configuration's totals are composed from its hierarchy.
   if (o.large_fpgas) {
     std::vector<fs::path> rtl_files;
     for (const auto& e : fs::directory_iterator(src / "rtl")) {
       if (e.path().extension() == ".v") rtl_files.push_back(e.path());
     }
     std::sort(rtl_files.begin(), rtl_files.end());
-    for (const auto& c : large_configs) {
-      for (const auto& [family, synth] : {std::pair<std::string, std::string>{"ecp5", "synth_ecp5 -noflatten"},
-                                          std::pair<std::string, std::string>{"xilinx", "synth_xilinx -family xc7"}}) {
-        step_timer t(++step, steps, fmt::format("yosys {} ({})", synth, c.name));
-        const auto stat = out / fmt::format("{}_{}_stat.json", c.name, family);
-        const auto script = yosys_script(out, c.name + "_" + family, rtl_files, synth + " -top " + c.top, stat);
-        run("yosys -q -s " + quote(script), out / fmt::format("{}_{}_yosys.log", c.name, family));
-        report["large_fpgas"][c.name][family] = read_json(stat).at("design").at("num_cells_by_type");
-        report["seconds"][c.name + "_" + family] = t.done();
-      }
+    std::string wrapper = "// Instantiates every shipped configuration for one hierarchical synthesis.\nmodule tailor_all_configs;\n";
+    // (* keep *): the instances have no connections, and must not be optimised away.
+    for (const auto& c : large_configs) wrapper += fmt::format("  (* keep *) {} {} ();\n", c.top, c.name);
+    wrapper += "endmodule\n";
+    write_text(out / "tailor_all_configs.v", wrapper);
+    rtl_files.push_back(out / "tailor_all_configs.v");
+    for (const auto& [family, synth] : {std::pair<std::string, std::string>{"ecp5", "synth_ecp5 -noflatten"},
+                                        std::pair<std::string, std::string>{"xilinx", "synth_xilinx -family xc7"}}) {
+      step_timer t(++step, steps, fmt::format("yosys {} (every shipped rasteriser)", synth));
+      const auto stat = out / fmt::format("large_{}_stat.json", family);
+      const auto script = yosys_script(out, "large_" + family, rtl_files, synth + " -top tailor_all_configs", stat);
+      run("yosys -q -s " + quote(script), out / fmt::format("large_{}_yosys.log", family));
+      const auto modules = read_stat_modules(stat);
+      for (const auto& c : large_configs) report["large_fpgas"][c.name][family] = hierarchy_cells(modules, c.top);
+      report["seconds"]["large_" + family] = t.done();
     }
   }
 
@@ -233,6 +292,8 @@ int run_flow(const options& o) {
   s << fmt::format("  link         {:.0f} baud: {:.0f} bytes a frame, {:.2f} frames/s; video {:.2f} Hz\n", cmd::shipped_baud,
                    frame_bytes, cmd::shipped_baud / 10 / frame_bytes, refresh);
   s << "  partition    link, sensor stage, frame buffers and video in the FPGA; the rasteriser on the host\n";
+  s << fmt::format("  sensor stage {:.0f} cycles a frame: {:.0f} frames/s at 25.125 MHz, {:.0f} at fmax\n", sensor_cycles,
+                   cmd::board_clock_hz / sensor_cycles, fmax * 1e6 / sensor_cycles);
   if (o.large_fpgas) {
     for (const auto& c : large_configs) {
       for (const auto& family : {"ecp5", "xilinx"}) {
