@@ -139,8 +139,10 @@ endforeach()
 
 # ---- the iCEBreaker build: emitted board core inside the hand-written glue, in Verilator ----
 tailor_emit(${GEN}/Vdisplay_board.v ${GEN}/Vdisplay_board_adapter.hpp Vdisplay_board tailor-gen-test display_board)
-add_executable(board_sim_tests board/board_sim_test.cpp)
-target_link_libraries(board_sim_tests PRIVATE tailor_host GTest::gtest_main)
+add_executable(board_sim_tests board/board_sim_test.cpp board/link_pty_test.cpp)
+target_link_libraries(board_sim_tests PRIVATE tailor_host GTest::gtest_main util)
+target_compile_definitions(board_sim_tests PRIVATE TAILOR_LINK="$<TARGET_FILE:tailor-link>")
+add_dependencies(board_sim_tests tailor-link)
 tailor_verilated_model(board_sim_tests Vicebreaker_top "${GEN}/Vdisplay_board.v;${PROJECT_SOURCE_DIR}/bitgen/icebreaker/icebreaker_top.v"
                        --top-module icebreaker_top)
 gtest_discover_tests(board_sim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)

@@ -80,7 +80,7 @@ class serial_port {
 int main(int argc, char** argv) {
   CLI::App app{"tailor-link: frames of a scene to the iCEBreaker build over its UART"};
   std::string scene_file, device, to_file;
-  int first = 0, frames = 1, baud = 1000000;
+  int first = 0, frames = 1, baud = 1000000, timeout_ms = 5000;
   bool verify = false, raw = false;
   app.add_option("scene", scene_file, "scene file (docs/scene.md); none: the built-in fly-by");
   app.add_option("-d,--device", device, "serial port of the board (e.g. /dev/ttyUSB1)");
@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
   app.add_option("--first", first, "first frame (default: 0)");
   app.add_option("--frames", frames, "frames to send (default: 1)");
   app.add_option("--baud", baud, "line rate: the build's 1000000 (default), or 115200 / 2000000 for other builds");
+  app.add_option("--timeout-ms", timeout_ms, "longest wait for a reply after the last byte is written (default: 5000)");
   app.add_flag("--verify", verify, "read each shown frame back and compare it");
   app.add_flag("--raw", raw, "show the rasteriser's frame without the board's sensor stage");
   CLI11_PARSE(app, argc, argv);
@@ -118,7 +119,7 @@ int main(int argc, char** argv) {
           continue;
         }
         port->write_all(t.out);
-        const auto reply = port->read_exactly(t.reply_bytes, 2000);
+        const auto reply = port->read_exactly(t.reply_bytes, timeout_ms);
         if (reply[0] != cmd::processed && reply[0] != cmd::swapped) {
           throw std::runtime_error(fmt::format("tailor-link: frame {}: unexpected reply {:#04x}", f, reply[0]));
         }
@@ -131,14 +132,14 @@ int main(int argc, char** argv) {
       }
       if (verify) {
         port->write_all(link::read_pixels(0, cmd::frame_pixels));
-        const auto shown = link::parse_pixels(port->read_exactly(2 * cmd::frame_pixels, 5000));
+        const auto shown = link::parse_pixels(port->read_exactly(2 * cmd::frame_pixels, timeout_ms));
         if (shown != expected) throw std::runtime_error(fmt::format("tailor-link: frame {}: the board shows a different frame", f));
       }
       std::cerr << fmt::format("frame {}: sent and shown{}\n", f, verify ? ", read back equal" : "");
     }
     if (port) {
       port->write_all(link::status());
-      const auto st = link::parse_status(port->read_exactly(cmd::status_bytes, 2000));
+      const auto st = link::parse_status(port->read_exactly(cmd::status_bytes, timeout_ms));
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::cout << fmt::format("{} frames, {} bytes in {:.2f} s ({:.2f} frames/s); board: {} frames shown, {} bad commands, "
                                "{} dropped pixels, {} framing errors\n",

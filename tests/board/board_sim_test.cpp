@@ -6,69 +6,20 @@
 
 #include <fmt/format.h>
 
-#include "Vicebreaker_top.h"
 #include "board/link_protocol.hpp"
 #include "board/video_mode.hpp"
 #include "host/link.hpp"
 #include "host/render_frame.hpp"
 #include "host/scene.hpp"
 #include "raster/csim.hpp"
-#include "tb/uart_line.hpp"
-#include "tb/video_sink.hpp"
+#include "tests/board/board_sim.hpp"
 
 namespace {
 
 namespace cmd = tailor::board::link_command;
 namespace link = tailor::host::link;
 using tailor::board::video_mode;
-
-class board_sim {
- public:
-  board_sim() : driver(cmd::shipped_cycles_per_bit), receiver(cmd::shipped_cycles_per_bit), sink(video_mode::width, video_mode::height) {
-    top.CLK = 0;
-    top.RX = 1;
-    top.eval();
-    for (int i = 0; i < 64; ++i) cycle();  // past the power-on reset before the host talks
-  }
-  void cycle() {
-    top.RX = driver.step();
-    top.CLK = 1;
-    top.eval();
-    receiver.step(top.TX);
-    sink.step(top.dvi_de, top.dvi_hsync, top.dvi_vsync, top.dvi_r, top.dvi_g, top.dvi_b);
-    top.CLK = 0;
-    top.eval();
-    ++cycles;
-  }
-  template <class Done>
-  bool run_until(Done done, std::uint64_t limit) {
-    for (std::uint64_t i = 0; i < limit; ++i) {
-      if (done()) return true;
-      cycle();
-    }
-    return done();
-  }
-  // Sends bytes and waits for `reply_bytes` bytes of reply.
-  std::vector<std::uint8_t> transact(const link::bytes& out, std::size_t reply_bytes) {
-    const std::size_t start = receiver.bytes.size();
-    driver.send(out);
-    const auto limit = (out.size() + reply_bytes + 4) * 10 * cmd::shipped_cycles_per_bit + 2 * video_mode::h_total * video_mode::v_total;
-    run_until([&] { return receiver.bytes.size() >= start + reply_bytes && driver.idle(); }, limit);
-    return {receiver.bytes.begin() + static_cast<std::ptrdiff_t>(start), receiver.bytes.end()};
-  }
-  // The next whole frame the sink captures from now on.
-  tailor::tb::captured_frame next_frame() {
-    const auto seen = sink.frames.size();
-    run_until([&] { return sink.frames.size() > seen + 1; }, 3ull * video_mode::h_total * video_mode::v_total);
-    return sink.frames.back();
-  }
-
-  Vicebreaker_top top;
-  tailor::tb::uart_driver driver;
-  tailor::tb::uart_receiver receiver;
-  tailor::tb::video_sink sink;
-  std::uint64_t cycles = 0;
-};
+using tailor::tests::board_sim;
 
 // What the display must show: the frame scaled to the 480x480 window, grey14 to RGB444.
 std::vector<std::uint16_t> scaled_up(const std::vector<std::uint16_t>& frame) {
