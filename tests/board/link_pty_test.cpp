@@ -28,7 +28,9 @@ namespace {
 TEST(LinkPty, TailorLinkDrivesTheSimulatedBoard) {
   int host_side = -1, program_side = -1;
   char name[256] = {};
-  ASSERT_EQ(openpty(&host_side, &program_side, name, nullptr, nullptr), 0);
+  if (openpty(&host_side, &program_side, name, nullptr, nullptr) != 0) {
+    GTEST_SKIP() << "this machine gives no pseudo-terminals (no /dev/ptmx or devpts)";
+  }
   termios t{};
   tcgetattr(program_side, &t);
   cfmakeraw(&t);
