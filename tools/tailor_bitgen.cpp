@@ -181,6 +181,8 @@ int run_flow(const options& o) {
   const auto asc = out / (board.name + ".asc");
   const auto pnr_report = out / (board.name + "_nextpnr_report.json");
   int pnr_status = 0;
+  fs::remove(pnr_report);  // a report left by an earlier run must not stand in for this one
+  fs::remove(asc);
   {
     step_timer t(++step, steps, fmt::format("nextpnr-ice40 --up5k --package sg48 --freq {}", board.clock_goal_mhz));
     run(fmt::format("nextpnr-ice40 --up5k --package sg48 --json {} --pcf {} --asc {} --freq {} --seed {} --report {}",
