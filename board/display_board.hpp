@@ -200,7 +200,7 @@ struct display_board : hls::block<D> {
           reply_last.next = 7_c;
           reply_index.next = 0_c;
           link.next = l_reply;
-        }).otherwise([&] { bad.next = hls::saturate<uint<16>>(bad + 1_c); });
+        }).otherwise([&] { count_up(bad); });
       });
     }).elsewhen(link == l_arguments, [&] {
       hls::when(byte_in, [&] {
@@ -230,7 +230,7 @@ struct display_board : hls::block<D> {
             step.next = 0_c;
             link.next = l_process;
           }).otherwise([&] {
-            bad.next = hls::saturate<uint<16>>(bad + 1_c);
+            count_up(bad);
             link.next = l_command;
           });
         });
@@ -248,7 +248,7 @@ struct display_board : hls::block<D> {
             write_go.next = 1_c;
             write_address.next = address_low;
             write_pixel.next = pixel;
-          }).otherwise([&] { dropped.next = hls::saturate<uint<16>>(dropped + 1_c); });
+          }).otherwise([&] { count_up(dropped); });
           address.next = next_address;
           remaining.next = next_remaining;
           hls::when(remaining == 1_c, [&] { link.next = l_command; });
@@ -266,7 +266,7 @@ struct display_board : hls::block<D> {
           word.next = 0_c;
           word_held.next = 1_c;
           high_byte.next = 0_c;
-          dropped.next = hls::saturate<uint<16>>(dropped + 1_c);
+          count_up(dropped);
         });
       });
       hls::when(read_pending, [&] {
@@ -347,7 +347,7 @@ struct display_board : hls::block<D> {
     // A byte that arrives while the link is replying, processing or waiting for the swap is
     // lost: counted.
     hls::when(byte_in & ((link == l_read) | (link == l_swap) | (link == l_reply) | (link == l_process)), [&] {
-      bad.next = hls::saturate<uint<16>>(bad + 1_c);
+      count_up(bad);
     });
 
     tx = tx_unit->tx;
@@ -365,6 +365,9 @@ struct display_board : hls::block<D> {
   }
 
  private:
+  // The error counts saturate rather than wrap: a count never reads as fewer errors.
+  static void count_up(hls::reg<uint<16>>& r) { r.next = hls::saturate<uint<16>>(r + 1_c); }
+
   // Answers the host with one byte, then takes commands again.
   void reply_one_byte(int code) {
     std::array<uint<8>, 8> r = reply;

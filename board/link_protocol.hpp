@@ -17,6 +17,12 @@ inline constexpr int status_bytes = 8;
 inline constexpr int sensor_cycles_per_pixel = 11;  // 'P': nine neighbour reads, the last read's data, the pipeline entry
 inline constexpr int frame_pixels = 128 * 128;  // addresses 0..16383: y * 128 + x
 
+// Bytes on the line: a write's header, a process command, a swap; a whole frame shown.
+inline constexpr int write_header_bytes = 5;  // 'W' address16 count16
+inline constexpr int process_bytes = 8;       // 'P' seed32 frame16 mode8
+inline constexpr int swap_bytes = 1;
+inline constexpr int frame_bytes = write_header_bytes + 2 * frame_pixels + process_bytes + swap_bytes;
+
 // The shipped iCEBreaker build: the pixel clock is the board's clock, and the line runs at
 // 25.125 MHz / 25 = 1.005 Mbaud (the FTDI's 1 Mbaud, 0.5% off).
 inline constexpr double board_clock_hz = 25.125e6;

@@ -38,7 +38,10 @@ struct board_build {
   std::string name = "icebreaker";
   std::string device = "iCE40UP5K-SG48";
   std::string top = "icebreaker_top";
-  std::vector<std::string> rtl = {"display_board_c25.v", "uart_rx_c25.v", "uart_tx_c25.v"};
+  // The shipped core and its children, as `tailor-gen regen` names them.
+  std::vector<std::string> rtl = {fmt::format("display_board_c{}.v", tailor::board::link_command::shipped_cycles_per_bit),
+                                  fmt::format("uart_rx_c{}.v", tailor::board::link_command::shipped_cycles_per_bit),
+                                  fmt::format("uart_tx_c{}.v", tailor::board::link_command::shipped_cycles_per_bit)};
   std::string glue = "bitgen/icebreaker/icebreaker_top.v";
   std::string pcf = "constraints/icebreaker.pcf";
   double clock_goal_mhz = tailor::board::video_mode::pixel_mhz;  // the video clock: the board's only clock
@@ -226,7 +229,7 @@ int run_flow(const options& o) {
   // carries each frame (write of 16384 pixels and the swap), the display refreshes at 59.8 Hz.
   namespace cmd = tailor::board::link_command;
   using tailor::board::video_mode;
-  const double frame_bytes = 5 + 2.0 * cmd::frame_pixels + 8 + 1;  // write, process, swap
+  const double frame_bytes = cmd::frame_bytes;  // write, process, swap
   const double refresh = cmd::board_clock_hz / (video_mode::h_total * video_mode::v_total);
   report["partition"] = {
       {"in_the_fpga", {"host link", "upload buffer and double-buffered frame buffers (SPRAM)", "sensor stage (blur, noise, 14 bits)",

@@ -110,7 +110,6 @@ int main(int argc, char** argv) {
     for (int f = first; f < first + frames; ++f) {
       const auto frame = tailor::host::render_frame(s, f);
       const auto transactions = link::show_frame(frame, s.sensor_seed, static_cast<std::uint16_t>(f), !raw);
-      const auto expected = raw ? frame : tailor::raster::csim<tailor::raster::ir_config>::sensor(frame, s.sensor_seed, f);
       std::size_t frame_bytes = 0;
       for (const auto& t : transactions) {
         frame_bytes += t.out.size();
@@ -131,6 +130,7 @@ int main(int argc, char** argv) {
         continue;
       }
       if (verify) {
+        const auto expected = raw ? frame : tailor::raster::csim<tailor::raster::ir_config>::sensor(frame, s.sensor_seed, f);
         port->write_all(link::read_pixels(0, cmd::frame_pixels));
         const auto shown = link::parse_pixels(port->read_exactly(2 * cmd::frame_pixels, timeout_ms));
         if (shown != expected) throw std::runtime_error(fmt::format("tailor-link: frame {}: the board shows a different frame", f));

@@ -1,9 +1,13 @@
 // The Verilated iCEBreaker build (glue and emitted core) with a UART line on each side and
-// a DVI sink: what the board simulation tests drive.
+// a DVI sink, and what its display must show: what the board simulation tests drive.
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "Vicebreaker_top.h"
 #include "board/link_protocol.hpp"
@@ -64,5 +68,34 @@ class board_sim {
   tb::video_sink sink;
   std::uint64_t cycles = 0;
 };
+
+// What the display must show: the frame scaled to the 480x480 window, grey14 to RGB444.
+inline std::vector<std::uint16_t> scaled_up(const std::vector<std::uint16_t>& frame) {
+  std::vector<std::uint16_t> out(static_cast<std::size_t>(board::video_mode::width) * board::video_mode::height, 0);
+  for (int y = 0; y < board::video_mode::height; ++y) {
+    for (int x = board::video_mode::left; x < board::video_mode::left + board::video_mode::window; ++x) {
+      const int sx = (x - board::video_mode::left) * board::video_mode::frame_side / board::video_mode::window;
+      const int sy = y * board::video_mode::frame_side / board::video_mode::window;
+      const int g = frame[static_cast<std::size_t>(sy) * board::video_mode::frame_side + static_cast<std::size_t>(sx)] >> 10;
+      out[static_cast<std::size_t>(y) * board::video_mode::width + static_cast<std::size_t>(x)] = static_cast<std::uint16_t>((g << 8) | (g << 4) | g);
+    }
+  }
+  return out;
+}
+
+// Pixels that differ, and the first one.
+inline std::pair<long, std::string> differences(const std::vector<std::uint16_t>& got, const std::vector<std::uint16_t>& want) {
+  long n = 0;
+  std::string first;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    if (i >= got.size() || got[i] != want[i]) {
+      if (n++ == 0) {
+        first = fmt::format("first at x={} y={}: got {:03x}, expected {:03x}", i % board::video_mode::width, i / board::video_mode::width,
+                            i < got.size() ? got[i] : 0, want[i]);
+      }
+    }
+  }
+  return {n, first};
+}
 
 }  // namespace tailor::tests

@@ -20,35 +20,8 @@ namespace cmd = tailor::board::link_command;
 namespace link = tailor::host::link;
 using tailor::board::video_mode;
 using tailor::tests::board_sim;
-
-// What the display must show: the frame scaled to the 480x480 window, grey14 to RGB444.
-std::vector<std::uint16_t> scaled_up(const std::vector<std::uint16_t>& frame) {
-  std::vector<std::uint16_t> out(static_cast<std::size_t>(video_mode::width) * video_mode::height, 0);
-  for (int y = 0; y < video_mode::height; ++y) {
-    for (int x = video_mode::left; x < video_mode::left + video_mode::window; ++x) {
-      const int sx = (x - video_mode::left) * video_mode::frame_side / video_mode::window;
-      const int sy = y * video_mode::frame_side / video_mode::window;
-      const int g = frame[static_cast<std::size_t>(sy) * video_mode::frame_side + static_cast<std::size_t>(sx)] >> 10;
-      out[static_cast<std::size_t>(y) * video_mode::width + static_cast<std::size_t>(x)] = static_cast<std::uint16_t>((g << 8) | (g << 4) | g);
-    }
-  }
-  return out;
-}
-
-// Pixels that differ, and the first one.
-std::pair<long, std::string> differences(const std::vector<std::uint16_t>& got, const std::vector<std::uint16_t>& want) {
-  long n = 0;
-  std::string first;
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    if (i >= got.size() || got[i] != want[i]) {
-      if (n++ == 0) {
-        first = fmt::format("first at x={} y={}: got {:03x}, expected {:03x}", i % video_mode::width, i / video_mode::width,
-                            i < got.size() ? got[i] : 0, want[i]);
-      }
-    }
-  }
-  return {n, first};
-}
+using tailor::tests::differences;
+using tailor::tests::scaled_up;
 
 // Sends the transactions of one frame; returns the replies ('D', 'K').
 std::string show(board_sim& b, const std::vector<link::transaction>& ts) {
@@ -66,8 +39,12 @@ TEST(BoardSim, FrameThroughTheSensorStageIsShownScaledUpAfterTheSwap) {
   const auto frame = tailor::host::render_frame(scene, f);
   const auto sensor = tailor::raster::csim<tailor::raster::ir_config>::sensor(frame, scene.sensor_seed, f);
   ASSERT_NE(sensor, frame);
+  const auto transactions = link::show_frame(frame, scene.sensor_seed, f, true);
+  std::size_t bytes = 0;
+  for (const auto& t : transactions) bytes += t.out.size();
+  EXPECT_EQ(bytes, static_cast<std::size_t>(cmd::frame_bytes)) << "the protocol's frame size, as the flow's report uses it";
   board_sim b;
-  ASSERT_EQ(show(b, link::show_frame(frame, scene.sensor_seed, f, true)), "DK") << "after " << b.cycles << " cycles";
+  ASSERT_EQ(show(b, transactions), "DK") << "after " << b.cycles << " cycles";
   EXPECT_EQ(b.top.LEDG_N, 0) << "buffer 1 is shown after one swap";
 
   const auto shown = b.next_frame();

@@ -83,15 +83,8 @@ TEST(LinkPty, TailorLinkDrivesTheSimulatedBoard) {
   // And the display shows it.
   const auto scene = tailor::host::builtin_ir_flyby();
   const auto frame = tailor::raster::csim<tailor::raster::ir_config>::sensor(tailor::host::render_frame(scene, 0), scene.sensor_seed, 0);
-  const auto shown = b.next_frame();
-  long differ = 0;
-  for (int y = 0; y < 480; ++y) {
-    for (int x = 80; x < 560; ++x) {
-      const int g = frame[static_cast<std::size_t>(y * 128 / 480) * 128 + static_cast<std::size_t>((x - 80) * 128 / 480)] >> 10;
-      differ += shown.rgb[static_cast<std::size_t>(y) * 640 + static_cast<std::size_t>(x)] != ((g << 8) | (g << 4) | g);
-    }
-  }
-  EXPECT_EQ(differ, 0);
+  const auto [count, first] = tailor::tests::differences(b.next_frame().rgb, tailor::tests::scaled_up(frame));
+  EXPECT_EQ(count, 0) << first;
   std::printf("tailor-link over a pty: %llu board cycles\n", static_cast<unsigned long long>(b.cycles));
 }
 
