@@ -18,6 +18,7 @@ add_library(tailor_host
   to_fixed.cpp
   link.cpp
   render_frame.cpp
+  fill_commands.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scene.cpp
 )
 target_include_directories(tailor_host PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 // The rasteriser blocks as the generator lists them; the infrared configuration is shipped.
 #include "raster/catalogue.hpp"
 
+#include "raster/serial_fill_unit.hpp"
 #include "raster/top.hpp"
 
 namespace tailor::raster {
@@ -17,6 +18,8 @@ using inserter_ir = span_inserter<ir_config, D>;
 template <class D>
 using filler_ir = span_filler<ir_config, D>;
 template <class D>
+using serial_fill_ir = serial_fill<ir_config, D>;
+template <class D>
 using span_fifo_ir = hls::reg_fifo<span<ir_config, D>, 4, D>;
 template <class D>
 using raster_ir = raster_top<ir_config, false, D>;
@@ -24,8 +27,8 @@ template <class D>
 using raster_ir_serial = raster_top<ir_config, true, D>;
 
 template <template <class> class B>
-hls::block_entry entry(const char* name, const char* help, bool shipped) {
-  hls::block_entry e{name, help, "raster/top.hpp", {}, [](const hls::param_values&) { return hls::trace<B>(); }, {}};
+hls::block_entry entry(const char* name, const char* help, bool shipped, const char* header = "raster/top.hpp") {
+  hls::block_entry e{name, help, header, {}, [](const hls::param_values&) { return hls::trace<B>(); }, {}};
   if (shipped) e.shipped.push_back({});
   return e;
 }
@@ -39,6 +42,8 @@ void register_blocks(hls::registry& r) {
   r.add(entry<walker_ir>("span_walker_ir", "span walker: a triangle's spans, one line a cycle", false));
   r.add(entry<inserter_ir>("span_inserter_ir", "span insertion unit: span databases of every Nth line", false));
   r.add(entry<filler_ir>("span_filler_ir", "6-lane span fill with texture, heat and depth cue", false));
+  r.add(entry<serial_fill_ir>("serial_fill_ir", "serial span fill through one shared multiplier, from a 16-bit command buffer", false,
+                                     "raster/serial_fill_unit.hpp"));
   r.add(entry<span_fifo_ir>("span_fifo_ir", "4-entry register FIFO of spans, ahead of each insertion unit", false));
 }
 

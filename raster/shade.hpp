@@ -23,18 +23,35 @@ struct frame_constants {
   HLS_FIELDS(sky, atmosphere, tau_far, tau_slope)
 };
 
+// The multiplier a datapath function uses when its caller gives none: the natural product.
+// A serial unit passes its own, which routes each product through one shared multiplier.
+struct natural_product {
+  template <class A, class B>
+  auto operator()(const A& a, const B& b) const {
+    return a * b;
+  }
+};
+
 // Attribute values at one pixel (F fraction bits below each attribute's unit).
 template <class C, class D>
 using attribute_values = std::array<hls::sint<formats<C>::plane, D>, attribute_count>;
 
 // Planes at lane 0 of pixel group g on line y: a + dx (g L) + dy y (two multiplies each).
+// One plane at pixel (x, y): a + dx x + dy y.
+template <class C, class D, class Mul>
+hls::sint<formats<C>::plane, D> plane_value(const plane_eq<C, D>& plane, const hls::uint<C::x_bits, D>& x,
+                                            const line_y<C, D>& y, Mul&& mul) {
+  // Products in statements of their own: a serial multiplier needs them in a fixed order.
+  const auto along_x = mul(plane.dx, x);
+  const auto along_y = mul(plane.dy, y);
+  return hls::wrap<hls::sint<formats<C>::plane>>(plane.a + along_x + along_y);
+}
+
 template <class C, class D, class Mul>
 attribute_values<C, D> values_at_group(const std::array<plane_eq<C, D>, attribute_count>& planes,
                                        const hls::uint<C::x_bits, D>& group_x, const line_y<C, D>& y, Mul&& mul) {
   attribute_values<C, D> v;
-  for (int a = 0; a < attribute_count; ++a) {
-    v[a] = hls::wrap<hls::sint<formats<C>::plane>>(planes[a].a + mul(planes[a].dx, group_x) + mul(planes[a].dy, y));
-  }
+  for (int a = 0; a < attribute_count; ++a) v[a] = plane_value<C>(planes[a], group_x, y, mul);
   return v;
 }
 
@@ -119,47 +136,53 @@ shading_record<C, D> shading_of(const triangle_record<C, D>& t) {
 // too, and skips a part whose result it knows: no heat source gives heat 0.)
 
 // Base radiance, scaled by the texel on textured triangles.
-template <class C, class D>
-hls::uint<14, D> surface_term(const attribute_values<C, D>& v, const hls::uint<8, D>& texel, const hls::uint<1, D>& textured) {
+// Each part takes the multiplier it uses (`mul`, the natural product unless given).
+template <class C, class D, class Mul = natural_product>
+hls::uint<14, D> surface_term(const attribute_values<C, D>& v, const hls::uint<8, D>& texel, const hls::uint<1, D>& textured,
+                              Mul&& mul = {}) {
   using namespace hls::literals;
   const auto base = hls::saturate<hls::uint<14>>(v[attr_intensity] >> formats<C>::F);
-  const auto textured_base = hls::wrap<hls::uint<14>>((base * (texel + 1_c)) >> 8);
+  const auto textured_base = hls::wrap<hls::uint<14>>(mul(base, texel + 1_c) >> 8);
   return hls::select(textured, textured_base, base);
 }
 
 // amplitude * max(0, 1 - |r|^2), |r|^2 with 24 fraction bits; r saturates at +-8, far
 // beyond the reach of any source.
-template <class C, class D>
-hls::uint<14, D> heat_term(const attribute_values<C, D>& v, const hls::uint<14, D>& heat_amplitude) {
+template <class C, class D, class Mul = natural_product>
+hls::uint<14, D> heat_term(const attribute_values<C, D>& v, const hls::uint<14, D>& heat_amplitude, Mul&& mul = {}) {
   constexpr int F = formats<C>::F;
   auto component = [&](int a) { return hls::saturate<hls::sint<16>>(v[a] >> F); };
   const auto rx = component(attr_rx), ry = component(attr_ry), rz = component(attr_rz);
-  const auto r2 = rx * rx + ry * ry + rz * rz;
+  const auto rx2 = mul(rx, rx);
+  const auto ry2 = mul(ry, ry);
+  const auto rz2 = mul(rz, rz);
+  const auto r2 = rx2 + ry2 + rz2;
   const auto falloff = hls::saturate<hls::uint<25>>(hls::constant<(1LL << 24)>{} - r2);
-  return hls::wrap<hls::uint<14>>((heat_amplitude * falloff) >> 24);
+  return hls::wrap<hls::uint<14>>(mul(heat_amplitude, falloff) >> 24);
 }
 
 // Depth cue: blend towards the atmosphere with transmittance min(1, tau_far + slope q).
-template <class C, class D>
+template <class C, class D, class Mul = natural_product>
 hls::uint<C::pixel_bits, D> depth_cue(const attribute_values<C, D>& v, const hls::uint<14, D>& radiance,
-                                      const frame_constants<C, D>& k) {
+                                      const frame_constants<C, D>& k, Mul&& mul = {}) {
   using namespace hls::literals;
   const auto q = hls::saturate<hls::uint<24>>(v[attr_q] >> formats<C>::F);
-  const auto tau = hls::saturate<hls::uint<11>>(k.tau_far + ((k.tau_slope * q) >> 24));
+  const auto tau = hls::saturate<hls::uint<11>>(k.tau_far + (mul(k.tau_slope, q) >> 24));
   const auto tau_clamped = hls::select(tau > 1024_c, hls::uint<11>(1024), tau);
-  const auto blended = k.atmosphere + ((tau_clamped * (radiance - k.atmosphere)) >> 10);
+  const auto blended = k.atmosphere + (mul(tau_clamped, radiance - k.atmosphere) >> 10);
   return hls::saturate<hls::uint<C::pixel_bits>>(blended);
 }
 
-// `cut()` marks where the fill unit's shading pipeline registers (after the products).
-template <class C, class D, class Cut>
+// `cut()` marks where the fill unit's shading pipeline registers (after the products);
+// `mul` makes its seven products, in the order surface, heat (four), depth cue (two).
+template <class C, class D, class Cut, class Mul = natural_product>
 hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
                                    const hls::uint<1, D>& textured, const hls::uint<14, D>& heat_amplitude,
-                                   const frame_constants<C, D>& k, Cut&& cut) {
-  const auto surface = surface_term<C>(v, texel, textured);
-  const auto heat = heat_term<C>(v, heat_amplitude);
+                                   const frame_constants<C, D>& k, Cut&& cut, Mul&& mul = {}) {
+  const auto surface = surface_term<C>(v, texel, textured, mul);
+  const auto heat = heat_term<C>(v, heat_amplitude, mul);
   cut();
-  return depth_cue<C>(v, hls::saturate<hls::uint<14>>(surface + heat), k);
+  return depth_cue<C>(v, hls::saturate<hls::uint<14>>(surface + heat), k, mul);
 }
 
 template <class C, class D>
