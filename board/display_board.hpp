@@ -1,13 +1,16 @@
-// The board core of the iCEBreaker build: a UART host link, an upload buffer and two
-// 128x128x16 frame buffers in SPRAM (double-buffered, swapped only at vertical blank), the
-// infrared sensor stage (raster/sensor.hpp, the C-sim's own datapath) from the upload buffer
-// into the back buffer, and 640x480 video out that shows the front buffer scaled up to
-// 480x480 (as InfiniteReality's display hardware resizes a smaller frame buffer).
+// The board core of the iCEBreaker build: a UART host link; the four SPRAMs as a command
+// buffer, an upload buffer and two 128x128x16 frame buffers (double-buffered, swapped only
+// at vertical blank); the serial fill (raster/serial_fill_unit.hpp) from the command buffer's
+// spans and triangles into the upload buffer; the infrared sensor stage (raster/sensor.hpp,
+// the C-sim's own datapath) from the upload buffer into the back buffer; and 640x480 video out
+// that shows the front buffer scaled up to 480x480 (as InfiniteReality's display hardware
+// resizes a smaller frame buffer).
 //
 // One clock, the pixel clock. The front buffer's SPRAM serves the video inside the 480x480
 // window and link read-back in the cycles outside it, so the two never contend; the link
-// writes only the upload buffer, and only the sensor stage (or a copy) writes the back
-// buffer. Link protocol: docs/board.md.
+// writes the command and upload buffers only while the fill is idle (it takes no bytes while
+// the fill runs), and only the sensor stage (or a copy) writes the back buffer. Link
+// protocol: docs/board.md.
 #pragma once
 
 #include <array>
@@ -18,6 +21,7 @@
 #include "board/video_mode.hpp"
 #include "examples/uart_tx.hpp"
 #include "raster/sensor.hpp"
+#include "raster/serial_fill_unit.hpp"
 
 namespace tailor::board {
 
@@ -31,7 +35,7 @@ struct display_board : hls::block<D> {
 
   // Link states.
   static constexpr auto l_command = 0_c, l_arguments = 1_c, l_write = 2_c, l_read = 3_c, l_swap = 4_c, l_reply = 5_c,
-                        l_process = 6_c;
+                        l_process = 6_c, l_fill = 7_c;
   static constexpr int process_steps = link_command::sensor_cycles_per_pixel;
 
   explicit display_board(int cycles_per_bit = 25)
@@ -55,7 +59,9 @@ struct display_board : hls::block<D> {
   hls::instance<examples::uart_tx<D>> tx_unit;
   std::array<hls::ram<uint<16>, pixels>, 2> buffer{{{this, "buffer0", hls::memory_kind::spram},
                                                     {this, "buffer1", hls::memory_kind::spram}}};
-  hls::ram<uint<16>, pixels> upload{this, "upload", hls::memory_kind::spram};  // what 'W' writes
+  hls::ram<uint<16>, pixels> upload{this, "upload", hls::memory_kind::spram};  // what 'W' or 'F' writes
+  hls::ram<uint<16>, link_command::command_words> commands{this, "commands", hls::memory_kind::spram};
+  hls::instance<raster::serial_fill<raster::ir_config, D>> fill_unit{this, "fill_unit"};
 
   // Video.
   hls::reg<uint<10>> h{this, "h", 0_c};
@@ -88,7 +94,9 @@ struct display_board : hls::block<D> {
   hls::reg<uint<16>> remaining{this, "remaining", 0_c};
   hls::reg<bit> high_byte{this, "high_byte", 0_c};
   hls::reg<uint<8>> low_byte{this, "low_byte", 0_c};
-  hls::reg<bit> write_go{this, "write_go", 0_c};          // a pixel for the back buffer, this cycle
+  hls::reg<bit> write_go{this, "write_go", 0_c};          // a word from the link, this cycle
+  hls::reg<bit> write_commands{this, "write_commands", 0_c};  // ... for the command buffer
+  hls::reg<bit> fill_go{this, "fill_go", 0_c};             // starts the fill
   hls::reg<pixel_addr> write_address{this, "write_address", 0_c};
   hls::reg<uint<16>> write_pixel{this, "write_pixel", 0_c};
   hls::reg<bit> read_go{this, "read_go", 0_c};            // a read-back at the next free cycle
@@ -119,7 +127,8 @@ struct display_board : hls::block<D> {
 
   std::string module_name() const override { return "display_board_c" + std::to_string(cycles_per_bit_); }
   std::string purpose() const override {
-    return "board core: UART host link, sensor stage, double-buffered 128x128 SPRAM frame, 640x480 video scaled up";
+    return "board core: UART host link, serial fill, sensor stage, double-buffered 128x128 SPRAM frame, 640x480 video "
+           "scaled up";
   }
   std::string timing() const override {
     return "clk is the pixel clock; the video outputs are 2 cycles behind the raster counters; the link runs at clk / " +
@@ -131,6 +140,9 @@ struct display_board : hls::block<D> {
     rx_unit->rx = rx;
     rx_unit.tick();
     tx_unit.tick();
+    fill_unit->start = fill_go;
+    fill_unit->mem_rdata = commands.q();
+    fill_unit.tick();
     const bit byte_in = rx_unit->byte_valid;
     const auto& byte = rx_unit->byte_data;
 
@@ -151,6 +163,7 @@ struct display_board : hls::block<D> {
     // ---- link ----
     const pixel_addr address_low = hls::bits<13, 0>(address);
     const bit address_ok = hls::bits<15, 14>(address) == 0_c;  // < 16384, without a carry chain
+    const bit write_ok = hls::bit<15>(address) == 0_c;         // upload buffer, then command buffer
     const auto next_address = hls::wrap<uint<16>>(address + 1_c);
     const auto next_remaining = hls::wrap<uint<16>>(remaining - 1_c);
     // Bytes to the host go through a one-byte register, so the link's state logic does not
@@ -166,6 +179,7 @@ struct display_board : hls::block<D> {
     // SPRAM requests are registered first, so each enable and address is a function of
     // registers only (the SPRAMs sit far from the logic on the UP5K).
     write_go.next = 0_c;
+    fill_go.next = 0_c;
     // The sensor stage's datapath, pipelined: the noise hash, then raster::sensor_pixel with
     // its own cut points. A pixel enters when its window is complete (every 11 cycles).
     const bit window_complete = (link == l_process) & (step == hls::constant<process_steps - 1>{});
@@ -186,6 +200,9 @@ struct display_board : hls::block<D> {
                       (byte == hls::constant<link_command::process>{}), [&] {
           link.next = l_arguments;
           argument_index.next = 0_c;
+        }).elsewhen(byte == hls::constant<link_command::fill>{}, [&] {
+          link.next = l_fill;
+          fill_go.next = 1_c;
         }).elsewhen(byte == hls::constant<link_command::swap>{}, [&] {
           link.next = l_swap;
           swap_pending.next = 1_c;
@@ -242,10 +259,11 @@ struct display_board : hls::block<D> {
           high_byte.next = 1_c;
         }).otherwise([&] {
           high_byte.next = 0_c;
-          // Into the upload buffer; beyond the frame the pixel is dropped, counted.
-          hls::when(address_ok, [&] {
+          // Into the upload or the command buffer; beyond them the word is dropped, counted.
+          hls::when(write_ok, [&] {
             const auto pixel = hls::cat(byte, low_byte);
             write_go.next = 1_c;
+            write_commands.next = hls::bit<14>(address);
             write_address.next = address_low;
             write_pixel.next = pixel;
           }).otherwise([&] { count_up(dropped); });
@@ -307,6 +325,8 @@ struct display_board : hls::block<D> {
         finishing.next = 0_c;
         reply_one_byte(link_command::processed);
       });
+    }).elsewhen(link == l_fill, [&] {
+      hls::when(fill_unit->done, [&] { reply_one_byte(link_command::processed); });
     }).elsewhen(link == l_swap, [&] {
       hls::when(!swap_pending, [&] { reply_one_byte(link_command::swapped); });
     }).otherwise([&] {
@@ -342,11 +362,18 @@ struct display_board : hls::block<D> {
         });
       }
       const bit neighbour_read = (link == l_process) & (step < 9_c);
-      upload.access(hls::select(neighbour_read, hls::cat(ny, nx), write_address), neighbour_read, write_go, write_pixel);
+      // The fill's frame writes and memory reads come from its registers. Its last write
+      // comes with its done, after busy has fallen; the link writes nothing until then.
+      const bit fill_writes = fill_unit->frame_write;
+      const auto upload_write_addr = hls::select(fill_writes, fill_unit->frame_addr, write_address);
+      upload.access(hls::select(neighbour_read, hls::cat(ny, nx), upload_write_addr), neighbour_read,
+                    (write_go & !write_commands) | fill_writes, hls::select(fill_writes, fill_unit->frame_data, write_pixel));
+      commands.access(hls::select(fill_unit->busy, fill_unit->mem_addr, write_address), fill_unit->mem_read,
+                      write_go & write_commands, write_pixel);
     }
     // A byte that arrives while the link is replying, processing or waiting for the swap is
     // lost: counted.
-    hls::when(byte_in & ((link == l_read) | (link == l_swap) | (link == l_reply) | (link == l_process)), [&] {
+    hls::when(byte_in & ((link == l_read) | (link == l_swap) | (link == l_reply) | (link == l_process) | (link == l_fill)), [&] {
       count_up(bad);
     });
 

@@ -30,6 +30,15 @@ bytes write_pixels(std::uint16_t address, std::span<const std::uint16_t> pixels)
   return b;
 }
 
+bytes write_commands(std::span<const std::uint16_t> words) {
+  if (words.size() > static_cast<std::size_t>(cmd::command_words)) {
+    throw std::invalid_argument(fmt::format("link: a command list of {} words, the command buffer holds {}", words.size(), cmd::command_words));
+  }
+  return write_pixels(static_cast<std::uint16_t>(cmd::command_buffer), words);
+}
+
+bytes fill() { return {static_cast<std::uint8_t>(cmd::fill)}; }
+
 bytes process(std::uint32_t seed, std::uint16_t frame_index, bool sensor) {
   bytes b{static_cast<std::uint8_t>(cmd::process)};
   put16(b, static_cast<std::uint16_t>(seed & 0xffff));
@@ -59,6 +68,19 @@ std::vector<transaction> show_frame(std::span<const std::uint16_t> frame, std::u
   const auto p = process(seed, frame_index, sensor);
   upload.insert(upload.end(), p.begin(), p.end());
   return {{upload, 1}, {swap(), 1}};
+}
+
+std::vector<transaction> show_filled_frame(const std::vector<std::vector<std::uint16_t>>& command_lists, std::uint32_t seed,
+                                           std::uint16_t frame_index, bool sensor) {
+  std::vector<transaction> ts;
+  for (const auto& list : command_lists) {
+    auto t = write_commands(list);
+    t.push_back(static_cast<std::uint8_t>(cmd::fill));
+    ts.push_back({std::move(t), 1});
+  }
+  ts.push_back({process(seed, frame_index, sensor), 1});
+  ts.push_back({swap(), 1});
+  return ts;
 }
 
 board_status parse_status(std::span<const std::uint8_t> reply) {

@@ -13,6 +13,10 @@ using bytes = std::vector<std::uint8_t>;
 
 // 'W': pixels into the upload buffer from `address` (y * 128 + x).
 bytes write_pixels(std::uint16_t address, std::span<const std::uint16_t> pixels);
+// 'W' from the command buffer's address: words of a serial-fill command list (host/fill_commands.hpp).
+bytes write_commands(std::span<const std::uint16_t> words);
+// 'F': the serial fill, from the command buffer into the upload buffer; the board answers 'D'.
+bytes fill();
 // 'P': the upload buffer into the back buffer, through the sensor stage (noise from `seed`
 // and `frame_index`) or as it is; the board answers 'D' when done.
 bytes process(std::uint32_t seed, std::uint16_t frame_index, bool sensor);
@@ -31,6 +35,11 @@ struct transaction {
 // Showing a 128x128 frame: upload and process (reply 'D'), then swap (reply 'K').
 std::vector<transaction> show_frame(std::span<const std::uint16_t> frame, std::uint32_t seed, std::uint16_t frame_index,
                                     bool sensor);
+
+// Showing a frame that the board fills: each command list, written and filled (reply 'D'
+// each), then process (reply 'D') and swap (reply 'K').
+std::vector<transaction> show_filled_frame(const std::vector<std::vector<std::uint16_t>>& command_lists, std::uint32_t seed,
+                                           std::uint16_t frame_index, bool sensor);
 
 struct board_status {
   std::uint16_t frames_shown = 0, bad_commands = 0, dropped_pixels = 0, framing_errors = 0;

@@ -8,7 +8,10 @@
 
 #include "board/link_protocol.hpp"
 #include "board/video_mode.hpp"
+#include "host/fill_commands.hpp"
+#include "host/geometry.hpp"
 #include "host/link.hpp"
+#include "host/to_fixed.hpp"
 #include "host/render_frame.hpp"
 #include "host/scene.hpp"
 #include "raster/csim.hpp"
@@ -76,6 +79,58 @@ TEST(BoardSim, CopiedFrameIsShownAsItIs) {
   board_sim b;
   ASSERT_EQ(show(b, link::show_frame(frame, 1, 30, false)), "DK");
   const auto [count, first] = differences(b.next_frame().rgb, scaled_up(frame));
+  EXPECT_EQ(count, 0) << first;
+}
+
+// A frame rendered on the board: the host runs geometry, setup and span insertion (the
+// C-sim) and sends the visible spans and their triangles; the board's serial fill writes the
+// upload buffer, then the sensor stage (or a copy) and the swap as for an uploaded frame.
+struct fill_lists {
+  std::vector<std::uint16_t> frame;
+  std::vector<std::vector<std::uint16_t>> lists;
+  std::size_t words = 0;
+  fill_lists(int f, int capacity) {
+    const auto s = tailor::host::builtin_ir_flyby();
+    tailor::host::quantise_stats q;
+    const auto job = tailor::host::to_fixed(s, tailor::host::project_frame(s, f), tailor::host::place_textures(s), q);
+    tailor::raster::csim<tailor::raster::ir_config> sim;
+    sim.render(job, frame);
+    for (const auto& b : tailor::host::fill_batches(job, sim, capacity)) {
+      lists.push_back(b.words);
+      words += b.words.size();
+    }
+  }
+};
+
+TEST(BoardSim, FrameFilledOnTheBoardIsShownAfterTheSensorStage) {
+  const auto scene = tailor::host::builtin_ir_flyby();
+  const int f = 0;
+  const fill_lists x(f, cmd::command_words);
+  ASSERT_EQ(x.lists.size(), 1u);
+  const auto sensor = tailor::raster::csim<tailor::raster::ir_config>::sensor(x.frame, scene.sensor_seed, f);
+  board_sim b;
+  const auto ts = link::show_filled_frame(x.lists, scene.sensor_seed, f, true);
+  ASSERT_EQ(show(b, ts), "DDK") << "after " << b.cycles << " cycles";
+  const auto [count, first] = differences(b.next_frame().rgb, scaled_up(sensor));
+  EXPECT_EQ(count, 0) << count << " captured pixels differ from the C-sim's sensor frame scaled up; " << first;
+  const auto back = link::parse_pixels(b.transact(link::read_pixels(40 * 128, 256), 512));
+  ASSERT_EQ(back.size(), 256u);
+  for (std::size_t i = 0; i < back.size(); ++i) EXPECT_EQ(back[i], sensor[40 * 128 + i]) << "pixel " << 40 * 128 + i;
+  const auto st = link::parse_status(b.transact(link::status(), cmd::status_bytes));
+  EXPECT_EQ(st.bad_commands, 0);
+  EXPECT_EQ(st.dropped_pixels, 0);
+  std::size_t bytes = 0;
+  for (const auto& t : ts) bytes += t.out.size();
+  std::printf("board sim: frame %d filled on the board from %zu command words (%zu bytes on the link), sensor stage, swap: %llu cycles\n",
+              f, x.words, bytes, static_cast<unsigned long long>(b.cycles));
+}
+
+TEST(BoardSim, FrameFilledInBandsIsCopiedAsItIs) {
+  const fill_lists x(40, 3000);  // a small buffer: several lists, each a band of whole lines
+  ASSERT_GT(x.lists.size(), 2u);
+  board_sim b;
+  ASSERT_EQ(show(b, link::show_filled_frame(x.lists, 1, 40, false)), std::string(x.lists.size() + 1, 'D') + "K");
+  const auto [count, first] = differences(b.next_frame().rgb, scaled_up(x.frame));
   EXPECT_EQ(count, 0) << first;
 }
 
