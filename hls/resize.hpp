@@ -121,9 +121,19 @@ constexpr int_t<W, S, D> fit(const int_t<WQ, SQ, D>& q) {
       if (can_go_below_min && q < lo) return lo;
       return wrapped;
     } else {
+      // Out of range is a test of the bits above the target's (not a comparison against
+      // its limits): OR and AND trees, not carry chains, on the data path.
+      constexpr int top = W - (S ? 1 : 0);  // the lowest bit that must be 0 (or all 1s when negative)
       T r = wrapped;
-      if constexpr (can_go_below_min) r = T(select(q < lo, lo, r));
-      if constexpr (can_exceed_max) r = T(select(q > hi, hi, r));
+      if constexpr (can_go_below_min) {
+        const auto negative = bit<WQ - 1>(q);
+        if constexpr (S) r = T(select(negative & !and_reduce(bits<WQ - 1, top>(q)), lo, r));
+        else r = T(select(negative, lo, r));
+      }
+      if constexpr (can_exceed_max) {
+        if constexpr (SQ) r = T(select(!bit<WQ - 1>(q) & or_reduce(bits<WQ - 2, top>(q)), hi, r));
+        else r = T(select(or_reduce(bits<WQ - 1, top>(q)), hi, r));
+      }
       return r;
     }
   }

@@ -87,11 +87,10 @@ class csim {
       return;
     }
     const auto& rec = records_[e.tri.to_uint64()];
-    auto natural = [](const auto& a, const auto& b) { return a * b; };
     const bool textured = static_cast<bool>(rec.textured);
     // Lane 0 of the group holding x0, as the fill unit evaluates it; lanes step a group at a time.
     const int first_group = x0 / C::lanes, last_group = x1 / C::lanes;
-    auto lane0 = values_at_group<C>(rec.planes, hls::uint<C::x_bits>(first_group * C::lanes), line_y<C, V>(y), natural);
+    auto lane0 = values_at_group<C>(rec.planes, hls::uint<C::x_bits>(first_group * C::lanes), line_y<C, V>(y), natural_product{});
     // Within a group, each pixel is the previous one plus dx: the same integers as the
     // fill unit's lane offsets (exact arithmetic), at one add per attribute.
     // Only the attributes this triangle uses are stepped, and a part of the model whose

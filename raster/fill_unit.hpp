@@ -122,7 +122,6 @@ struct span_filler : hls::block<D> {
   }
 
   void tick() override {
-    auto natural = [](const auto& a, const auto& b) { return a * b; };
     const auto& consts = static_cast<const frame_constants<C, D>&>(constants);
 
     // Front end: take a span when the queue has room for it, read its triangle.
@@ -140,7 +139,7 @@ struct span_filler : hls::block<D> {
     arriving.background = fetched_item.entry.tri == hls::constant<background_id<C>>{};
     const auto first_group = group_of(fetched_item.entry.x0);
     const auto group_x = hls::wrap<pixel_x<C, V>>(first_group * hls::constant<L>{});
-    arriving.lane0 = values_at_group<C>(arriving.shading.planes, group_x, fetched_item.y, natural);
+    arriving.lane0 = values_at_group<C>(arriving.shading.planes, group_x, fetched_item.y, natural_product{});
 
     // Emit: one group (or one textured pixel) of the current span a cycle.
     const auto& cur = static_cast<const fill_span_state<C, D>&>(current);

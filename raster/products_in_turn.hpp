@@ -1,17 +1,22 @@
-// A multiplier functor that runs a datapath function through one shared multiplier, one
-// product a step, so a unit too small for the function's multipliers still computes it
-// exactly (the serial fill, serial_fill_unit.hpp).
+// A datapath schedule for serial units: runs a datapath function through one shared
+// multiplier, one operation a step, so a unit too small for the function's multipliers and
+// too slow for its longest paths still computes it exactly (the serial fill,
+// serial_fill_unit.hpp).
 //
-// Called as step k, the function's k-th product hands its operands to the shared
-// multiplier and the earlier products come from their registers; the later ones read 0,
-// which is harmless because a product's operands only depend on the products before it
-// (the function is straight-line code with each product in a statement of its own). Called
-// as step N, with every product registered, the function computes its result. The function
-// is the same one the C-sim calls with the natural product, so the results agree bit for bit.
+// A function makes two kinds of operations through its `mul` argument: products, mul(x, y),
+// and kept values, mul.keep(x), where a serial unit may register a value to cut a long path
+// (the natural schedule, natural_product, multiplies and keeps nothing). Called as step k,
+// the function's k-th operation either hands its operands to the shared multiplier or writes
+// its value into register k; earlier operations read their registers, and later ones read 0,
+// which is harmless because an operation depends only on the operations before it (the
+// function is straight-line code with each operation in a statement of its own). Called as
+// step N, with every operation registered, the function computes its result. The function is
+// the one the C-sim calls with the natural product, so the results agree bit for bit.
 #pragma once
 
 #include <array>
 #include <stdexcept>
+#include <vector>
 
 #include "hls/hls.hpp"
 
@@ -22,35 +27,54 @@ class products_in_turn {
  public:
   using operand_a = hls::sint<A, D>;
   using operand_b = hls::sint<B, D>;
-  using product = hls::sint<A + B, D>;
+  using word = hls::sint<A + B, D>;  // a product or a kept value
+  enum class operation { product, kept };
   static constexpr int capacity = static_cast<int>(N);
 
-  products_in_turn(int step, const std::array<product, N>& products, operand_a& a, operand_b& b)
-      : step_(step), products_(&products), a_(&a), b_(&b) {}
+  // `registers`: the operations' registers; `next`: their next values (kept values go there).
+  products_in_turn(int step, const std::array<word, N>& registers, std::array<word, N>& next, operand_a& a, operand_b& b)
+      : step_(step), registers_(&registers), next_(&next), a_(&a), b_(&b) {}
 
   template <class X, class Y>
   auto operator()(const X& x, const Y& y) {
     using P = decltype(x * y);
-    const int i = calls_++;
-    if (i >= capacity) throw std::logic_error("products_in_turn: the function makes more products than there are registers");
+    const int i = begin(operation::product);
     P r{};
     // The operands must fit the shared multiplier (a compile-time error otherwise).
     if (i == step_) {
       *a_ = operand_a(x);
       *b_ = operand_b(y);
     }
-    if (i < step_) r = hls::wrap<hls::rebind_t<P, hls::value_domain>>((*products_)[static_cast<std::size_t>(i)]);
+    if (i < step_) r = hls::wrap<hls::rebind_t<P, hls::value_domain>>((*registers_)[static_cast<std::size_t>(i)]);
     return r;
   }
 
-  int calls() const { return calls_; }
+  template <class X>
+  X keep(const X& x) {
+    const int i = begin(operation::kept);
+    X r{};
+    if (i == step_) (*next_)[static_cast<std::size_t>(i)] = word(x);  // must fit a register word
+    if (i < step_) r = hls::wrap<hls::rebind_t<X, hls::value_domain>>((*registers_)[static_cast<std::size_t>(i)]);
+    return r;
+  }
+
+  int calls() const { return static_cast<int>(operations_.size()); }
+  const std::vector<operation>& operations() const { return operations_; }
 
  private:
+  int begin(operation op) {
+    const int i = calls();
+    if (i >= capacity) throw std::logic_error("products_in_turn: the function makes more operations than there are registers");
+    operations_.push_back(op);
+    return i;
+  }
+
   int step_;
-  const std::array<product, N>* products_;
+  const std::array<word, N>* registers_;
+  std::array<word, N>* next_;
   operand_a* a_;
   operand_b* b_;
-  int calls_ = 0;
+  std::vector<operation> operations_;
 };
 
 }  // namespace tailor::raster

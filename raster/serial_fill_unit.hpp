@@ -18,6 +18,7 @@
 //   textures anywhere: a record's tex_base is the 32-bit word address (word address / 2).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -66,10 +67,15 @@ struct serial_fill_layout {
 
 // Cycles the unit spends, as its timing() states them.
 struct serial_fill_timing {
-  static constexpr int multiply_cycles = 2;  // operands registered, then the product
-  static constexpr int pixel_products = 7;   // shade(): surface, heat (four), depth cue (two)
-  static constexpr int plane_products = 2;
-  static constexpr int pixel_cycles = multiply_cycles * pixel_products + 1;
+  static constexpr int product_cycles = 2;    // operands registered, then the product
+  static constexpr int kept_cycles = 1;       // the value registered
+  static constexpr int pixel_products = 7, pixel_kept = 3;  // shade()
+  static constexpr int plane_products = 2, plane_kept = 1;  // plane_value()
+  static constexpr int pixel_operations = pixel_products + pixel_kept;
+  static constexpr int plane_operations = plane_products + plane_kept;
+  static constexpr int pixel_compute = product_cycles * pixel_products + kept_cycles * pixel_kept;  // then the result
+  static constexpr int plane_compute = product_cycles * plane_products + kept_cycles * plane_kept;
+  static constexpr int pixel_cycles = pixel_compute + 1 + attribute_count;  // then a step of each attribute
   static constexpr int texel_cycles = 4;  // request, read, data, latch
 };
 
@@ -79,14 +85,14 @@ struct serial_fill : hls::block<D> {
   using L = serial_fill_layout<C>;
   using T = serial_fill_timing;
   using V = hls::value_domain;
-  static constexpr int products_count = T::pixel_products;
-  using mul_schedule = products_in_turn<34, 26, products_count, D>;
-  using product = typename mul_schedule::product;
+  static constexpr int registers_count = T::pixel_operations;
+  using mul_schedule = products_in_turn<34, 26, registers_count, D>;
+  using product = typename mul_schedule::word;
   using address = uint<14>;
 
   // Phases.
   static constexpr auto p_idle = 0_c, p_header = 1_c, p_span = 2_c, p_plane = 3_c, p_evaluate = 4_c, p_extras = 5_c,
-                        p_texel = 6_c, p_pixel = 7_c, p_background = 8_c;
+                        p_texel = 6_c, p_pixel = 7_c, p_background = 8_c, p_step = 9_c;
 
   hls::in<bit> start{this, "start"};
   hls::out<address> mem_addr{this, "mem_addr"};
@@ -125,7 +131,7 @@ struct serial_fill : hls::block<D> {
   hls::reg<uint<5>> cycle{this, "cycle", 0_c};
   hls::reg<typename mul_schedule::operand_a> op_a{this, "op_a", 0_c};
   hls::reg<typename mul_schedule::operand_b> op_b{this, "op_b", 0_c};
-  hls::reg<std::array<product, products_count>> products{this, "products"};
+  hls::reg<std::array<product, registers_count>> products{this, "products"};
   // Outputs, registered.
   hls::reg<bit> write_go{this, "write_go", 0_c};
   hls::reg<address> write_addr{this, "write_addr", 0_c};
@@ -149,7 +155,7 @@ struct serial_fill : hls::block<D> {
     const auto& consts = static_cast<const frame_constants<C, D>&>(constants);
     const auto& ex = static_cast<const shading_extras<C, D>&>(extras);
     const auto& v = static_cast<const attribute_values<C, D>&>(values);
-    const auto& prods = static_cast<const std::array<product, products_count>&>(products);
+    const auto& prods = static_cast<const std::array<product, registers_count>&>(products);
 
     // ---- memory bursts ----
     const bit reading = read_left != 0_c;
@@ -196,49 +202,69 @@ struct serial_fill : hls::block<D> {
     auto pixel_at = [&](auto& mul) { return shade<C>(v, tex, ex.textured, ex.heat, consts, [] {}, mul); };
     typename mul_schedule::operand_a a{};
     typename mul_schedule::operand_b b{};
-    auto run_steps = [&](auto which, int count, auto&& function) {
-      for (int k = 0; k < count; ++k) {
-        hls::when((phase == which) & (cycle == uint<5>(T::multiply_cycles * k)), [&] {
-          mul_schedule m(k, prods, a, b);
-          function(m);
-        });
+    auto next_products = prods;
+    // The result first: it tells which operations are products.
+    auto result_of = [&](int products_made, int values_kept, auto&& function) {
+      mul_schedule m(products_made + values_kept, prods, next_products, a, b);
+      const auto r = function(m);
+      const auto& ops = m.operations();
+      if (std::count(ops.begin(), ops.end(), mul_schedule::operation::product) != products_made ||
+          m.calls() != products_made + values_kept) {
+        throw std::logic_error("serial_fill: the function's operations are not those serial_fill_timing counts");
+      }
+      return std::make_pair(r, ops);
+    };
+    const auto [plane_result, plane_operations] = result_of(T::plane_products, T::plane_kept, plane_at);
+    const auto [pixel_result, pixel_operations] = result_of(T::pixel_products, T::pixel_kept, pixel_at);
+    // A product: its operands in its first cycle, the product in its second; a kept value:
+    // registered in its one cycle. The
+    // steps are exclusive, so the operands are an AND-OR of each step's (a tree, not a chain
+    // of eleven multiplexers in front of the multiplier).
+    auto run_steps = [&](auto which, const auto& operations, auto&& function) {
+      int at = 0;  // the cycle operation k starts at
+      for (std::size_t k = 0; k < operations.size(); ++k) {
+        const bool is_product = operations[k] == mul_schedule::operation::product;
+        const bit now = (phase == which) & (cycle == uint<5>(at));
+        typename mul_schedule::operand_a ak{};
+        typename mul_schedule::operand_b bk{};
+        auto kept = next_products;
+        mul_schedule m(static_cast<int>(k), prods, kept, ak, bk);
+        function(m);
+        if (is_product) {
+          a = a | hls::select(now, ak, typename mul_schedule::operand_a{});
+          b = b | hls::select(now, bk, typename mul_schedule::operand_b{});
+          hls::when((phase == which) & (cycle == uint<5>(at + 1)), [&] { next_products[k] = op_a * op_b; });
+        } else {
+          hls::when(now, [&] { next_products[k] = kept[k]; });
+        }
+        at += is_product ? T::product_cycles : T::kept_cycles;
       }
     };
-    run_steps(p_evaluate, T::plane_products, plane_at);
-    run_steps(p_pixel, T::pixel_products, pixel_at);
+    run_steps(p_evaluate, plane_operations, plane_at);
+    run_steps(p_pixel, pixel_operations, pixel_at);
     op_a.next = a;
     op_b.next = b;
-    auto next_products = prods;
-    for (int k = 0; k < products_count; ++k) {
-      hls::when(((phase == p_evaluate) | (phase == p_pixel)) & (cycle == uint<5>(T::multiply_cycles * k + 1)),
-                [&] { next_products[static_cast<std::size_t>(k)] = op_a * op_b; });
-    }
     products.next = next_products;
-    auto result_of = [&](int count, auto&& function) {
-      mul_schedule m(count, prods, a, b);
-      const auto r = function(m);
-      if (m.calls() != count) throw std::logic_error("serial_fill: the function's product count changed");
-      return r;
-    };
-    const auto plane_result = result_of(T::plane_products, plane_at);
-    const auto pixel_result = result_of(T::pixel_products, pixel_at);
-    const bit plane_done = (phase == p_evaluate) & (cycle == hls::constant<T::multiply_cycles * T::plane_products>{});
-    const bit pixel_done = (phase == p_pixel) & (cycle == hls::constant<T::multiply_cycles * T::pixel_products>{});
+    const bit plane_done = (phase == p_evaluate) & (cycle == hls::constant<T::plane_compute>{});
+    const bit pixel_done = (phase == p_pixel) & (cycle == hls::constant<T::pixel_compute>{});
 
-    // Values: a plane's value at the span's first pixel, or a step of dx after a pixel.
-    auto next_values = v;
-    auto next_dx = static_cast<const std::array<sint<formats<C>::gradient>, attribute_count>&>(dx);
-    for (int j = 0; j < attribute_count; ++j) {
-      hls::when(plane_done & (attribute == uint<3>(j)), [&] {
-        next_values[static_cast<std::size_t>(j)] = plane_result;
-        next_dx[static_cast<std::size_t>(j)] = plane.dx;
-      });
-    }
-    std::array<plane_eq<C, D>, attribute_count> steps;
-    for (int j = 0; j < attribute_count; ++j) steps[static_cast<std::size_t>(j)].dx = next_dx[static_cast<std::size_t>(j)];
-    hls::when(pixel_done, [&] { next_values = values_step<C>(v, steps, 1); });
-    values.next = next_values;
-    dx.next = next_dx;
+    // Values and gradients rotate through one adder: a plane's value at the span's first
+    // pixel enters at the end (seven planes bring attribute 0 back to slot 0), and after a
+    // pixel seven rotations step each attribute by dx in turn.
+    const auto& g = static_cast<const std::array<sint<formats<C>::gradient>, attribute_count>&>(dx);
+    const bit stepping = phase == p_step;
+    hls::when(plane_done | stepping, [&] {
+      auto rotated_values = v;
+      auto rotated_dx = g;
+      for (std::size_t j = 0; j + 1 < attribute_count; ++j) {
+        rotated_values[j] = v[j + 1];
+        rotated_dx[j] = g[j + 1];
+      }
+      rotated_values[attribute_count - 1] = hls::select(plane_done, plane_result, value_step<C>(v[0], g[0], 1));
+      rotated_dx[attribute_count - 1] = hls::select(plane_done, plane.dx, g[0]);
+      values.next = rotated_values;
+      dx.next = rotated_dx;
+    });
 
     // The texel under the pixel: its 16-bit word (the 32-bit word's half), then its byte.
     const auto at = texel_of<C>(v, ex.tex_log2_width, ex.tex_log2_height, ex.tex_base);
@@ -254,11 +280,9 @@ struct serial_fill : hls::block<D> {
       write_data.next = p;
       pixel_count.next = hls::wrap<uint<32>>(pixel_count + 1_c);
     };
-    auto next_pixel_or_span = [&] {
-      hls::when(x == x1, next_span).otherwise([&] {
-        x.next = hls::wrap<pixel_x<C, V>>(x + 1_c);
-        goto_phase(hls::select(ex.textured, uint<4>(p_texel), uint<4>(p_pixel)));
-      });
+    auto next_pixel = [&] {
+      x.next = hls::wrap<pixel_x<C, V>>(x + 1_c);
+      goto_phase(hls::select(ex.textured, uint<4>(p_texel), uint<4>(p_pixel)));
     };
     hls::when(phase == p_idle, [&] {
       hls::when(start, [&] {
@@ -324,8 +348,10 @@ struct serial_fill : hls::block<D> {
     }).elsewhen(phase == p_pixel, [&] {
       hls::when(pixel_done, [&] {
         write_pixel(pixel_result);
-        next_pixel_or_span();
+        hls::when(x == x1, next_span).otherwise([&] { goto_phase(p_step); });
       });
+    }).elsewhen(phase == p_step, [&] {
+      hls::when(cycle == hls::constant<attribute_count - 1>{}, next_pixel);
     }).elsewhen(phase == p_background, [&] {
       write_pixel(consts.sky);
       hls::when(x == x1, next_span).otherwise([&] { x.next = hls::wrap<pixel_x<C, V>>(x + 1_c); });

@@ -23,12 +23,18 @@ struct frame_constants {
   HLS_FIELDS(sky, atmosphere, tau_far, tau_slope)
 };
 
-// The multiplier a datapath function uses when its caller gives none: the natural product.
-// A serial unit passes its own, which routes each product through one shared multiplier.
+// The multiplier a datapath function uses when its caller gives none: the natural product,
+// and keep() (a point where a serial unit may register a value) is the value itself. A
+// serial unit passes its own schedule (products_in_turn.hpp), which routes each product
+// through one shared multiplier and registers each kept value.
 struct natural_product {
   template <class A, class B>
   auto operator()(const A& a, const B& b) const {
     return a * b;
+  }
+  template <class X>
+  const X& keep(const X& x) const {
+    return x;
   }
 };
 
@@ -41,10 +47,11 @@ using attribute_values = std::array<hls::sint<formats<C>::plane, D>, attribute_c
 template <class C, class D, class Mul>
 hls::sint<formats<C>::plane, D> plane_value(const plane_eq<C, D>& plane, const hls::uint<C::x_bits, D>& x,
                                             const line_y<C, D>& y, Mul&& mul) {
-  // Products in statements of their own: a serial multiplier needs them in a fixed order.
+  // Operations in statements of their own: a serial schedule needs them in a fixed order.
   const auto along_x = mul(plane.dx, x);
+  const auto partial = mul.keep(plane.a + along_x);  // one long carry chain a step
   const auto along_y = mul(plane.dy, y);
-  return hls::wrap<hls::sint<formats<C>::plane>>(plane.a + along_x + along_y);
+  return hls::wrap<hls::sint<formats<C>::plane>>(partial + along_y);
 }
 
 template <class C, class D, class Mul>
@@ -55,14 +62,19 @@ attribute_values<C, D> values_at_group(const std::array<plane_eq<C, D>, attribut
   return v;
 }
 
+// One attribute's value `pixels` to the right (a constant multiple: shifts and adds).
+template <class C, class D>
+hls::sint<formats<C>::plane, D> value_step(const hls::sint<formats<C>::plane, D>& value,
+                                           const hls::sint<formats<C>::gradient, D>& dx, int pixels) {
+  return hls::wrap<hls::sint<formats<C>::plane>>(value + dx * hls::uint<4, D>(pixels));
+}
+
 // The value in lane l, l pixels right of lane 0 (constant multiples: shifts and adds).
 template <class C, class D>
 attribute_values<C, D> values_in_lane(const attribute_values<C, D>& lane0,
                                       const std::array<plane_eq<C, D>, attribute_count>& planes, int lane) {
   attribute_values<C, D> v;
-  for (int a = 0; a < attribute_count; ++a) {
-    v[a] = hls::wrap<hls::sint<formats<C>::plane>>(lane0[a] + planes[a].dx * hls::uint<4, D>(lane));
-  }
+  for (int a = 0; a < attribute_count; ++a) v[a] = value_step<C>(lane0[a], planes[a].dx, lane);
   return v;
 }
 
@@ -71,9 +83,7 @@ template <class C, class D>
 attribute_values<C, D> values_step(const attribute_values<C, D>& v, const std::array<plane_eq<C, D>, attribute_count>& planes,
                                    int pixels) {
   attribute_values<C, D> n;
-  for (int a = 0; a < attribute_count; ++a) {
-    n[a] = hls::wrap<hls::sint<formats<C>::plane>>(v[a] + planes[a].dx * hls::uint<4, D>(pixels));
-  }
+  for (int a = 0; a < attribute_count; ++a) n[a] = value_step<C>(v[a], planes[a].dx, pixels);
   return n;
 }
 
@@ -136,14 +146,14 @@ shading_record<C, D> shading_of(const triangle_record<C, D>& t) {
 // too, and skips a part whose result it knows: no heat source gives heat 0.)
 
 // Base radiance, scaled by the texel on textured triangles.
-// Each part takes the multiplier it uses (`mul`, the natural product unless given).
+// Each part takes the schedule of its products (`mul`, the natural product unless given).
 template <class C, class D, class Mul = natural_product>
 hls::uint<14, D> surface_term(const attribute_values<C, D>& v, const hls::uint<8, D>& texel, const hls::uint<1, D>& textured,
                               Mul&& mul = {}) {
   using namespace hls::literals;
   const auto base = hls::saturate<hls::uint<14>>(v[attr_intensity] >> formats<C>::F);
   const auto textured_base = hls::wrap<hls::uint<14>>(mul(base, texel + 1_c) >> 8);
-  return hls::select(textured, textured_base, base);
+  return mul.keep(hls::select(textured, textured_base, base));
 }
 
 // amplitude * max(0, 1 - |r|^2), |r|^2 with 24 fraction bits; r saturates at +-8, far
@@ -156,7 +166,7 @@ hls::uint<14, D> heat_term(const attribute_values<C, D>& v, const hls::uint<14, 
   const auto rx2 = mul(rx, rx);
   const auto ry2 = mul(ry, ry);
   const auto rz2 = mul(rz, rz);
-  const auto r2 = rx2 + ry2 + rz2;
+  const auto r2 = mul.keep(rx2 + ry2 + rz2);
   const auto falloff = hls::saturate<hls::uint<25>>(hls::constant<(1LL << 24)>{} - r2);
   return hls::wrap<hls::uint<14>>(mul(heat_amplitude, falloff) >> 24);
 }
@@ -174,7 +184,8 @@ hls::uint<C::pixel_bits, D> depth_cue(const attribute_values<C, D>& v, const hls
 }
 
 // `cut()` marks where the fill unit's shading pipeline registers (after the products);
-// `mul` makes its seven products, in the order surface, heat (four), depth cue (two).
+// `mul` makes seven products and keeps three values, in the order: surface (product,
+// kept), heat (three squares, |r|^2 kept, the falloff), the radiance kept, depth cue (two).
 template <class C, class D, class Cut, class Mul = natural_product>
 hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
                                    const hls::uint<1, D>& textured, const hls::uint<14, D>& heat_amplitude,
@@ -182,7 +193,8 @@ hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::ui
   const auto surface = surface_term<C>(v, texel, textured, mul);
   const auto heat = heat_term<C>(v, heat_amplitude, mul);
   cut();
-  return depth_cue<C>(v, hls::saturate<hls::uint<14>>(surface + heat), k, mul);
+  const auto radiance = mul.keep(hls::saturate<hls::uint<14>>(surface + heat));
+  return depth_cue<C>(v, radiance, k, mul);
 }
 
 template <class C, class D>

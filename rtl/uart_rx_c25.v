@@ -83,8 +83,8 @@ module uart_rx_c25 (
   wire        [1:0]   state_next = _and_71 ? 2'd0 : _mux_58;
   wire                done_next = _and_71 & sync[1];
   wire        [16:0]  _add_76 = {1'b0, errors} + 17'd1;
-  wire                _lt_80 = 17'hffff < _add_76;
-  wire        [15:0]  _mux_81 = _lt_80 ? 16'hffff : _add_76[15:0];
+  wire                _reduce_or_79 = |_add_76[16];
+  wire        [15:0]  _mux_81 = _reduce_or_79 ? 16'hffff : _add_76[15:0];
   wire                _and_82 = _and_71 & _not_22;
   wire        [15:0]  errors_next = _and_82 ? _mux_81 : errors;
   wire                _and_84 = _not_70 & _not_39;

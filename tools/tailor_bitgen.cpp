@@ -38,14 +38,30 @@ struct board_build {
   std::string name = "icebreaker";
   std::string device = "iCE40UP5K-SG48";
   std::string top = "icebreaker_top";
-  // The shipped core and its children, as `tailor-gen regen` names them.
-  std::vector<std::string> rtl = {fmt::format("display_board_c{}.v", tailor::board::link_command::shipped_cycles_per_bit),
-                                  fmt::format("uart_rx_c{}.v", tailor::board::link_command::shipped_cycles_per_bit),
-                                  fmt::format("uart_tx_c{}.v", tailor::board::link_command::shipped_cycles_per_bit)};
+  // The shipped core: rtl/MANIFEST lists its file and its children's under this entry.
+  std::string manifest_entry = fmt::format("display_board cycles_per_bit={}", tailor::board::link_command::shipped_cycles_per_bit);
   std::string glue = "bitgen/icebreaker/icebreaker_top.v";
   std::string pcf = "constraints/icebreaker.pcf";
   double clock_goal_mhz = tailor::board::video_mode::pixel_mhz;  // the video clock: the board's only clock
 };
+
+// The files of rtl/ that `tailor-gen regen` wrote for one shipped block (rtl/MANIFEST).
+std::vector<fs::path> manifest_files(const fs::path& rtl, const std::string& entry) {
+  std::ifstream in(rtl / "MANIFEST");
+  if (!in) throw std::runtime_error("tailor-bitgen: cannot read " + (rtl / "MANIFEST").string() + " (run tailor-gen regen)");
+  std::vector<fs::path> files;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto gap = line.find("  ");
+    if (gap == std::string::npos) continue;
+    auto rest = line.substr(gap + 2);
+    while (!rest.empty() && rest.back() == ' ') rest.pop_back();
+    if (rest == entry) files.push_back(rtl / line.substr(0, gap));
+  }
+  if (files.empty()) throw std::runtime_error("tailor-bitgen: rtl/MANIFEST lists no files for '" + entry + "'");
+  return files;
+}
 
 // Shipped rasterisers with every stage in hardware, by top module in rtl/.
 struct large_config {
@@ -166,8 +182,7 @@ int run_flow(const options& o) {
   report["device"] = board.device;
 
   // ---- the board: synthesis, place and route, bitstream ----
-  std::vector<fs::path> files;
-  for (const auto& f : board.rtl) files.push_back(src / "rtl" / f);
+  std::vector<fs::path> files = manifest_files(src / "rtl", board.manifest_entry);
   files.push_back(src / board.glue);
   for (const auto& f : files) {
     if (!fs::exists(f)) throw std::runtime_error("tailor-bitgen: missing " + f.string() + " (run tailor-gen regen)");
