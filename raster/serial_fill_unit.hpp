@@ -69,14 +69,14 @@ struct serial_fill_layout {
 struct serial_fill_timing {
   static constexpr int product_cycles = 2;    // operands registered, then the product
   static constexpr int kept_cycles = 1;       // the value registered
-  static constexpr int pixel_products = 7, pixel_kept = 3;  // shade()
+  static constexpr int pixel_products = 7, pixel_kept = 5;  // shade()
   static constexpr int plane_products = 2, plane_kept = 1;  // plane_value()
   static constexpr int pixel_operations = pixel_products + pixel_kept;
   static constexpr int plane_operations = plane_products + plane_kept;
   static constexpr int pixel_compute = product_cycles * pixel_products + kept_cycles * pixel_kept;  // then the result
   static constexpr int plane_compute = product_cycles * plane_products + kept_cycles * plane_kept;
   static constexpr int pixel_cycles = pixel_compute + 1 + attribute_count;  // then a step of each attribute
-  static constexpr int texel_cycles = 4;  // request, read, data, latch
+  static constexpr int texel_cycles = 5;  // address, request, read, data, latch
 };
 
 template <class C, class D>
@@ -127,6 +127,7 @@ struct serial_fill : hls::block<D> {
   hls::reg<std::array<sint<formats<C>::gradient>, attribute_count>> dx{this, "dx"};
   hls::reg<shading_extras<C, D>> extras{this, "extras"};
   hls::reg<uint<8>> texel{this, "texel", 0_c};
+  hls::reg<address> texel_addr{this, "texel_addr", 0_c};
   // The shared multiplier and the products of the function in progress.
   hls::reg<uint<5>> cycle{this, "cycle", 0_c};
   hls::reg<typename mul_schedule::operand_a> op_a{this, "op_a", 0_c};
@@ -225,17 +226,18 @@ struct serial_fill : hls::block<D> {
       for (std::size_t k = 0; k < operations.size(); ++k) {
         const bool is_product = operations[k] == mul_schedule::operation::product;
         const bit now = (phase == which) & (cycle == uint<5>(at));
+        // Step k's operands are 0 unless it is this step's cycle (so the cycle model runs
+        // only the current step); ORed into the multiplier's.
         typename mul_schedule::operand_a ak{};
         typename mul_schedule::operand_b bk{};
-        auto kept = next_products;
-        mul_schedule m(static_cast<int>(k), prods, kept, ak, bk);
-        function(m);
+        hls::when(now, [&] {
+          mul_schedule m(static_cast<int>(k), prods, next_products, ak, bk);
+          function(m);
+        });
         if (is_product) {
-          a = a | hls::select(now, ak, typename mul_schedule::operand_a{});
-          b = b | hls::select(now, bk, typename mul_schedule::operand_b{});
+          a = a | ak;
+          b = b | bk;
           hls::when((phase == which) & (cycle == uint<5>(at + 1)), [&] { next_products[k] = op_a * op_b; });
-        } else {
-          hls::when(now, [&] { next_products[k] = kept[k]; });
         }
         at += is_product ? T::product_cycles : T::kept_cycles;
       }
@@ -340,8 +342,10 @@ struct serial_fill : hls::block<D> {
         goto_phase(hls::select(e.textured, uint<4>(p_texel), uint<4>(p_pixel)));
       });
     }).elsewhen(phase == p_texel, [&] {
-      hls::when(cycle == 0_c, [&] { request(texel_word, 1); });
-      hls::when((cycle != 0_c) & (arrived == 1_c), [&] {
+      // The address is registered first: texel_of() is a long path on its own.
+      hls::when(cycle == 0_c, [&] { texel_addr.next = texel_word; });
+      hls::when(cycle == 1_c, [&] { request(texel_addr, 1); });
+      hls::when((cycle > 1_c) & (arrived == 1_c), [&] {
         texel.next = texel_from_word<C>(hls::cat(top, top), at.byte);
         goto_phase(p_pixel);
       });

@@ -167,7 +167,8 @@ hls::uint<14, D> heat_term(const attribute_values<C, D>& v, const hls::uint<14, 
   const auto ry2 = mul(ry, ry);
   const auto rz2 = mul(rz, rz);
   const auto r2 = mul.keep(rx2 + ry2 + rz2);
-  const auto falloff = hls::saturate<hls::uint<25>>(hls::constant<(1LL << 24)>{} - r2);
+  const auto inside = mul.keep(hls::constant<(1LL << 24)>{} - r2);  // 1 - |r|^2
+  const auto falloff = hls::saturate<hls::uint<25>>(inside);
   return hls::wrap<hls::uint<14>>(mul(heat_amplitude, falloff) >> 24);
 }
 
@@ -178,14 +179,15 @@ hls::uint<C::pixel_bits, D> depth_cue(const attribute_values<C, D>& v, const hls
   using namespace hls::literals;
   const auto q = hls::saturate<hls::uint<24>>(v[attr_q] >> formats<C>::F);
   const auto tau = hls::saturate<hls::uint<11>>(k.tau_far + (mul(k.tau_slope, q) >> 24));
-  const auto tau_clamped = hls::select(tau > 1024_c, hls::uint<11>(1024), tau);
+  const auto tau_clamped = mul.keep(hls::select(tau > 1024_c, hls::uint<11>(1024), tau));
   const auto blended = k.atmosphere + (mul(tau_clamped, radiance - k.atmosphere) >> 10);
   return hls::saturate<hls::uint<C::pixel_bits>>(blended);
 }
 
 // `cut()` marks where the fill unit's shading pipeline registers (after the products);
-// `mul` makes seven products and keeps three values, in the order: surface (product,
-// kept), heat (three squares, |r|^2 kept, the falloff), the radiance kept, depth cue (two).
+// `mul` makes seven products and keeps five values, in the order: surface (product,
+// kept), heat (three squares, |r|^2 and 1 - |r|^2 kept, a product), the radiance kept,
+// depth cue (a product, the transmittance kept, a product).
 template <class C, class D, class Cut, class Mul = natural_product>
 hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
                                    const hls::uint<1, D>& textured, const hls::uint<14, D>& heat_amplitude,
