@@ -96,6 +96,7 @@ struct display_board : hls::block<D> {
   hls::reg<uint<8>> low_byte{this, "low_byte", 0_c};
   hls::reg<bit> write_go{this, "write_go", 0_c};          // a word from the link, this cycle
   hls::reg<bit> write_commands{this, "write_commands", 0_c};  // ... for the command buffer
+  hls::reg<bit> write_target{this, "write_target", 0_c};      // the buffer a 'W' started in
   hls::reg<bit> fill_go{this, "fill_go", 0_c};             // starts the fill
   hls::reg<pixel_addr> write_address{this, "write_address", 0_c};
   hls::reg<uint<16>> write_pixel{this, "write_pixel", 0_c};
@@ -163,7 +164,8 @@ struct display_board : hls::block<D> {
     // ---- link ----
     const pixel_addr address_low = hls::bits<13, 0>(address);
     const bit address_ok = hls::bits<15, 14>(address) == 0_c;  // < 16384, without a carry chain
-    const bit write_ok = hls::bit<15>(address) == 0_c;         // upload buffer, then command buffer
+    // A write stays in the buffer it started in (upload: below 0x4000, command: 0x4000 up).
+    const bit write_ok = hls::bits<15, 14>(address) == hls::cat(uint<1>(0_c), write_target);
     const auto next_address = hls::wrap<uint<16>>(address + 1_c);
     const auto next_remaining = hls::wrap<uint<16>>(remaining - 1_c);
     // Bytes to the host go through a one-byte register, so the link's state logic does not
@@ -229,6 +231,7 @@ struct display_board : hls::block<D> {
           // W and R: address, then count (little-endian).
           const auto count = hls::cat(byte, hls::bits<47, 40>(arguments));
           address.next = hls::bits<39, 24>(arguments);
+          write_target.next = hls::bit<38>(arguments);  // bit 14 of the address
           remaining.next = count;
           high_byte.next = 0_c;
           word_held.next = 0_c;
@@ -263,7 +266,7 @@ struct display_board : hls::block<D> {
           hls::when(write_ok, [&] {
             const auto pixel = hls::cat(byte, low_byte);
             write_go.next = 1_c;
-            write_commands.next = hls::bit<14>(address);
+            write_commands.next = write_target;
             write_address.next = address_low;
             write_pixel.next = pixel;
           }).otherwise([&] { count_up(dropped); });

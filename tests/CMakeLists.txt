@@ -96,7 +96,7 @@ add_dependencies(raster_cosim_tests Vraster_ir_verilated Vraster_ir_serial_veril
 add_executable(raster_blocks_cosim_tests cosim/raster_blocks_cosim_test.cpp)
 target_link_libraries(raster_blocks_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster GTest::gtest_main)
 target_include_directories(raster_blocks_cosim_tests PRIVATE ${GEN})
-foreach(block setup_parallel_ir setup_serial_ir span_walker_ir span_inserter_ir span_filler_ir)
+foreach(block setup_parallel_ir setup_serial_ir span_walker_ir span_inserter_ir span_filler_ir serial_fill_ir)
   tailor_emit(${GEN}/V${block}.v ${GEN}/V${block}_adapter.hpp V${block} tailor-gen-test ${block})
   target_sources(raster_blocks_cosim_tests PRIVATE ${GEN}/V${block}_adapter.hpp)
   tailor_verilated_model(raster_blocks_cosim_tests V${block} ${GEN}/V${block}.v)

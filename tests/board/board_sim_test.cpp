@@ -169,6 +169,12 @@ TEST(BoardSim, BadInputIsCountedAndNothingIsOverwritten) {
   const auto past = link::parse_pixels(b.transact(link::read_pixels(cmd::frame_pixels - 1, 2), 4));
   EXPECT_EQ(past[1], 0);
   EXPECT_EQ(link::parse_status(b.transact(link::status(), cmd::status_bytes)).dropped_pixels, 5);
+  // A write into the command buffer that runs past its end: the 2 words beyond are dropped
+  // and counted (a write never crosses from one buffer into another).
+  auto tail_write = link::write_pixels(cmd::command_buffer + cmd::command_words - 2, std::vector<std::uint16_t>{1, 2, 3, 4});
+  const auto q = link::status();
+  tail_write.insert(tail_write.end(), q.begin(), q.end());
+  EXPECT_EQ(link::parse_status(b.transact(tail_write, cmd::status_bytes)).dropped_pixels, 7);
 }
 
 }  // namespace

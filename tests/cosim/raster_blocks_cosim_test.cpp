@@ -6,12 +6,15 @@
 #include <random>
 
 #include "Vfifo_d4_adapter.hpp"
+#include "Vserial_fill_ir_adapter.hpp"
 #include "Vsetup_parallel_ir_adapter.hpp"
 #include "Vsetup_serial_ir_adapter.hpp"
 #include "Vspan_filler_ir_adapter.hpp"
 #include "Vspan_inserter_ir_adapter.hpp"
 #include "Vspan_walker_ir_adapter.hpp"
+#include "host/fill_commands.hpp"
 #include "host/to_fixed.hpp"
+#include "raster/serial_fill_unit.hpp"
 #include "raster/csim.hpp"
 #include "raster/top.hpp"
 #include "tb/cosim.hpp"
@@ -35,6 +38,8 @@ template <class D>
 using inserter = raster::span_inserter<C, D>;
 template <class D>
 using filler = raster::span_filler<C, D>;
+template <class D>
+using serial = raster::serial_fill<C, D>;
 template <class D>
 using span_fifo = hls::reg_fifo<raster::span<C, D>, 4, D>;
 
@@ -113,6 +118,7 @@ TEST(RasterBlocks, SetupSerialRandom) { expect_pass(block_cosim<setup_s>().with_
 TEST(RasterBlocks, WalkerRandom) { expect_pass(block_cosim<walker>().with_rtl<Vspan_walker_ir_adapter, rtl_view>(), 20000); }
 TEST(RasterBlocks, InserterRandom) { expect_pass(block_cosim<inserter>().with_rtl<Vspan_inserter_ir_adapter, rtl_view>(), 20000); }
 TEST(RasterBlocks, FillerRandom) { expect_pass(block_cosim<filler>().with_rtl<Vspan_filler_ir_adapter, rtl_view>(), 20000); }
+TEST(RasterBlocks, SerialFillRandom) { expect_pass(block_cosim<serial>().with_rtl<Vserial_fill_ir_adapter, rtl_view>(), 20000); }
 TEST(RasterBlocks, SpanFifoRandom) { expect_pass(block_cosim<span_fifo>().with_rtl<Vfifo_d4_adapter, rtl_view>(), 20000); }
 
 TEST(RasterBlocks, SetupsOnSceneTriangles) {
@@ -226,4 +232,45 @@ TEST(RasterBlocks, FillerOnSceneSpans) {
   };
   expect_pass(cosim, 6000, s);
   EXPECT_EQ(*pixels, static_cast<std::uint64_t>(C::width * C::height));  // the whole frame was filled
+}
+
+TEST(RasterBlocks, SerialFillOnSceneLists) {
+  // The first bands of frame 25's command lists (the textured hulls are in them), the
+  // command buffer answering each read the cycle after; every pixel written is the C-sim's.
+  const auto cosim = block_cosim<serial>().with_rtl<Vserial_fill_ir_adapter, rtl_view>();
+  const ports p(cosim.design());
+  const auto& st = streams();
+  const auto bands = host::fill_batches(st.job, st.sim, 3000);
+  ASSERT_GT(bands.size(), 3u);
+  std::vector<std::uint16_t> frame;
+  st.sim.render(st.job, frame);
+  struct state {
+    std::size_t band = 0;
+    std::uint64_t started_at = 0;
+    std::vector<std::uint16_t> memory;
+    long pixels = 0, wrong = 0, textured_lines = 0;
+  };
+  auto s = std::make_shared<state>();
+  s->memory = bands[0].words;
+  tb::stimulus stim = [&, s](std::uint64_t cycle, std::vector<hls::u128>& in, const std::vector<hls::u128>& prev) {
+    std::fill(in.begin(), in.end(), 0);
+    if (cycle > 0 && prev[p.out.at("frame_write")]) {
+      const auto a = static_cast<std::size_t>(prev[p.out.at("frame_addr")]);
+      ++s->pixels;
+      if (static_cast<std::uint16_t>(prev[p.out.at("frame_data")]) != frame[a]) ++s->wrong;
+    }
+    if (cycle > 0 && prev[p.out.at("done")] && s->band + 1 < bands.size()) {
+      s->memory = bands[++s->band].words;
+      s->started_at = cycle + 5;
+    }
+    in[p.in.at("start")] = cycle == s->started_at + 10;
+    if (cycle > 0 && prev[p.out.at("mem_read")]) {
+      const auto a = static_cast<std::size_t>(prev[p.out.at("mem_addr")]);
+      in[p.in.at("mem_rdata")] = a < s->memory.size() ? s->memory[a] : 0;
+    }
+  };
+  expect_pass(cosim, 200000, stim);
+  EXPECT_GT(s->pixels, 2000);
+  EXPECT_EQ(s->wrong, 0);
+  std::printf("[ cosim    ] serial fill: %ld pixels of %zu bands in 200000 cycles, every one the C-sim's\n", s->pixels, s->band + 1);
 }
