@@ -20,6 +20,12 @@
 
 #include "board/link_protocol.hpp"
 #include "board/video_mode.hpp"
+#include "host/fill_commands.hpp"
+#include "host/geometry.hpp"
+#include "host/link.hpp"
+#include "host/scene.hpp"
+#include "host/to_fixed.hpp"
+#include "tb/serial_fill_run.hpp"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -31,6 +37,7 @@ struct options {
   std::string out_dir = "out/bitgen";
   bool large_fpgas = true;
   int seed = 1;
+  int benchmark_frames = -1;  // all of the fly-by
 };
 
 // The board build: the shipped core and its children, the glue, the pins, the clock goal.
@@ -42,8 +49,62 @@ struct board_build {
   std::string manifest_entry = fmt::format("display_board cycles_per_bit={}", tailor::board::link_command::shipped_cycles_per_bit);
   std::string glue = "bitgen/icebreaker/icebreaker_top.v";
   std::string pcf = "constraints/icebreaker.pcf";
-  double clock_goal_mhz = tailor::board::video_mode::pixel_mhz;  // the video clock: the board's only clock
+  // One clock carries the video (25.175 MHz goal) and the raster logic (30 MHz goal): it
+  // must close at the higher.
+  double video_goal_mhz = tailor::board::video_mode::pixel_mhz;
+  double raster_goal_mhz = 30.0;
+  double clock_goal_mhz = std::max(video_goal_mhz, raster_goal_mhz);
 };
+
+// The infrared benchmark on the board's partition: for each fly-by frame the host's C-sim
+// (geometry, setup, span insertion) makes the fill's command lists, the serial fill's cycle
+// model fills the frame from them (checked against the C-sim), and the link carries them.
+struct board_benchmark {
+  int frames = 0;
+  std::vector<double> fill_cycles, link_bytes, lists;
+  long long pixels_checked = 0;
+};
+
+board_benchmark run_board_benchmark(int max_frames) {
+  using C = tailor::raster::ir_config;
+  namespace cmd = tailor::board::link_command;
+  const auto scene = tailor::host::builtin_ir_flyby();
+  const auto textures = tailor::host::place_textures(scene);
+  board_benchmark b;
+  b.frames = max_frames < 0 ? scene.frames : std::min(max_frames, scene.frames);
+  for (int f = 0; f < b.frames; ++f) {
+    tailor::host::quantise_stats q;
+    const auto job = tailor::host::to_fixed(scene, tailor::host::project_frame(scene, f), textures, q);
+    tailor::raster::csim<C> sim;
+    std::vector<std::uint16_t> frame;
+    sim.render(job, frame);
+    const auto batches = tailor::host::fill_batches(job, sim);
+    const auto r = tailor::tb::run_serial_fill(batches);
+    if (r.frame != frame) throw std::runtime_error(fmt::format("tailor-bitgen: the serial fill's frame {} differs from the C-sim's", f));
+    b.pixels_checked += static_cast<long long>(frame.size());
+    std::vector<std::vector<std::uint16_t>> lists;
+    for (const auto& batch : batches) lists.push_back(batch.words);
+    double bytes = 0;
+    for (const auto& t : tailor::host::link::show_filled_frame(lists, scene.sensor_seed, static_cast<std::uint16_t>(f), true)) {
+      bytes += static_cast<double>(t.out.size());
+    }
+    b.fill_cycles.push_back(static_cast<double>(r.cycles));
+    b.link_bytes.push_back(bytes);
+    b.lists.push_back(static_cast<double>(batches.size()));
+    if ((f + 1) % 10 == 0) std::cerr << fmt::format(" {}", f + 1) << std::flush;
+  }
+  (void)cmd::frame_pixels;
+  return b;
+}
+
+json summary_of(const std::vector<double>& v) {
+  if (v.empty()) return json::object();
+  double sum = 0;
+  for (double x : v) sum += x;
+  return {{"mean", sum / static_cast<double>(v.size())},
+          {"min", *std::min_element(v.begin(), v.end())},
+          {"max", *std::max_element(v.begin(), v.end())}};
+}
 
 // The files of rtl/ that `tailor-gen regen` wrote for one shipped block (rtl/MANIFEST).
 std::vector<fs::path> manifest_files(const fs::path& rtl, const std::string& entry) {
@@ -174,7 +235,7 @@ int run_flow(const options& o) {
   const fs::path out = o.out_dir;
   fs::create_directories(out);
   const board_build board;
-  const int steps = 3 + (o.large_fpgas ? 2 : 0);
+  const int steps = 4 + (o.large_fpgas ? 2 : 0);
   int step = 0;
   json report;
   report["tool"] = "tailor-bitgen";
@@ -229,8 +290,16 @@ int run_flow(const options& o) {
   json clocks = json::array();
   bool timing_met = pnr_status == 0;
   for (const auto& [name, f] : pnr.at("fmax").items()) {
+    // nextpnr lists the constant net that feeds the DSPs' unused clock pins as a clock.
+    if (name.rfind("$PACKER", 0) == 0) continue;
     const double achieved = f.at("achieved"), goal = f.at("constraint");
-    clocks.push_back({{"clock", name}, {"role", "pixel clock (the board's only clock)"}, {"goal_mhz", goal}, {"fmax_mhz", achieved},
+    clocks.push_back({{"clock", name},
+                      {"role", "the board's only clock: pixel clock and raster clock (the serial fill, the sensor stage)"},
+                      {"goal_mhz", goal},
+                      {"video_goal_mhz", board.video_goal_mhz},
+                      {"raster_goal_mhz", board.raster_goal_mhz},
+                      {"runs_at_mhz", tailor::board::link_command::board_clock_hz / 1e6},
+                      {"fmax_mhz", achieved},
                       {"met", achieved >= goal}});
     timing_met = timing_met && achieved >= goal;
   }
@@ -240,30 +309,48 @@ int run_flow(const options& o) {
   report["bitstream_bytes"] = fs::exists(bin) ? static_cast<long long>(fs::file_size(bin)) : 0;
   report["yosys_cells"] = read_json(stat_json).at("design").at("num_cells_by_type");
 
-  // The frame rate this build reaches: the pipeline runs on the host (its C-sim), the link
-  // carries each frame (write of 16384 pixels and the swap), the display refreshes at 59.8 Hz.
+  // ---- the infrared benchmark on this partition, from the cycle counts ----
+  board_benchmark bench;
+  {
+    step_timer t(++step, steps, "infrared benchmark: the serial fill's cycle model on the fly-by, frame");
+    bench = run_board_benchmark(o.benchmark_frames);
+    report["seconds"]["benchmark"] = t.done();
+  }
   namespace cmd = tailor::board::link_command;
   using tailor::board::video_mode;
-  const double frame_bytes = cmd::frame_bytes;  // write, process, swap
-  const double refresh = cmd::board_clock_hz / (video_mode::h_total * video_mode::v_total);
-  report["partition"] = {
-      {"in_the_fpga", {"host link", "upload buffer and double-buffered frame buffers (SPRAM)", "sensor stage (blur, noise, 14 bits)",
-                       "video out, scaled 128x128 to 480x480"}},
-      {"on_the_host", {"geometry", "setup", "span insertion", "span fill and shading (the C-sim, bit-identical to the RTL)"}},
-      {"why", "the everything-in-hardware rasteriser needs about ten times the UP5K's logic and DSPs (see large_fpgas)"}};
-  report["link"] = {{"kind", "UART 8N1 over the FTDI"},
-                    {"baud", cmd::shipped_baud},
-                    {"bytes_per_second", cmd::shipped_baud / 10},
-                    {"bytes_per_frame", frame_bytes},
-                    {"frames_per_second", cmd::shipped_baud / 10 / frame_bytes}};
-  // The pipeline's cycles in the FPGA: the sensor stage, 11 cycles a pixel.
   double fmax = 0;
   for (const auto& c : clocks) fmax = c["fmax_mhz"].get<double>();
+  const double refresh = cmd::board_clock_hz / (video_mode::h_total * video_mode::v_total);
   const double sensor_cycles = static_cast<double>(cmd::sensor_cycles_per_pixel) * cmd::frame_pixels;
-  report["fpga_pipeline"] = {{"stages", {"sensor stage"}},
-                             {"cycles_per_frame", sensor_cycles},
-                             {"fps_at_board_clock", cmd::board_clock_hz / sensor_cycles},
-                             {"fps_at_fmax", fmax * 1e6 / sensor_cycles}};
+  const auto fill = summary_of(bench.fill_cycles);
+  const auto bytes = summary_of(bench.link_bytes);
+  const double mean_cycles = fill["mean"].get<double>() + sensor_cycles;
+  const double worst_cycles = fill["max"].get<double>() + sensor_cycles;
+  const double bytes_per_second = cmd::shipped_baud / 10;
+  report["partition"] = {
+      {"in_the_fpga", {"host link", "span fill and shading: the serial fill, from the host's spans and triangles",
+                       "command buffer, upload buffer and double-buffered frame buffers (the four SPRAMs)",
+                       "sensor stage (blur, noise, 14 bits)", "video out, scaled 128x128 to 480x480"}},
+      {"on_the_host", {"geometry", "setup", "span insertion (the C-sim, bit-identical to the RTL)"}},
+      {"why", "setup and span insertion with the 6-lane fill need about ten times the UP5K's logic and DSPs (see "
+              "large_fpgas); the serial fill puts every product of the fill through one multiplier"}};
+  report["benchmark"] = {{"scene", "ir_flyby (built in)"},
+                         {"frames", bench.frames},
+                         {"pixels_checked_against_csim", bench.pixels_checked},
+                         {"fill_cycles_per_frame", fill},
+                         {"sensor_cycles_per_frame", sensor_cycles},
+                         {"command_lists_per_frame", summary_of(bench.lists)},
+                         {"fpga_cycles_per_frame_mean", mean_cycles},
+                         {"fps_at_board_clock", {{"mean", cmd::board_clock_hz / mean_cycles}, {"worst", cmd::board_clock_hz / worst_cycles}}},
+                         {"fps_at_fmax", {{"mean", fmax * 1e6 / mean_cycles}, {"worst", fmax * 1e6 / worst_cycles}}}};
+  report["link"] = {{"kind", "UART 8N1 over the FTDI"},
+                    {"baud", cmd::shipped_baud},
+                    {"bytes_per_second", bytes_per_second},
+                    {"bytes_per_frame_filled_on_the_board", bytes},
+                    {"frames_per_second_filled_on_the_board", {{"mean", bytes_per_second / bytes["mean"].get<double>()},
+                                                                {"worst", bytes_per_second / bytes["max"].get<double>()}}},
+                    {"bytes_per_frame_uploaded_as_pixels", cmd::frame_bytes},
+                    {"frames_per_second_uploaded_as_pixels", bytes_per_second / cmd::frame_bytes}};
   report["video"] = {{"mode", "640x480, 800x525 clocks"},
                      {"pixel_clock_mhz", cmd::board_clock_hz / 1e6},
                      {"refresh_hz", refresh},
@@ -305,15 +392,25 @@ int run_flow(const options& o) {
     s << fmt::format("  {:<12} {:>5} of {:>5}\n", k, v["used"].get<int>(), v["available"].get<int>());
   }
   for (const auto& c : clocks) {
-    s << fmt::format("  clock {:<6} fmax {:.2f} MHz after routing, goal {:.3f} MHz: {}\n", c["clock"].get<std::string>(),
-                     c["fmax_mhz"].get<double>(), c["goal_mhz"].get<double>(), c["met"].get<bool>() ? "met" : "MISSED");
+    s << fmt::format("  clock {:<6} fmax {:.2f} MHz after routing, goal {:.3f} MHz (raster {:.0f}, video {:.3f}): {}; runs at {:.3f}\n",
+                     c["clock"].get<std::string>(), c["fmax_mhz"].get<double>(), c["goal_mhz"].get<double>(),
+                     c["raster_goal_mhz"].get<double>(), c["video_goal_mhz"].get<double>(), c["met"].get<bool>() ? "met" : "MISSED",
+                     c["runs_at_mhz"].get<double>());
   }
   s << fmt::format("  bitstream    {} ({} bytes)\n", bin.string(), report["bitstream_bytes"].get<long long>());
-  s << fmt::format("  link         {:.0f} baud: {:.0f} bytes a frame, {:.2f} frames/s; video {:.2f} Hz\n", cmd::shipped_baud,
-                   frame_bytes, cmd::shipped_baud / 10 / frame_bytes, refresh);
-  s << "  partition    link, sensor stage, frame buffers and video in the FPGA; the rasteriser on the host\n";
-  s << fmt::format("  sensor stage {:.0f} cycles a frame: {:.0f} frames/s at 25.125 MHz, {:.0f} at fmax\n", sensor_cycles,
-                   cmd::board_clock_hz / sensor_cycles, fmax * 1e6 / sensor_cycles);
+  s << fmt::format("  partition    in the FPGA: link, serial fill, sensor stage, frame buffers, video; on the host: geometry, "
+                   "setup, span insertion\n");
+  s << fmt::format("  benchmark    {} fly-by frames, each equal to the C-sim's: fill {:.0f} cycles a frame (min {:.0f}, max {:.0f}) "
+                   "+ sensor stage {:.0f}\n",
+                   bench.frames, fill["mean"].get<double>(), fill["min"].get<double>(), fill["max"].get<double>(), sensor_cycles);
+  s << fmt::format("               {:.0f} frames/s at the board's 25.125 MHz (worst {:.0f}), {:.0f} at fmax (worst {:.0f})\n",
+                   cmd::board_clock_hz / mean_cycles, cmd::board_clock_hz / worst_cycles, fmax * 1e6 / mean_cycles,
+                   fmax * 1e6 / worst_cycles);
+  s << fmt::format("  link         {:.0f} baud: {:.0f} bytes a frame filled on the board (max {:.0f}), {:.2f} frames/s; "
+                   "{} bytes, {:.2f} frames/s as pixels\n",
+                   cmd::shipped_baud, bytes["mean"].get<double>(), bytes["max"].get<double>(), bytes_per_second / bytes["mean"].get<double>(),
+                   cmd::frame_bytes, bytes_per_second / cmd::frame_bytes);
+  s << fmt::format("  video        640x480 at {:.2f} Hz\n", refresh);
   if (o.large_fpgas) {
     for (const auto& c : large_configs) {
       for (const auto& family : {"ecp5", "xilinx"}) {
@@ -345,6 +442,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "nextpnr placement seed (default: 1)");
   bool no_large = false;
   app.add_flag("--no-large-fpgas", no_large, "skip synth_ecp5 and synth_xilinx of the shipped rasterisers");
+  app.add_option("--benchmark-frames", o.benchmark_frames, "fly-by frames for the benchmark (default: all)")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   o.large_fpgas = !no_large;
   try {
