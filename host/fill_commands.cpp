@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "host/geometry.hpp"
+#include "host/to_fixed.hpp"
 #include "raster/serial_fill_unit.hpp"
 
 namespace tailor::host {
@@ -128,6 +130,22 @@ std::vector<fill_batch> fill_batches(const raster::frame_job<C>& job, const rast
     first = last + 1;
   }
   return batches;
+}
+
+std::vector<std::vector<std::uint16_t>> board_frame::lists() const {
+  std::vector<std::vector<std::uint16_t>> out;
+  for (const auto& b : batches) out.push_back(b.words);
+  return out;
+}
+
+board_frame prepare_board_frame(const scene& s, int frame, int capacity) {
+  quantise_stats q;
+  const auto job = to_fixed(s, project_frame(s, frame), place_textures(s), q);
+  raster::csim<C> sim;
+  board_frame b;
+  sim.render(job, b.pixels);
+  b.batches = fill_batches(job, sim, capacity);
+  return b;
 }
 
 }  // namespace tailor::host

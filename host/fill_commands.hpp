@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "host/scene.hpp"
 #include "raster/csim.hpp"
 
 namespace tailor::host {
@@ -22,5 +23,14 @@ struct fill_batch {
 // span databases); `capacity` words of command buffer (the board's SPRAM: 16384).
 std::vector<fill_batch> fill_batches(const raster::frame_job<raster::ir_config>& job,
                                      const raster::csim<raster::ir_config>& rendered, int capacity = 1 << 14);
+
+// A scene's frame prepared for the board: the C-sim's pixels (what the board's fill must
+// write) and the command lists that make them.
+struct board_frame {
+  std::vector<std::uint16_t> pixels;
+  std::vector<fill_batch> batches;
+  std::vector<std::vector<std::uint16_t>> lists() const;  // each batch's words
+};
+board_frame prepare_board_frame(const scene& s, int frame, int capacity = 1 << 14);
 
 }  // namespace tailor::host

@@ -21,10 +21,8 @@
 #include "board/link_protocol.hpp"
 #include "board/video_mode.hpp"
 #include "host/fill_commands.hpp"
-#include "host/geometry.hpp"
 #include "host/link.hpp"
 #include "host/scene.hpp"
-#include "host/to_fixed.hpp"
 #include "tb/serial_fill_run.hpp"
 
 namespace fs = std::filesystem;
@@ -66,34 +64,25 @@ struct board_benchmark {
 };
 
 board_benchmark run_board_benchmark(int max_frames) {
-  using C = tailor::raster::ir_config;
-  namespace cmd = tailor::board::link_command;
   const auto scene = tailor::host::builtin_ir_flyby();
-  const auto textures = tailor::host::place_textures(scene);
   board_benchmark b;
   b.frames = max_frames < 0 ? scene.frames : std::min(max_frames, scene.frames);
   for (int f = 0; f < b.frames; ++f) {
-    tailor::host::quantise_stats q;
-    const auto job = tailor::host::to_fixed(scene, tailor::host::project_frame(scene, f), textures, q);
-    tailor::raster::csim<C> sim;
-    std::vector<std::uint16_t> frame;
-    sim.render(job, frame);
-    const auto batches = tailor::host::fill_batches(job, sim);
-    const auto r = tailor::tb::run_serial_fill(batches);
-    if (r.frame != frame) throw std::runtime_error(fmt::format("tailor-bitgen: the serial fill's frame {} differs from the C-sim's", f));
-    b.pixels_checked += static_cast<long long>(frame.size());
-    std::vector<std::vector<std::uint16_t>> lists;
-    for (const auto& batch : batches) lists.push_back(batch.words);
+    const auto prepared = tailor::host::prepare_board_frame(scene, f);
+    const auto r = tailor::tb::run_serial_fill(prepared.batches);
+    if (r.frame != prepared.pixels) {
+      throw std::runtime_error(fmt::format("tailor-bitgen: the serial fill's frame {} differs from the C-sim's", f));
+    }
+    b.pixels_checked += static_cast<long long>(r.frame.size());
     double bytes = 0;
-    for (const auto& t : tailor::host::link::show_filled_frame(lists, scene.sensor_seed, static_cast<std::uint16_t>(f), true)) {
+    for (const auto& t : tailor::host::link::show_filled_frame(prepared.lists(), scene.sensor_seed, static_cast<std::uint16_t>(f), true)) {
       bytes += static_cast<double>(t.out.size());
     }
     b.fill_cycles.push_back(static_cast<double>(r.cycles));
     b.link_bytes.push_back(bytes);
-    b.lists.push_back(static_cast<double>(batches.size()));
+    b.lists.push_back(static_cast<double>(prepared.batches.size()));
     if ((f + 1) % 10 == 0) std::cerr << fmt::format(" {}", f + 1) << std::flush;
   }
-  (void)cmd::frame_pixels;
   return b;
 }
 

@@ -1,8 +1,9 @@
-// tailor-link: drives the iCEBreaker build over its UART (docs/board.md). Renders frames of a
-// scene with the bit-accurate C-sim, uploads each, has the board run the sensor stage into
-// the back buffer, swaps at vertical blank, and optionally reads the shown frame back and
-// checks it against the C-sim's sensor stage. `--to-file` writes the
-// bytes it would send instead (a dry run, and what the board simulation replays).
+// tailor-link: drives the iCEBreaker build over its UART (docs/board.md). For each frame of a
+// scene the host runs geometry, setup and span insertion (the bit-accurate C-sim) and sends
+// the visible spans and their triangles for the board's serial fill (or, with --upload, the
+// finished pixels); the board runs the sensor stage into the back buffer and swaps at
+// vertical blank; --verify reads the shown frame back and checks it against the C-sim's
+// sensor stage. `--to-file` writes the bytes it would send instead (a dry run).
 #include <fcntl.h>
 #include <poll.h>
 #include <termios.h>
@@ -19,8 +20,8 @@
 #include <fmt/format.h>
 
 #include "board/link_protocol.hpp"
+#include "host/fill_commands.hpp"
 #include "host/link.hpp"
-#include "host/render_frame.hpp"
 #include "host/scene.hpp"
 #include "raster/csim.hpp"
 
@@ -81,7 +82,7 @@ int main(int argc, char** argv) {
   CLI::App app{"tailor-link: frames of a scene to the iCEBreaker build over its UART"};
   std::string scene_file, device, to_file;
   int first = 0, frames = 1, baud = 1000000, timeout_ms = 5000;
-  bool verify = false, raw = false;
+  bool verify = false, raw = false, upload = false;
   app.add_option("scene", scene_file, "scene file (docs/scene.md); none: the built-in fly-by");
   app.add_option("-d,--device", device, "serial port of the board (e.g. /dev/ttyUSB1)");
   app.add_option("--to-file", to_file, "write the bytes to this file instead of a board");
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
   app.add_option("--timeout-ms", timeout_ms, "longest wait for a reply after the last byte is written (default: 5000)");
   app.add_flag("--verify", verify, "read each shown frame back and compare it");
   app.add_flag("--raw", raw, "show the rasteriser's frame without the board's sensor stage");
+  app.add_flag("--upload", upload, "send the C-sim's finished pixels instead of spans and triangles for the board's fill");
   CLI11_PARSE(app, argc, argv);
   try {
     if (device.empty() == to_file.empty()) throw std::invalid_argument("tailor-link: give one of --device or --to-file");
@@ -108,8 +110,10 @@ int main(int argc, char** argv) {
     std::size_t total = 0;
     const auto start = std::chrono::steady_clock::now();
     for (int f = first; f < first + frames; ++f) {
-      const auto frame = tailor::host::render_frame(s, f);
-      const auto transactions = link::show_frame(frame, s.sensor_seed, static_cast<std::uint16_t>(f), !raw);
+      const auto prepared = tailor::host::prepare_board_frame(s, f);
+      const auto& frame = prepared.pixels;
+      const auto transactions = upload ? link::show_frame(frame, s.sensor_seed, static_cast<std::uint16_t>(f), !raw)
+                                       : link::show_filled_frame(prepared.lists(), s.sensor_seed, static_cast<std::uint16_t>(f), !raw);
       std::size_t frame_bytes = 0;
       for (const auto& t : transactions) {
         frame_bytes += t.out.size();

@@ -9,9 +9,7 @@
 #include "board/link_protocol.hpp"
 #include "board/video_mode.hpp"
 #include "host/fill_commands.hpp"
-#include "host/geometry.hpp"
 #include "host/link.hpp"
-#include "host/to_fixed.hpp"
 #include "host/render_frame.hpp"
 #include "host/scene.hpp"
 #include "raster/csim.hpp"
@@ -90,15 +88,10 @@ struct fill_lists {
   std::vector<std::vector<std::uint16_t>> lists;
   std::size_t words = 0;
   fill_lists(int f, int capacity) {
-    const auto s = tailor::host::builtin_ir_flyby();
-    tailor::host::quantise_stats q;
-    const auto job = tailor::host::to_fixed(s, tailor::host::project_frame(s, f), tailor::host::place_textures(s), q);
-    tailor::raster::csim<tailor::raster::ir_config> sim;
-    sim.render(job, frame);
-    for (const auto& b : tailor::host::fill_batches(job, sim, capacity)) {
-      lists.push_back(b.words);
-      words += b.words.size();
-    }
+    const auto b = tailor::host::prepare_board_frame(tailor::host::builtin_ir_flyby(), f, capacity);
+    frame = b.pixels;
+    lists = b.lists();
+    for (const auto& l : lists) words += l.size();
   }
 };
 
