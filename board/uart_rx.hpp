@@ -39,6 +39,7 @@ struct uart_rx : hls::block<D> {
   hls::reg<uint<16>> errors{this, "errors", 0_c};
 
   std::string module_name() const override { return "uart_rx_c" + std::to_string(cycles_per_bit_); }
+  std::string source_header() const override { return "board/uart_rx.hpp"; }
   std::string purpose() const override { return "8N1 UART receiver, bits sampled mid-bit, framing errors counted"; }
   std::string timing() const override {
     return "one bit every " + std::to_string(cycles_per_bit_) +

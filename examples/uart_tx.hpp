@@ -34,6 +34,7 @@ struct uart_tx : hls::block<D> {
   hls::reg<uint<8>> shift{this, "shift", 0_c};
 
   std::string module_name() const override { return "uart_tx_c" + std::to_string(cycles_per_bit_); }
+  std::string source_header() const override { return "examples/uart_tx.hpp"; }
   std::string purpose() const override { return "8N1 UART transmitter (finite-state machine example)"; }
   std::string timing() const override {
     return "one bit every " + std::to_string(cycles_per_bit_) + " cycles; a byte takes " +

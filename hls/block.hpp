@@ -137,6 +137,9 @@ class block_base {
   // Name of the emitted module (parameters included), and the lines of its header comment.
   virtual std::string module_name() const = 0;
   virtual std::string purpose() const { return {}; }
+  // The header that defines the block, for the emitted file's header; a block emitted as a
+  // child of another names its own (a listed block's is the registry's).
+  virtual std::string source_header() const { return {}; }
   virtual std::string timing() const { return {}; }
   virtual std::vector<std::string> notes() const { return {}; }
 

@@ -27,6 +27,7 @@ struct reg_fifo : block<D> {
   explicit reg_fifo(std::string name = "fifo") : name_(std::move(name)) {}
   std::string module_name() const override { return name_ + "_d" + std::to_string(Depth); }
   std::string purpose() const override { return "register FIFO of " + std::to_string(Depth) + " entries"; }
+  std::string source_header() const override { return "hls/reg_fifo.hpp"; }
   std::string timing() const override { return "a pushed item can pop the next cycle; one push and one pop a cycle"; }
 
   void tick() override {

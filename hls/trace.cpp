@@ -25,6 +25,7 @@ std::string trace_block(block_base& b, net::design& d) {
   net::module m;
   m.name = b.module_name();
   m.purpose = b.purpose();
+  m.source = b.source_header();
   m.timing = b.timing();
   m.notes = b.notes();
   {

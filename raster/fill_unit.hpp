@@ -106,6 +106,7 @@ struct span_filler : hls::block<D> {
   hls::pipeline<D> shading{this, "shading", shade_stages};
 
   std::string module_name() const override { return std::string("span_filler_") + C::name; }
+  std::string source_header() const override { return "raster/fill_unit.hpp"; }
   std::string purpose() const override {
     return std::to_string(L) + "-lane span fill: planes, texture, point-source heat, depth cue";
   }

@@ -77,6 +77,7 @@ struct span_inserter : hls::block<D> {
   hls::reg<index> most{this, "most", 1_c};
 
   std::string module_name() const override { return std::string("span_inserter_") + C::name; }
+  std::string source_header() const override { return "raster/insert_unit.hpp"; }
   std::string purpose() const override {
     return "span databases of " + std::to_string(lines) + " lines (every " + std::to_string(units) +
            "th), insertion and readout";

@@ -77,6 +77,11 @@ struct serial_fill_timing {
   static constexpr int plane_compute = product_cycles * plane_products + kept_cycles * plane_kept;
   static constexpr int pixel_cycles = pixel_compute + 1 + attribute_count;  // then a step of each attribute
   static constexpr int texel_cycles = 5;  // address, request, read, data, latch
+  // Measured by tests/raster/serial_fill_test.cpp: the header (and the end), each span's
+  // read, and for a triangle's span its record and seven planes before the first pixel.
+  static constexpr int list_cycles = 11;
+  static constexpr int span_cycles = 4;
+  static constexpr int record_cycles = 118;
 };
 
 template <class C, class D>
@@ -141,14 +146,17 @@ struct serial_fill : hls::block<D> {
   hls::reg<uint<32>> pixel_count{this, "pixel_count", 0_c};
 
   std::string module_name() const override { return std::string("serial_fill_") + C::name; }
+  std::string source_header() const override { return "raster/serial_fill_unit.hpp"; }
   std::string purpose() const override {
     return "serial span fill: one pixel at a time through one shared 34x26 multiplier, from a 16-bit command buffer";
   }
   std::string timing() const override {
     return "a triangle's pixel every " + std::to_string(T::pixel_cycles) + " cycles (" +
-           std::to_string(T::pixel_cycles + T::texel_cycles) + " textured), a background pixel a cycle; a span "
-           "costs 3 cycles to read and a triangle's span " + std::to_string(L::record_words + 1 + attribute_count * 5) +
-           " more for its record and planes; mem_rdata is the word read the cycle before";
+           std::to_string(T::pixel_cycles + T::texel_cycles) + " textured; the last of a span " +
+           std::to_string(attribute_count) + " fewer), a background pixel a cycle; a span costs " +
+           std::to_string(T::span_cycles) + " cycles to read and a triangle's span " + std::to_string(T::record_cycles) +
+           " more for its record and planes; a list " + std::to_string(T::list_cycles) +
+           "; mem_rdata is the word read the cycle before";
   }
 
   void tick() override {

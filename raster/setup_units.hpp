@@ -19,6 +19,7 @@ struct setup_parallel : hls::block<D> {
   hls::pipeline<D> pipe{this, "setup", setup_parallel_stages};
 
   std::string module_name() const override { return std::string("setup_parallel_") + C::name; }
+  std::string source_header() const override { return "raster/setup_units.hpp"; }
   std::string purpose() const override { return "polygon setup, all micro-steps in parallel, pipelined by phase"; }
   std::string timing() const override {
     return "latency " + std::to_string(setup_parallel_stages) + " cycles, one triangle per cycle";
@@ -47,6 +48,7 @@ struct setup_serial : hls::block<D> {
   hls::reg<bit> done{this, "done", 0_c};
 
   std::string module_name() const override { return std::string("setup_serial_") + C::name; }
+  std::string source_header() const override { return "raster/setup_units.hpp"; }
   std::string purpose() const override { return "polygon setup, one micro-step per cycle through one multiplier"; }
   std::string timing() const override {
     return std::to_string(setup_steps::count + 1) + " cycles per triangle (one to load, one per micro-step); "

@@ -28,6 +28,7 @@ struct span_walker : hls::block<D> {
   hls::reg<bit> busy{this, "busy", 0_c};
 
   std::string module_name() const override { return std::string("span_walker_") + C::name; }
+  std::string source_header() const override { return "raster/walker_unit.hpp"; }
   std::string purpose() const override { return "walks a triangle's edges line by line into spans"; }
   std::string timing() const override { return "one line per cycle; a record is taken when the last line is done"; }
 

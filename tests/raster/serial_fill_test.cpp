@@ -71,3 +71,49 @@ TEST(SerialFill, SplitsIntoBandsWhenTheBufferIsSmall) {
   expect_frame(tb::run_serial_fill(bands), x.frame);
   EXPECT_THROW(host::fill_batches(x.job, x.sim, 100), std::runtime_error);  // one line cannot fit
 }
+
+namespace {
+// Frame 25's list cut down to its first span of the wanted kind, n pixels long.
+std::vector<tailor::host::fill_batch> one_span(const rendered& x, bool background, bool textured, int n) {
+  using L = raster::serial_fill_layout<C>;
+  auto b = host::fill_batches(x.job, x.sim).front();
+  for (int i = 0; i < b.spans; ++i) {
+    const auto lo = b.words[static_cast<std::size_t>(L::first_span + 2 * i)], hi = b.words[static_cast<std::size_t>(L::first_span + 2 * i + 1)];
+    const auto s = raster::unpack<raster::serial_span<C, hls::value_domain>>(
+        std::array<hls::uint<32>, 1>{hls::uint<32>(static_cast<std::uint32_t>(lo) | (static_cast<std::uint32_t>(hi) << 16))});
+    const auto tri = s.tri.to_uint64();
+    const bool is_background = tri == static_cast<std::uint64_t>(raster::background_id<C>);
+    if (is_background != background) continue;
+    if (!background) {
+      const auto base = b.words[1] + L::record_words * tri + L::record_words - L::extras_words;
+      if (((b.words[base] & 1) != 0) != textured) continue;
+    }
+    auto t = s;
+    t.x0 = raster::pixel_x<C, hls::value_domain>(0);
+    t.x1 = raster::pixel_x<C, hls::value_domain>(n - 1);
+    const auto w = raster::pack(t)[0];
+    b.words[0] = 1;
+    b.words[L::first_span] = static_cast<std::uint16_t>(w & 0xffff);
+    b.words[L::first_span + 1] = static_cast<std::uint16_t>(w >> 16);
+    return {b};
+  }
+  throw std::runtime_error("no such span in frame 25");
+}
+}  // namespace
+
+TEST(SerialFill, CyclesAreTheOnesItsTimingStates) {
+  using T = raster::serial_fill_timing;
+  const rendered x(25);
+  auto cycles = [&](bool background, bool textured, int n) { return static_cast<long long>(tb::run_serial_fill(one_span(x, background, textured, n)).cycles); };
+  auto empty = host::fill_batches(x.job, x.sim);
+  empty.front().words[0] = 0;
+  const long long list = static_cast<long long>(tb::run_serial_fill(empty).cycles);
+  EXPECT_EQ(list, T::list_cycles);
+  EXPECT_EQ(cycles(true, false, 1), list + T::span_cycles + 1);
+  EXPECT_EQ(cycles(true, false, 10) - cycles(true, false, 1), 9);  // a background pixel a cycle
+  const long long first = cycles(false, false, 1);
+  EXPECT_EQ(first, list + T::span_cycles + T::record_cycles + T::pixel_cycles - raster::attribute_count);
+  EXPECT_EQ(cycles(false, false, 10) - first, 9 * T::pixel_cycles);
+  EXPECT_EQ(cycles(false, true, 10) - cycles(false, true, 1), 9 * (T::pixel_cycles + T::texel_cycles));
+  EXPECT_EQ(cycles(false, true, 1) - first, T::texel_cycles);
+}
