@@ -3,9 +3,12 @@
 // textures from a 16-bit memory that the host writes (the command buffer, docs/board.md).
 //
 // Every product of the fill's arithmetic goes through the one multiplier, a product every
-// two cycles (operands registered, then the product): plane_value() and shade() run once
-// per product with products_in_turn, and once more for the result. They are the functions
-// the C-sim and the 6-lane fill call, so the pixels are theirs bit for bit. A plane is
+// two cycles (operands registered, then the product), and the values the functions keep
+// (mul.keep) are registered in a cycle each, which cuts their long paths: plane_value() and
+// shade() run once per operation with products_in_turn, and once more for the result. They
+// are the functions the C-sim and the 6-lane fill call, so the pixels are theirs bit for
+// bit. Values and gradients rotate through one adder (a step of all seven after each
+// pixel), which saves six 52-bit adders and their multiplexers. A plane is
 // evaluated at the span's first pixel (a + dx x0 + dy y: the same integer, modulo 2^52, as
 // the group-and-lane stepping of the other views) and stepped by dx a pixel.
 //
@@ -226,9 +229,8 @@ struct serial_fill : hls::block<D> {
     const auto [plane_result, plane_operations] = result_of(T::plane_products, T::plane_kept, plane_at);
     const auto [pixel_result, pixel_operations] = result_of(T::pixel_products, T::pixel_kept, pixel_at);
     // A product: its operands in its first cycle, the product in its second; a kept value:
-    // registered in its one cycle. The
-    // steps are exclusive, so the operands are an AND-OR of each step's (a tree, not a chain
-    // of eleven multiplexers in front of the multiplier).
+    // registered in its one cycle. The steps are exclusive, so the operands are an AND-OR of
+    // each step's (a tree, not a chain of nine multiplexers in front of the multiplier).
     auto run_steps = [&](auto which, const auto& operations, auto&& function) {
       int at = 0;  // the cycle operation k starts at
       for (std::size_t k = 0; k < operations.size(); ++k) {

@@ -6,6 +6,7 @@
 #include "Vdisplay_board_c4_adapter.hpp"
 #include "Vuart_rx_c4_adapter.hpp"
 #include "board/display_board.hpp"
+#include "host/fill_commands.hpp"
 #include "host/link.hpp"
 #include "tb/cosim.hpp"
 #include "tb/rtl_view.hpp"
@@ -83,6 +84,25 @@ TEST(BoardCosim, DisplayBoardLinkSession) {
   EXPECT_TRUE(result.passed()) << result.report();
   std::printf("display_board: %llu cycles in 3 views at %.0f cycles/s\n", static_cast<unsigned long long>(result.cycles),
               result.cycles_per_second());
+}
+
+TEST(BoardCosim, DisplayBoardFillSession) {
+  // A band of frame 25's command list written to the command buffer, the serial fill on
+  // it, then the upload buffer copied to the back buffer: the fill in the board core, in
+  // every view.
+  const auto band = tailor::host::prepare_board_frame(tailor::host::builtin_ir_flyby(), 25, 2400).batches.front();
+  auto session = link::write_commands(band.words);
+  const auto f = link::fill();
+  session.insert(session.end(), f.begin(), f.end());
+  auto levels = line_levels(session, 4, 20);
+  levels.resize(levels.size() + 200000, true);  // the fill, then 'D'
+  const auto p = line_levels(link::process(0, 25, false), 4, 0);
+  levels.insert(levels.end(), p.begin(), p.end());
+  const auto c = block_cosim<display_board>(4).with_rtl<Vdisplay_board_c4_adapter, rtl_view>();
+  const auto result = c.run({.cycles = levels.size() + 16384 * 11 + 1000}, replay(levels));
+  EXPECT_TRUE(result.passed()) << result.report();
+  std::printf("display_board with the fill (lines %d-%d, %zu words): %llu cycles in 3 views at %.0f cycles/s\n", band.first_line,
+              band.last_line, band.words.size(), static_cast<unsigned long long>(result.cycles), result.cycles_per_second());
 }
 
 }  // namespace
