@@ -137,6 +137,8 @@ foreach(doc hls generator scene ir-model banks report raster board bitgen)
             $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_hls> -lfmt)
   set_tests_properties(docs.${doc} PROPERTIES LABELS unit)
 endforeach()
+# The flow's example runs Yosys and nextpnr (about 35 s): with the other tool runs.
+set_tests_properties(docs.bitgen PROPERTIES LABELS synth)
 
 # ---- the iCEBreaker build: emitted board core inside the hand-written glue, in Verilator ----
 tailor_emit(${GEN}/Vdisplay_board.v ${GEN}/Vdisplay_board_adapter.hpp Vdisplay_board tailor-gen-test display_board)
