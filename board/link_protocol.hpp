@@ -6,7 +6,6 @@ namespace tailor::board::link_command {
 
 inline constexpr int write = 'W';    // addr16 count16, then count words (16 bits, little-endian): below 0x4000 into the upload buffer, from 0x4000 into the command buffer
 inline constexpr int fill = 'F';     // the serial fill: command buffer -> upload buffer (the lines its spans cover); reply 'D'
-
 inline constexpr int process = 'P';  // seed32 frame16 mode8: upload buffer -> back buffer; reply 'D'
 inline constexpr int swap = 'S';    // show the back buffer from the next vertical blank; reply 'K'
 inline constexpr int read = 'R';    // addr16 count16; reply count pixels of the front buffer
@@ -20,7 +19,6 @@ inline constexpr int sensor_cycles_per_pixel = 11;  // 'P': nine neighbour reads
 inline constexpr int frame_pixels = 128 * 128;  // addresses 0..16383: y * 128 + x
 inline constexpr int command_buffer = 0x4000;   // 'W' addresses of the command buffer's word 0
 inline constexpr int command_words = 1 << 14;
-inline constexpr int fill_bytes = 1;
 
 // Bytes on the line: a write's header, a process command, a swap; a whole frame shown.
 inline constexpr int write_header_bytes = 5;  // 'W' address16 count16

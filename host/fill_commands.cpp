@@ -2,6 +2,7 @@
 #include "host/fill_commands.hpp"
 
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -100,27 +101,26 @@ std::vector<fill_batch> fill_batches(const raster::frame_job<C>& job, const rast
   while (first < C::height) {
     // Grow the band a line at a time while its list fits.
     int last = first - 1;
-    std::map<std::uint64_t, bool> seen;
+    std::set<std::uint64_t> seen;  // the band's triangles
     int spans = 0;
     bool textures = false;
     for (int y = first; y < C::height; ++y) {
       const auto& line = sim.line(y);
-      auto trial_seen = seen;
-      int trial_spans = spans + line.count;
-      bool trial_textures = textures;
+      std::set<std::uint64_t> added;  // the line's triangles the band does not have yet
+      bool line_textured = false;
       for (int i = 0; i < line.count; ++i) {
         const auto id = line.entry[static_cast<std::size_t>(i)].tri.to_uint64();
         if (id == static_cast<std::uint64_t>(raster::background_id<C>)) continue;
-        trial_seen[id] = true;
-        if (static_cast<bool>(sim.records()[id].textured)) trial_textures = true;
+        if (!seen.contains(id)) added.insert(id);
+        if (static_cast<bool>(sim.records()[id].textured)) line_textured = true;
       }
-      if (words_of(trial_spans, static_cast<int>(trial_seen.size()), trial_textures, job.texture_words.size()) >
-          static_cast<std::size_t>(capacity)) {
+      if (words_of(spans + line.count, static_cast<int>(seen.size() + added.size()), textures || line_textured,
+                   job.texture_words.size()) > static_cast<std::size_t>(capacity)) {
         break;
       }
-      seen = std::move(trial_seen);
-      spans = trial_spans;
-      textures = trial_textures;
+      seen.merge(added);
+      spans += line.count;
+      textures = textures || line_textured;
       last = y;
     }
     if (last < first) {

@@ -75,7 +75,8 @@ std::vector<transaction> show_filled_frame(const std::vector<std::vector<std::ui
   std::vector<transaction> ts;
   for (const auto& list : command_lists) {
     auto t = write_commands(list);
-    t.push_back(static_cast<std::uint8_t>(cmd::fill));
+    const auto f = fill();
+    t.insert(t.end(), f.begin(), f.end());
     ts.push_back({std::move(t), 1});
   }
   ts.push_back({process(seed, frame_index, sensor), 1});

@@ -42,7 +42,6 @@ struct natural_product {
 template <class C, class D>
 using attribute_values = std::array<hls::sint<formats<C>::plane, D>, attribute_count>;
 
-// Planes at lane 0 of pixel group g on line y: a + dx (g L) + dy y (two multiplies each).
 // One plane at pixel (x, y): a + dx x + dy y.
 template <class C, class D, class Mul>
 hls::sint<formats<C>::plane, D> plane_value(const plane_eq<C, D>& plane, const hls::uint<C::x_bits, D>& x,
@@ -54,6 +53,7 @@ hls::sint<formats<C>::plane, D> plane_value(const plane_eq<C, D>& plane, const h
   return hls::wrap<hls::sint<formats<C>::plane>>(partial + along_y);
 }
 
+// Planes at lane 0 of pixel group g on line y: a + dx (g L) + dy y (two multiplies each).
 template <class C, class D, class Mul>
 attribute_values<C, D> values_at_group(const std::array<plane_eq<C, D>, attribute_count>& planes,
                                        const hls::uint<C::x_bits, D>& group_x, const line_y<C, D>& y, Mul&& mul) {

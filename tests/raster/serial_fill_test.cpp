@@ -5,8 +5,6 @@
 #include <cstdio>
 
 #include "host/fill_commands.hpp"
-#include "host/geometry.hpp"
-#include "host/to_fixed.hpp"
 #include "tb/serial_fill_run.hpp"
 
 namespace {
@@ -14,17 +12,10 @@ namespace {
 using namespace tailor;
 using C = raster::ir_config;
 
-struct rendered {
-  raster::frame_job<C> job;
-  raster::csim<C> sim;
-  std::vector<std::uint16_t> frame;
-  explicit rendered(int f) {
-    const auto s = host::builtin_ir_flyby();
-    host::quantise_stats q;
-    job = host::to_fixed(s, host::project_frame(s, f), host::place_textures(s), q);
-    sim.render(job, frame);
-  }
-};
+const host::scene& flyby() {
+  static const auto s = host::builtin_ir_flyby();
+  return s;
+}
 
 void expect_frame(const tb::serial_fill_result& r, const std::vector<std::uint16_t>& frame) {
   int wrong = 0, unwritten = 0, twice = 0;
@@ -45,10 +36,10 @@ void expect_frame(const tb::serial_fill_result& r, const std::vector<std::uint16
 
 TEST(SerialFill, FlybyFramesEqualTheCsim) {
   for (int f : {0, 25, 59}) {
-    const rendered x(f);
-    const auto batches = host::fill_batches(x.job, x.sim);
+    const auto x = host::prepare_board_frame(flyby(), f);
+    const auto& batches = x.batches;
     const auto r = tb::run_serial_fill(batches);
-    expect_frame(r, x.frame);
+    expect_frame(r, x.pixels);
     std::size_t words = 0;
     for (const auto& b : batches) words += b.words.size();
     std::printf("[ serial   ] frame %d: %zu list(s), %zu words, %d spans, %d triangles, %llu cycles\n", f, batches.size(), words,
@@ -57,9 +48,8 @@ TEST(SerialFill, FlybyFramesEqualTheCsim) {
 }
 
 TEST(SerialFill, SplitsIntoBandsWhenTheBufferIsSmall) {
-  const rendered x(25);
-  const auto whole = host::fill_batches(x.job, x.sim);
-  const auto bands = host::fill_batches(x.job, x.sim, 3000);
+  const auto x = host::prepare_board_frame(flyby(), 25, 3000);
+  const auto& bands = x.batches;
   ASSERT_GT(bands.size(), 1u);
   int next_line = 0;
   for (const auto& b : bands) {
@@ -68,15 +58,15 @@ TEST(SerialFill, SplitsIntoBandsWhenTheBufferIsSmall) {
     next_line = b.last_line + 1;
   }
   EXPECT_EQ(next_line, C::height);
-  expect_frame(tb::run_serial_fill(bands), x.frame);
-  EXPECT_THROW(host::fill_batches(x.job, x.sim, 100), std::runtime_error);  // one line cannot fit
+  expect_frame(tb::run_serial_fill(bands), x.pixels);
+  EXPECT_THROW(host::prepare_board_frame(flyby(), 25, 100), std::runtime_error);  // one line cannot fit
 }
 
 namespace {
 // Frame 25's list cut down to its first span of the wanted kind, n pixels long.
-std::vector<tailor::host::fill_batch> one_span(const rendered& x, bool background, bool textured, int n) {
+std::vector<tailor::host::fill_batch> one_span(const host::board_frame& x, bool background, bool textured, int n) {
   using L = raster::serial_fill_layout<C>;
-  auto b = host::fill_batches(x.job, x.sim).front();
+  auto b = x.batches.front();
   for (int i = 0; i < b.spans; ++i) {
     const auto lo = b.words[static_cast<std::size_t>(L::first_span + 2 * i)], hi = b.words[static_cast<std::size_t>(L::first_span + 2 * i + 1)];
     const auto s = raster::unpack<raster::serial_span<C, hls::value_domain>>(
@@ -103,9 +93,9 @@ std::vector<tailor::host::fill_batch> one_span(const rendered& x, bool backgroun
 
 TEST(SerialFill, CyclesAreTheOnesItsTimingStates) {
   using T = raster::serial_fill_timing;
-  const rendered x(25);
+  const auto x = host::prepare_board_frame(flyby(), 25);
   auto cycles = [&](bool background, bool textured, int n) { return static_cast<long long>(tb::run_serial_fill(one_span(x, background, textured, n)).cycles); };
-  auto empty = host::fill_batches(x.job, x.sim);
+  auto empty = x.batches;
   empty.front().words[0] = 0;
   const long long list = static_cast<long long>(tb::run_serial_fill(empty).cycles);
   EXPECT_EQ(list, T::list_cycles);
