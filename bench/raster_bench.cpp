@@ -80,14 +80,14 @@ long long fill_cycles(const std::vector<raster::fill_item<C, V>>& items, const r
                       const std::vector<raster::triangle_record<C, V>>& records, long long& pixels) {
   raster::span_filler<C, V> f;
   for (int r = 0; r < 4; ++r) {
-    f.evaluate();
+    f.tick();
     f.commit(true);
   }
   for (std::size_t i = 0; i < records.size(); ++i) {
     f.table_write = hls::uint<1>(1);
     f.table_id = raster::triangle_id<C, V>(i);
     f.table_data = raster::shading_of<C>(records[i]);
-    f.evaluate();
+    f.tick();
     f.commit();
   }
   f.table_write = hls::uint<1>(0);
@@ -100,7 +100,7 @@ long long fill_cycles(const std::vector<raster::fill_item<C, V>>& items, const r
     f.texture_rdata = hls::uint<32>(texture_word);
     f.spans.valid = hls::uint<1>(next < items.size());
     if (next < items.size()) f.spans.data = items[next];
-    f.evaluate();
+    f.tick();
     if (static_cast<bool>(f.texture.read)) {
       const auto w = static_cast<std::size_t>(f.texture.addr.to_uint64()) - job.texture_base;
       texture_word = w < job.texture_words.size() ? job.texture_words[w] : 0;
@@ -156,7 +156,7 @@ template <class Unit>
 long long setup_cycles(const std::vector<raster::input_triangle<C, V>>& in) {
   Unit u;
   for (int r = 0; r < 20; ++r) {
-    u.evaluate();
+    u.tick();
     u.commit(true);
   }
   std::size_t next = 0, out = 0;
@@ -165,7 +165,7 @@ long long setup_cycles(const std::vector<raster::input_triangle<C, V>>& in) {
     u.in.valid = hls::uint<1>(next < in.size());
     if (next < in.size()) u.in.data = in[next];
     u.out.ready = hls::uint<1>(1);
-    u.evaluate();
+    u.tick();
     if (static_cast<bool>(u.out.valid)) ++out;
     if (next < in.size() && static_cast<bool>(u.in.ready)) ++next;
     u.commit();

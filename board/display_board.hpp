@@ -136,7 +136,8 @@ struct display_board : hls::block<D> {
            std::to_string(cycles_per_bit_) + " baud";
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     using M = video_mode;
     rx_unit->rx = rx;
     rx_unit.tick();
@@ -393,6 +394,7 @@ struct display_board : hls::block<D> {
     dropped_pixels = dropped;
     framing_errors = rx_unit->framing_errors;
   }
+ public:
 
  private:
   // The error counts saturate rather than wrap: a count never reads as fewer errors.

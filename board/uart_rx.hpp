@@ -47,7 +47,8 @@ struct uart_rx : hls::block<D> {
            "stop bit's sample";
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     const uint<16> full_bit(cycles_per_bit_ - 1);
     const uint<16> half_bit(cycles_per_bit_ / 2 - 1);
     const bit line = hls::bit<1>(sync);
@@ -97,6 +98,7 @@ struct uart_rx : hls::block<D> {
       }).otherwise(count_down);
     });
   }
+ public:
 
  private:
   int cycles_per_bit_;

@@ -24,6 +24,12 @@ target_link_libraries(tailor_verilated PUBLIC ZLIB::ZLIB Threads::Threads)
 # tailor_verilated_model(<target> <prefix> <verilog files> [verilator options...]): links the
 # Verilated model <prefix> of <verilog files> (a list; they may be generated) into <target>;
 # its header is <prefix>.h.
+# The model's C++ goes through ccache when there is one (Verilator's OBJCACHE).
+find_program(TAILOR_CCACHE ccache)
+set(TAILOR_VERILATOR_MAKEFLAGS "OPT_FAST=-O2 OPT_SLOW=-O0")
+if(TAILOR_CCACHE)
+  string(APPEND TAILOR_VERILATOR_MAKEFLAGS " OBJCACHE=${TAILOR_CCACHE}")
+endif()
 function(tailor_verilated_model target prefix verilog)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/verilated/${prefix})
   file(MAKE_DIRECTORY ${dir})
@@ -31,7 +37,7 @@ function(tailor_verilated_model target prefix verilog)
     OUTPUT ${dir}/${prefix}__ALL.a
     COMMAND ${PROJECT_SOURCE_DIR}/cmake/quiet.sh ${dir}/verilator.log
             ${VERILATOR_EXECUTABLE} --cc --build -j 2 --trace-fst --prefix ${prefix} --Mdir ${dir}
-            -MAKEFLAGS "OPT_FAST=-O2 OPT_SLOW=-O0" ${ARGN} ${verilog}
+            -MAKEFLAGS ${TAILOR_VERILATOR_MAKEFLAGS} ${ARGN} ${verilog}
     DEPENDS ${verilog}
     COMMENT "Verilating ${prefix}"
     VERBATIM)
@@ -46,10 +52,14 @@ endfunction()
 
 # tailor_emit(<output .v> <adapter .hpp> <model prefix> <generator target> <block> [-p k=v ...])
 # runs the generator at build time: all modules of the block in one file, plus the port adapter.
+# The generator leaves unchanged files alone, and a command with byproducts gets Ninja's
+# restat, so a rebuilt generator that emits the same Verilog does not Verilate it again.
 function(tailor_emit verilog adapter prefix generator block)
   add_custom_command(
     OUTPUT ${verilog} ${adapter}
+    BYPRODUCTS ${verilog}.stamp
     COMMAND ${generator} emit ${block} ${ARGN} --single-file ${verilog} --adapter ${adapter} --model-class ${prefix}
+    COMMAND ${CMAKE_COMMAND} -E touch ${verilog}.stamp
     DEPENDS ${generator}
     COMMENT "Emitting ${block} ${ARGN}"
     VERBATIM)

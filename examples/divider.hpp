@@ -38,7 +38,8 @@ struct divider : hls::block<D> {
     return "latency " + std::to_string(N) + " cycles, one division per cycle; stalls when out_ready is low";
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     auto result = stages.run(in.valid, out.ready, [&](auto& p) {
       uint<W> remainder = 0_c;
       uint<W> quotient = 0_c;

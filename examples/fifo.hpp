@@ -36,7 +36,8 @@ struct fifo : hls::block<D> {
     return "a word pushed in cycle t can pop from cycle t+2; one push and one pop per cycle";
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     const auto stored = hls::name(hls::wrap<uint<addr_width + 1>>(write_pointer - read_pointer), "stored");
     const bit full = stored == hls::constant<Depth>{};
     const bit empty = stored == 0_c;

@@ -34,7 +34,8 @@ struct mac : hls::block<D> {
     return "a product enters acc two cycles after its operands; one operand pair per cycle";
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     auto product = multiply.run(operands.valid, 1_c, [&](auto& p) {
       auto full = hls::name(operands.data.a * operands.data.b, "product");
       p.stage();

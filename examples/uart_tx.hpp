@@ -41,7 +41,8 @@ struct uart_tx : hls::block<D> {
            std::to_string(10 * cycles_per_bit_) + " cycles; byte_ready is high only when idle";
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     const uint<16> last_cycle(cycles_per_bit_ - 1);
     const uint<16> countdown = hls::wrap<uint<16>>(cycles_left - 1_c);
     // bit_done follows cycles_left: reloads are at least 1, so only a countdown reaches 0.
@@ -86,6 +87,7 @@ struct uart_tx : hls::block<D> {
       });
     });
   }
+ public:
 
  private:
   int cycles_per_bit_;

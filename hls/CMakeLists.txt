@@ -8,6 +8,7 @@ add_library(tailor_hls
   metrics.cpp
   trace.cpp
   verilog.cpp
+  verilog_names.cpp
 )
 target_include_directories(tailor_hls PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tailor_hls PUBLIC fmt::fmt)

@@ -2,8 +2,9 @@
 //
 // A block derives from hls::block<D>, declares its ports, registers, memories, pipelines and
 // child instances as members (each registers itself with the block), and describes one
-// clock cycle in tick(). In the value domain tick() runs every cycle and commit() then
-// clocks the state; in the traced domain tick() runs once and records the netlist.
+// clock cycle in behaviour(). The cycle model runs it with tick() (the cycle's combinational
+// evaluation, for the block and every block below it) and then commit() (the clock edge);
+// in the traced domain behaviour() runs once and records the netlist.
 #pragma once
 
 #include <memory>
@@ -106,13 +107,12 @@ class member_base {
   // Value domain: back to the start of the cycle before another evaluation pass (outputs
   // zero, registers' next equal to their value, no memory access, no pipeline run).
   virtual void begin_pass() {}
-  // Value domain: the values of the ports, of this member and of any child block.
-  virtual void snapshot(std::vector<u128>& /*out*/) const {}
   // Traced domain: create this member's nodes before tick(), record drivers after it.
   virtual void bind(net::builder&) {}
   virtual void record(net::builder&) {}
   // Instances: the child block, traced as a module of its own before its parent.
   virtual block_base* child() { return nullptr; }
+  virtual const block_base* child() const { return nullptr; }
   virtual void set_child_module(const std::string&) {}
 };
 
@@ -131,8 +131,26 @@ class block_base {
   block_base& operator=(const block_base&) = delete;
   virtual ~block_base() = default;
 
-  // One clock cycle's combinational behaviour.
-  virtual void tick() = 0;
+  // The cycle model, value domain: one clock cycle's combinational evaluation of this block
+  // and every block below it, from the inputs as set; read the outputs, then commit(). A
+  // parent may read a child's outputs before it sets that child's inputs (valid/ready both
+  // ways), so a hierarchy runs its behaviour() again, from the beginning of the cycle, until
+  // every child saw in its behaviour() the inputs its parent finally gave it. Nothing takes
+  // effect before commit(). A hierarchy that does not settle has a combinational loop.
+  void tick() {
+    for (int pass = 0; pass < max_passes; ++pass) {
+      begin_pass();
+      behaviour();
+      if (!has_children_ || children_settled()) return;
+    }
+    throw std::logic_error("hls: block '" + module_name() + "' does not settle: a combinational loop through its instances");
+  }
+  static constexpr int max_passes = 16;
+
+  // Value domain: the clock edge for this block and its children (reset: rst was high).
+  void commit(bool reset = false) {
+    for (auto* m : members_) m->commit(reset);
+  }
 
   // Name of the emitted module (parameters included), and the lines of its header comment.
   virtual std::string module_name() const = 0;
@@ -143,41 +161,6 @@ class block_base {
   virtual std::string timing() const { return {}; }
   virtual std::vector<std::string> notes() const { return {}; }
 
-  // Value domain: the clock edge for this block and its children.
-  void commit(bool reset = false) {
-    for (auto* m : members_) m->commit(reset);
-  }
-
-  // Value domain: one cycle's combinational evaluation. A block without children is one
-  // tick(). With children, a parent may read a child's outputs before it has set that
-  // child's inputs (valid/ready both ways), so the hierarchy is evaluated again until no
-  // port changes; each pass starts from the beginning of the cycle, and nothing takes effect
-  // before commit(). A hierarchy that does not settle has a combinational loop.
-  void evaluate() {
-    if (!has_children_) {
-      begin_pass();
-      tick();
-      return;
-    }
-    std::vector<u128> before, after;
-    for (int pass = 0; pass < max_passes; ++pass) {
-      begin_pass();
-      tick();
-      after.clear();
-      snapshot(after);
-      if (pass > 0 && after == before) return;
-      before.swap(after);
-    }
-    throw std::logic_error("hls: block '" + module_name() + "' does not settle: a combinational loop through its instances");
-  }
-  void begin_pass() {
-    for (auto* m : members_) m->begin_pass();
-  }
-  void snapshot(std::vector<u128>& out) const {
-    for (auto* m : members_) m->snapshot(out);
-  }
-  static constexpr int max_passes = 16;
-
   const std::vector<port_leaf>& inputs() const { return inputs_; }
   const std::vector<port_leaf>& outputs() const { return outputs_; }
   const std::vector<member_base*>& members() const { return members_; }
@@ -186,17 +169,55 @@ class block_base {
 
   // Registration, called by the members' constructors.
   void add_member(member_base* m) { members_.push_back(m); }
-  void add_child() { has_children_ = true; }
+  void add_child(member_base* instance) {
+    has_children_ = true;
+    children_.push_back(instance);
+  }
   void add_port_leaf(port_leaf p) { (p.output ? outputs_ : inputs_).push_back(std::move(p)); }
   void attach_to(block_base* parent, std::string name) {
     parent_ = parent;
     instance_name_ = std::move(name);
   }
 
+ protected:
+  // One clock cycle's behaviour: what the block's author writes. It is not an entry point:
+  // the cycle model calls it through tick(), a parent through its instance, and tracing once.
+  virtual void behaviour() = 0;
+
  private:
+  template <class B>
+  friend class instance;
+  friend std::string trace_block(block_base&, net::design&);
+
+  // Value domain: back to the start of the cycle (outputs zero, registers' next equal to
+  // their value, no memory access, no pipeline run); a child's inputs keep what the parent
+  // gave them in the last pass.
+  void begin_pass() {
+    for (auto* m : members_) m->begin_pass();
+  }
+  // One pass of this block's behaviour() inside its parent's; the inputs it saw are kept.
+  void run_as_child() {
+    seen_inputs_.resize(inputs_.size());
+    for (std::size_t i = 0; i < inputs_.size(); ++i) seen_inputs_[i] = inputs_[i].access->peek();
+    behaviour();
+  }
+  // Whether every block below saw the inputs it has now.
+  bool children_settled() const {
+    for (auto* c : children_) {
+      const block_base& b = *c->child();
+      for (std::size_t i = 0; i < b.inputs_.size(); ++i) {
+        if (b.inputs_[i].access->peek() != b.seen_inputs_[i]) return false;
+      }
+      if (b.has_children_ && !b.children_settled()) return false;
+    }
+    return true;
+  }
+
   std::vector<member_base*> members_;
+  std::vector<member_base*> children_;
   std::vector<port_leaf> inputs_;
   std::vector<port_leaf> outputs_;
+  std::vector<u128> seen_inputs_;
   block_base* parent_ = nullptr;
   std::string instance_name_;
   bool has_children_ = false;

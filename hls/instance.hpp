@@ -1,12 +1,14 @@
 // A child block inside a parent: a Verilog instance in the emitted design.
 //
 //   hls::instance<mac<D>> m{this, "m"};
-//   m->a = x;  m.tick();  auto y = m->acc;   // drive inputs, tick once, read outputs
+//   m->a = x;  m.tick();  auto y = m->acc;   // drive inputs, run the child's behaviour(), read outputs
 //
-// tick() must be called once per cycle, outside when() and pipeline bodies. The parent may
-// read outputs after tick() and set inputs later in its own tick (the inputs are taken when
-// the parent's tick ends), as valid/ready handshakes between siblings need. Inputs the
-// parent leaves undriven read zero.
+// tick() must be called once in the parent's behaviour(), outside when() and pipeline bodies.
+// The parent may read outputs after tick() and set inputs later in its behaviour(), as
+// valid/ready handshakes between siblings need: the child takes the inputs its parent has
+// given when the parent's behaviour() ends (the cycle model runs the parent's behaviour() again
+// until they stop changing; the Verilog is wires). Inputs the parent leaves undriven read
+// zero.
 #pragma once
 
 #include "hls/block.hpp"
@@ -22,7 +24,7 @@ class instance : public member_base {
   instance(block_base* owner, std::string name, Args&&... args)
       : name_(std::move(name)), inner_(std::forward<Args>(args)...) {
     owner->add_member(this);
-    owner->add_child();
+    owner->add_child(this);
     inner_.attach_to(owner, name_);
   }
   instance(const instance&) = delete;
@@ -33,7 +35,7 @@ class instance : public member_base {
 
   void tick() {
     if constexpr (std::is_same_v<typename B::domain, value_domain>) {
-      inner_.tick();
+      inner_.run_as_child();
     } else {
       auto& b = net::builder::current();
       if (b.depth() != 0 || b.in_pipeline()) {
@@ -69,8 +71,8 @@ class instance : public member_base {
     for (const auto& p : inner_.inputs()) inst.inputs.push_back(p.access->node());
   }
   void begin_pass() override { inner_.begin_pass(); }
-  void snapshot(std::vector<u128>& out) const override { inner_.snapshot(out); }
   block_base* child() override { return &inner_; }
+  const block_base* child() const override { return &inner_; }
   void set_child_module(const std::string& m) override { module_ = m; }
 
  private:

@@ -36,9 +36,6 @@ class port : public T, public member_base {
       for (auto& l : leaves_) l.access->clear();
     }
   }
-  void snapshot(std::vector<u128>& out) const override {
-    for (const auto& l : leaves_) out.push_back(l.access->peek());
-  }
   void bind(net::builder& b) override {
     for (auto& l : leaves_) {
       if (output_) {

@@ -30,7 +30,8 @@ struct reg_fifo : block<D> {
   std::string source_header() const override { return "hls/reg_fifo.hpp"; }
   std::string timing() const override { return "a pushed item can pop the next cycle; one push and one pop a cycle"; }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     using namespace hls::literals;
     const auto used = wrap<pointer>(tail - head);
     const bit is_empty = used == 0_c;
@@ -49,6 +50,7 @@ struct reg_fifo : block<D> {
     });
     when(pop.fire(), [&] { head.next = wrap<pointer>(head + 1_c); });
   }
+ public:
 
  private:
   std::string name_;

@@ -1,4 +1,4 @@
-// Tracing a block hierarchy into a design: bind members, run tick() once, record drivers.
+// Tracing a block hierarchy into a design: bind members, run behaviour() once, record drivers.
 #include "hls/trace.hpp"
 
 #include <fmt/format.h>
@@ -31,8 +31,8 @@ std::string trace_block(block_base& b, net::design& d) {
   {
     net::builder bld(m);
     for (auto* member : b.members()) member->bind(bld);
-    b.tick();
-    if (bld.depth() != 0) throw net::trace_error("hls: tick() of '" + m.name + "' left a when() open");
+    b.behaviour();
+    if (bld.depth() != 0) throw net::trace_error("hls: behaviour() of '" + m.name + "' left a when() open");
     for (auto* member : b.members()) member->record(bld);
   }
   const std::string body = body_text(m);

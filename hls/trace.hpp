@@ -1,4 +1,4 @@
-// Tracing: runs a traced block's tick() once and records it, with its children, as a design.
+// Tracing: runs a traced block's behaviour() once and records it, with its children, as a design.
 #pragma once
 
 #include <utility>

@@ -122,7 +122,8 @@ struct span_filler : hls::block<D> {
     return g;
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     const auto& consts = static_cast<const frame_constants<C, D>&>(constants);
 
     // Front end: take a span when the queue has room for it, read its triangle.

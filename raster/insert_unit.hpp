@@ -91,7 +91,8 @@ struct span_inserter : hls::block<D> {
     return hls::wrap<hls::uint<hls::clog2(depth)>>(hls::uint<hls::clog2(depth) + 8, D>(base) * hls::constant<K>{} + i);
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     const auto& counts = static_cast<const std::array<index, lines>&>(count);
     const auto& actives = static_cast<const std::array<bit, lines>&>(active);
     const auto& freshes = static_cast<const std::array<bit, lines>&>(fresh);

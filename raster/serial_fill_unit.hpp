@@ -162,7 +162,8 @@ struct serial_fill : hls::block<D> {
            "; mem_rdata is the word read the cycle before";
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     const auto& win = static_cast<const uint<128>&>(window);
     const auto& consts = static_cast<const frame_constants<C, D>&>(constants);
     const auto& ex = static_cast<const shading_extras<C, D>&>(extras);

@@ -24,7 +24,8 @@ struct setup_parallel : hls::block<D> {
   std::string timing() const override {
     return "latency " + std::to_string(setup_parallel_stages) + " cycles, one triangle per cycle";
   }
-  void tick() override {
+ protected:
+  void behaviour() override {
     auto r = pipe.run(in.valid, out.ready, [&](auto& p) { return run_setup<C>(in.data, [&](int) { p.stage(); }); });
     out.valid = r.valid;
     out.data = r.data;
@@ -55,7 +56,8 @@ struct setup_serial : hls::block<D> {
            "the record waits on out_ready";
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     in.ready = !busy & !done;
     out.valid = done;
     out.data = setup_result(static_cast<const setup_state<C, D>&>(state));

@@ -136,7 +136,8 @@ struct raster_top : hls::block<D> {
     for (int u = 0; u < N; ++u) f(u, *inserters[static_cast<std::size_t>(u)]);
   }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     const auto& ctl = static_cast<const raster_control<C, D>&>(control);
     const auto& cnt = static_cast<const raster_status<C, D>&>(counters);
     const auto at = [&](int s) { return state == hls::uint<3, D>(s); };

@@ -32,7 +32,8 @@ struct span_walker : hls::block<D> {
   std::string purpose() const override { return "walks a triangle's edges line by line into spans"; }
   std::string timing() const override { return "one line per cycle; a record is taken when the last line is done"; }
 
-  void tick() override {
+ protected:
+  void behaviour() override {
     const auto& t = static_cast<const triangle_record<C, D>&>(record);
     const auto& w = static_cast<const walk_state<C, D>&>(walk);
     bit nonempty;

@@ -21,12 +21,19 @@ u128 mask(int w) { return w >= 128 ? ~u128{0} : (u128{1} << w) - 1; }
 
 }  // namespace
 
-int reset_to_fill_pipelines(const hls::net::design& d) {
-  int deepest = 0;
-  for (const auto& m : d.modules)
-    for (const auto& p : m.pipelines) deepest = std::max(deepest, p.stages);
-  return deepest + 1;
+// Stages of every pipeline in the module and below it, each instance counted: pipelines
+// may be chained (one child's output another's input), so the data registers of the last
+// hold real data only once every stage before it, in any chain, has advanced.
+int pipeline_stages_below(const hls::net::design& d, const hls::net::module& m) {
+  int stages = 0;
+  for (const auto& p : m.pipelines) stages += p.stages;
+  for (const auto& inst : m.instances) {
+    if (const auto* child = d.find(inst.module_name)) stages += pipeline_stages_below(d, *child);
+  }
+  return stages;
 }
+
+int reset_to_fill_pipelines(const hls::net::design& d) { return pipeline_stages_below(d, d.top()) + 1; }
 
 std::vector<port_info> ports_of(const std::vector<hls::net::port>& ports) {
   std::vector<port_info> out;

@@ -36,8 +36,8 @@ stimulus random_stimulus(const std::vector<port_info>& inputs, random_options op
 using view_factory = std::function<std::unique_ptr<view>(const std::string& fst_path)>;
 
 // Outputs are compared from the first cycle after reset. Reset lasts at least reset_cycles,
-// and at least one cycle more than the deepest pipeline: its data registers have no reset
-// and hold real data only once every stage has advanced (the stages advance during reset).
+// and at least reset_to_fill_pipelines(): pipeline data registers have no reset and hold
+// real data only once every stage before them has advanced (they advance during reset).
 struct cosim_options {
   std::uint64_t cycles = 100000;
   int reset_cycles = 2;
@@ -81,7 +81,8 @@ class cosim {
   int minimum_reset_ = 0;
 };
 
-// Cycles of reset that fill every pipeline of the design: its deepest pipeline plus one.
+// Cycles of reset that fill every pipeline of the design, chained or not: all their stages
+// (each instance counted) plus one.
 int reset_to_fill_pipelines(const hls::net::design& d);
 
 std::vector<port_info> ports_of(const std::vector<hls::net::port>& ports);

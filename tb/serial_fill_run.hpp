@@ -36,7 +36,7 @@ inline serial_fill_result run_serial_fill(const std::vector<host::fill_batch>& b
       if (n > cycle_limit) throw std::runtime_error("serial fill: no done after " + std::to_string(cycle_limit) + " cycles");
       unit.start = hls::uint<1>(started ? 0 : 1);
       unit.mem_rdata = hls::uint<16>(rdata);
-      unit.evaluate();
+      unit.tick();
       if (unit.mem_read.to_uint64()) rdata = memory.at(unit.mem_addr.to_uint64());
       if (unit.frame_write.to_uint64()) {
         const auto a = unit.frame_addr.to_uint64();

@@ -37,7 +37,7 @@ class value_view final : public view {
   explicit value_view(std::unique_ptr<hls::block_base> b) : b_(std::move(b)) {}
   std::string name() const override { return "cycle model"; }
   void set_input(std::size_t i, u128 bits) override { b_->inputs().at(i).access->poke(bits); }
-  void eval() override { b_->evaluate(); }
+  void eval() override { b_->tick(); }
   u128 output(std::size_t i) const override { return b_->outputs().at(i).access->peek(); }
   void clock(bool reset) override { b_->commit(reset); }
   hls::block_base& block() { return *b_; }

@@ -16,6 +16,7 @@ add_executable(unit_tests
   examples/fifo_test.cpp
   examples/mac_test.cpp
   examples/uart_tx_test.cpp
+  board/pinout_test.cpp
 )
 target_link_libraries(unit_tests PRIVATE tailor_examples tailor_tb GTest::gtest_main)
 
@@ -49,6 +50,7 @@ compile_fail(lossy_fixed "implicit fixed-point conversion could lose a value")
 compile_fail(constant_does_not_fit "the constant does not fit")
 compile_fail(if_on_traced "a traced value cannot be a C++ condition")
 compile_fail(ternary_on_traced "a traced value cannot be a C++ condition")
+compile_fail(behaviour_is_not_an_entry_point "is protected within this context")
 
 # ---- cosim: Verilog emitted at build time, Verilated, run beside the other views ----
 add_executable(tailor-gen-test support/test_generator.cpp)
@@ -82,6 +84,9 @@ cosim_model(Vchooser chooser)
 cosim_model(Vscaler scaler)
 cosim_model(Vmemories memories)
 cosim_model(Vcounter_pair counter_pair)
+cosim_model(Vtwo_slices two_slices)
+cosim_model(Vchained_pipelines chained_pipelines)
+cosim_model(Vkeyword_names keyword_names)
 cosim_model(Vuart_rx_c4 uart_rx -p cycles_per_bit=4)
 cosim_model(Vdisplay_board_c4 display_board -p cycles_per_bit=4)
 gtest_discover_tests(cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
@@ -127,6 +132,13 @@ foreach(v ${shipped_verilog})
   add_test(NAME rtl.${module} COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-verilog ${v} ${expect})
   set_tests_properties(rtl.${module} PROPERTIES LABELS synth)
 endforeach()
+
+# Reserved words of SystemVerilog, C++ and Verilator as source names: the emitted modules are
+# lint-clean (no SYMRSVDWORD) and synthesise.
+add_test(NAME verilog.keyword_names_lint_and_synth
+  COMMAND sh -c "rm -rf keyword_names && $<TARGET_FILE:tailor-gen-test> emit keyword_names -o keyword_names && ${PROJECT_SOURCE_DIR}/scripts/check-verilog keyword_names/keyword_names.v && ${PROJECT_SOURCE_DIR}/scripts/check-verilog keyword_names/interface_.v"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(verilog.keyword_names_lint_and_synth PROPERTIES LABELS synth)
 
 # ---- the examples in docs/ compile and run, so the docs cannot rot ----
 add_executable(extract_examples docs/extract_examples.cpp)

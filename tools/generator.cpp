@@ -26,7 +26,10 @@ std::string read_file(const fs::path& p) {
   return ss.str();
 }
 
+// A file whose text is unchanged is left alone, so its time stamp does not make the build
+// Verilate and compile the models again.
 void write_file(const fs::path& p, const std::string& text) {
+  if (fs::exists(p) && read_file(p) == text) return;
   if (p.has_parent_path()) fs::create_directories(p.parent_path());
   std::ofstream out(p, std::ios::binary);
   if (!out) throw std::runtime_error("cannot write " + p.string());

@@ -3,7 +3,10 @@
 
 #include "Vchooser_adapter.hpp"
 #include "Vcounter_adapter.hpp"
+#include "Vchained_pipelines_adapter.hpp"
 #include "Vcounter_pair_adapter.hpp"
+#include "Vkeyword_names_adapter.hpp"
+#include "Vtwo_slices_adapter.hpp"
 #include "Vmemories_adapter.hpp"
 #include "Vscaler_adapter.hpp"
 #include "Vzoo_s33_s31_adapter.hpp"
@@ -49,3 +52,10 @@ TEST(SmallBlocksCosim, Chooser) { expect_pass<tailor::test::chooser, Vchooser_ad
 TEST(SmallBlocksCosim, Scaler) { expect_pass<tailor::test::scaler, Vscaler_adapter>(); }
 TEST(SmallBlocksCosim, Memories) { expect_pass<tailor::test::memories, Vmemories_adapter>(); }
 TEST(SmallBlocksCosim, CounterPair) { expect_pass<tailor::test::counter_pair, Vcounter_pair_adapter>(); }
+TEST(SmallBlocksCosim, ChildrenHandingItemsOn) {
+  expect_pass<tailor::test::two_slices, Vtwo_slices_adapter>();
+  expect_pass<tailor::test::chained_pipelines, Vchained_pipelines_adapter>();
+}
+// Keywords of SystemVerilog, C++ and Verilator as source names: the Verilog parses, and the
+// Verilated model's members are the names the adapter uses.
+TEST(SmallBlocksCosim, KeywordNames) { expect_pass<tailor::test::keyword_names, Vkeyword_names_adapter>(); }

@@ -64,6 +64,55 @@ TEST(Block, MemoriesAgreeInAllViewsWhenLegal) {
   expect_views_agree<memories>();
 }
 TEST(Block, InstancesAgreeInAllViews) { expect_views_agree<counter_pair>(); }
+TEST(Block, ChildrenHandingItemsOnAgreeInAllViews) {
+  expect_views_agree<two_slices>();
+  expect_views_agree<chained_pipelines>();
+}
+
+// The documented cycle model (set inputs, tick(), read outputs, commit()) driven by hand,
+// not through the harness, on parents whose children hand items to each other: every output
+// equals the netlist interpreter's in every cycle.
+template <template <class> class B>
+void expect_tick_matches_netlist(std::uint64_t cycles) {
+  const auto design = hls::trace<B>();
+  hls::net::interpreter netlist(design);
+  B<value_domain> model;
+  std::mt19937_64 rng(7);
+  const int reset = tailor::tb::reset_to_fill_pipelines(design);
+  for (std::uint64_t t = 0; t < cycles; ++t) {
+    for (std::size_t i = 0; i < model.inputs().size(); ++i) {
+      const auto bits = static_cast<hls::u128>(rng() % 4 != 0);  // valid and ready mostly high, data odd or even
+      const auto value = model.inputs()[i].name.ends_with("_data") ? static_cast<hls::u128>(rng() & 0xff) : bits;
+      model.inputs()[i].access->poke(value);
+      netlist.set_input(i, value);
+    }
+    model.tick();
+    netlist.eval();
+    if (t >= static_cast<std::uint64_t>(reset)) {
+      for (std::size_t o = 0; o < model.outputs().size(); ++o) {
+        ASSERT_EQ(model.outputs()[o].access->peek(), netlist.output(o))
+            << design.top().name << ": cycle " << t << ", output " << model.outputs()[o].name;
+      }
+    }
+    const bool in_reset = t < static_cast<std::uint64_t>(reset);
+    model.commit(in_reset);
+    netlist.clock(in_reset);
+  }
+}
+
+TEST(Block, TickIsTheCycleModelForEveryHierarchy) {
+  expect_tick_matches_netlist<two_slices>(2000);
+  expect_tick_matches_netlist<chained_pipelines>(2000);
+  expect_tick_matches_netlist<counter_pair>(2000);
+}
+
+TEST(Block, TickOfTwoSlicesIsReadyFromTheFirstCycle) {
+  two_slices<value_domain> b;
+  b.in.valid = hls::uint<1>(1);
+  b.out.ready = hls::uint<1>(0);
+  b.tick();
+  EXPECT_EQ(b.in.ready.to_uint64(), 1u);  // both slices empty: the first takes an item
+}
 
 TEST(Block, LocalVariableSemantics) {
   chooser<value_domain> c;
@@ -134,7 +183,8 @@ struct bad_spram : hls::block<D> {
                                      hls::read_during_write::undefined};
   hls::out<uint<8>> q{this, "q"};
   std::string module_name() const override { return "bad_spram"; }
-  void tick() override {
+ protected:
+  void behaviour() override {
     mem.read(addr);
     mem.write(addr, uint<8>(1));
     q = mem.q();
@@ -142,14 +192,16 @@ struct bad_spram : hls::block<D> {
 };
 template <class D>
 struct bad_rdw : bad_spram<D> {
-  void tick() override {
+ protected:
+  void behaviour() override {
     this->undefined_rdw.read(this->addr);
     this->undefined_rdw.write(this->addr, hls::uint<8, D>(7));
   }
 };
 template <class D>
 struct bad_address : bad_spram<D> {
-  void tick() override { this->mem.read(this->addr); }
+ protected:
+  void behaviour() override { this->mem.read(this->addr); }
 };
 }  // namespace
 
@@ -192,7 +244,8 @@ struct impure_pipeline : hls::block<D> {
   hls::reg<uint<8>> r{this, "r"};
   hls::pipeline<D> pipe{this, "p", 1};
   std::string module_name() const override { return "impure"; }
-  void tick() override {
+ protected:
+  void behaviour() override {
     pipe.run(1_c, 1_c, [&](auto& p) {
       r.next = x;  // block state written from a body: an error
       p.stage();
@@ -202,7 +255,8 @@ struct impure_pipeline : hls::block<D> {
 };
 template <class D>
 struct miscounted_pipeline : impure_pipeline<D> {
-  void tick() override {
+ protected:
+  void behaviour() override {
     this->pipe.run(hls::uint<1, D>(1_c), hls::uint<1, D>(1_c), [&](auto&) { return +this->x; });
   }
 };

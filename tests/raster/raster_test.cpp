@@ -133,7 +133,7 @@ TEST(Walker, UnitEmitsTheSpansOfTheWalk) {
       unit.in.data.id = tailor::raster::triangle_id<C, V>(next);
     }
     unit.out.ready = hls::uint<1>(rng() % 4 != 0);
-    unit.evaluate();
+    unit.tick();
     if (static_cast<bool>(unit.out.valid & unit.out.ready)) got.push_back(hls::leaf_bits(static_cast<const tailor::raster::span<C, V>&>(unit.out.data)));
     if (static_cast<bool>(unit.in.valid & unit.in.ready)) ++next;
     unit.commit();

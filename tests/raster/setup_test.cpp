@@ -31,14 +31,14 @@ std::vector<tailor::raster::triangle_record<C, V>> through(Unit& unit, const std
   std::vector<tailor::raster::triangle_record<C, V>> out;
   std::size_t next = 0;
   for (int r = 0; r < 16; ++r) {
-    unit.evaluate();
+    unit.tick();
     unit.commit(true);
   }
   for (cycles = 0; out.size() < in.size() && cycles < 200 * static_cast<long long>(in.size()) + 100; ++cycles) {
     unit.in.valid = hls::uint<1>(next < in.size());
     if (next < in.size()) unit.in.data = in[next];
     unit.out.ready = hls::uint<1>(1);
-    unit.evaluate();
+    unit.tick();
     if (unit.out.valid.to_uint64()) out.push_back(unit.out.data);
     if (next < in.size() && unit.in.ready.to_uint64()) ++next;
     unit.commit();

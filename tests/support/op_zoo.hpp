@@ -81,7 +81,8 @@ struct op_zoo : hls::block<D> {
   std::string module_name() const override {
     return "op_zoo_" + std::string(S1 ? "s" : "u") + std::to_string(W1) + "_" + (S2 ? "s" : "u") + std::to_string(W2);
   }
-  void tick() override {
+ protected:
+  void behaviour() override {
     const results r = all_ops(static_cast<const hls::int_t<W1, S1, D>&>(a), static_cast<const hls::int_t<W2, S2, D>&>(b));
     now = r;
     held.next = r;

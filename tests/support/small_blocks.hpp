@@ -20,7 +20,8 @@ struct counter : hls::block<D> {
   hls::reg<uint<4>> count{this, "count", 5_c};
   std::string module_name() const override { return "counter"; }
   std::string purpose() const override { return "saturating up/down counter"; }
-  void tick() override {
+ protected:
+  void behaviour() override {
     hls::when(up & (count != 15_c), [&] { count.next = hls::wrap<uint<4>>(count + 1_c); })
         .elsewhen(down & (count != 0_c), [&] { count.next = hls::wrap<uint<4>>(count - 1_c); });
     value = count;
@@ -37,7 +38,8 @@ struct chooser : hls::block<D> {
   hls::in<sint<8>> b{this, "b"};
   hls::out<sint<10>> y{this, "y"};
   std::string module_name() const override { return "chooser"; }
-  void tick() override {
+ protected:
+  void behaviour() override {
     hls::scope s{"pick"};
     sint<10> choice = a;
     hls::when(sel == 1_c, [&] { choice = b; })
@@ -60,7 +62,8 @@ struct scaler : hls::block<D> {
   hls::pipeline<D> pipe{this, "scale", 2};
   std::string module_name() const override { return "scaler"; }
   std::string timing() const override { return "latency 2, one item per cycle"; }
-  void tick() override {
+ protected:
+  void behaviour() override {
     auto r = pipe.run(in.valid, out.ready, [&](auto& p) {
       auto scaled = hls::name(in.data * gain, "scaled");
       p.stage();
@@ -86,7 +89,8 @@ struct memories : hls::block<D> {
   hls::ram<uint<8>, 16> bram{this, "bram"};
   hls::ram<uint<8>, 16> spram{this, "spram", hls::memory_kind::spram};
   std::string module_name() const override { return "memories"; }
-  void tick() override {
+ protected:
+  void behaviour() override {
     bram.read(addr);
     hls::when(write, [&] {
       bram.write(hls::wrap<uint<4>>(addr + 1_c), data);
@@ -106,12 +110,159 @@ struct counter_pair : hls::block<D> {
   hls::instance<counter<D>> left{this, "left"};
   hls::instance<counter<D>> right{this, "right"};
   std::string module_name() const override { return "counter_pair"; }
-  void tick() override {
+ protected:
+  void behaviour() override {
     left->up = up;
     left.tick();
     right->down = up;  // right->up stays undriven: zero
     right.tick();
     total = left->value + right->value;
+  }
+};
+
+// A register slice: one item held between a valid/ready input and output (ready when empty
+// or when the held item leaves).
+template <class D>
+struct register_slice : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::stream_in<uint<8>> in{this, "in"};
+  hls::stream_out<uint<8>> out{this, "out"};
+  hls::reg<bit> full{this, "full", 0_c};
+  hls::reg<uint<8>> item{this, "item", 0_c};
+  std::string module_name() const override { return "register_slice"; }
+ protected:
+  void behaviour() override {
+    out.valid = full;
+    out.data = item;
+    in.ready = !full | out.ready;
+    hls::when(in.fire(), [&] {
+      item.next = in.data;
+      full.next = 1_c;
+    }).elsewhen(out.fire(), [&] { full.next = 0_c; });
+  }
+};
+
+// Two register slices in a row, ticked before they are wired: the first child's ready comes
+// from the second's, which the parent sets after both ticks.
+template <class D>
+struct two_slices : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::stream_in<uint<8>> in{this, "in"};
+  hls::stream_out<uint<8>> out{this, "out"};
+  hls::instance<register_slice<D>> first{this, "first"};
+  hls::instance<register_slice<D>> second{this, "second"};
+  std::string module_name() const override { return "two_slices"; }
+ protected:
+  void behaviour() override {
+    first.tick();
+    second.tick();
+    first->in.valid = in.valid;
+    first->in.data = in.data;
+    in.ready = first->in.ready;
+    second->in.valid = first->out.valid;
+    second->in.data = first->out.data;
+    first->out.ready = second->in.ready;
+    out.valid = second->out.valid;
+    out.data = second->out.data;
+    second->out.ready = out.ready;
+  }
+};
+
+// A three-stage pipeline: y = ((x * 3) + 1) ^ x.
+template <class D>
+struct three_stages : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::stream_in<uint<8>> in{this, "in"};
+  hls::stream_out<uint<8>> out{this, "out"};
+  hls::pipeline<D> pipe{this, "steps", 3};
+  std::string module_name() const override { return "three_stages"; }
+ protected:
+  void behaviour() override {
+    auto r = pipe.run(in.valid, out.ready, [&](auto& p) {
+      auto tripled = hls::name(in.data * 3_c, "tripled");
+      p.stage();
+      auto plus_one = hls::name(tripled + 1_c, "plus_one");
+      p.stage();
+      auto mixed = hls::name(hls::wrap<uint<8>>(plus_one) ^ in.data, "mixed");
+      p.stage();
+      return mixed;
+    });
+    out.valid = r.valid;
+    out.data = r.data;
+    in.ready = r.ready;
+  }
+};
+
+// Two three-stage pipelines chained as children, the downstream one ticked first: its
+// inputs come from the upstream one, whose ready comes from it.
+template <class D>
+struct chained_pipelines : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::stream_in<uint<8>> in{this, "in"};
+  hls::stream_out<uint<8>> out{this, "out"};
+  hls::instance<three_stages<D>> upstream{this, "upstream"};
+  hls::instance<three_stages<D>> downstream{this, "downstream"};
+  std::string module_name() const override { return "chained_pipelines"; }
+ protected:
+  void behaviour() override {
+    downstream.tick();
+    downstream->out.ready = out.ready;
+    out.valid = downstream->out.valid;
+    out.data = downstream->out.data;
+    upstream->in.valid = in.valid;
+    upstream->in.data = in.data;
+    upstream->out.ready = downstream->in.ready;
+    upstream.tick();
+    in.ready = upstream->in.ready;
+    downstream->in.valid = upstream->out.valid;
+    downstream->in.data = upstream->out.data;
+  }
+};
+
+// Names that are keywords somewhere: SystemVerilog (bins, ref, final), C++ (switch, double,
+// operator), Verilator's reserved words (vector), names that meet after escaping (reg and
+// reg_, a.b and a_b), a double underscore, and a child module with a keyword for a name.
+template <class D>
+struct keyword_child : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<4>> ref{this, "ref"};
+  hls::out<uint<4>> final_{this, "final"};
+  std::string module_name() const override { return "interface"; }
+ protected:
+  void behaviour() override { final_ = hls::wrap<uint<4>>(ref + 1_c); }
+};
+
+template <class D>
+struct keyword_names : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<4>> ref{this, "ref"};
+  hls::in<uint<4>> switch_port{this, "switch"};
+  hls::in<bit> double_port{this, "double"};
+  hls::in<uint<3>> reg_port{this, "reg"};
+  hls::in<uint<3>> reg_underscore{this, "reg_"};
+  hls::out<uint<4>> operator_port{this, "operator"};
+  hls::out<uint<4>> vector_port{this, "vector"};
+  hls::out<uint<3>> dotted{this, "a.b"};
+  hls::out<uint<3>> underscored{this, "a_b"};
+  hls::out<uint<4>> doubled{this, "two__underscores"};
+  hls::reg<uint<4>> final_reg{this, "final", 0_c};
+  hls::reg<uint<4>> logic_reg{this, "logic", 0_c};
+  hls::ram<uint<4>, 8> bins{this, "bins"};
+  hls::instance<keyword_child<D>> child{this, "module"};
+  std::string module_name() const override { return "keyword_names"; }
+ protected:
+  void behaviour() override {
+    child->ref = ref;
+    child.tick();
+    bins.read(hls::wrap<uint<3>>(ref));
+    hls::when(double_port, [&] { bins.write(hls::wrap<uint<3>>(switch_port), ref); });
+    final_reg.next = hls::name(hls::wrap<uint<4>>(final_reg + switch_port), "static");
+    logic_reg.next = child->final_;
+    operator_port = bins.q() ^ final_reg;
+    vector_port = logic_reg;
+    dotted = reg_port;
+    underscored = reg_underscore;
+    doubled = hls::name(ref & switch_port, "int");
   }
 };
 

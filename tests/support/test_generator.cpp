@@ -40,5 +40,8 @@ int main(int argc, char** argv) {
   add_small<tailor::test::scaler>(r, "scaler");
   add_small<tailor::test::memories>(r, "memories");
   add_small<tailor::test::counter_pair>(r, "counter_pair");
+  add_small<tailor::test::two_slices>(r, "two_slices");
+  add_small<tailor::test::chained_pipelines>(r, "chained_pipelines");
+  add_small<tailor::test::keyword_names>(r, "keyword_names");
   return tailor::run_generator(argc, argv, r);
 }
