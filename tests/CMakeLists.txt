@@ -167,3 +167,6 @@ gtest_discover_tests(board_sim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 6
 add_test(NAME bitgen.icebreaker_and_large_fpgas COMMAND tailor-bitgen -o ${CMAKE_BINARY_DIR}/bitgen)
 # COST: the longest test (minutes of Yosys); ctest starts it first so the rest run beside it.
 set_tests_properties(bitgen.icebreaker_and_large_fpgas PROPERTIES LABELS synth TIMEOUT 1800 COST 10000)
+
+# Random blocks through every view, lint and Yosys (tests/genfuzz, docs/cosim.md).
+add_subdirectory(genfuzz)
