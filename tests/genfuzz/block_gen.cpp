@@ -42,6 +42,7 @@ const std::vector<std::string>& feature_tags() {
       "fixed",           // fixed-point values, arithmetic and resize
       "wide",            // widths over 64 bits
       "var-shift",       // shifts by a variable amount
+      "shift-by-width",  // shifts by a constant of the width or more (all bits shifted out)
       "compare-128",     // uint<128> compared with a signed value
       "compare-constant-edge",  // an unsigned value compared with 0 or with the all-ones constant
       "typed-constants", // uint<W>(N) and hls::uint<W>::from_bits constants
@@ -216,11 +217,12 @@ class generator {
     int pipe_level = -1;                    // scope level of an open pipeline body
     std::set<int> ticked;                   // child objects whose tick() is written
     std::set<int> assigned;                 // objects assigned at least once
+    std::set<int> initialised;              // locals declared with a value
     std::map<int, int> side;                // child inputs: assigned before (1) or after (2) the child's tick
     std::vector<pending_wire> wires;
     std::vector<int> pending_pipes;         // pipeline objects not yet run
     std::vector<int> pending_rams;          // memories without their accesses yet
-    int scopes = 0, pipes_run = 0;
+    int scopes = 0;  // hls::scope objects written (their C++ names)
   };
   state* s_ = nullptr;
   block& b() { return s_->b; }
@@ -422,7 +424,7 @@ class generator {
           if (r_.chance(0.3)) std::swap(s.a[0], s.a[1]);
         } else if (f < 8) {
           s.o = r_.chance(0.5) ? op::fneg : (r_.chance(0.5) ? op::fshl : op::fshr);
-          s.p0 = r_.range(0, ta.w + 1);
+          s.p0 = r_.range(0, allow("shift-by-width") ? ta.w + 1 : ta.w - 1);
           s.a = {val(a)};
         } else if (f < 9) {
           s.o = op::fcmp;
@@ -445,7 +447,7 @@ class generator {
         s.a = {val(a)};
       } else if (k < 40) {
         s.o = r_.chance(0.5) ? op::shl_c : op::shr_c;
-        s.p0 = r_.chance(0.15) ? r_.range(ta.w, ta.w + 3) : r_.range(0, std::max(0, ta.w - 1));
+        s.p0 = (allow("shift-by-width") && r_.chance(0.15)) ? r_.range(ta.w, ta.w + 3) : r_.range(0, std::max(0, ta.w - 1));
         s.p1 = r_.range(0, 1);
         s.a = {val(a)};
       } else if (k < 44 && allow("var-shift")) {
@@ -541,9 +543,12 @@ class generator {
       if (!o.alive) continue;
       // A local from outside a pipeline body may hold another pipeline's result.
       const bool outer_local = s_->pipe_level >= 0 && s_->local_level[static_cast<std::size_t>(k)] < s_->pipe_level;
-      if (o.kind == ok::local && visible_local(k) && !(outer_local && !allow("pipeline-chain"))) c.push_back({k, 0});
+      const bool zero_local = !s_->assigned.count(k) && !s_->initialised.count(k) && !allow("compare-constant-edge");
+      if (o.kind == ok::local && visible_local(k) && !(outer_local && !allow("pipeline-chain")) && !zero_local) c.push_back({k, 0});
       if (!allow("read-back")) continue;
-      if (o.kind == ok::out && o.role == 0 && s_->pipe_level < 0) c.push_back({k, 0});
+      // An output read before it is assigned is the constant zero (a constant comparison later).
+      const bool zero = !s_->assigned.count(k) && !allow("compare-constant-edge");
+      if (o.kind == ok::out && o.role == 0 && s_->pipe_level < 0 && !zero) c.push_back({k, 0});
       if (o.kind == ok::reg && s_->pipe_level < 0) c.push_back({k, 1});
     }
     if (c.empty()) return -1;
@@ -689,6 +694,7 @@ class generator {
       s.src = val(v);
       s.has_src = true;
       s_->otaint[static_cast<std::size_t>(obj)] = s_->vtaint[static_cast<std::size_t>(v)];
+      s_->initialised.insert(obj);
     }
     s.q = r_.range(0, 2);
     s.ov = r_.range(0, 1);
@@ -1523,9 +1529,6 @@ int generator::make_block(int depth) {
     drive(in_ready, pr);
     drive(out_valid, pv);
     drive(out_data, pd);
-  }
-  if (slice_full >= 0 && !st.assigned.count(slice_full)) {
-    // The slice pattern was not used (no stream): leave its registers holding.
   }
 
   deps_.resize(static_cast<std::size_t>(index) + 1);

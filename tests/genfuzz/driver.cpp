@@ -211,14 +211,19 @@ class pipeline_runner {
       t0 = clock_type::now();
       std::string makeflags = "OPT_FAST=-O1 OPT_SLOW=-O0";
       if (!t_.ccache.empty()) makeflags += " OBJCACHE=" + t_.ccache;
-      rc = run({t_.verilator, "--cc", "--build", "-j", "1", "--trace-fst", "--prefix", "Vgenfuzz", "--Mdir", (work / "obj").string(),
-                "-CFLAGS", "-fPIC", "-MAKEFLAGS", makeflags, (work / "v" / "all.v").string()},
+      // -Wno-fatal: a warning (which stops the project's own Verilator builds) is a failure,
+      // but the model is still built and co-simulated, so the block can show other bugs.
+      rc = run({t_.verilator, "--cc", "--build", "-j", "1", "--trace-fst", "-Wno-fatal", "--prefix", "Vgenfuzz", "--Mdir",
+                (work / "obj").string(), "-CFLAGS", "-fPIC", "-MAKEFLAGS", makeflags, (work / "v" / "all.v").string()},
                work / "verilate.log", 900);
       o.seconds["verilate"] = since(t0);
+      const std::string vlog = read_text(work / "verilate.log");
+      if (rc == 0 && vlog.find("%Warning") != std::string::npos) {
+        add_failure("verilate", "verilate: " + normalise(first_line(vlog, {"%Warning"})), excerpt(vlog, {"%Warning"}));
+      }
       if (rc != 0) {
-        const std::string log = read_text(work / "verilate.log");
         const std::string cls = rc == 124 ? "timeout-verilate" : "verilate";
-        add_failure(cls, cls + ": " + normalise(first_line(log, {"%Error", "%Warning", "error:"})), excerpt(log, {"%Error", "%Warning", "error:"}));
+        add_failure(cls, cls + ": " + normalise(first_line(vlog, {"%Error", "%Warning", "error:"})), excerpt(vlog, {"%Error", "%Warning", "error:"}));
       } else {
         t0 = clock_type::now();
         std::vector<std::string> pc = t_.compiler();
@@ -398,9 +403,10 @@ shrink_result shrink(const pipeline_runner& p, const fs::path& work, genfuzz::de
 
 // ---- reproducers ----
 
-void write_reproducer(const fs::path& dir, const toolchain& t, const genfuzz::design& original, const genfuzz::design& shrunk,
+void write_reproducer(const fs::path& dir_in, const toolchain& t, const genfuzz::design& original, const genfuzz::design& shrunk,
                       const outcome& first, const outcome& last, const fs::path& last_work) {
-  fs::create_directories(dir);
+  fs::create_directories(dir_in);
+  const fs::path dir = fs::canonical(dir_in);
   write_text(dir / "original.cpp", source_of(original, "original"));
   write_text(dir / "original.json", genfuzz::to_json(original).dump(1));
   write_text(dir / "block.cpp", source_of(shrunk, "reproducer"));
