@@ -111,6 +111,11 @@ class pipeline : public member_base {
 
   void commit(bool reset) override {
     if constexpr (std::is_same_v<D, value_domain>) {
+      // A reset edge needs no evaluated cycle (a block is reset before its first tick()).
+      if (!ran_ && reset) {
+        std::fill(valid_.begin(), valid_.end(), bit{});
+        return;
+      }
       if (!ran_) throw std::logic_error("hls::pipeline '" + name_ + "': run() was not called in a cycle");
       ran_ = false;
       if (enable_) {

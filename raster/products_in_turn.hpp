@@ -12,6 +12,10 @@
 // function is straight-line code with each operation in a statement of its own). Called as
 // step N, with every operation registered, the function computes its result. The function is
 // the one the C-sim calls with the natural product, so the results agree bit for bit.
+//
+// The shared multiplier is A x B bits, signed, with B the narrow side (one DSP digit,
+// hls/digit_multiplier.hpp): a product whose factors both are wider than B is made of three
+// operations, x times the low B - 1 bits of y, x times the rest, and their exact sum kept.
 #pragma once
 
 #include <array>
@@ -22,14 +26,15 @@
 
 namespace tailor::raster {
 
-template <int A, int B, std::size_t N, class D>
+template <int A, int B, int W, std::size_t N, class D>
 class products_in_turn {
  public:
   using operand_a = hls::sint<A, D>;
   using operand_b = hls::sint<B, D>;
-  using word = hls::sint<A + B, D>;  // a product or a kept value
+  using word = hls::sint<W, D>;  // a product or a kept value
   enum class operation { product, kept };
   static constexpr int capacity = static_cast<int>(N);
+  static_assert(A + B <= W, "products_in_turn: a register word must hold a product");
 
   // `registers`: the operations' registers; `next`: their next values (kept values go there).
   products_in_turn(int step, const std::array<word, N>& registers, std::array<word, N>& next, operand_a& a, operand_b& b)
@@ -38,15 +43,24 @@ class products_in_turn {
   template <class X, class Y>
   auto operator()(const X& x, const Y& y) {
     using P = decltype(x * y);
-    const int i = begin(operation::product);
-    P r{};
-    // The operands must fit the shared multiplier (a compile-time error otherwise).
-    if (i == step_) {
-      *a_ = operand_a(x);
-      *b_ = operand_b(y);
+    if constexpr (fits_b<Y>) {
+      return issue<P>(x, y);
+    } else if constexpr (fits_b<X>) {
+      return issue<P>(y, x);  // the narrow factor on the narrow side
+    } else {
+      constexpr int L = B - 1;  // y = high 2^L + low, low unsigned (a signed B-bit operand)
+      const auto low = hls::bits<L - 1, 0>(y);
+      const auto high_bits = hls::bits<Y::width - 1, L>(y);
+      const auto high = [&] {
+        if constexpr (Y::is_signed) return hls::as_signed(high_bits);
+        else return high_bits;
+      }();
+      static_assert(fits_b<std::remove_cvref_t<decltype(high)>>, "products_in_turn: a factor is too wide for two passes");
+      const auto from_low = issue<decltype(x * low)>(x, low);
+      const auto from_high = issue<decltype(x * high)>(x, high);
+      // Their sum is a kept value: the add stays off the paths that read the product.
+      return keep(hls::wrap<hls::rebind_t<P, hls::value_domain>>((P(from_high) << L) + from_low));
     }
-    if (i < step_) r = hls::wrap<hls::rebind_t<P, hls::value_domain>>((*registers_)[static_cast<std::size_t>(i)]);
-    return r;
   }
 
   template <class X>
@@ -62,6 +76,24 @@ class products_in_turn {
   const std::vector<operation>& operations() const { return operations_; }
 
  private:
+  // A factor fits the narrow side: a signed B-bit operand.
+  template <class T>
+  static constexpr bool fits_b = T::is_signed ? T::width <= B : T::width <= B - 1;
+
+  // One pass through the multiplier: u on the wide side, v on the narrow one.
+  template <class P, class U, class V>
+  P issue(const U& u, const V& v) {
+    const int i = begin(operation::product);
+    P r{};
+    // The operands must fit the shared multiplier (a compile-time error otherwise).
+    if (i == step_) {
+      *a_ = operand_a(u);
+      *b_ = operand_b(v);
+    }
+    if (i < step_) r = hls::wrap<hls::rebind_t<P, hls::value_domain>>((*registers_)[static_cast<std::size_t>(i)]);
+    return r;
+  }
+
   int begin(operation op) {
     const int i = calls();
     if (i >= capacity) throw std::logic_error("products_in_turn: the function makes more operations than there are registers");

@@ -1,9 +1,11 @@
 // The serial fill unit: the fill for small FPGAs (the iCE40 UP5K of the iCEBreaker), one
-// pixel at a time through one shared 34x26-bit multiplier, reading its spans, triangles and
+// pixel at a time through one shared 34x16-bit multiplier, reading its spans, triangles and
 // textures from a 16-bit memory that the host writes (the command buffer, docs/board.md).
 //
 // Every product of the fill's arithmetic goes through the one multiplier, a product every
-// two cycles (operands registered, then the product), and the values the functions keep
+// four cycles (its operands, the DSPs' input registers, their product registers, then the
+// digits' sum into the operation's register: hls/digit_multiplier.hpp, so that every DSP
+// path is timed against the clock), and the values the functions keep
 // (mul.keep) are registered in a cycle each, which cuts their long paths: plane_value() and
 // shade() run once per operation with products_in_turn, and once more for the result. They
 // are the functions the C-sim and the 6-lane fill call, so the pixels are theirs bit for
@@ -25,6 +27,7 @@
 #include <array>
 #include <string>
 
+#include "hls/digit_multiplier.hpp"
 #include "raster/packing.hpp"
 #include "raster/products_in_turn.hpp"
 #include "raster/shade.hpp"
@@ -70,9 +73,11 @@ struct serial_fill_layout {
 
 // Cycles the unit spends, as its timing() states them.
 struct serial_fill_timing {
-  static constexpr int product_cycles = 2;    // operands registered, then the product
+  static constexpr int product_cycles = 4;    // operands, digits into the DSPs, their product, the sum registered
   static constexpr int kept_cycles = 1;       // the value registered
-  static constexpr int pixel_products = 7, pixel_kept = 5;  // shade()
+  // shade(): seven products and five kept values; tau_slope * q (24 x 24 bits) is two passes
+  // of the 34x16 multiplier and their sum kept.
+  static constexpr int pixel_products = 8, pixel_kept = 6;
   static constexpr int plane_products = 2, plane_kept = 1;  // plane_value()
   static constexpr int pixel_operations = pixel_products + pixel_kept;
   static constexpr int plane_operations = plane_products + plane_kept;
@@ -84,7 +89,7 @@ struct serial_fill_timing {
   // read, and for a triangle's span its record and seven planes before the first pixel.
   static constexpr int list_cycles = 11;
   static constexpr int span_cycles = 4;
-  static constexpr int record_cycles = 118;
+  static constexpr int record_cycles = 146;
 };
 
 template <class C, class D>
@@ -94,7 +99,8 @@ struct serial_fill : hls::block<D> {
   using T = serial_fill_timing;
   using V = hls::value_domain;
   static constexpr int registers_count = T::pixel_operations;
-  using mul_schedule = products_in_turn<34, 26, registers_count, D>;
+  static constexpr int multiplier_a = 34, multiplier_b = 16;
+  using mul_schedule = products_in_turn<multiplier_a, multiplier_b, 60, registers_count, D>;
   using product = typename mul_schedule::word;
   using address = uint<14>;
 
@@ -137,9 +143,9 @@ struct serial_fill : hls::block<D> {
   hls::reg<uint<8>> texel{this, "texel", 0_c};
   hls::reg<address> texel_addr{this, "texel_addr", 0_c};
   // The shared multiplier and the products of the function in progress.
-  hls::reg<uint<5>> cycle{this, "cycle", 0_c};
-  hls::reg<typename mul_schedule::operand_a> op_a{this, "op_a", 0_c};
-  hls::reg<typename mul_schedule::operand_b> op_b{this, "op_b", 0_c};
+  using step_count = uint<hls::clog2(std::max(T::pixel_compute, T::plane_compute) + 1)>;
+  hls::reg<step_count> cycle{this, "cycle", 0_c};
+  hls::instance<hls::digit_multiplier<multiplier_a, multiplier_b, D>> multiplier{this, "multiplier"};
   hls::reg<std::array<product, registers_count>> products{this, "products"};
   // Outputs, registered.
   hls::reg<bit> write_go{this, "write_go", 0_c};
@@ -151,7 +157,7 @@ struct serial_fill : hls::block<D> {
   std::string module_name() const override { return std::string("serial_fill_") + C::name; }
   std::string source_header() const override { return "raster/serial_fill_unit.hpp"; }
   std::string purpose() const override {
-    return "serial span fill: one pixel at a time through one shared 34x26 multiplier, from a 16-bit command buffer";
+    return "serial span fill: one pixel at a time through one shared 34x16 multiplier, from a 16-bit command buffer";
   }
   std::string timing() const override {
     return "a triangle's pixel every " + std::to_string(T::pixel_cycles) + " cycles (" +
@@ -192,7 +198,7 @@ struct serial_fill : hls::block<D> {
       phase.next = p;
       cycle.next = 0_c;
     };
-    cycle.next = hls::wrap<uint<5>>(cycle + 1_c);
+    cycle.next = hls::wrap<step_count>(cycle + 1_c);
 
     // The next span, or the end of the list.
     auto next_span = [&] {
@@ -208,6 +214,8 @@ struct serial_fill : hls::block<D> {
     };
 
     // ---- the datapath functions, through the shared multiplier ----
+    // Its product comes from its registers; its operands, set below, are this cycle's.
+    multiplier.tick();
     const auto plane = unpack<plane_eq<C, D>>(std::array<uint<32>, 4>{hls::bits<31, 0>(win), hls::bits<63, 32>(win),
                                                                        hls::bits<95, 64>(win), hls::bits<127, 96>(win)});
     const auto& tex = static_cast<const uint<8>&>(texel);
@@ -229,14 +237,15 @@ struct serial_fill : hls::block<D> {
     };
     const auto [plane_result, plane_operations] = result_of(T::plane_products, T::plane_kept, plane_at);
     const auto [pixel_result, pixel_operations] = result_of(T::pixel_products, T::pixel_kept, pixel_at);
-    // A product: its operands in its first cycle, the product in its second; a kept value:
-    // registered in its one cycle. The steps are exclusive, so the operands are an AND-OR of
-    // each step's (a tree, not a chain of nine multiplexers in front of the multiplier).
+    // A product: its operands go to the multiplier in its first cycle, and its last
+    // registers the multiplier's product; a kept value: registered in its one cycle. The
+    // steps are exclusive, so the operands are an AND-OR of each step's (a tree, not a chain
+    // of multiplexers in front of the multiplier).
     auto run_steps = [&](auto which, const auto& operations, auto&& function) {
       int at = 0;  // the cycle operation k starts at
       for (std::size_t k = 0; k < operations.size(); ++k) {
         const bool is_product = operations[k] == mul_schedule::operation::product;
-        const bit now = (phase == which) & (cycle == uint<5>(at));
+        const bit now = (phase == which) & (cycle == step_count(at));
         // Step k's operands are 0 unless it is this step's cycle (so the cycle model runs
         // only the current step); ORed into the multiplier's.
         typename mul_schedule::operand_a ak{};
@@ -248,15 +257,16 @@ struct serial_fill : hls::block<D> {
         if (is_product) {
           a = a | ak;
           b = b | bk;
-          hls::when((phase == which) & (cycle == uint<5>(at + 1)), [&] { next_products[k] = op_a * op_b; });
+          hls::when((phase == which) & (cycle == step_count(at + T::product_cycles - 1)),
+                    [&] { next_products[k] = multiplier->product; });
         }
         at += is_product ? T::product_cycles : T::kept_cycles;
       }
     };
     run_steps(p_evaluate, plane_operations, plane_at);
     run_steps(p_pixel, pixel_operations, pixel_at);
-    op_a.next = a;
-    op_b.next = b;
+    multiplier->a = a;
+    multiplier->b = b;
     products.next = next_products;
     const bit plane_done = (phase == p_evaluate) & (cycle == hls::constant<T::plane_compute>{});
     const bit pixel_done = (phase == p_pixel) & (cycle == hls::constant<T::pixel_compute>{});

@@ -17,8 +17,9 @@ add_executable(unit_tests
   examples/mac_test.cpp
   examples/uart_tx_test.cpp
   board/pinout_test.cpp
+  bitgen/signoff_test.cpp
 )
-target_link_libraries(unit_tests PRIVATE tailor_examples tailor_tb GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE tailor_examples tailor_tb tailor_signoff GTest::gtest_main)
 
 add_executable(raster_unit_tests
   raster/raster_test.cpp
@@ -161,6 +162,13 @@ add_dependencies(board_sim_tests tailor-link)
 tailor_verilated_model(board_sim_tests Vicebreaker_top "${GEN}/Vdisplay_board.v;${PROJECT_SOURCE_DIR}/bitgen/icebreaker/icebreaker_top.v"
                        --top-module icebreaker_top)
 gtest_discover_tests(board_sim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
+
+# The flow's sign-off refuses a DSP with every register bypassed, naming it, and passes a
+# registered one (Yosys and nextpnr on two small designs).
+add_test(NAME bitgen.signoff_refuses_a_combinational_dsp
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bitgen/check_routed_test.sh $<TARGET_FILE:tailor-bitgen> ${CMAKE_CURRENT_SOURCE_DIR}/bitgen
+          ${CMAKE_CURRENT_BINARY_DIR}/check_routed)
+set_tests_properties(bitgen.signoff_refuses_a_combinational_dsp PROPERTIES LABELS synth)
 
 # The FPGA flow: the iCEBreaker bitstream (fails if the clock goal is missed after routing)
 # and the resources of the shipped rasterisers on ECP5 and Xilinx 7-series.

@@ -8,8 +8,11 @@ target_link_libraries(tailor_generator PUBLIC tailor_hls PRIVATE CLI11::CLI11)
 add_executable(tailor-gen tailor_gen_main.cpp)
 target_link_libraries(tailor-gen PRIVATE tailor_catalogue tailor_generator)
 
-# The FPGA flow (docs/bitgen.md).
+# The FPGA flow (docs/bitgen.md); its timing sign-off checks are a library of their own (tested).
+add_library(tailor_signoff timing_signoff.cpp)
+target_include_directories(tailor_signoff PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tailor_signoff PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
 add_executable(tailor-bitgen tailor_bitgen.cpp)
 target_include_directories(tailor-bitgen PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tailor-bitgen PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(tailor-bitgen PRIVATE tailor_host fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(tailor-bitgen PRIVATE tailor_host tailor_signoff fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)

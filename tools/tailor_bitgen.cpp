@@ -9,6 +9,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <set>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -24,6 +25,7 @@
 #include "host/link.hpp"
 #include "host/scene.hpp"
 #include "tb/serial_fill_run.hpp"
+#include "tools/timing_signoff.hpp"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -34,7 +36,8 @@ struct options {
   std::string source_dir = TAILOR_SOURCE_DIR;
   std::string out_dir = "out/bitgen";
   bool large_fpgas = true;
-  int seed = 1;
+  int seed = 1;   // the first placement seed: the bitstream's
+  int seeds = 3;  // seeds placed and routed, from `seed` on: fmax min, median, max
   int benchmark_frames = -1;  // all of the fly-by
 };
 
@@ -52,6 +55,7 @@ struct board_build {
   double video_goal_mhz = tailor::board::video_mode::pixel_mhz;
   double raster_goal_mhz = 30.0;
   double clock_goal_mhz = std::max(video_goal_mhz, raster_goal_mhz);
+  std::set<std::string> clocks = {"clk"};  // the nets that clock the design (icebreaker_top.v)
 };
 
 // The infrared benchmark on the board's partition: for each fly-by frame the host's C-sim
@@ -219,206 +223,299 @@ json used_of(const json& utilization, const std::string& kind) {
   return {{"used", u.at("used")}, {"available", u.at("available")}};
 }
 
-int run_flow(const options& o) {
-  const fs::path src = o.source_dir;
-  const fs::path out = o.out_dir;
-  fs::create_directories(out);
-  const board_build board;
-  const int steps = 4 + (o.large_fpgas ? 2 : 0);
-  int step = 0;
+// The stages of one flow run share these.
+struct flow {
+  const options& o;
+  fs::path src, out;
+  board_build board;
+  int steps = 0, step = 0;
   json report;
-  report["tool"] = "tailor-bitgen";
-  report["board"] = board.name;
-  report["device"] = board.device;
+};
 
-  // ---- the board: synthesis, place and route, bitstream ----
-  std::vector<fs::path> files = manifest_files(src / "rtl", board.manifest_entry);
-  files.push_back(src / board.glue);
-  for (const auto& f : files) {
-    if (!fs::exists(f)) throw std::runtime_error("tailor-bitgen: missing " + f.string() + " (run tailor-gen regen)");
-  }
-  const auto netlist = out / (board.name + ".json");
-  const auto stat_json = out / (board.name + "_yosys_stat.json");
-  {
-    step_timer t(++step, steps, "yosys synth_ice40 -dsp -spram (" + board.top + ")");
-    const auto script = yosys_script(out, board.name + "_synth", files,
-                                     "synth_ice40 -dsp -spram -top " + board.top + " -json " + netlist.string(), stat_json);
-    run("yosys -q -s " + quote(script), out / (board.name + "_yosys.log"));
-    report["seconds"]["yosys"] = t.done();
-  }
-  const auto asc = out / (board.name + ".asc");
-  const auto pnr_report = out / (board.name + "_nextpnr_report.json");
-  int pnr_status = 0;
-  fs::remove(pnr_report);  // a report left by an earlier run must not stand in for this one
-  fs::remove(asc);
-  {
-    step_timer t(++step, steps, fmt::format("nextpnr-ice40 --up5k --package sg48 --freq {}", board.clock_goal_mhz));
-    run(fmt::format("nextpnr-ice40 --up5k --package sg48 --json {} --pcf {} --asc {} --freq {} --seed {} --report {}",
-                    quote(netlist), quote(src / board.pcf), quote(asc), board.clock_goal_mhz, o.seed, quote(pnr_report)),
-        out / (board.name + "_nextpnr.log"), true, &pnr_status);
-    report["seconds"]["nextpnr"] = t.done();
-  }
-  if (!fs::exists(pnr_report)) {
-    throw std::runtime_error("tailor-bitgen: nextpnr failed, see " + (out / (board.name + "_nextpnr.log")).string());
-  }
-  const auto pnr = read_json(pnr_report);
-  const auto bin = out / (board.name + ".bin");
-  {
-    step_timer t(++step, steps, "icepack");
-    run("icepack " + quote(asc) + " " + quote(bin), out / (board.name + "_icepack.log"));
-    report["seconds"]["icepack"] = t.done();
-  }
+// ---- the board: synthesis, then place and route over several seeds, then the bitstream ----
 
-  const auto& util = pnr.at("utilization");
-  report["utilization"] = {{"logic_cells", used_of(util, "ICESTORM_LC")},
-                           {"dsp", used_of(util, "ICESTORM_DSP")},
-                           {"block_ram", used_of(util, "ICESTORM_RAM")},
-                           {"spram", used_of(util, "ICESTORM_SPRAM")},
-                           {"pll", used_of(util, "ICESTORM_PLL")},
-                           {"io", used_of(util, "SB_IO")}};
-  json clocks = json::array();
-  bool timing_met = pnr_status == 0;
-  for (const auto& [name, f] : pnr.at("fmax").items()) {
-    // nextpnr lists the constant net that feeds the DSPs' unused clock pins as a clock.
-    if (name.rfind("$PACKER", 0) == 0) continue;
-    const double achieved = f.at("achieved"), goal = f.at("constraint");
-    clocks.push_back({{"clock", name},
-                      {"role", "the board's only clock: pixel clock and raster clock (the serial fill, the sensor stage)"},
-                      {"goal_mhz", goal},
-                      {"video_goal_mhz", board.video_goal_mhz},
-                      {"raster_goal_mhz", board.raster_goal_mhz},
-                      {"runs_at_mhz", tailor::board::link_command::board_clock_hz / 1e6},
-                      {"fmax_mhz", achieved},
-                      {"met", achieved >= goal}});
-    timing_met = timing_met && achieved >= goal;
+fs::path synthesise_board(flow& f) {
+  std::vector<fs::path> files = manifest_files(f.src / "rtl", f.board.manifest_entry);
+  files.push_back(f.src / f.board.glue);
+  for (const auto& file : files) {
+    if (!fs::exists(file)) throw std::runtime_error("tailor-bitgen: missing " + file.string() + " (run tailor-gen regen)");
   }
-  report["clocks"] = clocks;
-  report["timing_met"] = timing_met;
-  report["bitstream"] = bin.string();
-  report["bitstream_bytes"] = fs::exists(bin) ? static_cast<long long>(fs::file_size(bin)) : 0;
-  report["yosys_cells"] = read_json(stat_json).at("design").at("num_cells_by_type");
+  const auto netlist = f.out / (f.board.name + ".json");
+  const auto stat_json = f.out / (f.board.name + "_yosys_stat.json");
+  step_timer t(++f.step, f.steps, "yosys synth_ice40 -dsp -spram (" + f.board.top + ")");
+  const auto script = yosys_script(f.out, f.board.name + "_synth", files,
+                                   "synth_ice40 -dsp -spram -top " + f.board.top + " -json " + netlist.string(), stat_json);
+  run("yosys -q -s " + quote(script), f.out / (f.board.name + "_yosys.log"));
+  f.report["seconds"]["yosys"] = t.done();
+  f.report["yosys_cells"] = read_json(stat_json).at("design").at("num_cells_by_type");
+  return netlist;
+}
 
-  // ---- the infrared benchmark on this partition, from the cycle counts ----
+// One placement seed: nextpnr's routed fmax and icetime's, after the sign-off checks.
+struct seed_run {
+  int seed = 0;
+  fs::path asc;
+  json pnr;  // nextpnr's report
+  double nextpnr_mhz = 0, icetime_mhz = 0;
+  double signoff_mhz() const { return std::min(nextpnr_mhz, icetime_mhz); }
+};
+
+seed_run place_and_route(flow& f, const fs::path& netlist, int seed) {
+  const std::string stem = fmt::format("{}_seed{}", f.board.name, seed);
+  seed_run r;
+  r.seed = seed;
+  r.asc = f.out / (stem + ".asc");
+  const auto pnr_report = f.out / (stem + "_nextpnr_report.json");
+  const auto routed = f.out / (stem + "_routed.json");
+  const auto log = f.out / (stem + "_nextpnr.log");
+  for (const auto& stale : {pnr_report, routed, r.asc}) fs::remove(stale);  // an earlier run's must not stand in
+  step_timer t(++f.step, f.steps,
+               fmt::format("nextpnr-ice40 --up5k --package sg48 --freq {} --seed {}, icetime", f.board.clock_goal_mhz, seed));
+  int status = 0;
+  run(fmt::format("nextpnr-ice40 --up5k --package sg48 --json {} --pcf {} --asc {} --freq {} --seed {} --report {} --write {}",
+                  quote(netlist), quote(f.src / f.board.pcf), quote(r.asc), f.board.clock_goal_mhz, seed, quote(pnr_report),
+                  quote(routed)),
+      log, true, &status);
+  if (!fs::exists(pnr_report) || !fs::exists(routed)) throw std::runtime_error("tailor-bitgen: nextpnr failed, see " + log.string());
+  r.pnr = read_json(pnr_report);
+  // The sign-off: a hard cell off the clock, or a clock domain the design does not have,
+  // would leave paths out of the figure.
+  const auto failures = tailor::bitgen::signoff_failures(read_json(routed), r.pnr, f.board.clocks);
+  if (!failures.empty()) throw std::runtime_error("tailor-bitgen: seed " + std::to_string(seed) + ": " + failures);
+  fs::remove(routed);  // 10 MB, and checked
+  for (const auto& [name, figures] : r.pnr.at("fmax").items()) r.nextpnr_mhz = figures.at("achieved").get<double>();
+  r.icetime_mhz = tailor::bitgen::run_icetime(r.asc, f.src / f.board.pcf, f.out, f.board.clock_goal_mhz).fmax_mhz;
+  f.report["seconds"][fmt::format("nextpnr_seed{}", seed)] = t.done();
+  return r;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const auto n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+// Runs every seed; the first seed's routed design is the bitstream. Returns its sign-off fmax.
+double build_board(flow& f) {
+  const auto netlist = synthesise_board(f);
+  std::vector<seed_run> runs;
+  for (int k = 0; k < f.o.seeds; ++k) runs.push_back(place_and_route(f, netlist, f.o.seed + k));
+  const seed_run& built = runs.front();
+  const auto bin = f.out / (f.board.name + ".bin");
+  {
+    step_timer t(++f.step, f.steps, "icepack");
+    fs::remove(bin);
+    run("icepack " + quote(built.asc) + " " + quote(bin), f.out / (f.board.name + "_icepack.log"));
+    f.report["seconds"]["icepack"] = t.done();
+  }
+  const auto& util = built.pnr.at("utilization");
+  f.report["utilization"] = {{"logic_cells", used_of(util, "ICESTORM_LC")},
+                             {"dsp", used_of(util, "ICESTORM_DSP")},
+                             {"block_ram", used_of(util, "ICESTORM_RAM")},
+                             {"spram", used_of(util, "ICESTORM_SPRAM")},
+                             {"pll", used_of(util, "ICESTORM_PLL")},
+                             {"io", used_of(util, "SB_IO")}};
+  std::vector<double> signoff, nextpnr, icetime;
+  json seeds = json::array();
+  for (const auto& r : runs) {
+    signoff.push_back(r.signoff_mhz());
+    nextpnr.push_back(r.nextpnr_mhz);
+    icetime.push_back(r.icetime_mhz);
+    seeds.push_back({{"seed", r.seed}, {"nextpnr_fmax_mhz", r.nextpnr_mhz}, {"icetime_fmax_mhz", r.icetime_mhz},
+                     {"signoff_fmax_mhz", r.signoff_mhz()}});
+  }
+  auto spread = [](const std::vector<double>& v) {
+    return json{{"min", *std::min_element(v.begin(), v.end())}, {"median", median(v)}, {"max", *std::max_element(v.begin(), v.end())}};
+  };
+  const double goal = f.board.clock_goal_mhz;
+  const bool met = built.signoff_mhz() >= goal;
+  f.report["clocks"] = json::array({{{"clock", *f.board.clocks.begin()},
+                                     {"role", "the board's only clock: pixel clock and raster clock (the serial fill, the sensor stage)"},
+                                     {"goal_mhz", goal},
+                                     {"video_goal_mhz", f.board.video_goal_mhz},
+                                     {"raster_goal_mhz", f.board.raster_goal_mhz},
+                                     {"runs_at_mhz", tailor::board::link_command::board_clock_hz / 1e6},
+                                     {"fmax_mhz", built.signoff_mhz()},
+                                     {"nextpnr_fmax_mhz", built.nextpnr_mhz},
+                                     {"icetime_fmax_mhz", built.icetime_mhz},
+                                     {"met", met}}});
+  f.report["timing"] = {
+      {"bitstream_seed", built.seed},
+      {"seeds", seeds},
+      {"signoff_fmax_mhz", spread(signoff)},
+      {"nextpnr_fmax_mhz", spread(nextpnr)},
+      {"icetime_fmax_mhz", spread(icetime)},
+      {"checks",
+       "every DSP, SPRAM and block RAM is clocked by a design clock, and nextpnr reports no other clock domain (the flow "
+       "fails otherwise, naming the cell); no multi-cycle path is assumed"},
+      {"signoff", "the lower of nextpnr's routed fmax and icetime's (Lattice's cell delays, the DSPs' included) on the same routed design"}};
+  f.report["timing_met"] = met;
+  f.report["bitstream"] = bin.string();
+  f.report["bitstream_bytes"] = fs::exists(bin) ? static_cast<long long>(fs::file_size(bin)) : 0;
+  return built.signoff_mhz();
+}
+
+void benchmark_board(flow& f, double fmax) {
   board_benchmark bench;
   {
-    step_timer t(++step, steps, "infrared benchmark: the serial fill's cycle model on the fly-by, frame");
-    bench = run_board_benchmark(o.benchmark_frames);
-    report["seconds"]["benchmark"] = t.done();
+    step_timer t(++f.step, f.steps, "infrared benchmark: the serial fill's cycle model on the fly-by, frame");
+    bench = run_board_benchmark(f.o.benchmark_frames);
+    f.report["seconds"]["benchmark"] = t.done();
   }
   namespace cmd = tailor::board::link_command;
   using tailor::board::video_mode;
-  double fmax = 0;
-  for (const auto& c : clocks) fmax = c["fmax_mhz"].get<double>();
-  const double refresh = cmd::board_clock_hz / (video_mode::h_total * video_mode::v_total);
   const double sensor_cycles = static_cast<double>(cmd::sensor_cycles_per_pixel) * cmd::frame_pixels;
   const auto fill = summary_of(bench.fill_cycles);
   const auto bytes = summary_of(bench.link_bytes);
   const double mean_cycles = fill["mean"].get<double>() + sensor_cycles;
   const double worst_cycles = fill["max"].get<double>() + sensor_cycles;
   const double bytes_per_second = cmd::shipped_baud / 10;
-  report["partition"] = {
+  f.report["partition"] = {
       {"in_the_fpga", {"host link", "span fill and shading: the serial fill, from the host's spans and triangles",
                        "command buffer, upload buffer and double-buffered frame buffers (the four SPRAMs)",
                        "sensor stage (blur, noise, 14 bits)", "video out, scaled 128x128 to 480x480"}},
       {"on_the_host", {"geometry", "setup", "span insertion (the C-sim, bit-identical to the RTL)"}},
       {"why", "setup and span insertion with the 6-lane fill need about ten times the UP5K's logic and DSPs (see "
               "large_fpgas); the serial fill puts every product of the fill through one multiplier"}};
-  report["benchmark"] = {{"scene", "ir_flyby (built in)"},
-                         {"frames", bench.frames},
-                         {"pixels_checked_against_csim", bench.pixels_checked},
-                         {"fill_cycles_per_frame", fill},
-                         {"sensor_cycles_per_frame", sensor_cycles},
-                         {"command_lists_per_frame", summary_of(bench.lists)},
-                         {"fpga_cycles_per_frame_mean", mean_cycles},
-                         {"fps_at_board_clock", {{"mean", cmd::board_clock_hz / mean_cycles}, {"worst", cmd::board_clock_hz / worst_cycles}}},
-                         {"fps_at_fmax", {{"mean", fmax * 1e6 / mean_cycles}, {"worst", fmax * 1e6 / worst_cycles}}}};
-  report["link"] = {{"kind", "UART 8N1 over the FTDI"},
-                    {"baud", cmd::shipped_baud},
-                    {"bytes_per_second", bytes_per_second},
-                    {"bytes_per_frame_filled_on_the_board", bytes},
-                    {"frames_per_second_filled_on_the_board", {{"mean", bytes_per_second / bytes["mean"].get<double>()},
-                                                                {"worst", bytes_per_second / bytes["max"].get<double>()}}},
-                    {"bytes_per_frame_uploaded_as_pixels", cmd::frame_bytes},
-                    {"frames_per_second_uploaded_as_pixels", bytes_per_second / cmd::frame_bytes}};
-  report["video"] = {{"mode", "640x480, 800x525 clocks"},
-                     {"pixel_clock_mhz", cmd::board_clock_hz / 1e6},
-                     {"refresh_hz", refresh},
-                     {"frame_window", "480x480, 128x128 scaled by 3.75, centred"}};
+  f.report["benchmark"] = {{"scene", "ir_flyby (built in)"},
+                           {"frames", bench.frames},
+                           {"pixels_checked_against_csim", bench.pixels_checked},
+                           {"fill_cycles_per_frame", fill},
+                           {"sensor_cycles_per_frame", sensor_cycles},
+                           {"command_lists_per_frame", summary_of(bench.lists)},
+                           {"fpga_cycles_per_frame_mean", mean_cycles},
+                           {"fps_at_board_clock", {{"mean", cmd::board_clock_hz / mean_cycles}, {"worst", cmd::board_clock_hz / worst_cycles}}},
+                           {"fps_at_fmax", {{"mean", fmax * 1e6 / mean_cycles}, {"worst", fmax * 1e6 / worst_cycles}}}};
+  f.report["link"] = {{"kind", "UART 8N1 over the FTDI"},
+                      {"baud", cmd::shipped_baud},
+                      {"bytes_per_second", bytes_per_second},
+                      {"bytes_per_frame_filled_on_the_board", bytes},
+                      {"frames_per_second_filled_on_the_board", {{"mean", bytes_per_second / bytes["mean"].get<double>()},
+                                                                  {"worst", bytes_per_second / bytes["max"].get<double>()}}},
+                      {"bytes_per_frame_uploaded_as_pixels", cmd::frame_bytes},
+                      {"frames_per_second_uploaded_as_pixels", bytes_per_second / cmd::frame_bytes}};
+  f.report["video"] = {{"mode", "640x480, 800x525 clocks"},
+                       {"pixel_clock_mhz", cmd::board_clock_hz / 1e6},
+                       {"refresh_hz", cmd::board_clock_hz / (video_mode::h_total * video_mode::v_total)},
+                       {"frame_window", "480x480, 128x128 scaled by 3.75, centred"}};
+}
 
-  // ---- larger FPGAs: the shipped everything-in-hardware rasterisers ----
-  // One hierarchical synthesis per family covers every configuration: a wrapper instantiates
-  // each top, every module is synthesised once (the configurations share all but their setup
-  // unit), and each configuration's totals are composed from its hierarchy.
-  if (o.large_fpgas) {
-    std::vector<fs::path> rtl_files;
-    for (const auto& e : fs::directory_iterator(src / "rtl")) {
-      if (e.path().extension() == ".v") rtl_files.push_back(e.path());
-    }
-    std::sort(rtl_files.begin(), rtl_files.end());
-    std::string wrapper = "// Instantiates every shipped configuration for one hierarchical synthesis.\nmodule tailor_all_configs;\n";
-    // (* keep *): the instances have no connections, and must not be optimised away.
-    for (const auto& c : large_configs) wrapper += fmt::format("  (* keep *) {} {} ();\n", c.top, c.name);
-    wrapper += "endmodule\n";
-    write_text(out / "tailor_all_configs.v", wrapper);
-    rtl_files.push_back(out / "tailor_all_configs.v");
-    for (const auto& [family, synth] : {std::pair<std::string, std::string>{"ecp5", "synth_ecp5 -noflatten"},
-                                        std::pair<std::string, std::string>{"xilinx", "synth_xilinx -family xc7"}}) {
-      step_timer t(++step, steps, fmt::format("yosys {} (every shipped rasteriser)", synth));
-      const auto stat = out / fmt::format("large_{}_stat.json", family);
-      const auto script = yosys_script(out, "large_" + family, rtl_files, synth + " -top tailor_all_configs", stat);
-      run("yosys -q -s " + quote(script), out / fmt::format("large_{}_yosys.log", family));
-      const auto modules = read_stat_modules(stat);
-      for (const auto& c : large_configs) report["large_fpgas"][c.name][family] = hierarchy_cells(modules, c.top);
-      report["seconds"]["large_" + family] = t.done();
-    }
+// ---- larger FPGAs: the shipped everything-in-hardware rasterisers ----
+// One hierarchical synthesis per family covers every configuration: a wrapper instantiates
+// each top, every module is synthesised once (the configurations share all but their setup
+// unit), and each configuration's totals are composed from its hierarchy.
+void synthesise_large_fpgas(flow& f) {
+  std::vector<fs::path> rtl_files;
+  for (const auto& e : fs::directory_iterator(f.src / "rtl")) {
+    if (e.path().extension() == ".v") rtl_files.push_back(e.path());
   }
+  std::sort(rtl_files.begin(), rtl_files.end());
+  std::string wrapper = "// Instantiates every shipped configuration for one hierarchical synthesis.\nmodule tailor_all_configs;\n";
+  // (* keep *): the instances have no connections, and must not be optimised away.
+  for (const auto& c : large_configs) wrapper += fmt::format("  (* keep *) {} {} ();\n", c.top, c.name);
+  wrapper += "endmodule\n";
+  write_text(f.out / "tailor_all_configs.v", wrapper);
+  rtl_files.push_back(f.out / "tailor_all_configs.v");
+  for (const auto& [family, synth] : {std::pair<std::string, std::string>{"ecp5", "synth_ecp5 -noflatten"},
+                                      std::pair<std::string, std::string>{"xilinx", "synth_xilinx -family xc7"}}) {
+    step_timer t(++f.step, f.steps, fmt::format("yosys {} (every shipped rasteriser)", synth));
+    const auto stat = f.out / fmt::format("large_{}_stat.json", family);
+    const auto script = yosys_script(f.out, "large_" + family, rtl_files, synth + " -top tailor_all_configs", stat);
+    run("yosys -q -s " + quote(script), f.out / fmt::format("large_{}_yosys.log", family));
+    const auto modules = read_stat_modules(stat);
+    for (const auto& c : large_configs) f.report["large_fpgas"][c.name][family] = hierarchy_cells(modules, c.top);
+    f.report["seconds"]["large_" + family] = t.done();
+  }
+  f.report["large_fpgas"]["fmax"] =
+      "none claimed: these are Yosys resource figures without place and route (no nextpnr for ECP5 or 7-series in this "
+      "toolchain), and Yosys maps the rasterisers' multipliers to MULT18X18D and DSP48E1 without their registers, so a "
+      "timing estimate would not cover the DSP paths";
+}
 
-  // ---- report ----
-  write_text(out / "report.json", report.dump(2) + "\n");
+std::string summary_text(const flow& f) {
+  const auto& r = f.report;
   std::ostringstream s;
-  s << fmt::format("tailor-bitgen: {} ({})\n", board.name, board.device);
-  for (const auto& [k, v] : report["utilization"].items()) {
+  s << fmt::format("tailor-bitgen: {} ({})\n", f.board.name, f.board.device);
+  for (const auto& [k, v] : r["utilization"].items()) {
     s << fmt::format("  {:<12} {:>5} of {:>5}\n", k, v["used"].get<int>(), v["available"].get<int>());
   }
-  for (const auto& c : clocks) {
-    s << fmt::format("  clock {:<6} fmax {:.2f} MHz after routing, goal {:.3f} MHz (raster {:.0f}, video {:.3f}): {}; runs at {:.3f}\n",
-                     c["clock"].get<std::string>(), c["fmax_mhz"].get<double>(), c["goal_mhz"].get<double>(),
+  for (const auto& c : r["clocks"]) {
+    s << fmt::format("  clock {:<6} fmax {:.2f} MHz signed off (nextpnr {:.2f}, icetime {:.2f}; seed {}), goal {:.3f} MHz "
+                     "(raster {:.0f}, video {:.3f}): {}; runs at {:.3f}\n",
+                     c["clock"].get<std::string>(), c["fmax_mhz"].get<double>(), c["nextpnr_fmax_mhz"].get<double>(),
+                     c["icetime_fmax_mhz"].get<double>(), r["timing"]["bitstream_seed"].get<int>(), c["goal_mhz"].get<double>(),
                      c["raster_goal_mhz"].get<double>(), c["video_goal_mhz"].get<double>(), c["met"].get<bool>() ? "met" : "MISSED",
                      c["runs_at_mhz"].get<double>());
   }
-  s << fmt::format("  bitstream    {} ({} bytes)\n", bin.string(), report["bitstream_bytes"].get<long long>());
-  s << fmt::format("  partition    in the FPGA: link, serial fill, sensor stage, frame buffers, video; on the host: geometry, "
-                   "setup, span insertion\n");
+  const auto& spread = r["timing"]["signoff_fmax_mhz"];
+  s << fmt::format("  timing       {} seeds: fmax min {:.2f}, median {:.2f}, max {:.2f} MHz; every DSP, SPRAM and block RAM on clk\n",
+                   r["timing"]["seeds"].size(), spread["min"].get<double>(), spread["median"].get<double>(),
+                   spread["max"].get<double>());
+  s << fmt::format("  bitstream    {} ({} bytes)\n", r["bitstream"].get<std::string>(), r["bitstream_bytes"].get<long long>());
+  s << "  partition    in the FPGA: link, serial fill, sensor stage, frame buffers, video; on the host: geometry, setup, "
+       "span insertion\n";
+  const auto& b = r["benchmark"];
+  const auto& fill = b["fill_cycles_per_frame"];
   s << fmt::format("  benchmark    {} fly-by frames, each equal to the C-sim's: fill {:.0f} cycles a frame (min {:.0f}, max {:.0f}) "
                    "+ sensor stage {:.0f}\n",
-                   bench.frames, fill["mean"].get<double>(), fill["min"].get<double>(), fill["max"].get<double>(), sensor_cycles);
+                   b["frames"].get<int>(), fill["mean"].get<double>(), fill["min"].get<double>(), fill["max"].get<double>(),
+                   b["sensor_cycles_per_frame"].get<double>());
   s << fmt::format("               {:.0f} frames/s at the board's 25.125 MHz (worst {:.0f}), {:.0f} at fmax (worst {:.0f})\n",
-                   cmd::board_clock_hz / mean_cycles, cmd::board_clock_hz / worst_cycles, fmax * 1e6 / mean_cycles,
-                   fmax * 1e6 / worst_cycles);
+                   b["fps_at_board_clock"]["mean"].get<double>(), b["fps_at_board_clock"]["worst"].get<double>(),
+                   b["fps_at_fmax"]["mean"].get<double>(), b["fps_at_fmax"]["worst"].get<double>());
+  const auto& l = r["link"];
   s << fmt::format("  link         {:.0f} baud: {:.0f} bytes a frame filled on the board (max {:.0f}), {:.2f} frames/s; "
                    "{} bytes, {:.2f} frames/s as pixels\n",
-                   cmd::shipped_baud, bytes["mean"].get<double>(), bytes["max"].get<double>(), bytes_per_second / bytes["mean"].get<double>(),
-                   cmd::frame_bytes, bytes_per_second / cmd::frame_bytes);
-  s << fmt::format("  video        640x480 at {:.2f} Hz\n", refresh);
-  if (o.large_fpgas) {
+                   l["baud"].get<double>(), l["bytes_per_frame_filled_on_the_board"]["mean"].get<double>(),
+                   l["bytes_per_frame_filled_on_the_board"]["max"].get<double>(),
+                   l["frames_per_second_filled_on_the_board"]["mean"].get<double>(), l["bytes_per_frame_uploaded_as_pixels"].get<long long>(),
+                   l["frames_per_second_uploaded_as_pixels"].get<double>());
+  s << fmt::format("  video        640x480 at {:.2f} Hz\n", r["video"]["refresh_hz"].get<double>());
+  if (f.o.large_fpgas) {
     for (const auto& c : large_configs) {
       for (const auto& family : {"ecp5", "xilinx"}) {
-        const auto& cells = report["large_fpgas"][c.name][family];
         std::string line;
-        for (const auto& [cell, n] : cells.items()) {
+        for (const auto& [cell, n] : r["large_fpgas"][c.name][family].items()) {
           if (n.get<long long>() >= 1) line += fmt::format(" {} {}", cell, n.get<long long>());
         }
         s << fmt::format("  {} on {}:{}\n", c.name, family, line);
       }
     }
+    s << "  large FPGAs  resources only; fmax " << r["large_fpgas"]["fmax"].get<std::string>() << "\n";
   }
-  write_text(out / "summary.txt", s.str());
-  std::cout << s.str() << "report: " << (out / "report.json").string() << "\n";
-  if (!timing_met) {
-    std::cerr << "tailor-bitgen: timing goal missed (see " << (out / (board.name + "_nextpnr.log")).string() << ")\n";
+  return s.str();
+}
+
+int run_flow(const options& o) {
+  flow f{o, o.source_dir, o.out_dir};
+  fs::create_directories(f.out);
+  f.steps = 3 + o.seeds + (o.large_fpgas ? 2 : 0);
+  f.report["tool"] = "tailor-bitgen";
+  f.report["board"] = f.board.name;
+  f.report["device"] = f.board.device;
+  const double fmax = build_board(f);
+  benchmark_board(f, fmax);
+  if (o.large_fpgas) synthesise_large_fpgas(f);
+  write_text(f.out / "report.json", f.report.dump(2) + "\n");
+  const auto summary = summary_text(f);
+  write_text(f.out / "summary.txt", summary);
+  std::cout << summary << "report: " << (f.out / "report.json").string() << "\n";
+  if (!f.report["timing_met"].get<bool>()) {
+    std::cerr << fmt::format("tailor-bitgen: timing goal missed (see {})\n", (f.out / "summary.txt").string());
     return 1;
   }
   return 0;
+}
+
+// `tailor-bitgen check-routed`: the sign-off checks on a routed design of one's own.
+int check_routed(const std::string& routed, const std::string& report, const std::vector<std::string>& clocks) {
+  const auto failures = tailor::bitgen::signoff_failures(read_json(routed), read_json(report), {clocks.begin(), clocks.end()});
+  if (failures.empty()) {
+    std::cout << "sign-off checks pass: every DSP, SPRAM and block RAM is on a design clock, and no other clock domain\n";
+    return 0;
+  }
+  std::cerr << failures;
+  return 1;
 }
 
 }  // namespace
@@ -428,13 +525,21 @@ int main(int argc, char** argv) {
   options o;
   app.add_option("-o,--out", o.out_dir, "output folder (default: out/bitgen)");
   app.add_option("--source-dir", o.source_dir, "the project's source folder (rtl/, bitgen/, constraints/)");
-  app.add_option("--seed", o.seed, "nextpnr placement seed (default: 1)");
+  app.add_option("--seed", o.seed, "first nextpnr placement seed, the bitstream's (default: 1)");
+  app.add_option("--seeds", o.seeds, "placement seeds to route, from --seed on (default: 3)")->check(CLI::PositiveNumber);
   bool no_large = false;
   app.add_flag("--no-large-fpgas", no_large, "skip synth_ecp5 and synth_xilinx of the shipped rasterisers");
   app.add_option("--benchmark-frames", o.benchmark_frames, "fly-by frames for the benchmark (default: all)")->check(CLI::PositiveNumber);
+  std::string routed, pnr_report;
+  std::vector<std::string> clocks = {"clk"};
+  auto* check = app.add_subcommand("check-routed", "run the sign-off checks on a routed design (nextpnr --write and --report)");
+  check->add_option("routed", routed, "nextpnr's routed design (--write)")->required();
+  check->add_option("report", pnr_report, "nextpnr's report (--report)")->required();
+  check->add_option("--clock", clocks, "a net that clocks the design (repeatable; default: clk)");
   CLI11_PARSE(app, argc, argv);
   o.large_fpgas = !no_large;
   try {
+    if (*check) return check_routed(routed, pnr_report, clocks);
     return run_flow(o);
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
