@@ -87,20 +87,19 @@ class fixed_t {
   template <int W2, bool S2, class D2>
     requires(rules::fixed_lossless(W2, W2, S2, W, I, S))
   constexpr fixed_t(const int_t<W2, S2, D2>& o) : raw_(detail::scale_up<frac_bits>(o)) {}
+  // Deleted (see value_int.hpp): the traits tell the truth, the rule shows where declared.
   template <int W2, int I2, bool S2, class D2>
     requires(!rules::fixed_lossless(W2, I2, S2, W, I, S))
-  fixed_t(const fixed_t<W2, I2, S2, D2>&) {
-    static_assert(always_false_v<W2>,
-                  "hls: implicit fixed-point conversion could lose a value; write "
-                  "hls::resize<T, hls::quant::..., hls::overflow::...>(x)");
-  }
+  explicit fixed_t(const fixed_t<W2, I2, S2, D2>&) = delete;  // hls: implicit fixed-point conversion could lose a value: write hls::resize<T, hls::quant::..., hls::overflow::...>(x)
   template <int W2, bool S2, class D2>
     requires(!rules::fixed_lossless(W2, W2, S2, W, I, S))
-  fixed_t(const int_t<W2, S2, D2>&) {
-    static_assert(always_false_v<W2>,
-                  "hls: implicit conversion of an integer to this fixed-point type could lose a value; write "
-                  "hls::resize<T, hls::quant::..., hls::overflow::...>(x)");
-  }
+  explicit fixed_t(const int_t<W2, S2, D2>&) = delete;  // hls: implicit fixed-point conversion could lose a value: write hls::resize<T, hls::quant::..., hls::overflow::...>(x)
+  template <int W2, int I2, bool S2, class D2>
+    requires(!rules::fixed_lossless(W2, I2, S2, W, I, S))
+  fixed_t& operator=(const fixed_t<W2, I2, S2, D2>&) = delete;  // hls: implicit fixed-point conversion could lose a value: write hls::resize<T, hls::quant::..., hls::overflow::...>(x)
+  template <int W2, bool S2, class D2>
+    requires(!rules::fixed_lossless(W2, W2, S2, W, I, S))
+  fixed_t& operator=(const int_t<W2, S2, D2>&) = delete;  // hls: implicit fixed-point conversion could lose a value: write hls::resize<T, hls::quant::..., hls::overflow::...>(x)
   template <long long V>
   constexpr fixed_t(constant<V> c) : fixed_t(typename constant<V>::template as<D>(c)) {}
 

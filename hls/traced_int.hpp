@@ -40,13 +40,13 @@ class int_t<W, S, traced_domain> {
   int_t(const int_t<W2, S2, value_domain>& other) : depth_(net::builder::active_depth()) {
     set(net::builder::current().constant(W, S, other.to_bits()));
   }
+  // Deleted (see value_int.hpp): the traits tell the truth, the rule shows where declared.
   template <int W2, bool S2, class D2>
     requires(!rules::lossless(W2, S2, W, S))
-  int_t(const int_t<W2, S2, D2>&) {
-    static_assert(always_false_v<W2>,
-                  "hls: implicit conversion could lose a value (narrower, or signed to unsigned); "
-                  "write hls::wrap<T>(x), hls::saturate<T>(x) or hls::resize<T, quantisation, overflow>(x)");
-  }
+  explicit int_t(const int_t<W2, S2, D2>&) = delete;  // hls: implicit conversion could lose a value (narrower, or signed to unsigned): write hls::wrap<T>(x), hls::saturate<T>(x) or hls::resize<T, quantisation, overflow>(x)
+  template <int W2, bool S2, class D2>
+    requires(!rules::lossless(W2, S2, W, S))
+  int_t& operator=(const int_t<W2, S2, D2>&) = delete;  // hls: implicit conversion could lose a value (narrower, or signed to unsigned): write hls::wrap<T>(x), hls::saturate<T>(x) or hls::resize<T, quantisation, overflow>(x)
   template <long long V>
   int_t(constant<V>) : depth_(net::builder::active_depth()) {
     static_assert(detail::fits<W, S>(V), "hls: the constant does not fit this integer type");

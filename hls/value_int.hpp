@@ -84,14 +84,16 @@ class int_t<W, S, value_domain> {
     requires(rules::lossless(W2, S2, W, S))
   constexpr int_t(int_t<W2, S2, value_domain> other) : v_(static_cast<storage>(other.raw())) {}
 
-  // A conversion that can lose a value must name its policy.
+  // A conversion that can lose a value must name its policy. Deleted, not failing in its
+  // body, so that the traits tell the truth (is_convertible, is_constructible and
+  // is_assignable are false) and overload resolution picks a lossless overload; the
+  // compiler's "declared here" shows the rule on the deleted declaration's line.
   template <int W2, bool S2>
     requires(!rules::lossless(W2, S2, W, S))
-  int_t(int_t<W2, S2, value_domain>) {
-    static_assert(always_false_v<W2>,
-                  "hls: implicit conversion could lose a value (narrower, or signed to unsigned); "
-                  "write hls::wrap<T>(x), hls::saturate<T>(x) or hls::resize<T, quantisation, overflow>(x)");
-  }
+  explicit int_t(int_t<W2, S2, value_domain>) = delete;  // hls: implicit conversion could lose a value (narrower, or signed to unsigned): write hls::wrap<T>(x), hls::saturate<T>(x) or hls::resize<T, quantisation, overflow>(x)
+  template <int W2, bool S2>
+    requires(!rules::lossless(W2, S2, W, S))
+  int_t& operator=(int_t<W2, S2, value_domain>) = delete;  // hls: implicit conversion could lose a value (narrower, or signed to unsigned): write hls::wrap<T>(x), hls::saturate<T>(x) or hls::resize<T, quantisation, overflow>(x)
 
   template <long long V>
   constexpr int_t(constant<V>) : v_(static_cast<storage>(V)) {

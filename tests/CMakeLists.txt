@@ -44,10 +44,15 @@ endfunction()
 compile_fail(width_out_of_range "integer width must be at most 128 bits")
 compile_fail(zero_width "integer width must be at least 1 bit")
 compile_fail(result_too_wide "would be wider than 128 bits")
-compile_fail(lossy_narrowing "implicit conversion could lose a value")
-compile_fail(lossy_sign "implicit conversion could lose a value")
+# A lossy conversion is a deleted overload, so that the traits tell the truth: copy
+# initialisation gets the compiler's "conversion ... requested", construction and assignment
+# show the rule on the deleted declaration.
+compile_fail(lossy_narrowing "to non-scalar type")
+compile_fail(lossy_sign "to non-scalar type")
+compile_fail(lossy_direct_init "implicit conversion could lose a value")
 compile_fail(lossy_sum "implicit conversion could lose a value")
-compile_fail(lossy_fixed "implicit fixed-point conversion could lose a value")
+compile_fail(lossy_fixed "to non-scalar type")
+compile_fail(lossy_fixed_assignment "implicit fixed-point conversion could lose a value")
 compile_fail(constant_does_not_fit "the constant does not fit")
 compile_fail(if_on_traced "a traced value cannot be a C++ condition")
 compile_fail(ternary_on_traced "a traced value cannot be a C++ condition")

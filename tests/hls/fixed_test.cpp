@@ -111,3 +111,32 @@ TEST(Fixed, WideningIsImplicit) {
   const hls::sfixed<12, 6> c = hls::sint<5>(-9);
   EXPECT_DOUBLE_EQ(to_d(c), -9.0);
 }
+
+// A lossy conversion does not exist as far as the traits and overload resolution can tell
+// (it is a deleted overload), so a call picks the overload that keeps every value.
+namespace {
+int width_taken(hls::uint<8>) { return 8; }
+int width_taken(hls::uint<16>) { return 16; }
+template <class D>
+int traced_width_taken(hls::uint<8, D>) { return 8; }
+template <class D>
+int traced_width_taken(hls::uint<16, D>) { return 16; }
+}  // namespace
+
+TEST(Conversions, TraitsTellTheTruthAndOverloadsPickTheLosslessOne) {
+  using hls::sint;
+  using hls::uint;
+  static_assert(std::is_convertible_v<uint<8>, uint<9>>);
+  static_assert(!std::is_convertible_v<uint<9>, uint<8>>);
+  static_assert(!std::is_constructible_v<uint<8>, uint<9>>);
+  static_assert(!std::is_assignable_v<uint<8>&, uint<9>>);
+  static_assert(!std::is_convertible_v<sint<8>, uint<16>>);  // signed to unsigned
+  static_assert(std::is_convertible_v<uint<8>, sint<9>>);
+  static_assert(!std::is_convertible_v<uint<9, hls::traced_domain>, uint<8, hls::traced_domain>>);
+  static_assert(std::is_convertible_v<uint<8, hls::traced_domain>, uint<9, hls::traced_domain>>);
+  static_assert(!std::is_convertible_v<hls::sfixed<16, 8>, hls::sfixed<12, 8>>);
+  static_assert(!std::is_assignable_v<hls::sfixed<12, 8>&, hls::sfixed<16, 8>>);
+  static_assert(std::is_convertible_v<hls::sfixed<12, 8>, hls::sfixed<16, 8>>);
+  EXPECT_EQ(width_taken(uint<9>(300)), 16);
+  EXPECT_EQ(traced_width_taken<hls::value_domain>(uint<9>(300)), 16);
+}
