@@ -29,7 +29,7 @@ void assign_changed(T& dst, const T& src, const T& reference) {
     std::vector<bool> changed(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) changed[i] = s[i].access->node() != r[i].access->node();
     std::size_t i = 0;
-    for_each_leaf(dst, [&](auto& leaf, const std::string&, const std::string&) {
+    for_each_leaf_value(dst, [&](auto& leaf) {
       using N = std::remove_cvref_t<decltype(leaf)>;
       if (changed[i]) leaf = N::from_node(s[i].access->node());
       ++i;

@@ -105,8 +105,15 @@ class member_base {
   // Value domain: the clock edge (reset: the cycle had rst high).
   virtual void commit(bool /*reset*/) {}
   // Value domain: back to the start of the cycle before another evaluation pass (outputs
-  // zero, registers' next equal to their value, no memory access, no pipeline run).
+  // zero, registers' next equal to their value, no memory access, no pipeline run). The
+  // clock edge leaves every member so, so the first pass after commit() needs none.
   virtual void begin_pass() {}
+  // Value domain, a child's input ports, around the child's behaviour() in its parent's
+  // pass: what the child sees (in a cycle's first pass, a guess: the inputs the parent gave
+  // last cycle), and afterwards whether the parent's final value is what the child saw.
+  virtual void enter_child(bool /*first_pass*/) {}
+  virtual void leave_child(bool /*first_pass*/) {}
+  virtual bool input_unchanged() const { return true; }
   // Traced domain: create this member's nodes before tick(), record drivers after it.
   virtual void bind(net::builder&) {}
   virtual void record(net::builder&) {}
@@ -139,17 +146,23 @@ class block_base {
   // effect before commit(). A hierarchy that does not settle has a combinational loop.
   void tick() {
     for (int pass = 0; pass < max_passes; ++pass) {
-      begin_pass();
+      if (!fresh_) begin_pass();
+      fresh_ = false;
+      ++passes_;
       behaviour();
       if (!has_children_ || children_settled()) return;
     }
     throw std::logic_error("hls: block '" + module_name() + "' does not settle: a combinational loop through its instances");
   }
   static constexpr int max_passes = 16;
+  // Passes of behaviour() that tick() has run (a hierarchy needs two when a parent sets a
+  // child's inputs after the child's tick(); the benchmark reports passes per cycle).
+  std::uint64_t passes() const { return passes_; }
 
   // Value domain: the clock edge for this block and its children (reset: rst was high).
   void commit(bool reset = false) {
     for (auto* m : members_) m->commit(reset);
+    fresh_ = true;
   }
 
   // Name of the emitted module (parameters included), and the lines of its header comment.
@@ -174,6 +187,7 @@ class block_base {
     children_.push_back(instance);
   }
   void add_port_leaf(port_leaf p) { (p.output ? outputs_ : inputs_).push_back(std::move(p)); }
+  void add_input_port(member_base* port) { input_ports_.push_back(port); }
   void attach_to(block_base* parent, std::string name) {
     parent_ = parent;
     instance_name_ = std::move(name);
@@ -195,18 +209,33 @@ class block_base {
   void begin_pass() {
     for (auto* m : members_) m->begin_pass();
   }
-  // One pass of this block's behaviour() inside its parent's; the inputs it saw are kept.
+  // One pass of this block's behaviour() inside its parent's. In the first pass of a cycle
+  // the child runs on a guess, its inputs of the cycle before (a parent usually wires its
+  // children after their tick(), and most inputs hold from cycle to cycle), and the parent's
+  // own writes so far are put back after it; when the parent's final inputs equal the guess
+  // the cycle settles in one pass. Either way the child's inputs when it ran are kept, and
+  // the parent's tick() runs another pass until they are the final ones.
   void run_as_child() {
-    seen_inputs_.resize(inputs_.size());
-    for (std::size_t i = 0; i < inputs_.size(); ++i) seen_inputs_[i] = inputs_[i].access->peek();
+    const bool first = fresh_;
+    for (auto* p : input_ports_) p->enter_child(first);
+    fresh_ = false;
     behaviour();
+    for (auto* p : input_ports_) p->leave_child(first);
+  }
+  // Whether this block, and every block below it, ran on the inputs it has now: its results
+  // in this cycle stand, and another pass of its parent need not run it again.
+  bool saw_its_inputs() const {
+    for (auto* p : input_ports_) {
+      if (!p->input_unchanged()) return false;
+    }
+    return !has_children_ || children_settled();
   }
   // Whether every block below saw the inputs it has now.
   bool children_settled() const {
     for (auto* c : children_) {
       const block_base& b = *c->child();
-      for (std::size_t i = 0; i < b.inputs_.size(); ++i) {
-        if (b.inputs_[i].access->peek() != b.seen_inputs_[i]) return false;
+      for (auto* p : b.input_ports_) {
+        if (!p->input_unchanged()) return false;
       }
       if (b.has_children_ && !b.children_settled()) return false;
     }
@@ -217,10 +246,12 @@ class block_base {
   std::vector<member_base*> children_;
   std::vector<port_leaf> inputs_;
   std::vector<port_leaf> outputs_;
-  std::vector<u128> seen_inputs_;
+  std::vector<member_base*> input_ports_;
   block_base* parent_ = nullptr;
   std::string instance_name_;
   bool has_children_ = false;
+  bool fresh_ = true;  // no pass since construction or the last commit()
+  std::uint64_t passes_ = 0;
 };
 
 template <class D>

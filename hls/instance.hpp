@@ -35,7 +35,7 @@ class instance : public member_base {
 
   void tick() {
     if constexpr (std::is_same_v<typename B::domain, value_domain>) {
-      inner_.run_as_child();
+      if (!kept_) inner_.run_as_child();
     } else {
       auto& b = net::builder::current();
       if (b.depth() != 0 || b.in_pipeline()) {
@@ -59,7 +59,10 @@ class instance : public member_base {
     }
   }
 
-  void commit(bool reset) override { inner_.commit(reset); }
+  void commit(bool reset) override {
+    inner_.commit(reset);
+    kept_ = false;
+  }
   void bind(net::builder&) override {
     for (const auto& p : inner_.inputs()) p.access->clear();
     for (const auto& p : inner_.outputs()) p.access->clear();
@@ -70,7 +73,12 @@ class instance : public member_base {
     auto& inst = b.mod().instances[static_cast<std::size_t>(index_)];
     for (const auto& p : inner_.inputs()) inst.inputs.push_back(p.access->node());
   }
-  void begin_pass() override { inner_.begin_pass(); }
+  // Another pass of the parent: a child that ran on the inputs it has now keeps its results
+  // (a behaviour is a function of the state and the inputs) and is not run again.
+  void begin_pass() override {
+    kept_ = inner_.saw_its_inputs();
+    if (!kept_) inner_.begin_pass();
+  }
   block_base* child() override { return &inner_; }
   const block_base* child() const override { return &inner_; }
   void set_child_module(const std::string& m) override { module_ = m; }
@@ -79,6 +87,7 @@ class instance : public member_base {
   std::string name_;
   std::string module_;
   bool ticked_ = false;
+  bool kept_ = false;  // value domain: this pass reuses the child's results of the last
   int index_ = 0;
   B inner_;
 };

@@ -87,6 +87,52 @@ void for_each_leaf(T& v, F&& f, const std::string& suffix = "") {
   }
 }
 
+// f(int_t& leaf) for every leaf, in the same order, without names or formats: for code that
+// runs every cycle (packing, copies), where building the names would cost more than the work.
+template <class T, class F>
+void for_each_leaf_value(T& v, F&& f) {
+  using U = std::remove_const_t<T>;
+  if constexpr (is_number_v<U>) {
+    using N = number_base_t<U>;
+    auto& n = as_number(v);
+    if constexpr (is_fixed<N>::value) f(n.raw_int());
+    else f(n);
+  } else if constexpr (detail::is_std_array<U>::value) {
+    for (auto& e : v) for_each_leaf_value(e, f);
+  } else if constexpr (detail::is_tuple<U>::value) {
+    std::apply([&](auto&... e) { (for_each_leaf_value(e, f), ...); }, v);
+  } else if constexpr (detail::has_fields<U>) {
+    std::apply([&](auto&... e) { (for_each_leaf_value(e, f), ...); }, v.hls_fields());
+  } else {
+    static_assert(always_false<U>, "hls: this type is not a number, array, tuple or HLS_FIELDS struct");
+  }
+}
+
+// Value domain: whether two objects of one type hold the same bits in every leaf.
+template <class T>
+bool same_bits(const T& a, const T& b) {
+  if constexpr (is_number_v<T>) {
+    using N = number_base_t<T>;
+    const auto& x = as_number(a);
+    const auto& y = as_number(b);
+    if constexpr (is_fixed<N>::value) return x.raw_int().raw() == y.raw_int().raw();
+    else return x.raw() == y.raw();
+  } else if constexpr (detail::is_std_array<T>::value) {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (!same_bits(a[i], b[i])) return false;
+    }
+    return true;
+  } else if constexpr (detail::is_tuple<T>::value) {
+    return std::apply([&](const auto&... x) { return std::apply([&](const auto&... y) { return (same_bits(x, y) && ...); }, b); }, a);
+  } else if constexpr (detail::has_fields<T>) {
+    return std::apply([&](const auto&... x) {
+      return std::apply([&](const auto&... y) { return (same_bits(x, y) && ...); }, b.hls_fields());
+    }, a.hls_fields());
+  } else {
+    static_assert(always_false<T>, "hls: this type is not a number, array, tuple or HLS_FIELDS struct");
+  }
+}
+
 // ---- the same type in another domain ----
 
 template <class T, class D>
@@ -183,7 +229,7 @@ template <class T>
 std::vector<u128> leaf_bits(const T& v) {
   std::vector<u128> out;
   auto copy = v;
-  for_each_leaf(copy, [&](auto& leaf, const std::string&, const std::string&) { out.push_back(leaf.to_bits()); });
+  for_each_leaf_value(copy, [&](auto& leaf) { out.push_back(leaf.to_bits()); });
   return out;
 }
 

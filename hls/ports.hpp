@@ -17,6 +17,7 @@ class port : public T, public member_base {
  public:
   port(block_base* owner, std::string name, bool output) : owner_(owner), name_(std::move(name)), output_(output) {
     owner->add_member(this);
+    if (!output) owner->add_input_port(this);
     leaves_ = leaves_of(static_cast<T&>(*this));
     for (auto& l : leaves_) owner->add_port_leaf({name_ + l.suffix, l.format, output_, l.access.get()});
   }
@@ -26,15 +27,43 @@ class port : public T, public member_base {
   const std::string& name() const { return name_; }
   const std::vector<leaf_entry>& leaves() const { return leaves_; }
 
+  // Value domain: outputs, and a child's inputs, read zero until assigned; a child's final
+  // inputs are its next cycle's guess.
   void commit(bool) override {
-    if (output_ || owner_->is_child()) {
-      for (auto& l : leaves_) l.access->clear();
+    if constexpr (is_value) {
+      if (!output_ && owner_->is_child()) {
+        state_.guess = value();
+        state_.assigned = false;
+      }
+      if (output_ || owner_->is_child()) T::operator=(T{});
     }
   }
   void begin_pass() override {
-    if (output_) {
-      for (auto& l : leaves_) l.access->clear();
+    if constexpr (is_value) {
+      if (output_) T::operator=(T{});
     }
+  }
+  // A port the parent has assigned before the child's tick() holds its value; one it has
+  // not (or has only written a field of) runs on the guess, and gets the parent's writes
+  // back afterwards.
+  void enter_child(bool first_pass) override {
+    if constexpr (is_value) {
+      state_.on_guess = first_pass && !state_.assigned;
+      if (state_.on_guess) {
+        state_.written = value();
+        T::operator=(state_.guess);
+      }
+      state_.seen = value();
+    }
+  }
+  void leave_child(bool) override {
+    if constexpr (is_value) {
+      if (state_.on_guess) T::operator=(state_.written);
+    }
+  }
+  bool input_unchanged() const override {
+    if constexpr (is_value) return same_bits(state_.seen, value());
+    else return true;
   }
   void bind(net::builder& b) override {
     for (auto& l : leaves_) {
@@ -57,13 +86,27 @@ class port : public T, public member_base {
   }
 
  protected:
-  void assign(const T& v) { T::operator=(v); }
+  void assign(const T& v) {
+    T::operator=(v);
+    if constexpr (is_value) state_.assigned = true;
+  }
 
  private:
+  static constexpr bool is_value = std::is_same_v<domain_of_t<T>, value_domain>;
+  const T& value() const { return static_cast<const T&>(*this); }
+  // A child's input, value domain: what its behaviour() saw last, the guess for a cycle's
+  // first pass, and the parent's writes while the child runs on the guess.
+  struct input_state {
+    T seen{}, guess{}, written{};
+    bool assigned = false;  // by the parent, whole, since the last clock edge
+    bool on_guess = false;
+  };
+  struct no_state {};
   block_base* owner_;
   std::string name_;
   bool output_;
   std::vector<leaf_entry> leaves_;
+  std::conditional_t<is_value, input_state, no_state> state_{};
 };
 
 }  // namespace detail

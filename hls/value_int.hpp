@@ -65,6 +65,11 @@ constexpr bool fits(T x) {
   return static_cast<u128>(x) <= max_value<W, S>();
 }
 
+// Out of line and cold, so that the checked constructor stays small enough to inline.
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_does_not_fit(long long x, int w, bool s) {
+  throw std::out_of_range("hls: " + std::to_string(x) + " does not fit " + (s ? "sint<" : "uint<") + std::to_string(w) + ">");
+}
+
 }  // namespace detail
 
 template <int W, bool S>
@@ -104,10 +109,7 @@ class int_t<W, S, value_domain> {
   // is a caller's bug that must not be wrapped silently.
   template <std::integral T>
   explicit constexpr int_t(T x) : v_(static_cast<storage>(x)) {
-    if (!detail::fits<W, S>(x)) {
-      throw std::out_of_range("hls: " + std::to_string(static_cast<long long>(x)) + " does not fit " +
-                              (S ? "sint<" : "uint<") + std::to_string(W) + ">");
-    }
+    if (!detail::fits<W, S>(x)) [[unlikely]] detail::throw_does_not_fit(static_cast<long long>(x), W, S);
   }
 
   // Raw bits, wrapped to W bits: the door for harnesses and memories.

@@ -45,7 +45,7 @@ std::vector<std::uint32_t> pack(const T& v) {
   std::vector<std::uint32_t> words(static_cast<std::size_t>(packed_words<T>), 0);
   int offset = 0;
   auto copy = v;
-  hls::for_each_leaf(copy, [&](auto& leaf, const std::string&, const std::string&) {
+  hls::for_each_leaf_value(copy, [&](auto& leaf) {
     using N = std::remove_cvref_t<decltype(leaf)>;
     const hls::u128 bits = leaf.to_bits();
     for (int b = 0; b < N::width; ++b) {
@@ -62,7 +62,7 @@ T unpack(const std::array<hls::uint<32, D>, N>& words) {
   static_assert(N >= static_cast<std::size_t>(packed_words<T>));
   T v;
   int offset = 0;
-  hls::for_each_leaf(v, [&](auto& leaf, const std::string&, const std::string&) {
+  hls::for_each_leaf_value(v, [&](auto& leaf) {
     using L = std::remove_cvref_t<decltype(leaf)>;
     static_assert(L::width <= 64, "unpack: leaves up to 64 bits");
     const int w = offset / 32, shift = offset % 32;

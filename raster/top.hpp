@@ -143,13 +143,11 @@ struct raster_top : hls::block<D> {
     const auto at = [&](int s) { return state == hls::uint<3, D>(s); };
     const bit running = !at(idle_state) & !at(done_state);
     raster_status<C, D> next = cnt;
-    // Every child first: with their outputs known, the handshakes below can be wired in any
-    // order (a child's inputs are taken when this tick ends).
-    setup.tick();
-    walker.tick();
-    for (auto& q : queues) q.tick();
-    for (auto& ins : inserters) ins.tick();
-    filler.tick();
+    // Each child ticks once the inputs that flow forward to it are set, and before its
+    // outputs are read; what flows back (the readies) is set after the child that reads it
+    // has ticked, as a valid/ready handshake between siblings needs (the child takes its
+    // inputs when this behaviour ends, and the cycle model's first pass runs it on the
+    // inputs of the cycle before).
 
     // Start: latch the control registers, zero the counters, clear the span databases.
     hls::when((at(idle_state) | at(done_state)) & ctl.start, [&] {
@@ -197,6 +195,7 @@ struct raster_top : hls::block<D> {
     const auto loaded = unpack<loaded_entry<C, D>>(complete);
     setup->in.valid = assembled & at(build_state);
     setup->in.data = triangle;
+    setup.tick();
     consume = setup->in.fire();
     hls::when(at(load_records_state) & assembled, [&] { consume = 1_c; });
 
@@ -206,6 +205,7 @@ struct raster_top : hls::block<D> {
     tagged.id = record_index;
     walker->in.valid = setup->out.valid;
     walker->in.data = tagged;
+    walker.tick();
     setup->out.ready = walker->in.ready;
     const bit record_out = setup->out.valid & walker->in.ready;
     filler->table_write = record_out;
@@ -228,6 +228,7 @@ struct raster_top : hls::block<D> {
       const bit mine = (N == 1) ? bit(1_c) : bit(unit == hls::uint<std::max(1, hls::clog2(N)), D>(u));
       q->push.valid = walker->out.valid & mine;
       q->push.data = walker->out.data;
+      q.tick();
       hls::when(mine & q->push.ready, [&] { taken = 1_c; });
     }
     walker->out.ready = taken;
@@ -236,17 +237,30 @@ struct raster_top : hls::block<D> {
     bit all_idle = 1_c, queues_empty = 1_c, load_taken = 0_c, dropped_now = 0_c;
     auto peak = hls::uint<8, D>(0_c);
     const auto load_unit = hls::wrap<hls::uint<std::max(1, hls::clog2(N))>>(loaded.y);
-    for_each_inserter([&](int u, auto& ins) {
+    // The readout's line requests go in with the spans (mode 0) or the loaded entries (mode 1).
+    const bit filling = at(fill_state);
+    const auto stream_unit = hls::wrap<hls::uint<std::max(1, hls::clog2(N))>>(stream_line);
+    const auto request_unit = hls::wrap<hls::uint<std::max(1, hls::clog2(N))>>(request_line);
+    const bit may_request = filling & (request_line < hls::constant<C::height>{}) &
+                            (request_line < (stream_line + hls::constant<N>{}));
+    bit requested = 0_c;
+    for (int u = 0; u < N; ++u) {
+      auto& ins = *inserters[static_cast<std::size_t>(u)];
       auto& q = queues[static_cast<std::size_t>(u)];
       ins.spans.valid = q->pop.valid;
       ins.spans.data = q->pop.data;
-      q->pop.ready = ins.spans.ready;
       ins.clear = clearing;
       const bit mine = (N == 1) ? bit(1_c) : bit(load_unit == hls::uint<std::max(1, hls::clog2(N)), D>(u));
       ins.load.valid = at(load_entries_state) & assembled & mine;
       ins.load.data = loaded;
+      const bit requesting = (N == 1) ? bit(1_c) : bit(request_unit == hls::uint<std::max(1, hls::clog2(N)), D>(u));
+      ins.request.valid = may_request & requesting;
+      ins.request.data = hls::wrap<hls::uint<std::max(1, hls::clog2(C::height / N))>>(request_line >> hls::clog2(N));
+      inserters[static_cast<std::size_t>(u)].tick();
+      q->pop.ready = ins.spans.ready;
       hls::when(ins.load.valid & ins.load.ready, [&] { load_taken = 1_c; });
-    });
+      hls::when(ins.request.valid & ins.request.ready, [&] { requested = 1_c; });
+    }
     hls::when(load_taken, [&] { consume = 1_c; });
 
     // Issue the next group now that consumption is known.
@@ -278,33 +292,27 @@ struct raster_top : hls::block<D> {
     });
 
     // Readout: request lines in order from their units, stream their entries to the fill.
-    const bit filling = at(fill_state);
-    const auto stream_unit = hls::wrap<hls::uint<std::max(1, hls::clog2(N))>>(stream_line);
-    const auto request_unit = hls::wrap<hls::uint<std::max(1, hls::clog2(N))>>(request_line);
-    const bit may_request = filling & (request_line < hls::constant<C::height>{}) &
-                            (request_line < (stream_line + hls::constant<N>{}));
-    bit requested = 0_c;
     fill_item<C, D> item;
     item.y = hls::wrap<line_y<C, V>>(stream_line);
     bit item_valid = 0_c, item_last = 0_c;
     for_each_inserter([&](int u, auto& ins) {
-      const bit requesting = (N == 1) ? bit(1_c) : bit(request_unit == hls::uint<std::max(1, hls::clog2(N)), D>(u));
-      ins.request.valid = may_request & requesting;
-      ins.request.data = hls::wrap<hls::uint<std::max(1, hls::clog2(C::height / N))>>(request_line >> hls::clog2(N));
-      hls::when(ins.request.valid & ins.request.ready, [&] { requested = 1_c; });
       const bit streaming = filling & ((N == 1) ? bit(1_c) : bit(stream_unit == hls::uint<std::max(1, hls::clog2(N)), D>(u)));
       hls::when(streaming, [&] {
         item.entry = ins.entries.data.entry;
         item_valid = ins.entries.valid;
         item_last = ins.entries.data.last;
       });
-      ins.entries.ready = streaming & filler->spans.ready;
     });
     hls::when(requested, [&] { request_line.next = hls::wrap<hls::uint<C::y_bits + 1>>(request_line + 1_c); });
     filler->spans.valid = item_valid;
     filler->spans.data = item;
     filler->constants = constants;
     filler->texture_rdata = bank_rdata[0];
+    filler.tick();
+    for_each_inserter([&](int u, auto& ins) {
+      const bit streaming = filling & ((N == 1) ? bit(1_c) : bit(stream_unit == hls::uint<std::max(1, hls::clog2(N)), D>(u)));
+      ins.entries.ready = streaming & filler->spans.ready;
+    });
     const bit item_fire = item_valid & filler->spans.ready;
     hls::when(item_fire & item_last, [&] { stream_line.next = hls::wrap<hls::uint<C::y_bits + 1>>(stream_line + 1_c); });
 

@@ -491,485 +491,485 @@ module raster_ir_serial_setup (
   wire                _eq_116 = state == 3'd0;
   wire                _not_117 = ~_eq_116;
   wire                _and_118 = _not_117 & _not_114;
-  wire                _or_367 = _eq_116 | counters_done_next;
-  wire                _and_368 = _or_367 & control_start;
-  wire                mode_next = _and_368 ? control_mode : mode;
-  wire        [9:0]   limit_next = _and_368 ? control_triangles : limit;
-  wire        [15:0]  entry_limit_next = _and_368 ? control_entries : entry_limit;
-  wire        [18:0]  base_next = _and_368 ? control_command_base : base;
-  wire        [13:0]  constants_sky_next = _and_368 ? control_constants_sky : constants_sky;
-  wire        [13:0]  constants_atmosphere_next = _and_368 ? control_constants_atmosphere : constants_atmosphere;
-  wire        [10:0]  constants_tau_far_next = _and_368 ? control_constants_tau_far : constants_tau_far;
-  wire        [23:0]  constants_tau_slope_next = _and_368 ? control_constants_tau_slope : constants_tau_slope;
-  wire        [2:0]   _mux_379 = _and_368 ? 3'd1 : state;
-  wire        [31:0]  _mux_383 = _and_368 ? 32'd0 : counters_cycles;
-  wire        [31:0]  _mux_384 = _and_368 ? 32'd0 : counters_triangles;
-  wire        [31:0]  _mux_385 = _and_368 ? 32'd0 : counters_spans;
-  wire        [31:0]  _mux_386 = _and_368 ? 32'd0 : counters_spans_dropped;
-  wire        [31:0]  _mux_387 = _and_368 ? 32'd0 : counters_visible_spans;
-  wire        [7:0]   _mux_391 = _and_368 ? 8'd0 : counters_db_peak;
-  wire        [31:0]  _mux_392 = _and_368 ? 32'd0 : counters_build_cycles;
-  wire        [31:0]  _mux_393 = _and_368 ? 32'd0 : counters_fill_cycles;
-  wire        [31:0]  _mux_394 = _and_368 ? 32'd0 : counters_fetch_busy;
-  wire        [31:0]  _mux_395 = _and_368 ? 32'd0 : counters_fetch_stalled;
-  wire        [31:0]  _mux_396 = _and_368 ? 32'd0 : counters_fetch_idle;
-  wire        [31:0]  _mux_397 = _and_368 ? 32'd0 : counters_setup_busy;
-  wire        [31:0]  _mux_398 = _and_368 ? 32'd0 : counters_setup_stalled;
-  wire        [31:0]  _mux_399 = _and_368 ? 32'd0 : counters_setup_idle;
-  wire        [31:0]  _mux_400 = _and_368 ? 32'd0 : counters_walk_busy;
-  wire        [31:0]  _mux_401 = _and_368 ? 32'd0 : counters_walk_stalled;
-  wire        [31:0]  _mux_402 = _and_368 ? 32'd0 : counters_walk_idle;
-  wire        [31:0]  _mux_403 = _and_368 ? 32'd0 : counters_insert_busy;
-  wire        [31:0]  counters_insert_stalled_next = _and_368 ? 32'd0 : counters_insert_stalled;
-  wire        [31:0]  _mux_405 = _and_368 ? 32'd0 : counters_insert_idle;
-  wire        [31:0]  _mux_406 = _and_368 ? 32'd0 : counters_fill_busy;
-  wire        [31:0]  counters_fill_stalled_next = _and_368 ? 32'd0 : counters_fill_stalled;
-  wire        [31:0]  _mux_408 = _and_368 ? 32'd0 : counters_fill_idle;
-  wire                _eq_409 = state == 3'd1;
-  wire        [15:0]  _mux_411 = _eq_409 ? 16'd0 : fetch_index;
-  wire        [2:0]   _mux_412 = _eq_409 ? 3'd0 : fetch_group;
-  wire        [9:0]   _mux_414 = _eq_409 ? 10'd0 : record_index;
-  wire        [2:0]   _mux_417 = mode ? 3'd3 : 3'd2;
-  wire        [2:0]   _mux_418 = _eq_409 ? _mux_417 : _mux_379;
-  wire                _eq_420 = state == 3'd4;
-  wire                _eq_421 = state == 3'd3;
-  wire                _eq_422 = state == 3'd2;
-  wire                _or_423 = _eq_422 | _eq_421;
-  wire                _or_424 = _or_423 | _eq_420;
-  wire        [2:0]   _mux_426 = _eq_421 ? 3'd7 : 3'd1;
-  wire        [2:0]   _mux_427 = _eq_422 ? 3'd6 : _mux_426;
-  wire        [15:0]  _mux_429 = _eq_420 ? entry_limit : {{6{1'b0}}, limit};
-  wire        [18:0]  _resize_430 = {{9{1'b0}}, limit};
-  wire        [21:0]  _mul_433 = _resize_430 * 3'd7;
-  wire        [21:0]  _mux_436 = _eq_420 ? _mul_433 : 22'd0;
-  wire        [18:0]  _mul_439 = fetch_index * _mux_427;
-  wire signed [3:0]   _sub_442 = {1'b0, _mux_427} - 4'd1;
-  wire                _eq_444 = fetch_group == _sub_442[2:0];
-  wire                _and_445 = _eq_444 & assembled;
-  wire                _not_446 = ~_and_445;
-  wire                _lt_447 = fetch_index < _mux_429;
-  wire                _and_448 = _or_424 & _lt_447;
-  wire                _and_449 = _and_448 & _not_446;
-  wire        [95:0]  _concat_450 = {item_2, item_1, item_0};
-  wire        [95:0]  _shr_452 = _concat_450 >> 16;
-  wire        [95:0]  _concat_454 = {item_3, item_2, item_1};
-  wire        [95:0]  _shr_456 = _concat_454 >> 26;
-  wire        [95:0]  _concat_458 = {item_4, item_3, item_2};
-  wire        [95:0]  _shr_459 = _concat_458 >> 20;
-  wire        [95:0]  _concat_461 = {item_5, item_4, item_3};
-  wire        [95:0]  _shr_462 = _concat_461 >> 14;
-  wire        [95:0]  _concat_464 = {item_6, item_5, item_4};
-  wire        [95:0]  _shr_465 = _concat_464 >> 8;
-  wire        [95:0]  _concat_467 = {item_7, item_6, item_5};
-  wire        [95:0]  _shr_468 = _concat_467 >> 2;
-  wire        [95:0]  _shr_470 = _concat_467 >> 28;
-  wire        [95:0]  _concat_472 = {item_8, item_7, item_6};
-  wire        [95:0]  _shr_473 = _concat_472 >> 22;
-  wire        [95:0]  _concat_475 = {item_9, item_8, item_7};
-  wire        [95:0]  _shr_476 = _concat_475 >> 6;
-  wire        [95:0]  _shr_478 = _concat_475 >> 22;
-  wire        [95:0]  _concat_480 = {item_10, item_9, item_8};
-  wire        [95:0]  _shr_481 = _concat_480 >> 16;
-  wire        [95:0]  _concat_483 = {item_11, item_10, item_9};
-  wire        [95:0]  _shr_484 = _concat_483 >> 10;
-  wire        [95:0]  _concat_486 = {item_12, item_11, item_10};
-  wire        [95:0]  _shr_487 = _concat_486 >> 4;
-  wire        [95:0]  _shr_489 = _concat_486 >> 30;
-  wire        [95:0]  _concat_491 = {item_13, item_12, item_11};
-  wire        [95:0]  _shr_492 = _concat_491 >> 24;
-  wire        [95:0]  _concat_494 = {item_14, item_13, item_12};
-  wire        [95:0]  _shr_495 = _concat_494 >> 18;
-  wire        [95:0]  _concat_497 = {item_15, item_14, item_13};
-  wire        [95:0]  _shr_498 = _concat_497 >> 12;
-  wire        [95:0]  _shr_500 = _concat_497 >> 28;
-  wire        [95:0]  _concat_502 = {item_16, item_15, item_14};
-  wire        [95:0]  _shr_503 = _concat_502 >> 12;
-  wire        [95:0]  _concat_505 = {item_17, item_16, item_15};
-  wire        [95:0]  _shr_506 = _concat_505 >> 6;
-  wire        [95:0]  _concat_508 = {item_18, item_17, item_16};
-  wire        [95:0]  _shr_510 = _concat_508 >> 26;
-  wire        [95:0]  _concat_512 = {item_19, item_18, item_17};
-  wire        [95:0]  _shr_513 = _concat_512 >> 20;
-  wire        [95:0]  _concat_515 = {item_20, item_19, item_18};
-  wire        [95:0]  _shr_516 = _concat_515 >> 14;
-  wire        [95:0]  _concat_518 = {item_21, item_20, item_19};
-  wire        [95:0]  _shr_519 = _concat_518 >> 8;
-  wire        [95:0]  _concat_521 = {item_22, item_21, item_20};
-  wire        [95:0]  _shr_522 = _concat_521 >> 2;
-  wire        [95:0]  _shr_524 = _concat_521 >> 3;
-  wire        [95:0]  _shr_526 = _concat_521 >> 7;
-  wire        [95:0]  _shr_528 = _concat_521 >> 11;
-  wire        [95:0]  _shr_530 = _concat_521 >> 31;
-  wire        [95:0]  _shr_533 = _concat_454 >> 20;
-  wire        [95:0]  _shr_535 = _concat_458 >> 22;
-  wire        [95:0]  _shr_537 = _concat_461 >> 24;
-  wire        [95:0]  _shr_539 = _concat_467 >> 12;
-  wire        [95:0]  _shr_541 = _concat_472 >> 14;
-  wire        [95:0]  _shr_543 = _concat_475 >> 16;
-  wire        [95:0]  _shr_545 = _concat_483 >> 4;
-  wire        [95:0]  _shr_547 = _concat_486 >> 6;
-  wire        [95:0]  _shr_549 = _concat_491 >> 8;
-  wire        [95:0]  _shr_551 = _concat_494 >> 28;
-  wire        [95:0]  _shr_553 = _concat_497 >> 30;
-  wire        [95:0]  _shr_556 = _concat_508 >> 20;
-  wire        [95:0]  _shr_558 = _concat_512 >> 22;
-  wire        [95:0]  _shr_560 = _concat_515 >> 24;
-  wire        [95:0]  _shr_562 = _concat_521 >> 12;
-  wire        [95:0]  _concat_564 = {item_23, item_22, item_21};
-  wire        [95:0]  _shr_565 = _concat_564 >> 14;
-  wire        [95:0]  _concat_567 = {item_24, item_23, item_22};
-  wire        [95:0]  _shr_568 = _concat_567 >> 16;
-  wire        [95:0]  _concat_570 = {item_26, item_25, item_24};
-  wire        [95:0]  _shr_571 = _concat_570 >> 4;
-  wire        [95:0]  _concat_573 = {item_27, item_26, item_25};
-  wire        [95:0]  _shr_574 = _concat_573 >> 6;
-  wire        [95:0]  _concat_576 = {item_27, item_27, item_26};
-  wire        [95:0]  _shr_577 = _concat_576 >> 8;
-  wire        [95:0]  _shr_579 = _concat_576 >> 9;
-  wire        [95:0]  _shr_581 = _concat_576 >> 13;
-  wire        [95:0]  _shr_583 = _concat_576 >> 17;
-  wire        [95:0]  _concat_585 = {item_27, item_27, item_27};
-  wire        [95:0]  _shr_586 = _concat_585 >> 5;
-  wire        [95:0]  _shr_589 = _concat_450 >> 7;
-  wire        [95:0]  _shr_591 = _concat_450 >> 14;
-  wire        [95:0]  _shr_593 = _concat_450 >> 24;
-  wire        [95:0]  _shr_595 = _concat_458 >> 12;
-  wire        [6:0]   _resize_597 = _shr_462[6:0];
-  wire        [95:0]  _shr_598 = _concat_461 >> 21;
-  wire        [95:0]  _shr_600 = _concat_461 >> 28;
-  wire                _and_602 = assembled & _eq_422;
-  wire                _and_603 = _and_602 & setup_triangle_ready;
-  wire                _and_604 = _eq_421 & assembled;
-  wire                _mux_605 = _and_604 ? 1'd1 : _and_603;
-  wire                _and_606 = setup_record_valid & walker_record_ready;
-  wire                _mux_607 = _and_604 ? 1'd1 : _and_606;
-  wire signed [51:0]  _mux_608 = _and_604 ? _concat_450[51:0] : setup_record_data_planes_0_a;
-  wire signed [33:0]  _mux_609 = _and_604 ? _shr_533[33:0] : setup_record_data_planes_0_dx;
-  wire signed [33:0]  _mux_610 = _and_604 ? _shr_535[33:0] : setup_record_data_planes_0_dy;
-  wire signed [51:0]  _mux_611 = _and_604 ? _shr_537[51:0] : setup_record_data_planes_1_a;
-  wire signed [33:0]  _mux_612 = _and_604 ? _shr_539[33:0] : setup_record_data_planes_1_dx;
-  wire signed [33:0]  _mux_613 = _and_604 ? _shr_541[33:0] : setup_record_data_planes_1_dy;
-  wire signed [51:0]  _mux_614 = _and_604 ? _shr_543[51:0] : setup_record_data_planes_2_a;
-  wire signed [33:0]  _mux_615 = _and_604 ? _shr_545[33:0] : setup_record_data_planes_2_dx;
-  wire signed [33:0]  _mux_616 = _and_604 ? _shr_547[33:0] : setup_record_data_planes_2_dy;
-  wire signed [51:0]  _mux_617 = _and_604 ? _shr_549[51:0] : setup_record_data_planes_3_a;
-  wire signed [33:0]  _mux_618 = _and_604 ? _shr_551[33:0] : setup_record_data_planes_3_dx;
-  wire signed [33:0]  _mux_619 = _and_604 ? _shr_553[33:0] : setup_record_data_planes_3_dy;
-  wire signed [51:0]  _mux_620 = _and_604 ? _concat_505[51:0] : setup_record_data_planes_4_a;
-  wire signed [33:0]  _mux_621 = _and_604 ? _shr_556[33:0] : setup_record_data_planes_4_dx;
-  wire signed [33:0]  _mux_622 = _and_604 ? _shr_558[33:0] : setup_record_data_planes_4_dy;
-  wire signed [51:0]  _mux_623 = _and_604 ? _shr_560[51:0] : setup_record_data_planes_5_a;
-  wire signed [33:0]  _mux_624 = _and_604 ? _shr_562[33:0] : setup_record_data_planes_5_dx;
-  wire signed [33:0]  _mux_625 = _and_604 ? _shr_565[33:0] : setup_record_data_planes_5_dy;
-  wire signed [51:0]  _mux_626 = _and_604 ? _shr_568[51:0] : setup_record_data_planes_6_a;
-  wire signed [33:0]  _mux_627 = _and_604 ? _shr_571[33:0] : setup_record_data_planes_6_dx;
-  wire signed [33:0]  _mux_628 = _and_604 ? _shr_574[33:0] : setup_record_data_planes_6_dy;
-  wire                _mux_629 = _and_604 ? _shr_577[0] : setup_record_data_textured;
-  wire        [3:0]   _mux_630 = _and_604 ? _shr_579[3:0] : setup_record_data_tex_log2_width;
-  wire        [3:0]   _mux_631 = _and_604 ? _shr_581[3:0] : setup_record_data_tex_log2_height;
-  wire        [19:0]  _mux_632 = _and_604 ? _shr_583[19:0] : setup_record_data_tex_base;
-  wire        [13:0]  _mux_633 = _and_604 ? _shr_586[13:0] : setup_record_data_heat;
-  wire                _or_634 = _and_606 | _and_604;
-  wire        [10:0]  _add_637 = {1'b0, record_index} + 11'd1;
-  wire        [9:0]   record_index_next = _or_634 ? _add_637[9:0] : _mux_414;
-  wire                _eq_641 = walker_span_data_y[2:0] == 3'd0;
-  wire                _and_642 = walker_span_valid & _eq_641;
-  wire                _and_643 = _eq_641 & queue_0_push_ready;
-  wire                _eq_644 = walker_span_data_y[2:0] == 3'd1;
-  wire                _and_645 = walker_span_valid & _eq_644;
-  wire                _and_646 = _eq_644 & queue_1_push_ready;
-  wire                _mux_647 = _and_646 ? 1'd1 : _and_643;
-  wire                _eq_648 = walker_span_data_y[2:0] == 3'd2;
-  wire                _and_649 = walker_span_valid & _eq_648;
-  wire                _and_650 = _eq_648 & queue_2_push_ready;
-  wire                _mux_651 = _and_650 ? 1'd1 : _mux_647;
-  wire                _eq_652 = walker_span_data_y[2:0] == 3'd3;
-  wire                _and_653 = walker_span_valid & _eq_652;
-  wire                _and_654 = _eq_652 & queue_3_push_ready;
-  wire                _mux_655 = _and_654 ? 1'd1 : _mux_651;
-  wire                _eq_656 = walker_span_data_y[2:0] == 3'd4;
-  wire                _and_657 = walker_span_valid & _eq_656;
-  wire                _and_658 = _eq_656 & queue_4_push_ready;
-  wire                _mux_659 = _and_658 ? 1'd1 : _mux_655;
-  wire                _eq_661 = walker_span_data_y[2:0] == 3'd5;
-  wire                _and_662 = walker_span_valid & _eq_661;
-  wire                _and_663 = _eq_661 & queue_5_push_ready;
-  wire                _mux_664 = _and_663 ? 1'd1 : _mux_659;
-  wire                _eq_665 = walker_span_data_y[2:0] == 3'd6;
-  wire                _and_666 = walker_span_valid & _eq_665;
-  wire                _and_667 = _eq_665 & queue_6_push_ready;
-  wire                _mux_668 = _and_667 ? 1'd1 : _mux_664;
-  wire                _eq_669 = walker_span_data_y[2:0] == 3'd7;
-  wire                _and_670 = walker_span_valid & _eq_669;
-  wire                _and_671 = _eq_669 & queue_7_push_ready;
-  wire                _mux_672 = _and_671 ? 1'd1 : _mux_668;
-  wire                _eq_674 = _resize_597[2:0] == 3'd0;
-  wire                _and_675 = _eq_420 & assembled;
-  wire                _and_676 = _and_675 & _eq_674;
-  wire                _and_677 = _and_676 & inserter_0_load_ready;
-  wire                _eq_678 = _resize_597[2:0] == 3'd1;
-  wire                _and_679 = _and_675 & _eq_678;
-  wire                _and_680 = _and_679 & inserter_1_load_ready;
-  wire                _mux_681 = _and_680 ? 1'd1 : _and_677;
-  wire                _eq_682 = _resize_597[2:0] == 3'd2;
-  wire                _and_683 = _and_675 & _eq_682;
-  wire                _and_684 = _and_683 & inserter_2_load_ready;
-  wire                _mux_685 = _and_684 ? 1'd1 : _mux_681;
-  wire                _eq_686 = _resize_597[2:0] == 3'd3;
-  wire                _and_687 = _and_675 & _eq_686;
-  wire                _and_688 = _and_687 & inserter_3_load_ready;
-  wire                _mux_689 = _and_688 ? 1'd1 : _mux_685;
-  wire                _eq_690 = _resize_597[2:0] == 3'd4;
-  wire                _and_691 = _and_675 & _eq_690;
-  wire                _and_692 = _and_691 & inserter_4_load_ready;
-  wire                _mux_693 = _and_692 ? 1'd1 : _mux_689;
-  wire                _eq_694 = _resize_597[2:0] == 3'd5;
-  wire                _and_695 = _and_675 & _eq_694;
-  wire                _and_696 = _and_695 & inserter_5_load_ready;
-  wire                _mux_697 = _and_696 ? 1'd1 : _mux_693;
-  wire                _eq_698 = _resize_597[2:0] == 3'd6;
-  wire                _and_699 = _and_675 & _eq_698;
-  wire                _and_700 = _and_699 & inserter_6_load_ready;
-  wire                _mux_701 = _and_700 ? 1'd1 : _mux_697;
-  wire                _eq_702 = _resize_597[2:0] == 3'd7;
-  wire                _and_703 = _and_675 & _eq_702;
-  wire                _and_704 = _and_703 & inserter_7_load_ready;
-  wire                _mux_705 = _and_704 ? 1'd1 : _mux_701;
-  wire                _mux_706 = _mux_705 ? 1'd1 : _mux_605;
-  wire                _not_707 = ~_mux_706;
-  wire                _and_708 = _and_445 & _not_707;
-  wire                _not_709 = ~_and_708;
-  wire                reading_next = _and_449 & _not_709;
-  wire        [22:0]  _add_713 = {{4{1'b0}}, base} + {1'b0, _mux_436};
-  wire        [23:0]  _add_716 = {1'b0, _add_713} + {{5{1'b0}}, _mul_439};
-  wire        [24:0]  _add_719 = {1'b0, _add_716} + {{22{1'b0}}, fetch_group};
-  wire        [18:0]  _mux_721 = reading_next ? _add_719[18:0] : 19'd0;
+  wire                _or_119 = _eq_116 | counters_done_next;
+  wire                _and_120 = _or_119 & control_start;
+  wire                mode_next = _and_120 ? control_mode : mode;
+  wire        [9:0]   limit_next = _and_120 ? control_triangles : limit;
+  wire        [15:0]  entry_limit_next = _and_120 ? control_entries : entry_limit;
+  wire        [18:0]  base_next = _and_120 ? control_command_base : base;
+  wire        [13:0]  constants_sky_next = _and_120 ? control_constants_sky : constants_sky;
+  wire        [13:0]  constants_atmosphere_next = _and_120 ? control_constants_atmosphere : constants_atmosphere;
+  wire        [10:0]  constants_tau_far_next = _and_120 ? control_constants_tau_far : constants_tau_far;
+  wire        [23:0]  constants_tau_slope_next = _and_120 ? control_constants_tau_slope : constants_tau_slope;
+  wire        [2:0]   _mux_131 = _and_120 ? 3'd1 : state;
+  wire        [31:0]  _mux_135 = _and_120 ? 32'd0 : counters_cycles;
+  wire        [31:0]  _mux_136 = _and_120 ? 32'd0 : counters_triangles;
+  wire        [31:0]  _mux_137 = _and_120 ? 32'd0 : counters_spans;
+  wire        [31:0]  _mux_138 = _and_120 ? 32'd0 : counters_spans_dropped;
+  wire        [31:0]  _mux_139 = _and_120 ? 32'd0 : counters_visible_spans;
+  wire        [7:0]   _mux_143 = _and_120 ? 8'd0 : counters_db_peak;
+  wire        [31:0]  _mux_144 = _and_120 ? 32'd0 : counters_build_cycles;
+  wire        [31:0]  _mux_145 = _and_120 ? 32'd0 : counters_fill_cycles;
+  wire        [31:0]  _mux_146 = _and_120 ? 32'd0 : counters_fetch_busy;
+  wire        [31:0]  _mux_147 = _and_120 ? 32'd0 : counters_fetch_stalled;
+  wire        [31:0]  _mux_148 = _and_120 ? 32'd0 : counters_fetch_idle;
+  wire        [31:0]  _mux_149 = _and_120 ? 32'd0 : counters_setup_busy;
+  wire        [31:0]  _mux_150 = _and_120 ? 32'd0 : counters_setup_stalled;
+  wire        [31:0]  _mux_151 = _and_120 ? 32'd0 : counters_setup_idle;
+  wire        [31:0]  _mux_152 = _and_120 ? 32'd0 : counters_walk_busy;
+  wire        [31:0]  _mux_153 = _and_120 ? 32'd0 : counters_walk_stalled;
+  wire        [31:0]  _mux_154 = _and_120 ? 32'd0 : counters_walk_idle;
+  wire        [31:0]  _mux_155 = _and_120 ? 32'd0 : counters_insert_busy;
+  wire        [31:0]  counters_insert_stalled_next = _and_120 ? 32'd0 : counters_insert_stalled;
+  wire        [31:0]  _mux_157 = _and_120 ? 32'd0 : counters_insert_idle;
+  wire        [31:0]  _mux_158 = _and_120 ? 32'd0 : counters_fill_busy;
+  wire        [31:0]  counters_fill_stalled_next = _and_120 ? 32'd0 : counters_fill_stalled;
+  wire        [31:0]  _mux_160 = _and_120 ? 32'd0 : counters_fill_idle;
+  wire                _eq_161 = state == 3'd1;
+  wire        [15:0]  _mux_163 = _eq_161 ? 16'd0 : fetch_index;
+  wire        [2:0]   _mux_164 = _eq_161 ? 3'd0 : fetch_group;
+  wire        [9:0]   _mux_166 = _eq_161 ? 10'd0 : record_index;
+  wire        [2:0]   _mux_169 = mode ? 3'd3 : 3'd2;
+  wire        [2:0]   _mux_170 = _eq_161 ? _mux_169 : _mux_131;
+  wire                _eq_172 = state == 3'd4;
+  wire                _eq_173 = state == 3'd3;
+  wire                _eq_174 = state == 3'd2;
+  wire                _or_175 = _eq_174 | _eq_173;
+  wire                _or_176 = _or_175 | _eq_172;
+  wire        [2:0]   _mux_178 = _eq_173 ? 3'd7 : 3'd1;
+  wire        [2:0]   _mux_179 = _eq_174 ? 3'd6 : _mux_178;
+  wire        [15:0]  _mux_181 = _eq_172 ? entry_limit : {{6{1'b0}}, limit};
+  wire        [18:0]  _resize_182 = {{9{1'b0}}, limit};
+  wire        [21:0]  _mul_185 = _resize_182 * 3'd7;
+  wire        [21:0]  _mux_188 = _eq_172 ? _mul_185 : 22'd0;
+  wire        [18:0]  _mul_191 = fetch_index * _mux_179;
+  wire signed [3:0]   _sub_194 = {1'b0, _mux_179} - 4'd1;
+  wire                _eq_196 = fetch_group == _sub_194[2:0];
+  wire                _and_197 = _eq_196 & assembled;
+  wire                _not_198 = ~_and_197;
+  wire                _lt_199 = fetch_index < _mux_181;
+  wire                _and_200 = _or_176 & _lt_199;
+  wire                _and_201 = _and_200 & _not_198;
+  wire        [95:0]  _concat_202 = {item_2, item_1, item_0};
+  wire        [95:0]  _shr_204 = _concat_202 >> 16;
+  wire        [95:0]  _concat_206 = {item_3, item_2, item_1};
+  wire        [95:0]  _shr_208 = _concat_206 >> 26;
+  wire        [95:0]  _concat_210 = {item_4, item_3, item_2};
+  wire        [95:0]  _shr_211 = _concat_210 >> 20;
+  wire        [95:0]  _concat_213 = {item_5, item_4, item_3};
+  wire        [95:0]  _shr_214 = _concat_213 >> 14;
+  wire        [95:0]  _concat_216 = {item_6, item_5, item_4};
+  wire        [95:0]  _shr_217 = _concat_216 >> 8;
+  wire        [95:0]  _concat_219 = {item_7, item_6, item_5};
+  wire        [95:0]  _shr_220 = _concat_219 >> 2;
+  wire        [95:0]  _shr_222 = _concat_219 >> 28;
+  wire        [95:0]  _concat_224 = {item_8, item_7, item_6};
+  wire        [95:0]  _shr_225 = _concat_224 >> 22;
+  wire        [95:0]  _concat_227 = {item_9, item_8, item_7};
+  wire        [95:0]  _shr_228 = _concat_227 >> 6;
+  wire        [95:0]  _shr_230 = _concat_227 >> 22;
+  wire        [95:0]  _concat_232 = {item_10, item_9, item_8};
+  wire        [95:0]  _shr_233 = _concat_232 >> 16;
+  wire        [95:0]  _concat_235 = {item_11, item_10, item_9};
+  wire        [95:0]  _shr_236 = _concat_235 >> 10;
+  wire        [95:0]  _concat_238 = {item_12, item_11, item_10};
+  wire        [95:0]  _shr_239 = _concat_238 >> 4;
+  wire        [95:0]  _shr_241 = _concat_238 >> 30;
+  wire        [95:0]  _concat_243 = {item_13, item_12, item_11};
+  wire        [95:0]  _shr_244 = _concat_243 >> 24;
+  wire        [95:0]  _concat_246 = {item_14, item_13, item_12};
+  wire        [95:0]  _shr_247 = _concat_246 >> 18;
+  wire        [95:0]  _concat_249 = {item_15, item_14, item_13};
+  wire        [95:0]  _shr_250 = _concat_249 >> 12;
+  wire        [95:0]  _shr_252 = _concat_249 >> 28;
+  wire        [95:0]  _concat_254 = {item_16, item_15, item_14};
+  wire        [95:0]  _shr_255 = _concat_254 >> 12;
+  wire        [95:0]  _concat_257 = {item_17, item_16, item_15};
+  wire        [95:0]  _shr_258 = _concat_257 >> 6;
+  wire        [95:0]  _concat_260 = {item_18, item_17, item_16};
+  wire        [95:0]  _shr_262 = _concat_260 >> 26;
+  wire        [95:0]  _concat_264 = {item_19, item_18, item_17};
+  wire        [95:0]  _shr_265 = _concat_264 >> 20;
+  wire        [95:0]  _concat_267 = {item_20, item_19, item_18};
+  wire        [95:0]  _shr_268 = _concat_267 >> 14;
+  wire        [95:0]  _concat_270 = {item_21, item_20, item_19};
+  wire        [95:0]  _shr_271 = _concat_270 >> 8;
+  wire        [95:0]  _concat_273 = {item_22, item_21, item_20};
+  wire        [95:0]  _shr_274 = _concat_273 >> 2;
+  wire        [95:0]  _shr_276 = _concat_273 >> 3;
+  wire        [95:0]  _shr_278 = _concat_273 >> 7;
+  wire        [95:0]  _shr_280 = _concat_273 >> 11;
+  wire        [95:0]  _shr_282 = _concat_273 >> 31;
+  wire        [95:0]  _shr_285 = _concat_206 >> 20;
+  wire        [95:0]  _shr_287 = _concat_210 >> 22;
+  wire        [95:0]  _shr_289 = _concat_213 >> 24;
+  wire        [95:0]  _shr_291 = _concat_219 >> 12;
+  wire        [95:0]  _shr_293 = _concat_224 >> 14;
+  wire        [95:0]  _shr_295 = _concat_227 >> 16;
+  wire        [95:0]  _shr_297 = _concat_235 >> 4;
+  wire        [95:0]  _shr_299 = _concat_238 >> 6;
+  wire        [95:0]  _shr_301 = _concat_243 >> 8;
+  wire        [95:0]  _shr_303 = _concat_246 >> 28;
+  wire        [95:0]  _shr_305 = _concat_249 >> 30;
+  wire        [95:0]  _shr_308 = _concat_260 >> 20;
+  wire        [95:0]  _shr_310 = _concat_264 >> 22;
+  wire        [95:0]  _shr_312 = _concat_267 >> 24;
+  wire        [95:0]  _shr_314 = _concat_273 >> 12;
+  wire        [95:0]  _concat_316 = {item_23, item_22, item_21};
+  wire        [95:0]  _shr_317 = _concat_316 >> 14;
+  wire        [95:0]  _concat_319 = {item_24, item_23, item_22};
+  wire        [95:0]  _shr_320 = _concat_319 >> 16;
+  wire        [95:0]  _concat_322 = {item_26, item_25, item_24};
+  wire        [95:0]  _shr_323 = _concat_322 >> 4;
+  wire        [95:0]  _concat_325 = {item_27, item_26, item_25};
+  wire        [95:0]  _shr_326 = _concat_325 >> 6;
+  wire        [95:0]  _concat_328 = {item_27, item_27, item_26};
+  wire        [95:0]  _shr_329 = _concat_328 >> 8;
+  wire        [95:0]  _shr_331 = _concat_328 >> 9;
+  wire        [95:0]  _shr_333 = _concat_328 >> 13;
+  wire        [95:0]  _shr_335 = _concat_328 >> 17;
+  wire        [95:0]  _concat_337 = {item_27, item_27, item_27};
+  wire        [95:0]  _shr_338 = _concat_337 >> 5;
+  wire        [95:0]  _shr_341 = _concat_202 >> 7;
+  wire        [95:0]  _shr_343 = _concat_202 >> 14;
+  wire        [95:0]  _shr_345 = _concat_202 >> 24;
+  wire        [95:0]  _shr_347 = _concat_210 >> 12;
+  wire        [6:0]   _resize_349 = _shr_214[6:0];
+  wire        [95:0]  _shr_350 = _concat_213 >> 21;
+  wire        [95:0]  _shr_352 = _concat_213 >> 28;
+  wire                _and_354 = assembled & _eq_174;
+  wire                _and_394 = _and_354 & setup_triangle_ready;
+  wire                _and_395 = _eq_173 & assembled;
+  wire                _mux_396 = _and_395 ? 1'd1 : _and_394;
+  wire                _and_406 = setup_record_valid & walker_record_ready;
+  wire                _mux_407 = _and_395 ? 1'd1 : _and_406;
+  wire signed [51:0]  _mux_408 = _and_395 ? _concat_202[51:0] : setup_record_data_planes_0_a;
+  wire signed [33:0]  _mux_409 = _and_395 ? _shr_285[33:0] : setup_record_data_planes_0_dx;
+  wire signed [33:0]  _mux_410 = _and_395 ? _shr_287[33:0] : setup_record_data_planes_0_dy;
+  wire signed [51:0]  _mux_411 = _and_395 ? _shr_289[51:0] : setup_record_data_planes_1_a;
+  wire signed [33:0]  _mux_412 = _and_395 ? _shr_291[33:0] : setup_record_data_planes_1_dx;
+  wire signed [33:0]  _mux_413 = _and_395 ? _shr_293[33:0] : setup_record_data_planes_1_dy;
+  wire signed [51:0]  _mux_414 = _and_395 ? _shr_295[51:0] : setup_record_data_planes_2_a;
+  wire signed [33:0]  _mux_415 = _and_395 ? _shr_297[33:0] : setup_record_data_planes_2_dx;
+  wire signed [33:0]  _mux_416 = _and_395 ? _shr_299[33:0] : setup_record_data_planes_2_dy;
+  wire signed [51:0]  _mux_417 = _and_395 ? _shr_301[51:0] : setup_record_data_planes_3_a;
+  wire signed [33:0]  _mux_418 = _and_395 ? _shr_303[33:0] : setup_record_data_planes_3_dx;
+  wire signed [33:0]  _mux_419 = _and_395 ? _shr_305[33:0] : setup_record_data_planes_3_dy;
+  wire signed [51:0]  _mux_420 = _and_395 ? _concat_257[51:0] : setup_record_data_planes_4_a;
+  wire signed [33:0]  _mux_421 = _and_395 ? _shr_308[33:0] : setup_record_data_planes_4_dx;
+  wire signed [33:0]  _mux_422 = _and_395 ? _shr_310[33:0] : setup_record_data_planes_4_dy;
+  wire signed [51:0]  _mux_423 = _and_395 ? _shr_312[51:0] : setup_record_data_planes_5_a;
+  wire signed [33:0]  _mux_424 = _and_395 ? _shr_314[33:0] : setup_record_data_planes_5_dx;
+  wire signed [33:0]  _mux_425 = _and_395 ? _shr_317[33:0] : setup_record_data_planes_5_dy;
+  wire signed [51:0]  _mux_426 = _and_395 ? _shr_320[51:0] : setup_record_data_planes_6_a;
+  wire signed [33:0]  _mux_427 = _and_395 ? _shr_323[33:0] : setup_record_data_planes_6_dx;
+  wire signed [33:0]  _mux_428 = _and_395 ? _shr_326[33:0] : setup_record_data_planes_6_dy;
+  wire                _mux_429 = _and_395 ? _shr_329[0] : setup_record_data_textured;
+  wire        [3:0]   _mux_430 = _and_395 ? _shr_331[3:0] : setup_record_data_tex_log2_width;
+  wire        [3:0]   _mux_431 = _and_395 ? _shr_333[3:0] : setup_record_data_tex_log2_height;
+  wire        [19:0]  _mux_432 = _and_395 ? _shr_335[19:0] : setup_record_data_tex_base;
+  wire        [13:0]  _mux_433 = _and_395 ? _shr_338[13:0] : setup_record_data_heat;
+  wire                _or_434 = _and_406 | _and_395;
+  wire        [10:0]  _add_437 = {1'b0, record_index} + 11'd1;
+  wire        [9:0]   record_index_next = _or_434 ? _add_437[9:0] : _mux_166;
+  wire                _eq_441 = walker_span_data_y[2:0] == 3'd0;
+  wire                _and_442 = walker_span_valid & _eq_441;
+  wire                _and_452 = _eq_441 & queue_0_push_ready;
+  wire                _eq_453 = walker_span_data_y[2:0] == 3'd1;
+  wire                _and_454 = walker_span_valid & _eq_453;
+  wire                _and_464 = _eq_453 & queue_1_push_ready;
+  wire                _mux_465 = _and_464 ? 1'd1 : _and_452;
+  wire                _eq_466 = walker_span_data_y[2:0] == 3'd2;
+  wire                _and_467 = walker_span_valid & _eq_466;
+  wire                _and_477 = _eq_466 & queue_2_push_ready;
+  wire                _mux_478 = _and_477 ? 1'd1 : _mux_465;
+  wire                _eq_479 = walker_span_data_y[2:0] == 3'd3;
+  wire                _and_480 = walker_span_valid & _eq_479;
+  wire                _and_490 = _eq_479 & queue_3_push_ready;
+  wire                _mux_491 = _and_490 ? 1'd1 : _mux_478;
+  wire                _eq_492 = walker_span_data_y[2:0] == 3'd4;
+  wire                _and_493 = walker_span_valid & _eq_492;
+  wire                _and_503 = _eq_492 & queue_4_push_ready;
+  wire                _mux_504 = _and_503 ? 1'd1 : _mux_491;
+  wire                _eq_506 = walker_span_data_y[2:0] == 3'd5;
+  wire                _and_507 = walker_span_valid & _eq_506;
+  wire                _and_517 = _eq_506 & queue_5_push_ready;
+  wire                _mux_518 = _and_517 ? 1'd1 : _mux_504;
+  wire                _eq_519 = walker_span_data_y[2:0] == 3'd6;
+  wire                _and_520 = walker_span_valid & _eq_519;
+  wire                _and_530 = _eq_519 & queue_6_push_ready;
+  wire                _mux_531 = _and_530 ? 1'd1 : _mux_518;
+  wire                _eq_532 = walker_span_data_y[2:0] == 3'd7;
+  wire                _and_533 = walker_span_valid & _eq_532;
+  wire                _and_543 = _eq_532 & queue_7_push_ready;
+  wire                _mux_544 = _and_543 ? 1'd1 : _mux_531;
+  wire                _eq_546 = state == 3'd5;
+  wire        [8:0]   _add_552 = {1'b0, stream_line} + 9'd8;
+  wire                _lt_554 = {1'b0, request_line} < _add_552;
+  wire                _lt_556 = request_line < 8'd128;
+  wire                _and_557 = _eq_546 & _lt_556;
+  wire                _and_558 = _and_557 & _lt_554;
+  wire                _eq_559 = _resize_349[2:0] == 3'd0;
+  wire                _and_560 = _eq_172 & assembled;
+  wire                _and_561 = _and_560 & _eq_559;
+  wire                _eq_562 = request_line[2:0] == 3'd0;
+  wire                _and_563 = _and_558 & _eq_562;
+  wire        [7:0]   _shr_564 = request_line >> 3;
+  wire                _and_579 = _and_561 & inserter_0_load_ready;
+  wire                _and_580 = _and_563 & inserter_0_readout_ready;
+  wire                _eq_581 = _resize_349[2:0] == 3'd1;
+  wire                _and_582 = _and_560 & _eq_581;
+  wire                _eq_583 = request_line[2:0] == 3'd1;
+  wire                _and_584 = _and_558 & _eq_583;
+  wire                _and_598 = _and_582 & inserter_1_load_ready;
+  wire                _mux_599 = _and_598 ? 1'd1 : _and_579;
+  wire                _and_600 = _and_584 & inserter_1_readout_ready;
+  wire                _mux_601 = _and_600 ? 1'd1 : _and_580;
+  wire                _eq_602 = _resize_349[2:0] == 3'd2;
+  wire                _and_603 = _and_560 & _eq_602;
+  wire                _eq_604 = request_line[2:0] == 3'd2;
+  wire                _and_605 = _and_558 & _eq_604;
+  wire                _and_619 = _and_603 & inserter_2_load_ready;
+  wire                _mux_620 = _and_619 ? 1'd1 : _mux_599;
+  wire                _and_621 = _and_605 & inserter_2_readout_ready;
+  wire                _mux_622 = _and_621 ? 1'd1 : _mux_601;
+  wire                _eq_623 = _resize_349[2:0] == 3'd3;
+  wire                _and_624 = _and_560 & _eq_623;
+  wire                _eq_625 = request_line[2:0] == 3'd3;
+  wire                _and_626 = _and_558 & _eq_625;
+  wire                _and_640 = _and_624 & inserter_3_load_ready;
+  wire                _mux_641 = _and_640 ? 1'd1 : _mux_620;
+  wire                _and_642 = _and_626 & inserter_3_readout_ready;
+  wire                _mux_643 = _and_642 ? 1'd1 : _mux_622;
+  wire                _eq_644 = _resize_349[2:0] == 3'd4;
+  wire                _and_645 = _and_560 & _eq_644;
+  wire                _eq_646 = request_line[2:0] == 3'd4;
+  wire                _and_647 = _and_558 & _eq_646;
+  wire                _and_661 = _and_645 & inserter_4_load_ready;
+  wire                _mux_662 = _and_661 ? 1'd1 : _mux_641;
+  wire                _and_663 = _and_647 & inserter_4_readout_ready;
+  wire                _mux_664 = _and_663 ? 1'd1 : _mux_643;
+  wire                _eq_665 = _resize_349[2:0] == 3'd5;
+  wire                _and_666 = _and_560 & _eq_665;
+  wire                _eq_667 = request_line[2:0] == 3'd5;
+  wire                _and_668 = _and_558 & _eq_667;
+  wire                _and_682 = _and_666 & inserter_5_load_ready;
+  wire                _mux_683 = _and_682 ? 1'd1 : _mux_662;
+  wire                _and_684 = _and_668 & inserter_5_readout_ready;
+  wire                _mux_685 = _and_684 ? 1'd1 : _mux_664;
+  wire                _eq_686 = _resize_349[2:0] == 3'd6;
+  wire                _and_687 = _and_560 & _eq_686;
+  wire                _eq_688 = request_line[2:0] == 3'd6;
+  wire                _and_689 = _and_558 & _eq_688;
+  wire                _and_703 = _and_687 & inserter_6_load_ready;
+  wire                _mux_704 = _and_703 ? 1'd1 : _mux_683;
+  wire                _and_705 = _and_689 & inserter_6_readout_ready;
+  wire                _mux_706 = _and_705 ? 1'd1 : _mux_685;
+  wire                _eq_707 = _resize_349[2:0] == 3'd7;
+  wire                _and_708 = _and_560 & _eq_707;
+  wire                _eq_709 = request_line[2:0] == 3'd7;
+  wire                _and_710 = _and_558 & _eq_709;
+  wire                _and_724 = _and_708 & inserter_7_load_ready;
+  wire                _mux_725 = _and_724 ? 1'd1 : _mux_704;
+  wire                _and_726 = _and_710 & inserter_7_readout_ready;
+  wire                _mux_727 = _and_726 ? 1'd1 : _mux_706;
+  wire                _mux_728 = _mux_725 ? 1'd1 : _mux_396;
+  wire                _not_729 = ~_mux_728;
+  wire                _and_730 = _and_197 & _not_729;
+  wire                _not_731 = ~_and_730;
+  wire                reading_next = _and_201 & _not_731;
+  wire        [22:0]  _add_735 = {{4{1'b0}}, base} + {1'b0, _mux_188};
+  wire        [23:0]  _add_738 = {1'b0, _add_735} + {{5{1'b0}}, _mul_191};
+  wire        [24:0]  _add_741 = {1'b0, _add_738} + {{22{1'b0}}, fetch_group};
+  wire        [18:0]  _mux_743 = reading_next ? _add_741[18:0] : 19'd0;
   wire        [2:0]   arriving_group_next = reading_next ? fetch_group : arriving_group;
-  wire                _and_723 = reading_next & _eq_444;
-  wire        [2:0]   _mux_724 = _and_723 ? 3'd0 : _mux_412;
-  wire        [16:0]  _add_727 = {1'b0, fetch_index} + 17'd1;
-  wire        [15:0]  _mux_729 = _and_723 ? _add_727[15:0] : _mux_411;
-  wire                _not_730 = ~_eq_444;
-  wire        [3:0]   _add_733 = {1'b0, fetch_group} + 4'd1;
-  wire                _and_735 = reading_next & _not_730;
-  wire        [2:0]   _mux_736 = _and_735 ? _add_733[2:0] : _mux_724;
-  wire                _mux_737 = _mux_706 ? 1'd0 : assembled;
-  wire                _eq_738 = arriving_group == 3'd0;
-  wire        [31:0]  _mux_739 = _eq_738 ? bank_rdata_0 : words_0;
-  wire        [31:0]  _mux_740 = _eq_738 ? bank_rdata_1 : words_1;
-  wire        [31:0]  _mux_741 = _eq_738 ? bank_rdata_2 : words_2;
-  wire        [31:0]  _mux_742 = _eq_738 ? bank_rdata_3 : words_3;
-  wire                _eq_743 = arriving_group == 3'd1;
-  wire        [31:0]  _mux_744 = _eq_743 ? bank_rdata_0 : words_4;
-  wire        [31:0]  _mux_745 = _eq_743 ? bank_rdata_1 : words_5;
-  wire        [31:0]  _mux_746 = _eq_743 ? bank_rdata_2 : words_6;
-  wire        [31:0]  _mux_747 = _eq_743 ? bank_rdata_3 : words_7;
-  wire                _eq_748 = arriving_group == 3'd2;
-  wire        [31:0]  _mux_749 = _eq_748 ? bank_rdata_0 : words_8;
-  wire        [31:0]  _mux_750 = _eq_748 ? bank_rdata_1 : words_9;
-  wire        [31:0]  _mux_751 = _eq_748 ? bank_rdata_2 : words_10;
-  wire        [31:0]  _mux_752 = _eq_748 ? bank_rdata_3 : words_11;
-  wire                _eq_753 = arriving_group == 3'd3;
-  wire        [31:0]  _mux_754 = _eq_753 ? bank_rdata_0 : words_12;
-  wire        [31:0]  _mux_755 = _eq_753 ? bank_rdata_1 : words_13;
-  wire        [31:0]  _mux_756 = _eq_753 ? bank_rdata_2 : words_14;
-  wire        [31:0]  _mux_757 = _eq_753 ? bank_rdata_3 : words_15;
-  wire                _eq_758 = arriving_group == 3'd4;
-  wire        [31:0]  _mux_759 = _eq_758 ? bank_rdata_0 : words_16;
-  wire        [31:0]  _mux_760 = _eq_758 ? bank_rdata_1 : words_17;
-  wire        [31:0]  _mux_761 = _eq_758 ? bank_rdata_2 : words_18;
-  wire        [31:0]  _mux_762 = _eq_758 ? bank_rdata_3 : words_19;
-  wire                _eq_763 = arriving_group == 3'd5;
-  wire        [31:0]  _mux_764 = _eq_763 ? bank_rdata_0 : words_20;
-  wire        [31:0]  _mux_765 = _eq_763 ? bank_rdata_1 : words_21;
-  wire        [31:0]  _mux_766 = _eq_763 ? bank_rdata_2 : words_22;
-  wire        [31:0]  _mux_767 = _eq_763 ? bank_rdata_3 : words_23;
-  wire                _eq_768 = arriving_group == 3'd6;
-  wire        [31:0]  _mux_769 = _eq_768 ? bank_rdata_0 : words_24;
-  wire        [31:0]  _mux_770 = _eq_768 ? bank_rdata_1 : words_25;
-  wire        [31:0]  _mux_771 = _eq_768 ? bank_rdata_2 : words_26;
-  wire        [31:0]  _mux_772 = _eq_768 ? bank_rdata_3 : words_27;
-  wire        [31:0]  words_0_next = reading ? _mux_739 : words_0;
-  wire        [31:0]  words_1_next = reading ? _mux_740 : words_1;
-  wire        [31:0]  words_2_next = reading ? _mux_741 : words_2;
-  wire        [31:0]  words_3_next = reading ? _mux_742 : words_3;
-  wire        [31:0]  words_4_next = reading ? _mux_744 : words_4;
-  wire        [31:0]  words_5_next = reading ? _mux_745 : words_5;
-  wire        [31:0]  words_6_next = reading ? _mux_746 : words_6;
-  wire        [31:0]  words_7_next = reading ? _mux_747 : words_7;
-  wire        [31:0]  words_8_next = reading ? _mux_749 : words_8;
-  wire        [31:0]  words_9_next = reading ? _mux_750 : words_9;
-  wire        [31:0]  words_10_next = reading ? _mux_751 : words_10;
-  wire        [31:0]  words_11_next = reading ? _mux_752 : words_11;
-  wire        [31:0]  words_12_next = reading ? _mux_754 : words_12;
-  wire        [31:0]  words_13_next = reading ? _mux_755 : words_13;
-  wire        [31:0]  words_14_next = reading ? _mux_756 : words_14;
-  wire        [31:0]  words_15_next = reading ? _mux_757 : words_15;
-  wire        [31:0]  words_16_next = reading ? _mux_759 : words_16;
-  wire        [31:0]  words_17_next = reading ? _mux_760 : words_17;
-  wire        [31:0]  words_18_next = reading ? _mux_761 : words_18;
-  wire        [31:0]  words_19_next = reading ? _mux_762 : words_19;
-  wire        [31:0]  words_20_next = reading ? _mux_764 : words_20;
-  wire        [31:0]  words_21_next = reading ? _mux_765 : words_21;
-  wire        [31:0]  words_22_next = reading ? _mux_766 : words_22;
-  wire        [31:0]  words_23_next = reading ? _mux_767 : words_23;
-  wire        [31:0]  words_24_next = reading ? _mux_769 : words_24;
-  wire        [31:0]  words_25_next = reading ? _mux_770 : words_25;
-  wire        [31:0]  words_26_next = reading ? _mux_771 : words_26;
-  wire        [31:0]  words_27_next = reading ? _mux_772 : words_27;
-  wire                _eq_801 = arriving_group == _sub_442[2:0];
-  wire                _and_802 = reading & _eq_801;
-  wire        [31:0]  item_0_next = _and_802 ? _mux_739 : item_0;
-  wire        [31:0]  item_1_next = _and_802 ? _mux_740 : item_1;
-  wire        [31:0]  item_2_next = _and_802 ? _mux_741 : item_2;
-  wire        [31:0]  item_3_next = _and_802 ? _mux_742 : item_3;
-  wire        [31:0]  item_4_next = _and_802 ? _mux_744 : item_4;
-  wire        [31:0]  item_5_next = _and_802 ? _mux_745 : item_5;
-  wire        [31:0]  item_6_next = _and_802 ? _mux_746 : item_6;
-  wire        [31:0]  item_7_next = _and_802 ? _mux_747 : item_7;
-  wire        [31:0]  item_8_next = _and_802 ? _mux_749 : item_8;
-  wire        [31:0]  item_9_next = _and_802 ? _mux_750 : item_9;
-  wire        [31:0]  item_10_next = _and_802 ? _mux_751 : item_10;
-  wire        [31:0]  item_11_next = _and_802 ? _mux_752 : item_11;
-  wire        [31:0]  item_12_next = _and_802 ? _mux_754 : item_12;
-  wire        [31:0]  item_13_next = _and_802 ? _mux_755 : item_13;
-  wire        [31:0]  item_14_next = _and_802 ? _mux_756 : item_14;
-  wire        [31:0]  item_15_next = _and_802 ? _mux_757 : item_15;
-  wire        [31:0]  item_16_next = _and_802 ? _mux_759 : item_16;
-  wire        [31:0]  item_17_next = _and_802 ? _mux_760 : item_17;
-  wire        [31:0]  item_18_next = _and_802 ? _mux_761 : item_18;
-  wire        [31:0]  item_19_next = _and_802 ? _mux_762 : item_19;
-  wire        [31:0]  item_20_next = _and_802 ? _mux_764 : item_20;
-  wire        [31:0]  item_21_next = _and_802 ? _mux_765 : item_21;
-  wire        [31:0]  item_22_next = _and_802 ? _mux_766 : item_22;
-  wire        [31:0]  item_23_next = _and_802 ? _mux_767 : item_23;
-  wire        [31:0]  item_24_next = _and_802 ? _mux_769 : item_24;
-  wire        [31:0]  item_25_next = _and_802 ? _mux_770 : item_25;
-  wire        [31:0]  item_26_next = _and_802 ? _mux_771 : item_26;
-  wire        [31:0]  item_27_next = _and_802 ? _mux_772 : item_27;
-  wire                assembled_next = _and_802 ? 1'd1 : _mux_737;
-  wire                _eq_832 = state == 3'd5;
-  wire        [8:0]   _add_838 = {1'b0, stream_line} + 9'd8;
-  wire                _lt_840 = {1'b0, request_line} < _add_838;
-  wire                _lt_842 = request_line < 8'd128;
-  wire                _and_843 = _eq_832 & _lt_842;
-  wire                _and_844 = _and_843 & _lt_840;
-  wire                _eq_846 = request_line[2:0] == 3'd0;
-  wire                _and_847 = _and_844 & _eq_846;
-  wire        [7:0]   _shr_848 = request_line >> 3;
-  wire                _and_850 = _and_847 & inserter_0_readout_ready;
-  wire                _eq_851 = stream_line[2:0] == 3'd0;
-  wire                _and_852 = _eq_832 & _eq_851;
-  wire        [6:0]   _mux_854 = _and_852 ? inserter_0_entry_data_entry_x0 : 7'd0;
-  wire        [6:0]   _mux_855 = _and_852 ? inserter_0_entry_data_entry_x1 : 7'd0;
-  wire        [9:0]   _mux_856 = _and_852 ? inserter_0_entry_data_entry_tri : 10'd0;
-  wire signed [51:0]  _mux_858 = _and_852 ? inserter_0_entry_data_entry_depth_c : 52'd0;
-  wire signed [33:0]  _mux_860 = _and_852 ? inserter_0_entry_data_entry_depth_m : 34'd0;
-  wire                _mux_861 = _and_852 ? inserter_0_entry_valid : 1'd0;
-  wire                _mux_862 = _and_852 ? inserter_0_entry_data_last : 1'd0;
-  wire                _and_863 = _and_852 & filler_span_ready;
-  wire                _eq_864 = request_line[2:0] == 3'd1;
-  wire                _and_865 = _and_844 & _eq_864;
-  wire                _and_866 = _and_865 & inserter_1_readout_ready;
-  wire                _mux_867 = _and_866 ? 1'd1 : _and_850;
-  wire                _eq_868 = stream_line[2:0] == 3'd1;
-  wire                _and_869 = _eq_832 & _eq_868;
-  wire        [6:0]   _mux_870 = _and_869 ? inserter_1_entry_data_entry_x0 : _mux_854;
-  wire        [6:0]   _mux_871 = _and_869 ? inserter_1_entry_data_entry_x1 : _mux_855;
-  wire        [9:0]   _mux_872 = _and_869 ? inserter_1_entry_data_entry_tri : _mux_856;
-  wire signed [51:0]  _mux_873 = _and_869 ? inserter_1_entry_data_entry_depth_c : _mux_858;
-  wire signed [33:0]  _mux_874 = _and_869 ? inserter_1_entry_data_entry_depth_m : _mux_860;
-  wire                _mux_875 = _and_869 ? inserter_1_entry_valid : _mux_861;
-  wire                _mux_876 = _and_869 ? inserter_1_entry_data_last : _mux_862;
-  wire                _and_877 = _and_869 & filler_span_ready;
-  wire                _eq_878 = request_line[2:0] == 3'd2;
-  wire                _and_879 = _and_844 & _eq_878;
-  wire                _and_880 = _and_879 & inserter_2_readout_ready;
-  wire                _mux_881 = _and_880 ? 1'd1 : _mux_867;
-  wire                _eq_882 = stream_line[2:0] == 3'd2;
-  wire                _and_883 = _eq_832 & _eq_882;
-  wire        [6:0]   _mux_884 = _and_883 ? inserter_2_entry_data_entry_x0 : _mux_870;
-  wire        [6:0]   _mux_885 = _and_883 ? inserter_2_entry_data_entry_x1 : _mux_871;
-  wire        [9:0]   _mux_886 = _and_883 ? inserter_2_entry_data_entry_tri : _mux_872;
-  wire signed [51:0]  _mux_887 = _and_883 ? inserter_2_entry_data_entry_depth_c : _mux_873;
-  wire signed [33:0]  _mux_888 = _and_883 ? inserter_2_entry_data_entry_depth_m : _mux_874;
-  wire                _mux_889 = _and_883 ? inserter_2_entry_valid : _mux_875;
-  wire                _mux_890 = _and_883 ? inserter_2_entry_data_last : _mux_876;
-  wire                _and_891 = _and_883 & filler_span_ready;
-  wire                _eq_892 = request_line[2:0] == 3'd3;
-  wire                _and_893 = _and_844 & _eq_892;
-  wire                _and_894 = _and_893 & inserter_3_readout_ready;
-  wire                _mux_895 = _and_894 ? 1'd1 : _mux_881;
-  wire                _eq_896 = stream_line[2:0] == 3'd3;
-  wire                _and_897 = _eq_832 & _eq_896;
-  wire        [6:0]   _mux_898 = _and_897 ? inserter_3_entry_data_entry_x0 : _mux_884;
-  wire        [6:0]   _mux_899 = _and_897 ? inserter_3_entry_data_entry_x1 : _mux_885;
-  wire        [9:0]   _mux_900 = _and_897 ? inserter_3_entry_data_entry_tri : _mux_886;
-  wire signed [51:0]  _mux_901 = _and_897 ? inserter_3_entry_data_entry_depth_c : _mux_887;
-  wire signed [33:0]  _mux_902 = _and_897 ? inserter_3_entry_data_entry_depth_m : _mux_888;
-  wire                _mux_903 = _and_897 ? inserter_3_entry_valid : _mux_889;
-  wire                _mux_904 = _and_897 ? inserter_3_entry_data_last : _mux_890;
-  wire                _and_905 = _and_897 & filler_span_ready;
-  wire                _eq_906 = request_line[2:0] == 3'd4;
-  wire                _and_907 = _and_844 & _eq_906;
-  wire                _and_908 = _and_907 & inserter_4_readout_ready;
-  wire                _mux_909 = _and_908 ? 1'd1 : _mux_895;
-  wire                _eq_910 = stream_line[2:0] == 3'd4;
-  wire                _and_911 = _eq_832 & _eq_910;
-  wire        [6:0]   _mux_912 = _and_911 ? inserter_4_entry_data_entry_x0 : _mux_898;
-  wire        [6:0]   _mux_913 = _and_911 ? inserter_4_entry_data_entry_x1 : _mux_899;
-  wire        [9:0]   _mux_914 = _and_911 ? inserter_4_entry_data_entry_tri : _mux_900;
-  wire signed [51:0]  _mux_915 = _and_911 ? inserter_4_entry_data_entry_depth_c : _mux_901;
-  wire signed [33:0]  _mux_916 = _and_911 ? inserter_4_entry_data_entry_depth_m : _mux_902;
-  wire                _mux_917 = _and_911 ? inserter_4_entry_valid : _mux_903;
-  wire                _mux_918 = _and_911 ? inserter_4_entry_data_last : _mux_904;
-  wire                _and_919 = _and_911 & filler_span_ready;
-  wire                _eq_920 = request_line[2:0] == 3'd5;
-  wire                _and_921 = _and_844 & _eq_920;
-  wire                _and_922 = _and_921 & inserter_5_readout_ready;
-  wire                _mux_923 = _and_922 ? 1'd1 : _mux_909;
-  wire                _eq_924 = stream_line[2:0] == 3'd5;
-  wire                _and_925 = _eq_832 & _eq_924;
-  wire        [6:0]   _mux_926 = _and_925 ? inserter_5_entry_data_entry_x0 : _mux_912;
-  wire        [6:0]   _mux_927 = _and_925 ? inserter_5_entry_data_entry_x1 : _mux_913;
-  wire        [9:0]   _mux_928 = _and_925 ? inserter_5_entry_data_entry_tri : _mux_914;
-  wire signed [51:0]  _mux_929 = _and_925 ? inserter_5_entry_data_entry_depth_c : _mux_915;
-  wire signed [33:0]  _mux_930 = _and_925 ? inserter_5_entry_data_entry_depth_m : _mux_916;
-  wire                _mux_931 = _and_925 ? inserter_5_entry_valid : _mux_917;
-  wire                _mux_932 = _and_925 ? inserter_5_entry_data_last : _mux_918;
-  wire                _and_933 = _and_925 & filler_span_ready;
-  wire                _eq_934 = request_line[2:0] == 3'd6;
-  wire                _and_935 = _and_844 & _eq_934;
-  wire                _and_936 = _and_935 & inserter_6_readout_ready;
-  wire                _mux_937 = _and_936 ? 1'd1 : _mux_923;
-  wire                _eq_938 = stream_line[2:0] == 3'd6;
-  wire                _and_939 = _eq_832 & _eq_938;
-  wire        [6:0]   _mux_940 = _and_939 ? inserter_6_entry_data_entry_x0 : _mux_926;
-  wire        [6:0]   _mux_941 = _and_939 ? inserter_6_entry_data_entry_x1 : _mux_927;
-  wire        [9:0]   _mux_942 = _and_939 ? inserter_6_entry_data_entry_tri : _mux_928;
-  wire signed [51:0]  _mux_943 = _and_939 ? inserter_6_entry_data_entry_depth_c : _mux_929;
-  wire signed [33:0]  _mux_944 = _and_939 ? inserter_6_entry_data_entry_depth_m : _mux_930;
-  wire                _mux_945 = _and_939 ? inserter_6_entry_valid : _mux_931;
-  wire                _mux_946 = _and_939 ? inserter_6_entry_data_last : _mux_932;
-  wire                _and_947 = _and_939 & filler_span_ready;
-  wire                _eq_948 = request_line[2:0] == 3'd7;
-  wire                _and_949 = _and_844 & _eq_948;
-  wire                _and_950 = _and_949 & inserter_7_readout_ready;
-  wire                _mux_951 = _and_950 ? 1'd1 : _mux_937;
-  wire                _eq_952 = stream_line[2:0] == 3'd7;
-  wire                _and_953 = _eq_832 & _eq_952;
-  wire        [6:0]   _mux_954 = _and_953 ? inserter_7_entry_data_entry_x0 : _mux_940;
-  wire        [6:0]   _mux_955 = _and_953 ? inserter_7_entry_data_entry_x1 : _mux_941;
-  wire        [9:0]   _mux_956 = _and_953 ? inserter_7_entry_data_entry_tri : _mux_942;
-  wire signed [51:0]  _mux_957 = _and_953 ? inserter_7_entry_data_entry_depth_c : _mux_943;
-  wire signed [33:0]  _mux_958 = _and_953 ? inserter_7_entry_data_entry_depth_m : _mux_944;
-  wire                _mux_959 = _and_953 ? inserter_7_entry_valid : _mux_945;
-  wire                _mux_960 = _and_953 ? inserter_7_entry_data_last : _mux_946;
-  wire                _and_961 = _and_953 & filler_span_ready;
-  wire        [8:0]   _add_963 = {1'b0, request_line} + 9'd1;
-  wire        [7:0]   _mux_965 = _mux_951 ? _add_963[7:0] : request_line;
-  wire                _and_966 = _mux_959 & filler_span_ready;
-  wire                _and_967 = _and_966 & _mux_960;
+  wire                _and_745 = reading_next & _eq_196;
+  wire        [2:0]   _mux_746 = _and_745 ? 3'd0 : _mux_164;
+  wire        [16:0]  _add_749 = {1'b0, fetch_index} + 17'd1;
+  wire        [15:0]  _mux_751 = _and_745 ? _add_749[15:0] : _mux_163;
+  wire                _not_752 = ~_eq_196;
+  wire        [3:0]   _add_755 = {1'b0, fetch_group} + 4'd1;
+  wire                _and_757 = reading_next & _not_752;
+  wire        [2:0]   _mux_758 = _and_757 ? _add_755[2:0] : _mux_746;
+  wire                _mux_759 = _mux_728 ? 1'd0 : assembled;
+  wire                _eq_760 = arriving_group == 3'd0;
+  wire        [31:0]  _mux_761 = _eq_760 ? bank_rdata_0 : words_0;
+  wire        [31:0]  _mux_762 = _eq_760 ? bank_rdata_1 : words_1;
+  wire        [31:0]  _mux_763 = _eq_760 ? bank_rdata_2 : words_2;
+  wire        [31:0]  _mux_764 = _eq_760 ? bank_rdata_3 : words_3;
+  wire                _eq_765 = arriving_group == 3'd1;
+  wire        [31:0]  _mux_766 = _eq_765 ? bank_rdata_0 : words_4;
+  wire        [31:0]  _mux_767 = _eq_765 ? bank_rdata_1 : words_5;
+  wire        [31:0]  _mux_768 = _eq_765 ? bank_rdata_2 : words_6;
+  wire        [31:0]  _mux_769 = _eq_765 ? bank_rdata_3 : words_7;
+  wire                _eq_770 = arriving_group == 3'd2;
+  wire        [31:0]  _mux_771 = _eq_770 ? bank_rdata_0 : words_8;
+  wire        [31:0]  _mux_772 = _eq_770 ? bank_rdata_1 : words_9;
+  wire        [31:0]  _mux_773 = _eq_770 ? bank_rdata_2 : words_10;
+  wire        [31:0]  _mux_774 = _eq_770 ? bank_rdata_3 : words_11;
+  wire                _eq_775 = arriving_group == 3'd3;
+  wire        [31:0]  _mux_776 = _eq_775 ? bank_rdata_0 : words_12;
+  wire        [31:0]  _mux_777 = _eq_775 ? bank_rdata_1 : words_13;
+  wire        [31:0]  _mux_778 = _eq_775 ? bank_rdata_2 : words_14;
+  wire        [31:0]  _mux_779 = _eq_775 ? bank_rdata_3 : words_15;
+  wire                _eq_780 = arriving_group == 3'd4;
+  wire        [31:0]  _mux_781 = _eq_780 ? bank_rdata_0 : words_16;
+  wire        [31:0]  _mux_782 = _eq_780 ? bank_rdata_1 : words_17;
+  wire        [31:0]  _mux_783 = _eq_780 ? bank_rdata_2 : words_18;
+  wire        [31:0]  _mux_784 = _eq_780 ? bank_rdata_3 : words_19;
+  wire                _eq_785 = arriving_group == 3'd5;
+  wire        [31:0]  _mux_786 = _eq_785 ? bank_rdata_0 : words_20;
+  wire        [31:0]  _mux_787 = _eq_785 ? bank_rdata_1 : words_21;
+  wire        [31:0]  _mux_788 = _eq_785 ? bank_rdata_2 : words_22;
+  wire        [31:0]  _mux_789 = _eq_785 ? bank_rdata_3 : words_23;
+  wire                _eq_790 = arriving_group == 3'd6;
+  wire        [31:0]  _mux_791 = _eq_790 ? bank_rdata_0 : words_24;
+  wire        [31:0]  _mux_792 = _eq_790 ? bank_rdata_1 : words_25;
+  wire        [31:0]  _mux_793 = _eq_790 ? bank_rdata_2 : words_26;
+  wire        [31:0]  _mux_794 = _eq_790 ? bank_rdata_3 : words_27;
+  wire        [31:0]  words_0_next = reading ? _mux_761 : words_0;
+  wire        [31:0]  words_1_next = reading ? _mux_762 : words_1;
+  wire        [31:0]  words_2_next = reading ? _mux_763 : words_2;
+  wire        [31:0]  words_3_next = reading ? _mux_764 : words_3;
+  wire        [31:0]  words_4_next = reading ? _mux_766 : words_4;
+  wire        [31:0]  words_5_next = reading ? _mux_767 : words_5;
+  wire        [31:0]  words_6_next = reading ? _mux_768 : words_6;
+  wire        [31:0]  words_7_next = reading ? _mux_769 : words_7;
+  wire        [31:0]  words_8_next = reading ? _mux_771 : words_8;
+  wire        [31:0]  words_9_next = reading ? _mux_772 : words_9;
+  wire        [31:0]  words_10_next = reading ? _mux_773 : words_10;
+  wire        [31:0]  words_11_next = reading ? _mux_774 : words_11;
+  wire        [31:0]  words_12_next = reading ? _mux_776 : words_12;
+  wire        [31:0]  words_13_next = reading ? _mux_777 : words_13;
+  wire        [31:0]  words_14_next = reading ? _mux_778 : words_14;
+  wire        [31:0]  words_15_next = reading ? _mux_779 : words_15;
+  wire        [31:0]  words_16_next = reading ? _mux_781 : words_16;
+  wire        [31:0]  words_17_next = reading ? _mux_782 : words_17;
+  wire        [31:0]  words_18_next = reading ? _mux_783 : words_18;
+  wire        [31:0]  words_19_next = reading ? _mux_784 : words_19;
+  wire        [31:0]  words_20_next = reading ? _mux_786 : words_20;
+  wire        [31:0]  words_21_next = reading ? _mux_787 : words_21;
+  wire        [31:0]  words_22_next = reading ? _mux_788 : words_22;
+  wire        [31:0]  words_23_next = reading ? _mux_789 : words_23;
+  wire        [31:0]  words_24_next = reading ? _mux_791 : words_24;
+  wire        [31:0]  words_25_next = reading ? _mux_792 : words_25;
+  wire        [31:0]  words_26_next = reading ? _mux_793 : words_26;
+  wire        [31:0]  words_27_next = reading ? _mux_794 : words_27;
+  wire                _eq_823 = arriving_group == _sub_194[2:0];
+  wire                _and_824 = reading & _eq_823;
+  wire        [31:0]  item_0_next = _and_824 ? _mux_761 : item_0;
+  wire        [31:0]  item_1_next = _and_824 ? _mux_762 : item_1;
+  wire        [31:0]  item_2_next = _and_824 ? _mux_763 : item_2;
+  wire        [31:0]  item_3_next = _and_824 ? _mux_764 : item_3;
+  wire        [31:0]  item_4_next = _and_824 ? _mux_766 : item_4;
+  wire        [31:0]  item_5_next = _and_824 ? _mux_767 : item_5;
+  wire        [31:0]  item_6_next = _and_824 ? _mux_768 : item_6;
+  wire        [31:0]  item_7_next = _and_824 ? _mux_769 : item_7;
+  wire        [31:0]  item_8_next = _and_824 ? _mux_771 : item_8;
+  wire        [31:0]  item_9_next = _and_824 ? _mux_772 : item_9;
+  wire        [31:0]  item_10_next = _and_824 ? _mux_773 : item_10;
+  wire        [31:0]  item_11_next = _and_824 ? _mux_774 : item_11;
+  wire        [31:0]  item_12_next = _and_824 ? _mux_776 : item_12;
+  wire        [31:0]  item_13_next = _and_824 ? _mux_777 : item_13;
+  wire        [31:0]  item_14_next = _and_824 ? _mux_778 : item_14;
+  wire        [31:0]  item_15_next = _and_824 ? _mux_779 : item_15;
+  wire        [31:0]  item_16_next = _and_824 ? _mux_781 : item_16;
+  wire        [31:0]  item_17_next = _and_824 ? _mux_782 : item_17;
+  wire        [31:0]  item_18_next = _and_824 ? _mux_783 : item_18;
+  wire        [31:0]  item_19_next = _and_824 ? _mux_784 : item_19;
+  wire        [31:0]  item_20_next = _and_824 ? _mux_786 : item_20;
+  wire        [31:0]  item_21_next = _and_824 ? _mux_787 : item_21;
+  wire        [31:0]  item_22_next = _and_824 ? _mux_788 : item_22;
+  wire        [31:0]  item_23_next = _and_824 ? _mux_789 : item_23;
+  wire        [31:0]  item_24_next = _and_824 ? _mux_791 : item_24;
+  wire        [31:0]  item_25_next = _and_824 ? _mux_792 : item_25;
+  wire        [31:0]  item_26_next = _and_824 ? _mux_793 : item_26;
+  wire        [31:0]  item_27_next = _and_824 ? _mux_794 : item_27;
+  wire                assembled_next = _and_824 ? 1'd1 : _mux_759;
+  wire                _eq_855 = stream_line[2:0] == 3'd0;
+  wire                _and_856 = _eq_546 & _eq_855;
+  wire        [6:0]   _mux_858 = _and_856 ? inserter_0_entry_data_entry_x0 : 7'd0;
+  wire        [6:0]   _mux_859 = _and_856 ? inserter_0_entry_data_entry_x1 : 7'd0;
+  wire        [9:0]   _mux_860 = _and_856 ? inserter_0_entry_data_entry_tri : 10'd0;
+  wire signed [51:0]  _mux_862 = _and_856 ? inserter_0_entry_data_entry_depth_c : 52'd0;
+  wire signed [33:0]  _mux_864 = _and_856 ? inserter_0_entry_data_entry_depth_m : 34'd0;
+  wire                _mux_865 = _and_856 ? inserter_0_entry_valid : 1'd0;
+  wire                _mux_866 = _and_856 ? inserter_0_entry_data_last : 1'd0;
+  wire                _eq_867 = stream_line[2:0] == 3'd1;
+  wire                _and_868 = _eq_546 & _eq_867;
+  wire        [6:0]   _mux_869 = _and_868 ? inserter_1_entry_data_entry_x0 : _mux_858;
+  wire        [6:0]   _mux_870 = _and_868 ? inserter_1_entry_data_entry_x1 : _mux_859;
+  wire        [9:0]   _mux_871 = _and_868 ? inserter_1_entry_data_entry_tri : _mux_860;
+  wire signed [51:0]  _mux_872 = _and_868 ? inserter_1_entry_data_entry_depth_c : _mux_862;
+  wire signed [33:0]  _mux_873 = _and_868 ? inserter_1_entry_data_entry_depth_m : _mux_864;
+  wire                _mux_874 = _and_868 ? inserter_1_entry_valid : _mux_865;
+  wire                _mux_875 = _and_868 ? inserter_1_entry_data_last : _mux_866;
+  wire                _eq_876 = stream_line[2:0] == 3'd2;
+  wire                _and_877 = _eq_546 & _eq_876;
+  wire        [6:0]   _mux_878 = _and_877 ? inserter_2_entry_data_entry_x0 : _mux_869;
+  wire        [6:0]   _mux_879 = _and_877 ? inserter_2_entry_data_entry_x1 : _mux_870;
+  wire        [9:0]   _mux_880 = _and_877 ? inserter_2_entry_data_entry_tri : _mux_871;
+  wire signed [51:0]  _mux_881 = _and_877 ? inserter_2_entry_data_entry_depth_c : _mux_872;
+  wire signed [33:0]  _mux_882 = _and_877 ? inserter_2_entry_data_entry_depth_m : _mux_873;
+  wire                _mux_883 = _and_877 ? inserter_2_entry_valid : _mux_874;
+  wire                _mux_884 = _and_877 ? inserter_2_entry_data_last : _mux_875;
+  wire                _eq_885 = stream_line[2:0] == 3'd3;
+  wire                _and_886 = _eq_546 & _eq_885;
+  wire        [6:0]   _mux_887 = _and_886 ? inserter_3_entry_data_entry_x0 : _mux_878;
+  wire        [6:0]   _mux_888 = _and_886 ? inserter_3_entry_data_entry_x1 : _mux_879;
+  wire        [9:0]   _mux_889 = _and_886 ? inserter_3_entry_data_entry_tri : _mux_880;
+  wire signed [51:0]  _mux_890 = _and_886 ? inserter_3_entry_data_entry_depth_c : _mux_881;
+  wire signed [33:0]  _mux_891 = _and_886 ? inserter_3_entry_data_entry_depth_m : _mux_882;
+  wire                _mux_892 = _and_886 ? inserter_3_entry_valid : _mux_883;
+  wire                _mux_893 = _and_886 ? inserter_3_entry_data_last : _mux_884;
+  wire                _eq_894 = stream_line[2:0] == 3'd4;
+  wire                _and_895 = _eq_546 & _eq_894;
+  wire        [6:0]   _mux_896 = _and_895 ? inserter_4_entry_data_entry_x0 : _mux_887;
+  wire        [6:0]   _mux_897 = _and_895 ? inserter_4_entry_data_entry_x1 : _mux_888;
+  wire        [9:0]   _mux_898 = _and_895 ? inserter_4_entry_data_entry_tri : _mux_889;
+  wire signed [51:0]  _mux_899 = _and_895 ? inserter_4_entry_data_entry_depth_c : _mux_890;
+  wire signed [33:0]  _mux_900 = _and_895 ? inserter_4_entry_data_entry_depth_m : _mux_891;
+  wire                _mux_901 = _and_895 ? inserter_4_entry_valid : _mux_892;
+  wire                _mux_902 = _and_895 ? inserter_4_entry_data_last : _mux_893;
+  wire                _eq_903 = stream_line[2:0] == 3'd5;
+  wire                _and_904 = _eq_546 & _eq_903;
+  wire        [6:0]   _mux_905 = _and_904 ? inserter_5_entry_data_entry_x0 : _mux_896;
+  wire        [6:0]   _mux_906 = _and_904 ? inserter_5_entry_data_entry_x1 : _mux_897;
+  wire        [9:0]   _mux_907 = _and_904 ? inserter_5_entry_data_entry_tri : _mux_898;
+  wire signed [51:0]  _mux_908 = _and_904 ? inserter_5_entry_data_entry_depth_c : _mux_899;
+  wire signed [33:0]  _mux_909 = _and_904 ? inserter_5_entry_data_entry_depth_m : _mux_900;
+  wire                _mux_910 = _and_904 ? inserter_5_entry_valid : _mux_901;
+  wire                _mux_911 = _and_904 ? inserter_5_entry_data_last : _mux_902;
+  wire                _eq_912 = stream_line[2:0] == 3'd6;
+  wire                _and_913 = _eq_546 & _eq_912;
+  wire        [6:0]   _mux_914 = _and_913 ? inserter_6_entry_data_entry_x0 : _mux_905;
+  wire        [6:0]   _mux_915 = _and_913 ? inserter_6_entry_data_entry_x1 : _mux_906;
+  wire        [9:0]   _mux_916 = _and_913 ? inserter_6_entry_data_entry_tri : _mux_907;
+  wire signed [51:0]  _mux_917 = _and_913 ? inserter_6_entry_data_entry_depth_c : _mux_908;
+  wire signed [33:0]  _mux_918 = _and_913 ? inserter_6_entry_data_entry_depth_m : _mux_909;
+  wire                _mux_919 = _and_913 ? inserter_6_entry_valid : _mux_910;
+  wire                _mux_920 = _and_913 ? inserter_6_entry_data_last : _mux_911;
+  wire                _eq_921 = stream_line[2:0] == 3'd7;
+  wire                _and_922 = _eq_546 & _eq_921;
+  wire        [6:0]   _mux_923 = _and_922 ? inserter_7_entry_data_entry_x0 : _mux_914;
+  wire        [6:0]   _mux_924 = _and_922 ? inserter_7_entry_data_entry_x1 : _mux_915;
+  wire        [9:0]   _mux_925 = _and_922 ? inserter_7_entry_data_entry_tri : _mux_916;
+  wire signed [51:0]  _mux_926 = _and_922 ? inserter_7_entry_data_entry_depth_c : _mux_917;
+  wire signed [33:0]  _mux_927 = _and_922 ? inserter_7_entry_data_entry_depth_m : _mux_918;
+  wire                _mux_928 = _and_922 ? inserter_7_entry_valid : _mux_919;
+  wire                _mux_929 = _and_922 ? inserter_7_entry_data_last : _mux_920;
+  wire        [8:0]   _add_931 = {1'b0, request_line} + 9'd1;
+  wire        [7:0]   _mux_933 = _mux_727 ? _add_931[7:0] : request_line;
+  wire                _and_958 = _and_856 & filler_span_ready;
+  wire                _and_959 = _and_868 & filler_span_ready;
+  wire                _and_960 = _and_877 & filler_span_ready;
+  wire                _and_961 = _and_886 & filler_span_ready;
+  wire                _and_962 = _and_895 & filler_span_ready;
+  wire                _and_963 = _and_904 & filler_span_ready;
+  wire                _and_964 = _and_913 & filler_span_ready;
+  wire                _and_965 = _and_922 & filler_span_ready;
+  wire                _and_966 = _mux_928 & filler_span_ready;
+  wire                _and_967 = _and_966 & _mux_929;
   wire        [8:0]   _add_968 = {1'b0, stream_line} + 9'd1;
   wire        [7:0]   _mux_970 = _and_967 ? _add_968[7:0] : stream_line;
   wire                _lt_993 = 8'd0 < {1'b0, inserter_0_peak};
@@ -1011,63 +1011,63 @@ module raster_ir_serial_setup (
   wire                _and_1036 = _and_1035 & queue_7_empty;
   wire                _not_1037 = ~assembled;
   wire                _not_1038 = ~reading;
-  wire                _le_1039 = _mux_429 <= fetch_index;
+  wire                _le_1039 = _mux_181 <= fetch_index;
   wire                _and_1040 = _le_1039 & _not_1038;
   wire                _and_1041 = _and_1040 & _not_1037;
   wire                _eq_1042 = record_index == limit;
-  wire                _and_1043 = _eq_422 & _and_1041;
+  wire                _and_1043 = _eq_174 & _and_1041;
   wire                _and_1044 = _and_1043 & _eq_1042;
   wire                _and_1045 = _and_1044 & walker_idle;
   wire                _and_1046 = _and_1045 & _and_1036;
   wire                _and_1047 = _and_1046 & _and_1025;
-  wire        [2:0]   _mux_1048 = _and_1047 ? 3'd5 : _mux_418;
-  wire        [7:0]   _mux_1049 = _and_1047 ? 8'd0 : _mux_965;
+  wire        [2:0]   _mux_1048 = _and_1047 ? 3'd5 : _mux_170;
+  wire        [7:0]   _mux_1049 = _and_1047 ? 8'd0 : _mux_933;
   wire        [7:0]   _mux_1050 = _and_1047 ? 8'd0 : _mux_970;
-  wire                _and_1051 = _eq_421 & _and_1041;
+  wire                _and_1051 = _eq_173 & _and_1041;
   wire        [2:0]   _mux_1052 = _and_1051 ? 3'd4 : _mux_1048;
-  wire        [15:0]  fetch_index_next = _and_1051 ? 16'd0 : _mux_729;
-  wire        [2:0]   fetch_group_next = _and_1051 ? 3'd0 : _mux_736;
-  wire                _and_1055 = _eq_420 & _and_1041;
+  wire        [15:0]  fetch_index_next = _and_1051 ? 16'd0 : _mux_751;
+  wire        [2:0]   fetch_group_next = _and_1051 ? 3'd0 : _mux_758;
+  wire                _and_1055 = _eq_172 & _and_1041;
   wire                _and_1056 = _and_1055 & _and_1025;
   wire        [2:0]   _mux_1057 = _and_1056 ? 3'd5 : _mux_1052;
   wire        [7:0]   request_line_next = _and_1056 ? 8'd0 : _mux_1049;
   wire        [7:0]   stream_line_next = _and_1056 ? 8'd0 : _mux_1050;
   wire                _eq_1060 = stream_line == 8'd128;
-  wire                _and_1061 = _eq_832 & _eq_1060;
+  wire                _and_1061 = _eq_546 & _eq_1060;
   wire                _and_1062 = _and_1061 & filler_idle;
   wire        [2:0]   state_next = _and_1062 ? 3'd6 : _mux_1057;
-  wire        [32:0]  _add_1066 = {1'b0, _mux_383} + 33'd1;
-  wire        [31:0]  counters_cycles_next = _and_118 ? _add_1066[31:0] : _mux_383;
-  wire                _or_1069 = _or_424 | _eq_409;
-  wire        [32:0]  _add_1071 = {1'b0, _mux_392} + 33'd1;
-  wire        [31:0]  counters_build_cycles_next = _or_1069 ? _add_1071[31:0] : _mux_392;
-  wire        [32:0]  _add_1075 = {1'b0, _mux_393} + 33'd1;
-  wire        [31:0]  counters_fill_cycles_next = _eq_832 ? _add_1075[31:0] : _mux_393;
-  wire        [32:0]  _add_1079 = {1'b0, _mux_384} + 33'd1;
-  wire        [31:0]  counters_triangles_next = _and_603 ? _add_1079[31:0] : _mux_384;
-  wire                _and_1082 = walker_span_valid & _mux_672;
-  wire        [32:0]  _add_1084 = {1'b0, _mux_385} + 33'd1;
-  wire        [31:0]  counters_spans_next = _and_1082 ? _add_1084[31:0] : _mux_385;
-  wire        [32:0]  _add_1088 = {1'b0, _mux_386} + 33'd1;
-  wire        [31:0]  counters_spans_dropped_next = _mux_1026 ? _add_1088[31:0] : _mux_386;
-  wire        [32:0]  _add_1092 = {1'b0, _mux_387} + 33'd1;
-  wire        [31:0]  counters_visible_spans_next = _and_966 ? _add_1092[31:0] : _mux_387;
-  wire                _lt_1095 = _mux_391 < _mux_1029;
-  wire        [7:0]   counters_db_peak_next = _lt_1095 ? _mux_1029 : _mux_391;
-  wire                _and_1097 = assembled & _not_707;
+  wire        [32:0]  _add_1066 = {1'b0, _mux_135} + 33'd1;
+  wire        [31:0]  counters_cycles_next = _and_118 ? _add_1066[31:0] : _mux_135;
+  wire                _or_1069 = _or_176 | _eq_161;
+  wire        [32:0]  _add_1071 = {1'b0, _mux_144} + 33'd1;
+  wire        [31:0]  counters_build_cycles_next = _or_1069 ? _add_1071[31:0] : _mux_144;
+  wire        [32:0]  _add_1075 = {1'b0, _mux_145} + 33'd1;
+  wire        [31:0]  counters_fill_cycles_next = _eq_546 ? _add_1075[31:0] : _mux_145;
+  wire        [32:0]  _add_1079 = {1'b0, _mux_136} + 33'd1;
+  wire        [31:0]  counters_triangles_next = _and_394 ? _add_1079[31:0] : _mux_136;
+  wire                _and_1082 = walker_span_valid & _mux_544;
+  wire        [32:0]  _add_1084 = {1'b0, _mux_137} + 33'd1;
+  wire        [31:0]  counters_spans_next = _and_1082 ? _add_1084[31:0] : _mux_137;
+  wire        [32:0]  _add_1088 = {1'b0, _mux_138} + 33'd1;
+  wire        [31:0]  counters_spans_dropped_next = _mux_1026 ? _add_1088[31:0] : _mux_138;
+  wire        [32:0]  _add_1092 = {1'b0, _mux_139} + 33'd1;
+  wire        [31:0]  counters_visible_spans_next = _and_966 ? _add_1092[31:0] : _mux_139;
+  wire                _lt_1095 = _mux_143 < _mux_1029;
+  wire        [7:0]   counters_db_peak_next = _lt_1095 ? _mux_1029 : _mux_143;
+  wire                _and_1097 = assembled & _not_729;
   wire                _not_1098 = ~_and_1097;
-  wire                _and_1099 = _and_118 & _and_448;
+  wire                _and_1099 = _and_118 & _and_200;
   wire                _and_1100 = _and_1099 & _not_1098;
-  wire        [32:0]  _add_1102 = {1'b0, _mux_394} + 33'd1;
-  wire        [31:0]  counters_fetch_busy_next = _and_1100 ? _add_1102[31:0] : _mux_394;
+  wire        [32:0]  _add_1102 = {1'b0, _mux_146} + 33'd1;
+  wire        [31:0]  counters_fetch_busy_next = _and_1100 ? _add_1102[31:0] : _mux_146;
   wire                _and_1105 = _and_118 & _and_1097;
-  wire        [32:0]  _add_1107 = {1'b0, _mux_395} + 33'd1;
-  wire        [31:0]  counters_fetch_stalled_next = _and_1105 ? _add_1107[31:0] : _mux_395;
-  wire                _not_1110 = ~_and_448;
+  wire        [32:0]  _add_1107 = {1'b0, _mux_147} + 33'd1;
+  wire        [31:0]  counters_fetch_stalled_next = _and_1105 ? _add_1107[31:0] : _mux_147;
+  wire                _not_1110 = ~_and_200;
   wire                _and_1111 = _and_118 & _not_1110;
   wire                _and_1112 = _and_1111 & _not_1098;
-  wire        [32:0]  _add_1114 = {1'b0, _mux_396} + 33'd1;
-  wire        [31:0]  counters_fetch_idle_next = _and_1112 ? _add_1114[31:0] : _mux_396;
+  wire        [32:0]  _add_1114 = {1'b0, _mux_148} + 33'd1;
+  wire        [31:0]  counters_fetch_idle_next = _and_1112 ? _add_1114[31:0] : _mux_148;
   wire                _not_1117 = ~walker_record_ready;
   wire                _and_1118 = setup_record_valid & _not_1117;
   wire                _not_1119 = ~setup_triangle_ready;
@@ -1075,51 +1075,51 @@ module raster_ir_serial_setup (
   wire                _not_1121 = ~_and_1118;
   wire                _and_1122 = _and_118 & _or_1120;
   wire                _and_1123 = _and_1122 & _not_1121;
-  wire        [32:0]  _add_1125 = {1'b0, _mux_397} + 33'd1;
-  wire        [31:0]  counters_setup_busy_next = _and_1123 ? _add_1125[31:0] : _mux_397;
+  wire        [32:0]  _add_1125 = {1'b0, _mux_149} + 33'd1;
+  wire        [31:0]  counters_setup_busy_next = _and_1123 ? _add_1125[31:0] : _mux_149;
   wire                _and_1128 = _and_118 & _and_1118;
-  wire        [32:0]  _add_1130 = {1'b0, _mux_398} + 33'd1;
-  wire        [31:0]  counters_setup_stalled_next = _and_1128 ? _add_1130[31:0] : _mux_398;
+  wire        [32:0]  _add_1130 = {1'b0, _mux_150} + 33'd1;
+  wire        [31:0]  counters_setup_stalled_next = _and_1128 ? _add_1130[31:0] : _mux_150;
   wire                _not_1133 = ~_or_1120;
   wire                _and_1134 = _and_118 & _not_1133;
   wire                _and_1135 = _and_1134 & _not_1121;
-  wire        [32:0]  _add_1137 = {1'b0, _mux_399} + 33'd1;
-  wire        [31:0]  counters_setup_idle_next = _and_1135 ? _add_1137[31:0] : _mux_399;
-  wire                _not_1140 = ~_mux_672;
+  wire        [32:0]  _add_1137 = {1'b0, _mux_151} + 33'd1;
+  wire        [31:0]  counters_setup_idle_next = _and_1135 ? _add_1137[31:0] : _mux_151;
+  wire                _not_1140 = ~_mux_544;
   wire                _and_1141 = walker_span_valid & _not_1140;
   wire                _not_1142 = ~walker_idle;
   wire                _not_1143 = ~_and_1141;
   wire                _and_1144 = _and_118 & _not_1142;
   wire                _and_1145 = _and_1144 & _not_1143;
-  wire        [32:0]  _add_1147 = {1'b0, _mux_400} + 33'd1;
-  wire        [31:0]  counters_walk_busy_next = _and_1145 ? _add_1147[31:0] : _mux_400;
+  wire        [32:0]  _add_1147 = {1'b0, _mux_152} + 33'd1;
+  wire        [31:0]  counters_walk_busy_next = _and_1145 ? _add_1147[31:0] : _mux_152;
   wire                _and_1150 = _and_118 & _and_1141;
-  wire        [32:0]  _add_1152 = {1'b0, _mux_401} + 33'd1;
-  wire        [31:0]  counters_walk_stalled_next = _and_1150 ? _add_1152[31:0] : _mux_401;
+  wire        [32:0]  _add_1152 = {1'b0, _mux_153} + 33'd1;
+  wire        [31:0]  counters_walk_stalled_next = _and_1150 ? _add_1152[31:0] : _mux_153;
   wire                _not_1155 = ~_not_1142;
   wire                _and_1156 = _and_118 & _not_1155;
   wire                _and_1157 = _and_1156 & _not_1143;
-  wire        [32:0]  _add_1159 = {1'b0, _mux_402} + 33'd1;
-  wire        [31:0]  counters_walk_idle_next = _and_1157 ? _add_1159[31:0] : _mux_402;
+  wire        [32:0]  _add_1159 = {1'b0, _mux_154} + 33'd1;
+  wire        [31:0]  counters_walk_idle_next = _and_1157 ? _add_1159[31:0] : _mux_154;
   wire                _not_1162 = ~_and_1036;
   wire                _not_1163 = ~_and_1025;
   wire                _or_1164 = _not_1163 | _not_1162;
   wire                _and_1165 = _and_118 & _or_1164;
-  wire        [32:0]  _add_1167 = {1'b0, _mux_403} + 33'd1;
-  wire        [31:0]  counters_insert_busy_next = _and_1165 ? _add_1167[31:0] : _mux_403;
+  wire        [32:0]  _add_1167 = {1'b0, _mux_155} + 33'd1;
+  wire        [31:0]  counters_insert_busy_next = _and_1165 ? _add_1167[31:0] : _mux_155;
   wire                _not_1173 = ~_or_1164;
   wire                _and_1174 = _and_118 & _not_1173;
-  wire        [32:0]  _add_1176 = {1'b0, _mux_405} + 33'd1;
-  wire        [31:0]  counters_insert_idle_next = _and_1174 ? _add_1176[31:0] : _mux_405;
+  wire        [32:0]  _add_1176 = {1'b0, _mux_157} + 33'd1;
+  wire        [31:0]  counters_insert_idle_next = _and_1174 ? _add_1176[31:0] : _mux_157;
   wire                _not_1179 = ~filler_idle;
-  wire                _and_1180 = _eq_832 & _not_1179;
+  wire                _and_1180 = _eq_546 & _not_1179;
   wire                _and_1181 = _and_118 & _and_1180;
-  wire        [32:0]  _add_1183 = {1'b0, _mux_406} + 33'd1;
-  wire        [31:0]  counters_fill_busy_next = _and_1181 ? _add_1183[31:0] : _mux_406;
+  wire        [32:0]  _add_1183 = {1'b0, _mux_158} + 33'd1;
+  wire        [31:0]  counters_fill_busy_next = _and_1181 ? _add_1183[31:0] : _mux_158;
   wire                _not_1189 = ~_and_1180;
   wire                _and_1190 = _and_118 & _not_1189;
-  wire        [32:0]  _add_1192 = {1'b0, _mux_408} + 33'd1;
-  wire        [31:0]  counters_fill_idle_next = _and_1190 ? _add_1192[31:0] : _mux_408;
+  wire        [32:0]  _add_1192 = {1'b0, _mux_160} + 33'd1;
+  wire        [31:0]  counters_fill_idle_next = _and_1190 ? _add_1192[31:0] : _mux_160;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -1328,39 +1328,39 @@ module raster_ir_serial_setup (
   setup_serial_ir setup (
     .clk                           (clk),
     .rst                           (rst),
-    .triangle_valid                (_and_602),
-    .triangle_data_v0_x            (_concat_450[15:0]),
-    .triangle_data_v0_y            (_shr_452[15:0]),
-    .triangle_data_v0_a_0          (_concat_454[25:0]),
-    .triangle_data_v0_a_1          (_shr_456[25:0]),
-    .triangle_data_v0_a_2          (_shr_459[25:0]),
-    .triangle_data_v0_a_3          (_shr_462[25:0]),
-    .triangle_data_v0_a_4          (_shr_465[25:0]),
-    .triangle_data_v0_a_5          (_shr_468[25:0]),
-    .triangle_data_v0_a_6          (_shr_470[25:0]),
-    .triangle_data_v1_x            (_shr_473[15:0]),
-    .triangle_data_v1_y            (_shr_476[15:0]),
-    .triangle_data_v1_a_0          (_shr_478[25:0]),
-    .triangle_data_v1_a_1          (_shr_481[25:0]),
-    .triangle_data_v1_a_2          (_shr_484[25:0]),
-    .triangle_data_v1_a_3          (_shr_487[25:0]),
-    .triangle_data_v1_a_4          (_shr_489[25:0]),
-    .triangle_data_v1_a_5          (_shr_492[25:0]),
-    .triangle_data_v1_a_6          (_shr_495[25:0]),
-    .triangle_data_v2_x            (_shr_498[15:0]),
-    .triangle_data_v2_y            (_shr_500[15:0]),
-    .triangle_data_v2_a_0          (_shr_503[25:0]),
-    .triangle_data_v2_a_1          (_shr_506[25:0]),
-    .triangle_data_v2_a_2          (_concat_508[25:0]),
-    .triangle_data_v2_a_3          (_shr_510[25:0]),
-    .triangle_data_v2_a_4          (_shr_513[25:0]),
-    .triangle_data_v2_a_5          (_shr_516[25:0]),
-    .triangle_data_v2_a_6          (_shr_519[25:0]),
-    .triangle_data_textured        (_shr_522[0]),
-    .triangle_data_tex_log2_width  (_shr_524[3:0]),
-    .triangle_data_tex_log2_height (_shr_526[3:0]),
-    .triangle_data_tex_base        (_shr_528[19:0]),
-    .triangle_data_heat            (_shr_530[13:0]),
+    .triangle_valid                (_and_354),
+    .triangle_data_v0_x            (_concat_202[15:0]),
+    .triangle_data_v0_y            (_shr_204[15:0]),
+    .triangle_data_v0_a_0          (_concat_206[25:0]),
+    .triangle_data_v0_a_1          (_shr_208[25:0]),
+    .triangle_data_v0_a_2          (_shr_211[25:0]),
+    .triangle_data_v0_a_3          (_shr_214[25:0]),
+    .triangle_data_v0_a_4          (_shr_217[25:0]),
+    .triangle_data_v0_a_5          (_shr_220[25:0]),
+    .triangle_data_v0_a_6          (_shr_222[25:0]),
+    .triangle_data_v1_x            (_shr_225[15:0]),
+    .triangle_data_v1_y            (_shr_228[15:0]),
+    .triangle_data_v1_a_0          (_shr_230[25:0]),
+    .triangle_data_v1_a_1          (_shr_233[25:0]),
+    .triangle_data_v1_a_2          (_shr_236[25:0]),
+    .triangle_data_v1_a_3          (_shr_239[25:0]),
+    .triangle_data_v1_a_4          (_shr_241[25:0]),
+    .triangle_data_v1_a_5          (_shr_244[25:0]),
+    .triangle_data_v1_a_6          (_shr_247[25:0]),
+    .triangle_data_v2_x            (_shr_250[15:0]),
+    .triangle_data_v2_y            (_shr_252[15:0]),
+    .triangle_data_v2_a_0          (_shr_255[25:0]),
+    .triangle_data_v2_a_1          (_shr_258[25:0]),
+    .triangle_data_v2_a_2          (_concat_260[25:0]),
+    .triangle_data_v2_a_3          (_shr_262[25:0]),
+    .triangle_data_v2_a_4          (_shr_265[25:0]),
+    .triangle_data_v2_a_5          (_shr_268[25:0]),
+    .triangle_data_v2_a_6          (_shr_271[25:0]),
+    .triangle_data_textured        (_shr_274[0]),
+    .triangle_data_tex_log2_width  (_shr_276[3:0]),
+    .triangle_data_tex_log2_height (_shr_278[3:0]),
+    .triangle_data_tex_base        (_shr_280[19:0]),
+    .triangle_data_heat            (_shr_282[13:0]),
     .record_ready                  (walker_record_ready),
     .triangle_ready                (setup_triangle_ready),
     .record_valid                  (setup_record_valid),
@@ -1445,7 +1445,7 @@ module raster_ir_serial_setup (
     .record_data_rec_tex_base        (setup_record_data_tex_base),
     .record_data_rec_heat            (setup_record_data_heat),
     .record_data_id                  (record_index),
-    .span_ready                      (_mux_672),
+    .span_ready                      (_mux_544),
     .record_ready                    (walker_record_ready),
     .span_valid                      (walker_span_valid),
     .span_data_y                     (walker_span_data_y),
@@ -1460,7 +1460,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_0 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_642),
+    .push_valid        (_and_442),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1482,7 +1482,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_1 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_645),
+    .push_valid        (_and_454),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1504,7 +1504,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_2 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_649),
+    .push_valid        (_and_467),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1526,7 +1526,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_3 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_653),
+    .push_valid        (_and_480),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1548,7 +1548,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_4 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_657),
+    .push_valid        (_and_493),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1570,7 +1570,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_5 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_662),
+    .push_valid        (_and_507),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1592,7 +1592,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_6 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_666),
+    .push_valid        (_and_520),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1614,7 +1614,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_7 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_670),
+    .push_valid        (_and_533),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1643,19 +1643,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_0_pop_data_tri),
     .span_data_depth_c        (queue_0_pop_data_depth_c),
     .span_data_depth_m        (queue_0_pop_data_depth_m),
-    .clear                    (_eq_409),
-    .readout_valid            (_and_847),
-    .readout_data             (_shr_848[3:0]),
-    .load_valid               (_and_676),
-    .load_data_entry_x0       (_concat_450[6:0]),
-    .load_data_entry_x1       (_shr_589[6:0]),
-    .load_data_entry_tri      (_shr_591[9:0]),
-    .load_data_entry_depth_c  (_shr_593[51:0]),
-    .load_data_entry_depth_m  (_shr_595[33:0]),
-    .load_data_y              (_resize_597),
-    .load_data_index          (_shr_598[6:0]),
-    .load_data_last           (_shr_600[0]),
-    .entry_ready              (_and_863),
+    .clear                    (_eq_161),
+    .readout_valid            (_and_563),
+    .readout_data             (_shr_564[3:0]),
+    .load_valid               (_and_561),
+    .load_data_entry_x0       (_concat_202[6:0]),
+    .load_data_entry_x1       (_shr_341[6:0]),
+    .load_data_entry_tri      (_shr_343[9:0]),
+    .load_data_entry_depth_c  (_shr_345[51:0]),
+    .load_data_entry_depth_m  (_shr_347[33:0]),
+    .load_data_y              (_resize_349),
+    .load_data_index          (_shr_350[6:0]),
+    .load_data_last           (_shr_352[0]),
+    .entry_ready              (_and_958),
     .span_ready               (inserter_0_span_ready),
     .readout_ready            (inserter_0_readout_ready),
     .load_ready               (inserter_0_load_ready),
@@ -1681,19 +1681,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_1_pop_data_tri),
     .span_data_depth_c        (queue_1_pop_data_depth_c),
     .span_data_depth_m        (queue_1_pop_data_depth_m),
-    .clear                    (_eq_409),
-    .readout_valid            (_and_865),
-    .readout_data             (_shr_848[3:0]),
-    .load_valid               (_and_679),
-    .load_data_entry_x0       (_concat_450[6:0]),
-    .load_data_entry_x1       (_shr_589[6:0]),
-    .load_data_entry_tri      (_shr_591[9:0]),
-    .load_data_entry_depth_c  (_shr_593[51:0]),
-    .load_data_entry_depth_m  (_shr_595[33:0]),
-    .load_data_y              (_resize_597),
-    .load_data_index          (_shr_598[6:0]),
-    .load_data_last           (_shr_600[0]),
-    .entry_ready              (_and_877),
+    .clear                    (_eq_161),
+    .readout_valid            (_and_584),
+    .readout_data             (_shr_564[3:0]),
+    .load_valid               (_and_582),
+    .load_data_entry_x0       (_concat_202[6:0]),
+    .load_data_entry_x1       (_shr_341[6:0]),
+    .load_data_entry_tri      (_shr_343[9:0]),
+    .load_data_entry_depth_c  (_shr_345[51:0]),
+    .load_data_entry_depth_m  (_shr_347[33:0]),
+    .load_data_y              (_resize_349),
+    .load_data_index          (_shr_350[6:0]),
+    .load_data_last           (_shr_352[0]),
+    .entry_ready              (_and_959),
     .span_ready               (inserter_1_span_ready),
     .readout_ready            (inserter_1_readout_ready),
     .load_ready               (inserter_1_load_ready),
@@ -1719,19 +1719,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_2_pop_data_tri),
     .span_data_depth_c        (queue_2_pop_data_depth_c),
     .span_data_depth_m        (queue_2_pop_data_depth_m),
-    .clear                    (_eq_409),
-    .readout_valid            (_and_879),
-    .readout_data             (_shr_848[3:0]),
-    .load_valid               (_and_683),
-    .load_data_entry_x0       (_concat_450[6:0]),
-    .load_data_entry_x1       (_shr_589[6:0]),
-    .load_data_entry_tri      (_shr_591[9:0]),
-    .load_data_entry_depth_c  (_shr_593[51:0]),
-    .load_data_entry_depth_m  (_shr_595[33:0]),
-    .load_data_y              (_resize_597),
-    .load_data_index          (_shr_598[6:0]),
-    .load_data_last           (_shr_600[0]),
-    .entry_ready              (_and_891),
+    .clear                    (_eq_161),
+    .readout_valid            (_and_605),
+    .readout_data             (_shr_564[3:0]),
+    .load_valid               (_and_603),
+    .load_data_entry_x0       (_concat_202[6:0]),
+    .load_data_entry_x1       (_shr_341[6:0]),
+    .load_data_entry_tri      (_shr_343[9:0]),
+    .load_data_entry_depth_c  (_shr_345[51:0]),
+    .load_data_entry_depth_m  (_shr_347[33:0]),
+    .load_data_y              (_resize_349),
+    .load_data_index          (_shr_350[6:0]),
+    .load_data_last           (_shr_352[0]),
+    .entry_ready              (_and_960),
     .span_ready               (inserter_2_span_ready),
     .readout_ready            (inserter_2_readout_ready),
     .load_ready               (inserter_2_load_ready),
@@ -1757,19 +1757,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_3_pop_data_tri),
     .span_data_depth_c        (queue_3_pop_data_depth_c),
     .span_data_depth_m        (queue_3_pop_data_depth_m),
-    .clear                    (_eq_409),
-    .readout_valid            (_and_893),
-    .readout_data             (_shr_848[3:0]),
-    .load_valid               (_and_687),
-    .load_data_entry_x0       (_concat_450[6:0]),
-    .load_data_entry_x1       (_shr_589[6:0]),
-    .load_data_entry_tri      (_shr_591[9:0]),
-    .load_data_entry_depth_c  (_shr_593[51:0]),
-    .load_data_entry_depth_m  (_shr_595[33:0]),
-    .load_data_y              (_resize_597),
-    .load_data_index          (_shr_598[6:0]),
-    .load_data_last           (_shr_600[0]),
-    .entry_ready              (_and_905),
+    .clear                    (_eq_161),
+    .readout_valid            (_and_626),
+    .readout_data             (_shr_564[3:0]),
+    .load_valid               (_and_624),
+    .load_data_entry_x0       (_concat_202[6:0]),
+    .load_data_entry_x1       (_shr_341[6:0]),
+    .load_data_entry_tri      (_shr_343[9:0]),
+    .load_data_entry_depth_c  (_shr_345[51:0]),
+    .load_data_entry_depth_m  (_shr_347[33:0]),
+    .load_data_y              (_resize_349),
+    .load_data_index          (_shr_350[6:0]),
+    .load_data_last           (_shr_352[0]),
+    .entry_ready              (_and_961),
     .span_ready               (inserter_3_span_ready),
     .readout_ready            (inserter_3_readout_ready),
     .load_ready               (inserter_3_load_ready),
@@ -1795,19 +1795,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_4_pop_data_tri),
     .span_data_depth_c        (queue_4_pop_data_depth_c),
     .span_data_depth_m        (queue_4_pop_data_depth_m),
-    .clear                    (_eq_409),
-    .readout_valid            (_and_907),
-    .readout_data             (_shr_848[3:0]),
-    .load_valid               (_and_691),
-    .load_data_entry_x0       (_concat_450[6:0]),
-    .load_data_entry_x1       (_shr_589[6:0]),
-    .load_data_entry_tri      (_shr_591[9:0]),
-    .load_data_entry_depth_c  (_shr_593[51:0]),
-    .load_data_entry_depth_m  (_shr_595[33:0]),
-    .load_data_y              (_resize_597),
-    .load_data_index          (_shr_598[6:0]),
-    .load_data_last           (_shr_600[0]),
-    .entry_ready              (_and_919),
+    .clear                    (_eq_161),
+    .readout_valid            (_and_647),
+    .readout_data             (_shr_564[3:0]),
+    .load_valid               (_and_645),
+    .load_data_entry_x0       (_concat_202[6:0]),
+    .load_data_entry_x1       (_shr_341[6:0]),
+    .load_data_entry_tri      (_shr_343[9:0]),
+    .load_data_entry_depth_c  (_shr_345[51:0]),
+    .load_data_entry_depth_m  (_shr_347[33:0]),
+    .load_data_y              (_resize_349),
+    .load_data_index          (_shr_350[6:0]),
+    .load_data_last           (_shr_352[0]),
+    .entry_ready              (_and_962),
     .span_ready               (inserter_4_span_ready),
     .readout_ready            (inserter_4_readout_ready),
     .load_ready               (inserter_4_load_ready),
@@ -1833,19 +1833,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_5_pop_data_tri),
     .span_data_depth_c        (queue_5_pop_data_depth_c),
     .span_data_depth_m        (queue_5_pop_data_depth_m),
-    .clear                    (_eq_409),
-    .readout_valid            (_and_921),
-    .readout_data             (_shr_848[3:0]),
-    .load_valid               (_and_695),
-    .load_data_entry_x0       (_concat_450[6:0]),
-    .load_data_entry_x1       (_shr_589[6:0]),
-    .load_data_entry_tri      (_shr_591[9:0]),
-    .load_data_entry_depth_c  (_shr_593[51:0]),
-    .load_data_entry_depth_m  (_shr_595[33:0]),
-    .load_data_y              (_resize_597),
-    .load_data_index          (_shr_598[6:0]),
-    .load_data_last           (_shr_600[0]),
-    .entry_ready              (_and_933),
+    .clear                    (_eq_161),
+    .readout_valid            (_and_668),
+    .readout_data             (_shr_564[3:0]),
+    .load_valid               (_and_666),
+    .load_data_entry_x0       (_concat_202[6:0]),
+    .load_data_entry_x1       (_shr_341[6:0]),
+    .load_data_entry_tri      (_shr_343[9:0]),
+    .load_data_entry_depth_c  (_shr_345[51:0]),
+    .load_data_entry_depth_m  (_shr_347[33:0]),
+    .load_data_y              (_resize_349),
+    .load_data_index          (_shr_350[6:0]),
+    .load_data_last           (_shr_352[0]),
+    .entry_ready              (_and_963),
     .span_ready               (inserter_5_span_ready),
     .readout_ready            (inserter_5_readout_ready),
     .load_ready               (inserter_5_load_ready),
@@ -1871,19 +1871,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_6_pop_data_tri),
     .span_data_depth_c        (queue_6_pop_data_depth_c),
     .span_data_depth_m        (queue_6_pop_data_depth_m),
-    .clear                    (_eq_409),
-    .readout_valid            (_and_935),
-    .readout_data             (_shr_848[3:0]),
-    .load_valid               (_and_699),
-    .load_data_entry_x0       (_concat_450[6:0]),
-    .load_data_entry_x1       (_shr_589[6:0]),
-    .load_data_entry_tri      (_shr_591[9:0]),
-    .load_data_entry_depth_c  (_shr_593[51:0]),
-    .load_data_entry_depth_m  (_shr_595[33:0]),
-    .load_data_y              (_resize_597),
-    .load_data_index          (_shr_598[6:0]),
-    .load_data_last           (_shr_600[0]),
-    .entry_ready              (_and_947),
+    .clear                    (_eq_161),
+    .readout_valid            (_and_689),
+    .readout_data             (_shr_564[3:0]),
+    .load_valid               (_and_687),
+    .load_data_entry_x0       (_concat_202[6:0]),
+    .load_data_entry_x1       (_shr_341[6:0]),
+    .load_data_entry_tri      (_shr_343[9:0]),
+    .load_data_entry_depth_c  (_shr_345[51:0]),
+    .load_data_entry_depth_m  (_shr_347[33:0]),
+    .load_data_y              (_resize_349),
+    .load_data_index          (_shr_350[6:0]),
+    .load_data_last           (_shr_352[0]),
+    .entry_ready              (_and_964),
     .span_ready               (inserter_6_span_ready),
     .readout_ready            (inserter_6_readout_ready),
     .load_ready               (inserter_6_load_ready),
@@ -1909,19 +1909,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_7_pop_data_tri),
     .span_data_depth_c        (queue_7_pop_data_depth_c),
     .span_data_depth_m        (queue_7_pop_data_depth_m),
-    .clear                    (_eq_409),
-    .readout_valid            (_and_949),
-    .readout_data             (_shr_848[3:0]),
-    .load_valid               (_and_703),
-    .load_data_entry_x0       (_concat_450[6:0]),
-    .load_data_entry_x1       (_shr_589[6:0]),
-    .load_data_entry_tri      (_shr_591[9:0]),
-    .load_data_entry_depth_c  (_shr_593[51:0]),
-    .load_data_entry_depth_m  (_shr_595[33:0]),
-    .load_data_y              (_resize_597),
-    .load_data_index          (_shr_598[6:0]),
-    .load_data_last           (_shr_600[0]),
-    .entry_ready              (_and_961),
+    .clear                    (_eq_161),
+    .readout_valid            (_and_710),
+    .readout_data             (_shr_564[3:0]),
+    .load_valid               (_and_708),
+    .load_data_entry_x0       (_concat_202[6:0]),
+    .load_data_entry_x1       (_shr_341[6:0]),
+    .load_data_entry_tri      (_shr_343[9:0]),
+    .load_data_entry_depth_c  (_shr_345[51:0]),
+    .load_data_entry_depth_m  (_shr_347[33:0]),
+    .load_data_y              (_resize_349),
+    .load_data_index          (_shr_350[6:0]),
+    .load_data_last           (_shr_352[0]),
+    .entry_ready              (_and_965),
     .span_ready               (inserter_7_span_ready),
     .readout_ready            (inserter_7_readout_ready),
     .load_ready               (inserter_7_load_ready),
@@ -1940,41 +1940,41 @@ module raster_ir_serial_setup (
   span_filler_ir filler (
     .clk                        (clk),
     .rst                        (rst),
-    .span_valid                 (_mux_959),
+    .span_valid                 (_mux_928),
     .span_data_y                (stream_line[6:0]),
-    .span_data_entry_x0         (_mux_954),
-    .span_data_entry_x1         (_mux_955),
-    .span_data_entry_tri        (_mux_956),
-    .span_data_entry_depth_c    (_mux_957),
-    .span_data_entry_depth_m    (_mux_958),
-    .table_write                (_mux_607),
+    .span_data_entry_x0         (_mux_923),
+    .span_data_entry_x1         (_mux_924),
+    .span_data_entry_tri        (_mux_925),
+    .span_data_entry_depth_c    (_mux_926),
+    .span_data_entry_depth_m    (_mux_927),
+    .table_write                (_mux_407),
     .table_id                   (record_index),
-    .table_data_planes_0_a      (_mux_608),
-    .table_data_planes_0_dx     (_mux_609),
-    .table_data_planes_0_dy     (_mux_610),
-    .table_data_planes_1_a      (_mux_611),
-    .table_data_planes_1_dx     (_mux_612),
-    .table_data_planes_1_dy     (_mux_613),
-    .table_data_planes_2_a      (_mux_614),
-    .table_data_planes_2_dx     (_mux_615),
-    .table_data_planes_2_dy     (_mux_616),
-    .table_data_planes_3_a      (_mux_617),
-    .table_data_planes_3_dx     (_mux_618),
-    .table_data_planes_3_dy     (_mux_619),
-    .table_data_planes_4_a      (_mux_620),
-    .table_data_planes_4_dx     (_mux_621),
-    .table_data_planes_4_dy     (_mux_622),
-    .table_data_planes_5_a      (_mux_623),
-    .table_data_planes_5_dx     (_mux_624),
-    .table_data_planes_5_dy     (_mux_625),
-    .table_data_planes_6_a      (_mux_626),
-    .table_data_planes_6_dx     (_mux_627),
-    .table_data_planes_6_dy     (_mux_628),
-    .table_data_textured        (_mux_629),
-    .table_data_tex_log2_width  (_mux_630),
-    .table_data_tex_log2_height (_mux_631),
-    .table_data_tex_base        (_mux_632),
-    .table_data_heat            (_mux_633),
+    .table_data_planes_0_a      (_mux_408),
+    .table_data_planes_0_dx     (_mux_409),
+    .table_data_planes_0_dy     (_mux_410),
+    .table_data_planes_1_a      (_mux_411),
+    .table_data_planes_1_dx     (_mux_412),
+    .table_data_planes_1_dy     (_mux_413),
+    .table_data_planes_2_a      (_mux_414),
+    .table_data_planes_2_dx     (_mux_415),
+    .table_data_planes_2_dy     (_mux_416),
+    .table_data_planes_3_a      (_mux_417),
+    .table_data_planes_3_dx     (_mux_418),
+    .table_data_planes_3_dy     (_mux_419),
+    .table_data_planes_4_a      (_mux_420),
+    .table_data_planes_4_dx     (_mux_421),
+    .table_data_planes_4_dy     (_mux_422),
+    .table_data_planes_5_a      (_mux_423),
+    .table_data_planes_5_dx     (_mux_424),
+    .table_data_planes_5_dy     (_mux_425),
+    .table_data_planes_6_a      (_mux_426),
+    .table_data_planes_6_dx     (_mux_427),
+    .table_data_planes_6_dy     (_mux_428),
+    .table_data_textured        (_mux_429),
+    .table_data_tex_log2_width  (_mux_430),
+    .table_data_tex_log2_height (_mux_431),
+    .table_data_tex_base        (_mux_432),
+    .table_data_heat            (_mux_433),
     .constants_sky              (constants_sky),
     .constants_atmosphere       (constants_atmosphere),
     .constants_tau_far          (constants_tau_far),
@@ -2032,29 +2032,29 @@ module raster_ir_serial_setup (
   assign status_fill_busy = counters_fill_busy_next;
   assign status_fill_stalled = counters_fill_stalled_next;
   assign status_fill_idle = counters_fill_idle_next;
-  assign bank_0_addr = _eq_832 ? filler_texture_addr : _mux_721;
-  assign bank_0_wdata = _eq_832 ? filler_texture_wdata : 32'd0;
-  assign bank_0_byte_enable = _eq_832 ? filler_texture_byte_enable : 4'd0;
-  assign bank_0_write = _eq_832 ? filler_texture_write : 1'd0;
-  assign bank_0_read = _eq_832 ? filler_texture_read : reading_next;
-  assign bank_1_addr = _eq_832 ? filler_frame_0_addr : _mux_721;
-  assign bank_1_wdata = _eq_832 ? filler_frame_0_wdata : 32'd0;
-  assign bank_1_byte_enable = _eq_832 ? filler_frame_0_byte_enable : 4'd0;
-  assign bank_1_write = _eq_832 ? filler_frame_0_write : 1'd0;
-  assign bank_1_read = _eq_832 ? filler_frame_0_read : reading_next;
-  assign bank_2_addr = _eq_832 ? filler_frame_1_addr : _mux_721;
-  assign bank_2_wdata = _eq_832 ? filler_frame_1_wdata : 32'd0;
-  assign bank_2_byte_enable = _eq_832 ? filler_frame_1_byte_enable : 4'd0;
-  assign bank_2_write = _eq_832 ? filler_frame_1_write : 1'd0;
-  assign bank_2_read = _eq_832 ? filler_frame_1_read : reading_next;
-  assign bank_3_addr = _eq_832 ? filler_frame_2_addr : _mux_721;
-  assign bank_3_wdata = _eq_832 ? filler_frame_2_wdata : 32'd0;
-  assign bank_3_byte_enable = _eq_832 ? filler_frame_2_byte_enable : 4'd0;
-  assign bank_3_write = _eq_832 ? filler_frame_2_write : 1'd0;
-  assign bank_3_read = _eq_832 ? filler_frame_2_read : reading_next;
+  assign bank_0_addr = _eq_546 ? filler_texture_addr : _mux_743;
+  assign bank_0_wdata = _eq_546 ? filler_texture_wdata : 32'd0;
+  assign bank_0_byte_enable = _eq_546 ? filler_texture_byte_enable : 4'd0;
+  assign bank_0_write = _eq_546 ? filler_texture_write : 1'd0;
+  assign bank_0_read = _eq_546 ? filler_texture_read : reading_next;
+  assign bank_1_addr = _eq_546 ? filler_frame_0_addr : _mux_743;
+  assign bank_1_wdata = _eq_546 ? filler_frame_0_wdata : 32'd0;
+  assign bank_1_byte_enable = _eq_546 ? filler_frame_0_byte_enable : 4'd0;
+  assign bank_1_write = _eq_546 ? filler_frame_0_write : 1'd0;
+  assign bank_1_read = _eq_546 ? filler_frame_0_read : reading_next;
+  assign bank_2_addr = _eq_546 ? filler_frame_1_addr : _mux_743;
+  assign bank_2_wdata = _eq_546 ? filler_frame_1_wdata : 32'd0;
+  assign bank_2_byte_enable = _eq_546 ? filler_frame_1_byte_enable : 4'd0;
+  assign bank_2_write = _eq_546 ? filler_frame_1_write : 1'd0;
+  assign bank_2_read = _eq_546 ? filler_frame_1_read : reading_next;
+  assign bank_3_addr = _eq_546 ? filler_frame_2_addr : _mux_743;
+  assign bank_3_wdata = _eq_546 ? filler_frame_2_wdata : 32'd0;
+  assign bank_3_byte_enable = _eq_546 ? filler_frame_2_byte_enable : 4'd0;
+  assign bank_3_write = _eq_546 ? filler_frame_2_write : 1'd0;
+  assign bank_3_read = _eq_546 ? filler_frame_2_read : reading_next;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, counters_done, counters_pixels, counters_textured_pixels, _sub_442[3], _shr_452[95:16], _shr_456[95:26], _shr_459[95:26], _shr_462[95:26], _shr_465[95:26], _shr_468[95:26], _shr_470[95:26], _shr_473[95:16], _shr_476[95:16], _shr_478[95:26], _shr_481[95:26], _shr_484[95:26], _shr_487[95:26], _shr_489[95:26], _shr_492[95:26], _shr_495[95:26], _shr_498[95:16], _shr_500[95:16], _shr_503[95:26], _shr_506[95:26], _shr_510[95:26], _shr_513[95:26], _shr_516[95:26], _shr_519[95:26], _shr_522[95:1], _shr_524[95:4], _shr_526[95:4], _shr_528[95:20], _shr_530[95:14], _shr_533[95:34], _shr_535[95:34], _shr_537[95:52], _shr_539[95:34], _shr_541[95:34], _shr_543[95:52], _shr_545[95:34], _shr_547[95:34], _shr_549[95:52], _shr_551[95:34], _shr_553[95:34], _shr_556[95:34], _shr_558[95:34], _shr_560[95:52], _shr_562[95:34], _shr_565[95:34], _shr_568[95:52], _shr_571[95:34], _shr_574[95:34], _shr_577[95:1], _shr_579[95:4], _shr_581[95:4], _shr_583[95:20], _shr_586[95:14], _shr_589[95:7], _shr_591[95:10], _shr_593[95:52], _shr_595[95:34], _shr_598[95:7], _shr_600[95:1], _add_637[10], _add_719[24:19], _add_727[16], _add_733[3], _shr_848[7:4], _add_963[8], _add_968[8], _add_1066[32], _add_1071[32], _add_1075[32], _add_1079[32], _add_1084[32], _add_1088[32], _add_1092[32], _add_1102[32], _add_1107[32], _add_1114[32], _add_1125[32], _add_1130[32], _add_1137[32], _add_1147[32], _add_1152[32], _add_1159[32], _add_1167[32], _add_1176[32], _add_1183[32], _add_1192[32], 1'b0};
+  wire _unused = &{1'b0, counters_done, counters_pixels, counters_textured_pixels, _sub_194[3], _shr_204[95:16], _shr_208[95:26], _shr_211[95:26], _shr_214[95:26], _shr_217[95:26], _shr_220[95:26], _shr_222[95:26], _shr_225[95:16], _shr_228[95:16], _shr_230[95:26], _shr_233[95:26], _shr_236[95:26], _shr_239[95:26], _shr_241[95:26], _shr_244[95:26], _shr_247[95:26], _shr_250[95:16], _shr_252[95:16], _shr_255[95:26], _shr_258[95:26], _shr_262[95:26], _shr_265[95:26], _shr_268[95:26], _shr_271[95:26], _shr_274[95:1], _shr_276[95:4], _shr_278[95:4], _shr_280[95:20], _shr_282[95:14], _shr_285[95:34], _shr_287[95:34], _shr_289[95:52], _shr_291[95:34], _shr_293[95:34], _shr_295[95:52], _shr_297[95:34], _shr_299[95:34], _shr_301[95:52], _shr_303[95:34], _shr_305[95:34], _shr_308[95:34], _shr_310[95:34], _shr_312[95:52], _shr_314[95:34], _shr_317[95:34], _shr_320[95:52], _shr_323[95:34], _shr_326[95:34], _shr_329[95:1], _shr_331[95:4], _shr_333[95:4], _shr_335[95:20], _shr_338[95:14], _shr_341[95:7], _shr_343[95:10], _shr_345[95:52], _shr_347[95:34], _shr_350[95:7], _shr_352[95:1], _add_437[10], _shr_564[7:4], _add_741[24:19], _add_749[16], _add_755[3], _add_931[8], _add_968[8], _add_1066[32], _add_1071[32], _add_1075[32], _add_1079[32], _add_1084[32], _add_1088[32], _add_1092[32], _add_1102[32], _add_1107[32], _add_1114[32], _add_1125[32], _add_1130[32], _add_1137[32], _add_1147[32], _add_1152[32], _add_1159[32], _add_1167[32], _add_1176[32], _add_1183[32], _add_1192[32], 1'b0};
 
 endmodule
 

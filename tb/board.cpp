@@ -4,7 +4,10 @@
 namespace tailor::tb {
 
 board::board() {
-  for (auto& m : memory_) m.assign(words_per_bank, 0);
+  for (auto& m : memory_) {
+    m.reset(static_cast<std::uint32_t*>(std::calloc(words_per_bank, sizeof(std::uint32_t))));
+    if (!m) throw std::bad_alloc();
+  }
   owner_.fill(bank_owner::host);
 }
 

@@ -8,6 +8,8 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <cstdlib>
+#include <memory>
 #include <vector>
 
 namespace tailor::tb {
@@ -72,7 +74,12 @@ class board {
   std::uint32_t peek(int bank, std::uint32_t addr) const { return memory_[static_cast<std::size_t>(bank)][addr]; }
 
  private:
-  std::array<std::vector<std::uint32_t>, banks> memory_;
+  // Zeroed by calloc: the kernel gives zero pages on first touch, so a board costs nothing
+  // for the banks' words a frame never uses (2 MB each; a frame touches a few KB).
+  struct free_words {
+    void operator()(std::uint32_t* p) const { std::free(p); }
+  };
+  std::array<std::unique_ptr<std::uint32_t[], free_words>, banks> memory_;
   std::array<bank_owner, banks> owner_;
   std::array<std::uint32_t, banks> read_data_{};
   bank_counters counters_;
