@@ -3,8 +3,17 @@
 
 #include <tiny_obj_loader.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
+#include <sstream>
+#include <string_view>
+#include <vector>
 
 namespace tailor::host {
 
@@ -69,6 +78,126 @@ double smooth_noise(std::uint32_t seed, double x, double z) {
 double terrain_local(double size, double height, std::uint32_t seed, double x, double z) {
   const double f = 4.0 / size;
   return height * (smooth_noise(seed, x * f, z * f) + 0.5 * smooth_noise(seed + 1, x * 2 * f, z * 2 * f));
+}
+
+// What load_obj needs to know of an OBJ file before tinyobjloader reads it: the lines of its
+// v, vn and vt statements, and faces checked index by index. The lines are split and the
+// face corners parsed as tinyobjloader does (its `safeGetline` and `parseTriple`), so the
+// two agree on every index.
+struct obj_scan {
+  std::vector<std::size_t> vertex_lines, normal_lines, texcoord_lines;  // line of the k-th v, vn, vt
+  long long short_faces = 0;        // faces of fewer than three corners (tinyobjloader drops them)
+  long long polygon_triangles = 0;  // n - 2 for each face of n >= 3 corners
+};
+
+bool obj_space(char c) { return c == ' ' || c == '\t'; }
+bool obj_line_end(char c) { return c == '\r' || c == '\n' || c == '\0'; }
+
+// One index as atoi reads it (leading white space, a sign, digits; nothing is 0), with the
+// text it came from; `fits` is false beyond int, where atoi's result is meaningless.
+struct obj_number {
+  long long value = 0;
+  std::string_view text;
+  bool fits = true;
+};
+
+obj_number obj_atoi(const char* s) {
+  while (*s == ' ' || (*s >= '\t' && *s <= '\r')) ++s;
+  const char* begin = s;
+  bool negative = false;
+  if (*s == '+' || *s == '-') negative = *s++ == '-';
+  obj_number n;
+  for (; *s >= '0' && *s <= '9'; ++s) {
+    if (n.value <= (1LL << 40)) n.value = n.value * 10 + (*s - '0');
+    else n.fits = false;
+  }
+  if (negative) n.value = -n.value;
+  if (n.value > std::numeric_limits<int>::max() || n.value < std::numeric_limits<int>::min()) n.fits = false;
+  n.text = std::string_view(begin, static_cast<std::size_t>(s - begin));
+  return n;
+}
+
+// Calls f(line number, line) for each line as tinyobjloader splits them (at \n, \r\n or \r;
+// a line ends at its first NUL, as tinyobjloader reads it through c_str()).
+template <class F>
+void obj_lines(const std::string& text, F&& f) {
+  std::size_t number = 0, i = 0;
+  while (i < text.size()) {
+    const std::size_t end = text.find_first_of("\r\n", i);
+    const std::size_t stop = end == std::string::npos ? text.size() : end;
+    std::string line = text.substr(i, stop - i);
+    f(++number, line.c_str());
+    i = stop == text.size() ? stop : stop + 1;
+    if (stop < text.size() && text[stop] == '\r' && i < text.size() && text[i] == '\n') ++i;
+  }
+}
+
+obj_scan scan_obj(const std::string& text, const std::string& path, const std::string& where) {
+  obj_scan scan;
+  auto statement = [](const char* t) {
+    t += std::strspn(t, " \t");
+    if (t[0] == 'v' && obj_space(t[1])) return 'v';
+    if (t[0] == 'v' && t[1] == 'n' && obj_space(t[2])) return 'n';
+    if (t[0] == 'v' && t[1] == 't' && obj_space(t[2])) return 't';
+    if (t[0] == 'f' && obj_space(t[1])) return 'f';
+    return ' ';
+  };
+  obj_lines(text, [&](std::size_t line, const char* t) {
+    const char kind = statement(t);
+    if (kind == 'v') scan.vertex_lines.push_back(line);
+    else if (kind == 'n') scan.normal_lines.push_back(line);
+    else if (kind == 't') scan.texcoord_lines.push_back(line);
+  });
+  // Positive indices count from the start of the file (tinyobjloader accepts any vertex of
+  // the file); negative ones back from the statements before the face.
+  std::size_t vertices = 0, normals = 0, texcoords = 0;
+  obj_lines(text, [&](std::size_t line, const char* t) {
+    const char kind = statement(t);
+    if (kind == 'v') ++vertices;
+    else if (kind == 'n') ++normals;
+    else if (kind == 't') ++texcoords;
+    if (kind != 'f') return;
+    auto index = [&](const char* what, const char* plural, std::size_t before, std::size_t in_file) {
+      const obj_number n = obj_atoi(t);
+      auto bad = [&](const std::string& why) {
+        throw scene_error(fmt::format("{}: {}:{}: {} index {} {}", where, path, line, what,
+                                      n.text.empty() ? "(none)" : std::string(n.text), why));
+      };
+      if (n.text.empty() || n.value == 0) bad("is not allowed: OBJ indices start at 1 (or count back from -1)");
+      if (n.value > 0 && (!n.fits || static_cast<std::size_t>(n.value) > in_file)) {
+        bad(fmt::format("is out of range: the file has {} {}", in_file, plural));
+      }
+      if (n.value < 0 && (!n.fits || static_cast<std::size_t>(-n.value) > before)) {
+        bad(fmt::format("is out of range: {} {} come before this line", before, plural));
+      }
+      t += std::strcspn(t, "/ \t\r");
+    };
+    t += std::strspn(t, " \t");
+    t += 2;
+    t += std::strspn(t, " \t");
+    long long corners = 0;
+    while (!obj_line_end(t[0])) {
+      index("vertex", "vertices", vertices, scan.vertex_lines.size());
+      if (t[0] == '/') {
+        ++t;
+        if (t[0] == '/') {
+          ++t;
+          index("normal", "normals", normals, scan.normal_lines.size());
+        } else {
+          index("texture coordinate", "texture coordinates", texcoords, scan.texcoord_lines.size());
+          if (t[0] == '/') {
+            ++t;
+            index("normal", "normals", normals, scan.normal_lines.size());
+          }
+        }
+      }
+      ++corners;
+      t += std::strspn(t, " \t\r");
+    }
+    if (corners < 3) ++scan.short_faces;
+    else scan.polygon_triangles += corners - 2;
+  });
+  return scan;
 }
 
 }  // namespace
@@ -138,40 +267,90 @@ mesh make_terrain(double size, int cells, double height, std::uint32_t seed, con
 }
 
 mesh load_obj(const std::string& path, const placement& p, const std::string& where) {
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw scene_error(where + ": cannot read OBJ mesh " + path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  // tinyobjloader keeps out-of-range face indices as they are (and reads vertices through
+  // them when it splits polygons), and names no line: every index is checked here first.
+  const obj_scan scan = scan_obj(text, path, where);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config)) {
+  // From a string with no material text: the scene gives the material, so an `mtllib` line
+  // opens no other file.
+  if (!reader.ParseFromString(text, "", config)) {
     throw scene_error(where + ": cannot read OBJ mesh " + path + (reader.Error().empty() ? "" : ": " + reader.Error()));
   }
   const auto& attrib = reader.GetAttrib();
+  const auto vertex_count = attrib.vertices.size() / 3, normal_count = attrib.normals.size() / 3,
+             texcoord_count = attrib.texcoords.size() / 2;
+  if (vertex_count != scan.vertex_lines.size() || normal_count != scan.normal_lines.size() ||
+      texcoord_count != scan.texcoord_lines.size()) {
+    throw scene_error(fmt::format("{}: OBJ mesh {}: tinyobjloader read {} v, {} vn, {} vt lines where there are {}, {}, {}",
+                                  where, path, vertex_count, normal_count, texcoord_count, scan.vertex_lines.size(),
+                                  scan.normal_lines.size(), scan.texcoord_lines.size()));
+  }
+  auto finite = [&](const std::vector<tinyobj::real_t>& values, std::size_t k, std::size_t n,
+                    const std::vector<std::size_t>& lines, const char* what) {
+    for (std::size_t c = 0; c < n; ++c) {
+      if (!std::isfinite(values[n * k + c])) {
+        throw scene_error(fmt::format("{}: {}:{}: {} {} is not a finite number", where, path, lines[k], what, values[n * k + c]));
+      }
+    }
+  };
+  for (std::size_t k = 0; k < vertex_count; ++k) finite(attrib.vertices, k, 3, scan.vertex_lines, "vertex coordinate");
+  for (std::size_t k = 0; k < normal_count; ++k) finite(attrib.normals, k, 3, scan.normal_lines, "normal component");
+  for (std::size_t k = 0; k < texcoord_count; ++k) finite(attrib.texcoords, k, 2, scan.texcoord_lines, "texture coordinate");
+  // The scan has already rejected every index outside these counts; this keeps the reads
+  // below safe whatever tinyobjloader made of the lines.
+  auto checked = [&](int index, std::size_t count) {
+    if (index < 0 || static_cast<std::size_t>(index) >= count) {
+      throw scene_error(fmt::format("{}: OBJ mesh {}: tinyobjloader gave index {} of {}", where, path, index, count));
+    }
+    return static_cast<std::size_t>(index);
+  };
   mesh m;
+  long long triangles_in_file = 0;
   for (const auto& shape : reader.GetShapes()) {
+    triangles_in_file += static_cast<long long>(shape.mesh.indices.size() / 3);
     for (std::size_t f = 0; f + 2 < shape.mesh.indices.size(); f += 3) {
       glm::dvec3 pos[3];
       for (int k = 0; k < 3; ++k) {
-        const auto& idx = shape.mesh.indices[f + static_cast<std::size_t>(k)];
-        pos[k] = {attrib.vertices[3 * idx.vertex_index], attrib.vertices[3 * idx.vertex_index + 1],
-                  attrib.vertices[3 * idx.vertex_index + 2]};
+        const std::size_t i = checked(shape.mesh.indices[f + static_cast<std::size_t>(k)].vertex_index, vertex_count);
+        pos[k] = {attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]};
       }
       const glm::dvec3 face_normal = glm::cross(pos[1] - pos[0], pos[2] - pos[0]);
-      if (glm::length(face_normal) == 0) continue;  // degenerate in the file: skipped
+      if (!(glm::length(face_normal) > 0)) {
+        ++m.degenerate_faces;  // no area: skipped, counted
+        continue;
+      }
       for (int k = 0; k < 3; ++k) {
         const auto& idx = shape.mesh.indices[f + static_cast<std::size_t>(k)];
         glm::dvec3 n = glm::normalize(face_normal);
-        if (idx.normal_index >= 0) {
-          n = glm::normalize(glm::dvec3(attrib.normals[3 * idx.normal_index], attrib.normals[3 * idx.normal_index + 1],
-                                        attrib.normals[3 * idx.normal_index + 2]));
+        if (idx.normal_index != -1) {
+          const std::size_t i = checked(idx.normal_index, normal_count);
+          const glm::dvec3 file_normal(attrib.normals[3 * i], attrib.normals[3 * i + 1], attrib.normals[3 * i + 2]);
+          // A zero normal has no direction: the face's own is the best guess.
+          if (glm::length(file_normal) > 0) n = glm::normalize(file_normal);
         }
         glm::dvec2 uv = {pos[k].x * p.texels_per_metre, pos[k].z * p.texels_per_metre};
-        if (idx.texcoord_index >= 0) {
-          uv = {attrib.texcoords[2 * idx.texcoord_index] * 64, attrib.texcoords[2 * idx.texcoord_index + 1] * 64};
+        if (idx.texcoord_index != -1) {
+          const std::size_t i = checked(idx.texcoord_index, texcoord_count);
+          uv = {attrib.texcoords[2 * i] * 64, attrib.texcoords[2 * i + 1] * 64};
         }
         m.vertices.push_back({place_point(pos[k], p), place_normal(n, p), uv});
         m.indices.push_back(static_cast<std::uint32_t>(m.vertices.size() - 1));
       }
     }
   }
+  // Faces of fewer than three corners, and polygons the triangulation left short of n - 2
+  // triangles, are dropped inside tinyobjloader: counted here from the scan.
+  m.degenerate_faces += scan.short_faces + std::max(0LL, scan.polygon_triangles - triangles_in_file);
   if (m.indices.empty()) throw scene_error(where + ": OBJ mesh " + path + " has no triangles");
   return m;
 }

@@ -24,7 +24,9 @@ mesh make_pyramid(const glm::dvec3& size, const placement& p);
 mesh make_terrain(double size, int cells, double height, std::uint32_t seed, const placement& p);
 // Height of that terrain at (x, z), for placing objects on it.
 double terrain_height(double size, int cells, double height, std::uint32_t seed, const placement& p, double x, double z);
-// Throws scene_error naming `where` if the file cannot be read.
+// Throws scene_error naming `where` if the file cannot be read, and the OBJ file's line for a
+// face index out of range or a number that is not finite. Faces with no area are skipped and
+// counted in mesh::degenerate_faces.
 mesh load_obj(const std::string& path, const placement& p, const std::string& where);
 
 }  // namespace tailor::host

@@ -108,6 +108,12 @@ std::size_t scene::triangles() const {
   return n;
 }
 
+long long scene::degenerate_faces() const {
+  long long n = 0;
+  for (const auto& m : meshes) n += m.degenerate_faces;
+  return n;
+}
+
 camera_key scene::camera_at(double frame) const {
   if (path.empty()) return {};
   if (path.size() == 1 || frame <= path.front().time) return path.front();

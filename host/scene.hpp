@@ -48,6 +48,7 @@ struct mesh {
   int material = 0;
   std::vector<vertex> vertices;
   std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from outside
+  long long degenerate_faces = 0;      // faces of its OBJ file with no area: skipped at load
   std::size_t triangles() const { return indices.size() / 3; }
 };
 
@@ -85,6 +86,7 @@ struct scene {
   std::uint32_t sensor_seed = 1;
 
   std::size_t triangles() const;
+  long long degenerate_faces() const;  // over its meshes: skipped at load, counted in the report
   // Camera at a frame, interpolated along the path (Catmull-Rom through the keys).
   camera_key camera_at(double frame) const;
 };

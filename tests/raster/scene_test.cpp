@@ -74,8 +74,60 @@ TEST(Scene, LoadsObjMeshesAndFiles) {
   std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 0\nv 0 0 0\nv 0 0 0\nf 1 2 3\nf 4 5 6\n";
   std::ofstream(dir / "s.scene") << "key 0 pos 0 0 -5 target 0 0 0\nmaterial m\nobject t obj file tri.obj material m\n";
   const auto s = tailor::host::load_scene((dir / "s.scene").string());
-  EXPECT_EQ(s.triangles(), 1u);  // the degenerate face of the file is skipped
+  EXPECT_EQ(s.triangles(), 1u);  // the degenerate face of the file is skipped, and counted
+  EXPECT_EQ(s.degenerate_faces(), 1);
   EXPECT_THROW(tailor::host::load_scene((dir / "none.scene").string()), scene_error);
+}
+
+namespace {
+// The error of a scene whose one object is an OBJ file with this text.
+std::string obj_error(const std::string& obj) {
+  const auto dir = std::filesystem::temp_directory_path() / "tailor_obj_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "bad.obj", std::ios::binary) << obj;
+  try {
+    parse_scene(minimal + "object o obj file bad.obj material m\n", "bad.scene", dir.string());
+  } catch (const scene_error& e) {
+    const std::string prefix = "bad.scene:4: " + (dir / "bad.obj").string() + ":";
+    const std::string m = e.what();
+    return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m;
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST(Scene, ObjFaceIndicesOutOfRangeNameTheObjLine) {
+  const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  // Two vertices and `f 1 2 9` loaded as a triangle read from beyond the vertex array.
+  EXPECT_EQ(obj_error("v 0 0 0\nv 1 0 0\nf 1 2 9\n"), "3: vertex index 9 is out of range: the file has 2 vertices");
+  EXPECT_EQ(obj_error(tri + "vn 0 0 1\nf 1//1 2//1 3//2\n"), "5: normal index 2 is out of range: the file has 1 normals");
+  EXPECT_EQ(obj_error(tri + "vt 0 0\n\n# a comment\nf 1/1 2/1 3/7\n"),
+            "7: texture coordinate index 7 is out of range: the file has 1 texture coordinates");
+  EXPECT_EQ(obj_error(tri + "vt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/-2\n"),
+            "6: normal index -2 is out of range: 1 normals come before this line");
+  EXPECT_EQ(obj_error(tri + "f -1 -2 -4\n"), "4: vertex index -4 is out of range: 3 vertices come before this line");
+  EXPECT_EQ(obj_error(tri + "f 1 2 3\nf 1 2 0\n"), "5: vertex index 0 is not allowed: OBJ indices start at 1 (or count back from -1)");
+  EXPECT_EQ(obj_error(tri + "f 1 2 99999999999\n"), "4: vertex index 99999999999 is out of range: the file has 3 vertices");
+  // A quad and a pentagon: tinyobjloader reads the vertices of polygons when it splits them.
+  EXPECT_EQ(obj_error(tri + "f 1 2 3 4\n"), "4: vertex index 4 is out of range: the file has 3 vertices");
+  EXPECT_EQ(obj_error(tri + "f 1 2 3 1 50\n"), "4: vertex index 50 is out of range: the file has 3 vertices");
+  // The first bad line is named; \r\n and \r end lines too.
+  EXPECT_EQ(obj_error(tri + "f 1 2 3\r\nf 1 2 5\rf 1 2 6\n"), "5: vertex index 5 is out of range: the file has 3 vertices");
+  // Forward references are indices of the file, as tinyobjloader reads them.
+  EXPECT_EQ(obj_error("f 1 2 3\n" + tri), "(no error)");
+  EXPECT_EQ(obj_error(tri + "v 1e999 0 0\nf 1 2 4\n"), "4: vertex coordinate inf is not a finite number");
+}
+
+TEST(Scene, ObjDegenerateFacesAreCounted) {
+  const auto dir = std::filesystem::temp_directory_path() / "tailor_obj_test";
+  std::filesystem::create_directories(dir);
+  // A good triangle; one of no area; two of two corners; a collinear quad (two triangles).
+  std::ofstream(dir / "faces.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nv 3 0 0\n"
+                                      "f 1 2 3\nf 1 2 4\nf 1 2\nf 3 1\nf 1 2 4 5\n";
+  const auto s = parse_scene(minimal + "object o obj file faces.obj material m\n", "f.scene", dir.string());
+  EXPECT_EQ(s.meshes.back().triangles(), 1u);
+  EXPECT_EQ(s.meshes.back().degenerate_faces, 5);
+  EXPECT_EQ(s.degenerate_faces(), 5);
 }
 
 TEST(Geometry, CullsAndClipsAndCounts) {
