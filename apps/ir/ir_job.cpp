@@ -57,6 +57,9 @@ scene_report run_scene(const host::scene& s, const job_options& o, const std::fu
   namespace fs = std::filesystem;
   scene_report report;
   report.name = s.name;
+  report.timed = o.cycle_model || o.rtl;
+  report.scene_triangles = static_cast<long long>(s.triangles());
+  report.degenerate_faces = s.degenerate_faces();
   const fs::path frames_dir = fs::path(o.out_dir) / "frames";
   if (o.write_frames) fs::create_directories(frames_dir);
   const auto textures = host::place_textures(s);
@@ -100,10 +103,8 @@ scene_report run_scene(const host::scene& s, const job_options& o, const std::fu
     };
     const auto hardware = tb::prepare(job, tb::partition::all_hardware);
     fr.words_to_board_hardware = hardware.command_words;
-    if (o.cycle_model) {
-      auto view = dev.cycle_model();
-      const auto r = tb::run_frame(*view, dev.ports, hardware, dev.reset);
-      check("cycle model", r);
+    // The frame's cycle figures, from the first timed view that ran (the others must agree).
+    auto take_timing = [&](const std::string& what, const tb::run_result& r) {
       fr.cycles = static_cast<long long>(r.cycles);
       fr.dma_cycles = r.dma_cycles;
       for (const auto& [k, v] : r.status) {
@@ -115,8 +116,14 @@ scene_report run_scene(const host::scene& s, const job_options& o, const std::fu
       }
       if (r.status.count("spans") && static_cast<long long>(r.status.at("spans")) != counts.spans) {
         fr.views_match = false;
-        fr.mismatches.push_back("cycle model span count");
+        fr.mismatches.push_back(what + " span count");
       }
+    };
+    if (o.cycle_model) {
+      auto view = dev.cycle_model();
+      const auto r = tb::run_frame(*view, dev.ports, hardware, dev.reset);
+      check("cycle model", r);
+      take_timing("cycle model", r);
     }
     if (o.rtl) {
       auto view = dev.rtl();
@@ -126,7 +133,7 @@ scene_report run_scene(const host::scene& s, const job_options& o, const std::fu
         fr.views_match = false;
         fr.mismatches.push_back("Verilated RTL cycle count");
       }
-      if (!o.cycle_model) fr.cycles = static_cast<long long>(r.cycles);
+      if (!o.cycle_model) take_timing("Verilated RTL", r);
     }
     if (o.netlist_every > 0 && i % o.netlist_every == 0) {
       tb::netlist_view view(dev.design);
@@ -150,8 +157,8 @@ scene_report run_scene(const host::scene& s, const job_options& o, const std::fu
       host::write_png16((frames_dir / fmt::format("sensor_{:03}.png", f)).string(), image_of(sensor), 4);
       host::write_png16((frames_dir / fmt::format("reference_{:03}.png", f)).string(), reference, 4);
     }
-    progress(fmt::format("frame {:3}/{}: {:5} cycles, {:3} triangles, {:4} spans, PSNR {:.2f} dB, {}", i + 1, count,
-                         fr.cycles, fr.triangles, fr.spans, fr.psnr,
+    progress(fmt::format("frame {:3}/{}: {}, {:3} triangles, {:4} spans, PSNR {:.2f} dB, {}", i + 1, count,
+                         report.timed ? fmt::format("{:5} cycles", fr.cycles) : std::string("untimed"), fr.triangles, fr.spans, fr.psnr,
                          fr.views_match ? "every view equal" : "VIEWS DIFFER: " + fmt::format("{}", fmt::join(fr.mismatches, ", "))));
     report.frames.push_back(std::move(fr));
   }
@@ -167,16 +174,19 @@ nlohmann::json scene_report::to_json(const job_options& o) const {
     const double hi = v.empty() ? 0 : *std::max_element(v.begin(), v.end());
     return json{{"mean", mean(v)}, {"min", lo}, {"max", hi}, {"total", std::accumulate(v.begin(), v.end(), 0.0)}};
   };
+  // Without a timed view there are no cycles: null, not zeros that would read as measured.
+  auto timed_only = [&](const json& figure) { return timed ? figure : json(nullptr); };
   json j;
   j["name"] = name;
   j["frames"] = frames.size();
+  j["load"] = {{"triangles", scene_triangles}, {"degenerate_faces", degenerate_faces}};
   const auto cycles = stat([](const frame_report& f) { return f.cycles; });
-  j["cycles_per_frame"] = cycles;
-  j["fps_at_clock"] = {{"clock_mhz", o.clock_mhz},
+  j["cycles_per_frame"] = timed_only(cycles);
+  j["fps_at_clock"] = timed_only({{"clock_mhz", o.clock_mhz},
                        {"mean", cycles["mean"].get<double>() > 0 ? o.clock_mhz * 1e6 / cycles["mean"].get<double>() : 0},
-                       {"worst", cycles["max"].get<double>() > 0 ? o.clock_mhz * 1e6 / cycles["max"].get<double>() : 0}};
-  j["phase_cycles"] = {{"build", stat([](const frame_report& f) { return f.build_cycles; })},
-                       {"fill", stat([](const frame_report& f) { return f.fill_cycles; })}};
+                       {"worst", cycles["max"].get<double>() > 0 ? o.clock_mhz * 1e6 / cycles["max"].get<double>() : 0}});
+  j["phase_cycles"] = timed_only({{"build", stat([](const frame_report& f) { return f.build_cycles; })},
+                                  {"fill", stat([](const frame_report& f) { return f.fill_cycles; })}});
   json stages = json::object();
   for (const char* st : {"fetch", "setup", "walk", "insert", "fill"}) {
     json one;
@@ -186,7 +196,7 @@ nlohmann::json scene_report::to_json(const job_options& o) const {
     }
     stages[st] = one;
   }
-  j["cycles_per_stage_mean"] = stages;
+  j["cycles_per_stage_mean"] = timed_only(stages);
   j["triangles"] = stat([](const frame_report& f) { return f.triangles; });
   j["spans"] = stat([](const frame_report& f) { return f.spans; });
   j["visible_spans"] = stat([](const frame_report& f) { return f.visible_spans; });
@@ -208,14 +218,15 @@ nlohmann::json scene_report::to_json(const job_options& o) const {
       {"all_in_hardware", stat([](const frame_report& f) { return f.words_to_board_hardware; })["mean"]},
       {"host_setup_and_insertion", stat([](const frame_report& f) { return f.words_to_board_host; })["mean"]},
       {"textures_once", frames.empty() ? 0 : frames.front().texture_words}};
-  j["dma_cycles_per_frame_at_33mhz"] = stat([](const frame_report& f) { return f.dma_cycles; })["mean"];
+  j["dma_cycles_per_frame_at_33mhz"] = timed_only(stat([](const frame_report& f) { return f.dma_cycles; })["mean"]);
   json geometry = json::object();
   for (const auto& f : frames)
     for (const auto& [k, v] : f.geometry.items()) geometry[k] = geometry.value(k, 0LL) + v.get<long long>();
   j["geometry_totals"] = geometry;
   json per = json::array();
   for (const auto& f : frames) {
-    per.push_back({{"frame", f.frame}, {"cycles", f.cycles}, {"build_cycles", f.build_cycles}, {"fill_cycles", f.fill_cycles},
+    per.push_back({{"frame", f.frame}, {"cycles", timed_only(f.cycles)}, {"build_cycles", timed_only(f.build_cycles)},
+                   {"fill_cycles", timed_only(f.fill_cycles)},
                    {"triangles", f.triangles}, {"spans", f.spans}, {"visible_spans", f.visible_spans},
                    {"textured_pixels", f.textured_pixels}, {"span_db_peak", f.db_peak}, {"spans_dropped", f.spans_dropped},
                    {"psnr_db", f.psnr}, {"views_match", f.views_match}, {"mismatches", f.mismatches},
@@ -228,16 +239,22 @@ nlohmann::json scene_report::to_json(const job_options& o) const {
 std::string scene_report::summary(const job_options& o) const {
   const auto j = to_json(o);
   std::string s = fmt::format("scene {}: {} frames, setup {}\n", name, frames.size(), o.serial_setup ? "serial" : "parallel");
-  s += fmt::format("  cycles per frame   mean {:.0f}, min {:.0f}, max {:.0f}  ({:.0f} fps at {:.0f} MHz, worst frame {:.0f} fps)\n",
-                   j["cycles_per_frame"]["mean"].get<double>(), j["cycles_per_frame"]["min"].get<double>(),
-                   j["cycles_per_frame"]["max"].get<double>(), j["fps_at_clock"]["mean"].get<double>(), o.clock_mhz,
-                   j["fps_at_clock"]["worst"].get<double>());
-  s += fmt::format("  phases             build {:.0f}, fill {:.0f} cycles (means)\n", j["phase_cycles"]["build"]["mean"].get<double>(),
-                   j["phase_cycles"]["fill"]["mean"].get<double>());
-  s += "  stages (mean cycles: busy / stalled / idle)\n";
-  for (const auto& [st, v] : j["cycles_per_stage_mean"].items()) {
-    s += fmt::format("    {:<7} {:7.0f} / {:7.0f} / {:7.0f}\n", st, v["busy"].get<double>(), v["stalled"].get<double>(),
-                     v["idle"].get<double>());
+  s += fmt::format("  loaded             {} triangles, {} degenerate faces of OBJ files skipped\n", scene_triangles,
+                   degenerate_faces);
+  if (!timed) {
+    s += "  cycles             not measured: no timed view ran (the cycle model and the RTL were skipped)\n";
+  } else {
+    s += fmt::format("  cycles per frame   mean {:.0f}, min {:.0f}, max {:.0f}  ({:.0f} fps at {:.0f} MHz, worst frame {:.0f} fps)\n",
+                     j["cycles_per_frame"]["mean"].get<double>(), j["cycles_per_frame"]["min"].get<double>(),
+                     j["cycles_per_frame"]["max"].get<double>(), j["fps_at_clock"]["mean"].get<double>(), o.clock_mhz,
+                     j["fps_at_clock"]["worst"].get<double>());
+    s += fmt::format("  phases             build {:.0f}, fill {:.0f} cycles (means)\n", j["phase_cycles"]["build"]["mean"].get<double>(),
+                     j["phase_cycles"]["fill"]["mean"].get<double>());
+    s += "  stages (mean cycles: busy / stalled / idle)\n";
+    for (const auto& [st, v] : j["cycles_per_stage_mean"].items()) {
+      s += fmt::format("    {:<7} {:7.0f} / {:7.0f} / {:7.0f}\n", st, v["busy"].get<double>(), v["stalled"].get<double>(),
+                       v["idle"].get<double>());
+    }
   }
   s += fmt::format("  triangles {:.0f}, spans {:.0f}, visible spans {:.0f}, textured pixels {:.0f} (means per frame)\n",
                    j["triangles"]["mean"].get<double>(), j["spans"]["mean"].get<double>(),

@@ -42,6 +42,9 @@ struct frame_report {
 struct scene_report {
   std::string name;
   std::vector<frame_report> frames;
+  bool timed = false;                 // a timed view (cycle model or RTL) ran: cycle figures exist
+  long long scene_triangles = 0;      // in the scene's meshes
+  long long degenerate_faces = 0;     // faces of its OBJ files with no area, skipped at load
   nlohmann::json to_json(const job_options& o) const;
   std::string summary(const job_options& o) const;
 };
