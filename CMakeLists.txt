@@ -20,15 +20,24 @@ endif()
 # (`!` is a one-bit not there), which GCC's warning takes for a mistaken `&&`.
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Wno-parentheses)
 
+# A second configuration of the C++ only, no Verilated models, under ASan and UBSan: the unit
+# tests and the fuzzers (cmake/TailorSanitize.cmake; scripts/test builds it in build-sanitize).
+option(TAILOR_SANITIZE "Build the unit tests and fuzzers only, with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+if(TAILOR_SANITIZE)
+  include(TailorSanitize)
+endif()
+
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
-find_package(verilator REQUIRED HINTS /usr/share/verilator)
 find_package(Threads REQUIRED)
-list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
-include(TailorVerilator)
+if(NOT TAILOR_SANITIZE)
+  find_package(benchmark REQUIRED)
+  find_package(verilator REQUIRED HINTS /usr/share/verilator)
+  include(TailorVerilator)
+endif()
 
 enable_testing()
 
@@ -39,6 +48,11 @@ add_subdirectory(board)
 add_subdirectory(host)
 add_subdirectory(reference)
 add_subdirectory(tb)
+if(TAILOR_SANITIZE)
+  add_subdirectory(tools EXCLUDE_FROM_ALL)  # the block catalogue, for the generator's fuzzer
+  add_subdirectory(tests)
+  return()
+endif()
 add_subdirectory(tools)
 add_subdirectory(apps/ir)
 add_subdirectory(apps/link)

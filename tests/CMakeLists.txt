@@ -1,6 +1,12 @@
 # Tests: unit (native, fast), cosim (three views with Verilated RTL), synth (lint and Yosys
 # on the shipped Verilog), and compile-time misuse checks.
 include(GoogleTest)
+# The sanitizer configuration (TAILOR_SANITIZE) has the unit tests below, labelled sanitize,
+# and the fuzzers; the rest needs Verilated models or the release tools.
+set(unit_label unit)
+if(TAILOR_SANITIZE)
+  set(unit_label sanitize)
+endif()
 
 # ---- unit ----
 add_executable(unit_tests
@@ -27,9 +33,13 @@ add_executable(raster_unit_tests
   raster/serial_fill_test.cpp
 )
 target_link_libraries(raster_unit_tests PRIVATE tailor_host tailor_reference tailor_tb tailor_raster GTest::gtest_main)
-gtest_discover_tests(raster_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(raster_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 target_compile_definitions(unit_tests PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
+if(TAILOR_SANITIZE)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # ---- misuse rejected at compile time, with a readable message ----
 function(compile_fail name expect)
