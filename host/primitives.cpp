@@ -56,7 +56,7 @@ void add_triangle(mesh& m, const glm::dvec3& a, const glm::dvec3& b, const glm::
 }
 
 // Smooth value noise on a lattice, deterministic in (seed, x, z).
-double lattice(std::uint32_t seed, int x, int z) {
+double lattice(std::uint32_t seed, std::int64_t x, std::int64_t z) {
   std::uint32_t h = seed * 0x9e3779b9u ^ static_cast<std::uint32_t>(x) * 0x85ebca6bu ^ static_cast<std::uint32_t>(z) * 0xc2b2ae35u;
   h ^= h >> 16;
   h *= 0x7feb352du;
@@ -67,8 +67,14 @@ double lattice(std::uint32_t seed, int x, int z) {
 }
 
 double smooth_noise(std::uint32_t seed, double x, double z) {
-  const int x0 = static_cast<int>(std::floor(x)), z0 = static_cast<int>(std::floor(z));
-  const double fx = x - x0, fz = z - z0;
+  // 64-bit lattice coordinates: a point far out on a small terrain (a placement up to 1e6
+  // over a terrain of scale 1e-6) is beyond int. From 2^52 on a double has no fraction, so
+  // the clamp changes nothing there but keeps the conversion defined.
+  constexpr double limit = 4503599627370496.0;
+  x = std::clamp(x, -limit, limit);
+  z = std::clamp(z, -limit, limit);
+  const auto x0 = static_cast<std::int64_t>(std::floor(x)), z0 = static_cast<std::int64_t>(std::floor(z));
+  const double fx = x - static_cast<double>(x0), fz = z - static_cast<double>(z0);
   const double sx = fx * fx * (3 - 2 * fx), sz = fz * fz * (3 - 2 * fz);
   const double a = lattice(seed, x0, z0), b = lattice(seed, x0 + 1, z0);
   const double c = lattice(seed, x0, z0 + 1), d = lattice(seed, x0 + 1, z0 + 1);

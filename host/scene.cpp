@@ -20,6 +20,8 @@ namespace {
 
 bool is_power_of_two(int v) { return v > 0 && (v & (v - 1)) == 0; }
 
+constexpr double coordinate_limit = 1e6;
+
 class line_parser {
  public:
   line_parser(std::vector<std::string> tokens, std::string where) : t_(std::move(tokens)), where_(std::move(where)) {}
@@ -52,11 +54,13 @@ class line_parser {
     if (v != std::floor(v) || v < lo || v > hi) fail(fmt::format("{} must be an integer in {}..{}, got {}", what, lo, hi, v));
     return static_cast<int>(v);
   }
+  // Positions, sizes and directions: within a million metres, so that the host's double
+  // arithmetic (squared distances, products with scale) stays finite.
   glm::dvec3 vec3(const char* what) {
     glm::dvec3 v;
-    v.x = number(what);
-    v.y = number(what);
-    v.z = number(what);
+    v.x = number_in(what, -coordinate_limit, coordinate_limit);
+    v.y = number_in(what, -coordinate_limit, coordinate_limit);
+    v.z = number_in(what, -coordinate_limit, coordinate_limit);
     return v;
   }
   // name value pairs after the fixed arguments: calls f(name) for each name.

@@ -1,6 +1,7 @@
 // The scene format: every malformed input gets an error that names the file and the line.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -59,6 +60,10 @@ TEST(Scene, ErrorsNameFileAndLine) {
             "bad.scene:4: 'on hills': no terrain object of that name before this line");
   EXPECT_EQ(error_of(minimal + "camera fov 200\n"), "bad.scene:4: fov must be in 5..170, got 200");
   EXPECT_EQ(error_of(minimal + "camera near 10 far 5\n"), "bad.scene:4: camera far must be beyond near");
+  // Found by fuzz_scene: a position of 5e306 on a terrain overflowed the noise lattice's int.
+  EXPECT_EQ(error_of("key 0 pos 5e306 0 0 target 0 0 0\n"), "bad.scene:1: a position must be in -1000000..1000000, got 5e+306");
+  EXPECT_EQ(error_of(minimal + "object c box size 1 1 -2e6 material m\n"), "bad.scene:4: a size must be in -1000000..1000000, got -2000000");
+  EXPECT_EQ(error_of(minimal + "radiance sun 0 1e300 0\n"), "bad.scene:4: a sun direction must be in -1000000..1000000, got 1e+300");
   EXPECT_EQ(error_of("material m\n"), "bad.scene: the scene has no camera key");
   EXPECT_EQ(error_of("key 0 pos 0 5 -20 target 0 0 0\n"), "bad.scene: the scene has no object");
   EXPECT_EQ(error_of(minimal + "object o obj material m\n"), "bad.scene:4: an obj object needs 'file <name>'");
@@ -128,6 +133,17 @@ TEST(Scene, ObjDegenerateFacesAreCounted) {
   EXPECT_EQ(s.meshes.back().triangles(), 1u);
   EXPECT_EQ(s.meshes.back().degenerate_faces, 5);
   EXPECT_EQ(s.degenerate_faces(), 5);
+}
+
+// Found by fuzz_scene: the terrain's noise took lattice coordinates as int, and a point far
+// out on a small terrain is beyond it (undefined; the sanitizer build aborts on it).
+TEST(Scene, FarOutOnASmallTerrain) {
+  const auto s = parse_scene(minimal + "object land terrain size 0.001 scale 0.000001 height 1 material m\n"
+                                       "object far box at 1000000 0 -1000000 on land material m\n"
+                                       "heat h at -1000000 0 1000000 on land\n",
+                             "far.scene", ".");
+  for (const auto& v : s.meshes.back().vertices) EXPECT_TRUE(std::isfinite(v.position.y));
+  EXPECT_TRUE(std::isfinite(s.heat.back().position.y));
 }
 
 TEST(Geometry, CullsAndClipsAndCounts) {
