@@ -144,7 +144,9 @@ class mutator {
 
   std::string mutate(const std::string& parent, const std::vector<std::string>& corpus) {
     std::string s = parent;
-    const std::size_t stack = 1 + r_.below(4);
+    // Text formats reject most inputs with two changes or more: fewer stacked changes keep
+    // more of them parsing, so that what comes after the parser is reached too.
+    const std::size_t stack = 1 + r_.below(is_text(parent) ? 2 : 4);
     for (std::size_t i = 0; i < stack; ++i) one(s, corpus);
     if (s.size() > max_len_) s.resize(max_len_);
     return s;
@@ -222,8 +224,11 @@ class mutator {
       if (digit) numbers.emplace_back(i, j - i);
       i = j;
     }
-    const std::string value = r_.one_in(3) ? std::to_string(static_cast<long long>(r_.next() % 100000) - 50000)
-                                           : interesting_numbers[r_.below(interesting_numbers.size())];
+    // An edge of a range, a small integer, or a small decimal (valid for most options).
+    const std::size_t kind = r_.below(3);
+    const std::string value = kind == 0   ? interesting_numbers[r_.below(interesting_numbers.size())]
+                              : kind == 1 ? std::to_string(static_cast<long long>(r_.below(201)) - 100)
+                                          : fmt::format("{:.3g}", static_cast<double>(r_.below(20001)) / 100.0 - 100.0);
     if (numbers.empty()) {
       s.insert(r_.below(s.size() + 1), " " + value + " ");
       return;
@@ -432,16 +437,19 @@ int main(int argc, char** argv) {
   fmt::print(stderr, "{}: {} seeds ({} built in), then {} mutated inputs (seed {}, at most {} bytes)\n", name,
              corpus.size(), builtin, o.runs, o.seed, o.max_len);
   for (const auto& s : corpus) run(s);
+  const std::size_t seed_count = corpus.size();
   fmt::print(stderr, "{}: seeds reach {} edges\n", name, edges);
   if (!o.corpus_out.empty()) fs::create_directories(o.corpus_out);
   rng pick{o.seed ^ 0x5eed};
   long long added = 0;
   for (long long i = 1; i <= o.runs; ++i) {
-    const std::string child = m.mutate(corpus[pick.below(corpus.size())], corpus);
+    // Half the parents are seeds: most inputs kept for new edges are rejected ones (each
+    // error path is new code), and a well-formed parent is what reaches past the parser.
+    const std::size_t parent = pick.one_in(2) ? pick.below(seed_count) : pick.below(corpus.size());
+    const std::string child = m.mutate(corpus[parent], corpus);
     if (run(child)) {
       ++added;
       corpus.push_back(child);
-      m.learn(child);
       if (o.print_new) fmt::print(stderr, "#{} NEW edges {} corpus {}: {}\n", i, edges, corpus.size(), shown(child, 100));
       if (!o.corpus_out.empty()) {
         std::ofstream(fs::path(o.corpus_out) / fmt::format("{}-{:06}", name, corpus.size()), std::ios::binary) << child;

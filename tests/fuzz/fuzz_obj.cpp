@@ -45,7 +45,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   host::mesh m;
   try {
     m = host::load_obj(obj_path().string(), place, "fuzz.scene:1");
-  } catch (const host::scene_error&) {
+  } catch (const host::scene_error& e) {
+    // load_obj's own scan of the file and tinyobjloader must agree on every statement.
+    if (std::string(e.what()).find(": tinyobjloader ") != std::string::npos) fuzz::fail(e.what());
     fuzz::note("rejected with a scene_error");
     return 0;
   }
