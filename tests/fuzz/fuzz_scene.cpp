@@ -59,7 +59,14 @@ std::vector<std::string> tailor::fuzz::builtin_seeds() { return {host::builtin_i
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  if (text.find('/') != std::string::npos) {
+  // Outside comments (which run from '#' to the end of the line, as the parser reads them).
+  bool path = false, comment = false;
+  for (const char c : text) {
+    if (c == '\n') comment = false;
+    else if (c == '#') comment = true;
+    else if (c == '/' && !comment) path = true;
+  }
+  if (path) {
     fuzz::note("skipped: names a path");
     return 0;
   }
