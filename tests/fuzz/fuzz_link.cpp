@@ -73,7 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   tb::uart_receiver replies(cycles_per_bit);
   for (int r = 0; r < 2; ++r) {  // reset, with the line idle, as the cosim harness does
     b.rx = hls::uint<1, V>(1);
-    b.evaluate();
+    b.tick();
     b.commit(true);
   }
   const auto state = [&] { return static_cast<long long>(b.link.to_uint64()); };
@@ -100,7 +100,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (all_sent && t >= sent_at + 10 * cycles_per_bit + drain_cycles && (!finishing || t >= sent_at + drain_cycles + fill_cycles))
         break;
       b.rx = hls::uint<1, V>(t < quiet_cycles || line.step() ? 1 : 0);
-      b.evaluate();
+      b.tick();
       replies.step(b.tx.to_uint64() != 0);
       received += b.rx_unit->byte_valid.to_uint64();
       const std::array<std::uint64_t, 4> now{b.frames_shown.to_uint64(), b.bad_commands.to_uint64(),
