@@ -102,19 +102,26 @@ class block_base;
 class member_base {
  public:
   virtual ~member_base() = default;
-  // Value domain: the clock edge (reset: the cycle had rst high).
-  virtual void commit(bool /*reset*/) {}
+  // Value domain: the clock edge (reset: the cycle had rst high); whether the state that the
+  // block's behaviour() reads changed (a register's value, a memory's words or read data, a
+  // pipeline's contents, a child's state).
+  virtual bool commit(bool /*reset*/) { return false; }
   // Value domain: back to the start of the cycle before another evaluation pass (outputs
   // zero, registers' next equal to their value, no memory access, no pipeline run). The
-  // clock edge leaves every member so, so the first pass after commit() needs none.
+  // clock edge leaves every member so but the outputs, which keep the cycle's values until
+  // the block next runs (a block that reruns nothing reuses them).
   virtual void begin_pass() {}
-  // Value domain, a child's input ports, around the child's behaviour() in its parent's
-  // pass: what the child sees (in a cycle's first pass, a guess: the inputs the parent gave
-  // last cycle), and afterwards whether the parent's final value is what the child saw.
-  virtual void enter_child(bool /*first_pass*/) {}
-  virtual void leave_child(bool /*first_pass*/) {}
+  // Value domain, output ports: zero, as the block's behaviour() starts a cycle.
+  virtual void clear_output() {}
+  // Value domain, input ports, as their block's behaviour() starts a pass: set what the
+  // block sees (a child's input that its parent has not yet assigned in a cycle's first pass
+  // shows a guess, its value of the cycle before), and tell whether it is what the block saw
+  // when it last ran; afterwards, put back what the parent wrote. input_unchanged(): whether
+  // the value now is the one the block last ran on.
+  virtual bool enter(bool /*first_pass*/) { return true; }
+  virtual void leave() {}
   virtual bool input_unchanged() const { return true; }
-  // Traced domain: create this member's nodes before tick(), record drivers after it.
+  // Traced domain: create this member's nodes before behaviour(), record drivers after it.
   virtual void bind(net::builder&) {}
   virtual void record(net::builder&) {}
   // Instances: the child block, traced as a module of its own before its parent.
@@ -144,26 +151,55 @@ class block_base {
   // ways), so a hierarchy runs its behaviour() again, from the beginning of the cycle, until
   // every child saw in its behaviour() the inputs its parent finally gave it. Nothing takes
   // effect before commit(). A hierarchy that does not settle has a combinational loop.
+  //
+  // A block whose state did not change at the last clock edge and whose inputs are the ones
+  // it last ran on would compute what it computed then (a behaviour is a function of the
+  // state and the inputs): it is not run, and its outputs, next state and children stand.
   void tick() {
     for (int pass = 0; pass < max_passes; ++pass) {
-      if (!fresh_) begin_pass();
-      fresh_ = false;
-      ++passes_;
-      behaviour();
-      if (!has_children_ || children_settled()) return;
+      const bool first = fresh_;
+      if (!first) begin_pass();
+      run(first);
+      if (skipped_ || !has_children_ || children_settled()) return;
     }
     throw std::logic_error("hls: block '" + module_name() + "' does not settle: a combinational loop through its instances");
   }
   static constexpr int max_passes = 16;
   // Passes of behaviour() that tick() has run (a hierarchy needs two when a parent sets a
-  // child's inputs after the child's tick(); the benchmark reports passes per cycle).
+  // child's inputs after the child's tick(); none when the block stands as it was).
   std::uint64_t passes() const { return passes_; }
 
-  // Value domain: the clock edge for this block and its children (reset: rst was high).
-  void commit(bool reset = false) {
-    for (auto* m : members_) m->commit(reset);
+  // Value domain: the clock edge for this block and its children (reset: rst was high);
+  // whether any state changed.
+  bool commit(bool reset = false) {
+    bool changed = reset;
+    if (!reset && skipped()) {
+      // Nothing ran here this cycle: the state is as the last edge left it, and only the
+      // inputs, which the parent may have given, and the children's, need their edge.
+      for (auto* p : input_ports_) p->commit(false);
+      for (auto* c : children_) c->commit(false);
+    } else {
+      for (auto* m : members_) changed = m->commit(reset) || changed;
+      quiet_ = !changed;
+    }
     fresh_ = true;
+    skipped_ = false;  // after the members: a child's ports ask whether their parent was skipped
+    return changed;
   }
+  // Value domain: something outside the cycle changed this block's state (a harness wrote
+  // a memory): it and the blocks above it run in the next cycle.
+  void disturb() {
+    for (block_base* b = this; b; b = b->parent_) b->quiet_ = false;
+  }
+  // Value domain: this cycle reuses the last cycle's results, the block's own or an
+  // ancestor's (asked by members at commit()).
+  bool skipped() const {
+    for (const block_base* b = this; b; b = b->parent_) {
+      if (b->skipped_) return true;
+    }
+    return false;
+  }
+  bool parent_skipped() const { return parent_ && parent_->skipped(); }
 
   // Name of the emitted module (parameters included), and the lines of its header comment.
   virtual std::string module_name() const = 0;
@@ -188,6 +224,7 @@ class block_base {
   }
   void add_port_leaf(port_leaf p) { (p.output ? outputs_ : inputs_).push_back(std::move(p)); }
   void add_input_port(member_base* port) { input_ports_.push_back(port); }
+  void add_output_port(member_base* port) { output_ports_.push_back(port); }
   void attach_to(block_base* parent, std::string name) {
     parent_ = parent;
     instance_name_ = std::move(name);
@@ -209,35 +246,42 @@ class block_base {
   void begin_pass() {
     for (auto* m : members_) m->begin_pass();
   }
-  // One pass of this block's behaviour() inside its parent's. In the first pass of a cycle
-  // the child runs on a guess, its inputs of the cycle before (a parent usually wires its
-  // children after their tick(), and most inputs hold from cycle to cycle), and the parent's
-  // own writes so far are put back after it; when the parent's final inputs equal the guess
-  // the cycle settles in one pass. Either way the child's inputs when it ran are kept, and
-  // the parent's tick() runs another pass until they are the final ones.
-  void run_as_child() {
-    const bool first = fresh_;
-    for (auto* p : input_ports_) p->enter_child(first);
+  // One pass: the inputs entered (and compared with the last run's), then behaviour(), or,
+  // in a cycle's first pass with no state changed and the same inputs, nothing.
+  void run(bool first) {
+    bool same = true;
+    for (auto* p : input_ports_) same = p->enter(first) && same;
     fresh_ = false;
-    behaviour();
-    for (auto* p : input_ports_) p->leave_child(first);
+    skipped_ = first && quiet_ && same;
+    if (!skipped_) {
+      if (first) {
+        for (auto* o : output_ports_) o->clear_output();
+      }
+      ++passes_;
+      behaviour();
+    }
+    for (auto* p : input_ports_) p->leave();
   }
+  // One pass of this block inside its parent's. In the first pass of a cycle a child runs on
+  // a guess for each input its parent has not assigned yet: its value of the cycle before (a
+  // parent usually wires its children after their tick(), and most inputs hold from cycle to
+  // cycle); the parent's own writes are put back after it. When the parent's final inputs
+  // equal what the child ran on, the cycle settles in one pass; otherwise the parent's tick()
+  // runs another.
+  void run_as_child() { run(fresh_); }
   // Whether this block, and every block below it, ran on the inputs it has now: its results
   // in this cycle stand, and another pass of its parent need not run it again.
   bool saw_its_inputs() const {
     for (auto* p : input_ports_) {
       if (!p->input_unchanged()) return false;
     }
-    return !has_children_ || children_settled();
+    return skipped_ || !has_children_ || children_settled();
   }
-  // Whether every block below saw the inputs it has now.
+  // Whether every block below saw the inputs it has now (below a block that reused its
+  // results, the children did too).
   bool children_settled() const {
     for (auto* c : children_) {
-      const block_base& b = *c->child();
-      for (auto* p : b.input_ports_) {
-        if (!p->input_unchanged()) return false;
-      }
-      if (b.has_children_ && !b.children_settled()) return false;
+      if (!c->child()->saw_its_inputs()) return false;
     }
     return true;
   }
@@ -246,11 +290,13 @@ class block_base {
   std::vector<member_base*> children_;
   std::vector<port_leaf> inputs_;
   std::vector<port_leaf> outputs_;
-  std::vector<member_base*> input_ports_;
+  std::vector<member_base*> input_ports_, output_ports_;
   block_base* parent_ = nullptr;
   std::string instance_name_;
   bool has_children_ = false;
-  bool fresh_ = true;  // no pass since construction or the last commit()
+  bool fresh_ = true;     // no pass since construction or the last commit()
+  bool quiet_ = false;    // the last commit() changed no state here or below
+  bool skipped_ = false;  // this cycle reuses the last cycle's results
   std::uint64_t passes_ = 0;
 };
 

@@ -59,9 +59,9 @@ class instance : public member_base {
     }
   }
 
-  void commit(bool reset) override {
-    inner_.commit(reset);
+  bool commit(bool reset) override {
     kept_ = false;
+    return inner_.commit(reset);
   }
   void bind(net::builder&) override {
     for (const auto& p : inner_.inputs()) p.access->clear();

@@ -37,7 +37,7 @@ class pipeline : public member_base {
   using bit = uint<1, D>;
 
  public:
-  pipeline(block_base* owner, std::string name, int stages) : name_(std::move(name)), stages_(stages) {
+  pipeline(block_base* owner, std::string name, int stages) : owner_(owner), name_(std::move(name)), stages_(stages) {
     if (stages < 0) throw std::invalid_argument("hls::pipeline: negative stage count");
     owner->add_member(this);
     valid_.assign(static_cast<std::size_t>(stages), bit{});
@@ -109,22 +109,39 @@ class pipeline : public member_base {
 
   void begin_pass() override { ran_ = false; }
 
-  void commit(bool reset) override {
+  bool commit(bool reset) override {
     if constexpr (std::is_same_v<D, value_domain>) {
-      // A reset edge needs no evaluated cycle (a block is reset before its first tick()).
-      if (!ran_ && reset) {
-        std::fill(valid_.begin(), valid_.end(), bit{});
-        return;
+      if (!ran_) {
+        // A reset edge needs no evaluated cycle (a block is reset before its first tick()).
+        if (reset) {
+          std::fill(valid_.begin(), valid_.end(), bit{});
+          return true;
+        }
+        // A cycle that reused the last one's results (no state changed then, the same
+        // inputs now) would shift the same items again: nothing changes.
+        if (owner_->skipped()) return false;
+        throw std::logic_error("hls::pipeline '" + name_ + "': run() was not called in a cycle");
       }
-      if (!ran_) throw std::logic_error("hls::pipeline '" + name_ + "': run() was not called in a cycle");
       ran_ = false;
+      bool changed = false;
       if (enable_) {
-        if (line_) line_->shift();
-        for (std::size_t k = valid_.size(); k-- > 1;) valid_[k] = valid_[k - 1];
-        if (!valid_.empty()) valid_[0] = pending_valid_;
+        if (line_) changed = line_->shift();
+        for (std::size_t k = valid_.size(); k-- > 1;) {
+          changed = changed || !same_bits(valid_[k], valid_[k - 1]);
+          valid_[k] = valid_[k - 1];
+        }
+        if (!valid_.empty()) {
+          changed = changed || !same_bits(valid_[0], pending_valid_);
+          valid_[0] = pending_valid_;
+        }
       }
-      if (reset) std::fill(valid_.begin(), valid_.end(), bit{});
+      if (reset) {
+        std::fill(valid_.begin(), valid_.end(), bit{});
+        changed = true;
+      }
+      return changed;
     }
+    return false;
   }
 
   void bind(net::builder& b) override {
@@ -149,17 +166,23 @@ class pipeline : public member_base {
  private:
   struct line_base {
     virtual ~line_base() = default;
-    virtual void shift() = 0;
+    virtual bool shift() = 0;  // whether any stage's item changed
   };
   template <class R>
   struct line final : line_base {
     explicit line(int n) : items(static_cast<std::size_t>(n)) {}
     std::vector<R> items;
     R pending{};
-    void shift() override {
-      if (items.empty()) return;
-      for (std::size_t k = items.size(); k-- > 1;) items[k] = items[k - 1];
+    bool shift() override {
+      if (items.empty()) return false;
+      bool changed = false;
+      for (std::size_t k = items.size(); k-- > 1;) {
+        changed = changed || !same_bits(items[k], items[k - 1]);
+        items[k] = items[k - 1];
+      }
+      changed = changed || !same_bits(items[0], pending);
       items[0] = pending;
+      return changed;
     }
   };
   template <class R>
@@ -176,6 +199,7 @@ class pipeline : public member_base {
     }
   }
 
+  block_base* owner_;
   std::string name_;
   int stages_;
   int counted_ = 0;

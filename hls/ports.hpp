@@ -17,7 +17,8 @@ class port : public T, public member_base {
  public:
   port(block_base* owner, std::string name, bool output) : owner_(owner), name_(std::move(name)), output_(output) {
     owner->add_member(this);
-    if (!output) owner->add_input_port(this);
+    if (output) owner->add_output_port(this);
+    else owner->add_input_port(this);
     leaves_ = leaves_of(static_cast<T&>(*this));
     for (auto& l : leaves_) owner->add_port_leaf({name_ + l.suffix, l.format, output_, l.access.get()});
   }
@@ -27,38 +28,49 @@ class port : public T, public member_base {
   const std::string& name() const { return name_; }
   const std::vector<leaf_entry>& leaves() const { return leaves_; }
 
-  // Value domain: outputs, and a child's inputs, read zero until assigned; a child's final
-  // inputs are its next cycle's guess.
-  void commit(bool) override {
+  // Value domain. A child's inputs read zero until its parent assigns them in a cycle; their
+  // final values are the next cycle's guess (kept when the parent reused its results: then
+  // the parent assigned nothing, and its inputs of the cycle before stand). Outputs keep the
+  // cycle's values until the block next runs.
+  bool commit(bool) override {
     if constexpr (is_value) {
       if (!output_ && owner_->is_child()) {
-        state_.guess = value();
+        if (!owner_->parent_skipped()) state_.guess = value();
         state_.assigned = false;
+        T::operator=(T{});
       }
-      if (output_ || owner_->is_child()) T::operator=(T{});
     }
+    return false;
   }
   void begin_pass() override {
     if constexpr (is_value) {
       if (output_) T::operator=(T{});
     }
   }
-  // A port the parent has assigned before the child's tick() holds its value; one it has
-  // not (or has only written a field of) runs on the guess, and gets the parent's writes
-  // back afterwards.
-  void enter_child(bool first_pass) override {
+  void clear_output() override {
+    if constexpr (is_value) T::operator=(T{});
+  }
+  // A child's input that its parent has assigned (whole) before the child's tick() holds its
+  // value; one it has not, or has only written a field of, shows the guess in a cycle's
+  // first pass, and gets the parent's writes back afterwards.
+  bool enter(bool first_pass) override {
     if constexpr (is_value) {
-      state_.on_guess = first_pass && !state_.assigned;
+      state_.on_guess = first_pass && owner_->is_child() && !state_.assigned;
       if (state_.on_guess) {
         state_.written = value();
         T::operator=(state_.guess);
       }
+      const bool same = same_bits(state_.seen, value());
       state_.seen = value();
+      return same;
+    } else {
+      return true;
     }
   }
-  void leave_child(bool) override {
+  void leave() override {
     if constexpr (is_value) {
       if (state_.on_guess) T::operator=(state_.written);
+      state_.on_guess = false;
     }
   }
   bool input_unchanged() const override {

@@ -44,7 +44,7 @@ class ram : public member_base {
 
   ram(block_base* owner, std::string name, memory_kind kind = memory_kind::block_ram,
       read_during_write rdw = read_during_write::read_first)
-      : name_(std::move(name)), kind_(kind), rdw_(rdw) {
+      : owner_(owner), name_(std::move(name)), kind_(kind), rdw_(rdw) {
     owner->add_member(this);
     if constexpr (std::is_same_v<D, value_domain>) words_.assign(Depth, value_word{});
   }
@@ -78,37 +78,54 @@ class ram : public member_base {
                                               words.size(), Depth));
     }
     initial_ = words;
-    if constexpr (std::is_same_v<D, value_domain>) std::copy(words.begin(), words.end(), words_.begin());
+    if constexpr (std::is_same_v<D, value_domain>) {
+      std::copy(words.begin(), words.end(), words_.begin());
+      owner_->disturb();
+    }
   }
 
   // Value domain: direct access for harnesses and checks.
   const value_word& word(std::size_t i) const { return words_.at(i); }
-  void poke_word(std::size_t i, const value_word& w) { words_.at(i) = w; }
+  void poke_word(std::size_t i, const value_word& w) {
+    words_.at(i) = w;
+    owner_->disturb();
+  }
 
   const std::string& name() const { return name_; }
   memory_kind kind() const { return kind_; }
 
-  void commit(bool) override {
+  bool commit(bool) override {
+    bool changed = false;
     if constexpr (std::is_same_v<D, value_domain>) {
       const bool ren = static_cast<bool>(ren_), wen = static_cast<bool>(wen_);
       const auto ra = static_cast<std::size_t>(raddr_.to_uint64());
       const auto wa = static_cast<std::size_t>(waddr_.to_uint64());
       if (ren && ra >= static_cast<std::size_t>(Depth)) violation(fmt::format("read of address {}", ra));
       if (wen && wa >= static_cast<std::size_t>(Depth)) violation(fmt::format("write of address {}", wa));
+      // Whether a word or the read data changes (the state the behaviour reads).
+      auto read = [&](const value_word& q) {
+        changed = changed || !same_bits(q_, q);
+        q_ = q;
+      };
+      auto write = [&] {
+        changed = changed || !same_bits(words_[wa], value_word(wdata_));
+        words_[wa] = wdata_;
+      };
       if (kind_ == memory_kind::spram) {
         if (ren && wen) violation("read and write in the same cycle on a single-port SPRAM");
-        if (wen) words_[wa] = wdata_;
-        else if (ren) q_ = words_[ra];
+        if (wen) write();
+        else if (ren) read(words_[ra]);
       } else {
         const bool same = ren && wen && ra == wa;
         if (same && rdw_ == read_during_write::undefined) {
           violation(fmt::format("read and write of address {} in the same cycle (undefined for this RAM)", ra));
         }
-        if (ren) q_ = (same && rdw_ == read_during_write::write_first) ? value_word(wdata_) : words_[ra];
-        if (wen) words_[wa] = wdata_;
+        if (ren) read((same && rdw_ == read_during_write::write_first) ? value_word(wdata_) : words_[ra]);
+        if (wen) write();
       }
       begin_pass();
     }
+    return changed;
   }
   void begin_pass() override {
     if constexpr (std::is_same_v<D, value_domain>) {
@@ -174,6 +191,7 @@ class ram : public member_base {
     throw rule_violation(fmt::format("hls::ram '{}' ({} words): {}", name_, Depth, what));
   }
 
+  block_base* owner_;
   std::string name_;
   memory_kind kind_;
   read_during_write rdw_;

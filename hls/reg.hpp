@@ -35,15 +35,18 @@ class reg : public T, public member_base {
 
   const std::string& name() const { return name_; }
 
-  void commit(bool reset) override {
+  bool commit(bool reset) override {
     if constexpr (std::is_same_v<domain_of_t<T>, value_domain>) {
       if (reset) {
         for (std::size_t i = 0; i < q_leaves_.size(); ++i) q_leaves_[i].access->poke(init_bits_[i]);
         next = static_cast<const T&>(*this);
-      } else {
-        T::operator=(next);
+        return true;
       }
+      if (same_bits(next, static_cast<const T&>(*this))) return false;
+      T::operator=(next);
+      return true;
     }
+    return false;
   }
 
   void begin_pass() override {
