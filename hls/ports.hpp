@@ -17,6 +17,8 @@ class port : public T, public member_base {
  public:
   port(block_base* owner, std::string name, bool output) : owner_(owner), name_(std::move(name)), output_(output) {
     owner->add_member(this);
+    if (output) owner->add_output_port(this);
+    else owner->add_input_port(this);
     leaves_ = leaves_of(static_cast<T&>(*this));
     for (auto& l : leaves_) owner->add_port_leaf({name_ + l.suffix, l.format, output_, l.access.get()});
   }
@@ -26,15 +28,54 @@ class port : public T, public member_base {
   const std::string& name() const { return name_; }
   const std::vector<leaf_entry>& leaves() const { return leaves_; }
 
-  void commit(bool) override {
-    if (output_ || owner_->is_child()) {
-      for (auto& l : leaves_) l.access->clear();
+  // Value domain. A child's inputs read zero until its parent assigns them in a cycle; their
+  // final values are the next cycle's guess (kept when the parent reused its results: then
+  // the parent assigned nothing, and its inputs of the cycle before stand). Outputs keep the
+  // cycle's values until the block next runs.
+  bool commit(bool) override {
+    if constexpr (is_value) {
+      if (!output_ && owner_->is_child()) {
+        if (!owner_->parent_skipped()) state_.guess = value();
+        state_.assigned = false;
+        T::operator=(T{});
+      }
     }
+    return false;
   }
   void begin_pass() override {
-    if (output_) {
-      for (auto& l : leaves_) l.access->clear();
+    if constexpr (is_value) {
+      if (output_) T::operator=(T{});
     }
+  }
+  void clear_output() override {
+    if constexpr (is_value) T::operator=(T{});
+  }
+  // A child's input that its parent has assigned (whole) before the child's tick() holds its
+  // value; one it has not, or has only written a field of, shows the guess in a cycle's
+  // first pass, and gets the parent's writes back afterwards.
+  bool enter(bool first_pass) override {
+    if constexpr (is_value) {
+      state_.on_guess = first_pass && owner_->is_child() && !state_.assigned;
+      if (state_.on_guess) {
+        state_.written = value();
+        T::operator=(state_.guess);
+      }
+      const bool same = same_bits(state_.seen, value());
+      state_.seen = value();
+      return same;
+    } else {
+      return true;
+    }
+  }
+  void leave() override {
+    if constexpr (is_value) {
+      if (state_.on_guess) T::operator=(state_.written);
+      state_.on_guess = false;
+    }
+  }
+  bool input_unchanged() const override {
+    if constexpr (is_value) return same_bits(state_.seen, value());
+    else return true;
   }
   void bind(net::builder& b) override {
     for (auto& l : leaves_) {
@@ -57,13 +98,27 @@ class port : public T, public member_base {
   }
 
  protected:
-  void assign(const T& v) { T::operator=(v); }
+  void assign(const T& v) {
+    T::operator=(v);
+    if constexpr (is_value) state_.assigned = true;
+  }
 
  private:
+  static constexpr bool is_value = std::is_same_v<domain_of_t<T>, value_domain>;
+  const T& value() const { return static_cast<const T&>(*this); }
+  // A child's input, value domain: what its behaviour() saw last, the guess for a cycle's
+  // first pass, and the parent's writes while the child runs on the guess.
+  struct input_state {
+    T seen{}, guess{}, written{};
+    bool assigned = false;  // by the parent, whole, since the last clock edge
+    bool on_guess = false;
+  };
+  struct no_state {};
   block_base* owner_;
   std::string name_;
   bool output_;
   std::vector<leaf_entry> leaves_;
+  std::conditional_t<is_value, input_state, no_state> state_{};
 };
 
 }  // namespace detail

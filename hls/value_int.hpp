@@ -65,6 +65,11 @@ constexpr bool fits(T x) {
   return static_cast<u128>(x) <= max_value<W, S>();
 }
 
+// Out of line and cold, so that the checked constructor stays small enough to inline.
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_does_not_fit(long long x, int w, bool s) {
+  throw std::out_of_range("hls: " + std::to_string(x) + " does not fit " + (s ? "sint<" : "uint<") + std::to_string(w) + ">");
+}
+
 }  // namespace detail
 
 template <int W, bool S>
@@ -84,14 +89,16 @@ class int_t<W, S, value_domain> {
     requires(rules::lossless(W2, S2, W, S))
   constexpr int_t(int_t<W2, S2, value_domain> other) : v_(static_cast<storage>(other.raw())) {}
 
-  // A conversion that can lose a value must name its policy.
+  // A conversion that can lose a value must name its policy. Deleted, not failing in its
+  // body, so that the traits tell the truth (is_convertible, is_constructible and
+  // is_assignable are false) and overload resolution picks a lossless overload; the
+  // compiler's "declared here" shows the rule on the deleted declaration's line.
   template <int W2, bool S2>
     requires(!rules::lossless(W2, S2, W, S))
-  int_t(int_t<W2, S2, value_domain>) {
-    static_assert(always_false_v<W2>,
-                  "hls: implicit conversion could lose a value (narrower, or signed to unsigned); "
-                  "write hls::wrap<T>(x), hls::saturate<T>(x) or hls::resize<T, quantisation, overflow>(x)");
-  }
+  explicit int_t(int_t<W2, S2, value_domain>) = delete;  // hls: implicit conversion could lose a value (narrower, or signed to unsigned): write hls::wrap<T>(x), hls::saturate<T>(x) or hls::resize<T, quantisation, overflow>(x)
+  template <int W2, bool S2>
+    requires(!rules::lossless(W2, S2, W, S))
+  int_t& operator=(int_t<W2, S2, value_domain>) = delete;  // hls: implicit conversion could lose a value (narrower, or signed to unsigned): write hls::wrap<T>(x), hls::saturate<T>(x) or hls::resize<T, quantisation, overflow>(x)
 
   template <long long V>
   constexpr int_t(constant<V>) : v_(static_cast<storage>(V)) {
@@ -102,10 +109,7 @@ class int_t<W, S, value_domain> {
   // is a caller's bug that must not be wrapped silently.
   template <std::integral T>
   explicit constexpr int_t(T x) : v_(static_cast<storage>(x)) {
-    if (!detail::fits<W, S>(x)) {
-      throw std::out_of_range("hls: " + std::to_string(static_cast<long long>(x)) + " does not fit " +
-                              (S ? "sint<" : "uint<") + std::to_string(W) + ">");
-    }
+    if (!detail::fits<W, S>(x)) [[unlikely]] detail::throw_does_not_fit(static_cast<long long>(x), W, S);
   }
 
   // Raw bits, wrapped to W bits: the door for harnesses and memories.

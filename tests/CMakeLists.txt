@@ -1,6 +1,12 @@
 # Tests: unit (native, fast), cosim (three views with Verilated RTL), synth (lint and Yosys
 # on the shipped Verilog), and compile-time misuse checks.
 include(GoogleTest)
+# The sanitizer configuration (TAILOR_SANITIZE) has the unit tests below, labelled sanitize,
+# and the fuzzers; the rest needs Verilated models or the release tools.
+set(unit_label unit)
+if(TAILOR_SANITIZE)
+  set(unit_label sanitize)
+endif()
 
 # ---- unit ----
 add_executable(unit_tests
@@ -17,8 +23,9 @@ add_executable(unit_tests
   examples/mac_test.cpp
   examples/uart_tx_test.cpp
   board/pinout_test.cpp
+  bitgen/signoff_test.cpp
 )
-target_link_libraries(unit_tests PRIVATE tailor_examples tailor_tb GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE tailor_examples tailor_tb tailor_signoff GTest::gtest_main)
 
 add_executable(raster_unit_tests
   raster/raster_test.cpp
@@ -28,9 +35,13 @@ add_executable(raster_unit_tests
   raster/serial_fill_test.cpp
 )
 target_link_libraries(raster_unit_tests PRIVATE tailor_host tailor_reference tailor_tb tailor_raster GTest::gtest_main)
-gtest_discover_tests(raster_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(raster_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 target_compile_definitions(unit_tests PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
+if(TAILOR_SANITIZE)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # ---- misuse rejected at compile time, with a readable message ----
 function(compile_fail name expect)
@@ -43,10 +54,15 @@ endfunction()
 compile_fail(width_out_of_range "integer width must be at most 128 bits")
 compile_fail(zero_width "integer width must be at least 1 bit")
 compile_fail(result_too_wide "would be wider than 128 bits")
-compile_fail(lossy_narrowing "implicit conversion could lose a value")
-compile_fail(lossy_sign "implicit conversion could lose a value")
+# A lossy conversion is a deleted overload, so that the traits tell the truth: copy
+# initialisation gets the compiler's "conversion ... requested", construction and assignment
+# show the rule on the deleted declaration.
+compile_fail(lossy_narrowing "to non-scalar type")
+compile_fail(lossy_sign "to non-scalar type")
+compile_fail(lossy_direct_init "implicit conversion could lose a value")
 compile_fail(lossy_sum "implicit conversion could lose a value")
-compile_fail(lossy_fixed "implicit fixed-point conversion could lose a value")
+compile_fail(lossy_fixed "to non-scalar type")
+compile_fail(lossy_fixed_assignment "implicit fixed-point conversion could lose a value")
 compile_fail(constant_does_not_fit "the constant does not fit")
 compile_fail(if_on_traced "a traced value cannot be a C++ condition")
 compile_fail(ternary_on_traced "a traced value cannot be a C++ condition")
@@ -161,6 +177,13 @@ add_dependencies(board_sim_tests tailor-link)
 tailor_verilated_model(board_sim_tests Vicebreaker_top "${GEN}/Vdisplay_board.v;${PROJECT_SOURCE_DIR}/bitgen/icebreaker/icebreaker_top.v"
                        --top-module icebreaker_top)
 gtest_discover_tests(board_sim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
+
+# The flow's sign-off refuses a DSP with every register bypassed, naming it, and passes a
+# registered one (Yosys and nextpnr on two small designs).
+add_test(NAME bitgen.signoff_refuses_a_combinational_dsp
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bitgen/check_routed_test.sh $<TARGET_FILE:tailor-bitgen> ${CMAKE_CURRENT_SOURCE_DIR}/bitgen
+          ${CMAKE_CURRENT_BINARY_DIR}/check_routed)
+set_tests_properties(bitgen.signoff_refuses_a_combinational_dsp PROPERTIES LABELS synth)
 
 # The FPGA flow: the iCEBreaker bitstream (fails if the clock goal is missed after routing)
 # and the resources of the shipped rasterisers on ECP5 and Xilinx 7-series.
