@@ -56,6 +56,9 @@ class builder {
   // Pipelines: nodes made inside a body carry its stage; an operand from an earlier
   // stage is delayed through pipeline registers named p<stage>_<name>.
   void begin_pipeline(int id, std::uint32_t enable);
+  // A pipeline id of its own for each pipeline of the module, handed out as they bind
+  // (before any body runs, so that a body tells another pipeline's nodes from its own).
+  int new_pipeline_id() { return next_pipeline_id_++; }
   void next_stage();
   int end_pipeline();
   bool in_pipeline() const { return pipe_.active; }
@@ -84,6 +87,7 @@ class builder {
   std::unordered_map<std::string, std::uint32_t> table_;
   std::vector<std::uint32_t> conditions_;
   std::vector<std::string> scopes_;
+  int next_pipeline_id_ = 0;
   struct pipeline_frame {
     bool active = false;
     int id = -1;

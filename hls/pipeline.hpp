@@ -146,7 +146,10 @@ class pipeline : public member_base {
 
   void bind(net::builder& b) override {
     if constexpr (std::is_same_v<D, traced_domain>) {
-      pipeline_id_ = static_cast<int>(b.mod().pipelines.size());
+      // Not the count of pipelines run so far (which is 0 for every pipeline at bind time):
+      // with one id for all, a body would take another pipeline's registered result for a
+      // node of its own stage and not delay it.
+      pipeline_id_ = b.new_pipeline_id();
       first_valid_reg_ = static_cast<int>(b.mod().regs.size());
       for (int k = 0; k < stages_; ++k) {
         net::reg r;

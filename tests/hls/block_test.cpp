@@ -106,6 +106,11 @@ TEST(Block, TickIsTheCycleModelForEveryHierarchy) {
   expect_tick_matches_netlist<counter_pair>(2000);
 }
 
+TEST(Block, APipelineReadingAnotherOnesResultDelaysIt) {
+  expect_tick_matches_netlist<pipelines_in_a_row>(2000);
+  expect_views_agree<pipelines_in_a_row>();
+}
+
 TEST(Block, TickOfTwoSlicesIsReadyFromTheFirstCycle) {
   two_slices<value_domain> b;
   b.in.valid = hls::uint<1>(1);

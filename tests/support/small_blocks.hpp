@@ -219,6 +219,36 @@ struct chained_pipelines : hls::block<D> {
   }
 };
 
+// Two pipelines of one block, the second's body reading the first's registered result
+// after a stage: that result must be sampled at the second's entry and delayed with it
+// (each pipeline of a module has its own id in the tracer; found by genfuzz).
+template <class D>
+struct pipelines_in_a_row : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::stream_in<uint<8>> in{this, "in"};
+  hls::stream_out<uint<8>> out{this, "out"};
+  hls::pipeline<D> first{this, "first", 1};
+  hls::pipeline<D> second{this, "second", 2};
+  std::string module_name() const override { return "pipelines_in_a_row"; }
+ protected:
+  void behaviour() override {
+    auto a = first.run(in.valid, out.ready, [&](auto& p) {
+      auto x = hls::wrap<uint<8>>(in.data + 1_c);
+      p.stage();
+      return x;
+    });
+    auto b = second.run(a.valid, out.ready, [&](auto& p) {
+      p.stage();
+      auto y = hls::wrap<uint<8>>(a.data + in.data);  // both sampled at the second's entry
+      p.stage();
+      return y;
+    });
+    in.ready = a.ready;
+    out.valid = b.valid;
+    out.data = b.data;
+  }
+};
+
 // Names that are keywords somewhere: SystemVerilog (bins, ref, final), C++ (switch, double,
 // operator), Verilator's reserved words (vector), names that meet after escaping (reg and
 // reg_, a.b and a_b), a double underscore, and a child module with a keyword for a name.

@@ -1,12 +1,13 @@
 // A random block for fuzzing the generator (genfuzz, seed 1); written by tests/genfuzz/block_write.cpp.
 // Features: children shared-child pipelines pipeline-when rams ram-write-first ram-undefined spram ram-access ram-contents ram-arrays array-ports array-regs fixed wide var-shift compare-128 typed-constants when read-back scope keyword-names model-member-names clashing-names odd-names module-name-clash unused-name
 //
-// Known bug (open, hls tracer): two pipelines in one module share pipeline id 0, because
-// hls::pipeline::bind() takes its id from module().pipelines.size() and pipelines are only
+// Fixed bug (hls tracer): two pipelines in one module shared pipeline id 0, because
+// hls::pipeline::bind() took its id from module().pipelines.size() and pipelines were only
 // added to that list in run(). p13's body reads p14's registered result (stage 1 of "pipeline
-// 0"); the builder takes it for stage 1 of p13 and does not delay it, so p13's result leaves one
-// cycle early. The netlist and the Verilated RTL agree with each other; the cycle model (which
-// is right) does not: genfuzz class mismatch-model. Feature tag: pipeline-chain.
+// 0"); the builder took it for stage 1 of p13 and did not delay it, so p13's result left one
+// cycle early. The netlist and the Verilated RTL agreed with each other; the cycle model (which
+// is right) did not: genfuzz class mismatch-model. Now each pipeline binds with an id of its
+// own (builder::new_pipeline_id). Feature tag: pipeline-chain.
 #include "tests/genfuzz/entry.hpp"
 
 namespace genfuzz_s1 {
