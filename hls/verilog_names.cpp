@@ -53,6 +53,12 @@ const std::unordered_set<std::string_view>& reserved_words() {
       "near", "override", "pascal", "queue", "reference", "set", "stack", "synchronized", "transaction_safe",
       "transaction_safe_dynamic", "type_info", "uint8_t", "uint16_t", "uint32_t", "vector", "sc_clock", "sc_in",
       "sc_inout", "sc_out", "sc_signal", "sensitive", "sensitive_neg", "sensitive_pos",
+      // Members of the Verilated model class (--cc, Verilator 5), its VerilatedModel base and
+      // its root class's VerilatedModule base: a top port is a data member of the model class
+      // beside them, and a clash does not compile. Later versions' members too (prepareClone,
+      // atClone), so that a Verilator upgrade does not break a design.
+      "atClone", "contextp", "eval", "eval_end_step", "eval_step", "eventsPending", "hierName", "modelName",
+      "name", "nextTimeSlot", "prepareClone", "rootp", "threads", "trace", "traceConfig", "vlSymsp",
       // The clock and reset of every clocked module.
       "clk", "rst"};
   return words;

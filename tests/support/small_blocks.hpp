@@ -251,7 +251,8 @@ struct pipelines_in_a_row : hls::block<D> {
 
 // Names that are keywords somewhere: SystemVerilog (bins, ref, final), C++ (switch, double,
 // operator), Verilator's reserved words (vector), names that meet after escaping (reg and
-// reg_, a.b and a_b), a double underscore, and a child module with a keyword for a name.
+// reg_, a.b and a_b), a double underscore, members of the Verilated model class (eval,
+// contextp, name, traceConfig: found by genfuzz), and a child module with a keyword for a name.
 template <class D>
 struct keyword_child : hls::block<D> {
   HLS_BLOCK_TYPES(D);
@@ -275,6 +276,10 @@ struct keyword_names : hls::block<D> {
   hls::out<uint<3>> dotted{this, "a.b"};
   hls::out<uint<3>> underscored{this, "a_b"};
   hls::out<uint<4>> doubled{this, "two__underscores"};
+  hls::in<uint<2>> eval_port{this, "eval"};
+  hls::in<uint<2>> contextp_port{this, "contextp"};
+  hls::out<uint<2>> name_port{this, "name"};
+  hls::out<uint<2>> trace_config_port{this, "traceConfig"};
   hls::reg<uint<4>> final_reg{this, "final", 0_c};
   hls::reg<uint<4>> logic_reg{this, "logic", 0_c};
   hls::ram<uint<4>, 8> bins{this, "bins"};
@@ -293,6 +298,8 @@ struct keyword_names : hls::block<D> {
     dotted = reg_port;
     underscored = reg_underscore;
     doubled = hls::name(ref & switch_port, "int");
+    name_port = eval_port ^ contextp_port;
+    trace_config_port = eval_port & contextp_port;
   }
 };
 

@@ -1,12 +1,13 @@
 // A random block for fuzzing the generator (genfuzz, seed 20001); written by tests/genfuzz/block_write.cpp.
 // Features: children shared-child pipelines pipeline-when rams ram-write-first ram-undefined spram ram-access ram-contents ram-arrays array-ports array-regs fixed wide var-shift compare-128 typed-constants when read-back scope keyword-names model-member-names clashing-names odd-names unused-name
 //
-// Known bug (open, hls emitter names): a top-level port named like a member of the Verilated
+// Fixed bug (hls emitter names): a top-level port named like a member of the Verilated
 // model class (here `trace`; also eval, eval_step, eval_end_step, name, hierName, modelName,
-// threads, rootp, vlSymsp, contextp, traceConfig, prepareClone, atClone) becomes a data member
-// of that class beside the member function, and the model's C++ does not compile.
-// hls/verilog_names.cpp reserves C++ and Verilator keywords but not these names.
-// genfuzz class verilate. Feature tag: model-member-names.
+// threads, rootp, vlSymsp, contextp, traceConfig, prepareClone, atClone) became a data member
+// of that class beside the member function, and the model's C++ did not compile.
+// hls/verilog_names.cpp now reserves these names as it does keywords (`trace` becomes
+// `trace_` in the Verilog, the model and the adapter). genfuzz class verilate. Feature tag:
+// model-member-names.
 #include "tests/genfuzz/entry.hpp"
 
 namespace genfuzz_s20001 {
