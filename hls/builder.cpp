@@ -109,6 +109,7 @@ std::uint32_t builder::make(op kind, int width, bool is_signed, std::vector<std:
     return constant(width, is_signed, evaluate(local, operands, values.data()));
   }
   if (auto s = simplify(n); s != none) return s;
+  if (auto s = narrow_masked(n); s != none) return s;
   if (kind == op::mux && width == 1 && !is_signed && m_.nodes[n.in[1]].kind == op::constant &&
       m_.nodes[n.in[2]].kind == op::constant && m_.nodes[n.in[1]].value == 0 && m_.nodes[n.in[2]].value == 1) {
     return logic_not(n.in[0]);
@@ -180,6 +181,27 @@ std::uint32_t builder::simplify(const node& n) {
     default: break;
   }
   return none;
+}
+
+// Part of a value ANDed with a constant (a slice, or a truncating resize) is the AND of the
+// parts: narrower, and the constant's part folds (to 0: a constant; to all ones: the part
+// of the other operand). Verilator 5.006 also needs it: its bit-op-tree optimisation
+// miscomputes bits and reductions of a masked value wider than 64 bits, e.g.
+// `(|m[34:1]) | m[0]` with `m = r & 127'd1` (docs/verilog.md, "Verilator"), and gets the
+// narrowed form right.
+std::uint32_t builder::narrow_masked(const node& n) {
+  if (n.kind != op::slice && n.kind != op::resize) return none;
+  const node& a = m_.nodes[n.in[0]];
+  if (a.kind != op::bit_and || n.width >= a.width) return none;
+  int c = -1;
+  if (m_.nodes[a.in[1]].kind == op::constant) c = 1;
+  else if (m_.nodes[a.in[0]].kind == op::constant) c = 0;
+  if (c < 0) return none;
+  const std::uint32_t x = a.in[static_cast<std::size_t>(1 - c)];
+  const int lo = n.kind == op::slice ? n.param : 0;
+  const u128 bits = m_.nodes[a.in[static_cast<std::size_t>(c)]].value >> lo;
+  const std::uint32_t part = make(n.kind, n.width, n.is_signed, {x}, n.kind == op::slice ? lo : 0);
+  return make(op::bit_and, n.width, n.is_signed, {part, constant(n.width, n.is_signed, bits)});
 }
 
 std::uint32_t builder::resize(std::uint32_t x, int width, bool is_signed) {

@@ -79,6 +79,7 @@ class builder {
  private:
   std::uint32_t intern(node n);
   std::uint32_t simplify(const node& n);  // none when no simplification applies
+  std::uint32_t narrow_masked(const node& n);  // a part of x & constant as the AND of parts
   std::string key_of(const node& n) const;
 
   module& m_;

@@ -50,6 +50,31 @@ TEST(Netlist, IdentitiesSimplify) {
   EXPECT_EQ(hls::select(t.x == t.y, t.x, t.x).node(), t.x.node());
 }
 
+// Found by genfuzz: Verilator 5.006 miscomputes `(|m[34:1]) | m[0]` for m = r & 127'd1; the
+// tracer narrows a part of a masked value to the AND of the parts, which it gets right.
+TEST(Netlist, APartOfAMaskedValueIsTheMaskOfThePart) {
+  using T127 = hls::uint<127, hls::traced_domain>;
+  hls::net::module m;
+  hls::net::builder b{m};
+  const auto r = T127::from_node(b.source(hls::net::op::input, 127, false, 0, 0, "r"));
+  const auto masked = r & (T127(1_c) | (T127(1_c) << 33));
+  const auto low = hls::bits<34, 1>(masked);  // the mask's bit 33 only
+  const auto& n = m.nodes[low.node()];
+  ASSERT_EQ(n.kind, hls::net::op::bit_and);
+  EXPECT_EQ(n.width, 34);
+  const auto& part = m.nodes[n.in[0]];
+  EXPECT_EQ(part.kind, hls::net::op::slice);
+  EXPECT_EQ(part.in[0], r.node());
+  EXPECT_EQ(m.nodes[n.in[1]].kind, hls::net::op::constant);
+  EXPECT_EQ(m.nodes[n.in[1]].value, hls::u128{1} << 32);
+  // A part the mask clears is the constant 0; a truncation is narrowed too.
+  const auto cleared = hls::bits<32, 1>(masked);
+  EXPECT_EQ(m.nodes[cleared.node()].kind, hls::net::op::constant);
+  const auto& low35 = m.nodes[hls::wrap<hls::uint<35, hls::traced_domain>>(masked).node()];
+  EXPECT_EQ(low35.kind, hls::net::op::bit_and);
+  EXPECT_EQ(low35.width, 35);
+}
+
 TEST(Netlist, TextForm) {
   const auto d = hls::trace<tailor::test::counter>();
   const std::string text = hls::net::to_text(d);

@@ -1,12 +1,14 @@
 // A random block for fuzzing the generator (genfuzz, seed 3); written by tests/genfuzz/block_write.cpp.
 // Features: children shared-child pipelines pipeline-when rams ram-write-first ram-undefined spram ram-access ram-contents ram-arrays array-ports array-regs fixed wide var-shift compare-128 typed-constants when read-back scope keyword-names model-member-names clashing-names odd-names module-name-clash unused-name
 //
-// Known bug (open, Verilator 5.006, not hls): for a signal wider than 64 bits,
-// `|(r & C)[34:1]` is computed as if the mask were not there. The emitted Verilog is right
-// (iverilog agrees with the cycle model and the netlist); the Verilated RTL alone differs:
-// genfuzz class mismatch-rtl-verilator-only. The child's valid is
-// saturate<uint<1>>(wrap<uint<35>>(r14 & 1)) for a 127-bit r14. A ten-line Verilog module
-// shows it without Tailor (docs/cosim.md, "Open bugs").
+// Worked-around bug (Verilator 5.006, not hls): its bit-op-tree optimisation computes
+// `(|m[34:1]) | m[0]`, for m = r & 127'd1 and a signal r wider than 64 bits, as r[31:0] != 0,
+// as if the mask were not there. The emitted Verilog was right (iverilog agreed with the
+// cycle model and the netlist); the Verilated RTL alone differed: genfuzz class
+// mismatch-rtl-verilator-only. The child's valid is saturate<uint<1>>(wrap<uint<35>>(r14 & 1))
+// for a 127-bit r14. The tracer now narrows a part of a masked value to the AND of the parts
+// (here the constant 0), which Verilator gets right. A six-line Verilog module shows the
+// Verilator bug without Tailor (docs/verilog.md, "Verilator").
 #include "tests/genfuzz/entry.hpp"
 
 namespace genfuzz_s3 {
