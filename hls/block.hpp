@@ -244,6 +244,9 @@ class block_base {
   // their value, no memory access, no pipeline run); a child's inputs keep what the parent
   // gave them in the last pass.
   void begin_pass() {
+    // A child that has not run in this cycle (its parent reused its results in the first
+    // pass) is at the start already, and its outputs must stand in case it reuses them.
+    if (fresh_) return;
     for (auto* m : members_) m->begin_pass();
   }
   // One pass: the inputs entered (and compared with the last run's), then behaviour(), or,
@@ -272,6 +275,7 @@ class block_base {
   // Whether this block, and every block below it, ran on the inputs it has now: its results
   // in this cycle stand, and another pass of its parent need not run it again.
   bool saw_its_inputs() const {
+    if (fresh_) return false;  // not run in this cycle: its first run decides (found by genfuzz)
     for (auto* p : input_ports_) {
       if (!p->input_unchanged()) return false;
     }
