@@ -12,6 +12,58 @@ namespace hls::net {
 namespace {
 thread_local builder* innermost = nullptr;
 thread_local int next_serial = 1;
+
+// The values a node can take, as keys that order like the node's values: the bits for an
+// unsigned node, the bits with the sign bit flipped for a signed one.
+struct key_range {
+  u128 lo, hi;
+};
+u128 order_key(u128 bits, int width, bool is_signed) {
+  return is_signed ? (bits ^ (u128{1} << (width - 1))) & mask(width) : bits & mask(width);
+}
+key_range range_of(const module& m, std::uint32_t id) {
+  const node& n = m.nodes[id];
+  const u128 top = u128{1} << (n.width - 1);
+  if (n.kind == op::constant) {
+    const u128 k = order_key(n.value, n.width, n.is_signed);
+    return {k, k};
+  }
+  if (n.kind == op::resize && n.in.size() == 1) {
+    const node& x = m.nodes[n.in[0]];
+    if (x.width < n.width) {
+      const u128 span = mask(x.width);  // an extension holds the narrower value
+      if (!x.is_signed) return n.is_signed ? key_range{top, top + span} : key_range{0, span};
+      if (n.is_signed) return {top - (u128{1} << (x.width - 1)), top + (span >> 1)};
+    }
+  }
+  return {0, mask(n.width)};
+}
+
+// A comparison whose result the operands' ranges decide (x < 0 unsigned, x <= its maximum,
+// an extended value against a constant beyond the narrower value's range, x == x): 0 or 1,
+// or -1 when the operands do not decide it. Verilator folds these too and warns (UNSIGNED,
+// CMPCONST), which fails a -Wall lint; folded here, the Verilog has no constant comparison.
+int known_comparison(const module& m, const node& n) {
+  if (n.kind != op::eq && n.kind != op::ne && n.kind != op::lt && n.kind != op::le) return -1;
+  if (n.in[0] == n.in[1]) return (n.kind == op::eq || n.kind == op::le) ? 1 : 0;
+  const key_range a = range_of(m, n.in[0]), b = range_of(m, n.in[1]);
+  switch (n.kind) {
+    case op::lt:
+      if (a.hi < b.lo) return 1;
+      if (a.lo >= b.hi) return 0;
+      break;
+    case op::le:
+      if (a.hi <= b.lo) return 1;
+      if (a.lo > b.hi) return 0;
+      break;
+    case op::eq:
+    case op::ne:
+      if (a.hi < b.lo || b.hi < a.lo) return n.kind == op::ne ? 1 : 0;
+      break;
+    default: break;
+  }
+  return -1;
+}
 }  // namespace
 
 builder::builder(module& m) : m_(m), serial_(next_serial++), outer_(innermost) { innermost = this; }
@@ -121,8 +173,8 @@ std::uint32_t builder::make(op kind, int width, bool is_signed, std::vector<std:
   return intern(std::move(n));
 }
 
-// Identities that keep the netlist small and readable; each returns an existing node
-// of exactly the node's width and signedness.
+// Identities that keep the netlist small and readable; each returns an existing node, or a
+// constant, of exactly the node's width and signedness.
 std::uint32_t builder::simplify(const node& n) {
   auto is_const = [&](std::uint32_t i, u128 v) {
     const node& c = m_.nodes[i];
@@ -133,6 +185,7 @@ std::uint32_t builder::simplify(const node& n) {
     return x.width == n.width && x.is_signed == n.is_signed;
   };
   const u128 ones = mask(n.width);
+  if (const int known = known_comparison(m_, n); known >= 0) return constant(1, false, static_cast<u128>(known));
   switch (n.kind) {
     case op::mux:
       if (m_.nodes[n.in[0]].kind == op::constant) return m_.nodes[n.in[0]].value ? n.in[1] : n.in[2];
@@ -156,6 +209,7 @@ std::uint32_t builder::simplify(const node& n) {
     case op::bit_xor:
       if (is_const(n.in[0], 0)) return n.in[1];
       if (is_const(n.in[1], 0)) return n.in[0];
+      if (n.in[0] == n.in[1]) return constant(n.width, n.is_signed, 0);
       break;
     case op::add:
       if (is_const(n.in[0], 0)) return n.in[1];
@@ -163,6 +217,7 @@ std::uint32_t builder::simplify(const node& n) {
       break;
     case op::sub:
       if (is_const(n.in[1], 0)) return n.in[0];
+      if (n.in[0] == n.in[1]) return constant(n.width, n.is_signed, 0);
       break;
     case op::mul:
       if (is_const(n.in[0], 0)) return n.in[0];

@@ -75,6 +75,38 @@ TEST(Netlist, APartOfAMaskedValueIsTheMaskOfThePart) {
   EXPECT_EQ(low35.width, 35);
 }
 
+// Comparisons the operands' ranges decide are constants, so the Verilog has none for Verilator
+// to fold and warn about (UNSIGNED, CMPCONST fail -Wall; found by genfuzz: x != x, then
+// {0, that} <= q).
+TEST(Netlist, ComparisonsDecidedByRangesFold) {
+  traced_inputs t;
+  auto value = [&](const auto& v) {
+    const auto& n = t.m.nodes[v.node()];
+    return n.kind == hls::net::op::constant ? static_cast<int>(n.value) : -1;
+  };
+  EXPECT_EQ(value(t.x < 0_c), 0);
+  EXPECT_EQ(value(t.x >= 0_c), 1);
+  EXPECT_EQ(value(t.x <= 255_c), 1);
+  EXPECT_EQ(value(t.x > 255_c), 0);
+  EXPECT_EQ(value(t.x < 300_c), 1);  // x extended to 9 bits against a constant beyond its range
+  EXPECT_EQ(value(t.x == 300_c), 0);
+  EXPECT_EQ(value(t.x != 256_c), 1);
+  EXPECT_EQ(value(t.x != t.x), 0);
+  EXPECT_EQ(value(t.x <= t.x), 1);
+  EXPECT_EQ(value(t.x ^ t.x), 0);
+  EXPECT_EQ(value(t.x - t.x), 0);
+  const auto s = hls::as_signed(t.y);  // sint<8>: -128..127
+  EXPECT_EQ(value(s < -128_c), 0);
+  EXPECT_EQ(value(s >= -128_c), 1);
+  EXPECT_EQ(value(s > 127_c), 0);
+  EXPECT_EQ(value(s < 200_c), 1);
+  // Comparisons the ranges do not decide stay.
+  EXPECT_EQ(value(t.x < 255_c), -1);
+  EXPECT_EQ(value(t.x == 0_c), -1);
+  EXPECT_EQ(value(s < 0_c), -1);
+  EXPECT_EQ(value(t.x < t.y), -1);
+}
+
 TEST(Netlist, TextForm) {
   const auto d = hls::trace<tailor::test::counter>();
   const std::string text = hls::net::to_text(d);
