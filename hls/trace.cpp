@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "hls/builder.hpp"
+#include "hls/verilog_names.hpp"
 
 namespace hls {
 
@@ -39,13 +40,18 @@ std::string trace_block(block_base& b, net::design& d) {
   const std::string base = m.name;
   for (int n = 1;; ++n) {
     const std::string candidate = n == 1 ? base : fmt::format("{}_{}", base, n);
-    const net::module* existing = d.find(candidate);
+    // Names are compared as they are emitted: `a.b` and `a_b` are one Verilog module name.
+    const std::string emitted = net::legal_name(candidate);
+    const net::module* existing = nullptr;
+    for (const auto& other : d.modules) {
+      if (net::legal_name(other.name) == emitted) existing = &other;
+    }
     if (!existing) {
       m.name = candidate;
       d.modules.push_back(std::move(m));
       return candidate;
     }
-    if (body_text(*existing) == body) return candidate;
+    if (existing->name == candidate && body_text(*existing) == body) return candidate;
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include "hls/hls.hpp"
 #include "hls/interpreter.hpp"
+#include "hls/verilog_names.hpp"
 #include "tb/cosim.hpp"
 #include "tests/support/small_blocks.hpp"
 
@@ -285,6 +286,53 @@ TEST(Block, PipelineMisuseIsReported) {
   } catch (const std::logic_error& e) {
     EXPECT_STREQ(e.what(), "hls::pipeline 'p': the body has 0 stage() calls but 1 stages were declared");
   }
+}
+
+namespace {
+
+// Two different children whose module names meet after escaping (`a.b` and `a_b`).
+template <class D>
+struct dotted_name : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<4>> a{this, "a"};
+  hls::out<uint<4>> y{this, "y"};
+  std::string module_name() const override { return "a.b"; }
+ protected:
+  void behaviour() override { y = a; }
+};
+template <class D>
+struct underscored_name : dotted_name<D> {
+  std::string module_name() const override { return "a_b"; }
+ protected:
+  void behaviour() override { this->y = ~this->a; }
+};
+template <class D>
+struct clashing_modules : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<4>> a{this, "a"};
+  hls::out<uint<4>> y{this, "y"};
+  hls::instance<dotted_name<D>> first{this, "first"};
+  hls::instance<underscored_name<D>> second{this, "second"};
+  std::string module_name() const override { return "clashing_modules"; }
+ protected:
+  void behaviour() override {
+    first->a = a;
+    first.tick();
+    second->a = first->y;
+    second.tick();
+    y = second->y;
+  }
+};
+
+}  // namespace
+
+// Both children were emitted as module a_b (genfuzz feature module-name-clash).
+TEST(Block, ModulesWhoseNamesMeetAfterEscapingGetDistinctNames) {
+  const auto d = hls::trace<clashing_modules>();
+  ASSERT_EQ(d.modules.size(), 3u);
+  EXPECT_EQ(hls::net::verilog_module_name(d.modules[0]), "a_b");
+  EXPECT_EQ(hls::net::verilog_module_name(d.modules[1]), "a_b_2");
+  EXPECT_EQ(d.top().instances[1].module_name, d.modules[1].name);
 }
 
 TEST(Block, IdenticalChildrenShareOneModule) {
