@@ -241,8 +241,8 @@ class block_base {
   friend std::string trace_block(block_base&, net::design&);
 
   // Value domain: back to the start of the cycle (outputs zero, registers' next equal to
-  // their value, no memory access, no pipeline run); a child's inputs keep what the parent
-  // gave them in the last pass.
+  // their value, no memory access, no pipeline run); a child's inputs read zero until the
+  // parent assigns them again, and the last pass's values are their guess.
   void begin_pass() {
     // A child that has not run in this cycle (its parent reused its results in the first
     // pass) is at the start already, and its outputs must stand in case it reuses them.

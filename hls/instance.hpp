@@ -78,6 +78,7 @@ class instance : public member_base {
   void begin_pass() override {
     kept_ = inner_.saw_its_inputs();
     if (!kept_) inner_.begin_pass();
+    else for (auto* p : inner_.input_ports_) p->begin_pass();  // inputs start the pass unassigned
   }
   block_base* child() override { return &inner_; }
   const block_base* child() const override { return &inner_; }

@@ -36,7 +36,7 @@ class port : public T, public member_base {
     if constexpr (is_value) {
       if (!output_ && owner_->is_child()) {
         if (!owner_->parent_skipped()) state_.guess = value();
-        state_.assigned = false;
+        state_.assigned = state_.ran = state_.late = state_.late_before = false;
         T::operator=(T{});
       }
     }
@@ -45,17 +45,28 @@ class port : public T, public member_base {
   void begin_pass() override {
     if constexpr (is_value) {
       if (output_) T::operator=(T{});
+      if (!output_ && owner_->is_child()) {
+        // Another pass of the parent: a child's input reads zero until the parent assigns it
+        // again (one assigned in a when() whose condition changed is not), and the last
+        // pass's final value is the guess.
+        state_.guess = value();
+        state_.assigned = state_.ran = false;
+        state_.late_before = state_.late;
+        state_.late = false;
+        T::operator=(T{});
+      }
     }
   }
   void clear_output() override {
     if constexpr (is_value) T::operator=(T{});
   }
   // A child's input that its parent has assigned (whole) before the child's tick() holds its
-  // value; one it has not, or has only written a field of, shows the guess in a cycle's
-  // first pass, and gets the parent's writes back afterwards.
-  bool enter(bool first_pass) override {
+  // value; one it has not, or has only written a field of, shows the guess, and gets the
+  // parent's writes back afterwards. So does one that the parent assigned again after the
+  // child ran in the last pass: its value at the tick() is not the final one.
+  bool enter(bool) override {
     if constexpr (is_value) {
-      state_.on_guess = first_pass && owner_->is_child() && !state_.assigned;
+      state_.on_guess = owner_->is_child() && (!state_.assigned || state_.late_before);
       if (state_.on_guess) {
         state_.written = value();
         T::operator=(state_.guess);
@@ -71,6 +82,7 @@ class port : public T, public member_base {
     if constexpr (is_value) {
       if (state_.on_guess) T::operator=(state_.written);
       state_.on_guess = false;
+      state_.ran = true;
     }
   }
   bool input_unchanged() const override {
@@ -100,7 +112,10 @@ class port : public T, public member_base {
  protected:
   void assign(const T& v) {
     T::operator=(v);
-    if constexpr (is_value) state_.assigned = true;
+    if constexpr (is_value) {
+      state_.assigned = true;
+      if (state_.ran) state_.late = true;
+    }
   }
 
  private:
@@ -110,8 +125,11 @@ class port : public T, public member_base {
   // first pass, and the parent's writes while the child runs on the guess.
   struct input_state {
     T seen{}, guess{}, written{};
-    bool assigned = false;  // by the parent, whole, since the last clock edge
+    bool assigned = false;  // by the parent, whole, in this pass
     bool on_guess = false;
+    bool ran = false;          // the child ran in this pass
+    bool late = false;         // assigned after the child ran in this pass
+    bool late_before = false;  // ... in the last pass
   };
   struct no_state {};
   block_base* owner_;

@@ -111,6 +111,10 @@ TEST(Block, AChildNotYetRunKeepsTheOutputsItReuses) {
   expect_tick_matches_netlist<rerun_parent>(200);
 }
 
+TEST(Block, AChildTakesTheInputsItsParentGaveLast) {
+  expect_tick_matches_netlist<late_inputs>(2000);
+}
+
 TEST(Block, APipelineReadingAnotherOnesResultDelaysIt) {
   expect_tick_matches_netlist<pipelines_in_a_row>(2000);
   expect_views_agree<pipelines_in_a_row>();

@@ -291,6 +291,34 @@ struct rerun_parent : hls::block<D> {
   }
 };
 
+// A child's input assigned both before and after the child's tick() (the last assignment
+// counts), and one assigned in a when() whose condition comes from another child's output,
+// which changes between the parent's passes (found by genfuzz: the first did not settle, the
+// second kept the first pass's value).
+template <class D>
+struct late_inputs : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<8>> in{this, "in_data"};
+  hls::out<uint<4>> y{this, "y"};
+  hls::out<uint<4>> z{this, "z"};
+  hls::instance<echo<D>> twice{this, "twice"};
+  hls::instance<echo<D>> first{this, "first"};
+  hls::instance<echo<D>> guarded{this, "guarded"};
+  std::string module_name() const override { return "late_inputs"; }
+ protected:
+  void behaviour() override {
+    twice->a = uint<4>(3_c);
+    twice.tick();
+    y = twice->y;
+    first.tick();
+    hls::when(first->y > 7_c, [&] { guarded->a = hls::wrap<uint<4>>(in); });
+    guarded.tick();
+    z = guarded->y;
+    twice->a = hls::wrap<uint<4>>(in);
+    first->a = hls::wrap<uint<4>>(in >> 4_c);
+  }
+};
+
 // Names that are keywords somewhere: SystemVerilog (bins, ref, final), C++ (switch, double,
 // operator), Verilator's reserved words (vector), names that meet after escaping (reg and
 // reg_, a.b and a_b), a double underscore, members of the Verilated model class (eval,
