@@ -180,6 +180,12 @@ std::uint32_t builder::simplify(const node& n) {
     const node& c = m_.nodes[i];
     return c.kind == op::constant && c.value == (v & mask(c.width));
   };
+  // x and ~x (Verilator's bit-op-tree optimisation folds x & ~x, then warns on a comparison).
+  auto complements = [&](std::uint32_t a, std::uint32_t b) {
+    const node& x = m_.nodes[a];
+    const node& y = m_.nodes[b];
+    return (x.kind == op::bit_not && x.in[0] == b) || (y.kind == op::bit_not && y.in[0] == a);
+  };
   auto same_type = [&](std::uint32_t i) {
     const node& x = m_.nodes[i];
     return x.width == n.width && x.is_signed == n.is_signed;
@@ -193,6 +199,7 @@ std::uint32_t builder::simplify(const node& n) {
       if (n.width == 1 && !n.is_signed && is_const(n.in[1], 1) && is_const(n.in[2], 0)) return n.in[0];
       break;
     case op::bit_and:
+      if (complements(n.in[0], n.in[1])) return constant(n.width, n.is_signed, 0);
       if (is_const(n.in[0], 0)) return n.in[0];
       if (is_const(n.in[1], 0)) return n.in[1];
       if (is_const(n.in[0], ones)) return n.in[1];
@@ -200,6 +207,7 @@ std::uint32_t builder::simplify(const node& n) {
       if (n.in[0] == n.in[1]) return n.in[0];
       break;
     case op::bit_or:
+      if (complements(n.in[0], n.in[1])) return constant(n.width, n.is_signed, ones);
       if (is_const(n.in[0], 0)) return n.in[1];
       if (is_const(n.in[1], 0)) return n.in[0];
       if (is_const(n.in[0], ones)) return n.in[0];
@@ -210,6 +218,7 @@ std::uint32_t builder::simplify(const node& n) {
       if (is_const(n.in[0], 0)) return n.in[1];
       if (is_const(n.in[1], 0)) return n.in[0];
       if (n.in[0] == n.in[1]) return constant(n.width, n.is_signed, 0);
+      if (complements(n.in[0], n.in[1])) return constant(n.width, n.is_signed, ones);
       break;
     case op::add:
       if (is_const(n.in[0], 0)) return n.in[1];
@@ -228,6 +237,12 @@ std::uint32_t builder::simplify(const node& n) {
     case op::shl:
     case op::shr:
       if (n.param == 0) return n.in[0];
+      // Every bit shifted out: 0, or the sign bits (an arithmetic shift by the width less one).
+      // Verilator folds x << W to 0 too, and a comparison with it warns (UNSIGNED).
+      if (n.param >= n.width) {
+        if (n.kind == op::shr && n.is_signed) return n.width == 1 ? n.in[0] : make(op::shr, n.width, true, {n.in[0]}, n.width - 1);
+        return constant(n.width, n.is_signed, 0);
+      }
       break;
     case op::resize:
     case op::slice:

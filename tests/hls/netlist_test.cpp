@@ -78,7 +78,7 @@ TEST(Netlist, APartOfAMaskedValueIsTheMaskOfThePart) {
 // Comparisons the operands' ranges decide are constants, so the Verilog has none for Verilator
 // to fold and warn about (UNSIGNED, CMPCONST fail -Wall; found by genfuzz: x != x, then
 // {0, that} <= q).
-TEST(Netlist, ComparisonsDecidedByRangesFold) {
+TEST(Netlist, ComparisonsAndShiftsDecidedByRangesFold) {
   traced_inputs t;
   auto value = [&](const auto& v) {
     const auto& n = t.m.nodes[v.node()];
@@ -100,6 +100,16 @@ TEST(Netlist, ComparisonsDecidedByRangesFold) {
   EXPECT_EQ(value(s >= -128_c), 1);
   EXPECT_EQ(value(s > 127_c), 0);
   EXPECT_EQ(value(s < 200_c), 1);
+  // Shifts by the width or more, and x against ~x, are constants too (Verilator folds them,
+  // and a comparison with the result warns; found by genfuzz: ^(b << 1) <= e for a bit b).
+  EXPECT_EQ(value(t.x << 8), 0);
+  EXPECT_EQ(value(t.x >> 9), 0);
+  EXPECT_EQ(value(t.x & ~t.x), 0);
+  EXPECT_EQ(value(t.x | ~t.x), 255);
+  EXPECT_EQ(value(t.x ^ ~t.x), 255);
+  const auto& sign_fill = t.m.nodes[(s >> 8).node()];  // an arithmetic shift: the sign bits
+  EXPECT_EQ(sign_fill.kind, hls::net::op::shr);
+  EXPECT_EQ(sign_fill.param, 7);
   // Comparisons the ranges do not decide stay.
   EXPECT_EQ(value(t.x < 255_c), -1);
   EXPECT_EQ(value(t.x == 0_c), -1);
