@@ -97,8 +97,13 @@ class bit_usage {
 
 class module_emitter {
  public:
-  module_emitter(const design& d, const module& m, const emit_options& o, int& fault_counter)
-      : d_(d), m_(m), opt_(o), fault_counter_(fault_counter), ports_(verilog_port_names(m)) {}
+  // names_of: the signal names of each module emitted before this one (its children).
+  module_emitter(const design& d, const module& m, const emit_options& o, int& fault_counter,
+                 const std::map<std::string, std::set<std::string>>& names_of)
+      : d_(d), m_(m), opt_(o), fault_counter_(fault_counter), names_of_(names_of), ports_(verilog_port_names(m)) {}
+
+  // Every signal name of the module (after run()).
+  const std::set<std::string>& names() const { return claims_.taken(); }
 
   std::string run() {
     analyse();
@@ -175,6 +180,13 @@ class module_emitter {
 
   std::string claim(const std::string& wanted) { return claims_.claim(wanted); }
 
+  // A memory that is never written and has no contents (a read-only memory of zeros).
+  bool reads_only_zero(const memory& mem) const {
+    const node& wen = m_.nodes[mem.wen];
+    if (wen.kind != op::constant || wen.value != 0) return false;
+    return std::all_of(mem.init.begin(), mem.init.end(), [](u128 w) { return w == 0; });
+  }
+
   std::string pipeline_reg_name(const reg& r) {
     const node& src = m_.nodes[r.delayed];
     std::string base;
@@ -193,6 +205,9 @@ class module_emitter {
   void name_signals() {
     name_.assign(m_.nodes.size(), "");
     claims_.reserve("_unused");
+    // Verilator hides a signal named like its module (VARHIDDEN; of the top module, it cannot
+    // Verilate it).
+    claims_.reserve(verilog_module_name(m_));
     for (const auto& n : ports_.inputs) claims_.reserve(n);
     for (const auto& n : ports_.outputs) claims_.reserve(n);
     for (std::size_t i = 0; i < m_.inputs.size(); ++i) {
@@ -212,7 +227,9 @@ class module_emitter {
       usage_.declare(name_[mem.rdata], mem.width);
     }
     for (const auto& inst : m_.instances) {
-      inst_names_.push_back(claim(inst.name));
+      // Nor may an instance be named like a signal of its module (VARHIDDEN).
+      const auto inner = names_of_.find(inst.module_name);
+      inst_names_.push_back(inner != names_of_.end() ? claims_.claim(inst.name, inner->second) : claim(inst.name));
       for (auto id : inst.outputs) {
         name_[id] = claim(m_.nodes[id].name);
         usage_.declare(name_[id], m_.nodes[id].width);
@@ -460,8 +477,12 @@ class module_emitter {
                            : mem.rdw == read_during_write::read_first ? ", read-first"
                            : mem.rdw == read_during_write::write_first ? ", write-first"
                                                                       : ", read-during-write undefined");
-      if (mem.kind == memory_kind::block_ram && mem.rdw == read_during_write::undefined) state += "  (* no_rw_check *)\n";
-      state += fmt::format("  reg  {}{} [0:{}];\n", decl_type(mem.width, mem.is_signed), mem_names_[i], mem.depth - 1);
+      if (reads_only_zero(mem)) {
+        state += "  // (never written and no contents: every read is 0, and the words are not emitted)\n";
+      } else {
+        if (mem.kind == memory_kind::block_ram && mem.rdw == read_during_write::undefined) state += "  (* no_rw_check *)\n";
+        state += fmt::format("  reg  {}{} [0:{}];\n", decl_type(mem.width, mem.is_signed), mem_names_[i], mem.depth - 1);
+      }
       state += fmt::format("  reg  {}{};\n", decl_type(mem.width, mem.is_signed), name_[mem.rdata]);
     }
     for (const auto& inst : m_.instances) {
@@ -508,6 +529,16 @@ class module_emitter {
       const memory& mem = m_.memories[i];
       const std::string& mn = mem_names_[i];
       const std::string& q = name_[mem.rdata];
+      if (reads_only_zero(mem)) {
+        // Words nothing drives would fail lint (UNDRIVEN) and read X in a four-state simulator.
+        const node& en = m_.nodes[mem.ren];
+        const std::string load = fmt::format("{} <= {};", q, literal(mem.width, 0, mem.is_signed));
+        clocked += "  always @(posedge clk) begin\n";
+        clocked += en.kind == op::constant ? (en.value ? "    " + load + "\n" : std::string())
+                                           : fmt::format("    if ({}) {}\n", primary(mem.ren), load);
+        clocked += "  end\n\n";
+        continue;
+      }
       if (!mem.init.empty()) {
         clocked += "  initial begin\n";
         for (std::size_t a = 0; a < mem.init.size(); ++a) {
@@ -602,6 +633,7 @@ class module_emitter {
   const module& m_;
   const emit_options& opt_;
   int& fault_counter_;
+  const std::map<std::string, std::set<std::string>>& names_of_;
   std::vector<bool> reachable_;
   std::vector<std::vector<std::uint32_t>> users_;
   port_names ports_;
@@ -627,10 +659,12 @@ bool needs_clock(const design& d, const module& m) {
 std::vector<emitted_file> emit_verilog(const design& d, const emit_options& options) {
   std::vector<emitted_file> files;
   int fault_counter = 0;
+  std::map<std::string, std::set<std::string>> names_of;  // children come before parents
   for (const auto& m : d.modules) {
-    module_emitter e(d, m, options, fault_counter);
+    module_emitter e(d, m, options, fault_counter, names_of);
     const std::string name = verilog_module_name(m);
     files.push_back({name + ".v", name, e.run()});
+    names_of[m.name] = e.names();
   }
   return files;
 }

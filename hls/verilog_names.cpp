@@ -81,18 +81,18 @@ std::string legal_name(std::string_view raw) {
   return s;
 }
 
-std::string name_claims::claim(std::string_view wanted) {
+std::string name_claims::claim(std::string_view wanted, const std::set<std::string>& avoid) {
   const std::string base = legal_name(wanted);
   std::string s = base;
   // base ends in '_' after escaping: `reg_2`, not `reg__2` (which Verilator would encode).
   const std::string stem = base.back() == '_' ? base : base + "_";
-  for (int k = 2; taken_.count(s); ++k) s = fmt::format("{}{}", stem, k);
+  for (int k = 2; taken_.count(s) || avoid.count(s); ++k) s = fmt::format("{}{}", stem, k);
   taken_.insert(s);
   return s;
 }
 
 port_names verilog_port_names(const module& m) {
-  name_claims names;
+  name_claims names({"_unused", verilog_module_name(m)});
   port_names out;
   for (const auto& p : m.inputs) out.inputs.push_back(names.claim(p.name));
   for (const auto& p : m.outputs) out.outputs.push_back(names.claim(p.name));

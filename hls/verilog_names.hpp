@@ -25,15 +25,20 @@ std::string legal_name(std::string_view raw);
 class name_claims {
  public:
   explicit name_claims(std::set<std::string> taken = {}) : taken_(std::move(taken)) {}
-  std::string claim(std::string_view wanted);
+  std::string claim(std::string_view wanted) { return claim(wanted, {}); }
+  // A name that is not in `avoid` either (an instance's name: not one of its module's signals).
+  std::string claim(std::string_view wanted, const std::set<std::string>& avoid);
   void reserve(const std::string& name) { taken_.insert(name); }
+  const std::set<std::string>& taken() const { return taken_; }
 
  private:
   std::set<std::string> taken_;
 };
 
 // The names of a module's ports in the Verilog, in port order (inputs, then outputs): the
-// module, its parent's instance and the C++ adapter all use these.
+// module, its parent's instance and the C++ adapter all use these. Neither the module's own
+// name nor `_unused` (the lint sink) is a port name: Verilator hides a signal named like its
+// module (VARHIDDEN), and cannot Verilate one of the top module.
 struct port_names {
   std::vector<std::string> inputs, outputs;
 };

@@ -321,16 +321,22 @@ struct late_inputs : hls::block<D> {
 
 // Names that are keywords somewhere: SystemVerilog (bins, ref, final), C++ (switch, double,
 // operator), Verilator's reserved words (vector), names that meet after escaping (reg and
-// reg_, a.b and a_b), a double underscore, members of the Verilated model class (eval,
-// contextp, name, traceConfig: found by genfuzz), and a child module with a keyword for a name.
+// reg_, a.b and a_b), a double underscore, and a child module with a keyword for a name. Found
+// by genfuzz: members of the Verilated model class (eval, contextp, name, traceConfig), the
+// emitter's lint sink _unused, the module's own name, a child instance named like a port of
+// its module (spare), and a memory that is never written.
 template <class D>
 struct keyword_child : hls::block<D> {
   HLS_BLOCK_TYPES(D);
   hls::in<uint<4>> ref{this, "ref"};
   hls::out<uint<4>> final_{this, "final"};
+  hls::out<uint<4>> spare{this, "spare"};
   std::string module_name() const override { return "interface"; }
  protected:
-  void behaviour() override { final_ = hls::wrap<uint<4>>(ref + 1_c); }
+  void behaviour() override {
+    final_ = hls::wrap<uint<4>>(ref + 1_c);
+    spare = ref ^ uint<4>(5_c);
+  }
 };
 
 template <class D>
@@ -350,10 +356,15 @@ struct keyword_names : hls::block<D> {
   hls::in<uint<2>> contextp_port{this, "contextp"};
   hls::out<uint<2>> name_port{this, "name"};
   hls::out<uint<2>> trace_config_port{this, "traceConfig"};
+  hls::in<uint<2>> unused_port{this, "_unused"};
+  hls::out<uint<2>> own_name_port{this, "keyword_names"};
   hls::reg<uint<4>> final_reg{this, "final", 0_c};
   hls::reg<uint<4>> logic_reg{this, "logic", 0_c};
   hls::ram<uint<4>, 8> bins{this, "bins"};
+  hls::ram<uint<4>, 8> never_written{this, "never_written"};  // reads 0 (found by genfuzz: undriven)
+  hls::out<uint<4>> zeros{this, "zeros"};
   hls::instance<keyword_child<D>> child{this, "module"};
+  hls::instance<keyword_child<D>> second_child{this, "spare"};
   std::string module_name() const override { return "keyword_names"; }
  protected:
   void behaviour() override {
@@ -370,6 +381,11 @@ struct keyword_names : hls::block<D> {
     doubled = hls::name(ref & switch_port, "int");
     name_port = eval_port ^ contextp_port;
     trace_config_port = eval_port & contextp_port;
+    second_child->ref = ref;
+    second_child.tick();
+    own_name_port = unused_port ^ hls::wrap<uint<2>>(second_child->final_ ^ second_child->spare ^ child->spare);
+    never_written.read(hls::wrap<uint<3>>(switch_port));
+    zeros = never_written.q();
   }
 };
 
