@@ -244,6 +244,11 @@ std::uint32_t builder::simplify(const node& n) {
         return constant(n.width, n.is_signed, 0);
       }
       break;
+    case op::shl_var:
+    case op::shr_var:
+      // 0 shifted stays 0 (Verilator folds it, and warns on a comparison with it); a shift by 0.
+      if (is_const(n.in[0], 0) || is_const(n.in[1], 0)) return n.in[0];
+      break;
     case op::resize:
     case op::slice:
       if (n.param == 0 && same_type(n.in[0])) return n.in[0];

@@ -180,8 +180,11 @@ class module_emitter {
 
   std::string claim(const std::string& wanted) { return claims_.claim(wanted); }
 
-  // A memory that is never written and has no contents (a read-only memory of zeros).
+  // A memory whose read data is always 0: never read (its read register keeps its first
+  // value), or never written and without contents (a read-only memory of zeros).
   bool reads_only_zero(const memory& mem) const {
+    const node& ren = m_.nodes[mem.ren];
+    if (ren.kind == op::constant && ren.value == 0) return true;
     const node& wen = m_.nodes[mem.wen];
     if (wen.kind != op::constant || wen.value != 0) return false;
     return std::all_of(mem.init.begin(), mem.init.end(), [](u128 w) { return w == 0; });
@@ -478,7 +481,7 @@ class module_emitter {
                            : mem.rdw == read_during_write::write_first ? ", write-first"
                                                                       : ", read-during-write undefined");
       if (reads_only_zero(mem)) {
-        state += "  // (never written and no contents: every read is 0, and the words are not emitted)\n";
+        state += "  // (never read, or never written and without contents: it reads 0, and its words are not emitted)\n";
       } else {
         if (mem.kind == memory_kind::block_ram && mem.rdw == read_during_write::undefined) state += "  (* no_rw_check *)\n";
         state += fmt::format("  reg  {}{} [0:{}];\n", decl_type(mem.width, mem.is_signed), mem_names_[i], mem.depth - 1);
@@ -530,12 +533,12 @@ class module_emitter {
       const std::string& mn = mem_names_[i];
       const std::string& q = name_[mem.rdata];
       if (reads_only_zero(mem)) {
-        // Words nothing drives would fail lint (UNDRIVEN) and read X in a four-state simulator.
+        // Words nothing drives, or nothing reads, would fail lint (UNDRIVEN, UNUSEDSIGNAL) and
+        // read X in a four-state simulator.
         const node& en = m_.nodes[mem.ren];
         const std::string load = fmt::format("{} <= {};", q, literal(mem.width, 0, mem.is_signed));
         clocked += "  always @(posedge clk) begin\n";
-        clocked += en.kind == op::constant ? (en.value ? "    " + load + "\n" : std::string())
-                                           : fmt::format("    if ({}) {}\n", primary(mem.ren), load);
+        clocked += en.kind == op::constant ? "    " + load + "\n" : fmt::format("    if ({}) {}\n", primary(mem.ren), load);
         clocked += "  end\n\n";
         continue;
       }

@@ -59,8 +59,9 @@ const std::unordered_set<std::string_view>& reserved_words() {
       // atClone), so that a Verilator upgrade does not break a design.
       "atClone", "contextp", "eval", "eval_end_step", "eval_step", "eventsPending", "hierName", "modelName",
       "name", "nextTimeSlot", "prepareClone", "rootp", "threads", "trace", "traceConfig", "vlSymsp",
-      // The clock and reset of every clocked module.
-      "clk", "rst"};
+      // The clock and reset of every clocked module, and the emitter's lint sink (a module
+      // named _unused would hold a signal of its own name).
+      "clk", "rst", "_unused"};
   return words;
 }
 
@@ -92,7 +93,7 @@ std::string name_claims::claim(std::string_view wanted, const std::set<std::stri
 }
 
 port_names verilog_port_names(const module& m) {
-  name_claims names({"_unused", verilog_module_name(m)});
+  name_claims names({verilog_module_name(m)});
   port_names out;
   for (const auto& p : m.inputs) out.inputs.push_back(names.claim(p.name));
   for (const auto& p : m.outputs) out.outputs.push_back(names.claim(p.name));

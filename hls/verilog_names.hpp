@@ -13,7 +13,8 @@
 namespace hls::net {
 
 // A keyword of Verilog-2005 or SystemVerilog 2017, a C++20 keyword, a word Verilator renames
-// in its C++ (SYMRSVDWORD), or the clock and reset ports every clocked module has.
+// in its C++ (SYMRSVDWORD), a member of the Verilated model class, the clock and reset ports
+// every clocked module has, or the emitter's lint sink _unused (docs/verilog.md, "Names").
 bool is_reserved_name(std::string_view name);
 
 // The source name as a Verilog identifier: characters outside [A-Za-z0-9_] become '_', runs
@@ -36,9 +37,9 @@ class name_claims {
 };
 
 // The names of a module's ports in the Verilog, in port order (inputs, then outputs): the
-// module, its parent's instance and the C++ adapter all use these. Neither the module's own
-// name nor `_unused` (the lint sink) is a port name: Verilator hides a signal named like its
-// module (VARHIDDEN), and cannot Verilate one of the top module.
+// module, its parent's instance and the C++ adapter all use these. The module's own name is
+// not a port name: Verilator hides a signal named like its module (VARHIDDEN), and cannot
+// Verilate one of the top module.
 struct port_names {
   std::vector<std::string> inputs, outputs;
 };

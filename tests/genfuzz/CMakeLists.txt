@@ -58,18 +58,23 @@ set_tests_properties(genfuzz.generator_selftest PROPERTIES LABELS unit)
 # Each seed is a random block written at build time, compiled into one executable, emitted,
 # Verilated into a plugin, and run for 5000 cycles in three views (label cosim); every
 # module passes lint -Wall and Yosys synth_ice40 + check -assert (label synth).
-# The seeds leave out the features of open hls bugs (GENFUZZ_AVOID; known_bugs/ has their
-# reproducers as disabled tests): drop a tag from the list when its bug is fixed.
-set(GENFUZZ_AVOID "pipeline-chain,model-member-names,child-input-when,child-input-twice,compare-constant-edge,module-name-clash,module-name-as-signal,instance-name-as-signal,read-only-ram")
+# The seeds leave out the features of open bugs (GENFUZZ_AVOID, comma-separated; known_bugs/
+# has their reproducers as disabled tests): drop a tag from the list when its bug is fixed.
+set(GENFUZZ_AVOID "")
+set(genfuzz_avoid_args "")
+if(GENFUZZ_AVOID)
+  set(genfuzz_avoid_args --avoid ${GENFUZZ_AVOID})
+endif()
 set(GENFUZZ_SEEDS 1 2 3 4 5 6 7 8 9 10 11 12)
-set(GENFUZZ_FAULT_SEED 3)  # emitted again with its first equality printed as an inequality
+set(GENFUZZ_FAULT_SEED 7)  # emitted again with an adder of the top (the fifth) printed as a subtractor
+set(GENFUZZ_FAULT add:sub:4)
 set(genfuzz_gen ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(genfuzz_sources "")
 foreach(seed ${GENFUZZ_SEEDS})
   add_custom_command(
     OUTPUT ${genfuzz_gen}/block_${seed}.cpp
     BYPRODUCTS ${genfuzz_gen}/block_${seed}.stamp
-    COMMAND genfuzz write --seed ${seed} --size 1 --avoid ${GENFUZZ_AVOID} --entry ${seed}
+    COMMAND genfuzz write --seed ${seed} --size 1 ${genfuzz_avoid_args} --entry ${seed}
             --out ${genfuzz_gen}/block_${seed}.cpp --graph ${genfuzz_gen}/block_${seed}.json
     COMMAND ${CMAKE_COMMAND} -E touch ${genfuzz_gen}/block_${seed}.stamp
     DEPENDS genfuzz
@@ -125,16 +130,23 @@ foreach(seed ${GENFUZZ_SEEDS})
   set_tests_properties(genfuzz.seed_${seed}_lint_and_synth PROPERTIES LABELS synth)
 endforeach()
 
-# The harness catches a broken emitter: a seed's first == printed as != makes
+# The harness catches a broken emitter: a seed's adder printed as a subtractor makes
 # the RTL alone disagree (the run exits 0 only then).
-genfuzz_rtl(fault ${GENFUZZ_FAULT_SEED} --inject-fault eq:ne)
+genfuzz_rtl(fault ${GENFUZZ_FAULT_SEED} --inject-fault ${GENFUZZ_FAULT})
 add_test(NAME genfuzz.broken_emitter_is_caught
   COMMAND genfuzz_blocks run ${GENFUZZ_FAULT_SEED} --rtl $<TARGET_FILE:genfuzz_rtl_fault> --cycles 5000
           --seed ${GENFUZZ_FAULT_SEED} --expect-mismatch rtl)
 set_tests_properties(genfuzz.broken_emitter_is_caught PROPERTIES LABELS cosim)
 
-# Reproducers of open bugs found by the fuzzer (docs/cosim.md lists them): each runs the
-# whole pipeline at test time and passes once its bug is fixed. Disabled until then.
+# Reproducers of bugs the fuzzer found. regressions/: fixed bugs, each a test that fails
+# without its fix (the whole pipeline at test time: compile, emit, Verilate, three views).
+# known_bugs/: open bugs (docs/cosim.md lists them), disabled tests that pass once fixed.
+file(GLOB genfuzz_regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*.cpp)
+foreach(bug ${genfuzz_regressions})
+  get_filename_component(name ${bug} NAME_WE)
+  add_test(NAME genfuzz.regression_${name} COMMAND genfuzz replay ${bug} --out ${CMAKE_CURRENT_BINARY_DIR}/regression_${name})
+  set_tests_properties(genfuzz.regression_${name} PROPERTIES LABELS cosim)
+endforeach()
 file(GLOB genfuzz_known_bugs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/known_bugs/*.cpp)
 foreach(bug ${genfuzz_known_bugs})
   get_filename_component(name ${bug} NAME_WE)
