@@ -246,13 +246,16 @@ BENCHMARK(llvmpipe_frame)->Unit(benchmark::kMicrosecond);
 void cycle_model_frame(benchmark::State& state) {
   const auto ports = tb::port_names::of(design());
   const auto image = tb::prepare(data().jobs[30], tb::partition::all_hardware);
-  std::uint64_t cycles = 0;
+  std::uint64_t cycles = 0, passes = 0;
   for (auto _ : state) {
     tb::value_view view(std::make_unique<top<V>>());
     cycles += tb::run_frame(view, ports, image, tb::reset_to_fill_pipelines(design())).cycles;
+    passes += view.block().passes();
   }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["cycles_per_s"] = benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
+  // Runs of the top's behaviour() a cycle: 1 when every cycle settles in one pass.
+  state.counters["top_passes"] = static_cast<double>(passes) / static_cast<double>(cycles);
 }
 BENCHMARK(cycle_model_frame)->Unit(benchmark::kMillisecond);
 

@@ -7,6 +7,9 @@
 // in the traced domain behaviour() runs once and records the netlist.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -121,6 +124,10 @@ class member_base {
   virtual bool enter(bool /*first_pass*/) { return true; }
   virtual void leave() {}
   virtual bool input_unchanged() const { return true; }
+  // Value domain, output ports: keep the value now, and tell whether it is still the one kept
+  // (a child run again alone must give its parent the outputs the parent already read).
+  virtual void save_output() {}
+  virtual bool output_as_saved() const { return true; }
   // Traced domain: create this member's nodes before behaviour(), record drivers after it.
   virtual void bind(net::builder&) {}
   virtual void record(net::builder&) {}
@@ -129,6 +136,39 @@ class member_base {
   virtual const block_base* child() const { return nullptr; }
   virtual void set_child_module(const std::string&) {}
 };
+
+// Value domain: a port whose type's bits are its bytes (no padding, and zero bytes are its
+// T{}), which its block keeps as bytes: the cycle's work on such ports is copies and compares
+// in one loop, not a virtual call per port and step (the other ports are members).
+struct port_bytes {
+  std::byte* value;
+  std::byte* seen;      // an input: what the block last ran on, the guess for the next cycle;
+                        // an output: its value when saved
+  std::byte* written;   // an input: the parent's writes while the block runs on the guess
+  bool* assigned;       // an input: assigned whole by the parent since the clock edge
+  std::size_t size;
+  bool on_guess = false;
+};
+
+namespace detail {
+// Port bytes come in 8-byte words (every value-domain number is one or two), and most ports
+// are one word: a loop of word moves beats a library call.
+inline bool same_bytes(const std::byte* a, const std::byte* b, std::size_t n) {
+  for (std::size_t i = 0; i < n; i += 8) {
+    std::uint64_t x, y;
+    std::memcpy(&x, a + i, 8);
+    std::memcpy(&y, b + i, 8);
+    if (x != y) return false;
+  }
+  return true;
+}
+inline void copy_bytes(std::byte* to, const std::byte* from, std::size_t n) {
+  for (std::size_t i = 0; i < n; i += 8) std::memcpy(to + i, from + i, 8);
+}
+inline void zero_bytes(std::byte* to, std::size_t n) {
+  for (std::size_t i = 0; i < n; i += 8) std::memset(to + i, 0, 8);
+}
+}  // namespace detail
 
 // One leaf of a port, as the harness and the emitter see it.
 struct port_leaf {
@@ -160,7 +200,7 @@ class block_base {
       const bool first = fresh_;
       if (!first) begin_pass();
       run(first);
-      if (skipped_ || !has_children_ || children_settled()) return;
+      if (skipped_ || !has_children_ || children_settled() || rerun_unsettled_children()) return;
     }
     throw std::logic_error("hls: block '" + module_name() + "' does not settle: a combinational loop through its instances");
   }
@@ -182,6 +222,13 @@ class block_base {
       for (auto* m : members_) changed = m->commit(reset) || changed;
       quiet_ = !changed;
     }
+    if (is_child()) {
+      // A child's inputs read zero until its parent assigns them in the next cycle.
+      for (auto& p : input_bytes_) {
+        *p.assigned = false;
+        detail::zero_bytes(p.value, p.size);
+      }
+    }
     fresh_ = true;
     skipped_ = false;  // after the members: a child's ports ask whether their parent was skipped
     return changed;
@@ -199,7 +246,6 @@ class block_base {
     }
     return false;
   }
-  bool parent_skipped() const { return parent_ && parent_->skipped(); }
 
   // Name of the emitted module (parameters included), and the lines of its header comment.
   virtual std::string module_name() const = 0;
@@ -225,6 +271,7 @@ class block_base {
   void add_port_leaf(port_leaf p) { (p.output ? outputs_ : inputs_).push_back(std::move(p)); }
   void add_input_port(member_base* port) { input_ports_.push_back(port); }
   void add_output_port(member_base* port) { output_ports_.push_back(port); }
+  void add_port_bytes(const port_bytes& p, bool output) { (output ? output_bytes_ : input_bytes_).push_back(p); }
   void attach_to(block_base* parent, std::string name) {
     parent_ = parent;
     instance_name_ = std::move(name);
@@ -244,21 +291,41 @@ class block_base {
   // their value, no memory access, no pipeline run); a child's inputs keep what the parent
   // gave them in the last pass.
   void begin_pass() {
+    for (auto& o : output_bytes_) detail::zero_bytes(o.value, o.size);
     for (auto* m : members_) m->begin_pass();
   }
   // One pass: the inputs entered (and compared with the last run's), then behaviour(), or,
   // in a cycle's first pass with no state changed and the same inputs, nothing.
   void run(bool first) {
-    bool same = true;
+    bool same = true, guessed = false;
+    const bool guess = first && is_child();
+    for (auto& p : input_bytes_) {
+      p.on_guess = guess && !*p.assigned;
+      if (p.on_guess) {
+        guessed = true;
+        detail::copy_bytes(p.written, p.value, p.size);
+        detail::copy_bytes(p.value, p.seen, p.size);
+      } else if (!detail::same_bytes(p.seen, p.value, p.size)) {
+        same = false;
+        detail::copy_bytes(p.seen, p.value, p.size);
+      }
+    }
     for (auto* p : input_ports_) same = p->enter(first) && same;
     fresh_ = false;
     skipped_ = first && quiet_ && same;
     if (!skipped_) {
       if (first) {
+        for (auto& o : output_bytes_) detail::zero_bytes(o.value, o.size);
         for (auto* o : output_ports_) o->clear_output();
       }
       ++passes_;
       behaviour();
+    }
+    if (guessed) {
+      for (auto& p : input_bytes_) {
+        if (p.on_guess) detail::copy_bytes(p.value, p.written, p.size);
+        p.on_guess = false;
+      }
     }
     for (auto* p : input_ports_) p->leave();
   }
@@ -272,10 +339,33 @@ class block_base {
   // Whether this block, and every block below it, ran on the inputs it has now: its results
   // in this cycle stand, and another pass of its parent need not run it again.
   bool saw_its_inputs() const {
+    for (const auto& p : input_bytes_) {
+      if (!detail::same_bytes(p.seen, p.value, p.size)) return false;
+    }
     for (auto* p : input_ports_) {
       if (!p->input_unchanged()) return false;
     }
     return skipped_ || !has_children_ || children_settled();
+  }
+  // After a pass in which some children ran on inputs other than the final ones: run only
+  // those again, on their final inputs. When each gives the outputs it gave before, this
+  // block's pass read what another pass would read, and its results stand (most reruns are a
+  // ready that changed after the child ran, which changes nothing the parent reads).
+  bool rerun_unsettled_children() {
+    for (auto* c : children_) {
+      block_base& b = *c->child();
+      if (b.saw_its_inputs()) continue;
+      for (auto& o : b.output_bytes_) detail::copy_bytes(o.seen, o.value, o.size);
+      for (auto* o : b.output_ports_) o->save_output();
+      b.tick();
+      for (const auto& o : b.output_bytes_) {
+        if (!detail::same_bytes(o.seen, o.value, o.size)) return false;
+      }
+      for (auto* o : b.output_ports_) {
+        if (!o->output_as_saved()) return false;
+      }
+    }
+    return true;
   }
   // Whether every block below saw the inputs it has now (below a block that reused its
   // results, the children did too).
@@ -290,7 +380,8 @@ class block_base {
   std::vector<member_base*> children_;
   std::vector<port_leaf> inputs_;
   std::vector<port_leaf> outputs_;
-  std::vector<member_base*> input_ports_, output_ports_;
+  std::vector<member_base*> input_ports_, output_ports_;  // value domain: the ports not kept as bytes
+  std::vector<port_bytes> input_bytes_, output_bytes_;
   block_base* parent_ = nullptr;
   std::string instance_name_;
   bool has_children_ = false;

@@ -5,6 +5,9 @@
 // assign them, in every view; so do a child's inputs that its parent leaves undriven.
 #pragma once
 
+#include <cstddef>
+#include <type_traits>
+
 #include "hls/block.hpp"
 #include "hls/builder.hpp"
 
@@ -16,9 +19,17 @@ template <class T>
 class port : public T, public member_base {
  public:
   port(block_base* owner, std::string name, bool output) : owner_(owner), name_(std::move(name)), output_(output) {
-    owner->add_member(this);
-    if (output) owner->add_output_port(this);
-    else owner->add_input_port(this);
+    if constexpr (is_value && bytes_are_bits) {
+      if (zero_is_default()) {
+        owner->add_port_bytes({reinterpret_cast<std::byte*>(static_cast<T*>(this)), reinterpret_cast<std::byte*>(&state_.seen),
+                               reinterpret_cast<std::byte*>(&state_.written), &state_.assigned, sizeof(T)},
+                              output);
+      } else {
+        add_as_member(owner, output);
+      }
+    } else {
+      add_as_member(owner, output);
+    }
     leaves_ = leaves_of(static_cast<T&>(*this));
     for (auto& l : leaves_) owner->add_port_leaf({name_ + l.suffix, l.format, output_, l.access.get()});
   }
@@ -28,14 +39,12 @@ class port : public T, public member_base {
   const std::string& name() const { return name_; }
   const std::vector<leaf_entry>& leaves() const { return leaves_; }
 
-  // Value domain. A child's inputs read zero until its parent assigns them in a cycle; their
-  // final values are the next cycle's guess (kept when the parent reused its results: then
-  // the parent assigned nothing, and its inputs of the cycle before stand). Outputs keep the
-  // cycle's values until the block next runs.
+  // Value domain. A child's inputs read zero until its parent assigns them in a cycle; what
+  // the child last ran on is the next cycle's guess. Outputs keep the cycle's values until
+  // the block next runs.
   bool commit(bool) override {
     if constexpr (is_value) {
       if (!output_ && owner_->is_child()) {
-        if (!owner_->parent_skipped()) state_.guess = value();
         state_.assigned = false;
         T::operator=(T{});
       }
@@ -58,7 +67,7 @@ class port : public T, public member_base {
       state_.on_guess = first_pass && owner_->is_child() && !state_.assigned;
       if (state_.on_guess) {
         state_.written = value();
-        T::operator=(state_.guess);
+        T::operator=(state_.seen);
       }
       const bool same = same_bits(state_.seen, value());
       state_.seen = value();
@@ -74,6 +83,13 @@ class port : public T, public member_base {
     }
   }
   bool input_unchanged() const override {
+    if constexpr (is_value) return same_bits(state_.seen, value());
+    else return true;
+  }
+  void save_output() override {
+    if constexpr (is_value) state_.seen = value();
+  }
+  bool output_as_saved() const override {
     if constexpr (is_value) return same_bits(state_.seen, value());
     else return true;
   }
@@ -105,11 +121,27 @@ class port : public T, public member_base {
 
  private:
   static constexpr bool is_value = std::is_same_v<domain_of_t<T>, value_domain>;
+  static constexpr bool bytes_are_bits = std::is_trivially_copyable_v<T> && std::has_unique_object_representations_v<T> &&
+                                        sizeof(T) % 8 == 0;
+  static bool zero_is_default() {
+    const T zero{};
+    const auto* b = reinterpret_cast<const std::byte*>(&zero);
+    for (std::size_t i = 0; i < sizeof(T); ++i) {
+      if (b[i] != std::byte{0}) return false;
+    }
+    return true;
+  }
+  void add_as_member(block_base* owner, bool output) {
+    owner->add_member(this);
+    if (output) owner->add_output_port(this);
+    else owner->add_input_port(this);
+  }
   const T& value() const { return static_cast<const T&>(*this); }
-  // A child's input, value domain: what its behaviour() saw last, the guess for a cycle's
-  // first pass, and the parent's writes while the child runs on the guess.
+  // Value domain. A child's input: what its behaviour() saw last, which is also the guess for
+  // a cycle's first pass (a cycle ends only when every child saw its final inputs), and the
+  // parent's writes while the child runs on the guess. An output: its value when saved.
   struct input_state {
-    T seen{}, guess{}, written{};
+    T seen{}, written{};
     bool assigned = false;  // by the parent, whole, since the last clock edge
     bool on_guess = false;
   };

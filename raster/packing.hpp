@@ -56,9 +56,9 @@ std::vector<std::uint32_t> pack(const T& v) {
   return words;
 }
 
-// Both domains: a struct from its words (leaves up to 64 bits wide).
+namespace detail {
 template <class T, class D, std::size_t N>
-T unpack(const std::array<hls::uint<32, D>, N>& words) {
+T unpack_leaves(const std::array<hls::uint<32, D>, N>& words) {
   static_assert(N >= static_cast<std::size_t>(packed_words<T>));
   T v;
   int offset = 0;
@@ -74,6 +74,29 @@ T unpack(const std::array<hls::uint<32, D>, N>& words) {
     offset += L::width;
   });
   return v;
+}
+}  // namespace detail
+
+// Both domains: a struct from its words (leaves up to 64 bits wide).
+template <class T, class D, std::size_t N>
+T unpack(const std::array<hls::uint<32, D>, N>& words) {
+  if constexpr (std::is_same_v<D, hls::value_domain>) {
+    // The cycle model unpacks the item a consumer has not taken yet in every cycle that it
+    // waits: the last words and their struct, per thread, are kept (a pure function's memo).
+    thread_local struct {
+      bool valid = false;
+      std::array<hls::uint<32, D>, N> words{};
+      T value{};
+    } memo;
+    if (!memo.valid || !hls::same_bits(memo.words, words)) {
+      memo.value = detail::unpack_leaves<T>(words);
+      memo.words = words;
+      memo.valid = true;
+    }
+    return memo.value;
+  } else {
+    return detail::unpack_leaves<T>(words);
+  }
 }
 
 }  // namespace tailor::raster
