@@ -185,8 +185,9 @@ add_test(NAME bitgen.signoff_refuses_a_combinational_dsp
           ${CMAKE_CURRENT_BINARY_DIR}/check_routed)
 set_tests_properties(bitgen.signoff_refuses_a_combinational_dsp PROPERTIES LABELS synth)
 
-# The FPGA flow: the iCEBreaker bitstream (fails if the clock goal is missed after routing)
-# and the resources of the shipped rasterisers on ECP5 and Xilinx 7-series.
-add_test(NAME bitgen.icebreaker_and_large_fpgas COMMAND tailor-bitgen -o ${CMAKE_BINARY_DIR}/bitgen)
-# COST: the longest test (minutes of Yosys); ctest starts it first so the rest run beside it.
-set_tests_properties(bitgen.icebreaker_and_large_fpgas PROPERTIES LABELS synth TIMEOUT 1800 COST 10000)
+# The FPGA flow: the iCEBreaker bitstream over three seeds (fails if the clock goal is missed
+# after routing, or the sign-off finds a cell off the design clock). The large-FPGA estimates
+# are minutes more of Yosys: scripts/bench runs them.
+add_test(NAME bitgen.icebreaker COMMAND tailor-bitgen --no-large-fpgas -o ${CMAKE_BINARY_DIR}/bitgen)
+# COST: the longest test (minutes of Yosys and nextpnr); ctest starts it first so the rest run beside it.
+set_tests_properties(bitgen.icebreaker PROPERTIES LABELS synth TIMEOUT 1800 COST 10000)
