@@ -34,8 +34,14 @@ struct display_board : hls::block<D> {
   using pixel_addr = uint<14>;
 
   // Link states.
-  static constexpr auto l_command = 0_c, l_arguments = 1_c, l_write = 2_c, l_read = 3_c, l_swap = 4_c, l_reply = 5_c,
-                        l_process = 6_c, l_fill = 7_c;
+  static constexpr auto l_command = 0_c;
+  static constexpr auto l_arguments = 1_c;
+  static constexpr auto l_write = 2_c;
+  static constexpr auto l_read = 3_c;
+  static constexpr auto l_swap = 4_c;
+  static constexpr auto l_reply = 5_c;
+  static constexpr auto l_process = 6_c;
+  static constexpr auto l_fill = 7_c;
   static constexpr int process_steps = link_command::sensor_cycles_per_pixel;
 
   explicit display_board(int cycles_per_bit = 25)

@@ -16,7 +16,10 @@ struct uart_rx : hls::block<D> {
   HLS_BLOCK_TYPES(D);
 
   // States: waiting for a start bit, in the start bit, 8 data bits LSB first, stop bit.
-  static constexpr auto idle = 0_c, start = 1_c, data = 2_c, stop = 3_c;
+  static constexpr auto idle = 0_c;
+  static constexpr auto start = 1_c;
+  static constexpr auto data = 2_c;
+  static constexpr auto stop = 3_c;
 
   explicit uart_rx(int cycles_per_bit = 4) : cycles_per_bit_(cycles_per_bit) {
     if (cycles_per_bit < 4 || cycles_per_bit > 65535) {

@@ -105,8 +105,16 @@ struct serial_fill : hls::block<D> {
   using address = uint<14>;
 
   // Phases.
-  static constexpr auto p_idle = 0_c, p_header = 1_c, p_span = 2_c, p_plane = 3_c, p_evaluate = 4_c, p_extras = 5_c,
-                        p_texel = 6_c, p_pixel = 7_c, p_background = 8_c, p_step = 9_c;
+  static constexpr auto p_idle = 0_c;
+  static constexpr auto p_header = 1_c;
+  static constexpr auto p_span = 2_c;
+  static constexpr auto p_plane = 3_c;
+  static constexpr auto p_evaluate = 4_c;
+  static constexpr auto p_extras = 5_c;
+  static constexpr auto p_texel = 6_c;
+  static constexpr auto p_pixel = 7_c;
+  static constexpr auto p_background = 8_c;
+  static constexpr auto p_step = 9_c;
 
   hls::in<bit> start{this, "start"};
   hls::out<address> mem_addr{this, "mem_addr"};
