@@ -115,7 +115,7 @@ TEST(Fixed, WideningIsImplicit) {
 // A lossy conversion does not exist as far as the traits and overload resolution can tell
 // (it is a deleted overload), so a call picks the overload that keeps every value.
 namespace {
-int width_taken(hls::uint<8>) { return 8; }
+[[maybe_unused]] int width_taken(hls::uint<8>) { return 8; }
 int width_taken(hls::uint<16>) { return 16; }
 template <class D>
 int traced_width_taken(hls::uint<8, D>) { return 8; }
