@@ -291,6 +291,9 @@ class block_base {
   // their value, no memory access, no pipeline run); a child's inputs keep what the parent
   // gave them in the last pass.
   void begin_pass() {
+    // A child that has not run in this cycle (its parent reused its results in the first
+    // pass) is at the start already, and its outputs must stand in case it reuses them.
+    if (fresh_) return;
     for (auto& o : output_bytes_) detail::zero_bytes(o.value, o.size);
     for (auto* m : members_) m->begin_pass();
   }
@@ -339,6 +342,7 @@ class block_base {
   // Whether this block, and every block below it, ran on the inputs it has now: its results
   // in this cycle stand, and another pass of its parent need not run it again.
   bool saw_its_inputs() const {
+    if (fresh_) return false;  // not run in this cycle: its first run decides (found by genfuzz)
     for (const auto& p : input_bytes_) {
       if (!detail::same_bytes(p.seen, p.value, p.size)) return false;
     }

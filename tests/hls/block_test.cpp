@@ -106,6 +106,10 @@ TEST(Block, TickIsTheCycleModelForEveryHierarchy) {
   expect_tick_matches_netlist<counter_pair>(2000);
 }
 
+TEST(Block, AChildNotYetRunKeepsTheOutputsItReuses) {
+  expect_tick_matches_netlist<rerun_parent>(200);
+}
+
 TEST(Block, TickOfTwoSlicesIsReadyFromTheFirstCycle) {
   two_slices<value_domain> b;
   b.in.valid = hls::uint<1>(1);

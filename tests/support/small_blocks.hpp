@@ -219,6 +219,48 @@ struct chained_pipelines : hls::block<D> {
   }
 };
 
+// A parent that reuses its results in a cycle's first pass and then gets a new input after
+// its tick(), so it runs again; its child, which had not run in that cycle, must keep the
+// outputs it reuses (found by genfuzz: they read zero). The child's input is set after its
+// tick() too, to a constant, so the child always reuses its results.
+template <class D>
+struct echo : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<4>> a{this, "a"};
+  hls::out<uint<4>> y{this, "y"};
+  std::string module_name() const override { return "echo"; }
+ protected:
+  void behaviour() override { y = a; }
+};
+template <class D>
+struct echo_parent : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<8>> x{this, "x"};
+  hls::out<uint<4>> y{this, "y"};
+  hls::instance<echo<D>> e{this, "e"};
+  std::string module_name() const override { return "echo_parent"; }
+ protected:
+  void behaviour() override {
+    e.tick();
+    y = e->y;
+    e->a = uint<4>(5_c);
+  }
+};
+template <class D>
+struct rerun_parent : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<8>> in{this, "in_data"};
+  hls::out<uint<4>> y{this, "y"};
+  hls::instance<echo_parent<D>> p{this, "p"};
+  std::string module_name() const override { return "rerun_parent"; }
+ protected:
+  void behaviour() override {
+    p.tick();
+    y = p->y;
+    p->x = in;
+  }
+};
+
 // Names that are keywords somewhere: SystemVerilog (bins, ref, final), C++ (switch, double,
 // operator), Verilator's reserved words (vector), names that meet after escaping (reg and
 // reg_, a.b and a_b), a double underscore, and a child module with a keyword for a name.
