@@ -7,6 +7,9 @@
 // in the traced domain behaviour() runs once and records the netlist.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -113,14 +116,23 @@ class member_base {
   virtual void begin_pass() {}
   // Value domain, output ports: zero, as the block's behaviour() starts a cycle.
   virtual void clear_output() {}
+  // Value domain, a child's input ports, as the parent starts another pass: the input reads
+  // zero until the parent assigns it again, and its value of the last pass is its guess.
+  virtual void restart_input() {}
   // Value domain, input ports, as their block's behaviour() starts a pass: set what the
-  // block sees (a child's input that its parent has not yet assigned in a cycle's first pass
-  // shows a guess, its value of the cycle before), and tell whether it is what the block saw
-  // when it last ran; afterwards, put back what the parent wrote. input_unchanged(): whether
-  // the value now is the one the block last ran on.
-  virtual bool enter(bool /*first_pass*/) { return true; }
+  // block sees (a child's input that its parent has not yet assigned, or assigned again
+  // after the child ran in the last pass, shows a guess: in a cycle's first pass what the
+  // child ran on last, in another pass the last pass's final value; a block run alone sees
+  // its inputs as they are), and tell whether it is what the block saw when it last ran;
+  // afterwards, put back what the parent wrote. input_unchanged(): whether the value now is
+  // the one the block last ran on.
+  virtual bool enter(bool /*first_pass*/, bool /*guess*/) { return true; }
   virtual void leave() {}
   virtual bool input_unchanged() const { return true; }
+  // Value domain, output ports: keep the value now, and tell whether it is still the one kept
+  // (a child run again alone must give its parent the outputs the parent already read).
+  virtual void save_output() {}
+  virtual bool output_as_saved() const { return true; }
   // Traced domain: create this member's nodes before behaviour(), record drivers after it.
   virtual void bind(net::builder&) {}
   virtual void record(net::builder&) {}
@@ -129,6 +141,47 @@ class member_base {
   virtual const block_base* child() const { return nullptr; }
   virtual void set_child_module(const std::string&) {}
 };
+
+// Value domain: how a parent has assigned one of its child's inputs.
+struct input_flags {
+  bool assigned = false;     // whole, in this pass of the parent
+  bool late = false;         // after the child ran in this pass
+  bool late_before = false;  // after the child ran in the last pass
+};
+
+// Value domain: a port whose type's bits are its bytes (no padding, and zero bytes are its
+// T{}), which its block keeps as bytes: the cycle's work on such ports is copies and compares
+// in one loop, not a virtual call per port and step (the other ports are members).
+struct port_bytes {
+  std::byte* value;
+  std::byte* seen;      // an input: what the block last ran on, the guess for the next cycle;
+                        // an output: its value when saved
+  std::byte* guess;     // an input: its final value in the parent's last pass
+  std::byte* written;   // an input: the parent's writes while the block runs on the guess
+  input_flags* flags;   // an input
+  std::size_t size;
+  bool on_guess = false;
+};
+
+namespace detail {
+// Port bytes come in 8-byte words (every value-domain number is one or two), and most ports
+// are one word: a loop of word moves beats a library call.
+inline bool same_bytes(const std::byte* a, const std::byte* b, std::size_t n) {
+  for (std::size_t i = 0; i < n; i += 8) {
+    std::uint64_t x, y;
+    std::memcpy(&x, a + i, 8);
+    std::memcpy(&y, b + i, 8);
+    if (x != y) return false;
+  }
+  return true;
+}
+inline void copy_bytes(std::byte* to, const std::byte* from, std::size_t n) {
+  for (std::size_t i = 0; i < n; i += 8) std::memcpy(to + i, from + i, 8);
+}
+inline void zero_bytes(std::byte* to, std::size_t n) {
+  for (std::size_t i = 0; i < n; i += 8) std::memset(to + i, 0, 8);
+}
+}  // namespace detail
 
 // One leaf of a port, as the harness and the emitter see it.
 struct port_leaf {
@@ -159,8 +212,8 @@ class block_base {
     for (int pass = 0; pass < max_passes; ++pass) {
       const bool first = fresh_;
       if (!first) begin_pass();
-      run(first);
-      if (skipped_ || !has_children_ || children_settled()) return;
+      run(first, false);
+      if (skipped_ || !has_children_ || children_settled() || rerun_unsettled_children()) return;
     }
     throw std::logic_error("hls: block '" + module_name() + "' does not settle: a combinational loop through its instances");
   }
@@ -182,6 +235,14 @@ class block_base {
       for (auto* m : members_) changed = m->commit(reset) || changed;
       quiet_ = !changed;
     }
+    if (is_child()) {
+      // A child's inputs read zero until its parent assigns them in the next cycle.
+      for (auto& p : input_bytes_) {
+        *p.flags = {};
+        detail::zero_bytes(p.value, p.size);
+      }
+      ran_in_pass_ = false;
+    }
     fresh_ = true;
     skipped_ = false;  // after the members: a child's ports ask whether their parent was skipped
     return changed;
@@ -199,7 +260,6 @@ class block_base {
     }
     return false;
   }
-  bool parent_skipped() const { return parent_ && parent_->skipped(); }
 
   // Name of the emitted module (parameters included), and the lines of its header comment.
   virtual std::string module_name() const = 0;
@@ -214,6 +274,9 @@ class block_base {
   const std::vector<port_leaf>& outputs() const { return outputs_; }
   const std::vector<member_base*>& members() const { return members_; }
   bool is_child() const { return parent_ != nullptr; }
+  // Value domain: whether this block has run in its parent's pass (a parent's assignment to
+  // its input after that one comes late: the block ran on another value).
+  bool ran_in_pass() const { return ran_in_pass_; }
   const std::string& instance_name() const { return instance_name_; }
 
   // Registration, called by the members' constructors.
@@ -225,6 +288,7 @@ class block_base {
   void add_port_leaf(port_leaf p) { (p.output ? outputs_ : inputs_).push_back(std::move(p)); }
   void add_input_port(member_base* port) { input_ports_.push_back(port); }
   void add_output_port(member_base* port) { output_ports_.push_back(port); }
+  void add_port_bytes(const port_bytes& p, bool output) { (output ? output_bytes_ : input_bytes_).push_back(p); }
   void attach_to(block_base* parent, std::string name) {
     parent_ = parent;
     instance_name_ = std::move(name);
@@ -241,45 +305,105 @@ class block_base {
   friend std::string trace_block(block_base&, net::design&);
 
   // Value domain: back to the start of the cycle (outputs zero, registers' next equal to
-  // their value, no memory access, no pipeline run); a child's inputs read zero until the
-  // parent assigns them again, and the last pass's values are their guess.
+  // their value, no memory access, no pipeline run). The block's own inputs are its
+  // parent's (restart_inputs()).
   void begin_pass() {
     // A child that has not run in this cycle (its parent reused its results in the first
     // pass) is at the start already, and its outputs must stand in case it reuses them.
     if (fresh_) return;
+    for (auto& o : output_bytes_) detail::zero_bytes(o.value, o.size);
     for (auto* m : members_) m->begin_pass();
   }
+  // Value domain, a child: its parent starts another pass. Each input reads zero until the
+  // parent assigns it again (one assigned in a when() whose condition changed is not), and
+  // its final value of the last pass is the guess.
+  void restart_inputs() {
+    for (auto& p : input_bytes_) {
+      detail::copy_bytes(p.guess, p.value, p.size);
+      detail::zero_bytes(p.value, p.size);
+      *p.flags = {false, false, p.flags->late};
+    }
+    for (auto* p : input_ports_) p->restart_input();
+    ran_in_pass_ = false;
+  }
   // One pass: the inputs entered (and compared with the last run's), then behaviour(), or,
-  // in a cycle's first pass with no state changed and the same inputs, nothing.
-  void run(bool first) {
-    bool same = true;
-    for (auto* p : input_ports_) same = p->enter(first) && same;
+  // in a cycle's first pass with no state changed and the same inputs, nothing. Inside its
+  // parent's pass (guess), a child runs on a guess for each input its parent has not
+  // assigned yet, or assigned again after the child ran in the last pass; run alone, it
+  // runs on its inputs as they are.
+  void run(bool first, bool guess) {
+    bool same = true, guessed = false;
+    guess = guess && is_child();
+    for (auto& p : input_bytes_) {
+      p.on_guess = guess && (!p.flags->assigned || p.flags->late_before);
+      if (p.on_guess) {
+        guessed = true;
+        detail::copy_bytes(p.written, p.value, p.size);
+        detail::copy_bytes(p.value, first ? p.seen : p.guess, p.size);
+      }
+      if (!detail::same_bytes(p.seen, p.value, p.size)) {
+        same = false;
+        detail::copy_bytes(p.seen, p.value, p.size);
+      }
+    }
+    for (auto* p : input_ports_) same = p->enter(first, guess) && same;
     fresh_ = false;
+    ran_in_pass_ = true;
     skipped_ = first && quiet_ && same;
     if (!skipped_) {
       if (first) {
+        for (auto& o : output_bytes_) detail::zero_bytes(o.value, o.size);
         for (auto* o : output_ports_) o->clear_output();
       }
       ++passes_;
       behaviour();
     }
+    if (guessed) {
+      for (auto& p : input_bytes_) {
+        if (p.on_guess) detail::copy_bytes(p.value, p.written, p.size);
+        p.on_guess = false;
+      }
+    }
     for (auto* p : input_ports_) p->leave();
   }
-  // One pass of this block inside its parent's. In the first pass of a cycle a child runs on
-  // a guess for each input its parent has not assigned yet: its value of the cycle before (a
+  // One pass of this block inside its parent's. A child runs on a guess for each input its
+  // parent has not assigned yet: in the cycle's first pass its value of the cycle before (a
   // parent usually wires its children after their tick(), and most inputs hold from cycle to
-  // cycle); the parent's own writes are put back after it. When the parent's final inputs
-  // equal what the child ran on, the cycle settles in one pass; otherwise the parent's tick()
-  // runs another.
-  void run_as_child() { run(fresh_); }
+  // cycle), in another its final value of the last pass; the parent's own writes are put back
+  // after it. When the parent's final inputs equal what the child ran on, the cycle settles
+  // in one pass; otherwise the parent's tick() runs another.
+  void run_as_child() { run(fresh_, true); }
   // Whether this block, and every block below it, ran on the inputs it has now: its results
   // in this cycle stand, and another pass of its parent need not run it again.
   bool saw_its_inputs() const {
     if (fresh_) return false;  // not run in this cycle: its first run decides (found by genfuzz)
+    for (const auto& p : input_bytes_) {
+      if (!detail::same_bytes(p.seen, p.value, p.size)) return false;
+    }
     for (auto* p : input_ports_) {
       if (!p->input_unchanged()) return false;
     }
     return skipped_ || !has_children_ || children_settled();
+  }
+  // After a pass in which some children ran on inputs other than the final ones: run only
+  // those again, on their final inputs. When each gives the outputs it gave before, this
+  // block's pass read what another pass would read, and its results stand (most reruns are a
+  // ready that changed after the child ran, which changes nothing the parent reads).
+  bool rerun_unsettled_children() {
+    for (auto* c : children_) {
+      block_base& b = *c->child();
+      if (b.saw_its_inputs()) continue;
+      for (auto& o : b.output_bytes_) detail::copy_bytes(o.seen, o.value, o.size);
+      for (auto* o : b.output_ports_) o->save_output();
+      b.tick();
+      for (const auto& o : b.output_bytes_) {
+        if (!detail::same_bytes(o.seen, o.value, o.size)) return false;
+      }
+      for (auto* o : b.output_ports_) {
+        if (!o->output_as_saved()) return false;
+      }
+    }
+    return true;
   }
   // Whether every block below saw the inputs it has now (below a block that reused its
   // results, the children did too).
@@ -294,13 +418,15 @@ class block_base {
   std::vector<member_base*> children_;
   std::vector<port_leaf> inputs_;
   std::vector<port_leaf> outputs_;
-  std::vector<member_base*> input_ports_, output_ports_;
+  std::vector<member_base*> input_ports_, output_ports_;  // value domain: the ports not kept as bytes
+  std::vector<port_bytes> input_bytes_, output_bytes_;
   block_base* parent_ = nullptr;
   std::string instance_name_;
   bool has_children_ = false;
   bool fresh_ = true;     // no pass since construction or the last commit()
   bool quiet_ = false;    // the last commit() changed no state here or below
   bool skipped_ = false;  // this cycle reuses the last cycle's results
+  bool ran_in_pass_ = false;  // a child: has run in its parent's pass
   std::uint64_t passes_ = 0;
 };
 

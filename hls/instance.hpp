@@ -77,8 +77,8 @@ class instance : public member_base {
   // (a behaviour is a function of the state and the inputs) and is not run again.
   void begin_pass() override {
     kept_ = inner_.saw_its_inputs();
+    inner_.restart_inputs();
     if (!kept_) inner_.begin_pass();
-    else for (auto* p : inner_.input_ports_) p->begin_pass();  // inputs start the pass unassigned
   }
   block_base* child() override { return &inner_; }
   const block_base* child() const override { return &inner_; }

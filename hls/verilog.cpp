@@ -334,7 +334,8 @@ class module_emitter {
 
   op faulted(op kind) {
     if (opt_.fault && opt_.fault->from == kind) {
-      if (fault_counter_++ == opt_.fault->occurrence) return opt_.fault->to;
+      const int n = fault_counter_++;
+      if (n == opt_.fault->occurrence || opt_.fault->occurrence == injected_fault::every_occurrence) return opt_.fault->to;
     }
     return kind;
   }
@@ -657,6 +658,39 @@ bool needs_clock(const design& d, const module& m) {
     if (child && needs_clock(d, *child)) return true;
   }
   return false;
+}
+
+injected_fault parse_injected_fault(const std::string& text) {
+  auto parse_op = [&](const std::string& s) {
+    for (int k = 0; k <= static_cast<int>(op::reduce_xor); ++k) {
+      if (s == op_name(static_cast<op>(k))) return static_cast<op>(k);
+    }
+    throw std::invalid_argument("unknown operator '" + s + "' in fault '" + text + "'");
+  };
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto colon = text.find(':', start);
+    parts.push_back(text.substr(start, colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  if (parts.size() < 2 || parts.size() > 3) throw std::invalid_argument("fault '" + text + "' is not FROM:TO[:n|:all]");
+  injected_fault f{parse_op(parts[0]), parse_op(parts[1]), 0};
+  if (parts.size() == 3) {
+    if (parts[2] == "all") {
+      f.occurrence = injected_fault::every_occurrence;
+    } else {
+      std::size_t used = 0;
+      int n = -1;
+      try {
+        n = std::stoi(parts[2], &used);
+      } catch (const std::exception&) {
+      }
+      if (n < 0 || used != parts[2].size()) throw std::invalid_argument("fault '" + text + "': n is '" + parts[2] + "', not a count from 0 or all");
+      f.occurrence = n;
+    }
+  }
+  return f;
 }
 
 std::vector<emitted_file> emit_verilog(const design& d, const emit_options& options) {

@@ -10,13 +10,18 @@
 
 namespace hls::net {
 
-// Test-only: print the n-th node of kind `from` (in emission order) with the operator of
-// `to`, so a test can prove that the harness catches a broken emitter.
+// Test-only: print the n-th node of kind `from` (in emission order; every one when n is
+// every_occurrence) with the operator of `to`, so a test can prove that the harness catches a
+// broken emitter.
 struct injected_fault {
+  static constexpr int every_occurrence = -1;
   op from = op::add;
   op to = op::sub;
   int occurrence = 0;
 };
+// FROM:TO, FROM:TO:n or FROM:TO:all, with the operators' netlist names (op_name: add, sub,
+// eq, ne ...); std::invalid_argument names what is wrong.
+injected_fault parse_injected_fault(const std::string& text);
 
 struct emit_options {
   std::string command;  // the command that regenerates the file, for the header

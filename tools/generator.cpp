@@ -36,14 +36,6 @@ void write_file(const fs::path& p, const std::string& text) {
   out << text;
 }
 
-hls::net::op parse_op(const std::string& s) {
-  for (int k = 0; k <= static_cast<int>(hls::net::op::reduce_xor); ++k) {
-    const auto o = static_cast<hls::net::op>(k);
-    if (s == hls::net::op_name(o)) return o;
-  }
-  throw std::invalid_argument("unknown operator '" + s + "' in --inject-fault");
-}
-
 // The files that `regen` writes: file name -> (text, origin).
 std::map<std::string, std::pair<std::string, std::string>> shipped_files(const hls::registry& r) {
   std::map<std::string, std::pair<std::string, std::string>> files;
@@ -103,7 +95,7 @@ int run_generator(int argc, char** argv, const hls::registry& reg) {
   emit->add_option("--single-file", single_file, "write all modules into this one file instead");
   emit->add_option("--adapter", adapter_file, "also write the C++ port adapter for the Verilated model");
   emit->add_option("--model-class", model_class, "class name of the Verilated model (with --adapter)");
-  emit->add_option("--inject-fault", fault, "test only: print the n-th operator FROM as TO, as FROM:TO[:n]");
+  emit->add_option("--inject-fault", fault, "test only: print the n-th operator FROM as TO (every one with all), as FROM:TO[:n|:all]");
 
   auto* netlist = app.add_subcommand("netlist", "print the traced netlist of a block as text");
   netlist->add_option("block", block)->required();
@@ -152,14 +144,7 @@ int run_generator(int argc, char** argv, const hls::registry& reg) {
       options.command = fmt::format("tailor-gen emit {}{}", block, values.empty() ? "" : " -p ");
       for (auto it = values.begin(); it != values.end(); ++it)
         options.command += fmt::format("{}{}={}", it == values.begin() ? "" : " -p ", it->first, it->second);
-      if (!fault.empty()) {
-        std::vector<std::string> parts;
-        std::stringstream ss(fault);
-        for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
-        if (parts.size() < 2) throw std::invalid_argument("--inject-fault expects FROM:TO[:n]");
-        options.fault = hls::net::injected_fault{parse_op(parts[0]), parse_op(parts[1]),
-                                                 parts.size() > 2 ? std::stoi(parts[2]) : 0};
-      }
+      if (!fault.empty()) options.fault = hls::net::parse_injected_fault(fault);
       const auto files = hls::net::emit_verilog(design, options);
       if (!single_file.empty()) {
         std::string all;

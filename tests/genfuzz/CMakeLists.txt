@@ -66,8 +66,11 @@ if(GENFUZZ_AVOID)
   set(genfuzz_avoid_args --avoid ${GENFUZZ_AVOID})
 endif()
 set(GENFUZZ_SEEDS 1 2 3 4 5 6 7 8 9 10 11 12)
-set(GENFUZZ_FAULT_SEED 7)  # emitted again with an adder of the top (the fifth) printed as a subtractor
-set(GENFUZZ_FAULT add:sub:4)
+# Emitted again with every equality printed as an inequality: all of them, so that a change in
+# what the tracer folds (or in the generator's choices) cannot move the one fault out of sight.
+# Each seed's random outputs hide many faults behind saturations; comparisons gate when()s.
+set(GENFUZZ_FAULT_SEED 2)
+set(GENFUZZ_FAULT eq:ne:all)
 set(genfuzz_gen ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(genfuzz_sources "")
 foreach(seed ${GENFUZZ_SEEDS})
@@ -130,7 +133,7 @@ foreach(seed ${GENFUZZ_SEEDS})
   set_tests_properties(genfuzz.seed_${seed}_lint_and_synth PROPERTIES LABELS synth)
 endforeach()
 
-# The harness catches a broken emitter: a seed's adder printed as a subtractor makes
+# The harness catches a broken emitter: a seed's equalities printed as inequalities make
 # the RTL alone disagree (the run exits 0 only then).
 genfuzz_rtl(fault ${GENFUZZ_FAULT_SEED} --inject-fault ${GENFUZZ_FAULT})
 add_test(NAME genfuzz.broken_emitter_is_caught

@@ -2,7 +2,7 @@
 // runs it in the cycle model, the netlist interpreter and (from a plugin) the Verilated RTL.
 //
 //   <exe> list
-//   <exe> emit [NAME] --out-dir DIR [--inject-fault FROM:TO[:N]]   (DIR/all.v, DIR/modules/<module>.v, adapter, netlist)
+//   <exe> emit [NAME] --out-dir DIR [--inject-fault FROM:TO[:N|:all]]   (DIR/all.v, DIR/modules/<module>.v, adapter, netlist)
 //   <exe> run [NAME] [--rtl PLUGIN.so] [--cycles N] [--seed S] [--fst FILE] [--expect-mismatch VIEW] [--bench DIR]
 //
 // `run` prints one line `genfuzz-result: pass|mismatch|exception ...` and exits 0 (pass),
@@ -33,14 +33,6 @@ std::vector<entry>& entries() {
 }
 
 u128 mask(int w) { return w >= 128 ? ~static_cast<u128>(0) : (static_cast<u128>(1) << w) - 1; }
-
-hls::net::op parse_op(const std::string& s) {
-  for (int k = 0; k <= static_cast<int>(hls::net::op::reduce_xor); ++k) {
-    const auto o = static_cast<hls::net::op>(k);
-    if (s == hls::net::op_name(o)) return o;
-  }
-  throw std::invalid_argument("unknown operator '" + s + "'");
-}
 
 // Unchanged files keep their time stamps, so the build does not Verilate them again.
 void write(const fs::path& p, const std::string& text) {
@@ -179,7 +171,7 @@ tailor::tb::view_factory load_plugin(const std::string& path, std::size_t inputs
 }
 
 int usage() {
-  std::cerr << "usage: list | emit [NAME] --out-dir DIR [--inject-fault FROM:TO[:N]] | "
+  std::cerr << "usage: list | emit [NAME] --out-dir DIR [--inject-fault FROM:TO[:N|:all]] | "
                "run [NAME] [--rtl PLUGIN] [--cycles N] [--seed S] [--fst FILE] [--expect-mismatch VIEW] [--bench DIR]\n";
   return 2;
 }
@@ -223,11 +215,12 @@ int main_impl(int argc, char** argv) {
     hls::net::emit_options options;
     options.command = "genfuzz (a random block: see its reproducer)";
     if (!fault.empty()) {
-      std::vector<std::string> parts;
-      std::stringstream ss(fault);
-      for (std::string part; std::getline(ss, part, ':');) parts.push_back(part);
-      if (parts.size() < 2) return usage();
-      options.fault = hls::net::injected_fault{parse_op(parts[0]), parse_op(parts[1]), parts.size() > 2 ? std::stoi(parts[2]) : 0};
+      try {
+        options.fault = hls::net::parse_injected_fault(fault);
+      } catch (const std::invalid_argument& ex) {
+        std::cerr << "--inject-fault: " << ex.what() << "\n";
+        return usage();
+      }
     }
     // One file per module in modules/ (only this block's: scripts/check-verilog reads every
     // file in the folder), and all of them in all.v for Verilator.

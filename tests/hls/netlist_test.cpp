@@ -110,6 +110,14 @@ TEST(Netlist, ComparisonsAndShiftsDecidedByRangesFold) {
   const auto& sign_fill = t.m.nodes[(s >> 8).node()];  // an arithmetic shift: the sign bits
   EXPECT_EQ(sign_fill.kind, hls::net::op::shr);
   EXPECT_EQ(sign_fill.param, 7);
+  // A variable shift of 0, or by 0, is its operand (Verilator folds 0 << n, and a comparison
+  // with it warns; found by genfuzz).
+  using T3 = hls::uint<3, hls::traced_domain>;
+  EXPECT_EQ(value(T8(0_c) << t.y), 0);
+  EXPECT_EQ(value(T8(0_c) >> t.y), 0);
+  EXPECT_EQ((t.x << T3(0_c)).node(), t.x.node());
+  EXPECT_EQ((t.x >> T3(0_c)).node(), t.x.node());
+  EXPECT_EQ(t.m.nodes[(t.x << T3(1_c)).node()].kind, hls::net::op::shl_var);
   // Comparisons the ranges do not decide stay.
   EXPECT_EQ(value(t.x < 255_c), -1);
   EXPECT_EQ(value(t.x == 0_c), -1);

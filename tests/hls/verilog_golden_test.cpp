@@ -48,3 +48,32 @@ TEST(VerilogGolden, FaultInjectionChangesOneOperator) {
   EXPECT_NE(clean, faulty);
   EXPECT_EQ(std::count(clean.begin(), clean.end(), '\n'), std::count(faulty.begin(), faulty.end(), '\n'));
 }
+
+TEST(VerilogGolden, FaultTextsParse) {
+  using hls::net::op;
+  const auto one = hls::net::parse_injected_fault("add:sub");
+  EXPECT_EQ(one.from, op::add);
+  EXPECT_EQ(one.to, op::sub);
+  EXPECT_EQ(one.occurrence, 0);
+  EXPECT_EQ(hls::net::parse_injected_fault("eq:ne:3").occurrence, 3);
+  EXPECT_EQ(hls::net::parse_injected_fault("add:sub:all").occurrence, hls::net::injected_fault::every_occurrence);
+  for (const char* bad : {"add", "add:", "add:frob", "add:sub:x", "add:sub:-1", "add:sub:2x", "add:sub:1:2", ""}) {
+    EXPECT_THROW(hls::net::parse_injected_fault(bad), std::invalid_argument) << bad;
+  }
+}
+
+TEST(VerilogGolden, FaultInjectionOfEveryOccurrence) {
+  const auto d = hls::trace<tailor::test::counter_pair>();
+  hls::net::emit_options first, every;
+  first.fault = hls::net::parse_injected_fault("add:sub");
+  every.fault = hls::net::parse_injected_fault("add:sub:all");
+  std::string a, b;
+  for (const auto& f : hls::net::emit_verilog(d, first)) a += f.text;
+  for (const auto& f : hls::net::emit_verilog(d, every)) b += f.text;
+  auto count = [](const std::string& s, const std::string& what) {
+    int n = 0;
+    for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_GT(count(b, " - "), count(a, " - "));
+}

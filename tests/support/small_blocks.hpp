@@ -324,7 +324,7 @@ struct late_inputs : hls::block<D> {
 // reg_, a.b and a_b), a double underscore, and a child module with a keyword for a name. Found
 // by genfuzz: members of the Verilated model class (eval, contextp, name, traceConfig), the
 // emitter's lint sink _unused, the module's own name, a child instance named like a port of
-// its module (spare), and a memory that is never written.
+// its module (spare), a memory that is never written and one that is never read.
 template <class D>
 struct keyword_child : hls::block<D> {
   HLS_BLOCK_TYPES(D);
@@ -362,6 +362,7 @@ struct keyword_names : hls::block<D> {
   hls::reg<uint<4>> logic_reg{this, "logic", 0_c};
   hls::ram<uint<4>, 8> bins{this, "bins"};
   hls::ram<uint<4>, 8> never_written{this, "never_written"};  // reads 0 (found by genfuzz: undriven)
+  hls::ram<uint<4>, 8> never_read{this, "never_read"};  // written only (found by genfuzz: unused)
   hls::out<uint<4>> zeros{this, "zeros"};
   hls::instance<keyword_child<D>> child{this, "module"};
   hls::instance<keyword_child<D>> second_child{this, "spare"};
@@ -386,6 +387,7 @@ struct keyword_names : hls::block<D> {
     own_name_port = unused_port ^ hls::wrap<uint<2>>(second_child->final_ ^ second_child->spare ^ child->spare);
     never_written.read(hls::wrap<uint<3>>(switch_port));
     zeros = never_written.q();
+    hls::when(double_port, [&] { never_read.write(hls::wrap<uint<3>>(reg_port), switch_port); });
   }
 };
 
