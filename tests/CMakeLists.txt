@@ -128,8 +128,14 @@ tailor_verilated_model(raster_blocks_cosim_tests Vfifo_d4 ${GEN}/Vfifo_d4.v)
 gtest_discover_tests(raster_blocks_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
 
 # The whole fly-by through the main job: every frame in every view and both partitions.
-add_test(NAME ir.flyby_every_view COMMAND tailor-ir --netlist-every 20 --no-frames -o ${CMAKE_CURRENT_BINARY_DIR}/ir_flyby)
+# Each frame's hash and cycle counts as recorded (docs/report.md, "Records").
+add_test(NAME ir.flyby_every_view COMMAND tailor-ir --netlist-every 20 --no-frames -o ${CMAKE_CURRENT_BINARY_DIR}/ir_flyby
+                                          --expect ${PROJECT_SOURCE_DIR}/tests/golden/ir_flyby.json)
 set_tests_properties(ir.flyby_every_view PROPERTIES LABELS cosim TIMEOUT 1200)
+add_test(NAME ir.flyby_serial_as_recorded COMMAND tailor-ir --serial-setup --no-host-partition --no-frames
+                                                  -o ${CMAKE_CURRENT_BINARY_DIR}/ir_flyby_serial
+                                                  --expect ${PROJECT_SOURCE_DIR}/tests/golden/ir_flyby_serial.json)
+set_tests_properties(ir.flyby_serial_as_recorded PROPERTIES LABELS cosim TIMEOUT 1200)
 
 gtest_discover_tests(raster_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
 

@@ -1,6 +1,6 @@
 # tailor-ir: the main job. Its RTL views are the tops emitted at build time and Verilated.
 set(IR_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
-add_executable(tailor-ir main.cpp ir_job.cpp)
+add_executable(tailor-ir main.cpp ir_job.cpp frame_record.cpp)
 target_link_libraries(tailor-ir PRIVATE tailor_host tailor_reference tailor_tb tailor_raster nlohmann_json::nlohmann_json CLI11::CLI11)
 target_include_directories(tailor-ir PRIVATE ${IR_GEN})
 foreach(top raster_ir raster_ir_serial)

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "Vraster_ir_adapter.hpp"
+#include "apps/ir/frame_record.hpp"
 #include "Vraster_ir_serial_adapter.hpp"
 #include "host/image.hpp"
 #include "host/to_fixed.hpp"
@@ -86,6 +87,7 @@ scene_report run_scene(const host::scene& s, const job_options& o, const std::fu
     const auto sensor = raster::csim<C>::sensor(frame, s.sensor_seed, f);
     const auto reference = reference::render(s, geometry, C::width, C::height);
     fr.psnr = host::psnr(image_of(frame), reference);
+    fr.frame_hash = frame_hash(frame);
     fr.triangles = counts.triangles;
     fr.spans = counts.spans;
     fr.spans_dropped = counts.spans_dropped;
@@ -229,7 +231,7 @@ nlohmann::json scene_report::to_json(const job_options& o) const {
                    {"fill_cycles", timed_only(f.fill_cycles)},
                    {"triangles", f.triangles}, {"spans", f.spans}, {"visible_spans", f.visible_spans},
                    {"textured_pixels", f.textured_pixels}, {"span_db_peak", f.db_peak}, {"spans_dropped", f.spans_dropped},
-                   {"psnr_db", f.psnr}, {"views_match", f.views_match}, {"mismatches", f.mismatches},
+                   {"psnr_db", f.psnr}, {"frame_hash", f.frame_hash}, {"views_match", f.views_match}, {"mismatches", f.mismatches},
                    {"geometry", f.geometry}});
   }
   j["per_frame"] = per;

@@ -32,6 +32,7 @@ struct frame_report {
   long long cycles = 0, build_cycles = 0, fill_cycles = 0;
   std::map<std::string, long long> stage_cycles;  // "setup_busy" ...
   double psnr = 0;
+  std::string frame_hash;  // of the bit-accurate frame (frame_record.hpp)
   bool views_match = true;
   std::vector<std::string> mismatches;  // which views differed
   long long words_to_board_hardware = 0, words_to_board_host = 0, texture_words = 0;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "apps/ir/frame_record.hpp"
 #include "apps/ir/ir_job.hpp"
 #include "host/scene.hpp"
 #include "raster/config.hpp"
@@ -29,6 +30,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-frames", no_png, "do not write PNG frames");
   app.add_flag("--serial-setup", o.serial_setup, "the top with the serial (one-multiplier) setup unit");
   app.add_option("--clock-mhz", o.clock_mhz, "clock for frame rates (default: 40, the paper's)");
+  std::string record_file, expect_file;
+  app.add_option("--record", record_file, "write each frame's hash and cycle counts to this file");
+  app.add_option("--expect", expect_file, "compare each frame's hash and cycle counts with this record (exit 1 on a difference)");
   CLI11_PARSE(app, argc, argv);
   o.cycle_model = !no_cycle;
   o.rtl = !no_rtl;
@@ -57,6 +61,31 @@ int main(int argc, char** argv) {
     std::cout << summary << "report: " << (std::filesystem::path(root) / "report.json").string() << "\n";
     bool all = true;
     for (const auto& sc : report["scenes"]) all = all && sc["all_views_matched"].get<bool>();
+    if (!record_file.empty()) {
+      std::ofstream out(record_file);
+      if (!out) throw std::runtime_error("cannot write the record " + record_file);
+      out << tailor::ir::record_text(tailor::ir::record_of(report));
+      std::cout << "record: " << record_file << "\n";
+    }
+    if (!expect_file.empty()) {
+      std::ifstream in(expect_file);
+      if (!in) throw std::runtime_error("cannot read the record " + expect_file);
+      nlohmann::json recorded;
+      try {
+        recorded = nlohmann::json::parse(in);
+      } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(expect_file + ": " + e.what());
+      }
+      std::vector<std::string> differences;
+      try {
+        differences = tailor::ir::compare_with_record(recorded, report);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(expect_file + ": " + e.what());
+      }
+      for (const auto& d : differences) std::cout << "differs from " << expect_file << ": " << d << "\n";
+      if (differences.empty()) std::cout << "every frame's hash and cycle counts as in " << expect_file << "\n";
+      all = all && differences.empty();
+    }
     return all ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "tailor-ir: " << e.what() << "\n";

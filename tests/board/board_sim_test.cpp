@@ -112,6 +112,11 @@ TEST(BoardSim, FrameFilledOnTheBoardIsShownAfterTheSensorStage) {
   const auto st = link::parse_status(b.transact(link::status(), cmd::status_bytes));
   EXPECT_EQ(st.bad_commands, 0);
   EXPECT_EQ(st.dropped_pixels, 0);
+  // The session's length as recorded (the frame itself is the C-sim's, whose hash
+  // tests/golden/ir_flyby.json records): a change that must keep behaviour, such as renaming
+  // the Verilog, keeps it; one meant to change it records it again and says why.
+  constexpr unsigned long long recorded_cycles = 5'555'838;
+  EXPECT_EQ(b.cycles, recorded_cycles);
   std::size_t bytes = 0;
   for (const auto& t : ts) bytes += t.out.size();
   std::printf("board sim: frame %d filled on the board from %zu command words (%zu bytes on the link), sensor stage, swap: %llu cycles\n",
