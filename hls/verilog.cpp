@@ -178,6 +178,64 @@ class module_emitter {
     return true;
   }
 
+  // Whether `user` evaluates its operand `id` at exactly that operand's width, so the operand
+  // can print inside it: Verilog sizes an operator by its context, and an operand printed in
+  // place must compute what its own wire would hold. Concatenations, reductions, a mux's
+  // condition and a shift's amount read their operand self-determined; the operators whose
+  // operands are all one width, at that width; comparisons, at their operands' common width.
+  bool reads_at_own_width(const node& user, std::uint32_t id) const {
+    const int w = m_.nodes[id].width;
+    auto operands_are = [&](std::size_t from) {
+      for (std::size_t i = from; i < user.in.size(); ++i)
+        if (m_.nodes[user.in[i]].width != w) return false;
+      return true;
+    };
+    switch (user.kind) {
+      case op::concat:
+      case op::reduce_and:
+      case op::reduce_or:
+      case op::reduce_xor: return true;
+      case op::mux: return user.in[0] == id || (user.width == w && operands_are(1));
+      case op::shl_var:
+      case op::shr_var: return user.in[1] == id || user.width == w;
+      case op::shl:
+      case op::shr:
+      case op::bit_not:
+      case op::neg: return user.width == w;
+      case op::add:
+      case op::sub:
+      case op::bit_and:
+      case op::bit_or:
+      case op::bit_xor: return user.width == w && operands_are(0);
+      case op::eq:
+      case op::ne:
+      case op::lt:
+      case op::le: return operands_are(0);
+      default: return false;  // a product prints its operands at their natural widths; a slice needs a signal
+    }
+  }
+
+  // An unnamed operator that one other operator reads, at its own width, prints inside that
+  // operator's expression, as a person would write it, rather than as a wire of its own;
+  // nested at most max_inline_depth deep, so that a line stays readable. Not a product (Verilog
+  // sizes a * b by its operands, not its result) nor an arithmetic right shift (an unsigned
+  // context makes >>> shift in zeros): those keep their wires.
+  static constexpr int max_inline_depth = 3;
+  bool prints_inside_its_user(std::uint32_t id) const {
+    const node& nd = m_.nodes[id];
+    if (!nd.name.empty() || is_source(nd.kind) || nd.kind == op::mul || nd.kind == op::resize || nd.kind == op::slice) return false;
+    if ((nd.kind == op::shr || nd.kind == op::shr_var) && nd.is_signed) return false;
+    if (users_[id].size() != 1 || used_as_register_input(id)) return false;
+    for (const auto& p : m_.outputs)
+      if (p.node == id) return false;
+    int depth = 1;
+    for (auto operand : nd.in) {
+      if (inline_depth_[operand] > 0) depth = std::max(depth, inline_depth_[operand] + 1);
+    }
+    if (depth > max_inline_depth) return false;
+    return reads_at_own_width(m_.nodes[users_[id].front()], id);
+  }
+
   std::string claim(const std::string& wanted) { return claims_.claim(wanted); }
 
   // A memory whose read data is always 0: never read (its read register keeps its first
@@ -256,9 +314,16 @@ class module_emitter {
       const reg& r = m_.regs[i];
       if (r.stage < 0 && r.next != none && !preferred.count(r.next)) preferred[r.next] = reg_names_[i] + "_next";
     }
+    inline_depth_.assign(m_.nodes.size(), 0);
     for (std::uint32_t id = 0; id < m_.nodes.size(); ++id) {
       const node& nd = m_.nodes[id];
       if (!reachable_[id] || is_source(nd.kind) || inlinable(id) || output_assigns_.count(id)) continue;
+      if (!preferred.count(id) && prints_inside_its_user(id)) {
+        int depth = 1;
+        for (auto operand : nd.in) depth = std::max(depth, inline_depth_[operand] + 1);
+        inline_depth_[id] = depth;
+        continue;
+      }
       std::string wanted = nd.name;
       if (wanted.empty()) {
         auto it = preferred.find(id);
@@ -276,6 +341,12 @@ class module_emitter {
   std::string primary(std::uint32_t id) {
     const node& nd = m_.nodes[id];
     if (nd.kind == op::constant) return literal(nd.width, nd.value, nd.is_signed);
+    if (inline_depth_[id] > 0) {
+      // Unary operators and concatenations bind tighter than any operator around them.
+      const bool tight = nd.kind == op::bit_not || nd.kind == op::concat || nd.kind == op::reduce_and ||
+                         nd.kind == op::reduce_or || nd.kind == op::reduce_xor;
+      return tight ? expression(id) : "(" + expression(id) + ")";
+    }
     if (is_wire_backed(id)) {
       usage_.mark_all(name_[id]);
       return name_[id];
@@ -301,6 +372,7 @@ class module_emitter {
   }
 
   std::string as_signed(std::uint32_t id) {
+    if (inline_depth_[id] > 0) return "$signed(" + expression(id) + ")";  // self-determined inside $signed()
     const std::string p = primary(id);
     if (is_wire_backed(id) && m_.nodes[id].is_signed) return p;
     return "$signed(" + p + ")";
@@ -645,6 +717,7 @@ class module_emitter {
   name_claims claims_;
   std::vector<std::string> reg_names_, mem_names_, inst_names_;
   std::vector<std::uint32_t> wires_;
+  std::vector<int> inline_depth_;  // > 0: printed inside its user's expression, this deep
   std::set<std::uint32_t> output_assigns_;
   bit_usage usage_;
 };

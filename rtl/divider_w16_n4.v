@@ -56,8 +56,7 @@ module divider_w16_n4 (
   reg         [15:0]  p4_rem_0;
 
   // ---- combinational logic ----
-  wire                _not_8 = ~p4_divide_valid;
-  wire                divide_advance = _not_8 | out_ready;
+  wire                divide_advance = ~p4_divide_valid | out_ready;
   wire        [16:0]  _concat_13 = {16'd0, in_data_dividend[15]};
   wire signed [17:0]  _sub_16 = {1'b0, _concat_13} - {{2{1'b0}}, in_data_divisor};
   wire                _le_19 = $signed(18'd0) <= _sub_16;

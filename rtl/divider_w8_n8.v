@@ -76,8 +76,7 @@ module divider_w8_n8 (
   reg         [7:0]   p8_rem_0;
 
   // ---- combinational logic ----
-  wire                _not_12 = ~p8_divide_valid;
-  wire                divide_advance = _not_12 | out_ready;
+  wire                divide_advance = ~p8_divide_valid | out_ready;
   wire        [8:0]   _concat_17 = {8'd0, in_data_dividend[7]};
   wire signed [9:0]   _sub_20 = {1'b0, _concat_17} - {{2{1'b0}}, in_data_divisor};
   wire                _le_23 = $signed(10'd0) <= _sub_20;

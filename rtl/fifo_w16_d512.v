@@ -44,15 +44,10 @@ module fifo_w16_d512 (
   // ---- combinational logic ----
   wire signed [10:0]  _sub_9 = {1'b0, write_pointer} - {1'b0, read_pointer};
   wire        [9:0]   stored = _sub_9[9:0];
-  wire                _eq_12 = stored == 10'd512;
-  wire                _eq_15 = stored == 10'd0;
-  wire                _not_16 = ~_eq_12;
+  wire                _not_16 = ~(stored == 10'd512);
   wire        [10:0]  _add_19 = {1'b0, stored} + {{10{1'b0}}, head_valid};
   wire                _and_21 = head_valid & pop_ready;
-  wire                _not_22 = ~_eq_15;
-  wire                _not_23 = ~head_valid;
-  wire                _or_24 = _not_23 | _and_21;
-  wire                _and_25 = _or_24 & _not_22;
+  wire                _and_25 = (~head_valid | _and_21) & ~(stored == 10'd0);
   wire                _and_26 = push_valid & _not_16;
   wire        [8:0]   _mux_30 = _and_26 ? write_pointer[8:0] : 9'd0;
   wire        [15:0]  _mux_32 = _and_26 ? push_data : 16'd0;
@@ -61,10 +56,7 @@ module fifo_w16_d512 (
   wire        [8:0]   _mux_39 = _and_25 ? read_pointer[8:0] : 9'd0;
   wire        [10:0]  _add_41 = {1'b0, read_pointer} + 11'd1;
   wire        [9:0]   read_pointer_next = _and_25 ? _add_41[9:0] : read_pointer;
-  wire                _mux_44 = _and_25 ? 1'd1 : head_valid;
-  wire                _not_45 = ~_and_25;
-  wire                _and_46 = _not_45 & _and_21;
-  wire                head_valid_next = _and_46 ? 1'd0 : _mux_44;
+  wire                head_valid_next = (~_and_25 & _and_21) ? 1'd0 : (_and_25 ? 1'd1 : head_valid);
 
   always @(posedge clk) begin
     if (rst) begin

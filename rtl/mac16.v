@@ -38,11 +38,8 @@ module mac16 (
 
   // ---- combinational logic ----
   wire signed [31:0]  product = operands_data_a * operands_data_b;
-  wire signed [31:0]  _mux_13 = clear ? 32'd0 : sum;
-  wire                _not_14 = ~clear;
-  wire                _and_15 = _not_14 & p1_multiply_valid;
   wire signed [32:0]  _add_18 = {sum[31], sum} + {p1_product[31], p1_product};
-  wire signed [31:0]  sum_next = _and_15 ? _add_18[31:0] : _mux_13;
+  wire signed [31:0]  sum_next = (~clear & p1_multiply_valid) ? _add_18[31:0] : (clear ? 32'd0 : sum);
 
   always @(posedge clk) begin
     if (rst) begin

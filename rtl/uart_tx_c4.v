@@ -39,47 +39,27 @@ module uart_tx_c4 (
   wire signed [16:0]  _sub_11 = {1'b0, cycles_left} - 17'd1;
   wire                _eq_15 = state == 2'd0;
   wire                _and_17 = _eq_15 & byte_valid;
-  wire        [7:0]   _mux_18 = _and_17 ? byte_data : shift;
-  wire        [1:0]   _mux_20 = _and_17 ? 2'd1 : state;
-  wire        [15:0]  _mux_21 = _and_17 ? 16'd3 : cycles_left;
   wire                _eq_22 = state == 2'd1;
-  wire                _not_23 = ~_eq_15;
-  wire                _and_24 = _not_23 & _eq_22;
-  wire                _not_25 = ~_and_24;
+  wire                _and_24 = ~_eq_15 & _eq_22;
   wire                _and_27 = _and_24 & bit_done;
-  wire        [1:0]   _mux_28 = _and_27 ? 2'd2 : _mux_20;
-  wire        [15:0]  _mux_29 = _and_27 ? 16'd3 : _mux_21;
-  wire        [2:0]   _mux_31 = _and_27 ? 3'd0 : bit_index;
   wire                _not_32 = ~bit_done;
   wire                _and_33 = _and_24 & _not_32;
-  wire        [15:0]  _mux_34 = _and_33 ? _sub_11[15:0] : _mux_29;
   wire                _eq_36 = cycles_left == 16'd1;
-  wire                _mux_37 = _and_33 ? _eq_36 : 1'd0;
   wire                _or_38 = _eq_15 | _eq_22;
   wire                _eq_39 = state == 2'd2;
-  wire                _not_40 = ~_or_38;
-  wire                _and_41 = _not_40 & _eq_39;
-  wire        [7:0]   _shr_44 = shift >> 1;
+  wire                _and_41 = ~_or_38 & _eq_39;
   wire                _and_45 = _and_41 & bit_done;
-  wire        [7:0]   shift_next = _and_45 ? _shr_44 : _mux_18;
-  wire        [15:0]  _mux_47 = _and_45 ? 16'd3 : _mux_34;
+  wire        [7:0]   shift_next = _and_45 ? (shift >> 1) : (_and_17 ? byte_data : shift);
+  wire        [15:0]  _mux_47 = _and_45 ? 16'd3 : (_and_33 ? _sub_11[15:0] : (_and_27 ? 16'd3 : (_and_17 ? 16'd3 : cycles_left)));
   wire                _eq_49 = bit_index == 3'd7;
-  wire                _and_51 = _and_45 & _eq_49;
-  wire        [1:0]   _mux_52 = _and_51 ? 2'd3 : _mux_28;
-  wire                _not_53 = ~_eq_49;
   wire        [3:0]   _add_56 = {1'b0, bit_index} + 4'd1;
-  wire                _and_58 = _and_45 & _not_53;
-  wire        [2:0]   bit_index_next = _and_58 ? _add_56[2:0] : _mux_31;
+  wire        [2:0]   bit_index_next = (_and_45 & ~_eq_49) ? _add_56[2:0] : (_and_27 ? 3'd0 : bit_index);
   wire                _and_60 = _and_41 & _not_32;
-  wire        [15:0]  _mux_61 = _and_60 ? _sub_11[15:0] : _mux_47;
-  wire                _mux_62 = _and_60 ? _eq_36 : _mux_37;
-  wire                _or_63 = _or_38 | _eq_39;
-  wire                _not_64 = ~_or_63;
-  wire                _and_65 = _not_64 & bit_done;
-  wire        [1:0]   state_next = _and_65 ? 2'd0 : _mux_52;
+  wire                _not_64 = ~(_or_38 | _eq_39);
+  wire        [1:0]   state_next = (_not_64 & bit_done) ? 2'd0 : ((_and_45 & _eq_49) ? 2'd3 : (_and_27 ? 2'd2 : (_and_17 ? 2'd1 : state)));
   wire                _and_67 = _not_64 & _not_32;
-  wire        [15:0]  cycles_left_next = _and_67 ? _sub_11[15:0] : _mux_61;
-  wire                bit_done_next = _and_67 ? _eq_36 : _mux_62;
+  wire        [15:0]  cycles_left_next = _and_67 ? _sub_11[15:0] : (_and_60 ? _sub_11[15:0] : _mux_47);
+  wire                bit_done_next = _and_67 ? _eq_36 : (_and_60 ? _eq_36 : (_and_33 ? _eq_36 : 1'd0));
 
   always @(posedge clk) begin
     if (rst) begin
@@ -98,7 +78,7 @@ module uart_tx_c4 (
   end
 
   assign byte_ready = _eq_15;
-  assign tx = _and_41 ? shift[0] : _not_25;
+  assign tx = _and_41 ? shift[0] : ~_and_24;
   assign busy = state != 2'd0;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).

@@ -25,22 +25,13 @@ module chooser (
 
   // ---- combinational logic ----
   wire                _eq_6 = sel == 2'd1;
-  wire signed [9:0]   _mux_8 = _eq_6 ? {{2{b[7]}}, b} : {{2{a[7]}}, a};
   wire                _eq_10 = sel == 2'd2;
-  wire                _not_11 = ~_eq_6;
-  wire                _and_12 = _not_11 & _eq_10;
   wire signed [8:0]   pick_sum = {a[7], a} + {b[7], b};
-  wire signed [9:0]   _mux_17 = _and_12 ? {pick_sum[8], pick_sum} : _mux_8;
-  wire                _or_18 = _eq_6 | _eq_10;
-  wire                _eq_20 = sel == 2'd3;
-  wire                _not_21 = ~_or_18;
-  wire                _and_22 = _not_21 & _eq_20;
+  wire                _and_22 = ~(_eq_6 | _eq_10) & (sel == 2'd3);
   wire signed [8:0]   _neg_23 = -{a[7], a};
-  wire signed [9:0]   _mux_25 = _and_22 ? {_neg_23[8], _neg_23} : _mux_17;
-  wire                _eq_27 = a == -8'sd128;
-  wire                _and_29 = _and_22 & _eq_27;
+  wire signed [9:0]   _mux_25 = _and_22 ? {_neg_23[8], _neg_23} : ((~_eq_6 & _eq_10) ? {pick_sum[8], pick_sum} : (_eq_6 ? {{2{b[7]}}, b} : {{2{a[7]}}, a}));
 
-  assign y = _and_29 ? 10'd0 : _mux_25;
+  assign y = (_and_22 & (a == -8'sd128)) ? 10'd0 : _mux_25;
 
 endmodule
 

@@ -29,20 +29,11 @@ module counter (
   reg         [3:0]   count;
 
   // ---- combinational logic ----
-  wire                _ne_4 = count != 4'd15;
-  wire                _and_5 = up & _ne_4;
+  wire                _and_5 = up & (count != 4'd15);
   wire        [4:0]   _add_9 = {1'b0, count} + 5'd1;
-  wire        [3:0]   _mux_11 = _and_5 ? _add_9[3:0] : count;
-  wire                _ne_14 = count != 4'd0;
-  wire                _and_15 = down & _ne_14;
-  wire                _not_16 = ~_and_5;
-  wire                _and_17 = _not_16 & _and_15;
   wire signed [4:0]   _sub_20 = {1'b0, count} - 5'd1;
-  wire        [3:0]   count_next = _and_17 ? _sub_20[3:0] : _mux_11;
+  wire        [3:0]   count_next = (~_and_5 & (down & (count != 4'd0))) ? _sub_20[3:0] : (_and_5 ? _add_9[3:0] : count);
   wire                _eq_24 = count == 4'd15;
-  wire                _eq_25 = count == 4'd0;
-  wire                _not_26 = ~_eq_24;
-  wire                _and_27 = _not_26 & _eq_25;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -53,7 +44,7 @@ module counter (
   end
 
   assign value = count;
-  assign at_limit = _and_27 ? 1'd1 : _eq_24;
+  assign at_limit = (~_eq_24 & (count == 4'd0)) ? 1'd1 : _eq_24;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
   wire _unused = &{1'b0, _add_9[4], _sub_20[4], 1'b0};

@@ -42,8 +42,7 @@ module scaler (
   reg         [7:0]   p2_in_data;
 
   // ---- combinational logic ----
-  wire                _not_6 = ~p2_scale_valid;
-  wire                scale_advance = _not_6 | out_ready;
+  wire                scale_advance = ~p2_scale_valid | out_ready;
   wire        [11:0]  scaled = in_data * gain;
   wire        [11:0]  halved = p1_scaled >> 1;
   wire        [12:0]  _add_19 = {1'b0, p2_halved} + {{5{1'b0}}, p2_in_data};
