@@ -28,26 +28,46 @@ if(TAILOR_SANITIZE)
   include(TailorSanitize)
 endif()
 
+# The HLS core, the co-simulation harness and the generator's command line are a package of
+# their own (docs/getting-started.md): another project gets them with find_package(tailor) from
+# an install, or with add_subdirectory, which builds that part alone (TAILOR_CORE_ONLY).
+if(PROJECT_IS_TOP_LEVEL)
+  set(TAILOR_CORE_ONLY OFF)
+else()
+  set(TAILOR_CORE_ONLY ON)
+endif()
+
 find_package(fmt REQUIRED)
-find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 if(NOT TAILOR_SANITIZE)
-  find_package(benchmark REQUIRED)
   find_package(verilator REQUIRED HINTS /usr/share/verilator)
-  include(TailorVerilator)
+  include(TailorBlock)
+endif()
+
+add_subdirectory(hls)
+add_subdirectory(tb)
+add_subdirectory(gen)
+if(NOT TAILOR_SANITIZE)
+  include(TailorPackage)
+endif()
+if(TAILOR_CORE_ONLY)
+  return()
+endif()
+
+find_package(nlohmann_json REQUIRED)
+find_package(GTest REQUIRED)
+if(NOT TAILOR_SANITIZE)
+  find_package(benchmark REQUIRED)
 endif()
 
 enable_testing()
 
-add_subdirectory(hls)
 add_subdirectory(examples)
 add_subdirectory(raster)
 add_subdirectory(board)
 add_subdirectory(host)
 add_subdirectory(reference)
-add_subdirectory(tb)
 if(TAILOR_SANITIZE)
   add_subdirectory(tools EXCLUDE_FROM_ALL)  # the block catalogue, for the generator's fuzzer
   add_subdirectory(tests)

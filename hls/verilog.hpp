@@ -25,6 +25,8 @@ injected_fault parse_injected_fault(const std::string& text);
 
 struct emit_options {
   std::string command;  // the command that regenerates the file, for the header
+  // The program that produced the file, for the header; empty: a direct call of emit_verilog.
+  std::string generator;
   std::optional<injected_fault> fault;
 };
 
@@ -39,7 +41,9 @@ std::vector<emitted_file> emit_verilog(const design& d, const emit_options& opti
 // Whether the emitted module has clk and rst ports (it, or a child, holds state).
 bool needs_clock(const design& d, const module& m);
 
-// A header that maps the top module's port indices to the members of the Verilated class.
-std::string emit_rtl_adapter(const design& d, const std::string& model_class, const std::string& adapter_name);
+// A header that maps the top module's port indices to the members of the Verilated class;
+// `generator` names the program that wrote it, for its first line.
+std::string emit_rtl_adapter(const design& d, const std::string& model_class, const std::string& adapter_name,
+                             const std::string& generator = "hls::net::emit_rtl_adapter");
 
 }  // namespace hls::net

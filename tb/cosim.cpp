@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
+
 namespace tailor::tb {
 
 namespace {
@@ -11,10 +13,6 @@ std::string hex(u128 v) {
   const auto hi = static_cast<std::uint64_t>(v >> 64);
   const auto lo = static_cast<std::uint64_t>(v);
   return hi ? fmt::format("0x{:x}{:016x}", hi, lo) : fmt::format("0x{:x}", lo);
-}
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 u128 mask(int w) { return w >= 128 ? ~u128{0} : (u128{1} << w) - 1; }
@@ -41,15 +39,35 @@ std::vector<port_info> ports_of(const std::vector<hls::net::port>& ports) {
   return out;
 }
 
-stimulus random_stimulus(const std::vector<port_info>& inputs, random_options options) {
-  return [inputs, options, rng = std::mt19937_64(options.seed)](std::uint64_t, std::vector<u128>& in,
-                                                                  const std::vector<u128>&) mutable {
+stimulus random_stimulus(const std::vector<port_info>& inputs, const std::vector<port_info>& outputs,
+                         random_options options) {
+  const auto streams = find_streams(inputs, outputs);
+  // Inputs that a stream drives; the rest get random bits.
+  std::vector<bool> in_stream(inputs.size(), false);
+  for (const auto& s : streams) {
+    if (!s.into_block) {
+      if (s.ready) in_stream[*s.ready] = true;
+      continue;
+    }
+    in_stream[s.valid] = true;
+    for (auto d : s.data) in_stream[d] = true;
+  }
+  return [inputs, streams, in_stream, options, rng = std::mt19937_64(options.seed)](
+             std::uint64_t, std::vector<u128>& in, const std::vector<u128>& previous) mutable {
     std::bernoulli_distribution valid(options.valid_probability), ready(options.ready_probability);
+    auto random_bits = [&](std::size_t i) { in[i] = ((static_cast<u128>(rng()) << 64) | rng()) & mask(inputs[i].width); };
     for (std::size_t i = 0; i < inputs.size(); ++i) {
-      const auto& p = inputs[i];
-      if (p.width == 1 && ends_with(p.name, "_valid")) in[i] = valid(rng);
-      else if (p.width == 1 && ends_with(p.name, "_ready")) in[i] = ready(rng);
-      else in[i] = ((static_cast<u128>(rng()) << 64) | rng()) & mask(p.width);
+      if (!in_stream[i]) random_bits(i);
+    }
+    for (const auto& s : streams) {
+      if (!s.into_block) {
+        if (s.ready) in[*s.ready] = ready(rng);
+        continue;
+      }
+      // A word offered last cycle and not taken (the block's ready was low) is offered again.
+      if (in[s.valid] && s.ready && !previous[*s.ready]) continue;
+      in[s.valid] = valid(rng);
+      for (auto d : s.data) random_bits(d);
     }
   };
 }
@@ -113,6 +131,20 @@ cosim_result cosim::run(const cosim_options& options, const stimulus& stim) cons
     result.waveform = options.fst_on_mismatch;
   }
   return result;
+}
+
+int cosim_exit_status(const cosim_result& result, const cosim_options& options) {
+  std::printf("%s\n", result.report().c_str());
+  if (result.views != 3) {
+    std::fprintf(stderr, "cosim: %zu views ran, not the three (cycle model, netlist, Verilated RTL)\n", result.views);
+    return 1;
+  }
+  if (result.passed() && result.cycles != options.cycles) {
+    std::fprintf(stderr, "cosim: ran %llu of %llu cycles\n", static_cast<unsigned long long>(result.cycles),
+                 static_cast<unsigned long long>(options.cycles));
+    return 1;
+  }
+  return result.passed() ? 0 : 1;
 }
 
 }  // namespace tailor::tb

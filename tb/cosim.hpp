@@ -11,27 +11,39 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <stdexcept>
+#include <string_view>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "hls/trace.hpp"
+#include "tb/port_index.hpp"
+#include "tb/streams.hpp"
 #include "tb/view.hpp"
 
 namespace tailor::tb {
 
 // Sets every input for a cycle; `previous` holds the cycle model's outputs of the cycle before.
+// Inputs keep the values the stimulus gave them the cycle before until it sets them again.
+// Indices follow the block's input and output ports in declaration order, which interleaves
+// stream directions: look them up by name (block_cosim::input, output).
 using stimulus = std::function<void(std::uint64_t cycle, std::vector<u128>& inputs, const std::vector<u128>& previous)>;
 
-// Random bits on every input; 1-bit inputs named *_valid or *_ready are high with the given
-// probability (back-pressure and bubbles).
+// Random bits on every input, and every stream (tb/streams.hpp) driven as a stream: into the
+// block, valid is high with valid_probability and valid and data hold until the block takes
+// the word (valid and ready high in the same cycle); out of it, ready is high with
+// ready_probability (bubbles and back-pressure).
 struct random_options {
   std::uint64_t seed = 1;
   double valid_probability = 0.7;
   double ready_probability = 0.7;
 };
-stimulus random_stimulus(const std::vector<port_info>& inputs, random_options options = {});
+stimulus random_stimulus(const std::vector<port_info>& inputs, const std::vector<port_info>& outputs,
+                         random_options options = {});
 
 using view_factory = std::function<std::unique_ptr<view>(const std::string& fst_path)>;
 
@@ -62,21 +74,30 @@ struct cosim_result {
   std::string report() const;
 };
 
+// Prints the result; an exit status that is 0 only when three views ran every cycle of the
+// options and agreed on every output.
+int cosim_exit_status(const cosim_result& result, const cosim_options& options);
+
 class cosim {
  public:
-  cosim(std::vector<port_info> inputs, std::vector<port_info> outputs)
-      : inputs_(std::move(inputs)), outputs_(std::move(outputs)) {}
+  cosim(std::vector<port_info> inputs, std::vector<port_info> outputs, std::string block = "the block")
+      : inputs_(std::move(inputs)), outputs_(std::move(outputs)), block_(std::move(block)) {}
   void add_view(view_factory f) { factories_.push_back(std::move(f)); }
   void set_minimum_reset(int cycles) { minimum_reset_ = cycles; }
   int reset_cycles(const cosim_options& o) const { return std::max(o.reset_cycles, minimum_reset_); }
   const std::vector<port_info>& inputs() const { return inputs_; }
   const std::vector<port_info>& outputs() const { return outputs_; }
+  // Port indices by name; std::invalid_argument names the block and the port when it has none.
+  std::size_t input(std::string_view name) const { return port_index(inputs_, name, block_, "input"); }
+  std::size_t output(std::string_view name) const { return port_index(outputs_, name, block_, "output"); }
+  std::vector<stream> streams() const { return find_streams(inputs_, outputs_); }
   cosim_result run(const cosim_options& options, const stimulus& stim) const;
 
  private:
   cosim_result run_once(const cosim_options& options, stimulus stim, const std::string& fst,
                         std::uint64_t stop_after) const;
   std::vector<port_info> inputs_, outputs_;
+  std::string block_;
   std::vector<view_factory> factories_;
   int minimum_reset_ = 0;
 };
@@ -94,7 +115,7 @@ class block_cosim {
   template <class... Args>
   explicit block_cosim(const Args&... args)
       : design_(hls::trace<B>(args...)),
-        harness_(ports_of(design_.top().inputs), ports_of(design_.top().outputs)) {
+        harness_(ports_of(design_.top().inputs), ports_of(design_.top().outputs), design_.top().name) {
     harness_.add_view([args...](const std::string&) {
       auto b = std::make_unique<B<hls::value_domain>>(args...);
       return std::make_unique<value_view>(std::move(b));
@@ -109,7 +130,9 @@ class block_cosim {
   block_cosim& with_rtl() {
     static_assert(Adapter::input_count > 0 || Adapter::output_count > 0);
     if (Adapter::input_count != design_.top().inputs.size() || Adapter::output_count != design_.top().outputs.size()) {
-      throw std::logic_error("block_cosim: the RTL adapter's ports do not match the block's");
+      throw std::logic_error(fmt::format("block_cosim: the RTL adapter has {} inputs and {} outputs, block '{}' {} and {}",
+                                         Adapter::input_count, Adapter::output_count, design_.top().name,
+                                         design_.top().inputs.size(), design_.top().outputs.size()));
     }
     harness_.add_view([](const std::string& fst) { return std::make_unique<RtlView<Adapter>>(fst); });
     return *this;
@@ -121,8 +144,10 @@ class block_cosim {
 
   cosim_result run(const cosim_options& options, std::optional<stimulus> stim = std::nullopt,
                    random_options random = {}) const {
-    return harness_.run(options, stim ? *stim : random_stimulus(harness_.inputs(), random));
+    return harness_.run(options, stim ? *stim : random_stimulus(harness_.inputs(), harness_.outputs(), random));
   }
+  std::size_t input(std::string_view name) const { return harness_.input(name); }
+  std::size_t output(std::string_view name) const { return harness_.output(name); }
   const hls::net::design& design() const { return design_; }
   const cosim& harness() const { return harness_; }
 

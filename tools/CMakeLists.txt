@@ -1,12 +1,9 @@
-# The generator command.
+# The generator command (its command line is the library tailor::gen, in gen/).
 add_library(tailor_catalogue catalogue.cpp)
 target_link_libraries(tailor_catalogue PUBLIC tailor_examples tailor_raster tailor_board)
 
-add_library(tailor_generator generator.cpp)
-target_link_libraries(tailor_generator PUBLIC tailor_hls PRIVATE CLI11::CLI11)
-
 add_executable(tailor-gen tailor_gen_main.cpp)
-target_link_libraries(tailor-gen PRIVATE tailor_catalogue tailor_generator)
+target_link_libraries(tailor-gen PRIVATE tailor_catalogue tailor::gen)
 
 # The FPGA flow (docs/bitgen.md); its timing sign-off checks are a library of their own (tested).
 add_library(tailor_signoff timing_signoff.cpp)

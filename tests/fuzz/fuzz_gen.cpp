@@ -1,5 +1,5 @@
 // Fuzz target: tailor-gen's block parameters, as `tailor-gen emit BLOCK -p name=value ...`
-// takes them (tools/generator.cpp): the input's first line is the block, each further line
+// takes them (gen/main.cpp): the input's first line is the block, each further line
 // one -p value. The catalogue's lookup and hls::registry::resolve must reject what is out of
 // range with a registry_error; what they accept must be in range, survive a round trip
 // through registry::describe, and build and emit Verilog (or be refused with a

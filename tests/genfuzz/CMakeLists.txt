@@ -46,7 +46,7 @@ target_compile_definitions(genfuzz PRIVATE
   GENFUZZ_IVERILOG="${genfuzz_iverilog}"
   GENFUZZ_VVP="${genfuzz_vvp}"
   GENFUZZ_VERILATED_PIC="$<TARGET_FILE:genfuzz_verilated_pic>"
-  GENFUZZ_LIBS="$<TARGET_FILE:genfuzz_runner>|$<TARGET_FILE:tailor_tb>|$<TARGET_FILE:tailor_hls>|$<TARGET_LINKER_FILE:fmt::fmt>")
+  GENFUZZ_LIBS="$<TARGET_FILE:genfuzz_runner>|$<TARGET_FILE:tailor_tb>|$<TARGET_FILE:tailor_cosim>|$<TARGET_FILE:tailor_hls>|$<TARGET_LINKER_FILE:fmt::fmt>")
 add_dependencies(genfuzz genfuzz_runner genfuzz_verilated_pic tailor_tb tailor_hls)
 
 # The generator's own consistency over many seeds: every block re-types, survives its JSON

@@ -1,8 +1,8 @@
 // tailor-gen-test: the generator over the project's blocks plus the tests' own blocks.
+#include "gen/main.hpp"
 #include "tests/support/op_zoo.hpp"
 #include "tests/support/small_blocks.hpp"
 #include "tools/catalogue.hpp"
-#include "tools/generator.hpp"
 
 namespace {
 
@@ -43,5 +43,5 @@ int main(int argc, char** argv) {
   add_small<tailor::test::two_slices>(r, "two_slices");
   add_small<tailor::test::chained_pipelines>(r, "chained_pipelines");
   add_small<tailor::test::keyword_names>(r, "keyword_names");
-  return tailor::run_generator(argc, argv, r);
+  return tailor::gen::main(argc, argv, r, {.name = "tailor-gen-test", .about = "tailor-gen with the tests' own blocks"});
 }

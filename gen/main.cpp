@@ -1,6 +1,6 @@
 // The generator command line: lists blocks, emits Verilog of a block with its parameters,
 // and regenerates (or checks) the shipped Verilog in rtl/.
-#include "tools/generator.hpp"
+#include "gen/main.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -37,10 +37,12 @@ void write_file(const fs::path& p, const std::string& text) {
 }
 
 // The files that `regen` writes: file name -> (text, origin).
-std::map<std::string, std::pair<std::string, std::string>> shipped_files(const hls::registry& r) {
+std::map<std::string, std::pair<std::string, std::string>> shipped_files(const hls::registry& r,
+                                                                        const tailor::gen::program& self) {
   std::map<std::string, std::pair<std::string, std::string>> files;
   hls::net::emit_options options;
-  options.command = "tailor-gen regen";
+  options.generator = self.name;
+  options.command = self.name + " regen";
   for (const auto& e : r.entries()) {
     for (const auto& values : e.shipped) {
       const auto design = r.build(e, values);
@@ -58,9 +60,11 @@ std::map<std::string, std::pair<std::string, std::string>> shipped_files(const h
   return files;
 }
 
-std::string manifest_text(const std::map<std::string, std::pair<std::string, std::string>>& files) {
-  std::string s = "# Emitted Verilog in this folder, written by `tailor-gen regen` (do not edit).\n"
-                  "# file  block and parameters that emit it\n";
+std::string manifest_text(const std::map<std::string, std::pair<std::string, std::string>>& files,
+                          const tailor::gen::program& self) {
+  std::string s = fmt::format("# Emitted Verilog in this folder, written by `{} regen` (do not edit).\n"
+                              "# file  block and parameters that emit it\n",
+                              self.name);
   for (const auto& [name, f] : files) s += fmt::format("{}  {}\n", name, f.second);
   return s;
 }
@@ -77,10 +81,10 @@ std::vector<std::string> manifest_files(const fs::path& dir) {
 
 }  // namespace
 
-namespace tailor {
+namespace tailor::gen {
 
-int run_generator(int argc, char** argv, const hls::registry& reg) {
-  CLI::App app{"tailor-gen: emit Verilog from Tailor's C++ blocks"};
+int main(int argc, char** argv, const hls::registry& reg, const program& self) {
+  CLI::App app{self.name + ": " + self.about, self.name};
   app.require_subcommand(1);
 
   auto* list = app.add_subcommand("list", "list the blocks, their parameters and shipped configurations");
@@ -89,7 +93,7 @@ int run_generator(int argc, char** argv, const hls::registry& reg) {
   std::vector<std::string> params;
   std::string out_dir = ".", single_file, adapter_file, model_class, fault;
   auto* emit = app.add_subcommand("emit", "emit the Verilog of a block");
-  emit->add_option("block", block, "block name (see `tailor-gen list`)")->required();
+  emit->add_option("block", block, "block name (see `" + self.name + " list`)")->required();
   emit->add_option("-p,--param", params, "parameter as name=value (repeatable)");
   emit->add_option("-o,--out-dir", out_dir, "folder for one file per module (default: .)");
   emit->add_option("--single-file", single_file, "write all modules into this one file instead");
@@ -141,7 +145,8 @@ int run_generator(int argc, char** argv, const hls::registry& reg) {
         return 0;
       }
       hls::net::emit_options options;
-      options.command = fmt::format("tailor-gen emit {}{}", block, values.empty() ? "" : " -p ");
+      options.generator = self.name;
+      options.command = fmt::format("{} emit {}{}", self.name, block, values.empty() ? "" : " -p ");
       for (auto it = values.begin(); it != values.end(); ++it)
         options.command += fmt::format("{}{}={}", it == values.begin() ? "" : " -p ", it->first, it->second);
       if (!fault.empty()) options.fault = hls::net::parse_injected_fault(fault);
@@ -159,12 +164,12 @@ int run_generator(int argc, char** argv, const hls::registry& reg) {
       }
       if (!adapter_file.empty()) {
         if (model_class.empty()) throw std::invalid_argument("--adapter needs --model-class");
-        write_file(adapter_file, hls::net::emit_rtl_adapter(design, model_class, model_class + "_adapter"));
+        write_file(adapter_file, hls::net::emit_rtl_adapter(design, model_class, model_class + "_adapter", self.name));
       }
       return 0;
     }
     if (*regen || *check) {
-      const auto files = shipped_files(reg);
+      const auto files = shipped_files(reg, self);
       const fs::path dir(rtl_dir);
       if (*regen) {
         if (fs::exists(dir / "MANIFEST")) {
@@ -182,7 +187,7 @@ int run_generator(int argc, char** argv, const hls::registry& reg) {
             fmt::print("wrote {}  ({})\n", p.string(), f.second);
           }
         }
-        write_file(dir / "MANIFEST", manifest_text(files));
+        write_file(dir / "MANIFEST", manifest_text(files, self));
         fmt::print("{} files in {} are up to date\n", files.size(), dir.string());
         return 0;
       }
@@ -197,12 +202,12 @@ int run_generator(int argc, char** argv, const hls::registry& reg) {
           ++stale;
         }
       }
-      if (!fs::exists(dir / "MANIFEST") || read_file(dir / "MANIFEST") != manifest_text(files)) {
+      if (!fs::exists(dir / "MANIFEST") || read_file(dir / "MANIFEST") != manifest_text(files, self)) {
         fmt::print(stderr, "stale: {}\n", (dir / "MANIFEST").string());
         ++stale;
       }
       if (stale) {
-        fmt::print(stderr, "{} file(s) in {} are stale: run `tailor-gen regen --rtl-dir {}`\n", stale, dir.string(),
+        fmt::print(stderr, "{} file(s) in {} are stale: run `{} regen --rtl-dir {}`\n", stale, dir.string(), self.name,
                    dir.string());
         return 1;
       }
@@ -210,10 +215,10 @@ int run_generator(int argc, char** argv, const hls::registry& reg) {
       return 0;
     }
   } catch (const std::exception& ex) {
-    fmt::print(stderr, "tailor-gen: {}\n", ex.what());
+    fmt::print(stderr, "{}: {}\n", self.name, ex.what());
     return 2;
   }
   return 0;
 }
 
-}  // namespace tailor
+}  // namespace tailor::gen
