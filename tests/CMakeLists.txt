@@ -194,3 +194,14 @@ set_tests_properties(bitgen.icebreaker PROPERTIES LABELS synth TIMEOUT 1800 COST
 
 # Random blocks through every view, lint and Yosys (tests/genfuzz, docs/cosim.md).
 add_subdirectory(genfuzz)
+
+# ---- the package: installed into a prefix of its own, used by a project of its own ----
+# examples/out_of_tree configures against the install alone (find_package(tailor)), builds
+# and runs its tests: the block's values, its generator, its three-view co-simulation.
+set(package_prefix ${CMAKE_CURRENT_BINARY_DIR}/package/prefix)
+add_test(NAME package.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/install.sh ${PROJECT_BINARY_DIR} ${package_prefix})
+set_tests_properties(package.install PROPERTIES LABELS package FIXTURES_SETUP tailor_package)
+add_test(NAME package.out_of_tree_example
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/out_of_tree.sh ${PROJECT_SOURCE_DIR}/examples/out_of_tree ${package_prefix}
+          ${CMAKE_CURRENT_BINARY_DIR}/package/out_of_tree 2)
+set_tests_properties(package.out_of_tree_example PROPERTIES LABELS package FIXTURES_REQUIRED tailor_package TIMEOUT 600)
