@@ -17,6 +17,7 @@ add_executable(unit_tests
   hls/int_random_test.cpp
   hls/netlist_test.cpp
   hls/traced_test.cpp
+  hls/streams_test.cpp
   hls/verilog_golden_test.cpp
   examples/divider_test.cpp
   examples/fifo_test.cpp
@@ -205,3 +206,9 @@ add_test(NAME package.out_of_tree_example
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/out_of_tree.sh ${PROJECT_SOURCE_DIR}/examples/out_of_tree ${package_prefix}
           ${CMAKE_CURRENT_BINARY_DIR}/package/out_of_tree 2)
 set_tests_properties(package.out_of_tree_example PROPERTIES LABELS package FIXTURES_REQUIRED tailor_package TIMEOUT 600)
+# docs/getting-started.md's steps, against the same install (a project of its own, built).
+add_test(NAME docs.getting-started
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.sh $<TARGET_FILE:extract_examples>
+          ${PROJECT_SOURCE_DIR}/docs/getting-started.md ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:tailor-gen>)
+set_tests_properties(docs.getting-started PROPERTIES LABELS package FIXTURES_REQUIRED tailor_package TIMEOUT 600
+                     ENVIRONMENT "TAILOR_PREFIX=${package_prefix}")
