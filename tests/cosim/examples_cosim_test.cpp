@@ -55,10 +55,11 @@ TEST(ExamplesCosim, FifoRandomAndFillDrain) {
   const auto c = block_cosim<fifo_16_512>().with_rtl<Vfifo_w16_d512_adapter, rtl_view>();
   expect_pass(c, {.cycles = random_cycles}, std::nullopt, {.seed = 7, .valid_probability = 0.6, .ready_probability = 0.5});
   // Directed: fill to full (513 words), then drain, then both at once.
-  expect_pass(c, {.cycles = 3000}, [](std::uint64_t t, std::vector<u128>& in, const std::vector<u128>&) {
-    in[0] = t < 1000 || t >= 2000;           // push_valid
-    in[1] = t * 7919 % 65536;                // push_data
-    in[2] = t >= 1000 && t % 3 != 0;         // pop_ready
+  const auto push_valid = c.input("push_valid"), push_data = c.input("push_data"), pop_ready = c.input("pop_ready");
+  expect_pass(c, {.cycles = 3000}, [=](std::uint64_t t, std::vector<u128>& in, const std::vector<u128>&) {
+    in[push_valid] = t < 1000 || t >= 2000;
+    in[push_data] = t * 7919 % 65536;
+    in[pop_ready] = t >= 1000 && t % 3 != 0;
   });
 }
 
