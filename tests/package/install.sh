@@ -4,6 +4,7 @@
 set -euo pipefail
 build="$1"; prefix="$2"
 rm -rf "$prefix"
+mkdir -p "$(dirname "$prefix")"
 cmake --install "$build" --prefix "$prefix" > "$prefix.log"
 # The package is the HLS core and the harness: nothing of the rasteriser goes with it.
 if find "$prefix" -path '*/raster/*' -o -path '*/board/*' -o -path '*/host/*' | grep -q .; then
