@@ -17,6 +17,7 @@ add_executable(unit_tests
   hls/int_random_test.cpp
   hls/netlist_test.cpp
   hls/traced_test.cpp
+  hls/streams_test.cpp
   hls/verilog_golden_test.cpp
   examples/divider_test.cpp
   examples/fifo_test.cpp
@@ -70,7 +71,7 @@ compile_fail(behaviour_is_not_an_entry_point "is protected within this context")
 
 # ---- cosim: Verilog emitted at build time, Verilated, run beside the other views ----
 add_executable(tailor-gen-test support/test_generator.cpp)
-target_link_libraries(tailor-gen-test PRIVATE tailor_catalogue tailor_generator)
+target_link_libraries(tailor-gen-test PRIVATE tailor_catalogue tailor::gen)
 
 set(GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
 add_executable(cosim_tests cosim/examples_cosim_test.cpp cosim/zoo_cosim_test.cpp cosim/board_cosim_test.cpp)
@@ -168,7 +169,7 @@ foreach(doc hls generator scene ir-model banks report raster board bitgen)
   add_test(NAME docs.${doc}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.sh $<TARGET_FILE:extract_examples>
             ${PROJECT_SOURCE_DIR}/docs/${doc}.md ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
-            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_hls> -lfmt)
+            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_cosim> $<TARGET_FILE:tailor_gen> $<TARGET_FILE:tailor_hls> -lfmt)
   set_tests_properties(docs.${doc} PROPERTIES LABELS unit)
 endforeach()
 # The flow's example runs Yosys and nextpnr (about 35 s): with the other tool runs.
@@ -200,3 +201,20 @@ set_tests_properties(bitgen.icebreaker PROPERTIES LABELS synth TIMEOUT 1800 COST
 
 # Random blocks through every view, lint and Yosys (tests/genfuzz, docs/cosim.md).
 add_subdirectory(genfuzz)
+
+# ---- the package: installed into a prefix of its own, used by a project of its own ----
+# examples/out_of_tree configures against the install alone (find_package(tailor)), builds
+# and runs its tests: the block's values, its generator, its three-view co-simulation.
+set(package_prefix ${CMAKE_CURRENT_BINARY_DIR}/package/prefix)
+add_test(NAME package.install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/install.sh ${PROJECT_BINARY_DIR} ${package_prefix})
+set_tests_properties(package.install PROPERTIES LABELS package FIXTURES_SETUP tailor_package)
+add_test(NAME package.out_of_tree_example
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/out_of_tree.sh ${PROJECT_SOURCE_DIR}/examples/out_of_tree ${package_prefix}
+          ${CMAKE_CURRENT_BINARY_DIR}/package/out_of_tree 2)
+set_tests_properties(package.out_of_tree_example PROPERTIES LABELS package FIXTURES_REQUIRED tailor_package TIMEOUT 600)
+# docs/getting-started.md's steps, against the same install (a project of its own, built).
+add_test(NAME docs.getting-started
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.sh $<TARGET_FILE:extract_examples>
+          ${PROJECT_SOURCE_DIR}/docs/getting-started.md ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:tailor-gen>)
+set_tests_properties(docs.getting-started PROPERTIES LABELS package FIXTURES_REQUIRED tailor_package TIMEOUT 600
+                     ENVIRONMENT "TAILOR_PREFIX=${package_prefix}")
