@@ -364,6 +364,16 @@ class module_emitter {
     return fmt::format("{{{{{}{{{}}}}}, {}}}", k, fill, xn);
   }
 
+  // The operand of a prefix operator. An operand that is itself a prefix operator printed in
+  // place is parenthesised: two prefixes in a row lex as another operator (`||x`, `^~x` the
+  // XNOR reduction, `--x` a decrement in SystemVerilog; found by genfuzz).
+  std::string prefix_operand(std::uint32_t id) {
+    const node& nd = m_.nodes[id];
+    const bool prefix = nd.kind == op::bit_not || nd.kind == op::reduce_and || nd.kind == op::reduce_or || nd.kind == op::reduce_xor;
+    const std::string p = primary(id);
+    return inline_depth_[id] > 0 && prefix ? "(" + p + ")" : p;
+  }
+
   std::string part(const std::string& name, int width, int hi, int lo) {
     usage_.mark(name, lo, hi);
     if (lo == 0 && hi == width - 1) return name;
@@ -439,8 +449,8 @@ class module_emitter {
         return fmt::format("{} {} {}", mul_operand(in(0), wa, nd.is_signed), binary_symbol(kind),
                            mul_operand(in(1), wb, nd.is_signed));
       }
-      case op::neg: return "-" + primary(in(0));
-      case op::bit_not: return "~" + primary(in(0));
+      case op::neg: return "-" + prefix_operand(in(0));
+      case op::bit_not: return "~" + prefix_operand(in(0));
       case op::shl: return fmt::format("{} << {}", primary(in(0)), nd.param);
       case op::shr:
         return nd.is_signed ? fmt::format("{} >>> {}", as_signed(in(0)), nd.param)
@@ -471,9 +481,9 @@ class module_emitter {
         const std::string xs = primary(x);
         return k == 1 ? fmt::format("{{{}, {}}}", fill, xs) : fmt::format("{{{{{}{{{}}}}}, {}}}", k, fill, xs);
       }
-      case op::reduce_and: return "&" + primary(in(0));
-      case op::reduce_or: return "|" + primary(in(0));
-      case op::reduce_xor: return "^" + primary(in(0));
+      case op::reduce_and: return "&" + prefix_operand(in(0));
+      case op::reduce_or: return "|" + prefix_operand(in(0));
+      case op::reduce_xor: return "^" + prefix_operand(in(0));
       default: break;
     }
     throw std::logic_error(std::string("hls emitter: no expression for ") + op_name(nd.kind));

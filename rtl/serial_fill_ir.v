@@ -123,13 +123,13 @@ module serial_fill_ir (
   wire        [13:0]  _mux_126 = extras_textured ? _shr_124[13:0] : _mux_119;
   wire        [13:0]  _resize_127 = products_1[13:0];
   wire signed [51:0]  _shr_128 = values_4 >>> 9;
-  wire signed [15:0]  _mux_136 = (_shr_128[51] & ~&_shr_128[51:15]) ? 16'h8000 : _shr_128[15:0];
+  wire signed [15:0]  _mux_136 = (_shr_128[51] & ~(&_shr_128[51:15])) ? 16'h8000 : _shr_128[15:0];
   wire signed [15:0]  _mux_142 = (~_shr_128[51] & |_shr_128[50:15]) ? 16'h7fff : _mux_136;
   wire signed [51:0]  _shr_143 = values_5 >>> 9;
-  wire signed [15:0]  _mux_150 = (_shr_143[51] & ~&_shr_143[51:15]) ? 16'h8000 : _shr_143[15:0];
+  wire signed [15:0]  _mux_150 = (_shr_143[51] & ~(&_shr_143[51:15])) ? 16'h8000 : _shr_143[15:0];
   wire signed [15:0]  _mux_155 = (~_shr_143[51] & |_shr_143[50:15]) ? 16'h7fff : _mux_150;
   wire signed [51:0]  _shr_156 = values_6 >>> 9;
-  wire signed [15:0]  _mux_163 = (_shr_156[51] & ~&_shr_156[51:15]) ? 16'h8000 : _shr_156[15:0];
+  wire signed [15:0]  _mux_163 = (_shr_156[51] & ~(&_shr_156[51:15])) ? 16'h8000 : _shr_156[15:0];
   wire signed [15:0]  _mux_168 = (~_shr_156[51] & |_shr_156[50:15]) ? 16'h7fff : _mux_163;
   wire signed [31:0]  _resize_169 = products_2[31:0];
   wire signed [31:0]  _resize_170 = products_3[31:0];

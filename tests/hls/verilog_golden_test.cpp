@@ -77,3 +77,11 @@ TEST(VerilogGolden, FaultInjectionOfEveryOccurrence) {
   };
   EXPECT_GT(count(b, " - "), count(a, " - "));
 }
+
+// Two prefix operators in a row print with parentheses: ||x does not lex, ^~x is the XNOR
+// reduction and --x a decrement in SystemVerilog (found by genfuzz).
+TEST(VerilogGolden, PrefixOperatorsOfPrefixOperatorsAreParenthesised) {
+  const auto text = hls::net::emit_verilog(hls::trace<tailor::test::prefix_chains>()).front().text;
+  for (const char* bad : {"||", "^~", "~&", "~|", "~^"}) EXPECT_EQ(text.find(bad), std::string::npos) << bad << " in\n" << text;
+  for (const char* good : {"|(|", "^(~x)", "~(&"}) EXPECT_NE(text.find(good), std::string::npos) << good << " not in\n" << text;
+}

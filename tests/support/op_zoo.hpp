@@ -44,7 +44,10 @@ auto all_ops(const A& a, const B& b) {
     else return std::tuple{a << 3, a >> (W1 / 2)};
   }();
   auto bitwise = std::tuple{~a, hls::bits<W1 - 1, W1 / 2>(a), hls::bit<0>(a), hls::and_reduce(a), hls::or_reduce(b),
-                            hls::xor_reduce(a), hls::as_unsigned(a), a == 0_c};
+                            hls::xor_reduce(a), hls::as_unsigned(a), a == 0_c,
+                            // Prefix operators on prefix operators: printed in place, each needs its
+                            // parentheses (||b does not lex, ^~a is the XNOR reduction; found by genfuzz).
+                            hls::xor_reduce(~(a ^ b)), hls::or_reduce(hls::or_reduce(a & b))};
   auto concats = [&] {
     if constexpr (W1 + W2 <= 128) return std::tuple{hls::cat(a, b)};
     else return std::tuple{};

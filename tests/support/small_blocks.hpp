@@ -319,6 +319,27 @@ struct late_inputs : hls::block<D> {
   }
 };
 
+// Prefix operators on prefix operators, each used once, so that the emitter prints them in
+// place: |(|x), ^(~x) (not ^~x, the XNOR reduction), ~(&x) (found by genfuzz: ||x); a negated
+// negation keeps its wires (each negation widens its operand first).
+template <class D>
+struct prefix_chains : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::in<uint<6>> x{this, "x"};
+  hls::out<bit> any{this, "any"};
+  hls::out<bit> parity_of_not{this, "parity_of_not"};
+  hls::out<bit> not_all{this, "not_all"};
+  hls::out<sint<9>> minus_minus{this, "minus_minus"};
+  std::string module_name() const override { return "prefix_chains"; }
+ protected:
+  void behaviour() override {
+    any = hls::or_reduce(hls::or_reduce(x ^ uint<6>(5_c)));
+    parity_of_not = hls::xor_reduce(~x);
+    not_all = ~hls::and_reduce(x | uint<6>(9_c));
+    minus_minus = -(-x);
+  }
+};
+
 // Names that are keywords somewhere: SystemVerilog (bins, ref, final), C++ (switch, double,
 // operator), Verilator's reserved words (vector), names that meet after escaping (reg and
 // reg_, a.b and a_b), a double underscore, and a child module with a keyword for a name. Found
