@@ -405,6 +405,16 @@ class module_emitter {
     return want_signed ? as_signed(id) : primary(id);
   }
 
+  // The fewest bits that hold a constant's value, as a signed operand (a sign bit) or not.
+  static int constant_bits(const node& c, bool as_signed) {
+    const u128 mask = c.width >= 128 ? ~u128{0} : (u128{1} << c.width) - 1;
+    const bool negative = c.is_signed && ((c.value >> (c.width - 1)) & 1) != 0;
+    u128 magnitude = (negative ? ~c.value : c.value) & mask;
+    int bits = 0;
+    for (; magnitude != 0; magnitude >>= 1) ++bits;
+    return std::max(1, bits + (as_signed ? 1 : 0));
+  }
+
   int natural_width(std::uint32_t id) const {
     const node& nd = m_.nodes[id];
     if (nd.kind == op::resize && nd.width > m_.nodes[nd.in[0]].width) {
@@ -442,10 +452,12 @@ class module_emitter {
                  : fmt::format("{} {} {}", primary(in(0)), binary_symbol(kind), primary(in(1)));
       }
       case op::mul: {
-        // Operands print at natural widths; a folded constant takes the width left over.
+        // Operands print at natural widths; a folded constant takes the width left over, and
+        // at least the bits that hold its value (an unsigned 3 in a signed product is
+        // $signed(3'd3): in 2 bits it would read -1; found by genfuzz).
         int wa = natural_width(in(0)), wb = natural_width(in(1));
-        if (m_.nodes[in(0)].kind == op::constant) wa = std::max(1, nd.width - wb);
-        if (m_.nodes[in(1)].kind == op::constant) wb = std::max(1, nd.width - wa);
+        if (m_.nodes[in(0)].kind == op::constant) wa = std::max(nd.width - wb, constant_bits(m_.nodes[in(0)], nd.is_signed));
+        if (m_.nodes[in(1)].kind == op::constant) wb = std::max(nd.width - wa, constant_bits(m_.nodes[in(1)], nd.is_signed));
         return fmt::format("{} {} {}", mul_operand(in(0), wa, nd.is_signed), binary_symbol(kind),
                            mul_operand(in(1), wb, nd.is_signed));
       }

@@ -24,7 +24,9 @@ auto all_ops(const A& a, const B& b) {
       return std::tuple{};
   }();
   auto products = [&] {
-    if constexpr (W1 + W2 <= 128) return std::tuple{a * b};
+    // A constant factor as well: unsigned 3 in a signed product needs 3 bits as a signed
+    // operand, not the 2 the product's width leaves it (found by genfuzz: it printed as -1).
+    if constexpr (W1 + W2 <= 128 && W1 + 2 <= 128) return std::tuple{a * b, a * 3_c};
     else return std::tuple{};
   }();
   auto logic = [&] {
