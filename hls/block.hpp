@@ -143,10 +143,20 @@ class member_base {
 };
 
 // Value domain: how a parent has assigned one of its child's inputs.
+// The rule is here once, for both kinds of port (kept as bytes, or as members).
 struct input_flags {
   bool assigned = false;     // whole, in this pass of the parent
   bool late = false;         // after the child ran in this pass
   bool late_before = false;  // after the child ran in the last pass
+
+  void assign(bool child_ran) {
+    assigned = true;
+    late = late || child_ran;
+  }
+  // The parent starts another pass: nothing assigned yet, and this pass's lateness is the last's.
+  void restart() { *this = {false, false, late}; }
+  // Run inside the parent's pass, the child sees the guess for this input.
+  bool shows_guess() const { return !assigned || late_before; }
 };
 
 // Value domain: a port whose type's bits are its bytes (no padding, and zero bytes are its
@@ -321,7 +331,7 @@ class block_base {
     for (auto& p : input_bytes_) {
       detail::copy_bytes(p.guess, p.value, p.size);
       detail::zero_bytes(p.value, p.size);
-      *p.flags = {false, false, p.flags->late};
+      p.flags->restart();
     }
     for (auto* p : input_ports_) p->restart_input();
     ran_in_pass_ = false;
@@ -335,7 +345,7 @@ class block_base {
     bool same = true, guessed = false;
     guess = guess && is_child();
     for (auto& p : input_bytes_) {
-      p.on_guess = guess && (!p.flags->assigned || p.flags->late_before);
+      p.on_guess = guess && p.flags->shows_guess();
       if (p.on_guess) {
         guessed = true;
         detail::copy_bytes(p.written, p.value, p.size);

@@ -55,7 +55,7 @@ class port : public T, public member_base {
   void restart_input() override {
     if constexpr (is_value) {
       state_.guess = value();
-      state_.flags = {false, false, state_.flags.late};
+      state_.flags.restart();
       T::operator=(T{});
     }
   }
@@ -73,7 +73,7 @@ class port : public T, public member_base {
   // back afterwards.
   bool enter(bool first_pass, bool guess) override {
     if constexpr (is_value) {
-      state_.on_guess = guess && (!state_.flags.assigned || state_.flags.late_before);
+      state_.on_guess = guess && state_.flags.shows_guess();
       if (state_.on_guess) {
         state_.written = value();
         T::operator=(first_pass ? state_.seen : state_.guess);
@@ -126,8 +126,7 @@ class port : public T, public member_base {
   void assign(const T& v) {
     T::operator=(v);
     if constexpr (is_value) {
-      state_.flags.assigned = true;
-      if (owner_->ran_in_pass()) state_.flags.late = true;
+      state_.flags.assign(owner_->ran_in_pass());
     }
   }
 

@@ -219,21 +219,25 @@ class module_emitter {
   // operator's expression, as a person would write it, rather than as a wire of its own;
   // nested at most max_inline_depth deep, so that a line stays readable. Not a product (Verilog
   // sizes a * b by its operands, not its result) nor an arithmetic right shift (an unsigned
-  // context makes >>> shift in zeros): those keep their wires.
+  // context makes >>> shift in zeros): those keep their wires. Returns how deep it nests
+  // (1: its operands are signals), or 0 for a wire of its own; operands are decided first.
   static constexpr int max_inline_depth = 3;
-  bool prints_inside_its_user(std::uint32_t id) const {
+  int inline_depth(std::uint32_t id) const {
     const node& nd = m_.nodes[id];
-    if (!nd.name.empty() || is_source(nd.kind) || nd.kind == op::mul || nd.kind == op::resize || nd.kind == op::slice) return false;
-    if ((nd.kind == op::shr || nd.kind == op::shr_var) && nd.is_signed) return false;
-    if (users_[id].size() != 1 || used_as_register_input(id)) return false;
+    if (!nd.name.empty() || is_source(nd.kind) || nd.kind == op::mul || nd.kind == op::resize || nd.kind == op::slice) return 0;
+    if ((nd.kind == op::shr || nd.kind == op::shr_var) && nd.is_signed) return 0;
+    if (users_[id].size() != 1 || used_as_register_input(id)) return 0;
     for (const auto& p : m_.outputs)
-      if (p.node == id) return false;
+      if (p.node == id) return 0;
     int depth = 1;
-    for (auto operand : nd.in) {
-      if (inline_depth_[operand] > 0) depth = std::max(depth, inline_depth_[operand] + 1);
-    }
-    if (depth > max_inline_depth) return false;
-    return reads_at_own_width(m_.nodes[users_[id].front()], id);
+    for (auto operand : nd.in) depth = std::max(depth, inline_depth_[operand] + 1);
+    if (depth > max_inline_depth || !reads_at_own_width(m_.nodes[users_[id].front()], id)) return 0;
+    return depth;
+  }
+
+  // Prefix operators (~x, &x, |x, ^x) bind tighter than any operator around them.
+  static bool is_prefix(op kind) {
+    return kind == op::bit_not || kind == op::reduce_and || kind == op::reduce_or || kind == op::reduce_xor;
   }
 
   std::string claim(const std::string& wanted) { return claims_.claim(wanted); }
@@ -318,11 +322,9 @@ class module_emitter {
     for (std::uint32_t id = 0; id < m_.nodes.size(); ++id) {
       const node& nd = m_.nodes[id];
       if (!reachable_[id] || is_source(nd.kind) || inlinable(id) || output_assigns_.count(id)) continue;
-      if (!preferred.count(id) && prints_inside_its_user(id)) {
-        int depth = 1;
-        for (auto operand : nd.in) depth = std::max(depth, inline_depth_[operand] + 1);
-        inline_depth_[id] = depth;
-        continue;
+      if (!preferred.count(id)) {
+        inline_depth_[id] = inline_depth(id);
+        if (inline_depth_[id] > 0) continue;
       }
       std::string wanted = nd.name;
       if (wanted.empty()) {
@@ -342,9 +344,9 @@ class module_emitter {
     const node& nd = m_.nodes[id];
     if (nd.kind == op::constant) return literal(nd.width, nd.value, nd.is_signed);
     if (inline_depth_[id] > 0) {
-      // Unary operators and concatenations bind tighter than any operator around them.
-      const bool tight = nd.kind == op::bit_not || nd.kind == op::concat || nd.kind == op::reduce_and ||
-                         nd.kind == op::reduce_or || nd.kind == op::reduce_xor;
+      // Prefix operators and concatenations bind tighter than any operator around them;
+      // anything else is parenthesised.
+      const bool tight = is_prefix(nd.kind) || nd.kind == op::concat;
       return tight ? expression(id) : "(" + expression(id) + ")";
     }
     if (is_wire_backed(id)) {
@@ -368,10 +370,8 @@ class module_emitter {
   // place is parenthesised: two prefixes in a row lex as another operator (`||x`, `^~x` the
   // XNOR reduction, `--x` a decrement in SystemVerilog; found by genfuzz).
   std::string prefix_operand(std::uint32_t id) {
-    const node& nd = m_.nodes[id];
-    const bool prefix = nd.kind == op::bit_not || nd.kind == op::reduce_and || nd.kind == op::reduce_or || nd.kind == op::reduce_xor;
     const std::string p = primary(id);
-    return inline_depth_[id] > 0 && prefix ? "(" + p + ")" : p;
+    return inline_depth_[id] > 0 && is_prefix(m_.nodes[id].kind) ? "(" + p + ")" : p;
   }
 
   std::string part(const std::string& name, int width, int hi, int lo) {
