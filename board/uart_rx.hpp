@@ -16,10 +16,7 @@ struct uart_rx : hls::block<D> {
   HLS_BLOCK_TYPES(D);
 
   // States: waiting for a start bit, in the start bit, 8 data bits LSB first, stop bit.
-  static constexpr auto idle = 0_c;
-  static constexpr auto start = 1_c;
-  static constexpr auto data = 2_c;
-  static constexpr auto stop = 3_c;
+  HLS_STATES(phase, idle, start, data, stop);
 
   explicit uart_rx(int cycles_per_bit = 4) : cycles_per_bit_(cycles_per_bit) {
     if (cycles_per_bit < 4 || cycles_per_bit > 65535) {
@@ -33,7 +30,7 @@ struct uart_rx : hls::block<D> {
   hls::out<uint<16>> framing_errors{this, "framing_errors"};
 
   hls::reg<uint<2>> sync{this, "sync", 3_c};  // the line through two flops (idle high)
-  hls::reg<uint<2>> state{this, "state", idle};
+  hls::reg<uint<2>> state{this, "state", phase::idle};
   hls::reg<uint<16>> cycles_left{this, "cycles_left", 0_c};
   hls::reg<bit> sample_now{this, "sample_now", 0_c};  // cycles_left == 0, registered (off the enables)
   hls::reg<uint<3>> bit_index{this, "bit_index", 0_c};
@@ -54,14 +51,14 @@ struct uart_rx : hls::block<D> {
   void behaviour() override {
     const uint<16> full_bit(cycles_per_bit_ - 1);
     const uint<16> half_bit(cycles_per_bit_ / 2 - 1);
-    const bit line = hls::bit<1>(sync);
-    const auto countdown = hls::wrap<uint<16>>(cycles_left - 1_c);
+    const bit line = hls::name(hls::bit<1>(sync), "line");
+    const auto countdown = hls::name(hls::wrap<uint<16>>(cycles_left - 1_c), "countdown");
     // sample_now follows cycles_left: reloads are at least 1 (cycles_per_bit >= 4), so only a
     // countdown reaches 0.
     sample_now.next = 0_c;
     auto count_down = [&] {
       cycles_left.next = countdown;
-      sample_now.next = cycles_left == 1_c;
+      sample_now.next = hls::name(cycles_left == 1_c, "last_cycle");
     };
 
     sync.next = hls::cat(hls::bit<0>(sync), rx);
@@ -70,31 +67,31 @@ struct uart_rx : hls::block<D> {
     framing_errors = errors;
     done.next = 0_c;
 
-    hls::when(state == idle, [&] {
+    hls::when(state == phase::idle, [&] {
       hls::when(!line, [&] {
-        state.next = start;
+        state.next = phase::start;
         cycles_left.next = half_bit;
       });
-    }).elsewhen(state == start, [&] {
+    }).elsewhen(state == phase::start, [&] {
       // Middle of the start bit: a glitch shorter than half a bit goes back to idle.
       hls::when(sample_now, [&] {
-        hls::when(line, [&] { state.next = idle; }).otherwise([&] {
-          state.next = data;
+        hls::when(line, [&] { state.next = phase::idle; }).otherwise([&] {
+          state.next = phase::data;
           bit_index.next = 0_c;
           cycles_left.next = full_bit;
         });
       }).otherwise(count_down);
-    }).elsewhen(state == data, [&] {
+    }).elsewhen(state == phase::data, [&] {
       hls::when(sample_now, [&] {
         shift.next = hls::cat(line, hls::bits<7, 1>(shift));
         cycles_left.next = full_bit;
-        hls::when(bit_index == 7_c, [&] { state.next = stop; }).otherwise([&] {
+        hls::when(hls::name(bit_index == 7_c, "last_bit"), [&] { state.next = phase::stop; }).otherwise([&] {
           bit_index.next = hls::wrap<uint<3>>(bit_index + 1_c);
         });
       }).otherwise(count_down);
     }).otherwise([&] {
       hls::when(sample_now, [&] {
-        state.next = idle;
+        state.next = phase::idle;
         hls::when(line, [&] { done.next = 1_c; }).otherwise([&] {
           errors.next = hls::saturate<uint<16>>(errors + 1_c);
         });

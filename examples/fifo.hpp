@@ -39,16 +39,16 @@ struct fifo : hls::block<D> {
  protected:
   void behaviour() override {
     const auto stored = hls::name(hls::wrap<uint<addr_width + 1>>(write_pointer - read_pointer), "stored");
-    const bit full = stored == hls::constant<Depth>{};
-    const bit empty = stored == 0_c;
+    const bit full = hls::name(stored == hls::constant<Depth>{}, "full");
+    const bit empty = hls::name(stored == 0_c, "empty");
 
     push.ready = !full;
     pop.valid = head_valid;
     pop.data = mem.q();
     count = hls::wrap<uint<count_width>>(stored + head_valid);
 
-    const bit take = pop.valid & pop.ready;
-    const bit refill = (!head_valid | take) & !empty;
+    const bit take = hls::name(pop.valid & pop.ready, "take");
+    const bit refill = hls::name((!head_valid | take) & !empty, "refill");
 
     hls::when(push.fire(), [&] {
       mem.write(hls::wrap<uint<addr_width>>(write_pointer), push.data);

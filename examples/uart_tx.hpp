@@ -15,10 +15,7 @@ struct uart_tx : hls::block<D> {
   HLS_BLOCK_TYPES(D);
 
   // States of the line: idle (high), start bit, 8 data bits LSB first, stop bit.
-  static constexpr auto idle = 0_c;
-  static constexpr auto start = 1_c;
-  static constexpr auto data = 2_c;
-  static constexpr auto stop = 3_c;
+  HLS_STATES(phase, idle, start, data, stop);
 
   explicit uart_tx(int cycles_per_bit = 4) : cycles_per_bit_(cycles_per_bit) {
     if (cycles_per_bit < 2 || cycles_per_bit > 65535) {
@@ -30,7 +27,7 @@ struct uart_tx : hls::block<D> {
   hls::out<bit> tx{this, "tx"};
   hls::out<bit> busy{this, "busy"};
 
-  hls::reg<uint<2>> state{this, "state", idle};
+  hls::reg<uint<2>> state{this, "state", phase::idle};
   hls::reg<uint<16>> cycles_left{this, "cycles_left", 0_c};
   hls::reg<bit> bit_done{this, "bit_done", 0_c};  // cycles_left == 0, registered (keeps the compare off the enables)
   hls::reg<uint<3>> bit_index{this, "bit_index", 0_c};
@@ -47,46 +44,46 @@ struct uart_tx : hls::block<D> {
  protected:
   void behaviour() override {
     const uint<16> last_cycle(cycles_per_bit_ - 1);
-    const uint<16> countdown = hls::wrap<uint<16>>(cycles_left - 1_c);
+    const uint<16> countdown = hls::name(hls::wrap<uint<16>>(cycles_left - 1_c), "countdown");
     // bit_done follows cycles_left: reloads are at least 1, so only a countdown reaches 0.
     bit_done.next = 0_c;
 
-    byte.ready = state == idle;
-    busy = state != idle;
+    byte.ready = state == phase::idle;
+    busy = state != phase::idle;
     tx = 1_c;
 
-    hls::when(state == idle, [&] {
+    hls::when(state == phase::idle, [&] {
       hls::when(byte.valid, [&] {
         shift.next = byte.data;
-        state.next = start;
+        state.next = phase::start;
         cycles_left.next = last_cycle;
       });
-    }).elsewhen(state == start, [&] {
+    }).elsewhen(state == phase::start, [&] {
       tx = 0_c;
       hls::when(bit_done, [&] {
-        state.next = data;
+        state.next = phase::data;
         cycles_left.next = last_cycle;
         bit_index.next = 0_c;
       }).otherwise([&] {
         cycles_left.next = countdown;
-        bit_done.next = cycles_left == 1_c;
+        bit_done.next = hls::name(cycles_left == 1_c, "bit_ends");
       });
-    }).elsewhen(state == data, [&] {
+    }).elsewhen(state == phase::data, [&] {
       tx = hls::bit<0>(shift);
       hls::when(bit_done, [&] {
         shift.next = shift >> 1;
         cycles_left.next = last_cycle;
-        hls::when(bit_index == 7_c, [&] { state.next = stop; }).otherwise([&] {
+        hls::when(hls::name(bit_index == 7_c, "last_bit"), [&] { state.next = phase::stop; }).otherwise([&] {
           bit_index.next = hls::wrap<uint<3>>(bit_index + 1_c);
         });
       }).otherwise([&] {
         cycles_left.next = countdown;
-        bit_done.next = cycles_left == 1_c;
+        bit_done.next = hls::name(cycles_left == 1_c, "bit_ends");
       });
     }).otherwise([&] {
-      hls::when(bit_done, [&] { state.next = idle; }).otherwise([&] {
+      hls::when(bit_done, [&] { state.next = phase::idle; }).otherwise([&] {
         cycles_left.next = countdown;
-        bit_done.next = cycles_left == 1_c;
+        bit_done.next = hls::name(cycles_left == 1_c, "bit_ends");
       });
     });
   }

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,7 +14,9 @@
 
 #include "hls/metrics.hpp"
 #include "hls/registry.hpp"
+#include "hls/rtl_adapter.hpp"
 #include "hls/verilog.hpp"
+#include "hls/verilog_naming.hpp"
 
 namespace fs = std::filesystem;
 
@@ -53,7 +56,10 @@ std::map<std::string, std::pair<std::string, std::string>> shipped_files(const h
           throw std::runtime_error(fmt::format("module {} is emitted differently by '{}' and '{}'", f.module_name,
                                                it->second.second, origin));
         }
-        if (it == files.end()) files[f.file_name] = {f.text, origin};
+        if (it == files.end()) {
+          for (const auto& w : f.warnings) fmt::print(stderr, "warning: {} ({}): {}\n", f.file_name, origin, w);
+          files[f.file_name] = {f.text, origin};
+        }
       }
     }
   }
@@ -77,6 +83,45 @@ std::vector<std::string> manifest_files(const fs::path& dir) {
     out.push_back(line.substr(0, line.find(' ')));
   }
   return out;
+}
+
+// The naming report over the shipped Verilog: per module, registers and wires named from the
+// source against all, and whether the module meets the goal.
+int naming_report(const fs::path& dir, const std::string& json_file, bool require_goal) {
+  std::vector<hls::net::naming_figures> all;
+  for (const auto& file : manifest_files(dir)) {
+    for (auto& f : hls::net::count_names(read_file(dir / file))) all.push_back(std::move(f));
+  }
+  if (all.empty()) throw std::runtime_error("no modules in " + (dir / "MANIFEST").string());
+  fmt::print("{:<28} {:>17} {:>17}  goal\n", "module", "named registers", "named wires");
+  int missed = 0;
+  std::string json = "{\n  \"modules\": [\n";
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const auto& f = all[i];
+    const bool ok = f.meets_goal();
+    missed += ok ? 0 : 1;
+    fmt::print("{:<28} {:>8} of {:<6} {:>8} of {:<6}  {}\n", f.module, f.named_registers, f.registers, f.named_wires,
+               f.wires, ok ? "met" : "MISSED");
+    std::vector<std::string> quoted;
+    for (const auto& a : f.anonymous) quoted.push_back("\"" + a + "\"");
+    json += fmt::format("    {{\"module\": \"{}\", \"registers\": {}, \"named_registers\": {}, \"wires\": {}, "
+                        "\"named_wires\": {}, \"meets_goal\": {}, \"anonymous\": [{}]}}{}\n",
+                        f.module, f.registers, f.named_registers, f.wires, f.named_wires, ok ? "true" : "false",
+                        fmt::join(quoted, ", "), i + 1 < all.size() ? "," : "");
+  }
+  json += "  ]\n}\n";
+  fmt::print("{} of {} modules meet the goal (every register named, at least half of the wires)\n",
+             all.size() - static_cast<std::size_t>(missed), all.size());
+  if (!json_file.empty()) write_file(json_file, json);
+  if (missed && require_goal) {
+    for (const auto& f : all) {
+      if (f.meets_goal()) continue;
+      std::vector<std::string> shown(f.anonymous.begin(), f.anonymous.begin() + std::min<std::size_t>(8, f.anonymous.size()));
+      fmt::print(stderr, "{}: anonymous: {}{}\n", f.module, fmt::join(shown, ", "), f.anonymous.size() > 8 ? ", ..." : "");
+    }
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -115,6 +160,14 @@ int main(int argc, char** argv, const hls::registry& reg, const program& self) {
   auto* check = app.add_subcommand("check", "exit 1 if rtl/ differs from what regen would write");
   check->add_option("--rtl-dir", rtl_dir, "folder of the shipped Verilog (default: rtl)");
 
+  bool require_goal = false;
+  std::string names_json;
+  auto* names = app.add_subcommand("names", "count named and anonymous registers and wires in each module of rtl/");
+  names->add_option("--rtl-dir", rtl_dir, "folder of the shipped Verilog (default: rtl)");
+  names->add_option("--json", names_json, "also write the figures as JSON to this file");
+  names->add_flag("--require-goal", require_goal,
+                  "exit 1 unless every module names every register and at least half of its wires");
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -151,6 +204,8 @@ int main(int argc, char** argv, const hls::registry& reg, const program& self) {
         options.command += fmt::format("{}{}={}", it == values.begin() ? "" : " -p ", it->first, it->second);
       if (!fault.empty()) options.fault = hls::net::parse_injected_fault(fault);
       const auto files = hls::net::emit_verilog(design, options);
+      for (const auto& f : files)
+        for (const auto& w : f.warnings) fmt::print(stderr, "warning: {}\n", w);
       if (!single_file.empty()) {
         std::string all;
         for (const auto& f : files) all += f.text + "\n";
@@ -168,6 +223,7 @@ int main(int argc, char** argv, const hls::registry& reg, const program& self) {
       }
       return 0;
     }
+    if (*names) return naming_report(fs::path(rtl_dir), names_json, require_goal);
     if (*regen || *check) {
       const auto files = shipped_files(reg, self);
       const fs::path dir(rtl_dir);

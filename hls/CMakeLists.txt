@@ -1,14 +1,17 @@
 # The HLS core (tailor::hls): bit-accurate types, blocks, netlist, interpreter, Verilog emitter.
 add_library(tailor_hls
   builder.cpp
+  fault_injection.cpp
   interpreter.cpp
   net_eval.cpp
   netlist.cpp
   registry.cpp
+  rtl_adapter.cpp
   metrics.cpp
   trace.cpp
   verilog.cpp
   verilog_names.cpp
+  verilog_naming.cpp
 )
 add_library(tailor::hls ALIAS tailor_hls)
 set_target_properties(tailor_hls PROPERTIES EXPORT_NAME hls)

@@ -84,6 +84,7 @@ std::string builder::key_of(const node& n) const {
                               n.param, n.param2, static_cast<std::uint64_t>(n.value >> 64),
                               static_cast<std::uint64_t>(n.value));
   for (auto i : n.in) k += fmt::format(",{}", i);
+  if (n.kind == op::constant && !n.name.empty()) k += "#" + n.name;  // a named constant is its own node
   return k;
 }
 
@@ -102,6 +103,16 @@ std::uint32_t builder::constant(int width, bool is_signed, u128 bits) {
   n.width = static_cast<std::uint16_t>(width);
   n.is_signed = is_signed;
   n.value = bits & mask(width);
+  return intern(std::move(n));
+}
+
+std::uint32_t builder::named_constant(int width, bool is_signed, u128 bits, const std::string& name) {
+  node n;
+  n.kind = op::constant;
+  n.width = static_cast<std::uint16_t>(width);
+  n.is_signed = is_signed;
+  n.value = bits & mask(width);
+  n.name = name;
   return intern(std::move(n));
 }
 
@@ -282,6 +293,15 @@ std::uint32_t builder::narrow_masked(const node& n) {
 std::uint32_t builder::resize(std::uint32_t x, int width, bool is_signed) {
   const node& n = m_.nodes[x];
   if (n.width == width && n.is_signed == is_signed) return x;
+  // A resize of a widening resize is one resize of the first operand when the bits agree:
+  // down to at least that operand's width, or further out from an extension that kept its
+  // sign (an unsigned operand, or a signed one read signed).
+  if (n.kind == op::resize && n.name.empty()) {
+    const std::uint32_t inner = n.in[0];
+    const node& in = m_.nodes[inner];
+    if (n.width > in.width && width >= in.width && (width <= n.width || !in.is_signed || n.is_signed))
+      return resize(inner, width, is_signed);
+  }
   return make(op::resize, width, is_signed, {x});
 }
 

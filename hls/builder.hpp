@@ -35,6 +35,8 @@ class builder {
   int serial() const { return serial_; }
 
   std::uint32_t constant(int width, bool is_signed, u128 bits);
+  // A constant with a name of its own (a state of a state machine): printed by that name.
+  std::uint32_t named_constant(int width, bool is_signed, u128 bits, const std::string& name);
   // An operator node; operands must already follow the netlist invariants.
   std::uint32_t make(op kind, int width, bool is_signed, std::vector<std::uint32_t> in, int param = 0);
   // A source node (never shared): inputs, register outputs, memory data, instance outputs.

@@ -5,7 +5,9 @@
 // multiplexer (the last assignment wins, as in Chisel).
 #pragma once
 
+#include <algorithm>
 #include <utility>
+#include <vector>
 
 #include "hls/bits.hpp"
 
@@ -55,13 +57,46 @@ struct when_chain<value_domain> {
   }
 };
 
+// Whether c tests one signal against a constant (state == IDLE): its subject and the value.
+struct constant_test {
+  std::uint32_t subject = net::none;
+  u128 value = 0;
+  static constant_test of(const net::builder& b, std::uint32_t c) {
+    const net::node& n = b.at(c);
+    if (n.kind != net::op::eq) return {};
+    for (int k = 0; k < 2; ++k) {
+      const std::uint32_t x = n.in[static_cast<std::size_t>(k)], y = n.in[static_cast<std::size_t>(1 - k)];
+      if (b.at(y).kind == net::op::constant && b.at(x).kind != net::op::constant) return {x, b.at(y).value};
+    }
+    return {};
+  }
+};
+
 template <>
 struct when_chain<traced_domain> {
   std::uint32_t any;  // OR of the conditions so far
+  // While every condition so far tests one signal against distinct constants (the states of a
+  // state machine), a test of it against another constant excludes them by itself: the branch
+  // is guarded by that test alone, as a case statement would be, not by ~any & test.
+  std::uint32_t subject = net::none;
+  std::vector<u128> tested;
+
+  static when_chain first(const net::builder& b, std::uint32_t cond) {
+    const auto t = constant_test::of(b, cond);
+    when_chain chain{cond, t.subject, {}};
+    if (t.subject != net::none) chain.tested.push_back(t.value);
+    return chain;
+  }
+
   template <class F>
   when_chain& elsewhen(const int_t<1, false, traced_domain>& c, F&& f) {
     auto& b = net::builder::current();
-    const std::uint32_t guard = b.logic_and(b.logic_not(any), c.node());
+    const auto t = constant_test::of(b, c.node());
+    const bool exclusive = subject != net::none && t.subject == subject &&
+                           std::find(tested.begin(), tested.end(), t.value) == tested.end();
+    const std::uint32_t guard = exclusive ? c.node() : b.logic_and(b.logic_not(any), c.node());
+    if (exclusive) tested.push_back(t.value);
+    else subject = net::none;
     b.push_condition(guard);
     std::forward<F>(f)();
     b.pop_condition();
@@ -91,7 +126,7 @@ detail::when_chain<D> when(const int_t<1, false, D>& c, F&& then) {
     b.push_condition(cond);
     std::forward<F>(then)();
     b.pop_condition();
-    return {cond};
+    return detail::when_chain<traced_domain>::first(b, cond);
   }
 }
 

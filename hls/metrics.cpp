@@ -52,36 +52,10 @@ int delay_of(const node& n, const std::vector<node>& nodes) {
   return 1;
 }
 
-// Nodes that something observable depends on (the emitter prints only these).
-std::vector<bool> reachable_nodes(const module& m) {
-  std::vector<bool> seen(m.nodes.size(), false);
-  std::vector<std::uint32_t> stack;
-  auto root = [&](std::uint32_t id) {
-    if (id != none) stack.push_back(id);
-  };
-  for (const auto& p : m.outputs) root(p.node);
-  for (const auto& r : m.regs) {
-    root(r.next);
-    root(r.enable);
-  }
-  for (const auto& mem : m.memories)
-    for (auto id : {mem.raddr, mem.ren, mem.waddr, mem.wdata, mem.wen}) root(id);
-  for (const auto& inst : m.instances)
-    for (auto id : inst.inputs) root(id);
-  while (!stack.empty()) {
-    const auto id = stack.back();
-    stack.pop_back();
-    if (seen[id]) continue;
-    seen[id] = true;
-    for (auto operand : m.nodes[id].in) stack.push_back(operand);
-  }
-  return seen;
-}
-
 module_metrics measure(const module& m) {
   module_metrics r;
   r.name = m.name;
-  const auto live = reachable_nodes(m);
+  const auto live = live_nodes(m);
   std::vector<int> arrival(m.nodes.size(), 0);
   for (std::size_t i = 0; i < m.nodes.size(); ++i) {
     const node& n = m.nodes[i];

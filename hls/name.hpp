@@ -1,19 +1,42 @@
 // Source names for traced values, and name scopes; both are no-ops in the value domain.
 //
 //   auto sum = hls::name(a + b, "sum");     // emitted as `wire ... sum = ...`
-//   hls::scope s{"setup"};                  // names inside read setup_<name>
+//   hls::name(step, "offset_", pixels);     // parts joined (offset_3), only when tracing
+//   hls::name_fields(state);                // each field by its own name: tx, m_0
+//   hls::scope s{"lane", l};                // names inside read lane3_<name>
+//
+// A name given in parts is put together only while tracing, so that a datapath function the
+// C-sim calls per pixel pays nothing for its names.
 #pragma once
 
+#include <concepts>
 #include <string>
+#include <string_view>
 
 #include "hls/builder.hpp"
 #include "hls/leaves.hpp"
 
 namespace hls {
 
-template <class T>
-T name(T x, const std::string& n) {
+namespace detail {
+inline void append_name_part(std::string& s, std::string_view part) { s += part; }
+template <std::integral I>
+void append_name_part(std::string& s, I part) {
+  s += std::to_string(part);
+}
+template <class... Parts>
+std::string join_name(const Parts&... parts) {
+  std::string s;
+  (append_name_part(s, parts), ...);
+  return s;
+}
+}  // namespace detail
+
+template <class T, class... Parts>
+T name(T x, const Parts&... parts) {
+  static_assert(sizeof...(Parts) > 0, "hls::name: give the name");
   if constexpr (std::is_same_v<domain_of_t<T>, traced_domain>) {
+    const std::string n = detail::join_name(parts...);
     auto& b = net::builder::current();
     for_each_leaf(x, [&](auto& leaf, const std::string& suffix, const std::string&) {
       b.set_name(leaf.node(), n + suffix);
@@ -22,10 +45,25 @@ T name(T x, const std::string& n) {
   return x;
 }
 
+// Names every leaf of a struct, array or tuple by its field path alone: a setup_state's
+// fields become tx, m_0, in_v0_x (with the scope's prefix), as its HLS_FIELDS say.
+template <class T>
+T name_fields(T x) {
+  if constexpr (std::is_same_v<domain_of_t<T>, traced_domain>) {
+    auto& b = net::builder::current();
+    for_each_leaf(x, [&](auto& leaf, const std::string& suffix, const std::string&) {
+      if (suffix.size() > 1) b.set_name(leaf.node(), suffix.substr(1));
+    });
+  }
+  return x;
+}
+
 class scope {
  public:
-  explicit scope(const std::string& s) : b_(net::builder::active()) {
-    if (b_) b_->push_scope(s);
+  template <class... Parts>
+  explicit scope(const Parts&... parts) : b_(net::builder::active()) {
+    static_assert(sizeof...(Parts) > 0, "hls::scope: give the name");
+    if (b_) b_->push_scope(detail::join_name(parts...));
   }
   ~scope() {
     if (b_) b_->pop_scope();

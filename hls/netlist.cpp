@@ -112,4 +112,29 @@ std::string to_text(const design& d) {
   return out;
 }
 
+std::vector<bool> live_nodes(const module& m) {
+  std::vector<bool> seen(m.nodes.size(), false);
+  std::vector<std::uint32_t> stack;
+  auto root = [&](std::uint32_t id) {
+    if (id != none) stack.push_back(id);
+  };
+  for (const auto& p : m.outputs) root(p.node);
+  for (const auto& r : m.regs) {
+    root(r.next);
+    root(r.enable);
+  }
+  for (const auto& mem : m.memories)
+    for (auto id : {mem.raddr, mem.ren, mem.waddr, mem.wdata, mem.wen}) root(id);
+  for (const auto& inst : m.instances)
+    for (auto id : inst.inputs) root(id);
+  while (!stack.empty()) {
+    const auto id = stack.back();
+    stack.pop_back();
+    if (seen[id]) continue;
+    seen[id] = true;
+    for (auto operand : m.nodes[id].in) stack.push_back(operand);
+  }
+  return seen;
+}
+
 }  // namespace hls::net

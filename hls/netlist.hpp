@@ -143,6 +143,10 @@ struct design {
   const module* find(const std::string& name) const;
 };
 
+// Nodes that something observable depends on (outputs, register and memory inputs, instance
+// inputs): the emitter prints only these.
+std::vector<bool> live_nodes(const module& m);
+
 // Text form, one line per node, for tests and bug reports.
 std::string to_text(const module& m);
 std::string to_text(const design& d);

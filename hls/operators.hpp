@@ -381,4 +381,14 @@ HLS_COMPARISON(>, gt)
 HLS_COMPARISON(>=, ge)
 #undef HLS_COMPARISON
 
+// A register against a state of its state machine: state == phase::idle.
+template <int W, bool S, class D, state_enum E>
+constexpr auto operator==(const int_t<W, S, D>& a, E e) {
+  return a == int_t<W, S, D>(e);
+}
+template <int W, bool S, class D, state_enum E>
+constexpr auto operator!=(const int_t<W, S, D>& a, E e) {
+  return a != int_t<W, S, D>(e);
+}
+
 }  // namespace hls

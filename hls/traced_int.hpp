@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hls/builder.hpp"
+#include "hls/state_enum.hpp"
 #include "hls/value_int.hpp"
 
 namespace hls {
@@ -51,6 +52,12 @@ class int_t<W, S, traced_domain> {
   int_t(constant<V>) : depth_(net::builder::active_depth()) {
     static_assert(detail::fits<W, S>(V), "hls: the constant does not fit this integer type");
     if constexpr (V != 0) set(net::builder::current().constant(W, S, static_cast<u128>(V)));
+  }
+  // A state of a state machine: a constant named after its enumerator (a localparam).
+  template <state_enum E>
+  int_t(E e) : depth_(net::builder::active_depth()) {
+    static_assert(W - (S ? 1 : 0) >= state_bits<E>(), "hls: this integer type cannot hold every state of the enum");
+    set(net::builder::current().named_constant(W, S, static_cast<u128>(static_cast<int>(e)), state_name(e)));
   }
   // A native integer at generation time is a constant (a template parameter, a loop index).
   template <std::integral T>

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hls/int_fwd.hpp"
+#include "hls/state_enum.hpp"
 
 namespace hls {
 
@@ -103,6 +104,12 @@ class int_t<W, S, value_domain> {
   template <long long V>
   constexpr int_t(constant<V>) : v_(static_cast<storage>(V)) {
     static_assert(detail::fits<W, S>(V), "hls: the constant does not fit this integer type");
+  }
+
+  // A state of a state machine (state_enum.hpp); the type must hold every state.
+  template <state_enum E>
+  constexpr int_t(E e) : v_(static_cast<storage>(static_cast<int>(e))) {
+    static_assert(W - (S ? 1 : 0) >= state_bits<E>(), "hls: this integer type cannot hold every state of the enum");
   }
 
   // From a native integer: explicit, and checked, because a host value out of range

@@ -3,13 +3,18 @@
 #include "hls/verilog.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cctype>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "hls/net_eval.hpp"
+#include "hls/verilog_lint_sink.hpp"
+#include "hls/verilog_naming.hpp"
 #include "hls/verilog_names.hpp"
 
 namespace hls::net {
@@ -49,59 +54,14 @@ const char* binary_symbol(op kind) {
   }
 }
 
-// Records which bits of each declared signal are read, for the lint sink of unused bits.
-class bit_usage {
- public:
-  void declare(const std::string& name, int width) {
-    if (!used_.count(name)) order_.push_back(name);
-    used_[name].assign(static_cast<std::size_t>(width), false);
-  }
-  void mark(const std::string& name, int lo, int hi) {
-    auto it = used_.find(name);
-    if (it == used_.end()) return;
-    for (int i = lo; i <= hi; ++i) it->second[static_cast<std::size_t>(i)] = true;
-  }
-  void mark_all(const std::string& name) {
-    auto it = used_.find(name);
-    if (it == used_.end()) return;
-    std::fill(it->second.begin(), it->second.end(), true);
-  }
-  // Unread bits as Verilog primaries, in declaration order.
-  std::vector<std::string> unused_parts() const {
-    std::vector<std::string> parts;
-    for (const auto& name : order_) {
-      const auto& bits = used_.at(name);
-      const int w = static_cast<int>(bits.size());
-      if (std::none_of(bits.begin(), bits.end(), [](bool b) { return b; })) {
-        parts.push_back(name);
-        continue;
-      }
-      for (int i = w - 1; i >= 0;) {
-        if (bits[static_cast<std::size_t>(i)]) {
-          --i;
-          continue;
-        }
-        int lo = i;
-        while (lo > 0 && !bits[static_cast<std::size_t>(lo - 1)]) --lo;
-        parts.push_back(lo == i ? fmt::format("{}[{}]", name, i) : fmt::format("{}[{}:{}]", name, i, lo));
-        i = lo - 1;
-      }
-    }
-    return parts;
-  }
-
- private:
-  std::map<std::string, std::vector<bool>> used_;
-  std::vector<std::string> order_;
-};
-
 class module_emitter {
  public:
   // names_of: the signal names of each module emitted before this one (its children).
-  module_emitter(const design& d, const module& m, const emit_options& o, int& fault_counter,
+  module_emitter(const design& d, const module& m, const emit_options& o,
                  const std::map<std::string, std::set<std::string>>& names_of)
-      : d_(d), m_(m), opt_(o), fault_counter_(fault_counter), names_of_(names_of), ports_(verilog_port_names(m)) {}
+      : d_(d), m_(m), opt_(o), names_of_(names_of), ports_(verilog_port_names(m)) {}
 
+  const std::vector<std::string>& warnings() const { return warnings_; }
   // Every signal name of the module (after run()).
   const std::set<std::string>& names() const { return claims_.taken(); }
 
@@ -117,33 +77,14 @@ class module_emitter {
 
   void analyse() {
     const std::size_t n = m_.nodes.size();
-    reachable_.assign(n, false);
+    reachable_ = live_nodes(m_);
+    // Sources are printed as declarations whether or not anything reads them.
+    for (const auto& p : m_.inputs) reachable_[p.node] = true;
+    for (const auto& r : m_.regs) reachable_[r.q] = true;
+    for (const auto& mem : m_.memories) reachable_[mem.rdata] = true;
+    for (const auto& inst : m_.instances)
+      for (auto id : inst.outputs) reachable_[id] = true;
     users_.assign(n, {});
-    std::vector<std::uint32_t> stack;
-    auto root = [&](std::uint32_t id) {
-      if (id != none) stack.push_back(id);
-    };
-    for (const auto& p : m_.outputs) root(p.node);
-    for (const auto& r : m_.regs) {
-      root(r.next);
-      root(r.enable);
-      root(r.q);
-    }
-    for (const auto& mem : m_.memories) {
-      for (auto id : {mem.raddr, mem.ren, mem.waddr, mem.wdata, mem.wen, mem.rdata}) root(id);
-    }
-    for (const auto& inst : m_.instances) {
-      for (auto id : inst.inputs) root(id);
-      for (auto id : inst.outputs) root(id);
-    }
-    for (const auto& p : m_.inputs) root(p.node);
-    while (!stack.empty()) {
-      const auto id = stack.back();
-      stack.pop_back();
-      if (reachable_[id]) continue;
-      reachable_[id] = true;
-      for (auto operand : m_.nodes[id].in) stack.push_back(operand);
-    }
     for (std::size_t id = 0; id < n; ++id) {
       if (!reachable_[id]) continue;
       for (auto operand : m_.nodes[id].in) users_[operand].push_back(static_cast<std::uint32_t>(id));
@@ -164,18 +105,54 @@ class module_emitter {
     return false;
   }
 
-  // Resizes and slices of a named signal print inline; everything else gets a wire.
+  // Bits [lo, lo + width) of a declared signal (or a localparam).
+  struct bit_range {
+    std::uint32_t signal = none;
+    int lo = 0;
+  };
+  // A signal, or a slice or narrowing resize of one (through any number of them): a part
+  // select of a name, which Verilog can print; anything else is an expression.
+  std::optional<bit_range> part_of_signal(std::uint32_t id) const {
+    const node& nd = m_.nodes[id];
+    if (is_wire_backed(id)) return bit_range{id, 0};
+    if (!nd.name.empty() || inline_depth_.size() <= id || inline_depth_[id] > 0) return std::nullopt;
+    const bool narrowing = nd.kind == op::slice || (nd.kind == op::resize && nd.width <= m_.nodes[nd.in[0]].width);
+    if (!narrowing) return std::nullopt;
+    auto inner = part_of_signal(nd.in[0]);
+    if (inner && nd.kind == op::slice) inner->lo += nd.param;
+    return inner;
+  }
+
+  // Unnamed resizes and slices of a part of a signal print inline; everything else gets a
+  // wire. A widening one is an expression ({fill, x}), which a slice or resize cannot read.
   bool inlinable(std::uint32_t id) const {
     const node& nd = m_.nodes[id];
     if (nd.kind == op::constant) return true;
     if (nd.kind != op::resize && nd.kind != op::slice) return false;
-    if (!nd.name.empty()) return false;
-    if (!is_wire_backed(nd.in[0])) return false;
+    if (!nd.name.empty() || !part_of_signal(nd.in[0])) return false;
+    const bool widening = nd.kind == op::resize && nd.width > m_.nodes[nd.in[0]].width;
+    if (!widening) return true;
     for (auto u : users_[id]) {
       const op k = m_.nodes[u].kind;
       if (k == op::resize || k == op::slice) return false;
     }
     return true;
+  }
+
+  // A slice or resize of a part of a signal, as a part select (and an extension).
+  std::string part_text(std::uint32_t id) {
+    const node& nd = m_.nodes[id];
+    const node& xn = m_.nodes[nd.in[0]];
+    const bit_range x = *part_of_signal(nd.in[0]);
+    const std::string& sig = name_[x.signal];
+    const int sw = m_.nodes[x.signal].width;
+    if (nd.kind == op::slice) return part(sig, sw, x.lo + nd.param + nd.width - 1, x.lo + nd.param);
+    if (nd.width <= xn.width) return part(sig, sw, x.lo + nd.width - 1, x.lo);
+    const std::string xs = part(sig, sw, x.lo + xn.width - 1, x.lo);
+    const int k = nd.width - xn.width;
+    const std::string fill = xn.is_signed ? part(sig, sw, x.lo + xn.width - 1, x.lo + xn.width - 1) : std::string("1'b0");
+    if (k == 1) return fmt::format("{{{}, {}}}", fill, xs);
+    return fmt::format("{{{{{}{{{}}}}}, {}}}", k, fill, xs);
   }
 
   // Whether `user` evaluates its operand `id` at exactly that operand's width, so the operand
@@ -215,8 +192,8 @@ class module_emitter {
     }
   }
 
-  // An unnamed operator that one other operator reads, at its own width, prints inside that
-  // operator's expression, as a person would write it, rather than as a wire of its own;
+  // An unnamed operator that one other operator reads (or ~x of a signal, read by several), at
+  // its own width, prints inside that operator's expression, as a person would write it, rather than as a wire of its own;
   // nested at most max_inline_depth deep, so that a line stays readable. Not a product (Verilog
   // sizes a * b by its operands, not its result) nor an arithmetic right shift (an unsigned
   // context makes >>> shift in zeros): those keep their wires. Returns how deep it nests
@@ -226,12 +203,16 @@ class module_emitter {
     const node& nd = m_.nodes[id];
     if (!nd.name.empty() || is_source(nd.kind) || nd.kind == op::mul || nd.kind == op::resize || nd.kind == op::slice) return 0;
     if ((nd.kind == op::shr || nd.kind == op::shr_var) && nd.is_signed) return 0;
-    if (users_[id].size() != 1 || used_as_register_input(id)) return 0;
+    if (users_[id].empty() || used_as_register_input(id)) return 0;
     for (const auto& p : m_.outputs)
       if (p.node == id) return 0;
+    // Shared, only the inverse of a signal: ~x reads as well as a name for it would.
+    if (users_[id].size() > 1 && !(nd.kind == op::bit_not && is_wire_backed(nd.in[0]))) return 0;
     int depth = 1;
     for (auto operand : nd.in) depth = std::max(depth, inline_depth_[operand] + 1);
-    if (depth > max_inline_depth || !reads_at_own_width(m_.nodes[users_[id].front()], id)) return 0;
+    if (depth > max_inline_depth) return 0;
+    for (auto user : users_[id])
+      if (!reads_at_own_width(m_.nodes[user], id)) return 0;
     return depth;
   }
 
@@ -280,11 +261,21 @@ class module_emitter {
       usage_.declare(ports_.inputs[i], m_.inputs[i].width);
     }
     reg_names_.resize(m_.regs.size());
+    std::vector<std::string> anonymous_regs;
     for (std::size_t i = 0; i < m_.regs.size(); ++i) {
       const reg& r = m_.regs[i];
       reg_names_[i] = claim(r.stage >= 0 && r.delayed != none ? pipeline_reg_name(r) : r.name);
       name_[r.q] = reg_names_[i];
       usage_.declare(reg_names_[i], r.width);
+      if (is_anonymous_name(reg_names_[i])) anonymous_regs.push_back(reg_names_[i]);
+    }
+    if (!anonymous_regs.empty()) {
+      const std::size_t shown = std::min<std::size_t>(6, anonymous_regs.size());
+      warnings_.push_back(fmt::format(
+          "{}: {} register{} without a source name ({}{}): name the value{} with hls::name, or in an hls::scope",
+          verilog_module_name(m_), anonymous_regs.size(), anonymous_regs.size() == 1 ? "" : "s",
+          fmt::join(anonymous_regs.begin(), anonymous_regs.begin() + static_cast<std::ptrdiff_t>(shown), ", "),
+          shown < anonymous_regs.size() ? ", ..." : "", anonymous_regs.size() == 1 ? " it delays" : "s they delay"));
     }
     for (const auto& mem : m_.memories) {
       mem_names_.push_back(claim(mem.name));
@@ -299,6 +290,15 @@ class module_emitter {
         name_[id] = claim(m_.nodes[id].name);
         usage_.declare(name_[id], m_.nodes[id].width);
       }
+    }
+    // Named constants (the states of a state machine) are localparams, in capitals.
+    for (std::uint32_t id = 0; id < m_.nodes.size(); ++id) {
+      const node& nd = m_.nodes[id];
+      if (!reachable_[id] || nd.kind != op::constant || nd.name.empty()) continue;
+      std::string upper = legal_name(nd.name);
+      std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+      name_[id] = claim(upper);
+      localparams_.push_back(id);
     }
     // An unnamed operator that only drives one output is printed as that output's assign.
     std::map<std::uint32_t, int> output_uses;
@@ -318,6 +318,32 @@ class module_emitter {
       const reg& r = m_.regs[i];
       if (r.stage < 0 && r.next != none && !preferred.count(r.next)) preferred[r.next] = reg_names_[i] + "_next";
     }
+    // ... the memory port they drive ...
+    for (const auto& mem : m_.memories) {
+      const std::pair<std::uint32_t, const char*> ports[] = {
+          {mem.raddr, "_raddr"}, {mem.ren, "_ren"}, {mem.waddr, "_waddr"}, {mem.wdata, "_wdata"}, {mem.wen, "_wen"}};
+      for (const auto& [id, suffix] : ports)
+        if (id != none && !preferred.count(id)) preferred[id] = mem.name + suffix;
+    }
+    // ... the input of a child they drive ...
+    for (std::size_t k = 0; k < m_.instances.size(); ++k) {
+      const instance& inst = m_.instances[k];
+      const module* child = d_.find(inst.module_name);
+      if (!child) continue;
+      const auto child_ports = verilog_port_names(*child);
+      for (std::size_t i = 0; i < inst.inputs.size() && i < child_ports.inputs.size(); ++i)
+        if (inst.inputs[i] != none && !preferred.count(inst.inputs[i]))
+          preferred[inst.inputs[i]] = inst_names_[k] + "_" + child_ports.inputs[i];
+    }
+    // ... or the named part they are cut to: countdown = countdown_full[15:0].
+    for (std::uint32_t id = 0; id < m_.nodes.size(); ++id) {
+      const node& nd = m_.nodes[id];
+      if (!reachable_[id] || nd.name.empty() || (nd.kind != op::slice && nd.kind != op::resize)) continue;
+      const std::uint32_t x = nd.in[0];
+      if (nd.width < m_.nodes[x].width && m_.nodes[x].name.empty() && !is_source(m_.nodes[x].kind) &&
+          users_[x].size() == 1 && !preferred.count(x))
+        preferred[x] = nd.name + "_full";
+    }
     inline_depth_.assign(m_.nodes.size(), 0);
     for (std::uint32_t id = 0; id < m_.nodes.size(); ++id) {
       const node& nd = m_.nodes[id];
@@ -329,7 +355,8 @@ class module_emitter {
       std::string wanted = nd.name;
       if (wanted.empty()) {
         auto it = preferred.find(id);
-        wanted = it != preferred.end() ? it->second : fmt::format("_{}_{}", op_name(nd.kind), id);
+        wanted = it != preferred.end() ? it->second : equality_test_name(id);
+        if (wanted.empty()) wanted = fmt::format("_{}_{}", op_name(nd.kind), id);
       }
       name_[id] = claim(wanted);
       wires_.push_back(id);
@@ -337,12 +364,43 @@ class module_emitter {
     }
   }
 
+  // A test of a named signal against a constant, shared by several users, reads as the wire
+  // state_is_idle (a named constant) or line_is_5; empty for any other node.
+  std::string equality_test_name(std::uint32_t id) const {
+    const node& nd = m_.nodes[id];
+    if (nd.kind != op::eq) return "";
+    for (int k = 0; k < 2; ++k) {
+      const node& c = m_.nodes[nd.in[static_cast<std::size_t>(k)]];
+      const std::uint32_t subject = nd.in[static_cast<std::size_t>(1 - k)];
+      if (c.kind != op::constant || name_[subject].empty() || m_.nodes[subject].kind == op::constant) continue;
+      if (!c.name.empty()) return name_[subject] + "_is_" + legal_name(c.name);
+      const bool negative = c.is_signed && ((c.value >> (c.width - 1)) & 1) != 0;
+      if (!negative && c.value < 1000000) return fmt::format("{}_is_{}", name_[subject], static_cast<unsigned>(c.value));
+    }
+    return "";
+  }
+
+  // A register's reset value: the name of its state when it is tested against named states
+  // (state <= IDLE), its literal otherwise.
+  std::string reset_value(std::size_t reg_index) const {
+    const reg& r = m_.regs[reg_index];
+    for (auto id : localparams_) {
+      const node& c = m_.nodes[id];
+      if (c.width != r.width || c.value != (r.init & mask(r.width))) continue;
+      for (auto user : users_[id]) {
+        const node& u = m_.nodes[user];
+        if (u.kind == op::eq && (u.in[0] == r.q || u.in[1] == r.q)) return name_[id];
+      }
+    }
+    return literal(r.width, r.init);
+  }
+
   // ---- expressions ----
 
   // A self-contained primary of exactly the node's width.
   std::string primary(std::uint32_t id) {
     const node& nd = m_.nodes[id];
-    if (nd.kind == op::constant) return literal(nd.width, nd.value, nd.is_signed);
+    if (nd.kind == op::constant) return nd.name.empty() ? literal(nd.width, nd.value, nd.is_signed) : name_[id];
     if (inline_depth_[id] > 0) {
       // Prefix operators and concatenations bind tighter than any operator around them;
       // anything else is parenthesised.
@@ -353,17 +411,7 @@ class module_emitter {
       usage_.mark_all(name_[id]);
       return name_[id];
     }
-    const node& x = m_.nodes[nd.in[0]];
-    const std::string& xn = name_[nd.in[0]];
-    if (nd.kind == op::slice) return part(xn, x.width, nd.param + nd.width - 1, nd.param);
-    // resize
-    if (nd.width <= x.width) return part(xn, x.width, nd.width - 1, 0);
-    usage_.mark_all(xn);
-    const int k = nd.width - x.width;
-    const std::string fill =
-        x.is_signed ? (x.width == 1 ? xn : fmt::format("{}[{}]", xn, x.width - 1)) : std::string("1'b0");
-    if (k == 1) return fmt::format("{{{}, {}}}", fill, xn);
-    return fmt::format("{{{{{}{{{}}}}}, {}}}", k, fill, xn);
+    return part_text(id);  // an inlinable resize or slice
   }
 
   // The operand of a prefix operator. An operand that is itself a prefix operator printed in
@@ -424,18 +472,10 @@ class module_emitter {
     return nd.width;
   }
 
-  op faulted(op kind) {
-    if (opt_.fault && opt_.fault->from == kind) {
-      const int n = fault_counter_++;
-      if (n == opt_.fault->occurrence || opt_.fault->occurrence == injected_fault::every_occurrence) return opt_.fault->to;
-    }
-    return kind;
-  }
-
   std::string expression(std::uint32_t id) {
     const node& nd = m_.nodes[id];
     auto in = [&](int i) { return nd.in[static_cast<std::size_t>(i)]; };
-    const op kind = faulted(nd.kind);
+    const op kind = nd.kind;
     switch (nd.kind) {
       case op::add:
       case op::sub:
@@ -479,19 +519,9 @@ class module_emitter {
       }
       case op::slice:
       case op::resize: {
-        // A wire of its own (named, or its operand is not a plain signal).
-        // Its operand is always a signal: an inlinable operand is not inlined under a resize.
-        const std::uint32_t x = in(0);
-        const node& xn = m_.nodes[x];
-        if (!is_wire_backed(x)) throw std::logic_error("hls emitter: resize or slice of an expression");
-        if (nd.kind == op::slice || nd.width <= xn.width) {
-          const int lo = nd.kind == op::slice ? nd.param : 0;
-          return part(name_[x], xn.width, lo + nd.width - 1, lo);
-        }
-        const int k = nd.width - xn.width;
-        const std::string fill = xn.is_signed ? part(name_[x], xn.width, xn.width - 1, xn.width - 1) : "1'b0";
-        const std::string xs = primary(x);
-        return k == 1 ? fmt::format("{{{}, {}}}", fill, xs) : fmt::format("{{{{{}{{{}}}}}, {}}}", k, fill, xs);
+        // A wire of its own (named, or read by a slice): its operand is a part of a signal.
+        if (!part_of_signal(in(0))) throw std::logic_error("hls emitter: resize or slice of an expression");
+        return part_text(id);
       }
       case op::reduce_and: return "&" + prefix_operand(in(0));
       case op::reduce_or: return "|" + prefix_operand(in(0));
@@ -563,7 +593,12 @@ class module_emitter {
   std::string render_body() {
     std::string state, logic, clocked, tail;
 
-    // State declarations.
+    // Named constants, then state declarations.
+    for (auto id : localparams_) {
+      const node& nd = m_.nodes[id];
+      state += fmt::format("  localparam {}{} = {};\n", decl_type(nd.width, nd.is_signed), name_[id],
+                           literal(nd.width, nd.value, nd.is_signed));
+    }
     for (std::size_t i = 0; i < m_.regs.size(); ++i) {
       const reg& r = m_.regs[i];
       state += fmt::format("  reg  {}{};\n", decl_type(r.width, r.is_signed), reg_names_[i]);
@@ -611,7 +646,7 @@ class module_emitter {
     if (!with_reset.empty()) {
       clocked += "  always @(posedge clk) begin\n    if (rst) begin\n";
       for (auto i : with_reset)
-        clocked += fmt::format("      {} <= {};\n", reg_names_[i], literal(m_.regs[i].width, m_.regs[i].init));
+        clocked += fmt::format("      {} <= {};\n", reg_names_[i], reset_value(i));
       clocked += "    end else begin\n";
       for (auto i : with_reset) clocked += load(i, "      ");
       clocked += "    end\n  end\n\n";
@@ -731,7 +766,6 @@ class module_emitter {
   const design& d_;
   const module& m_;
   const emit_options& opt_;
-  int& fault_counter_;
   const std::map<std::string, std::set<std::string>>& names_of_;
   std::vector<bool> reachable_;
   std::vector<std::vector<std::uint32_t>> users_;
@@ -739,6 +773,8 @@ class module_emitter {
   std::vector<std::string> name_;
   name_claims claims_;
   std::vector<std::string> reg_names_, mem_names_, inst_names_;
+  std::vector<std::uint32_t> localparams_;
+  std::vector<std::string> warnings_;
   std::vector<std::uint32_t> wires_;
   std::vector<int> inline_depth_;  // > 0: printed inside its user's expression, this deep
   std::set<std::uint32_t> output_assigns_;
@@ -756,98 +792,19 @@ bool needs_clock(const design& d, const module& m) {
   return false;
 }
 
-injected_fault parse_injected_fault(const std::string& text) {
-  auto parse_op = [&](const std::string& s) {
-    for (int k = 0; k <= static_cast<int>(op::reduce_xor); ++k) {
-      if (s == op_name(static_cast<op>(k))) return static_cast<op>(k);
-    }
-    throw std::invalid_argument("unknown operator '" + s + "' in fault '" + text + "'");
-  };
-  std::vector<std::string> parts;
-  for (std::size_t start = 0;;) {
-    const auto colon = text.find(':', start);
-    parts.push_back(text.substr(start, colon - start));
-    if (colon == std::string::npos) break;
-    start = colon + 1;
-  }
-  if (parts.size() < 2 || parts.size() > 3) throw std::invalid_argument("fault '" + text + "' is not FROM:TO[:n|:all]");
-  injected_fault f{parse_op(parts[0]), parse_op(parts[1]), 0};
-  if (parts.size() == 3) {
-    if (parts[2] == "all") {
-      f.occurrence = injected_fault::every_occurrence;
-    } else {
-      std::size_t used = 0;
-      int n = -1;
-      try {
-        n = std::stoi(parts[2], &used);
-      } catch (const std::exception&) {
-      }
-      if (n < 0 || used != parts[2].size()) throw std::invalid_argument("fault '" + text + "': n is '" + parts[2] + "', not a count from 0 or all");
-      f.occurrence = n;
-    }
-  }
-  return f;
-}
-
-std::vector<emitted_file> emit_verilog(const design& d, const emit_options& options) {
+std::vector<emitted_file> emit_verilog(const design& d0, const emit_options& options) {
   std::vector<emitted_file> files;
-  int fault_counter = 0;
+  // A test's fault changes the netlist, not the printer: the Verilog shows what was emitted.
+  const design faulty = options.fault ? with_fault(d0, *options.fault) : design{};
+  const design& d = options.fault ? faulty : d0;
   std::map<std::string, std::set<std::string>> names_of;  // children come before parents
   for (const auto& m : d.modules) {
-    module_emitter e(d, m, options, fault_counter, names_of);
+    module_emitter e(d, m, options, names_of);
     const std::string name = verilog_module_name(m);
-    files.push_back({name + ".v", name, e.run()});
+    files.push_back({name + ".v", name, e.run(), e.warnings()});
     names_of[m.name] = e.names();
   }
   return files;
-}
-
-std::string emit_rtl_adapter(const design& d, const std::string& model_class, const std::string& adapter_name,
-                             const std::string& generator) {
-  const module& m = d.top();
-  const auto names = verilog_port_names(m);
-  std::string s = fmt::format(
-      "// Port access by index for the Verilated model {} of module {}; generated by {}.\n"
-      "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n#include \"{}.h\"\n\n"
-      "struct {} {{\n  using model = {};\n  static constexpr bool has_clock = {};\n"
-      "  static constexpr std::size_t input_count = {};\n  static constexpr std::size_t output_count = {};\n\n",
-      model_class, verilog_module_name(m), generator, model_class, adapter_name, model_class, needs_clock(d, m) ? "true" : "false",
-      m.inputs.size(), m.outputs.size());
-  s += "  static void poke(model& v, std::size_t i, unsigned __int128 bits) {\n    switch (i) {\n";
-  for (std::size_t i = 0; i < m.inputs.size(); ++i) {
-    const port& p = m.inputs[i];
-    const std::string& n = names.inputs[i];
-    if (p.width <= 64) {
-      s += fmt::format("      case {}: v.{} = static_cast<std::uint64_t>(bits); break;\n", i, n);
-    } else {
-      s += fmt::format("      case {}:\n", i);
-      for (int w = 0; w < (p.width + 31) / 32; ++w) s += fmt::format("        v.{}[{}] = static_cast<std::uint32_t>(bits >> {});\n", n, w, 32 * w);
-      s += "        break;\n";
-    }
-  }
-  s += "      default: break;\n    }\n  }\n\n";
-  s += "  static unsigned __int128 peek(const model& v, std::size_t i) {\n    switch (i) {\n";
-  for (std::size_t i = 0; i < m.outputs.size(); ++i) {
-    const port& p = m.outputs[i];
-    const std::string& n = names.outputs[i];
-    if (p.width <= 64) {
-      s += fmt::format("      case {}: return static_cast<unsigned __int128>(v.{}) & {};\n", i, n,
-                       p.width == 64 ? "~std::uint64_t{0}" : fmt::format("((std::uint64_t{{1}} << {}) - 1)", p.width));
-    } else {
-      s += fmt::format("      case {}: {{\n        unsigned __int128 r = 0;\n", i);
-      for (int w = (p.width + 31) / 32 - 1; w >= 0; --w) s += fmt::format("        r = (r << 32) | v.{}[{}];\n", n, w);
-      s += fmt::format("        return r & (~static_cast<unsigned __int128>(0) >> {});\n      }}\n", 128 - p.width);
-    }
-  }
-  s += "      default: return 0;\n    }\n  }\n\n";
-  if (needs_clock(d, m)) {
-    s += "  static void set_clock(model& v, bool c) { v.clk = c; }\n";
-    s += "  static void set_reset(model& v, bool r) { v.rst = r; }\n";
-  } else {
-    s += "  static void set_clock(model&, bool) {}\n  static void set_reset(model&, bool) {}\n";
-  }
-  s += "};\n";
-  return s;
 }
 
 }  // namespace hls::net

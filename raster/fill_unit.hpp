@@ -127,7 +127,7 @@ struct span_filler : hls::block<D> {
     const auto& consts = static_cast<const frame_constants<C, D>&>(constants);
 
     // Front end: take a span when the queue has room for it, read its triangle.
-    const auto occupancy = queued + fetched;
+    const auto occupancy = hls::name(queued + fetched, "occupancy");
     spans.ready = occupancy < 2_c;
     hls::when(table_write, [&] { table.write(table_id, table_data); });
     hls::when(spans.fire(), [&] { table.read(spans.data.entry.tri); });
@@ -139,30 +139,32 @@ struct span_filler : hls::block<D> {
     arriving.item = fetched_item;
     arriving.shading = table.q();
     arriving.background = fetched_item.entry.tri == hls::constant<background_id<C>>{};
-    const auto first_group = group_of(fetched_item.entry.x0);
-    const auto group_x = hls::wrap<pixel_x<C, V>>(first_group * hls::constant<L>{});
-    arriving.lane0 = values_at_group<C>(arriving.shading.planes, group_x, fetched_item.y, natural_product{});
+    const auto first_group = hls::name(group_of(fetched_item.entry.x0), "first_group");
+    const auto group_x = hls::name(hls::wrap<pixel_x<C, V>>(first_group * hls::constant<L>{}), "first_group_x");
+    arriving.lane0 = hls::name(values_at_group<C>(arriving.shading.planes, group_x, fetched_item.y, natural_product{}),
+                               "arriving_lane0");
 
     // Emit: one group (or one textured pixel) of the current span a cycle.
     const auto& cur = static_cast<const fill_span_state<C, D>&>(current);
     const auto& e = cur.item.entry;
-    const auto last_group = group_of(e.x1);
-    const bit textured = cur.shading.textured & !cur.background;
+    const auto last_group = hls::name(group_of(e.x1), "last_group");
+    const bit textured = hls::name(cur.shading.textured & !cur.background, "textured");
     shade_input<C, D> out;
     out.y = cur.item.y;
     out.group = group;
     out.background = cur.background;
     out.textured = textured;
     out.heat = cur.shading.heat;
-    const auto base_x = hls::wrap<hls::uint<C::x_bits + 1>>(group * hls::constant<L>{});
+    const auto base_x = hls::name(hls::wrap<hls::uint<C::x_bits + 1>>(group * hls::constant<L>{}), "base_x");
     for (int l = 0; l < L; ++l) {
-      const auto x = base_x + hls::uint<4, D>(l);
-      const bit inside = (x >= e.x0) & (x <= e.x1) & (x < hls::constant<C::width>{});
+      const hls::scope lane{"lane", l};
+      const auto x = hls::name(base_x + hls::uint<4, D>(l), "x");
+      const bit inside = hls::name((x >= e.x0) & (x <= e.x1) & (x < hls::constant<C::width>{}), "inside");
       out.mask[l] = inside & (!textured | (x == cursor));
-      out.values[l] = values_in_lane<C>(cur.lane0, cur.shading.planes, l);
+      out.values[l] = hls::name(values_in_lane<C>(cur.lane0, cur.shading.planes, l), "value");
     }
     // Textured: the texel of the cursor's pixel, read from bank M0 (data next cycle).
-    const auto cursor_lane = hls::wrap<hls::uint<4>>(cursor - base_x);
+    const auto cursor_lane = hls::name(hls::wrap<hls::uint<4>>(cursor - base_x), "cursor_lane");
     attribute_values<C, D> at_cursor = out.values[0];
     for (int l = 1; l < L; ++l) hls::when(cursor_lane == hls::uint<4, D>(l), [&] { at_cursor = out.values[l]; });
     const auto texel_at = texel_of<C>(at_cursor, cur.shading.tex_log2_width, cur.shading.tex_log2_height, cur.shading.tex_base);
@@ -172,9 +174,10 @@ struct span_filler : hls::block<D> {
     tex.read = active & textured;
     texture = tex;
 
-    const bit last_pixel_of_group = (cursor_lane == hls::constant<L - 1>{}) | (cursor == e.x1);
-    const bit advance_group = !textured | last_pixel_of_group;
-    const bit span_done = active & (group == last_group) & (!textured | (cursor == e.x1));
+    hls::name(at_cursor, "at_cursor");
+    const bit last_pixel_of_group = hls::name((cursor_lane == hls::constant<L - 1>{}) | (cursor == e.x1), "last_pixel_of_group");
+    const bit advance_group = hls::name(!textured | last_pixel_of_group, "advance_group");
+    const bit span_done = hls::name(active & (group == last_group) & (!textured | (cursor == e.x1)), "span_done");
     staged.next = active;
     stage_in.next = out;
     hls::when(active & textured, [&] { cursor.next = hls::wrap<pixel_x<C, V>>(cursor + 1_c); });
@@ -187,7 +190,7 @@ struct span_filler : hls::block<D> {
 
     // Queue: the head goes to the emitter when it is free or finishing.
     const auto& q = static_cast<const std::array<fill_span_state<C, D>, 2>&>(queue);
-    const bit take = (queued > 0_c) & (!active | span_done);
+    const bit take = hls::name((queued > 0_c) & (!active | span_done), "take");
     hls::when(active & span_done, [&] { active.next = 0_c; });
     hls::when(take, [&] {
       current.next = q[0];
@@ -197,7 +200,7 @@ struct span_filler : hls::block<D> {
     });
     auto next_queue = q;
     hls::when(take, [&] { next_queue[0] = q[1]; });
-    const auto after_take = hls::wrap<hls::uint<2>>(queued - take);
+    const auto after_take = hls::name(hls::wrap<hls::uint<2>>(queued - take), "after_take");
     hls::when(fetched, [&] {
       hls::when(after_take == 0_c, [&] { next_queue[0] = arriving; }).otherwise([&] { next_queue[1] = arriving; });
     });
@@ -206,7 +209,7 @@ struct span_filler : hls::block<D> {
 
     // Shading pipeline: pixels of the staged group; the texel arrives with it.
     const auto& in = static_cast<const shade_input<C, D>&>(stage_in);
-    const auto texel = texel_from_word<C>(texture_rdata, in.texel_byte);
+    const auto texel = hls::name(texel_from_word<C>(texture_rdata, in.texel_byte), "texel");
     auto shaded = shading.run(staged, 1_c, [&](auto& p) {
       shaded_group<C, D> s;
       s.y = in.y;
@@ -214,16 +217,18 @@ struct span_filler : hls::block<D> {
       s.mask = in.mask;
       std::array<hls::uint<C::pixel_bits, D>, L> px;
       for (int l = 0; l < L; ++l) {
-        px[l] = shade<C>(in.values[l], texel, in.textured, in.heat, consts, [] {});
+        const hls::scope lane{"lane", l};
+        px[l] = hls::name(shade<C>(in.values[l], texel, in.textured, in.heat, consts, [] {}), "shaded");
       }
       p.stage();
       for (int l = 0; l < L; ++l) s.pixel[l] = hls::select(in.background, consts.sky, px[l]);
+      hls::name_fields(s);
       p.stage();
       return s;
     });
     const auto& sg = shaded.data;
     std::array<bank_request<D>, frame_banks<C>> writes;
-    const auto word = hls::wrap<hls::uint<19>>(hls::uint<19, D>(sg.y) * hls::constant<groups>{} + sg.group);
+    const auto word = hls::name(hls::wrap<hls::uint<19>>(hls::uint<19, D>(sg.y) * hls::constant<groups>{} + sg.group), "frame_word");
     hls::uint<4, D> covered = 0_c;
     for (int b = 0; b < frame_banks<C>; ++b) {
       writes[b].addr = word;

@@ -48,7 +48,7 @@ struct span_inserter : hls::block<D> {
   using index = hls::uint<index_bits, D>;
   using local_line = hls::uint<line_bits, D>;
 
-  static constexpr int idle_state = 0, scan_state = 1, flush_state = 2, readout_state = 3;
+  HLS_STATES(phase, waiting, scan, flush, readout);
 
   hls::stream_in<span<C, D>> spans{this, "span"};
   hls::in<bit> clear{this, "clear"};
@@ -63,7 +63,7 @@ struct span_inserter : hls::block<D> {
   hls::reg<std::array<index, lines>> count{this, "count"};
   hls::reg<std::array<bit, lines>> active{this, "active"};
   hls::reg<std::array<bit, lines>> fresh{this, "fresh"};
-  hls::reg<hls::uint<2, D>> state{this, "state", hls::constant<idle_state>{}};
+  hls::reg<hls::uint<2, D>> state{this, "state", phase::waiting};
   hls::reg<db_entry<C, D>> incoming{this, "incoming"};
   hls::reg<local_line> line{this, "line"};
   hls::reg<index> position{this, "position"};   // entry being resolved, or next to read out
@@ -96,16 +96,11 @@ struct span_inserter : hls::block<D> {
     const auto& counts = static_cast<const std::array<index, lines>&>(count);
     const auto& actives = static_cast<const std::array<bit, lines>&>(active);
     const auto& freshes = static_cast<const std::array<bit, lines>&>(fresh);
-    auto pick = [&](const auto& arr, const local_line& l) {
-      auto v = arr[0];
-      for (int k = 1; k < lines; ++k) hls::when(l == hls::uint<line_bits, D>(k), [&] { v = arr[k]; });
-      return v;
-    };
-    const bit line_active = pick(actives, line);
-    const bit line_fresh = pick(freshes, line);
+    const bit line_active = hls::name(hls::element(actives, line), "line_active");
+    const bit line_fresh = hls::name(hls::element(freshes, line), "line_fresh");
     // A fresh line holds the background alone, whatever its count says.
-    const index line_count = hls::select(line_fresh, 1_c, pick(counts, line));
-    const bit is_idle = state == hls::constant<idle_state>{};
+    const index line_count = hls::name(hls::select(line_fresh, 1_c, hls::element(counts, line)), "line_count");
+    const bit is_idle = state == phase::waiting;
 
     spans.ready = is_idle & !clear & !request.valid & !load.valid;
     request.ready = is_idle & !clear & !load.valid;
@@ -127,7 +122,7 @@ struct span_inserter : hls::block<D> {
 
     // Accept a span: read the first entry of its line.
     hls::when(spans.fire(), [&] {
-      const auto l = hls::wrap<local_line>(spans.data.y >> unit_bits);
+      const auto l = hls::name(hls::wrap<local_line>(spans.data.y >> unit_bits), "span_line");
       incoming.next = entry_of<C>(spans.data);
       line.next = l;
       position.next = 0_c;
@@ -135,13 +130,13 @@ struct span_inserter : hls::block<D> {
       written.next = 0_c;
       has_last.next = 0_c;
       overflow.next = 0_c;
-      state.next = hls::constant<scan_state>{};
-      db.read(address(l, pick(actives, l), index(0_c)));
+      state.next = phase::scan;
+      db.read(address(l, hls::element(actives, l), index(0_c)));
     });
 
     // Resolve one piece a cycle, appending to the other slot.
-    const auto r = resolve<C>(current, static_cast<const db_entry<C, D>&>(incoming));
-    hls::when(state == hls::constant<scan_state>{}, [&] {
+    const auto r = hls::name(resolve<C>(current, static_cast<const db_entry<C, D>&>(incoming)), "resolved");
+    hls::when(state == phase::scan, [&] {
       // The first used piece at or after the cursor, and whether another follows it.
       hls::uint<2, D> chosen = 3_c;
       bit found = 0_c;
@@ -155,6 +150,9 @@ struct span_inserter : hls::block<D> {
       for (int p = 1; p < 4; ++p) hls::when(r.used[p] & (chosen < hls::uint<2, D>(p)), [&] { more = 1_c; });
       db_entry<C, D> piece = r.piece[0];
       for (int p = 1; p < 4; ++p) hls::when(chosen == hls::uint<2, D>(p), [&] { piece = r.piece[p]; });
+      hls::name(chosen, "chosen");
+      hls::name(more, "more");
+      hls::name(piece, "piece");
       (void)found;
       const auto& previous = static_cast<const db_entry<C, D>&>(last);
       hls::when(has_last & continues<C>(previous, piece), [&] {
@@ -173,20 +171,20 @@ struct span_inserter : hls::block<D> {
       });
       hls::when(more, [&] { cursor.next = hls::wrap<hls::uint<2>>(chosen + 1_c); }).otherwise([&] {
         cursor.next = 0_c;
-        const auto following = hls::wrap<index>(position + 1_c);
+        const auto following = hls::name(hls::wrap<index>(position + 1_c), "following");
         hls::when(following < line_count, [&] {
           position.next = following;
           db.read(address(line, line_active, following));
-        }).otherwise([&] { state.next = hls::constant<flush_state>{}; });
+        }).otherwise([&] { state.next = phase::flush; });
       });
     });
 
     // Write the last piece, then take the new slot if everything fitted.
-    hls::when(state == hls::constant<flush_state>{}, [&] {
-      const bit fits = (written < hls::constant<K>{}) & !overflow;
+    hls::when(state == phase::flush, [&] {
+      const bit fits = hls::name((written < hls::constant<K>{}) & !overflow, "fits");
       hls::when(fits, [&] {
         db.write(address(line, !line_active, hls::wrap<index>(written)), static_cast<const db_entry<C, D>&>(last));
-        const auto total = hls::wrap<index>(written + 1_c);
+        const auto total = hls::name(hls::wrap<index>(written + 1_c), "total");
         auto c = counts;
         auto a = actives;
         auto f = freshes;
@@ -202,12 +200,12 @@ struct span_inserter : hls::block<D> {
         fresh.next = f;
         hls::when(total > most, [&] { most.next = total; });
       }).otherwise([&] { dropped = 1_c; });
-      state.next = hls::constant<idle_state>{};
+      state.next = phase::waiting;
     });
 
     // Load (mode 1): the host's entries go into slot 0 of their line, in order.
     hls::when(load.fire(), [&] {
-      const auto l = hls::wrap<local_line>(load.data.y >> unit_bits);
+      const auto l = hls::name(hls::wrap<local_line>(load.data.y >> unit_bits), "load_line");
       const auto i = hls::wrap<index>(load.data.index);
       db.write(address(l, 0_c, i), load.data.entry);
       hls::when(load.data.last, [&] {
@@ -234,22 +232,22 @@ struct span_inserter : hls::block<D> {
       line.next = request.data;
       position.next = 0_c;
       pending.next = 0_c;
-      state.next = hls::constant<readout_state>{};
+      state.next = phase::readout;
     });
     entries.valid = pending;
     entries.data.entry = current;
     entries.data.last = pending_last;
-    hls::when(state == hls::constant<readout_state>{}, [&] {
-      const bit consumed = pending & entries.ready;
-      const bit more_to_read = position < line_count;
-      const bit can_read = (!pending | consumed) & more_to_read;
+    hls::when(state == phase::readout, [&] {
+      const bit consumed = hls::name(pending & entries.ready, "consumed");
+      const bit more_to_read = hls::name(position < line_count, "more_to_read");
+      const bit can_read = hls::name((!pending | consumed) & more_to_read, "can_read");
       hls::when(can_read, [&] {
         db.read(address(line, line_active, position));
         position.next = hls::wrap<index>(position + 1_c);
         pending_last.next = (position + 1_c) == line_count;
       });
       pending.next = can_read | (pending & !consumed);
-      hls::when(!more_to_read & (!pending | consumed), [&] { state.next = hls::constant<idle_state>{}; });
+      hls::when(!more_to_read & (!pending | consumed), [&] { state.next = phase::waiting; });
     });
   }
 };

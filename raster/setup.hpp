@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "raster/triangle.hpp"
 
@@ -76,13 +77,18 @@ namespace detail {
 
 // Leading-bit normalisation of a W-bit value: m holds its top 29 bits with bit 28 set, and
 // v = (m / 2^28) * 2^(28 - z); z is negative when v has more than 29 bits. v = 0 gives m = 0.
+// `what` names the values (area_leading_0_to_3 ...).
 template <int W, class D>
-void normalise29(const hls::uint<W, D>& v, hls::uint<29, D>& m, hls::sint<8, D>& z) {
+void normalise29(const hls::uint<W, D>& v, hls::uint<29, D>& m, hls::sint<8, D>& z, const std::string& what) {
   static_assert(W >= 29 && W <= 64);
+  const hls::scope named{what};
+  hls::name(v, "magnitude");
   hls::uint<7, D> leading = hls::uint<7, D>(0);
   for (int i = 0; i < W; ++i) {
     // The highest set bit wins (later iterations override).
     hls::when(v[i], [&] { leading = hls::uint<7, D>(W - 1 - i); });
+    // Named every four bits, where the priority chain would break into wires anyway.
+    if (i % 4 == 3 || i == W - 1) hls::name(leading, "leading_0_to_", i);
   }
   z = hls::wrap<hls::sint<8>>(leading - hls::constant<W - 29>{});
   m = hls::bits<W - 1, W - 29>(v << leading);
@@ -112,19 +118,21 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
 
   if (k == ss::prelude) {
     // Sort by y (ties keep the input order), take deltas, and the lines each vertex starts.
-    auto cas = [](auto& ax, auto& ay, auto& bx, auto& by) {
-      const bit swap = by < ay;
+    auto cas = [](auto& ax, auto& ay, auto& bx, auto& by, const char* what) {
+      const hls::scope named{what};
+      const bit swap = hls::name(by < ay, "swap");
       const auto nax = hls::select(swap, bx, ax), nay = hls::select(swap, by, ay);
       const auto nbx = hls::select(swap, ax, bx), nby = hls::select(swap, ay, by);
       ax = detail::fit<decltype(s.tx)>(nax);
       ay = detail::fit<decltype(s.tx)>(nay);
       bx = detail::fit<decltype(s.tx)>(nbx);
       by = detail::fit<decltype(s.tx)>(nby);
+      hls::name(ax, "upper_x"), hls::name(ay, "upper_y"), hls::name(bx, "lower_x"), hls::name(by, "lower_y");
     };
     s.tx = v0.x, s.ty = v0.y, s.mx = v1.x, s.my = v1.y, s.bx = v2.x, s.by = v2.y;
-    cas(s.tx, s.ty, s.mx, s.my);
-    cas(s.mx, s.my, s.bx, s.by);
-    cas(s.tx, s.ty, s.mx, s.my);
+    cas(s.tx, s.ty, s.mx, s.my, "sort_1");
+    cas(s.mx, s.my, s.bx, s.by, "sort_2");
+    cas(s.tx, s.ty, s.mx, s.my, "sort_3");
     s.dx1 = v1.x - v0.x;
     s.dy1 = v1.y - v0.y;
     s.dx2 = v2.x - v0.x;
@@ -157,10 +165,10 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
     s.positive = area > 0_c;
     s.long_is_left = (s.s1 - s.s2) > 0_c;
     constexpr int area_width = 2 * st::cw + 2;
-    detail::normalise29(detail::clamp_to<hls::uint<area_width>>(area), s.m[0], s.z[0]);
-    detail::normalise29(detail::clamp_to<hls::uint<29>>(s.by - s.ty), s.m[1], s.z[1]);
-    detail::normalise29(detail::clamp_to<hls::uint<29>>(s.my - s.ty), s.m[2], s.z[2]);
-    detail::normalise29(detail::clamp_to<hls::uint<29>>(s.by - s.my), s.m[3], s.z[3]);
+    detail::normalise29(detail::clamp_to<hls::uint<area_width>>(hls::name(area, "area")), s.m[0], s.z[0], "area");
+    detail::normalise29(detail::clamp_to<hls::uint<29>>(hls::name(s.by - s.ty, "long_height")), s.m[1], s.z[1], "long_height");
+    detail::normalise29(detail::clamp_to<hls::uint<29>>(hls::name(s.my - s.ty, "upper_height")), s.m[2], s.z[2], "upper_height");
+    detail::normalise29(detail::clamp_to<hls::uint<29>>(hls::name(s.by - s.my, "lower_height")), s.m[3], s.z[3], "lower_height");
     return;
   }
   if (k >= ss::estimate && k < ss::newton) {
@@ -287,6 +295,7 @@ triangle_record<C, D> run_setup(const input_triangle<C, D>& in, Cut&& cut) {
   for (int k = 0; k < setup_steps::count; ++k) {
     if (phase + 1 < setup_steps::phase_start.size() && k == setup_steps::phase_start[phase + 1]) {
       ++phase;
+      hls::name_fields(s);  // what crosses the stage boundary reads by its field's name
       cut(static_cast<int>(phase));
     }
     setup_step<C>(k, s, natural);

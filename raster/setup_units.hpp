@@ -79,6 +79,8 @@ struct setup_serial : hls::block<D> {
       hls::when(busy & (step == hls::uint<step_bits, D>(k)), [&] {
         setup_state<C, D> next = state;
         setup_step<C>(k, next, [&](const auto&, const auto&) { return product; });
+        const hls::scope step_scope{"step", k};
+        hls::name_fields(next);  // what step k computes, by the field it goes to
         hls::assign_changed(state.next, next, static_cast<const setup_state<C, D>&>(state));
       });
     }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "raster/span_db.hpp"
 
@@ -38,6 +39,12 @@ struct natural_product {
   }
 };
 
+// The attribute's name, for the names of its values in the Verilog (u_value, lane3_rx_offset_3).
+inline const char* attribute_name(int a) {
+  static constexpr const char* names[attribute_count] = {"q", "intensity", "u", "v", "rx", "ry", "rz"};
+  return names[a];
+}
+
 // Attribute values at one pixel (F fraction bits below each attribute's unit).
 template <class C, class D>
 using attribute_values = std::array<hls::sint<formats<C>::plane, D>, attribute_count>;
@@ -47,10 +54,10 @@ template <class C, class D, class Mul>
 hls::sint<formats<C>::plane, D> plane_value(const plane_eq<C, D>& plane, const hls::uint<C::x_bits, D>& x,
                                             const line_y<C, D>& y, Mul&& mul) {
   // Operations in statements of their own: a serial schedule needs them in a fixed order.
-  const auto along_x = mul(plane.dx, x);
-  const auto partial = mul.keep(plane.a + along_x);  // one long carry chain a step
-  const auto along_y = mul(plane.dy, y);
-  return hls::wrap<hls::sint<formats<C>::plane>>(partial + along_y);
+  const auto along_x = hls::name(mul(plane.dx, x), "along_x");
+  const auto partial = hls::name(mul.keep(plane.a + along_x), "partial");  // one long carry chain a step
+  const auto along_y = hls::name(mul(plane.dy, y), "along_y");
+  return hls::name(hls::wrap<hls::sint<formats<C>::plane>>(partial + along_y), "value");
 }
 
 // Planes at lane 0 of pixel group g on line y: a + dx (g L) + dy y (two multiplies each).
@@ -58,7 +65,10 @@ template <class C, class D, class Mul>
 attribute_values<C, D> values_at_group(const std::array<plane_eq<C, D>, attribute_count>& planes,
                                        const hls::uint<C::x_bits, D>& group_x, const line_y<C, D>& y, Mul&& mul) {
   attribute_values<C, D> v;
-  for (int a = 0; a < attribute_count; ++a) v[a] = plane_value<C>(planes[a], group_x, y, mul);
+  for (int a = 0; a < attribute_count; ++a) {
+    const hls::scope attribute{attribute_name(a)};
+    v[a] = plane_value<C>(planes[a], group_x, y, mul);
+  }
   return v;
 }
 
@@ -66,7 +76,8 @@ attribute_values<C, D> values_at_group(const std::array<plane_eq<C, D>, attribut
 template <class C, class D>
 hls::sint<formats<C>::plane, D> value_step(const hls::sint<formats<C>::plane, D>& value,
                                            const hls::sint<formats<C>::gradient, D>& dx, int pixels) {
-  return hls::wrap<hls::sint<formats<C>::plane>>(value + dx * hls::uint<4, D>(pixels));
+  const auto offset = hls::name(dx * hls::uint<4, D>(pixels), "offset_", pixels);
+  return hls::wrap<hls::sint<formats<C>::plane>>(value + offset);
 }
 
 // The value in lane l, l pixels right of lane 0 (constant multiples: shifts and adds).
@@ -74,7 +85,10 @@ template <class C, class D>
 attribute_values<C, D> values_in_lane(const attribute_values<C, D>& lane0,
                                       const std::array<plane_eq<C, D>, attribute_count>& planes, int lane) {
   attribute_values<C, D> v;
-  for (int a = 0; a < attribute_count; ++a) v[a] = value_step<C>(lane0[a], planes[a].dx, lane);
+  for (int a = 0; a < attribute_count; ++a) {
+    const hls::scope attribute{attribute_name(a)};
+    v[a] = value_step<C>(lane0[a], planes[a].dx, lane);
+  }
   return v;
 }
 
@@ -83,7 +97,10 @@ template <class C, class D>
 attribute_values<C, D> values_step(const attribute_values<C, D>& v, const std::array<plane_eq<C, D>, attribute_count>& planes,
                                    int pixels) {
   attribute_values<C, D> n;
-  for (int a = 0; a < attribute_count; ++a) n[a] = value_step<C>(v[a], planes[a].dx, pixels);
+  for (int a = 0; a < attribute_count; ++a) {
+    const hls::scope attribute{attribute_name(a)};
+    n[a] = value_step<C>(v[a], planes[a].dx, pixels);
+  }
   return n;
 }
 
@@ -151,8 +168,8 @@ template <class C, class D, class Mul = natural_product>
 hls::uint<14, D> surface_term(const attribute_values<C, D>& v, const hls::uint<8, D>& texel, const hls::uint<1, D>& textured,
                               Mul&& mul = {}) {
   using namespace hls::literals;
-  const auto base = hls::saturate<hls::uint<14>>(v[attr_intensity] >> formats<C>::F);
-  const auto textured_base = hls::wrap<hls::uint<14>>(mul(base, texel + 1_c) >> 8);
+  const auto base = hls::name(hls::saturate<hls::uint<14>>(v[attr_intensity] >> formats<C>::F), "base");
+  const auto textured_base = hls::name(hls::wrap<hls::uint<14>>(mul(base, texel + 1_c) >> 8), "textured_base");
   return mul.keep(hls::select(textured, textured_base, base));
 }
 
@@ -161,14 +178,14 @@ hls::uint<14, D> surface_term(const attribute_values<C, D>& v, const hls::uint<8
 template <class C, class D, class Mul = natural_product>
 hls::uint<14, D> heat_term(const attribute_values<C, D>& v, const hls::uint<14, D>& heat_amplitude, Mul&& mul = {}) {
   constexpr int F = formats<C>::F;
-  auto component = [&](int a) { return hls::saturate<hls::sint<16>>(v[a] >> F); };
+  auto component = [&](int a) { return hls::name(hls::saturate<hls::sint<16>>(v[a] >> F), attribute_name(a)); };
   const auto rx = component(attr_rx), ry = component(attr_ry), rz = component(attr_rz);
-  const auto rx2 = mul(rx, rx);
-  const auto ry2 = mul(ry, ry);
-  const auto rz2 = mul(rz, rz);
-  const auto r2 = mul.keep(rx2 + ry2 + rz2);
-  const auto inside = mul.keep(hls::constant<(1LL << 24)>{} - r2);  // 1 - |r|^2
-  const auto falloff = hls::saturate<hls::uint<25>>(inside);
+  const auto rx2 = hls::name(mul(rx, rx), "rx2");
+  const auto ry2 = hls::name(mul(ry, ry), "ry2");
+  const auto rz2 = hls::name(mul(rz, rz), "rz2");
+  const auto r2 = hls::name(mul.keep(rx2 + ry2 + rz2), "r2");
+  const auto inside = hls::name(mul.keep(hls::constant<(1LL << 24)>{} - r2), "inside");  // 1 - |r|^2
+  const auto falloff = hls::name(hls::saturate<hls::uint<25>>(inside), "falloff");
   return hls::wrap<hls::uint<14>>(mul(heat_amplitude, falloff) >> 24);
 }
 
@@ -177,10 +194,10 @@ template <class C, class D, class Mul = natural_product>
 hls::uint<C::pixel_bits, D> depth_cue(const attribute_values<C, D>& v, const hls::uint<14, D>& radiance,
                                       const frame_constants<C, D>& k, Mul&& mul = {}) {
   using namespace hls::literals;
-  const auto q = hls::saturate<hls::uint<24>>(v[attr_q] >> formats<C>::F);
-  const auto tau = hls::saturate<hls::uint<11>>(k.tau_far + (mul(k.tau_slope, q) >> 24));
-  const auto tau_clamped = mul.keep(hls::select(tau > 1024_c, hls::uint<11>(1024), tau));
-  const auto blended = k.atmosphere + (mul(tau_clamped, radiance - k.atmosphere) >> 10);
+  const auto q = hls::name(hls::saturate<hls::uint<24>>(v[attr_q] >> formats<C>::F), "q");
+  const auto tau = hls::name(hls::saturate<hls::uint<11>>(k.tau_far + (mul(k.tau_slope, q) >> 24)), "tau");
+  const auto tau_clamped = hls::name(mul.keep(hls::select(tau > 1024_c, hls::uint<11>(1024), tau)), "tau_clamped");
+  const auto blended = hls::name(k.atmosphere + (mul(tau_clamped, radiance - k.atmosphere) >> 10), "blended");
   return hls::saturate<hls::uint<C::pixel_bits>>(blended);
 }
 

@@ -40,29 +40,20 @@ module digit_multiplier_34x16 (
   reg  signed [19:0]  p3_digit_product_2;
 
   // ---- combinational logic ----
-  wire        [15:0]  _slice_8 = p1_a[15:0];
-  wire signed [15:0]  a_digit_0 = _slice_8;
-  wire                _slice_10 = p1_a[15];
+  wire signed [15:0]  a_digit_0 = p1_a[15:0];
   wire signed [33:0]  _shr_11 = p1_a >>> 16;
-  wire signed [34:0]  _add_14 = {_shr_11[33], _shr_11} + {{34{1'b0}}, _slice_10};
-  wire signed [18:0]  _resize_15 = _add_14[18:0];
-  wire        [15:0]  _slice_16 = _resize_15[15:0];
-  wire signed [15:0]  a_digit_1 = _slice_16;
-  wire                _slice_18 = _resize_15[15];
-  wire signed [18:0]  _shr_19 = _resize_15 >>> 16;
-  wire signed [19:0]  _add_22 = {_shr_19[18], _shr_19} + {{19{1'b0}}, _slice_18};
-  wire signed [3:0]   a_digit_2 = _add_22[3:0];
+  wire signed [34:0]  _add_14 = {_shr_11[33], _shr_11} + {{34{1'b0}}, p1_a[15]};
+  wire signed [15:0]  a_digit_1 = _add_14[15:0];
+  wire signed [18:0]  _shr_19 = $signed(_add_14[18:0]) >>> 16;
+  wire signed [19:0]  a_digit_2_full = {_shr_19[18], _shr_19} + {{19{1'b0}}, _add_14[15]};
+  wire signed [3:0]   a_digit_2 = a_digit_2_full[3:0];
   wire signed [19:0]  digit_product_2 = p2_a_digit_2 * p2_b;
   wire signed [31:0]  digit_product_1 = p2_a_digit_1 * p2_b;
   wire signed [31:0]  digit_product_0 = p2_a_digit_0 * p2_b;
-  wire signed [49:0]  _resize_38 = {{18{p3_digit_product_0[31]}}, p3_digit_product_0};
-  wire signed [50:0]  _resize_41 = {_resize_38[49], _resize_38};
-  wire signed [49:0]  _resize_42 = _resize_41[49:0];
-  wire signed [49:0]  _shl_45 = {{18{p3_digit_product_1[31]}}, p3_digit_product_1} << 16;
-  wire signed [50:0]  _add_48 = {_resize_42[49], _resize_42} + {_shl_45[49], _shl_45};
-  wire signed [49:0]  _resize_49 = _add_48[49:0];
-  wire signed [49:0]  _shl_52 = {{30{p3_digit_product_2[19]}}, p3_digit_product_2} << 32;
-  wire signed [50:0]  _add_55 = {_resize_49[49], _resize_49} + {_shl_52[49], _shl_52};
+  wire signed [49:0]  _shl_44 = {{18{p3_digit_product_1[31]}}, p3_digit_product_1} << 16;
+  wire signed [50:0]  _add_46 = {{19{p3_digit_product_0[31]}}, p3_digit_product_0} + {_shl_44[49], _shl_44};
+  wire signed [49:0]  _shl_50 = {{30{p3_digit_product_2[19]}}, p3_digit_product_2} << 32;
+  wire signed [50:0]  _add_53 = {_add_46[49], _add_46[49:0]} + {_shl_50[49], _shl_50};
 
   always @(posedge clk) begin
     if (rst) begin
@@ -89,10 +80,10 @@ module digit_multiplier_34x16 (
     p3_digit_product_2 <= digit_product_2;
   end
 
-  assign product = _add_55[49:0];
+  assign product = _add_53[49:0];
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, p3_multiply_valid, _add_14[34:19], _add_22[19:4], _resize_41[50], _add_48[50], _add_55[50], 1'b0};
+  wire _unused = &{1'b0, p3_multiply_valid, _add_14[34:19], a_digit_2_full[19:4], _add_46[50], _add_53[50], 1'b0};
 
 endmodule
 

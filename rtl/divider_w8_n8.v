@@ -80,59 +80,59 @@ module divider_w8_n8 (
   wire        [8:0]   _concat_17 = {8'd0, in_data_dividend[7]};
   wire signed [9:0]   _sub_20 = {1'b0, _concat_17} - {{2{1'b0}}, in_data_divisor};
   wire                _le_23 = $signed(10'd0) <= _sub_20;
-  wire signed [9:0]   _mux_24 = _le_23 ? _sub_20 : {1'b0, _concat_17};
-  wire        [7:0]   rem_7 = _mux_24[7:0];
-  wire        [8:0]   _concat_26 = {8'd0, _le_23};
-  wire        [7:0]   quo_7 = _concat_26[7:0];
+  wire signed [9:0]   rem_7_full = _le_23 ? _sub_20 : {1'b0, _concat_17};
+  wire        [7:0]   rem_7 = rem_7_full[7:0];
+  wire        [8:0]   quo_7_full = {8'd0, _le_23};
+  wire        [7:0]   quo_7 = quo_7_full[7:0];
   wire        [8:0]   _concat_31 = {p1_rem_7, p1_in_data_dividend[6]};
   wire signed [9:0]   _sub_35 = {1'b0, _concat_31} - {{2{1'b0}}, p1_in_data_divisor};
   wire                _le_36 = $signed(10'd0) <= _sub_35;
-  wire signed [9:0]   _mux_37 = _le_36 ? _sub_35 : {1'b0, _concat_31};
-  wire        [7:0]   rem_6 = _mux_37[7:0];
-  wire        [8:0]   _concat_40 = {p1_quo_7, _le_36};
-  wire        [7:0]   quo_6 = _concat_40[7:0];
+  wire signed [9:0]   rem_6_full = _le_36 ? _sub_35 : {1'b0, _concat_31};
+  wire        [7:0]   rem_6 = rem_6_full[7:0];
+  wire        [8:0]   quo_6_full = {p1_quo_7, _le_36};
+  wire        [7:0]   quo_6 = quo_6_full[7:0];
   wire        [8:0]   _concat_45 = {p2_rem_6, p2_in_data_dividend[5]};
   wire signed [9:0]   _sub_49 = {1'b0, _concat_45} - {{2{1'b0}}, p2_in_data_divisor};
   wire                _le_50 = $signed(10'd0) <= _sub_49;
-  wire signed [9:0]   _mux_51 = _le_50 ? _sub_49 : {1'b0, _concat_45};
-  wire        [7:0]   rem_5 = _mux_51[7:0];
-  wire        [8:0]   _concat_54 = {p2_quo_6, _le_50};
-  wire        [7:0]   quo_5 = _concat_54[7:0];
+  wire signed [9:0]   rem_5_full = _le_50 ? _sub_49 : {1'b0, _concat_45};
+  wire        [7:0]   rem_5 = rem_5_full[7:0];
+  wire        [8:0]   quo_5_full = {p2_quo_6, _le_50};
+  wire        [7:0]   quo_5 = quo_5_full[7:0];
   wire        [8:0]   _concat_59 = {p3_rem_5, p3_in_data_dividend[4]};
   wire signed [9:0]   _sub_63 = {1'b0, _concat_59} - {{2{1'b0}}, p3_in_data_divisor};
   wire                _le_64 = $signed(10'd0) <= _sub_63;
-  wire signed [9:0]   _mux_65 = _le_64 ? _sub_63 : {1'b0, _concat_59};
-  wire        [7:0]   rem_4 = _mux_65[7:0];
-  wire        [8:0]   _concat_68 = {p3_quo_5, _le_64};
-  wire        [7:0]   quo_4 = _concat_68[7:0];
+  wire signed [9:0]   rem_4_full = _le_64 ? _sub_63 : {1'b0, _concat_59};
+  wire        [7:0]   rem_4 = rem_4_full[7:0];
+  wire        [8:0]   quo_4_full = {p3_quo_5, _le_64};
+  wire        [7:0]   quo_4 = quo_4_full[7:0];
   wire        [8:0]   _concat_73 = {p4_rem_4, p4_in_data_dividend[3]};
   wire signed [9:0]   _sub_77 = {1'b0, _concat_73} - {{2{1'b0}}, p4_in_data_divisor};
   wire                _le_78 = $signed(10'd0) <= _sub_77;
-  wire signed [9:0]   _mux_79 = _le_78 ? _sub_77 : {1'b0, _concat_73};
-  wire        [7:0]   rem_3 = _mux_79[7:0];
-  wire        [8:0]   _concat_82 = {p4_quo_4, _le_78};
-  wire        [7:0]   quo_3 = _concat_82[7:0];
+  wire signed [9:0]   rem_3_full = _le_78 ? _sub_77 : {1'b0, _concat_73};
+  wire        [7:0]   rem_3 = rem_3_full[7:0];
+  wire        [8:0]   quo_3_full = {p4_quo_4, _le_78};
+  wire        [7:0]   quo_3 = quo_3_full[7:0];
   wire        [8:0]   _concat_87 = {p5_rem_3, p5_in_data_dividend[2]};
   wire signed [9:0]   _sub_91 = {1'b0, _concat_87} - {{2{1'b0}}, p5_in_data_divisor};
   wire                _le_92 = $signed(10'd0) <= _sub_91;
-  wire signed [9:0]   _mux_93 = _le_92 ? _sub_91 : {1'b0, _concat_87};
-  wire        [7:0]   rem_2 = _mux_93[7:0];
-  wire        [8:0]   _concat_96 = {p5_quo_3, _le_92};
-  wire        [7:0]   quo_2 = _concat_96[7:0];
+  wire signed [9:0]   rem_2_full = _le_92 ? _sub_91 : {1'b0, _concat_87};
+  wire        [7:0]   rem_2 = rem_2_full[7:0];
+  wire        [8:0]   quo_2_full = {p5_quo_3, _le_92};
+  wire        [7:0]   quo_2 = quo_2_full[7:0];
   wire        [8:0]   _concat_101 = {p6_rem_2, p6_in_data_dividend[1]};
   wire signed [9:0]   _sub_105 = {1'b0, _concat_101} - {{2{1'b0}}, p6_in_data_divisor};
   wire                _le_106 = $signed(10'd0) <= _sub_105;
-  wire signed [9:0]   _mux_107 = _le_106 ? _sub_105 : {1'b0, _concat_101};
-  wire        [7:0]   rem_1 = _mux_107[7:0];
-  wire        [8:0]   _concat_110 = {p6_quo_2, _le_106};
-  wire        [7:0]   quo_1 = _concat_110[7:0];
+  wire signed [9:0]   rem_1_full = _le_106 ? _sub_105 : {1'b0, _concat_101};
+  wire        [7:0]   rem_1 = rem_1_full[7:0];
+  wire        [8:0]   quo_1_full = {p6_quo_2, _le_106};
+  wire        [7:0]   quo_1 = quo_1_full[7:0];
   wire        [8:0]   _concat_115 = {p7_rem_1, p7_in_data_dividend[0]};
   wire signed [9:0]   _sub_119 = {1'b0, _concat_115} - {{2{1'b0}}, p7_in_data_divisor};
   wire                _le_120 = $signed(10'd0) <= _sub_119;
-  wire signed [9:0]   _mux_121 = _le_120 ? _sub_119 : {1'b0, _concat_115};
-  wire        [7:0]   rem_0 = _mux_121[7:0];
-  wire        [8:0]   _concat_124 = {p7_quo_1, _le_120};
-  wire        [7:0]   quo_0 = _concat_124[7:0];
+  wire signed [9:0]   rem_0_full = _le_120 ? _sub_119 : {1'b0, _concat_115};
+  wire        [7:0]   rem_0 = rem_0_full[7:0];
+  wire        [8:0]   quo_0_full = {p7_quo_1, _le_120};
+  wire        [7:0]   quo_0 = quo_0_full[7:0];
 
   always @(posedge clk) begin
     if (rst) begin
@@ -196,7 +196,7 @@ module divider_w8_n8 (
   assign out_data_remainder = p8_rem_0;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, p7_in_data_dividend[7:1], _mux_24[9:8], _concat_26[8], _mux_37[9:8], _concat_40[8], _mux_51[9:8], _concat_54[8], _mux_65[9:8], _concat_68[8], _mux_79[9:8], _concat_82[8], _mux_93[9:8], _concat_96[8], _mux_107[9:8], _concat_110[8], _mux_121[9:8], _concat_124[8], 1'b0};
+  wire _unused = &{1'b0, p7_in_data_dividend[7:1], rem_7_full[9:8], quo_7_full[8], rem_6_full[9:8], quo_6_full[8], rem_5_full[9:8], quo_5_full[8], rem_4_full[9:8], quo_4_full[8], rem_3_full[9:8], quo_3_full[8], rem_2_full[9:8], quo_2_full[8], rem_1_full[9:8], quo_1_full[8], rem_0_full[9:8], quo_0_full[8], 1'b0};
 
 endmodule
 

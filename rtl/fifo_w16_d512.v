@@ -42,21 +42,23 @@ module fifo_w16_d512 (
   reg         [15:0]  mem_q;
 
   // ---- combinational logic ----
-  wire signed [10:0]  _sub_9 = {1'b0, write_pointer} - {1'b0, read_pointer};
-  wire        [9:0]   stored = _sub_9[9:0];
-  wire                _not_16 = ~(stored == 10'd512);
+  wire signed [10:0]  stored_full = {1'b0, write_pointer} - {1'b0, read_pointer};
+  wire        [9:0]   stored = stored_full[9:0];
+  wire                full = stored == 10'd512;
+  wire                empty = stored == 10'd0;
+  wire                _not_16 = ~full;
   wire        [10:0]  _add_19 = {1'b0, stored} + {{10{1'b0}}, head_valid};
-  wire                _and_21 = head_valid & pop_ready;
-  wire                _and_25 = (~head_valid | _and_21) & ~(stored == 10'd0);
-  wire                _and_26 = push_valid & _not_16;
-  wire        [8:0]   _mux_30 = _and_26 ? write_pointer[8:0] : 9'd0;
-  wire        [15:0]  _mux_32 = _and_26 ? push_data : 16'd0;
+  wire                take = head_valid & pop_ready;
+  wire                refill = (~head_valid | take) & ~empty;
+  wire                mem_wen = push_valid & _not_16;
+  wire        [8:0]   mem_waddr = mem_wen ? write_pointer[8:0] : 9'd0;
+  wire        [15:0]  mem_wdata = mem_wen ? push_data : 16'd0;
   wire        [10:0]  _add_35 = {1'b0, write_pointer} + 11'd1;
-  wire        [9:0]   write_pointer_next = _and_26 ? _add_35[9:0] : write_pointer;
-  wire        [8:0]   _mux_39 = _and_25 ? read_pointer[8:0] : 9'd0;
+  wire        [9:0]   write_pointer_next = mem_wen ? _add_35[9:0] : write_pointer;
+  wire        [8:0]   mem_raddr = refill ? read_pointer[8:0] : 9'd0;
   wire        [10:0]  _add_41 = {1'b0, read_pointer} + 11'd1;
-  wire        [9:0]   read_pointer_next = _and_25 ? _add_41[9:0] : read_pointer;
-  wire                head_valid_next = (~_and_25 & _and_21) ? 1'd0 : (_and_25 ? 1'd1 : head_valid);
+  wire        [9:0]   read_pointer_next = refill ? _add_41[9:0] : read_pointer;
+  wire                head_valid_next = (~refill & take) ? 1'd0 : (refill ? 1'd1 : head_valid);
 
   always @(posedge clk) begin
     if (rst) begin
@@ -71,8 +73,8 @@ module fifo_w16_d512 (
   end
 
   always @(posedge clk) begin
-    if (_and_26) mem[_mux_30] <= _mux_32;
-    if (_and_25) mem_q <= mem[_mux_39];
+    if (mem_wen) mem[mem_waddr] <= mem_wdata;
+    if (refill) mem_q <= mem[mem_raddr];
   end
 
   assign push_ready = _not_16;
@@ -81,7 +83,7 @@ module fifo_w16_d512 (
   assign count = _add_19[9:0];
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _sub_9[10], _add_19[10], _add_35[10], _add_41[10], 1'b0};
+  wire _unused = &{1'b0, stored_full[10], _add_19[10], _add_35[10], _add_41[10], 1'b0};
 
 endmodule
 

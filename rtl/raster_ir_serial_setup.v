@@ -487,9 +487,9 @@ module raster_ir_serial_setup (
 
   // ---- combinational logic ----
   wire                counters_done_next = state == 3'd6;
-  wire                _eq_116 = state == 3'd0;
-  wire                _and_118 = ~_eq_116 & ~counters_done_next;
-  wire                _and_120 = (_eq_116 | counters_done_next) & control_start;
+  wire                state_is_0 = state == 3'd0;
+  wire                _and_118 = ~state_is_0 & ~counters_done_next;
+  wire                _and_120 = (state_is_0 | counters_done_next) & control_start;
   wire                mode_next = _and_120 ? control_mode : mode;
   wire        [9:0]   limit_next = _and_120 ? control_triangles : limit;
   wire        [15:0]  entry_limit_next = _and_120 ? control_entries : entry_limit;
@@ -521,16 +521,15 @@ module raster_ir_serial_setup (
   wire        [31:0]  _mux_158 = _and_120 ? 32'd0 : counters_fill_busy;
   wire        [31:0]  counters_fill_stalled_next = _and_120 ? 32'd0 : counters_fill_stalled;
   wire        [31:0]  _mux_160 = _and_120 ? 32'd0 : counters_fill_idle;
-  wire                _eq_161 = state == 3'd1;
-  wire                _eq_172 = state == 3'd4;
-  wire                _eq_173 = state == 3'd3;
-  wire                _eq_174 = state == 3'd2;
-  wire                _or_176 = (_eq_174 | _eq_173) | _eq_172;
-  wire        [2:0]   _mux_179 = _eq_174 ? 3'd6 : (_eq_173 ? 3'd7 : 3'd1);
-  wire        [15:0]  _mux_181 = _eq_172 ? entry_limit : {{6{1'b0}}, limit};
-  wire        [18:0]  _resize_182 = {{9{1'b0}}, limit};
-  wire        [21:0]  _mul_185 = _resize_182 * 3'd7;
-  wire        [21:0]  _mux_188 = _eq_172 ? _mul_185 : 22'd0;
+  wire                inserter_0_clear = state == 3'd1;
+  wire                state_is_4 = state == 3'd4;
+  wire                state_is_3 = state == 3'd3;
+  wire                state_is_2 = state == 3'd2;
+  wire                _or_176 = (state_is_2 | state_is_3) | state_is_4;
+  wire        [2:0]   _mux_179 = state_is_2 ? 3'd6 : (state_is_3 ? 3'd7 : 3'd1);
+  wire        [15:0]  _mux_181 = state_is_4 ? entry_limit : {{6{1'b0}}, limit};
+  wire        [21:0]  _mul_185 = limit * 12'd7;
+  wire        [21:0]  _mux_188 = state_is_4 ? _mul_185 : 22'd0;
   wire        [18:0]  _mul_191 = fetch_index * _mux_179;
   wire signed [3:0]   _sub_194 = {1'b0, _mux_179} - 4'd1;
   wire                _eq_196 = fetch_group == _sub_194[2:0];
@@ -611,88 +610,86 @@ module raster_ir_serial_setup (
   wire        [95:0]  _shr_343 = _concat_202 >> 14;
   wire        [95:0]  _shr_345 = _concat_202 >> 24;
   wire        [95:0]  _shr_347 = _concat_210 >> 12;
-  wire        [6:0]   _resize_349 = _shr_214[6:0];
   wire        [95:0]  _shr_350 = _concat_213 >> 21;
   wire        [95:0]  _shr_352 = _concat_213 >> 28;
-  wire                _and_354 = assembled & _eq_174;
-  wire                _and_394 = _and_354 & setup_triangle_ready;
-  wire                _and_395 = _eq_173 & assembled;
+  wire                setup_triangle_valid = assembled & state_is_2;
+  wire                _and_394 = setup_triangle_valid & setup_triangle_ready;
+  wire                _and_395 = state_is_3 & assembled;
   wire                _and_406 = setup_record_valid & walker_record_ready;
-  wire                _mux_407 = _and_395 ? 1'd1 : _and_406;
-  wire signed [51:0]  _mux_408 = _and_395 ? _concat_202[51:0] : setup_record_data_planes_0_a;
-  wire signed [33:0]  _mux_409 = _and_395 ? _shr_285[33:0] : setup_record_data_planes_0_dx;
-  wire signed [33:0]  _mux_410 = _and_395 ? _shr_287[33:0] : setup_record_data_planes_0_dy;
-  wire signed [51:0]  _mux_411 = _and_395 ? _shr_289[51:0] : setup_record_data_planes_1_a;
-  wire signed [33:0]  _mux_412 = _and_395 ? _shr_291[33:0] : setup_record_data_planes_1_dx;
-  wire signed [33:0]  _mux_413 = _and_395 ? _shr_293[33:0] : setup_record_data_planes_1_dy;
-  wire signed [51:0]  _mux_414 = _and_395 ? _shr_295[51:0] : setup_record_data_planes_2_a;
-  wire signed [33:0]  _mux_415 = _and_395 ? _shr_297[33:0] : setup_record_data_planes_2_dx;
-  wire signed [33:0]  _mux_416 = _and_395 ? _shr_299[33:0] : setup_record_data_planes_2_dy;
-  wire signed [51:0]  _mux_417 = _and_395 ? _shr_301[51:0] : setup_record_data_planes_3_a;
-  wire signed [33:0]  _mux_418 = _and_395 ? _shr_303[33:0] : setup_record_data_planes_3_dx;
-  wire signed [33:0]  _mux_419 = _and_395 ? _shr_305[33:0] : setup_record_data_planes_3_dy;
-  wire signed [51:0]  _mux_420 = _and_395 ? _concat_257[51:0] : setup_record_data_planes_4_a;
-  wire signed [33:0]  _mux_421 = _and_395 ? _shr_308[33:0] : setup_record_data_planes_4_dx;
-  wire signed [33:0]  _mux_422 = _and_395 ? _shr_310[33:0] : setup_record_data_planes_4_dy;
-  wire signed [51:0]  _mux_423 = _and_395 ? _shr_312[51:0] : setup_record_data_planes_5_a;
-  wire signed [33:0]  _mux_424 = _and_395 ? _shr_314[33:0] : setup_record_data_planes_5_dx;
-  wire signed [33:0]  _mux_425 = _and_395 ? _shr_317[33:0] : setup_record_data_planes_5_dy;
-  wire signed [51:0]  _mux_426 = _and_395 ? _shr_320[51:0] : setup_record_data_planes_6_a;
-  wire signed [33:0]  _mux_427 = _and_395 ? _shr_323[33:0] : setup_record_data_planes_6_dx;
-  wire signed [33:0]  _mux_428 = _and_395 ? _shr_326[33:0] : setup_record_data_planes_6_dy;
-  wire                _mux_429 = _and_395 ? _shr_329[0] : setup_record_data_textured;
-  wire        [3:0]   _mux_430 = _and_395 ? _shr_331[3:0] : setup_record_data_tex_log2_width;
-  wire        [3:0]   _mux_431 = _and_395 ? _shr_333[3:0] : setup_record_data_tex_log2_height;
-  wire        [19:0]  _mux_432 = _and_395 ? _shr_335[19:0] : setup_record_data_tex_base;
-  wire        [13:0]  _mux_433 = _and_395 ? _shr_338[13:0] : setup_record_data_heat;
+  wire                filler_table_write = _and_395 ? 1'd1 : _and_406;
+  wire signed [51:0]  filler_table_data_planes_0_a = _and_395 ? _concat_202[51:0] : setup_record_data_planes_0_a;
+  wire signed [33:0]  filler_table_data_planes_0_dx = _and_395 ? _shr_285[33:0] : setup_record_data_planes_0_dx;
+  wire signed [33:0]  filler_table_data_planes_0_dy = _and_395 ? _shr_287[33:0] : setup_record_data_planes_0_dy;
+  wire signed [51:0]  filler_table_data_planes_1_a = _and_395 ? _shr_289[51:0] : setup_record_data_planes_1_a;
+  wire signed [33:0]  filler_table_data_planes_1_dx = _and_395 ? _shr_291[33:0] : setup_record_data_planes_1_dx;
+  wire signed [33:0]  filler_table_data_planes_1_dy = _and_395 ? _shr_293[33:0] : setup_record_data_planes_1_dy;
+  wire signed [51:0]  filler_table_data_planes_2_a = _and_395 ? _shr_295[51:0] : setup_record_data_planes_2_a;
+  wire signed [33:0]  filler_table_data_planes_2_dx = _and_395 ? _shr_297[33:0] : setup_record_data_planes_2_dx;
+  wire signed [33:0]  filler_table_data_planes_2_dy = _and_395 ? _shr_299[33:0] : setup_record_data_planes_2_dy;
+  wire signed [51:0]  filler_table_data_planes_3_a = _and_395 ? _shr_301[51:0] : setup_record_data_planes_3_a;
+  wire signed [33:0]  filler_table_data_planes_3_dx = _and_395 ? _shr_303[33:0] : setup_record_data_planes_3_dx;
+  wire signed [33:0]  filler_table_data_planes_3_dy = _and_395 ? _shr_305[33:0] : setup_record_data_planes_3_dy;
+  wire signed [51:0]  filler_table_data_planes_4_a = _and_395 ? _concat_257[51:0] : setup_record_data_planes_4_a;
+  wire signed [33:0]  filler_table_data_planes_4_dx = _and_395 ? _shr_308[33:0] : setup_record_data_planes_4_dx;
+  wire signed [33:0]  filler_table_data_planes_4_dy = _and_395 ? _shr_310[33:0] : setup_record_data_planes_4_dy;
+  wire signed [51:0]  filler_table_data_planes_5_a = _and_395 ? _shr_312[51:0] : setup_record_data_planes_5_a;
+  wire signed [33:0]  filler_table_data_planes_5_dx = _and_395 ? _shr_314[33:0] : setup_record_data_planes_5_dx;
+  wire signed [33:0]  filler_table_data_planes_5_dy = _and_395 ? _shr_317[33:0] : setup_record_data_planes_5_dy;
+  wire signed [51:0]  filler_table_data_planes_6_a = _and_395 ? _shr_320[51:0] : setup_record_data_planes_6_a;
+  wire signed [33:0]  filler_table_data_planes_6_dx = _and_395 ? _shr_323[33:0] : setup_record_data_planes_6_dx;
+  wire signed [33:0]  filler_table_data_planes_6_dy = _and_395 ? _shr_326[33:0] : setup_record_data_planes_6_dy;
+  wire                filler_table_data_textured = _and_395 ? _shr_329[0] : setup_record_data_textured;
+  wire        [3:0]   filler_table_data_tex_log2_width = _and_395 ? _shr_331[3:0] : setup_record_data_tex_log2_width;
+  wire        [3:0]   filler_table_data_tex_log2_height = _and_395 ? _shr_333[3:0] : setup_record_data_tex_log2_height;
+  wire        [19:0]  filler_table_data_tex_base = _and_395 ? _shr_335[19:0] : setup_record_data_tex_base;
+  wire        [13:0]  filler_table_data_heat = _and_395 ? _shr_338[13:0] : setup_record_data_heat;
   wire        [10:0]  _add_437 = {1'b0, record_index} + 11'd1;
-  wire        [9:0]   record_index_next = (_and_406 | _and_395) ? _add_437[9:0] : (_eq_161 ? 10'd0 : record_index);
+  wire        [9:0]   record_index_next = (_and_406 | _and_395) ? _add_437[9:0] : (inserter_0_clear ? 10'd0 : record_index);
   wire                _eq_441 = walker_span_data_y[2:0] == 3'd0;
-  wire                _and_442 = walker_span_valid & _eq_441;
+  wire                queue_0_push_valid = walker_span_valid & _eq_441;
   wire                _eq_453 = walker_span_data_y[2:0] == 3'd1;
-  wire                _and_454 = walker_span_valid & _eq_453;
+  wire                queue_1_push_valid = walker_span_valid & _eq_453;
   wire                _eq_466 = walker_span_data_y[2:0] == 3'd2;
-  wire                _and_467 = walker_span_valid & _eq_466;
+  wire                queue_2_push_valid = walker_span_valid & _eq_466;
   wire                _eq_479 = walker_span_data_y[2:0] == 3'd3;
-  wire                _and_480 = walker_span_valid & _eq_479;
+  wire                queue_3_push_valid = walker_span_valid & _eq_479;
   wire                _mux_491 = (_eq_479 & queue_3_push_ready) ? 1'd1 : ((_eq_466 & queue_2_push_ready) ? 1'd1 : ((_eq_453 & queue_1_push_ready) ? 1'd1 : (_eq_441 & queue_0_push_ready)));
   wire                _eq_492 = walker_span_data_y[2:0] == 3'd4;
-  wire                _and_493 = walker_span_valid & _eq_492;
+  wire                queue_4_push_valid = walker_span_valid & _eq_492;
   wire                _eq_506 = walker_span_data_y[2:0] == 3'd5;
-  wire                _and_507 = walker_span_valid & _eq_506;
+  wire                queue_5_push_valid = walker_span_valid & _eq_506;
   wire                _eq_519 = walker_span_data_y[2:0] == 3'd6;
-  wire                _and_520 = walker_span_valid & _eq_519;
+  wire                queue_6_push_valid = walker_span_valid & _eq_519;
   wire                _mux_531 = (_eq_519 & queue_6_push_ready) ? 1'd1 : ((_eq_506 & queue_5_push_ready) ? 1'd1 : ((_eq_492 & queue_4_push_ready) ? 1'd1 : _mux_491));
   wire                _eq_532 = walker_span_data_y[2:0] == 3'd7;
-  wire                _and_533 = walker_span_valid & _eq_532;
-  wire                _mux_544 = (_eq_532 & queue_7_push_ready) ? 1'd1 : _mux_531;
-  wire                _eq_546 = state == 3'd5;
-  wire                _and_558 = (_eq_546 & (request_line < 8'd128)) & ({1'b0, request_line} < ({1'b0, stream_line} + 9'd8));
-  wire                _and_560 = _eq_172 & assembled;
-  wire                _and_561 = _and_560 & (_resize_349[2:0] == 3'd0);
-  wire                _and_563 = _and_558 & (request_line[2:0] == 3'd0);
+  wire                queue_7_push_valid = walker_span_valid & _eq_532;
+  wire                walker_span_ready = (_eq_532 & queue_7_push_ready) ? 1'd1 : _mux_531;
+  wire                state_is_5 = state == 3'd5;
+  wire                _and_558 = (state_is_5 & (request_line < 8'd128)) & ({1'b0, request_line} < ({1'b0, stream_line} + 9'd8));
+  wire                _and_560 = state_is_4 & assembled;
+  wire                inserter_0_load_valid = _and_560 & (_shr_214[2:0] == 3'd0);
+  wire                inserter_0_readout_valid = _and_558 & (request_line[2:0] == 3'd0);
   wire        [7:0]   _shr_564 = request_line >> 3;
-  wire                _and_582 = _and_560 & (_resize_349[2:0] == 3'd1);
-  wire                _and_584 = _and_558 & (request_line[2:0] == 3'd1);
-  wire                _and_603 = _and_560 & (_resize_349[2:0] == 3'd2);
-  wire                _and_605 = _and_558 & (request_line[2:0] == 3'd2);
-  wire                _and_624 = _and_560 & (_resize_349[2:0] == 3'd3);
-  wire                _and_626 = _and_558 & (request_line[2:0] == 3'd3);
-  wire                _mux_641 = (_and_624 & inserter_3_load_ready) ? 1'd1 : ((_and_603 & inserter_2_load_ready) ? 1'd1 : ((_and_582 & inserter_1_load_ready) ? 1'd1 : (_and_561 & inserter_0_load_ready)));
-  wire                _mux_643 = (_and_626 & inserter_3_readout_ready) ? 1'd1 : ((_and_605 & inserter_2_readout_ready) ? 1'd1 : ((_and_584 & inserter_1_readout_ready) ? 1'd1 : (_and_563 & inserter_0_readout_ready)));
-  wire                _and_645 = _and_560 & (_resize_349[2:0] == 3'd4);
-  wire                _and_647 = _and_558 & (request_line[2:0] == 3'd4);
-  wire                _and_666 = _and_560 & (_resize_349[2:0] == 3'd5);
-  wire                _and_668 = _and_558 & (request_line[2:0] == 3'd5);
-  wire                _and_687 = _and_560 & (_resize_349[2:0] == 3'd6);
-  wire                _and_689 = _and_558 & (request_line[2:0] == 3'd6);
-  wire                _mux_704 = (_and_687 & inserter_6_load_ready) ? 1'd1 : ((_and_666 & inserter_5_load_ready) ? 1'd1 : ((_and_645 & inserter_4_load_ready) ? 1'd1 : _mux_641));
-  wire                _mux_706 = (_and_689 & inserter_6_readout_ready) ? 1'd1 : ((_and_668 & inserter_5_readout_ready) ? 1'd1 : ((_and_647 & inserter_4_readout_ready) ? 1'd1 : _mux_643));
-  wire                _and_708 = _and_560 & (_resize_349[2:0] == 3'd7);
-  wire                _and_710 = _and_558 & (request_line[2:0] == 3'd7);
-  wire                _mux_728 = ((_and_708 & inserter_7_load_ready) ? 1'd1 : _mux_704) ? 1'd1 : (_and_395 ? 1'd1 : _and_394);
-  wire                _not_729 = ~_mux_728;
-  wire                reading_next = (_and_200 & ~_and_197) & ~(_and_197 & _not_729);
+  wire                inserter_1_load_valid = _and_560 & (_shr_214[2:0] == 3'd1);
+  wire                inserter_1_readout_valid = _and_558 & (request_line[2:0] == 3'd1);
+  wire                inserter_2_load_valid = _and_560 & (_shr_214[2:0] == 3'd2);
+  wire                inserter_2_readout_valid = _and_558 & (request_line[2:0] == 3'd2);
+  wire                inserter_3_load_valid = _and_560 & (_shr_214[2:0] == 3'd3);
+  wire                inserter_3_readout_valid = _and_558 & (request_line[2:0] == 3'd3);
+  wire                _mux_641 = (inserter_3_load_valid & inserter_3_load_ready) ? 1'd1 : ((inserter_2_load_valid & inserter_2_load_ready) ? 1'd1 : ((inserter_1_load_valid & inserter_1_load_ready) ? 1'd1 : (inserter_0_load_valid & inserter_0_load_ready)));
+  wire                _mux_643 = (inserter_3_readout_valid & inserter_3_readout_ready) ? 1'd1 : ((inserter_2_readout_valid & inserter_2_readout_ready) ? 1'd1 : ((inserter_1_readout_valid & inserter_1_readout_ready) ? 1'd1 : (inserter_0_readout_valid & inserter_0_readout_ready)));
+  wire                inserter_4_load_valid = _and_560 & (_shr_214[2:0] == 3'd4);
+  wire                inserter_4_readout_valid = _and_558 & (request_line[2:0] == 3'd4);
+  wire                inserter_5_load_valid = _and_560 & (_shr_214[2:0] == 3'd5);
+  wire                inserter_5_readout_valid = _and_558 & (request_line[2:0] == 3'd5);
+  wire                inserter_6_load_valid = _and_560 & (_shr_214[2:0] == 3'd6);
+  wire                inserter_6_readout_valid = _and_558 & (request_line[2:0] == 3'd6);
+  wire                _mux_704 = (inserter_6_load_valid & inserter_6_load_ready) ? 1'd1 : ((inserter_5_load_valid & inserter_5_load_ready) ? 1'd1 : ((inserter_4_load_valid & inserter_4_load_ready) ? 1'd1 : _mux_641));
+  wire                _mux_706 = (inserter_6_readout_valid & inserter_6_readout_ready) ? 1'd1 : ((inserter_5_readout_valid & inserter_5_readout_ready) ? 1'd1 : ((inserter_4_readout_valid & inserter_4_readout_ready) ? 1'd1 : _mux_643));
+  wire                inserter_7_load_valid = _and_560 & (_shr_214[2:0] == 3'd7);
+  wire                inserter_7_readout_valid = _and_558 & (request_line[2:0] == 3'd7);
+  wire                _mux_728 = ((inserter_7_load_valid & inserter_7_load_ready) ? 1'd1 : _mux_704) ? 1'd1 : (_and_395 ? 1'd1 : _and_394);
+  wire                reading_next = (_and_200 & ~_and_197) & ~(_and_197 & ~_mux_728);
   wire        [22:0]  _add_735 = {{4{1'b0}}, base} + {1'b0, _mux_188};
   wire        [23:0]  _add_738 = {1'b0, _add_735} + {{5{1'b0}}, _mul_191};
   wire        [24:0]  _add_741 = {1'b0, _add_738} + {{22{1'b0}}, fetch_group};
@@ -701,41 +698,41 @@ module raster_ir_serial_setup (
   wire                _and_745 = reading_next & _eq_196;
   wire        [16:0]  _add_749 = {1'b0, fetch_index} + 17'd1;
   wire        [3:0]   _add_755 = {1'b0, fetch_group} + 4'd1;
-  wire                _eq_760 = arriving_group == 3'd0;
-  wire        [31:0]  _mux_761 = _eq_760 ? bank_rdata_0 : words_0;
-  wire        [31:0]  _mux_762 = _eq_760 ? bank_rdata_1 : words_1;
-  wire        [31:0]  _mux_763 = _eq_760 ? bank_rdata_2 : words_2;
-  wire        [31:0]  _mux_764 = _eq_760 ? bank_rdata_3 : words_3;
-  wire                _eq_765 = arriving_group == 3'd1;
-  wire        [31:0]  _mux_766 = _eq_765 ? bank_rdata_0 : words_4;
-  wire        [31:0]  _mux_767 = _eq_765 ? bank_rdata_1 : words_5;
-  wire        [31:0]  _mux_768 = _eq_765 ? bank_rdata_2 : words_6;
-  wire        [31:0]  _mux_769 = _eq_765 ? bank_rdata_3 : words_7;
-  wire                _eq_770 = arriving_group == 3'd2;
-  wire        [31:0]  _mux_771 = _eq_770 ? bank_rdata_0 : words_8;
-  wire        [31:0]  _mux_772 = _eq_770 ? bank_rdata_1 : words_9;
-  wire        [31:0]  _mux_773 = _eq_770 ? bank_rdata_2 : words_10;
-  wire        [31:0]  _mux_774 = _eq_770 ? bank_rdata_3 : words_11;
-  wire                _eq_775 = arriving_group == 3'd3;
-  wire        [31:0]  _mux_776 = _eq_775 ? bank_rdata_0 : words_12;
-  wire        [31:0]  _mux_777 = _eq_775 ? bank_rdata_1 : words_13;
-  wire        [31:0]  _mux_778 = _eq_775 ? bank_rdata_2 : words_14;
-  wire        [31:0]  _mux_779 = _eq_775 ? bank_rdata_3 : words_15;
-  wire                _eq_780 = arriving_group == 3'd4;
-  wire        [31:0]  _mux_781 = _eq_780 ? bank_rdata_0 : words_16;
-  wire        [31:0]  _mux_782 = _eq_780 ? bank_rdata_1 : words_17;
-  wire        [31:0]  _mux_783 = _eq_780 ? bank_rdata_2 : words_18;
-  wire        [31:0]  _mux_784 = _eq_780 ? bank_rdata_3 : words_19;
-  wire                _eq_785 = arriving_group == 3'd5;
-  wire        [31:0]  _mux_786 = _eq_785 ? bank_rdata_0 : words_20;
-  wire        [31:0]  _mux_787 = _eq_785 ? bank_rdata_1 : words_21;
-  wire        [31:0]  _mux_788 = _eq_785 ? bank_rdata_2 : words_22;
-  wire        [31:0]  _mux_789 = _eq_785 ? bank_rdata_3 : words_23;
-  wire                _eq_790 = arriving_group == 3'd6;
-  wire        [31:0]  _mux_791 = _eq_790 ? bank_rdata_0 : words_24;
-  wire        [31:0]  _mux_792 = _eq_790 ? bank_rdata_1 : words_25;
-  wire        [31:0]  _mux_793 = _eq_790 ? bank_rdata_2 : words_26;
-  wire        [31:0]  _mux_794 = _eq_790 ? bank_rdata_3 : words_27;
+  wire                arriving_group_is_0 = arriving_group == 3'd0;
+  wire        [31:0]  _mux_761 = arriving_group_is_0 ? bank_rdata_0 : words_0;
+  wire        [31:0]  _mux_762 = arriving_group_is_0 ? bank_rdata_1 : words_1;
+  wire        [31:0]  _mux_763 = arriving_group_is_0 ? bank_rdata_2 : words_2;
+  wire        [31:0]  _mux_764 = arriving_group_is_0 ? bank_rdata_3 : words_3;
+  wire                arriving_group_is_1 = arriving_group == 3'd1;
+  wire        [31:0]  _mux_766 = arriving_group_is_1 ? bank_rdata_0 : words_4;
+  wire        [31:0]  _mux_767 = arriving_group_is_1 ? bank_rdata_1 : words_5;
+  wire        [31:0]  _mux_768 = arriving_group_is_1 ? bank_rdata_2 : words_6;
+  wire        [31:0]  _mux_769 = arriving_group_is_1 ? bank_rdata_3 : words_7;
+  wire                arriving_group_is_2 = arriving_group == 3'd2;
+  wire        [31:0]  _mux_771 = arriving_group_is_2 ? bank_rdata_0 : words_8;
+  wire        [31:0]  _mux_772 = arriving_group_is_2 ? bank_rdata_1 : words_9;
+  wire        [31:0]  _mux_773 = arriving_group_is_2 ? bank_rdata_2 : words_10;
+  wire        [31:0]  _mux_774 = arriving_group_is_2 ? bank_rdata_3 : words_11;
+  wire                arriving_group_is_3 = arriving_group == 3'd3;
+  wire        [31:0]  _mux_776 = arriving_group_is_3 ? bank_rdata_0 : words_12;
+  wire        [31:0]  _mux_777 = arriving_group_is_3 ? bank_rdata_1 : words_13;
+  wire        [31:0]  _mux_778 = arriving_group_is_3 ? bank_rdata_2 : words_14;
+  wire        [31:0]  _mux_779 = arriving_group_is_3 ? bank_rdata_3 : words_15;
+  wire                arriving_group_is_4 = arriving_group == 3'd4;
+  wire        [31:0]  _mux_781 = arriving_group_is_4 ? bank_rdata_0 : words_16;
+  wire        [31:0]  _mux_782 = arriving_group_is_4 ? bank_rdata_1 : words_17;
+  wire        [31:0]  _mux_783 = arriving_group_is_4 ? bank_rdata_2 : words_18;
+  wire        [31:0]  _mux_784 = arriving_group_is_4 ? bank_rdata_3 : words_19;
+  wire                arriving_group_is_5 = arriving_group == 3'd5;
+  wire        [31:0]  _mux_786 = arriving_group_is_5 ? bank_rdata_0 : words_20;
+  wire        [31:0]  _mux_787 = arriving_group_is_5 ? bank_rdata_1 : words_21;
+  wire        [31:0]  _mux_788 = arriving_group_is_5 ? bank_rdata_2 : words_22;
+  wire        [31:0]  _mux_789 = arriving_group_is_5 ? bank_rdata_3 : words_23;
+  wire                arriving_group_is_6 = arriving_group == 3'd6;
+  wire        [31:0]  _mux_791 = arriving_group_is_6 ? bank_rdata_0 : words_24;
+  wire        [31:0]  _mux_792 = arriving_group_is_6 ? bank_rdata_1 : words_25;
+  wire        [31:0]  _mux_793 = arriving_group_is_6 ? bank_rdata_2 : words_26;
+  wire        [31:0]  _mux_794 = arriving_group_is_6 ? bank_rdata_3 : words_27;
   wire        [31:0]  words_0_next = reading ? _mux_761 : words_0;
   wire        [31:0]  words_1_next = reading ? _mux_762 : words_1;
   wire        [31:0]  words_2_next = reading ? _mux_763 : words_2;
@@ -794,10 +791,10 @@ module raster_ir_serial_setup (
   wire        [31:0]  item_26_next = _and_824 ? _mux_793 : item_26;
   wire        [31:0]  item_27_next = _and_824 ? _mux_794 : item_27;
   wire                assembled_next = _and_824 ? 1'd1 : (_mux_728 ? 1'd0 : assembled);
-  wire                _and_856 = _eq_546 & (stream_line[2:0] == 3'd0);
-  wire                _and_868 = _eq_546 & (stream_line[2:0] == 3'd1);
-  wire                _and_877 = _eq_546 & (stream_line[2:0] == 3'd2);
-  wire                _and_886 = _eq_546 & (stream_line[2:0] == 3'd3);
+  wire                _and_856 = state_is_5 & (stream_line[2:0] == 3'd0);
+  wire                _and_868 = state_is_5 & (stream_line[2:0] == 3'd1);
+  wire                _and_877 = state_is_5 & (stream_line[2:0] == 3'd2);
+  wire                _and_886 = state_is_5 & (stream_line[2:0] == 3'd3);
   wire        [6:0]   _mux_887 = _and_886 ? inserter_3_entry_data_entry_x0 : (_and_877 ? inserter_2_entry_data_entry_x0 : (_and_868 ? inserter_1_entry_data_entry_x0 : (_and_856 ? inserter_0_entry_data_entry_x0 : 7'd0)));
   wire        [6:0]   _mux_888 = _and_886 ? inserter_3_entry_data_entry_x1 : (_and_877 ? inserter_2_entry_data_entry_x1 : (_and_868 ? inserter_1_entry_data_entry_x1 : (_and_856 ? inserter_0_entry_data_entry_x1 : 7'd0)));
   wire        [9:0]   _mux_889 = _and_886 ? inserter_3_entry_data_entry_tri : (_and_877 ? inserter_2_entry_data_entry_tri : (_and_868 ? inserter_1_entry_data_entry_tri : (_and_856 ? inserter_0_entry_data_entry_tri : 10'd0)));
@@ -805,27 +802,27 @@ module raster_ir_serial_setup (
   wire signed [33:0]  _mux_891 = _and_886 ? inserter_3_entry_data_entry_depth_m : (_and_877 ? inserter_2_entry_data_entry_depth_m : (_and_868 ? inserter_1_entry_data_entry_depth_m : (_and_856 ? inserter_0_entry_data_entry_depth_m : 34'd0)));
   wire                _mux_892 = _and_886 ? inserter_3_entry_valid : (_and_877 ? inserter_2_entry_valid : (_and_868 ? inserter_1_entry_valid : (_and_856 ? inserter_0_entry_valid : 1'd0)));
   wire                _mux_893 = _and_886 ? inserter_3_entry_data_last : (_and_877 ? inserter_2_entry_data_last : (_and_868 ? inserter_1_entry_data_last : (_and_856 ? inserter_0_entry_data_last : 1'd0)));
-  wire                _and_895 = _eq_546 & (stream_line[2:0] == 3'd4);
-  wire                _and_904 = _eq_546 & (stream_line[2:0] == 3'd5);
-  wire                _and_913 = _eq_546 & (stream_line[2:0] == 3'd6);
-  wire                _and_922 = _eq_546 & (stream_line[2:0] == 3'd7);
-  wire        [6:0]   _mux_923 = _and_922 ? inserter_7_entry_data_entry_x0 : (_and_913 ? inserter_6_entry_data_entry_x0 : (_and_904 ? inserter_5_entry_data_entry_x0 : (_and_895 ? inserter_4_entry_data_entry_x0 : _mux_887)));
-  wire        [6:0]   _mux_924 = _and_922 ? inserter_7_entry_data_entry_x1 : (_and_913 ? inserter_6_entry_data_entry_x1 : (_and_904 ? inserter_5_entry_data_entry_x1 : (_and_895 ? inserter_4_entry_data_entry_x1 : _mux_888)));
-  wire        [9:0]   _mux_925 = _and_922 ? inserter_7_entry_data_entry_tri : (_and_913 ? inserter_6_entry_data_entry_tri : (_and_904 ? inserter_5_entry_data_entry_tri : (_and_895 ? inserter_4_entry_data_entry_tri : _mux_889)));
-  wire signed [51:0]  _mux_926 = _and_922 ? inserter_7_entry_data_entry_depth_c : (_and_913 ? inserter_6_entry_data_entry_depth_c : (_and_904 ? inserter_5_entry_data_entry_depth_c : (_and_895 ? inserter_4_entry_data_entry_depth_c : _mux_890)));
-  wire signed [33:0]  _mux_927 = _and_922 ? inserter_7_entry_data_entry_depth_m : (_and_913 ? inserter_6_entry_data_entry_depth_m : (_and_904 ? inserter_5_entry_data_entry_depth_m : (_and_895 ? inserter_4_entry_data_entry_depth_m : _mux_891)));
-  wire                _mux_928 = _and_922 ? inserter_7_entry_valid : (_and_913 ? inserter_6_entry_valid : (_and_904 ? inserter_5_entry_valid : (_and_895 ? inserter_4_entry_valid : _mux_892)));
+  wire                _and_895 = state_is_5 & (stream_line[2:0] == 3'd4);
+  wire                _and_904 = state_is_5 & (stream_line[2:0] == 3'd5);
+  wire                _and_913 = state_is_5 & (stream_line[2:0] == 3'd6);
+  wire                _and_922 = state_is_5 & (stream_line[2:0] == 3'd7);
+  wire        [6:0]   filler_span_data_entry_x0 = _and_922 ? inserter_7_entry_data_entry_x0 : (_and_913 ? inserter_6_entry_data_entry_x0 : (_and_904 ? inserter_5_entry_data_entry_x0 : (_and_895 ? inserter_4_entry_data_entry_x0 : _mux_887)));
+  wire        [6:0]   filler_span_data_entry_x1 = _and_922 ? inserter_7_entry_data_entry_x1 : (_and_913 ? inserter_6_entry_data_entry_x1 : (_and_904 ? inserter_5_entry_data_entry_x1 : (_and_895 ? inserter_4_entry_data_entry_x1 : _mux_888)));
+  wire        [9:0]   filler_span_data_entry_tri = _and_922 ? inserter_7_entry_data_entry_tri : (_and_913 ? inserter_6_entry_data_entry_tri : (_and_904 ? inserter_5_entry_data_entry_tri : (_and_895 ? inserter_4_entry_data_entry_tri : _mux_889)));
+  wire signed [51:0]  filler_span_data_entry_depth_c = _and_922 ? inserter_7_entry_data_entry_depth_c : (_and_913 ? inserter_6_entry_data_entry_depth_c : (_and_904 ? inserter_5_entry_data_entry_depth_c : (_and_895 ? inserter_4_entry_data_entry_depth_c : _mux_890)));
+  wire signed [33:0]  filler_span_data_entry_depth_m = _and_922 ? inserter_7_entry_data_entry_depth_m : (_and_913 ? inserter_6_entry_data_entry_depth_m : (_and_904 ? inserter_5_entry_data_entry_depth_m : (_and_895 ? inserter_4_entry_data_entry_depth_m : _mux_891)));
+  wire                filler_span_valid = _and_922 ? inserter_7_entry_valid : (_and_913 ? inserter_6_entry_valid : (_and_904 ? inserter_5_entry_valid : (_and_895 ? inserter_4_entry_valid : _mux_892)));
   wire                _mux_929 = _and_922 ? inserter_7_entry_data_last : (_and_913 ? inserter_6_entry_data_last : (_and_904 ? inserter_5_entry_data_last : (_and_895 ? inserter_4_entry_data_last : _mux_893)));
   wire        [8:0]   _add_931 = {1'b0, request_line} + 9'd1;
-  wire                _and_958 = _and_856 & filler_span_ready;
-  wire                _and_959 = _and_868 & filler_span_ready;
-  wire                _and_960 = _and_877 & filler_span_ready;
-  wire                _and_961 = _and_886 & filler_span_ready;
-  wire                _and_962 = _and_895 & filler_span_ready;
-  wire                _and_963 = _and_904 & filler_span_ready;
-  wire                _and_964 = _and_913 & filler_span_ready;
-  wire                _and_965 = _and_922 & filler_span_ready;
-  wire                _and_966 = _mux_928 & filler_span_ready;
+  wire                inserter_0_entry_ready = _and_856 & filler_span_ready;
+  wire                inserter_1_entry_ready = _and_868 & filler_span_ready;
+  wire                inserter_2_entry_ready = _and_877 & filler_span_ready;
+  wire                inserter_3_entry_ready = _and_886 & filler_span_ready;
+  wire                inserter_4_entry_ready = _and_895 & filler_span_ready;
+  wire                inserter_5_entry_ready = _and_904 & filler_span_ready;
+  wire                inserter_6_entry_ready = _and_913 & filler_span_ready;
+  wire                inserter_7_entry_ready = _and_922 & filler_span_ready;
+  wire                _and_966 = filler_span_valid & filler_span_ready;
   wire        [8:0]   _add_968 = {1'b0, stream_line} + 9'd1;
   wire        [7:0]   _mux_994 = (8'd0 < {1'b0, inserter_0_peak}) ? {1'b0, inserter_0_peak} : 8'd0;
   wire        [7:0]   _mux_999 = (_mux_994 < {1'b0, inserter_1_peak}) ? {1'b0, inserter_1_peak} : _mux_994;
@@ -841,64 +838,61 @@ module raster_ir_serial_setup (
   wire                _and_1033 = (((queue_0_empty & queue_1_empty) & queue_2_empty) & queue_3_empty) & queue_4_empty;
   wire                _and_1036 = ((_and_1033 & queue_5_empty) & queue_6_empty) & queue_7_empty;
   wire                _and_1041 = ((_mux_181 <= fetch_index) & ~reading) & ~assembled;
-  wire                _and_1046 = (((_eq_174 & _and_1041) & (record_index == limit)) & walker_idle) & _and_1036;
+  wire                _and_1046 = (((state_is_2 & _and_1041) & (record_index == limit)) & walker_idle) & _and_1036;
   wire                _and_1047 = _and_1046 & _and_1025;
-  wire        [7:0]   _mux_1049 = _and_1047 ? 8'd0 : (((_and_710 & inserter_7_readout_ready) ? 1'd1 : _mux_706) ? _add_931[7:0] : request_line);
-  wire                _and_1051 = _eq_173 & _and_1041;
-  wire        [2:0]   _mux_1052 = _and_1051 ? 3'd4 : (_and_1047 ? 3'd5 : (_eq_161 ? (mode ? 3'd3 : 3'd2) : (_and_120 ? 3'd1 : state)));
-  wire        [15:0]  fetch_index_next = _and_1051 ? 16'd0 : (_and_745 ? _add_749[15:0] : (_eq_161 ? 16'd0 : fetch_index));
-  wire        [2:0]   fetch_group_next = _and_1051 ? 3'd0 : ((reading_next & ~_eq_196) ? _add_755[2:0] : (_and_745 ? 3'd0 : (_eq_161 ? 3'd0 : fetch_group)));
-  wire                _and_1056 = (_eq_172 & _and_1041) & _and_1025;
+  wire        [7:0]   _mux_1049 = _and_1047 ? 8'd0 : (((inserter_7_readout_valid & inserter_7_readout_ready) ? 1'd1 : _mux_706) ? _add_931[7:0] : request_line);
+  wire                _and_1051 = state_is_3 & _and_1041;
+  wire        [2:0]   _mux_1052 = _and_1051 ? 3'd4 : (_and_1047 ? 3'd5 : (inserter_0_clear ? (mode ? 3'd3 : 3'd2) : (_and_120 ? 3'd1 : state)));
+  wire        [15:0]  fetch_index_next = _and_1051 ? 16'd0 : (_and_745 ? _add_749[15:0] : (inserter_0_clear ? 16'd0 : fetch_index));
+  wire        [2:0]   fetch_group_next = _and_1051 ? 3'd0 : ((reading_next & ~_eq_196) ? _add_755[2:0] : (_and_745 ? 3'd0 : (inserter_0_clear ? 3'd0 : fetch_group)));
+  wire                _and_1056 = (state_is_4 & _and_1041) & _and_1025;
   wire        [7:0]   request_line_next = _and_1056 ? 8'd0 : _mux_1049;
   wire        [7:0]   stream_line_next = _and_1056 ? 8'd0 : (_and_1047 ? 8'd0 : ((_and_966 & _mux_929) ? _add_968[7:0] : stream_line));
-  wire        [2:0]   state_next = ((_eq_546 & (stream_line == 8'd128)) & filler_idle) ? 3'd6 : (_and_1056 ? 3'd5 : _mux_1052);
+  wire        [2:0]   state_next = ((state_is_5 & (stream_line == 8'd128)) & filler_idle) ? 3'd6 : (_and_1056 ? 3'd5 : _mux_1052);
   wire        [32:0]  _add_1066 = {1'b0, _mux_135} + 33'd1;
   wire        [31:0]  counters_cycles_next = _and_118 ? _add_1066[31:0] : _mux_135;
   wire        [32:0]  _add_1071 = {1'b0, _mux_144} + 33'd1;
-  wire        [31:0]  counters_build_cycles_next = (_or_176 | _eq_161) ? _add_1071[31:0] : _mux_144;
+  wire        [31:0]  counters_build_cycles_next = (_or_176 | inserter_0_clear) ? _add_1071[31:0] : _mux_144;
   wire        [32:0]  _add_1075 = {1'b0, _mux_145} + 33'd1;
-  wire        [31:0]  counters_fill_cycles_next = _eq_546 ? _add_1075[31:0] : _mux_145;
+  wire        [31:0]  counters_fill_cycles_next = state_is_5 ? _add_1075[31:0] : _mux_145;
   wire        [32:0]  _add_1079 = {1'b0, _mux_136} + 33'd1;
   wire        [31:0]  counters_triangles_next = _and_394 ? _add_1079[31:0] : _mux_136;
   wire        [32:0]  _add_1084 = {1'b0, _mux_137} + 33'd1;
-  wire        [31:0]  counters_spans_next = (walker_span_valid & _mux_544) ? _add_1084[31:0] : _mux_137;
+  wire        [31:0]  counters_spans_next = (walker_span_valid & walker_span_ready) ? _add_1084[31:0] : _mux_137;
   wire        [32:0]  _add_1088 = {1'b0, _mux_138} + 33'd1;
   wire        [31:0]  counters_spans_dropped_next = (inserter_7_dropped ? 1'd1 : (inserter_6_dropped ? 1'd1 : (inserter_5_dropped ? 1'd1 : _mux_1011))) ? _add_1088[31:0] : _mux_138;
   wire        [32:0]  _add_1092 = {1'b0, _mux_139} + 33'd1;
   wire        [31:0]  counters_visible_spans_next = _and_966 ? _add_1092[31:0] : _mux_139;
   wire        [7:0]   counters_db_peak_next = (_mux_143 < _mux_1029) ? _mux_1029 : _mux_143;
-  wire                _and_1097 = assembled & _not_729;
-  wire                _not_1098 = ~_and_1097;
+  wire                _and_1097 = assembled & ~_mux_728;
   wire        [32:0]  _add_1102 = {1'b0, _mux_146} + 33'd1;
-  wire        [31:0]  counters_fetch_busy_next = ((_and_118 & _and_200) & _not_1098) ? _add_1102[31:0] : _mux_146;
+  wire        [31:0]  counters_fetch_busy_next = ((_and_118 & _and_200) & ~_and_1097) ? _add_1102[31:0] : _mux_146;
   wire        [32:0]  _add_1107 = {1'b0, _mux_147} + 33'd1;
   wire        [31:0]  counters_fetch_stalled_next = (_and_118 & _and_1097) ? _add_1107[31:0] : _mux_147;
   wire        [32:0]  _add_1114 = {1'b0, _mux_148} + 33'd1;
-  wire        [31:0]  counters_fetch_idle_next = ((_and_118 & ~_and_200) & _not_1098) ? _add_1114[31:0] : _mux_148;
+  wire        [31:0]  counters_fetch_idle_next = ((_and_118 & ~_and_200) & ~_and_1097) ? _add_1114[31:0] : _mux_148;
   wire                _and_1118 = setup_record_valid & ~walker_record_ready;
   wire                _or_1120 = ~setup_triangle_ready | setup_record_valid;
-  wire                _not_1121 = ~_and_1118;
   wire        [32:0]  _add_1125 = {1'b0, _mux_149} + 33'd1;
-  wire        [31:0]  counters_setup_busy_next = ((_and_118 & _or_1120) & _not_1121) ? _add_1125[31:0] : _mux_149;
+  wire        [31:0]  counters_setup_busy_next = ((_and_118 & _or_1120) & ~_and_1118) ? _add_1125[31:0] : _mux_149;
   wire        [32:0]  _add_1130 = {1'b0, _mux_150} + 33'd1;
   wire        [31:0]  counters_setup_stalled_next = (_and_118 & _and_1118) ? _add_1130[31:0] : _mux_150;
   wire        [32:0]  _add_1137 = {1'b0, _mux_151} + 33'd1;
-  wire        [31:0]  counters_setup_idle_next = ((_and_118 & ~_or_1120) & _not_1121) ? _add_1137[31:0] : _mux_151;
-  wire                _and_1141 = walker_span_valid & ~_mux_544;
-  wire                _not_1142 = ~walker_idle;
-  wire                _not_1143 = ~_and_1141;
+  wire        [31:0]  counters_setup_idle_next = ((_and_118 & ~_or_1120) & ~_and_1118) ? _add_1137[31:0] : _mux_151;
+  wire                _and_1141 = walker_span_valid & ~walker_span_ready;
   wire        [32:0]  _add_1147 = {1'b0, _mux_152} + 33'd1;
-  wire        [31:0]  counters_walk_busy_next = ((_and_118 & _not_1142) & _not_1143) ? _add_1147[31:0] : _mux_152;
+  wire        [31:0]  counters_walk_busy_next = ((_and_118 & ~walker_idle) & ~_and_1141) ? _add_1147[31:0] : _mux_152;
   wire        [32:0]  _add_1152 = {1'b0, _mux_153} + 33'd1;
   wire        [31:0]  counters_walk_stalled_next = (_and_118 & _and_1141) ? _add_1152[31:0] : _mux_153;
+  wire                _and_1157 = (_and_118 & ~(~walker_idle)) & ~_and_1141;
   wire        [32:0]  _add_1159 = {1'b0, _mux_154} + 33'd1;
-  wire        [31:0]  counters_walk_idle_next = ((_and_118 & ~_not_1142) & _not_1143) ? _add_1159[31:0] : _mux_154;
+  wire        [31:0]  counters_walk_idle_next = _and_1157 ? _add_1159[31:0] : _mux_154;
   wire                _or_1164 = ~_and_1025 | ~_and_1036;
   wire        [32:0]  _add_1167 = {1'b0, _mux_155} + 33'd1;
   wire        [31:0]  counters_insert_busy_next = (_and_118 & _or_1164) ? _add_1167[31:0] : _mux_155;
   wire        [32:0]  _add_1176 = {1'b0, _mux_157} + 33'd1;
   wire        [31:0]  counters_insert_idle_next = (_and_118 & ~_or_1164) ? _add_1176[31:0] : _mux_157;
-  wire                _and_1180 = _eq_546 & ~filler_idle;
+  wire                _and_1180 = state_is_5 & ~filler_idle;
   wire        [32:0]  _add_1183 = {1'b0, _mux_158} + 33'd1;
   wire        [31:0]  counters_fill_busy_next = (_and_118 & _and_1180) ? _add_1183[31:0] : _mux_158;
   wire        [32:0]  _add_1192 = {1'b0, _mux_160} + 33'd1;
@@ -1111,7 +1105,7 @@ module raster_ir_serial_setup (
   setup_serial_ir setup (
     .clk                           (clk),
     .rst                           (rst),
-    .triangle_valid                (_and_354),
+    .triangle_valid                (setup_triangle_valid),
     .triangle_data_v0_x            (_concat_202[15:0]),
     .triangle_data_v0_y            (_shr_204[15:0]),
     .triangle_data_v0_a_0          (_concat_206[25:0]),
@@ -1228,7 +1222,7 @@ module raster_ir_serial_setup (
     .record_data_rec_tex_base        (setup_record_data_tex_base),
     .record_data_rec_heat            (setup_record_data_heat),
     .record_data_id                  (record_index),
-    .span_ready                      (_mux_544),
+    .span_ready                      (walker_span_ready),
     .record_ready                    (walker_record_ready),
     .span_valid                      (walker_span_valid),
     .span_data_y                     (walker_span_data_y),
@@ -1243,7 +1237,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_0 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_442),
+    .push_valid        (queue_0_push_valid),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1265,7 +1259,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_1 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_454),
+    .push_valid        (queue_1_push_valid),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1287,7 +1281,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_2 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_467),
+    .push_valid        (queue_2_push_valid),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1309,7 +1303,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_3 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_480),
+    .push_valid        (queue_3_push_valid),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1331,7 +1325,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_4 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_493),
+    .push_valid        (queue_4_push_valid),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1353,7 +1347,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_5 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_507),
+    .push_valid        (queue_5_push_valid),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1375,7 +1369,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_6 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_520),
+    .push_valid        (queue_6_push_valid),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1397,7 +1391,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_7 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_533),
+    .push_valid        (queue_7_push_valid),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1426,19 +1420,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_0_pop_data_tri),
     .span_data_depth_c        (queue_0_pop_data_depth_c),
     .span_data_depth_m        (queue_0_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_563),
+    .clear                    (inserter_0_clear),
+    .readout_valid            (inserter_0_readout_valid),
     .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_561),
+    .load_valid               (inserter_0_load_valid),
     .load_data_entry_x0       (_concat_202[6:0]),
     .load_data_entry_x1       (_shr_341[6:0]),
     .load_data_entry_tri      (_shr_343[9:0]),
     .load_data_entry_depth_c  (_shr_345[51:0]),
     .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
+    .load_data_y              (_shr_214[6:0]),
     .load_data_index          (_shr_350[6:0]),
     .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_958),
+    .entry_ready              (inserter_0_entry_ready),
     .span_ready               (inserter_0_span_ready),
     .readout_ready            (inserter_0_readout_ready),
     .load_ready               (inserter_0_load_ready),
@@ -1464,19 +1458,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_1_pop_data_tri),
     .span_data_depth_c        (queue_1_pop_data_depth_c),
     .span_data_depth_m        (queue_1_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_584),
+    .clear                    (inserter_0_clear),
+    .readout_valid            (inserter_1_readout_valid),
     .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_582),
+    .load_valid               (inserter_1_load_valid),
     .load_data_entry_x0       (_concat_202[6:0]),
     .load_data_entry_x1       (_shr_341[6:0]),
     .load_data_entry_tri      (_shr_343[9:0]),
     .load_data_entry_depth_c  (_shr_345[51:0]),
     .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
+    .load_data_y              (_shr_214[6:0]),
     .load_data_index          (_shr_350[6:0]),
     .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_959),
+    .entry_ready              (inserter_1_entry_ready),
     .span_ready               (inserter_1_span_ready),
     .readout_ready            (inserter_1_readout_ready),
     .load_ready               (inserter_1_load_ready),
@@ -1502,19 +1496,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_2_pop_data_tri),
     .span_data_depth_c        (queue_2_pop_data_depth_c),
     .span_data_depth_m        (queue_2_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_605),
+    .clear                    (inserter_0_clear),
+    .readout_valid            (inserter_2_readout_valid),
     .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_603),
+    .load_valid               (inserter_2_load_valid),
     .load_data_entry_x0       (_concat_202[6:0]),
     .load_data_entry_x1       (_shr_341[6:0]),
     .load_data_entry_tri      (_shr_343[9:0]),
     .load_data_entry_depth_c  (_shr_345[51:0]),
     .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
+    .load_data_y              (_shr_214[6:0]),
     .load_data_index          (_shr_350[6:0]),
     .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_960),
+    .entry_ready              (inserter_2_entry_ready),
     .span_ready               (inserter_2_span_ready),
     .readout_ready            (inserter_2_readout_ready),
     .load_ready               (inserter_2_load_ready),
@@ -1540,19 +1534,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_3_pop_data_tri),
     .span_data_depth_c        (queue_3_pop_data_depth_c),
     .span_data_depth_m        (queue_3_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_626),
+    .clear                    (inserter_0_clear),
+    .readout_valid            (inserter_3_readout_valid),
     .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_624),
+    .load_valid               (inserter_3_load_valid),
     .load_data_entry_x0       (_concat_202[6:0]),
     .load_data_entry_x1       (_shr_341[6:0]),
     .load_data_entry_tri      (_shr_343[9:0]),
     .load_data_entry_depth_c  (_shr_345[51:0]),
     .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
+    .load_data_y              (_shr_214[6:0]),
     .load_data_index          (_shr_350[6:0]),
     .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_961),
+    .entry_ready              (inserter_3_entry_ready),
     .span_ready               (inserter_3_span_ready),
     .readout_ready            (inserter_3_readout_ready),
     .load_ready               (inserter_3_load_ready),
@@ -1578,19 +1572,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_4_pop_data_tri),
     .span_data_depth_c        (queue_4_pop_data_depth_c),
     .span_data_depth_m        (queue_4_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_647),
+    .clear                    (inserter_0_clear),
+    .readout_valid            (inserter_4_readout_valid),
     .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_645),
+    .load_valid               (inserter_4_load_valid),
     .load_data_entry_x0       (_concat_202[6:0]),
     .load_data_entry_x1       (_shr_341[6:0]),
     .load_data_entry_tri      (_shr_343[9:0]),
     .load_data_entry_depth_c  (_shr_345[51:0]),
     .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
+    .load_data_y              (_shr_214[6:0]),
     .load_data_index          (_shr_350[6:0]),
     .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_962),
+    .entry_ready              (inserter_4_entry_ready),
     .span_ready               (inserter_4_span_ready),
     .readout_ready            (inserter_4_readout_ready),
     .load_ready               (inserter_4_load_ready),
@@ -1616,19 +1610,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_5_pop_data_tri),
     .span_data_depth_c        (queue_5_pop_data_depth_c),
     .span_data_depth_m        (queue_5_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_668),
+    .clear                    (inserter_0_clear),
+    .readout_valid            (inserter_5_readout_valid),
     .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_666),
+    .load_valid               (inserter_5_load_valid),
     .load_data_entry_x0       (_concat_202[6:0]),
     .load_data_entry_x1       (_shr_341[6:0]),
     .load_data_entry_tri      (_shr_343[9:0]),
     .load_data_entry_depth_c  (_shr_345[51:0]),
     .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
+    .load_data_y              (_shr_214[6:0]),
     .load_data_index          (_shr_350[6:0]),
     .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_963),
+    .entry_ready              (inserter_5_entry_ready),
     .span_ready               (inserter_5_span_ready),
     .readout_ready            (inserter_5_readout_ready),
     .load_ready               (inserter_5_load_ready),
@@ -1654,19 +1648,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_6_pop_data_tri),
     .span_data_depth_c        (queue_6_pop_data_depth_c),
     .span_data_depth_m        (queue_6_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_689),
+    .clear                    (inserter_0_clear),
+    .readout_valid            (inserter_6_readout_valid),
     .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_687),
+    .load_valid               (inserter_6_load_valid),
     .load_data_entry_x0       (_concat_202[6:0]),
     .load_data_entry_x1       (_shr_341[6:0]),
     .load_data_entry_tri      (_shr_343[9:0]),
     .load_data_entry_depth_c  (_shr_345[51:0]),
     .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
+    .load_data_y              (_shr_214[6:0]),
     .load_data_index          (_shr_350[6:0]),
     .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_964),
+    .entry_ready              (inserter_6_entry_ready),
     .span_ready               (inserter_6_span_ready),
     .readout_ready            (inserter_6_readout_ready),
     .load_ready               (inserter_6_load_ready),
@@ -1692,19 +1686,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_7_pop_data_tri),
     .span_data_depth_c        (queue_7_pop_data_depth_c),
     .span_data_depth_m        (queue_7_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_710),
+    .clear                    (inserter_0_clear),
+    .readout_valid            (inserter_7_readout_valid),
     .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_708),
+    .load_valid               (inserter_7_load_valid),
     .load_data_entry_x0       (_concat_202[6:0]),
     .load_data_entry_x1       (_shr_341[6:0]),
     .load_data_entry_tri      (_shr_343[9:0]),
     .load_data_entry_depth_c  (_shr_345[51:0]),
     .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
+    .load_data_y              (_shr_214[6:0]),
     .load_data_index          (_shr_350[6:0]),
     .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_965),
+    .entry_ready              (inserter_7_entry_ready),
     .span_ready               (inserter_7_span_ready),
     .readout_ready            (inserter_7_readout_ready),
     .load_ready               (inserter_7_load_ready),
@@ -1723,41 +1717,41 @@ module raster_ir_serial_setup (
   span_filler_ir filler (
     .clk                        (clk),
     .rst                        (rst),
-    .span_valid                 (_mux_928),
+    .span_valid                 (filler_span_valid),
     .span_data_y                (stream_line[6:0]),
-    .span_data_entry_x0         (_mux_923),
-    .span_data_entry_x1         (_mux_924),
-    .span_data_entry_tri        (_mux_925),
-    .span_data_entry_depth_c    (_mux_926),
-    .span_data_entry_depth_m    (_mux_927),
-    .table_write                (_mux_407),
+    .span_data_entry_x0         (filler_span_data_entry_x0),
+    .span_data_entry_x1         (filler_span_data_entry_x1),
+    .span_data_entry_tri        (filler_span_data_entry_tri),
+    .span_data_entry_depth_c    (filler_span_data_entry_depth_c),
+    .span_data_entry_depth_m    (filler_span_data_entry_depth_m),
+    .table_write                (filler_table_write),
     .table_id                   (record_index),
-    .table_data_planes_0_a      (_mux_408),
-    .table_data_planes_0_dx     (_mux_409),
-    .table_data_planes_0_dy     (_mux_410),
-    .table_data_planes_1_a      (_mux_411),
-    .table_data_planes_1_dx     (_mux_412),
-    .table_data_planes_1_dy     (_mux_413),
-    .table_data_planes_2_a      (_mux_414),
-    .table_data_planes_2_dx     (_mux_415),
-    .table_data_planes_2_dy     (_mux_416),
-    .table_data_planes_3_a      (_mux_417),
-    .table_data_planes_3_dx     (_mux_418),
-    .table_data_planes_3_dy     (_mux_419),
-    .table_data_planes_4_a      (_mux_420),
-    .table_data_planes_4_dx     (_mux_421),
-    .table_data_planes_4_dy     (_mux_422),
-    .table_data_planes_5_a      (_mux_423),
-    .table_data_planes_5_dx     (_mux_424),
-    .table_data_planes_5_dy     (_mux_425),
-    .table_data_planes_6_a      (_mux_426),
-    .table_data_planes_6_dx     (_mux_427),
-    .table_data_planes_6_dy     (_mux_428),
-    .table_data_textured        (_mux_429),
-    .table_data_tex_log2_width  (_mux_430),
-    .table_data_tex_log2_height (_mux_431),
-    .table_data_tex_base        (_mux_432),
-    .table_data_heat            (_mux_433),
+    .table_data_planes_0_a      (filler_table_data_planes_0_a),
+    .table_data_planes_0_dx     (filler_table_data_planes_0_dx),
+    .table_data_planes_0_dy     (filler_table_data_planes_0_dy),
+    .table_data_planes_1_a      (filler_table_data_planes_1_a),
+    .table_data_planes_1_dx     (filler_table_data_planes_1_dx),
+    .table_data_planes_1_dy     (filler_table_data_planes_1_dy),
+    .table_data_planes_2_a      (filler_table_data_planes_2_a),
+    .table_data_planes_2_dx     (filler_table_data_planes_2_dx),
+    .table_data_planes_2_dy     (filler_table_data_planes_2_dy),
+    .table_data_planes_3_a      (filler_table_data_planes_3_a),
+    .table_data_planes_3_dx     (filler_table_data_planes_3_dx),
+    .table_data_planes_3_dy     (filler_table_data_planes_3_dy),
+    .table_data_planes_4_a      (filler_table_data_planes_4_a),
+    .table_data_planes_4_dx     (filler_table_data_planes_4_dx),
+    .table_data_planes_4_dy     (filler_table_data_planes_4_dy),
+    .table_data_planes_5_a      (filler_table_data_planes_5_a),
+    .table_data_planes_5_dx     (filler_table_data_planes_5_dx),
+    .table_data_planes_5_dy     (filler_table_data_planes_5_dy),
+    .table_data_planes_6_a      (filler_table_data_planes_6_a),
+    .table_data_planes_6_dx     (filler_table_data_planes_6_dx),
+    .table_data_planes_6_dy     (filler_table_data_planes_6_dy),
+    .table_data_textured        (filler_table_data_textured),
+    .table_data_tex_log2_width  (filler_table_data_tex_log2_width),
+    .table_data_tex_log2_height (filler_table_data_tex_log2_height),
+    .table_data_tex_base        (filler_table_data_tex_base),
+    .table_data_heat            (filler_table_data_heat),
     .constants_sky              (constants_sky),
     .constants_atmosphere       (constants_atmosphere),
     .constants_tau_far          (constants_tau_far),
@@ -1815,26 +1809,26 @@ module raster_ir_serial_setup (
   assign status_fill_busy = counters_fill_busy_next;
   assign status_fill_stalled = counters_fill_stalled_next;
   assign status_fill_idle = counters_fill_idle_next;
-  assign bank_0_addr = _eq_546 ? filler_texture_addr : _mux_743;
-  assign bank_0_wdata = _eq_546 ? filler_texture_wdata : 32'd0;
-  assign bank_0_byte_enable = _eq_546 ? filler_texture_byte_enable : 4'd0;
-  assign bank_0_write = _eq_546 ? filler_texture_write : 1'd0;
-  assign bank_0_read = _eq_546 ? filler_texture_read : reading_next;
-  assign bank_1_addr = _eq_546 ? filler_frame_0_addr : _mux_743;
-  assign bank_1_wdata = _eq_546 ? filler_frame_0_wdata : 32'd0;
-  assign bank_1_byte_enable = _eq_546 ? filler_frame_0_byte_enable : 4'd0;
-  assign bank_1_write = _eq_546 ? filler_frame_0_write : 1'd0;
-  assign bank_1_read = _eq_546 ? filler_frame_0_read : reading_next;
-  assign bank_2_addr = _eq_546 ? filler_frame_1_addr : _mux_743;
-  assign bank_2_wdata = _eq_546 ? filler_frame_1_wdata : 32'd0;
-  assign bank_2_byte_enable = _eq_546 ? filler_frame_1_byte_enable : 4'd0;
-  assign bank_2_write = _eq_546 ? filler_frame_1_write : 1'd0;
-  assign bank_2_read = _eq_546 ? filler_frame_1_read : reading_next;
-  assign bank_3_addr = _eq_546 ? filler_frame_2_addr : _mux_743;
-  assign bank_3_wdata = _eq_546 ? filler_frame_2_wdata : 32'd0;
-  assign bank_3_byte_enable = _eq_546 ? filler_frame_2_byte_enable : 4'd0;
-  assign bank_3_write = _eq_546 ? filler_frame_2_write : 1'd0;
-  assign bank_3_read = _eq_546 ? filler_frame_2_read : reading_next;
+  assign bank_0_addr = state_is_5 ? filler_texture_addr : _mux_743;
+  assign bank_0_wdata = state_is_5 ? filler_texture_wdata : 32'd0;
+  assign bank_0_byte_enable = state_is_5 ? filler_texture_byte_enable : 4'd0;
+  assign bank_0_write = state_is_5 ? filler_texture_write : 1'd0;
+  assign bank_0_read = state_is_5 ? filler_texture_read : reading_next;
+  assign bank_1_addr = state_is_5 ? filler_frame_0_addr : _mux_743;
+  assign bank_1_wdata = state_is_5 ? filler_frame_0_wdata : 32'd0;
+  assign bank_1_byte_enable = state_is_5 ? filler_frame_0_byte_enable : 4'd0;
+  assign bank_1_write = state_is_5 ? filler_frame_0_write : 1'd0;
+  assign bank_1_read = state_is_5 ? filler_frame_0_read : reading_next;
+  assign bank_2_addr = state_is_5 ? filler_frame_1_addr : _mux_743;
+  assign bank_2_wdata = state_is_5 ? filler_frame_1_wdata : 32'd0;
+  assign bank_2_byte_enable = state_is_5 ? filler_frame_1_byte_enable : 4'd0;
+  assign bank_2_write = state_is_5 ? filler_frame_1_write : 1'd0;
+  assign bank_2_read = state_is_5 ? filler_frame_1_read : reading_next;
+  assign bank_3_addr = state_is_5 ? filler_frame_2_addr : _mux_743;
+  assign bank_3_wdata = state_is_5 ? filler_frame_2_wdata : 32'd0;
+  assign bank_3_byte_enable = state_is_5 ? filler_frame_2_byte_enable : 4'd0;
+  assign bank_3_write = state_is_5 ? filler_frame_2_write : 1'd0;
+  assign bank_3_read = state_is_5 ? filler_frame_2_read : reading_next;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
   wire _unused = &{1'b0, counters_done, counters_pixels, counters_textured_pixels, _sub_194[3], _shr_204[95:16], _shr_208[95:26], _shr_211[95:26], _shr_214[95:26], _shr_217[95:26], _shr_220[95:26], _shr_222[95:26], _shr_225[95:16], _shr_228[95:16], _shr_230[95:26], _shr_233[95:26], _shr_236[95:26], _shr_239[95:26], _shr_241[95:26], _shr_244[95:26], _shr_247[95:26], _shr_250[95:16], _shr_252[95:16], _shr_255[95:26], _shr_258[95:26], _shr_262[95:26], _shr_265[95:26], _shr_268[95:26], _shr_271[95:26], _shr_274[95:1], _shr_276[95:4], _shr_278[95:4], _shr_280[95:20], _shr_282[95:14], _shr_285[95:34], _shr_287[95:34], _shr_289[95:52], _shr_291[95:34], _shr_293[95:34], _shr_295[95:52], _shr_297[95:34], _shr_299[95:34], _shr_301[95:52], _shr_303[95:34], _shr_305[95:34], _shr_308[95:34], _shr_310[95:34], _shr_312[95:52], _shr_314[95:34], _shr_317[95:34], _shr_320[95:52], _shr_323[95:34], _shr_326[95:34], _shr_329[95:1], _shr_331[95:4], _shr_333[95:4], _shr_335[95:20], _shr_338[95:14], _shr_341[95:7], _shr_343[95:10], _shr_345[95:52], _shr_347[95:34], _shr_350[95:7], _shr_352[95:1], _add_437[10], _shr_564[7:4], _add_741[24:19], _add_749[16], _add_755[3], _add_931[8], _add_968[8], _add_1066[32], _add_1071[32], _add_1075[32], _add_1079[32], _add_1084[32], _add_1088[32], _add_1092[32], _add_1102[32], _add_1107[32], _add_1114[32], _add_1125[32], _add_1130[32], _add_1137[32], _add_1147[32], _add_1152[32], _add_1159[32], _add_1167[32], _add_1176[32], _add_1183[32], _add_1192[32], 1'b0};

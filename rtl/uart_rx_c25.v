@@ -27,6 +27,10 @@ module uart_rx_c25 (
 );
 
   // ---- state ----
+  localparam        [1:0]   IDLE = 2'd0;
+  localparam        [1:0]   START = 2'd1;
+  localparam        [1:0]   DATA = 2'd2;
+  localparam        [1:0]   STOP = 2'd3;
   reg         [1:0]   sync;
   reg         [1:0]   state;
   reg         [15:0]  cycles_left;
@@ -37,43 +41,40 @@ module uart_rx_c25 (
   reg         [15:0]  errors;
 
   // ---- combinational logic ----
-  wire signed [16:0]  _sub_15 = {1'b0, cycles_left} - 17'd1;
+  wire                line = sync[1];
+  wire signed [16:0]  countdown_full = {1'b0, cycles_left} - 17'd1;
+  wire        [15:0]  countdown = countdown_full[15:0];
   wire        [1:0]   sync_next = {sync[0], rx};
-  wire                _eq_21 = state == 2'd0;
-  wire                _not_22 = ~sync[1];
-  wire                _and_24 = _eq_21 & _not_22;
-  wire                _eq_27 = state == 2'd1;
-  wire                _and_29 = ~_eq_21 & _eq_27;
-  wire                _and_30 = _and_29 & sample_now;
-  wire                _and_34 = _and_30 & _not_22;
-  wire                _not_39 = ~sample_now;
-  wire                _and_40 = _and_29 & _not_39;
-  wire                _eq_43 = cycles_left == 16'd1;
-  wire                _or_45 = _eq_21 | _eq_27;
-  wire                _eq_46 = state == 2'd2;
-  wire                _and_48 = ~_or_45 & _eq_46;
-  wire                _and_51 = _and_48 & sample_now;
-  wire        [7:0]   shift_next = _and_51 ? {sync[1], shift[7:1]} : shift;
-  wire        [15:0]  _mux_53 = _and_51 ? 16'd24 : (_and_40 ? _sub_15[15:0] : (_and_34 ? 16'd24 : (_and_24 ? 16'd11 : cycles_left)));
-  wire                _eq_55 = bit_index == 3'd7;
-  wire        [1:0]   _mux_58 = (_and_51 & _eq_55) ? 2'd3 : (_and_34 ? 2'd2 : ((_and_30 & sync[1]) ? 2'd0 : (_and_24 ? 2'd1 : state)));
-  wire        [3:0]   _add_62 = {1'b0, bit_index} + 4'd1;
-  wire        [2:0]   bit_index_next = (_and_51 & ~_eq_55) ? _add_62[2:0] : (_and_34 ? 3'd0 : bit_index);
-  wire                _and_66 = _and_48 & _not_39;
-  wire                _not_70 = ~(_or_45 | _eq_46);
-  wire                _and_71 = _not_70 & sample_now;
-  wire        [1:0]   state_next = _and_71 ? 2'd0 : _mux_58;
-  wire                done_next = _and_71 & sync[1];
-  wire        [16:0]  _add_76 = {1'b0, errors} + 17'd1;
-  wire        [15:0]  errors_next = (_and_71 & _not_22) ? (|_add_76[16] ? 16'hffff : _add_76[15:0]) : errors;
-  wire                _and_84 = _not_70 & _not_39;
-  wire        [15:0]  cycles_left_next = _and_84 ? _sub_15[15:0] : (_and_66 ? _sub_15[15:0] : _mux_53);
-  wire                sample_now_next = _and_84 ? _eq_43 : (_and_66 ? _eq_43 : (_and_40 ? _eq_43 : 1'd0));
+  wire                state_is_idle = state == IDLE;
+  wire                _and_24 = state_is_idle & ~line;
+  wire                state_is_start = state == START;
+  wire                _and_28 = state_is_start & sample_now;
+  wire                _and_32 = _and_28 & ~line;
+  wire                _and_38 = state_is_start & ~sample_now;
+  wire                last_cycle = cycles_left == 16'd1;
+  wire                state_is_data = state == DATA;
+  wire                _and_47 = state_is_data & sample_now;
+  wire        [7:0]   shift_next = _and_47 ? {line, shift[7:1]} : shift;
+  wire        [15:0]  _mux_49 = _and_47 ? 16'd24 : (_and_38 ? countdown : (_and_32 ? 16'd24 : (_and_24 ? 16'd11 : cycles_left)));
+  wire                last_bit = bit_index == 3'd7;
+  wire        [1:0]   _mux_54 = (_and_47 & last_bit) ? STOP : (_and_32 ? DATA : ((_and_28 & line) ? IDLE : (_and_24 ? START : state)));
+  wire        [3:0]   _add_58 = {1'b0, bit_index} + 4'd1;
+  wire        [2:0]   bit_index_next = (_and_47 & ~last_bit) ? _add_58[2:0] : (_and_32 ? 3'd0 : bit_index);
+  wire                _and_62 = state_is_data & ~sample_now;
+  wire                _not_66 = ~((state_is_idle | state_is_start) | state_is_data);
+  wire                _and_67 = _not_66 & sample_now;
+  wire        [1:0]   state_next = _and_67 ? IDLE : _mux_54;
+  wire                done_next = _and_67 & line;
+  wire        [16:0]  _add_72 = {1'b0, errors} + 17'd1;
+  wire        [15:0]  errors_next = (_and_67 & ~line) ? (|_add_72[16] ? 16'hffff : _add_72[15:0]) : errors;
+  wire                _and_80 = _not_66 & ~sample_now;
+  wire        [15:0]  cycles_left_next = _and_80 ? countdown : (_and_62 ? countdown : _mux_49);
+  wire                sample_now_next = _and_80 ? last_cycle : (_and_62 ? last_cycle : (_and_38 ? last_cycle : 1'd0));
 
   always @(posedge clk) begin
     if (rst) begin
       sync <= 2'd3;
-      state <= 2'd0;
+      state <= IDLE;
       cycles_left <= 16'd0;
       sample_now <= 1'd0;
       bit_index <= 3'd0;
@@ -97,7 +98,7 @@ module uart_rx_c25 (
   assign framing_errors = errors;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _sub_15[16], _add_62[3], 1'b0};
+  wire _unused = &{1'b0, countdown_full[16], _add_58[3], 1'b0};
 
 endmodule
 

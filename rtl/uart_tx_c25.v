@@ -29,6 +29,10 @@ module uart_tx_c25 (
 );
 
   // ---- state ----
+  localparam        [1:0]   IDLE = 2'd0;
+  localparam        [1:0]   START = 2'd1;
+  localparam        [1:0]   DATA = 2'd2;
+  localparam        [1:0]   STOP = 2'd3;
   reg         [1:0]   state;
   reg         [15:0]  cycles_left;
   reg                 bit_done;
@@ -36,34 +40,31 @@ module uart_tx_c25 (
   reg         [7:0]   shift;
 
   // ---- combinational logic ----
-  wire signed [16:0]  _sub_11 = {1'b0, cycles_left} - 17'd1;
-  wire                _eq_15 = state == 2'd0;
-  wire                _and_17 = _eq_15 & byte_valid;
-  wire                _eq_22 = state == 2'd1;
-  wire                _and_24 = ~_eq_15 & _eq_22;
-  wire                _and_27 = _and_24 & bit_done;
-  wire                _not_32 = ~bit_done;
-  wire                _and_33 = _and_24 & _not_32;
-  wire                _eq_36 = cycles_left == 16'd1;
-  wire                _or_38 = _eq_15 | _eq_22;
-  wire                _eq_39 = state == 2'd2;
-  wire                _and_41 = ~_or_38 & _eq_39;
-  wire                _and_45 = _and_41 & bit_done;
-  wire        [7:0]   shift_next = _and_45 ? (shift >> 1) : (_and_17 ? byte_data : shift);
-  wire        [15:0]  _mux_47 = _and_45 ? 16'd24 : (_and_33 ? _sub_11[15:0] : (_and_27 ? 16'd24 : (_and_17 ? 16'd24 : cycles_left)));
-  wire                _eq_49 = bit_index == 3'd7;
-  wire        [3:0]   _add_56 = {1'b0, bit_index} + 4'd1;
-  wire        [2:0]   bit_index_next = (_and_45 & ~_eq_49) ? _add_56[2:0] : (_and_27 ? 3'd0 : bit_index);
-  wire                _and_60 = _and_41 & _not_32;
-  wire                _not_64 = ~(_or_38 | _eq_39);
-  wire        [1:0]   state_next = (_not_64 & bit_done) ? 2'd0 : ((_and_45 & _eq_49) ? 2'd3 : (_and_27 ? 2'd2 : (_and_17 ? 2'd1 : state)));
-  wire                _and_67 = _not_64 & _not_32;
-  wire        [15:0]  cycles_left_next = _and_67 ? _sub_11[15:0] : (_and_60 ? _sub_11[15:0] : _mux_47);
-  wire                bit_done_next = _and_67 ? _eq_36 : (_and_60 ? _eq_36 : (_and_33 ? _eq_36 : 1'd0));
+  wire signed [16:0]  countdown_full = {1'b0, cycles_left} - 17'd1;
+  wire        [15:0]  countdown = countdown_full[15:0];
+  wire                state_is_idle = state == IDLE;
+  wire                _and_17 = state_is_idle & byte_valid;
+  wire                state_is_start = state == START;
+  wire                _and_25 = state_is_start & bit_done;
+  wire                _and_31 = state_is_start & ~bit_done;
+  wire                bit_ends = cycles_left == 16'd1;
+  wire                state_is_data = state == DATA;
+  wire                _and_41 = state_is_data & bit_done;
+  wire        [7:0]   shift_next = _and_41 ? (shift >> 1) : (_and_17 ? byte_data : shift);
+  wire        [15:0]  _mux_43 = _and_41 ? 16'd24 : (_and_31 ? countdown : (_and_25 ? 16'd24 : (_and_17 ? 16'd24 : cycles_left)));
+  wire                last_bit = bit_index == 3'd7;
+  wire        [3:0]   _add_52 = {1'b0, bit_index} + 4'd1;
+  wire        [2:0]   bit_index_next = (_and_41 & ~last_bit) ? _add_52[2:0] : (_and_25 ? 3'd0 : bit_index);
+  wire                _and_56 = state_is_data & ~bit_done;
+  wire                _not_60 = ~((state_is_idle | state_is_start) | state_is_data);
+  wire        [1:0]   state_next = (_not_60 & bit_done) ? IDLE : ((_and_41 & last_bit) ? STOP : (_and_25 ? DATA : (_and_17 ? START : state)));
+  wire                _and_63 = _not_60 & ~bit_done;
+  wire        [15:0]  cycles_left_next = _and_63 ? countdown : (_and_56 ? countdown : _mux_43);
+  wire                bit_done_next = _and_63 ? bit_ends : (_and_56 ? bit_ends : (_and_31 ? bit_ends : 1'd0));
 
   always @(posedge clk) begin
     if (rst) begin
-      state <= 2'd0;
+      state <= IDLE;
       cycles_left <= 16'd0;
       bit_done <= 1'd0;
       bit_index <= 3'd0;
@@ -77,12 +78,12 @@ module uart_tx_c25 (
     end
   end
 
-  assign byte_ready = _eq_15;
-  assign tx = _and_41 ? shift[0] : ~_and_24;
-  assign busy = state != 2'd0;
+  assign byte_ready = state_is_idle;
+  assign tx = state_is_data ? shift[0] : ~state_is_start;
+  assign busy = state != IDLE;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _sub_11[16], _add_56[3], 1'b0};
+  wire _unused = &{1'b0, countdown_full[16], _add_52[3], 1'b0};
 
 endmodule
 

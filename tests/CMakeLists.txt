@@ -15,6 +15,7 @@ add_executable(unit_tests
   hls/int_exhaustive_signed_test.cpp
   hls/int_exhaustive_unsigned_test.cpp
   hls/int_random_test.cpp
+  hls/naming_test.cpp
   hls/netlist_test.cpp
   hls/traced_test.cpp
   hls/streams_test.cpp
@@ -142,7 +143,11 @@ gtest_discover_tests(raster_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOU
 
 # ---- the shipped Verilog: up to date, lint-clean, synthesisable ----
 add_test(NAME rtl.up_to_date COMMAND tailor-gen check --rtl-dir ${PROJECT_SOURCE_DIR}/rtl)
-set_tests_properties(rtl.up_to_date PROPERTIES LABELS unit)
+# Names from the source (docs/verilog.md, "Anonymous names, the warning and the goal").
+add_test(NAME rtl.naming_goal COMMAND tailor-gen names --rtl-dir ${PROJECT_SOURCE_DIR}/rtl --require-goal)
+add_test(NAME rtl.no_unnamed_registers
+  COMMAND sh -c "$<TARGET_FILE:tailor-gen> check --rtl-dir ${PROJECT_SOURCE_DIR}/rtl 2>&1 | grep 'without a source name' && exit 1 || exit 0")
+set_tests_properties(rtl.up_to_date rtl.naming_goal rtl.no_unnamed_registers PROPERTIES LABELS unit)
 file(GLOB shipped_verilog CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rtl/*.v)
 foreach(v ${shipped_verilog})
   get_filename_component(module ${v} NAME_WE)

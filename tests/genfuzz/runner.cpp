@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "hls/netlist.hpp"
+#include "hls/rtl_adapter.hpp"
 #include "hls/verilog.hpp"
 #include "hls/verilog_names.hpp"
 #include "tests/genfuzz/entry.hpp"

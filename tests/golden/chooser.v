@@ -24,14 +24,12 @@ module chooser (
 );
 
   // ---- combinational logic ----
-  wire                _eq_6 = sel == 2'd1;
-  wire                _eq_10 = sel == 2'd2;
   wire signed [8:0]   pick_sum = {a[7], a} + {b[7], b};
-  wire                _and_22 = ~(_eq_6 | _eq_10) & (sel == 2'd3);
-  wire signed [8:0]   _neg_23 = -{a[7], a};
-  wire signed [9:0]   _mux_25 = _and_22 ? {_neg_23[8], _neg_23} : ((~_eq_6 & _eq_10) ? {pick_sum[8], pick_sum} : (_eq_6 ? {{2{b[7]}}, b} : {{2{a[7]}}, a}));
+  wire                sel_is_3 = sel == 2'd3;
+  wire signed [8:0]   _neg_19 = -{a[7], a};
+  wire signed [9:0]   _mux_21 = sel_is_3 ? {_neg_19[8], _neg_19} : ((sel == 2'd2) ? {pick_sum[8], pick_sum} : ((sel == 2'd1) ? {{2{b[7]}}, b} : {{2{a[7]}}, a}));
 
-  assign y = (_and_22 & (a == -8'sd128)) ? 10'd0 : _mux_25;
+  assign y = (sel_is_3 & (a == -8'sd128)) ? 10'd0 : _mux_21;
 
 endmodule
 

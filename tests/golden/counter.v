@@ -33,7 +33,6 @@ module counter (
   wire        [4:0]   _add_9 = {1'b0, count} + 5'd1;
   wire signed [4:0]   _sub_20 = {1'b0, count} - 5'd1;
   wire        [3:0]   count_next = (~_and_5 & (down & (count != 4'd0))) ? _sub_20[3:0] : (_and_5 ? _add_9[3:0] : count);
-  wire                _eq_24 = count == 4'd15;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -44,7 +43,7 @@ module counter (
   end
 
   assign value = count;
-  assign at_limit = (~_eq_24 & (count == 4'd0)) ? 1'd1 : _eq_24;
+  assign at_limit = (count == 4'd0) ? 1'd1 : (count == 4'd15);
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
   wire _unused = &{1'b0, _add_9[4], _sub_20[4], 1'b0};

@@ -37,21 +37,21 @@ module memories (
 
   // ---- combinational logic ----
   wire        [4:0]   _add_8 = {1'b0, addr} + 5'd1;
-  wire        [3:0]   _mux_11 = write ? _add_8[3:0] : 4'd0;
-  wire        [7:0]   _mux_13 = write ? data : 8'd0;
-  wire        [3:0]   _mux_15 = write ? addr : 4'd0;
-  wire                _not_16 = ~write;
-  wire        [3:0]   _mux_17 = _not_16 ? addr : 4'd0;
-  wire        [3:0]   spram_addr = write ? _mux_15 : _mux_17;
+  wire        [3:0]   bram_waddr = write ? _add_8[3:0] : 4'd0;
+  wire        [7:0]   bram_wdata = write ? data : 8'd0;
+  wire        [3:0]   spram_waddr = write ? addr : 4'd0;
+  wire                spram_ren = ~write;
+  wire        [3:0]   spram_raddr = spram_ren ? addr : 4'd0;
+  wire        [3:0]   spram_addr = write ? spram_waddr : spram_raddr;
 
   always @(posedge clk) begin
-    if (write) bram[_mux_11] <= _mux_13;
+    if (write) bram[bram_waddr] <= bram_wdata;
     bram_q <= bram[addr];
   end
 
   always @(posedge clk) begin
-    if (write) spram[spram_addr] <= _mux_13;
-    else if (_not_16) spram_q <= spram[spram_addr];
+    if (write) spram[spram_addr] <= bram_wdata;
+    else if (spram_ren) spram_q <= spram[spram_addr];
   end
 
   assign from_bram = bram_q;
