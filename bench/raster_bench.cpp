@@ -135,7 +135,7 @@ void print_fill_rate() {
       item.y = raster::line_y<C, V>(y);
       item.entry = e;
       const bool bg = e.tri.to_uint64() == static_cast<std::uint64_t>(raster::background_id<C>);
-      const bool tex = !bg && static_cast<bool>(sim.records()[e.tri.to_uint64()].textured);
+      const bool tex = !bg && static_cast<bool>(sim.records()[e.tri.to_uint64()].shading.textured);
       (tex ? textured : untextured).push_back(item);
     }
   }

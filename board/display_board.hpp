@@ -359,11 +359,8 @@ struct display_board : hls::block<D> {
       ram.access(addr, is_front & (video_reads | read_now), !is_front & out_go, out_pixel);
     }
     {
-      const auto xm = hls::select(px == 0_c, px, hls::wrap<uint<7>>(px - 1_c));
-      const auto xp = hls::select(px == 127_c, px, hls::wrap<uint<7>>(px + 1_c));
-      const auto ym = hls::select(py == 0_c, py, hls::wrap<uint<7>>(py - 1_c));
-      const auto yp = hls::select(py == 127_c, py, hls::wrap<uint<7>>(py + 1_c));
-      const std::array<uint<7>, 3> xs{xm, px, xp}, ys{ym, py, yp};
+      const auto xs = raster::sensor_neighbours<video_mode::frame_side, uint<7>>(px);
+      const auto ys = raster::sensor_neighbours<video_mode::frame_side, uint<7>>(py);
       uint<7> nx = px, ny = py;
       for (int k = 0; k < 9; ++k) {
         hls::when(step == uint<4>(k), [&] {

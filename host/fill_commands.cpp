@@ -48,7 +48,7 @@ fill_batch make_batch(const raster::frame_job<C>& job, const raster::csim<C>& si
         auto [it, added] = renumbered.try_emplace(id, order.size());
         if (added) order.push_back(id);
         s.tri = raster::triangle_id<C, V>(static_cast<long long>(it->second));
-        if (static_cast<bool>(sim.records()[id].textured)) b.textures = true;
+        if (static_cast<bool>(sim.records()[id].shading.textured)) b.textures = true;
       }
       put_packed(spans, s);
       ++b.spans;
@@ -74,13 +74,9 @@ fill_batch make_batch(const raster::frame_job<C>& job, const raster::csim<C>& si
   for (const auto id : order) {
     const auto& r = sim.records()[id];
     for (const auto& plane : r.planes) put_packed(b.words, plane);
-    raster::shading_extras<C, V> x;
-    x.textured = r.textured;
-    x.tex_log2_width = r.tex_log2_width;
-    x.tex_log2_height = r.tex_log2_height;
+    auto x = r.shading;
     // The texture's words now start at word texture_at / 2 of the buffer, not at bank M0's base.
-    x.tex_base = hls::wrap<hls::uint<20>>(hls::uint<21>(texture_at / 2) + r.tex_base - hls::uint<20>(job.texture_base));
-    x.heat = r.heat;
+    x.tex_base = hls::wrap<hls::uint<20>>(hls::uint<21>(texture_at / 2) + r.shading.tex_base - hls::uint<20>(job.texture_base));
     put_packed(b.words, x);
   }
   return b;
@@ -112,7 +108,7 @@ std::vector<fill_batch> fill_batches(const raster::frame_job<C>& job, const rast
         const auto id = line.entry[static_cast<std::size_t>(i)].tri.to_uint64();
         if (id == static_cast<std::uint64_t>(raster::background_id<C>)) continue;
         if (!seen.contains(id)) added.insert(id);
-        if (static_cast<bool>(sim.records()[id].textured)) line_textured = true;
+        if (static_cast<bool>(sim.records()[id].shading.textured)) line_textured = true;
       }
       if (words_of(spans + line.count, static_cast<int>(seen.size() + added.size()), textures || line_textured,
                    job.texture_words.size()) > static_cast<std::size_t>(capacity)) {

@@ -61,12 +61,12 @@ raster::frame_job<C> to_fixed(const scene& s, const frame_geometry& g, const tex
       const double vmin = std::min({tri.v[0].v, tri.v[1].v, tri.v[2].v});
       u_offset = std::floor(umin / tex.width) * tex.width;
       v_offset = std::floor(vmin / tex.height) * tex.height;
-      f.textured = hls::uint<1>(1);
-      f.tex_log2_width = hls::uint<4>(log2_of(tex.width));
-      f.tex_log2_height = hls::uint<4>(log2_of(tex.height));
-      f.tex_base = hls::uint<20>(t.start[static_cast<std::size_t>(tri.texture)]);
+      f.shading.textured = hls::uint<1>(1);
+      f.shading.tex_log2_width = hls::uint<4>(log2_of(tex.width));
+      f.shading.tex_log2_height = hls::uint<4>(log2_of(tex.height));
+      f.shading.tex_base = hls::uint<20>(t.start[static_cast<std::size_t>(tri.texture)]);
     }
-    f.heat = hls::uint<14>(round_clamp(tri.heat, 0, 16383));
+    f.shading.heat = hls::uint<14>(round_clamp(tri.heat, 0, 16383));
     raster::tri_vertex<C, V>* out[3] = {&f.v0, &f.v1, &f.v2};
     long long sx[3], sy[3];
     for (int k = 0; k < 3; ++k) {

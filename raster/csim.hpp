@@ -59,16 +59,13 @@ class csim {
   // The sensor stage over a rendered frame (edges repeat the border pixels).
   static std::vector<std::uint16_t> sensor(const std::vector<std::uint16_t>& frame, std::uint32_t seed, int frame_index) {
     std::vector<std::uint16_t> out(frame.size());
-    auto at = [&](int x, int y) {
-      x = std::clamp(x, 0, C::width - 1);
-      y = std::clamp(y, 0, C::height - 1);
-      return hls::uint<C::pixel_bits>(frame[static_cast<std::size_t>(y) * C::width + x]);
-    };
     for (int y = 0; y < C::height; ++y) {
+      const auto ys = neighbours<C::height>(y);
       for (int x = 0; x < C::width; ++x) {
+        const auto xs = neighbours<C::width>(x);
         std::array<hls::uint<C::pixel_bits>, 9> w;
-        for (int j = 0; j < 3; ++j)
-          for (int i = 0; i < 3; ++i) w[static_cast<std::size_t>(3 * j + i)] = at(x + i - 1, y + j - 1);
+        for (std::size_t j = 0; j < 3; ++j)
+          for (std::size_t i = 0; i < 3; ++i) w[3 * j + i] = hls::uint<C::pixel_bits>(frame[ys[j] * C::width + xs[i]]);
         const auto h = sensor_hash<V>(hls::uint<32>(seed), hls::uint<16>(frame_index & 0xffff), hls::uint<10>(x), hls::uint<10>(y));
         out[static_cast<std::size_t>(y) * C::width + x] = static_cast<std::uint16_t>(sensor_pixel<C>(w, h).to_uint64());
       }
@@ -77,6 +74,14 @@ class csim {
   }
 
  private:
+  // The coordinates of p's neighbours along an axis of `Side` pixels, by the sensor stage's
+  // edge rule.
+  template <int Side>
+  static std::array<std::size_t, 3> neighbours(int p) {
+    const auto around = sensor_neighbours<Side>(hls::uint<hls::clog2(Side)>(p));
+    return {around[0].to_uint64(), around[1].to_uint64(), around[2].to_uint64()};
+  }
+
   void fill_span(const frame_job<C>& job, const db_entry<C, V>& e, int y, std::vector<std::uint16_t>& pixels,
                  raster_counts& n) {
     const int x0 = static_cast<int>(e.x0.to_uint64()), x1 = static_cast<int>(e.x1.to_uint64());
@@ -87,7 +92,8 @@ class csim {
       return;
     }
     const auto& rec = records_[e.tri.to_uint64()];
-    const bool textured = static_cast<bool>(rec.textured);
+    const auto& look = rec.shading;
+    const bool textured = static_cast<bool>(look.textured);
     // Lane 0 of the group holding x0, as the fill unit evaluates it; lanes step a group at a time.
     const int first_group = x0 / C::lanes, last_group = x1 / C::lanes;
     auto lane0 = values_at_group<C>(rec.planes, hls::uint<C::x_bits>(first_group * C::lanes), line_y<C, V>(y), natural_product{});
@@ -95,12 +101,13 @@ class csim {
     // fill unit's lane offsets (exact arithmetic), at one add per attribute.
     // Only the attributes this triangle uses are stepped, and a part of the model whose
     // result is known is skipped: without a heat source the heat term is 0.
-    const bool heated = rec.heat.to_uint64() != 0;
+    const bool heated = look.heat.to_uint64() != 0;
+    const auto heat_known = heated ? heat_term_is::computed : heat_term_is::zero;
     auto step = [&](attribute_values<C, V>& v, int pixels) {
       for (int a = 0; a < attribute_count; ++a) {
         const bool used = a == attr_q || a == attr_intensity || ((a == attr_u || a == attr_v) && textured) ||
                           (a >= attr_rx && heated);
-        if (used) v[a] = hls::wrap<hls::sint<formats<C>::plane>>(v[a] + rec.planes[a].dx * hls::uint<4>(pixels));
+        if (used) v[a] = value_step<C>(v[a], rec.planes[a].dx, pixels);
       }
     };
     for (int g = first_group; g <= last_group; ++g) {
@@ -112,14 +119,12 @@ class csim {
         hls::uint<8> texel;
         if (textured) {
           ++n.textured_pixels;
-          const auto a = texel_of<C>(v, rec.tex_log2_width, rec.tex_log2_height, rec.tex_base);
+          const auto a = texel_of<C>(v, look.tex_log2_width, look.tex_log2_height, look.tex_base);
           const auto index = static_cast<std::size_t>(a.word.to_uint64()) - job.texture_base;
           const std::uint32_t word = index < job.texture_words.size() ? job.texture_words[index] : 0;
           texel = texel_from_word<C>(hls::uint<32>(word), a.byte);
         }
-        const auto surface = surface_term<C>(v, texel, rec.textured);
-        const auto heat = heated ? heat_term<C>(v, rec.heat) : hls::uint<14>();
-        const auto p = depth_cue<C>(v, hls::saturate<hls::uint<14>>(surface + heat), job.constants);
+        const auto p = shade<C>(v, texel, look.textured, look.heat, job.constants, [] {}, natural_product{}, heat_known);
         pixels[static_cast<std::size_t>(y) * C::width + x] = static_cast<std::uint16_t>(p.to_uint64());
       }
       step(lane0, C::lanes);

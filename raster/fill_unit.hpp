@@ -41,10 +41,10 @@ inline constexpr int frame_banks = C::lanes / 2;
 template <class C, class D>
 struct fill_span_state {
   fill_item<C, D> item;
-  shading_record<C, D> shading;
+  shading_record<C, D> record;
   attribute_values<C, D> lane0;  // at lane 0 of the current group
   hls::uint<1, D> background;
-  HLS_FIELDS(item, shading, lane0, background)
+  HLS_FIELDS(item, record, lane0, background)
 };
 
 template <class C, class D>
@@ -137,35 +137,36 @@ struct span_filler : hls::block<D> {
     // The record arrives: evaluate the planes at the span's first group and queue it.
     fill_span_state<C, D> arriving;
     arriving.item = fetched_item;
-    arriving.shading = table.q();
+    arriving.record = table.q();
     arriving.background = fetched_item.entry.tri == hls::constant<background_id<C>>{};
     const auto first_group = group_of(fetched_item.entry.x0);
     const auto group_x = hls::wrap<pixel_x<C, V>>(first_group * hls::constant<L>{});
-    arriving.lane0 = values_at_group<C>(arriving.shading.planes, group_x, fetched_item.y, natural_product{});
+    arriving.lane0 = values_at_group<C>(arriving.record.planes, group_x, fetched_item.y, natural_product{});
 
     // Emit: one group (or one textured pixel) of the current span a cycle.
     const auto& cur = static_cast<const fill_span_state<C, D>&>(current);
     const auto& e = cur.item.entry;
     const auto last_group = group_of(e.x1);
-    const bit textured = cur.shading.textured & !cur.background;
+    const auto& look = cur.record.shading;
+    const bit textured = look.textured & !cur.background;
     shade_input<C, D> out;
     out.y = cur.item.y;
     out.group = group;
     out.background = cur.background;
     out.textured = textured;
-    out.heat = cur.shading.heat;
+    out.heat = look.heat;
     const auto base_x = hls::wrap<hls::uint<C::x_bits + 1>>(group * hls::constant<L>{});
     for (int l = 0; l < L; ++l) {
       const auto x = base_x + hls::uint<4, D>(l);
       const bit inside = (x >= e.x0) & (x <= e.x1) & (x < hls::constant<C::width>{});
       out.mask[l] = inside & (!textured | (x == cursor));
-      out.values[l] = values_in_lane<C>(cur.lane0, cur.shading.planes, l);
+      out.values[l] = values_in_lane<C>(cur.lane0, cur.record.planes, l);
     }
     // Textured: the texel of the cursor's pixel, read from bank M0 (data next cycle).
     const auto cursor_lane = hls::wrap<hls::uint<4>>(cursor - base_x);
     attribute_values<C, D> at_cursor = out.values[0];
     for (int l = 1; l < L; ++l) hls::when(cursor_lane == hls::uint<4, D>(l), [&] { at_cursor = out.values[l]; });
-    const auto texel_at = texel_of<C>(at_cursor, cur.shading.tex_log2_width, cur.shading.tex_log2_height, cur.shading.tex_base);
+    const auto texel_at = texel_of<C>(at_cursor, look.tex_log2_width, look.tex_log2_height, look.tex_base);
     out.texel_byte = texel_at.byte;
     bank_request<D> tex;
     tex.addr = hls::wrap<hls::uint<19>>(texel_at.word);
@@ -181,7 +182,7 @@ struct span_filler : hls::block<D> {
     hls::when(active & advance_group & !span_done, [&] {
       group.next = hls::wrap<hls::uint<5>>(group + 1_c);
       fill_span_state<C, D> stepped = cur;
-      stepped.lane0 = values_step<C>(cur.lane0, cur.shading.planes, L);
+      stepped.lane0 = values_step<C>(cur.lane0, cur.record.planes, L);
       current.next = stepped;
     });
 

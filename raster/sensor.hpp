@@ -23,6 +23,16 @@ hls::uint<32, D> sensor_hash(const hls::uint<32, D>& seed, const hls::uint<16, D
   return h;
 }
 
+// The edge rule of the blur's window: the coordinates before, at and after p along an axis
+// of `Side` pixels, where beyond the edges the border pixel repeats.
+template <int Side, class T>
+std::array<T, 3> sensor_neighbours(const T& p) {
+  using namespace hls::literals;
+  const T before = hls::select(p == 0_c, p, hls::wrap<T>(p - 1_c));
+  const T after = hls::select(p == hls::constant<Side - 1>{}, p, hls::wrap<T>(p + 1_c));
+  return {before, p, after};
+}
+
 // window[3 * row + column], the pixel at the centre; triangular noise of -63..63 counts.
 // `cut()` marks where a pipelined implementation registers (after the sums of the corners
 // and edges, after the blur).

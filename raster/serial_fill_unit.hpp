@@ -18,8 +18,8 @@
 //   0       span count          1   record base (word address)
 //   2..5    frame constants, packed (sky, atmosphere, tau_far, tau_slope)   6..7  zero
 //   8 + 2i  span i, packed serial_span: x0, x1, y, triangle (the background id: sky)
-//   record base + 60 t: triangle t's seven planes (eight words each), then its shading
-//           extras (four words: textured, texture size and base, heat)
+//   record base + 60 t: triangle t's seven planes (eight words each), then its
+//           triangle_shading (four words: textured, texture size and base, heat)
 //   textures anywhere: a record's tex_base is the 32-bit word address (word address / 2).
 #pragma once
 
@@ -44,16 +44,6 @@ struct serial_span {
   HLS_FIELDS(x0, x1, y, tri)
 };
 
-// What the fill needs of a shading record besides its planes.
-template <class C, class D>
-struct shading_extras {
-  hls::uint<1, D> textured;
-  hls::uint<4, D> tex_log2_width, tex_log2_height;
-  hls::uint<20, D> tex_base;
-  hls::uint<14, D> heat;
-  HLS_FIELDS(textured, tex_log2_width, tex_log2_height, tex_base, heat)
-};
-
 // The command buffer's layout, in 16-bit words.
 template <class C>
 struct serial_fill_layout {
@@ -63,7 +53,7 @@ struct serial_fill_layout {
   static constexpr int constants_words = 2 * packed_words<frame_constants<C, V>>;
   static constexpr int span_words = 2 * packed_words<serial_span<C, V>>;
   static constexpr int plane_words = 2 * packed_words<plane_eq<C, V>>;
-  static constexpr int extras_words = 2 * packed_words<shading_extras<C, V>>;
+  static constexpr int extras_words = 2 * packed_words<triangle_shading<C, V>>;
   static constexpr int record_words = attribute_count * plane_words + extras_words;
   static constexpr int first_span = header_words;
   static_assert(constants_words == 4 && span_words == 2 && plane_words == 8 && extras_words == 4,
@@ -147,7 +137,7 @@ struct serial_fill : hls::block<D> {
   hls::reg<uint<3>> attribute{this, "attribute", 0_c};
   hls::reg<attribute_values<C, D>> values{this, "values"};
   hls::reg<std::array<sint<formats<C>::gradient>, attribute_count>> dx{this, "dx"};
-  hls::reg<shading_extras<C, D>> extras{this, "extras"};
+  hls::reg<triangle_shading<C, D>> extras{this, "extras"};  // of the span's triangle
   hls::reg<uint<8>> texel{this, "texel", 0_c};
   hls::reg<address> texel_addr{this, "texel_addr", 0_c};
   // The shared multiplier and the products of the function in progress.
@@ -180,7 +170,7 @@ struct serial_fill : hls::block<D> {
   void behaviour() override {
     const auto& win = static_cast<const uint<128>&>(window);
     const auto& consts = static_cast<const frame_constants<C, D>&>(constants);
-    const auto& ex = static_cast<const shading_extras<C, D>&>(extras);
+    const auto& ex = static_cast<const triangle_shading<C, D>&>(extras);
     const auto& v = static_cast<const attribute_values<C, D>&>(values);
     const auto& prods = static_cast<const std::array<product, registers_count>&>(products);
 
@@ -366,7 +356,7 @@ struct serial_fill : hls::block<D> {
       });
     }).elsewhen(phase == p_extras, [&] {
       hls::when(arrived == hls::constant<L::extras_words>{}, [&] {
-        const auto e = unpack<shading_extras<C, D>>(std::array<uint<32>, 2>{hls::bits<95, 64>(win), hls::bits<127, 96>(win)});
+        const auto e = unpack<triangle_shading<C, D>>(std::array<uint<32>, 2>{hls::bits<95, 64>(win), hls::bits<127, 96>(win)});
         extras.next = e;
         goto_phase(hls::select(e.textured, uint<4>(p_texel), uint<4>(p_pixel)));
       });

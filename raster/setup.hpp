@@ -268,11 +268,7 @@ triangle_record<C, D> setup_result(const setup_state<C, D>& s) {
     t.planes[a].dx = s.dx[a];
     t.planes[a].dy = s.dy[a];
   }
-  t.textured = s.in.textured;
-  t.tex_log2_width = s.in.tex_log2_width;
-  t.tex_log2_height = s.in.tex_log2_height;
-  t.tex_base = s.in.tex_base;
-  t.heat = s.in.heat;
+  t.shading = s.in.shading;
   return t;
 }
 

@@ -118,32 +118,24 @@ hls::uint<8, D> texel_from_word(const hls::uint<32, D>& word, const hls::uint<2,
   return hls::bits<7, 0>(word >> (hls::uint<5, D>(byte) << 3));
 }
 
-// One pixel of a triangle from its attribute values (and texel, when textured).
 // The shading record: what the fill needs of a setup record.
 template <class C, class D>
 struct shading_record {
   std::array<plane_eq<C, D>, attribute_count> planes;
-  hls::uint<1, D> textured;
-  hls::uint<4, D> tex_log2_width, tex_log2_height;
-  hls::uint<20, D> tex_base;
-  hls::uint<14, D> heat;
-  HLS_FIELDS(planes, textured, tex_log2_width, tex_log2_height, tex_base, heat)
+  triangle_shading<C, D> shading;
+  HLS_FIELDS(planes, shading)
 };
 
 template <class C, class D>
 shading_record<C, D> shading_of(const triangle_record<C, D>& t) {
   shading_record<C, D> s;
   s.planes = t.planes;
-  s.textured = t.textured;
-  s.tex_log2_width = t.tex_log2_width;
-  s.tex_log2_height = t.tex_log2_height;
-  s.tex_base = t.tex_base;
-  s.heat = t.heat;
+  s.shading = t.shading;
   return s;
 }
 
-// The parts of the model, each written once; shade() composes them. (The C-sim calls them
-// too, and skips a part whose result it knows: no heat source gives heat 0.)
+// The parts of the model, each written once; shade() composes them, for the hardware and
+// the C-sim alike.
 
 // Base radiance, scaled by the texel on textured triangles.
 // Each part takes the schedule of its products (`mul`, the natural product unless given).
@@ -184,6 +176,13 @@ hls::uint<C::pixel_bits, D> depth_cue(const attribute_values<C, D>& v, const hls
   return hls::saturate<hls::uint<C::pixel_bits>>(blended);
 }
 
+// What a caller may know of the heat term before a pixel. Hardware knows nothing ahead and
+// computes it (a serial unit's schedule counts on every product); the C-sim knows that a
+// triangle without a heat source (amplitude 0) has heat 0, and skips the term (and the
+// stepping of its attributes).
+enum class heat_term_is { computed, zero };
+
+// One pixel of a triangle from its attribute values (and texel, when textured).
 // `cut()` marks where the fill unit's shading pipeline registers (after the products);
 // `mul` makes seven products and keeps five values, in the order: surface (product,
 // kept), heat (three squares, |r|^2 and 1 - |r|^2 kept, a product), the radiance kept,
@@ -191,9 +190,12 @@ hls::uint<C::pixel_bits, D> depth_cue(const attribute_values<C, D>& v, const hls
 template <class C, class D, class Cut, class Mul = natural_product>
 hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
                                    const hls::uint<1, D>& textured, const hls::uint<14, D>& heat_amplitude,
-                                   const frame_constants<C, D>& k, Cut&& cut, Mul&& mul = {}) {
+                                   const frame_constants<C, D>& k, Cut&& cut, Mul&& mul = {},
+                                   heat_term_is heat_known = heat_term_is::computed) {
+  using namespace hls::literals;
   const auto surface = surface_term<C>(v, texel, textured, mul);
-  const auto heat = heat_term<C>(v, heat_amplitude, mul);
+  hls::uint<14, D> heat = 0_c;
+  if (heat_known == heat_term_is::computed) heat = heat_term<C>(v, heat_amplitude, mul);
   cut();
   const auto radiance = mul.keep(hls::saturate<hls::uint<14>>(surface + heat));
   return depth_cue<C>(v, radiance, k, mul);

@@ -21,14 +21,23 @@ struct tri_vertex {
   HLS_FIELDS(x, y, a)
 };
 
+// How a triangle is shaded besides its planes: its texture and its heat source. Setup passes
+// it on unchanged, and every record the fill reads holds it. It comes last in each struct
+// that holds it: the bank and command-buffer words (packing.hpp) keep the order of the leaves.
 template <class C, class D>
-struct input_triangle {
-  tri_vertex<C, D> v0, v1, v2;  // counter-clockwise on screen
+struct triangle_shading {
   hls::uint<1, D> textured;
   hls::uint<4, D> tex_log2_width, tex_log2_height;  // texture sides are 1 << log2 (at most 256)
   hls::uint<20, D> tex_base;                        // first word of the texture in its bank
   hls::uint<14, D> heat;                            // heat amplitude where r = 0, counts
-  HLS_FIELDS(v0, v1, v2, textured, tex_log2_width, tex_log2_height, tex_base, heat)
+  HLS_FIELDS(textured, tex_log2_width, tex_log2_height, tex_base, heat)
+};
+
+template <class C, class D>
+struct input_triangle {
+  tri_vertex<C, D> v0, v1, v2;  // counter-clockwise on screen
+  triangle_shading<C, D> shading;
+  HLS_FIELDS(v0, v1, v2, shading)
 };
 
 // a(x, y) = a + dx * x + dy * y at the centre of pixel (x, y), F fraction bits below the
@@ -56,12 +65,8 @@ struct triangle_record {
   hls::uint<1, D> long_is_left;
   edge_walk<C, D> long_edge, upper_edge, lower_edge;  // at first_line, first_line and mid_line
   std::array<plane_eq<C, D>, attribute_count> planes;
-  hls::uint<1, D> textured;
-  hls::uint<4, D> tex_log2_width, tex_log2_height;
-  hls::uint<20, D> tex_base;
-  hls::uint<14, D> heat;
-  HLS_FIELDS(valid, first_line, mid_line, end_line, long_is_left, long_edge, upper_edge, lower_edge, planes,
-             textured, tex_log2_width, tex_log2_height, tex_base, heat)
+  triangle_shading<C, D> shading;
+  HLS_FIELDS(valid, first_line, mid_line, end_line, long_is_left, long_edge, upper_edge, lower_edge, planes, shading)
 };
 
 }  // namespace tailor::raster

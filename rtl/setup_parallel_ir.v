@@ -8,79 +8,79 @@
 // Clock: clk, rising edge. Reset: rst, synchronous, active high.
 //
 // Ports (fixed-point formats: S<integer bits>.<fraction bits> after the sign):
-//   input  triangle_valid                 uint<1> U1.0
-//   input  triangle_data_v0_x             sint<16> S15.0
-//   input  triangle_data_v0_y             sint<16> S15.0
-//   input  triangle_data_v0_a_0           sint<26> S25.0
-//   input  triangle_data_v0_a_1           sint<26> S25.0
-//   input  triangle_data_v0_a_2           sint<26> S25.0
-//   input  triangle_data_v0_a_3           sint<26> S25.0
-//   input  triangle_data_v0_a_4           sint<26> S25.0
-//   input  triangle_data_v0_a_5           sint<26> S25.0
-//   input  triangle_data_v0_a_6           sint<26> S25.0
-//   input  triangle_data_v1_x             sint<16> S15.0
-//   input  triangle_data_v1_y             sint<16> S15.0
-//   input  triangle_data_v1_a_0           sint<26> S25.0
-//   input  triangle_data_v1_a_1           sint<26> S25.0
-//   input  triangle_data_v1_a_2           sint<26> S25.0
-//   input  triangle_data_v1_a_3           sint<26> S25.0
-//   input  triangle_data_v1_a_4           sint<26> S25.0
-//   input  triangle_data_v1_a_5           sint<26> S25.0
-//   input  triangle_data_v1_a_6           sint<26> S25.0
-//   input  triangle_data_v2_x             sint<16> S15.0
-//   input  triangle_data_v2_y             sint<16> S15.0
-//   input  triangle_data_v2_a_0           sint<26> S25.0
-//   input  triangle_data_v2_a_1           sint<26> S25.0
-//   input  triangle_data_v2_a_2           sint<26> S25.0
-//   input  triangle_data_v2_a_3           sint<26> S25.0
-//   input  triangle_data_v2_a_4           sint<26> S25.0
-//   input  triangle_data_v2_a_5           sint<26> S25.0
-//   input  triangle_data_v2_a_6           sint<26> S25.0
-//   input  triangle_data_textured         uint<1> U1.0
-//   input  triangle_data_tex_log2_width   uint<4> U4.0
-//   input  triangle_data_tex_log2_height  uint<4> U4.0
-//   input  triangle_data_tex_base         uint<20> U20.0
-//   input  triangle_data_heat             uint<14> U14.0
-//   input  record_ready                   uint<1> U1.0
-//   output triangle_ready                 uint<1> U1.0
-//   output record_valid                   uint<1> U1.0
-//   output record_data_valid              uint<1> U1.0
-//   output record_data_first_line         sint<11> S10.0
-//   output record_data_mid_line           sint<11> S10.0
-//   output record_data_end_line           sint<11> S10.0
-//   output record_data_long_is_left       uint<1> U1.0
-//   output record_data_long_edge_x        sint<34> S33.0
-//   output record_data_long_edge_step     sint<40> S39.0
-//   output record_data_upper_edge_x       sint<34> S33.0
-//   output record_data_upper_edge_step    sint<40> S39.0
-//   output record_data_lower_edge_x       sint<34> S33.0
-//   output record_data_lower_edge_step    sint<40> S39.0
-//   output record_data_planes_0_a         sint<52> S51.0
-//   output record_data_planes_0_dx        sint<34> S33.0
-//   output record_data_planes_0_dy        sint<34> S33.0
-//   output record_data_planes_1_a         sint<52> S51.0
-//   output record_data_planes_1_dx        sint<34> S33.0
-//   output record_data_planes_1_dy        sint<34> S33.0
-//   output record_data_planes_2_a         sint<52> S51.0
-//   output record_data_planes_2_dx        sint<34> S33.0
-//   output record_data_planes_2_dy        sint<34> S33.0
-//   output record_data_planes_3_a         sint<52> S51.0
-//   output record_data_planes_3_dx        sint<34> S33.0
-//   output record_data_planes_3_dy        sint<34> S33.0
-//   output record_data_planes_4_a         sint<52> S51.0
-//   output record_data_planes_4_dx        sint<34> S33.0
-//   output record_data_planes_4_dy        sint<34> S33.0
-//   output record_data_planes_5_a         sint<52> S51.0
-//   output record_data_planes_5_dx        sint<34> S33.0
-//   output record_data_planes_5_dy        sint<34> S33.0
-//   output record_data_planes_6_a         sint<52> S51.0
-//   output record_data_planes_6_dx        sint<34> S33.0
-//   output record_data_planes_6_dy        sint<34> S33.0
-//   output record_data_textured           uint<1> U1.0
-//   output record_data_tex_log2_width     uint<4> U4.0
-//   output record_data_tex_log2_height    uint<4> U4.0
-//   output record_data_tex_base           uint<20> U20.0
-//   output record_data_heat               uint<14> U14.0
+//   input  triangle_valid                         uint<1> U1.0
+//   input  triangle_data_v0_x                     sint<16> S15.0
+//   input  triangle_data_v0_y                     sint<16> S15.0
+//   input  triangle_data_v0_a_0                   sint<26> S25.0
+//   input  triangle_data_v0_a_1                   sint<26> S25.0
+//   input  triangle_data_v0_a_2                   sint<26> S25.0
+//   input  triangle_data_v0_a_3                   sint<26> S25.0
+//   input  triangle_data_v0_a_4                   sint<26> S25.0
+//   input  triangle_data_v0_a_5                   sint<26> S25.0
+//   input  triangle_data_v0_a_6                   sint<26> S25.0
+//   input  triangle_data_v1_x                     sint<16> S15.0
+//   input  triangle_data_v1_y                     sint<16> S15.0
+//   input  triangle_data_v1_a_0                   sint<26> S25.0
+//   input  triangle_data_v1_a_1                   sint<26> S25.0
+//   input  triangle_data_v1_a_2                   sint<26> S25.0
+//   input  triangle_data_v1_a_3                   sint<26> S25.0
+//   input  triangle_data_v1_a_4                   sint<26> S25.0
+//   input  triangle_data_v1_a_5                   sint<26> S25.0
+//   input  triangle_data_v1_a_6                   sint<26> S25.0
+//   input  triangle_data_v2_x                     sint<16> S15.0
+//   input  triangle_data_v2_y                     sint<16> S15.0
+//   input  triangle_data_v2_a_0                   sint<26> S25.0
+//   input  triangle_data_v2_a_1                   sint<26> S25.0
+//   input  triangle_data_v2_a_2                   sint<26> S25.0
+//   input  triangle_data_v2_a_3                   sint<26> S25.0
+//   input  triangle_data_v2_a_4                   sint<26> S25.0
+//   input  triangle_data_v2_a_5                   sint<26> S25.0
+//   input  triangle_data_v2_a_6                   sint<26> S25.0
+//   input  triangle_data_shading_textured         uint<1> U1.0
+//   input  triangle_data_shading_tex_log2_width   uint<4> U4.0
+//   input  triangle_data_shading_tex_log2_height  uint<4> U4.0
+//   input  triangle_data_shading_tex_base         uint<20> U20.0
+//   input  triangle_data_shading_heat             uint<14> U14.0
+//   input  record_ready                           uint<1> U1.0
+//   output triangle_ready                         uint<1> U1.0
+//   output record_valid                           uint<1> U1.0
+//   output record_data_valid                      uint<1> U1.0
+//   output record_data_first_line                 sint<11> S10.0
+//   output record_data_mid_line                   sint<11> S10.0
+//   output record_data_end_line                   sint<11> S10.0
+//   output record_data_long_is_left               uint<1> U1.0
+//   output record_data_long_edge_x                sint<34> S33.0
+//   output record_data_long_edge_step             sint<40> S39.0
+//   output record_data_upper_edge_x               sint<34> S33.0
+//   output record_data_upper_edge_step            sint<40> S39.0
+//   output record_data_lower_edge_x               sint<34> S33.0
+//   output record_data_lower_edge_step            sint<40> S39.0
+//   output record_data_planes_0_a                 sint<52> S51.0
+//   output record_data_planes_0_dx                sint<34> S33.0
+//   output record_data_planes_0_dy                sint<34> S33.0
+//   output record_data_planes_1_a                 sint<52> S51.0
+//   output record_data_planes_1_dx                sint<34> S33.0
+//   output record_data_planes_1_dy                sint<34> S33.0
+//   output record_data_planes_2_a                 sint<52> S51.0
+//   output record_data_planes_2_dx                sint<34> S33.0
+//   output record_data_planes_2_dy                sint<34> S33.0
+//   output record_data_planes_3_a                 sint<52> S51.0
+//   output record_data_planes_3_dx                sint<34> S33.0
+//   output record_data_planes_3_dy                sint<34> S33.0
+//   output record_data_planes_4_a                 sint<52> S51.0
+//   output record_data_planes_4_dx                sint<34> S33.0
+//   output record_data_planes_4_dy                sint<34> S33.0
+//   output record_data_planes_5_a                 sint<52> S51.0
+//   output record_data_planes_5_dx                sint<34> S33.0
+//   output record_data_planes_5_dy                sint<34> S33.0
+//   output record_data_planes_6_a                 sint<52> S51.0
+//   output record_data_planes_6_dx                sint<34> S33.0
+//   output record_data_planes_6_dy                sint<34> S33.0
+//   output record_data_shading_textured           uint<1> U1.0
+//   output record_data_shading_tex_log2_width     uint<4> U4.0
+//   output record_data_shading_tex_log2_height    uint<4> U4.0
+//   output record_data_shading_tex_base           uint<20> U20.0
+//   output record_data_shading_heat               uint<14> U14.0
 //
 // State: 14236 register bits.
 // Pipeline setup: 13 stages, one item per cycle, all stages advance together.
@@ -118,11 +118,11 @@ module setup_parallel_ir (
   input  wire signed [25:0]  triangle_data_v2_a_4,
   input  wire signed [25:0]  triangle_data_v2_a_5,
   input  wire signed [25:0]  triangle_data_v2_a_6,
-  input  wire                triangle_data_textured,
-  input  wire        [3:0]   triangle_data_tex_log2_width,
-  input  wire        [3:0]   triangle_data_tex_log2_height,
-  input  wire        [19:0]  triangle_data_tex_base,
-  input  wire        [13:0]  triangle_data_heat,
+  input  wire                triangle_data_shading_textured,
+  input  wire        [3:0]   triangle_data_shading_tex_log2_width,
+  input  wire        [3:0]   triangle_data_shading_tex_log2_height,
+  input  wire        [19:0]  triangle_data_shading_tex_base,
+  input  wire        [13:0]  triangle_data_shading_heat,
   input  wire                record_ready,
   output wire                triangle_ready,
   output wire                record_valid,
@@ -158,11 +158,11 @@ module setup_parallel_ir (
   output wire signed [51:0]  record_data_planes_6_a,
   output wire signed [33:0]  record_data_planes_6_dx,
   output wire signed [33:0]  record_data_planes_6_dy,
-  output wire                record_data_textured,
-  output wire        [3:0]   record_data_tex_log2_width,
-  output wire        [3:0]   record_data_tex_log2_height,
-  output wire        [19:0]  record_data_tex_base,
-  output wire        [13:0]  record_data_heat
+  output wire                record_data_shading_textured,
+  output wire        [3:0]   record_data_shading_tex_log2_width,
+  output wire        [3:0]   record_data_shading_tex_log2_height,
+  output wire        [19:0]  record_data_shading_tex_base,
+  output wire        [13:0]  record_data_shading_heat
 );
 
   // ---- state ----
@@ -759,71 +759,71 @@ module setup_parallel_ir (
   reg  signed [33:0]  p13_mux1488;
   reg  signed [33:0]  p13_mux1502;
   reg  signed [33:0]  p13_mux1516;
-  reg                 p1_triangle_data_textured;
-  reg                 p2_triangle_data_textured;
-  reg                 p3_triangle_data_textured;
-  reg                 p4_triangle_data_textured;
-  reg                 p5_triangle_data_textured;
-  reg                 p6_triangle_data_textured;
-  reg                 p7_triangle_data_textured;
-  reg                 p8_triangle_data_textured;
-  reg                 p9_triangle_data_textured;
-  reg                 p10_triangle_data_textured;
-  reg                 p11_triangle_data_textured;
-  reg                 p12_triangle_data_textured;
-  reg                 p13_triangle_data_textured;
-  reg         [3:0]   p1_triangle_data_tex_log2_width;
-  reg         [3:0]   p2_triangle_data_tex_log2_width;
-  reg         [3:0]   p3_triangle_data_tex_log2_width;
-  reg         [3:0]   p4_triangle_data_tex_log2_width;
-  reg         [3:0]   p5_triangle_data_tex_log2_width;
-  reg         [3:0]   p6_triangle_data_tex_log2_width;
-  reg         [3:0]   p7_triangle_data_tex_log2_width;
-  reg         [3:0]   p8_triangle_data_tex_log2_width;
-  reg         [3:0]   p9_triangle_data_tex_log2_width;
-  reg         [3:0]   p10_triangle_data_tex_log2_width;
-  reg         [3:0]   p11_triangle_data_tex_log2_width;
-  reg         [3:0]   p12_triangle_data_tex_log2_width;
-  reg         [3:0]   p13_triangle_data_tex_log2_width;
-  reg         [3:0]   p1_triangle_data_tex_log2_height;
-  reg         [3:0]   p2_triangle_data_tex_log2_height;
-  reg         [3:0]   p3_triangle_data_tex_log2_height;
-  reg         [3:0]   p4_triangle_data_tex_log2_height;
-  reg         [3:0]   p5_triangle_data_tex_log2_height;
-  reg         [3:0]   p6_triangle_data_tex_log2_height;
-  reg         [3:0]   p7_triangle_data_tex_log2_height;
-  reg         [3:0]   p8_triangle_data_tex_log2_height;
-  reg         [3:0]   p9_triangle_data_tex_log2_height;
-  reg         [3:0]   p10_triangle_data_tex_log2_height;
-  reg         [3:0]   p11_triangle_data_tex_log2_height;
-  reg         [3:0]   p12_triangle_data_tex_log2_height;
-  reg         [3:0]   p13_triangle_data_tex_log2_height;
-  reg         [19:0]  p1_triangle_data_tex_base;
-  reg         [19:0]  p2_triangle_data_tex_base;
-  reg         [19:0]  p3_triangle_data_tex_base;
-  reg         [19:0]  p4_triangle_data_tex_base;
-  reg         [19:0]  p5_triangle_data_tex_base;
-  reg         [19:0]  p6_triangle_data_tex_base;
-  reg         [19:0]  p7_triangle_data_tex_base;
-  reg         [19:0]  p8_triangle_data_tex_base;
-  reg         [19:0]  p9_triangle_data_tex_base;
-  reg         [19:0]  p10_triangle_data_tex_base;
-  reg         [19:0]  p11_triangle_data_tex_base;
-  reg         [19:0]  p12_triangle_data_tex_base;
-  reg         [19:0]  p13_triangle_data_tex_base;
-  reg         [13:0]  p1_triangle_data_heat;
-  reg         [13:0]  p2_triangle_data_heat;
-  reg         [13:0]  p3_triangle_data_heat;
-  reg         [13:0]  p4_triangle_data_heat;
-  reg         [13:0]  p5_triangle_data_heat;
-  reg         [13:0]  p6_triangle_data_heat;
-  reg         [13:0]  p7_triangle_data_heat;
-  reg         [13:0]  p8_triangle_data_heat;
-  reg         [13:0]  p9_triangle_data_heat;
-  reg         [13:0]  p10_triangle_data_heat;
-  reg         [13:0]  p11_triangle_data_heat;
-  reg         [13:0]  p12_triangle_data_heat;
-  reg         [13:0]  p13_triangle_data_heat;
+  reg                 p1_triangle_data_shading_textured;
+  reg                 p2_triangle_data_shading_textured;
+  reg                 p3_triangle_data_shading_textured;
+  reg                 p4_triangle_data_shading_textured;
+  reg                 p5_triangle_data_shading_textured;
+  reg                 p6_triangle_data_shading_textured;
+  reg                 p7_triangle_data_shading_textured;
+  reg                 p8_triangle_data_shading_textured;
+  reg                 p9_triangle_data_shading_textured;
+  reg                 p10_triangle_data_shading_textured;
+  reg                 p11_triangle_data_shading_textured;
+  reg                 p12_triangle_data_shading_textured;
+  reg                 p13_triangle_data_shading_textured;
+  reg         [3:0]   p1_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p2_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p3_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p4_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p5_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p6_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p7_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p8_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p9_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p10_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p11_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p12_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p13_triangle_data_shading_tex_log2_width;
+  reg         [3:0]   p1_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p2_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p3_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p4_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p5_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p6_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p7_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p8_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p9_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p10_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p11_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p12_triangle_data_shading_tex_log2_height;
+  reg         [3:0]   p13_triangle_data_shading_tex_log2_height;
+  reg         [19:0]  p1_triangle_data_shading_tex_base;
+  reg         [19:0]  p2_triangle_data_shading_tex_base;
+  reg         [19:0]  p3_triangle_data_shading_tex_base;
+  reg         [19:0]  p4_triangle_data_shading_tex_base;
+  reg         [19:0]  p5_triangle_data_shading_tex_base;
+  reg         [19:0]  p6_triangle_data_shading_tex_base;
+  reg         [19:0]  p7_triangle_data_shading_tex_base;
+  reg         [19:0]  p8_triangle_data_shading_tex_base;
+  reg         [19:0]  p9_triangle_data_shading_tex_base;
+  reg         [19:0]  p10_triangle_data_shading_tex_base;
+  reg         [19:0]  p11_triangle_data_shading_tex_base;
+  reg         [19:0]  p12_triangle_data_shading_tex_base;
+  reg         [19:0]  p13_triangle_data_shading_tex_base;
+  reg         [13:0]  p1_triangle_data_shading_heat;
+  reg         [13:0]  p2_triangle_data_shading_heat;
+  reg         [13:0]  p3_triangle_data_shading_heat;
+  reg         [13:0]  p4_triangle_data_shading_heat;
+  reg         [13:0]  p5_triangle_data_shading_heat;
+  reg         [13:0]  p6_triangle_data_shading_heat;
+  reg         [13:0]  p7_triangle_data_shading_heat;
+  reg         [13:0]  p8_triangle_data_shading_heat;
+  reg         [13:0]  p9_triangle_data_shading_heat;
+  reg         [13:0]  p10_triangle_data_shading_heat;
+  reg         [13:0]  p11_triangle_data_shading_heat;
+  reg         [13:0]  p12_triangle_data_shading_heat;
+  reg         [13:0]  p13_triangle_data_shading_heat;
 
   // ---- combinational logic ----
   wire                setup_advance = ~p13_setup_valid | record_ready;
@@ -1814,71 +1814,71 @@ module setup_parallel_ir (
     if (setup_advance) p13_mux1488 <= _mux_1488;
     if (setup_advance) p13_mux1502 <= _mux_1502;
     if (setup_advance) p13_mux1516 <= _mux_1516;
-    if (setup_advance) p1_triangle_data_textured <= triangle_data_textured;
-    if (setup_advance) p2_triangle_data_textured <= p1_triangle_data_textured;
-    if (setup_advance) p3_triangle_data_textured <= p2_triangle_data_textured;
-    if (setup_advance) p4_triangle_data_textured <= p3_triangle_data_textured;
-    if (setup_advance) p5_triangle_data_textured <= p4_triangle_data_textured;
-    if (setup_advance) p6_triangle_data_textured <= p5_triangle_data_textured;
-    if (setup_advance) p7_triangle_data_textured <= p6_triangle_data_textured;
-    if (setup_advance) p8_triangle_data_textured <= p7_triangle_data_textured;
-    if (setup_advance) p9_triangle_data_textured <= p8_triangle_data_textured;
-    if (setup_advance) p10_triangle_data_textured <= p9_triangle_data_textured;
-    if (setup_advance) p11_triangle_data_textured <= p10_triangle_data_textured;
-    if (setup_advance) p12_triangle_data_textured <= p11_triangle_data_textured;
-    if (setup_advance) p13_triangle_data_textured <= p12_triangle_data_textured;
-    if (setup_advance) p1_triangle_data_tex_log2_width <= triangle_data_tex_log2_width;
-    if (setup_advance) p2_triangle_data_tex_log2_width <= p1_triangle_data_tex_log2_width;
-    if (setup_advance) p3_triangle_data_tex_log2_width <= p2_triangle_data_tex_log2_width;
-    if (setup_advance) p4_triangle_data_tex_log2_width <= p3_triangle_data_tex_log2_width;
-    if (setup_advance) p5_triangle_data_tex_log2_width <= p4_triangle_data_tex_log2_width;
-    if (setup_advance) p6_triangle_data_tex_log2_width <= p5_triangle_data_tex_log2_width;
-    if (setup_advance) p7_triangle_data_tex_log2_width <= p6_triangle_data_tex_log2_width;
-    if (setup_advance) p8_triangle_data_tex_log2_width <= p7_triangle_data_tex_log2_width;
-    if (setup_advance) p9_triangle_data_tex_log2_width <= p8_triangle_data_tex_log2_width;
-    if (setup_advance) p10_triangle_data_tex_log2_width <= p9_triangle_data_tex_log2_width;
-    if (setup_advance) p11_triangle_data_tex_log2_width <= p10_triangle_data_tex_log2_width;
-    if (setup_advance) p12_triangle_data_tex_log2_width <= p11_triangle_data_tex_log2_width;
-    if (setup_advance) p13_triangle_data_tex_log2_width <= p12_triangle_data_tex_log2_width;
-    if (setup_advance) p1_triangle_data_tex_log2_height <= triangle_data_tex_log2_height;
-    if (setup_advance) p2_triangle_data_tex_log2_height <= p1_triangle_data_tex_log2_height;
-    if (setup_advance) p3_triangle_data_tex_log2_height <= p2_triangle_data_tex_log2_height;
-    if (setup_advance) p4_triangle_data_tex_log2_height <= p3_triangle_data_tex_log2_height;
-    if (setup_advance) p5_triangle_data_tex_log2_height <= p4_triangle_data_tex_log2_height;
-    if (setup_advance) p6_triangle_data_tex_log2_height <= p5_triangle_data_tex_log2_height;
-    if (setup_advance) p7_triangle_data_tex_log2_height <= p6_triangle_data_tex_log2_height;
-    if (setup_advance) p8_triangle_data_tex_log2_height <= p7_triangle_data_tex_log2_height;
-    if (setup_advance) p9_triangle_data_tex_log2_height <= p8_triangle_data_tex_log2_height;
-    if (setup_advance) p10_triangle_data_tex_log2_height <= p9_triangle_data_tex_log2_height;
-    if (setup_advance) p11_triangle_data_tex_log2_height <= p10_triangle_data_tex_log2_height;
-    if (setup_advance) p12_triangle_data_tex_log2_height <= p11_triangle_data_tex_log2_height;
-    if (setup_advance) p13_triangle_data_tex_log2_height <= p12_triangle_data_tex_log2_height;
-    if (setup_advance) p1_triangle_data_tex_base <= triangle_data_tex_base;
-    if (setup_advance) p2_triangle_data_tex_base <= p1_triangle_data_tex_base;
-    if (setup_advance) p3_triangle_data_tex_base <= p2_triangle_data_tex_base;
-    if (setup_advance) p4_triangle_data_tex_base <= p3_triangle_data_tex_base;
-    if (setup_advance) p5_triangle_data_tex_base <= p4_triangle_data_tex_base;
-    if (setup_advance) p6_triangle_data_tex_base <= p5_triangle_data_tex_base;
-    if (setup_advance) p7_triangle_data_tex_base <= p6_triangle_data_tex_base;
-    if (setup_advance) p8_triangle_data_tex_base <= p7_triangle_data_tex_base;
-    if (setup_advance) p9_triangle_data_tex_base <= p8_triangle_data_tex_base;
-    if (setup_advance) p10_triangle_data_tex_base <= p9_triangle_data_tex_base;
-    if (setup_advance) p11_triangle_data_tex_base <= p10_triangle_data_tex_base;
-    if (setup_advance) p12_triangle_data_tex_base <= p11_triangle_data_tex_base;
-    if (setup_advance) p13_triangle_data_tex_base <= p12_triangle_data_tex_base;
-    if (setup_advance) p1_triangle_data_heat <= triangle_data_heat;
-    if (setup_advance) p2_triangle_data_heat <= p1_triangle_data_heat;
-    if (setup_advance) p3_triangle_data_heat <= p2_triangle_data_heat;
-    if (setup_advance) p4_triangle_data_heat <= p3_triangle_data_heat;
-    if (setup_advance) p5_triangle_data_heat <= p4_triangle_data_heat;
-    if (setup_advance) p6_triangle_data_heat <= p5_triangle_data_heat;
-    if (setup_advance) p7_triangle_data_heat <= p6_triangle_data_heat;
-    if (setup_advance) p8_triangle_data_heat <= p7_triangle_data_heat;
-    if (setup_advance) p9_triangle_data_heat <= p8_triangle_data_heat;
-    if (setup_advance) p10_triangle_data_heat <= p9_triangle_data_heat;
-    if (setup_advance) p11_triangle_data_heat <= p10_triangle_data_heat;
-    if (setup_advance) p12_triangle_data_heat <= p11_triangle_data_heat;
-    if (setup_advance) p13_triangle_data_heat <= p12_triangle_data_heat;
+    if (setup_advance) p1_triangle_data_shading_textured <= triangle_data_shading_textured;
+    if (setup_advance) p2_triangle_data_shading_textured <= p1_triangle_data_shading_textured;
+    if (setup_advance) p3_triangle_data_shading_textured <= p2_triangle_data_shading_textured;
+    if (setup_advance) p4_triangle_data_shading_textured <= p3_triangle_data_shading_textured;
+    if (setup_advance) p5_triangle_data_shading_textured <= p4_triangle_data_shading_textured;
+    if (setup_advance) p6_triangle_data_shading_textured <= p5_triangle_data_shading_textured;
+    if (setup_advance) p7_triangle_data_shading_textured <= p6_triangle_data_shading_textured;
+    if (setup_advance) p8_triangle_data_shading_textured <= p7_triangle_data_shading_textured;
+    if (setup_advance) p9_triangle_data_shading_textured <= p8_triangle_data_shading_textured;
+    if (setup_advance) p10_triangle_data_shading_textured <= p9_triangle_data_shading_textured;
+    if (setup_advance) p11_triangle_data_shading_textured <= p10_triangle_data_shading_textured;
+    if (setup_advance) p12_triangle_data_shading_textured <= p11_triangle_data_shading_textured;
+    if (setup_advance) p13_triangle_data_shading_textured <= p12_triangle_data_shading_textured;
+    if (setup_advance) p1_triangle_data_shading_tex_log2_width <= triangle_data_shading_tex_log2_width;
+    if (setup_advance) p2_triangle_data_shading_tex_log2_width <= p1_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p3_triangle_data_shading_tex_log2_width <= p2_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p4_triangle_data_shading_tex_log2_width <= p3_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p5_triangle_data_shading_tex_log2_width <= p4_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p6_triangle_data_shading_tex_log2_width <= p5_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p7_triangle_data_shading_tex_log2_width <= p6_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p8_triangle_data_shading_tex_log2_width <= p7_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p9_triangle_data_shading_tex_log2_width <= p8_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p10_triangle_data_shading_tex_log2_width <= p9_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p11_triangle_data_shading_tex_log2_width <= p10_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p12_triangle_data_shading_tex_log2_width <= p11_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p13_triangle_data_shading_tex_log2_width <= p12_triangle_data_shading_tex_log2_width;
+    if (setup_advance) p1_triangle_data_shading_tex_log2_height <= triangle_data_shading_tex_log2_height;
+    if (setup_advance) p2_triangle_data_shading_tex_log2_height <= p1_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p3_triangle_data_shading_tex_log2_height <= p2_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p4_triangle_data_shading_tex_log2_height <= p3_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p5_triangle_data_shading_tex_log2_height <= p4_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p6_triangle_data_shading_tex_log2_height <= p5_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p7_triangle_data_shading_tex_log2_height <= p6_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p8_triangle_data_shading_tex_log2_height <= p7_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p9_triangle_data_shading_tex_log2_height <= p8_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p10_triangle_data_shading_tex_log2_height <= p9_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p11_triangle_data_shading_tex_log2_height <= p10_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p12_triangle_data_shading_tex_log2_height <= p11_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p13_triangle_data_shading_tex_log2_height <= p12_triangle_data_shading_tex_log2_height;
+    if (setup_advance) p1_triangle_data_shading_tex_base <= triangle_data_shading_tex_base;
+    if (setup_advance) p2_triangle_data_shading_tex_base <= p1_triangle_data_shading_tex_base;
+    if (setup_advance) p3_triangle_data_shading_tex_base <= p2_triangle_data_shading_tex_base;
+    if (setup_advance) p4_triangle_data_shading_tex_base <= p3_triangle_data_shading_tex_base;
+    if (setup_advance) p5_triangle_data_shading_tex_base <= p4_triangle_data_shading_tex_base;
+    if (setup_advance) p6_triangle_data_shading_tex_base <= p5_triangle_data_shading_tex_base;
+    if (setup_advance) p7_triangle_data_shading_tex_base <= p6_triangle_data_shading_tex_base;
+    if (setup_advance) p8_triangle_data_shading_tex_base <= p7_triangle_data_shading_tex_base;
+    if (setup_advance) p9_triangle_data_shading_tex_base <= p8_triangle_data_shading_tex_base;
+    if (setup_advance) p10_triangle_data_shading_tex_base <= p9_triangle_data_shading_tex_base;
+    if (setup_advance) p11_triangle_data_shading_tex_base <= p10_triangle_data_shading_tex_base;
+    if (setup_advance) p12_triangle_data_shading_tex_base <= p11_triangle_data_shading_tex_base;
+    if (setup_advance) p13_triangle_data_shading_tex_base <= p12_triangle_data_shading_tex_base;
+    if (setup_advance) p1_triangle_data_shading_heat <= triangle_data_shading_heat;
+    if (setup_advance) p2_triangle_data_shading_heat <= p1_triangle_data_shading_heat;
+    if (setup_advance) p3_triangle_data_shading_heat <= p2_triangle_data_shading_heat;
+    if (setup_advance) p4_triangle_data_shading_heat <= p3_triangle_data_shading_heat;
+    if (setup_advance) p5_triangle_data_shading_heat <= p4_triangle_data_shading_heat;
+    if (setup_advance) p6_triangle_data_shading_heat <= p5_triangle_data_shading_heat;
+    if (setup_advance) p7_triangle_data_shading_heat <= p6_triangle_data_shading_heat;
+    if (setup_advance) p8_triangle_data_shading_heat <= p7_triangle_data_shading_heat;
+    if (setup_advance) p9_triangle_data_shading_heat <= p8_triangle_data_shading_heat;
+    if (setup_advance) p10_triangle_data_shading_heat <= p9_triangle_data_shading_heat;
+    if (setup_advance) p11_triangle_data_shading_heat <= p10_triangle_data_shading_heat;
+    if (setup_advance) p12_triangle_data_shading_heat <= p11_triangle_data_shading_heat;
+    if (setup_advance) p13_triangle_data_shading_heat <= p12_triangle_data_shading_heat;
   end
 
   assign triangle_ready = setup_advance;
@@ -1915,11 +1915,11 @@ module setup_parallel_ir (
   assign record_data_planes_6_a = _add_1807[51:0];
   assign record_data_planes_6_dx = p13_mux1502;
   assign record_data_planes_6_dy = p13_mux1516;
-  assign record_data_textured = p13_triangle_data_textured;
-  assign record_data_tex_log2_width = p13_triangle_data_tex_log2_width;
-  assign record_data_tex_log2_height = p13_triangle_data_tex_log2_height;
-  assign record_data_tex_base = p13_triangle_data_tex_base;
-  assign record_data_heat = p13_triangle_data_heat;
+  assign record_data_shading_textured = p13_triangle_data_shading_textured;
+  assign record_data_shading_tex_log2_width = p13_triangle_data_shading_tex_log2_width;
+  assign record_data_shading_tex_log2_height = p13_triangle_data_shading_tex_log2_height;
+  assign record_data_shading_tex_base = p13_triangle_data_shading_tex_base;
+  assign record_data_shading_heat = p13_triangle_data_shading_heat;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
   wire _unused = &{1'b0, p13_resize119[11], _shr_114[16:12], _shr_118[16:12], _shr_122[16:12], _shl_var_280[4:0], _sub_491[59:32], _sub_498[59:32], _sub_505[59:32], _sub_512[59:32], _sub_523[61:32], _sub_532[61:32], _sub_541[61:32], _sub_550[61:32], _shr_557[63:32], _shr_564[63:32], _shr_571[63:32], _shr_578[63:32], _sub_588[61:32], _sub_598[61:32], _sub_608[61:32], _sub_618[61:32], _shr_625[63:32], _shr_632[63:32], _shr_639[63:32], _shr_646[63:32], _sub_656[61:32], _sub_666[61:32], _sub_676[61:32], _sub_686[61:32], _shr_693[63:32], _shr_700[63:32], _shr_707[63:32], _shr_714[63:32], _sub_740[8:7], _neg_744[49], _neg_821[49], _sub_871[8:7], _sub_912[8:7], _sub_941[8:7], _sub_987[18:17], _add_998[49:34], _add_1004[49:34], _sub_1034[18:17], _add_1045[49:34], _add_1080[62], _add_1091[62], _add_1122[62], _add_1129[62], _add_1160[62], _add_1167[62], _add_1198[62], _add_1205[62], _add_1236[62], _add_1243[62], _add_1274[62], _add_1281[62], _add_1312[62], _add_1319[62], _mul_1534[50], _add_1555[51:50], _mul_1558[50], _add_1564[51:50], _mul_1567[50], _add_1573[51:50], _mul_1576[50], _add_1582[51:50], _mul_1585[50], _add_1591[51:50], _mul_1594[50], _add_1600[51:50], _mul_1603[50], _add_1609[51:50], _add_1681[52], _add_1702[52], _add_1723[52], _add_1744[52], _add_1765[52], _add_1786[52], _add_1807[52], 1'b0};

@@ -8,79 +8,79 @@
 // Clock: clk, rising edge. Reset: rst, synchronous, active high.
 //
 // Ports (fixed-point formats: S<integer bits>.<fraction bits> after the sign):
-//   input  triangle_valid                 uint<1> U1.0
-//   input  triangle_data_v0_x             sint<16> S15.0
-//   input  triangle_data_v0_y             sint<16> S15.0
-//   input  triangle_data_v0_a_0           sint<26> S25.0
-//   input  triangle_data_v0_a_1           sint<26> S25.0
-//   input  triangle_data_v0_a_2           sint<26> S25.0
-//   input  triangle_data_v0_a_3           sint<26> S25.0
-//   input  triangle_data_v0_a_4           sint<26> S25.0
-//   input  triangle_data_v0_a_5           sint<26> S25.0
-//   input  triangle_data_v0_a_6           sint<26> S25.0
-//   input  triangle_data_v1_x             sint<16> S15.0
-//   input  triangle_data_v1_y             sint<16> S15.0
-//   input  triangle_data_v1_a_0           sint<26> S25.0
-//   input  triangle_data_v1_a_1           sint<26> S25.0
-//   input  triangle_data_v1_a_2           sint<26> S25.0
-//   input  triangle_data_v1_a_3           sint<26> S25.0
-//   input  triangle_data_v1_a_4           sint<26> S25.0
-//   input  triangle_data_v1_a_5           sint<26> S25.0
-//   input  triangle_data_v1_a_6           sint<26> S25.0
-//   input  triangle_data_v2_x             sint<16> S15.0
-//   input  triangle_data_v2_y             sint<16> S15.0
-//   input  triangle_data_v2_a_0           sint<26> S25.0
-//   input  triangle_data_v2_a_1           sint<26> S25.0
-//   input  triangle_data_v2_a_2           sint<26> S25.0
-//   input  triangle_data_v2_a_3           sint<26> S25.0
-//   input  triangle_data_v2_a_4           sint<26> S25.0
-//   input  triangle_data_v2_a_5           sint<26> S25.0
-//   input  triangle_data_v2_a_6           sint<26> S25.0
-//   input  triangle_data_textured         uint<1> U1.0
-//   input  triangle_data_tex_log2_width   uint<4> U4.0
-//   input  triangle_data_tex_log2_height  uint<4> U4.0
-//   input  triangle_data_tex_base         uint<20> U20.0
-//   input  triangle_data_heat             uint<14> U14.0
-//   input  record_ready                   uint<1> U1.0
-//   output triangle_ready                 uint<1> U1.0
-//   output record_valid                   uint<1> U1.0
-//   output record_data_valid              uint<1> U1.0
-//   output record_data_first_line         sint<11> S10.0
-//   output record_data_mid_line           sint<11> S10.0
-//   output record_data_end_line           sint<11> S10.0
-//   output record_data_long_is_left       uint<1> U1.0
-//   output record_data_long_edge_x        sint<34> S33.0
-//   output record_data_long_edge_step     sint<40> S39.0
-//   output record_data_upper_edge_x       sint<34> S33.0
-//   output record_data_upper_edge_step    sint<40> S39.0
-//   output record_data_lower_edge_x       sint<34> S33.0
-//   output record_data_lower_edge_step    sint<40> S39.0
-//   output record_data_planes_0_a         sint<52> S51.0
-//   output record_data_planes_0_dx        sint<34> S33.0
-//   output record_data_planes_0_dy        sint<34> S33.0
-//   output record_data_planes_1_a         sint<52> S51.0
-//   output record_data_planes_1_dx        sint<34> S33.0
-//   output record_data_planes_1_dy        sint<34> S33.0
-//   output record_data_planes_2_a         sint<52> S51.0
-//   output record_data_planes_2_dx        sint<34> S33.0
-//   output record_data_planes_2_dy        sint<34> S33.0
-//   output record_data_planes_3_a         sint<52> S51.0
-//   output record_data_planes_3_dx        sint<34> S33.0
-//   output record_data_planes_3_dy        sint<34> S33.0
-//   output record_data_planes_4_a         sint<52> S51.0
-//   output record_data_planes_4_dx        sint<34> S33.0
-//   output record_data_planes_4_dy        sint<34> S33.0
-//   output record_data_planes_5_a         sint<52> S51.0
-//   output record_data_planes_5_dx        sint<34> S33.0
-//   output record_data_planes_5_dy        sint<34> S33.0
-//   output record_data_planes_6_a         sint<52> S51.0
-//   output record_data_planes_6_dx        sint<34> S33.0
-//   output record_data_planes_6_dy        sint<34> S33.0
-//   output record_data_textured           uint<1> U1.0
-//   output record_data_tex_log2_width     uint<4> U4.0
-//   output record_data_tex_log2_height    uint<4> U4.0
-//   output record_data_tex_base           uint<20> U20.0
-//   output record_data_heat               uint<14> U14.0
+//   input  triangle_valid                         uint<1> U1.0
+//   input  triangle_data_v0_x                     sint<16> S15.0
+//   input  triangle_data_v0_y                     sint<16> S15.0
+//   input  triangle_data_v0_a_0                   sint<26> S25.0
+//   input  triangle_data_v0_a_1                   sint<26> S25.0
+//   input  triangle_data_v0_a_2                   sint<26> S25.0
+//   input  triangle_data_v0_a_3                   sint<26> S25.0
+//   input  triangle_data_v0_a_4                   sint<26> S25.0
+//   input  triangle_data_v0_a_5                   sint<26> S25.0
+//   input  triangle_data_v0_a_6                   sint<26> S25.0
+//   input  triangle_data_v1_x                     sint<16> S15.0
+//   input  triangle_data_v1_y                     sint<16> S15.0
+//   input  triangle_data_v1_a_0                   sint<26> S25.0
+//   input  triangle_data_v1_a_1                   sint<26> S25.0
+//   input  triangle_data_v1_a_2                   sint<26> S25.0
+//   input  triangle_data_v1_a_3                   sint<26> S25.0
+//   input  triangle_data_v1_a_4                   sint<26> S25.0
+//   input  triangle_data_v1_a_5                   sint<26> S25.0
+//   input  triangle_data_v1_a_6                   sint<26> S25.0
+//   input  triangle_data_v2_x                     sint<16> S15.0
+//   input  triangle_data_v2_y                     sint<16> S15.0
+//   input  triangle_data_v2_a_0                   sint<26> S25.0
+//   input  triangle_data_v2_a_1                   sint<26> S25.0
+//   input  triangle_data_v2_a_2                   sint<26> S25.0
+//   input  triangle_data_v2_a_3                   sint<26> S25.0
+//   input  triangle_data_v2_a_4                   sint<26> S25.0
+//   input  triangle_data_v2_a_5                   sint<26> S25.0
+//   input  triangle_data_v2_a_6                   sint<26> S25.0
+//   input  triangle_data_shading_textured         uint<1> U1.0
+//   input  triangle_data_shading_tex_log2_width   uint<4> U4.0
+//   input  triangle_data_shading_tex_log2_height  uint<4> U4.0
+//   input  triangle_data_shading_tex_base         uint<20> U20.0
+//   input  triangle_data_shading_heat             uint<14> U14.0
+//   input  record_ready                           uint<1> U1.0
+//   output triangle_ready                         uint<1> U1.0
+//   output record_valid                           uint<1> U1.0
+//   output record_data_valid                      uint<1> U1.0
+//   output record_data_first_line                 sint<11> S10.0
+//   output record_data_mid_line                   sint<11> S10.0
+//   output record_data_end_line                   sint<11> S10.0
+//   output record_data_long_is_left               uint<1> U1.0
+//   output record_data_long_edge_x                sint<34> S33.0
+//   output record_data_long_edge_step             sint<40> S39.0
+//   output record_data_upper_edge_x               sint<34> S33.0
+//   output record_data_upper_edge_step            sint<40> S39.0
+//   output record_data_lower_edge_x               sint<34> S33.0
+//   output record_data_lower_edge_step            sint<40> S39.0
+//   output record_data_planes_0_a                 sint<52> S51.0
+//   output record_data_planes_0_dx                sint<34> S33.0
+//   output record_data_planes_0_dy                sint<34> S33.0
+//   output record_data_planes_1_a                 sint<52> S51.0
+//   output record_data_planes_1_dx                sint<34> S33.0
+//   output record_data_planes_1_dy                sint<34> S33.0
+//   output record_data_planes_2_a                 sint<52> S51.0
+//   output record_data_planes_2_dx                sint<34> S33.0
+//   output record_data_planes_2_dy                sint<34> S33.0
+//   output record_data_planes_3_a                 sint<52> S51.0
+//   output record_data_planes_3_dx                sint<34> S33.0
+//   output record_data_planes_3_dy                sint<34> S33.0
+//   output record_data_planes_4_a                 sint<52> S51.0
+//   output record_data_planes_4_dx                sint<34> S33.0
+//   output record_data_planes_4_dy                sint<34> S33.0
+//   output record_data_planes_5_a                 sint<52> S51.0
+//   output record_data_planes_5_dx                sint<34> S33.0
+//   output record_data_planes_5_dy                sint<34> S33.0
+//   output record_data_planes_6_a                 sint<52> S51.0
+//   output record_data_planes_6_dx                sint<34> S33.0
+//   output record_data_planes_6_dy                sint<34> S33.0
+//   output record_data_shading_textured           uint<1> U1.0
+//   output record_data_shading_tex_log2_width     uint<4> U4.0
+//   output record_data_shading_tex_log2_height    uint<4> U4.0
+//   output record_data_shading_tex_base           uint<20> U20.0
+//   output record_data_shading_heat               uint<14> U14.0
 //
 // State: 3878 register bits.
 // ==============================================================================
@@ -117,11 +117,11 @@ module setup_serial_ir (
   input  wire signed [25:0]  triangle_data_v2_a_4,
   input  wire signed [25:0]  triangle_data_v2_a_5,
   input  wire signed [25:0]  triangle_data_v2_a_6,
-  input  wire                triangle_data_textured,
-  input  wire        [3:0]   triangle_data_tex_log2_width,
-  input  wire        [3:0]   triangle_data_tex_log2_height,
-  input  wire        [19:0]  triangle_data_tex_base,
-  input  wire        [13:0]  triangle_data_heat,
+  input  wire                triangle_data_shading_textured,
+  input  wire        [3:0]   triangle_data_shading_tex_log2_width,
+  input  wire        [3:0]   triangle_data_shading_tex_log2_height,
+  input  wire        [19:0]  triangle_data_shading_tex_base,
+  input  wire        [13:0]  triangle_data_shading_heat,
   input  wire                record_ready,
   output wire                triangle_ready,
   output wire                record_valid,
@@ -157,11 +157,11 @@ module setup_serial_ir (
   output wire signed [51:0]  record_data_planes_6_a,
   output wire signed [33:0]  record_data_planes_6_dx,
   output wire signed [33:0]  record_data_planes_6_dy,
-  output wire                record_data_textured,
-  output wire        [3:0]   record_data_tex_log2_width,
-  output wire        [3:0]   record_data_tex_log2_height,
-  output wire        [19:0]  record_data_tex_base,
-  output wire        [13:0]  record_data_heat
+  output wire                record_data_shading_textured,
+  output wire        [3:0]   record_data_shading_tex_log2_width,
+  output wire        [3:0]   record_data_shading_tex_log2_height,
+  output wire        [19:0]  record_data_shading_tex_base,
+  output wire        [13:0]  record_data_shading_heat
 );
 
   // ---- state ----
@@ -192,11 +192,11 @@ module setup_serial_ir (
   reg  signed [25:0]  state_in_v2_a_4;
   reg  signed [25:0]  state_in_v2_a_5;
   reg  signed [25:0]  state_in_v2_a_6;
-  reg                 state_in_textured;
-  reg         [3:0]   state_in_tex_log2_width;
-  reg         [3:0]   state_in_tex_log2_height;
-  reg         [19:0]  state_in_tex_base;
-  reg         [13:0]  state_in_heat;
+  reg                 state_in_shading_textured;
+  reg         [3:0]   state_in_shading_tex_log2_width;
+  reg         [3:0]   state_in_shading_tex_log2_height;
+  reg         [19:0]  state_in_shading_tex_base;
+  reg         [13:0]  state_in_shading_heat;
   reg  signed [15:0]  state_tx;
   reg  signed [15:0]  state_ty;
   reg  signed [15:0]  state_mx;
@@ -648,11 +648,11 @@ module setup_serial_ir (
   wire signed [25:0]  state_in_v2_a_4_next = _and_1995 ? triangle_data_v2_a_4 : state_in_v2_a_4;
   wire signed [25:0]  state_in_v2_a_5_next = _and_1995 ? triangle_data_v2_a_5 : state_in_v2_a_5;
   wire signed [25:0]  state_in_v2_a_6_next = _and_1995 ? triangle_data_v2_a_6 : state_in_v2_a_6;
-  wire                state_in_textured_next = _and_1995 ? triangle_data_textured : state_in_textured;
-  wire        [3:0]   state_in_tex_log2_width_next = _and_1995 ? triangle_data_tex_log2_width : state_in_tex_log2_width;
-  wire        [3:0]   state_in_tex_log2_height_next = _and_1995 ? triangle_data_tex_log2_height : state_in_tex_log2_height;
-  wire        [19:0]  state_in_tex_base_next = _and_1995 ? triangle_data_tex_base : state_in_tex_base;
-  wire        [13:0]  state_in_heat_next = _and_1995 ? triangle_data_heat : state_in_heat;
+  wire                state_in_shading_textured_next = _and_1995 ? triangle_data_shading_textured : state_in_shading_textured;
+  wire        [3:0]   state_in_shading_tex_log2_width_next = _and_1995 ? triangle_data_shading_tex_log2_width : state_in_shading_tex_log2_width;
+  wire        [3:0]   state_in_shading_tex_log2_height_next = _and_1995 ? triangle_data_shading_tex_log2_height : state_in_shading_tex_log2_height;
+  wire        [19:0]  state_in_shading_tex_base_next = _and_1995 ? triangle_data_shading_tex_base : state_in_shading_tex_base;
+  wire        [13:0]  state_in_shading_heat_next = _and_1995 ? triangle_data_shading_heat : state_in_shading_heat;
   wire signed [15:0]  state_tx_next = _and_1995 ? 16'd0 : (_and_239 ? (_lt_250 ? _mux_246 : _mux_241) : state_tx);
   wire signed [15:0]  state_ty_next = _and_1995 ? 16'd0 : (_and_239 ? _mux_252 : state_ty);
   wire signed [15:0]  state_mx_next = _and_1995 ? 16'd0 : (_and_239 ? (_lt_250 ? _mux_241 : _mux_246) : state_mx);
@@ -784,11 +784,11 @@ module setup_serial_ir (
       state_in_v2_a_4 <= 26'd0;
       state_in_v2_a_5 <= 26'd0;
       state_in_v2_a_6 <= 26'd0;
-      state_in_textured <= 1'd0;
-      state_in_tex_log2_width <= 4'd0;
-      state_in_tex_log2_height <= 4'd0;
-      state_in_tex_base <= 20'd0;
-      state_in_heat <= 14'd0;
+      state_in_shading_textured <= 1'd0;
+      state_in_shading_tex_log2_width <= 4'd0;
+      state_in_shading_tex_log2_height <= 4'd0;
+      state_in_shading_tex_base <= 20'd0;
+      state_in_shading_heat <= 14'd0;
       state_tx <= 16'd0;
       state_ty <= 16'd0;
       state_mx <= 16'd0;
@@ -917,11 +917,11 @@ module setup_serial_ir (
       state_in_v2_a_4 <= state_in_v2_a_4_next;
       state_in_v2_a_5 <= state_in_v2_a_5_next;
       state_in_v2_a_6 <= state_in_v2_a_6_next;
-      state_in_textured <= state_in_textured_next;
-      state_in_tex_log2_width <= state_in_tex_log2_width_next;
-      state_in_tex_log2_height <= state_in_tex_log2_height_next;
-      state_in_tex_base <= state_in_tex_base_next;
-      state_in_heat <= state_in_heat_next;
+      state_in_shading_textured <= state_in_shading_textured_next;
+      state_in_shading_tex_log2_width <= state_in_shading_tex_log2_width_next;
+      state_in_shading_tex_log2_height <= state_in_shading_tex_log2_height_next;
+      state_in_shading_tex_base <= state_in_shading_tex_base_next;
+      state_in_shading_heat <= state_in_shading_heat_next;
       state_tx <= state_tx_next;
       state_ty <= state_ty_next;
       state_mx <= state_mx_next;
@@ -1059,11 +1059,11 @@ module setup_serial_ir (
   assign record_data_planes_6_a = _add_235[51:0];
   assign record_data_planes_6_dx = state_dx_6;
   assign record_data_planes_6_dy = state_dy_6;
-  assign record_data_textured = state_in_textured;
-  assign record_data_tex_log2_width = state_in_tex_log2_width;
-  assign record_data_tex_log2_height = state_in_tex_log2_height;
-  assign record_data_tex_base = state_in_tex_base;
-  assign record_data_heat = state_in_heat;
+  assign record_data_shading_textured = state_in_shading_textured;
+  assign record_data_shading_tex_log2_width = state_in_shading_tex_log2_width;
+  assign record_data_shading_tex_log2_height = state_in_shading_tex_log2_height;
+  assign record_data_shading_tex_base = state_in_shading_tex_base;
+  assign record_data_shading_heat = state_in_shading_heat;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
   wire _unused = &{1'b0, _add_193[52], _add_200[52], _add_207[52], _add_214[52], _add_221[52], _add_228[52], _add_235[52], _shr_304[16:12], _shr_308[16:12], _shr_312[16:12], _shl_var_474[4:0], _sub_882[8:7], _sub_976[8:7], _sub_1002[8:7], _sub_1028[8:7], _sub_1054[18:17], _sub_1091[18:17], _sub_1752[68:32], _sub_1759[68:32], _shr_1765[67:32], _neg_1789[68], _add_1863[68:34], _add_1870[68:34], _add_1877[68:62], _add_1882[68:62], _add_1887[68:62], _add_1892[68:62], _add_1897[68:62], _add_1902[68:62], _add_1907[68:62], _add_1912[68:62], _add_1917[68:62], _add_1922[68:62], _add_1927[68:62], _add_1932[68:62], _add_1937[68:62], _add_1942[68:62], _add_1962[68:50], _add_1967[68:50], _add_1972[68:50], _add_1977[68:50], _add_1982[68:50], _add_1987[68:50], _add_1992[68:50], _add_2135[7], 1'b0};

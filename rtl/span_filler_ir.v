@@ -8,70 +8,70 @@
 // Clock: clk, rising edge. Reset: rst, synchronous, active high.
 //
 // Ports (fixed-point formats: S<integer bits>.<fraction bits> after the sign):
-//   input  span_valid                  uint<1> U1.0
-//   input  span_data_y                 uint<7> U7.0
-//   input  span_data_entry_x0          uint<7> U7.0
-//   input  span_data_entry_x1          uint<7> U7.0
-//   input  span_data_entry_tri         uint<10> U10.0
-//   input  span_data_entry_depth_c     sint<52> S51.0
-//   input  span_data_entry_depth_m     sint<34> S33.0
-//   input  table_write                 uint<1> U1.0
-//   input  table_id                    uint<10> U10.0
-//   input  table_data_planes_0_a       sint<52> S51.0
-//   input  table_data_planes_0_dx      sint<34> S33.0
-//   input  table_data_planes_0_dy      sint<34> S33.0
-//   input  table_data_planes_1_a       sint<52> S51.0
-//   input  table_data_planes_1_dx      sint<34> S33.0
-//   input  table_data_planes_1_dy      sint<34> S33.0
-//   input  table_data_planes_2_a       sint<52> S51.0
-//   input  table_data_planes_2_dx      sint<34> S33.0
-//   input  table_data_planes_2_dy      sint<34> S33.0
-//   input  table_data_planes_3_a       sint<52> S51.0
-//   input  table_data_planes_3_dx      sint<34> S33.0
-//   input  table_data_planes_3_dy      sint<34> S33.0
-//   input  table_data_planes_4_a       sint<52> S51.0
-//   input  table_data_planes_4_dx      sint<34> S33.0
-//   input  table_data_planes_4_dy      sint<34> S33.0
-//   input  table_data_planes_5_a       sint<52> S51.0
-//   input  table_data_planes_5_dx      sint<34> S33.0
-//   input  table_data_planes_5_dy      sint<34> S33.0
-//   input  table_data_planes_6_a       sint<52> S51.0
-//   input  table_data_planes_6_dx      sint<34> S33.0
-//   input  table_data_planes_6_dy      sint<34> S33.0
-//   input  table_data_textured         uint<1> U1.0
-//   input  table_data_tex_log2_width   uint<4> U4.0
-//   input  table_data_tex_log2_height  uint<4> U4.0
-//   input  table_data_tex_base         uint<20> U20.0
-//   input  table_data_heat             uint<14> U14.0
-//   input  constants_sky               uint<14> U14.0
-//   input  constants_atmosphere        uint<14> U14.0
-//   input  constants_tau_far           uint<11> U11.0
-//   input  constants_tau_slope         uint<24> U24.0
-//   input  texture_rdata               uint<32> U32.0
-//   output span_ready                  uint<1> U1.0
-//   output texture_addr                uint<19> U19.0
-//   output texture_wdata               uint<32> U32.0
-//   output texture_byte_enable         uint<4> U4.0
-//   output texture_write               uint<1> U1.0
-//   output texture_read                uint<1> U1.0
-//   output frame_0_addr                uint<19> U19.0
-//   output frame_0_wdata               uint<32> U32.0
-//   output frame_0_byte_enable         uint<4> U4.0
-//   output frame_0_write               uint<1> U1.0
-//   output frame_0_read                uint<1> U1.0
-//   output frame_1_addr                uint<19> U19.0
-//   output frame_1_wdata               uint<32> U32.0
-//   output frame_1_byte_enable         uint<4> U4.0
-//   output frame_1_write               uint<1> U1.0
-//   output frame_1_read                uint<1> U1.0
-//   output frame_2_addr                uint<19> U19.0
-//   output frame_2_wdata               uint<32> U32.0
-//   output frame_2_byte_enable         uint<4> U4.0
-//   output frame_2_write               uint<1> U1.0
-//   output frame_2_read                uint<1> U1.0
-//   output idle                        uint<1> U1.0
-//   output pixels                      uint<32> U32.0
-//   output textured_pixels             uint<32> U32.0
+//   input  span_valid                          uint<1> U1.0
+//   input  span_data_y                         uint<7> U7.0
+//   input  span_data_entry_x0                  uint<7> U7.0
+//   input  span_data_entry_x1                  uint<7> U7.0
+//   input  span_data_entry_tri                 uint<10> U10.0
+//   input  span_data_entry_depth_c             sint<52> S51.0
+//   input  span_data_entry_depth_m             sint<34> S33.0
+//   input  table_write                         uint<1> U1.0
+//   input  table_id                            uint<10> U10.0
+//   input  table_data_planes_0_a               sint<52> S51.0
+//   input  table_data_planes_0_dx              sint<34> S33.0
+//   input  table_data_planes_0_dy              sint<34> S33.0
+//   input  table_data_planes_1_a               sint<52> S51.0
+//   input  table_data_planes_1_dx              sint<34> S33.0
+//   input  table_data_planes_1_dy              sint<34> S33.0
+//   input  table_data_planes_2_a               sint<52> S51.0
+//   input  table_data_planes_2_dx              sint<34> S33.0
+//   input  table_data_planes_2_dy              sint<34> S33.0
+//   input  table_data_planes_3_a               sint<52> S51.0
+//   input  table_data_planes_3_dx              sint<34> S33.0
+//   input  table_data_planes_3_dy              sint<34> S33.0
+//   input  table_data_planes_4_a               sint<52> S51.0
+//   input  table_data_planes_4_dx              sint<34> S33.0
+//   input  table_data_planes_4_dy              sint<34> S33.0
+//   input  table_data_planes_5_a               sint<52> S51.0
+//   input  table_data_planes_5_dx              sint<34> S33.0
+//   input  table_data_planes_5_dy              sint<34> S33.0
+//   input  table_data_planes_6_a               sint<52> S51.0
+//   input  table_data_planes_6_dx              sint<34> S33.0
+//   input  table_data_planes_6_dy              sint<34> S33.0
+//   input  table_data_shading_textured         uint<1> U1.0
+//   input  table_data_shading_tex_log2_width   uint<4> U4.0
+//   input  table_data_shading_tex_log2_height  uint<4> U4.0
+//   input  table_data_shading_tex_base         uint<20> U20.0
+//   input  table_data_shading_heat             uint<14> U14.0
+//   input  constants_sky                       uint<14> U14.0
+//   input  constants_atmosphere                uint<14> U14.0
+//   input  constants_tau_far                   uint<11> U11.0
+//   input  constants_tau_slope                 uint<24> U24.0
+//   input  texture_rdata                       uint<32> U32.0
+//   output span_ready                          uint<1> U1.0
+//   output texture_addr                        uint<19> U19.0
+//   output texture_wdata                       uint<32> U32.0
+//   output texture_byte_enable                 uint<4> U4.0
+//   output texture_write                       uint<1> U1.0
+//   output texture_read                        uint<1> U1.0
+//   output frame_0_addr                        uint<19> U19.0
+//   output frame_0_wdata                       uint<32> U32.0
+//   output frame_0_byte_enable                 uint<4> U4.0
+//   output frame_0_write                       uint<1> U1.0
+//   output frame_0_read                        uint<1> U1.0
+//   output frame_1_addr                        uint<19> U19.0
+//   output frame_1_wdata                       uint<32> U32.0
+//   output frame_1_byte_enable                 uint<4> U4.0
+//   output frame_1_write                       uint<1> U1.0
+//   output frame_1_read                        uint<1> U1.0
+//   output frame_2_addr                        uint<19> U19.0
+//   output frame_2_wdata                       uint<32> U32.0
+//   output frame_2_byte_enable                 uint<4> U4.0
+//   output frame_2_write                       uint<1> U1.0
+//   output frame_2_read                        uint<1> U1.0
+//   output idle                                uint<1> U1.0
+//   output pixels                              uint<32> U32.0
+//   output textured_pixels                     uint<32> U32.0
 //
 // State: 6734 register bits, 904192 memory bits.
 // Pipeline shading: 2 stages, one item per cycle, all stages advance together.
@@ -111,11 +111,11 @@ module span_filler_ir (
   input  wire signed [51:0]  table_data_planes_6_a,
   input  wire signed [33:0]  table_data_planes_6_dx,
   input  wire signed [33:0]  table_data_planes_6_dy,
-  input  wire                table_data_textured,
-  input  wire        [3:0]   table_data_tex_log2_width,
-  input  wire        [3:0]   table_data_tex_log2_height,
-  input  wire        [19:0]  table_data_tex_base,
-  input  wire        [13:0]  table_data_heat,
+  input  wire                table_data_shading_textured,
+  input  wire        [3:0]   table_data_shading_tex_log2_width,
+  input  wire        [3:0]   table_data_shading_tex_log2_height,
+  input  wire        [19:0]  table_data_shading_tex_base,
+  input  wire        [13:0]  table_data_shading_heat,
   input  wire        [13:0]  constants_sky,
   input  wire        [13:0]  constants_atmosphere,
   input  wire        [10:0]  constants_tau_far,
@@ -161,32 +161,32 @@ module span_filler_ir (
   reg         [9:0]   queue_0_item_entry_tri;
   reg  signed [51:0]  queue_0_item_entry_depth_c;
   reg  signed [33:0]  queue_0_item_entry_depth_m;
-  reg  signed [51:0]  queue_0_shading_planes_0_a;
-  reg  signed [33:0]  queue_0_shading_planes_0_dx;
-  reg  signed [33:0]  queue_0_shading_planes_0_dy;
-  reg  signed [51:0]  queue_0_shading_planes_1_a;
-  reg  signed [33:0]  queue_0_shading_planes_1_dx;
-  reg  signed [33:0]  queue_0_shading_planes_1_dy;
-  reg  signed [51:0]  queue_0_shading_planes_2_a;
-  reg  signed [33:0]  queue_0_shading_planes_2_dx;
-  reg  signed [33:0]  queue_0_shading_planes_2_dy;
-  reg  signed [51:0]  queue_0_shading_planes_3_a;
-  reg  signed [33:0]  queue_0_shading_planes_3_dx;
-  reg  signed [33:0]  queue_0_shading_planes_3_dy;
-  reg  signed [51:0]  queue_0_shading_planes_4_a;
-  reg  signed [33:0]  queue_0_shading_planes_4_dx;
-  reg  signed [33:0]  queue_0_shading_planes_4_dy;
-  reg  signed [51:0]  queue_0_shading_planes_5_a;
-  reg  signed [33:0]  queue_0_shading_planes_5_dx;
-  reg  signed [33:0]  queue_0_shading_planes_5_dy;
-  reg  signed [51:0]  queue_0_shading_planes_6_a;
-  reg  signed [33:0]  queue_0_shading_planes_6_dx;
-  reg  signed [33:0]  queue_0_shading_planes_6_dy;
-  reg                 queue_0_shading_textured;
-  reg         [3:0]   queue_0_shading_tex_log2_width;
-  reg         [3:0]   queue_0_shading_tex_log2_height;
-  reg         [19:0]  queue_0_shading_tex_base;
-  reg         [13:0]  queue_0_shading_heat;
+  reg  signed [51:0]  queue_0_record_planes_0_a;
+  reg  signed [33:0]  queue_0_record_planes_0_dx;
+  reg  signed [33:0]  queue_0_record_planes_0_dy;
+  reg  signed [51:0]  queue_0_record_planes_1_a;
+  reg  signed [33:0]  queue_0_record_planes_1_dx;
+  reg  signed [33:0]  queue_0_record_planes_1_dy;
+  reg  signed [51:0]  queue_0_record_planes_2_a;
+  reg  signed [33:0]  queue_0_record_planes_2_dx;
+  reg  signed [33:0]  queue_0_record_planes_2_dy;
+  reg  signed [51:0]  queue_0_record_planes_3_a;
+  reg  signed [33:0]  queue_0_record_planes_3_dx;
+  reg  signed [33:0]  queue_0_record_planes_3_dy;
+  reg  signed [51:0]  queue_0_record_planes_4_a;
+  reg  signed [33:0]  queue_0_record_planes_4_dx;
+  reg  signed [33:0]  queue_0_record_planes_4_dy;
+  reg  signed [51:0]  queue_0_record_planes_5_a;
+  reg  signed [33:0]  queue_0_record_planes_5_dx;
+  reg  signed [33:0]  queue_0_record_planes_5_dy;
+  reg  signed [51:0]  queue_0_record_planes_6_a;
+  reg  signed [33:0]  queue_0_record_planes_6_dx;
+  reg  signed [33:0]  queue_0_record_planes_6_dy;
+  reg                 queue_0_record_shading_textured;
+  reg         [3:0]   queue_0_record_shading_tex_log2_width;
+  reg         [3:0]   queue_0_record_shading_tex_log2_height;
+  reg         [19:0]  queue_0_record_shading_tex_base;
+  reg         [13:0]  queue_0_record_shading_heat;
   reg  signed [51:0]  queue_0_lane0_0;
   reg  signed [51:0]  queue_0_lane0_1;
   reg  signed [51:0]  queue_0_lane0_2;
@@ -201,32 +201,32 @@ module span_filler_ir (
   reg         [9:0]   queue_1_item_entry_tri;
   reg  signed [51:0]  queue_1_item_entry_depth_c;
   reg  signed [33:0]  queue_1_item_entry_depth_m;
-  reg  signed [51:0]  queue_1_shading_planes_0_a;
-  reg  signed [33:0]  queue_1_shading_planes_0_dx;
-  reg  signed [33:0]  queue_1_shading_planes_0_dy;
-  reg  signed [51:0]  queue_1_shading_planes_1_a;
-  reg  signed [33:0]  queue_1_shading_planes_1_dx;
-  reg  signed [33:0]  queue_1_shading_planes_1_dy;
-  reg  signed [51:0]  queue_1_shading_planes_2_a;
-  reg  signed [33:0]  queue_1_shading_planes_2_dx;
-  reg  signed [33:0]  queue_1_shading_planes_2_dy;
-  reg  signed [51:0]  queue_1_shading_planes_3_a;
-  reg  signed [33:0]  queue_1_shading_planes_3_dx;
-  reg  signed [33:0]  queue_1_shading_planes_3_dy;
-  reg  signed [51:0]  queue_1_shading_planes_4_a;
-  reg  signed [33:0]  queue_1_shading_planes_4_dx;
-  reg  signed [33:0]  queue_1_shading_planes_4_dy;
-  reg  signed [51:0]  queue_1_shading_planes_5_a;
-  reg  signed [33:0]  queue_1_shading_planes_5_dx;
-  reg  signed [33:0]  queue_1_shading_planes_5_dy;
-  reg  signed [51:0]  queue_1_shading_planes_6_a;
-  reg  signed [33:0]  queue_1_shading_planes_6_dx;
-  reg  signed [33:0]  queue_1_shading_planes_6_dy;
-  reg                 queue_1_shading_textured;
-  reg         [3:0]   queue_1_shading_tex_log2_width;
-  reg         [3:0]   queue_1_shading_tex_log2_height;
-  reg         [19:0]  queue_1_shading_tex_base;
-  reg         [13:0]  queue_1_shading_heat;
+  reg  signed [51:0]  queue_1_record_planes_0_a;
+  reg  signed [33:0]  queue_1_record_planes_0_dx;
+  reg  signed [33:0]  queue_1_record_planes_0_dy;
+  reg  signed [51:0]  queue_1_record_planes_1_a;
+  reg  signed [33:0]  queue_1_record_planes_1_dx;
+  reg  signed [33:0]  queue_1_record_planes_1_dy;
+  reg  signed [51:0]  queue_1_record_planes_2_a;
+  reg  signed [33:0]  queue_1_record_planes_2_dx;
+  reg  signed [33:0]  queue_1_record_planes_2_dy;
+  reg  signed [51:0]  queue_1_record_planes_3_a;
+  reg  signed [33:0]  queue_1_record_planes_3_dx;
+  reg  signed [33:0]  queue_1_record_planes_3_dy;
+  reg  signed [51:0]  queue_1_record_planes_4_a;
+  reg  signed [33:0]  queue_1_record_planes_4_dx;
+  reg  signed [33:0]  queue_1_record_planes_4_dy;
+  reg  signed [51:0]  queue_1_record_planes_5_a;
+  reg  signed [33:0]  queue_1_record_planes_5_dx;
+  reg  signed [33:0]  queue_1_record_planes_5_dy;
+  reg  signed [51:0]  queue_1_record_planes_6_a;
+  reg  signed [33:0]  queue_1_record_planes_6_dx;
+  reg  signed [33:0]  queue_1_record_planes_6_dy;
+  reg                 queue_1_record_shading_textured;
+  reg         [3:0]   queue_1_record_shading_tex_log2_width;
+  reg         [3:0]   queue_1_record_shading_tex_log2_height;
+  reg         [19:0]  queue_1_record_shading_tex_base;
+  reg         [13:0]  queue_1_record_shading_heat;
   reg  signed [51:0]  queue_1_lane0_0;
   reg  signed [51:0]  queue_1_lane0_1;
   reg  signed [51:0]  queue_1_lane0_2;
@@ -243,32 +243,32 @@ module span_filler_ir (
   reg         [9:0]   current_item_entry_tri;
   reg  signed [51:0]  current_item_entry_depth_c;
   reg  signed [33:0]  current_item_entry_depth_m;
-  reg  signed [51:0]  current_shading_planes_0_a;
-  reg  signed [33:0]  current_shading_planes_0_dx;
-  reg  signed [33:0]  current_shading_planes_0_dy;
-  reg  signed [51:0]  current_shading_planes_1_a;
-  reg  signed [33:0]  current_shading_planes_1_dx;
-  reg  signed [33:0]  current_shading_planes_1_dy;
-  reg  signed [51:0]  current_shading_planes_2_a;
-  reg  signed [33:0]  current_shading_planes_2_dx;
-  reg  signed [33:0]  current_shading_planes_2_dy;
-  reg  signed [51:0]  current_shading_planes_3_a;
-  reg  signed [33:0]  current_shading_planes_3_dx;
-  reg  signed [33:0]  current_shading_planes_3_dy;
-  reg  signed [51:0]  current_shading_planes_4_a;
-  reg  signed [33:0]  current_shading_planes_4_dx;
-  reg  signed [33:0]  current_shading_planes_4_dy;
-  reg  signed [51:0]  current_shading_planes_5_a;
-  reg  signed [33:0]  current_shading_planes_5_dx;
-  reg  signed [33:0]  current_shading_planes_5_dy;
-  reg  signed [51:0]  current_shading_planes_6_a;
-  reg  signed [33:0]  current_shading_planes_6_dx;
-  reg  signed [33:0]  current_shading_planes_6_dy;
-  reg                 current_shading_textured;
-  reg         [3:0]   current_shading_tex_log2_width;
-  reg         [3:0]   current_shading_tex_log2_height;
-  reg         [19:0]  current_shading_tex_base;
-  reg         [13:0]  current_shading_heat;
+  reg  signed [51:0]  current_record_planes_0_a;
+  reg  signed [33:0]  current_record_planes_0_dx;
+  reg  signed [33:0]  current_record_planes_0_dy;
+  reg  signed [51:0]  current_record_planes_1_a;
+  reg  signed [33:0]  current_record_planes_1_dx;
+  reg  signed [33:0]  current_record_planes_1_dy;
+  reg  signed [51:0]  current_record_planes_2_a;
+  reg  signed [33:0]  current_record_planes_2_dx;
+  reg  signed [33:0]  current_record_planes_2_dy;
+  reg  signed [51:0]  current_record_planes_3_a;
+  reg  signed [33:0]  current_record_planes_3_dx;
+  reg  signed [33:0]  current_record_planes_3_dy;
+  reg  signed [51:0]  current_record_planes_4_a;
+  reg  signed [33:0]  current_record_planes_4_dx;
+  reg  signed [33:0]  current_record_planes_4_dy;
+  reg  signed [51:0]  current_record_planes_5_a;
+  reg  signed [33:0]  current_record_planes_5_dx;
+  reg  signed [33:0]  current_record_planes_5_dy;
+  reg  signed [51:0]  current_record_planes_6_a;
+  reg  signed [33:0]  current_record_planes_6_dx;
+  reg  signed [33:0]  current_record_planes_6_dy;
+  reg                 current_record_shading_textured;
+  reg         [3:0]   current_record_shading_tex_log2_width;
+  reg         [3:0]   current_record_shading_tex_log2_height;
+  reg         [19:0]  current_record_shading_tex_base;
+  reg         [13:0]  current_record_shading_heat;
   reg  signed [51:0]  current_lane0_0;
   reg  signed [51:0]  current_lane0_1;
   reg  signed [51:0]  current_lane0_2;
@@ -431,21 +431,21 @@ module span_filler_ir (
   // memory table_planes_6_dy: 1024 x 34 bits, block RAM, read-first
   reg  signed [33:0]  table_planes_6_dy [0:1023];
   reg  signed [33:0]  table_planes_6_dy_q;
-  // memory table_textured: 1024 x 1 bits, block RAM, read-first
-  reg                 table_textured [0:1023];
-  reg                 table_textured_q;
-  // memory table_tex_log2_width: 1024 x 4 bits, block RAM, read-first
-  reg         [3:0]   table_tex_log2_width [0:1023];
-  reg         [3:0]   table_tex_log2_width_q;
-  // memory table_tex_log2_height: 1024 x 4 bits, block RAM, read-first
-  reg         [3:0]   table_tex_log2_height [0:1023];
-  reg         [3:0]   table_tex_log2_height_q;
-  // memory table_tex_base: 1024 x 20 bits, block RAM, read-first
-  reg         [19:0]  table_tex_base [0:1023];
-  reg         [19:0]  table_tex_base_q;
-  // memory table_heat: 1024 x 14 bits, block RAM, read-first
-  reg         [13:0]  table_heat [0:1023];
-  reg         [13:0]  table_heat_q;
+  // memory table_shading_textured: 1024 x 1 bits, block RAM, read-first
+  reg                 table_shading_textured [0:1023];
+  reg                 table_shading_textured_q;
+  // memory table_shading_tex_log2_width: 1024 x 4 bits, block RAM, read-first
+  reg         [3:0]   table_shading_tex_log2_width [0:1023];
+  reg         [3:0]   table_shading_tex_log2_width_q;
+  // memory table_shading_tex_log2_height: 1024 x 4 bits, block RAM, read-first
+  reg         [3:0]   table_shading_tex_log2_height [0:1023];
+  reg         [3:0]   table_shading_tex_log2_height_q;
+  // memory table_shading_tex_base: 1024 x 20 bits, block RAM, read-first
+  reg         [19:0]  table_shading_tex_base [0:1023];
+  reg         [19:0]  table_shading_tex_base_q;
+  // memory table_shading_heat: 1024 x 14 bits, block RAM, read-first
+  reg         [13:0]  table_shading_heat [0:1023];
+  reg         [13:0]  table_shading_heat_q;
 
   // ---- combinational logic ----
   wire                _lt_261 = ({1'b0, queued} + {{2{1'b0}}, fetched}) < 3'd2;
@@ -471,11 +471,11 @@ module span_filler_ir (
   wire signed [51:0]  _mux_285 = table_write ? table_data_planes_6_a : 52'd0;
   wire signed [33:0]  _mux_286 = table_write ? table_data_planes_6_dx : 34'd0;
   wire signed [33:0]  _mux_287 = table_write ? table_data_planes_6_dy : 34'd0;
-  wire                _mux_289 = table_write ? table_data_textured : 1'd0;
-  wire        [3:0]   _mux_291 = table_write ? table_data_tex_log2_width : 4'd0;
-  wire        [3:0]   _mux_292 = table_write ? table_data_tex_log2_height : 4'd0;
-  wire        [19:0]  _mux_294 = table_write ? table_data_tex_base : 20'd0;
-  wire        [13:0]  _mux_296 = table_write ? table_data_heat : 14'd0;
+  wire                _mux_289 = table_write ? table_data_shading_textured : 1'd0;
+  wire        [3:0]   _mux_291 = table_write ? table_data_shading_tex_log2_width : 4'd0;
+  wire        [3:0]   _mux_292 = table_write ? table_data_shading_tex_log2_height : 4'd0;
+  wire        [19:0]  _mux_294 = table_write ? table_data_shading_tex_base : 20'd0;
+  wire        [13:0]  _mux_296 = table_write ? table_data_shading_heat : 14'd0;
   wire                fetched_next = span_valid & _lt_261;
   wire        [9:0]   _mux_298 = fetched_next ? span_data_entry_tri : 10'd0;
   wire                _eq_300 = fetched_item_entry_tri == 10'd1023;
@@ -523,23 +523,23 @@ module span_filler_ir (
   wire        [4:0]   _mux_500 = (8'd90 <= {1'b0, current_item_entry_x1}) ? 5'd15 : ((8'd84 <= {1'b0, current_item_entry_x1}) ? 5'd14 : ((8'd78 <= {1'b0, current_item_entry_x1}) ? 5'd13 : _mux_494));
   wire        [4:0]   _mux_506 = (8'd108 <= {1'b0, current_item_entry_x1}) ? 5'd18 : ((8'd102 <= {1'b0, current_item_entry_x1}) ? 5'd17 : ((8'd96 <= {1'b0, current_item_entry_x1}) ? 5'd16 : _mux_500));
   wire        [4:0]   _mux_512 = (8'd126 <= {1'b0, current_item_entry_x1}) ? 5'd21 : ((8'd120 <= {1'b0, current_item_entry_x1}) ? 5'd20 : ((8'd114 <= {1'b0, current_item_entry_x1}) ? 5'd19 : _mux_506));
-  wire                stage_in_textured_next = current_shading_textured & ~current_background;
+  wire                stage_in_textured_next = current_record_shading_textured & ~current_background;
   wire        [7:0]   _mul_516 = group * 3'd6;
   wire                _not_530 = ~stage_in_textured_next;
   wire                stage_in_mask_0_next = ((({{2{1'b0}}, current_item_entry_x0} <= {1'b0, _mul_516}) & ({1'b0, _mul_516} <= {{2{1'b0}}, current_item_entry_x1})) & ({1'b0, _mul_516} < 9'd128)) & (_not_530 | ({1'b0, _mul_516} == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  _resize_533 = {{4{current_shading_planes_0_dx[33]}}, current_shading_planes_0_dx};
+  wire signed [37:0]  _resize_533 = {{4{current_record_planes_0_dx[33]}}, current_record_planes_0_dx};
   wire signed [52:0]  _resize_535 = {current_lane0_0[51], current_lane0_0};
-  wire signed [37:0]  _resize_538 = {{4{current_shading_planes_1_dx[33]}}, current_shading_planes_1_dx};
+  wire signed [37:0]  _resize_538 = {{4{current_record_planes_1_dx[33]}}, current_record_planes_1_dx};
   wire signed [52:0]  _resize_539 = {current_lane0_1[51], current_lane0_1};
-  wire signed [37:0]  _resize_541 = {{4{current_shading_planes_2_dx[33]}}, current_shading_planes_2_dx};
+  wire signed [37:0]  _resize_541 = {{4{current_record_planes_2_dx[33]}}, current_record_planes_2_dx};
   wire signed [52:0]  _resize_542 = {current_lane0_2[51], current_lane0_2};
-  wire signed [37:0]  _resize_544 = {{4{current_shading_planes_3_dx[33]}}, current_shading_planes_3_dx};
+  wire signed [37:0]  _resize_544 = {{4{current_record_planes_3_dx[33]}}, current_record_planes_3_dx};
   wire signed [52:0]  _resize_545 = {current_lane0_3[51], current_lane0_3};
-  wire signed [37:0]  _resize_547 = {{4{current_shading_planes_4_dx[33]}}, current_shading_planes_4_dx};
+  wire signed [37:0]  _resize_547 = {{4{current_record_planes_4_dx[33]}}, current_record_planes_4_dx};
   wire signed [52:0]  _resize_548 = {current_lane0_4[51], current_lane0_4};
-  wire signed [37:0]  _resize_550 = {{4{current_shading_planes_5_dx[33]}}, current_shading_planes_5_dx};
+  wire signed [37:0]  _resize_550 = {{4{current_record_planes_5_dx[33]}}, current_record_planes_5_dx};
   wire signed [52:0]  _resize_551 = {current_lane0_5[51], current_lane0_5};
-  wire signed [37:0]  _resize_553 = {{4{current_shading_planes_6_dx[33]}}, current_shading_planes_6_dx};
+  wire signed [37:0]  _resize_553 = {{4{current_record_planes_6_dx[33]}}, current_record_planes_6_dx};
   wire signed [52:0]  _resize_554 = {current_lane0_6[51], current_lane0_6};
   wire        [8:0]   _add_558 = {1'b0, _mul_516} + 9'd1;
   wire                stage_in_mask_1_next = ((({{2{1'b0}}, current_item_entry_x0} <= _add_558) & (_add_558 <= {{2{1'b0}}, current_item_entry_x1})) & (_add_558 < 9'd128)) & (_not_530 | (_add_558 == {{2{1'b0}}, cursor}));
@@ -552,67 +552,67 @@ module span_filler_ir (
   wire signed [52:0]  _add_587 = _resize_554 + {{15{_resize_553[37]}}, _resize_553};
   wire        [8:0]   _add_591 = {1'b0, _mul_516} + 9'd2;
   wire                stage_in_mask_2_next = ((({{2{1'b0}}, current_item_entry_x0} <= _add_591) & (_add_591 <= {{2{1'b0}}, current_item_entry_x1})) & (_add_591 < 9'd128)) & (_not_530 | (_add_591 == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  _mul_601 = current_shading_planes_0_dx * $signed(4'd2);
+  wire signed [37:0]  _mul_601 = current_record_planes_0_dx * $signed(4'd2);
   wire signed [52:0]  _add_603 = _resize_535 + {{15{_mul_601[37]}}, _mul_601};
-  wire signed [37:0]  _mul_605 = current_shading_planes_1_dx * $signed(4'd2);
+  wire signed [37:0]  _mul_605 = current_record_planes_1_dx * $signed(4'd2);
   wire signed [52:0]  _add_607 = _resize_539 + {{15{_mul_605[37]}}, _mul_605};
-  wire signed [37:0]  _mul_609 = current_shading_planes_2_dx * $signed(4'd2);
+  wire signed [37:0]  _mul_609 = current_record_planes_2_dx * $signed(4'd2);
   wire signed [52:0]  _add_611 = _resize_542 + {{15{_mul_609[37]}}, _mul_609};
-  wire signed [37:0]  _mul_613 = current_shading_planes_3_dx * $signed(4'd2);
+  wire signed [37:0]  _mul_613 = current_record_planes_3_dx * $signed(4'd2);
   wire signed [52:0]  _add_615 = _resize_545 + {{15{_mul_613[37]}}, _mul_613};
-  wire signed [37:0]  _mul_617 = current_shading_planes_4_dx * $signed(4'd2);
+  wire signed [37:0]  _mul_617 = current_record_planes_4_dx * $signed(4'd2);
   wire signed [52:0]  _add_619 = _resize_548 + {{15{_mul_617[37]}}, _mul_617};
-  wire signed [37:0]  _mul_621 = current_shading_planes_5_dx * $signed(4'd2);
+  wire signed [37:0]  _mul_621 = current_record_planes_5_dx * $signed(4'd2);
   wire signed [52:0]  _add_623 = _resize_551 + {{15{_mul_621[37]}}, _mul_621};
-  wire signed [37:0]  _mul_625 = current_shading_planes_6_dx * $signed(4'd2);
+  wire signed [37:0]  _mul_625 = current_record_planes_6_dx * $signed(4'd2);
   wire signed [52:0]  _add_627 = _resize_554 + {{15{_mul_625[37]}}, _mul_625};
   wire        [8:0]   _add_631 = {1'b0, _mul_516} + 9'd3;
   wire                stage_in_mask_3_next = ((({{2{1'b0}}, current_item_entry_x0} <= _add_631) & (_add_631 <= {{2{1'b0}}, current_item_entry_x1})) & (_add_631 < 9'd128)) & (_not_530 | (_add_631 == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  _mul_641 = current_shading_planes_0_dx * $signed(4'd3);
+  wire signed [37:0]  _mul_641 = current_record_planes_0_dx * $signed(4'd3);
   wire signed [52:0]  _add_643 = _resize_535 + {{15{_mul_641[37]}}, _mul_641};
-  wire signed [37:0]  _mul_645 = current_shading_planes_1_dx * $signed(4'd3);
+  wire signed [37:0]  _mul_645 = current_record_planes_1_dx * $signed(4'd3);
   wire signed [52:0]  _add_647 = _resize_539 + {{15{_mul_645[37]}}, _mul_645};
-  wire signed [37:0]  _mul_649 = current_shading_planes_2_dx * $signed(4'd3);
+  wire signed [37:0]  _mul_649 = current_record_planes_2_dx * $signed(4'd3);
   wire signed [52:0]  _add_651 = _resize_542 + {{15{_mul_649[37]}}, _mul_649};
-  wire signed [37:0]  _mul_653 = current_shading_planes_3_dx * $signed(4'd3);
+  wire signed [37:0]  _mul_653 = current_record_planes_3_dx * $signed(4'd3);
   wire signed [52:0]  _add_655 = _resize_545 + {{15{_mul_653[37]}}, _mul_653};
-  wire signed [37:0]  _mul_657 = current_shading_planes_4_dx * $signed(4'd3);
+  wire signed [37:0]  _mul_657 = current_record_planes_4_dx * $signed(4'd3);
   wire signed [52:0]  _add_659 = _resize_548 + {{15{_mul_657[37]}}, _mul_657};
-  wire signed [37:0]  _mul_661 = current_shading_planes_5_dx * $signed(4'd3);
+  wire signed [37:0]  _mul_661 = current_record_planes_5_dx * $signed(4'd3);
   wire signed [52:0]  _add_663 = _resize_551 + {{15{_mul_661[37]}}, _mul_661};
-  wire signed [37:0]  _mul_665 = current_shading_planes_6_dx * $signed(4'd3);
+  wire signed [37:0]  _mul_665 = current_record_planes_6_dx * $signed(4'd3);
   wire signed [52:0]  _add_667 = _resize_554 + {{15{_mul_665[37]}}, _mul_665};
   wire        [8:0]   _add_671 = {1'b0, _mul_516} + 9'd4;
   wire                stage_in_mask_4_next = ((({{2{1'b0}}, current_item_entry_x0} <= _add_671) & (_add_671 <= {{2{1'b0}}, current_item_entry_x1})) & (_add_671 < 9'd128)) & (_not_530 | (_add_671 == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  _mul_681 = current_shading_planes_0_dx * $signed(4'd4);
+  wire signed [37:0]  _mul_681 = current_record_planes_0_dx * $signed(4'd4);
   wire signed [52:0]  _add_683 = _resize_535 + {{15{_mul_681[37]}}, _mul_681};
-  wire signed [37:0]  _mul_685 = current_shading_planes_1_dx * $signed(4'd4);
+  wire signed [37:0]  _mul_685 = current_record_planes_1_dx * $signed(4'd4);
   wire signed [52:0]  _add_687 = _resize_539 + {{15{_mul_685[37]}}, _mul_685};
-  wire signed [37:0]  _mul_689 = current_shading_planes_2_dx * $signed(4'd4);
+  wire signed [37:0]  _mul_689 = current_record_planes_2_dx * $signed(4'd4);
   wire signed [52:0]  _add_691 = _resize_542 + {{15{_mul_689[37]}}, _mul_689};
-  wire signed [37:0]  _mul_693 = current_shading_planes_3_dx * $signed(4'd4);
+  wire signed [37:0]  _mul_693 = current_record_planes_3_dx * $signed(4'd4);
   wire signed [52:0]  _add_695 = _resize_545 + {{15{_mul_693[37]}}, _mul_693};
-  wire signed [37:0]  _mul_697 = current_shading_planes_4_dx * $signed(4'd4);
+  wire signed [37:0]  _mul_697 = current_record_planes_4_dx * $signed(4'd4);
   wire signed [52:0]  _add_699 = _resize_548 + {{15{_mul_697[37]}}, _mul_697};
-  wire signed [37:0]  _mul_701 = current_shading_planes_5_dx * $signed(4'd4);
+  wire signed [37:0]  _mul_701 = current_record_planes_5_dx * $signed(4'd4);
   wire signed [52:0]  _add_703 = _resize_551 + {{15{_mul_701[37]}}, _mul_701};
-  wire signed [37:0]  _mul_705 = current_shading_planes_6_dx * $signed(4'd4);
+  wire signed [37:0]  _mul_705 = current_record_planes_6_dx * $signed(4'd4);
   wire signed [52:0]  _add_707 = _resize_554 + {{15{_mul_705[37]}}, _mul_705};
   wire        [8:0]   _add_711 = {1'b0, _mul_516} + 9'd5;
   wire                stage_in_mask_5_next = ((({{2{1'b0}}, current_item_entry_x0} <= _add_711) & (_add_711 <= {{2{1'b0}}, current_item_entry_x1})) & (_add_711 < 9'd128)) & (_not_530 | (_add_711 == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  _mul_721 = current_shading_planes_0_dx * $signed(4'd5);
+  wire signed [37:0]  _mul_721 = current_record_planes_0_dx * $signed(4'd5);
   wire signed [52:0]  _add_723 = _resize_535 + {{15{_mul_721[37]}}, _mul_721};
-  wire signed [37:0]  _mul_725 = current_shading_planes_1_dx * $signed(4'd5);
+  wire signed [37:0]  _mul_725 = current_record_planes_1_dx * $signed(4'd5);
   wire signed [52:0]  _add_727 = _resize_539 + {{15{_mul_725[37]}}, _mul_725};
-  wire signed [37:0]  _mul_729 = current_shading_planes_2_dx * $signed(4'd5);
+  wire signed [37:0]  _mul_729 = current_record_planes_2_dx * $signed(4'd5);
   wire signed [52:0]  _add_731 = _resize_542 + {{15{_mul_729[37]}}, _mul_729};
-  wire signed [37:0]  _mul_733 = current_shading_planes_3_dx * $signed(4'd5);
+  wire signed [37:0]  _mul_733 = current_record_planes_3_dx * $signed(4'd5);
   wire signed [52:0]  _add_735 = _resize_545 + {{15{_mul_733[37]}}, _mul_733};
-  wire signed [37:0]  _mul_737 = current_shading_planes_4_dx * $signed(4'd5);
+  wire signed [37:0]  _mul_737 = current_record_planes_4_dx * $signed(4'd5);
   wire signed [52:0]  _add_739 = _resize_548 + {{15{_mul_737[37]}}, _mul_737};
-  wire signed [37:0]  _mul_741 = current_shading_planes_5_dx * $signed(4'd5);
+  wire signed [37:0]  _mul_741 = current_record_planes_5_dx * $signed(4'd5);
   wire signed [52:0]  _add_743 = _resize_551 + {{15{_mul_741[37]}}, _mul_741};
-  wire signed [37:0]  _mul_745 = current_shading_planes_6_dx * $signed(4'd5);
+  wire signed [37:0]  _mul_745 = current_record_planes_6_dx * $signed(4'd5);
   wire signed [52:0]  _add_747 = _resize_554 + {{15{_mul_745[37]}}, _mul_745};
   wire signed [8:0]   _sub_751 = {{2{1'b0}}, cursor} - {1'b0, _mul_516};
   wire                _eq_753 = _sub_751[3:0] == 4'd1;
@@ -624,15 +624,15 @@ module span_filler_ir (
   wire                _eq_785 = _sub_751[3:0] == 4'd5;
   wire signed [51:0]  _mux_788 = _eq_785 ? _add_731[51:0] : _mux_780;
   wire signed [51:0]  _mux_789 = _eq_785 ? _add_735[51:0] : _mux_781;
-  wire        [8:0]   _shl_var_795 = 9'd1 << current_shading_tex_log2_width;
+  wire        [8:0]   _shl_var_795 = 9'd1 << current_record_shading_tex_log2_width;
   wire signed [9:0]   _sub_798 = {1'b0, _shl_var_795} - 10'd1;
-  wire        [8:0]   _shl_var_800 = 9'd1 << current_shading_tex_log2_height;
+  wire        [8:0]   _shl_var_800 = 9'd1 << current_record_shading_tex_log2_height;
   wire signed [9:0]   _sub_802 = {1'b0, _shl_var_800} - 10'd1;
   wire        [7:0]   _and_804 = _mux_788[24:17] & _sub_798[7:0];
   wire        [7:0]   _and_805 = _mux_789[24:17] & _sub_802[7:0];
-  wire        [15:0]  _or_809 = ({{8{1'b0}}, _and_805} << current_shading_tex_log2_width) | {{8{1'b0}}, _and_804};
+  wire        [15:0]  _or_809 = ({{8{1'b0}}, _and_805} << current_record_shading_tex_log2_width) | {{8{1'b0}}, _and_804};
   wire        [15:0]  _shr_810 = _or_809 >> 2;
-  wire        [20:0]  _add_813 = {1'b0, current_shading_tex_base} + {{5{1'b0}}, _shr_810};
+  wire        [20:0]  _add_813 = {1'b0, current_record_shading_tex_base} + {{5{1'b0}}, _shr_810};
   wire        [19:0]  _resize_814 = _add_813[19:0];
   wire                _and_817 = active & stage_in_textured_next;
   wire                _eq_819 = cursor == current_item_entry_x1;
@@ -640,19 +640,19 @@ module span_filler_ir (
   wire        [7:0]   _add_829 = {1'b0, cursor} + 8'd1;
   wire                _and_834 = (active & (_not_530 | (_eq_785 | _eq_819))) & ~_and_826;
   wire        [5:0]   _add_837 = {1'b0, group} + 6'd1;
-  wire signed [37:0]  _mul_842 = current_shading_planes_0_dx * $signed(4'd6);
+  wire signed [37:0]  _mul_842 = current_record_planes_0_dx * $signed(4'd6);
   wire signed [52:0]  _add_844 = _resize_535 + {{15{_mul_842[37]}}, _mul_842};
-  wire signed [37:0]  _mul_846 = current_shading_planes_1_dx * $signed(4'd6);
+  wire signed [37:0]  _mul_846 = current_record_planes_1_dx * $signed(4'd6);
   wire signed [52:0]  _add_848 = _resize_539 + {{15{_mul_846[37]}}, _mul_846};
-  wire signed [37:0]  _mul_850 = current_shading_planes_2_dx * $signed(4'd6);
+  wire signed [37:0]  _mul_850 = current_record_planes_2_dx * $signed(4'd6);
   wire signed [52:0]  _add_852 = _resize_542 + {{15{_mul_850[37]}}, _mul_850};
-  wire signed [37:0]  _mul_854 = current_shading_planes_3_dx * $signed(4'd6);
+  wire signed [37:0]  _mul_854 = current_record_planes_3_dx * $signed(4'd6);
   wire signed [52:0]  _add_856 = _resize_545 + {{15{_mul_854[37]}}, _mul_854};
-  wire signed [37:0]  _mul_858 = current_shading_planes_4_dx * $signed(4'd6);
+  wire signed [37:0]  _mul_858 = current_record_planes_4_dx * $signed(4'd6);
   wire signed [52:0]  _add_860 = _resize_548 + {{15{_mul_858[37]}}, _mul_858};
-  wire signed [37:0]  _mul_862 = current_shading_planes_5_dx * $signed(4'd6);
+  wire signed [37:0]  _mul_862 = current_record_planes_5_dx * $signed(4'd6);
   wire signed [52:0]  _add_864 = _resize_551 + {{15{_mul_862[37]}}, _mul_862};
-  wire signed [37:0]  _mul_866 = current_shading_planes_6_dx * $signed(4'd6);
+  wire signed [37:0]  _mul_866 = current_record_planes_6_dx * $signed(4'd6);
   wire signed [52:0]  _add_868 = _resize_554 + {{15{_mul_866[37]}}, _mul_866};
   wire                _not_877 = ~active;
   wire                _and_881 = (2'd0 < queued) & (_not_877 | _and_826);
@@ -662,32 +662,32 @@ module span_filler_ir (
   wire        [9:0]   current_item_entry_tri_next = _and_881 ? queue_0_item_entry_tri : current_item_entry_tri;
   wire signed [51:0]  current_item_entry_depth_c_next = _and_881 ? queue_0_item_entry_depth_c : current_item_entry_depth_c;
   wire signed [33:0]  current_item_entry_depth_m_next = _and_881 ? queue_0_item_entry_depth_m : current_item_entry_depth_m;
-  wire signed [51:0]  current_shading_planes_0_a_next = _and_881 ? queue_0_shading_planes_0_a : current_shading_planes_0_a;
-  wire signed [33:0]  current_shading_planes_0_dx_next = _and_881 ? queue_0_shading_planes_0_dx : current_shading_planes_0_dx;
-  wire signed [33:0]  current_shading_planes_0_dy_next = _and_881 ? queue_0_shading_planes_0_dy : current_shading_planes_0_dy;
-  wire signed [51:0]  current_shading_planes_1_a_next = _and_881 ? queue_0_shading_planes_1_a : current_shading_planes_1_a;
-  wire signed [33:0]  current_shading_planes_1_dx_next = _and_881 ? queue_0_shading_planes_1_dx : current_shading_planes_1_dx;
-  wire signed [33:0]  current_shading_planes_1_dy_next = _and_881 ? queue_0_shading_planes_1_dy : current_shading_planes_1_dy;
-  wire signed [51:0]  current_shading_planes_2_a_next = _and_881 ? queue_0_shading_planes_2_a : current_shading_planes_2_a;
-  wire signed [33:0]  current_shading_planes_2_dx_next = _and_881 ? queue_0_shading_planes_2_dx : current_shading_planes_2_dx;
-  wire signed [33:0]  current_shading_planes_2_dy_next = _and_881 ? queue_0_shading_planes_2_dy : current_shading_planes_2_dy;
-  wire signed [51:0]  current_shading_planes_3_a_next = _and_881 ? queue_0_shading_planes_3_a : current_shading_planes_3_a;
-  wire signed [33:0]  current_shading_planes_3_dx_next = _and_881 ? queue_0_shading_planes_3_dx : current_shading_planes_3_dx;
-  wire signed [33:0]  current_shading_planes_3_dy_next = _and_881 ? queue_0_shading_planes_3_dy : current_shading_planes_3_dy;
-  wire signed [51:0]  current_shading_planes_4_a_next = _and_881 ? queue_0_shading_planes_4_a : current_shading_planes_4_a;
-  wire signed [33:0]  current_shading_planes_4_dx_next = _and_881 ? queue_0_shading_planes_4_dx : current_shading_planes_4_dx;
-  wire signed [33:0]  current_shading_planes_4_dy_next = _and_881 ? queue_0_shading_planes_4_dy : current_shading_planes_4_dy;
-  wire signed [51:0]  current_shading_planes_5_a_next = _and_881 ? queue_0_shading_planes_5_a : current_shading_planes_5_a;
-  wire signed [33:0]  current_shading_planes_5_dx_next = _and_881 ? queue_0_shading_planes_5_dx : current_shading_planes_5_dx;
-  wire signed [33:0]  current_shading_planes_5_dy_next = _and_881 ? queue_0_shading_planes_5_dy : current_shading_planes_5_dy;
-  wire signed [51:0]  current_shading_planes_6_a_next = _and_881 ? queue_0_shading_planes_6_a : current_shading_planes_6_a;
-  wire signed [33:0]  current_shading_planes_6_dx_next = _and_881 ? queue_0_shading_planes_6_dx : current_shading_planes_6_dx;
-  wire signed [33:0]  current_shading_planes_6_dy_next = _and_881 ? queue_0_shading_planes_6_dy : current_shading_planes_6_dy;
-  wire                current_shading_textured_next = _and_881 ? queue_0_shading_textured : current_shading_textured;
-  wire        [3:0]   current_shading_tex_log2_width_next = _and_881 ? queue_0_shading_tex_log2_width : current_shading_tex_log2_width;
-  wire        [3:0]   current_shading_tex_log2_height_next = _and_881 ? queue_0_shading_tex_log2_height : current_shading_tex_log2_height;
-  wire        [19:0]  current_shading_tex_base_next = _and_881 ? queue_0_shading_tex_base : current_shading_tex_base;
-  wire        [13:0]  current_shading_heat_next = _and_881 ? queue_0_shading_heat : current_shading_heat;
+  wire signed [51:0]  current_record_planes_0_a_next = _and_881 ? queue_0_record_planes_0_a : current_record_planes_0_a;
+  wire signed [33:0]  current_record_planes_0_dx_next = _and_881 ? queue_0_record_planes_0_dx : current_record_planes_0_dx;
+  wire signed [33:0]  current_record_planes_0_dy_next = _and_881 ? queue_0_record_planes_0_dy : current_record_planes_0_dy;
+  wire signed [51:0]  current_record_planes_1_a_next = _and_881 ? queue_0_record_planes_1_a : current_record_planes_1_a;
+  wire signed [33:0]  current_record_planes_1_dx_next = _and_881 ? queue_0_record_planes_1_dx : current_record_planes_1_dx;
+  wire signed [33:0]  current_record_planes_1_dy_next = _and_881 ? queue_0_record_planes_1_dy : current_record_planes_1_dy;
+  wire signed [51:0]  current_record_planes_2_a_next = _and_881 ? queue_0_record_planes_2_a : current_record_planes_2_a;
+  wire signed [33:0]  current_record_planes_2_dx_next = _and_881 ? queue_0_record_planes_2_dx : current_record_planes_2_dx;
+  wire signed [33:0]  current_record_planes_2_dy_next = _and_881 ? queue_0_record_planes_2_dy : current_record_planes_2_dy;
+  wire signed [51:0]  current_record_planes_3_a_next = _and_881 ? queue_0_record_planes_3_a : current_record_planes_3_a;
+  wire signed [33:0]  current_record_planes_3_dx_next = _and_881 ? queue_0_record_planes_3_dx : current_record_planes_3_dx;
+  wire signed [33:0]  current_record_planes_3_dy_next = _and_881 ? queue_0_record_planes_3_dy : current_record_planes_3_dy;
+  wire signed [51:0]  current_record_planes_4_a_next = _and_881 ? queue_0_record_planes_4_a : current_record_planes_4_a;
+  wire signed [33:0]  current_record_planes_4_dx_next = _and_881 ? queue_0_record_planes_4_dx : current_record_planes_4_dx;
+  wire signed [33:0]  current_record_planes_4_dy_next = _and_881 ? queue_0_record_planes_4_dy : current_record_planes_4_dy;
+  wire signed [51:0]  current_record_planes_5_a_next = _and_881 ? queue_0_record_planes_5_a : current_record_planes_5_a;
+  wire signed [33:0]  current_record_planes_5_dx_next = _and_881 ? queue_0_record_planes_5_dx : current_record_planes_5_dx;
+  wire signed [33:0]  current_record_planes_5_dy_next = _and_881 ? queue_0_record_planes_5_dy : current_record_planes_5_dy;
+  wire signed [51:0]  current_record_planes_6_a_next = _and_881 ? queue_0_record_planes_6_a : current_record_planes_6_a;
+  wire signed [33:0]  current_record_planes_6_dx_next = _and_881 ? queue_0_record_planes_6_dx : current_record_planes_6_dx;
+  wire signed [33:0]  current_record_planes_6_dy_next = _and_881 ? queue_0_record_planes_6_dy : current_record_planes_6_dy;
+  wire                current_record_shading_textured_next = _and_881 ? queue_0_record_shading_textured : current_record_shading_textured;
+  wire        [3:0]   current_record_shading_tex_log2_width_next = _and_881 ? queue_0_record_shading_tex_log2_width : current_record_shading_tex_log2_width;
+  wire        [3:0]   current_record_shading_tex_log2_height_next = _and_881 ? queue_0_record_shading_tex_log2_height : current_record_shading_tex_log2_height;
+  wire        [19:0]  current_record_shading_tex_base_next = _and_881 ? queue_0_record_shading_tex_base : current_record_shading_tex_base;
+  wire        [13:0]  current_record_shading_heat_next = _and_881 ? queue_0_record_shading_heat : current_record_shading_heat;
   wire signed [51:0]  current_lane0_0_next = _and_881 ? queue_0_lane0_0 : (_and_834 ? _add_844[51:0] : current_lane0_0);
   wire signed [51:0]  current_lane0_1_next = _and_881 ? queue_0_lane0_1 : (_and_834 ? _add_848[51:0] : current_lane0_1);
   wire signed [51:0]  current_lane0_2_next = _and_881 ? queue_0_lane0_2 : (_and_834 ? _add_852[51:0] : current_lane0_2);
@@ -716,32 +716,32 @@ module span_filler_ir (
   wire        [9:0]   queue_0_item_entry_tri_next = _and_1015 ? fetched_item_entry_tri : (_and_881 ? queue_1_item_entry_tri : queue_0_item_entry_tri);
   wire signed [51:0]  queue_0_item_entry_depth_c_next = _and_1015 ? fetched_item_entry_depth_c : (_and_881 ? queue_1_item_entry_depth_c : queue_0_item_entry_depth_c);
   wire signed [33:0]  queue_0_item_entry_depth_m_next = _and_1015 ? fetched_item_entry_depth_m : (_and_881 ? queue_1_item_entry_depth_m : queue_0_item_entry_depth_m);
-  wire signed [51:0]  queue_0_shading_planes_0_a_next = _and_1015 ? table_planes_0_a_q : (_and_881 ? queue_1_shading_planes_0_a : queue_0_shading_planes_0_a);
-  wire signed [33:0]  queue_0_shading_planes_0_dx_next = _and_1015 ? table_planes_0_dx_q : (_and_881 ? queue_1_shading_planes_0_dx : queue_0_shading_planes_0_dx);
-  wire signed [33:0]  queue_0_shading_planes_0_dy_next = _and_1015 ? table_planes_0_dy_q : (_and_881 ? queue_1_shading_planes_0_dy : queue_0_shading_planes_0_dy);
-  wire signed [51:0]  queue_0_shading_planes_1_a_next = _and_1015 ? table_planes_1_a_q : (_and_881 ? queue_1_shading_planes_1_a : queue_0_shading_planes_1_a);
-  wire signed [33:0]  queue_0_shading_planes_1_dx_next = _and_1015 ? table_planes_1_dx_q : (_and_881 ? queue_1_shading_planes_1_dx : queue_0_shading_planes_1_dx);
-  wire signed [33:0]  queue_0_shading_planes_1_dy_next = _and_1015 ? table_planes_1_dy_q : (_and_881 ? queue_1_shading_planes_1_dy : queue_0_shading_planes_1_dy);
-  wire signed [51:0]  queue_0_shading_planes_2_a_next = _and_1015 ? table_planes_2_a_q : (_and_881 ? queue_1_shading_planes_2_a : queue_0_shading_planes_2_a);
-  wire signed [33:0]  queue_0_shading_planes_2_dx_next = _and_1015 ? table_planes_2_dx_q : (_and_881 ? queue_1_shading_planes_2_dx : queue_0_shading_planes_2_dx);
-  wire signed [33:0]  queue_0_shading_planes_2_dy_next = _and_1015 ? table_planes_2_dy_q : (_and_881 ? queue_1_shading_planes_2_dy : queue_0_shading_planes_2_dy);
-  wire signed [51:0]  queue_0_shading_planes_3_a_next = _and_1015 ? table_planes_3_a_q : (_and_881 ? queue_1_shading_planes_3_a : queue_0_shading_planes_3_a);
-  wire signed [33:0]  queue_0_shading_planes_3_dx_next = _and_1015 ? table_planes_3_dx_q : (_and_881 ? queue_1_shading_planes_3_dx : queue_0_shading_planes_3_dx);
-  wire signed [33:0]  queue_0_shading_planes_3_dy_next = _and_1015 ? table_planes_3_dy_q : (_and_881 ? queue_1_shading_planes_3_dy : queue_0_shading_planes_3_dy);
-  wire signed [51:0]  queue_0_shading_planes_4_a_next = _and_1015 ? table_planes_4_a_q : (_and_881 ? queue_1_shading_planes_4_a : queue_0_shading_planes_4_a);
-  wire signed [33:0]  queue_0_shading_planes_4_dx_next = _and_1015 ? table_planes_4_dx_q : (_and_881 ? queue_1_shading_planes_4_dx : queue_0_shading_planes_4_dx);
-  wire signed [33:0]  queue_0_shading_planes_4_dy_next = _and_1015 ? table_planes_4_dy_q : (_and_881 ? queue_1_shading_planes_4_dy : queue_0_shading_planes_4_dy);
-  wire signed [51:0]  queue_0_shading_planes_5_a_next = _and_1015 ? table_planes_5_a_q : (_and_881 ? queue_1_shading_planes_5_a : queue_0_shading_planes_5_a);
-  wire signed [33:0]  queue_0_shading_planes_5_dx_next = _and_1015 ? table_planes_5_dx_q : (_and_881 ? queue_1_shading_planes_5_dx : queue_0_shading_planes_5_dx);
-  wire signed [33:0]  queue_0_shading_planes_5_dy_next = _and_1015 ? table_planes_5_dy_q : (_and_881 ? queue_1_shading_planes_5_dy : queue_0_shading_planes_5_dy);
-  wire signed [51:0]  queue_0_shading_planes_6_a_next = _and_1015 ? table_planes_6_a_q : (_and_881 ? queue_1_shading_planes_6_a : queue_0_shading_planes_6_a);
-  wire signed [33:0]  queue_0_shading_planes_6_dx_next = _and_1015 ? table_planes_6_dx_q : (_and_881 ? queue_1_shading_planes_6_dx : queue_0_shading_planes_6_dx);
-  wire signed [33:0]  queue_0_shading_planes_6_dy_next = _and_1015 ? table_planes_6_dy_q : (_and_881 ? queue_1_shading_planes_6_dy : queue_0_shading_planes_6_dy);
-  wire                queue_0_shading_textured_next = _and_1015 ? table_textured_q : (_and_881 ? queue_1_shading_textured : queue_0_shading_textured);
-  wire        [3:0]   queue_0_shading_tex_log2_width_next = _and_1015 ? table_tex_log2_width_q : (_and_881 ? queue_1_shading_tex_log2_width : queue_0_shading_tex_log2_width);
-  wire        [3:0]   queue_0_shading_tex_log2_height_next = _and_1015 ? table_tex_log2_height_q : (_and_881 ? queue_1_shading_tex_log2_height : queue_0_shading_tex_log2_height);
-  wire        [19:0]  queue_0_shading_tex_base_next = _and_1015 ? table_tex_base_q : (_and_881 ? queue_1_shading_tex_base : queue_0_shading_tex_base);
-  wire        [13:0]  queue_0_shading_heat_next = _and_1015 ? table_heat_q : (_and_881 ? queue_1_shading_heat : queue_0_shading_heat);
+  wire signed [51:0]  queue_0_record_planes_0_a_next = _and_1015 ? table_planes_0_a_q : (_and_881 ? queue_1_record_planes_0_a : queue_0_record_planes_0_a);
+  wire signed [33:0]  queue_0_record_planes_0_dx_next = _and_1015 ? table_planes_0_dx_q : (_and_881 ? queue_1_record_planes_0_dx : queue_0_record_planes_0_dx);
+  wire signed [33:0]  queue_0_record_planes_0_dy_next = _and_1015 ? table_planes_0_dy_q : (_and_881 ? queue_1_record_planes_0_dy : queue_0_record_planes_0_dy);
+  wire signed [51:0]  queue_0_record_planes_1_a_next = _and_1015 ? table_planes_1_a_q : (_and_881 ? queue_1_record_planes_1_a : queue_0_record_planes_1_a);
+  wire signed [33:0]  queue_0_record_planes_1_dx_next = _and_1015 ? table_planes_1_dx_q : (_and_881 ? queue_1_record_planes_1_dx : queue_0_record_planes_1_dx);
+  wire signed [33:0]  queue_0_record_planes_1_dy_next = _and_1015 ? table_planes_1_dy_q : (_and_881 ? queue_1_record_planes_1_dy : queue_0_record_planes_1_dy);
+  wire signed [51:0]  queue_0_record_planes_2_a_next = _and_1015 ? table_planes_2_a_q : (_and_881 ? queue_1_record_planes_2_a : queue_0_record_planes_2_a);
+  wire signed [33:0]  queue_0_record_planes_2_dx_next = _and_1015 ? table_planes_2_dx_q : (_and_881 ? queue_1_record_planes_2_dx : queue_0_record_planes_2_dx);
+  wire signed [33:0]  queue_0_record_planes_2_dy_next = _and_1015 ? table_planes_2_dy_q : (_and_881 ? queue_1_record_planes_2_dy : queue_0_record_planes_2_dy);
+  wire signed [51:0]  queue_0_record_planes_3_a_next = _and_1015 ? table_planes_3_a_q : (_and_881 ? queue_1_record_planes_3_a : queue_0_record_planes_3_a);
+  wire signed [33:0]  queue_0_record_planes_3_dx_next = _and_1015 ? table_planes_3_dx_q : (_and_881 ? queue_1_record_planes_3_dx : queue_0_record_planes_3_dx);
+  wire signed [33:0]  queue_0_record_planes_3_dy_next = _and_1015 ? table_planes_3_dy_q : (_and_881 ? queue_1_record_planes_3_dy : queue_0_record_planes_3_dy);
+  wire signed [51:0]  queue_0_record_planes_4_a_next = _and_1015 ? table_planes_4_a_q : (_and_881 ? queue_1_record_planes_4_a : queue_0_record_planes_4_a);
+  wire signed [33:0]  queue_0_record_planes_4_dx_next = _and_1015 ? table_planes_4_dx_q : (_and_881 ? queue_1_record_planes_4_dx : queue_0_record_planes_4_dx);
+  wire signed [33:0]  queue_0_record_planes_4_dy_next = _and_1015 ? table_planes_4_dy_q : (_and_881 ? queue_1_record_planes_4_dy : queue_0_record_planes_4_dy);
+  wire signed [51:0]  queue_0_record_planes_5_a_next = _and_1015 ? table_planes_5_a_q : (_and_881 ? queue_1_record_planes_5_a : queue_0_record_planes_5_a);
+  wire signed [33:0]  queue_0_record_planes_5_dx_next = _and_1015 ? table_planes_5_dx_q : (_and_881 ? queue_1_record_planes_5_dx : queue_0_record_planes_5_dx);
+  wire signed [33:0]  queue_0_record_planes_5_dy_next = _and_1015 ? table_planes_5_dy_q : (_and_881 ? queue_1_record_planes_5_dy : queue_0_record_planes_5_dy);
+  wire signed [51:0]  queue_0_record_planes_6_a_next = _and_1015 ? table_planes_6_a_q : (_and_881 ? queue_1_record_planes_6_a : queue_0_record_planes_6_a);
+  wire signed [33:0]  queue_0_record_planes_6_dx_next = _and_1015 ? table_planes_6_dx_q : (_and_881 ? queue_1_record_planes_6_dx : queue_0_record_planes_6_dx);
+  wire signed [33:0]  queue_0_record_planes_6_dy_next = _and_1015 ? table_planes_6_dy_q : (_and_881 ? queue_1_record_planes_6_dy : queue_0_record_planes_6_dy);
+  wire                queue_0_record_shading_textured_next = _and_1015 ? table_shading_textured_q : (_and_881 ? queue_1_record_shading_textured : queue_0_record_shading_textured);
+  wire        [3:0]   queue_0_record_shading_tex_log2_width_next = _and_1015 ? table_shading_tex_log2_width_q : (_and_881 ? queue_1_record_shading_tex_log2_width : queue_0_record_shading_tex_log2_width);
+  wire        [3:0]   queue_0_record_shading_tex_log2_height_next = _and_1015 ? table_shading_tex_log2_height_q : (_and_881 ? queue_1_record_shading_tex_log2_height : queue_0_record_shading_tex_log2_height);
+  wire        [19:0]  queue_0_record_shading_tex_base_next = _and_1015 ? table_shading_tex_base_q : (_and_881 ? queue_1_record_shading_tex_base : queue_0_record_shading_tex_base);
+  wire        [13:0]  queue_0_record_shading_heat_next = _and_1015 ? table_shading_heat_q : (_and_881 ? queue_1_record_shading_heat : queue_0_record_shading_heat);
   wire signed [51:0]  queue_0_lane0_0_next = _and_1015 ? _add_402[51:0] : (_and_881 ? queue_1_lane0_0 : queue_0_lane0_0);
   wire signed [51:0]  queue_0_lane0_1_next = _and_1015 ? _add_413[51:0] : (_and_881 ? queue_1_lane0_1 : queue_0_lane0_1);
   wire signed [51:0]  queue_0_lane0_2_next = _and_1015 ? _add_424[51:0] : (_and_881 ? queue_1_lane0_2 : queue_0_lane0_2);
@@ -757,32 +757,32 @@ module span_filler_ir (
   wire        [9:0]   queue_1_item_entry_tri_next = _and_1057 ? fetched_item_entry_tri : queue_1_item_entry_tri;
   wire signed [51:0]  queue_1_item_entry_depth_c_next = _and_1057 ? fetched_item_entry_depth_c : queue_1_item_entry_depth_c;
   wire signed [33:0]  queue_1_item_entry_depth_m_next = _and_1057 ? fetched_item_entry_depth_m : queue_1_item_entry_depth_m;
-  wire signed [51:0]  queue_1_shading_planes_0_a_next = _and_1057 ? table_planes_0_a_q : queue_1_shading_planes_0_a;
-  wire signed [33:0]  queue_1_shading_planes_0_dx_next = _and_1057 ? table_planes_0_dx_q : queue_1_shading_planes_0_dx;
-  wire signed [33:0]  queue_1_shading_planes_0_dy_next = _and_1057 ? table_planes_0_dy_q : queue_1_shading_planes_0_dy;
-  wire signed [51:0]  queue_1_shading_planes_1_a_next = _and_1057 ? table_planes_1_a_q : queue_1_shading_planes_1_a;
-  wire signed [33:0]  queue_1_shading_planes_1_dx_next = _and_1057 ? table_planes_1_dx_q : queue_1_shading_planes_1_dx;
-  wire signed [33:0]  queue_1_shading_planes_1_dy_next = _and_1057 ? table_planes_1_dy_q : queue_1_shading_planes_1_dy;
-  wire signed [51:0]  queue_1_shading_planes_2_a_next = _and_1057 ? table_planes_2_a_q : queue_1_shading_planes_2_a;
-  wire signed [33:0]  queue_1_shading_planes_2_dx_next = _and_1057 ? table_planes_2_dx_q : queue_1_shading_planes_2_dx;
-  wire signed [33:0]  queue_1_shading_planes_2_dy_next = _and_1057 ? table_planes_2_dy_q : queue_1_shading_planes_2_dy;
-  wire signed [51:0]  queue_1_shading_planes_3_a_next = _and_1057 ? table_planes_3_a_q : queue_1_shading_planes_3_a;
-  wire signed [33:0]  queue_1_shading_planes_3_dx_next = _and_1057 ? table_planes_3_dx_q : queue_1_shading_planes_3_dx;
-  wire signed [33:0]  queue_1_shading_planes_3_dy_next = _and_1057 ? table_planes_3_dy_q : queue_1_shading_planes_3_dy;
-  wire signed [51:0]  queue_1_shading_planes_4_a_next = _and_1057 ? table_planes_4_a_q : queue_1_shading_planes_4_a;
-  wire signed [33:0]  queue_1_shading_planes_4_dx_next = _and_1057 ? table_planes_4_dx_q : queue_1_shading_planes_4_dx;
-  wire signed [33:0]  queue_1_shading_planes_4_dy_next = _and_1057 ? table_planes_4_dy_q : queue_1_shading_planes_4_dy;
-  wire signed [51:0]  queue_1_shading_planes_5_a_next = _and_1057 ? table_planes_5_a_q : queue_1_shading_planes_5_a;
-  wire signed [33:0]  queue_1_shading_planes_5_dx_next = _and_1057 ? table_planes_5_dx_q : queue_1_shading_planes_5_dx;
-  wire signed [33:0]  queue_1_shading_planes_5_dy_next = _and_1057 ? table_planes_5_dy_q : queue_1_shading_planes_5_dy;
-  wire signed [51:0]  queue_1_shading_planes_6_a_next = _and_1057 ? table_planes_6_a_q : queue_1_shading_planes_6_a;
-  wire signed [33:0]  queue_1_shading_planes_6_dx_next = _and_1057 ? table_planes_6_dx_q : queue_1_shading_planes_6_dx;
-  wire signed [33:0]  queue_1_shading_planes_6_dy_next = _and_1057 ? table_planes_6_dy_q : queue_1_shading_planes_6_dy;
-  wire                queue_1_shading_textured_next = _and_1057 ? table_textured_q : queue_1_shading_textured;
-  wire        [3:0]   queue_1_shading_tex_log2_width_next = _and_1057 ? table_tex_log2_width_q : queue_1_shading_tex_log2_width;
-  wire        [3:0]   queue_1_shading_tex_log2_height_next = _and_1057 ? table_tex_log2_height_q : queue_1_shading_tex_log2_height;
-  wire        [19:0]  queue_1_shading_tex_base_next = _and_1057 ? table_tex_base_q : queue_1_shading_tex_base;
-  wire        [13:0]  queue_1_shading_heat_next = _and_1057 ? table_heat_q : queue_1_shading_heat;
+  wire signed [51:0]  queue_1_record_planes_0_a_next = _and_1057 ? table_planes_0_a_q : queue_1_record_planes_0_a;
+  wire signed [33:0]  queue_1_record_planes_0_dx_next = _and_1057 ? table_planes_0_dx_q : queue_1_record_planes_0_dx;
+  wire signed [33:0]  queue_1_record_planes_0_dy_next = _and_1057 ? table_planes_0_dy_q : queue_1_record_planes_0_dy;
+  wire signed [51:0]  queue_1_record_planes_1_a_next = _and_1057 ? table_planes_1_a_q : queue_1_record_planes_1_a;
+  wire signed [33:0]  queue_1_record_planes_1_dx_next = _and_1057 ? table_planes_1_dx_q : queue_1_record_planes_1_dx;
+  wire signed [33:0]  queue_1_record_planes_1_dy_next = _and_1057 ? table_planes_1_dy_q : queue_1_record_planes_1_dy;
+  wire signed [51:0]  queue_1_record_planes_2_a_next = _and_1057 ? table_planes_2_a_q : queue_1_record_planes_2_a;
+  wire signed [33:0]  queue_1_record_planes_2_dx_next = _and_1057 ? table_planes_2_dx_q : queue_1_record_planes_2_dx;
+  wire signed [33:0]  queue_1_record_planes_2_dy_next = _and_1057 ? table_planes_2_dy_q : queue_1_record_planes_2_dy;
+  wire signed [51:0]  queue_1_record_planes_3_a_next = _and_1057 ? table_planes_3_a_q : queue_1_record_planes_3_a;
+  wire signed [33:0]  queue_1_record_planes_3_dx_next = _and_1057 ? table_planes_3_dx_q : queue_1_record_planes_3_dx;
+  wire signed [33:0]  queue_1_record_planes_3_dy_next = _and_1057 ? table_planes_3_dy_q : queue_1_record_planes_3_dy;
+  wire signed [51:0]  queue_1_record_planes_4_a_next = _and_1057 ? table_planes_4_a_q : queue_1_record_planes_4_a;
+  wire signed [33:0]  queue_1_record_planes_4_dx_next = _and_1057 ? table_planes_4_dx_q : queue_1_record_planes_4_dx;
+  wire signed [33:0]  queue_1_record_planes_4_dy_next = _and_1057 ? table_planes_4_dy_q : queue_1_record_planes_4_dy;
+  wire signed [51:0]  queue_1_record_planes_5_a_next = _and_1057 ? table_planes_5_a_q : queue_1_record_planes_5_a;
+  wire signed [33:0]  queue_1_record_planes_5_dx_next = _and_1057 ? table_planes_5_dx_q : queue_1_record_planes_5_dx;
+  wire signed [33:0]  queue_1_record_planes_5_dy_next = _and_1057 ? table_planes_5_dy_q : queue_1_record_planes_5_dy;
+  wire signed [51:0]  queue_1_record_planes_6_a_next = _and_1057 ? table_planes_6_a_q : queue_1_record_planes_6_a;
+  wire signed [33:0]  queue_1_record_planes_6_dx_next = _and_1057 ? table_planes_6_dx_q : queue_1_record_planes_6_dx;
+  wire signed [33:0]  queue_1_record_planes_6_dy_next = _and_1057 ? table_planes_6_dy_q : queue_1_record_planes_6_dy;
+  wire                queue_1_record_shading_textured_next = _and_1057 ? table_shading_textured_q : queue_1_record_shading_textured;
+  wire        [3:0]   queue_1_record_shading_tex_log2_width_next = _and_1057 ? table_shading_tex_log2_width_q : queue_1_record_shading_tex_log2_width;
+  wire        [3:0]   queue_1_record_shading_tex_log2_height_next = _and_1057 ? table_shading_tex_log2_height_q : queue_1_record_shading_tex_log2_height;
+  wire        [19:0]  queue_1_record_shading_tex_base_next = _and_1057 ? table_shading_tex_base_q : queue_1_record_shading_tex_base;
+  wire        [13:0]  queue_1_record_shading_heat_next = _and_1057 ? table_shading_heat_q : queue_1_record_shading_heat;
   wire signed [51:0]  queue_1_lane0_0_next = _and_1057 ? _add_402[51:0] : queue_1_lane0_0;
   wire signed [51:0]  queue_1_lane0_1_next = _and_1057 ? _add_413[51:0] : queue_1_lane0_1;
   wire signed [51:0]  queue_1_lane0_2_next = _and_1057 ? _add_424[51:0] : queue_1_lane0_2;
@@ -1062,32 +1062,32 @@ module span_filler_ir (
       queue_0_item_entry_tri <= 10'd0;
       queue_0_item_entry_depth_c <= 52'd0;
       queue_0_item_entry_depth_m <= 34'd0;
-      queue_0_shading_planes_0_a <= 52'd0;
-      queue_0_shading_planes_0_dx <= 34'd0;
-      queue_0_shading_planes_0_dy <= 34'd0;
-      queue_0_shading_planes_1_a <= 52'd0;
-      queue_0_shading_planes_1_dx <= 34'd0;
-      queue_0_shading_planes_1_dy <= 34'd0;
-      queue_0_shading_planes_2_a <= 52'd0;
-      queue_0_shading_planes_2_dx <= 34'd0;
-      queue_0_shading_planes_2_dy <= 34'd0;
-      queue_0_shading_planes_3_a <= 52'd0;
-      queue_0_shading_planes_3_dx <= 34'd0;
-      queue_0_shading_planes_3_dy <= 34'd0;
-      queue_0_shading_planes_4_a <= 52'd0;
-      queue_0_shading_planes_4_dx <= 34'd0;
-      queue_0_shading_planes_4_dy <= 34'd0;
-      queue_0_shading_planes_5_a <= 52'd0;
-      queue_0_shading_planes_5_dx <= 34'd0;
-      queue_0_shading_planes_5_dy <= 34'd0;
-      queue_0_shading_planes_6_a <= 52'd0;
-      queue_0_shading_planes_6_dx <= 34'd0;
-      queue_0_shading_planes_6_dy <= 34'd0;
-      queue_0_shading_textured <= 1'd0;
-      queue_0_shading_tex_log2_width <= 4'd0;
-      queue_0_shading_tex_log2_height <= 4'd0;
-      queue_0_shading_tex_base <= 20'd0;
-      queue_0_shading_heat <= 14'd0;
+      queue_0_record_planes_0_a <= 52'd0;
+      queue_0_record_planes_0_dx <= 34'd0;
+      queue_0_record_planes_0_dy <= 34'd0;
+      queue_0_record_planes_1_a <= 52'd0;
+      queue_0_record_planes_1_dx <= 34'd0;
+      queue_0_record_planes_1_dy <= 34'd0;
+      queue_0_record_planes_2_a <= 52'd0;
+      queue_0_record_planes_2_dx <= 34'd0;
+      queue_0_record_planes_2_dy <= 34'd0;
+      queue_0_record_planes_3_a <= 52'd0;
+      queue_0_record_planes_3_dx <= 34'd0;
+      queue_0_record_planes_3_dy <= 34'd0;
+      queue_0_record_planes_4_a <= 52'd0;
+      queue_0_record_planes_4_dx <= 34'd0;
+      queue_0_record_planes_4_dy <= 34'd0;
+      queue_0_record_planes_5_a <= 52'd0;
+      queue_0_record_planes_5_dx <= 34'd0;
+      queue_0_record_planes_5_dy <= 34'd0;
+      queue_0_record_planes_6_a <= 52'd0;
+      queue_0_record_planes_6_dx <= 34'd0;
+      queue_0_record_planes_6_dy <= 34'd0;
+      queue_0_record_shading_textured <= 1'd0;
+      queue_0_record_shading_tex_log2_width <= 4'd0;
+      queue_0_record_shading_tex_log2_height <= 4'd0;
+      queue_0_record_shading_tex_base <= 20'd0;
+      queue_0_record_shading_heat <= 14'd0;
       queue_0_lane0_0 <= 52'd0;
       queue_0_lane0_1 <= 52'd0;
       queue_0_lane0_2 <= 52'd0;
@@ -1102,32 +1102,32 @@ module span_filler_ir (
       queue_1_item_entry_tri <= 10'd0;
       queue_1_item_entry_depth_c <= 52'd0;
       queue_1_item_entry_depth_m <= 34'd0;
-      queue_1_shading_planes_0_a <= 52'd0;
-      queue_1_shading_planes_0_dx <= 34'd0;
-      queue_1_shading_planes_0_dy <= 34'd0;
-      queue_1_shading_planes_1_a <= 52'd0;
-      queue_1_shading_planes_1_dx <= 34'd0;
-      queue_1_shading_planes_1_dy <= 34'd0;
-      queue_1_shading_planes_2_a <= 52'd0;
-      queue_1_shading_planes_2_dx <= 34'd0;
-      queue_1_shading_planes_2_dy <= 34'd0;
-      queue_1_shading_planes_3_a <= 52'd0;
-      queue_1_shading_planes_3_dx <= 34'd0;
-      queue_1_shading_planes_3_dy <= 34'd0;
-      queue_1_shading_planes_4_a <= 52'd0;
-      queue_1_shading_planes_4_dx <= 34'd0;
-      queue_1_shading_planes_4_dy <= 34'd0;
-      queue_1_shading_planes_5_a <= 52'd0;
-      queue_1_shading_planes_5_dx <= 34'd0;
-      queue_1_shading_planes_5_dy <= 34'd0;
-      queue_1_shading_planes_6_a <= 52'd0;
-      queue_1_shading_planes_6_dx <= 34'd0;
-      queue_1_shading_planes_6_dy <= 34'd0;
-      queue_1_shading_textured <= 1'd0;
-      queue_1_shading_tex_log2_width <= 4'd0;
-      queue_1_shading_tex_log2_height <= 4'd0;
-      queue_1_shading_tex_base <= 20'd0;
-      queue_1_shading_heat <= 14'd0;
+      queue_1_record_planes_0_a <= 52'd0;
+      queue_1_record_planes_0_dx <= 34'd0;
+      queue_1_record_planes_0_dy <= 34'd0;
+      queue_1_record_planes_1_a <= 52'd0;
+      queue_1_record_planes_1_dx <= 34'd0;
+      queue_1_record_planes_1_dy <= 34'd0;
+      queue_1_record_planes_2_a <= 52'd0;
+      queue_1_record_planes_2_dx <= 34'd0;
+      queue_1_record_planes_2_dy <= 34'd0;
+      queue_1_record_planes_3_a <= 52'd0;
+      queue_1_record_planes_3_dx <= 34'd0;
+      queue_1_record_planes_3_dy <= 34'd0;
+      queue_1_record_planes_4_a <= 52'd0;
+      queue_1_record_planes_4_dx <= 34'd0;
+      queue_1_record_planes_4_dy <= 34'd0;
+      queue_1_record_planes_5_a <= 52'd0;
+      queue_1_record_planes_5_dx <= 34'd0;
+      queue_1_record_planes_5_dy <= 34'd0;
+      queue_1_record_planes_6_a <= 52'd0;
+      queue_1_record_planes_6_dx <= 34'd0;
+      queue_1_record_planes_6_dy <= 34'd0;
+      queue_1_record_shading_textured <= 1'd0;
+      queue_1_record_shading_tex_log2_width <= 4'd0;
+      queue_1_record_shading_tex_log2_height <= 4'd0;
+      queue_1_record_shading_tex_base <= 20'd0;
+      queue_1_record_shading_heat <= 14'd0;
       queue_1_lane0_0 <= 52'd0;
       queue_1_lane0_1 <= 52'd0;
       queue_1_lane0_2 <= 52'd0;
@@ -1144,32 +1144,32 @@ module span_filler_ir (
       current_item_entry_tri <= 10'd0;
       current_item_entry_depth_c <= 52'd0;
       current_item_entry_depth_m <= 34'd0;
-      current_shading_planes_0_a <= 52'd0;
-      current_shading_planes_0_dx <= 34'd0;
-      current_shading_planes_0_dy <= 34'd0;
-      current_shading_planes_1_a <= 52'd0;
-      current_shading_planes_1_dx <= 34'd0;
-      current_shading_planes_1_dy <= 34'd0;
-      current_shading_planes_2_a <= 52'd0;
-      current_shading_planes_2_dx <= 34'd0;
-      current_shading_planes_2_dy <= 34'd0;
-      current_shading_planes_3_a <= 52'd0;
-      current_shading_planes_3_dx <= 34'd0;
-      current_shading_planes_3_dy <= 34'd0;
-      current_shading_planes_4_a <= 52'd0;
-      current_shading_planes_4_dx <= 34'd0;
-      current_shading_planes_4_dy <= 34'd0;
-      current_shading_planes_5_a <= 52'd0;
-      current_shading_planes_5_dx <= 34'd0;
-      current_shading_planes_5_dy <= 34'd0;
-      current_shading_planes_6_a <= 52'd0;
-      current_shading_planes_6_dx <= 34'd0;
-      current_shading_planes_6_dy <= 34'd0;
-      current_shading_textured <= 1'd0;
-      current_shading_tex_log2_width <= 4'd0;
-      current_shading_tex_log2_height <= 4'd0;
-      current_shading_tex_base <= 20'd0;
-      current_shading_heat <= 14'd0;
+      current_record_planes_0_a <= 52'd0;
+      current_record_planes_0_dx <= 34'd0;
+      current_record_planes_0_dy <= 34'd0;
+      current_record_planes_1_a <= 52'd0;
+      current_record_planes_1_dx <= 34'd0;
+      current_record_planes_1_dy <= 34'd0;
+      current_record_planes_2_a <= 52'd0;
+      current_record_planes_2_dx <= 34'd0;
+      current_record_planes_2_dy <= 34'd0;
+      current_record_planes_3_a <= 52'd0;
+      current_record_planes_3_dx <= 34'd0;
+      current_record_planes_3_dy <= 34'd0;
+      current_record_planes_4_a <= 52'd0;
+      current_record_planes_4_dx <= 34'd0;
+      current_record_planes_4_dy <= 34'd0;
+      current_record_planes_5_a <= 52'd0;
+      current_record_planes_5_dx <= 34'd0;
+      current_record_planes_5_dy <= 34'd0;
+      current_record_planes_6_a <= 52'd0;
+      current_record_planes_6_dx <= 34'd0;
+      current_record_planes_6_dy <= 34'd0;
+      current_record_shading_textured <= 1'd0;
+      current_record_shading_tex_log2_width <= 4'd0;
+      current_record_shading_tex_log2_height <= 4'd0;
+      current_record_shading_tex_base <= 20'd0;
+      current_record_shading_heat <= 14'd0;
       current_lane0_0 <= 52'd0;
       current_lane0_1 <= 52'd0;
       current_lane0_2 <= 52'd0;
@@ -1253,32 +1253,32 @@ module span_filler_ir (
       queue_0_item_entry_tri <= queue_0_item_entry_tri_next;
       queue_0_item_entry_depth_c <= queue_0_item_entry_depth_c_next;
       queue_0_item_entry_depth_m <= queue_0_item_entry_depth_m_next;
-      queue_0_shading_planes_0_a <= queue_0_shading_planes_0_a_next;
-      queue_0_shading_planes_0_dx <= queue_0_shading_planes_0_dx_next;
-      queue_0_shading_planes_0_dy <= queue_0_shading_planes_0_dy_next;
-      queue_0_shading_planes_1_a <= queue_0_shading_planes_1_a_next;
-      queue_0_shading_planes_1_dx <= queue_0_shading_planes_1_dx_next;
-      queue_0_shading_planes_1_dy <= queue_0_shading_planes_1_dy_next;
-      queue_0_shading_planes_2_a <= queue_0_shading_planes_2_a_next;
-      queue_0_shading_planes_2_dx <= queue_0_shading_planes_2_dx_next;
-      queue_0_shading_planes_2_dy <= queue_0_shading_planes_2_dy_next;
-      queue_0_shading_planes_3_a <= queue_0_shading_planes_3_a_next;
-      queue_0_shading_planes_3_dx <= queue_0_shading_planes_3_dx_next;
-      queue_0_shading_planes_3_dy <= queue_0_shading_planes_3_dy_next;
-      queue_0_shading_planes_4_a <= queue_0_shading_planes_4_a_next;
-      queue_0_shading_planes_4_dx <= queue_0_shading_planes_4_dx_next;
-      queue_0_shading_planes_4_dy <= queue_0_shading_planes_4_dy_next;
-      queue_0_shading_planes_5_a <= queue_0_shading_planes_5_a_next;
-      queue_0_shading_planes_5_dx <= queue_0_shading_planes_5_dx_next;
-      queue_0_shading_planes_5_dy <= queue_0_shading_planes_5_dy_next;
-      queue_0_shading_planes_6_a <= queue_0_shading_planes_6_a_next;
-      queue_0_shading_planes_6_dx <= queue_0_shading_planes_6_dx_next;
-      queue_0_shading_planes_6_dy <= queue_0_shading_planes_6_dy_next;
-      queue_0_shading_textured <= queue_0_shading_textured_next;
-      queue_0_shading_tex_log2_width <= queue_0_shading_tex_log2_width_next;
-      queue_0_shading_tex_log2_height <= queue_0_shading_tex_log2_height_next;
-      queue_0_shading_tex_base <= queue_0_shading_tex_base_next;
-      queue_0_shading_heat <= queue_0_shading_heat_next;
+      queue_0_record_planes_0_a <= queue_0_record_planes_0_a_next;
+      queue_0_record_planes_0_dx <= queue_0_record_planes_0_dx_next;
+      queue_0_record_planes_0_dy <= queue_0_record_planes_0_dy_next;
+      queue_0_record_planes_1_a <= queue_0_record_planes_1_a_next;
+      queue_0_record_planes_1_dx <= queue_0_record_planes_1_dx_next;
+      queue_0_record_planes_1_dy <= queue_0_record_planes_1_dy_next;
+      queue_0_record_planes_2_a <= queue_0_record_planes_2_a_next;
+      queue_0_record_planes_2_dx <= queue_0_record_planes_2_dx_next;
+      queue_0_record_planes_2_dy <= queue_0_record_planes_2_dy_next;
+      queue_0_record_planes_3_a <= queue_0_record_planes_3_a_next;
+      queue_0_record_planes_3_dx <= queue_0_record_planes_3_dx_next;
+      queue_0_record_planes_3_dy <= queue_0_record_planes_3_dy_next;
+      queue_0_record_planes_4_a <= queue_0_record_planes_4_a_next;
+      queue_0_record_planes_4_dx <= queue_0_record_planes_4_dx_next;
+      queue_0_record_planes_4_dy <= queue_0_record_planes_4_dy_next;
+      queue_0_record_planes_5_a <= queue_0_record_planes_5_a_next;
+      queue_0_record_planes_5_dx <= queue_0_record_planes_5_dx_next;
+      queue_0_record_planes_5_dy <= queue_0_record_planes_5_dy_next;
+      queue_0_record_planes_6_a <= queue_0_record_planes_6_a_next;
+      queue_0_record_planes_6_dx <= queue_0_record_planes_6_dx_next;
+      queue_0_record_planes_6_dy <= queue_0_record_planes_6_dy_next;
+      queue_0_record_shading_textured <= queue_0_record_shading_textured_next;
+      queue_0_record_shading_tex_log2_width <= queue_0_record_shading_tex_log2_width_next;
+      queue_0_record_shading_tex_log2_height <= queue_0_record_shading_tex_log2_height_next;
+      queue_0_record_shading_tex_base <= queue_0_record_shading_tex_base_next;
+      queue_0_record_shading_heat <= queue_0_record_shading_heat_next;
       queue_0_lane0_0 <= queue_0_lane0_0_next;
       queue_0_lane0_1 <= queue_0_lane0_1_next;
       queue_0_lane0_2 <= queue_0_lane0_2_next;
@@ -1293,32 +1293,32 @@ module span_filler_ir (
       queue_1_item_entry_tri <= queue_1_item_entry_tri_next;
       queue_1_item_entry_depth_c <= queue_1_item_entry_depth_c_next;
       queue_1_item_entry_depth_m <= queue_1_item_entry_depth_m_next;
-      queue_1_shading_planes_0_a <= queue_1_shading_planes_0_a_next;
-      queue_1_shading_planes_0_dx <= queue_1_shading_planes_0_dx_next;
-      queue_1_shading_planes_0_dy <= queue_1_shading_planes_0_dy_next;
-      queue_1_shading_planes_1_a <= queue_1_shading_planes_1_a_next;
-      queue_1_shading_planes_1_dx <= queue_1_shading_planes_1_dx_next;
-      queue_1_shading_planes_1_dy <= queue_1_shading_planes_1_dy_next;
-      queue_1_shading_planes_2_a <= queue_1_shading_planes_2_a_next;
-      queue_1_shading_planes_2_dx <= queue_1_shading_planes_2_dx_next;
-      queue_1_shading_planes_2_dy <= queue_1_shading_planes_2_dy_next;
-      queue_1_shading_planes_3_a <= queue_1_shading_planes_3_a_next;
-      queue_1_shading_planes_3_dx <= queue_1_shading_planes_3_dx_next;
-      queue_1_shading_planes_3_dy <= queue_1_shading_planes_3_dy_next;
-      queue_1_shading_planes_4_a <= queue_1_shading_planes_4_a_next;
-      queue_1_shading_planes_4_dx <= queue_1_shading_planes_4_dx_next;
-      queue_1_shading_planes_4_dy <= queue_1_shading_planes_4_dy_next;
-      queue_1_shading_planes_5_a <= queue_1_shading_planes_5_a_next;
-      queue_1_shading_planes_5_dx <= queue_1_shading_planes_5_dx_next;
-      queue_1_shading_planes_5_dy <= queue_1_shading_planes_5_dy_next;
-      queue_1_shading_planes_6_a <= queue_1_shading_planes_6_a_next;
-      queue_1_shading_planes_6_dx <= queue_1_shading_planes_6_dx_next;
-      queue_1_shading_planes_6_dy <= queue_1_shading_planes_6_dy_next;
-      queue_1_shading_textured <= queue_1_shading_textured_next;
-      queue_1_shading_tex_log2_width <= queue_1_shading_tex_log2_width_next;
-      queue_1_shading_tex_log2_height <= queue_1_shading_tex_log2_height_next;
-      queue_1_shading_tex_base <= queue_1_shading_tex_base_next;
-      queue_1_shading_heat <= queue_1_shading_heat_next;
+      queue_1_record_planes_0_a <= queue_1_record_planes_0_a_next;
+      queue_1_record_planes_0_dx <= queue_1_record_planes_0_dx_next;
+      queue_1_record_planes_0_dy <= queue_1_record_planes_0_dy_next;
+      queue_1_record_planes_1_a <= queue_1_record_planes_1_a_next;
+      queue_1_record_planes_1_dx <= queue_1_record_planes_1_dx_next;
+      queue_1_record_planes_1_dy <= queue_1_record_planes_1_dy_next;
+      queue_1_record_planes_2_a <= queue_1_record_planes_2_a_next;
+      queue_1_record_planes_2_dx <= queue_1_record_planes_2_dx_next;
+      queue_1_record_planes_2_dy <= queue_1_record_planes_2_dy_next;
+      queue_1_record_planes_3_a <= queue_1_record_planes_3_a_next;
+      queue_1_record_planes_3_dx <= queue_1_record_planes_3_dx_next;
+      queue_1_record_planes_3_dy <= queue_1_record_planes_3_dy_next;
+      queue_1_record_planes_4_a <= queue_1_record_planes_4_a_next;
+      queue_1_record_planes_4_dx <= queue_1_record_planes_4_dx_next;
+      queue_1_record_planes_4_dy <= queue_1_record_planes_4_dy_next;
+      queue_1_record_planes_5_a <= queue_1_record_planes_5_a_next;
+      queue_1_record_planes_5_dx <= queue_1_record_planes_5_dx_next;
+      queue_1_record_planes_5_dy <= queue_1_record_planes_5_dy_next;
+      queue_1_record_planes_6_a <= queue_1_record_planes_6_a_next;
+      queue_1_record_planes_6_dx <= queue_1_record_planes_6_dx_next;
+      queue_1_record_planes_6_dy <= queue_1_record_planes_6_dy_next;
+      queue_1_record_shading_textured <= queue_1_record_shading_textured_next;
+      queue_1_record_shading_tex_log2_width <= queue_1_record_shading_tex_log2_width_next;
+      queue_1_record_shading_tex_log2_height <= queue_1_record_shading_tex_log2_height_next;
+      queue_1_record_shading_tex_base <= queue_1_record_shading_tex_base_next;
+      queue_1_record_shading_heat <= queue_1_record_shading_heat_next;
       queue_1_lane0_0 <= queue_1_lane0_0_next;
       queue_1_lane0_1 <= queue_1_lane0_1_next;
       queue_1_lane0_2 <= queue_1_lane0_2_next;
@@ -1335,32 +1335,32 @@ module span_filler_ir (
       current_item_entry_tri <= current_item_entry_tri_next;
       current_item_entry_depth_c <= current_item_entry_depth_c_next;
       current_item_entry_depth_m <= current_item_entry_depth_m_next;
-      current_shading_planes_0_a <= current_shading_planes_0_a_next;
-      current_shading_planes_0_dx <= current_shading_planes_0_dx_next;
-      current_shading_planes_0_dy <= current_shading_planes_0_dy_next;
-      current_shading_planes_1_a <= current_shading_planes_1_a_next;
-      current_shading_planes_1_dx <= current_shading_planes_1_dx_next;
-      current_shading_planes_1_dy <= current_shading_planes_1_dy_next;
-      current_shading_planes_2_a <= current_shading_planes_2_a_next;
-      current_shading_planes_2_dx <= current_shading_planes_2_dx_next;
-      current_shading_planes_2_dy <= current_shading_planes_2_dy_next;
-      current_shading_planes_3_a <= current_shading_planes_3_a_next;
-      current_shading_planes_3_dx <= current_shading_planes_3_dx_next;
-      current_shading_planes_3_dy <= current_shading_planes_3_dy_next;
-      current_shading_planes_4_a <= current_shading_planes_4_a_next;
-      current_shading_planes_4_dx <= current_shading_planes_4_dx_next;
-      current_shading_planes_4_dy <= current_shading_planes_4_dy_next;
-      current_shading_planes_5_a <= current_shading_planes_5_a_next;
-      current_shading_planes_5_dx <= current_shading_planes_5_dx_next;
-      current_shading_planes_5_dy <= current_shading_planes_5_dy_next;
-      current_shading_planes_6_a <= current_shading_planes_6_a_next;
-      current_shading_planes_6_dx <= current_shading_planes_6_dx_next;
-      current_shading_planes_6_dy <= current_shading_planes_6_dy_next;
-      current_shading_textured <= current_shading_textured_next;
-      current_shading_tex_log2_width <= current_shading_tex_log2_width_next;
-      current_shading_tex_log2_height <= current_shading_tex_log2_height_next;
-      current_shading_tex_base <= current_shading_tex_base_next;
-      current_shading_heat <= current_shading_heat_next;
+      current_record_planes_0_a <= current_record_planes_0_a_next;
+      current_record_planes_0_dx <= current_record_planes_0_dx_next;
+      current_record_planes_0_dy <= current_record_planes_0_dy_next;
+      current_record_planes_1_a <= current_record_planes_1_a_next;
+      current_record_planes_1_dx <= current_record_planes_1_dx_next;
+      current_record_planes_1_dy <= current_record_planes_1_dy_next;
+      current_record_planes_2_a <= current_record_planes_2_a_next;
+      current_record_planes_2_dx <= current_record_planes_2_dx_next;
+      current_record_planes_2_dy <= current_record_planes_2_dy_next;
+      current_record_planes_3_a <= current_record_planes_3_a_next;
+      current_record_planes_3_dx <= current_record_planes_3_dx_next;
+      current_record_planes_3_dy <= current_record_planes_3_dy_next;
+      current_record_planes_4_a <= current_record_planes_4_a_next;
+      current_record_planes_4_dx <= current_record_planes_4_dx_next;
+      current_record_planes_4_dy <= current_record_planes_4_dy_next;
+      current_record_planes_5_a <= current_record_planes_5_a_next;
+      current_record_planes_5_dx <= current_record_planes_5_dx_next;
+      current_record_planes_5_dy <= current_record_planes_5_dy_next;
+      current_record_planes_6_a <= current_record_planes_6_a_next;
+      current_record_planes_6_dx <= current_record_planes_6_dx_next;
+      current_record_planes_6_dy <= current_record_planes_6_dy_next;
+      current_record_shading_textured <= current_record_shading_textured_next;
+      current_record_shading_tex_log2_width <= current_record_shading_tex_log2_width_next;
+      current_record_shading_tex_log2_height <= current_record_shading_tex_log2_height_next;
+      current_record_shading_tex_base <= current_record_shading_tex_base_next;
+      current_record_shading_heat <= current_record_shading_heat_next;
       current_lane0_0 <= current_lane0_0_next;
       current_lane0_1 <= current_lane0_1_next;
       current_lane0_2 <= current_lane0_2_next;
@@ -1425,7 +1425,7 @@ module span_filler_ir (
       stage_in_background <= current_background;
       stage_in_textured <= stage_in_textured_next;
       stage_in_texel_byte <= _or_809[1:0];
-      stage_in_heat <= current_shading_heat;
+      stage_in_heat <= current_record_shading_heat;
       pixel_count <= pixel_count_next;
       textured_count <= textured_count_next;
       p1_shading_valid <= staged;
@@ -1573,28 +1573,28 @@ module span_filler_ir (
   end
 
   always @(posedge clk) begin
-    if (table_write) table_textured[_mux_264] <= _mux_289;
-    if (fetched_next) table_textured_q <= table_textured[_mux_298];
+    if (table_write) table_shading_textured[_mux_264] <= _mux_289;
+    if (fetched_next) table_shading_textured_q <= table_shading_textured[_mux_298];
   end
 
   always @(posedge clk) begin
-    if (table_write) table_tex_log2_width[_mux_264] <= _mux_291;
-    if (fetched_next) table_tex_log2_width_q <= table_tex_log2_width[_mux_298];
+    if (table_write) table_shading_tex_log2_width[_mux_264] <= _mux_291;
+    if (fetched_next) table_shading_tex_log2_width_q <= table_shading_tex_log2_width[_mux_298];
   end
 
   always @(posedge clk) begin
-    if (table_write) table_tex_log2_height[_mux_264] <= _mux_292;
-    if (fetched_next) table_tex_log2_height_q <= table_tex_log2_height[_mux_298];
+    if (table_write) table_shading_tex_log2_height[_mux_264] <= _mux_292;
+    if (fetched_next) table_shading_tex_log2_height_q <= table_shading_tex_log2_height[_mux_298];
   end
 
   always @(posedge clk) begin
-    if (table_write) table_tex_base[_mux_264] <= _mux_294;
-    if (fetched_next) table_tex_base_q <= table_tex_base[_mux_298];
+    if (table_write) table_shading_tex_base[_mux_264] <= _mux_294;
+    if (fetched_next) table_shading_tex_base_q <= table_shading_tex_base[_mux_298];
   end
 
   always @(posedge clk) begin
-    if (table_write) table_heat[_mux_264] <= _mux_296;
-    if (fetched_next) table_heat_q <= table_heat[_mux_298];
+    if (table_write) table_shading_heat[_mux_264] <= _mux_296;
+    if (fetched_next) table_shading_heat_q <= table_shading_heat[_mux_298];
   end
 
   assign span_ready = _lt_261;

@@ -8,55 +8,55 @@
 // Clock: clk, rising edge. Reset: rst, synchronous, active high.
 //
 // Ports (fixed-point formats: S<integer bits>.<fraction bits> after the sign):
-//   input  record_valid                     uint<1> U1.0
-//   input  record_data_rec_valid            uint<1> U1.0
-//   input  record_data_rec_first_line       sint<11> S10.0
-//   input  record_data_rec_mid_line         sint<11> S10.0
-//   input  record_data_rec_end_line         sint<11> S10.0
-//   input  record_data_rec_long_is_left     uint<1> U1.0
-//   input  record_data_rec_long_edge_x      sint<34> S33.0
-//   input  record_data_rec_long_edge_step   sint<40> S39.0
-//   input  record_data_rec_upper_edge_x     sint<34> S33.0
-//   input  record_data_rec_upper_edge_step  sint<40> S39.0
-//   input  record_data_rec_lower_edge_x     sint<34> S33.0
-//   input  record_data_rec_lower_edge_step  sint<40> S39.0
-//   input  record_data_rec_planes_0_a       sint<52> S51.0
-//   input  record_data_rec_planes_0_dx      sint<34> S33.0
-//   input  record_data_rec_planes_0_dy      sint<34> S33.0
-//   input  record_data_rec_planes_1_a       sint<52> S51.0
-//   input  record_data_rec_planes_1_dx      sint<34> S33.0
-//   input  record_data_rec_planes_1_dy      sint<34> S33.0
-//   input  record_data_rec_planes_2_a       sint<52> S51.0
-//   input  record_data_rec_planes_2_dx      sint<34> S33.0
-//   input  record_data_rec_planes_2_dy      sint<34> S33.0
-//   input  record_data_rec_planes_3_a       sint<52> S51.0
-//   input  record_data_rec_planes_3_dx      sint<34> S33.0
-//   input  record_data_rec_planes_3_dy      sint<34> S33.0
-//   input  record_data_rec_planes_4_a       sint<52> S51.0
-//   input  record_data_rec_planes_4_dx      sint<34> S33.0
-//   input  record_data_rec_planes_4_dy      sint<34> S33.0
-//   input  record_data_rec_planes_5_a       sint<52> S51.0
-//   input  record_data_rec_planes_5_dx      sint<34> S33.0
-//   input  record_data_rec_planes_5_dy      sint<34> S33.0
-//   input  record_data_rec_planes_6_a       sint<52> S51.0
-//   input  record_data_rec_planes_6_dx      sint<34> S33.0
-//   input  record_data_rec_planes_6_dy      sint<34> S33.0
-//   input  record_data_rec_textured         uint<1> U1.0
-//   input  record_data_rec_tex_log2_width   uint<4> U4.0
-//   input  record_data_rec_tex_log2_height  uint<4> U4.0
-//   input  record_data_rec_tex_base         uint<20> U20.0
-//   input  record_data_rec_heat             uint<14> U14.0
-//   input  record_data_id                   uint<10> U10.0
-//   input  span_ready                       uint<1> U1.0
-//   output record_ready                     uint<1> U1.0
-//   output span_valid                       uint<1> U1.0
-//   output span_data_y                      uint<7> U7.0
-//   output span_data_x0                     uint<7> U7.0
-//   output span_data_x1                     uint<7> U7.0
-//   output span_data_tri                    uint<10> U10.0
-//   output span_data_depth_c                sint<52> S51.0
-//   output span_data_depth_m                sint<34> S33.0
-//   output idle                             uint<1> U1.0
+//   input  record_valid                             uint<1> U1.0
+//   input  record_data_rec_valid                    uint<1> U1.0
+//   input  record_data_rec_first_line               sint<11> S10.0
+//   input  record_data_rec_mid_line                 sint<11> S10.0
+//   input  record_data_rec_end_line                 sint<11> S10.0
+//   input  record_data_rec_long_is_left             uint<1> U1.0
+//   input  record_data_rec_long_edge_x              sint<34> S33.0
+//   input  record_data_rec_long_edge_step           sint<40> S39.0
+//   input  record_data_rec_upper_edge_x             sint<34> S33.0
+//   input  record_data_rec_upper_edge_step          sint<40> S39.0
+//   input  record_data_rec_lower_edge_x             sint<34> S33.0
+//   input  record_data_rec_lower_edge_step          sint<40> S39.0
+//   input  record_data_rec_planes_0_a               sint<52> S51.0
+//   input  record_data_rec_planes_0_dx              sint<34> S33.0
+//   input  record_data_rec_planes_0_dy              sint<34> S33.0
+//   input  record_data_rec_planes_1_a               sint<52> S51.0
+//   input  record_data_rec_planes_1_dx              sint<34> S33.0
+//   input  record_data_rec_planes_1_dy              sint<34> S33.0
+//   input  record_data_rec_planes_2_a               sint<52> S51.0
+//   input  record_data_rec_planes_2_dx              sint<34> S33.0
+//   input  record_data_rec_planes_2_dy              sint<34> S33.0
+//   input  record_data_rec_planes_3_a               sint<52> S51.0
+//   input  record_data_rec_planes_3_dx              sint<34> S33.0
+//   input  record_data_rec_planes_3_dy              sint<34> S33.0
+//   input  record_data_rec_planes_4_a               sint<52> S51.0
+//   input  record_data_rec_planes_4_dx              sint<34> S33.0
+//   input  record_data_rec_planes_4_dy              sint<34> S33.0
+//   input  record_data_rec_planes_5_a               sint<52> S51.0
+//   input  record_data_rec_planes_5_dx              sint<34> S33.0
+//   input  record_data_rec_planes_5_dy              sint<34> S33.0
+//   input  record_data_rec_planes_6_a               sint<52> S51.0
+//   input  record_data_rec_planes_6_dx              sint<34> S33.0
+//   input  record_data_rec_planes_6_dy              sint<34> S33.0
+//   input  record_data_rec_shading_textured         uint<1> U1.0
+//   input  record_data_rec_shading_tex_log2_width   uint<4> U4.0
+//   input  record_data_rec_shading_tex_log2_height  uint<4> U4.0
+//   input  record_data_rec_shading_tex_base         uint<20> U20.0
+//   input  record_data_rec_shading_heat             uint<14> U14.0
+//   input  record_data_id                           uint<10> U10.0
+//   input  span_ready                               uint<1> U1.0
+//   output record_ready                             uint<1> U1.0
+//   output span_valid                               uint<1> U1.0
+//   output span_data_y                              uint<7> U7.0
+//   output span_data_x0                             uint<7> U7.0
+//   output span_data_x1                             uint<7> U7.0
+//   output span_data_tri                            uint<10> U10.0
+//   output span_data_depth_c                        sint<52> S51.0
+//   output span_data_depth_m                        sint<34> S33.0
+//   output idle                                     uint<1> U1.0
 //
 // State: 1283 register bits.
 // ==============================================================================
@@ -98,11 +98,11 @@ module span_walker_ir (
   input  wire signed [51:0]  record_data_rec_planes_6_a,
   input  wire signed [33:0]  record_data_rec_planes_6_dx,
   input  wire signed [33:0]  record_data_rec_planes_6_dy,
-  input  wire                record_data_rec_textured,
-  input  wire        [3:0]   record_data_rec_tex_log2_width,
-  input  wire        [3:0]   record_data_rec_tex_log2_height,
-  input  wire        [19:0]  record_data_rec_tex_base,
-  input  wire        [13:0]  record_data_rec_heat,
+  input  wire                record_data_rec_shading_textured,
+  input  wire        [3:0]   record_data_rec_shading_tex_log2_width,
+  input  wire        [3:0]   record_data_rec_shading_tex_log2_height,
+  input  wire        [19:0]  record_data_rec_shading_tex_base,
+  input  wire        [13:0]  record_data_rec_shading_heat,
   input  wire        [9:0]   record_data_id,
   input  wire                span_ready,
   output wire                record_ready,
@@ -149,11 +149,11 @@ module span_walker_ir (
   reg  signed [51:0]  current_planes_6_a;
   reg  signed [33:0]  current_planes_6_dx;
   reg  signed [33:0]  current_planes_6_dy;
-  reg                 current_textured;
-  reg         [3:0]   current_tex_log2_width;
-  reg         [3:0]   current_tex_log2_height;
-  reg         [19:0]  current_tex_base;
-  reg         [13:0]  current_heat;
+  reg                 current_shading_textured;
+  reg         [3:0]   current_shading_tex_log2_width;
+  reg         [3:0]   current_shading_tex_log2_height;
+  reg         [19:0]  current_shading_tex_base;
+  reg         [13:0]  current_shading_heat;
   reg         [9:0]   id;
   reg  signed [10:0]  walk_y;
   reg  signed [33:0]  walk_long_x;
@@ -217,11 +217,11 @@ module span_walker_ir (
   wire signed [51:0]  current_planes_6_a_next = _and_168 ? record_data_rec_planes_6_a : current_planes_6_a;
   wire signed [33:0]  current_planes_6_dx_next = _and_168 ? record_data_rec_planes_6_dx : current_planes_6_dx;
   wire signed [33:0]  current_planes_6_dy_next = _and_168 ? record_data_rec_planes_6_dy : current_planes_6_dy;
-  wire                current_textured_next = _and_168 ? record_data_rec_textured : current_textured;
-  wire        [3:0]   current_tex_log2_width_next = _and_168 ? record_data_rec_tex_log2_width : current_tex_log2_width;
-  wire        [3:0]   current_tex_log2_height_next = _and_168 ? record_data_rec_tex_log2_height : current_tex_log2_height;
-  wire        [19:0]  current_tex_base_next = _and_168 ? record_data_rec_tex_base : current_tex_base;
-  wire        [13:0]  current_heat_next = _and_168 ? record_data_rec_heat : current_heat;
+  wire                current_shading_textured_next = _and_168 ? record_data_rec_shading_textured : current_shading_textured;
+  wire        [3:0]   current_shading_tex_log2_width_next = _and_168 ? record_data_rec_shading_tex_log2_width : current_shading_tex_log2_width;
+  wire        [3:0]   current_shading_tex_log2_height_next = _and_168 ? record_data_rec_shading_tex_log2_height : current_shading_tex_log2_height;
+  wire        [19:0]  current_shading_tex_base_next = _and_168 ? record_data_rec_shading_tex_base : current_shading_tex_base;
+  wire        [13:0]  current_shading_heat_next = _and_168 ? record_data_rec_shading_heat : current_shading_heat;
   wire        [9:0]   id_next = _and_168 ? record_data_id : id;
   wire                _le_207 = record_data_rec_mid_line <= record_data_rec_first_line;
   wire signed [44:0]  _mul_211 = record_data_rec_planes_0_dy * record_data_rec_first_line;
@@ -267,11 +267,11 @@ module span_walker_ir (
       current_planes_6_a <= 52'd0;
       current_planes_6_dx <= 34'd0;
       current_planes_6_dy <= 34'd0;
-      current_textured <= 1'd0;
-      current_tex_log2_width <= 4'd0;
-      current_tex_log2_height <= 4'd0;
-      current_tex_base <= 20'd0;
-      current_heat <= 14'd0;
+      current_shading_textured <= 1'd0;
+      current_shading_tex_log2_width <= 4'd0;
+      current_shading_tex_log2_height <= 4'd0;
+      current_shading_tex_base <= 20'd0;
+      current_shading_heat <= 14'd0;
       id <= 10'd0;
       walk_y <= 11'd0;
       walk_long_x <= 34'd0;
@@ -312,11 +312,11 @@ module span_walker_ir (
       current_planes_6_a <= current_planes_6_a_next;
       current_planes_6_dx <= current_planes_6_dx_next;
       current_planes_6_dy <= current_planes_6_dy_next;
-      current_textured <= current_textured_next;
-      current_tex_log2_width <= current_tex_log2_width_next;
-      current_tex_log2_height <= current_tex_log2_height_next;
-      current_tex_base <= current_tex_base_next;
-      current_heat <= current_heat_next;
+      current_shading_textured <= current_shading_textured_next;
+      current_shading_tex_log2_width <= current_shading_tex_log2_width_next;
+      current_shading_tex_log2_height <= current_shading_tex_log2_height_next;
+      current_shading_tex_base <= current_shading_tex_base_next;
+      current_shading_heat <= current_shading_heat_next;
       id <= id_next;
       walk_y <= walk_y_next;
       walk_long_x <= walk_long_x_next;
