@@ -184,7 +184,7 @@ void print_setup_rate() {
              static_cast<double>(p - raster::setup_parallel_stages) / n, p, raster::setup_parallel_stages);
   fmt::print("  serial:   {:.2f} cycles a triangle, one multiplier (paper: 187)\n", static_cast<double>(s) / n);
   fmt::print("  (the command fetch feeds one triangle every {} cycles: {} words over 4 banks)\n",
-             top<V>::triangle_groups, top<V>::triangle_words);
+             raster::command_lists<C>::triangle_groups, raster::command_lists<C>::triangle_words);
 }
 
 // ---- timed ----

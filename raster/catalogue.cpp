@@ -20,6 +20,10 @@ using filler_ir = span_filler<ir_config, D>;
 template <class D>
 using serial_fill_ir = serial_fill<ir_config, D>;
 template <class D>
+using fetch_ir = command_fetch<ir_config, D>;
+template <class D>
+using counters_ir = raster_counters<ir_config, D>;
+template <class D>
 using span_fifo_ir = hls::reg_fifo<span<ir_config, D>, 4, D>;
 template <class D>
 using raster_ir = raster_top<ir_config, false, D>;
@@ -45,6 +49,10 @@ void register_blocks(hls::registry& r) {
   r.add(entry<serial_fill_ir>("serial_fill_ir", "serial span fill through one shared multiplier, from a 16-bit command buffer", false,
                                      "raster/serial_fill_unit.hpp"));
   r.add(entry<span_fifo_ir>("span_fifo_ir", "4-entry register FIFO of spans, ahead of each insertion unit", false));
+  r.add(entry<fetch_ir>("command_fetch_ir", "command fetch: a list's items from the four banks, four words a cycle", false,
+                        "raster/command_fetch.hpp"));
+  r.add(entry<counters_ir>("raster_counters_ir", "the rasteriser's counts and per-stage busy, stalled and idle cycles", false,
+                           "raster/counters.hpp"));
 }
 
 }  // namespace tailor::raster

@@ -11,22 +11,13 @@
 
 #include <string>
 
+#include "raster/bank_request.hpp"
 #include "raster/span_db.hpp"
 #include "raster/shade.hpp"
 
 namespace tailor::raster {
 
 using namespace hls::literals;
-
-template <class D>
-struct bank_request {
-  hls::uint<19, D> addr;
-  hls::uint<32, D> wdata;
-  hls::uint<4, D> byte_enable;
-  hls::uint<1, D> write;
-  hls::uint<1, D> read;
-  HLS_FIELDS(addr, wdata, byte_enable, write, read)
-};
 
 template <class C, class D>
 struct fill_item {

@@ -68,7 +68,7 @@
 //   output bank_3_write                  uint<1> U1.0
 //   output bank_3_read                   uint<1> U1.0
 //
-// State: 2731 register bits.
+// State: 138 register bits.
 // ==============================================================================
 `default_nettype none
 
@@ -146,96 +146,60 @@ module raster_ir_serial_setup (
   reg         [13:0]  constants_atmosphere;
   reg         [10:0]  constants_tau_far;
   reg         [23:0]  constants_tau_slope;
-  reg         [15:0]  fetch_index;
-  reg         [2:0]   fetch_group;
-  reg                 reading;
-  reg         [2:0]   arriving_group;
-  reg         [31:0]  words_0;
-  reg         [31:0]  words_1;
-  reg         [31:0]  words_2;
-  reg         [31:0]  words_3;
-  reg         [31:0]  words_4;
-  reg         [31:0]  words_5;
-  reg         [31:0]  words_6;
-  reg         [31:0]  words_7;
-  reg         [31:0]  words_8;
-  reg         [31:0]  words_9;
-  reg         [31:0]  words_10;
-  reg         [31:0]  words_11;
-  reg         [31:0]  words_12;
-  reg         [31:0]  words_13;
-  reg         [31:0]  words_14;
-  reg         [31:0]  words_15;
-  reg         [31:0]  words_16;
-  reg         [31:0]  words_17;
-  reg         [31:0]  words_18;
-  reg         [31:0]  words_19;
-  reg         [31:0]  words_20;
-  reg         [31:0]  words_21;
-  reg         [31:0]  words_22;
-  reg         [31:0]  words_23;
-  reg         [31:0]  words_24;
-  reg         [31:0]  words_25;
-  reg         [31:0]  words_26;
-  reg         [31:0]  words_27;
-  reg         [31:0]  item_0;
-  reg         [31:0]  item_1;
-  reg         [31:0]  item_2;
-  reg         [31:0]  item_3;
-  reg         [31:0]  item_4;
-  reg         [31:0]  item_5;
-  reg         [31:0]  item_6;
-  reg         [31:0]  item_7;
-  reg         [31:0]  item_8;
-  reg         [31:0]  item_9;
-  reg         [31:0]  item_10;
-  reg         [31:0]  item_11;
-  reg         [31:0]  item_12;
-  reg         [31:0]  item_13;
-  reg         [31:0]  item_14;
-  reg         [31:0]  item_15;
-  reg         [31:0]  item_16;
-  reg         [31:0]  item_17;
-  reg         [31:0]  item_18;
-  reg         [31:0]  item_19;
-  reg         [31:0]  item_20;
-  reg         [31:0]  item_21;
-  reg         [31:0]  item_22;
-  reg         [31:0]  item_23;
-  reg         [31:0]  item_24;
-  reg         [31:0]  item_25;
-  reg         [31:0]  item_26;
-  reg         [31:0]  item_27;
-  reg                 assembled;
   reg         [9:0]   record_index;
   reg         [7:0]   request_line;
   reg         [7:0]   stream_line;
-  reg                 counters_done;
-  reg         [31:0]  counters_cycles;
-  reg         [31:0]  counters_triangles;
-  reg         [31:0]  counters_spans;
-  reg         [31:0]  counters_spans_dropped;
-  reg         [31:0]  counters_visible_spans;
-  reg         [31:0]  counters_pixels;
-  reg         [31:0]  counters_textured_pixels;
-  reg         [7:0]   counters_db_peak;
-  reg         [31:0]  counters_build_cycles;
-  reg         [31:0]  counters_fill_cycles;
-  reg         [31:0]  counters_fetch_busy;
-  reg         [31:0]  counters_fetch_stalled;
-  reg         [31:0]  counters_fetch_idle;
-  reg         [31:0]  counters_setup_busy;
-  reg         [31:0]  counters_setup_stalled;
-  reg         [31:0]  counters_setup_idle;
-  reg         [31:0]  counters_walk_busy;
-  reg         [31:0]  counters_walk_stalled;
-  reg         [31:0]  counters_walk_idle;
-  reg         [31:0]  counters_insert_busy;
-  reg         [31:0]  counters_insert_stalled;
-  reg         [31:0]  counters_insert_idle;
-  reg         [31:0]  counters_fill_busy;
-  reg         [31:0]  counters_fill_stalled;
-  reg         [31:0]  counters_fill_idle;
+  wire                fetch_item_valid;
+  wire        [31:0]  fetch_item_data_0;
+  wire        [31:0]  fetch_item_data_1;
+  wire        [31:0]  fetch_item_data_2;
+  wire        [31:0]  fetch_item_data_3;
+  wire        [31:0]  fetch_item_data_4;
+  wire        [31:0]  fetch_item_data_5;
+  wire        [31:0]  fetch_item_data_6;
+  wire        [31:0]  fetch_item_data_7;
+  wire        [31:0]  fetch_item_data_8;
+  wire        [31:0]  fetch_item_data_9;
+  wire        [31:0]  fetch_item_data_10;
+  wire        [31:0]  fetch_item_data_11;
+  wire        [31:0]  fetch_item_data_12;
+  wire        [31:0]  fetch_item_data_13;
+  wire        [31:0]  fetch_item_data_14;
+  wire        [31:0]  fetch_item_data_15;
+  wire        [31:0]  fetch_item_data_16;
+  wire        [31:0]  fetch_item_data_17;
+  wire        [31:0]  fetch_item_data_18;
+  wire        [31:0]  fetch_item_data_19;
+  wire        [31:0]  fetch_item_data_20;
+  wire        [31:0]  fetch_item_data_21;
+  wire        [31:0]  fetch_item_data_22;
+  wire        [31:0]  fetch_item_data_23;
+  wire        [31:0]  fetch_item_data_24;
+  wire        [31:0]  fetch_item_data_25;
+  wire        [31:0]  fetch_item_data_26;
+  wire        [31:0]  fetch_item_data_27;
+  wire        [18:0]  fetch_bank_0_addr;
+  wire        [31:0]  fetch_bank_0_wdata;
+  wire        [3:0]   fetch_bank_0_byte_enable;
+  wire                fetch_bank_0_write;
+  wire                fetch_bank_0_read;
+  wire        [18:0]  fetch_bank_1_addr;
+  wire        [31:0]  fetch_bank_1_wdata;
+  wire        [3:0]   fetch_bank_1_byte_enable;
+  wire                fetch_bank_1_write;
+  wire                fetch_bank_1_read;
+  wire        [18:0]  fetch_bank_2_addr;
+  wire        [31:0]  fetch_bank_2_wdata;
+  wire        [3:0]   fetch_bank_2_byte_enable;
+  wire                fetch_bank_2_write;
+  wire                fetch_bank_2_read;
+  wire        [18:0]  fetch_bank_3_addr;
+  wire        [31:0]  fetch_bank_3_wdata;
+  wire        [3:0]   fetch_bank_3_byte_enable;
+  wire                fetch_bank_3_write;
+  wire                fetch_bank_3_read;
+  wire                fetch_busy;
+  wire                fetch_done;
   wire                setup_triangle_ready;
   wire                setup_record_valid;
   wire                setup_record_data_valid;
@@ -484,425 +448,270 @@ module raster_ir_serial_setup (
   wire                filler_idle;
   wire        [31:0]  filler_pixels;
   wire        [31:0]  filler_textured_pixels;
+  wire                counters_status_done;
+  wire        [31:0]  counters_status_cycles;
+  wire        [31:0]  counters_status_triangles;
+  wire        [31:0]  counters_status_spans;
+  wire        [31:0]  counters_status_spans_dropped;
+  wire        [31:0]  counters_status_visible_spans;
+  wire        [31:0]  counters_status_pixels;
+  wire        [31:0]  counters_status_textured_pixels;
+  wire        [7:0]   counters_status_db_peak;
+  wire        [31:0]  counters_status_build_cycles;
+  wire        [31:0]  counters_status_fill_cycles;
+  wire        [31:0]  counters_status_fetch_busy;
+  wire        [31:0]  counters_status_fetch_stalled;
+  wire        [31:0]  counters_status_fetch_idle;
+  wire        [31:0]  counters_status_setup_busy;
+  wire        [31:0]  counters_status_setup_stalled;
+  wire        [31:0]  counters_status_setup_idle;
+  wire        [31:0]  counters_status_walk_busy;
+  wire        [31:0]  counters_status_walk_stalled;
+  wire        [31:0]  counters_status_walk_idle;
+  wire        [31:0]  counters_status_insert_busy;
+  wire        [31:0]  counters_status_insert_stalled;
+  wire        [31:0]  counters_status_insert_idle;
+  wire        [31:0]  counters_status_fill_busy;
+  wire        [31:0]  counters_status_fill_stalled;
+  wire        [31:0]  counters_status_fill_idle;
 
   // ---- combinational logic ----
-  wire                counters_done_next = state == 3'd6;
-  wire                _eq_116 = state == 3'd0;
-  wire                _and_118 = ~_eq_116 & ~counters_done_next;
-  wire                _and_120 = (_eq_116 | counters_done_next) & control_start;
-  wire                mode_next = _and_120 ? control_mode : mode;
-  wire        [9:0]   limit_next = _and_120 ? control_triangles : limit;
-  wire        [15:0]  entry_limit_next = _and_120 ? control_entries : entry_limit;
-  wire        [18:0]  base_next = _and_120 ? control_command_base : base;
-  wire        [13:0]  constants_sky_next = _and_120 ? control_constants_sky : constants_sky;
-  wire        [13:0]  constants_atmosphere_next = _and_120 ? control_constants_atmosphere : constants_atmosphere;
-  wire        [10:0]  constants_tau_far_next = _and_120 ? control_constants_tau_far : constants_tau_far;
-  wire        [23:0]  constants_tau_slope_next = _and_120 ? control_constants_tau_slope : constants_tau_slope;
-  wire        [31:0]  _mux_135 = _and_120 ? 32'd0 : counters_cycles;
-  wire        [31:0]  _mux_136 = _and_120 ? 32'd0 : counters_triangles;
-  wire        [31:0]  _mux_137 = _and_120 ? 32'd0 : counters_spans;
-  wire        [31:0]  _mux_138 = _and_120 ? 32'd0 : counters_spans_dropped;
-  wire        [31:0]  _mux_139 = _and_120 ? 32'd0 : counters_visible_spans;
-  wire        [7:0]   _mux_143 = _and_120 ? 8'd0 : counters_db_peak;
-  wire        [31:0]  _mux_144 = _and_120 ? 32'd0 : counters_build_cycles;
-  wire        [31:0]  _mux_145 = _and_120 ? 32'd0 : counters_fill_cycles;
-  wire        [31:0]  _mux_146 = _and_120 ? 32'd0 : counters_fetch_busy;
-  wire        [31:0]  _mux_147 = _and_120 ? 32'd0 : counters_fetch_stalled;
-  wire        [31:0]  _mux_148 = _and_120 ? 32'd0 : counters_fetch_idle;
-  wire        [31:0]  _mux_149 = _and_120 ? 32'd0 : counters_setup_busy;
-  wire        [31:0]  _mux_150 = _and_120 ? 32'd0 : counters_setup_stalled;
-  wire        [31:0]  _mux_151 = _and_120 ? 32'd0 : counters_setup_idle;
-  wire        [31:0]  _mux_152 = _and_120 ? 32'd0 : counters_walk_busy;
-  wire        [31:0]  _mux_153 = _and_120 ? 32'd0 : counters_walk_stalled;
-  wire        [31:0]  _mux_154 = _and_120 ? 32'd0 : counters_walk_idle;
-  wire        [31:0]  _mux_155 = _and_120 ? 32'd0 : counters_insert_busy;
-  wire        [31:0]  counters_insert_stalled_next = _and_120 ? 32'd0 : counters_insert_stalled;
-  wire        [31:0]  _mux_157 = _and_120 ? 32'd0 : counters_insert_idle;
-  wire        [31:0]  _mux_158 = _and_120 ? 32'd0 : counters_fill_busy;
-  wire        [31:0]  counters_fill_stalled_next = _and_120 ? 32'd0 : counters_fill_stalled;
-  wire        [31:0]  _mux_160 = _and_120 ? 32'd0 : counters_fill_idle;
-  wire                _eq_161 = state == 3'd1;
-  wire                _eq_172 = state == 3'd4;
-  wire                _eq_173 = state == 3'd3;
-  wire                _eq_174 = state == 3'd2;
-  wire                _or_176 = (_eq_174 | _eq_173) | _eq_172;
-  wire        [2:0]   _mux_179 = _eq_174 ? 3'd6 : (_eq_173 ? 3'd7 : 3'd1);
-  wire        [15:0]  _mux_181 = _eq_172 ? entry_limit : {{6{1'b0}}, limit};
-  wire        [18:0]  _resize_182 = {{9{1'b0}}, limit};
-  wire        [21:0]  _mul_185 = _resize_182 * 3'd7;
-  wire        [21:0]  _mux_188 = _eq_172 ? _mul_185 : 22'd0;
-  wire        [18:0]  _mul_191 = fetch_index * _mux_179;
-  wire signed [3:0]   _sub_194 = {1'b0, _mux_179} - 4'd1;
-  wire                _eq_196 = fetch_group == _sub_194[2:0];
-  wire                _and_197 = _eq_196 & assembled;
-  wire                _and_200 = _or_176 & (fetch_index < _mux_181);
-  wire        [95:0]  _concat_202 = {item_2, item_1, item_0};
-  wire        [95:0]  _shr_204 = _concat_202 >> 16;
-  wire        [95:0]  _concat_206 = {item_3, item_2, item_1};
-  wire        [95:0]  _shr_208 = _concat_206 >> 26;
-  wire        [95:0]  _concat_210 = {item_4, item_3, item_2};
-  wire        [95:0]  _shr_211 = _concat_210 >> 20;
-  wire        [95:0]  _concat_213 = {item_5, item_4, item_3};
-  wire        [95:0]  _shr_214 = _concat_213 >> 14;
-  wire        [95:0]  _shr_217 = {item_6, item_5, item_4} >> 8;
-  wire        [95:0]  _concat_219 = {item_7, item_6, item_5};
-  wire        [95:0]  _shr_220 = _concat_219 >> 2;
-  wire        [95:0]  _shr_222 = _concat_219 >> 28;
-  wire        [95:0]  _concat_224 = {item_8, item_7, item_6};
-  wire        [95:0]  _shr_225 = _concat_224 >> 22;
-  wire        [95:0]  _concat_227 = {item_9, item_8, item_7};
-  wire        [95:0]  _shr_228 = _concat_227 >> 6;
-  wire        [95:0]  _shr_230 = _concat_227 >> 22;
-  wire        [95:0]  _shr_233 = {item_10, item_9, item_8} >> 16;
-  wire        [95:0]  _concat_235 = {item_11, item_10, item_9};
-  wire        [95:0]  _shr_236 = _concat_235 >> 10;
-  wire        [95:0]  _concat_238 = {item_12, item_11, item_10};
-  wire        [95:0]  _shr_239 = _concat_238 >> 4;
-  wire        [95:0]  _shr_241 = _concat_238 >> 30;
-  wire        [95:0]  _concat_243 = {item_13, item_12, item_11};
-  wire        [95:0]  _shr_244 = _concat_243 >> 24;
-  wire        [95:0]  _concat_246 = {item_14, item_13, item_12};
-  wire        [95:0]  _shr_247 = _concat_246 >> 18;
-  wire        [95:0]  _concat_249 = {item_15, item_14, item_13};
-  wire        [95:0]  _shr_250 = _concat_249 >> 12;
-  wire        [95:0]  _shr_252 = _concat_249 >> 28;
-  wire        [95:0]  _shr_255 = {item_16, item_15, item_14} >> 12;
-  wire        [95:0]  _concat_257 = {item_17, item_16, item_15};
-  wire        [95:0]  _shr_258 = _concat_257 >> 6;
-  wire        [95:0]  _concat_260 = {item_18, item_17, item_16};
-  wire        [95:0]  _shr_262 = _concat_260 >> 26;
-  wire        [95:0]  _concat_264 = {item_19, item_18, item_17};
-  wire        [95:0]  _shr_265 = _concat_264 >> 20;
-  wire        [95:0]  _concat_267 = {item_20, item_19, item_18};
-  wire        [95:0]  _shr_268 = _concat_267 >> 14;
-  wire        [95:0]  _shr_271 = {item_21, item_20, item_19} >> 8;
-  wire        [95:0]  _concat_273 = {item_22, item_21, item_20};
-  wire        [95:0]  _shr_274 = _concat_273 >> 2;
-  wire        [95:0]  _shr_276 = _concat_273 >> 3;
-  wire        [95:0]  _shr_278 = _concat_273 >> 7;
-  wire        [95:0]  _shr_280 = _concat_273 >> 11;
-  wire        [95:0]  _shr_282 = _concat_273 >> 31;
-  wire        [95:0]  _shr_285 = _concat_206 >> 20;
-  wire        [95:0]  _shr_287 = _concat_210 >> 22;
-  wire        [95:0]  _shr_289 = _concat_213 >> 24;
-  wire        [95:0]  _shr_291 = _concat_219 >> 12;
-  wire        [95:0]  _shr_293 = _concat_224 >> 14;
-  wire        [95:0]  _shr_295 = _concat_227 >> 16;
-  wire        [95:0]  _shr_297 = _concat_235 >> 4;
-  wire        [95:0]  _shr_299 = _concat_238 >> 6;
-  wire        [95:0]  _shr_301 = _concat_243 >> 8;
-  wire        [95:0]  _shr_303 = _concat_246 >> 28;
-  wire        [95:0]  _shr_305 = _concat_249 >> 30;
-  wire        [95:0]  _shr_308 = _concat_260 >> 20;
-  wire        [95:0]  _shr_310 = _concat_264 >> 22;
-  wire        [95:0]  _shr_312 = _concat_267 >> 24;
-  wire        [95:0]  _shr_314 = _concat_273 >> 12;
-  wire        [95:0]  _shr_317 = {item_23, item_22, item_21} >> 14;
-  wire        [95:0]  _shr_320 = {item_24, item_23, item_22} >> 16;
-  wire        [95:0]  _shr_323 = {item_26, item_25, item_24} >> 4;
-  wire        [95:0]  _shr_326 = {item_27, item_26, item_25} >> 6;
-  wire        [95:0]  _concat_328 = {item_27, item_27, item_26};
-  wire        [95:0]  _shr_329 = _concat_328 >> 8;
-  wire        [95:0]  _shr_331 = _concat_328 >> 9;
-  wire        [95:0]  _shr_333 = _concat_328 >> 13;
-  wire        [95:0]  _shr_335 = _concat_328 >> 17;
-  wire        [95:0]  _shr_338 = {item_27, item_27, item_27} >> 5;
-  wire        [95:0]  _shr_341 = _concat_202 >> 7;
-  wire        [95:0]  _shr_343 = _concat_202 >> 14;
-  wire        [95:0]  _shr_345 = _concat_202 >> 24;
-  wire        [95:0]  _shr_347 = _concat_210 >> 12;
-  wire        [6:0]   _resize_349 = _shr_214[6:0];
-  wire        [95:0]  _shr_350 = _concat_213 >> 21;
-  wire        [95:0]  _shr_352 = _concat_213 >> 28;
-  wire                _and_354 = assembled & _eq_174;
-  wire                _and_394 = _and_354 & setup_triangle_ready;
-  wire                _and_395 = _eq_173 & assembled;
-  wire                _and_406 = setup_record_valid & walker_record_ready;
-  wire                _mux_407 = _and_395 ? 1'd1 : _and_406;
-  wire signed [51:0]  _mux_408 = _and_395 ? _concat_202[51:0] : setup_record_data_planes_0_a;
-  wire signed [33:0]  _mux_409 = _and_395 ? _shr_285[33:0] : setup_record_data_planes_0_dx;
-  wire signed [33:0]  _mux_410 = _and_395 ? _shr_287[33:0] : setup_record_data_planes_0_dy;
-  wire signed [51:0]  _mux_411 = _and_395 ? _shr_289[51:0] : setup_record_data_planes_1_a;
-  wire signed [33:0]  _mux_412 = _and_395 ? _shr_291[33:0] : setup_record_data_planes_1_dx;
-  wire signed [33:0]  _mux_413 = _and_395 ? _shr_293[33:0] : setup_record_data_planes_1_dy;
-  wire signed [51:0]  _mux_414 = _and_395 ? _shr_295[51:0] : setup_record_data_planes_2_a;
-  wire signed [33:0]  _mux_415 = _and_395 ? _shr_297[33:0] : setup_record_data_planes_2_dx;
-  wire signed [33:0]  _mux_416 = _and_395 ? _shr_299[33:0] : setup_record_data_planes_2_dy;
-  wire signed [51:0]  _mux_417 = _and_395 ? _shr_301[51:0] : setup_record_data_planes_3_a;
-  wire signed [33:0]  _mux_418 = _and_395 ? _shr_303[33:0] : setup_record_data_planes_3_dx;
-  wire signed [33:0]  _mux_419 = _and_395 ? _shr_305[33:0] : setup_record_data_planes_3_dy;
-  wire signed [51:0]  _mux_420 = _and_395 ? _concat_257[51:0] : setup_record_data_planes_4_a;
-  wire signed [33:0]  _mux_421 = _and_395 ? _shr_308[33:0] : setup_record_data_planes_4_dx;
-  wire signed [33:0]  _mux_422 = _and_395 ? _shr_310[33:0] : setup_record_data_planes_4_dy;
-  wire signed [51:0]  _mux_423 = _and_395 ? _shr_312[51:0] : setup_record_data_planes_5_a;
-  wire signed [33:0]  _mux_424 = _and_395 ? _shr_314[33:0] : setup_record_data_planes_5_dx;
-  wire signed [33:0]  _mux_425 = _and_395 ? _shr_317[33:0] : setup_record_data_planes_5_dy;
-  wire signed [51:0]  _mux_426 = _and_395 ? _shr_320[51:0] : setup_record_data_planes_6_a;
-  wire signed [33:0]  _mux_427 = _and_395 ? _shr_323[33:0] : setup_record_data_planes_6_dx;
-  wire signed [33:0]  _mux_428 = _and_395 ? _shr_326[33:0] : setup_record_data_planes_6_dy;
-  wire                _mux_429 = _and_395 ? _shr_329[0] : setup_record_data_shading_textured;
-  wire        [3:0]   _mux_430 = _and_395 ? _shr_331[3:0] : setup_record_data_shading_tex_log2_width;
-  wire        [3:0]   _mux_431 = _and_395 ? _shr_333[3:0] : setup_record_data_shading_tex_log2_height;
-  wire        [19:0]  _mux_432 = _and_395 ? _shr_335[19:0] : setup_record_data_shading_tex_base;
-  wire        [13:0]  _mux_433 = _and_395 ? _shr_338[13:0] : setup_record_data_shading_heat;
-  wire        [10:0]  _add_437 = {1'b0, record_index} + 11'd1;
-  wire        [9:0]   record_index_next = (_and_406 | _and_395) ? _add_437[9:0] : (_eq_161 ? 10'd0 : record_index);
-  wire                _eq_441 = walker_span_data_y[2:0] == 3'd0;
-  wire                _and_442 = walker_span_valid & _eq_441;
-  wire                _eq_453 = walker_span_data_y[2:0] == 3'd1;
-  wire                _and_454 = walker_span_valid & _eq_453;
-  wire                _eq_466 = walker_span_data_y[2:0] == 3'd2;
-  wire                _and_467 = walker_span_valid & _eq_466;
-  wire                _eq_479 = walker_span_data_y[2:0] == 3'd3;
-  wire                _and_480 = walker_span_valid & _eq_479;
-  wire                _mux_491 = (_eq_479 & queue_3_push_ready) ? 1'd1 : ((_eq_466 & queue_2_push_ready) ? 1'd1 : ((_eq_453 & queue_1_push_ready) ? 1'd1 : (_eq_441 & queue_0_push_ready)));
-  wire                _eq_492 = walker_span_data_y[2:0] == 3'd4;
-  wire                _and_493 = walker_span_valid & _eq_492;
-  wire                _eq_506 = walker_span_data_y[2:0] == 3'd5;
-  wire                _and_507 = walker_span_valid & _eq_506;
-  wire                _eq_519 = walker_span_data_y[2:0] == 3'd6;
-  wire                _and_520 = walker_span_valid & _eq_519;
-  wire                _mux_531 = (_eq_519 & queue_6_push_ready) ? 1'd1 : ((_eq_506 & queue_5_push_ready) ? 1'd1 : ((_eq_492 & queue_4_push_ready) ? 1'd1 : _mux_491));
-  wire                _eq_532 = walker_span_data_y[2:0] == 3'd7;
-  wire                _and_533 = walker_span_valid & _eq_532;
-  wire                _mux_544 = (_eq_532 & queue_7_push_ready) ? 1'd1 : _mux_531;
-  wire                _eq_546 = state == 3'd5;
-  wire                _and_558 = (_eq_546 & (request_line < 8'd128)) & ({1'b0, request_line} < ({1'b0, stream_line} + 9'd8));
-  wire                _and_560 = _eq_172 & assembled;
-  wire                _and_561 = _and_560 & (_resize_349[2:0] == 3'd0);
-  wire                _and_563 = _and_558 & (request_line[2:0] == 3'd0);
-  wire        [7:0]   _shr_564 = request_line >> 3;
-  wire                _and_582 = _and_560 & (_resize_349[2:0] == 3'd1);
-  wire                _and_584 = _and_558 & (request_line[2:0] == 3'd1);
-  wire                _and_603 = _and_560 & (_resize_349[2:0] == 3'd2);
-  wire                _and_605 = _and_558 & (request_line[2:0] == 3'd2);
-  wire                _and_624 = _and_560 & (_resize_349[2:0] == 3'd3);
-  wire                _and_626 = _and_558 & (request_line[2:0] == 3'd3);
-  wire                _mux_641 = (_and_624 & inserter_3_load_ready) ? 1'd1 : ((_and_603 & inserter_2_load_ready) ? 1'd1 : ((_and_582 & inserter_1_load_ready) ? 1'd1 : (_and_561 & inserter_0_load_ready)));
-  wire                _mux_643 = (_and_626 & inserter_3_readout_ready) ? 1'd1 : ((_and_605 & inserter_2_readout_ready) ? 1'd1 : ((_and_584 & inserter_1_readout_ready) ? 1'd1 : (_and_563 & inserter_0_readout_ready)));
-  wire                _and_645 = _and_560 & (_resize_349[2:0] == 3'd4);
-  wire                _and_647 = _and_558 & (request_line[2:0] == 3'd4);
-  wire                _and_666 = _and_560 & (_resize_349[2:0] == 3'd5);
-  wire                _and_668 = _and_558 & (request_line[2:0] == 3'd5);
-  wire                _and_687 = _and_560 & (_resize_349[2:0] == 3'd6);
-  wire                _and_689 = _and_558 & (request_line[2:0] == 3'd6);
-  wire                _mux_704 = (_and_687 & inserter_6_load_ready) ? 1'd1 : ((_and_666 & inserter_5_load_ready) ? 1'd1 : ((_and_645 & inserter_4_load_ready) ? 1'd1 : _mux_641));
-  wire                _mux_706 = (_and_689 & inserter_6_readout_ready) ? 1'd1 : ((_and_668 & inserter_5_readout_ready) ? 1'd1 : ((_and_647 & inserter_4_readout_ready) ? 1'd1 : _mux_643));
-  wire                _and_708 = _and_560 & (_resize_349[2:0] == 3'd7);
-  wire                _and_710 = _and_558 & (request_line[2:0] == 3'd7);
-  wire                _mux_728 = ((_and_708 & inserter_7_load_ready) ? 1'd1 : _mux_704) ? 1'd1 : (_and_395 ? 1'd1 : _and_394);
-  wire                _not_729 = ~_mux_728;
-  wire                reading_next = (_and_200 & ~_and_197) & ~(_and_197 & _not_729);
-  wire        [22:0]  _add_735 = {{4{1'b0}}, base} + {1'b0, _mux_188};
-  wire        [23:0]  _add_738 = {1'b0, _add_735} + {{5{1'b0}}, _mul_191};
-  wire        [24:0]  _add_741 = {1'b0, _add_738} + {{22{1'b0}}, fetch_group};
-  wire        [18:0]  _mux_743 = reading_next ? _add_741[18:0] : 19'd0;
-  wire        [2:0]   arriving_group_next = reading_next ? fetch_group : arriving_group;
-  wire                _and_745 = reading_next & _eq_196;
-  wire        [16:0]  _add_749 = {1'b0, fetch_index} + 17'd1;
-  wire        [3:0]   _add_755 = {1'b0, fetch_group} + 4'd1;
-  wire                _eq_760 = arriving_group == 3'd0;
-  wire        [31:0]  _mux_761 = _eq_760 ? bank_rdata_0 : words_0;
-  wire        [31:0]  _mux_762 = _eq_760 ? bank_rdata_1 : words_1;
-  wire        [31:0]  _mux_763 = _eq_760 ? bank_rdata_2 : words_2;
-  wire        [31:0]  _mux_764 = _eq_760 ? bank_rdata_3 : words_3;
-  wire                _eq_765 = arriving_group == 3'd1;
-  wire        [31:0]  _mux_766 = _eq_765 ? bank_rdata_0 : words_4;
-  wire        [31:0]  _mux_767 = _eq_765 ? bank_rdata_1 : words_5;
-  wire        [31:0]  _mux_768 = _eq_765 ? bank_rdata_2 : words_6;
-  wire        [31:0]  _mux_769 = _eq_765 ? bank_rdata_3 : words_7;
-  wire                _eq_770 = arriving_group == 3'd2;
-  wire        [31:0]  _mux_771 = _eq_770 ? bank_rdata_0 : words_8;
-  wire        [31:0]  _mux_772 = _eq_770 ? bank_rdata_1 : words_9;
-  wire        [31:0]  _mux_773 = _eq_770 ? bank_rdata_2 : words_10;
-  wire        [31:0]  _mux_774 = _eq_770 ? bank_rdata_3 : words_11;
-  wire                _eq_775 = arriving_group == 3'd3;
-  wire        [31:0]  _mux_776 = _eq_775 ? bank_rdata_0 : words_12;
-  wire        [31:0]  _mux_777 = _eq_775 ? bank_rdata_1 : words_13;
-  wire        [31:0]  _mux_778 = _eq_775 ? bank_rdata_2 : words_14;
-  wire        [31:0]  _mux_779 = _eq_775 ? bank_rdata_3 : words_15;
-  wire                _eq_780 = arriving_group == 3'd4;
-  wire        [31:0]  _mux_781 = _eq_780 ? bank_rdata_0 : words_16;
-  wire        [31:0]  _mux_782 = _eq_780 ? bank_rdata_1 : words_17;
-  wire        [31:0]  _mux_783 = _eq_780 ? bank_rdata_2 : words_18;
-  wire        [31:0]  _mux_784 = _eq_780 ? bank_rdata_3 : words_19;
-  wire                _eq_785 = arriving_group == 3'd5;
-  wire        [31:0]  _mux_786 = _eq_785 ? bank_rdata_0 : words_20;
-  wire        [31:0]  _mux_787 = _eq_785 ? bank_rdata_1 : words_21;
-  wire        [31:0]  _mux_788 = _eq_785 ? bank_rdata_2 : words_22;
-  wire        [31:0]  _mux_789 = _eq_785 ? bank_rdata_3 : words_23;
-  wire                _eq_790 = arriving_group == 3'd6;
-  wire        [31:0]  _mux_791 = _eq_790 ? bank_rdata_0 : words_24;
-  wire        [31:0]  _mux_792 = _eq_790 ? bank_rdata_1 : words_25;
-  wire        [31:0]  _mux_793 = _eq_790 ? bank_rdata_2 : words_26;
-  wire        [31:0]  _mux_794 = _eq_790 ? bank_rdata_3 : words_27;
-  wire        [31:0]  words_0_next = reading ? _mux_761 : words_0;
-  wire        [31:0]  words_1_next = reading ? _mux_762 : words_1;
-  wire        [31:0]  words_2_next = reading ? _mux_763 : words_2;
-  wire        [31:0]  words_3_next = reading ? _mux_764 : words_3;
-  wire        [31:0]  words_4_next = reading ? _mux_766 : words_4;
-  wire        [31:0]  words_5_next = reading ? _mux_767 : words_5;
-  wire        [31:0]  words_6_next = reading ? _mux_768 : words_6;
-  wire        [31:0]  words_7_next = reading ? _mux_769 : words_7;
-  wire        [31:0]  words_8_next = reading ? _mux_771 : words_8;
-  wire        [31:0]  words_9_next = reading ? _mux_772 : words_9;
-  wire        [31:0]  words_10_next = reading ? _mux_773 : words_10;
-  wire        [31:0]  words_11_next = reading ? _mux_774 : words_11;
-  wire        [31:0]  words_12_next = reading ? _mux_776 : words_12;
-  wire        [31:0]  words_13_next = reading ? _mux_777 : words_13;
-  wire        [31:0]  words_14_next = reading ? _mux_778 : words_14;
-  wire        [31:0]  words_15_next = reading ? _mux_779 : words_15;
-  wire        [31:0]  words_16_next = reading ? _mux_781 : words_16;
-  wire        [31:0]  words_17_next = reading ? _mux_782 : words_17;
-  wire        [31:0]  words_18_next = reading ? _mux_783 : words_18;
-  wire        [31:0]  words_19_next = reading ? _mux_784 : words_19;
-  wire        [31:0]  words_20_next = reading ? _mux_786 : words_20;
-  wire        [31:0]  words_21_next = reading ? _mux_787 : words_21;
-  wire        [31:0]  words_22_next = reading ? _mux_788 : words_22;
-  wire        [31:0]  words_23_next = reading ? _mux_789 : words_23;
-  wire        [31:0]  words_24_next = reading ? _mux_791 : words_24;
-  wire        [31:0]  words_25_next = reading ? _mux_792 : words_25;
-  wire        [31:0]  words_26_next = reading ? _mux_793 : words_26;
-  wire        [31:0]  words_27_next = reading ? _mux_794 : words_27;
-  wire                _and_824 = reading & (arriving_group == _sub_194[2:0]);
-  wire        [31:0]  item_0_next = _and_824 ? _mux_761 : item_0;
-  wire        [31:0]  item_1_next = _and_824 ? _mux_762 : item_1;
-  wire        [31:0]  item_2_next = _and_824 ? _mux_763 : item_2;
-  wire        [31:0]  item_3_next = _and_824 ? _mux_764 : item_3;
-  wire        [31:0]  item_4_next = _and_824 ? _mux_766 : item_4;
-  wire        [31:0]  item_5_next = _and_824 ? _mux_767 : item_5;
-  wire        [31:0]  item_6_next = _and_824 ? _mux_768 : item_6;
-  wire        [31:0]  item_7_next = _and_824 ? _mux_769 : item_7;
-  wire        [31:0]  item_8_next = _and_824 ? _mux_771 : item_8;
-  wire        [31:0]  item_9_next = _and_824 ? _mux_772 : item_9;
-  wire        [31:0]  item_10_next = _and_824 ? _mux_773 : item_10;
-  wire        [31:0]  item_11_next = _and_824 ? _mux_774 : item_11;
-  wire        [31:0]  item_12_next = _and_824 ? _mux_776 : item_12;
-  wire        [31:0]  item_13_next = _and_824 ? _mux_777 : item_13;
-  wire        [31:0]  item_14_next = _and_824 ? _mux_778 : item_14;
-  wire        [31:0]  item_15_next = _and_824 ? _mux_779 : item_15;
-  wire        [31:0]  item_16_next = _and_824 ? _mux_781 : item_16;
-  wire        [31:0]  item_17_next = _and_824 ? _mux_782 : item_17;
-  wire        [31:0]  item_18_next = _and_824 ? _mux_783 : item_18;
-  wire        [31:0]  item_19_next = _and_824 ? _mux_784 : item_19;
-  wire        [31:0]  item_20_next = _and_824 ? _mux_786 : item_20;
-  wire        [31:0]  item_21_next = _and_824 ? _mux_787 : item_21;
-  wire        [31:0]  item_22_next = _and_824 ? _mux_788 : item_22;
-  wire        [31:0]  item_23_next = _and_824 ? _mux_789 : item_23;
-  wire        [31:0]  item_24_next = _and_824 ? _mux_791 : item_24;
-  wire        [31:0]  item_25_next = _and_824 ? _mux_792 : item_25;
-  wire        [31:0]  item_26_next = _and_824 ? _mux_793 : item_26;
-  wire        [31:0]  item_27_next = _and_824 ? _mux_794 : item_27;
-  wire                assembled_next = _and_824 ? 1'd1 : (_mux_728 ? 1'd0 : assembled);
-  wire                _and_856 = _eq_546 & (stream_line[2:0] == 3'd0);
-  wire                _and_868 = _eq_546 & (stream_line[2:0] == 3'd1);
-  wire                _and_877 = _eq_546 & (stream_line[2:0] == 3'd2);
-  wire                _and_886 = _eq_546 & (stream_line[2:0] == 3'd3);
-  wire        [6:0]   _mux_887 = _and_886 ? inserter_3_entry_data_entry_x0 : (_and_877 ? inserter_2_entry_data_entry_x0 : (_and_868 ? inserter_1_entry_data_entry_x0 : (_and_856 ? inserter_0_entry_data_entry_x0 : 7'd0)));
-  wire        [6:0]   _mux_888 = _and_886 ? inserter_3_entry_data_entry_x1 : (_and_877 ? inserter_2_entry_data_entry_x1 : (_and_868 ? inserter_1_entry_data_entry_x1 : (_and_856 ? inserter_0_entry_data_entry_x1 : 7'd0)));
-  wire        [9:0]   _mux_889 = _and_886 ? inserter_3_entry_data_entry_tri : (_and_877 ? inserter_2_entry_data_entry_tri : (_and_868 ? inserter_1_entry_data_entry_tri : (_and_856 ? inserter_0_entry_data_entry_tri : 10'd0)));
-  wire signed [51:0]  _mux_890 = _and_886 ? inserter_3_entry_data_entry_depth_c : (_and_877 ? inserter_2_entry_data_entry_depth_c : (_and_868 ? inserter_1_entry_data_entry_depth_c : (_and_856 ? inserter_0_entry_data_entry_depth_c : 52'd0)));
-  wire signed [33:0]  _mux_891 = _and_886 ? inserter_3_entry_data_entry_depth_m : (_and_877 ? inserter_2_entry_data_entry_depth_m : (_and_868 ? inserter_1_entry_data_entry_depth_m : (_and_856 ? inserter_0_entry_data_entry_depth_m : 34'd0)));
-  wire                _mux_892 = _and_886 ? inserter_3_entry_valid : (_and_877 ? inserter_2_entry_valid : (_and_868 ? inserter_1_entry_valid : (_and_856 ? inserter_0_entry_valid : 1'd0)));
-  wire                _mux_893 = _and_886 ? inserter_3_entry_data_last : (_and_877 ? inserter_2_entry_data_last : (_and_868 ? inserter_1_entry_data_last : (_and_856 ? inserter_0_entry_data_last : 1'd0)));
-  wire                _and_895 = _eq_546 & (stream_line[2:0] == 3'd4);
-  wire                _and_904 = _eq_546 & (stream_line[2:0] == 3'd5);
-  wire                _and_913 = _eq_546 & (stream_line[2:0] == 3'd6);
-  wire                _and_922 = _eq_546 & (stream_line[2:0] == 3'd7);
-  wire        [6:0]   _mux_923 = _and_922 ? inserter_7_entry_data_entry_x0 : (_and_913 ? inserter_6_entry_data_entry_x0 : (_and_904 ? inserter_5_entry_data_entry_x0 : (_and_895 ? inserter_4_entry_data_entry_x0 : _mux_887)));
-  wire        [6:0]   _mux_924 = _and_922 ? inserter_7_entry_data_entry_x1 : (_and_913 ? inserter_6_entry_data_entry_x1 : (_and_904 ? inserter_5_entry_data_entry_x1 : (_and_895 ? inserter_4_entry_data_entry_x1 : _mux_888)));
-  wire        [9:0]   _mux_925 = _and_922 ? inserter_7_entry_data_entry_tri : (_and_913 ? inserter_6_entry_data_entry_tri : (_and_904 ? inserter_5_entry_data_entry_tri : (_and_895 ? inserter_4_entry_data_entry_tri : _mux_889)));
-  wire signed [51:0]  _mux_926 = _and_922 ? inserter_7_entry_data_entry_depth_c : (_and_913 ? inserter_6_entry_data_entry_depth_c : (_and_904 ? inserter_5_entry_data_entry_depth_c : (_and_895 ? inserter_4_entry_data_entry_depth_c : _mux_890)));
-  wire signed [33:0]  _mux_927 = _and_922 ? inserter_7_entry_data_entry_depth_m : (_and_913 ? inserter_6_entry_data_entry_depth_m : (_and_904 ? inserter_5_entry_data_entry_depth_m : (_and_895 ? inserter_4_entry_data_entry_depth_m : _mux_891)));
-  wire                _mux_928 = _and_922 ? inserter_7_entry_valid : (_and_913 ? inserter_6_entry_valid : (_and_904 ? inserter_5_entry_valid : (_and_895 ? inserter_4_entry_valid : _mux_892)));
-  wire                _mux_929 = _and_922 ? inserter_7_entry_data_last : (_and_913 ? inserter_6_entry_data_last : (_and_904 ? inserter_5_entry_data_last : (_and_895 ? inserter_4_entry_data_last : _mux_893)));
-  wire        [8:0]   _add_931 = {1'b0, request_line} + 9'd1;
-  wire                _and_958 = _and_856 & filler_span_ready;
-  wire                _and_959 = _and_868 & filler_span_ready;
-  wire                _and_960 = _and_877 & filler_span_ready;
-  wire                _and_961 = _and_886 & filler_span_ready;
-  wire                _and_962 = _and_895 & filler_span_ready;
-  wire                _and_963 = _and_904 & filler_span_ready;
-  wire                _and_964 = _and_913 & filler_span_ready;
-  wire                _and_965 = _and_922 & filler_span_ready;
-  wire                _and_966 = _mux_928 & filler_span_ready;
-  wire        [8:0]   _add_968 = {1'b0, stream_line} + 9'd1;
-  wire        [7:0]   _mux_994 = (8'd0 < {1'b0, inserter_0_peak}) ? {1'b0, inserter_0_peak} : 8'd0;
-  wire        [7:0]   _mux_999 = (_mux_994 < {1'b0, inserter_1_peak}) ? {1'b0, inserter_1_peak} : _mux_994;
-  wire        [7:0]   _mux_1004 = (_mux_999 < {1'b0, inserter_2_peak}) ? {1'b0, inserter_2_peak} : _mux_999;
-  wire        [7:0]   _mux_1009 = (_mux_1004 < {1'b0, inserter_3_peak}) ? {1'b0, inserter_3_peak} : _mux_1004;
-  wire                _and_1010 = (((inserter_0_idle & inserter_1_idle) & inserter_2_idle) & inserter_3_idle) & inserter_4_idle;
-  wire                _mux_1011 = inserter_4_dropped ? 1'd1 : (inserter_3_dropped ? 1'd1 : (inserter_2_dropped ? 1'd1 : (inserter_1_dropped ? 1'd1 : inserter_0_dropped)));
-  wire        [7:0]   _mux_1014 = (_mux_1009 < {1'b0, inserter_4_peak}) ? {1'b0, inserter_4_peak} : _mux_1009;
-  wire        [7:0]   _mux_1019 = (_mux_1014 < {1'b0, inserter_5_peak}) ? {1'b0, inserter_5_peak} : _mux_1014;
-  wire        [7:0]   _mux_1024 = (_mux_1019 < {1'b0, inserter_6_peak}) ? {1'b0, inserter_6_peak} : _mux_1019;
-  wire                _and_1025 = ((_and_1010 & inserter_5_idle) & inserter_6_idle) & inserter_7_idle;
-  wire        [7:0]   _mux_1029 = (_mux_1024 < {1'b0, inserter_7_peak}) ? {1'b0, inserter_7_peak} : _mux_1024;
-  wire                _and_1033 = (((queue_0_empty & queue_1_empty) & queue_2_empty) & queue_3_empty) & queue_4_empty;
-  wire                _and_1036 = ((_and_1033 & queue_5_empty) & queue_6_empty) & queue_7_empty;
-  wire                _and_1041 = ((_mux_181 <= fetch_index) & ~reading) & ~assembled;
-  wire                _and_1046 = (((_eq_174 & _and_1041) & (record_index == limit)) & walker_idle) & _and_1036;
-  wire                _and_1047 = _and_1046 & _and_1025;
-  wire        [7:0]   _mux_1049 = _and_1047 ? 8'd0 : (((_and_710 & inserter_7_readout_ready) ? 1'd1 : _mux_706) ? _add_931[7:0] : request_line);
-  wire                _and_1051 = _eq_173 & _and_1041;
-  wire        [2:0]   _mux_1052 = _and_1051 ? 3'd4 : (_and_1047 ? 3'd5 : (_eq_161 ? (mode ? 3'd3 : 3'd2) : (_and_120 ? 3'd1 : state)));
-  wire        [15:0]  fetch_index_next = _and_1051 ? 16'd0 : (_and_745 ? _add_749[15:0] : (_eq_161 ? 16'd0 : fetch_index));
-  wire        [2:0]   fetch_group_next = _and_1051 ? 3'd0 : ((reading_next & ~_eq_196) ? _add_755[2:0] : (_and_745 ? 3'd0 : (_eq_161 ? 3'd0 : fetch_group)));
-  wire                _and_1056 = (_eq_172 & _and_1041) & _and_1025;
-  wire        [7:0]   request_line_next = _and_1056 ? 8'd0 : _mux_1049;
-  wire        [7:0]   stream_line_next = _and_1056 ? 8'd0 : (_and_1047 ? 8'd0 : ((_and_966 & _mux_929) ? _add_968[7:0] : stream_line));
-  wire        [2:0]   state_next = ((_eq_546 & (stream_line == 8'd128)) & filler_idle) ? 3'd6 : (_and_1056 ? 3'd5 : _mux_1052);
-  wire        [32:0]  _add_1066 = {1'b0, _mux_135} + 33'd1;
-  wire        [31:0]  counters_cycles_next = _and_118 ? _add_1066[31:0] : _mux_135;
-  wire        [32:0]  _add_1071 = {1'b0, _mux_144} + 33'd1;
-  wire        [31:0]  counters_build_cycles_next = (_or_176 | _eq_161) ? _add_1071[31:0] : _mux_144;
-  wire        [32:0]  _add_1075 = {1'b0, _mux_145} + 33'd1;
-  wire        [31:0]  counters_fill_cycles_next = _eq_546 ? _add_1075[31:0] : _mux_145;
-  wire        [32:0]  _add_1079 = {1'b0, _mux_136} + 33'd1;
-  wire        [31:0]  counters_triangles_next = _and_394 ? _add_1079[31:0] : _mux_136;
-  wire        [32:0]  _add_1084 = {1'b0, _mux_137} + 33'd1;
-  wire        [31:0]  counters_spans_next = (walker_span_valid & _mux_544) ? _add_1084[31:0] : _mux_137;
-  wire        [32:0]  _add_1088 = {1'b0, _mux_138} + 33'd1;
-  wire        [31:0]  counters_spans_dropped_next = (inserter_7_dropped ? 1'd1 : (inserter_6_dropped ? 1'd1 : (inserter_5_dropped ? 1'd1 : _mux_1011))) ? _add_1088[31:0] : _mux_138;
-  wire        [32:0]  _add_1092 = {1'b0, _mux_139} + 33'd1;
-  wire        [31:0]  counters_visible_spans_next = _and_966 ? _add_1092[31:0] : _mux_139;
-  wire        [7:0]   counters_db_peak_next = (_mux_143 < _mux_1029) ? _mux_1029 : _mux_143;
-  wire                _and_1097 = assembled & _not_729;
-  wire                _not_1098 = ~_and_1097;
-  wire        [32:0]  _add_1102 = {1'b0, _mux_146} + 33'd1;
-  wire        [31:0]  counters_fetch_busy_next = ((_and_118 & _and_200) & _not_1098) ? _add_1102[31:0] : _mux_146;
-  wire        [32:0]  _add_1107 = {1'b0, _mux_147} + 33'd1;
-  wire        [31:0]  counters_fetch_stalled_next = (_and_118 & _and_1097) ? _add_1107[31:0] : _mux_147;
-  wire        [32:0]  _add_1114 = {1'b0, _mux_148} + 33'd1;
-  wire        [31:0]  counters_fetch_idle_next = ((_and_118 & ~_and_200) & _not_1098) ? _add_1114[31:0] : _mux_148;
-  wire                _and_1118 = setup_record_valid & ~walker_record_ready;
-  wire                _or_1120 = ~setup_triangle_ready | setup_record_valid;
-  wire                _not_1121 = ~_and_1118;
-  wire        [32:0]  _add_1125 = {1'b0, _mux_149} + 33'd1;
-  wire        [31:0]  counters_setup_busy_next = ((_and_118 & _or_1120) & _not_1121) ? _add_1125[31:0] : _mux_149;
-  wire        [32:0]  _add_1130 = {1'b0, _mux_150} + 33'd1;
-  wire        [31:0]  counters_setup_stalled_next = (_and_118 & _and_1118) ? _add_1130[31:0] : _mux_150;
-  wire        [32:0]  _add_1137 = {1'b0, _mux_151} + 33'd1;
-  wire        [31:0]  counters_setup_idle_next = ((_and_118 & ~_or_1120) & _not_1121) ? _add_1137[31:0] : _mux_151;
-  wire                _and_1141 = walker_span_valid & ~_mux_544;
-  wire                _not_1142 = ~walker_idle;
-  wire                _not_1143 = ~_and_1141;
-  wire        [32:0]  _add_1147 = {1'b0, _mux_152} + 33'd1;
-  wire        [31:0]  counters_walk_busy_next = ((_and_118 & _not_1142) & _not_1143) ? _add_1147[31:0] : _mux_152;
-  wire        [32:0]  _add_1152 = {1'b0, _mux_153} + 33'd1;
-  wire        [31:0]  counters_walk_stalled_next = (_and_118 & _and_1141) ? _add_1152[31:0] : _mux_153;
-  wire        [32:0]  _add_1159 = {1'b0, _mux_154} + 33'd1;
-  wire        [31:0]  counters_walk_idle_next = ((_and_118 & ~_not_1142) & _not_1143) ? _add_1159[31:0] : _mux_154;
-  wire                _or_1164 = ~_and_1025 | ~_and_1036;
-  wire        [32:0]  _add_1167 = {1'b0, _mux_155} + 33'd1;
-  wire        [31:0]  counters_insert_busy_next = (_and_118 & _or_1164) ? _add_1167[31:0] : _mux_155;
-  wire        [32:0]  _add_1176 = {1'b0, _mux_157} + 33'd1;
-  wire        [31:0]  counters_insert_idle_next = (_and_118 & ~_or_1164) ? _add_1176[31:0] : _mux_157;
-  wire                _and_1180 = _eq_546 & ~filler_idle;
-  wire        [32:0]  _add_1183 = {1'b0, _mux_158} + 33'd1;
-  wire        [31:0]  counters_fill_busy_next = (_and_118 & _and_1180) ? _add_1183[31:0] : _mux_158;
-  wire        [32:0]  _add_1192 = {1'b0, _mux_160} + 33'd1;
-  wire        [31:0]  counters_fill_idle_next = (_and_118 & ~_and_1180) ? _add_1192[31:0] : _mux_160;
+  wire                _eq_26 = state == 3'd6;
+  wire                _eq_28 = state == 3'd0;
+  wire                _and_30 = (_eq_28 | _eq_26) & control_start;
+  wire                mode_next = _and_30 ? control_mode : mode;
+  wire        [9:0]   limit_next = _and_30 ? control_triangles : limit;
+  wire        [15:0]  entry_limit_next = _and_30 ? control_entries : entry_limit;
+  wire        [18:0]  base_next = _and_30 ? control_command_base : base;
+  wire        [13:0]  constants_sky_next = _and_30 ? control_constants_sky : constants_sky;
+  wire        [13:0]  constants_atmosphere_next = _and_30 ? control_constants_atmosphere : constants_atmosphere;
+  wire        [10:0]  constants_tau_far_next = _and_30 ? control_constants_tau_far : constants_tau_far;
+  wire        [23:0]  constants_tau_slope_next = _and_30 ? control_constants_tau_slope : constants_tau_slope;
+  wire                _eq_42 = state == 3'd1;
+  wire                _eq_50 = state == 3'd5;
+  wire                _eq_54 = state == 3'd4;
+  wire                _eq_57 = state == 3'd3;
+  wire                _eq_60 = state == 3'd2;
+  wire        [1:0]   _mux_61 = _eq_60 ? 2'd0 : (_eq_57 ? 2'd1 : (_eq_54 ? 2'd2 : 2'd3));
+  wire        [95:0]  _concat_113 = {fetch_item_data_2, fetch_item_data_1, fetch_item_data_0};
+  wire        [95:0]  _concat_115 = {fetch_item_data_3, fetch_item_data_2, fetch_item_data_1};
+  wire        [95:0]  _shr_116 = _concat_115 >> 20;
+  wire        [95:0]  _concat_118 = {fetch_item_data_4, fetch_item_data_3, fetch_item_data_2};
+  wire        [95:0]  _shr_119 = _concat_118 >> 22;
+  wire        [95:0]  _concat_121 = {fetch_item_data_5, fetch_item_data_4, fetch_item_data_3};
+  wire        [95:0]  _shr_122 = _concat_121 >> 24;
+  wire        [95:0]  _concat_124 = {fetch_item_data_7, fetch_item_data_6, fetch_item_data_5};
+  wire        [95:0]  _shr_125 = _concat_124 >> 12;
+  wire        [95:0]  _concat_127 = {fetch_item_data_8, fetch_item_data_7, fetch_item_data_6};
+  wire        [95:0]  _shr_128 = _concat_127 >> 14;
+  wire        [95:0]  _concat_130 = {fetch_item_data_9, fetch_item_data_8, fetch_item_data_7};
+  wire        [95:0]  _shr_131 = _concat_130 >> 16;
+  wire        [95:0]  _concat_133 = {fetch_item_data_11, fetch_item_data_10, fetch_item_data_9};
+  wire        [95:0]  _shr_134 = _concat_133 >> 4;
+  wire        [95:0]  _concat_136 = {fetch_item_data_12, fetch_item_data_11, fetch_item_data_10};
+  wire        [95:0]  _shr_137 = _concat_136 >> 6;
+  wire        [95:0]  _concat_139 = {fetch_item_data_13, fetch_item_data_12, fetch_item_data_11};
+  wire        [95:0]  _shr_140 = _concat_139 >> 8;
+  wire        [95:0]  _concat_142 = {fetch_item_data_14, fetch_item_data_13, fetch_item_data_12};
+  wire        [95:0]  _shr_143 = _concat_142 >> 28;
+  wire        [95:0]  _concat_145 = {fetch_item_data_15, fetch_item_data_14, fetch_item_data_13};
+  wire        [95:0]  _shr_146 = _concat_145 >> 30;
+  wire        [95:0]  _concat_148 = {fetch_item_data_17, fetch_item_data_16, fetch_item_data_15};
+  wire        [95:0]  _concat_150 = {fetch_item_data_18, fetch_item_data_17, fetch_item_data_16};
+  wire        [95:0]  _shr_151 = _concat_150 >> 20;
+  wire        [95:0]  _concat_153 = {fetch_item_data_19, fetch_item_data_18, fetch_item_data_17};
+  wire        [95:0]  _shr_154 = _concat_153 >> 22;
+  wire        [95:0]  _concat_156 = {fetch_item_data_20, fetch_item_data_19, fetch_item_data_18};
+  wire        [95:0]  _shr_157 = _concat_156 >> 24;
+  wire        [95:0]  _concat_159 = {fetch_item_data_22, fetch_item_data_21, fetch_item_data_20};
+  wire        [95:0]  _shr_160 = _concat_159 >> 12;
+  wire        [95:0]  _shr_163 = {fetch_item_data_23, fetch_item_data_22, fetch_item_data_21} >> 14;
+  wire        [95:0]  _shr_166 = {fetch_item_data_24, fetch_item_data_23, fetch_item_data_22} >> 16;
+  wire        [95:0]  _shr_169 = {fetch_item_data_26, fetch_item_data_25, fetch_item_data_24} >> 4;
+  wire        [95:0]  _shr_172 = {fetch_item_data_27, fetch_item_data_26, fetch_item_data_25} >> 6;
+  wire        [95:0]  _concat_174 = {fetch_item_data_27, fetch_item_data_27, fetch_item_data_26};
+  wire        [95:0]  _shr_175 = _concat_174 >> 8;
+  wire        [95:0]  _shr_177 = _concat_174 >> 9;
+  wire        [95:0]  _shr_179 = _concat_174 >> 13;
+  wire        [95:0]  _shr_181 = _concat_174 >> 17;
+  wire        [95:0]  _shr_184 = {fetch_item_data_27, fetch_item_data_27, fetch_item_data_27} >> 5;
+  wire        [95:0]  _shr_187 = _concat_113 >> 16;
+  wire        [95:0]  _shr_190 = _concat_115 >> 26;
+  wire        [95:0]  _shr_192 = _concat_118 >> 20;
+  wire        [95:0]  _shr_194 = _concat_121 >> 14;
+  wire        [95:0]  _shr_197 = {fetch_item_data_6, fetch_item_data_5, fetch_item_data_4} >> 8;
+  wire        [95:0]  _shr_199 = _concat_124 >> 2;
+  wire        [95:0]  _shr_201 = _concat_124 >> 28;
+  wire        [95:0]  _shr_203 = _concat_127 >> 22;
+  wire        [95:0]  _shr_205 = _concat_130 >> 6;
+  wire        [95:0]  _shr_207 = _concat_130 >> 22;
+  wire        [95:0]  _shr_210 = {fetch_item_data_10, fetch_item_data_9, fetch_item_data_8} >> 16;
+  wire        [95:0]  _shr_212 = _concat_133 >> 10;
+  wire        [95:0]  _shr_214 = _concat_136 >> 4;
+  wire        [95:0]  _shr_216 = _concat_136 >> 30;
+  wire        [95:0]  _shr_218 = _concat_139 >> 24;
+  wire        [95:0]  _shr_220 = _concat_142 >> 18;
+  wire        [95:0]  _shr_222 = _concat_145 >> 12;
+  wire        [95:0]  _shr_224 = _concat_145 >> 28;
+  wire        [95:0]  _shr_227 = {fetch_item_data_16, fetch_item_data_15, fetch_item_data_14} >> 12;
+  wire        [95:0]  _shr_229 = _concat_148 >> 6;
+  wire        [95:0]  _shr_232 = _concat_150 >> 26;
+  wire        [95:0]  _shr_234 = _concat_153 >> 20;
+  wire        [95:0]  _shr_236 = _concat_156 >> 14;
+  wire        [95:0]  _shr_239 = {fetch_item_data_21, fetch_item_data_20, fetch_item_data_19} >> 8;
+  wire        [95:0]  _shr_241 = _concat_159 >> 2;
+  wire        [95:0]  _shr_243 = _concat_159 >> 3;
+  wire        [95:0]  _shr_245 = _concat_159 >> 7;
+  wire        [95:0]  _shr_247 = _concat_159 >> 11;
+  wire        [95:0]  _shr_249 = _concat_159 >> 31;
+  wire                _and_251 = _eq_57 & fetch_item_valid;
+  wire                _and_252 = fetch_item_valid & _eq_60;
+  wire                _and_301 = setup_record_valid & walker_record_ready;
+  wire                _mux_302 = _and_251 ? 1'd1 : _and_301;
+  wire signed [51:0]  _mux_303 = _and_251 ? _concat_113[51:0] : setup_record_data_planes_0_a;
+  wire signed [33:0]  _mux_304 = _and_251 ? _shr_116[33:0] : setup_record_data_planes_0_dx;
+  wire signed [33:0]  _mux_305 = _and_251 ? _shr_119[33:0] : setup_record_data_planes_0_dy;
+  wire signed [51:0]  _mux_306 = _and_251 ? _shr_122[51:0] : setup_record_data_planes_1_a;
+  wire signed [33:0]  _mux_307 = _and_251 ? _shr_125[33:0] : setup_record_data_planes_1_dx;
+  wire signed [33:0]  _mux_308 = _and_251 ? _shr_128[33:0] : setup_record_data_planes_1_dy;
+  wire signed [51:0]  _mux_309 = _and_251 ? _shr_131[51:0] : setup_record_data_planes_2_a;
+  wire signed [33:0]  _mux_310 = _and_251 ? _shr_134[33:0] : setup_record_data_planes_2_dx;
+  wire signed [33:0]  _mux_311 = _and_251 ? _shr_137[33:0] : setup_record_data_planes_2_dy;
+  wire signed [51:0]  _mux_312 = _and_251 ? _shr_140[51:0] : setup_record_data_planes_3_a;
+  wire signed [33:0]  _mux_313 = _and_251 ? _shr_143[33:0] : setup_record_data_planes_3_dx;
+  wire signed [33:0]  _mux_314 = _and_251 ? _shr_146[33:0] : setup_record_data_planes_3_dy;
+  wire signed [51:0]  _mux_315 = _and_251 ? _concat_148[51:0] : setup_record_data_planes_4_a;
+  wire signed [33:0]  _mux_316 = _and_251 ? _shr_151[33:0] : setup_record_data_planes_4_dx;
+  wire signed [33:0]  _mux_317 = _and_251 ? _shr_154[33:0] : setup_record_data_planes_4_dy;
+  wire signed [51:0]  _mux_318 = _and_251 ? _shr_157[51:0] : setup_record_data_planes_5_a;
+  wire signed [33:0]  _mux_319 = _and_251 ? _shr_160[33:0] : setup_record_data_planes_5_dx;
+  wire signed [33:0]  _mux_320 = _and_251 ? _shr_163[33:0] : setup_record_data_planes_5_dy;
+  wire signed [51:0]  _mux_321 = _and_251 ? _shr_166[51:0] : setup_record_data_planes_6_a;
+  wire signed [33:0]  _mux_322 = _and_251 ? _shr_169[33:0] : setup_record_data_planes_6_dx;
+  wire signed [33:0]  _mux_323 = _and_251 ? _shr_172[33:0] : setup_record_data_planes_6_dy;
+  wire                _mux_324 = _and_251 ? _shr_175[0] : setup_record_data_shading_textured;
+  wire        [3:0]   _mux_325 = _and_251 ? _shr_177[3:0] : setup_record_data_shading_tex_log2_width;
+  wire        [3:0]   _mux_326 = _and_251 ? _shr_179[3:0] : setup_record_data_shading_tex_log2_height;
+  wire        [19:0]  _mux_327 = _and_251 ? _shr_181[19:0] : setup_record_data_shading_tex_base;
+  wire        [13:0]  _mux_328 = _and_251 ? _shr_184[13:0] : setup_record_data_shading_heat;
+  wire        [10:0]  _add_332 = {1'b0, record_index} + 11'd1;
+  wire        [9:0]   record_index_next = (_and_301 | _and_251) ? _add_332[9:0] : (_eq_42 ? 10'd0 : record_index);
+  wire                _and_335 = _and_252 & setup_triangle_ready;
+  wire                _eq_337 = walker_span_data_y[2:0] == 3'd0;
+  wire                _and_338 = walker_span_valid & _eq_337;
+  wire                _eq_350 = walker_span_data_y[2:0] == 3'd1;
+  wire                _and_351 = walker_span_valid & _eq_350;
+  wire                _eq_363 = walker_span_data_y[2:0] == 3'd2;
+  wire                _and_364 = walker_span_valid & _eq_363;
+  wire                _eq_376 = walker_span_data_y[2:0] == 3'd3;
+  wire                _and_377 = walker_span_valid & _eq_376;
+  wire                _mux_388 = (_eq_376 & queue_3_push_ready) ? 1'd1 : ((_eq_363 & queue_2_push_ready) ? 1'd1 : ((_eq_350 & queue_1_push_ready) ? 1'd1 : (_eq_337 & queue_0_push_ready)));
+  wire                _eq_389 = walker_span_data_y[2:0] == 3'd4;
+  wire                _and_390 = walker_span_valid & _eq_389;
+  wire                _eq_402 = walker_span_data_y[2:0] == 3'd5;
+  wire                _and_403 = walker_span_valid & _eq_402;
+  wire                _eq_415 = walker_span_data_y[2:0] == 3'd6;
+  wire                _and_416 = walker_span_valid & _eq_415;
+  wire                _mux_427 = (_eq_415 & queue_6_push_ready) ? 1'd1 : ((_eq_402 & queue_5_push_ready) ? 1'd1 : ((_eq_389 & queue_4_push_ready) ? 1'd1 : _mux_388));
+  wire                _eq_429 = walker_span_data_y[2:0] == 3'd7;
+  wire                _and_430 = walker_span_valid & _eq_429;
+  wire                _mux_441 = (_eq_429 & queue_7_push_ready) ? 1'd1 : _mux_427;
+  wire        [95:0]  _shr_443 = _concat_113 >> 7;
+  wire        [95:0]  _shr_445 = _concat_113 >> 14;
+  wire        [95:0]  _shr_447 = _concat_113 >> 24;
+  wire        [95:0]  _shr_449 = _concat_118 >> 12;
+  wire        [6:0]   _resize_451 = _shr_194[6:0];
+  wire        [95:0]  _shr_452 = _concat_121 >> 21;
+  wire        [95:0]  _shr_454 = _concat_121 >> 28;
+  wire                _and_467 = (_eq_50 & (request_line < 8'd128)) & ({1'b0, request_line} < ({1'b0, stream_line} + 9'd8));
+  wire                _and_469 = _eq_54 & fetch_item_valid;
+  wire                _and_470 = _and_469 & (_resize_451[2:0] == 3'd0);
+  wire                _and_472 = _and_467 & (request_line[2:0] == 3'd0);
+  wire        [7:0]   _shr_473 = request_line >> 3;
+  wire                _and_491 = _and_469 & (_resize_451[2:0] == 3'd1);
+  wire                _and_493 = _and_467 & (request_line[2:0] == 3'd1);
+  wire                _and_512 = _and_469 & (_resize_451[2:0] == 3'd2);
+  wire                _and_514 = _and_467 & (request_line[2:0] == 3'd2);
+  wire                _and_533 = _and_469 & (_resize_451[2:0] == 3'd3);
+  wire                _and_535 = _and_467 & (request_line[2:0] == 3'd3);
+  wire                _mux_550 = (_and_533 & inserter_3_load_ready) ? 1'd1 : ((_and_512 & inserter_2_load_ready) ? 1'd1 : ((_and_491 & inserter_1_load_ready) ? 1'd1 : (_and_470 & inserter_0_load_ready)));
+  wire                _mux_552 = (_and_535 & inserter_3_readout_ready) ? 1'd1 : ((_and_514 & inserter_2_readout_ready) ? 1'd1 : ((_and_493 & inserter_1_readout_ready) ? 1'd1 : (_and_472 & inserter_0_readout_ready)));
+  wire                _and_554 = _and_469 & (_resize_451[2:0] == 3'd4);
+  wire                _and_556 = _and_467 & (request_line[2:0] == 3'd4);
+  wire                _and_575 = _and_469 & (_resize_451[2:0] == 3'd5);
+  wire                _and_577 = _and_467 & (request_line[2:0] == 3'd5);
+  wire                _and_596 = _and_469 & (_resize_451[2:0] == 3'd6);
+  wire                _and_598 = _and_467 & (request_line[2:0] == 3'd6);
+  wire                _mux_613 = (_and_596 & inserter_6_load_ready) ? 1'd1 : ((_and_575 & inserter_5_load_ready) ? 1'd1 : ((_and_554 & inserter_4_load_ready) ? 1'd1 : _mux_550));
+  wire                _mux_615 = (_and_598 & inserter_6_readout_ready) ? 1'd1 : ((_and_577 & inserter_5_readout_ready) ? 1'd1 : ((_and_556 & inserter_4_readout_ready) ? 1'd1 : _mux_552));
+  wire                _and_617 = _and_469 & (_resize_451[2:0] == 3'd7);
+  wire                _and_619 = _and_467 & (request_line[2:0] == 3'd7);
+  wire                _or_638 = (_and_335 | _and_251) | ((_and_617 & inserter_7_load_ready) ? 1'd1 : _mux_613);
+  wire                _and_642 = _eq_50 & (stream_line[2:0] == 3'd0);
+  wire                _and_654 = _eq_50 & (stream_line[2:0] == 3'd1);
+  wire                _and_663 = _eq_50 & (stream_line[2:0] == 3'd2);
+  wire                _and_672 = _eq_50 & (stream_line[2:0] == 3'd3);
+  wire        [6:0]   _mux_673 = _and_672 ? inserter_3_entry_data_entry_x0 : (_and_663 ? inserter_2_entry_data_entry_x0 : (_and_654 ? inserter_1_entry_data_entry_x0 : (_and_642 ? inserter_0_entry_data_entry_x0 : 7'd0)));
+  wire        [6:0]   _mux_674 = _and_672 ? inserter_3_entry_data_entry_x1 : (_and_663 ? inserter_2_entry_data_entry_x1 : (_and_654 ? inserter_1_entry_data_entry_x1 : (_and_642 ? inserter_0_entry_data_entry_x1 : 7'd0)));
+  wire        [9:0]   _mux_675 = _and_672 ? inserter_3_entry_data_entry_tri : (_and_663 ? inserter_2_entry_data_entry_tri : (_and_654 ? inserter_1_entry_data_entry_tri : (_and_642 ? inserter_0_entry_data_entry_tri : 10'd0)));
+  wire signed [51:0]  _mux_676 = _and_672 ? inserter_3_entry_data_entry_depth_c : (_and_663 ? inserter_2_entry_data_entry_depth_c : (_and_654 ? inserter_1_entry_data_entry_depth_c : (_and_642 ? inserter_0_entry_data_entry_depth_c : 52'd0)));
+  wire signed [33:0]  _mux_677 = _and_672 ? inserter_3_entry_data_entry_depth_m : (_and_663 ? inserter_2_entry_data_entry_depth_m : (_and_654 ? inserter_1_entry_data_entry_depth_m : (_and_642 ? inserter_0_entry_data_entry_depth_m : 34'd0)));
+  wire                _mux_678 = _and_672 ? inserter_3_entry_valid : (_and_663 ? inserter_2_entry_valid : (_and_654 ? inserter_1_entry_valid : (_and_642 ? inserter_0_entry_valid : 1'd0)));
+  wire                _mux_679 = _and_672 ? inserter_3_entry_data_last : (_and_663 ? inserter_2_entry_data_last : (_and_654 ? inserter_1_entry_data_last : (_and_642 ? inserter_0_entry_data_last : 1'd0)));
+  wire                _and_681 = _eq_50 & (stream_line[2:0] == 3'd4);
+  wire                _and_690 = _eq_50 & (stream_line[2:0] == 3'd5);
+  wire                _and_699 = _eq_50 & (stream_line[2:0] == 3'd6);
+  wire                _and_708 = _eq_50 & (stream_line[2:0] == 3'd7);
+  wire        [6:0]   _mux_709 = _and_708 ? inserter_7_entry_data_entry_x0 : (_and_699 ? inserter_6_entry_data_entry_x0 : (_and_690 ? inserter_5_entry_data_entry_x0 : (_and_681 ? inserter_4_entry_data_entry_x0 : _mux_673)));
+  wire        [6:0]   _mux_710 = _and_708 ? inserter_7_entry_data_entry_x1 : (_and_699 ? inserter_6_entry_data_entry_x1 : (_and_690 ? inserter_5_entry_data_entry_x1 : (_and_681 ? inserter_4_entry_data_entry_x1 : _mux_674)));
+  wire        [9:0]   _mux_711 = _and_708 ? inserter_7_entry_data_entry_tri : (_and_699 ? inserter_6_entry_data_entry_tri : (_and_690 ? inserter_5_entry_data_entry_tri : (_and_681 ? inserter_4_entry_data_entry_tri : _mux_675)));
+  wire signed [51:0]  _mux_712 = _and_708 ? inserter_7_entry_data_entry_depth_c : (_and_699 ? inserter_6_entry_data_entry_depth_c : (_and_690 ? inserter_5_entry_data_entry_depth_c : (_and_681 ? inserter_4_entry_data_entry_depth_c : _mux_676)));
+  wire signed [33:0]  _mux_713 = _and_708 ? inserter_7_entry_data_entry_depth_m : (_and_699 ? inserter_6_entry_data_entry_depth_m : (_and_690 ? inserter_5_entry_data_entry_depth_m : (_and_681 ? inserter_4_entry_data_entry_depth_m : _mux_677)));
+  wire                _mux_714 = _and_708 ? inserter_7_entry_valid : (_and_699 ? inserter_6_entry_valid : (_and_690 ? inserter_5_entry_valid : (_and_681 ? inserter_4_entry_valid : _mux_678)));
+  wire                _mux_715 = _and_708 ? inserter_7_entry_data_last : (_and_699 ? inserter_6_entry_data_last : (_and_690 ? inserter_5_entry_data_last : (_and_681 ? inserter_4_entry_data_last : _mux_679)));
+  wire        [8:0]   _add_717 = {1'b0, request_line} + 9'd1;
+  wire                _and_744 = _and_642 & filler_span_ready;
+  wire                _and_745 = _and_654 & filler_span_ready;
+  wire                _and_746 = _and_663 & filler_span_ready;
+  wire                _and_747 = _and_672 & filler_span_ready;
+  wire                _and_748 = _and_681 & filler_span_ready;
+  wire                _and_749 = _and_690 & filler_span_ready;
+  wire                _and_750 = _and_699 & filler_span_ready;
+  wire                _and_751 = _and_708 & filler_span_ready;
+  wire                _and_752 = _mux_714 & filler_span_ready;
+  wire        [8:0]   _add_754 = {1'b0, stream_line} + 9'd1;
+  wire        [7:0]   _mux_780 = (8'd0 < {1'b0, inserter_0_peak}) ? {1'b0, inserter_0_peak} : 8'd0;
+  wire        [7:0]   _mux_785 = (_mux_780 < {1'b0, inserter_1_peak}) ? {1'b0, inserter_1_peak} : _mux_780;
+  wire        [7:0]   _mux_790 = (_mux_785 < {1'b0, inserter_2_peak}) ? {1'b0, inserter_2_peak} : _mux_785;
+  wire        [7:0]   _mux_795 = (_mux_790 < {1'b0, inserter_3_peak}) ? {1'b0, inserter_3_peak} : _mux_790;
+  wire                _and_796 = (((inserter_0_idle & inserter_1_idle) & inserter_2_idle) & inserter_3_idle) & inserter_4_idle;
+  wire                _mux_797 = inserter_4_dropped ? 1'd1 : (inserter_3_dropped ? 1'd1 : (inserter_2_dropped ? 1'd1 : (inserter_1_dropped ? 1'd1 : inserter_0_dropped)));
+  wire        [7:0]   _mux_800 = (_mux_795 < {1'b0, inserter_4_peak}) ? {1'b0, inserter_4_peak} : _mux_795;
+  wire        [7:0]   _mux_805 = (_mux_800 < {1'b0, inserter_5_peak}) ? {1'b0, inserter_5_peak} : _mux_800;
+  wire        [7:0]   _mux_810 = (_mux_805 < {1'b0, inserter_6_peak}) ? {1'b0, inserter_6_peak} : _mux_805;
+  wire                _and_811 = ((_and_796 & inserter_5_idle) & inserter_6_idle) & inserter_7_idle;
+  wire                _mux_812 = inserter_7_dropped ? 1'd1 : (inserter_6_dropped ? 1'd1 : (inserter_5_dropped ? 1'd1 : _mux_797));
+  wire        [7:0]   _mux_815 = (_mux_810 < {1'b0, inserter_7_peak}) ? {1'b0, inserter_7_peak} : _mux_810;
+  wire                _and_819 = (((queue_0_empty & queue_1_empty) & queue_2_empty) & queue_3_empty) & queue_4_empty;
+  wire                _and_822 = ((_and_819 & queue_5_empty) & queue_6_empty) & queue_7_empty;
+  wire                _and_827 = (((_eq_60 & fetch_done) & (record_index == limit)) & walker_idle) & _and_822;
+  wire                _and_828 = _and_827 & _and_811;
+  wire        [7:0]   _mux_830 = _and_828 ? 8'd0 : (((_and_619 & inserter_7_readout_ready) ? 1'd1 : _mux_615) ? _add_717[7:0] : request_line);
+  wire        [2:0]   _mux_833 = (_eq_57 & fetch_done) ? 3'd4 : (_and_828 ? 3'd5 : (_eq_42 ? (mode ? 3'd3 : 3'd2) : (_and_30 ? 3'd1 : state)));
+  wire                _and_835 = (_eq_54 & fetch_done) & _and_811;
+  wire        [7:0]   request_line_next = _and_835 ? 8'd0 : _mux_830;
+  wire        [7:0]   stream_line_next = _and_835 ? 8'd0 : (_and_828 ? 8'd0 : ((_and_752 & _mux_715) ? _add_754[7:0] : stream_line));
+  wire        [2:0]   state_next = ((_eq_50 & (stream_line == 8'd128)) & filler_idle) ? 3'd6 : (_and_835 ? 3'd5 : _mux_833);
+  wire                _and_845 = ~_eq_28 & ~_eq_26;
+  wire                _or_848 = ((_eq_42 | _eq_60) | _eq_57) | _eq_54;
+  wire                _and_849 = walker_span_valid & _mux_441;
+  wire                _and_851 = fetch_item_valid & ~_or_638;
+  wire                _and_853 = setup_record_valid & ~walker_record_ready;
+  wire                _or_855 = ~setup_triangle_ready | setup_record_valid;
+  wire                _and_857 = walker_span_valid & ~_mux_441;
+  wire                _not_858 = ~walker_idle;
+  wire                _or_861 = ~_and_811 | ~_and_822;
+  wire                _and_863 = _eq_50 & ~filler_idle;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -915,96 +724,9 @@ module raster_ir_serial_setup (
       constants_atmosphere <= 14'd0;
       constants_tau_far <= 11'd0;
       constants_tau_slope <= 24'd0;
-      fetch_index <= 16'd0;
-      fetch_group <= 3'd0;
-      reading <= 1'd0;
-      arriving_group <= 3'd0;
-      words_0 <= 32'd0;
-      words_1 <= 32'd0;
-      words_2 <= 32'd0;
-      words_3 <= 32'd0;
-      words_4 <= 32'd0;
-      words_5 <= 32'd0;
-      words_6 <= 32'd0;
-      words_7 <= 32'd0;
-      words_8 <= 32'd0;
-      words_9 <= 32'd0;
-      words_10 <= 32'd0;
-      words_11 <= 32'd0;
-      words_12 <= 32'd0;
-      words_13 <= 32'd0;
-      words_14 <= 32'd0;
-      words_15 <= 32'd0;
-      words_16 <= 32'd0;
-      words_17 <= 32'd0;
-      words_18 <= 32'd0;
-      words_19 <= 32'd0;
-      words_20 <= 32'd0;
-      words_21 <= 32'd0;
-      words_22 <= 32'd0;
-      words_23 <= 32'd0;
-      words_24 <= 32'd0;
-      words_25 <= 32'd0;
-      words_26 <= 32'd0;
-      words_27 <= 32'd0;
-      item_0 <= 32'd0;
-      item_1 <= 32'd0;
-      item_2 <= 32'd0;
-      item_3 <= 32'd0;
-      item_4 <= 32'd0;
-      item_5 <= 32'd0;
-      item_6 <= 32'd0;
-      item_7 <= 32'd0;
-      item_8 <= 32'd0;
-      item_9 <= 32'd0;
-      item_10 <= 32'd0;
-      item_11 <= 32'd0;
-      item_12 <= 32'd0;
-      item_13 <= 32'd0;
-      item_14 <= 32'd0;
-      item_15 <= 32'd0;
-      item_16 <= 32'd0;
-      item_17 <= 32'd0;
-      item_18 <= 32'd0;
-      item_19 <= 32'd0;
-      item_20 <= 32'd0;
-      item_21 <= 32'd0;
-      item_22 <= 32'd0;
-      item_23 <= 32'd0;
-      item_24 <= 32'd0;
-      item_25 <= 32'd0;
-      item_26 <= 32'd0;
-      item_27 <= 32'd0;
-      assembled <= 1'd0;
       record_index <= 10'd0;
       request_line <= 8'd0;
       stream_line <= 8'd0;
-      counters_done <= 1'd0;
-      counters_cycles <= 32'd0;
-      counters_triangles <= 32'd0;
-      counters_spans <= 32'd0;
-      counters_spans_dropped <= 32'd0;
-      counters_visible_spans <= 32'd0;
-      counters_pixels <= 32'd0;
-      counters_textured_pixels <= 32'd0;
-      counters_db_peak <= 8'd0;
-      counters_build_cycles <= 32'd0;
-      counters_fill_cycles <= 32'd0;
-      counters_fetch_busy <= 32'd0;
-      counters_fetch_stalled <= 32'd0;
-      counters_fetch_idle <= 32'd0;
-      counters_setup_busy <= 32'd0;
-      counters_setup_stalled <= 32'd0;
-      counters_setup_idle <= 32'd0;
-      counters_walk_busy <= 32'd0;
-      counters_walk_stalled <= 32'd0;
-      counters_walk_idle <= 32'd0;
-      counters_insert_busy <= 32'd0;
-      counters_insert_stalled <= 32'd0;
-      counters_insert_idle <= 32'd0;
-      counters_fill_busy <= 32'd0;
-      counters_fill_stalled <= 32'd0;
-      counters_fill_idle <= 32'd0;
     end else begin
       state <= state_next;
       mode <= mode_next;
@@ -1015,135 +737,114 @@ module raster_ir_serial_setup (
       constants_atmosphere <= constants_atmosphere_next;
       constants_tau_far <= constants_tau_far_next;
       constants_tau_slope <= constants_tau_slope_next;
-      fetch_index <= fetch_index_next;
-      fetch_group <= fetch_group_next;
-      reading <= reading_next;
-      arriving_group <= arriving_group_next;
-      words_0 <= words_0_next;
-      words_1 <= words_1_next;
-      words_2 <= words_2_next;
-      words_3 <= words_3_next;
-      words_4 <= words_4_next;
-      words_5 <= words_5_next;
-      words_6 <= words_6_next;
-      words_7 <= words_7_next;
-      words_8 <= words_8_next;
-      words_9 <= words_9_next;
-      words_10 <= words_10_next;
-      words_11 <= words_11_next;
-      words_12 <= words_12_next;
-      words_13 <= words_13_next;
-      words_14 <= words_14_next;
-      words_15 <= words_15_next;
-      words_16 <= words_16_next;
-      words_17 <= words_17_next;
-      words_18 <= words_18_next;
-      words_19 <= words_19_next;
-      words_20 <= words_20_next;
-      words_21 <= words_21_next;
-      words_22 <= words_22_next;
-      words_23 <= words_23_next;
-      words_24 <= words_24_next;
-      words_25 <= words_25_next;
-      words_26 <= words_26_next;
-      words_27 <= words_27_next;
-      item_0 <= item_0_next;
-      item_1 <= item_1_next;
-      item_2 <= item_2_next;
-      item_3 <= item_3_next;
-      item_4 <= item_4_next;
-      item_5 <= item_5_next;
-      item_6 <= item_6_next;
-      item_7 <= item_7_next;
-      item_8 <= item_8_next;
-      item_9 <= item_9_next;
-      item_10 <= item_10_next;
-      item_11 <= item_11_next;
-      item_12 <= item_12_next;
-      item_13 <= item_13_next;
-      item_14 <= item_14_next;
-      item_15 <= item_15_next;
-      item_16 <= item_16_next;
-      item_17 <= item_17_next;
-      item_18 <= item_18_next;
-      item_19 <= item_19_next;
-      item_20 <= item_20_next;
-      item_21 <= item_21_next;
-      item_22 <= item_22_next;
-      item_23 <= item_23_next;
-      item_24 <= item_24_next;
-      item_25 <= item_25_next;
-      item_26 <= item_26_next;
-      item_27 <= item_27_next;
-      assembled <= assembled_next;
       record_index <= record_index_next;
       request_line <= request_line_next;
       stream_line <= stream_line_next;
-      counters_done <= counters_done_next;
-      counters_cycles <= counters_cycles_next;
-      counters_triangles <= counters_triangles_next;
-      counters_spans <= counters_spans_next;
-      counters_spans_dropped <= counters_spans_dropped_next;
-      counters_visible_spans <= counters_visible_spans_next;
-      counters_pixels <= filler_pixels;
-      counters_textured_pixels <= filler_textured_pixels;
-      counters_db_peak <= counters_db_peak_next;
-      counters_build_cycles <= counters_build_cycles_next;
-      counters_fill_cycles <= counters_fill_cycles_next;
-      counters_fetch_busy <= counters_fetch_busy_next;
-      counters_fetch_stalled <= counters_fetch_stalled_next;
-      counters_fetch_idle <= counters_fetch_idle_next;
-      counters_setup_busy <= counters_setup_busy_next;
-      counters_setup_stalled <= counters_setup_stalled_next;
-      counters_setup_idle <= counters_setup_idle_next;
-      counters_walk_busy <= counters_walk_busy_next;
-      counters_walk_stalled <= counters_walk_stalled_next;
-      counters_walk_idle <= counters_walk_idle_next;
-      counters_insert_busy <= counters_insert_busy_next;
-      counters_insert_stalled <= counters_insert_stalled_next;
-      counters_insert_idle <= counters_insert_idle_next;
-      counters_fill_busy <= counters_fill_busy_next;
-      counters_fill_stalled <= counters_fill_stalled_next;
-      counters_fill_idle <= counters_fill_idle_next;
     end
   end
+
+  command_fetch_ir fetch (
+    .clk                (clk),
+    .rst                (rst),
+    .list_id            (_mux_61),
+    .clear              (_eq_42),
+    .triangles          (limit),
+    .entries            (entry_limit),
+    .base               (base),
+    .bank_rdata_0       (bank_rdata_0),
+    .bank_rdata_1       (bank_rdata_1),
+    .bank_rdata_2       (bank_rdata_2),
+    .bank_rdata_3       (bank_rdata_3),
+    .item_ready         (_or_638),
+    .item_valid         (fetch_item_valid),
+    .item_data_0        (fetch_item_data_0),
+    .item_data_1        (fetch_item_data_1),
+    .item_data_2        (fetch_item_data_2),
+    .item_data_3        (fetch_item_data_3),
+    .item_data_4        (fetch_item_data_4),
+    .item_data_5        (fetch_item_data_5),
+    .item_data_6        (fetch_item_data_6),
+    .item_data_7        (fetch_item_data_7),
+    .item_data_8        (fetch_item_data_8),
+    .item_data_9        (fetch_item_data_9),
+    .item_data_10       (fetch_item_data_10),
+    .item_data_11       (fetch_item_data_11),
+    .item_data_12       (fetch_item_data_12),
+    .item_data_13       (fetch_item_data_13),
+    .item_data_14       (fetch_item_data_14),
+    .item_data_15       (fetch_item_data_15),
+    .item_data_16       (fetch_item_data_16),
+    .item_data_17       (fetch_item_data_17),
+    .item_data_18       (fetch_item_data_18),
+    .item_data_19       (fetch_item_data_19),
+    .item_data_20       (fetch_item_data_20),
+    .item_data_21       (fetch_item_data_21),
+    .item_data_22       (fetch_item_data_22),
+    .item_data_23       (fetch_item_data_23),
+    .item_data_24       (fetch_item_data_24),
+    .item_data_25       (fetch_item_data_25),
+    .item_data_26       (fetch_item_data_26),
+    .item_data_27       (fetch_item_data_27),
+    .bank_0_addr        (fetch_bank_0_addr),
+    .bank_0_wdata       (fetch_bank_0_wdata),
+    .bank_0_byte_enable (fetch_bank_0_byte_enable),
+    .bank_0_write       (fetch_bank_0_write),
+    .bank_0_read        (fetch_bank_0_read),
+    .bank_1_addr        (fetch_bank_1_addr),
+    .bank_1_wdata       (fetch_bank_1_wdata),
+    .bank_1_byte_enable (fetch_bank_1_byte_enable),
+    .bank_1_write       (fetch_bank_1_write),
+    .bank_1_read        (fetch_bank_1_read),
+    .bank_2_addr        (fetch_bank_2_addr),
+    .bank_2_wdata       (fetch_bank_2_wdata),
+    .bank_2_byte_enable (fetch_bank_2_byte_enable),
+    .bank_2_write       (fetch_bank_2_write),
+    .bank_2_read        (fetch_bank_2_read),
+    .bank_3_addr        (fetch_bank_3_addr),
+    .bank_3_wdata       (fetch_bank_3_wdata),
+    .bank_3_byte_enable (fetch_bank_3_byte_enable),
+    .bank_3_write       (fetch_bank_3_write),
+    .bank_3_read        (fetch_bank_3_read),
+    .busy               (fetch_busy),
+    .done               (fetch_done)
+  );
 
   setup_serial_ir setup (
     .clk                                   (clk),
     .rst                                   (rst),
-    .triangle_valid                        (_and_354),
-    .triangle_data_v0_x                    (_concat_202[15:0]),
-    .triangle_data_v0_y                    (_shr_204[15:0]),
-    .triangle_data_v0_a_0                  (_concat_206[25:0]),
-    .triangle_data_v0_a_1                  (_shr_208[25:0]),
-    .triangle_data_v0_a_2                  (_shr_211[25:0]),
-    .triangle_data_v0_a_3                  (_shr_214[25:0]),
-    .triangle_data_v0_a_4                  (_shr_217[25:0]),
-    .triangle_data_v0_a_5                  (_shr_220[25:0]),
-    .triangle_data_v0_a_6                  (_shr_222[25:0]),
-    .triangle_data_v1_x                    (_shr_225[15:0]),
-    .triangle_data_v1_y                    (_shr_228[15:0]),
-    .triangle_data_v1_a_0                  (_shr_230[25:0]),
-    .triangle_data_v1_a_1                  (_shr_233[25:0]),
-    .triangle_data_v1_a_2                  (_shr_236[25:0]),
-    .triangle_data_v1_a_3                  (_shr_239[25:0]),
-    .triangle_data_v1_a_4                  (_shr_241[25:0]),
-    .triangle_data_v1_a_5                  (_shr_244[25:0]),
-    .triangle_data_v1_a_6                  (_shr_247[25:0]),
-    .triangle_data_v2_x                    (_shr_250[15:0]),
-    .triangle_data_v2_y                    (_shr_252[15:0]),
-    .triangle_data_v2_a_0                  (_shr_255[25:0]),
-    .triangle_data_v2_a_1                  (_shr_258[25:0]),
-    .triangle_data_v2_a_2                  (_concat_260[25:0]),
-    .triangle_data_v2_a_3                  (_shr_262[25:0]),
-    .triangle_data_v2_a_4                  (_shr_265[25:0]),
-    .triangle_data_v2_a_5                  (_shr_268[25:0]),
-    .triangle_data_v2_a_6                  (_shr_271[25:0]),
-    .triangle_data_shading_textured        (_shr_274[0]),
-    .triangle_data_shading_tex_log2_width  (_shr_276[3:0]),
-    .triangle_data_shading_tex_log2_height (_shr_278[3:0]),
-    .triangle_data_shading_tex_base        (_shr_280[19:0]),
-    .triangle_data_shading_heat            (_shr_282[13:0]),
+    .triangle_valid                        (_and_252),
+    .triangle_data_v0_x                    (_concat_113[15:0]),
+    .triangle_data_v0_y                    (_shr_187[15:0]),
+    .triangle_data_v0_a_0                  (_concat_115[25:0]),
+    .triangle_data_v0_a_1                  (_shr_190[25:0]),
+    .triangle_data_v0_a_2                  (_shr_192[25:0]),
+    .triangle_data_v0_a_3                  (_shr_194[25:0]),
+    .triangle_data_v0_a_4                  (_shr_197[25:0]),
+    .triangle_data_v0_a_5                  (_shr_199[25:0]),
+    .triangle_data_v0_a_6                  (_shr_201[25:0]),
+    .triangle_data_v1_x                    (_shr_203[15:0]),
+    .triangle_data_v1_y                    (_shr_205[15:0]),
+    .triangle_data_v1_a_0                  (_shr_207[25:0]),
+    .triangle_data_v1_a_1                  (_shr_210[25:0]),
+    .triangle_data_v1_a_2                  (_shr_212[25:0]),
+    .triangle_data_v1_a_3                  (_shr_214[25:0]),
+    .triangle_data_v1_a_4                  (_shr_216[25:0]),
+    .triangle_data_v1_a_5                  (_shr_218[25:0]),
+    .triangle_data_v1_a_6                  (_shr_220[25:0]),
+    .triangle_data_v2_x                    (_shr_222[15:0]),
+    .triangle_data_v2_y                    (_shr_224[15:0]),
+    .triangle_data_v2_a_0                  (_shr_227[25:0]),
+    .triangle_data_v2_a_1                  (_shr_229[25:0]),
+    .triangle_data_v2_a_2                  (_concat_150[25:0]),
+    .triangle_data_v2_a_3                  (_shr_232[25:0]),
+    .triangle_data_v2_a_4                  (_shr_234[25:0]),
+    .triangle_data_v2_a_5                  (_shr_236[25:0]),
+    .triangle_data_v2_a_6                  (_shr_239[25:0]),
+    .triangle_data_shading_textured        (_shr_241[0]),
+    .triangle_data_shading_tex_log2_width  (_shr_243[3:0]),
+    .triangle_data_shading_tex_log2_height (_shr_245[3:0]),
+    .triangle_data_shading_tex_base        (_shr_247[19:0]),
+    .triangle_data_shading_heat            (_shr_249[13:0]),
     .record_ready                          (walker_record_ready),
     .triangle_ready                        (setup_triangle_ready),
     .record_valid                          (setup_record_valid),
@@ -1228,7 +929,7 @@ module raster_ir_serial_setup (
     .record_data_rec_shading_tex_base        (setup_record_data_shading_tex_base),
     .record_data_rec_shading_heat            (setup_record_data_shading_heat),
     .record_data_id                          (record_index),
-    .span_ready                              (_mux_544),
+    .span_ready                              (_mux_441),
     .record_ready                            (walker_record_ready),
     .span_valid                              (walker_span_valid),
     .span_data_y                             (walker_span_data_y),
@@ -1243,7 +944,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_0 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_442),
+    .push_valid        (_and_338),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1265,7 +966,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_1 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_454),
+    .push_valid        (_and_351),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1287,7 +988,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_2 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_467),
+    .push_valid        (_and_364),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1309,7 +1010,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_3 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_480),
+    .push_valid        (_and_377),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1331,7 +1032,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_4 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_493),
+    .push_valid        (_and_390),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1353,7 +1054,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_5 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_507),
+    .push_valid        (_and_403),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1375,7 +1076,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_6 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_520),
+    .push_valid        (_and_416),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1397,7 +1098,7 @@ module raster_ir_serial_setup (
   fifo_d4 queue_7 (
     .clk               (clk),
     .rst               (rst),
-    .push_valid        (_and_533),
+    .push_valid        (_and_430),
     .push_data_y       (walker_span_data_y),
     .push_data_x0      (walker_span_data_x0),
     .push_data_x1      (walker_span_data_x1),
@@ -1426,19 +1127,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_0_pop_data_tri),
     .span_data_depth_c        (queue_0_pop_data_depth_c),
     .span_data_depth_m        (queue_0_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_563),
-    .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_561),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_958),
+    .clear                    (_eq_42),
+    .readout_valid            (_and_472),
+    .readout_data             (_shr_473[3:0]),
+    .load_valid               (_and_470),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_resize_451),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
+    .entry_ready              (_and_744),
     .span_ready               (inserter_0_span_ready),
     .readout_ready            (inserter_0_readout_ready),
     .load_ready               (inserter_0_load_ready),
@@ -1464,19 +1165,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_1_pop_data_tri),
     .span_data_depth_c        (queue_1_pop_data_depth_c),
     .span_data_depth_m        (queue_1_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_584),
-    .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_582),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_959),
+    .clear                    (_eq_42),
+    .readout_valid            (_and_493),
+    .readout_data             (_shr_473[3:0]),
+    .load_valid               (_and_491),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_resize_451),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
+    .entry_ready              (_and_745),
     .span_ready               (inserter_1_span_ready),
     .readout_ready            (inserter_1_readout_ready),
     .load_ready               (inserter_1_load_ready),
@@ -1502,19 +1203,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_2_pop_data_tri),
     .span_data_depth_c        (queue_2_pop_data_depth_c),
     .span_data_depth_m        (queue_2_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_605),
-    .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_603),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_960),
+    .clear                    (_eq_42),
+    .readout_valid            (_and_514),
+    .readout_data             (_shr_473[3:0]),
+    .load_valid               (_and_512),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_resize_451),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
+    .entry_ready              (_and_746),
     .span_ready               (inserter_2_span_ready),
     .readout_ready            (inserter_2_readout_ready),
     .load_ready               (inserter_2_load_ready),
@@ -1540,19 +1241,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_3_pop_data_tri),
     .span_data_depth_c        (queue_3_pop_data_depth_c),
     .span_data_depth_m        (queue_3_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_626),
-    .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_624),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_961),
+    .clear                    (_eq_42),
+    .readout_valid            (_and_535),
+    .readout_data             (_shr_473[3:0]),
+    .load_valid               (_and_533),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_resize_451),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
+    .entry_ready              (_and_747),
     .span_ready               (inserter_3_span_ready),
     .readout_ready            (inserter_3_readout_ready),
     .load_ready               (inserter_3_load_ready),
@@ -1578,19 +1279,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_4_pop_data_tri),
     .span_data_depth_c        (queue_4_pop_data_depth_c),
     .span_data_depth_m        (queue_4_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_647),
-    .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_645),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_962),
+    .clear                    (_eq_42),
+    .readout_valid            (_and_556),
+    .readout_data             (_shr_473[3:0]),
+    .load_valid               (_and_554),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_resize_451),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
+    .entry_ready              (_and_748),
     .span_ready               (inserter_4_span_ready),
     .readout_ready            (inserter_4_readout_ready),
     .load_ready               (inserter_4_load_ready),
@@ -1616,19 +1317,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_5_pop_data_tri),
     .span_data_depth_c        (queue_5_pop_data_depth_c),
     .span_data_depth_m        (queue_5_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_668),
-    .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_666),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_963),
+    .clear                    (_eq_42),
+    .readout_valid            (_and_577),
+    .readout_data             (_shr_473[3:0]),
+    .load_valid               (_and_575),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_resize_451),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
+    .entry_ready              (_and_749),
     .span_ready               (inserter_5_span_ready),
     .readout_ready            (inserter_5_readout_ready),
     .load_ready               (inserter_5_load_ready),
@@ -1654,19 +1355,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_6_pop_data_tri),
     .span_data_depth_c        (queue_6_pop_data_depth_c),
     .span_data_depth_m        (queue_6_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_689),
-    .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_687),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_964),
+    .clear                    (_eq_42),
+    .readout_valid            (_and_598),
+    .readout_data             (_shr_473[3:0]),
+    .load_valid               (_and_596),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_resize_451),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
+    .entry_ready              (_and_750),
     .span_ready               (inserter_6_span_ready),
     .readout_ready            (inserter_6_readout_ready),
     .load_ready               (inserter_6_load_ready),
@@ -1692,19 +1393,19 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_7_pop_data_tri),
     .span_data_depth_c        (queue_7_pop_data_depth_c),
     .span_data_depth_m        (queue_7_pop_data_depth_m),
-    .clear                    (_eq_161),
-    .readout_valid            (_and_710),
-    .readout_data             (_shr_564[3:0]),
-    .load_valid               (_and_708),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_resize_349),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
-    .entry_ready              (_and_965),
+    .clear                    (_eq_42),
+    .readout_valid            (_and_619),
+    .readout_data             (_shr_473[3:0]),
+    .load_valid               (_and_617),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_resize_451),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
+    .entry_ready              (_and_751),
     .span_ready               (inserter_7_span_ready),
     .readout_ready            (inserter_7_readout_ready),
     .load_ready               (inserter_7_load_ready),
@@ -1723,41 +1424,41 @@ module raster_ir_serial_setup (
   span_filler_ir filler (
     .clk                                (clk),
     .rst                                (rst),
-    .span_valid                         (_mux_928),
+    .span_valid                         (_mux_714),
     .span_data_y                        (stream_line[6:0]),
-    .span_data_entry_x0                 (_mux_923),
-    .span_data_entry_x1                 (_mux_924),
-    .span_data_entry_tri                (_mux_925),
-    .span_data_entry_depth_c            (_mux_926),
-    .span_data_entry_depth_m            (_mux_927),
-    .table_write                        (_mux_407),
+    .span_data_entry_x0                 (_mux_709),
+    .span_data_entry_x1                 (_mux_710),
+    .span_data_entry_tri                (_mux_711),
+    .span_data_entry_depth_c            (_mux_712),
+    .span_data_entry_depth_m            (_mux_713),
+    .table_write                        (_mux_302),
     .table_id                           (record_index),
-    .table_data_planes_0_a              (_mux_408),
-    .table_data_planes_0_dx             (_mux_409),
-    .table_data_planes_0_dy             (_mux_410),
-    .table_data_planes_1_a              (_mux_411),
-    .table_data_planes_1_dx             (_mux_412),
-    .table_data_planes_1_dy             (_mux_413),
-    .table_data_planes_2_a              (_mux_414),
-    .table_data_planes_2_dx             (_mux_415),
-    .table_data_planes_2_dy             (_mux_416),
-    .table_data_planes_3_a              (_mux_417),
-    .table_data_planes_3_dx             (_mux_418),
-    .table_data_planes_3_dy             (_mux_419),
-    .table_data_planes_4_a              (_mux_420),
-    .table_data_planes_4_dx             (_mux_421),
-    .table_data_planes_4_dy             (_mux_422),
-    .table_data_planes_5_a              (_mux_423),
-    .table_data_planes_5_dx             (_mux_424),
-    .table_data_planes_5_dy             (_mux_425),
-    .table_data_planes_6_a              (_mux_426),
-    .table_data_planes_6_dx             (_mux_427),
-    .table_data_planes_6_dy             (_mux_428),
-    .table_data_shading_textured        (_mux_429),
-    .table_data_shading_tex_log2_width  (_mux_430),
-    .table_data_shading_tex_log2_height (_mux_431),
-    .table_data_shading_tex_base        (_mux_432),
-    .table_data_shading_heat            (_mux_433),
+    .table_data_planes_0_a              (_mux_303),
+    .table_data_planes_0_dx             (_mux_304),
+    .table_data_planes_0_dy             (_mux_305),
+    .table_data_planes_1_a              (_mux_306),
+    .table_data_planes_1_dx             (_mux_307),
+    .table_data_planes_1_dy             (_mux_308),
+    .table_data_planes_2_a              (_mux_309),
+    .table_data_planes_2_dx             (_mux_310),
+    .table_data_planes_2_dy             (_mux_311),
+    .table_data_planes_3_a              (_mux_312),
+    .table_data_planes_3_dx             (_mux_313),
+    .table_data_planes_3_dy             (_mux_314),
+    .table_data_planes_4_a              (_mux_315),
+    .table_data_planes_4_dx             (_mux_316),
+    .table_data_planes_4_dy             (_mux_317),
+    .table_data_planes_5_a              (_mux_318),
+    .table_data_planes_5_dx             (_mux_319),
+    .table_data_planes_5_dy             (_mux_320),
+    .table_data_planes_6_a              (_mux_321),
+    .table_data_planes_6_dx             (_mux_322),
+    .table_data_planes_6_dy             (_mux_323),
+    .table_data_shading_textured        (_mux_324),
+    .table_data_shading_tex_log2_width  (_mux_325),
+    .table_data_shading_tex_log2_height (_mux_326),
+    .table_data_shading_tex_base        (_mux_327),
+    .table_data_shading_heat            (_mux_328),
     .constants_sky                      (constants_sky),
     .constants_atmosphere               (constants_atmosphere),
     .constants_tau_far                  (constants_tau_far),
@@ -1789,55 +1490,108 @@ module raster_ir_serial_setup (
     .textured_pixels                    (filler_textured_pixels)
   );
 
-  assign status_done = counters_done_next;
-  assign status_cycles = counters_cycles_next;
-  assign status_triangles = counters_triangles_next;
-  assign status_spans = counters_spans_next;
-  assign status_spans_dropped = counters_spans_dropped_next;
-  assign status_visible_spans = counters_visible_spans_next;
-  assign status_pixels = filler_pixels;
-  assign status_textured_pixels = filler_textured_pixels;
-  assign status_db_peak = counters_db_peak_next;
-  assign status_build_cycles = counters_build_cycles_next;
-  assign status_fill_cycles = counters_fill_cycles_next;
-  assign status_fetch_busy = counters_fetch_busy_next;
-  assign status_fetch_stalled = counters_fetch_stalled_next;
-  assign status_fetch_idle = counters_fetch_idle_next;
-  assign status_setup_busy = counters_setup_busy_next;
-  assign status_setup_stalled = counters_setup_stalled_next;
-  assign status_setup_idle = counters_setup_idle_next;
-  assign status_walk_busy = counters_walk_busy_next;
-  assign status_walk_stalled = counters_walk_stalled_next;
-  assign status_walk_idle = counters_walk_idle_next;
-  assign status_insert_busy = counters_insert_busy_next;
-  assign status_insert_stalled = counters_insert_stalled_next;
-  assign status_insert_idle = counters_insert_idle_next;
-  assign status_fill_busy = counters_fill_busy_next;
-  assign status_fill_stalled = counters_fill_stalled_next;
-  assign status_fill_idle = counters_fill_idle_next;
-  assign bank_0_addr = _eq_546 ? filler_texture_addr : _mux_743;
-  assign bank_0_wdata = _eq_546 ? filler_texture_wdata : 32'd0;
-  assign bank_0_byte_enable = _eq_546 ? filler_texture_byte_enable : 4'd0;
-  assign bank_0_write = _eq_546 ? filler_texture_write : 1'd0;
-  assign bank_0_read = _eq_546 ? filler_texture_read : reading_next;
-  assign bank_1_addr = _eq_546 ? filler_frame_0_addr : _mux_743;
-  assign bank_1_wdata = _eq_546 ? filler_frame_0_wdata : 32'd0;
-  assign bank_1_byte_enable = _eq_546 ? filler_frame_0_byte_enable : 4'd0;
-  assign bank_1_write = _eq_546 ? filler_frame_0_write : 1'd0;
-  assign bank_1_read = _eq_546 ? filler_frame_0_read : reading_next;
-  assign bank_2_addr = _eq_546 ? filler_frame_1_addr : _mux_743;
-  assign bank_2_wdata = _eq_546 ? filler_frame_1_wdata : 32'd0;
-  assign bank_2_byte_enable = _eq_546 ? filler_frame_1_byte_enable : 4'd0;
-  assign bank_2_write = _eq_546 ? filler_frame_1_write : 1'd0;
-  assign bank_2_read = _eq_546 ? filler_frame_1_read : reading_next;
-  assign bank_3_addr = _eq_546 ? filler_frame_2_addr : _mux_743;
-  assign bank_3_wdata = _eq_546 ? filler_frame_2_wdata : 32'd0;
-  assign bank_3_byte_enable = _eq_546 ? filler_frame_2_byte_enable : 4'd0;
-  assign bank_3_write = _eq_546 ? filler_frame_2_write : 1'd0;
-  assign bank_3_read = _eq_546 ? filler_frame_2_read : reading_next;
+  raster_counters_ir counters (
+    .clk                    (clk),
+    .rst                    (rst),
+    .event_start            (_and_30),
+    .event_running          (_and_845),
+    .event_building         (_or_848),
+    .event_filling          (_eq_50),
+    .event_done             (_eq_26),
+    .event_triangle         (_and_335),
+    .event_span             (_and_849),
+    .event_span_dropped     (_mux_812),
+    .event_visible_span     (_and_752),
+    .event_db_peak          (_mux_815),
+    .event_pixels           (filler_pixels),
+    .event_textured_pixels  (filler_textured_pixels),
+    .event_fetch_busy       (fetch_busy),
+    .event_fetch_stalled    (_and_851),
+    .event_setup_busy       (_or_855),
+    .event_setup_stalled    (_and_853),
+    .event_walk_busy        (_not_858),
+    .event_walk_stalled     (_and_857),
+    .event_insert_busy      (_or_861),
+    .event_insert_stalled   (1'd0),
+    .event_fill_busy        (_and_863),
+    .event_fill_stalled     (1'd0),
+    .status_done            (counters_status_done),
+    .status_cycles          (counters_status_cycles),
+    .status_triangles       (counters_status_triangles),
+    .status_spans           (counters_status_spans),
+    .status_spans_dropped   (counters_status_spans_dropped),
+    .status_visible_spans   (counters_status_visible_spans),
+    .status_pixels          (counters_status_pixels),
+    .status_textured_pixels (counters_status_textured_pixels),
+    .status_db_peak         (counters_status_db_peak),
+    .status_build_cycles    (counters_status_build_cycles),
+    .status_fill_cycles     (counters_status_fill_cycles),
+    .status_fetch_busy      (counters_status_fetch_busy),
+    .status_fetch_stalled   (counters_status_fetch_stalled),
+    .status_fetch_idle      (counters_status_fetch_idle),
+    .status_setup_busy      (counters_status_setup_busy),
+    .status_setup_stalled   (counters_status_setup_stalled),
+    .status_setup_idle      (counters_status_setup_idle),
+    .status_walk_busy       (counters_status_walk_busy),
+    .status_walk_stalled    (counters_status_walk_stalled),
+    .status_walk_idle       (counters_status_walk_idle),
+    .status_insert_busy     (counters_status_insert_busy),
+    .status_insert_stalled  (counters_status_insert_stalled),
+    .status_insert_idle     (counters_status_insert_idle),
+    .status_fill_busy       (counters_status_fill_busy),
+    .status_fill_stalled    (counters_status_fill_stalled),
+    .status_fill_idle       (counters_status_fill_idle)
+  );
+
+  assign status_done = counters_status_done;
+  assign status_cycles = counters_status_cycles;
+  assign status_triangles = counters_status_triangles;
+  assign status_spans = counters_status_spans;
+  assign status_spans_dropped = counters_status_spans_dropped;
+  assign status_visible_spans = counters_status_visible_spans;
+  assign status_pixels = counters_status_pixels;
+  assign status_textured_pixels = counters_status_textured_pixels;
+  assign status_db_peak = counters_status_db_peak;
+  assign status_build_cycles = counters_status_build_cycles;
+  assign status_fill_cycles = counters_status_fill_cycles;
+  assign status_fetch_busy = counters_status_fetch_busy;
+  assign status_fetch_stalled = counters_status_fetch_stalled;
+  assign status_fetch_idle = counters_status_fetch_idle;
+  assign status_setup_busy = counters_status_setup_busy;
+  assign status_setup_stalled = counters_status_setup_stalled;
+  assign status_setup_idle = counters_status_setup_idle;
+  assign status_walk_busy = counters_status_walk_busy;
+  assign status_walk_stalled = counters_status_walk_stalled;
+  assign status_walk_idle = counters_status_walk_idle;
+  assign status_insert_busy = counters_status_insert_busy;
+  assign status_insert_stalled = counters_status_insert_stalled;
+  assign status_insert_idle = counters_status_insert_idle;
+  assign status_fill_busy = counters_status_fill_busy;
+  assign status_fill_stalled = counters_status_fill_stalled;
+  assign status_fill_idle = counters_status_fill_idle;
+  assign bank_0_addr = _eq_50 ? filler_texture_addr : fetch_bank_0_addr;
+  assign bank_0_wdata = _eq_50 ? filler_texture_wdata : fetch_bank_0_wdata;
+  assign bank_0_byte_enable = _eq_50 ? filler_texture_byte_enable : fetch_bank_0_byte_enable;
+  assign bank_0_write = _eq_50 ? filler_texture_write : fetch_bank_0_write;
+  assign bank_0_read = _eq_50 ? filler_texture_read : fetch_bank_0_read;
+  assign bank_1_addr = _eq_50 ? filler_frame_0_addr : fetch_bank_1_addr;
+  assign bank_1_wdata = _eq_50 ? filler_frame_0_wdata : fetch_bank_1_wdata;
+  assign bank_1_byte_enable = _eq_50 ? filler_frame_0_byte_enable : fetch_bank_1_byte_enable;
+  assign bank_1_write = _eq_50 ? filler_frame_0_write : fetch_bank_1_write;
+  assign bank_1_read = _eq_50 ? filler_frame_0_read : fetch_bank_1_read;
+  assign bank_2_addr = _eq_50 ? filler_frame_1_addr : fetch_bank_2_addr;
+  assign bank_2_wdata = _eq_50 ? filler_frame_1_wdata : fetch_bank_2_wdata;
+  assign bank_2_byte_enable = _eq_50 ? filler_frame_1_byte_enable : fetch_bank_2_byte_enable;
+  assign bank_2_write = _eq_50 ? filler_frame_1_write : fetch_bank_2_write;
+  assign bank_2_read = _eq_50 ? filler_frame_1_read : fetch_bank_2_read;
+  assign bank_3_addr = _eq_50 ? filler_frame_2_addr : fetch_bank_3_addr;
+  assign bank_3_wdata = _eq_50 ? filler_frame_2_wdata : fetch_bank_3_wdata;
+  assign bank_3_byte_enable = _eq_50 ? filler_frame_2_byte_enable : fetch_bank_3_byte_enable;
+  assign bank_3_write = _eq_50 ? filler_frame_2_write : fetch_bank_3_write;
+  assign bank_3_read = _eq_50 ? filler_frame_2_read : fetch_bank_3_read;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, counters_done, counters_pixels, counters_textured_pixels, _sub_194[3], _shr_204[95:16], _shr_208[95:26], _shr_211[95:26], _shr_214[95:26], _shr_217[95:26], _shr_220[95:26], _shr_222[95:26], _shr_225[95:16], _shr_228[95:16], _shr_230[95:26], _shr_233[95:26], _shr_236[95:26], _shr_239[95:26], _shr_241[95:26], _shr_244[95:26], _shr_247[95:26], _shr_250[95:16], _shr_252[95:16], _shr_255[95:26], _shr_258[95:26], _shr_262[95:26], _shr_265[95:26], _shr_268[95:26], _shr_271[95:26], _shr_274[95:1], _shr_276[95:4], _shr_278[95:4], _shr_280[95:20], _shr_282[95:14], _shr_285[95:34], _shr_287[95:34], _shr_289[95:52], _shr_291[95:34], _shr_293[95:34], _shr_295[95:52], _shr_297[95:34], _shr_299[95:34], _shr_301[95:52], _shr_303[95:34], _shr_305[95:34], _shr_308[95:34], _shr_310[95:34], _shr_312[95:52], _shr_314[95:34], _shr_317[95:34], _shr_320[95:52], _shr_323[95:34], _shr_326[95:34], _shr_329[95:1], _shr_331[95:4], _shr_333[95:4], _shr_335[95:20], _shr_338[95:14], _shr_341[95:7], _shr_343[95:10], _shr_345[95:52], _shr_347[95:34], _shr_350[95:7], _shr_352[95:1], _add_437[10], _shr_564[7:4], _add_741[24:19], _add_749[16], _add_755[3], _add_931[8], _add_968[8], _add_1066[32], _add_1071[32], _add_1075[32], _add_1079[32], _add_1084[32], _add_1088[32], _add_1092[32], _add_1102[32], _add_1107[32], _add_1114[32], _add_1125[32], _add_1130[32], _add_1137[32], _add_1147[32], _add_1152[32], _add_1159[32], _add_1167[32], _add_1176[32], _add_1183[32], _add_1192[32], 1'b0};
+  wire _unused = &{1'b0, _shr_116[95:34], _shr_119[95:34], _shr_122[95:52], _shr_125[95:34], _shr_128[95:34], _shr_131[95:52], _shr_134[95:34], _shr_137[95:34], _shr_140[95:52], _shr_143[95:34], _shr_146[95:34], _shr_151[95:34], _shr_154[95:34], _shr_157[95:52], _shr_160[95:34], _shr_163[95:34], _shr_166[95:52], _shr_169[95:34], _shr_172[95:34], _shr_175[95:1], _shr_177[95:4], _shr_179[95:4], _shr_181[95:20], _shr_184[95:14], _shr_187[95:16], _shr_190[95:26], _shr_192[95:26], _shr_194[95:26], _shr_197[95:26], _shr_199[95:26], _shr_201[95:26], _shr_203[95:16], _shr_205[95:16], _shr_207[95:26], _shr_210[95:26], _shr_212[95:26], _shr_214[95:26], _shr_216[95:26], _shr_218[95:26], _shr_220[95:26], _shr_222[95:16], _shr_224[95:16], _shr_227[95:26], _shr_229[95:26], _shr_232[95:26], _shr_234[95:26], _shr_236[95:26], _shr_239[95:26], _shr_241[95:1], _shr_243[95:4], _shr_245[95:4], _shr_247[95:20], _shr_249[95:14], _add_332[10], _shr_443[95:7], _shr_445[95:10], _shr_447[95:52], _shr_449[95:34], _shr_452[95:7], _shr_454[95:1], _shr_473[7:4], _add_717[8], _add_754[8], 1'b0};
 
 endmodule
 

@@ -39,7 +39,7 @@ const char* partition_name(partition p) {
 }
 
 board_image prepare(const raster::frame_job<ir>& job, partition p, raster::csim<ir>* host_side) {
-  using top = raster::raster_top<ir, false, V>;
+  using lists = raster::command_lists<ir>;
   board_image img;
   raster::raster_control<ir, V> control;
   control.start = hls::uint<1>(1);
@@ -53,7 +53,7 @@ board_image prepare(const raster::frame_job<ir>& job, partition p, raster::csim<
   if (p == partition::all_hardware) {
     for (std::size_t i = 0; i < job.triangles.size(); ++i) {
       const auto words = raster::pack(job.triangles[i]);
-      stripe(img, command_base + static_cast<std::uint32_t>(i * top::triangle_groups), words, top::triangle_groups);
+      stripe(img, command_base + static_cast<std::uint32_t>(i * lists::triangle_groups), words, lists::triangle_groups);
       img.command_words += static_cast<long long>(words.size());
     }
   } else {
@@ -64,11 +64,11 @@ board_image prepare(const raster::frame_job<ir>& job, partition p, raster::csim<
     const auto& records = sim.records();
     for (std::size_t i = 0; i < records.size(); ++i) {
       const auto words = raster::pack(raster::shading_of<ir>(records[i]));
-      stripe(img, command_base + static_cast<std::uint32_t>(i * top::record_groups), words, top::record_groups);
+      stripe(img, command_base + static_cast<std::uint32_t>(i * lists::record_groups), words, lists::record_groups);
       img.command_words += static_cast<long long>(words.size());
     }
     std::uint32_t entry = 0;
-    const std::uint32_t entries_base = command_base + static_cast<std::uint32_t>(records.size() * top::record_groups);
+    const std::uint32_t entries_base = command_base + static_cast<std::uint32_t>(records.size() * lists::record_groups);
     for (int y = 0; y < ir::height; ++y) {
       const auto& line = sim.line(y);
       for (int k = 0; k < line.count; ++k) {
