@@ -11,22 +11,13 @@
 
 #include <string>
 
+#include "raster/bank_request.hpp"
 #include "raster/span_db.hpp"
 #include "raster/shade.hpp"
 
 namespace tailor::raster {
 
 using namespace hls::literals;
-
-template <class D>
-struct bank_request {
-  hls::uint<19, D> addr;
-  hls::uint<32, D> wdata;
-  hls::uint<4, D> byte_enable;
-  hls::uint<1, D> write;
-  hls::uint<1, D> read;
-  HLS_FIELDS(addr, wdata, byte_enable, write, read)
-};
 
 template <class C, class D>
 struct fill_item {
@@ -41,10 +32,10 @@ inline constexpr int frame_banks = C::lanes / 2;
 template <class C, class D>
 struct fill_span_state {
   fill_item<C, D> item;
-  shading_record<C, D> shading;
+  shading_record<C, D> record;
   attribute_values<C, D> lane0;  // at lane 0 of the current group
   hls::uint<1, D> background;
-  HLS_FIELDS(item, shading, lane0, background)
+  HLS_FIELDS(item, record, lane0, background)
 };
 
 template <class C, class D>
@@ -137,37 +128,38 @@ struct span_filler : hls::block<D> {
     // The record arrives: evaluate the planes at the span's first group and queue it.
     fill_span_state<C, D> arriving;
     arriving.item = fetched_item;
-    arriving.shading = table.q();
+    arriving.record = table.q();
     arriving.background = fetched_item.entry.tri == hls::constant<background_id<C>>{};
     const auto first_group = hls::name(group_of(fetched_item.entry.x0), "first_group");
     const auto group_x = hls::name(hls::wrap<pixel_x<C, V>>(first_group * hls::constant<L>{}), "first_group_x");
-    arriving.lane0 = hls::name(values_at_group<C>(arriving.shading.planes, group_x, fetched_item.y, natural_product{}),
+    arriving.lane0 = hls::name(values_at_group<C>(arriving.record.planes, group_x, fetched_item.y, natural_product{}),
                                "arriving_lane0");
 
     // Emit: one group (or one textured pixel) of the current span a cycle.
     const auto& cur = static_cast<const fill_span_state<C, D>&>(current);
     const auto& e = cur.item.entry;
     const auto last_group = hls::name(group_of(e.x1), "last_group");
-    const bit textured = hls::name(cur.shading.textured & !cur.background, "textured");
+    const auto& look = cur.record.shading;
+    const bit textured = hls::name(look.textured & !cur.background, "textured");
     shade_input<C, D> out;
     out.y = cur.item.y;
     out.group = group;
     out.background = cur.background;
     out.textured = textured;
-    out.heat = cur.shading.heat;
+    out.heat = look.heat;
     const auto base_x = hls::name(hls::wrap<hls::uint<C::x_bits + 1>>(group * hls::constant<L>{}), "base_x");
     for (int l = 0; l < L; ++l) {
       const hls::scope lane{"lane", l};
       const auto x = hls::name(base_x + hls::uint<4, D>(l), "x");
       const bit inside = hls::name((x >= e.x0) & (x <= e.x1) & (x < hls::constant<C::width>{}), "inside");
       out.mask[l] = inside & (!textured | (x == cursor));
-      out.values[l] = hls::name(values_in_lane<C>(cur.lane0, cur.shading.planes, l), "value");
+      out.values[l] = hls::name(values_in_lane<C>(cur.lane0, cur.record.planes, l), "value");
     }
     // Textured: the texel of the cursor's pixel, read from bank M0 (data next cycle).
     const auto cursor_lane = hls::name(hls::wrap<hls::uint<4>>(cursor - base_x), "cursor_lane");
     attribute_values<C, D> at_cursor = out.values[0];
     for (int l = 1; l < L; ++l) hls::when(cursor_lane == hls::uint<4, D>(l), [&] { at_cursor = out.values[l]; });
-    const auto texel_at = texel_of<C>(at_cursor, cur.shading.tex_log2_width, cur.shading.tex_log2_height, cur.shading.tex_base);
+    const auto texel_at = texel_of<C>(at_cursor, look.tex_log2_width, look.tex_log2_height, look.tex_base);
     out.texel_byte = texel_at.byte;
     bank_request<D> tex;
     tex.addr = hls::wrap<hls::uint<19>>(texel_at.word);
@@ -184,7 +176,7 @@ struct span_filler : hls::block<D> {
     hls::when(active & advance_group & !span_done, [&] {
       group.next = hls::wrap<hls::uint<5>>(group + 1_c);
       fill_span_state<C, D> stepped = cur;
-      stepped.lane0 = values_step<C>(cur.lane0, cur.shading.planes, L);
+      stepped.lane0 = values_step<C>(cur.lane0, cur.record.planes, L);
       current.next = stepped;
     });
 

@@ -68,7 +68,7 @@
 //   output bank_3_write                  uint<1> U1.0
 //   output bank_3_read                   uint<1> U1.0
 //
-// State: 2731 register bits.
+// State: 138 register bits.
 // ==============================================================================
 `default_nettype none
 
@@ -146,96 +146,60 @@ module raster_ir_serial_setup (
   reg         [13:0]  constants_atmosphere;
   reg         [10:0]  constants_tau_far;
   reg         [23:0]  constants_tau_slope;
-  reg         [15:0]  fetch_index;
-  reg         [2:0]   fetch_group;
-  reg                 reading;
-  reg         [2:0]   arriving_group;
-  reg         [31:0]  words_0;
-  reg         [31:0]  words_1;
-  reg         [31:0]  words_2;
-  reg         [31:0]  words_3;
-  reg         [31:0]  words_4;
-  reg         [31:0]  words_5;
-  reg         [31:0]  words_6;
-  reg         [31:0]  words_7;
-  reg         [31:0]  words_8;
-  reg         [31:0]  words_9;
-  reg         [31:0]  words_10;
-  reg         [31:0]  words_11;
-  reg         [31:0]  words_12;
-  reg         [31:0]  words_13;
-  reg         [31:0]  words_14;
-  reg         [31:0]  words_15;
-  reg         [31:0]  words_16;
-  reg         [31:0]  words_17;
-  reg         [31:0]  words_18;
-  reg         [31:0]  words_19;
-  reg         [31:0]  words_20;
-  reg         [31:0]  words_21;
-  reg         [31:0]  words_22;
-  reg         [31:0]  words_23;
-  reg         [31:0]  words_24;
-  reg         [31:0]  words_25;
-  reg         [31:0]  words_26;
-  reg         [31:0]  words_27;
-  reg         [31:0]  item_0;
-  reg         [31:0]  item_1;
-  reg         [31:0]  item_2;
-  reg         [31:0]  item_3;
-  reg         [31:0]  item_4;
-  reg         [31:0]  item_5;
-  reg         [31:0]  item_6;
-  reg         [31:0]  item_7;
-  reg         [31:0]  item_8;
-  reg         [31:0]  item_9;
-  reg         [31:0]  item_10;
-  reg         [31:0]  item_11;
-  reg         [31:0]  item_12;
-  reg         [31:0]  item_13;
-  reg         [31:0]  item_14;
-  reg         [31:0]  item_15;
-  reg         [31:0]  item_16;
-  reg         [31:0]  item_17;
-  reg         [31:0]  item_18;
-  reg         [31:0]  item_19;
-  reg         [31:0]  item_20;
-  reg         [31:0]  item_21;
-  reg         [31:0]  item_22;
-  reg         [31:0]  item_23;
-  reg         [31:0]  item_24;
-  reg         [31:0]  item_25;
-  reg         [31:0]  item_26;
-  reg         [31:0]  item_27;
-  reg                 assembled;
   reg         [9:0]   record_index;
   reg         [7:0]   request_line;
   reg         [7:0]   stream_line;
-  reg                 counters_done;
-  reg         [31:0]  counters_cycles;
-  reg         [31:0]  counters_triangles;
-  reg         [31:0]  counters_spans;
-  reg         [31:0]  counters_spans_dropped;
-  reg         [31:0]  counters_visible_spans;
-  reg         [31:0]  counters_pixels;
-  reg         [31:0]  counters_textured_pixels;
-  reg         [7:0]   counters_db_peak;
-  reg         [31:0]  counters_build_cycles;
-  reg         [31:0]  counters_fill_cycles;
-  reg         [31:0]  counters_fetch_busy;
-  reg         [31:0]  counters_fetch_stalled;
-  reg         [31:0]  counters_fetch_idle;
-  reg         [31:0]  counters_setup_busy;
-  reg         [31:0]  counters_setup_stalled;
-  reg         [31:0]  counters_setup_idle;
-  reg         [31:0]  counters_walk_busy;
-  reg         [31:0]  counters_walk_stalled;
-  reg         [31:0]  counters_walk_idle;
-  reg         [31:0]  counters_insert_busy;
-  reg         [31:0]  counters_insert_stalled;
-  reg         [31:0]  counters_insert_idle;
-  reg         [31:0]  counters_fill_busy;
-  reg         [31:0]  counters_fill_stalled;
-  reg         [31:0]  counters_fill_idle;
+  wire                fetch_item_valid;
+  wire        [31:0]  fetch_item_data_0;
+  wire        [31:0]  fetch_item_data_1;
+  wire        [31:0]  fetch_item_data_2;
+  wire        [31:0]  fetch_item_data_3;
+  wire        [31:0]  fetch_item_data_4;
+  wire        [31:0]  fetch_item_data_5;
+  wire        [31:0]  fetch_item_data_6;
+  wire        [31:0]  fetch_item_data_7;
+  wire        [31:0]  fetch_item_data_8;
+  wire        [31:0]  fetch_item_data_9;
+  wire        [31:0]  fetch_item_data_10;
+  wire        [31:0]  fetch_item_data_11;
+  wire        [31:0]  fetch_item_data_12;
+  wire        [31:0]  fetch_item_data_13;
+  wire        [31:0]  fetch_item_data_14;
+  wire        [31:0]  fetch_item_data_15;
+  wire        [31:0]  fetch_item_data_16;
+  wire        [31:0]  fetch_item_data_17;
+  wire        [31:0]  fetch_item_data_18;
+  wire        [31:0]  fetch_item_data_19;
+  wire        [31:0]  fetch_item_data_20;
+  wire        [31:0]  fetch_item_data_21;
+  wire        [31:0]  fetch_item_data_22;
+  wire        [31:0]  fetch_item_data_23;
+  wire        [31:0]  fetch_item_data_24;
+  wire        [31:0]  fetch_item_data_25;
+  wire        [31:0]  fetch_item_data_26;
+  wire        [31:0]  fetch_item_data_27;
+  wire        [18:0]  fetch_bank_0_addr;
+  wire        [31:0]  fetch_bank_0_wdata;
+  wire        [3:0]   fetch_bank_0_byte_enable;
+  wire                fetch_bank_0_write;
+  wire                fetch_bank_0_read;
+  wire        [18:0]  fetch_bank_1_addr;
+  wire        [31:0]  fetch_bank_1_wdata;
+  wire        [3:0]   fetch_bank_1_byte_enable;
+  wire                fetch_bank_1_write;
+  wire                fetch_bank_1_read;
+  wire        [18:0]  fetch_bank_2_addr;
+  wire        [31:0]  fetch_bank_2_wdata;
+  wire        [3:0]   fetch_bank_2_byte_enable;
+  wire                fetch_bank_2_write;
+  wire                fetch_bank_2_read;
+  wire        [18:0]  fetch_bank_3_addr;
+  wire        [31:0]  fetch_bank_3_wdata;
+  wire        [3:0]   fetch_bank_3_byte_enable;
+  wire                fetch_bank_3_write;
+  wire                fetch_bank_3_read;
+  wire                fetch_busy;
+  wire                fetch_done;
   wire                setup_triangle_ready;
   wire                setup_record_valid;
   wire                setup_record_data_valid;
@@ -270,11 +234,11 @@ module raster_ir_serial_setup (
   wire signed [51:0]  setup_record_data_planes_6_a;
   wire signed [33:0]  setup_record_data_planes_6_dx;
   wire signed [33:0]  setup_record_data_planes_6_dy;
-  wire                setup_record_data_textured;
-  wire        [3:0]   setup_record_data_tex_log2_width;
-  wire        [3:0]   setup_record_data_tex_log2_height;
-  wire        [19:0]  setup_record_data_tex_base;
-  wire        [13:0]  setup_record_data_heat;
+  wire                setup_record_data_shading_textured;
+  wire        [3:0]   setup_record_data_shading_tex_log2_width;
+  wire        [3:0]   setup_record_data_shading_tex_log2_height;
+  wire        [19:0]  setup_record_data_shading_tex_base;
+  wire        [13:0]  setup_record_data_shading_heat;
   wire                walker_record_ready;
   wire                walker_span_valid;
   wire        [6:0]   walker_span_data_y;
@@ -484,419 +448,269 @@ module raster_ir_serial_setup (
   wire                filler_idle;
   wire        [31:0]  filler_pixels;
   wire        [31:0]  filler_textured_pixels;
+  wire                counters_status_done;
+  wire        [31:0]  counters_status_cycles;
+  wire        [31:0]  counters_status_triangles;
+  wire        [31:0]  counters_status_spans;
+  wire        [31:0]  counters_status_spans_dropped;
+  wire        [31:0]  counters_status_visible_spans;
+  wire        [31:0]  counters_status_pixels;
+  wire        [31:0]  counters_status_textured_pixels;
+  wire        [7:0]   counters_status_db_peak;
+  wire        [31:0]  counters_status_build_cycles;
+  wire        [31:0]  counters_status_fill_cycles;
+  wire        [31:0]  counters_status_fetch_busy;
+  wire        [31:0]  counters_status_fetch_stalled;
+  wire        [31:0]  counters_status_fetch_idle;
+  wire        [31:0]  counters_status_setup_busy;
+  wire        [31:0]  counters_status_setup_stalled;
+  wire        [31:0]  counters_status_setup_idle;
+  wire        [31:0]  counters_status_walk_busy;
+  wire        [31:0]  counters_status_walk_stalled;
+  wire        [31:0]  counters_status_walk_idle;
+  wire        [31:0]  counters_status_insert_busy;
+  wire        [31:0]  counters_status_insert_stalled;
+  wire        [31:0]  counters_status_insert_idle;
+  wire        [31:0]  counters_status_fill_busy;
+  wire        [31:0]  counters_status_fill_stalled;
+  wire        [31:0]  counters_status_fill_idle;
 
   // ---- combinational logic ----
-  wire                counters_done_next = state == 3'd6;
+  wire                counters_event_done = state == 3'd6;
   wire                state_is_0 = state == 3'd0;
-  wire                _and_118 = ~state_is_0 & ~counters_done_next;
-  wire                _and_120 = (state_is_0 | counters_done_next) & control_start;
-  wire                mode_next = _and_120 ? control_mode : mode;
-  wire        [9:0]   limit_next = _and_120 ? control_triangles : limit;
-  wire        [15:0]  entry_limit_next = _and_120 ? control_entries : entry_limit;
-  wire        [18:0]  base_next = _and_120 ? control_command_base : base;
-  wire        [13:0]  constants_sky_next = _and_120 ? control_constants_sky : constants_sky;
-  wire        [13:0]  constants_atmosphere_next = _and_120 ? control_constants_atmosphere : constants_atmosphere;
-  wire        [10:0]  constants_tau_far_next = _and_120 ? control_constants_tau_far : constants_tau_far;
-  wire        [23:0]  constants_tau_slope_next = _and_120 ? control_constants_tau_slope : constants_tau_slope;
-  wire        [31:0]  _mux_135 = _and_120 ? 32'd0 : counters_cycles;
-  wire        [31:0]  _mux_136 = _and_120 ? 32'd0 : counters_triangles;
-  wire        [31:0]  _mux_137 = _and_120 ? 32'd0 : counters_spans;
-  wire        [31:0]  _mux_138 = _and_120 ? 32'd0 : counters_spans_dropped;
-  wire        [31:0]  _mux_139 = _and_120 ? 32'd0 : counters_visible_spans;
-  wire        [7:0]   _mux_143 = _and_120 ? 8'd0 : counters_db_peak;
-  wire        [31:0]  _mux_144 = _and_120 ? 32'd0 : counters_build_cycles;
-  wire        [31:0]  _mux_145 = _and_120 ? 32'd0 : counters_fill_cycles;
-  wire        [31:0]  _mux_146 = _and_120 ? 32'd0 : counters_fetch_busy;
-  wire        [31:0]  _mux_147 = _and_120 ? 32'd0 : counters_fetch_stalled;
-  wire        [31:0]  _mux_148 = _and_120 ? 32'd0 : counters_fetch_idle;
-  wire        [31:0]  _mux_149 = _and_120 ? 32'd0 : counters_setup_busy;
-  wire        [31:0]  _mux_150 = _and_120 ? 32'd0 : counters_setup_stalled;
-  wire        [31:0]  _mux_151 = _and_120 ? 32'd0 : counters_setup_idle;
-  wire        [31:0]  _mux_152 = _and_120 ? 32'd0 : counters_walk_busy;
-  wire        [31:0]  _mux_153 = _and_120 ? 32'd0 : counters_walk_stalled;
-  wire        [31:0]  _mux_154 = _and_120 ? 32'd0 : counters_walk_idle;
-  wire        [31:0]  _mux_155 = _and_120 ? 32'd0 : counters_insert_busy;
-  wire        [31:0]  counters_insert_stalled_next = _and_120 ? 32'd0 : counters_insert_stalled;
-  wire        [31:0]  _mux_157 = _and_120 ? 32'd0 : counters_insert_idle;
-  wire        [31:0]  _mux_158 = _and_120 ? 32'd0 : counters_fill_busy;
-  wire        [31:0]  counters_fill_stalled_next = _and_120 ? 32'd0 : counters_fill_stalled;
-  wire        [31:0]  _mux_160 = _and_120 ? 32'd0 : counters_fill_idle;
-  wire                inserter_0_clear = state == 3'd1;
+  wire                counters_event_start = (state_is_0 | counters_event_done) & control_start;
+  wire                mode_next = counters_event_start ? control_mode : mode;
+  wire        [9:0]   limit_next = counters_event_start ? control_triangles : limit;
+  wire        [15:0]  entry_limit_next = counters_event_start ? control_entries : entry_limit;
+  wire        [18:0]  base_next = counters_event_start ? control_command_base : base;
+  wire        [13:0]  constants_sky_next = counters_event_start ? control_constants_sky : constants_sky;
+  wire        [13:0]  constants_atmosphere_next = counters_event_start ? control_constants_atmosphere : constants_atmosphere;
+  wire        [10:0]  constants_tau_far_next = counters_event_start ? control_constants_tau_far : constants_tau_far;
+  wire        [23:0]  constants_tau_slope_next = counters_event_start ? control_constants_tau_slope : constants_tau_slope;
+  wire                fetch_clear = state == 3'd1;
+  wire                counters_event_filling = state == 3'd5;
   wire                state_is_4 = state == 3'd4;
   wire                state_is_3 = state == 3'd3;
   wire                state_is_2 = state == 3'd2;
-  wire                _or_176 = (state_is_2 | state_is_3) | state_is_4;
-  wire        [2:0]   _mux_179 = state_is_2 ? 3'd6 : (state_is_3 ? 3'd7 : 3'd1);
-  wire        [15:0]  _mux_181 = state_is_4 ? entry_limit : {{6{1'b0}}, limit};
-  wire        [21:0]  _mul_185 = limit * 12'd7;
-  wire        [21:0]  _mux_188 = state_is_4 ? _mul_185 : 22'd0;
-  wire        [18:0]  _mul_191 = fetch_index * _mux_179;
-  wire signed [3:0]   _sub_194 = {1'b0, _mux_179} - 4'd1;
-  wire                _eq_196 = fetch_group == _sub_194[2:0];
-  wire                _and_197 = _eq_196 & assembled;
-  wire                _and_200 = _or_176 & (fetch_index < _mux_181);
-  wire        [95:0]  _concat_202 = {item_2, item_1, item_0};
-  wire        [95:0]  _shr_204 = _concat_202 >> 16;
-  wire        [95:0]  _concat_206 = {item_3, item_2, item_1};
-  wire        [95:0]  _shr_208 = _concat_206 >> 26;
-  wire        [95:0]  _concat_210 = {item_4, item_3, item_2};
-  wire        [95:0]  _shr_211 = _concat_210 >> 20;
-  wire        [95:0]  _concat_213 = {item_5, item_4, item_3};
-  wire        [95:0]  _shr_214 = _concat_213 >> 14;
-  wire        [95:0]  _shr_217 = {item_6, item_5, item_4} >> 8;
-  wire        [95:0]  _concat_219 = {item_7, item_6, item_5};
-  wire        [95:0]  _shr_220 = _concat_219 >> 2;
-  wire        [95:0]  _shr_222 = _concat_219 >> 28;
-  wire        [95:0]  _concat_224 = {item_8, item_7, item_6};
-  wire        [95:0]  _shr_225 = _concat_224 >> 22;
-  wire        [95:0]  _concat_227 = {item_9, item_8, item_7};
-  wire        [95:0]  _shr_228 = _concat_227 >> 6;
-  wire        [95:0]  _shr_230 = _concat_227 >> 22;
-  wire        [95:0]  _shr_233 = {item_10, item_9, item_8} >> 16;
-  wire        [95:0]  _concat_235 = {item_11, item_10, item_9};
-  wire        [95:0]  _shr_236 = _concat_235 >> 10;
-  wire        [95:0]  _concat_238 = {item_12, item_11, item_10};
-  wire        [95:0]  _shr_239 = _concat_238 >> 4;
-  wire        [95:0]  _shr_241 = _concat_238 >> 30;
-  wire        [95:0]  _concat_243 = {item_13, item_12, item_11};
-  wire        [95:0]  _shr_244 = _concat_243 >> 24;
-  wire        [95:0]  _concat_246 = {item_14, item_13, item_12};
-  wire        [95:0]  _shr_247 = _concat_246 >> 18;
-  wire        [95:0]  _concat_249 = {item_15, item_14, item_13};
-  wire        [95:0]  _shr_250 = _concat_249 >> 12;
-  wire        [95:0]  _shr_252 = _concat_249 >> 28;
-  wire        [95:0]  _shr_255 = {item_16, item_15, item_14} >> 12;
-  wire        [95:0]  _concat_257 = {item_17, item_16, item_15};
-  wire        [95:0]  _shr_258 = _concat_257 >> 6;
-  wire        [95:0]  _concat_260 = {item_18, item_17, item_16};
-  wire        [95:0]  _shr_262 = _concat_260 >> 26;
-  wire        [95:0]  _concat_264 = {item_19, item_18, item_17};
-  wire        [95:0]  _shr_265 = _concat_264 >> 20;
-  wire        [95:0]  _concat_267 = {item_20, item_19, item_18};
-  wire        [95:0]  _shr_268 = _concat_267 >> 14;
-  wire        [95:0]  _shr_271 = {item_21, item_20, item_19} >> 8;
-  wire        [95:0]  _concat_273 = {item_22, item_21, item_20};
-  wire        [95:0]  _shr_274 = _concat_273 >> 2;
-  wire        [95:0]  _shr_276 = _concat_273 >> 3;
-  wire        [95:0]  _shr_278 = _concat_273 >> 7;
-  wire        [95:0]  _shr_280 = _concat_273 >> 11;
-  wire        [95:0]  _shr_282 = _concat_273 >> 31;
-  wire        [95:0]  _shr_285 = _concat_206 >> 20;
-  wire        [95:0]  _shr_287 = _concat_210 >> 22;
-  wire        [95:0]  _shr_289 = _concat_213 >> 24;
-  wire        [95:0]  _shr_291 = _concat_219 >> 12;
-  wire        [95:0]  _shr_293 = _concat_224 >> 14;
-  wire        [95:0]  _shr_295 = _concat_227 >> 16;
-  wire        [95:0]  _shr_297 = _concat_235 >> 4;
-  wire        [95:0]  _shr_299 = _concat_238 >> 6;
-  wire        [95:0]  _shr_301 = _concat_243 >> 8;
-  wire        [95:0]  _shr_303 = _concat_246 >> 28;
-  wire        [95:0]  _shr_305 = _concat_249 >> 30;
-  wire        [95:0]  _shr_308 = _concat_260 >> 20;
-  wire        [95:0]  _shr_310 = _concat_264 >> 22;
-  wire        [95:0]  _shr_312 = _concat_267 >> 24;
-  wire        [95:0]  _shr_314 = _concat_273 >> 12;
-  wire        [95:0]  _shr_317 = {item_23, item_22, item_21} >> 14;
-  wire        [95:0]  _shr_320 = {item_24, item_23, item_22} >> 16;
-  wire        [95:0]  _shr_323 = {item_26, item_25, item_24} >> 4;
-  wire        [95:0]  _shr_326 = {item_27, item_26, item_25} >> 6;
-  wire        [95:0]  _concat_328 = {item_27, item_27, item_26};
-  wire        [95:0]  _shr_329 = _concat_328 >> 8;
-  wire        [95:0]  _shr_331 = _concat_328 >> 9;
-  wire        [95:0]  _shr_333 = _concat_328 >> 13;
-  wire        [95:0]  _shr_335 = _concat_328 >> 17;
-  wire        [95:0]  _shr_338 = {item_27, item_27, item_27} >> 5;
-  wire        [95:0]  _shr_341 = _concat_202 >> 7;
-  wire        [95:0]  _shr_343 = _concat_202 >> 14;
-  wire        [95:0]  _shr_345 = _concat_202 >> 24;
-  wire        [95:0]  _shr_347 = _concat_210 >> 12;
-  wire        [95:0]  _shr_350 = _concat_213 >> 21;
-  wire        [95:0]  _shr_352 = _concat_213 >> 28;
-  wire                setup_triangle_valid = assembled & state_is_2;
-  wire                _and_394 = setup_triangle_valid & setup_triangle_ready;
-  wire                _and_395 = state_is_3 & assembled;
-  wire                _and_406 = setup_record_valid & walker_record_ready;
-  wire                filler_table_write = _and_395 ? 1'd1 : _and_406;
-  wire signed [51:0]  filler_table_data_planes_0_a = _and_395 ? _concat_202[51:0] : setup_record_data_planes_0_a;
-  wire signed [33:0]  filler_table_data_planes_0_dx = _and_395 ? _shr_285[33:0] : setup_record_data_planes_0_dx;
-  wire signed [33:0]  filler_table_data_planes_0_dy = _and_395 ? _shr_287[33:0] : setup_record_data_planes_0_dy;
-  wire signed [51:0]  filler_table_data_planes_1_a = _and_395 ? _shr_289[51:0] : setup_record_data_planes_1_a;
-  wire signed [33:0]  filler_table_data_planes_1_dx = _and_395 ? _shr_291[33:0] : setup_record_data_planes_1_dx;
-  wire signed [33:0]  filler_table_data_planes_1_dy = _and_395 ? _shr_293[33:0] : setup_record_data_planes_1_dy;
-  wire signed [51:0]  filler_table_data_planes_2_a = _and_395 ? _shr_295[51:0] : setup_record_data_planes_2_a;
-  wire signed [33:0]  filler_table_data_planes_2_dx = _and_395 ? _shr_297[33:0] : setup_record_data_planes_2_dx;
-  wire signed [33:0]  filler_table_data_planes_2_dy = _and_395 ? _shr_299[33:0] : setup_record_data_planes_2_dy;
-  wire signed [51:0]  filler_table_data_planes_3_a = _and_395 ? _shr_301[51:0] : setup_record_data_planes_3_a;
-  wire signed [33:0]  filler_table_data_planes_3_dx = _and_395 ? _shr_303[33:0] : setup_record_data_planes_3_dx;
-  wire signed [33:0]  filler_table_data_planes_3_dy = _and_395 ? _shr_305[33:0] : setup_record_data_planes_3_dy;
-  wire signed [51:0]  filler_table_data_planes_4_a = _and_395 ? _concat_257[51:0] : setup_record_data_planes_4_a;
-  wire signed [33:0]  filler_table_data_planes_4_dx = _and_395 ? _shr_308[33:0] : setup_record_data_planes_4_dx;
-  wire signed [33:0]  filler_table_data_planes_4_dy = _and_395 ? _shr_310[33:0] : setup_record_data_planes_4_dy;
-  wire signed [51:0]  filler_table_data_planes_5_a = _and_395 ? _shr_312[51:0] : setup_record_data_planes_5_a;
-  wire signed [33:0]  filler_table_data_planes_5_dx = _and_395 ? _shr_314[33:0] : setup_record_data_planes_5_dx;
-  wire signed [33:0]  filler_table_data_planes_5_dy = _and_395 ? _shr_317[33:0] : setup_record_data_planes_5_dy;
-  wire signed [51:0]  filler_table_data_planes_6_a = _and_395 ? _shr_320[51:0] : setup_record_data_planes_6_a;
-  wire signed [33:0]  filler_table_data_planes_6_dx = _and_395 ? _shr_323[33:0] : setup_record_data_planes_6_dx;
-  wire signed [33:0]  filler_table_data_planes_6_dy = _and_395 ? _shr_326[33:0] : setup_record_data_planes_6_dy;
-  wire                filler_table_data_textured = _and_395 ? _shr_329[0] : setup_record_data_textured;
-  wire        [3:0]   filler_table_data_tex_log2_width = _and_395 ? _shr_331[3:0] : setup_record_data_tex_log2_width;
-  wire        [3:0]   filler_table_data_tex_log2_height = _and_395 ? _shr_333[3:0] : setup_record_data_tex_log2_height;
-  wire        [19:0]  filler_table_data_tex_base = _and_395 ? _shr_335[19:0] : setup_record_data_tex_base;
-  wire        [13:0]  filler_table_data_heat = _and_395 ? _shr_338[13:0] : setup_record_data_heat;
-  wire        [10:0]  _add_437 = {1'b0, record_index} + 11'd1;
-  wire        [9:0]   record_index_next = (_and_406 | _and_395) ? _add_437[9:0] : (inserter_0_clear ? 10'd0 : record_index);
-  wire                _eq_441 = walker_span_data_y[2:0] == 3'd0;
-  wire                queue_0_push_valid = walker_span_valid & _eq_441;
-  wire                _eq_453 = walker_span_data_y[2:0] == 3'd1;
-  wire                queue_1_push_valid = walker_span_valid & _eq_453;
-  wire                _eq_466 = walker_span_data_y[2:0] == 3'd2;
-  wire                queue_2_push_valid = walker_span_valid & _eq_466;
-  wire                _eq_479 = walker_span_data_y[2:0] == 3'd3;
-  wire                queue_3_push_valid = walker_span_valid & _eq_479;
-  wire                _mux_491 = (_eq_479 & queue_3_push_ready) ? 1'd1 : ((_eq_466 & queue_2_push_ready) ? 1'd1 : ((_eq_453 & queue_1_push_ready) ? 1'd1 : (_eq_441 & queue_0_push_ready)));
-  wire                _eq_492 = walker_span_data_y[2:0] == 3'd4;
-  wire                queue_4_push_valid = walker_span_valid & _eq_492;
-  wire                _eq_506 = walker_span_data_y[2:0] == 3'd5;
-  wire                queue_5_push_valid = walker_span_valid & _eq_506;
-  wire                _eq_519 = walker_span_data_y[2:0] == 3'd6;
-  wire                queue_6_push_valid = walker_span_valid & _eq_519;
-  wire                _mux_531 = (_eq_519 & queue_6_push_ready) ? 1'd1 : ((_eq_506 & queue_5_push_ready) ? 1'd1 : ((_eq_492 & queue_4_push_ready) ? 1'd1 : _mux_491));
-  wire                _eq_532 = walker_span_data_y[2:0] == 3'd7;
-  wire                queue_7_push_valid = walker_span_valid & _eq_532;
-  wire                walker_span_ready = (_eq_532 & queue_7_push_ready) ? 1'd1 : _mux_531;
-  wire                state_is_5 = state == 3'd5;
-  wire                _and_558 = (state_is_5 & (request_line < 8'd128)) & ({1'b0, request_line} < ({1'b0, stream_line} + 9'd8));
-  wire                _and_560 = state_is_4 & assembled;
-  wire                inserter_0_load_valid = _and_560 & (_shr_214[2:0] == 3'd0);
-  wire                inserter_0_readout_valid = _and_558 & (request_line[2:0] == 3'd0);
-  wire        [7:0]   _shr_564 = request_line >> 3;
-  wire                inserter_1_load_valid = _and_560 & (_shr_214[2:0] == 3'd1);
-  wire                inserter_1_readout_valid = _and_558 & (request_line[2:0] == 3'd1);
-  wire                inserter_2_load_valid = _and_560 & (_shr_214[2:0] == 3'd2);
-  wire                inserter_2_readout_valid = _and_558 & (request_line[2:0] == 3'd2);
-  wire                inserter_3_load_valid = _and_560 & (_shr_214[2:0] == 3'd3);
-  wire                inserter_3_readout_valid = _and_558 & (request_line[2:0] == 3'd3);
-  wire                _mux_641 = (inserter_3_load_valid & inserter_3_load_ready) ? 1'd1 : ((inserter_2_load_valid & inserter_2_load_ready) ? 1'd1 : ((inserter_1_load_valid & inserter_1_load_ready) ? 1'd1 : (inserter_0_load_valid & inserter_0_load_ready)));
-  wire                _mux_643 = (inserter_3_readout_valid & inserter_3_readout_ready) ? 1'd1 : ((inserter_2_readout_valid & inserter_2_readout_ready) ? 1'd1 : ((inserter_1_readout_valid & inserter_1_readout_ready) ? 1'd1 : (inserter_0_readout_valid & inserter_0_readout_ready)));
-  wire                inserter_4_load_valid = _and_560 & (_shr_214[2:0] == 3'd4);
-  wire                inserter_4_readout_valid = _and_558 & (request_line[2:0] == 3'd4);
-  wire                inserter_5_load_valid = _and_560 & (_shr_214[2:0] == 3'd5);
-  wire                inserter_5_readout_valid = _and_558 & (request_line[2:0] == 3'd5);
-  wire                inserter_6_load_valid = _and_560 & (_shr_214[2:0] == 3'd6);
-  wire                inserter_6_readout_valid = _and_558 & (request_line[2:0] == 3'd6);
-  wire                _mux_704 = (inserter_6_load_valid & inserter_6_load_ready) ? 1'd1 : ((inserter_5_load_valid & inserter_5_load_ready) ? 1'd1 : ((inserter_4_load_valid & inserter_4_load_ready) ? 1'd1 : _mux_641));
-  wire                _mux_706 = (inserter_6_readout_valid & inserter_6_readout_ready) ? 1'd1 : ((inserter_5_readout_valid & inserter_5_readout_ready) ? 1'd1 : ((inserter_4_readout_valid & inserter_4_readout_ready) ? 1'd1 : _mux_643));
-  wire                inserter_7_load_valid = _and_560 & (_shr_214[2:0] == 3'd7);
-  wire                inserter_7_readout_valid = _and_558 & (request_line[2:0] == 3'd7);
-  wire                _mux_728 = ((inserter_7_load_valid & inserter_7_load_ready) ? 1'd1 : _mux_704) ? 1'd1 : (_and_395 ? 1'd1 : _and_394);
-  wire                reading_next = (_and_200 & ~_and_197) & ~(_and_197 & ~_mux_728);
-  wire        [22:0]  _add_735 = {{4{1'b0}}, base} + {1'b0, _mux_188};
-  wire        [23:0]  _add_738 = {1'b0, _add_735} + {{5{1'b0}}, _mul_191};
-  wire        [24:0]  _add_741 = {1'b0, _add_738} + {{22{1'b0}}, fetch_group};
-  wire        [18:0]  _mux_743 = reading_next ? _add_741[18:0] : 19'd0;
-  wire        [2:0]   arriving_group_next = reading_next ? fetch_group : arriving_group;
-  wire                _and_745 = reading_next & _eq_196;
-  wire        [16:0]  _add_749 = {1'b0, fetch_index} + 17'd1;
-  wire        [3:0]   _add_755 = {1'b0, fetch_group} + 4'd1;
-  wire                arriving_group_is_0 = arriving_group == 3'd0;
-  wire        [31:0]  _mux_761 = arriving_group_is_0 ? bank_rdata_0 : words_0;
-  wire        [31:0]  _mux_762 = arriving_group_is_0 ? bank_rdata_1 : words_1;
-  wire        [31:0]  _mux_763 = arriving_group_is_0 ? bank_rdata_2 : words_2;
-  wire        [31:0]  _mux_764 = arriving_group_is_0 ? bank_rdata_3 : words_3;
-  wire                arriving_group_is_1 = arriving_group == 3'd1;
-  wire        [31:0]  _mux_766 = arriving_group_is_1 ? bank_rdata_0 : words_4;
-  wire        [31:0]  _mux_767 = arriving_group_is_1 ? bank_rdata_1 : words_5;
-  wire        [31:0]  _mux_768 = arriving_group_is_1 ? bank_rdata_2 : words_6;
-  wire        [31:0]  _mux_769 = arriving_group_is_1 ? bank_rdata_3 : words_7;
-  wire                arriving_group_is_2 = arriving_group == 3'd2;
-  wire        [31:0]  _mux_771 = arriving_group_is_2 ? bank_rdata_0 : words_8;
-  wire        [31:0]  _mux_772 = arriving_group_is_2 ? bank_rdata_1 : words_9;
-  wire        [31:0]  _mux_773 = arriving_group_is_2 ? bank_rdata_2 : words_10;
-  wire        [31:0]  _mux_774 = arriving_group_is_2 ? bank_rdata_3 : words_11;
-  wire                arriving_group_is_3 = arriving_group == 3'd3;
-  wire        [31:0]  _mux_776 = arriving_group_is_3 ? bank_rdata_0 : words_12;
-  wire        [31:0]  _mux_777 = arriving_group_is_3 ? bank_rdata_1 : words_13;
-  wire        [31:0]  _mux_778 = arriving_group_is_3 ? bank_rdata_2 : words_14;
-  wire        [31:0]  _mux_779 = arriving_group_is_3 ? bank_rdata_3 : words_15;
-  wire                arriving_group_is_4 = arriving_group == 3'd4;
-  wire        [31:0]  _mux_781 = arriving_group_is_4 ? bank_rdata_0 : words_16;
-  wire        [31:0]  _mux_782 = arriving_group_is_4 ? bank_rdata_1 : words_17;
-  wire        [31:0]  _mux_783 = arriving_group_is_4 ? bank_rdata_2 : words_18;
-  wire        [31:0]  _mux_784 = arriving_group_is_4 ? bank_rdata_3 : words_19;
-  wire                arriving_group_is_5 = arriving_group == 3'd5;
-  wire        [31:0]  _mux_786 = arriving_group_is_5 ? bank_rdata_0 : words_20;
-  wire        [31:0]  _mux_787 = arriving_group_is_5 ? bank_rdata_1 : words_21;
-  wire        [31:0]  _mux_788 = arriving_group_is_5 ? bank_rdata_2 : words_22;
-  wire        [31:0]  _mux_789 = arriving_group_is_5 ? bank_rdata_3 : words_23;
-  wire                arriving_group_is_6 = arriving_group == 3'd6;
-  wire        [31:0]  _mux_791 = arriving_group_is_6 ? bank_rdata_0 : words_24;
-  wire        [31:0]  _mux_792 = arriving_group_is_6 ? bank_rdata_1 : words_25;
-  wire        [31:0]  _mux_793 = arriving_group_is_6 ? bank_rdata_2 : words_26;
-  wire        [31:0]  _mux_794 = arriving_group_is_6 ? bank_rdata_3 : words_27;
-  wire        [31:0]  words_0_next = reading ? _mux_761 : words_0;
-  wire        [31:0]  words_1_next = reading ? _mux_762 : words_1;
-  wire        [31:0]  words_2_next = reading ? _mux_763 : words_2;
-  wire        [31:0]  words_3_next = reading ? _mux_764 : words_3;
-  wire        [31:0]  words_4_next = reading ? _mux_766 : words_4;
-  wire        [31:0]  words_5_next = reading ? _mux_767 : words_5;
-  wire        [31:0]  words_6_next = reading ? _mux_768 : words_6;
-  wire        [31:0]  words_7_next = reading ? _mux_769 : words_7;
-  wire        [31:0]  words_8_next = reading ? _mux_771 : words_8;
-  wire        [31:0]  words_9_next = reading ? _mux_772 : words_9;
-  wire        [31:0]  words_10_next = reading ? _mux_773 : words_10;
-  wire        [31:0]  words_11_next = reading ? _mux_774 : words_11;
-  wire        [31:0]  words_12_next = reading ? _mux_776 : words_12;
-  wire        [31:0]  words_13_next = reading ? _mux_777 : words_13;
-  wire        [31:0]  words_14_next = reading ? _mux_778 : words_14;
-  wire        [31:0]  words_15_next = reading ? _mux_779 : words_15;
-  wire        [31:0]  words_16_next = reading ? _mux_781 : words_16;
-  wire        [31:0]  words_17_next = reading ? _mux_782 : words_17;
-  wire        [31:0]  words_18_next = reading ? _mux_783 : words_18;
-  wire        [31:0]  words_19_next = reading ? _mux_784 : words_19;
-  wire        [31:0]  words_20_next = reading ? _mux_786 : words_20;
-  wire        [31:0]  words_21_next = reading ? _mux_787 : words_21;
-  wire        [31:0]  words_22_next = reading ? _mux_788 : words_22;
-  wire        [31:0]  words_23_next = reading ? _mux_789 : words_23;
-  wire        [31:0]  words_24_next = reading ? _mux_791 : words_24;
-  wire        [31:0]  words_25_next = reading ? _mux_792 : words_25;
-  wire        [31:0]  words_26_next = reading ? _mux_793 : words_26;
-  wire        [31:0]  words_27_next = reading ? _mux_794 : words_27;
-  wire                _and_824 = reading & (arriving_group == _sub_194[2:0]);
-  wire        [31:0]  item_0_next = _and_824 ? _mux_761 : item_0;
-  wire        [31:0]  item_1_next = _and_824 ? _mux_762 : item_1;
-  wire        [31:0]  item_2_next = _and_824 ? _mux_763 : item_2;
-  wire        [31:0]  item_3_next = _and_824 ? _mux_764 : item_3;
-  wire        [31:0]  item_4_next = _and_824 ? _mux_766 : item_4;
-  wire        [31:0]  item_5_next = _and_824 ? _mux_767 : item_5;
-  wire        [31:0]  item_6_next = _and_824 ? _mux_768 : item_6;
-  wire        [31:0]  item_7_next = _and_824 ? _mux_769 : item_7;
-  wire        [31:0]  item_8_next = _and_824 ? _mux_771 : item_8;
-  wire        [31:0]  item_9_next = _and_824 ? _mux_772 : item_9;
-  wire        [31:0]  item_10_next = _and_824 ? _mux_773 : item_10;
-  wire        [31:0]  item_11_next = _and_824 ? _mux_774 : item_11;
-  wire        [31:0]  item_12_next = _and_824 ? _mux_776 : item_12;
-  wire        [31:0]  item_13_next = _and_824 ? _mux_777 : item_13;
-  wire        [31:0]  item_14_next = _and_824 ? _mux_778 : item_14;
-  wire        [31:0]  item_15_next = _and_824 ? _mux_779 : item_15;
-  wire        [31:0]  item_16_next = _and_824 ? _mux_781 : item_16;
-  wire        [31:0]  item_17_next = _and_824 ? _mux_782 : item_17;
-  wire        [31:0]  item_18_next = _and_824 ? _mux_783 : item_18;
-  wire        [31:0]  item_19_next = _and_824 ? _mux_784 : item_19;
-  wire        [31:0]  item_20_next = _and_824 ? _mux_786 : item_20;
-  wire        [31:0]  item_21_next = _and_824 ? _mux_787 : item_21;
-  wire        [31:0]  item_22_next = _and_824 ? _mux_788 : item_22;
-  wire        [31:0]  item_23_next = _and_824 ? _mux_789 : item_23;
-  wire        [31:0]  item_24_next = _and_824 ? _mux_791 : item_24;
-  wire        [31:0]  item_25_next = _and_824 ? _mux_792 : item_25;
-  wire        [31:0]  item_26_next = _and_824 ? _mux_793 : item_26;
-  wire        [31:0]  item_27_next = _and_824 ? _mux_794 : item_27;
-  wire                assembled_next = _and_824 ? 1'd1 : (_mux_728 ? 1'd0 : assembled);
-  wire                _and_856 = state_is_5 & (stream_line[2:0] == 3'd0);
-  wire                _and_868 = state_is_5 & (stream_line[2:0] == 3'd1);
-  wire                _and_877 = state_is_5 & (stream_line[2:0] == 3'd2);
-  wire                _and_886 = state_is_5 & (stream_line[2:0] == 3'd3);
-  wire        [6:0]   _mux_887 = _and_886 ? inserter_3_entry_data_entry_x0 : (_and_877 ? inserter_2_entry_data_entry_x0 : (_and_868 ? inserter_1_entry_data_entry_x0 : (_and_856 ? inserter_0_entry_data_entry_x0 : 7'd0)));
-  wire        [6:0]   _mux_888 = _and_886 ? inserter_3_entry_data_entry_x1 : (_and_877 ? inserter_2_entry_data_entry_x1 : (_and_868 ? inserter_1_entry_data_entry_x1 : (_and_856 ? inserter_0_entry_data_entry_x1 : 7'd0)));
-  wire        [9:0]   _mux_889 = _and_886 ? inserter_3_entry_data_entry_tri : (_and_877 ? inserter_2_entry_data_entry_tri : (_and_868 ? inserter_1_entry_data_entry_tri : (_and_856 ? inserter_0_entry_data_entry_tri : 10'd0)));
-  wire signed [51:0]  _mux_890 = _and_886 ? inserter_3_entry_data_entry_depth_c : (_and_877 ? inserter_2_entry_data_entry_depth_c : (_and_868 ? inserter_1_entry_data_entry_depth_c : (_and_856 ? inserter_0_entry_data_entry_depth_c : 52'd0)));
-  wire signed [33:0]  _mux_891 = _and_886 ? inserter_3_entry_data_entry_depth_m : (_and_877 ? inserter_2_entry_data_entry_depth_m : (_and_868 ? inserter_1_entry_data_entry_depth_m : (_and_856 ? inserter_0_entry_data_entry_depth_m : 34'd0)));
-  wire                _mux_892 = _and_886 ? inserter_3_entry_valid : (_and_877 ? inserter_2_entry_valid : (_and_868 ? inserter_1_entry_valid : (_and_856 ? inserter_0_entry_valid : 1'd0)));
-  wire                _mux_893 = _and_886 ? inserter_3_entry_data_last : (_and_877 ? inserter_2_entry_data_last : (_and_868 ? inserter_1_entry_data_last : (_and_856 ? inserter_0_entry_data_last : 1'd0)));
-  wire                _and_895 = state_is_5 & (stream_line[2:0] == 3'd4);
-  wire                _and_904 = state_is_5 & (stream_line[2:0] == 3'd5);
-  wire                _and_913 = state_is_5 & (stream_line[2:0] == 3'd6);
-  wire                _and_922 = state_is_5 & (stream_line[2:0] == 3'd7);
-  wire        [6:0]   filler_span_data_entry_x0 = _and_922 ? inserter_7_entry_data_entry_x0 : (_and_913 ? inserter_6_entry_data_entry_x0 : (_and_904 ? inserter_5_entry_data_entry_x0 : (_and_895 ? inserter_4_entry_data_entry_x0 : _mux_887)));
-  wire        [6:0]   filler_span_data_entry_x1 = _and_922 ? inserter_7_entry_data_entry_x1 : (_and_913 ? inserter_6_entry_data_entry_x1 : (_and_904 ? inserter_5_entry_data_entry_x1 : (_and_895 ? inserter_4_entry_data_entry_x1 : _mux_888)));
-  wire        [9:0]   filler_span_data_entry_tri = _and_922 ? inserter_7_entry_data_entry_tri : (_and_913 ? inserter_6_entry_data_entry_tri : (_and_904 ? inserter_5_entry_data_entry_tri : (_and_895 ? inserter_4_entry_data_entry_tri : _mux_889)));
-  wire signed [51:0]  filler_span_data_entry_depth_c = _and_922 ? inserter_7_entry_data_entry_depth_c : (_and_913 ? inserter_6_entry_data_entry_depth_c : (_and_904 ? inserter_5_entry_data_entry_depth_c : (_and_895 ? inserter_4_entry_data_entry_depth_c : _mux_890)));
-  wire signed [33:0]  filler_span_data_entry_depth_m = _and_922 ? inserter_7_entry_data_entry_depth_m : (_and_913 ? inserter_6_entry_data_entry_depth_m : (_and_904 ? inserter_5_entry_data_entry_depth_m : (_and_895 ? inserter_4_entry_data_entry_depth_m : _mux_891)));
-  wire                filler_span_valid = _and_922 ? inserter_7_entry_valid : (_and_913 ? inserter_6_entry_valid : (_and_904 ? inserter_5_entry_valid : (_and_895 ? inserter_4_entry_valid : _mux_892)));
-  wire                _mux_929 = _and_922 ? inserter_7_entry_data_last : (_and_913 ? inserter_6_entry_data_last : (_and_904 ? inserter_5_entry_data_last : (_and_895 ? inserter_4_entry_data_last : _mux_893)));
-  wire        [8:0]   _add_931 = {1'b0, request_line} + 9'd1;
-  wire                inserter_0_entry_ready = _and_856 & filler_span_ready;
-  wire                inserter_1_entry_ready = _and_868 & filler_span_ready;
-  wire                inserter_2_entry_ready = _and_877 & filler_span_ready;
-  wire                inserter_3_entry_ready = _and_886 & filler_span_ready;
-  wire                inserter_4_entry_ready = _and_895 & filler_span_ready;
-  wire                inserter_5_entry_ready = _and_904 & filler_span_ready;
-  wire                inserter_6_entry_ready = _and_913 & filler_span_ready;
-  wire                inserter_7_entry_ready = _and_922 & filler_span_ready;
-  wire                _and_966 = filler_span_valid & filler_span_ready;
-  wire        [8:0]   _add_968 = {1'b0, stream_line} + 9'd1;
-  wire        [7:0]   _mux_994 = (8'd0 < {1'b0, inserter_0_peak}) ? {1'b0, inserter_0_peak} : 8'd0;
-  wire        [7:0]   _mux_999 = (_mux_994 < {1'b0, inserter_1_peak}) ? {1'b0, inserter_1_peak} : _mux_994;
-  wire        [7:0]   _mux_1004 = (_mux_999 < {1'b0, inserter_2_peak}) ? {1'b0, inserter_2_peak} : _mux_999;
-  wire        [7:0]   _mux_1009 = (_mux_1004 < {1'b0, inserter_3_peak}) ? {1'b0, inserter_3_peak} : _mux_1004;
-  wire                _and_1010 = (((inserter_0_idle & inserter_1_idle) & inserter_2_idle) & inserter_3_idle) & inserter_4_idle;
-  wire                _mux_1011 = inserter_4_dropped ? 1'd1 : (inserter_3_dropped ? 1'd1 : (inserter_2_dropped ? 1'd1 : (inserter_1_dropped ? 1'd1 : inserter_0_dropped)));
-  wire        [7:0]   _mux_1014 = (_mux_1009 < {1'b0, inserter_4_peak}) ? {1'b0, inserter_4_peak} : _mux_1009;
-  wire        [7:0]   _mux_1019 = (_mux_1014 < {1'b0, inserter_5_peak}) ? {1'b0, inserter_5_peak} : _mux_1014;
-  wire        [7:0]   _mux_1024 = (_mux_1019 < {1'b0, inserter_6_peak}) ? {1'b0, inserter_6_peak} : _mux_1019;
-  wire                _and_1025 = ((_and_1010 & inserter_5_idle) & inserter_6_idle) & inserter_7_idle;
-  wire        [7:0]   _mux_1029 = (_mux_1024 < {1'b0, inserter_7_peak}) ? {1'b0, inserter_7_peak} : _mux_1024;
-  wire                _and_1033 = (((queue_0_empty & queue_1_empty) & queue_2_empty) & queue_3_empty) & queue_4_empty;
-  wire                _and_1036 = ((_and_1033 & queue_5_empty) & queue_6_empty) & queue_7_empty;
-  wire                _and_1041 = ((_mux_181 <= fetch_index) & ~reading) & ~assembled;
-  wire                _and_1046 = (((state_is_2 & _and_1041) & (record_index == limit)) & walker_idle) & _and_1036;
-  wire                _and_1047 = _and_1046 & _and_1025;
-  wire        [7:0]   _mux_1049 = _and_1047 ? 8'd0 : (((inserter_7_readout_valid & inserter_7_readout_ready) ? 1'd1 : _mux_706) ? _add_931[7:0] : request_line);
-  wire                _and_1051 = state_is_3 & _and_1041;
-  wire        [2:0]   _mux_1052 = _and_1051 ? 3'd4 : (_and_1047 ? 3'd5 : (inserter_0_clear ? (mode ? 3'd3 : 3'd2) : (_and_120 ? 3'd1 : state)));
-  wire        [15:0]  fetch_index_next = _and_1051 ? 16'd0 : (_and_745 ? _add_749[15:0] : (inserter_0_clear ? 16'd0 : fetch_index));
-  wire        [2:0]   fetch_group_next = _and_1051 ? 3'd0 : ((reading_next & ~_eq_196) ? _add_755[2:0] : (_and_745 ? 3'd0 : (inserter_0_clear ? 3'd0 : fetch_group)));
-  wire                _and_1056 = (state_is_4 & _and_1041) & _and_1025;
-  wire        [7:0]   request_line_next = _and_1056 ? 8'd0 : _mux_1049;
-  wire        [7:0]   stream_line_next = _and_1056 ? 8'd0 : (_and_1047 ? 8'd0 : ((_and_966 & _mux_929) ? _add_968[7:0] : stream_line));
-  wire        [2:0]   state_next = ((state_is_5 & (stream_line == 8'd128)) & filler_idle) ? 3'd6 : (_and_1056 ? 3'd5 : _mux_1052);
-  wire        [32:0]  _add_1066 = {1'b0, _mux_135} + 33'd1;
-  wire        [31:0]  counters_cycles_next = _and_118 ? _add_1066[31:0] : _mux_135;
-  wire        [32:0]  _add_1071 = {1'b0, _mux_144} + 33'd1;
-  wire        [31:0]  counters_build_cycles_next = (_or_176 | inserter_0_clear) ? _add_1071[31:0] : _mux_144;
-  wire        [32:0]  _add_1075 = {1'b0, _mux_145} + 33'd1;
-  wire        [31:0]  counters_fill_cycles_next = state_is_5 ? _add_1075[31:0] : _mux_145;
-  wire        [32:0]  _add_1079 = {1'b0, _mux_136} + 33'd1;
-  wire        [31:0]  counters_triangles_next = _and_394 ? _add_1079[31:0] : _mux_136;
-  wire        [32:0]  _add_1084 = {1'b0, _mux_137} + 33'd1;
-  wire        [31:0]  counters_spans_next = (walker_span_valid & walker_span_ready) ? _add_1084[31:0] : _mux_137;
-  wire        [32:0]  _add_1088 = {1'b0, _mux_138} + 33'd1;
-  wire        [31:0]  counters_spans_dropped_next = (inserter_7_dropped ? 1'd1 : (inserter_6_dropped ? 1'd1 : (inserter_5_dropped ? 1'd1 : _mux_1011))) ? _add_1088[31:0] : _mux_138;
-  wire        [32:0]  _add_1092 = {1'b0, _mux_139} + 33'd1;
-  wire        [31:0]  counters_visible_spans_next = _and_966 ? _add_1092[31:0] : _mux_139;
-  wire        [7:0]   counters_db_peak_next = (_mux_143 < _mux_1029) ? _mux_1029 : _mux_143;
-  wire                _and_1097 = assembled & ~_mux_728;
-  wire        [32:0]  _add_1102 = {1'b0, _mux_146} + 33'd1;
-  wire        [31:0]  counters_fetch_busy_next = ((_and_118 & _and_200) & ~_and_1097) ? _add_1102[31:0] : _mux_146;
-  wire        [32:0]  _add_1107 = {1'b0, _mux_147} + 33'd1;
-  wire        [31:0]  counters_fetch_stalled_next = (_and_118 & _and_1097) ? _add_1107[31:0] : _mux_147;
-  wire        [32:0]  _add_1114 = {1'b0, _mux_148} + 33'd1;
-  wire        [31:0]  counters_fetch_idle_next = ((_and_118 & ~_and_200) & ~_and_1097) ? _add_1114[31:0] : _mux_148;
-  wire                _and_1118 = setup_record_valid & ~walker_record_ready;
-  wire                _or_1120 = ~setup_triangle_ready | setup_record_valid;
-  wire        [32:0]  _add_1125 = {1'b0, _mux_149} + 33'd1;
-  wire        [31:0]  counters_setup_busy_next = ((_and_118 & _or_1120) & ~_and_1118) ? _add_1125[31:0] : _mux_149;
-  wire        [32:0]  _add_1130 = {1'b0, _mux_150} + 33'd1;
-  wire        [31:0]  counters_setup_stalled_next = (_and_118 & _and_1118) ? _add_1130[31:0] : _mux_150;
-  wire        [32:0]  _add_1137 = {1'b0, _mux_151} + 33'd1;
-  wire        [31:0]  counters_setup_idle_next = ((_and_118 & ~_or_1120) & ~_and_1118) ? _add_1137[31:0] : _mux_151;
-  wire                _and_1141 = walker_span_valid & ~walker_span_ready;
-  wire        [32:0]  _add_1147 = {1'b0, _mux_152} + 33'd1;
-  wire        [31:0]  counters_walk_busy_next = ((_and_118 & ~walker_idle) & ~_and_1141) ? _add_1147[31:0] : _mux_152;
-  wire        [32:0]  _add_1152 = {1'b0, _mux_153} + 33'd1;
-  wire        [31:0]  counters_walk_stalled_next = (_and_118 & _and_1141) ? _add_1152[31:0] : _mux_153;
-  wire                _and_1157 = (_and_118 & ~(~walker_idle)) & ~_and_1141;
-  wire        [32:0]  _add_1159 = {1'b0, _mux_154} + 33'd1;
-  wire        [31:0]  counters_walk_idle_next = _and_1157 ? _add_1159[31:0] : _mux_154;
-  wire                _or_1164 = ~_and_1025 | ~_and_1036;
-  wire        [32:0]  _add_1167 = {1'b0, _mux_155} + 33'd1;
-  wire        [31:0]  counters_insert_busy_next = (_and_118 & _or_1164) ? _add_1167[31:0] : _mux_155;
-  wire        [32:0]  _add_1176 = {1'b0, _mux_157} + 33'd1;
-  wire        [31:0]  counters_insert_idle_next = (_and_118 & ~_or_1164) ? _add_1176[31:0] : _mux_157;
-  wire                _and_1180 = state_is_5 & ~filler_idle;
-  wire        [32:0]  _add_1183 = {1'b0, _mux_158} + 33'd1;
-  wire        [31:0]  counters_fill_busy_next = (_and_118 & _and_1180) ? _add_1183[31:0] : _mux_158;
-  wire        [32:0]  _add_1192 = {1'b0, _mux_160} + 33'd1;
-  wire        [31:0]  counters_fill_idle_next = (_and_118 & ~_and_1180) ? _add_1192[31:0] : _mux_160;
+  wire        [1:0]   fetch_list_id = state_is_2 ? 2'd0 : (state_is_3 ? 2'd1 : (state_is_4 ? 2'd2 : 2'd3));
+  wire        [95:0]  _concat_113 = {fetch_item_data_2, fetch_item_data_1, fetch_item_data_0};
+  wire        [95:0]  _concat_115 = {fetch_item_data_3, fetch_item_data_2, fetch_item_data_1};
+  wire        [95:0]  _shr_116 = _concat_115 >> 20;
+  wire        [95:0]  _concat_118 = {fetch_item_data_4, fetch_item_data_3, fetch_item_data_2};
+  wire        [95:0]  _shr_119 = _concat_118 >> 22;
+  wire        [95:0]  _concat_121 = {fetch_item_data_5, fetch_item_data_4, fetch_item_data_3};
+  wire        [95:0]  _shr_122 = _concat_121 >> 24;
+  wire        [95:0]  _concat_124 = {fetch_item_data_7, fetch_item_data_6, fetch_item_data_5};
+  wire        [95:0]  _shr_125 = _concat_124 >> 12;
+  wire        [95:0]  _concat_127 = {fetch_item_data_8, fetch_item_data_7, fetch_item_data_6};
+  wire        [95:0]  _shr_128 = _concat_127 >> 14;
+  wire        [95:0]  _concat_130 = {fetch_item_data_9, fetch_item_data_8, fetch_item_data_7};
+  wire        [95:0]  _shr_131 = _concat_130 >> 16;
+  wire        [95:0]  _concat_133 = {fetch_item_data_11, fetch_item_data_10, fetch_item_data_9};
+  wire        [95:0]  _shr_134 = _concat_133 >> 4;
+  wire        [95:0]  _concat_136 = {fetch_item_data_12, fetch_item_data_11, fetch_item_data_10};
+  wire        [95:0]  _shr_137 = _concat_136 >> 6;
+  wire        [95:0]  _concat_139 = {fetch_item_data_13, fetch_item_data_12, fetch_item_data_11};
+  wire        [95:0]  _shr_140 = _concat_139 >> 8;
+  wire        [95:0]  _concat_142 = {fetch_item_data_14, fetch_item_data_13, fetch_item_data_12};
+  wire        [95:0]  _shr_143 = _concat_142 >> 28;
+  wire        [95:0]  _concat_145 = {fetch_item_data_15, fetch_item_data_14, fetch_item_data_13};
+  wire        [95:0]  _shr_146 = _concat_145 >> 30;
+  wire        [95:0]  _concat_148 = {fetch_item_data_17, fetch_item_data_16, fetch_item_data_15};
+  wire        [95:0]  _concat_150 = {fetch_item_data_18, fetch_item_data_17, fetch_item_data_16};
+  wire        [95:0]  _shr_151 = _concat_150 >> 20;
+  wire        [95:0]  _concat_153 = {fetch_item_data_19, fetch_item_data_18, fetch_item_data_17};
+  wire        [95:0]  _shr_154 = _concat_153 >> 22;
+  wire        [95:0]  _concat_156 = {fetch_item_data_20, fetch_item_data_19, fetch_item_data_18};
+  wire        [95:0]  _shr_157 = _concat_156 >> 24;
+  wire        [95:0]  _concat_159 = {fetch_item_data_22, fetch_item_data_21, fetch_item_data_20};
+  wire        [95:0]  _shr_160 = _concat_159 >> 12;
+  wire        [95:0]  _shr_163 = {fetch_item_data_23, fetch_item_data_22, fetch_item_data_21} >> 14;
+  wire        [95:0]  _shr_166 = {fetch_item_data_24, fetch_item_data_23, fetch_item_data_22} >> 16;
+  wire        [95:0]  _shr_169 = {fetch_item_data_26, fetch_item_data_25, fetch_item_data_24} >> 4;
+  wire        [95:0]  _shr_172 = {fetch_item_data_27, fetch_item_data_26, fetch_item_data_25} >> 6;
+  wire        [95:0]  _concat_174 = {fetch_item_data_27, fetch_item_data_27, fetch_item_data_26};
+  wire        [95:0]  _shr_175 = _concat_174 >> 8;
+  wire        [95:0]  _shr_177 = _concat_174 >> 9;
+  wire        [95:0]  _shr_179 = _concat_174 >> 13;
+  wire        [95:0]  _shr_181 = _concat_174 >> 17;
+  wire        [95:0]  _shr_184 = {fetch_item_data_27, fetch_item_data_27, fetch_item_data_27} >> 5;
+  wire        [95:0]  _shr_187 = _concat_113 >> 16;
+  wire        [95:0]  _shr_190 = _concat_115 >> 26;
+  wire        [95:0]  _shr_192 = _concat_118 >> 20;
+  wire        [95:0]  _shr_194 = _concat_121 >> 14;
+  wire        [95:0]  _shr_197 = {fetch_item_data_6, fetch_item_data_5, fetch_item_data_4} >> 8;
+  wire        [95:0]  _shr_199 = _concat_124 >> 2;
+  wire        [95:0]  _shr_201 = _concat_124 >> 28;
+  wire        [95:0]  _shr_203 = _concat_127 >> 22;
+  wire        [95:0]  _shr_205 = _concat_130 >> 6;
+  wire        [95:0]  _shr_207 = _concat_130 >> 22;
+  wire        [95:0]  _shr_210 = {fetch_item_data_10, fetch_item_data_9, fetch_item_data_8} >> 16;
+  wire        [95:0]  _shr_212 = _concat_133 >> 10;
+  wire        [95:0]  _shr_214 = _concat_136 >> 4;
+  wire        [95:0]  _shr_216 = _concat_136 >> 30;
+  wire        [95:0]  _shr_218 = _concat_139 >> 24;
+  wire        [95:0]  _shr_220 = _concat_142 >> 18;
+  wire        [95:0]  _shr_222 = _concat_145 >> 12;
+  wire        [95:0]  _shr_224 = _concat_145 >> 28;
+  wire        [95:0]  _shr_227 = {fetch_item_data_16, fetch_item_data_15, fetch_item_data_14} >> 12;
+  wire        [95:0]  _shr_229 = _concat_148 >> 6;
+  wire        [95:0]  _shr_232 = _concat_150 >> 26;
+  wire        [95:0]  _shr_234 = _concat_153 >> 20;
+  wire        [95:0]  _shr_236 = _concat_156 >> 14;
+  wire        [95:0]  _shr_239 = {fetch_item_data_21, fetch_item_data_20, fetch_item_data_19} >> 8;
+  wire        [95:0]  _shr_241 = _concat_159 >> 2;
+  wire        [95:0]  _shr_243 = _concat_159 >> 3;
+  wire        [95:0]  _shr_245 = _concat_159 >> 7;
+  wire        [95:0]  _shr_247 = _concat_159 >> 11;
+  wire        [95:0]  _shr_249 = _concat_159 >> 31;
+  wire                _and_251 = state_is_3 & fetch_item_valid;
+  wire                setup_triangle_valid = fetch_item_valid & state_is_2;
+  wire                _and_301 = setup_record_valid & walker_record_ready;
+  wire                filler_table_write = _and_251 ? 1'd1 : _and_301;
+  wire signed [51:0]  filler_table_data_planes_0_a = _and_251 ? _concat_113[51:0] : setup_record_data_planes_0_a;
+  wire signed [33:0]  filler_table_data_planes_0_dx = _and_251 ? _shr_116[33:0] : setup_record_data_planes_0_dx;
+  wire signed [33:0]  filler_table_data_planes_0_dy = _and_251 ? _shr_119[33:0] : setup_record_data_planes_0_dy;
+  wire signed [51:0]  filler_table_data_planes_1_a = _and_251 ? _shr_122[51:0] : setup_record_data_planes_1_a;
+  wire signed [33:0]  filler_table_data_planes_1_dx = _and_251 ? _shr_125[33:0] : setup_record_data_planes_1_dx;
+  wire signed [33:0]  filler_table_data_planes_1_dy = _and_251 ? _shr_128[33:0] : setup_record_data_planes_1_dy;
+  wire signed [51:0]  filler_table_data_planes_2_a = _and_251 ? _shr_131[51:0] : setup_record_data_planes_2_a;
+  wire signed [33:0]  filler_table_data_planes_2_dx = _and_251 ? _shr_134[33:0] : setup_record_data_planes_2_dx;
+  wire signed [33:0]  filler_table_data_planes_2_dy = _and_251 ? _shr_137[33:0] : setup_record_data_planes_2_dy;
+  wire signed [51:0]  filler_table_data_planes_3_a = _and_251 ? _shr_140[51:0] : setup_record_data_planes_3_a;
+  wire signed [33:0]  filler_table_data_planes_3_dx = _and_251 ? _shr_143[33:0] : setup_record_data_planes_3_dx;
+  wire signed [33:0]  filler_table_data_planes_3_dy = _and_251 ? _shr_146[33:0] : setup_record_data_planes_3_dy;
+  wire signed [51:0]  filler_table_data_planes_4_a = _and_251 ? _concat_148[51:0] : setup_record_data_planes_4_a;
+  wire signed [33:0]  filler_table_data_planes_4_dx = _and_251 ? _shr_151[33:0] : setup_record_data_planes_4_dx;
+  wire signed [33:0]  filler_table_data_planes_4_dy = _and_251 ? _shr_154[33:0] : setup_record_data_planes_4_dy;
+  wire signed [51:0]  filler_table_data_planes_5_a = _and_251 ? _shr_157[51:0] : setup_record_data_planes_5_a;
+  wire signed [33:0]  filler_table_data_planes_5_dx = _and_251 ? _shr_160[33:0] : setup_record_data_planes_5_dx;
+  wire signed [33:0]  filler_table_data_planes_5_dy = _and_251 ? _shr_163[33:0] : setup_record_data_planes_5_dy;
+  wire signed [51:0]  filler_table_data_planes_6_a = _and_251 ? _shr_166[51:0] : setup_record_data_planes_6_a;
+  wire signed [33:0]  filler_table_data_planes_6_dx = _and_251 ? _shr_169[33:0] : setup_record_data_planes_6_dx;
+  wire signed [33:0]  filler_table_data_planes_6_dy = _and_251 ? _shr_172[33:0] : setup_record_data_planes_6_dy;
+  wire                filler_table_data_shading_textured = _and_251 ? _shr_175[0] : setup_record_data_shading_textured;
+  wire        [3:0]   filler_table_data_shading_tex_log2_width = _and_251 ? _shr_177[3:0] : setup_record_data_shading_tex_log2_width;
+  wire        [3:0]   filler_table_data_shading_tex_log2_height = _and_251 ? _shr_179[3:0] : setup_record_data_shading_tex_log2_height;
+  wire        [19:0]  filler_table_data_shading_tex_base = _and_251 ? _shr_181[19:0] : setup_record_data_shading_tex_base;
+  wire        [13:0]  filler_table_data_shading_heat = _and_251 ? _shr_184[13:0] : setup_record_data_shading_heat;
+  wire        [10:0]  _add_332 = {1'b0, record_index} + 11'd1;
+  wire        [9:0]   record_index_next = (_and_301 | _and_251) ? _add_332[9:0] : (fetch_clear ? 10'd0 : record_index);
+  wire                counters_event_triangle = setup_triangle_valid & setup_triangle_ready;
+  wire                _eq_337 = walker_span_data_y[2:0] == 3'd0;
+  wire                queue_0_push_valid = walker_span_valid & _eq_337;
+  wire                _eq_350 = walker_span_data_y[2:0] == 3'd1;
+  wire                queue_1_push_valid = walker_span_valid & _eq_350;
+  wire                _eq_363 = walker_span_data_y[2:0] == 3'd2;
+  wire                queue_2_push_valid = walker_span_valid & _eq_363;
+  wire                _eq_376 = walker_span_data_y[2:0] == 3'd3;
+  wire                queue_3_push_valid = walker_span_valid & _eq_376;
+  wire                _mux_388 = (_eq_376 & queue_3_push_ready) ? 1'd1 : ((_eq_363 & queue_2_push_ready) ? 1'd1 : ((_eq_350 & queue_1_push_ready) ? 1'd1 : (_eq_337 & queue_0_push_ready)));
+  wire                _eq_389 = walker_span_data_y[2:0] == 3'd4;
+  wire                queue_4_push_valid = walker_span_valid & _eq_389;
+  wire                _eq_402 = walker_span_data_y[2:0] == 3'd5;
+  wire                queue_5_push_valid = walker_span_valid & _eq_402;
+  wire                _eq_415 = walker_span_data_y[2:0] == 3'd6;
+  wire                queue_6_push_valid = walker_span_valid & _eq_415;
+  wire                _mux_427 = (_eq_415 & queue_6_push_ready) ? 1'd1 : ((_eq_402 & queue_5_push_ready) ? 1'd1 : ((_eq_389 & queue_4_push_ready) ? 1'd1 : _mux_388));
+  wire                _eq_429 = walker_span_data_y[2:0] == 3'd7;
+  wire                queue_7_push_valid = walker_span_valid & _eq_429;
+  wire                walker_span_ready = (_eq_429 & queue_7_push_ready) ? 1'd1 : _mux_427;
+  wire        [95:0]  _shr_443 = _concat_113 >> 7;
+  wire        [95:0]  _shr_445 = _concat_113 >> 14;
+  wire        [95:0]  _shr_447 = _concat_113 >> 24;
+  wire        [95:0]  _shr_449 = _concat_118 >> 12;
+  wire        [95:0]  _shr_452 = _concat_121 >> 21;
+  wire        [95:0]  _shr_454 = _concat_121 >> 28;
+  wire                _and_467 = (counters_event_filling & (request_line < 8'd128)) & ({1'b0, request_line} < ({1'b0, stream_line} + 9'd8));
+  wire                _and_469 = state_is_4 & fetch_item_valid;
+  wire                inserter_0_load_valid = _and_469 & (_shr_194[2:0] == 3'd0);
+  wire                inserter_0_readout_valid = _and_467 & (request_line[2:0] == 3'd0);
+  wire        [7:0]   _shr_473 = request_line >> 3;
+  wire                inserter_1_load_valid = _and_469 & (_shr_194[2:0] == 3'd1);
+  wire                inserter_1_readout_valid = _and_467 & (request_line[2:0] == 3'd1);
+  wire                inserter_2_load_valid = _and_469 & (_shr_194[2:0] == 3'd2);
+  wire                inserter_2_readout_valid = _and_467 & (request_line[2:0] == 3'd2);
+  wire                inserter_3_load_valid = _and_469 & (_shr_194[2:0] == 3'd3);
+  wire                inserter_3_readout_valid = _and_467 & (request_line[2:0] == 3'd3);
+  wire                _mux_550 = (inserter_3_load_valid & inserter_3_load_ready) ? 1'd1 : ((inserter_2_load_valid & inserter_2_load_ready) ? 1'd1 : ((inserter_1_load_valid & inserter_1_load_ready) ? 1'd1 : (inserter_0_load_valid & inserter_0_load_ready)));
+  wire                _mux_552 = (inserter_3_readout_valid & inserter_3_readout_ready) ? 1'd1 : ((inserter_2_readout_valid & inserter_2_readout_ready) ? 1'd1 : ((inserter_1_readout_valid & inserter_1_readout_ready) ? 1'd1 : (inserter_0_readout_valid & inserter_0_readout_ready)));
+  wire                inserter_4_load_valid = _and_469 & (_shr_194[2:0] == 3'd4);
+  wire                inserter_4_readout_valid = _and_467 & (request_line[2:0] == 3'd4);
+  wire                inserter_5_load_valid = _and_469 & (_shr_194[2:0] == 3'd5);
+  wire                inserter_5_readout_valid = _and_467 & (request_line[2:0] == 3'd5);
+  wire                inserter_6_load_valid = _and_469 & (_shr_194[2:0] == 3'd6);
+  wire                inserter_6_readout_valid = _and_467 & (request_line[2:0] == 3'd6);
+  wire                _mux_613 = (inserter_6_load_valid & inserter_6_load_ready) ? 1'd1 : ((inserter_5_load_valid & inserter_5_load_ready) ? 1'd1 : ((inserter_4_load_valid & inserter_4_load_ready) ? 1'd1 : _mux_550));
+  wire                _mux_615 = (inserter_6_readout_valid & inserter_6_readout_ready) ? 1'd1 : ((inserter_5_readout_valid & inserter_5_readout_ready) ? 1'd1 : ((inserter_4_readout_valid & inserter_4_readout_ready) ? 1'd1 : _mux_552));
+  wire                inserter_7_load_valid = _and_469 & (_shr_194[2:0] == 3'd7);
+  wire                inserter_7_readout_valid = _and_467 & (request_line[2:0] == 3'd7);
+  wire                fetch_item_ready = (counters_event_triangle | _and_251) | ((inserter_7_load_valid & inserter_7_load_ready) ? 1'd1 : _mux_613);
+  wire                _and_642 = counters_event_filling & (stream_line[2:0] == 3'd0);
+  wire                _and_654 = counters_event_filling & (stream_line[2:0] == 3'd1);
+  wire                _and_663 = counters_event_filling & (stream_line[2:0] == 3'd2);
+  wire                _and_672 = counters_event_filling & (stream_line[2:0] == 3'd3);
+  wire        [6:0]   _mux_673 = _and_672 ? inserter_3_entry_data_entry_x0 : (_and_663 ? inserter_2_entry_data_entry_x0 : (_and_654 ? inserter_1_entry_data_entry_x0 : (_and_642 ? inserter_0_entry_data_entry_x0 : 7'd0)));
+  wire        [6:0]   _mux_674 = _and_672 ? inserter_3_entry_data_entry_x1 : (_and_663 ? inserter_2_entry_data_entry_x1 : (_and_654 ? inserter_1_entry_data_entry_x1 : (_and_642 ? inserter_0_entry_data_entry_x1 : 7'd0)));
+  wire        [9:0]   _mux_675 = _and_672 ? inserter_3_entry_data_entry_tri : (_and_663 ? inserter_2_entry_data_entry_tri : (_and_654 ? inserter_1_entry_data_entry_tri : (_and_642 ? inserter_0_entry_data_entry_tri : 10'd0)));
+  wire signed [51:0]  _mux_676 = _and_672 ? inserter_3_entry_data_entry_depth_c : (_and_663 ? inserter_2_entry_data_entry_depth_c : (_and_654 ? inserter_1_entry_data_entry_depth_c : (_and_642 ? inserter_0_entry_data_entry_depth_c : 52'd0)));
+  wire signed [33:0]  _mux_677 = _and_672 ? inserter_3_entry_data_entry_depth_m : (_and_663 ? inserter_2_entry_data_entry_depth_m : (_and_654 ? inserter_1_entry_data_entry_depth_m : (_and_642 ? inserter_0_entry_data_entry_depth_m : 34'd0)));
+  wire                _mux_678 = _and_672 ? inserter_3_entry_valid : (_and_663 ? inserter_2_entry_valid : (_and_654 ? inserter_1_entry_valid : (_and_642 ? inserter_0_entry_valid : 1'd0)));
+  wire                _mux_679 = _and_672 ? inserter_3_entry_data_last : (_and_663 ? inserter_2_entry_data_last : (_and_654 ? inserter_1_entry_data_last : (_and_642 ? inserter_0_entry_data_last : 1'd0)));
+  wire                _and_681 = counters_event_filling & (stream_line[2:0] == 3'd4);
+  wire                _and_690 = counters_event_filling & (stream_line[2:0] == 3'd5);
+  wire                _and_699 = counters_event_filling & (stream_line[2:0] == 3'd6);
+  wire                _and_708 = counters_event_filling & (stream_line[2:0] == 3'd7);
+  wire        [6:0]   filler_span_data_entry_x0 = _and_708 ? inserter_7_entry_data_entry_x0 : (_and_699 ? inserter_6_entry_data_entry_x0 : (_and_690 ? inserter_5_entry_data_entry_x0 : (_and_681 ? inserter_4_entry_data_entry_x0 : _mux_673)));
+  wire        [6:0]   filler_span_data_entry_x1 = _and_708 ? inserter_7_entry_data_entry_x1 : (_and_699 ? inserter_6_entry_data_entry_x1 : (_and_690 ? inserter_5_entry_data_entry_x1 : (_and_681 ? inserter_4_entry_data_entry_x1 : _mux_674)));
+  wire        [9:0]   filler_span_data_entry_tri = _and_708 ? inserter_7_entry_data_entry_tri : (_and_699 ? inserter_6_entry_data_entry_tri : (_and_690 ? inserter_5_entry_data_entry_tri : (_and_681 ? inserter_4_entry_data_entry_tri : _mux_675)));
+  wire signed [51:0]  filler_span_data_entry_depth_c = _and_708 ? inserter_7_entry_data_entry_depth_c : (_and_699 ? inserter_6_entry_data_entry_depth_c : (_and_690 ? inserter_5_entry_data_entry_depth_c : (_and_681 ? inserter_4_entry_data_entry_depth_c : _mux_676)));
+  wire signed [33:0]  filler_span_data_entry_depth_m = _and_708 ? inserter_7_entry_data_entry_depth_m : (_and_699 ? inserter_6_entry_data_entry_depth_m : (_and_690 ? inserter_5_entry_data_entry_depth_m : (_and_681 ? inserter_4_entry_data_entry_depth_m : _mux_677)));
+  wire                filler_span_valid = _and_708 ? inserter_7_entry_valid : (_and_699 ? inserter_6_entry_valid : (_and_690 ? inserter_5_entry_valid : (_and_681 ? inserter_4_entry_valid : _mux_678)));
+  wire                _mux_715 = _and_708 ? inserter_7_entry_data_last : (_and_699 ? inserter_6_entry_data_last : (_and_690 ? inserter_5_entry_data_last : (_and_681 ? inserter_4_entry_data_last : _mux_679)));
+  wire        [8:0]   _add_717 = {1'b0, request_line} + 9'd1;
+  wire                inserter_0_entry_ready = _and_642 & filler_span_ready;
+  wire                inserter_1_entry_ready = _and_654 & filler_span_ready;
+  wire                inserter_2_entry_ready = _and_663 & filler_span_ready;
+  wire                inserter_3_entry_ready = _and_672 & filler_span_ready;
+  wire                inserter_4_entry_ready = _and_681 & filler_span_ready;
+  wire                inserter_5_entry_ready = _and_690 & filler_span_ready;
+  wire                inserter_6_entry_ready = _and_699 & filler_span_ready;
+  wire                inserter_7_entry_ready = _and_708 & filler_span_ready;
+  wire                counters_event_visible_span = filler_span_valid & filler_span_ready;
+  wire        [8:0]   _add_754 = {1'b0, stream_line} + 9'd1;
+  wire        [7:0]   _mux_780 = (8'd0 < {1'b0, inserter_0_peak}) ? {1'b0, inserter_0_peak} : 8'd0;
+  wire        [7:0]   _mux_785 = (_mux_780 < {1'b0, inserter_1_peak}) ? {1'b0, inserter_1_peak} : _mux_780;
+  wire        [7:0]   _mux_790 = (_mux_785 < {1'b0, inserter_2_peak}) ? {1'b0, inserter_2_peak} : _mux_785;
+  wire        [7:0]   _mux_795 = (_mux_790 < {1'b0, inserter_3_peak}) ? {1'b0, inserter_3_peak} : _mux_790;
+  wire                _and_796 = (((inserter_0_idle & inserter_1_idle) & inserter_2_idle) & inserter_3_idle) & inserter_4_idle;
+  wire                _mux_797 = inserter_4_dropped ? 1'd1 : (inserter_3_dropped ? 1'd1 : (inserter_2_dropped ? 1'd1 : (inserter_1_dropped ? 1'd1 : inserter_0_dropped)));
+  wire        [7:0]   _mux_800 = (_mux_795 < {1'b0, inserter_4_peak}) ? {1'b0, inserter_4_peak} : _mux_795;
+  wire        [7:0]   _mux_805 = (_mux_800 < {1'b0, inserter_5_peak}) ? {1'b0, inserter_5_peak} : _mux_800;
+  wire        [7:0]   _mux_810 = (_mux_805 < {1'b0, inserter_6_peak}) ? {1'b0, inserter_6_peak} : _mux_805;
+  wire                _and_811 = ((_and_796 & inserter_5_idle) & inserter_6_idle) & inserter_7_idle;
+  wire                counters_event_span_dropped = inserter_7_dropped ? 1'd1 : (inserter_6_dropped ? 1'd1 : (inserter_5_dropped ? 1'd1 : _mux_797));
+  wire        [7:0]   counters_event_db_peak = (_mux_810 < {1'b0, inserter_7_peak}) ? {1'b0, inserter_7_peak} : _mux_810;
+  wire                _and_819 = (((queue_0_empty & queue_1_empty) & queue_2_empty) & queue_3_empty) & queue_4_empty;
+  wire                _and_822 = ((_and_819 & queue_5_empty) & queue_6_empty) & queue_7_empty;
+  wire                _and_827 = (((state_is_2 & fetch_done) & (record_index == limit)) & walker_idle) & _and_822;
+  wire                _and_828 = _and_827 & _and_811;
+  wire        [7:0]   _mux_830 = _and_828 ? 8'd0 : (((inserter_7_readout_valid & inserter_7_readout_ready) ? 1'd1 : _mux_615) ? _add_717[7:0] : request_line);
+  wire        [2:0]   _mux_833 = (state_is_3 & fetch_done) ? 3'd4 : (_and_828 ? 3'd5 : (fetch_clear ? (mode ? 3'd3 : 3'd2) : (counters_event_start ? 3'd1 : state)));
+  wire                _and_835 = (state_is_4 & fetch_done) & _and_811;
+  wire        [7:0]   request_line_next = _and_835 ? 8'd0 : _mux_830;
+  wire        [7:0]   stream_line_next = _and_835 ? 8'd0 : (_and_828 ? 8'd0 : ((counters_event_visible_span & _mux_715) ? _add_754[7:0] : stream_line));
+  wire        [2:0]   state_next = ((counters_event_filling & (stream_line == 8'd128)) & filler_idle) ? 3'd6 : (_and_835 ? 3'd5 : _mux_833);
+  wire                counters_event_running = ~state_is_0 & ~counters_event_done;
+  wire                counters_event_building = ((fetch_clear | state_is_2) | state_is_3) | state_is_4;
+  wire                counters_event_span = walker_span_valid & walker_span_ready;
+  wire                counters_event_fetch_stalled = fetch_item_valid & ~fetch_item_ready;
+  wire                counters_event_setup_stalled = setup_record_valid & ~walker_record_ready;
+  wire                counters_event_setup_busy = ~setup_triangle_ready | setup_record_valid;
+  wire                counters_event_walk_stalled = walker_span_valid & ~walker_span_ready;
+  wire                counters_event_walk_busy = ~walker_idle;
+  wire                counters_event_insert_busy = ~_and_811 | ~_and_822;
+  wire                counters_event_fill_busy = counters_event_filling & ~filler_idle;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -909,96 +723,9 @@ module raster_ir_serial_setup (
       constants_atmosphere <= 14'd0;
       constants_tau_far <= 11'd0;
       constants_tau_slope <= 24'd0;
-      fetch_index <= 16'd0;
-      fetch_group <= 3'd0;
-      reading <= 1'd0;
-      arriving_group <= 3'd0;
-      words_0 <= 32'd0;
-      words_1 <= 32'd0;
-      words_2 <= 32'd0;
-      words_3 <= 32'd0;
-      words_4 <= 32'd0;
-      words_5 <= 32'd0;
-      words_6 <= 32'd0;
-      words_7 <= 32'd0;
-      words_8 <= 32'd0;
-      words_9 <= 32'd0;
-      words_10 <= 32'd0;
-      words_11 <= 32'd0;
-      words_12 <= 32'd0;
-      words_13 <= 32'd0;
-      words_14 <= 32'd0;
-      words_15 <= 32'd0;
-      words_16 <= 32'd0;
-      words_17 <= 32'd0;
-      words_18 <= 32'd0;
-      words_19 <= 32'd0;
-      words_20 <= 32'd0;
-      words_21 <= 32'd0;
-      words_22 <= 32'd0;
-      words_23 <= 32'd0;
-      words_24 <= 32'd0;
-      words_25 <= 32'd0;
-      words_26 <= 32'd0;
-      words_27 <= 32'd0;
-      item_0 <= 32'd0;
-      item_1 <= 32'd0;
-      item_2 <= 32'd0;
-      item_3 <= 32'd0;
-      item_4 <= 32'd0;
-      item_5 <= 32'd0;
-      item_6 <= 32'd0;
-      item_7 <= 32'd0;
-      item_8 <= 32'd0;
-      item_9 <= 32'd0;
-      item_10 <= 32'd0;
-      item_11 <= 32'd0;
-      item_12 <= 32'd0;
-      item_13 <= 32'd0;
-      item_14 <= 32'd0;
-      item_15 <= 32'd0;
-      item_16 <= 32'd0;
-      item_17 <= 32'd0;
-      item_18 <= 32'd0;
-      item_19 <= 32'd0;
-      item_20 <= 32'd0;
-      item_21 <= 32'd0;
-      item_22 <= 32'd0;
-      item_23 <= 32'd0;
-      item_24 <= 32'd0;
-      item_25 <= 32'd0;
-      item_26 <= 32'd0;
-      item_27 <= 32'd0;
-      assembled <= 1'd0;
       record_index <= 10'd0;
       request_line <= 8'd0;
       stream_line <= 8'd0;
-      counters_done <= 1'd0;
-      counters_cycles <= 32'd0;
-      counters_triangles <= 32'd0;
-      counters_spans <= 32'd0;
-      counters_spans_dropped <= 32'd0;
-      counters_visible_spans <= 32'd0;
-      counters_pixels <= 32'd0;
-      counters_textured_pixels <= 32'd0;
-      counters_db_peak <= 8'd0;
-      counters_build_cycles <= 32'd0;
-      counters_fill_cycles <= 32'd0;
-      counters_fetch_busy <= 32'd0;
-      counters_fetch_stalled <= 32'd0;
-      counters_fetch_idle <= 32'd0;
-      counters_setup_busy <= 32'd0;
-      counters_setup_stalled <= 32'd0;
-      counters_setup_idle <= 32'd0;
-      counters_walk_busy <= 32'd0;
-      counters_walk_stalled <= 32'd0;
-      counters_walk_idle <= 32'd0;
-      counters_insert_busy <= 32'd0;
-      counters_insert_stalled <= 32'd0;
-      counters_insert_idle <= 32'd0;
-      counters_fill_busy <= 32'd0;
-      counters_fill_stalled <= 32'd0;
-      counters_fill_idle <= 32'd0;
     end else begin
       state <= state_next;
       mode <= mode_next;
@@ -1009,229 +736,208 @@ module raster_ir_serial_setup (
       constants_atmosphere <= constants_atmosphere_next;
       constants_tau_far <= constants_tau_far_next;
       constants_tau_slope <= constants_tau_slope_next;
-      fetch_index <= fetch_index_next;
-      fetch_group <= fetch_group_next;
-      reading <= reading_next;
-      arriving_group <= arriving_group_next;
-      words_0 <= words_0_next;
-      words_1 <= words_1_next;
-      words_2 <= words_2_next;
-      words_3 <= words_3_next;
-      words_4 <= words_4_next;
-      words_5 <= words_5_next;
-      words_6 <= words_6_next;
-      words_7 <= words_7_next;
-      words_8 <= words_8_next;
-      words_9 <= words_9_next;
-      words_10 <= words_10_next;
-      words_11 <= words_11_next;
-      words_12 <= words_12_next;
-      words_13 <= words_13_next;
-      words_14 <= words_14_next;
-      words_15 <= words_15_next;
-      words_16 <= words_16_next;
-      words_17 <= words_17_next;
-      words_18 <= words_18_next;
-      words_19 <= words_19_next;
-      words_20 <= words_20_next;
-      words_21 <= words_21_next;
-      words_22 <= words_22_next;
-      words_23 <= words_23_next;
-      words_24 <= words_24_next;
-      words_25 <= words_25_next;
-      words_26 <= words_26_next;
-      words_27 <= words_27_next;
-      item_0 <= item_0_next;
-      item_1 <= item_1_next;
-      item_2 <= item_2_next;
-      item_3 <= item_3_next;
-      item_4 <= item_4_next;
-      item_5 <= item_5_next;
-      item_6 <= item_6_next;
-      item_7 <= item_7_next;
-      item_8 <= item_8_next;
-      item_9 <= item_9_next;
-      item_10 <= item_10_next;
-      item_11 <= item_11_next;
-      item_12 <= item_12_next;
-      item_13 <= item_13_next;
-      item_14 <= item_14_next;
-      item_15 <= item_15_next;
-      item_16 <= item_16_next;
-      item_17 <= item_17_next;
-      item_18 <= item_18_next;
-      item_19 <= item_19_next;
-      item_20 <= item_20_next;
-      item_21 <= item_21_next;
-      item_22 <= item_22_next;
-      item_23 <= item_23_next;
-      item_24 <= item_24_next;
-      item_25 <= item_25_next;
-      item_26 <= item_26_next;
-      item_27 <= item_27_next;
-      assembled <= assembled_next;
       record_index <= record_index_next;
       request_line <= request_line_next;
       stream_line <= stream_line_next;
-      counters_done <= counters_done_next;
-      counters_cycles <= counters_cycles_next;
-      counters_triangles <= counters_triangles_next;
-      counters_spans <= counters_spans_next;
-      counters_spans_dropped <= counters_spans_dropped_next;
-      counters_visible_spans <= counters_visible_spans_next;
-      counters_pixels <= filler_pixels;
-      counters_textured_pixels <= filler_textured_pixels;
-      counters_db_peak <= counters_db_peak_next;
-      counters_build_cycles <= counters_build_cycles_next;
-      counters_fill_cycles <= counters_fill_cycles_next;
-      counters_fetch_busy <= counters_fetch_busy_next;
-      counters_fetch_stalled <= counters_fetch_stalled_next;
-      counters_fetch_idle <= counters_fetch_idle_next;
-      counters_setup_busy <= counters_setup_busy_next;
-      counters_setup_stalled <= counters_setup_stalled_next;
-      counters_setup_idle <= counters_setup_idle_next;
-      counters_walk_busy <= counters_walk_busy_next;
-      counters_walk_stalled <= counters_walk_stalled_next;
-      counters_walk_idle <= counters_walk_idle_next;
-      counters_insert_busy <= counters_insert_busy_next;
-      counters_insert_stalled <= counters_insert_stalled_next;
-      counters_insert_idle <= counters_insert_idle_next;
-      counters_fill_busy <= counters_fill_busy_next;
-      counters_fill_stalled <= counters_fill_stalled_next;
-      counters_fill_idle <= counters_fill_idle_next;
     end
   end
 
+  command_fetch_ir fetch (
+    .clk                (clk),
+    .rst                (rst),
+    .list_id            (fetch_list_id),
+    .clear              (fetch_clear),
+    .triangles          (limit),
+    .entries            (entry_limit),
+    .base               (base),
+    .bank_rdata_0       (bank_rdata_0),
+    .bank_rdata_1       (bank_rdata_1),
+    .bank_rdata_2       (bank_rdata_2),
+    .bank_rdata_3       (bank_rdata_3),
+    .item_ready         (fetch_item_ready),
+    .item_valid         (fetch_item_valid),
+    .item_data_0        (fetch_item_data_0),
+    .item_data_1        (fetch_item_data_1),
+    .item_data_2        (fetch_item_data_2),
+    .item_data_3        (fetch_item_data_3),
+    .item_data_4        (fetch_item_data_4),
+    .item_data_5        (fetch_item_data_5),
+    .item_data_6        (fetch_item_data_6),
+    .item_data_7        (fetch_item_data_7),
+    .item_data_8        (fetch_item_data_8),
+    .item_data_9        (fetch_item_data_9),
+    .item_data_10       (fetch_item_data_10),
+    .item_data_11       (fetch_item_data_11),
+    .item_data_12       (fetch_item_data_12),
+    .item_data_13       (fetch_item_data_13),
+    .item_data_14       (fetch_item_data_14),
+    .item_data_15       (fetch_item_data_15),
+    .item_data_16       (fetch_item_data_16),
+    .item_data_17       (fetch_item_data_17),
+    .item_data_18       (fetch_item_data_18),
+    .item_data_19       (fetch_item_data_19),
+    .item_data_20       (fetch_item_data_20),
+    .item_data_21       (fetch_item_data_21),
+    .item_data_22       (fetch_item_data_22),
+    .item_data_23       (fetch_item_data_23),
+    .item_data_24       (fetch_item_data_24),
+    .item_data_25       (fetch_item_data_25),
+    .item_data_26       (fetch_item_data_26),
+    .item_data_27       (fetch_item_data_27),
+    .bank_0_addr        (fetch_bank_0_addr),
+    .bank_0_wdata       (fetch_bank_0_wdata),
+    .bank_0_byte_enable (fetch_bank_0_byte_enable),
+    .bank_0_write       (fetch_bank_0_write),
+    .bank_0_read        (fetch_bank_0_read),
+    .bank_1_addr        (fetch_bank_1_addr),
+    .bank_1_wdata       (fetch_bank_1_wdata),
+    .bank_1_byte_enable (fetch_bank_1_byte_enable),
+    .bank_1_write       (fetch_bank_1_write),
+    .bank_1_read        (fetch_bank_1_read),
+    .bank_2_addr        (fetch_bank_2_addr),
+    .bank_2_wdata       (fetch_bank_2_wdata),
+    .bank_2_byte_enable (fetch_bank_2_byte_enable),
+    .bank_2_write       (fetch_bank_2_write),
+    .bank_2_read        (fetch_bank_2_read),
+    .bank_3_addr        (fetch_bank_3_addr),
+    .bank_3_wdata       (fetch_bank_3_wdata),
+    .bank_3_byte_enable (fetch_bank_3_byte_enable),
+    .bank_3_write       (fetch_bank_3_write),
+    .bank_3_read        (fetch_bank_3_read),
+    .busy               (fetch_busy),
+    .done               (fetch_done)
+  );
+
   setup_serial_ir setup (
-    .clk                           (clk),
-    .rst                           (rst),
-    .triangle_valid                (setup_triangle_valid),
-    .triangle_data_v0_x            (_concat_202[15:0]),
-    .triangle_data_v0_y            (_shr_204[15:0]),
-    .triangle_data_v0_a_0          (_concat_206[25:0]),
-    .triangle_data_v0_a_1          (_shr_208[25:0]),
-    .triangle_data_v0_a_2          (_shr_211[25:0]),
-    .triangle_data_v0_a_3          (_shr_214[25:0]),
-    .triangle_data_v0_a_4          (_shr_217[25:0]),
-    .triangle_data_v0_a_5          (_shr_220[25:0]),
-    .triangle_data_v0_a_6          (_shr_222[25:0]),
-    .triangle_data_v1_x            (_shr_225[15:0]),
-    .triangle_data_v1_y            (_shr_228[15:0]),
-    .triangle_data_v1_a_0          (_shr_230[25:0]),
-    .triangle_data_v1_a_1          (_shr_233[25:0]),
-    .triangle_data_v1_a_2          (_shr_236[25:0]),
-    .triangle_data_v1_a_3          (_shr_239[25:0]),
-    .triangle_data_v1_a_4          (_shr_241[25:0]),
-    .triangle_data_v1_a_5          (_shr_244[25:0]),
-    .triangle_data_v1_a_6          (_shr_247[25:0]),
-    .triangle_data_v2_x            (_shr_250[15:0]),
-    .triangle_data_v2_y            (_shr_252[15:0]),
-    .triangle_data_v2_a_0          (_shr_255[25:0]),
-    .triangle_data_v2_a_1          (_shr_258[25:0]),
-    .triangle_data_v2_a_2          (_concat_260[25:0]),
-    .triangle_data_v2_a_3          (_shr_262[25:0]),
-    .triangle_data_v2_a_4          (_shr_265[25:0]),
-    .triangle_data_v2_a_5          (_shr_268[25:0]),
-    .triangle_data_v2_a_6          (_shr_271[25:0]),
-    .triangle_data_textured        (_shr_274[0]),
-    .triangle_data_tex_log2_width  (_shr_276[3:0]),
-    .triangle_data_tex_log2_height (_shr_278[3:0]),
-    .triangle_data_tex_base        (_shr_280[19:0]),
-    .triangle_data_heat            (_shr_282[13:0]),
-    .record_ready                  (walker_record_ready),
-    .triangle_ready                (setup_triangle_ready),
-    .record_valid                  (setup_record_valid),
-    .record_data_valid             (setup_record_data_valid),
-    .record_data_first_line        (setup_record_data_first_line),
-    .record_data_mid_line          (setup_record_data_mid_line),
-    .record_data_end_line          (setup_record_data_end_line),
-    .record_data_long_is_left      (setup_record_data_long_is_left),
-    .record_data_long_edge_x       (setup_record_data_long_edge_x),
-    .record_data_long_edge_step    (setup_record_data_long_edge_step),
-    .record_data_upper_edge_x      (setup_record_data_upper_edge_x),
-    .record_data_upper_edge_step   (setup_record_data_upper_edge_step),
-    .record_data_lower_edge_x      (setup_record_data_lower_edge_x),
-    .record_data_lower_edge_step   (setup_record_data_lower_edge_step),
-    .record_data_planes_0_a        (setup_record_data_planes_0_a),
-    .record_data_planes_0_dx       (setup_record_data_planes_0_dx),
-    .record_data_planes_0_dy       (setup_record_data_planes_0_dy),
-    .record_data_planes_1_a        (setup_record_data_planes_1_a),
-    .record_data_planes_1_dx       (setup_record_data_planes_1_dx),
-    .record_data_planes_1_dy       (setup_record_data_planes_1_dy),
-    .record_data_planes_2_a        (setup_record_data_planes_2_a),
-    .record_data_planes_2_dx       (setup_record_data_planes_2_dx),
-    .record_data_planes_2_dy       (setup_record_data_planes_2_dy),
-    .record_data_planes_3_a        (setup_record_data_planes_3_a),
-    .record_data_planes_3_dx       (setup_record_data_planes_3_dx),
-    .record_data_planes_3_dy       (setup_record_data_planes_3_dy),
-    .record_data_planes_4_a        (setup_record_data_planes_4_a),
-    .record_data_planes_4_dx       (setup_record_data_planes_4_dx),
-    .record_data_planes_4_dy       (setup_record_data_planes_4_dy),
-    .record_data_planes_5_a        (setup_record_data_planes_5_a),
-    .record_data_planes_5_dx       (setup_record_data_planes_5_dx),
-    .record_data_planes_5_dy       (setup_record_data_planes_5_dy),
-    .record_data_planes_6_a        (setup_record_data_planes_6_a),
-    .record_data_planes_6_dx       (setup_record_data_planes_6_dx),
-    .record_data_planes_6_dy       (setup_record_data_planes_6_dy),
-    .record_data_textured          (setup_record_data_textured),
-    .record_data_tex_log2_width    (setup_record_data_tex_log2_width),
-    .record_data_tex_log2_height   (setup_record_data_tex_log2_height),
-    .record_data_tex_base          (setup_record_data_tex_base),
-    .record_data_heat              (setup_record_data_heat)
+    .clk                                   (clk),
+    .rst                                   (rst),
+    .triangle_valid                        (setup_triangle_valid),
+    .triangle_data_v0_x                    (_concat_113[15:0]),
+    .triangle_data_v0_y                    (_shr_187[15:0]),
+    .triangle_data_v0_a_0                  (_concat_115[25:0]),
+    .triangle_data_v0_a_1                  (_shr_190[25:0]),
+    .triangle_data_v0_a_2                  (_shr_192[25:0]),
+    .triangle_data_v0_a_3                  (_shr_194[25:0]),
+    .triangle_data_v0_a_4                  (_shr_197[25:0]),
+    .triangle_data_v0_a_5                  (_shr_199[25:0]),
+    .triangle_data_v0_a_6                  (_shr_201[25:0]),
+    .triangle_data_v1_x                    (_shr_203[15:0]),
+    .triangle_data_v1_y                    (_shr_205[15:0]),
+    .triangle_data_v1_a_0                  (_shr_207[25:0]),
+    .triangle_data_v1_a_1                  (_shr_210[25:0]),
+    .triangle_data_v1_a_2                  (_shr_212[25:0]),
+    .triangle_data_v1_a_3                  (_shr_214[25:0]),
+    .triangle_data_v1_a_4                  (_shr_216[25:0]),
+    .triangle_data_v1_a_5                  (_shr_218[25:0]),
+    .triangle_data_v1_a_6                  (_shr_220[25:0]),
+    .triangle_data_v2_x                    (_shr_222[15:0]),
+    .triangle_data_v2_y                    (_shr_224[15:0]),
+    .triangle_data_v2_a_0                  (_shr_227[25:0]),
+    .triangle_data_v2_a_1                  (_shr_229[25:0]),
+    .triangle_data_v2_a_2                  (_concat_150[25:0]),
+    .triangle_data_v2_a_3                  (_shr_232[25:0]),
+    .triangle_data_v2_a_4                  (_shr_234[25:0]),
+    .triangle_data_v2_a_5                  (_shr_236[25:0]),
+    .triangle_data_v2_a_6                  (_shr_239[25:0]),
+    .triangle_data_shading_textured        (_shr_241[0]),
+    .triangle_data_shading_tex_log2_width  (_shr_243[3:0]),
+    .triangle_data_shading_tex_log2_height (_shr_245[3:0]),
+    .triangle_data_shading_tex_base        (_shr_247[19:0]),
+    .triangle_data_shading_heat            (_shr_249[13:0]),
+    .record_ready                          (walker_record_ready),
+    .triangle_ready                        (setup_triangle_ready),
+    .record_valid                          (setup_record_valid),
+    .record_data_valid                     (setup_record_data_valid),
+    .record_data_first_line                (setup_record_data_first_line),
+    .record_data_mid_line                  (setup_record_data_mid_line),
+    .record_data_end_line                  (setup_record_data_end_line),
+    .record_data_long_is_left              (setup_record_data_long_is_left),
+    .record_data_long_edge_x               (setup_record_data_long_edge_x),
+    .record_data_long_edge_step            (setup_record_data_long_edge_step),
+    .record_data_upper_edge_x              (setup_record_data_upper_edge_x),
+    .record_data_upper_edge_step           (setup_record_data_upper_edge_step),
+    .record_data_lower_edge_x              (setup_record_data_lower_edge_x),
+    .record_data_lower_edge_step           (setup_record_data_lower_edge_step),
+    .record_data_planes_0_a                (setup_record_data_planes_0_a),
+    .record_data_planes_0_dx               (setup_record_data_planes_0_dx),
+    .record_data_planes_0_dy               (setup_record_data_planes_0_dy),
+    .record_data_planes_1_a                (setup_record_data_planes_1_a),
+    .record_data_planes_1_dx               (setup_record_data_planes_1_dx),
+    .record_data_planes_1_dy               (setup_record_data_planes_1_dy),
+    .record_data_planes_2_a                (setup_record_data_planes_2_a),
+    .record_data_planes_2_dx               (setup_record_data_planes_2_dx),
+    .record_data_planes_2_dy               (setup_record_data_planes_2_dy),
+    .record_data_planes_3_a                (setup_record_data_planes_3_a),
+    .record_data_planes_3_dx               (setup_record_data_planes_3_dx),
+    .record_data_planes_3_dy               (setup_record_data_planes_3_dy),
+    .record_data_planes_4_a                (setup_record_data_planes_4_a),
+    .record_data_planes_4_dx               (setup_record_data_planes_4_dx),
+    .record_data_planes_4_dy               (setup_record_data_planes_4_dy),
+    .record_data_planes_5_a                (setup_record_data_planes_5_a),
+    .record_data_planes_5_dx               (setup_record_data_planes_5_dx),
+    .record_data_planes_5_dy               (setup_record_data_planes_5_dy),
+    .record_data_planes_6_a                (setup_record_data_planes_6_a),
+    .record_data_planes_6_dx               (setup_record_data_planes_6_dx),
+    .record_data_planes_6_dy               (setup_record_data_planes_6_dy),
+    .record_data_shading_textured          (setup_record_data_shading_textured),
+    .record_data_shading_tex_log2_width    (setup_record_data_shading_tex_log2_width),
+    .record_data_shading_tex_log2_height   (setup_record_data_shading_tex_log2_height),
+    .record_data_shading_tex_base          (setup_record_data_shading_tex_base),
+    .record_data_shading_heat              (setup_record_data_shading_heat)
   );
 
   span_walker_ir walker (
-    .clk                             (clk),
-    .rst                             (rst),
-    .record_valid                    (setup_record_valid),
-    .record_data_rec_valid           (setup_record_data_valid),
-    .record_data_rec_first_line      (setup_record_data_first_line),
-    .record_data_rec_mid_line        (setup_record_data_mid_line),
-    .record_data_rec_end_line        (setup_record_data_end_line),
-    .record_data_rec_long_is_left    (setup_record_data_long_is_left),
-    .record_data_rec_long_edge_x     (setup_record_data_long_edge_x),
-    .record_data_rec_long_edge_step  (setup_record_data_long_edge_step),
-    .record_data_rec_upper_edge_x    (setup_record_data_upper_edge_x),
-    .record_data_rec_upper_edge_step (setup_record_data_upper_edge_step),
-    .record_data_rec_lower_edge_x    (setup_record_data_lower_edge_x),
-    .record_data_rec_lower_edge_step (setup_record_data_lower_edge_step),
-    .record_data_rec_planes_0_a      (setup_record_data_planes_0_a),
-    .record_data_rec_planes_0_dx     (setup_record_data_planes_0_dx),
-    .record_data_rec_planes_0_dy     (setup_record_data_planes_0_dy),
-    .record_data_rec_planes_1_a      (setup_record_data_planes_1_a),
-    .record_data_rec_planes_1_dx     (setup_record_data_planes_1_dx),
-    .record_data_rec_planes_1_dy     (setup_record_data_planes_1_dy),
-    .record_data_rec_planes_2_a      (setup_record_data_planes_2_a),
-    .record_data_rec_planes_2_dx     (setup_record_data_planes_2_dx),
-    .record_data_rec_planes_2_dy     (setup_record_data_planes_2_dy),
-    .record_data_rec_planes_3_a      (setup_record_data_planes_3_a),
-    .record_data_rec_planes_3_dx     (setup_record_data_planes_3_dx),
-    .record_data_rec_planes_3_dy     (setup_record_data_planes_3_dy),
-    .record_data_rec_planes_4_a      (setup_record_data_planes_4_a),
-    .record_data_rec_planes_4_dx     (setup_record_data_planes_4_dx),
-    .record_data_rec_planes_4_dy     (setup_record_data_planes_4_dy),
-    .record_data_rec_planes_5_a      (setup_record_data_planes_5_a),
-    .record_data_rec_planes_5_dx     (setup_record_data_planes_5_dx),
-    .record_data_rec_planes_5_dy     (setup_record_data_planes_5_dy),
-    .record_data_rec_planes_6_a      (setup_record_data_planes_6_a),
-    .record_data_rec_planes_6_dx     (setup_record_data_planes_6_dx),
-    .record_data_rec_planes_6_dy     (setup_record_data_planes_6_dy),
-    .record_data_rec_textured        (setup_record_data_textured),
-    .record_data_rec_tex_log2_width  (setup_record_data_tex_log2_width),
-    .record_data_rec_tex_log2_height (setup_record_data_tex_log2_height),
-    .record_data_rec_tex_base        (setup_record_data_tex_base),
-    .record_data_rec_heat            (setup_record_data_heat),
-    .record_data_id                  (record_index),
-    .span_ready                      (walker_span_ready),
-    .record_ready                    (walker_record_ready),
-    .span_valid                      (walker_span_valid),
-    .span_data_y                     (walker_span_data_y),
-    .span_data_x0                    (walker_span_data_x0),
-    .span_data_x1                    (walker_span_data_x1),
-    .span_data_tri                   (walker_span_data_tri),
-    .span_data_depth_c               (walker_span_data_depth_c),
-    .span_data_depth_m               (walker_span_data_depth_m),
-    .idle                            (walker_idle)
+    .clk                                     (clk),
+    .rst                                     (rst),
+    .record_valid                            (setup_record_valid),
+    .record_data_rec_valid                   (setup_record_data_valid),
+    .record_data_rec_first_line              (setup_record_data_first_line),
+    .record_data_rec_mid_line                (setup_record_data_mid_line),
+    .record_data_rec_end_line                (setup_record_data_end_line),
+    .record_data_rec_long_is_left            (setup_record_data_long_is_left),
+    .record_data_rec_long_edge_x             (setup_record_data_long_edge_x),
+    .record_data_rec_long_edge_step          (setup_record_data_long_edge_step),
+    .record_data_rec_upper_edge_x            (setup_record_data_upper_edge_x),
+    .record_data_rec_upper_edge_step         (setup_record_data_upper_edge_step),
+    .record_data_rec_lower_edge_x            (setup_record_data_lower_edge_x),
+    .record_data_rec_lower_edge_step         (setup_record_data_lower_edge_step),
+    .record_data_rec_planes_0_a              (setup_record_data_planes_0_a),
+    .record_data_rec_planes_0_dx             (setup_record_data_planes_0_dx),
+    .record_data_rec_planes_0_dy             (setup_record_data_planes_0_dy),
+    .record_data_rec_planes_1_a              (setup_record_data_planes_1_a),
+    .record_data_rec_planes_1_dx             (setup_record_data_planes_1_dx),
+    .record_data_rec_planes_1_dy             (setup_record_data_planes_1_dy),
+    .record_data_rec_planes_2_a              (setup_record_data_planes_2_a),
+    .record_data_rec_planes_2_dx             (setup_record_data_planes_2_dx),
+    .record_data_rec_planes_2_dy             (setup_record_data_planes_2_dy),
+    .record_data_rec_planes_3_a              (setup_record_data_planes_3_a),
+    .record_data_rec_planes_3_dx             (setup_record_data_planes_3_dx),
+    .record_data_rec_planes_3_dy             (setup_record_data_planes_3_dy),
+    .record_data_rec_planes_4_a              (setup_record_data_planes_4_a),
+    .record_data_rec_planes_4_dx             (setup_record_data_planes_4_dx),
+    .record_data_rec_planes_4_dy             (setup_record_data_planes_4_dy),
+    .record_data_rec_planes_5_a              (setup_record_data_planes_5_a),
+    .record_data_rec_planes_5_dx             (setup_record_data_planes_5_dx),
+    .record_data_rec_planes_5_dy             (setup_record_data_planes_5_dy),
+    .record_data_rec_planes_6_a              (setup_record_data_planes_6_a),
+    .record_data_rec_planes_6_dx             (setup_record_data_planes_6_dx),
+    .record_data_rec_planes_6_dy             (setup_record_data_planes_6_dy),
+    .record_data_rec_shading_textured        (setup_record_data_shading_textured),
+    .record_data_rec_shading_tex_log2_width  (setup_record_data_shading_tex_log2_width),
+    .record_data_rec_shading_tex_log2_height (setup_record_data_shading_tex_log2_height),
+    .record_data_rec_shading_tex_base        (setup_record_data_shading_tex_base),
+    .record_data_rec_shading_heat            (setup_record_data_shading_heat),
+    .record_data_id                          (record_index),
+    .span_ready                              (walker_span_ready),
+    .record_ready                            (walker_record_ready),
+    .span_valid                              (walker_span_valid),
+    .span_data_y                             (walker_span_data_y),
+    .span_data_x0                            (walker_span_data_x0),
+    .span_data_x1                            (walker_span_data_x1),
+    .span_data_tri                           (walker_span_data_tri),
+    .span_data_depth_c                       (walker_span_data_depth_c),
+    .span_data_depth_m                       (walker_span_data_depth_m),
+    .idle                                    (walker_idle)
   );
 
   fifo_d4 queue_0 (
@@ -1420,18 +1126,18 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_0_pop_data_tri),
     .span_data_depth_c        (queue_0_pop_data_depth_c),
     .span_data_depth_m        (queue_0_pop_data_depth_m),
-    .clear                    (inserter_0_clear),
+    .clear                    (fetch_clear),
     .readout_valid            (inserter_0_readout_valid),
-    .readout_data             (_shr_564[3:0]),
+    .readout_data             (_shr_473[3:0]),
     .load_valid               (inserter_0_load_valid),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_shr_214[6:0]),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_shr_194[6:0]),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
     .entry_ready              (inserter_0_entry_ready),
     .span_ready               (inserter_0_span_ready),
     .readout_ready            (inserter_0_readout_ready),
@@ -1458,18 +1164,18 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_1_pop_data_tri),
     .span_data_depth_c        (queue_1_pop_data_depth_c),
     .span_data_depth_m        (queue_1_pop_data_depth_m),
-    .clear                    (inserter_0_clear),
+    .clear                    (fetch_clear),
     .readout_valid            (inserter_1_readout_valid),
-    .readout_data             (_shr_564[3:0]),
+    .readout_data             (_shr_473[3:0]),
     .load_valid               (inserter_1_load_valid),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_shr_214[6:0]),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_shr_194[6:0]),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
     .entry_ready              (inserter_1_entry_ready),
     .span_ready               (inserter_1_span_ready),
     .readout_ready            (inserter_1_readout_ready),
@@ -1496,18 +1202,18 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_2_pop_data_tri),
     .span_data_depth_c        (queue_2_pop_data_depth_c),
     .span_data_depth_m        (queue_2_pop_data_depth_m),
-    .clear                    (inserter_0_clear),
+    .clear                    (fetch_clear),
     .readout_valid            (inserter_2_readout_valid),
-    .readout_data             (_shr_564[3:0]),
+    .readout_data             (_shr_473[3:0]),
     .load_valid               (inserter_2_load_valid),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_shr_214[6:0]),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_shr_194[6:0]),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
     .entry_ready              (inserter_2_entry_ready),
     .span_ready               (inserter_2_span_ready),
     .readout_ready            (inserter_2_readout_ready),
@@ -1534,18 +1240,18 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_3_pop_data_tri),
     .span_data_depth_c        (queue_3_pop_data_depth_c),
     .span_data_depth_m        (queue_3_pop_data_depth_m),
-    .clear                    (inserter_0_clear),
+    .clear                    (fetch_clear),
     .readout_valid            (inserter_3_readout_valid),
-    .readout_data             (_shr_564[3:0]),
+    .readout_data             (_shr_473[3:0]),
     .load_valid               (inserter_3_load_valid),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_shr_214[6:0]),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_shr_194[6:0]),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
     .entry_ready              (inserter_3_entry_ready),
     .span_ready               (inserter_3_span_ready),
     .readout_ready            (inserter_3_readout_ready),
@@ -1572,18 +1278,18 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_4_pop_data_tri),
     .span_data_depth_c        (queue_4_pop_data_depth_c),
     .span_data_depth_m        (queue_4_pop_data_depth_m),
-    .clear                    (inserter_0_clear),
+    .clear                    (fetch_clear),
     .readout_valid            (inserter_4_readout_valid),
-    .readout_data             (_shr_564[3:0]),
+    .readout_data             (_shr_473[3:0]),
     .load_valid               (inserter_4_load_valid),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_shr_214[6:0]),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_shr_194[6:0]),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
     .entry_ready              (inserter_4_entry_ready),
     .span_ready               (inserter_4_span_ready),
     .readout_ready            (inserter_4_readout_ready),
@@ -1610,18 +1316,18 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_5_pop_data_tri),
     .span_data_depth_c        (queue_5_pop_data_depth_c),
     .span_data_depth_m        (queue_5_pop_data_depth_m),
-    .clear                    (inserter_0_clear),
+    .clear                    (fetch_clear),
     .readout_valid            (inserter_5_readout_valid),
-    .readout_data             (_shr_564[3:0]),
+    .readout_data             (_shr_473[3:0]),
     .load_valid               (inserter_5_load_valid),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_shr_214[6:0]),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_shr_194[6:0]),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
     .entry_ready              (inserter_5_entry_ready),
     .span_ready               (inserter_5_span_ready),
     .readout_ready            (inserter_5_readout_ready),
@@ -1648,18 +1354,18 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_6_pop_data_tri),
     .span_data_depth_c        (queue_6_pop_data_depth_c),
     .span_data_depth_m        (queue_6_pop_data_depth_m),
-    .clear                    (inserter_0_clear),
+    .clear                    (fetch_clear),
     .readout_valid            (inserter_6_readout_valid),
-    .readout_data             (_shr_564[3:0]),
+    .readout_data             (_shr_473[3:0]),
     .load_valid               (inserter_6_load_valid),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_shr_214[6:0]),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_shr_194[6:0]),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
     .entry_ready              (inserter_6_entry_ready),
     .span_ready               (inserter_6_span_ready),
     .readout_ready            (inserter_6_readout_ready),
@@ -1686,18 +1392,18 @@ module raster_ir_serial_setup (
     .span_data_tri            (queue_7_pop_data_tri),
     .span_data_depth_c        (queue_7_pop_data_depth_c),
     .span_data_depth_m        (queue_7_pop_data_depth_m),
-    .clear                    (inserter_0_clear),
+    .clear                    (fetch_clear),
     .readout_valid            (inserter_7_readout_valid),
-    .readout_data             (_shr_564[3:0]),
+    .readout_data             (_shr_473[3:0]),
     .load_valid               (inserter_7_load_valid),
-    .load_data_entry_x0       (_concat_202[6:0]),
-    .load_data_entry_x1       (_shr_341[6:0]),
-    .load_data_entry_tri      (_shr_343[9:0]),
-    .load_data_entry_depth_c  (_shr_345[51:0]),
-    .load_data_entry_depth_m  (_shr_347[33:0]),
-    .load_data_y              (_shr_214[6:0]),
-    .load_data_index          (_shr_350[6:0]),
-    .load_data_last           (_shr_352[0]),
+    .load_data_entry_x0       (_concat_113[6:0]),
+    .load_data_entry_x1       (_shr_443[6:0]),
+    .load_data_entry_tri      (_shr_445[9:0]),
+    .load_data_entry_depth_c  (_shr_447[51:0]),
+    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_y              (_shr_194[6:0]),
+    .load_data_index          (_shr_452[6:0]),
+    .load_data_last           (_shr_454[0]),
     .entry_ready              (inserter_7_entry_ready),
     .span_ready               (inserter_7_span_ready),
     .readout_ready            (inserter_7_readout_ready),
@@ -1715,123 +1421,176 @@ module raster_ir_serial_setup (
   );
 
   span_filler_ir filler (
-    .clk                        (clk),
-    .rst                        (rst),
-    .span_valid                 (filler_span_valid),
-    .span_data_y                (stream_line[6:0]),
-    .span_data_entry_x0         (filler_span_data_entry_x0),
-    .span_data_entry_x1         (filler_span_data_entry_x1),
-    .span_data_entry_tri        (filler_span_data_entry_tri),
-    .span_data_entry_depth_c    (filler_span_data_entry_depth_c),
-    .span_data_entry_depth_m    (filler_span_data_entry_depth_m),
-    .table_write                (filler_table_write),
-    .table_id                   (record_index),
-    .table_data_planes_0_a      (filler_table_data_planes_0_a),
-    .table_data_planes_0_dx     (filler_table_data_planes_0_dx),
-    .table_data_planes_0_dy     (filler_table_data_planes_0_dy),
-    .table_data_planes_1_a      (filler_table_data_planes_1_a),
-    .table_data_planes_1_dx     (filler_table_data_planes_1_dx),
-    .table_data_planes_1_dy     (filler_table_data_planes_1_dy),
-    .table_data_planes_2_a      (filler_table_data_planes_2_a),
-    .table_data_planes_2_dx     (filler_table_data_planes_2_dx),
-    .table_data_planes_2_dy     (filler_table_data_planes_2_dy),
-    .table_data_planes_3_a      (filler_table_data_planes_3_a),
-    .table_data_planes_3_dx     (filler_table_data_planes_3_dx),
-    .table_data_planes_3_dy     (filler_table_data_planes_3_dy),
-    .table_data_planes_4_a      (filler_table_data_planes_4_a),
-    .table_data_planes_4_dx     (filler_table_data_planes_4_dx),
-    .table_data_planes_4_dy     (filler_table_data_planes_4_dy),
-    .table_data_planes_5_a      (filler_table_data_planes_5_a),
-    .table_data_planes_5_dx     (filler_table_data_planes_5_dx),
-    .table_data_planes_5_dy     (filler_table_data_planes_5_dy),
-    .table_data_planes_6_a      (filler_table_data_planes_6_a),
-    .table_data_planes_6_dx     (filler_table_data_planes_6_dx),
-    .table_data_planes_6_dy     (filler_table_data_planes_6_dy),
-    .table_data_textured        (filler_table_data_textured),
-    .table_data_tex_log2_width  (filler_table_data_tex_log2_width),
-    .table_data_tex_log2_height (filler_table_data_tex_log2_height),
-    .table_data_tex_base        (filler_table_data_tex_base),
-    .table_data_heat            (filler_table_data_heat),
-    .constants_sky              (constants_sky),
-    .constants_atmosphere       (constants_atmosphere),
-    .constants_tau_far          (constants_tau_far),
-    .constants_tau_slope        (constants_tau_slope),
-    .texture_rdata              (bank_rdata_0),
-    .span_ready                 (filler_span_ready),
-    .texture_addr               (filler_texture_addr),
-    .texture_wdata              (filler_texture_wdata),
-    .texture_byte_enable        (filler_texture_byte_enable),
-    .texture_write              (filler_texture_write),
-    .texture_read               (filler_texture_read),
-    .frame_0_addr               (filler_frame_0_addr),
-    .frame_0_wdata              (filler_frame_0_wdata),
-    .frame_0_byte_enable        (filler_frame_0_byte_enable),
-    .frame_0_write              (filler_frame_0_write),
-    .frame_0_read               (filler_frame_0_read),
-    .frame_1_addr               (filler_frame_1_addr),
-    .frame_1_wdata              (filler_frame_1_wdata),
-    .frame_1_byte_enable        (filler_frame_1_byte_enable),
-    .frame_1_write              (filler_frame_1_write),
-    .frame_1_read               (filler_frame_1_read),
-    .frame_2_addr               (filler_frame_2_addr),
-    .frame_2_wdata              (filler_frame_2_wdata),
-    .frame_2_byte_enable        (filler_frame_2_byte_enable),
-    .frame_2_write              (filler_frame_2_write),
-    .frame_2_read               (filler_frame_2_read),
-    .idle                       (filler_idle),
-    .pixels                     (filler_pixels),
-    .textured_pixels            (filler_textured_pixels)
+    .clk                                (clk),
+    .rst                                (rst),
+    .span_valid                         (filler_span_valid),
+    .span_data_y                        (stream_line[6:0]),
+    .span_data_entry_x0                 (filler_span_data_entry_x0),
+    .span_data_entry_x1                 (filler_span_data_entry_x1),
+    .span_data_entry_tri                (filler_span_data_entry_tri),
+    .span_data_entry_depth_c            (filler_span_data_entry_depth_c),
+    .span_data_entry_depth_m            (filler_span_data_entry_depth_m),
+    .table_write                        (filler_table_write),
+    .table_id                           (record_index),
+    .table_data_planes_0_a              (filler_table_data_planes_0_a),
+    .table_data_planes_0_dx             (filler_table_data_planes_0_dx),
+    .table_data_planes_0_dy             (filler_table_data_planes_0_dy),
+    .table_data_planes_1_a              (filler_table_data_planes_1_a),
+    .table_data_planes_1_dx             (filler_table_data_planes_1_dx),
+    .table_data_planes_1_dy             (filler_table_data_planes_1_dy),
+    .table_data_planes_2_a              (filler_table_data_planes_2_a),
+    .table_data_planes_2_dx             (filler_table_data_planes_2_dx),
+    .table_data_planes_2_dy             (filler_table_data_planes_2_dy),
+    .table_data_planes_3_a              (filler_table_data_planes_3_a),
+    .table_data_planes_3_dx             (filler_table_data_planes_3_dx),
+    .table_data_planes_3_dy             (filler_table_data_planes_3_dy),
+    .table_data_planes_4_a              (filler_table_data_planes_4_a),
+    .table_data_planes_4_dx             (filler_table_data_planes_4_dx),
+    .table_data_planes_4_dy             (filler_table_data_planes_4_dy),
+    .table_data_planes_5_a              (filler_table_data_planes_5_a),
+    .table_data_planes_5_dx             (filler_table_data_planes_5_dx),
+    .table_data_planes_5_dy             (filler_table_data_planes_5_dy),
+    .table_data_planes_6_a              (filler_table_data_planes_6_a),
+    .table_data_planes_6_dx             (filler_table_data_planes_6_dx),
+    .table_data_planes_6_dy             (filler_table_data_planes_6_dy),
+    .table_data_shading_textured        (filler_table_data_shading_textured),
+    .table_data_shading_tex_log2_width  (filler_table_data_shading_tex_log2_width),
+    .table_data_shading_tex_log2_height (filler_table_data_shading_tex_log2_height),
+    .table_data_shading_tex_base        (filler_table_data_shading_tex_base),
+    .table_data_shading_heat            (filler_table_data_shading_heat),
+    .constants_sky                      (constants_sky),
+    .constants_atmosphere               (constants_atmosphere),
+    .constants_tau_far                  (constants_tau_far),
+    .constants_tau_slope                (constants_tau_slope),
+    .texture_rdata                      (bank_rdata_0),
+    .span_ready                         (filler_span_ready),
+    .texture_addr                       (filler_texture_addr),
+    .texture_wdata                      (filler_texture_wdata),
+    .texture_byte_enable                (filler_texture_byte_enable),
+    .texture_write                      (filler_texture_write),
+    .texture_read                       (filler_texture_read),
+    .frame_0_addr                       (filler_frame_0_addr),
+    .frame_0_wdata                      (filler_frame_0_wdata),
+    .frame_0_byte_enable                (filler_frame_0_byte_enable),
+    .frame_0_write                      (filler_frame_0_write),
+    .frame_0_read                       (filler_frame_0_read),
+    .frame_1_addr                       (filler_frame_1_addr),
+    .frame_1_wdata                      (filler_frame_1_wdata),
+    .frame_1_byte_enable                (filler_frame_1_byte_enable),
+    .frame_1_write                      (filler_frame_1_write),
+    .frame_1_read                       (filler_frame_1_read),
+    .frame_2_addr                       (filler_frame_2_addr),
+    .frame_2_wdata                      (filler_frame_2_wdata),
+    .frame_2_byte_enable                (filler_frame_2_byte_enable),
+    .frame_2_write                      (filler_frame_2_write),
+    .frame_2_read                       (filler_frame_2_read),
+    .idle                               (filler_idle),
+    .pixels                             (filler_pixels),
+    .textured_pixels                    (filler_textured_pixels)
   );
 
-  assign status_done = counters_done_next;
-  assign status_cycles = counters_cycles_next;
-  assign status_triangles = counters_triangles_next;
-  assign status_spans = counters_spans_next;
-  assign status_spans_dropped = counters_spans_dropped_next;
-  assign status_visible_spans = counters_visible_spans_next;
-  assign status_pixels = filler_pixels;
-  assign status_textured_pixels = filler_textured_pixels;
-  assign status_db_peak = counters_db_peak_next;
-  assign status_build_cycles = counters_build_cycles_next;
-  assign status_fill_cycles = counters_fill_cycles_next;
-  assign status_fetch_busy = counters_fetch_busy_next;
-  assign status_fetch_stalled = counters_fetch_stalled_next;
-  assign status_fetch_idle = counters_fetch_idle_next;
-  assign status_setup_busy = counters_setup_busy_next;
-  assign status_setup_stalled = counters_setup_stalled_next;
-  assign status_setup_idle = counters_setup_idle_next;
-  assign status_walk_busy = counters_walk_busy_next;
-  assign status_walk_stalled = counters_walk_stalled_next;
-  assign status_walk_idle = counters_walk_idle_next;
-  assign status_insert_busy = counters_insert_busy_next;
-  assign status_insert_stalled = counters_insert_stalled_next;
-  assign status_insert_idle = counters_insert_idle_next;
-  assign status_fill_busy = counters_fill_busy_next;
-  assign status_fill_stalled = counters_fill_stalled_next;
-  assign status_fill_idle = counters_fill_idle_next;
-  assign bank_0_addr = state_is_5 ? filler_texture_addr : _mux_743;
-  assign bank_0_wdata = state_is_5 ? filler_texture_wdata : 32'd0;
-  assign bank_0_byte_enable = state_is_5 ? filler_texture_byte_enable : 4'd0;
-  assign bank_0_write = state_is_5 ? filler_texture_write : 1'd0;
-  assign bank_0_read = state_is_5 ? filler_texture_read : reading_next;
-  assign bank_1_addr = state_is_5 ? filler_frame_0_addr : _mux_743;
-  assign bank_1_wdata = state_is_5 ? filler_frame_0_wdata : 32'd0;
-  assign bank_1_byte_enable = state_is_5 ? filler_frame_0_byte_enable : 4'd0;
-  assign bank_1_write = state_is_5 ? filler_frame_0_write : 1'd0;
-  assign bank_1_read = state_is_5 ? filler_frame_0_read : reading_next;
-  assign bank_2_addr = state_is_5 ? filler_frame_1_addr : _mux_743;
-  assign bank_2_wdata = state_is_5 ? filler_frame_1_wdata : 32'd0;
-  assign bank_2_byte_enable = state_is_5 ? filler_frame_1_byte_enable : 4'd0;
-  assign bank_2_write = state_is_5 ? filler_frame_1_write : 1'd0;
-  assign bank_2_read = state_is_5 ? filler_frame_1_read : reading_next;
-  assign bank_3_addr = state_is_5 ? filler_frame_2_addr : _mux_743;
-  assign bank_3_wdata = state_is_5 ? filler_frame_2_wdata : 32'd0;
-  assign bank_3_byte_enable = state_is_5 ? filler_frame_2_byte_enable : 4'd0;
-  assign bank_3_write = state_is_5 ? filler_frame_2_write : 1'd0;
-  assign bank_3_read = state_is_5 ? filler_frame_2_read : reading_next;
+  raster_counters_ir counters (
+    .clk                    (clk),
+    .rst                    (rst),
+    .event_start            (counters_event_start),
+    .event_running          (counters_event_running),
+    .event_building         (counters_event_building),
+    .event_filling          (counters_event_filling),
+    .event_done             (counters_event_done),
+    .event_triangle         (counters_event_triangle),
+    .event_span             (counters_event_span),
+    .event_span_dropped     (counters_event_span_dropped),
+    .event_visible_span     (counters_event_visible_span),
+    .event_db_peak          (counters_event_db_peak),
+    .event_pixels           (filler_pixels),
+    .event_textured_pixels  (filler_textured_pixels),
+    .event_fetch_busy       (fetch_busy),
+    .event_fetch_stalled    (counters_event_fetch_stalled),
+    .event_setup_busy       (counters_event_setup_busy),
+    .event_setup_stalled    (counters_event_setup_stalled),
+    .event_walk_busy        (counters_event_walk_busy),
+    .event_walk_stalled     (counters_event_walk_stalled),
+    .event_insert_busy      (counters_event_insert_busy),
+    .event_insert_stalled   (1'd0),
+    .event_fill_busy        (counters_event_fill_busy),
+    .event_fill_stalled     (1'd0),
+    .status_done            (counters_status_done),
+    .status_cycles          (counters_status_cycles),
+    .status_triangles       (counters_status_triangles),
+    .status_spans           (counters_status_spans),
+    .status_spans_dropped   (counters_status_spans_dropped),
+    .status_visible_spans   (counters_status_visible_spans),
+    .status_pixels          (counters_status_pixels),
+    .status_textured_pixels (counters_status_textured_pixels),
+    .status_db_peak         (counters_status_db_peak),
+    .status_build_cycles    (counters_status_build_cycles),
+    .status_fill_cycles     (counters_status_fill_cycles),
+    .status_fetch_busy      (counters_status_fetch_busy),
+    .status_fetch_stalled   (counters_status_fetch_stalled),
+    .status_fetch_idle      (counters_status_fetch_idle),
+    .status_setup_busy      (counters_status_setup_busy),
+    .status_setup_stalled   (counters_status_setup_stalled),
+    .status_setup_idle      (counters_status_setup_idle),
+    .status_walk_busy       (counters_status_walk_busy),
+    .status_walk_stalled    (counters_status_walk_stalled),
+    .status_walk_idle       (counters_status_walk_idle),
+    .status_insert_busy     (counters_status_insert_busy),
+    .status_insert_stalled  (counters_status_insert_stalled),
+    .status_insert_idle     (counters_status_insert_idle),
+    .status_fill_busy       (counters_status_fill_busy),
+    .status_fill_stalled    (counters_status_fill_stalled),
+    .status_fill_idle       (counters_status_fill_idle)
+  );
+
+  assign status_done = counters_status_done;
+  assign status_cycles = counters_status_cycles;
+  assign status_triangles = counters_status_triangles;
+  assign status_spans = counters_status_spans;
+  assign status_spans_dropped = counters_status_spans_dropped;
+  assign status_visible_spans = counters_status_visible_spans;
+  assign status_pixels = counters_status_pixels;
+  assign status_textured_pixels = counters_status_textured_pixels;
+  assign status_db_peak = counters_status_db_peak;
+  assign status_build_cycles = counters_status_build_cycles;
+  assign status_fill_cycles = counters_status_fill_cycles;
+  assign status_fetch_busy = counters_status_fetch_busy;
+  assign status_fetch_stalled = counters_status_fetch_stalled;
+  assign status_fetch_idle = counters_status_fetch_idle;
+  assign status_setup_busy = counters_status_setup_busy;
+  assign status_setup_stalled = counters_status_setup_stalled;
+  assign status_setup_idle = counters_status_setup_idle;
+  assign status_walk_busy = counters_status_walk_busy;
+  assign status_walk_stalled = counters_status_walk_stalled;
+  assign status_walk_idle = counters_status_walk_idle;
+  assign status_insert_busy = counters_status_insert_busy;
+  assign status_insert_stalled = counters_status_insert_stalled;
+  assign status_insert_idle = counters_status_insert_idle;
+  assign status_fill_busy = counters_status_fill_busy;
+  assign status_fill_stalled = counters_status_fill_stalled;
+  assign status_fill_idle = counters_status_fill_idle;
+  assign bank_0_addr = counters_event_filling ? filler_texture_addr : fetch_bank_0_addr;
+  assign bank_0_wdata = counters_event_filling ? filler_texture_wdata : fetch_bank_0_wdata;
+  assign bank_0_byte_enable = counters_event_filling ? filler_texture_byte_enable : fetch_bank_0_byte_enable;
+  assign bank_0_write = counters_event_filling ? filler_texture_write : fetch_bank_0_write;
+  assign bank_0_read = counters_event_filling ? filler_texture_read : fetch_bank_0_read;
+  assign bank_1_addr = counters_event_filling ? filler_frame_0_addr : fetch_bank_1_addr;
+  assign bank_1_wdata = counters_event_filling ? filler_frame_0_wdata : fetch_bank_1_wdata;
+  assign bank_1_byte_enable = counters_event_filling ? filler_frame_0_byte_enable : fetch_bank_1_byte_enable;
+  assign bank_1_write = counters_event_filling ? filler_frame_0_write : fetch_bank_1_write;
+  assign bank_1_read = counters_event_filling ? filler_frame_0_read : fetch_bank_1_read;
+  assign bank_2_addr = counters_event_filling ? filler_frame_1_addr : fetch_bank_2_addr;
+  assign bank_2_wdata = counters_event_filling ? filler_frame_1_wdata : fetch_bank_2_wdata;
+  assign bank_2_byte_enable = counters_event_filling ? filler_frame_1_byte_enable : fetch_bank_2_byte_enable;
+  assign bank_2_write = counters_event_filling ? filler_frame_1_write : fetch_bank_2_write;
+  assign bank_2_read = counters_event_filling ? filler_frame_1_read : fetch_bank_2_read;
+  assign bank_3_addr = counters_event_filling ? filler_frame_2_addr : fetch_bank_3_addr;
+  assign bank_3_wdata = counters_event_filling ? filler_frame_2_wdata : fetch_bank_3_wdata;
+  assign bank_3_byte_enable = counters_event_filling ? filler_frame_2_byte_enable : fetch_bank_3_byte_enable;
+  assign bank_3_write = counters_event_filling ? filler_frame_2_write : fetch_bank_3_write;
+  assign bank_3_read = counters_event_filling ? filler_frame_2_read : fetch_bank_3_read;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, counters_done, counters_pixels, counters_textured_pixels, _sub_194[3], _shr_204[95:16], _shr_208[95:26], _shr_211[95:26], _shr_214[95:26], _shr_217[95:26], _shr_220[95:26], _shr_222[95:26], _shr_225[95:16], _shr_228[95:16], _shr_230[95:26], _shr_233[95:26], _shr_236[95:26], _shr_239[95:26], _shr_241[95:26], _shr_244[95:26], _shr_247[95:26], _shr_250[95:16], _shr_252[95:16], _shr_255[95:26], _shr_258[95:26], _shr_262[95:26], _shr_265[95:26], _shr_268[95:26], _shr_271[95:26], _shr_274[95:1], _shr_276[95:4], _shr_278[95:4], _shr_280[95:20], _shr_282[95:14], _shr_285[95:34], _shr_287[95:34], _shr_289[95:52], _shr_291[95:34], _shr_293[95:34], _shr_295[95:52], _shr_297[95:34], _shr_299[95:34], _shr_301[95:52], _shr_303[95:34], _shr_305[95:34], _shr_308[95:34], _shr_310[95:34], _shr_312[95:52], _shr_314[95:34], _shr_317[95:34], _shr_320[95:52], _shr_323[95:34], _shr_326[95:34], _shr_329[95:1], _shr_331[95:4], _shr_333[95:4], _shr_335[95:20], _shr_338[95:14], _shr_341[95:7], _shr_343[95:10], _shr_345[95:52], _shr_347[95:34], _shr_350[95:7], _shr_352[95:1], _add_437[10], _shr_564[7:4], _add_741[24:19], _add_749[16], _add_755[3], _add_931[8], _add_968[8], _add_1066[32], _add_1071[32], _add_1075[32], _add_1079[32], _add_1084[32], _add_1088[32], _add_1092[32], _add_1102[32], _add_1107[32], _add_1114[32], _add_1125[32], _add_1130[32], _add_1137[32], _add_1147[32], _add_1152[32], _add_1159[32], _add_1167[32], _add_1176[32], _add_1183[32], _add_1192[32], 1'b0};
+  wire _unused = &{1'b0, _shr_116[95:34], _shr_119[95:34], _shr_122[95:52], _shr_125[95:34], _shr_128[95:34], _shr_131[95:52], _shr_134[95:34], _shr_137[95:34], _shr_140[95:52], _shr_143[95:34], _shr_146[95:34], _shr_151[95:34], _shr_154[95:34], _shr_157[95:52], _shr_160[95:34], _shr_163[95:34], _shr_166[95:52], _shr_169[95:34], _shr_172[95:34], _shr_175[95:1], _shr_177[95:4], _shr_179[95:4], _shr_181[95:20], _shr_184[95:14], _shr_187[95:16], _shr_190[95:26], _shr_192[95:26], _shr_194[95:26], _shr_197[95:26], _shr_199[95:26], _shr_201[95:26], _shr_203[95:16], _shr_205[95:16], _shr_207[95:26], _shr_210[95:26], _shr_212[95:26], _shr_214[95:26], _shr_216[95:26], _shr_218[95:26], _shr_220[95:26], _shr_222[95:16], _shr_224[95:16], _shr_227[95:26], _shr_229[95:26], _shr_232[95:26], _shr_234[95:26], _shr_236[95:26], _shr_239[95:26], _shr_241[95:1], _shr_243[95:4], _shr_245[95:4], _shr_247[95:20], _shr_249[95:14], _add_332[10], _shr_443[95:7], _shr_445[95:10], _shr_447[95:52], _shr_449[95:34], _shr_452[95:7], _shr_454[95:1], _shr_473[7:4], _add_717[8], _add_754[8], 1'b0};
 
 endmodule
 

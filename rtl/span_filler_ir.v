@@ -8,70 +8,70 @@
 // Clock: clk, rising edge. Reset: rst, synchronous, active high.
 //
 // Ports (fixed-point formats: S<integer bits>.<fraction bits> after the sign):
-//   input  span_valid                  uint<1> U1.0
-//   input  span_data_y                 uint<7> U7.0
-//   input  span_data_entry_x0          uint<7> U7.0
-//   input  span_data_entry_x1          uint<7> U7.0
-//   input  span_data_entry_tri         uint<10> U10.0
-//   input  span_data_entry_depth_c     sint<52> S51.0
-//   input  span_data_entry_depth_m     sint<34> S33.0
-//   input  table_write                 uint<1> U1.0
-//   input  table_id                    uint<10> U10.0
-//   input  table_data_planes_0_a       sint<52> S51.0
-//   input  table_data_planes_0_dx      sint<34> S33.0
-//   input  table_data_planes_0_dy      sint<34> S33.0
-//   input  table_data_planes_1_a       sint<52> S51.0
-//   input  table_data_planes_1_dx      sint<34> S33.0
-//   input  table_data_planes_1_dy      sint<34> S33.0
-//   input  table_data_planes_2_a       sint<52> S51.0
-//   input  table_data_planes_2_dx      sint<34> S33.0
-//   input  table_data_planes_2_dy      sint<34> S33.0
-//   input  table_data_planes_3_a       sint<52> S51.0
-//   input  table_data_planes_3_dx      sint<34> S33.0
-//   input  table_data_planes_3_dy      sint<34> S33.0
-//   input  table_data_planes_4_a       sint<52> S51.0
-//   input  table_data_planes_4_dx      sint<34> S33.0
-//   input  table_data_planes_4_dy      sint<34> S33.0
-//   input  table_data_planes_5_a       sint<52> S51.0
-//   input  table_data_planes_5_dx      sint<34> S33.0
-//   input  table_data_planes_5_dy      sint<34> S33.0
-//   input  table_data_planes_6_a       sint<52> S51.0
-//   input  table_data_planes_6_dx      sint<34> S33.0
-//   input  table_data_planes_6_dy      sint<34> S33.0
-//   input  table_data_textured         uint<1> U1.0
-//   input  table_data_tex_log2_width   uint<4> U4.0
-//   input  table_data_tex_log2_height  uint<4> U4.0
-//   input  table_data_tex_base         uint<20> U20.0
-//   input  table_data_heat             uint<14> U14.0
-//   input  constants_sky               uint<14> U14.0
-//   input  constants_atmosphere        uint<14> U14.0
-//   input  constants_tau_far           uint<11> U11.0
-//   input  constants_tau_slope         uint<24> U24.0
-//   input  texture_rdata               uint<32> U32.0
-//   output span_ready                  uint<1> U1.0
-//   output texture_addr                uint<19> U19.0
-//   output texture_wdata               uint<32> U32.0
-//   output texture_byte_enable         uint<4> U4.0
-//   output texture_write               uint<1> U1.0
-//   output texture_read                uint<1> U1.0
-//   output frame_0_addr                uint<19> U19.0
-//   output frame_0_wdata               uint<32> U32.0
-//   output frame_0_byte_enable         uint<4> U4.0
-//   output frame_0_write               uint<1> U1.0
-//   output frame_0_read                uint<1> U1.0
-//   output frame_1_addr                uint<19> U19.0
-//   output frame_1_wdata               uint<32> U32.0
-//   output frame_1_byte_enable         uint<4> U4.0
-//   output frame_1_write               uint<1> U1.0
-//   output frame_1_read                uint<1> U1.0
-//   output frame_2_addr                uint<19> U19.0
-//   output frame_2_wdata               uint<32> U32.0
-//   output frame_2_byte_enable         uint<4> U4.0
-//   output frame_2_write               uint<1> U1.0
-//   output frame_2_read                uint<1> U1.0
-//   output idle                        uint<1> U1.0
-//   output pixels                      uint<32> U32.0
-//   output textured_pixels             uint<32> U32.0
+//   input  span_valid                          uint<1> U1.0
+//   input  span_data_y                         uint<7> U7.0
+//   input  span_data_entry_x0                  uint<7> U7.0
+//   input  span_data_entry_x1                  uint<7> U7.0
+//   input  span_data_entry_tri                 uint<10> U10.0
+//   input  span_data_entry_depth_c             sint<52> S51.0
+//   input  span_data_entry_depth_m             sint<34> S33.0
+//   input  table_write                         uint<1> U1.0
+//   input  table_id                            uint<10> U10.0
+//   input  table_data_planes_0_a               sint<52> S51.0
+//   input  table_data_planes_0_dx              sint<34> S33.0
+//   input  table_data_planes_0_dy              sint<34> S33.0
+//   input  table_data_planes_1_a               sint<52> S51.0
+//   input  table_data_planes_1_dx              sint<34> S33.0
+//   input  table_data_planes_1_dy              sint<34> S33.0
+//   input  table_data_planes_2_a               sint<52> S51.0
+//   input  table_data_planes_2_dx              sint<34> S33.0
+//   input  table_data_planes_2_dy              sint<34> S33.0
+//   input  table_data_planes_3_a               sint<52> S51.0
+//   input  table_data_planes_3_dx              sint<34> S33.0
+//   input  table_data_planes_3_dy              sint<34> S33.0
+//   input  table_data_planes_4_a               sint<52> S51.0
+//   input  table_data_planes_4_dx              sint<34> S33.0
+//   input  table_data_planes_4_dy              sint<34> S33.0
+//   input  table_data_planes_5_a               sint<52> S51.0
+//   input  table_data_planes_5_dx              sint<34> S33.0
+//   input  table_data_planes_5_dy              sint<34> S33.0
+//   input  table_data_planes_6_a               sint<52> S51.0
+//   input  table_data_planes_6_dx              sint<34> S33.0
+//   input  table_data_planes_6_dy              sint<34> S33.0
+//   input  table_data_shading_textured         uint<1> U1.0
+//   input  table_data_shading_tex_log2_width   uint<4> U4.0
+//   input  table_data_shading_tex_log2_height  uint<4> U4.0
+//   input  table_data_shading_tex_base         uint<20> U20.0
+//   input  table_data_shading_heat             uint<14> U14.0
+//   input  constants_sky                       uint<14> U14.0
+//   input  constants_atmosphere                uint<14> U14.0
+//   input  constants_tau_far                   uint<11> U11.0
+//   input  constants_tau_slope                 uint<24> U24.0
+//   input  texture_rdata                       uint<32> U32.0
+//   output span_ready                          uint<1> U1.0
+//   output texture_addr                        uint<19> U19.0
+//   output texture_wdata                       uint<32> U32.0
+//   output texture_byte_enable                 uint<4> U4.0
+//   output texture_write                       uint<1> U1.0
+//   output texture_read                        uint<1> U1.0
+//   output frame_0_addr                        uint<19> U19.0
+//   output frame_0_wdata                       uint<32> U32.0
+//   output frame_0_byte_enable                 uint<4> U4.0
+//   output frame_0_write                       uint<1> U1.0
+//   output frame_0_read                        uint<1> U1.0
+//   output frame_1_addr                        uint<19> U19.0
+//   output frame_1_wdata                       uint<32> U32.0
+//   output frame_1_byte_enable                 uint<4> U4.0
+//   output frame_1_write                       uint<1> U1.0
+//   output frame_1_read                        uint<1> U1.0
+//   output frame_2_addr                        uint<19> U19.0
+//   output frame_2_wdata                       uint<32> U32.0
+//   output frame_2_byte_enable                 uint<4> U4.0
+//   output frame_2_write                       uint<1> U1.0
+//   output frame_2_read                        uint<1> U1.0
+//   output idle                                uint<1> U1.0
+//   output pixels                              uint<32> U32.0
+//   output textured_pixels                     uint<32> U32.0
 //
 // State: 6734 register bits, 904192 memory bits.
 // Pipeline shading: 2 stages, one item per cycle, all stages advance together.
@@ -111,11 +111,11 @@ module span_filler_ir (
   input  wire signed [51:0]  table_data_planes_6_a,
   input  wire signed [33:0]  table_data_planes_6_dx,
   input  wire signed [33:0]  table_data_planes_6_dy,
-  input  wire                table_data_textured,
-  input  wire        [3:0]   table_data_tex_log2_width,
-  input  wire        [3:0]   table_data_tex_log2_height,
-  input  wire        [19:0]  table_data_tex_base,
-  input  wire        [13:0]  table_data_heat,
+  input  wire                table_data_shading_textured,
+  input  wire        [3:0]   table_data_shading_tex_log2_width,
+  input  wire        [3:0]   table_data_shading_tex_log2_height,
+  input  wire        [19:0]  table_data_shading_tex_base,
+  input  wire        [13:0]  table_data_shading_heat,
   input  wire        [13:0]  constants_sky,
   input  wire        [13:0]  constants_atmosphere,
   input  wire        [10:0]  constants_tau_far,
@@ -161,32 +161,32 @@ module span_filler_ir (
   reg         [9:0]   queue_0_item_entry_tri;
   reg  signed [51:0]  queue_0_item_entry_depth_c;
   reg  signed [33:0]  queue_0_item_entry_depth_m;
-  reg  signed [51:0]  queue_0_shading_planes_0_a;
-  reg  signed [33:0]  queue_0_shading_planes_0_dx;
-  reg  signed [33:0]  queue_0_shading_planes_0_dy;
-  reg  signed [51:0]  queue_0_shading_planes_1_a;
-  reg  signed [33:0]  queue_0_shading_planes_1_dx;
-  reg  signed [33:0]  queue_0_shading_planes_1_dy;
-  reg  signed [51:0]  queue_0_shading_planes_2_a;
-  reg  signed [33:0]  queue_0_shading_planes_2_dx;
-  reg  signed [33:0]  queue_0_shading_planes_2_dy;
-  reg  signed [51:0]  queue_0_shading_planes_3_a;
-  reg  signed [33:0]  queue_0_shading_planes_3_dx;
-  reg  signed [33:0]  queue_0_shading_planes_3_dy;
-  reg  signed [51:0]  queue_0_shading_planes_4_a;
-  reg  signed [33:0]  queue_0_shading_planes_4_dx;
-  reg  signed [33:0]  queue_0_shading_planes_4_dy;
-  reg  signed [51:0]  queue_0_shading_planes_5_a;
-  reg  signed [33:0]  queue_0_shading_planes_5_dx;
-  reg  signed [33:0]  queue_0_shading_planes_5_dy;
-  reg  signed [51:0]  queue_0_shading_planes_6_a;
-  reg  signed [33:0]  queue_0_shading_planes_6_dx;
-  reg  signed [33:0]  queue_0_shading_planes_6_dy;
-  reg                 queue_0_shading_textured;
-  reg         [3:0]   queue_0_shading_tex_log2_width;
-  reg         [3:0]   queue_0_shading_tex_log2_height;
-  reg         [19:0]  queue_0_shading_tex_base;
-  reg         [13:0]  queue_0_shading_heat;
+  reg  signed [51:0]  queue_0_record_planes_0_a;
+  reg  signed [33:0]  queue_0_record_planes_0_dx;
+  reg  signed [33:0]  queue_0_record_planes_0_dy;
+  reg  signed [51:0]  queue_0_record_planes_1_a;
+  reg  signed [33:0]  queue_0_record_planes_1_dx;
+  reg  signed [33:0]  queue_0_record_planes_1_dy;
+  reg  signed [51:0]  queue_0_record_planes_2_a;
+  reg  signed [33:0]  queue_0_record_planes_2_dx;
+  reg  signed [33:0]  queue_0_record_planes_2_dy;
+  reg  signed [51:0]  queue_0_record_planes_3_a;
+  reg  signed [33:0]  queue_0_record_planes_3_dx;
+  reg  signed [33:0]  queue_0_record_planes_3_dy;
+  reg  signed [51:0]  queue_0_record_planes_4_a;
+  reg  signed [33:0]  queue_0_record_planes_4_dx;
+  reg  signed [33:0]  queue_0_record_planes_4_dy;
+  reg  signed [51:0]  queue_0_record_planes_5_a;
+  reg  signed [33:0]  queue_0_record_planes_5_dx;
+  reg  signed [33:0]  queue_0_record_planes_5_dy;
+  reg  signed [51:0]  queue_0_record_planes_6_a;
+  reg  signed [33:0]  queue_0_record_planes_6_dx;
+  reg  signed [33:0]  queue_0_record_planes_6_dy;
+  reg                 queue_0_record_shading_textured;
+  reg         [3:0]   queue_0_record_shading_tex_log2_width;
+  reg         [3:0]   queue_0_record_shading_tex_log2_height;
+  reg         [19:0]  queue_0_record_shading_tex_base;
+  reg         [13:0]  queue_0_record_shading_heat;
   reg  signed [51:0]  queue_0_lane0_0;
   reg  signed [51:0]  queue_0_lane0_1;
   reg  signed [51:0]  queue_0_lane0_2;
@@ -201,32 +201,32 @@ module span_filler_ir (
   reg         [9:0]   queue_1_item_entry_tri;
   reg  signed [51:0]  queue_1_item_entry_depth_c;
   reg  signed [33:0]  queue_1_item_entry_depth_m;
-  reg  signed [51:0]  queue_1_shading_planes_0_a;
-  reg  signed [33:0]  queue_1_shading_planes_0_dx;
-  reg  signed [33:0]  queue_1_shading_planes_0_dy;
-  reg  signed [51:0]  queue_1_shading_planes_1_a;
-  reg  signed [33:0]  queue_1_shading_planes_1_dx;
-  reg  signed [33:0]  queue_1_shading_planes_1_dy;
-  reg  signed [51:0]  queue_1_shading_planes_2_a;
-  reg  signed [33:0]  queue_1_shading_planes_2_dx;
-  reg  signed [33:0]  queue_1_shading_planes_2_dy;
-  reg  signed [51:0]  queue_1_shading_planes_3_a;
-  reg  signed [33:0]  queue_1_shading_planes_3_dx;
-  reg  signed [33:0]  queue_1_shading_planes_3_dy;
-  reg  signed [51:0]  queue_1_shading_planes_4_a;
-  reg  signed [33:0]  queue_1_shading_planes_4_dx;
-  reg  signed [33:0]  queue_1_shading_planes_4_dy;
-  reg  signed [51:0]  queue_1_shading_planes_5_a;
-  reg  signed [33:0]  queue_1_shading_planes_5_dx;
-  reg  signed [33:0]  queue_1_shading_planes_5_dy;
-  reg  signed [51:0]  queue_1_shading_planes_6_a;
-  reg  signed [33:0]  queue_1_shading_planes_6_dx;
-  reg  signed [33:0]  queue_1_shading_planes_6_dy;
-  reg                 queue_1_shading_textured;
-  reg         [3:0]   queue_1_shading_tex_log2_width;
-  reg         [3:0]   queue_1_shading_tex_log2_height;
-  reg         [19:0]  queue_1_shading_tex_base;
-  reg         [13:0]  queue_1_shading_heat;
+  reg  signed [51:0]  queue_1_record_planes_0_a;
+  reg  signed [33:0]  queue_1_record_planes_0_dx;
+  reg  signed [33:0]  queue_1_record_planes_0_dy;
+  reg  signed [51:0]  queue_1_record_planes_1_a;
+  reg  signed [33:0]  queue_1_record_planes_1_dx;
+  reg  signed [33:0]  queue_1_record_planes_1_dy;
+  reg  signed [51:0]  queue_1_record_planes_2_a;
+  reg  signed [33:0]  queue_1_record_planes_2_dx;
+  reg  signed [33:0]  queue_1_record_planes_2_dy;
+  reg  signed [51:0]  queue_1_record_planes_3_a;
+  reg  signed [33:0]  queue_1_record_planes_3_dx;
+  reg  signed [33:0]  queue_1_record_planes_3_dy;
+  reg  signed [51:0]  queue_1_record_planes_4_a;
+  reg  signed [33:0]  queue_1_record_planes_4_dx;
+  reg  signed [33:0]  queue_1_record_planes_4_dy;
+  reg  signed [51:0]  queue_1_record_planes_5_a;
+  reg  signed [33:0]  queue_1_record_planes_5_dx;
+  reg  signed [33:0]  queue_1_record_planes_5_dy;
+  reg  signed [51:0]  queue_1_record_planes_6_a;
+  reg  signed [33:0]  queue_1_record_planes_6_dx;
+  reg  signed [33:0]  queue_1_record_planes_6_dy;
+  reg                 queue_1_record_shading_textured;
+  reg         [3:0]   queue_1_record_shading_tex_log2_width;
+  reg         [3:0]   queue_1_record_shading_tex_log2_height;
+  reg         [19:0]  queue_1_record_shading_tex_base;
+  reg         [13:0]  queue_1_record_shading_heat;
   reg  signed [51:0]  queue_1_lane0_0;
   reg  signed [51:0]  queue_1_lane0_1;
   reg  signed [51:0]  queue_1_lane0_2;
@@ -243,32 +243,32 @@ module span_filler_ir (
   reg         [9:0]   current_item_entry_tri;
   reg  signed [51:0]  current_item_entry_depth_c;
   reg  signed [33:0]  current_item_entry_depth_m;
-  reg  signed [51:0]  current_shading_planes_0_a;
-  reg  signed [33:0]  current_shading_planes_0_dx;
-  reg  signed [33:0]  current_shading_planes_0_dy;
-  reg  signed [51:0]  current_shading_planes_1_a;
-  reg  signed [33:0]  current_shading_planes_1_dx;
-  reg  signed [33:0]  current_shading_planes_1_dy;
-  reg  signed [51:0]  current_shading_planes_2_a;
-  reg  signed [33:0]  current_shading_planes_2_dx;
-  reg  signed [33:0]  current_shading_planes_2_dy;
-  reg  signed [51:0]  current_shading_planes_3_a;
-  reg  signed [33:0]  current_shading_planes_3_dx;
-  reg  signed [33:0]  current_shading_planes_3_dy;
-  reg  signed [51:0]  current_shading_planes_4_a;
-  reg  signed [33:0]  current_shading_planes_4_dx;
-  reg  signed [33:0]  current_shading_planes_4_dy;
-  reg  signed [51:0]  current_shading_planes_5_a;
-  reg  signed [33:0]  current_shading_planes_5_dx;
-  reg  signed [33:0]  current_shading_planes_5_dy;
-  reg  signed [51:0]  current_shading_planes_6_a;
-  reg  signed [33:0]  current_shading_planes_6_dx;
-  reg  signed [33:0]  current_shading_planes_6_dy;
-  reg                 current_shading_textured;
-  reg         [3:0]   current_shading_tex_log2_width;
-  reg         [3:0]   current_shading_tex_log2_height;
-  reg         [19:0]  current_shading_tex_base;
-  reg         [13:0]  current_shading_heat;
+  reg  signed [51:0]  current_record_planes_0_a;
+  reg  signed [33:0]  current_record_planes_0_dx;
+  reg  signed [33:0]  current_record_planes_0_dy;
+  reg  signed [51:0]  current_record_planes_1_a;
+  reg  signed [33:0]  current_record_planes_1_dx;
+  reg  signed [33:0]  current_record_planes_1_dy;
+  reg  signed [51:0]  current_record_planes_2_a;
+  reg  signed [33:0]  current_record_planes_2_dx;
+  reg  signed [33:0]  current_record_planes_2_dy;
+  reg  signed [51:0]  current_record_planes_3_a;
+  reg  signed [33:0]  current_record_planes_3_dx;
+  reg  signed [33:0]  current_record_planes_3_dy;
+  reg  signed [51:0]  current_record_planes_4_a;
+  reg  signed [33:0]  current_record_planes_4_dx;
+  reg  signed [33:0]  current_record_planes_4_dy;
+  reg  signed [51:0]  current_record_planes_5_a;
+  reg  signed [33:0]  current_record_planes_5_dx;
+  reg  signed [33:0]  current_record_planes_5_dy;
+  reg  signed [51:0]  current_record_planes_6_a;
+  reg  signed [33:0]  current_record_planes_6_dx;
+  reg  signed [33:0]  current_record_planes_6_dy;
+  reg                 current_record_shading_textured;
+  reg         [3:0]   current_record_shading_tex_log2_width;
+  reg         [3:0]   current_record_shading_tex_log2_height;
+  reg         [19:0]  current_record_shading_tex_base;
+  reg         [13:0]  current_record_shading_heat;
   reg  signed [51:0]  current_lane0_0;
   reg  signed [51:0]  current_lane0_1;
   reg  signed [51:0]  current_lane0_2;
@@ -431,21 +431,21 @@ module span_filler_ir (
   // memory table_planes_6_dy: 1024 x 34 bits, block RAM, read-first
   reg  signed [33:0]  table_planes_6_dy [0:1023];
   reg  signed [33:0]  table_planes_6_dy_q;
-  // memory table_textured: 1024 x 1 bits, block RAM, read-first
-  reg                 table_textured [0:1023];
-  reg                 table_textured_q;
-  // memory table_tex_log2_width: 1024 x 4 bits, block RAM, read-first
-  reg         [3:0]   table_tex_log2_width [0:1023];
-  reg         [3:0]   table_tex_log2_width_q;
-  // memory table_tex_log2_height: 1024 x 4 bits, block RAM, read-first
-  reg         [3:0]   table_tex_log2_height [0:1023];
-  reg         [3:0]   table_tex_log2_height_q;
-  // memory table_tex_base: 1024 x 20 bits, block RAM, read-first
-  reg         [19:0]  table_tex_base [0:1023];
-  reg         [19:0]  table_tex_base_q;
-  // memory table_heat: 1024 x 14 bits, block RAM, read-first
-  reg         [13:0]  table_heat [0:1023];
-  reg         [13:0]  table_heat_q;
+  // memory table_shading_textured: 1024 x 1 bits, block RAM, read-first
+  reg                 table_shading_textured [0:1023];
+  reg                 table_shading_textured_q;
+  // memory table_shading_tex_log2_width: 1024 x 4 bits, block RAM, read-first
+  reg         [3:0]   table_shading_tex_log2_width [0:1023];
+  reg         [3:0]   table_shading_tex_log2_width_q;
+  // memory table_shading_tex_log2_height: 1024 x 4 bits, block RAM, read-first
+  reg         [3:0]   table_shading_tex_log2_height [0:1023];
+  reg         [3:0]   table_shading_tex_log2_height_q;
+  // memory table_shading_tex_base: 1024 x 20 bits, block RAM, read-first
+  reg         [19:0]  table_shading_tex_base [0:1023];
+  reg         [19:0]  table_shading_tex_base_q;
+  // memory table_shading_heat: 1024 x 14 bits, block RAM, read-first
+  reg         [13:0]  table_shading_heat [0:1023];
+  reg         [13:0]  table_shading_heat_q;
 
   // ---- combinational logic ----
   wire        [2:0]   occupancy = {1'b0, queued} + {{2{1'b0}}, fetched};
@@ -472,11 +472,11 @@ module span_filler_ir (
   wire signed [51:0]  table_planes_6_a_wdata = table_write ? table_data_planes_6_a : 52'd0;
   wire signed [33:0]  table_planes_6_dx_wdata = table_write ? table_data_planes_6_dx : 34'd0;
   wire signed [33:0]  table_planes_6_dy_wdata = table_write ? table_data_planes_6_dy : 34'd0;
-  wire                table_textured_wdata = table_write ? table_data_textured : 1'd0;
-  wire        [3:0]   table_tex_log2_width_wdata = table_write ? table_data_tex_log2_width : 4'd0;
-  wire        [3:0]   table_tex_log2_height_wdata = table_write ? table_data_tex_log2_height : 4'd0;
-  wire        [19:0]  table_tex_base_wdata = table_write ? table_data_tex_base : 20'd0;
-  wire        [13:0]  table_heat_wdata = table_write ? table_data_heat : 14'd0;
+  wire                table_shading_textured_wdata = table_write ? table_data_shading_textured : 1'd0;
+  wire        [3:0]   table_shading_tex_log2_width_wdata = table_write ? table_data_shading_tex_log2_width : 4'd0;
+  wire        [3:0]   table_shading_tex_log2_height_wdata = table_write ? table_data_shading_tex_log2_height : 4'd0;
+  wire        [19:0]  table_shading_tex_base_wdata = table_write ? table_data_shading_tex_base : 20'd0;
+  wire        [13:0]  table_shading_heat_wdata = table_write ? table_data_shading_heat : 14'd0;
   wire                fetched_next = span_valid & _lt_261;
   wire        [9:0]   table_planes_0_a_raddr = fetched_next ? span_data_entry_tri : 10'd0;
   wire                fetched_item_entry_tri_is_1023 = fetched_item_entry_tri == 10'd1023;
@@ -531,18 +531,18 @@ module span_filler_ir (
   wire        [4:0]   _mux_500 = (8'd90 <= {1'b0, current_item_entry_x1}) ? 5'd15 : ((8'd84 <= {1'b0, current_item_entry_x1}) ? 5'd14 : ((8'd78 <= {1'b0, current_item_entry_x1}) ? 5'd13 : _mux_494));
   wire        [4:0]   _mux_506 = (8'd108 <= {1'b0, current_item_entry_x1}) ? 5'd18 : ((8'd102 <= {1'b0, current_item_entry_x1}) ? 5'd17 : ((8'd96 <= {1'b0, current_item_entry_x1}) ? 5'd16 : _mux_500));
   wire        [4:0]   last_group = (8'd126 <= {1'b0, current_item_entry_x1}) ? 5'd21 : ((8'd120 <= {1'b0, current_item_entry_x1}) ? 5'd20 : ((8'd114 <= {1'b0, current_item_entry_x1}) ? 5'd19 : _mux_506));
-  wire                textured = current_shading_textured & ~current_background;
+  wire                textured = current_record_shading_textured & ~current_background;
   wire        [7:0]   base_x = group * 3'd6;
   wire        [8:0]   lane0_x = {1'b0, base_x};
   wire                lane0_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane0_x) & (lane0_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane0_x < 9'd128);
   wire                stage_in_mask_0_next = lane0_inside & (~textured | (lane0_x == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  lane1_q_offset_1 = {{4{current_shading_planes_0_dx[33]}}, current_shading_planes_0_dx};
-  wire signed [37:0]  lane1_intensity_offset_1 = {{4{current_shading_planes_1_dx[33]}}, current_shading_planes_1_dx};
-  wire signed [37:0]  lane1_u_offset_1 = {{4{current_shading_planes_2_dx[33]}}, current_shading_planes_2_dx};
-  wire signed [37:0]  lane1_v_offset_1 = {{4{current_shading_planes_3_dx[33]}}, current_shading_planes_3_dx};
-  wire signed [37:0]  lane1_rx_offset_1 = {{4{current_shading_planes_4_dx[33]}}, current_shading_planes_4_dx};
-  wire signed [37:0]  lane1_ry_offset_1 = {{4{current_shading_planes_5_dx[33]}}, current_shading_planes_5_dx};
-  wire signed [37:0]  lane1_rz_offset_1 = {{4{current_shading_planes_6_dx[33]}}, current_shading_planes_6_dx};
+  wire signed [37:0]  lane1_q_offset_1 = {{4{current_record_planes_0_dx[33]}}, current_record_planes_0_dx};
+  wire signed [37:0]  lane1_intensity_offset_1 = {{4{current_record_planes_1_dx[33]}}, current_record_planes_1_dx};
+  wire signed [37:0]  lane1_u_offset_1 = {{4{current_record_planes_2_dx[33]}}, current_record_planes_2_dx};
+  wire signed [37:0]  lane1_v_offset_1 = {{4{current_record_planes_3_dx[33]}}, current_record_planes_3_dx};
+  wire signed [37:0]  lane1_rx_offset_1 = {{4{current_record_planes_4_dx[33]}}, current_record_planes_4_dx};
+  wire signed [37:0]  lane1_ry_offset_1 = {{4{current_record_planes_5_dx[33]}}, current_record_planes_5_dx};
+  wire signed [37:0]  lane1_rz_offset_1 = {{4{current_record_planes_6_dx[33]}}, current_record_planes_6_dx};
   wire        [8:0]   lane1_x = lane0_x + 9'd1;
   wire                lane1_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane1_x) & (lane1_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane1_x < 9'd128);
   wire                stage_in_mask_1_next = lane1_inside & (~textured | (lane1_x == {{2{1'b0}}, cursor}));
@@ -563,97 +563,97 @@ module span_filler_ir (
   wire        [8:0]   lane2_x = lane0_x + 9'd2;
   wire                lane2_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane2_x) & (lane2_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane2_x < 9'd128);
   wire                stage_in_mask_2_next = lane2_inside & (~textured | (lane2_x == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  lane2_q_offset_2 = current_shading_planes_0_dx * $signed(4'd2);
+  wire signed [37:0]  lane2_q_offset_2 = current_record_planes_0_dx * $signed(4'd2);
   wire signed [52:0]  lane2_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane2_q_offset_2[37]}}, lane2_q_offset_2};
   wire signed [51:0]  lane2_value_0 = lane2_value_0_full[51:0];
-  wire signed [37:0]  lane2_intensity_offset_2 = current_shading_planes_1_dx * $signed(4'd2);
+  wire signed [37:0]  lane2_intensity_offset_2 = current_record_planes_1_dx * $signed(4'd2);
   wire signed [52:0]  lane2_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane2_intensity_offset_2[37]}}, lane2_intensity_offset_2};
   wire signed [51:0]  lane2_value_1 = lane2_value_1_full[51:0];
-  wire signed [37:0]  lane2_u_offset_2 = current_shading_planes_2_dx * $signed(4'd2);
+  wire signed [37:0]  lane2_u_offset_2 = current_record_planes_2_dx * $signed(4'd2);
   wire signed [52:0]  lane2_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane2_u_offset_2[37]}}, lane2_u_offset_2};
   wire signed [51:0]  lane2_value_2 = lane2_value_2_full[51:0];
-  wire signed [37:0]  lane2_v_offset_2 = current_shading_planes_3_dx * $signed(4'd2);
+  wire signed [37:0]  lane2_v_offset_2 = current_record_planes_3_dx * $signed(4'd2);
   wire signed [52:0]  lane2_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane2_v_offset_2[37]}}, lane2_v_offset_2};
   wire signed [51:0]  lane2_value_3 = lane2_value_3_full[51:0];
-  wire signed [37:0]  lane2_rx_offset_2 = current_shading_planes_4_dx * $signed(4'd2);
+  wire signed [37:0]  lane2_rx_offset_2 = current_record_planes_4_dx * $signed(4'd2);
   wire signed [52:0]  lane2_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane2_rx_offset_2[37]}}, lane2_rx_offset_2};
   wire signed [51:0]  lane2_value_4 = lane2_value_4_full[51:0];
-  wire signed [37:0]  lane2_ry_offset_2 = current_shading_planes_5_dx * $signed(4'd2);
+  wire signed [37:0]  lane2_ry_offset_2 = current_record_planes_5_dx * $signed(4'd2);
   wire signed [52:0]  lane2_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane2_ry_offset_2[37]}}, lane2_ry_offset_2};
   wire signed [51:0]  lane2_value_5 = lane2_value_5_full[51:0];
-  wire signed [37:0]  lane2_rz_offset_2 = current_shading_planes_6_dx * $signed(4'd2);
+  wire signed [37:0]  lane2_rz_offset_2 = current_record_planes_6_dx * $signed(4'd2);
   wire signed [52:0]  lane2_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane2_rz_offset_2[37]}}, lane2_rz_offset_2};
   wire signed [51:0]  lane2_value_6 = lane2_value_6_full[51:0];
   wire        [8:0]   lane3_x = lane0_x + 9'd3;
   wire                lane3_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane3_x) & (lane3_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane3_x < 9'd128);
   wire                stage_in_mask_3_next = lane3_inside & (~textured | (lane3_x == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  lane3_q_offset_3 = current_shading_planes_0_dx * $signed(4'd3);
+  wire signed [37:0]  lane3_q_offset_3 = current_record_planes_0_dx * $signed(4'd3);
   wire signed [52:0]  lane3_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane3_q_offset_3[37]}}, lane3_q_offset_3};
   wire signed [51:0]  lane3_value_0 = lane3_value_0_full[51:0];
-  wire signed [37:0]  lane3_intensity_offset_3 = current_shading_planes_1_dx * $signed(4'd3);
+  wire signed [37:0]  lane3_intensity_offset_3 = current_record_planes_1_dx * $signed(4'd3);
   wire signed [52:0]  lane3_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane3_intensity_offset_3[37]}}, lane3_intensity_offset_3};
   wire signed [51:0]  lane3_value_1 = lane3_value_1_full[51:0];
-  wire signed [37:0]  lane3_u_offset_3 = current_shading_planes_2_dx * $signed(4'd3);
+  wire signed [37:0]  lane3_u_offset_3 = current_record_planes_2_dx * $signed(4'd3);
   wire signed [52:0]  lane3_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane3_u_offset_3[37]}}, lane3_u_offset_3};
   wire signed [51:0]  lane3_value_2 = lane3_value_2_full[51:0];
-  wire signed [37:0]  lane3_v_offset_3 = current_shading_planes_3_dx * $signed(4'd3);
+  wire signed [37:0]  lane3_v_offset_3 = current_record_planes_3_dx * $signed(4'd3);
   wire signed [52:0]  lane3_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane3_v_offset_3[37]}}, lane3_v_offset_3};
   wire signed [51:0]  lane3_value_3 = lane3_value_3_full[51:0];
-  wire signed [37:0]  lane3_rx_offset_3 = current_shading_planes_4_dx * $signed(4'd3);
+  wire signed [37:0]  lane3_rx_offset_3 = current_record_planes_4_dx * $signed(4'd3);
   wire signed [52:0]  lane3_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane3_rx_offset_3[37]}}, lane3_rx_offset_3};
   wire signed [51:0]  lane3_value_4 = lane3_value_4_full[51:0];
-  wire signed [37:0]  lane3_ry_offset_3 = current_shading_planes_5_dx * $signed(4'd3);
+  wire signed [37:0]  lane3_ry_offset_3 = current_record_planes_5_dx * $signed(4'd3);
   wire signed [52:0]  lane3_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane3_ry_offset_3[37]}}, lane3_ry_offset_3};
   wire signed [51:0]  lane3_value_5 = lane3_value_5_full[51:0];
-  wire signed [37:0]  lane3_rz_offset_3 = current_shading_planes_6_dx * $signed(4'd3);
+  wire signed [37:0]  lane3_rz_offset_3 = current_record_planes_6_dx * $signed(4'd3);
   wire signed [52:0]  lane3_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane3_rz_offset_3[37]}}, lane3_rz_offset_3};
   wire signed [51:0]  lane3_value_6 = lane3_value_6_full[51:0];
   wire        [8:0]   lane4_x = lane0_x + 9'd4;
   wire                lane4_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane4_x) & (lane4_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane4_x < 9'd128);
   wire                stage_in_mask_4_next = lane4_inside & (~textured | (lane4_x == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  lane4_q_offset_4 = current_shading_planes_0_dx * $signed(4'd4);
+  wire signed [37:0]  lane4_q_offset_4 = current_record_planes_0_dx * $signed(4'd4);
   wire signed [52:0]  lane4_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane4_q_offset_4[37]}}, lane4_q_offset_4};
   wire signed [51:0]  lane4_value_0 = lane4_value_0_full[51:0];
-  wire signed [37:0]  lane4_intensity_offset_4 = current_shading_planes_1_dx * $signed(4'd4);
+  wire signed [37:0]  lane4_intensity_offset_4 = current_record_planes_1_dx * $signed(4'd4);
   wire signed [52:0]  lane4_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane4_intensity_offset_4[37]}}, lane4_intensity_offset_4};
   wire signed [51:0]  lane4_value_1 = lane4_value_1_full[51:0];
-  wire signed [37:0]  lane4_u_offset_4 = current_shading_planes_2_dx * $signed(4'd4);
+  wire signed [37:0]  lane4_u_offset_4 = current_record_planes_2_dx * $signed(4'd4);
   wire signed [52:0]  lane4_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane4_u_offset_4[37]}}, lane4_u_offset_4};
   wire signed [51:0]  lane4_value_2 = lane4_value_2_full[51:0];
-  wire signed [37:0]  lane4_v_offset_4 = current_shading_planes_3_dx * $signed(4'd4);
+  wire signed [37:0]  lane4_v_offset_4 = current_record_planes_3_dx * $signed(4'd4);
   wire signed [52:0]  lane4_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane4_v_offset_4[37]}}, lane4_v_offset_4};
   wire signed [51:0]  lane4_value_3 = lane4_value_3_full[51:0];
-  wire signed [37:0]  lane4_rx_offset_4 = current_shading_planes_4_dx * $signed(4'd4);
+  wire signed [37:0]  lane4_rx_offset_4 = current_record_planes_4_dx * $signed(4'd4);
   wire signed [52:0]  lane4_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane4_rx_offset_4[37]}}, lane4_rx_offset_4};
   wire signed [51:0]  lane4_value_4 = lane4_value_4_full[51:0];
-  wire signed [37:0]  lane4_ry_offset_4 = current_shading_planes_5_dx * $signed(4'd4);
+  wire signed [37:0]  lane4_ry_offset_4 = current_record_planes_5_dx * $signed(4'd4);
   wire signed [52:0]  lane4_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane4_ry_offset_4[37]}}, lane4_ry_offset_4};
   wire signed [51:0]  lane4_value_5 = lane4_value_5_full[51:0];
-  wire signed [37:0]  lane4_rz_offset_4 = current_shading_planes_6_dx * $signed(4'd4);
+  wire signed [37:0]  lane4_rz_offset_4 = current_record_planes_6_dx * $signed(4'd4);
   wire signed [52:0]  lane4_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane4_rz_offset_4[37]}}, lane4_rz_offset_4};
   wire signed [51:0]  lane4_value_6 = lane4_value_6_full[51:0];
   wire        [8:0]   lane5_x = lane0_x + 9'd5;
   wire                lane5_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane5_x) & (lane5_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane5_x < 9'd128);
   wire                stage_in_mask_5_next = lane5_inside & (~textured | (lane5_x == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  lane5_q_offset_5 = current_shading_planes_0_dx * $signed(4'd5);
+  wire signed [37:0]  lane5_q_offset_5 = current_record_planes_0_dx * $signed(4'd5);
   wire signed [52:0]  lane5_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane5_q_offset_5[37]}}, lane5_q_offset_5};
   wire signed [51:0]  lane5_value_0 = lane5_value_0_full[51:0];
-  wire signed [37:0]  lane5_intensity_offset_5 = current_shading_planes_1_dx * $signed(4'd5);
+  wire signed [37:0]  lane5_intensity_offset_5 = current_record_planes_1_dx * $signed(4'd5);
   wire signed [52:0]  lane5_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane5_intensity_offset_5[37]}}, lane5_intensity_offset_5};
   wire signed [51:0]  lane5_value_1 = lane5_value_1_full[51:0];
-  wire signed [37:0]  lane5_u_offset_5 = current_shading_planes_2_dx * $signed(4'd5);
+  wire signed [37:0]  lane5_u_offset_5 = current_record_planes_2_dx * $signed(4'd5);
   wire signed [52:0]  lane5_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane5_u_offset_5[37]}}, lane5_u_offset_5};
   wire signed [51:0]  lane5_value_2 = lane5_value_2_full[51:0];
-  wire signed [37:0]  lane5_v_offset_5 = current_shading_planes_3_dx * $signed(4'd5);
+  wire signed [37:0]  lane5_v_offset_5 = current_record_planes_3_dx * $signed(4'd5);
   wire signed [52:0]  lane5_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane5_v_offset_5[37]}}, lane5_v_offset_5};
   wire signed [51:0]  lane5_value_3 = lane5_value_3_full[51:0];
-  wire signed [37:0]  lane5_rx_offset_5 = current_shading_planes_4_dx * $signed(4'd5);
+  wire signed [37:0]  lane5_rx_offset_5 = current_record_planes_4_dx * $signed(4'd5);
   wire signed [52:0]  lane5_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane5_rx_offset_5[37]}}, lane5_rx_offset_5};
   wire signed [51:0]  lane5_value_4 = lane5_value_4_full[51:0];
-  wire signed [37:0]  lane5_ry_offset_5 = current_shading_planes_5_dx * $signed(4'd5);
+  wire signed [37:0]  lane5_ry_offset_5 = current_record_planes_5_dx * $signed(4'd5);
   wire signed [52:0]  lane5_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane5_ry_offset_5[37]}}, lane5_ry_offset_5};
   wire signed [51:0]  lane5_value_5 = lane5_value_5_full[51:0];
-  wire signed [37:0]  lane5_rz_offset_5 = current_shading_planes_6_dx * $signed(4'd5);
+  wire signed [37:0]  lane5_rz_offset_5 = current_record_planes_6_dx * $signed(4'd5);
   wire signed [52:0]  lane5_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane5_rz_offset_5[37]}}, lane5_rz_offset_5};
   wire signed [51:0]  lane5_value_6 = lane5_value_6_full[51:0];
   wire signed [8:0]   cursor_lane_full = {{2{1'b0}}, cursor} - {1'b0, base_x};
@@ -667,15 +667,15 @@ module span_filler_ir (
   wire                cursor_lane_is_5 = cursor_lane == 4'd5;
   wire signed [51:0]  at_cursor_2 = cursor_lane_is_5 ? lane5_value_2 : _mux_773;
   wire signed [51:0]  at_cursor_3 = cursor_lane_is_5 ? lane5_value_3 : _mux_774;
-  wire        [8:0]   _shl_var_788 = 9'd1 << current_shading_tex_log2_width;
+  wire        [8:0]   _shl_var_788 = 9'd1 << current_record_shading_tex_log2_width;
   wire signed [9:0]   _sub_791 = {1'b0, _shl_var_788} - 10'd1;
-  wire        [8:0]   _shl_var_793 = 9'd1 << current_shading_tex_log2_height;
+  wire        [8:0]   _shl_var_793 = 9'd1 << current_record_shading_tex_log2_height;
   wire signed [9:0]   _sub_795 = {1'b0, _shl_var_793} - 10'd1;
   wire        [7:0]   _and_797 = at_cursor_2[24:17] & _sub_791[7:0];
   wire        [7:0]   _and_798 = at_cursor_3[24:17] & _sub_795[7:0];
-  wire        [15:0]  _or_802 = ({{8{1'b0}}, _and_798} << current_shading_tex_log2_width) | {{8{1'b0}}, _and_797};
+  wire        [15:0]  _or_802 = ({{8{1'b0}}, _and_798} << current_record_shading_tex_log2_width) | {{8{1'b0}}, _and_797};
   wire        [15:0]  _shr_803 = _or_802 >> 2;
-  wire        [20:0]  _add_806 = {1'b0, current_shading_tex_base} + {{5{1'b0}}, _shr_803};
+  wire        [20:0]  _add_806 = {1'b0, current_record_shading_tex_base} + {{5{1'b0}}, _shr_803};
   wire                _and_810 = active & textured;
   wire                _eq_812 = cursor == current_item_entry_x1;
   wire                last_pixel_of_group = cursor_lane_is_5 | _eq_812;
@@ -684,19 +684,19 @@ module span_filler_ir (
   wire        [7:0]   _add_822 = {1'b0, cursor} + 8'd1;
   wire                _and_827 = (active & advance_group) & ~span_done;
   wire        [5:0]   _add_830 = {1'b0, group} + 6'd1;
-  wire signed [37:0]  q_offset_6 = current_shading_planes_0_dx * $signed(4'd6);
+  wire signed [37:0]  q_offset_6 = current_record_planes_0_dx * $signed(4'd6);
   wire signed [52:0]  _add_837 = {current_lane0_0[51], current_lane0_0} + {{15{q_offset_6[37]}}, q_offset_6};
-  wire signed [37:0]  intensity_offset_6 = current_shading_planes_1_dx * $signed(4'd6);
+  wire signed [37:0]  intensity_offset_6 = current_record_planes_1_dx * $signed(4'd6);
   wire signed [52:0]  _add_841 = {current_lane0_1[51], current_lane0_1} + {{15{intensity_offset_6[37]}}, intensity_offset_6};
-  wire signed [37:0]  u_offset_6 = current_shading_planes_2_dx * $signed(4'd6);
+  wire signed [37:0]  u_offset_6 = current_record_planes_2_dx * $signed(4'd6);
   wire signed [52:0]  _add_845 = {current_lane0_2[51], current_lane0_2} + {{15{u_offset_6[37]}}, u_offset_6};
-  wire signed [37:0]  v_offset_6 = current_shading_planes_3_dx * $signed(4'd6);
+  wire signed [37:0]  v_offset_6 = current_record_planes_3_dx * $signed(4'd6);
   wire signed [52:0]  _add_849 = {current_lane0_3[51], current_lane0_3} + {{15{v_offset_6[37]}}, v_offset_6};
-  wire signed [37:0]  rx_offset_6 = current_shading_planes_4_dx * $signed(4'd6);
+  wire signed [37:0]  rx_offset_6 = current_record_planes_4_dx * $signed(4'd6);
   wire signed [52:0]  _add_853 = {current_lane0_4[51], current_lane0_4} + {{15{rx_offset_6[37]}}, rx_offset_6};
-  wire signed [37:0]  ry_offset_6 = current_shading_planes_5_dx * $signed(4'd6);
+  wire signed [37:0]  ry_offset_6 = current_record_planes_5_dx * $signed(4'd6);
   wire signed [52:0]  _add_857 = {current_lane0_5[51], current_lane0_5} + {{15{ry_offset_6[37]}}, ry_offset_6};
-  wire signed [37:0]  rz_offset_6 = current_shading_planes_6_dx * $signed(4'd6);
+  wire signed [37:0]  rz_offset_6 = current_record_planes_6_dx * $signed(4'd6);
   wire signed [52:0]  _add_861 = {current_lane0_6[51], current_lane0_6} + {{15{rz_offset_6[37]}}, rz_offset_6};
   wire                take = (2'd0 < queued) & (~active | span_done);
   wire        [6:0]   current_item_y_next = take ? queue_0_item_y : current_item_y;
@@ -705,32 +705,32 @@ module span_filler_ir (
   wire        [9:0]   current_item_entry_tri_next = take ? queue_0_item_entry_tri : current_item_entry_tri;
   wire signed [51:0]  current_item_entry_depth_c_next = take ? queue_0_item_entry_depth_c : current_item_entry_depth_c;
   wire signed [33:0]  current_item_entry_depth_m_next = take ? queue_0_item_entry_depth_m : current_item_entry_depth_m;
-  wire signed [51:0]  current_shading_planes_0_a_next = take ? queue_0_shading_planes_0_a : current_shading_planes_0_a;
-  wire signed [33:0]  current_shading_planes_0_dx_next = take ? queue_0_shading_planes_0_dx : current_shading_planes_0_dx;
-  wire signed [33:0]  current_shading_planes_0_dy_next = take ? queue_0_shading_planes_0_dy : current_shading_planes_0_dy;
-  wire signed [51:0]  current_shading_planes_1_a_next = take ? queue_0_shading_planes_1_a : current_shading_planes_1_a;
-  wire signed [33:0]  current_shading_planes_1_dx_next = take ? queue_0_shading_planes_1_dx : current_shading_planes_1_dx;
-  wire signed [33:0]  current_shading_planes_1_dy_next = take ? queue_0_shading_planes_1_dy : current_shading_planes_1_dy;
-  wire signed [51:0]  current_shading_planes_2_a_next = take ? queue_0_shading_planes_2_a : current_shading_planes_2_a;
-  wire signed [33:0]  current_shading_planes_2_dx_next = take ? queue_0_shading_planes_2_dx : current_shading_planes_2_dx;
-  wire signed [33:0]  current_shading_planes_2_dy_next = take ? queue_0_shading_planes_2_dy : current_shading_planes_2_dy;
-  wire signed [51:0]  current_shading_planes_3_a_next = take ? queue_0_shading_planes_3_a : current_shading_planes_3_a;
-  wire signed [33:0]  current_shading_planes_3_dx_next = take ? queue_0_shading_planes_3_dx : current_shading_planes_3_dx;
-  wire signed [33:0]  current_shading_planes_3_dy_next = take ? queue_0_shading_planes_3_dy : current_shading_planes_3_dy;
-  wire signed [51:0]  current_shading_planes_4_a_next = take ? queue_0_shading_planes_4_a : current_shading_planes_4_a;
-  wire signed [33:0]  current_shading_planes_4_dx_next = take ? queue_0_shading_planes_4_dx : current_shading_planes_4_dx;
-  wire signed [33:0]  current_shading_planes_4_dy_next = take ? queue_0_shading_planes_4_dy : current_shading_planes_4_dy;
-  wire signed [51:0]  current_shading_planes_5_a_next = take ? queue_0_shading_planes_5_a : current_shading_planes_5_a;
-  wire signed [33:0]  current_shading_planes_5_dx_next = take ? queue_0_shading_planes_5_dx : current_shading_planes_5_dx;
-  wire signed [33:0]  current_shading_planes_5_dy_next = take ? queue_0_shading_planes_5_dy : current_shading_planes_5_dy;
-  wire signed [51:0]  current_shading_planes_6_a_next = take ? queue_0_shading_planes_6_a : current_shading_planes_6_a;
-  wire signed [33:0]  current_shading_planes_6_dx_next = take ? queue_0_shading_planes_6_dx : current_shading_planes_6_dx;
-  wire signed [33:0]  current_shading_planes_6_dy_next = take ? queue_0_shading_planes_6_dy : current_shading_planes_6_dy;
-  wire                current_shading_textured_next = take ? queue_0_shading_textured : current_shading_textured;
-  wire        [3:0]   current_shading_tex_log2_width_next = take ? queue_0_shading_tex_log2_width : current_shading_tex_log2_width;
-  wire        [3:0]   current_shading_tex_log2_height_next = take ? queue_0_shading_tex_log2_height : current_shading_tex_log2_height;
-  wire        [19:0]  current_shading_tex_base_next = take ? queue_0_shading_tex_base : current_shading_tex_base;
-  wire        [13:0]  current_shading_heat_next = take ? queue_0_shading_heat : current_shading_heat;
+  wire signed [51:0]  current_record_planes_0_a_next = take ? queue_0_record_planes_0_a : current_record_planes_0_a;
+  wire signed [33:0]  current_record_planes_0_dx_next = take ? queue_0_record_planes_0_dx : current_record_planes_0_dx;
+  wire signed [33:0]  current_record_planes_0_dy_next = take ? queue_0_record_planes_0_dy : current_record_planes_0_dy;
+  wire signed [51:0]  current_record_planes_1_a_next = take ? queue_0_record_planes_1_a : current_record_planes_1_a;
+  wire signed [33:0]  current_record_planes_1_dx_next = take ? queue_0_record_planes_1_dx : current_record_planes_1_dx;
+  wire signed [33:0]  current_record_planes_1_dy_next = take ? queue_0_record_planes_1_dy : current_record_planes_1_dy;
+  wire signed [51:0]  current_record_planes_2_a_next = take ? queue_0_record_planes_2_a : current_record_planes_2_a;
+  wire signed [33:0]  current_record_planes_2_dx_next = take ? queue_0_record_planes_2_dx : current_record_planes_2_dx;
+  wire signed [33:0]  current_record_planes_2_dy_next = take ? queue_0_record_planes_2_dy : current_record_planes_2_dy;
+  wire signed [51:0]  current_record_planes_3_a_next = take ? queue_0_record_planes_3_a : current_record_planes_3_a;
+  wire signed [33:0]  current_record_planes_3_dx_next = take ? queue_0_record_planes_3_dx : current_record_planes_3_dx;
+  wire signed [33:0]  current_record_planes_3_dy_next = take ? queue_0_record_planes_3_dy : current_record_planes_3_dy;
+  wire signed [51:0]  current_record_planes_4_a_next = take ? queue_0_record_planes_4_a : current_record_planes_4_a;
+  wire signed [33:0]  current_record_planes_4_dx_next = take ? queue_0_record_planes_4_dx : current_record_planes_4_dx;
+  wire signed [33:0]  current_record_planes_4_dy_next = take ? queue_0_record_planes_4_dy : current_record_planes_4_dy;
+  wire signed [51:0]  current_record_planes_5_a_next = take ? queue_0_record_planes_5_a : current_record_planes_5_a;
+  wire signed [33:0]  current_record_planes_5_dx_next = take ? queue_0_record_planes_5_dx : current_record_planes_5_dx;
+  wire signed [33:0]  current_record_planes_5_dy_next = take ? queue_0_record_planes_5_dy : current_record_planes_5_dy;
+  wire signed [51:0]  current_record_planes_6_a_next = take ? queue_0_record_planes_6_a : current_record_planes_6_a;
+  wire signed [33:0]  current_record_planes_6_dx_next = take ? queue_0_record_planes_6_dx : current_record_planes_6_dx;
+  wire signed [33:0]  current_record_planes_6_dy_next = take ? queue_0_record_planes_6_dy : current_record_planes_6_dy;
+  wire                current_record_shading_textured_next = take ? queue_0_record_shading_textured : current_record_shading_textured;
+  wire        [3:0]   current_record_shading_tex_log2_width_next = take ? queue_0_record_shading_tex_log2_width : current_record_shading_tex_log2_width;
+  wire        [3:0]   current_record_shading_tex_log2_height_next = take ? queue_0_record_shading_tex_log2_height : current_record_shading_tex_log2_height;
+  wire        [19:0]  current_record_shading_tex_base_next = take ? queue_0_record_shading_tex_base : current_record_shading_tex_base;
+  wire        [13:0]  current_record_shading_heat_next = take ? queue_0_record_shading_heat : current_record_shading_heat;
   wire signed [51:0]  current_lane0_0_next = take ? queue_0_lane0_0 : (_and_827 ? _add_837[51:0] : current_lane0_0);
   wire signed [51:0]  current_lane0_1_next = take ? queue_0_lane0_1 : (_and_827 ? _add_841[51:0] : current_lane0_1);
   wire signed [51:0]  current_lane0_2_next = take ? queue_0_lane0_2 : (_and_827 ? _add_845[51:0] : current_lane0_2);
@@ -759,32 +759,32 @@ module span_filler_ir (
   wire        [9:0]   queue_0_item_entry_tri_next = _and_1008 ? fetched_item_entry_tri : (take ? queue_1_item_entry_tri : queue_0_item_entry_tri);
   wire signed [51:0]  queue_0_item_entry_depth_c_next = _and_1008 ? fetched_item_entry_depth_c : (take ? queue_1_item_entry_depth_c : queue_0_item_entry_depth_c);
   wire signed [33:0]  queue_0_item_entry_depth_m_next = _and_1008 ? fetched_item_entry_depth_m : (take ? queue_1_item_entry_depth_m : queue_0_item_entry_depth_m);
-  wire signed [51:0]  queue_0_shading_planes_0_a_next = _and_1008 ? table_planes_0_a_q : (take ? queue_1_shading_planes_0_a : queue_0_shading_planes_0_a);
-  wire signed [33:0]  queue_0_shading_planes_0_dx_next = _and_1008 ? table_planes_0_dx_q : (take ? queue_1_shading_planes_0_dx : queue_0_shading_planes_0_dx);
-  wire signed [33:0]  queue_0_shading_planes_0_dy_next = _and_1008 ? table_planes_0_dy_q : (take ? queue_1_shading_planes_0_dy : queue_0_shading_planes_0_dy);
-  wire signed [51:0]  queue_0_shading_planes_1_a_next = _and_1008 ? table_planes_1_a_q : (take ? queue_1_shading_planes_1_a : queue_0_shading_planes_1_a);
-  wire signed [33:0]  queue_0_shading_planes_1_dx_next = _and_1008 ? table_planes_1_dx_q : (take ? queue_1_shading_planes_1_dx : queue_0_shading_planes_1_dx);
-  wire signed [33:0]  queue_0_shading_planes_1_dy_next = _and_1008 ? table_planes_1_dy_q : (take ? queue_1_shading_planes_1_dy : queue_0_shading_planes_1_dy);
-  wire signed [51:0]  queue_0_shading_planes_2_a_next = _and_1008 ? table_planes_2_a_q : (take ? queue_1_shading_planes_2_a : queue_0_shading_planes_2_a);
-  wire signed [33:0]  queue_0_shading_planes_2_dx_next = _and_1008 ? table_planes_2_dx_q : (take ? queue_1_shading_planes_2_dx : queue_0_shading_planes_2_dx);
-  wire signed [33:0]  queue_0_shading_planes_2_dy_next = _and_1008 ? table_planes_2_dy_q : (take ? queue_1_shading_planes_2_dy : queue_0_shading_planes_2_dy);
-  wire signed [51:0]  queue_0_shading_planes_3_a_next = _and_1008 ? table_planes_3_a_q : (take ? queue_1_shading_planes_3_a : queue_0_shading_planes_3_a);
-  wire signed [33:0]  queue_0_shading_planes_3_dx_next = _and_1008 ? table_planes_3_dx_q : (take ? queue_1_shading_planes_3_dx : queue_0_shading_planes_3_dx);
-  wire signed [33:0]  queue_0_shading_planes_3_dy_next = _and_1008 ? table_planes_3_dy_q : (take ? queue_1_shading_planes_3_dy : queue_0_shading_planes_3_dy);
-  wire signed [51:0]  queue_0_shading_planes_4_a_next = _and_1008 ? table_planes_4_a_q : (take ? queue_1_shading_planes_4_a : queue_0_shading_planes_4_a);
-  wire signed [33:0]  queue_0_shading_planes_4_dx_next = _and_1008 ? table_planes_4_dx_q : (take ? queue_1_shading_planes_4_dx : queue_0_shading_planes_4_dx);
-  wire signed [33:0]  queue_0_shading_planes_4_dy_next = _and_1008 ? table_planes_4_dy_q : (take ? queue_1_shading_planes_4_dy : queue_0_shading_planes_4_dy);
-  wire signed [51:0]  queue_0_shading_planes_5_a_next = _and_1008 ? table_planes_5_a_q : (take ? queue_1_shading_planes_5_a : queue_0_shading_planes_5_a);
-  wire signed [33:0]  queue_0_shading_planes_5_dx_next = _and_1008 ? table_planes_5_dx_q : (take ? queue_1_shading_planes_5_dx : queue_0_shading_planes_5_dx);
-  wire signed [33:0]  queue_0_shading_planes_5_dy_next = _and_1008 ? table_planes_5_dy_q : (take ? queue_1_shading_planes_5_dy : queue_0_shading_planes_5_dy);
-  wire signed [51:0]  queue_0_shading_planes_6_a_next = _and_1008 ? table_planes_6_a_q : (take ? queue_1_shading_planes_6_a : queue_0_shading_planes_6_a);
-  wire signed [33:0]  queue_0_shading_planes_6_dx_next = _and_1008 ? table_planes_6_dx_q : (take ? queue_1_shading_planes_6_dx : queue_0_shading_planes_6_dx);
-  wire signed [33:0]  queue_0_shading_planes_6_dy_next = _and_1008 ? table_planes_6_dy_q : (take ? queue_1_shading_planes_6_dy : queue_0_shading_planes_6_dy);
-  wire                queue_0_shading_textured_next = _and_1008 ? table_textured_q : (take ? queue_1_shading_textured : queue_0_shading_textured);
-  wire        [3:0]   queue_0_shading_tex_log2_width_next = _and_1008 ? table_tex_log2_width_q : (take ? queue_1_shading_tex_log2_width : queue_0_shading_tex_log2_width);
-  wire        [3:0]   queue_0_shading_tex_log2_height_next = _and_1008 ? table_tex_log2_height_q : (take ? queue_1_shading_tex_log2_height : queue_0_shading_tex_log2_height);
-  wire        [19:0]  queue_0_shading_tex_base_next = _and_1008 ? table_tex_base_q : (take ? queue_1_shading_tex_base : queue_0_shading_tex_base);
-  wire        [13:0]  queue_0_shading_heat_next = _and_1008 ? table_heat_q : (take ? queue_1_shading_heat : queue_0_shading_heat);
+  wire signed [51:0]  queue_0_record_planes_0_a_next = _and_1008 ? table_planes_0_a_q : (take ? queue_1_record_planes_0_a : queue_0_record_planes_0_a);
+  wire signed [33:0]  queue_0_record_planes_0_dx_next = _and_1008 ? table_planes_0_dx_q : (take ? queue_1_record_planes_0_dx : queue_0_record_planes_0_dx);
+  wire signed [33:0]  queue_0_record_planes_0_dy_next = _and_1008 ? table_planes_0_dy_q : (take ? queue_1_record_planes_0_dy : queue_0_record_planes_0_dy);
+  wire signed [51:0]  queue_0_record_planes_1_a_next = _and_1008 ? table_planes_1_a_q : (take ? queue_1_record_planes_1_a : queue_0_record_planes_1_a);
+  wire signed [33:0]  queue_0_record_planes_1_dx_next = _and_1008 ? table_planes_1_dx_q : (take ? queue_1_record_planes_1_dx : queue_0_record_planes_1_dx);
+  wire signed [33:0]  queue_0_record_planes_1_dy_next = _and_1008 ? table_planes_1_dy_q : (take ? queue_1_record_planes_1_dy : queue_0_record_planes_1_dy);
+  wire signed [51:0]  queue_0_record_planes_2_a_next = _and_1008 ? table_planes_2_a_q : (take ? queue_1_record_planes_2_a : queue_0_record_planes_2_a);
+  wire signed [33:0]  queue_0_record_planes_2_dx_next = _and_1008 ? table_planes_2_dx_q : (take ? queue_1_record_planes_2_dx : queue_0_record_planes_2_dx);
+  wire signed [33:0]  queue_0_record_planes_2_dy_next = _and_1008 ? table_planes_2_dy_q : (take ? queue_1_record_planes_2_dy : queue_0_record_planes_2_dy);
+  wire signed [51:0]  queue_0_record_planes_3_a_next = _and_1008 ? table_planes_3_a_q : (take ? queue_1_record_planes_3_a : queue_0_record_planes_3_a);
+  wire signed [33:0]  queue_0_record_planes_3_dx_next = _and_1008 ? table_planes_3_dx_q : (take ? queue_1_record_planes_3_dx : queue_0_record_planes_3_dx);
+  wire signed [33:0]  queue_0_record_planes_3_dy_next = _and_1008 ? table_planes_3_dy_q : (take ? queue_1_record_planes_3_dy : queue_0_record_planes_3_dy);
+  wire signed [51:0]  queue_0_record_planes_4_a_next = _and_1008 ? table_planes_4_a_q : (take ? queue_1_record_planes_4_a : queue_0_record_planes_4_a);
+  wire signed [33:0]  queue_0_record_planes_4_dx_next = _and_1008 ? table_planes_4_dx_q : (take ? queue_1_record_planes_4_dx : queue_0_record_planes_4_dx);
+  wire signed [33:0]  queue_0_record_planes_4_dy_next = _and_1008 ? table_planes_4_dy_q : (take ? queue_1_record_planes_4_dy : queue_0_record_planes_4_dy);
+  wire signed [51:0]  queue_0_record_planes_5_a_next = _and_1008 ? table_planes_5_a_q : (take ? queue_1_record_planes_5_a : queue_0_record_planes_5_a);
+  wire signed [33:0]  queue_0_record_planes_5_dx_next = _and_1008 ? table_planes_5_dx_q : (take ? queue_1_record_planes_5_dx : queue_0_record_planes_5_dx);
+  wire signed [33:0]  queue_0_record_planes_5_dy_next = _and_1008 ? table_planes_5_dy_q : (take ? queue_1_record_planes_5_dy : queue_0_record_planes_5_dy);
+  wire signed [51:0]  queue_0_record_planes_6_a_next = _and_1008 ? table_planes_6_a_q : (take ? queue_1_record_planes_6_a : queue_0_record_planes_6_a);
+  wire signed [33:0]  queue_0_record_planes_6_dx_next = _and_1008 ? table_planes_6_dx_q : (take ? queue_1_record_planes_6_dx : queue_0_record_planes_6_dx);
+  wire signed [33:0]  queue_0_record_planes_6_dy_next = _and_1008 ? table_planes_6_dy_q : (take ? queue_1_record_planes_6_dy : queue_0_record_planes_6_dy);
+  wire                queue_0_record_shading_textured_next = _and_1008 ? table_shading_textured_q : (take ? queue_1_record_shading_textured : queue_0_record_shading_textured);
+  wire        [3:0]   queue_0_record_shading_tex_log2_width_next = _and_1008 ? table_shading_tex_log2_width_q : (take ? queue_1_record_shading_tex_log2_width : queue_0_record_shading_tex_log2_width);
+  wire        [3:0]   queue_0_record_shading_tex_log2_height_next = _and_1008 ? table_shading_tex_log2_height_q : (take ? queue_1_record_shading_tex_log2_height : queue_0_record_shading_tex_log2_height);
+  wire        [19:0]  queue_0_record_shading_tex_base_next = _and_1008 ? table_shading_tex_base_q : (take ? queue_1_record_shading_tex_base : queue_0_record_shading_tex_base);
+  wire        [13:0]  queue_0_record_shading_heat_next = _and_1008 ? table_shading_heat_q : (take ? queue_1_record_shading_heat : queue_0_record_shading_heat);
   wire signed [51:0]  queue_0_lane0_0_next = _and_1008 ? q_value : (take ? queue_1_lane0_0 : queue_0_lane0_0);
   wire signed [51:0]  queue_0_lane0_1_next = _and_1008 ? intensity_value : (take ? queue_1_lane0_1 : queue_0_lane0_1);
   wire signed [51:0]  queue_0_lane0_2_next = _and_1008 ? u_value : (take ? queue_1_lane0_2 : queue_0_lane0_2);
@@ -800,32 +800,32 @@ module span_filler_ir (
   wire        [9:0]   queue_1_item_entry_tri_next = _and_1050 ? fetched_item_entry_tri : queue_1_item_entry_tri;
   wire signed [51:0]  queue_1_item_entry_depth_c_next = _and_1050 ? fetched_item_entry_depth_c : queue_1_item_entry_depth_c;
   wire signed [33:0]  queue_1_item_entry_depth_m_next = _and_1050 ? fetched_item_entry_depth_m : queue_1_item_entry_depth_m;
-  wire signed [51:0]  queue_1_shading_planes_0_a_next = _and_1050 ? table_planes_0_a_q : queue_1_shading_planes_0_a;
-  wire signed [33:0]  queue_1_shading_planes_0_dx_next = _and_1050 ? table_planes_0_dx_q : queue_1_shading_planes_0_dx;
-  wire signed [33:0]  queue_1_shading_planes_0_dy_next = _and_1050 ? table_planes_0_dy_q : queue_1_shading_planes_0_dy;
-  wire signed [51:0]  queue_1_shading_planes_1_a_next = _and_1050 ? table_planes_1_a_q : queue_1_shading_planes_1_a;
-  wire signed [33:0]  queue_1_shading_planes_1_dx_next = _and_1050 ? table_planes_1_dx_q : queue_1_shading_planes_1_dx;
-  wire signed [33:0]  queue_1_shading_planes_1_dy_next = _and_1050 ? table_planes_1_dy_q : queue_1_shading_planes_1_dy;
-  wire signed [51:0]  queue_1_shading_planes_2_a_next = _and_1050 ? table_planes_2_a_q : queue_1_shading_planes_2_a;
-  wire signed [33:0]  queue_1_shading_planes_2_dx_next = _and_1050 ? table_planes_2_dx_q : queue_1_shading_planes_2_dx;
-  wire signed [33:0]  queue_1_shading_planes_2_dy_next = _and_1050 ? table_planes_2_dy_q : queue_1_shading_planes_2_dy;
-  wire signed [51:0]  queue_1_shading_planes_3_a_next = _and_1050 ? table_planes_3_a_q : queue_1_shading_planes_3_a;
-  wire signed [33:0]  queue_1_shading_planes_3_dx_next = _and_1050 ? table_planes_3_dx_q : queue_1_shading_planes_3_dx;
-  wire signed [33:0]  queue_1_shading_planes_3_dy_next = _and_1050 ? table_planes_3_dy_q : queue_1_shading_planes_3_dy;
-  wire signed [51:0]  queue_1_shading_planes_4_a_next = _and_1050 ? table_planes_4_a_q : queue_1_shading_planes_4_a;
-  wire signed [33:0]  queue_1_shading_planes_4_dx_next = _and_1050 ? table_planes_4_dx_q : queue_1_shading_planes_4_dx;
-  wire signed [33:0]  queue_1_shading_planes_4_dy_next = _and_1050 ? table_planes_4_dy_q : queue_1_shading_planes_4_dy;
-  wire signed [51:0]  queue_1_shading_planes_5_a_next = _and_1050 ? table_planes_5_a_q : queue_1_shading_planes_5_a;
-  wire signed [33:0]  queue_1_shading_planes_5_dx_next = _and_1050 ? table_planes_5_dx_q : queue_1_shading_planes_5_dx;
-  wire signed [33:0]  queue_1_shading_planes_5_dy_next = _and_1050 ? table_planes_5_dy_q : queue_1_shading_planes_5_dy;
-  wire signed [51:0]  queue_1_shading_planes_6_a_next = _and_1050 ? table_planes_6_a_q : queue_1_shading_planes_6_a;
-  wire signed [33:0]  queue_1_shading_planes_6_dx_next = _and_1050 ? table_planes_6_dx_q : queue_1_shading_planes_6_dx;
-  wire signed [33:0]  queue_1_shading_planes_6_dy_next = _and_1050 ? table_planes_6_dy_q : queue_1_shading_planes_6_dy;
-  wire                queue_1_shading_textured_next = _and_1050 ? table_textured_q : queue_1_shading_textured;
-  wire        [3:0]   queue_1_shading_tex_log2_width_next = _and_1050 ? table_tex_log2_width_q : queue_1_shading_tex_log2_width;
-  wire        [3:0]   queue_1_shading_tex_log2_height_next = _and_1050 ? table_tex_log2_height_q : queue_1_shading_tex_log2_height;
-  wire        [19:0]  queue_1_shading_tex_base_next = _and_1050 ? table_tex_base_q : queue_1_shading_tex_base;
-  wire        [13:0]  queue_1_shading_heat_next = _and_1050 ? table_heat_q : queue_1_shading_heat;
+  wire signed [51:0]  queue_1_record_planes_0_a_next = _and_1050 ? table_planes_0_a_q : queue_1_record_planes_0_a;
+  wire signed [33:0]  queue_1_record_planes_0_dx_next = _and_1050 ? table_planes_0_dx_q : queue_1_record_planes_0_dx;
+  wire signed [33:0]  queue_1_record_planes_0_dy_next = _and_1050 ? table_planes_0_dy_q : queue_1_record_planes_0_dy;
+  wire signed [51:0]  queue_1_record_planes_1_a_next = _and_1050 ? table_planes_1_a_q : queue_1_record_planes_1_a;
+  wire signed [33:0]  queue_1_record_planes_1_dx_next = _and_1050 ? table_planes_1_dx_q : queue_1_record_planes_1_dx;
+  wire signed [33:0]  queue_1_record_planes_1_dy_next = _and_1050 ? table_planes_1_dy_q : queue_1_record_planes_1_dy;
+  wire signed [51:0]  queue_1_record_planes_2_a_next = _and_1050 ? table_planes_2_a_q : queue_1_record_planes_2_a;
+  wire signed [33:0]  queue_1_record_planes_2_dx_next = _and_1050 ? table_planes_2_dx_q : queue_1_record_planes_2_dx;
+  wire signed [33:0]  queue_1_record_planes_2_dy_next = _and_1050 ? table_planes_2_dy_q : queue_1_record_planes_2_dy;
+  wire signed [51:0]  queue_1_record_planes_3_a_next = _and_1050 ? table_planes_3_a_q : queue_1_record_planes_3_a;
+  wire signed [33:0]  queue_1_record_planes_3_dx_next = _and_1050 ? table_planes_3_dx_q : queue_1_record_planes_3_dx;
+  wire signed [33:0]  queue_1_record_planes_3_dy_next = _and_1050 ? table_planes_3_dy_q : queue_1_record_planes_3_dy;
+  wire signed [51:0]  queue_1_record_planes_4_a_next = _and_1050 ? table_planes_4_a_q : queue_1_record_planes_4_a;
+  wire signed [33:0]  queue_1_record_planes_4_dx_next = _and_1050 ? table_planes_4_dx_q : queue_1_record_planes_4_dx;
+  wire signed [33:0]  queue_1_record_planes_4_dy_next = _and_1050 ? table_planes_4_dy_q : queue_1_record_planes_4_dy;
+  wire signed [51:0]  queue_1_record_planes_5_a_next = _and_1050 ? table_planes_5_a_q : queue_1_record_planes_5_a;
+  wire signed [33:0]  queue_1_record_planes_5_dx_next = _and_1050 ? table_planes_5_dx_q : queue_1_record_planes_5_dx;
+  wire signed [33:0]  queue_1_record_planes_5_dy_next = _and_1050 ? table_planes_5_dy_q : queue_1_record_planes_5_dy;
+  wire signed [51:0]  queue_1_record_planes_6_a_next = _and_1050 ? table_planes_6_a_q : queue_1_record_planes_6_a;
+  wire signed [33:0]  queue_1_record_planes_6_dx_next = _and_1050 ? table_planes_6_dx_q : queue_1_record_planes_6_dx;
+  wire signed [33:0]  queue_1_record_planes_6_dy_next = _and_1050 ? table_planes_6_dy_q : queue_1_record_planes_6_dy;
+  wire                queue_1_record_shading_textured_next = _and_1050 ? table_shading_textured_q : queue_1_record_shading_textured;
+  wire        [3:0]   queue_1_record_shading_tex_log2_width_next = _and_1050 ? table_shading_tex_log2_width_q : queue_1_record_shading_tex_log2_width;
+  wire        [3:0]   queue_1_record_shading_tex_log2_height_next = _and_1050 ? table_shading_tex_log2_height_q : queue_1_record_shading_tex_log2_height;
+  wire        [19:0]  queue_1_record_shading_tex_base_next = _and_1050 ? table_shading_tex_base_q : queue_1_record_shading_tex_base;
+  wire        [13:0]  queue_1_record_shading_heat_next = _and_1050 ? table_shading_heat_q : queue_1_record_shading_heat;
   wire signed [51:0]  queue_1_lane0_0_next = _and_1050 ? q_value : queue_1_lane0_0;
   wire signed [51:0]  queue_1_lane0_1_next = _and_1050 ? intensity_value : queue_1_lane0_1;
   wire signed [51:0]  queue_1_lane0_2_next = _and_1050 ? u_value : queue_1_lane0_2;
@@ -1101,32 +1101,32 @@ module span_filler_ir (
       queue_0_item_entry_tri <= 10'd0;
       queue_0_item_entry_depth_c <= 52'd0;
       queue_0_item_entry_depth_m <= 34'd0;
-      queue_0_shading_planes_0_a <= 52'd0;
-      queue_0_shading_planes_0_dx <= 34'd0;
-      queue_0_shading_planes_0_dy <= 34'd0;
-      queue_0_shading_planes_1_a <= 52'd0;
-      queue_0_shading_planes_1_dx <= 34'd0;
-      queue_0_shading_planes_1_dy <= 34'd0;
-      queue_0_shading_planes_2_a <= 52'd0;
-      queue_0_shading_planes_2_dx <= 34'd0;
-      queue_0_shading_planes_2_dy <= 34'd0;
-      queue_0_shading_planes_3_a <= 52'd0;
-      queue_0_shading_planes_3_dx <= 34'd0;
-      queue_0_shading_planes_3_dy <= 34'd0;
-      queue_0_shading_planes_4_a <= 52'd0;
-      queue_0_shading_planes_4_dx <= 34'd0;
-      queue_0_shading_planes_4_dy <= 34'd0;
-      queue_0_shading_planes_5_a <= 52'd0;
-      queue_0_shading_planes_5_dx <= 34'd0;
-      queue_0_shading_planes_5_dy <= 34'd0;
-      queue_0_shading_planes_6_a <= 52'd0;
-      queue_0_shading_planes_6_dx <= 34'd0;
-      queue_0_shading_planes_6_dy <= 34'd0;
-      queue_0_shading_textured <= 1'd0;
-      queue_0_shading_tex_log2_width <= 4'd0;
-      queue_0_shading_tex_log2_height <= 4'd0;
-      queue_0_shading_tex_base <= 20'd0;
-      queue_0_shading_heat <= 14'd0;
+      queue_0_record_planes_0_a <= 52'd0;
+      queue_0_record_planes_0_dx <= 34'd0;
+      queue_0_record_planes_0_dy <= 34'd0;
+      queue_0_record_planes_1_a <= 52'd0;
+      queue_0_record_planes_1_dx <= 34'd0;
+      queue_0_record_planes_1_dy <= 34'd0;
+      queue_0_record_planes_2_a <= 52'd0;
+      queue_0_record_planes_2_dx <= 34'd0;
+      queue_0_record_planes_2_dy <= 34'd0;
+      queue_0_record_planes_3_a <= 52'd0;
+      queue_0_record_planes_3_dx <= 34'd0;
+      queue_0_record_planes_3_dy <= 34'd0;
+      queue_0_record_planes_4_a <= 52'd0;
+      queue_0_record_planes_4_dx <= 34'd0;
+      queue_0_record_planes_4_dy <= 34'd0;
+      queue_0_record_planes_5_a <= 52'd0;
+      queue_0_record_planes_5_dx <= 34'd0;
+      queue_0_record_planes_5_dy <= 34'd0;
+      queue_0_record_planes_6_a <= 52'd0;
+      queue_0_record_planes_6_dx <= 34'd0;
+      queue_0_record_planes_6_dy <= 34'd0;
+      queue_0_record_shading_textured <= 1'd0;
+      queue_0_record_shading_tex_log2_width <= 4'd0;
+      queue_0_record_shading_tex_log2_height <= 4'd0;
+      queue_0_record_shading_tex_base <= 20'd0;
+      queue_0_record_shading_heat <= 14'd0;
       queue_0_lane0_0 <= 52'd0;
       queue_0_lane0_1 <= 52'd0;
       queue_0_lane0_2 <= 52'd0;
@@ -1141,32 +1141,32 @@ module span_filler_ir (
       queue_1_item_entry_tri <= 10'd0;
       queue_1_item_entry_depth_c <= 52'd0;
       queue_1_item_entry_depth_m <= 34'd0;
-      queue_1_shading_planes_0_a <= 52'd0;
-      queue_1_shading_planes_0_dx <= 34'd0;
-      queue_1_shading_planes_0_dy <= 34'd0;
-      queue_1_shading_planes_1_a <= 52'd0;
-      queue_1_shading_planes_1_dx <= 34'd0;
-      queue_1_shading_planes_1_dy <= 34'd0;
-      queue_1_shading_planes_2_a <= 52'd0;
-      queue_1_shading_planes_2_dx <= 34'd0;
-      queue_1_shading_planes_2_dy <= 34'd0;
-      queue_1_shading_planes_3_a <= 52'd0;
-      queue_1_shading_planes_3_dx <= 34'd0;
-      queue_1_shading_planes_3_dy <= 34'd0;
-      queue_1_shading_planes_4_a <= 52'd0;
-      queue_1_shading_planes_4_dx <= 34'd0;
-      queue_1_shading_planes_4_dy <= 34'd0;
-      queue_1_shading_planes_5_a <= 52'd0;
-      queue_1_shading_planes_5_dx <= 34'd0;
-      queue_1_shading_planes_5_dy <= 34'd0;
-      queue_1_shading_planes_6_a <= 52'd0;
-      queue_1_shading_planes_6_dx <= 34'd0;
-      queue_1_shading_planes_6_dy <= 34'd0;
-      queue_1_shading_textured <= 1'd0;
-      queue_1_shading_tex_log2_width <= 4'd0;
-      queue_1_shading_tex_log2_height <= 4'd0;
-      queue_1_shading_tex_base <= 20'd0;
-      queue_1_shading_heat <= 14'd0;
+      queue_1_record_planes_0_a <= 52'd0;
+      queue_1_record_planes_0_dx <= 34'd0;
+      queue_1_record_planes_0_dy <= 34'd0;
+      queue_1_record_planes_1_a <= 52'd0;
+      queue_1_record_planes_1_dx <= 34'd0;
+      queue_1_record_planes_1_dy <= 34'd0;
+      queue_1_record_planes_2_a <= 52'd0;
+      queue_1_record_planes_2_dx <= 34'd0;
+      queue_1_record_planes_2_dy <= 34'd0;
+      queue_1_record_planes_3_a <= 52'd0;
+      queue_1_record_planes_3_dx <= 34'd0;
+      queue_1_record_planes_3_dy <= 34'd0;
+      queue_1_record_planes_4_a <= 52'd0;
+      queue_1_record_planes_4_dx <= 34'd0;
+      queue_1_record_planes_4_dy <= 34'd0;
+      queue_1_record_planes_5_a <= 52'd0;
+      queue_1_record_planes_5_dx <= 34'd0;
+      queue_1_record_planes_5_dy <= 34'd0;
+      queue_1_record_planes_6_a <= 52'd0;
+      queue_1_record_planes_6_dx <= 34'd0;
+      queue_1_record_planes_6_dy <= 34'd0;
+      queue_1_record_shading_textured <= 1'd0;
+      queue_1_record_shading_tex_log2_width <= 4'd0;
+      queue_1_record_shading_tex_log2_height <= 4'd0;
+      queue_1_record_shading_tex_base <= 20'd0;
+      queue_1_record_shading_heat <= 14'd0;
       queue_1_lane0_0 <= 52'd0;
       queue_1_lane0_1 <= 52'd0;
       queue_1_lane0_2 <= 52'd0;
@@ -1183,32 +1183,32 @@ module span_filler_ir (
       current_item_entry_tri <= 10'd0;
       current_item_entry_depth_c <= 52'd0;
       current_item_entry_depth_m <= 34'd0;
-      current_shading_planes_0_a <= 52'd0;
-      current_shading_planes_0_dx <= 34'd0;
-      current_shading_planes_0_dy <= 34'd0;
-      current_shading_planes_1_a <= 52'd0;
-      current_shading_planes_1_dx <= 34'd0;
-      current_shading_planes_1_dy <= 34'd0;
-      current_shading_planes_2_a <= 52'd0;
-      current_shading_planes_2_dx <= 34'd0;
-      current_shading_planes_2_dy <= 34'd0;
-      current_shading_planes_3_a <= 52'd0;
-      current_shading_planes_3_dx <= 34'd0;
-      current_shading_planes_3_dy <= 34'd0;
-      current_shading_planes_4_a <= 52'd0;
-      current_shading_planes_4_dx <= 34'd0;
-      current_shading_planes_4_dy <= 34'd0;
-      current_shading_planes_5_a <= 52'd0;
-      current_shading_planes_5_dx <= 34'd0;
-      current_shading_planes_5_dy <= 34'd0;
-      current_shading_planes_6_a <= 52'd0;
-      current_shading_planes_6_dx <= 34'd0;
-      current_shading_planes_6_dy <= 34'd0;
-      current_shading_textured <= 1'd0;
-      current_shading_tex_log2_width <= 4'd0;
-      current_shading_tex_log2_height <= 4'd0;
-      current_shading_tex_base <= 20'd0;
-      current_shading_heat <= 14'd0;
+      current_record_planes_0_a <= 52'd0;
+      current_record_planes_0_dx <= 34'd0;
+      current_record_planes_0_dy <= 34'd0;
+      current_record_planes_1_a <= 52'd0;
+      current_record_planes_1_dx <= 34'd0;
+      current_record_planes_1_dy <= 34'd0;
+      current_record_planes_2_a <= 52'd0;
+      current_record_planes_2_dx <= 34'd0;
+      current_record_planes_2_dy <= 34'd0;
+      current_record_planes_3_a <= 52'd0;
+      current_record_planes_3_dx <= 34'd0;
+      current_record_planes_3_dy <= 34'd0;
+      current_record_planes_4_a <= 52'd0;
+      current_record_planes_4_dx <= 34'd0;
+      current_record_planes_4_dy <= 34'd0;
+      current_record_planes_5_a <= 52'd0;
+      current_record_planes_5_dx <= 34'd0;
+      current_record_planes_5_dy <= 34'd0;
+      current_record_planes_6_a <= 52'd0;
+      current_record_planes_6_dx <= 34'd0;
+      current_record_planes_6_dy <= 34'd0;
+      current_record_shading_textured <= 1'd0;
+      current_record_shading_tex_log2_width <= 4'd0;
+      current_record_shading_tex_log2_height <= 4'd0;
+      current_record_shading_tex_base <= 20'd0;
+      current_record_shading_heat <= 14'd0;
       current_lane0_0 <= 52'd0;
       current_lane0_1 <= 52'd0;
       current_lane0_2 <= 52'd0;
@@ -1292,32 +1292,32 @@ module span_filler_ir (
       queue_0_item_entry_tri <= queue_0_item_entry_tri_next;
       queue_0_item_entry_depth_c <= queue_0_item_entry_depth_c_next;
       queue_0_item_entry_depth_m <= queue_0_item_entry_depth_m_next;
-      queue_0_shading_planes_0_a <= queue_0_shading_planes_0_a_next;
-      queue_0_shading_planes_0_dx <= queue_0_shading_planes_0_dx_next;
-      queue_0_shading_planes_0_dy <= queue_0_shading_planes_0_dy_next;
-      queue_0_shading_planes_1_a <= queue_0_shading_planes_1_a_next;
-      queue_0_shading_planes_1_dx <= queue_0_shading_planes_1_dx_next;
-      queue_0_shading_planes_1_dy <= queue_0_shading_planes_1_dy_next;
-      queue_0_shading_planes_2_a <= queue_0_shading_planes_2_a_next;
-      queue_0_shading_planes_2_dx <= queue_0_shading_planes_2_dx_next;
-      queue_0_shading_planes_2_dy <= queue_0_shading_planes_2_dy_next;
-      queue_0_shading_planes_3_a <= queue_0_shading_planes_3_a_next;
-      queue_0_shading_planes_3_dx <= queue_0_shading_planes_3_dx_next;
-      queue_0_shading_planes_3_dy <= queue_0_shading_planes_3_dy_next;
-      queue_0_shading_planes_4_a <= queue_0_shading_planes_4_a_next;
-      queue_0_shading_planes_4_dx <= queue_0_shading_planes_4_dx_next;
-      queue_0_shading_planes_4_dy <= queue_0_shading_planes_4_dy_next;
-      queue_0_shading_planes_5_a <= queue_0_shading_planes_5_a_next;
-      queue_0_shading_planes_5_dx <= queue_0_shading_planes_5_dx_next;
-      queue_0_shading_planes_5_dy <= queue_0_shading_planes_5_dy_next;
-      queue_0_shading_planes_6_a <= queue_0_shading_planes_6_a_next;
-      queue_0_shading_planes_6_dx <= queue_0_shading_planes_6_dx_next;
-      queue_0_shading_planes_6_dy <= queue_0_shading_planes_6_dy_next;
-      queue_0_shading_textured <= queue_0_shading_textured_next;
-      queue_0_shading_tex_log2_width <= queue_0_shading_tex_log2_width_next;
-      queue_0_shading_tex_log2_height <= queue_0_shading_tex_log2_height_next;
-      queue_0_shading_tex_base <= queue_0_shading_tex_base_next;
-      queue_0_shading_heat <= queue_0_shading_heat_next;
+      queue_0_record_planes_0_a <= queue_0_record_planes_0_a_next;
+      queue_0_record_planes_0_dx <= queue_0_record_planes_0_dx_next;
+      queue_0_record_planes_0_dy <= queue_0_record_planes_0_dy_next;
+      queue_0_record_planes_1_a <= queue_0_record_planes_1_a_next;
+      queue_0_record_planes_1_dx <= queue_0_record_planes_1_dx_next;
+      queue_0_record_planes_1_dy <= queue_0_record_planes_1_dy_next;
+      queue_0_record_planes_2_a <= queue_0_record_planes_2_a_next;
+      queue_0_record_planes_2_dx <= queue_0_record_planes_2_dx_next;
+      queue_0_record_planes_2_dy <= queue_0_record_planes_2_dy_next;
+      queue_0_record_planes_3_a <= queue_0_record_planes_3_a_next;
+      queue_0_record_planes_3_dx <= queue_0_record_planes_3_dx_next;
+      queue_0_record_planes_3_dy <= queue_0_record_planes_3_dy_next;
+      queue_0_record_planes_4_a <= queue_0_record_planes_4_a_next;
+      queue_0_record_planes_4_dx <= queue_0_record_planes_4_dx_next;
+      queue_0_record_planes_4_dy <= queue_0_record_planes_4_dy_next;
+      queue_0_record_planes_5_a <= queue_0_record_planes_5_a_next;
+      queue_0_record_planes_5_dx <= queue_0_record_planes_5_dx_next;
+      queue_0_record_planes_5_dy <= queue_0_record_planes_5_dy_next;
+      queue_0_record_planes_6_a <= queue_0_record_planes_6_a_next;
+      queue_0_record_planes_6_dx <= queue_0_record_planes_6_dx_next;
+      queue_0_record_planes_6_dy <= queue_0_record_planes_6_dy_next;
+      queue_0_record_shading_textured <= queue_0_record_shading_textured_next;
+      queue_0_record_shading_tex_log2_width <= queue_0_record_shading_tex_log2_width_next;
+      queue_0_record_shading_tex_log2_height <= queue_0_record_shading_tex_log2_height_next;
+      queue_0_record_shading_tex_base <= queue_0_record_shading_tex_base_next;
+      queue_0_record_shading_heat <= queue_0_record_shading_heat_next;
       queue_0_lane0_0 <= queue_0_lane0_0_next;
       queue_0_lane0_1 <= queue_0_lane0_1_next;
       queue_0_lane0_2 <= queue_0_lane0_2_next;
@@ -1332,32 +1332,32 @@ module span_filler_ir (
       queue_1_item_entry_tri <= queue_1_item_entry_tri_next;
       queue_1_item_entry_depth_c <= queue_1_item_entry_depth_c_next;
       queue_1_item_entry_depth_m <= queue_1_item_entry_depth_m_next;
-      queue_1_shading_planes_0_a <= queue_1_shading_planes_0_a_next;
-      queue_1_shading_planes_0_dx <= queue_1_shading_planes_0_dx_next;
-      queue_1_shading_planes_0_dy <= queue_1_shading_planes_0_dy_next;
-      queue_1_shading_planes_1_a <= queue_1_shading_planes_1_a_next;
-      queue_1_shading_planes_1_dx <= queue_1_shading_planes_1_dx_next;
-      queue_1_shading_planes_1_dy <= queue_1_shading_planes_1_dy_next;
-      queue_1_shading_planes_2_a <= queue_1_shading_planes_2_a_next;
-      queue_1_shading_planes_2_dx <= queue_1_shading_planes_2_dx_next;
-      queue_1_shading_planes_2_dy <= queue_1_shading_planes_2_dy_next;
-      queue_1_shading_planes_3_a <= queue_1_shading_planes_3_a_next;
-      queue_1_shading_planes_3_dx <= queue_1_shading_planes_3_dx_next;
-      queue_1_shading_planes_3_dy <= queue_1_shading_planes_3_dy_next;
-      queue_1_shading_planes_4_a <= queue_1_shading_planes_4_a_next;
-      queue_1_shading_planes_4_dx <= queue_1_shading_planes_4_dx_next;
-      queue_1_shading_planes_4_dy <= queue_1_shading_planes_4_dy_next;
-      queue_1_shading_planes_5_a <= queue_1_shading_planes_5_a_next;
-      queue_1_shading_planes_5_dx <= queue_1_shading_planes_5_dx_next;
-      queue_1_shading_planes_5_dy <= queue_1_shading_planes_5_dy_next;
-      queue_1_shading_planes_6_a <= queue_1_shading_planes_6_a_next;
-      queue_1_shading_planes_6_dx <= queue_1_shading_planes_6_dx_next;
-      queue_1_shading_planes_6_dy <= queue_1_shading_planes_6_dy_next;
-      queue_1_shading_textured <= queue_1_shading_textured_next;
-      queue_1_shading_tex_log2_width <= queue_1_shading_tex_log2_width_next;
-      queue_1_shading_tex_log2_height <= queue_1_shading_tex_log2_height_next;
-      queue_1_shading_tex_base <= queue_1_shading_tex_base_next;
-      queue_1_shading_heat <= queue_1_shading_heat_next;
+      queue_1_record_planes_0_a <= queue_1_record_planes_0_a_next;
+      queue_1_record_planes_0_dx <= queue_1_record_planes_0_dx_next;
+      queue_1_record_planes_0_dy <= queue_1_record_planes_0_dy_next;
+      queue_1_record_planes_1_a <= queue_1_record_planes_1_a_next;
+      queue_1_record_planes_1_dx <= queue_1_record_planes_1_dx_next;
+      queue_1_record_planes_1_dy <= queue_1_record_planes_1_dy_next;
+      queue_1_record_planes_2_a <= queue_1_record_planes_2_a_next;
+      queue_1_record_planes_2_dx <= queue_1_record_planes_2_dx_next;
+      queue_1_record_planes_2_dy <= queue_1_record_planes_2_dy_next;
+      queue_1_record_planes_3_a <= queue_1_record_planes_3_a_next;
+      queue_1_record_planes_3_dx <= queue_1_record_planes_3_dx_next;
+      queue_1_record_planes_3_dy <= queue_1_record_planes_3_dy_next;
+      queue_1_record_planes_4_a <= queue_1_record_planes_4_a_next;
+      queue_1_record_planes_4_dx <= queue_1_record_planes_4_dx_next;
+      queue_1_record_planes_4_dy <= queue_1_record_planes_4_dy_next;
+      queue_1_record_planes_5_a <= queue_1_record_planes_5_a_next;
+      queue_1_record_planes_5_dx <= queue_1_record_planes_5_dx_next;
+      queue_1_record_planes_5_dy <= queue_1_record_planes_5_dy_next;
+      queue_1_record_planes_6_a <= queue_1_record_planes_6_a_next;
+      queue_1_record_planes_6_dx <= queue_1_record_planes_6_dx_next;
+      queue_1_record_planes_6_dy <= queue_1_record_planes_6_dy_next;
+      queue_1_record_shading_textured <= queue_1_record_shading_textured_next;
+      queue_1_record_shading_tex_log2_width <= queue_1_record_shading_tex_log2_width_next;
+      queue_1_record_shading_tex_log2_height <= queue_1_record_shading_tex_log2_height_next;
+      queue_1_record_shading_tex_base <= queue_1_record_shading_tex_base_next;
+      queue_1_record_shading_heat <= queue_1_record_shading_heat_next;
       queue_1_lane0_0 <= queue_1_lane0_0_next;
       queue_1_lane0_1 <= queue_1_lane0_1_next;
       queue_1_lane0_2 <= queue_1_lane0_2_next;
@@ -1374,32 +1374,32 @@ module span_filler_ir (
       current_item_entry_tri <= current_item_entry_tri_next;
       current_item_entry_depth_c <= current_item_entry_depth_c_next;
       current_item_entry_depth_m <= current_item_entry_depth_m_next;
-      current_shading_planes_0_a <= current_shading_planes_0_a_next;
-      current_shading_planes_0_dx <= current_shading_planes_0_dx_next;
-      current_shading_planes_0_dy <= current_shading_planes_0_dy_next;
-      current_shading_planes_1_a <= current_shading_planes_1_a_next;
-      current_shading_planes_1_dx <= current_shading_planes_1_dx_next;
-      current_shading_planes_1_dy <= current_shading_planes_1_dy_next;
-      current_shading_planes_2_a <= current_shading_planes_2_a_next;
-      current_shading_planes_2_dx <= current_shading_planes_2_dx_next;
-      current_shading_planes_2_dy <= current_shading_planes_2_dy_next;
-      current_shading_planes_3_a <= current_shading_planes_3_a_next;
-      current_shading_planes_3_dx <= current_shading_planes_3_dx_next;
-      current_shading_planes_3_dy <= current_shading_planes_3_dy_next;
-      current_shading_planes_4_a <= current_shading_planes_4_a_next;
-      current_shading_planes_4_dx <= current_shading_planes_4_dx_next;
-      current_shading_planes_4_dy <= current_shading_planes_4_dy_next;
-      current_shading_planes_5_a <= current_shading_planes_5_a_next;
-      current_shading_planes_5_dx <= current_shading_planes_5_dx_next;
-      current_shading_planes_5_dy <= current_shading_planes_5_dy_next;
-      current_shading_planes_6_a <= current_shading_planes_6_a_next;
-      current_shading_planes_6_dx <= current_shading_planes_6_dx_next;
-      current_shading_planes_6_dy <= current_shading_planes_6_dy_next;
-      current_shading_textured <= current_shading_textured_next;
-      current_shading_tex_log2_width <= current_shading_tex_log2_width_next;
-      current_shading_tex_log2_height <= current_shading_tex_log2_height_next;
-      current_shading_tex_base <= current_shading_tex_base_next;
-      current_shading_heat <= current_shading_heat_next;
+      current_record_planes_0_a <= current_record_planes_0_a_next;
+      current_record_planes_0_dx <= current_record_planes_0_dx_next;
+      current_record_planes_0_dy <= current_record_planes_0_dy_next;
+      current_record_planes_1_a <= current_record_planes_1_a_next;
+      current_record_planes_1_dx <= current_record_planes_1_dx_next;
+      current_record_planes_1_dy <= current_record_planes_1_dy_next;
+      current_record_planes_2_a <= current_record_planes_2_a_next;
+      current_record_planes_2_dx <= current_record_planes_2_dx_next;
+      current_record_planes_2_dy <= current_record_planes_2_dy_next;
+      current_record_planes_3_a <= current_record_planes_3_a_next;
+      current_record_planes_3_dx <= current_record_planes_3_dx_next;
+      current_record_planes_3_dy <= current_record_planes_3_dy_next;
+      current_record_planes_4_a <= current_record_planes_4_a_next;
+      current_record_planes_4_dx <= current_record_planes_4_dx_next;
+      current_record_planes_4_dy <= current_record_planes_4_dy_next;
+      current_record_planes_5_a <= current_record_planes_5_a_next;
+      current_record_planes_5_dx <= current_record_planes_5_dx_next;
+      current_record_planes_5_dy <= current_record_planes_5_dy_next;
+      current_record_planes_6_a <= current_record_planes_6_a_next;
+      current_record_planes_6_dx <= current_record_planes_6_dx_next;
+      current_record_planes_6_dy <= current_record_planes_6_dy_next;
+      current_record_shading_textured <= current_record_shading_textured_next;
+      current_record_shading_tex_log2_width <= current_record_shading_tex_log2_width_next;
+      current_record_shading_tex_log2_height <= current_record_shading_tex_log2_height_next;
+      current_record_shading_tex_base <= current_record_shading_tex_base_next;
+      current_record_shading_heat <= current_record_shading_heat_next;
       current_lane0_0 <= current_lane0_0_next;
       current_lane0_1 <= current_lane0_1_next;
       current_lane0_2 <= current_lane0_2_next;
@@ -1464,7 +1464,7 @@ module span_filler_ir (
       stage_in_background <= current_background;
       stage_in_textured <= textured;
       stage_in_texel_byte <= _or_802[1:0];
-      stage_in_heat <= current_shading_heat;
+      stage_in_heat <= current_record_shading_heat;
       pixel_count <= pixel_count_next;
       textured_count <= textured_count_next;
       p1_shading_valid <= staged;
@@ -1612,28 +1612,28 @@ module span_filler_ir (
   end
 
   always @(posedge clk) begin
-    if (table_write) table_textured[table_planes_0_a_waddr] <= table_textured_wdata;
-    if (fetched_next) table_textured_q <= table_textured[table_planes_0_a_raddr];
+    if (table_write) table_shading_textured[table_planes_0_a_waddr] <= table_shading_textured_wdata;
+    if (fetched_next) table_shading_textured_q <= table_shading_textured[table_planes_0_a_raddr];
   end
 
   always @(posedge clk) begin
-    if (table_write) table_tex_log2_width[table_planes_0_a_waddr] <= table_tex_log2_width_wdata;
-    if (fetched_next) table_tex_log2_width_q <= table_tex_log2_width[table_planes_0_a_raddr];
+    if (table_write) table_shading_tex_log2_width[table_planes_0_a_waddr] <= table_shading_tex_log2_width_wdata;
+    if (fetched_next) table_shading_tex_log2_width_q <= table_shading_tex_log2_width[table_planes_0_a_raddr];
   end
 
   always @(posedge clk) begin
-    if (table_write) table_tex_log2_height[table_planes_0_a_waddr] <= table_tex_log2_height_wdata;
-    if (fetched_next) table_tex_log2_height_q <= table_tex_log2_height[table_planes_0_a_raddr];
+    if (table_write) table_shading_tex_log2_height[table_planes_0_a_waddr] <= table_shading_tex_log2_height_wdata;
+    if (fetched_next) table_shading_tex_log2_height_q <= table_shading_tex_log2_height[table_planes_0_a_raddr];
   end
 
   always @(posedge clk) begin
-    if (table_write) table_tex_base[table_planes_0_a_waddr] <= table_tex_base_wdata;
-    if (fetched_next) table_tex_base_q <= table_tex_base[table_planes_0_a_raddr];
+    if (table_write) table_shading_tex_base[table_planes_0_a_waddr] <= table_shading_tex_base_wdata;
+    if (fetched_next) table_shading_tex_base_q <= table_shading_tex_base[table_planes_0_a_raddr];
   end
 
   always @(posedge clk) begin
-    if (table_write) table_heat[table_planes_0_a_waddr] <= table_heat_wdata;
-    if (fetched_next) table_heat_q <= table_heat[table_planes_0_a_raddr];
+    if (table_write) table_shading_heat[table_planes_0_a_waddr] <= table_shading_heat_wdata;
+    if (fetched_next) table_shading_heat_q <= table_shading_heat[table_planes_0_a_raddr];
   end
 
   assign span_ready = _lt_261;
