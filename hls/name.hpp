@@ -1,7 +1,7 @@
 // Source names for traced values, and name scopes; both are no-ops in the value domain.
 //
 //   auto sum = hls::name(a + b, "sum");     // emitted as `wire ... sum = ...`
-//   hls::name(step, "offset_", pixels);     // parts joined (offset_3), only when tracing
+//   hls::name(step, "offset_", pixels);     // parts (strings, integers, states) joined: offset_3
 //   hls::name_fields(state);                // each field by its own name: tx, m_0
 //   hls::scope s{"lane", l};                // names inside read lane3_<name>
 //
@@ -15,6 +15,7 @@
 
 #include "hls/builder.hpp"
 #include "hls/leaves.hpp"
+#include "hls/state_enum.hpp"
 
 namespace hls {
 
@@ -23,6 +24,10 @@ inline void append_name_part(std::string& s, std::string_view part) { s += part;
 template <std::integral I>
 void append_name_part(std::string& s, I part) {
   s += std::to_string(part);
+}
+template <state_enum E>
+void append_name_part(std::string& s, E part) {
+  s += state_name(part);
 }
 template <class... Parts>
 std::string join_name(const Parts&... parts) {

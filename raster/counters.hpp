@@ -74,29 +74,30 @@ struct raster_counters : hls::block<D> {
     const auto& e = static_cast<const raster_events<C, D>&>(events);
     raster_status<C, D> next = counts;
     hls::when(e.start, [&] { next = raster_status<C, D>{}; });
-    auto count = [&](hls::uint<32, D>& c, const bit& when_true) {
-      hls::when(when_true, [&] { c = hls::wrap<hls::uint<32>>(c + 1_c); });
+    hls::name(next, "base");  // the counts this cycle adds to: zero at a start
+    auto count = [&](hls::uint<32, D>& c, const bit& when_true, const auto&... what) {
+      hls::when(when_true, [&] { c = hls::name(hls::wrap<hls::uint<32>>(c + 1_c), what..., "_counted"); });
     };
-    auto stage = [&](stage_cycles<D>& s, const stage_activity<D>& a) {
-      count(s.busy, e.running & a.busy & !a.stalled);
-      count(s.stalled, e.running & a.stalled);
-      count(s.idle, e.running & !a.busy & !a.stalled);
+    auto stage = [&](stage_cycles<D>& s, const stage_activity<D>& a, const char* what) {
+      count(s.busy, e.running & a.busy & !a.stalled, what, "_busy");
+      count(s.stalled, e.running & a.stalled, what, "_stalled");
+      count(s.idle, e.running & !a.busy & !a.stalled, what, "_idle");
     };
-    count(next.cycles, e.running);
-    count(next.build_cycles, e.building);
-    count(next.fill_cycles, e.filling);
-    count(next.triangles, e.triangle);
-    count(next.spans, e.span);
-    count(next.spans_dropped, e.span_dropped);
-    count(next.visible_spans, e.visible_span);
+    count(next.cycles, e.running, "cycles");
+    count(next.build_cycles, e.building, "build_cycles");
+    count(next.fill_cycles, e.filling, "fill_cycles");
+    count(next.triangles, e.triangle, "triangles");
+    count(next.spans, e.span, "spans");
+    count(next.spans_dropped, e.span_dropped, "spans_dropped");
+    count(next.visible_spans, e.visible_span, "visible_spans");
     next.pixels = e.pixels;
     next.textured_pixels = e.textured_pixels;
     hls::when(e.db_peak > next.db_peak, [&] { next.db_peak = e.db_peak; });
-    stage(next.fetch, e.fetch);
-    stage(next.setup, e.setup);
-    stage(next.walk, e.walk);
-    stage(next.insert, e.insert);
-    stage(next.fill, e.fill);
+    stage(next.fetch, e.fetch, "fetch");
+    stage(next.setup, e.setup, "setup");
+    stage(next.walk, e.walk, "walk");
+    stage(next.insert, e.insert, "insert");
+    stage(next.fill, e.fill, "fill");
     next.done = e.done;
     counts.next = next;
     status = next;

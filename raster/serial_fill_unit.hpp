@@ -95,16 +95,7 @@ struct serial_fill : hls::block<D> {
   using address = uint<14>;
 
   // Phases.
-  static constexpr auto p_idle = 0_c;
-  static constexpr auto p_header = 1_c;
-  static constexpr auto p_span = 2_c;
-  static constexpr auto p_plane = 3_c;
-  static constexpr auto p_evaluate = 4_c;
-  static constexpr auto p_extras = 5_c;
-  static constexpr auto p_texel = 6_c;
-  static constexpr auto p_pixel = 7_c;
-  static constexpr auto p_background = 8_c;
-  static constexpr auto p_step = 9_c;
+  HLS_STATES(fill_phase, idle, header, span, plane, evaluate, extras, texel, pixel, background, step);
 
   hls::in<bit> start{this, "start"};
   hls::out<address> mem_addr{this, "mem_addr"};
@@ -117,7 +108,7 @@ struct serial_fill : hls::block<D> {
   hls::out<bit> done{this, "done"};
   hls::out<uint<32>> pixels{this, "pixels"};
 
-  hls::reg<uint<4>> phase{this, "phase", p_idle};
+  hls::reg<uint<4>> phase{this, "phase", fill_phase::idle};
   // Memory reads: a burst of `read_left` words from `read_addr`; each arrives the cycle
   // after its read and shifts into the top of `window`.
   hls::reg<address> read_addr{this, "read_addr", 0_c};
@@ -175,7 +166,7 @@ struct serial_fill : hls::block<D> {
     const auto& prods = static_cast<const std::array<product, registers_count>&>(products);
 
     // ---- memory bursts ----
-    const bit reading = read_left != 0_c;
+    const bit reading = hls::name(read_left != 0_c, "reading");
     mem_addr = read_addr;
     mem_read = reading;
     arriving.next = reading;
@@ -201,13 +192,13 @@ struct serial_fill : hls::block<D> {
     // The next span, or the end of the list.
     auto next_span = [&] {
       hls::when(spans_left == 0_c, [&] {
-        goto_phase(p_idle);
+        goto_phase(fill_phase::idle);
         finished.next = 1_c;
       }).otherwise([&] {
         request(span_addr, L::span_words);
         span_addr.next = hls::wrap<address>(span_addr + hls::constant<L::span_words>{});
         spans_left.next = hls::wrap<address>(spans_left - 1_c);
-        goto_phase(p_span);
+        goto_phase(fill_phase::span);
       });
     };
 
@@ -243,7 +234,7 @@ struct serial_fill : hls::block<D> {
       int at = 0;  // the cycle operation k starts at
       for (std::size_t k = 0; k < operations.size(); ++k) {
         const bool is_product = operations[k] == mul_schedule::operation::product;
-        const bit now = (phase == which) & (cycle == step_count(at));
+        const bit now = hls::name((phase == which) & (cycle == step_count(at)), which, "_step_", static_cast<int>(k));
         // Step k's operands are 0 unless it is this step's cycle (so the cycle model runs
         // only the current step); ORed into the multiplier's.
         typename mul_schedule::operand_a ak{};
@@ -261,19 +252,19 @@ struct serial_fill : hls::block<D> {
         at += is_product ? T::product_cycles : T::kept_cycles;
       }
     };
-    run_steps(p_evaluate, plane_operations, plane_at);
-    run_steps(p_pixel, pixel_operations, pixel_at);
+    run_steps(fill_phase::evaluate, plane_operations, plane_at);
+    run_steps(fill_phase::pixel, pixel_operations, pixel_at);
     multiplier->a = a;
     multiplier->b = b;
     products.next = next_products;
-    const bit plane_done = (phase == p_evaluate) & (cycle == hls::constant<T::plane_compute>{});
-    const bit pixel_done = (phase == p_pixel) & (cycle == hls::constant<T::pixel_compute>{});
+    const bit plane_done = hls::name((phase == fill_phase::evaluate) & (cycle == hls::constant<T::plane_compute>{}), "plane_done");
+    const bit pixel_done = hls::name((phase == fill_phase::pixel) & (cycle == hls::constant<T::pixel_compute>{}), "pixel_done");
 
     // Values and gradients rotate through one adder: a plane's value at the span's first
     // pixel enters at the end (seven planes bring attribute 0 back to slot 0), and after a
     // pixel seven rotations step each attribute by dx in turn.
     const auto& g = static_cast<const std::array<sint<formats<C>::gradient>, attribute_count>&>(dx);
-    const bit stepping = phase == p_step;
+    const bit stepping = phase == fill_phase::step;
     hls::when(plane_done | stepping, [&] {
       auto rotated_values = v;
       auto rotated_dx = g;
@@ -288,8 +279,8 @@ struct serial_fill : hls::block<D> {
     });
 
     // The texel under the pixel: its 16-bit word (the 32-bit word's half), then its byte.
-    const auto at = texel_of<C>(v, ex.tex_log2_width, ex.tex_log2_height, ex.tex_base);
-    const auto texel_word = hls::wrap<address>(hls::cat(at.word, hls::bit<1>(at.byte)));
+    const auto at = hls::name(texel_of<C>(v, ex.tex_log2_width, ex.tex_log2_height, ex.tex_base), "texel_at");
+    const auto texel_word = hls::name(hls::wrap<address>(hls::cat(at.word, hls::bit<1>(at.byte))), "texel_word");
     const auto top = hls::bits<127, 112>(win);
 
     // ---- phases ----
@@ -303,14 +294,14 @@ struct serial_fill : hls::block<D> {
     };
     auto next_pixel = [&] {
       x.next = hls::wrap<pixel_x<C, V>>(x + 1_c);
-      goto_phase(hls::select(ex.textured, uint<4>(p_texel), uint<4>(p_pixel)));
+      goto_phase(hls::select(ex.textured, uint<4>(fill_phase::texel), uint<4>(fill_phase::pixel)));
     };
-    hls::when(phase == p_idle, [&] {
+    hls::when(phase == fill_phase::idle, [&] {
       hls::when(start, [&] {
         request(address(0_c), L::header_words);
-        goto_phase(p_header);
+        goto_phase(fill_phase::header);
       });
-    }).elsewhen(phase == p_header, [&] {
+    }).elsewhen(phase == fill_phase::header, [&] {
       hls::when(arrived == hls::constant<L::header_words>{}, [&] {
         spans_left.next = hls::wrap<address>(hls::bits<15, 0>(win));
         record_base.next = hls::wrap<address>(hls::bits<31, 16>(win));
@@ -318,64 +309,64 @@ struct serial_fill : hls::block<D> {
         span_addr.next = address(L::first_span);
         // next_span() on the registers as they will be: the count is known only now.
         hls::when(hls::bits<15, 0>(win) == 0_c, [&] {
-          goto_phase(p_idle);
+          goto_phase(fill_phase::idle);
           finished.next = 1_c;
         }).otherwise([&] {
           request(address(L::first_span), L::span_words);
           span_addr.next = address(L::first_span + L::span_words);
           spans_left.next = hls::wrap<address>(hls::bits<15, 0>(win) - 1_c);
-          goto_phase(p_span);
+          goto_phase(fill_phase::span);
         });
       });
-    }).elsewhen(phase == p_span, [&] {
+    }).elsewhen(phase == fill_phase::span, [&] {
       hls::when(arrived == hls::constant<L::span_words>{}, [&] {
         const auto s = unpack<serial_span<C, D>>(std::array<uint<32>, 1>{hls::bits<127, 96>(win)});
         x.next = s.x0;
         x1.next = s.x1;
         y.next = s.y;
-        hls::when(s.tri == hls::constant<background_id<C>>{}, [&] { goto_phase(p_background); }).otherwise([&] {
+        hls::when(s.tri == hls::constant<background_id<C>>{}, [&] { goto_phase(fill_phase::background); }).otherwise([&] {
           const uint<16> t = s.tri;
           request(hls::wrap<address>(record_base + (t << 6) - (t << 2)), L::plane_words);
           attribute.next = 0_c;
-          goto_phase(p_plane);
+          goto_phase(fill_phase::plane);
         });
       });
-    }).elsewhen(phase == p_plane, [&] {
-      hls::when(arrived == hls::constant<L::plane_words>{}, [&] { goto_phase(p_evaluate); });
-    }).elsewhen(phase == p_evaluate, [&] {
+    }).elsewhen(phase == fill_phase::plane, [&] {
+      hls::when(arrived == hls::constant<L::plane_words>{}, [&] { goto_phase(fill_phase::evaluate); });
+    }).elsewhen(phase == fill_phase::evaluate, [&] {
       hls::when(plane_done, [&] {
         attribute.next = hls::wrap<uint<3>>(attribute + 1_c);
         // The next burst continues where this one ended.
         hls::when(attribute == hls::constant<attribute_count - 1>{}, [&] {
           request(read_addr, L::extras_words);
-          goto_phase(p_extras);
+          goto_phase(fill_phase::extras);
         }).otherwise([&] {
           request(read_addr, L::plane_words);
-          goto_phase(p_plane);
+          goto_phase(fill_phase::plane);
         });
       });
-    }).elsewhen(phase == p_extras, [&] {
+    }).elsewhen(phase == fill_phase::extras, [&] {
       hls::when(arrived == hls::constant<L::extras_words>{}, [&] {
         const auto e = unpack<triangle_shading<C, D>>(std::array<uint<32>, 2>{hls::bits<95, 64>(win), hls::bits<127, 96>(win)});
         extras.next = e;
-        goto_phase(hls::select(e.textured, uint<4>(p_texel), uint<4>(p_pixel)));
+        goto_phase(hls::select(e.textured, uint<4>(fill_phase::texel), uint<4>(fill_phase::pixel)));
       });
-    }).elsewhen(phase == p_texel, [&] {
+    }).elsewhen(phase == fill_phase::texel, [&] {
       // The address is registered first: texel_of() is a long path on its own.
       hls::when(cycle == 0_c, [&] { texel_addr.next = texel_word; });
       hls::when(cycle == 1_c, [&] { request(texel_addr, 1); });
       hls::when((cycle > 1_c) & (arrived == 1_c), [&] {
         texel.next = texel_from_word<C>(hls::cat(top, top), at.byte);
-        goto_phase(p_pixel);
+        goto_phase(fill_phase::pixel);
       });
-    }).elsewhen(phase == p_pixel, [&] {
+    }).elsewhen(phase == fill_phase::pixel, [&] {
       hls::when(pixel_done, [&] {
         write_pixel(pixel_result);
-        hls::when(x == x1, next_span).otherwise([&] { goto_phase(p_step); });
+        hls::when(x == x1, next_span).otherwise([&] { goto_phase(fill_phase::step); });
       });
-    }).elsewhen(phase == p_step, [&] {
+    }).elsewhen(phase == fill_phase::step, [&] {
       hls::when(cycle == hls::constant<attribute_count - 1>{}, next_pixel);
-    }).elsewhen(phase == p_background, [&] {
+    }).elsewhen(phase == fill_phase::background, [&] {
       write_pixel(consts.sky);
       hls::when(x == x1, next_span).otherwise([&] { x.next = hls::wrap<pixel_x<C, V>>(x + 1_c); });
     });
@@ -383,7 +374,7 @@ struct serial_fill : hls::block<D> {
     frame_write = write_go;
     frame_addr = write_addr;
     frame_data = write_data;
-    busy = phase != p_idle;
+    busy = phase != fill_phase::idle;
     done = finished;
     pixels = pixel_count;
   }
