@@ -13,6 +13,18 @@ void register_blocks(hls::registry& r) {
          {{"cycles_per_bit", "clock cycles per bit on the line", 25, {}, 4, 65535}},
          [](const hls::param_values& p) { return hls::trace<uart_rx>(static_cast<int>(p.at("cycles_per_bit"))); },
          {}});
+  r.add({"sensor_stage",
+         "sensor stage: a 128x128 frame through blur, noise and quantisation, a pixel every 11 cycles",
+         "board/sensor_stage.hpp",
+         {},
+         [](const hls::param_values&) { return hls::trace<sensor_stage>(); },
+         {}});
+  r.add({"video_out",
+         "640x480 video out: the front frame buffer scaled up to 480x480, swapped at vertical blank",
+         "board/video_out.hpp",
+         {},
+         [](const hls::param_values&) { return hls::trace<video_out>(); },
+         {}});
   r.add({"display_board",
          "iCEBreaker board core: UART link, double-buffered SPRAM frame, 640x480 video scaled up",
          "board/display_board.hpp",

@@ -22,8 +22,7 @@
 //   output dropped_pixels  uint<16> U16.0
 //   output framing_errors  uint<16> U16.0
 //
-// State: 862 register bits, 1048576 memory bits.
-// Pipeline sensing: 3 stages, one item per cycle, all stages advance together.
+// State: 268 register bits, 1048576 memory bits.
 // ==============================================================================
 `default_nettype none
 
@@ -46,26 +45,6 @@ module display_board_c25 (
 );
 
   // ---- state ----
-  reg         [9:0]   h;
-  reg         [9:0]   v;
-  reg         [6:0]   column;
-  reg         [8:0]   column_rem;
-  reg         [6:0]   row;
-  reg         [8:0]   row_rem;
-  reg                 stepping_columns;
-  reg                 window_columns;
-  reg                 window_lines;
-  reg                 read_stage;
-  reg                 de_stage;
-  reg                 hsync_stage;
-  reg                 vsync_stage;
-  reg                 de;
-  reg                 hsync_n;
-  reg                 vsync_n;
-  reg         [3:0]   grey;
-  reg                 front;
-  reg                 swap_pending;
-  reg         [15:0]  shown;
   reg         [2:0]   link;
   reg         [7:0]   command;
   reg         [2:0]   argument_index;
@@ -98,49 +77,7 @@ module display_board_c25 (
   reg                 tx_full;
   reg         [7:0]   tx_byte;
   reg         [15:0]  bad;
-  reg         [6:0]   px;
-  reg         [6:0]   py;
-  reg         [3:0]   step;
-  reg         [13:0]  window_0;
-  reg         [13:0]  window_1;
-  reg         [13:0]  window_2;
-  reg         [13:0]  window_3;
-  reg         [13:0]  window_4;
-  reg         [13:0]  window_5;
-  reg         [13:0]  window_6;
-  reg         [13:0]  window_7;
-  reg         [13:0]  window_8;
-  reg                 finishing;
-  reg                 p1_sensing_valid;
-  reg                 p2_sensing_valid;
-  reg                 p3_sensing_valid;
-  reg         [31:0]  seed;
-  reg         [15:0]  frame_number;
-  reg                 sensor_on;
-  reg                 out_go;
-  reg         [13:0]  out_address;
-  reg         [15:0]  out_pixel;
   reg         [15:0]  dropped;
-  reg         [13:0]  p1_window_0;
-  reg         [13:0]  p1_window_2;
-  reg         [13:0]  p1_window_6;
-  reg         [13:0]  p1_window_8;
-  reg         [13:0]  p1_window_1;
-  reg         [13:0]  p1_window_3;
-  reg         [13:0]  p1_window_5;
-  reg         [13:0]  p1_window_7;
-  reg         [13:0]  p1_window_4;
-  reg         [13:0]  p2_window_4;
-  reg         [16:0]  p2_add289;
-  reg         [16:0]  p2_add276;
-  reg         [31:0]  p1_xor263;
-  reg         [31:0]  p2_xor263;
-  reg         [18:0]  p3_shr303;
-  reg  signed [7:0]   p3_sub314;
-  reg                 p1_sensor_on;
-  reg                 p2_sensor_on;
-  reg                 p3_sensor_on;
-  reg         [13:0]  p3_window_4;
   // memory buffer0: 16384 x 16 bits, single-port SPRAM (no-change read)
   reg         [15:0]  buffer0 [0:16383];
   reg         [15:0]  buffer0_q;
@@ -167,266 +104,152 @@ module display_board_c25 (
   wire                fill_unit_busy;
   wire                fill_unit_done;
   wire        [31:0]  fill_unit_pixels;
+  wire                video_reads;
+  wire        [13:0]  video_source;
+  wire                video_front_buffer;
+  wire                video_swap_pending;
+  wire        [15:0]  video_frames_shown;
+  wire                video_de;
+  wire                video_hsync_n;
+  wire                video_vsync_n;
+  wire        [3:0]   video_grey;
+  wire                sensor_read;
+  wire        [13:0]  sensor_read_address;
+  wire                sensor_write;
+  wire        [13:0]  sensor_write_address;
+  wire        [15:0]  sensor_write_pixel;
+  wire                sensor_done;
 
   // ---- combinational logic ----
-  wire        [15:0]  _mux_95 = front ? buffer1_q : buffer0_q;
-  wire                read_stage_next = window_columns & window_lines;
-  wire                de_stage_next = (h < 10'd640) & (v < 10'd480);
-  wire                hsync_stage_next = ~((10'd656 <= h) & (h < 10'd752));
-  wire                vsync_stage_next = ~((10'd490 <= v) & (v < 10'd492));
-  wire        [3:0]   grey_next = read_stage ? _mux_95[13:10] : 4'd0;
-  wire                _eq_121 = h == 10'd799;
-  wire        [9:0]   _add_125 = {1'b0, column_rem} + 10'd128;
-  wire                _le_126 = 10'd480 <= _add_125;
-  wire        [10:0]  _add_133 = {1'b0, h} + 11'd1;
-  wire        [9:0]   h_next = ~_eq_121 ? _add_133[9:0] : (_eq_121 ? 10'd0 : h);
-  wire                _eq_138 = h == 10'd79;
-  wire                stepping_columns_next = (h == 10'd558) ? 1'd0 : (_eq_138 ? 1'd1 : stepping_columns);
-  wire                window_columns_next = (h == 10'd559) ? 1'd0 : (_eq_138 ? 1'd1 : window_columns);
-  wire                _and_153 = ~_eq_138 & stepping_columns;
-  wire signed [10:0]  _mux_157 = _le_126 ? ({1'b0, _add_125} - 11'd480) : {1'b0, _add_125};
-  wire        [8:0]   column_rem_next = _and_153 ? _mux_157[8:0] : (_eq_138 ? 9'd0 : column_rem);
-  wire        [7:0]   _add_162 = {1'b0, column} + {{7{1'b0}}, _le_126};
-  wire        [6:0]   column_next = _and_153 ? _add_162[6:0] : (_eq_138 ? 7'd0 : column);
-  wire                _eq_167 = v == 10'd524;
-  wire        [9:0]   _add_169 = {1'b0, row_rem} + 10'd128;
-  wire                _le_170 = 10'd480 <= _add_169;
-  wire                _eq_173 = v == 10'd479;
-  wire                _and_176 = _eq_121 & _eq_167;
-  wire                window_lines_next = _and_176 ? 1'd1 : ((_eq_121 & _eq_173) ? 1'd0 : window_lines);
-  wire        [10:0]  _add_183 = {1'b0, v} + 11'd1;
-  wire                _and_185 = _eq_121 & ~_eq_167;
-  wire        [9:0]   v_next = _and_185 ? _add_183[9:0] : (_and_176 ? 10'd0 : v);
-  wire signed [10:0]  _mux_191 = _le_170 ? ({1'b0, _add_169} - 11'd480) : {1'b0, _add_169};
-  wire                _and_193 = _and_185 & (window_lines & ~_eq_173);
-  wire        [8:0]   row_rem_next = _and_193 ? _mux_191[8:0] : (_and_176 ? 9'd0 : row_rem);
-  wire        [7:0]   _add_197 = {1'b0, row} + {{7{1'b0}}, _le_170};
-  wire        [6:0]   row_next = _and_193 ? _add_197[6:0] : (_and_176 ? 7'd0 : row);
-  wire                _not_201 = ~front;
-  wire                _and_202 = _eq_121 & (_eq_173 & swap_pending);
-  wire                front_next = _and_202 ? _not_201 : front;
-  wire        [16:0]  _add_207 = {1'b0, shown} + 17'd1;
-  wire        [15:0]  shown_next = _and_202 ? _add_207[15:0] : shown;
-  wire                _eq_213 = address[15:14] == 2'd0;
-  wire                _eq_215 = address[15:14] == {1'd0, write_target};
-  wire        [16:0]  _add_217 = {1'b0, address} + 17'd1;
-  wire signed [16:0]  _sub_221 = {1'b0, remaining} - 17'd1;
-  wire                _not_225 = ~tx_full;
-  wire                _eq_227 = step == 4'd10;
-  wire                _eq_229 = link == 3'd6;
-  wire                _and_230 = _eq_229 & _eq_227;
-  wire        [9:0]   _resize_232 = {{3{1'b0}}, py};
-  wire        [9:0]   _resize_233 = {{3{1'b0}}, px};
-  wire        [31:0]  _xor_241 = ((seed ^ ({{16{1'b0}}, frame_number} << 20)) ^ ({{22{1'b0}}, _resize_232} << 10)) ^ {{22{1'b0}}, _resize_233};
-  wire        [31:0]  _xor_243 = _xor_241 ^ (_xor_241 << 13);
-  wire        [31:0]  _xor_245 = _xor_243 ^ (_xor_243 >> 17);
-  wire        [31:0]  _xor_249 = (_xor_245 ^ (_xor_245 << 5)) ^ 32'h9e3779b9;
-  wire        [31:0]  _xor_251 = _xor_249 ^ (_xor_249 << 13);
-  wire        [31:0]  _xor_253 = _xor_251 ^ (_xor_251 >> 17);
-  wire        [31:0]  _xor_256 = (_xor_253 ^ (_xor_253 << 5)) ^ 32'h9e3779b9;
-  wire        [31:0]  _xor_258 = _xor_256 ^ (_xor_256 << 13);
-  wire        [31:0]  _xor_260 = _xor_258 ^ (_xor_258 >> 17);
-  wire        [31:0]  _xor_263 = (_xor_260 ^ (_xor_260 << 5)) ^ 32'h9e3779b9;
-  wire        [14:0]  _add_268 = {1'b0, p1_window_0} + {1'b0, p1_window_2};
-  wire        [15:0]  _add_272 = {1'b0, _add_268} + {{2{1'b0}}, p1_window_6};
-  wire        [16:0]  _add_276 = {1'b0, _add_272} + {{3{1'b0}}, p1_window_8};
-  wire        [14:0]  _add_281 = {1'b0, p1_window_1} + {1'b0, p1_window_3};
-  wire        [15:0]  _add_285 = {1'b0, _add_281} + {{2{1'b0}}, p1_window_5};
-  wire        [16:0]  _add_289 = {1'b0, _add_285} + {{3{1'b0}}, p1_window_7};
-  wire        [15:0]  _shl_293 = {{2{1'b0}}, p2_window_4} << 2;
-  wire        [16:0]  _shl_295 = p2_add289 << 1;
-  wire        [17:0]  _add_299 = {1'b0, p2_add276} + {1'b0, _shl_295};
-  wire        [18:0]  _shr_303 = ({1'b0, _add_299} + {{3{1'b0}}, _shl_293}) >> 4;
-  wire        [5:0]   _slice_306 = p2_xor263[11:6];
-  wire        [5:0]   _slice_307 = p2_xor263[5:0];
-  wire        [6:0]   _add_310 = {1'b0, _slice_307} + {1'b0, _slice_306};
-  wire signed [7:0]   _sub_314 = {1'b0, _add_310} - 8'd63;
-  wire signed [20:0]  _add_319 = {{2{1'b0}}, p3_shr303} + {{13{p3_sub314[7]}}, p3_sub314};
-  wire        [13:0]  _mux_334 = p3_sensor_on ? ((~_add_319[20] & |_add_319[19:14]) ? 14'h3fff : (_add_319[20] ? 14'd0 : _add_319[13:0])) : p3_window_4;
-  wire                _and_337 = read_go & ~read_stage_next;
-  wire                _eq_339 = link == 3'd0;
-  wire                _and_340 = _eq_339 & rx_unit_byte_valid;
-  wire        [7:0]   command_next = _and_340 ? rx_unit_byte_data : command;
-  wire                _or_352 = ((rx_unit_byte_data == 8'd87) | (rx_unit_byte_data == 8'd82)) | (rx_unit_byte_data == 8'd80);
-  wire                _and_354 = _and_340 & _or_352;
-  wire                _eq_359 = rx_unit_byte_data == 8'd70;
-  wire                fill_go_next = _and_340 & (~_or_352 & _eq_359);
-  wire                _or_365 = _or_352 | _eq_359;
-  wire                _eq_368 = rx_unit_byte_data == 8'd83;
-  wire                _and_372 = _and_340 & (~_or_365 & _eq_368);
-  wire                swap_pending_next = _and_372 ? 1'd1 : (_and_202 ? 1'd0 : swap_pending);
-  wire                _or_375 = _or_365 | _eq_368;
-  wire                _eq_378 = rx_unit_byte_data == 8'd81;
-  wire                _and_389 = _and_340 & (~_or_375 & _eq_378);
-  wire        [2:0]   _mux_401 = _and_389 ? 3'd5 : (_and_372 ? 3'd4 : (fill_go_next ? 3'd7 : (_and_354 ? 3'd1 : link)));
-  wire        [16:0]  _add_405 = {1'b0, bad} + 17'd1;
-  wire        [15:0]  _mux_410 = |_add_405[16] ? 16'hffff : _add_405[15:0];
-  wire        [15:0]  _mux_412 = (_and_340 & ~(_or_375 | _eq_378)) ? _mux_410 : bad;
-  wire                _eq_413 = link == 3'd1;
-  wire                _and_418 = (~_eq_339 & _eq_413) & rx_unit_byte_valid;
-  wire        [47:0]  arguments_next = _and_418 ? {rx_unit_byte_data, arguments[47:8]} : arguments;
-  wire        [3:0]   _add_422 = {1'b0, argument_index} + 4'd1;
-  wire        [2:0]   argument_index_next = _and_418 ? _add_422[2:0] : (_and_354 ? 3'd0 : argument_index);
-  wire                _eq_425 = command == 8'd80;
-  wire        [15:0]  _concat_432 = {rx_unit_byte_data, arguments[47:40]};
-  wire                _and_434 = _and_418 & (~_eq_425 & (argument_index == 3'd3));
-  wire                write_target_next = _and_434 ? arguments[38] : write_target;
-  wire                _eq_442 = _concat_432 == 16'd0;
-  wire                _eq_445 = command == 8'd87;
-  wire        [2:0]   _mux_450 = (_and_434 & (~_eq_442 & _eq_445)) ? 3'd2 : ((_and_434 & _eq_442) ? 3'd0 : _mux_401);
-  wire        [2:0]   _mux_454 = (_and_434 & ~(_eq_442 | _eq_445)) ? 3'd3 : _mux_450;
-  wire                _and_458 = _and_418 & (_eq_425 & (argument_index == 3'd6));
-  wire        [31:0]  seed_next = _and_458 ? arguments[31:0] : seed;
-  wire        [15:0]  frame_number_next = _and_458 ? arguments[47:32] : frame_number;
-  wire                _eq_463 = rx_unit_byte_data == 8'd1;
-  wire                sensor_on_next = _and_458 ? _eq_463 : sensor_on;
-  wire                _or_467 = (rx_unit_byte_data == 8'd0) | _eq_463;
-  wire                _and_468 = _and_458 & _or_467;
-  wire                _and_474 = _and_458 & ~_or_467;
-  wire                _or_477 = _eq_339 | _eq_413;
-  wire                _eq_479 = link == 3'd2;
-  wire                _not_482 = ~high_byte;
-  wire                _and_483 = (~_or_477 & _eq_479) & rx_unit_byte_valid;
-  wire                _and_484 = _and_483 & _not_482;
-  wire        [7:0]   low_byte_next = _and_484 ? rx_unit_byte_data : low_byte;
-  wire                _not_487 = ~_not_482;
-  wire                _and_488 = _and_483 & _not_487;
-  wire                write_go_next = _and_488 & _eq_215;
+  wire                _eq_54 = link == 3'd0;
+  wire                _and_55 = _eq_54 & rx_unit_byte_valid;
+  wire                _eq_58 = rx_unit_byte_data == 8'd83;
+  wire                _and_59 = _and_55 & _eq_58;
+  wire                _eq_70 = argument_index == 3'd6;
+  wire                _eq_73 = command == 8'd80;
+  wire                _eq_76 = link == 3'd1;
+  wire                _and_79 = ((_eq_76 & rx_unit_byte_valid) & _eq_73) & _eq_70;
+  wire                _eq_83 = rx_unit_byte_data == 8'd1;
+  wire                _or_86 = (rx_unit_byte_data == 8'd0) | _eq_83;
+  wire                _and_87 = _and_79 & _or_86;
+  wire                _eq_88 = link == 3'd6;
+  wire                _and_96 = read_go & ~video_reads;
+  wire                _not_99 = ~tx_full;
+  wire        [16:0]  _add_102 = {1'b0, address} + 17'd1;
+  wire signed [16:0]  _sub_106 = {1'b0, remaining} - 17'd1;
+  wire        [7:0]   command_next = _and_55 ? rx_unit_byte_data : command;
+  wire                _or_117 = ((rx_unit_byte_data == 8'd87) | (rx_unit_byte_data == 8'd82)) | (rx_unit_byte_data == 8'd80);
+  wire                _and_118 = _and_55 & _or_117;
+  wire                _eq_123 = rx_unit_byte_data == 8'd70;
+  wire                fill_go_next = _and_55 & (~_or_117 & _eq_123);
+  wire                _or_129 = _or_117 | _eq_123;
+  wire        [2:0]   _mux_134 = (_and_55 & (~_or_129 & _eq_58)) ? 3'd4 : (fill_go_next ? 3'd7 : (_and_118 ? 3'd1 : link));
+  wire                _or_135 = _or_129 | _eq_58;
+  wire                _eq_138 = rx_unit_byte_data == 8'd81;
+  wire                _and_149 = _and_55 & (~_or_135 & _eq_138);
+  wire        [16:0]  _add_165 = {1'b0, bad} + 17'd1;
+  wire        [15:0]  _mux_170 = |_add_165[16] ? 16'hffff : _add_165[15:0];
+  wire        [15:0]  _mux_172 = (_and_55 & ~(_or_135 | _eq_138)) ? _mux_170 : bad;
+  wire                _and_177 = (~_eq_54 & _eq_76) & rx_unit_byte_valid;
+  wire        [47:0]  arguments_next = _and_177 ? {rx_unit_byte_data, arguments[47:8]} : arguments;
+  wire        [3:0]   _add_181 = {1'b0, argument_index} + 4'd1;
+  wire        [2:0]   argument_index_next = _and_177 ? _add_181[2:0] : (_and_118 ? 3'd0 : argument_index);
+  wire        [15:0]  _concat_190 = {rx_unit_byte_data, arguments[47:40]};
+  wire                _and_192 = _and_177 & (~_eq_73 & (argument_index == 3'd3));
+  wire                write_target_next = _and_192 ? arguments[38] : write_target;
+  wire                _eq_200 = _concat_190 == 16'd0;
+  wire                _eq_203 = command == 8'd87;
+  wire        [2:0]   _mux_208 = (_and_192 & (~_eq_200 & _eq_203)) ? 3'd2 : ((_and_192 & _eq_200) ? 3'd0 : (_and_149 ? 3'd5 : _mux_134));
+  wire        [2:0]   _mux_212 = (_and_192 & ~(_eq_200 | _eq_203)) ? 3'd3 : _mux_208;
+  wire                _and_214 = _and_177 & (_eq_73 & _eq_70);
+  wire                _and_218 = _and_214 & ~_or_86;
+  wire                _or_221 = _eq_54 | _eq_76;
+  wire                _eq_223 = link == 3'd2;
+  wire                _eq_228 = address[15:14] == {1'd0, write_target};
+  wire                _not_229 = ~high_byte;
+  wire                _and_230 = (~_or_221 & _eq_223) & rx_unit_byte_valid;
+  wire                _and_231 = _and_230 & _not_229;
+  wire        [7:0]   low_byte_next = _and_231 ? rx_unit_byte_data : low_byte;
+  wire                _not_234 = ~_not_229;
+  wire                _and_235 = _and_230 & _not_234;
+  wire                write_go_next = _and_235 & _eq_228;
   wire                write_commands_next = write_go_next ? write_target : write_commands;
   wire        [13:0]  write_address_next = write_go_next ? address[13:0] : write_address;
   wire        [15:0]  write_pixel_next = write_go_next ? {rx_unit_byte_data, low_byte} : write_pixel;
-  wire        [16:0]  _add_497 = {1'b0, dropped} + 17'd1;
-  wire        [15:0]  _mux_501 = |_add_497[16] ? 16'hffff : _add_497[15:0];
-  wire                _eq_507 = remaining == 16'd1;
-  wire                _or_510 = _or_477 | _eq_479;
-  wire                _eq_511 = link == 3'd3;
-  wire                _and_513 = ~_or_510 & _eq_511;
-  wire                _and_514 = _and_513 & _and_337;
-  wire                read_from_next = _and_514 ? front : read_from;
-  wire                _and_523 = _and_513 & ((~word_held & ~read_pending) & ~read_go);
-  wire                read_go_next = (_and_523 & _eq_213) ? 1'd1 : (_and_514 ? 1'd0 : read_go);
-  wire                _and_527 = _and_523 & ~_eq_213;
-  wire                _mux_530 = _and_527 ? 1'd0 : (_and_488 ? 1'd0 : (_and_484 ? 1'd1 : (_and_434 ? 1'd0 : high_byte)));
-  wire        [15:0]  dropped_next = _and_527 ? _mux_501 : ((_and_488 & ~_eq_215) ? _mux_501 : dropped);
-  wire                _and_532 = _and_513 & read_pending;
-  wire                read_pending_next = _and_532 ? 1'd0 : (_and_514 ? 1'd1 : read_pending);
-  wire        [15:0]  word_next = _and_532 ? (read_from ? buffer1_q : buffer0_q) : (_and_527 ? 16'd0 : word);
-  wire                _and_542 = (_and_513 & word_held) & _not_225;
-  wire                high_byte_next = (_and_542 & _not_482) ? 1'd1 : (_and_532 ? 1'd0 : _mux_530);
-  wire                _and_547 = _and_542 & _not_487;
-  wire                word_held_next = _and_547 ? 1'd0 : (_and_532 ? 1'd1 : (_and_527 ? 1'd1 : (_and_434 ? 1'd0 : word_held)));
-  wire        [15:0]  address_next = _and_547 ? _add_217[15:0] : (_and_488 ? _add_217[15:0] : (_and_434 ? arguments[39:24] : address));
-  wire        [15:0]  remaining_next = _and_547 ? _sub_221[15:0] : (_and_488 ? _sub_221[15:0] : (_and_434 ? _concat_432 : remaining));
-  wire        [2:0]   _mux_552 = (_and_547 & _eq_507) ? 3'd0 : ((_and_488 & _eq_507) ? 3'd0 : (_and_474 ? 3'd0 : (_and_468 ? 3'd6 : _mux_454)));
-  wire                _or_553 = _or_510 | _eq_511;
-  wire                _and_555 = ~_or_553 & _eq_229;
-  wire                _eq_556 = step == 4'd1;
-  wire                _eq_560 = step == 4'd2;
-  wire                _eq_563 = step == 4'd3;
-  wire                _eq_566 = step == 4'd4;
-  wire                _eq_569 = step == 4'd5;
-  wire                _eq_572 = step == 4'd6;
-  wire                _eq_575 = step == 4'd7;
-  wire                _eq_578 = step == 4'd8;
-  wire        [13:0]  window_0_next = _and_555 ? (_eq_556 ? upload_q[13:0] : window_0) : window_0;
-  wire        [13:0]  window_1_next = _and_555 ? (_eq_560 ? upload_q[13:0] : window_1) : window_1;
-  wire        [13:0]  window_2_next = _and_555 ? (_eq_563 ? upload_q[13:0] : window_2) : window_2;
-  wire        [13:0]  window_3_next = _and_555 ? (_eq_566 ? upload_q[13:0] : window_3) : window_3;
-  wire        [13:0]  window_4_next = _and_555 ? (_eq_569 ? upload_q[13:0] : window_4) : window_4;
-  wire        [13:0]  window_5_next = _and_555 ? (_eq_572 ? upload_q[13:0] : window_5) : window_5;
-  wire        [13:0]  window_6_next = _and_555 ? (_eq_575 ? upload_q[13:0] : window_6) : window_6;
-  wire        [13:0]  window_7_next = _and_555 ? (_eq_578 ? upload_q[13:0] : window_7) : window_7;
-  wire        [13:0]  window_8_next = _and_555 ? ((step == 4'd9) ? upload_q[13:0] : window_8) : window_8;
-  wire        [4:0]   _add_594 = {1'b0, step} + 5'd1;
-  wire                _and_597 = _and_555 & _eq_227;
-  wire        [3:0]   step_next = _and_597 ? 4'd0 : (_and_555 ? _add_594[3:0] : (_and_468 ? 4'd0 : step));
-  wire        [13:0]  out_address_next = _and_597 ? {py, px} : out_address;
-  wire        [7:0]   _add_602 = {1'b0, px} + 8'd1;
-  wire        [6:0]   px_next = _and_597 ? _add_602[6:0] : (_and_468 ? 7'd0 : px);
-  wire                _eq_606 = px == 7'd127;
-  wire        [7:0]   _add_608 = {1'b0, py} + 8'd1;
-  wire        [6:0]   py_next = (_and_597 & _eq_606) ? _add_608[6:0] : (_and_468 ? 7'd0 : py);
-  wire                _eq_612 = py == 7'd127;
-  wire                _and_617 = _and_555 & (finishing & p3_sensing_valid);
-  wire                finishing_next = _and_617 ? 1'd0 : ((_and_597 & (_eq_606 & _eq_612)) ? 1'd1 : finishing);
-  wire                _or_631 = _or_553 | _eq_229;
-  wire                _eq_632 = link == 3'd7;
-  wire                _and_635 = (~_or_631 & _eq_632) & fill_unit_done;
-  wire                _or_647 = _or_631 | _eq_632;
-  wire                _eq_648 = link == 3'd4;
-  wire                _and_653 = (~_or_647 & _eq_648) & ~swap_pending;
-  wire        [7:0]   reply_0_next = _and_653 ? 8'd75 : (_and_635 ? 8'd68 : (_and_617 ? 8'd68 : (_and_389 ? shown[7:0] : reply_0)));
-  wire        [7:0]   reply_1_next = _and_653 ? reply_1 : (_and_635 ? reply_1 : (_and_617 ? reply_1 : (_and_389 ? shown[15:8] : reply_1)));
-  wire        [7:0]   reply_2_next = _and_653 ? reply_2 : (_and_635 ? reply_2 : (_and_617 ? reply_2 : (_and_389 ? bad[7:0] : reply_2)));
-  wire        [7:0]   reply_3_next = _and_653 ? reply_3 : (_and_635 ? reply_3 : (_and_617 ? reply_3 : (_and_389 ? bad[15:8] : reply_3)));
-  wire        [7:0]   reply_4_next = _and_653 ? reply_4 : (_and_635 ? reply_4 : (_and_617 ? reply_4 : (_and_389 ? dropped[7:0] : reply_4)));
-  wire        [7:0]   reply_5_next = _and_653 ? reply_5 : (_and_635 ? reply_5 : (_and_617 ? reply_5 : (_and_389 ? dropped[15:8] : reply_5)));
-  wire        [7:0]   reply_6_next = _and_653 ? reply_6 : (_and_635 ? reply_6 : (_and_617 ? reply_6 : (_and_389 ? rx_unit_framing_errors[7:0] : reply_6)));
-  wire        [7:0]   reply_7_next = _and_653 ? reply_7 : (_and_635 ? reply_7 : (_and_617 ? reply_7 : (_and_389 ? rx_unit_framing_errors[15:8] : reply_7)));
-  wire        [2:0]   reply_last_next = _and_653 ? 3'd0 : (_and_635 ? 3'd0 : (_and_617 ? 3'd0 : (_and_389 ? 3'd7 : reply_last)));
-  wire        [2:0]   _mux_663 = _and_653 ? 3'd0 : (_and_635 ? 3'd0 : (_and_617 ? 3'd0 : (_and_389 ? 3'd0 : reply_index)));
-  wire        [7:0]   _mux_672 = (reply_index == 3'd3) ? reply_3 : ((reply_index == 3'd2) ? reply_2 : ((reply_index == 3'd1) ? reply_1 : reply_0));
-  wire        [7:0]   _mux_678 = (reply_index == 3'd6) ? reply_6 : ((reply_index == 3'd5) ? reply_5 : ((reply_index == 3'd4) ? reply_4 : _mux_672));
-  wire                _and_681 = ~(_or_647 | _eq_648) & _not_225;
-  wire                tx_full_next = _and_681 ? 1'd1 : (_and_542 ? 1'd1 : ((tx_full & tx_unit_byte_ready) ? 1'd0 : tx_full));
-  wire        [7:0]   tx_byte_next = _and_681 ? ((reply_index == 3'd7) ? reply_7 : _mux_678) : (_and_542 ? (high_byte ? word[15:8] : word[7:0]) : tx_byte);
-  wire        [3:0]   _add_685 = {1'b0, reply_index} + 4'd1;
-  wire        [2:0]   reply_index_next = _and_681 ? _add_685[2:0] : _mux_663;
-  wire        [2:0]   link_next = (_and_681 & (reply_index == reply_last)) ? 3'd0 : (_and_653 ? 3'd5 : (_and_635 ? 3'd5 : (_and_617 ? 3'd5 : _mux_552)));
-  wire        [13:0]  _mux_691 = read_stage_next ? {row, column} : address[13:0];
-  wire        [13:0]  _mux_692 = _not_201 ? _mux_691 : out_address;
-  wire                _and_694 = ~_not_201 & out_go;
-  wire                _or_695 = read_stage_next | _and_337;
-  wire                _and_696 = _not_201 & _or_695;
-  wire        [13:0]  _mux_697 = front ? _mux_691 : out_address;
-  wire                _and_698 = _not_201 & out_go;
-  wire                _and_699 = front & _or_695;
-  wire signed [7:0]   _sub_702 = {1'b0, px} - 8'd1;
-  wire        [6:0]   _mux_705 = (px == 7'd0) ? px : _sub_702[6:0];
-  wire        [6:0]   _mux_706 = _eq_606 ? px : _add_602[6:0];
-  wire signed [7:0]   _sub_708 = {1'b0, py} - 8'd1;
-  wire        [6:0]   _mux_711 = (py == 7'd0) ? py : _sub_708[6:0];
-  wire        [6:0]   _mux_712 = _eq_612 ? py : _add_608[6:0];
-  wire                _eq_713 = step == 4'd0;
-  wire        [6:0]   _mux_720 = _eq_563 ? _mux_705 : (_eq_560 ? _mux_706 : (_eq_556 ? px : (_eq_713 ? _mux_705 : px)));
-  wire        [6:0]   _mux_721 = _eq_563 ? py : (_eq_560 ? _mux_711 : (_eq_556 ? _mux_711 : (_eq_713 ? _mux_711 : py)));
-  wire        [6:0]   _mux_728 = _eq_575 ? px : (_eq_572 ? _mux_705 : (_eq_569 ? _mux_706 : (_eq_566 ? px : _mux_720)));
-  wire        [6:0]   _mux_729 = _eq_575 ? _mux_712 : (_eq_572 ? _mux_712 : (_eq_569 ? py : (_eq_566 ? py : _mux_721)));
-  wire                _and_733 = _eq_229 & (step < 4'd9);
-  wire        [15:0]  _mux_735 = fill_unit_frame_write ? fill_unit_frame_data : write_pixel;
-  wire                _or_738 = (write_go & ~write_commands) | fill_unit_frame_write;
-  wire        [13:0]  _mux_740 = _and_733 ? {(_eq_578 ? _mux_712 : _mux_729), (_eq_578 ? _mux_706 : _mux_728)} : (fill_unit_frame_write ? fill_unit_frame_addr : write_address);
-  wire                _and_741 = write_go & write_commands;
-  wire        [13:0]  _mux_742 = fill_unit_busy ? fill_unit_mem_addr : write_address;
-  wire                _or_747 = (((_eq_511 | _eq_648) | (link == 3'd5)) | _eq_229) | _eq_632;
-  wire        [15:0]  bad_next = (rx_unit_byte_valid & _or_747) ? _mux_410 : (_and_474 ? _mux_410 : _mux_412);
-  wire        [13:0]  buffer0_addr = _and_694 ? _mux_692 : _mux_692;
-  wire        [13:0]  buffer1_addr = _and_698 ? _mux_697 : _mux_697;
-  wire        [13:0]  upload_addr = _or_738 ? _mux_740 : _mux_740;
-  wire        [13:0]  commands_addr = _and_741 ? _mux_742 : _mux_742;
+  wire        [16:0]  _add_245 = {1'b0, dropped} + 17'd1;
+  wire        [15:0]  _mux_249 = |_add_245[16] ? 16'hffff : _add_245[15:0];
+  wire                _eq_255 = remaining == 16'd1;
+  wire        [2:0]   _mux_257 = (_and_235 & _eq_255) ? 3'd0 : (_and_218 ? 3'd0 : ((_and_214 & _or_86) ? 3'd6 : _mux_212));
+  wire                _or_258 = _or_221 | _eq_223;
+  wire                _eq_259 = link == 3'd3;
+  wire                _and_261 = ~_or_258 & _eq_259;
+  wire                _eq_263 = address[15:14] == 2'd0;
+  wire                _and_264 = _and_261 & _and_96;
+  wire                read_from_next = _and_264 ? video_front_buffer : read_from;
+  wire                _and_273 = _and_261 & ((~word_held & ~read_pending) & ~read_go);
+  wire                read_go_next = (_and_273 & _eq_263) ? 1'd1 : (_and_264 ? 1'd0 : read_go);
+  wire                _and_277 = _and_273 & ~_eq_263;
+  wire                _mux_280 = _and_277 ? 1'd0 : (_and_235 ? 1'd0 : (_and_231 ? 1'd1 : (_and_192 ? 1'd0 : high_byte)));
+  wire        [15:0]  dropped_next = _and_277 ? _mux_249 : ((_and_235 & ~_eq_228) ? _mux_249 : dropped);
+  wire                _and_282 = _and_261 & read_pending;
+  wire                read_pending_next = _and_282 ? 1'd0 : (_and_264 ? 1'd1 : read_pending);
+  wire        [15:0]  word_next = _and_282 ? (read_from ? buffer1_q : buffer0_q) : (_and_277 ? 16'd0 : word);
+  wire                _and_292 = (_and_261 & word_held) & _not_99;
+  wire                high_byte_next = (_and_292 & _not_229) ? 1'd1 : (_and_282 ? 1'd0 : _mux_280);
+  wire                _and_297 = _and_292 & _not_234;
+  wire                word_held_next = _and_297 ? 1'd0 : (_and_282 ? 1'd1 : (_and_277 ? 1'd1 : (_and_192 ? 1'd0 : word_held)));
+  wire        [15:0]  address_next = _and_297 ? _add_102[15:0] : (_and_235 ? _add_102[15:0] : (_and_192 ? arguments[39:24] : address));
+  wire        [15:0]  remaining_next = _and_297 ? _sub_106[15:0] : (_and_235 ? _sub_106[15:0] : (_and_192 ? _concat_190 : remaining));
+  wire                _or_303 = _or_258 | _eq_259;
+  wire                _and_307 = (~_or_303 & _eq_88) & sensor_done;
+  wire                _or_319 = _or_303 | _eq_88;
+  wire                _eq_320 = link == 3'd7;
+  wire                _and_323 = (~_or_319 & _eq_320) & fill_unit_done;
+  wire        [2:0]   _mux_334 = _and_323 ? 3'd5 : (_and_307 ? 3'd5 : ((_and_297 & _eq_255) ? 3'd0 : _mux_257));
+  wire                _or_335 = _or_319 | _eq_320;
+  wire                _eq_336 = link == 3'd4;
+  wire                _and_341 = (~_or_335 & _eq_336) & ~video_swap_pending;
+  wire        [7:0]   reply_0_next = _and_341 ? 8'd75 : (_and_323 ? 8'd68 : (_and_307 ? 8'd68 : (_and_149 ? video_frames_shown[7:0] : reply_0)));
+  wire        [7:0]   reply_1_next = _and_341 ? reply_1 : (_and_323 ? reply_1 : (_and_307 ? reply_1 : (_and_149 ? video_frames_shown[15:8] : reply_1)));
+  wire        [7:0]   reply_2_next = _and_341 ? reply_2 : (_and_323 ? reply_2 : (_and_307 ? reply_2 : (_and_149 ? bad[7:0] : reply_2)));
+  wire        [7:0]   reply_3_next = _and_341 ? reply_3 : (_and_323 ? reply_3 : (_and_307 ? reply_3 : (_and_149 ? bad[15:8] : reply_3)));
+  wire        [7:0]   reply_4_next = _and_341 ? reply_4 : (_and_323 ? reply_4 : (_and_307 ? reply_4 : (_and_149 ? dropped[7:0] : reply_4)));
+  wire        [7:0]   reply_5_next = _and_341 ? reply_5 : (_and_323 ? reply_5 : (_and_307 ? reply_5 : (_and_149 ? dropped[15:8] : reply_5)));
+  wire        [7:0]   reply_6_next = _and_341 ? reply_6 : (_and_323 ? reply_6 : (_and_307 ? reply_6 : (_and_149 ? rx_unit_framing_errors[7:0] : reply_6)));
+  wire        [7:0]   reply_7_next = _and_341 ? reply_7 : (_and_323 ? reply_7 : (_and_307 ? reply_7 : (_and_149 ? rx_unit_framing_errors[15:8] : reply_7)));
+  wire        [2:0]   reply_last_next = _and_341 ? 3'd0 : (_and_323 ? 3'd0 : (_and_307 ? 3'd0 : (_and_149 ? 3'd7 : reply_last)));
+  wire        [2:0]   _mux_351 = _and_341 ? 3'd0 : (_and_323 ? 3'd0 : (_and_307 ? 3'd0 : (_and_149 ? 3'd0 : reply_index)));
+  wire        [7:0]   _mux_360 = (reply_index == 3'd3) ? reply_3 : ((reply_index == 3'd2) ? reply_2 : ((reply_index == 3'd1) ? reply_1 : reply_0));
+  wire        [7:0]   _mux_366 = (reply_index == 3'd6) ? reply_6 : ((reply_index == 3'd5) ? reply_5 : ((reply_index == 3'd4) ? reply_4 : _mux_360));
+  wire                _and_369 = ~(_or_335 | _eq_336) & _not_99;
+  wire                tx_full_next = _and_369 ? 1'd1 : (_and_292 ? 1'd1 : ((tx_full & tx_unit_byte_ready) ? 1'd0 : tx_full));
+  wire        [7:0]   tx_byte_next = _and_369 ? ((reply_index == 3'd7) ? reply_7 : _mux_366) : (_and_292 ? (high_byte ? word[15:8] : word[7:0]) : tx_byte);
+  wire        [3:0]   _add_373 = {1'b0, reply_index} + 4'd1;
+  wire        [2:0]   reply_index_next = _and_369 ? _add_373[2:0] : _mux_351;
+  wire        [2:0]   link_next = (_and_369 & (reply_index == reply_last)) ? 3'd0 : (_and_341 ? 3'd5 : _mux_334);
+  wire                _not_379 = ~video_front_buffer;
+  wire        [13:0]  _mux_380 = video_reads ? video_source : address[13:0];
+  wire        [13:0]  _mux_381 = _not_379 ? _mux_380 : sensor_write_address;
+  wire                _and_383 = ~_not_379 & sensor_write;
+  wire                _or_384 = video_reads | _and_96;
+  wire                _and_385 = _not_379 & _or_384;
+  wire        [13:0]  _mux_386 = video_front_buffer ? _mux_380 : sensor_write_address;
+  wire                _and_387 = _not_379 & sensor_write;
+  wire                _and_388 = video_front_buffer & _or_384;
+  wire        [15:0]  _mux_390 = fill_unit_frame_write ? fill_unit_frame_data : write_pixel;
+  wire                _or_393 = (write_go & ~write_commands) | fill_unit_frame_write;
+  wire        [13:0]  _mux_394 = sensor_read ? sensor_read_address : (fill_unit_frame_write ? fill_unit_frame_addr : write_address);
+  wire                _and_395 = write_go & write_commands;
+  wire        [13:0]  _mux_396 = fill_unit_busy ? fill_unit_mem_addr : write_address;
+  wire                _or_401 = (((_eq_259 | _eq_336) | (link == 3'd5)) | _eq_88) | _eq_320;
+  wire        [15:0]  bad_next = (rx_unit_byte_valid & _or_401) ? _mux_170 : (_and_218 ? _mux_170 : _mux_172);
+  wire        [13:0]  buffer0_addr = _and_383 ? _mux_381 : _mux_381;
+  wire        [13:0]  buffer1_addr = _and_387 ? _mux_386 : _mux_386;
+  wire        [13:0]  upload_addr = _or_393 ? _mux_394 : _mux_394;
+  wire        [13:0]  commands_addr = _and_395 ? _mux_396 : _mux_396;
 
   always @(posedge clk) begin
     if (rst) begin
-      h <= 10'd0;
-      v <= 10'd0;
-      column <= 7'd0;
-      column_rem <= 9'd0;
-      row <= 7'd0;
-      row_rem <= 9'd0;
-      stepping_columns <= 1'd0;
-      window_columns <= 1'd0;
-      window_lines <= 1'd1;
-      read_stage <= 1'd0;
-      de_stage <= 1'd0;
-      hsync_stage <= 1'd1;
-      vsync_stage <= 1'd1;
-      de <= 1'd0;
-      hsync_n <= 1'd1;
-      vsync_n <= 1'd1;
-      grey <= 4'd0;
-      front <= 1'd0;
-      swap_pending <= 1'd0;
-      shown <= 16'd0;
       link <= 3'd0;
       command <= 8'd0;
       argument_index <= 3'd0;
@@ -459,50 +282,8 @@ module display_board_c25 (
       tx_full <= 1'd0;
       tx_byte <= 8'd0;
       bad <= 16'd0;
-      px <= 7'd0;
-      py <= 7'd0;
-      step <= 4'd0;
-      window_0 <= 14'd0;
-      window_1 <= 14'd0;
-      window_2 <= 14'd0;
-      window_3 <= 14'd0;
-      window_4 <= 14'd0;
-      window_5 <= 14'd0;
-      window_6 <= 14'd0;
-      window_7 <= 14'd0;
-      window_8 <= 14'd0;
-      finishing <= 1'd0;
-      p1_sensing_valid <= 1'd0;
-      p2_sensing_valid <= 1'd0;
-      p3_sensing_valid <= 1'd0;
-      seed <= 32'd0;
-      frame_number <= 16'd0;
-      sensor_on <= 1'd0;
-      out_go <= 1'd0;
-      out_address <= 14'd0;
-      out_pixel <= 16'd0;
       dropped <= 16'd0;
     end else begin
-      h <= h_next;
-      v <= v_next;
-      column <= column_next;
-      column_rem <= column_rem_next;
-      row <= row_next;
-      row_rem <= row_rem_next;
-      stepping_columns <= stepping_columns_next;
-      window_columns <= window_columns_next;
-      window_lines <= window_lines_next;
-      read_stage <= read_stage_next;
-      de_stage <= de_stage_next;
-      hsync_stage <= hsync_stage_next;
-      vsync_stage <= vsync_stage_next;
-      de <= de_stage;
-      hsync_n <= hsync_stage;
-      vsync_n <= vsync_stage;
-      grey <= grey_next;
-      front <= front_next;
-      swap_pending <= swap_pending_next;
-      shown <= shown_next;
       link <= link_next;
       command <= command_next;
       argument_index <= argument_index_next;
@@ -535,73 +316,27 @@ module display_board_c25 (
       tx_full <= tx_full_next;
       tx_byte <= tx_byte_next;
       bad <= bad_next;
-      px <= px_next;
-      py <= py_next;
-      step <= step_next;
-      window_0 <= window_0_next;
-      window_1 <= window_1_next;
-      window_2 <= window_2_next;
-      window_3 <= window_3_next;
-      window_4 <= window_4_next;
-      window_5 <= window_5_next;
-      window_6 <= window_6_next;
-      window_7 <= window_7_next;
-      window_8 <= window_8_next;
-      finishing <= finishing_next;
-      p1_sensing_valid <= _and_230;
-      p2_sensing_valid <= p1_sensing_valid;
-      p3_sensing_valid <= p2_sensing_valid;
-      seed <= seed_next;
-      frame_number <= frame_number_next;
-      sensor_on <= sensor_on_next;
-      out_go <= p3_sensing_valid;
-      out_address <= out_address_next;
-      out_pixel <= {{2{1'b0}}, _mux_334};
       dropped <= dropped_next;
     end
   end
 
-  // pipeline registers (no reset: only their valid bits are reset)
   always @(posedge clk) begin
-    p1_window_0 <= window_0;
-    p1_window_2 <= window_2;
-    p1_window_6 <= window_6;
-    p1_window_8 <= window_8;
-    p1_window_1 <= window_1;
-    p1_window_3 <= window_3;
-    p1_window_5 <= window_5;
-    p1_window_7 <= window_7;
-    p1_window_4 <= window_4;
-    p2_window_4 <= p1_window_4;
-    p2_add289 <= _add_289;
-    p2_add276 <= _add_276;
-    p1_xor263 <= _xor_263;
-    p2_xor263 <= p1_xor263;
-    p3_shr303 <= _shr_303;
-    p3_sub314 <= _sub_314;
-    p1_sensor_on <= sensor_on;
-    p2_sensor_on <= p1_sensor_on;
-    p3_sensor_on <= p2_sensor_on;
-    p3_window_4 <= p2_window_4;
+    if (_and_383) buffer0[buffer0_addr] <= sensor_write_pixel;
+    else if (_and_385) buffer0_q <= buffer0[buffer0_addr];
   end
 
   always @(posedge clk) begin
-    if (_and_694) buffer0[buffer0_addr] <= out_pixel;
-    else if (_and_696) buffer0_q <= buffer0[buffer0_addr];
+    if (_and_387) buffer1[buffer1_addr] <= sensor_write_pixel;
+    else if (_and_388) buffer1_q <= buffer1[buffer1_addr];
   end
 
   always @(posedge clk) begin
-    if (_and_698) buffer1[buffer1_addr] <= out_pixel;
-    else if (_and_699) buffer1_q <= buffer1[buffer1_addr];
+    if (_or_393) upload[upload_addr] <= _mux_390;
+    else if (sensor_read) upload_q <= upload[upload_addr];
   end
 
   always @(posedge clk) begin
-    if (_or_738) upload[upload_addr] <= _mux_735;
-    else if (_and_733) upload_q <= upload[upload_addr];
-  end
-
-  always @(posedge clk) begin
-    if (_and_741) commands[commands_addr] <= write_pixel;
+    if (_and_395) commands[commands_addr] <= write_pixel;
     else if (fill_unit_mem_read) commands_q <= commands[commands_addr];
   end
 
@@ -639,21 +374,56 @@ module display_board_c25 (
     .pixels      (fill_unit_pixels)
   );
 
+  video_out video (
+    .clk          (clk),
+    .rst          (rst),
+    .buffer_q_0   (buffer0_q),
+    .buffer_q_1   (buffer1_q),
+    .swap         (_and_59),
+    .reads        (video_reads),
+    .source       (video_source),
+    .front_buffer (video_front_buffer),
+    .swap_pending (video_swap_pending),
+    .frames_shown (video_frames_shown),
+    .de           (video_de),
+    .hsync_n      (video_hsync_n),
+    .vsync_n      (video_vsync_n),
+    .grey         (video_grey)
+  );
+
+  sensor_stage sensor (
+    .clk           (clk),
+    .rst           (rst),
+    .configure     (_and_79),
+    .seed          (arguments[31:0]),
+    .frame_number  (arguments[47:32]),
+    .sensor_on     (_eq_83),
+    .start         (_and_87),
+    .active        (_eq_88),
+    .upload_q      (upload_q),
+    .read          (sensor_read),
+    .read_address  (sensor_read_address),
+    .write         (sensor_write),
+    .write_address (sensor_write_address),
+    .write_pixel   (sensor_write_pixel),
+    .done          (sensor_done)
+  );
+
   assign tx = tx_unit_tx;
-  assign dvi_de = de;
-  assign dvi_hsync = hsync_n;
-  assign dvi_vsync = vsync_n;
-  assign dvi_r = grey;
-  assign dvi_g = grey;
-  assign dvi_b = grey;
-  assign front_buffer = front;
-  assign frames_shown = shown;
+  assign dvi_de = video_de;
+  assign dvi_hsync = video_hsync_n;
+  assign dvi_vsync = video_vsync_n;
+  assign dvi_r = video_grey;
+  assign dvi_g = video_grey;
+  assign dvi_b = video_grey;
+  assign front_buffer = video_front_buffer;
+  assign frames_shown = video_frames_shown;
   assign bad_commands = bad;
   assign dropped_pixels = dropped;
   assign framing_errors = rx_unit_framing_errors;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, p2_xor263[31:12], upload_q[15:14], tx_unit_busy, fill_unit_pixels, _mux_95[15:14], _mux_95[9:0], _add_133[10], _mux_157[10:9], _add_162[7], _add_183[10], _mux_191[10:9], _add_197[7], _add_207[16], _add_217[16], _sub_221[16], _add_422[3], _add_594[4], _add_602[7], _add_608[7], _add_685[3], _sub_702[7], _sub_708[7], 1'b0};
+  wire _unused = &{1'b0, tx_unit_busy, fill_unit_pixels, _add_102[16], _sub_106[16], _add_181[3], _add_373[3], 1'b0};
 
 endmodule
 
