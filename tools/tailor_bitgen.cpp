@@ -21,10 +21,7 @@
 
 #include "board/link_protocol.hpp"
 #include "board/video_mode.hpp"
-#include "host/fill_commands.hpp"
-#include "host/link.hpp"
-#include "host/scene.hpp"
-#include "tb/serial_fill_run.hpp"
+#include "tools/board_benchmark.hpp"
 #include "tools/timing_signoff.hpp"
 
 namespace fs = std::filesystem;
@@ -57,47 +54,6 @@ struct board_build {
   double clock_goal_mhz = std::max(video_goal_mhz, raster_goal_mhz);
   std::set<std::string> clocks = {"clk"};  // the nets that clock the design (icebreaker_top.v)
 };
-
-// The infrared benchmark on the board's partition: for each fly-by frame the host's C-sim
-// (geometry, setup, span insertion) makes the fill's command lists, the serial fill's cycle
-// model fills the frame from them (checked against the C-sim), and the link carries them.
-struct board_benchmark {
-  int frames = 0;
-  std::vector<double> fill_cycles, link_bytes, lists;
-  long long pixels_checked = 0;
-};
-
-board_benchmark run_board_benchmark(int max_frames) {
-  const auto scene = tailor::host::builtin_ir_flyby();
-  board_benchmark b;
-  b.frames = max_frames < 0 ? scene.frames : std::min(max_frames, scene.frames);
-  for (int f = 0; f < b.frames; ++f) {
-    const auto prepared = tailor::host::prepare_board_frame(scene, f);
-    const auto r = tailor::tb::run_serial_fill(prepared.batches);
-    if (r.frame != prepared.pixels) {
-      throw std::runtime_error(fmt::format("tailor-bitgen: the serial fill's frame {} differs from the C-sim's", f));
-    }
-    b.pixels_checked += static_cast<long long>(r.frame.size());
-    double bytes = 0;
-    for (const auto& t : tailor::host::link::show_filled_frame(prepared.lists(), scene.sensor_seed, static_cast<std::uint16_t>(f), true)) {
-      bytes += static_cast<double>(t.out.size());
-    }
-    b.fill_cycles.push_back(static_cast<double>(r.cycles));
-    b.link_bytes.push_back(bytes);
-    b.lists.push_back(static_cast<double>(prepared.batches.size()));
-    if ((f + 1) % 10 == 0) std::cerr << fmt::format(" {}", f + 1) << std::flush;
-  }
-  return b;
-}
-
-json summary_of(const std::vector<double>& v) {
-  if (v.empty()) return json::object();
-  double sum = 0;
-  for (double x : v) sum += x;
-  return {{"mean", sum / static_cast<double>(v.size())},
-          {"min", *std::min_element(v.begin(), v.end())},
-          {"max", *std::max_element(v.begin(), v.end())}};
-}
 
 // The files of rtl/ that `tailor-gen regen` wrote for one shipped block (rtl/MANIFEST).
 std::vector<fs::path> manifest_files(const fs::path& rtl, const std::string& entry) {
@@ -356,48 +312,13 @@ double build_board(flow& f) {
 }
 
 void benchmark_board(flow& f, double fmax) {
-  board_benchmark bench;
+  tailor::bitgen::board_benchmark bench;
   {
     step_timer t(++f.step, f.steps, "infrared benchmark: the serial fill's cycle model on the fly-by, frame");
-    bench = run_board_benchmark(f.o.benchmark_frames);
+    bench = tailor::bitgen::run_board_benchmark(f.o.benchmark_frames);
     f.report["seconds"]["benchmark"] = t.done();
   }
-  namespace cmd = tailor::board::link_command;
-  using tailor::board::video_mode;
-  const double sensor_cycles = static_cast<double>(cmd::sensor_cycles_per_pixel) * cmd::frame_pixels;
-  const auto fill = summary_of(bench.fill_cycles);
-  const auto bytes = summary_of(bench.link_bytes);
-  const double mean_cycles = fill["mean"].get<double>() + sensor_cycles;
-  const double worst_cycles = fill["max"].get<double>() + sensor_cycles;
-  const double bytes_per_second = cmd::shipped_baud / 10;
-  f.report["partition"] = {
-      {"in_the_fpga", {"host link", "span fill and shading: the serial fill, from the host's spans and triangles",
-                       "command buffer, upload buffer and double-buffered frame buffers (the four SPRAMs)",
-                       "sensor stage (blur, noise, 14 bits)", "video out, scaled 128x128 to 480x480"}},
-      {"on_the_host", {"geometry", "setup", "span insertion (the C-sim, bit-identical to the RTL)"}},
-      {"why", "setup and span insertion with the 6-lane fill need about ten times the UP5K's logic and DSPs (see "
-              "large_fpgas); the serial fill puts every product of the fill through one multiplier"}};
-  f.report["benchmark"] = {{"scene", "ir_flyby (built in)"},
-                           {"frames", bench.frames},
-                           {"pixels_checked_against_csim", bench.pixels_checked},
-                           {"fill_cycles_per_frame", fill},
-                           {"sensor_cycles_per_frame", sensor_cycles},
-                           {"command_lists_per_frame", summary_of(bench.lists)},
-                           {"fpga_cycles_per_frame_mean", mean_cycles},
-                           {"fps_at_board_clock", {{"mean", cmd::board_clock_hz / mean_cycles}, {"worst", cmd::board_clock_hz / worst_cycles}}},
-                           {"fps_at_fmax", {{"mean", fmax * 1e6 / mean_cycles}, {"worst", fmax * 1e6 / worst_cycles}}}};
-  f.report["link"] = {{"kind", "UART 8N1 over the FTDI"},
-                      {"baud", cmd::shipped_baud},
-                      {"bytes_per_second", bytes_per_second},
-                      {"bytes_per_frame_filled_on_the_board", bytes},
-                      {"frames_per_second_filled_on_the_board", {{"mean", bytes_per_second / bytes["mean"].get<double>()},
-                                                                  {"worst", bytes_per_second / bytes["max"].get<double>()}}},
-                      {"bytes_per_frame_uploaded_as_pixels", cmd::frame_bytes},
-                      {"frames_per_second_uploaded_as_pixels", bytes_per_second / cmd::frame_bytes}};
-  f.report["video"] = {{"mode", "640x480, 800x525 clocks"},
-                       {"pixel_clock_mhz", cmd::board_clock_hz / 1e6},
-                       {"refresh_hz", cmd::board_clock_hz / (video_mode::h_total * video_mode::v_total)},
-                       {"frame_window", "480x480, 128x128 scaled by 3.75, centred"}};
+  f.report.update(tailor::bitgen::board_benchmark_report(bench, fmax));
 }
 
 // ---- larger FPGAs: the shipped everything-in-hardware rasterisers ----
