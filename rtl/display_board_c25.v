@@ -22,8 +22,7 @@
 //   output dropped_pixels  uint<16> U16.0
 //   output framing_errors  uint<16> U16.0
 //
-// State: 862 register bits, 1048576 memory bits.
-// Pipeline sensing: 3 stages, one item per cycle, all stages advance together.
+// State: 268 register bits, 1048576 memory bits.
 // ==============================================================================
 `default_nettype none
 
@@ -46,26 +45,6 @@ module display_board_c25 (
 );
 
   // ---- state ----
-  reg         [9:0]   h;
-  reg         [9:0]   v;
-  reg         [6:0]   column;
-  reg         [8:0]   column_rem;
-  reg         [6:0]   row;
-  reg         [8:0]   row_rem;
-  reg                 stepping_columns;
-  reg                 window_columns;
-  reg                 window_lines;
-  reg                 read_stage;
-  reg                 de_stage;
-  reg                 hsync_stage;
-  reg                 vsync_stage;
-  reg                 de;
-  reg                 hsync_n;
-  reg                 vsync_n;
-  reg         [3:0]   grey;
-  reg                 front;
-  reg                 swap_pending;
-  reg         [15:0]  shown;
   reg         [2:0]   link;
   reg         [7:0]   command;
   reg         [2:0]   argument_index;
@@ -98,49 +77,7 @@ module display_board_c25 (
   reg                 tx_full;
   reg         [7:0]   tx_byte;
   reg         [15:0]  bad;
-  reg         [6:0]   px;
-  reg         [6:0]   py;
-  reg         [3:0]   step;
-  reg         [13:0]  window_0;
-  reg         [13:0]  window_1;
-  reg         [13:0]  window_2;
-  reg         [13:0]  window_3;
-  reg         [13:0]  window_4;
-  reg         [13:0]  window_5;
-  reg         [13:0]  window_6;
-  reg         [13:0]  window_7;
-  reg         [13:0]  window_8;
-  reg                 finishing;
-  reg                 p1_sensing_valid;
-  reg                 p2_sensing_valid;
-  reg                 p3_sensing_valid;
-  reg         [31:0]  seed;
-  reg         [15:0]  frame_number;
-  reg                 sensor_on;
-  reg                 out_go;
-  reg         [13:0]  out_address;
-  reg         [15:0]  out_pixel;
   reg         [15:0]  dropped;
-  reg         [13:0]  p1_window_0;
-  reg         [13:0]  p1_window_2;
-  reg         [13:0]  p1_window_6;
-  reg         [13:0]  p1_window_8;
-  reg         [13:0]  p1_window_1;
-  reg         [13:0]  p1_window_3;
-  reg         [13:0]  p1_window_5;
-  reg         [13:0]  p1_window_7;
-  reg         [13:0]  p1_window_4;
-  reg         [13:0]  p2_window_4;
-  reg         [16:0]  p2_add289;
-  reg         [16:0]  p2_add276;
-  reg         [31:0]  p1_xor263;
-  reg         [31:0]  p2_xor263;
-  reg         [18:0]  p3_shr303;
-  reg  signed [7:0]   p3_sub314;
-  reg                 p1_sensor_on;
-  reg                 p2_sensor_on;
-  reg                 p3_sensor_on;
-  reg         [13:0]  p3_window_4;
   // memory buffer0: 16384 x 16 bits, single-port SPRAM (no-change read)
   reg         [15:0]  buffer0 [0:16383];
   reg         [15:0]  buffer0_q;
@@ -167,224 +104,137 @@ module display_board_c25 (
   wire                fill_unit_busy;
   wire                fill_unit_done;
   wire        [31:0]  fill_unit_pixels;
+  wire                video_reads;
+  wire        [13:0]  video_source;
+  wire                video_front_buffer;
+  wire                video_swap_pending;
+  wire        [15:0]  video_frames_shown;
+  wire                video_de;
+  wire                video_hsync_n;
+  wire                video_vsync_n;
+  wire        [3:0]   video_grey;
+  wire                sensor_read;
+  wire        [13:0]  sensor_read_address;
+  wire                sensor_write;
+  wire        [13:0]  sensor_write_address;
+  wire        [15:0]  sensor_write_pixel;
+  wire                sensor_done;
 
   // ---- combinational logic ----
-  wire        [15:0]  _mux_95 = front ? buffer1_q : buffer0_q;
-  wire                read_stage_next = window_columns & window_lines;
-  wire                de_stage_next = (h < 10'd640) & (v < 10'd480);
-  wire                hsync_stage_next = ~((10'd656 <= h) & (h < 10'd752));
-  wire                vsync_stage_next = ~((10'd490 <= v) & (v < 10'd492));
-  wire        [3:0]   grey_next = read_stage ? _mux_95[13:10] : 4'd0;
-  wire                h_is_799 = h == 10'd799;
-  wire        [9:0]   _add_125 = {1'b0, column_rem} + 10'd128;
-  wire                _le_126 = 10'd480 <= _add_125;
-  wire        [10:0]  _add_133 = {1'b0, h} + 11'd1;
-  wire        [9:0]   h_next = ~h_is_799 ? _add_133[9:0] : (h_is_799 ? 10'd0 : h);
-  wire                h_is_79 = h == 10'd79;
-  wire                stepping_columns_next = (h == 10'd558) ? 1'd0 : (h_is_79 ? 1'd1 : stepping_columns);
-  wire                window_columns_next = (h == 10'd559) ? 1'd0 : (h_is_79 ? 1'd1 : window_columns);
-  wire                _and_153 = ~h_is_79 & stepping_columns;
-  wire signed [10:0]  _mux_157 = _le_126 ? ({1'b0, _add_125} - 11'd480) : {1'b0, _add_125};
-  wire        [8:0]   column_rem_next = _and_153 ? _mux_157[8:0] : (h_is_79 ? 9'd0 : column_rem);
-  wire        [7:0]   _add_162 = {1'b0, column} + {{7{1'b0}}, _le_126};
-  wire        [6:0]   column_next = _and_153 ? _add_162[6:0] : (h_is_79 ? 7'd0 : column);
-  wire                v_is_524 = v == 10'd524;
-  wire        [9:0]   _add_169 = {1'b0, row_rem} + 10'd128;
-  wire                _le_170 = 10'd480 <= _add_169;
-  wire                v_is_479 = v == 10'd479;
-  wire                _and_176 = h_is_799 & v_is_524;
-  wire                window_lines_next = _and_176 ? 1'd1 : ((h_is_799 & v_is_479) ? 1'd0 : window_lines);
-  wire        [10:0]  _add_183 = {1'b0, v} + 11'd1;
-  wire                _and_185 = h_is_799 & ~v_is_524;
-  wire        [9:0]   v_next = _and_185 ? _add_183[9:0] : (_and_176 ? 10'd0 : v);
-  wire signed [10:0]  _mux_191 = _le_170 ? ({1'b0, _add_169} - 11'd480) : {1'b0, _add_169};
-  wire                _and_193 = _and_185 & (window_lines & ~v_is_479);
-  wire        [8:0]   row_rem_next = _and_193 ? _mux_191[8:0] : (_and_176 ? 9'd0 : row_rem);
-  wire        [7:0]   _add_197 = {1'b0, row} + {{7{1'b0}}, _le_170};
-  wire        [6:0]   row_next = _and_193 ? _add_197[6:0] : (_and_176 ? 7'd0 : row);
-  wire                _and_202 = h_is_799 & (v_is_479 & swap_pending);
-  wire                front_next = _and_202 ? ~front : front;
-  wire        [16:0]  _add_207 = {1'b0, shown} + 17'd1;
-  wire        [15:0]  shown_next = _and_202 ? _add_207[15:0] : shown;
-  wire                _eq_213 = address[15:14] == 2'd0;
-  wire                _eq_215 = address[15:14] == {1'd0, write_target};
-  wire        [16:0]  _add_217 = {1'b0, address} + 17'd1;
-  wire signed [16:0]  _sub_221 = {1'b0, remaining} - 17'd1;
-  wire                link_is_6 = link == 3'd6;
-  wire                _and_230 = link_is_6 & (step == 4'd10);
-  wire        [31:0]  _xor_241 = ((seed ^ ({{16{1'b0}}, frame_number} << 20)) ^ ({{25{1'b0}}, py} << 10)) ^ {{25{1'b0}}, px};
-  wire        [31:0]  _xor_243 = _xor_241 ^ (_xor_241 << 13);
-  wire        [31:0]  _xor_245 = _xor_243 ^ (_xor_243 >> 17);
-  wire        [31:0]  _xor_249 = (_xor_245 ^ (_xor_245 << 5)) ^ 32'h9e3779b9;
-  wire        [31:0]  _xor_251 = _xor_249 ^ (_xor_249 << 13);
-  wire        [31:0]  _xor_253 = _xor_251 ^ (_xor_251 >> 17);
-  wire        [31:0]  _xor_256 = (_xor_253 ^ (_xor_253 << 5)) ^ 32'h9e3779b9;
-  wire        [31:0]  _xor_258 = _xor_256 ^ (_xor_256 << 13);
-  wire        [31:0]  _xor_260 = _xor_258 ^ (_xor_258 >> 17);
-  wire        [31:0]  _xor_263 = (_xor_260 ^ (_xor_260 << 5)) ^ 32'h9e3779b9;
-  wire        [14:0]  _add_268 = {1'b0, p1_window_0} + {1'b0, p1_window_2};
-  wire        [15:0]  _add_272 = {1'b0, _add_268} + {{2{1'b0}}, p1_window_6};
-  wire        [16:0]  _add_276 = {1'b0, _add_272} + {{3{1'b0}}, p1_window_8};
-  wire        [14:0]  _add_281 = {1'b0, p1_window_1} + {1'b0, p1_window_3};
-  wire        [15:0]  _add_285 = {1'b0, _add_281} + {{2{1'b0}}, p1_window_5};
-  wire        [16:0]  _add_289 = {1'b0, _add_285} + {{3{1'b0}}, p1_window_7};
-  wire        [15:0]  _shl_293 = {{2{1'b0}}, p2_window_4} << 2;
-  wire        [16:0]  _shl_295 = p2_add289 << 1;
-  wire        [17:0]  _add_299 = {1'b0, p2_add276} + {1'b0, _shl_295};
-  wire        [18:0]  _shr_303 = ({1'b0, _add_299} + {{3{1'b0}}, _shl_293}) >> 4;
-  wire        [6:0]   _add_310 = {1'b0, p2_xor263[5:0]} + {1'b0, p2_xor263[11:6]};
-  wire signed [7:0]   _sub_314 = {1'b0, _add_310} - 8'd63;
-  wire signed [20:0]  _add_319 = {{2{1'b0}}, p3_shr303} + {{13{p3_sub314[7]}}, p3_sub314};
-  wire        [13:0]  _mux_334 = p3_sensor_on ? ((~_add_319[20] & |_add_319[19:14]) ? 14'h3fff : (_add_319[20] ? 14'd0 : _add_319[13:0])) : p3_window_4;
-  wire                _and_337 = read_go & ~read_stage_next;
   wire                link_is_0 = link == 3'd0;
-  wire                _and_340 = link_is_0 & rx_unit_byte_valid;
-  wire        [7:0]   command_next = _and_340 ? rx_unit_byte_data : command;
-  wire                _or_352 = ((rx_unit_byte_data == 8'd87) | (rx_unit_byte_data == 8'd82)) | (rx_unit_byte_data == 8'd80);
-  wire                _and_354 = _and_340 & _or_352;
-  wire                rx_unit_byte_data_is_70 = rx_unit_byte_data == 8'd70;
-  wire                fill_go_next = _and_340 & (~_or_352 & rx_unit_byte_data_is_70);
-  wire                _or_365 = _or_352 | rx_unit_byte_data_is_70;
+  wire                _and_55 = link_is_0 & rx_unit_byte_valid;
   wire                rx_unit_byte_data_is_83 = rx_unit_byte_data == 8'd83;
-  wire                _and_372 = _and_340 & (~_or_365 & rx_unit_byte_data_is_83);
-  wire                swap_pending_next = _and_372 ? 1'd1 : (_and_202 ? 1'd0 : swap_pending);
-  wire                _or_375 = _or_365 | rx_unit_byte_data_is_83;
-  wire                rx_unit_byte_data_is_81 = rx_unit_byte_data == 8'd81;
-  wire                _and_389 = _and_340 & (~_or_375 & rx_unit_byte_data_is_81);
-  wire        [2:0]   _mux_401 = _and_389 ? 3'd5 : (_and_372 ? 3'd4 : (fill_go_next ? 3'd7 : (_and_354 ? 3'd1 : link)));
-  wire        [16:0]  _add_405 = {1'b0, bad} + 17'd1;
-  wire        [15:0]  _mux_410 = |_add_405[16] ? 16'hffff : _add_405[15:0];
-  wire        [15:0]  _mux_412 = (_and_340 & ~(_or_375 | rx_unit_byte_data_is_81)) ? _mux_410 : bad;
-  wire                link_is_1 = link == 3'd1;
-  wire                _and_416 = link_is_1 & rx_unit_byte_valid;
-  wire        [47:0]  arguments_next = _and_416 ? {rx_unit_byte_data, arguments[47:8]} : arguments;
-  wire        [3:0]   _add_420 = {1'b0, argument_index} + 4'd1;
-  wire        [2:0]   argument_index_next = _and_416 ? _add_420[2:0] : (_and_354 ? 3'd0 : argument_index);
+  wire                video_swap = _and_55 & rx_unit_byte_data_is_83;
+  wire                argument_index_is_6 = argument_index == 3'd6;
   wire                command_is_80 = command == 8'd80;
-  wire        [15:0]  _concat_430 = {rx_unit_byte_data, arguments[47:40]};
-  wire                _and_432 = _and_416 & (~command_is_80 & (argument_index == 3'd3));
-  wire                write_target_next = _and_432 ? arguments[38] : write_target;
-  wire                _concat_430_is_0 = _concat_430 == 16'd0;
+  wire                link_is_1 = link == 3'd1;
+  wire                _and_77 = link_is_1 & rx_unit_byte_valid;
+  wire                sensor_configure = (_and_77 & command_is_80) & argument_index_is_6;
+  wire                sensor_sensor_on = rx_unit_byte_data == 8'd1;
+  wire                _or_86 = (rx_unit_byte_data == 8'd0) | sensor_sensor_on;
+  wire                sensor_start = sensor_configure & _or_86;
+  wire                sensor_active = link == 3'd6;
+  wire                _and_96 = read_go & ~video_reads;
+  wire        [16:0]  _add_102 = {1'b0, address} + 17'd1;
+  wire signed [16:0]  _sub_106 = {1'b0, remaining} - 17'd1;
+  wire        [7:0]   command_next = _and_55 ? rx_unit_byte_data : command;
+  wire                _or_117 = ((rx_unit_byte_data == 8'd87) | (rx_unit_byte_data == 8'd82)) | (rx_unit_byte_data == 8'd80);
+  wire                _and_118 = _and_55 & _or_117;
+  wire                rx_unit_byte_data_is_70 = rx_unit_byte_data == 8'd70;
+  wire                fill_go_next = _and_55 & (~_or_117 & rx_unit_byte_data_is_70);
+  wire                _or_129 = _or_117 | rx_unit_byte_data_is_70;
+  wire        [2:0]   _mux_134 = (_and_55 & (~_or_129 & rx_unit_byte_data_is_83)) ? 3'd4 : (fill_go_next ? 3'd7 : (_and_118 ? 3'd1 : link));
+  wire                _or_135 = _or_129 | rx_unit_byte_data_is_83;
+  wire                rx_unit_byte_data_is_81 = rx_unit_byte_data == 8'd81;
+  wire                _and_149 = _and_55 & (~_or_135 & rx_unit_byte_data_is_81);
+  wire        [16:0]  _add_165 = {1'b0, bad} + 17'd1;
+  wire        [15:0]  _mux_170 = |_add_165[16] ? 16'hffff : _add_165[15:0];
+  wire        [15:0]  _mux_172 = (_and_55 & ~(_or_135 | rx_unit_byte_data_is_81)) ? _mux_170 : bad;
+  wire        [47:0]  arguments_next = _and_77 ? {rx_unit_byte_data, arguments[47:8]} : arguments;
+  wire        [3:0]   _add_178 = {1'b0, argument_index} + 4'd1;
+  wire        [2:0]   argument_index_next = _and_77 ? _add_178[2:0] : (_and_118 ? 3'd0 : argument_index);
+  wire        [15:0]  _concat_187 = {rx_unit_byte_data, arguments[47:40]};
+  wire                _and_189 = _and_77 & (~command_is_80 & (argument_index == 3'd3));
+  wire                write_target_next = _and_189 ? arguments[38] : write_target;
+  wire                _concat_187_is_0 = _concat_187 == 16'd0;
   wire                command_is_87 = command == 8'd87;
-  wire        [2:0]   _mux_448 = (_and_432 & (~_concat_430_is_0 & command_is_87)) ? 3'd2 : ((_and_432 & _concat_430_is_0) ? 3'd0 : _mux_401);
-  wire        [2:0]   _mux_452 = (_and_432 & ~(_concat_430_is_0 | command_is_87)) ? 3'd3 : _mux_448;
-  wire                _and_456 = _and_416 & (command_is_80 & (argument_index == 3'd6));
-  wire        [31:0]  seed_next = _and_456 ? arguments[31:0] : seed;
-  wire        [15:0]  frame_number_next = _and_456 ? arguments[47:32] : frame_number;
-  wire                rx_unit_byte_data_is_1 = rx_unit_byte_data == 8'd1;
-  wire                sensor_on_next = _and_456 ? rx_unit_byte_data_is_1 : sensor_on;
-  wire                _or_465 = (rx_unit_byte_data == 8'd0) | rx_unit_byte_data_is_1;
-  wire                _and_466 = _and_456 & _or_465;
-  wire                _and_472 = _and_456 & ~_or_465;
+  wire        [2:0]   _mux_205 = (_and_189 & (~_concat_187_is_0 & command_is_87)) ? 3'd2 : ((_and_189 & _concat_187_is_0) ? 3'd0 : (_and_149 ? 3'd5 : _mux_134));
+  wire        [2:0]   _mux_209 = (_and_189 & ~(_concat_187_is_0 | command_is_87)) ? 3'd3 : _mux_205;
+  wire                _and_211 = _and_77 & (command_is_80 & argument_index_is_6);
+  wire                _and_215 = _and_211 & ~_or_86;
   wire                link_is_2 = link == 3'd2;
-  wire                _and_479 = link_is_2 & rx_unit_byte_valid;
-  wire                _and_480 = _and_479 & ~high_byte;
-  wire        [7:0]   low_byte_next = _and_480 ? rx_unit_byte_data : low_byte;
-  wire                _not_483 = ~(~high_byte);
-  wire                _and_484 = _and_479 & _not_483;
-  wire                write_go_next = _and_484 & _eq_215;
+  wire                _eq_223 = address[15:14] == {1'd0, write_target};
+  wire                _and_225 = link_is_2 & rx_unit_byte_valid;
+  wire                _and_226 = _and_225 & ~high_byte;
+  wire        [7:0]   low_byte_next = _and_226 ? rx_unit_byte_data : low_byte;
+  wire                _not_229 = ~(~high_byte);
+  wire                _and_230 = _and_225 & _not_229;
+  wire                write_go_next = _and_230 & _eq_223;
   wire                write_commands_next = write_go_next ? write_target : write_commands;
   wire        [13:0]  write_address_next = write_go_next ? address[13:0] : write_address;
   wire        [15:0]  write_pixel_next = write_go_next ? {rx_unit_byte_data, low_byte} : write_pixel;
-  wire        [16:0]  _add_493 = {1'b0, dropped} + 17'd1;
-  wire        [15:0]  _mux_497 = |_add_493[16] ? 16'hffff : _add_493[15:0];
+  wire        [16:0]  _add_240 = {1'b0, dropped} + 17'd1;
+  wire        [15:0]  _mux_244 = |_add_240[16] ? 16'hffff : _add_240[15:0];
   wire                remaining_is_1 = remaining == 16'd1;
+  wire        [2:0]   _mux_252 = (_and_230 & remaining_is_1) ? 3'd0 : (_and_215 ? 3'd0 : ((_and_211 & _or_86) ? 3'd6 : _mux_209));
   wire                link_is_3 = link == 3'd3;
-  wire                _and_508 = link_is_3 & _and_337;
-  wire                read_from_next = _and_508 ? front : read_from;
-  wire                _and_517 = link_is_3 & ((~word_held & ~read_pending) & ~read_go);
-  wire                read_go_next = (_and_517 & _eq_213) ? 1'd1 : (_and_508 ? 1'd0 : read_go);
-  wire                _and_521 = _and_517 & ~_eq_213;
-  wire                _mux_524 = _and_521 ? 1'd0 : (_and_484 ? 1'd0 : (_and_480 ? 1'd1 : (_and_432 ? 1'd0 : high_byte)));
-  wire        [15:0]  dropped_next = _and_521 ? _mux_497 : ((_and_484 & ~_eq_215) ? _mux_497 : dropped);
-  wire                _and_526 = link_is_3 & read_pending;
-  wire                read_pending_next = _and_526 ? 1'd0 : (_and_508 ? 1'd1 : read_pending);
-  wire        [15:0]  word_next = _and_526 ? (read_from ? buffer1_q : buffer0_q) : (_and_521 ? 16'd0 : word);
-  wire                _and_536 = (link_is_3 & word_held) & ~tx_full;
-  wire                high_byte_next = (_and_536 & ~high_byte) ? 1'd1 : (_and_526 ? 1'd0 : _mux_524);
-  wire                _and_541 = _and_536 & _not_483;
-  wire                word_held_next = _and_541 ? 1'd0 : (_and_526 ? 1'd1 : (_and_521 ? 1'd1 : (_and_432 ? 1'd0 : word_held)));
-  wire        [15:0]  address_next = _and_541 ? _add_217[15:0] : (_and_484 ? _add_217[15:0] : (_and_432 ? arguments[39:24] : address));
-  wire        [15:0]  remaining_next = _and_541 ? _sub_221[15:0] : (_and_484 ? _sub_221[15:0] : (_and_432 ? _concat_430 : remaining));
-  wire        [2:0]   _mux_546 = (_and_541 & remaining_is_1) ? 3'd0 : ((_and_484 & remaining_is_1) ? 3'd0 : (_and_472 ? 3'd0 : (_and_466 ? 3'd6 : _mux_452)));
-  wire                step_is_1 = step == 4'd1;
-  wire                step_is_2 = step == 4'd2;
-  wire                step_is_3 = step == 4'd3;
-  wire                step_is_4 = step == 4'd4;
-  wire                step_is_5 = step == 4'd5;
-  wire                step_is_6 = step == 4'd6;
-  wire                step_is_7 = step == 4'd7;
-  wire                step_is_8 = step == 4'd8;
-  wire        [13:0]  window_0_next = link_is_6 ? (step_is_1 ? upload_q[13:0] : window_0) : window_0;
-  wire        [13:0]  window_1_next = link_is_6 ? (step_is_2 ? upload_q[13:0] : window_1) : window_1;
-  wire        [13:0]  window_2_next = link_is_6 ? (step_is_3 ? upload_q[13:0] : window_2) : window_2;
-  wire        [13:0]  window_3_next = link_is_6 ? (step_is_4 ? upload_q[13:0] : window_3) : window_3;
-  wire        [13:0]  window_4_next = link_is_6 ? (step_is_5 ? upload_q[13:0] : window_4) : window_4;
-  wire        [13:0]  window_5_next = link_is_6 ? (step_is_6 ? upload_q[13:0] : window_5) : window_5;
-  wire        [13:0]  window_6_next = link_is_6 ? (step_is_7 ? upload_q[13:0] : window_6) : window_6;
-  wire        [13:0]  window_7_next = link_is_6 ? (step_is_8 ? upload_q[13:0] : window_7) : window_7;
-  wire        [13:0]  window_8_next = link_is_6 ? ((step == 4'd9) ? upload_q[13:0] : window_8) : window_8;
-  wire        [4:0]   _add_586 = {1'b0, step} + 5'd1;
-  wire        [3:0]   step_next = _and_230 ? 4'd0 : (link_is_6 ? _add_586[3:0] : (_and_466 ? 4'd0 : step));
-  wire        [13:0]  out_address_next = _and_230 ? {py, px} : out_address;
-  wire        [7:0]   _add_593 = {1'b0, px} + 8'd1;
-  wire        [6:0]   px_next = _and_230 ? _add_593[6:0] : (_and_466 ? 7'd0 : px);
-  wire                px_is_127 = px == 7'd127;
-  wire        [7:0]   _add_599 = {1'b0, py} + 8'd1;
-  wire        [6:0]   py_next = (_and_230 & px_is_127) ? _add_599[6:0] : (_and_466 ? 7'd0 : py);
-  wire                py_is_127 = py == 7'd127;
-  wire                _and_608 = link_is_6 & (finishing & p3_sensing_valid);
-  wire                finishing_next = _and_608 ? 1'd0 : ((_and_230 & (px_is_127 & py_is_127)) ? 1'd1 : finishing);
-  wire                _or_622 = (((link_is_0 | link_is_1) | link_is_2) | link_is_3) | link_is_6;
+  wire                _eq_256 = address[15:14] == 2'd0;
+  wire                _and_257 = link_is_3 & _and_96;
+  wire                read_from_next = _and_257 ? video_front_buffer : read_from;
+  wire                _and_266 = link_is_3 & ((~word_held & ~read_pending) & ~read_go);
+  wire                read_go_next = (_and_266 & _eq_256) ? 1'd1 : (_and_257 ? 1'd0 : read_go);
+  wire                _and_270 = _and_266 & ~_eq_256;
+  wire                _mux_273 = _and_270 ? 1'd0 : (_and_230 ? 1'd0 : (_and_226 ? 1'd1 : (_and_189 ? 1'd0 : high_byte)));
+  wire        [15:0]  dropped_next = _and_270 ? _mux_244 : ((_and_230 & ~_eq_223) ? _mux_244 : dropped);
+  wire                _and_275 = link_is_3 & read_pending;
+  wire                read_pending_next = _and_275 ? 1'd0 : (_and_257 ? 1'd1 : read_pending);
+  wire        [15:0]  word_next = _and_275 ? (read_from ? buffer1_q : buffer0_q) : (_and_270 ? 16'd0 : word);
+  wire                _and_285 = (link_is_3 & word_held) & ~tx_full;
+  wire                high_byte_next = (_and_285 & ~high_byte) ? 1'd1 : (_and_275 ? 1'd0 : _mux_273);
+  wire                _and_290 = _and_285 & _not_229;
+  wire                word_held_next = _and_290 ? 1'd0 : (_and_275 ? 1'd1 : (_and_270 ? 1'd1 : (_and_189 ? 1'd0 : word_held)));
+  wire        [15:0]  address_next = _and_290 ? _add_102[15:0] : (_and_230 ? _add_102[15:0] : (_and_189 ? arguments[39:24] : address));
+  wire        [15:0]  remaining_next = _and_290 ? _sub_106[15:0] : (_and_230 ? _sub_106[15:0] : (_and_189 ? _concat_187 : remaining));
+  wire                _and_298 = sensor_active & sensor_done;
+  wire                _or_310 = (((link_is_0 | link_is_1) | link_is_2) | link_is_3) | sensor_active;
   wire                link_is_7 = link == 3'd7;
-  wire                _and_624 = link_is_7 & fill_unit_done;
+  wire                _and_312 = link_is_7 & fill_unit_done;
+  wire        [2:0]   _mux_323 = _and_312 ? 3'd5 : (_and_298 ? 3'd5 : ((_and_290 & remaining_is_1) ? 3'd0 : _mux_252));
   wire                link_is_4 = link == 3'd4;
-  wire                _and_640 = link_is_4 & ~swap_pending;
-  wire        [7:0]   reply_0_next = _and_640 ? 8'd75 : (_and_624 ? 8'd68 : (_and_608 ? 8'd68 : (_and_389 ? shown[7:0] : reply_0)));
-  wire        [7:0]   reply_1_next = _and_640 ? reply_1 : (_and_624 ? reply_1 : (_and_608 ? reply_1 : (_and_389 ? shown[15:8] : reply_1)));
-  wire        [7:0]   reply_2_next = _and_640 ? reply_2 : (_and_624 ? reply_2 : (_and_608 ? reply_2 : (_and_389 ? bad[7:0] : reply_2)));
-  wire        [7:0]   reply_3_next = _and_640 ? reply_3 : (_and_624 ? reply_3 : (_and_608 ? reply_3 : (_and_389 ? bad[15:8] : reply_3)));
-  wire        [7:0]   reply_4_next = _and_640 ? reply_4 : (_and_624 ? reply_4 : (_and_608 ? reply_4 : (_and_389 ? dropped[7:0] : reply_4)));
-  wire        [7:0]   reply_5_next = _and_640 ? reply_5 : (_and_624 ? reply_5 : (_and_608 ? reply_5 : (_and_389 ? dropped[15:8] : reply_5)));
-  wire        [7:0]   reply_6_next = _and_640 ? reply_6 : (_and_624 ? reply_6 : (_and_608 ? reply_6 : (_and_389 ? rx_unit_framing_errors[7:0] : reply_6)));
-  wire        [7:0]   reply_7_next = _and_640 ? reply_7 : (_and_624 ? reply_7 : (_and_608 ? reply_7 : (_and_389 ? rx_unit_framing_errors[15:8] : reply_7)));
-  wire        [2:0]   reply_last_next = _and_640 ? 3'd0 : (_and_624 ? 3'd0 : (_and_608 ? 3'd0 : (_and_389 ? 3'd7 : reply_last)));
-  wire        [2:0]   _mux_650 = _and_640 ? 3'd0 : (_and_624 ? 3'd0 : (_and_608 ? 3'd0 : (_and_389 ? 3'd0 : reply_index)));
-  wire        [7:0]   _mux_659 = (reply_index == 3'd3) ? reply_3 : ((reply_index == 3'd2) ? reply_2 : ((reply_index == 3'd1) ? reply_1 : reply_0));
-  wire        [7:0]   _mux_665 = (reply_index == 3'd6) ? reply_6 : ((reply_index == 3'd5) ? reply_5 : ((reply_index == 3'd4) ? reply_4 : _mux_659));
-  wire                _and_668 = ~((_or_622 | link_is_7) | link_is_4) & ~tx_full;
-  wire                tx_full_next = _and_668 ? 1'd1 : (_and_536 ? 1'd1 : ((tx_full & tx_unit_byte_ready) ? 1'd0 : tx_full));
-  wire        [7:0]   tx_byte_next = _and_668 ? ((reply_index == 3'd7) ? reply_7 : _mux_665) : (_and_536 ? (high_byte ? word[15:8] : word[7:0]) : tx_byte);
-  wire        [3:0]   _add_672 = {1'b0, reply_index} + 4'd1;
-  wire        [2:0]   reply_index_next = _and_668 ? _add_672[2:0] : _mux_650;
-  wire        [2:0]   link_next = (_and_668 & (reply_index == reply_last)) ? 3'd0 : (_and_640 ? 3'd5 : (_and_624 ? 3'd5 : (_and_608 ? 3'd5 : _mux_546)));
-  wire        [13:0]  _mux_678 = read_stage_next ? {row, column} : address[13:0];
-  wire        [13:0]  buffer0_raddr = ~front ? _mux_678 : out_address;
-  wire                buffer0_wen = ~(~front) & out_go;
-  wire                _or_682 = read_stage_next | _and_337;
-  wire                buffer0_ren = ~front & _or_682;
-  wire        [13:0]  buffer1_raddr = front ? _mux_678 : out_address;
-  wire                buffer1_wen = ~front & out_go;
-  wire                buffer1_ren = front & _or_682;
-  wire signed [7:0]   _sub_689 = {1'b0, px} - 8'd1;
-  wire        [6:0]   _mux_692 = (px == 7'd0) ? px : _sub_689[6:0];
-  wire        [6:0]   _mux_693 = px_is_127 ? px : _add_593[6:0];
-  wire signed [7:0]   _sub_695 = {1'b0, py} - 8'd1;
-  wire        [6:0]   _mux_698 = (py == 7'd0) ? py : _sub_695[6:0];
-  wire        [6:0]   _mux_699 = py_is_127 ? py : _add_599[6:0];
-  wire                step_is_0 = step == 4'd0;
-  wire        [6:0]   _mux_707 = step_is_3 ? _mux_692 : (step_is_2 ? _mux_693 : (step_is_1 ? px : (step_is_0 ? _mux_692 : px)));
-  wire        [6:0]   _mux_708 = step_is_3 ? py : (step_is_2 ? _mux_698 : (step_is_1 ? _mux_698 : (step_is_0 ? _mux_698 : py)));
-  wire        [6:0]   _mux_715 = step_is_7 ? px : (step_is_6 ? _mux_692 : (step_is_5 ? _mux_693 : (step_is_4 ? px : _mux_707)));
-  wire        [6:0]   _mux_716 = step_is_7 ? _mux_699 : (step_is_6 ? _mux_699 : (step_is_5 ? py : (step_is_4 ? py : _mux_708)));
-  wire                upload_ren = link_is_6 & (step < 4'd9);
+  wire                _and_328 = link_is_4 & ~video_swap_pending;
+  wire        [7:0]   reply_0_next = _and_328 ? 8'd75 : (_and_312 ? 8'd68 : (_and_298 ? 8'd68 : (_and_149 ? video_frames_shown[7:0] : reply_0)));
+  wire        [7:0]   reply_1_next = _and_328 ? reply_1 : (_and_312 ? reply_1 : (_and_298 ? reply_1 : (_and_149 ? video_frames_shown[15:8] : reply_1)));
+  wire        [7:0]   reply_2_next = _and_328 ? reply_2 : (_and_312 ? reply_2 : (_and_298 ? reply_2 : (_and_149 ? bad[7:0] : reply_2)));
+  wire        [7:0]   reply_3_next = _and_328 ? reply_3 : (_and_312 ? reply_3 : (_and_298 ? reply_3 : (_and_149 ? bad[15:8] : reply_3)));
+  wire        [7:0]   reply_4_next = _and_328 ? reply_4 : (_and_312 ? reply_4 : (_and_298 ? reply_4 : (_and_149 ? dropped[7:0] : reply_4)));
+  wire        [7:0]   reply_5_next = _and_328 ? reply_5 : (_and_312 ? reply_5 : (_and_298 ? reply_5 : (_and_149 ? dropped[15:8] : reply_5)));
+  wire        [7:0]   reply_6_next = _and_328 ? reply_6 : (_and_312 ? reply_6 : (_and_298 ? reply_6 : (_and_149 ? rx_unit_framing_errors[7:0] : reply_6)));
+  wire        [7:0]   reply_7_next = _and_328 ? reply_7 : (_and_312 ? reply_7 : (_and_298 ? reply_7 : (_and_149 ? rx_unit_framing_errors[15:8] : reply_7)));
+  wire        [2:0]   reply_last_next = _and_328 ? 3'd0 : (_and_312 ? 3'd0 : (_and_298 ? 3'd0 : (_and_149 ? 3'd7 : reply_last)));
+  wire        [2:0]   _mux_338 = _and_328 ? 3'd0 : (_and_312 ? 3'd0 : (_and_298 ? 3'd0 : (_and_149 ? 3'd0 : reply_index)));
+  wire        [7:0]   _mux_347 = (reply_index == 3'd3) ? reply_3 : ((reply_index == 3'd2) ? reply_2 : ((reply_index == 3'd1) ? reply_1 : reply_0));
+  wire        [7:0]   _mux_353 = (reply_index == 3'd6) ? reply_6 : ((reply_index == 3'd5) ? reply_5 : ((reply_index == 3'd4) ? reply_4 : _mux_347));
+  wire                _and_356 = ~((_or_310 | link_is_7) | link_is_4) & ~tx_full;
+  wire                tx_full_next = _and_356 ? 1'd1 : (_and_285 ? 1'd1 : ((tx_full & tx_unit_byte_ready) ? 1'd0 : tx_full));
+  wire        [7:0]   tx_byte_next = _and_356 ? ((reply_index == 3'd7) ? reply_7 : _mux_353) : (_and_285 ? (high_byte ? word[15:8] : word[7:0]) : tx_byte);
+  wire        [3:0]   _add_360 = {1'b0, reply_index} + 4'd1;
+  wire        [2:0]   reply_index_next = _and_356 ? _add_360[2:0] : _mux_338;
+  wire        [2:0]   link_next = (_and_356 & (reply_index == reply_last)) ? 3'd0 : (_and_328 ? 3'd5 : _mux_323);
+  wire        [13:0]  _mux_367 = video_reads ? video_source : address[13:0];
+  wire        [13:0]  buffer0_raddr = ~video_front_buffer ? _mux_367 : sensor_write_address;
+  wire                buffer0_wen = ~(~video_front_buffer) & sensor_write;
+  wire                _or_371 = video_reads | _and_96;
+  wire                buffer0_ren = ~video_front_buffer & _or_371;
+  wire        [13:0]  buffer1_raddr = video_front_buffer ? _mux_367 : sensor_write_address;
+  wire                buffer1_wen = ~video_front_buffer & sensor_write;
+  wire                buffer1_ren = video_front_buffer & _or_371;
   wire        [15:0]  upload_wdata = fill_unit_frame_write ? fill_unit_frame_data : write_pixel;
   wire                upload_wen = (write_go & ~write_commands) | fill_unit_frame_write;
-  wire        [13:0]  upload_raddr = upload_ren ? {(step_is_8 ? _mux_699 : _mux_716), (step_is_8 ? _mux_693 : _mux_715)} : (fill_unit_frame_write ? fill_unit_frame_addr : write_address);
+  wire        [13:0]  upload_raddr = sensor_read ? sensor_read_address : (fill_unit_frame_write ? fill_unit_frame_addr : write_address);
   wire                commands_wen = write_go & write_commands;
   wire        [13:0]  commands_raddr = fill_unit_busy ? fill_unit_mem_addr : write_address;
-  wire                _or_734 = (((link_is_3 | link_is_4) | (link == 3'd5)) | link_is_6) | link_is_7;
-  wire        [15:0]  bad_next = (rx_unit_byte_valid & _or_734) ? _mux_410 : (_and_472 ? _mux_410 : _mux_412);
+  wire                _or_388 = (((link_is_3 | link_is_4) | (link == 3'd5)) | sensor_active) | link_is_7;
+  wire        [15:0]  bad_next = (rx_unit_byte_valid & _or_388) ? _mux_170 : (_and_215 ? _mux_170 : _mux_172);
   wire        [13:0]  buffer0_addr = buffer0_wen ? buffer0_raddr : buffer0_raddr;
   wire        [13:0]  buffer1_addr = buffer1_wen ? buffer1_raddr : buffer1_raddr;
   wire        [13:0]  upload_addr = upload_wen ? upload_raddr : upload_raddr;
@@ -392,26 +242,6 @@ module display_board_c25 (
 
   always @(posedge clk) begin
     if (rst) begin
-      h <= 10'd0;
-      v <= 10'd0;
-      column <= 7'd0;
-      column_rem <= 9'd0;
-      row <= 7'd0;
-      row_rem <= 9'd0;
-      stepping_columns <= 1'd0;
-      window_columns <= 1'd0;
-      window_lines <= 1'd1;
-      read_stage <= 1'd0;
-      de_stage <= 1'd0;
-      hsync_stage <= 1'd1;
-      vsync_stage <= 1'd1;
-      de <= 1'd0;
-      hsync_n <= 1'd1;
-      vsync_n <= 1'd1;
-      grey <= 4'd0;
-      front <= 1'd0;
-      swap_pending <= 1'd0;
-      shown <= 16'd0;
       link <= 3'd0;
       command <= 8'd0;
       argument_index <= 3'd0;
@@ -444,50 +274,8 @@ module display_board_c25 (
       tx_full <= 1'd0;
       tx_byte <= 8'd0;
       bad <= 16'd0;
-      px <= 7'd0;
-      py <= 7'd0;
-      step <= 4'd0;
-      window_0 <= 14'd0;
-      window_1 <= 14'd0;
-      window_2 <= 14'd0;
-      window_3 <= 14'd0;
-      window_4 <= 14'd0;
-      window_5 <= 14'd0;
-      window_6 <= 14'd0;
-      window_7 <= 14'd0;
-      window_8 <= 14'd0;
-      finishing <= 1'd0;
-      p1_sensing_valid <= 1'd0;
-      p2_sensing_valid <= 1'd0;
-      p3_sensing_valid <= 1'd0;
-      seed <= 32'd0;
-      frame_number <= 16'd0;
-      sensor_on <= 1'd0;
-      out_go <= 1'd0;
-      out_address <= 14'd0;
-      out_pixel <= 16'd0;
       dropped <= 16'd0;
     end else begin
-      h <= h_next;
-      v <= v_next;
-      column <= column_next;
-      column_rem <= column_rem_next;
-      row <= row_next;
-      row_rem <= row_rem_next;
-      stepping_columns <= stepping_columns_next;
-      window_columns <= window_columns_next;
-      window_lines <= window_lines_next;
-      read_stage <= read_stage_next;
-      de_stage <= de_stage_next;
-      hsync_stage <= hsync_stage_next;
-      vsync_stage <= vsync_stage_next;
-      de <= de_stage;
-      hsync_n <= hsync_stage;
-      vsync_n <= vsync_stage;
-      grey <= grey_next;
-      front <= front_next;
-      swap_pending <= swap_pending_next;
-      shown <= shown_next;
       link <= link_next;
       command <= command_next;
       argument_index <= argument_index_next;
@@ -520,69 +308,23 @@ module display_board_c25 (
       tx_full <= tx_full_next;
       tx_byte <= tx_byte_next;
       bad <= bad_next;
-      px <= px_next;
-      py <= py_next;
-      step <= step_next;
-      window_0 <= window_0_next;
-      window_1 <= window_1_next;
-      window_2 <= window_2_next;
-      window_3 <= window_3_next;
-      window_4 <= window_4_next;
-      window_5 <= window_5_next;
-      window_6 <= window_6_next;
-      window_7 <= window_7_next;
-      window_8 <= window_8_next;
-      finishing <= finishing_next;
-      p1_sensing_valid <= _and_230;
-      p2_sensing_valid <= p1_sensing_valid;
-      p3_sensing_valid <= p2_sensing_valid;
-      seed <= seed_next;
-      frame_number <= frame_number_next;
-      sensor_on <= sensor_on_next;
-      out_go <= p3_sensing_valid;
-      out_address <= out_address_next;
-      out_pixel <= {{2{1'b0}}, _mux_334};
       dropped <= dropped_next;
     end
   end
 
-  // pipeline registers (no reset: only their valid bits are reset)
   always @(posedge clk) begin
-    p1_window_0 <= window_0;
-    p1_window_2 <= window_2;
-    p1_window_6 <= window_6;
-    p1_window_8 <= window_8;
-    p1_window_1 <= window_1;
-    p1_window_3 <= window_3;
-    p1_window_5 <= window_5;
-    p1_window_7 <= window_7;
-    p1_window_4 <= window_4;
-    p2_window_4 <= p1_window_4;
-    p2_add289 <= _add_289;
-    p2_add276 <= _add_276;
-    p1_xor263 <= _xor_263;
-    p2_xor263 <= p1_xor263;
-    p3_shr303 <= _shr_303;
-    p3_sub314 <= _sub_314;
-    p1_sensor_on <= sensor_on;
-    p2_sensor_on <= p1_sensor_on;
-    p3_sensor_on <= p2_sensor_on;
-    p3_window_4 <= p2_window_4;
-  end
-
-  always @(posedge clk) begin
-    if (buffer0_wen) buffer0[buffer0_addr] <= out_pixel;
+    if (buffer0_wen) buffer0[buffer0_addr] <= sensor_write_pixel;
     else if (buffer0_ren) buffer0_q <= buffer0[buffer0_addr];
   end
 
   always @(posedge clk) begin
-    if (buffer1_wen) buffer1[buffer1_addr] <= out_pixel;
+    if (buffer1_wen) buffer1[buffer1_addr] <= sensor_write_pixel;
     else if (buffer1_ren) buffer1_q <= buffer1[buffer1_addr];
   end
 
   always @(posedge clk) begin
     if (upload_wen) upload[upload_addr] <= upload_wdata;
-    else if (upload_ren) upload_q <= upload[upload_addr];
+    else if (sensor_read) upload_q <= upload[upload_addr];
   end
 
   always @(posedge clk) begin
@@ -624,21 +366,56 @@ module display_board_c25 (
     .pixels      (fill_unit_pixels)
   );
 
+  video_out video (
+    .clk          (clk),
+    .rst          (rst),
+    .buffer_q_0   (buffer0_q),
+    .buffer_q_1   (buffer1_q),
+    .swap         (video_swap),
+    .reads        (video_reads),
+    .source       (video_source),
+    .front_buffer (video_front_buffer),
+    .swap_pending (video_swap_pending),
+    .frames_shown (video_frames_shown),
+    .de           (video_de),
+    .hsync_n      (video_hsync_n),
+    .vsync_n      (video_vsync_n),
+    .grey         (video_grey)
+  );
+
+  sensor_stage sensor (
+    .clk           (clk),
+    .rst           (rst),
+    .configure     (sensor_configure),
+    .seed          (arguments[31:0]),
+    .frame_number  (arguments[47:32]),
+    .sensor_on     (sensor_sensor_on),
+    .start         (sensor_start),
+    .active        (sensor_active),
+    .upload_q      (upload_q),
+    .read          (sensor_read),
+    .read_address  (sensor_read_address),
+    .write         (sensor_write),
+    .write_address (sensor_write_address),
+    .write_pixel   (sensor_write_pixel),
+    .done          (sensor_done)
+  );
+
   assign tx = tx_unit_tx;
-  assign dvi_de = de;
-  assign dvi_hsync = hsync_n;
-  assign dvi_vsync = vsync_n;
-  assign dvi_r = grey;
-  assign dvi_g = grey;
-  assign dvi_b = grey;
-  assign front_buffer = front;
-  assign frames_shown = shown;
+  assign dvi_de = video_de;
+  assign dvi_hsync = video_hsync_n;
+  assign dvi_vsync = video_vsync_n;
+  assign dvi_r = video_grey;
+  assign dvi_g = video_grey;
+  assign dvi_b = video_grey;
+  assign front_buffer = video_front_buffer;
+  assign frames_shown = video_frames_shown;
   assign bad_commands = bad;
   assign dropped_pixels = dropped;
   assign framing_errors = rx_unit_framing_errors;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, p2_xor263[31:12], upload_q[15:14], tx_unit_busy, fill_unit_pixels, _mux_95[15:14], _mux_95[9:0], _add_133[10], _mux_157[10:9], _add_162[7], _add_183[10], _mux_191[10:9], _add_197[7], _add_207[16], _add_217[16], _sub_221[16], _add_420[3], _add_586[4], _add_593[7], _add_599[7], _add_672[3], _sub_689[7], _sub_695[7], 1'b0};
+  wire _unused = &{1'b0, tx_unit_busy, fill_unit_pixels, _add_102[16], _sub_106[16], _add_178[3], _add_360[3], 1'b0};
 
 endmodule
 
