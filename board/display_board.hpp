@@ -36,14 +36,7 @@ struct display_board : hls::block<D> {
   using pixel_addr = uint<14>;
 
   // Link states.
-  static constexpr auto l_command = 0_c;
-  static constexpr auto l_arguments = 1_c;
-  static constexpr auto l_write = 2_c;
-  static constexpr auto l_read = 3_c;
-  static constexpr auto l_swap = 4_c;
-  static constexpr auto l_reply = 5_c;
-  static constexpr auto l_process = 6_c;
-  static constexpr auto l_fill = 7_c;
+  HLS_STATES(link_phase, command, arguments, write, read, swap, reply, process, fill);
 
   explicit display_board(int cycles_per_bit = 25)
       : rx_unit(this, "rx_unit", cycles_per_bit), tx_unit(this, "tx_unit", cycles_per_bit), cycles_per_bit_(cycles_per_bit) {}
@@ -73,7 +66,7 @@ struct display_board : hls::block<D> {
   hls::instance<video_out<D>> video{this, "video"};
 
   // Link.
-  hls::reg<uint<3>> link{this, "link", l_command};
+  hls::reg<uint<3>> link{this, "link", link_phase::command};
   hls::reg<uint<8>> command{this, "command", 0_c};
   hls::reg<uint<3>> argument_index{this, "argument_index", 0_c};
   hls::reg<uint<48>> arguments{this, "arguments", 0_c};  // the bytes before the last, newest on top
@@ -120,7 +113,7 @@ struct display_board : hls::block<D> {
     fill_unit.tick();
     const bit byte_in = rx_unit->byte_valid;
     const auto& byte = rx_unit->byte_data;
-    const bit command_in = (link == l_command) & byte_in;
+    const bit command_in = (link == link_phase::command) & byte_in;
 
     video->buffer_q = std::array<uint<16>, 2>{buffer[0].q(), buffer[1].q()};
     video->swap = command_in & (byte == hls::constant<link_command::swap>{});
@@ -128,14 +121,14 @@ struct display_board : hls::block<D> {
 
     // The sensor stage takes its parameters from a 'P' command's last byte, and runs in the
     // link's process state.
-    const bit process_arguments = (link == l_arguments) & byte_in & (command == hls::constant<link_command::process>{}) &
+    const bit process_arguments = (link == link_phase::arguments) & byte_in & (command == hls::constant<link_command::process>{}) &
                                   (argument_index == 6_c);
     sensor->configure = process_arguments;
     sensor->seed = hls::bits<31, 0>(arguments);
     sensor->frame_number = hls::bits<47, 32>(arguments);
     sensor->sensor_on = byte == hls::constant<link_command::mode_sensor>{};
     sensor->start = process_arguments & known_mode(byte);
-    sensor->active = link == l_process;
+    sensor->active = link == link_phase::process;
     sensor->upload_q = upload.q();
     sensor.tick();
 
@@ -144,7 +137,7 @@ struct display_board : hls::block<D> {
     access_memories(read_now);
     // A byte that arrives while the link is replying, processing or waiting for the swap is
     // lost: counted.
-    hls::when(byte_in & ((link == l_read) | (link == l_swap) | (link == l_reply) | (link == l_process) | (link == l_fill)), [&] {
+    hls::when(byte_in & ((link == link_phase::read) | (link == link_phase::swap) | (link == link_phase::reply) | (link == link_phase::process) | (link == link_phase::fill)), [&] {
       count_up(bad);
     });
 
@@ -184,19 +177,19 @@ struct display_board : hls::block<D> {
     // registers only (the SPRAMs sit far from the logic on the UP5K).
     write_go.next = 0_c;
     fill_go.next = 0_c;
-    hls::when(link == l_command, [&] {
+    hls::when(link == link_phase::command, [&] {
       hls::when(byte_in, [&] { take_command(byte); });
-    }).elsewhen(link == l_arguments, [&] {
+    }).elsewhen(link == link_phase::arguments, [&] {
       hls::when(byte_in, [&] { take_argument(byte); });
-    }).elsewhen(link == l_write, [&] {
+    }).elsewhen(link == link_phase::write, [&] {
       hls::when(byte_in, [&] { take_write_byte(byte, next_address, next_remaining); });
-    }).elsewhen(link == l_read, [&] {
+    }).elsewhen(link == link_phase::read, [&] {
       read_back(read_now, can_send, next_address, next_remaining);
-    }).elsewhen(link == l_process, [&] {
+    }).elsewhen(link == link_phase::process, [&] {
       hls::when(sensor->done, [&] { reply_one_byte(link_command::processed); });
-    }).elsewhen(link == l_fill, [&] {
+    }).elsewhen(link == link_phase::fill, [&] {
       hls::when(fill_unit->done, [&] { reply_one_byte(link_command::processed); });
-    }).elsewhen(link == l_swap, [&] {
+    }).elsewhen(link == link_phase::swap, [&] {
       hls::when(!video->swap_pending, [&] { reply_one_byte(link_command::swapped); });
     }).otherwise([&] { send_reply(can_send); });
   }
@@ -206,13 +199,13 @@ struct display_board : hls::block<D> {
     command.next = byte;
     hls::when((byte == hls::constant<link_command::write>{}) | (byte == hls::constant<link_command::read>{}) |
                   (byte == hls::constant<link_command::process>{}), [&] {
-      link.next = l_arguments;
+      link.next = link_phase::arguments;
       argument_index.next = 0_c;
     }).elsewhen(byte == hls::constant<link_command::fill>{}, [&] {
-      link.next = l_fill;
+      link.next = link_phase::fill;
       fill_go.next = 1_c;
     }).elsewhen(byte == hls::constant<link_command::swap>{}, [&] {
-      link.next = l_swap;  // the video holds the swap until vertical blank
+      link.next = link_phase::swap;  // the video holds the swap until vertical blank
     }).elsewhen(byte == hls::constant<link_command::status>{}, [&] {
       std::array<uint<8>, 8> r;
       const std::array<uint<16>, 4> fields{video->frames_shown, bad, dropped, rx_unit->framing_errors};
@@ -223,7 +216,7 @@ struct display_board : hls::block<D> {
       reply.next = r;
       reply_last.next = 7_c;
       reply_index.next = 0_c;
-      link.next = l_reply;
+      link.next = link_phase::reply;
     }).otherwise([&] { count_up(bad); });
   }
 
@@ -241,15 +234,15 @@ struct display_board : hls::block<D> {
       remaining.next = count;
       high_byte.next = 0_c;
       word_held.next = 0_c;
-      hls::when(count == 0_c, [&] { link.next = l_command; })
-          .elsewhen(command == hls::constant<link_command::write>{}, [&] { link.next = l_write; })
-          .otherwise([&] { link.next = l_read; });
+      hls::when(count == 0_c, [&] { link.next = link_phase::command; })
+          .elsewhen(command == hls::constant<link_command::write>{}, [&] { link.next = link_phase::write; })
+          .otherwise([&] { link.next = link_phase::read; });
     });
     hls::when(is_process & (argument_index == 6_c), [&] {
       // P: the sensor stage has taken its parameters (seed 4 bytes, frame number 2, mode 1).
-      hls::when(known_mode(byte), [&] { link.next = l_process; }).otherwise([&] {
+      hls::when(known_mode(byte), [&] { link.next = link_phase::process; }).otherwise([&] {
         count_up(bad);
-        link.next = l_command;
+        link.next = link_phase::command;
       });
     });
   }
@@ -273,7 +266,7 @@ struct display_board : hls::block<D> {
       }).otherwise([&] { count_up(dropped); });
       address.next = next_address;
       remaining.next = next_remaining;
-      hls::when(remaining == 1_c, [&] { link.next = l_command; });
+      hls::when(remaining == 1_c, [&] { link.next = link_phase::command; });
     });
   }
 
@@ -307,7 +300,7 @@ struct display_board : hls::block<D> {
           word_held.next = 0_c;
           address.next = next_address;
           remaining.next = next_remaining;
-          hls::when(remaining == 1_c, [&] { link.next = l_command; });
+          hls::when(remaining == 1_c, [&] { link.next = link_phase::command; });
         });
       });
     });
@@ -321,7 +314,7 @@ struct display_board : hls::block<D> {
     hls::when(can_send, [&] {
       send(out);
       reply_index.next = hls::wrap<uint<3>>(reply_index + 1_c);
-      hls::when(reply_index == reply_last, [&] { link.next = l_command; });
+      hls::when(reply_index == reply_last, [&] { link.next = link_phase::command; });
     });
   }
 
@@ -337,7 +330,7 @@ struct display_board : hls::block<D> {
     reply.next = r;
     reply_last.next = 0_c;
     reply_index.next = 0_c;
-    link.next = l_reply;
+    link.next = link_phase::reply;
   }
 
   pixel_addr address_low() const { return hls::bits<13, 0>(address); }

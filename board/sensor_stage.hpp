@@ -68,10 +68,10 @@ struct sensor_stage : hls::block<D> {
     });
     // The datapath, pipelined: the noise hash, then raster::sensor_pixel with its own cut
     // points. A pixel enters when its window is complete.
-    const bit window_complete = active & (step == hls::constant<steps - 1>{});
+    const bit window_complete = hls::name(active & (step == hls::constant<steps - 1>{}), "window_complete");
     const auto& win = static_cast<const std::array<uint<14>, 9>&>(window);
     const auto sensed = sensing.run(window_complete, 1_c, [&](auto& p) {
-      const auto h = raster::sensor_hash<D>(frame_seed, frame, px, py);
+      const auto h = hls::name(raster::sensor_hash<D>(frame_seed, frame, px, py), "hash");
       p.stage();
       const auto noisy_pixel = raster::sensor_pixel<raster::ir_config>(win, h, [&] { p.stage(); });
       return hls::select(noisy, noisy_pixel, win[4]);
@@ -106,8 +106,8 @@ struct sensor_stage : hls::block<D> {
     });
 
     // The neighbour of this step (edges repeat the border), read for the next.
-    const auto xs = raster::sensor_neighbours<side, uint<7>>(px);
-    const auto ys = raster::sensor_neighbours<side, uint<7>>(py);
+    const auto xs = hls::name(raster::sensor_neighbours<side, uint<7>>(px), "neighbour_x");
+    const auto ys = hls::name(raster::sensor_neighbours<side, uint<7>>(py), "neighbour_y");
     uint<7> nx = px, ny = py;
     for (int k = 0; k < 9; ++k) {
       hls::when(step == uint<4>(k), [&] {
@@ -116,7 +116,7 @@ struct sensor_stage : hls::block<D> {
       });
     }
     read = active & (step < 9_c);
-    read_address = hls::cat(ny, nx);
+    read_address = hls::cat(hls::name(ny, "next_y"), hls::name(nx, "next_x"));
     write = out_go;
     write_address = out_address;
     write_pixel = out_pixel;

@@ -300,6 +300,9 @@ class module_emitter {
       name_[id] = claim(upper);
       localparams_.push_back(id);
     }
+    // In the enum's order, as the source lists them.
+    std::stable_sort(localparams_.begin(), localparams_.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return m_.nodes[a].value < m_.nodes[b].value; });
     // An unnamed operator that only drives one output is printed as that output's assign.
     std::map<std::uint32_t, int> output_uses;
     for (const auto& p : m_.outputs) ++output_uses[p.node];

@@ -13,12 +13,12 @@ namespace tailor::raster {
 template <class D>
 hls::uint<32, D> sensor_hash(const hls::uint<32, D>& seed, const hls::uint<16, D>& frame, const hls::uint<10, D>& x,
                              const hls::uint<10, D>& y) {
-  auto h = seed ^ (hls::uint<32, D>(frame) << 20) ^ (hls::uint<32, D>(y) << 10) ^ hls::uint<32, D>(x);
+  auto h = hls::name(seed ^ (hls::uint<32, D>(frame) << 20) ^ (hls::uint<32, D>(y) << 10) ^ hls::uint<32, D>(x), "hash_in");
   for (int round = 0; round < 3; ++round) {
     h = h ^ (h << 13);
     h = h ^ (h >> 17);
     h = h ^ (h << 5);
-    h = h ^ hls::uint<32, D>(0x9e3779b9u);
+    h = hls::name(h ^ hls::uint<32, D>(0x9e3779b9u), "hash_round_", round);
   }
   return h;
 }
@@ -40,12 +40,13 @@ template <class C, class D, class Cut>
 hls::uint<C::pixel_bits, D> sensor_pixel(const std::array<hls::uint<C::pixel_bits, D>, 9>& w, const hls::uint<32, D>& hash,
                                          Cut&& cut) {
   using namespace hls::literals;
-  const auto corners = w[0] + w[2] + w[6] + w[8];
-  const auto edges = w[1] + w[3] + w[5] + w[7];
+  const auto corners = hls::name(w[0] + w[2] + w[6] + w[8], "corners");
+  const auto edges = hls::name(w[1] + w[3] + w[5] + w[7], "edges");
   cut();
-  const auto blur = (corners + (hls::uint<C::pixel_bits + 3, D>(edges) << 1) + (hls::uint<C::pixel_bits + 2, D>(w[4]) << 2)) >> 4;
+  const auto blur = hls::name(
+      (corners + (hls::uint<C::pixel_bits + 3, D>(edges) << 1) + (hls::uint<C::pixel_bits + 2, D>(w[4]) << 2)) >> 4, "blur");
   // Triangular noise in -63..63 counts.
-  const auto noise = (hls::bits<5, 0>(hash) + hls::bits<11, 6>(hash)) - 63_c;
+  const auto noise = hls::name((hls::bits<5, 0>(hash) + hls::bits<11, 6>(hash)) - 63_c, "noise");
   cut();
   return hls::saturate<hls::uint<C::pixel_bits>>(blur + noise);
 }

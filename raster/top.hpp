@@ -52,8 +52,7 @@ struct raster_top : hls::block<D> {
   static constexpr int unit_bits = std::max(1, hls::clog2(N));
   using unit_index = hls::uint<unit_bits, D>;
 
-  static constexpr int idle_state = 0, clear_state = 1, build_state = 2, load_records_state = 3, load_entries_state = 4,
-                       fill_state = 5, done_state = 6;
+  HLS_STATES(top_phase, idle, clear, build, load_records, load_entries, fill, done);
 
   hls::in<raster_control<C, D>> control{this, "control"};
   hls::out<raster_status<C, D>> status{this, "status"};
@@ -68,7 +67,7 @@ struct raster_top : hls::block<D> {
   std::array<hls::instance<span_inserter<C, D>>, N> inserters = make_inserters(std::make_index_sequence<N>{});
   hls::instance<raster_counters<C, D>> counters{this, "counters"};
 
-  hls::reg<hls::uint<3, D>> state{this, "state", hls::constant<idle_state>{}};
+  hls::reg<hls::uint<3, D>> state{this, "state", top_phase::idle};
   hls::reg<bit> mode{this, "mode", 0_c};
   hls::reg<triangle_id<C, D>> limit{this, "limit"};
   hls::reg<hls::uint<16, D>> entry_limit{this, "entry_limit"};
@@ -112,10 +111,10 @@ struct raster_top : hls::block<D> {
     // inputs when this behaviour ends, and the cycle model's first pass runs it on the
     // inputs of the cycle before).
     const auto& ctl = static_cast<const raster_control<C, D>&>(control);
-    const bit starting = (at(idle_state) | at(done_state)) & ctl.start;
+    const bit starting = (at(top_phase::idle) | at(top_phase::done)) & ctl.start;
     start_frame(starting, ctl);
-    const bit clearing = at(clear_state);
-    const bit filling = at(fill_state);
+    const bit clearing = at(top_phase::clear);
+    const bit filling = at(top_phase::fill);
 
     fetch_list(clearing);
     const typename command_fetch<C, D>::item_words complete = fetch->item.data;
@@ -124,7 +123,7 @@ struct raster_top : hls::block<D> {
     const auto insertion = insert_spans(unpack<loaded_entry<C, D>>(complete), clearing, filling);
     // The item is taken by setup (a triangle), the fill's table (a record) or its line's
     // insertion unit (an entry).
-    const bit consume = triangle_in | (at(load_records_state) & fetch->item.valid) | insertion.load_taken;
+    const bit consume = triangle_in | (at(top_phase::load_records) & fetch->item.valid) | insertion.load_taken;
     fetch->item.ready = consume;
     const bit item_fire = read_out(filling, insertion.requested);
     request_banks(filling);
@@ -133,10 +132,10 @@ struct raster_top : hls::block<D> {
 
     raster_events<C, D> e;
     e.start = starting;
-    e.running = !at(idle_state) & !at(done_state);
-    e.building = clearing | at(build_state) | at(load_records_state) | at(load_entries_state);
+    e.running = !at(top_phase::idle) & !at(top_phase::done);
+    e.building = clearing | at(top_phase::build) | at(top_phase::load_records) | at(top_phase::load_entries);
     e.filling = filling;
-    e.done = at(done_state);
+    e.done = at(top_phase::done);
     e.triangle = triangle_in;
     e.span = walker->out.valid & span_taken;
     e.span_dropped = units.dropped;
@@ -156,7 +155,7 @@ struct raster_top : hls::block<D> {
   }
 
  private:
-  bit at(int s) const { return state == hls::uint<3, D>(s); }
+  bit at(top_phase s) const { return state == s; }
 
   // Unit u of N holds the span databases of the lines y with y mod N = u.
   static unit_index unit_of(const auto& line) { return hls::wrap<hls::uint<unit_bits>>(line); }
@@ -178,20 +177,20 @@ struct raster_top : hls::block<D> {
       entry_limit.next = ctl.entries;
       base.next = ctl.command_base;
       constants.next = ctl.constants;
-      state.next = hls::uint<3, D>(clear_state);
+      state.next = hls::uint<3, D>(top_phase::clear);
     });
-    hls::when(at(clear_state), [&] {
+    hls::when(at(top_phase::clear), [&] {
       record_index.next = 0_c;
-      state.next = hls::select(mode, hls::uint<3, D>(load_records_state), hls::uint<3, D>(build_state));
+      state.next = hls::select(mode, hls::uint<3, D>(top_phase::load_records), hls::uint<3, D>(top_phase::build));
     });
   }
 
   // The command fetch reads the list of the phase: triangles (build), then in mode 1
   // records and entries.
   void fetch_list(const bit& clearing) {
-    fetch->list = hls::select(at(build_state), hls::uint<2, D>(lists::triangles),
-                              hls::select(at(load_records_state), hls::uint<2, D>(lists::records),
-                                          hls::select(at(load_entries_state), hls::uint<2, D>(lists::entries),
+    fetch->list = hls::select(at(top_phase::build), hls::uint<2, D>(lists::triangles),
+                              hls::select(at(top_phase::load_records), hls::uint<2, D>(lists::records),
+                                          hls::select(at(top_phase::load_entries), hls::uint<2, D>(lists::entries),
                                                       hls::uint<2, D>(lists::none))));
     fetch->clear = clearing;
     fetch->triangles = limit;
@@ -205,8 +204,8 @@ struct raster_top : hls::block<D> {
   // records, into the fill's triangle table; in mode 1 the fetched records go straight into
   // the table. Returns whether setup took a triangle.
   bit set_up(const input_triangle<C, D>& triangle, const shading_record<C, D>& record) {
-    const bit loading_record = at(load_records_state) & fetch->item.valid;
-    setup->in.valid = fetch->item.valid & at(build_state);
+    const bit loading_record = at(top_phase::load_records) & fetch->item.valid;
+    setup->in.valid = fetch->item.valid & at(top_phase::build);
     setup->in.data = triangle;
     setup.tick();
     tagged_record<C, D> tagged;
@@ -264,7 +263,7 @@ struct raster_top : hls::block<D> {
       ins.spans.valid = q->pop.valid;
       ins.spans.data = q->pop.data;
       ins.clear = clearing;
-      ins.load.valid = at(load_entries_state) & fetch->item.valid & is_unit(load_unit, u);
+      ins.load.valid = at(top_phase::load_entries) & fetch->item.valid & is_unit(load_unit, u);
       ins.load.data = loaded;
       ins.request.valid = may_request & is_unit(request_unit, u);
       ins.request.data = hls::wrap<hls::uint<std::max(1, hls::clog2(C::height / N))>>(request_line >> hls::clog2(N));
@@ -335,15 +334,15 @@ struct raster_top : hls::block<D> {
   void change_phase(const bit& filling, const units_state& units) {
     const bit fetched_all = fetch->done;
     auto to_fill = [&] {
-      state.next = hls::uint<3, D>(fill_state);
+      state.next = hls::uint<3, D>(top_phase::fill);
       request_line.next = 0_c;
       stream_line.next = 0_c;
     };
-    hls::when(at(build_state) & fetched_all & (record_index == limit) & walker->idle & units.queues_empty & units.idle, to_fill);
-    hls::when(at(load_records_state) & fetched_all, [&] { state.next = hls::uint<3, D>(load_entries_state); });
-    hls::when(at(load_entries_state) & fetched_all & units.idle, to_fill);
+    hls::when(at(top_phase::build) & fetched_all & (record_index == limit) & walker->idle & units.queues_empty & units.idle, to_fill);
+    hls::when(at(top_phase::load_records) & fetched_all, [&] { state.next = hls::uint<3, D>(top_phase::load_entries); });
+    hls::when(at(top_phase::load_entries) & fetched_all & units.idle, to_fill);
     hls::when(filling & (stream_line == hls::constant<C::height>{}) & filler->idle, [&] {
-      state.next = hls::uint<3, D>(done_state);
+      state.next = hls::uint<3, D>(top_phase::done);
     });
   }
 };

@@ -137,6 +137,13 @@ module raster_ir_serial_setup (
 );
 
   // ---- state ----
+  localparam        [2:0]   IDLE = 3'd0;
+  localparam        [2:0]   CLEAR = 3'd1;
+  localparam        [2:0]   BUILD = 3'd2;
+  localparam        [2:0]   LOAD_RECORDS = 3'd3;
+  localparam        [2:0]   LOAD_ENTRIES = 3'd4;
+  localparam        [2:0]   FILL = 3'd5;
+  localparam        [2:0]   DONE = 3'd6;
   reg         [2:0]   state;
   reg                 mode;
   reg         [9:0]   limit;
@@ -476,9 +483,9 @@ module raster_ir_serial_setup (
   wire        [31:0]  counters_status_fill_idle;
 
   // ---- combinational logic ----
-  wire                counters_event_done = state == 3'd6;
-  wire                state_is_0 = state == 3'd0;
-  wire                counters_event_start = (state_is_0 | counters_event_done) & control_start;
+  wire                counters_event_done = state == DONE;
+  wire                state_is_idle = state == IDLE;
+  wire                counters_event_start = (state_is_idle | counters_event_done) & control_start;
   wire                mode_next = counters_event_start ? control_mode : mode;
   wire        [9:0]   limit_next = counters_event_start ? control_triangles : limit;
   wire        [15:0]  entry_limit_next = counters_event_start ? control_entries : entry_limit;
@@ -487,12 +494,12 @@ module raster_ir_serial_setup (
   wire        [13:0]  constants_atmosphere_next = counters_event_start ? control_constants_atmosphere : constants_atmosphere;
   wire        [10:0]  constants_tau_far_next = counters_event_start ? control_constants_tau_far : constants_tau_far;
   wire        [23:0]  constants_tau_slope_next = counters_event_start ? control_constants_tau_slope : constants_tau_slope;
-  wire                fetch_clear = state == 3'd1;
-  wire                counters_event_filling = state == 3'd5;
-  wire                state_is_4 = state == 3'd4;
-  wire                state_is_3 = state == 3'd3;
-  wire                state_is_2 = state == 3'd2;
-  wire        [1:0]   fetch_list_id = state_is_2 ? 2'd0 : (state_is_3 ? 2'd1 : (state_is_4 ? 2'd2 : 2'd3));
+  wire                fetch_clear = state == CLEAR;
+  wire                counters_event_filling = state == FILL;
+  wire                state_is_load_entries = state == LOAD_ENTRIES;
+  wire                state_is_load_records = state == LOAD_RECORDS;
+  wire                state_is_build = state == BUILD;
+  wire        [1:0]   fetch_list_id = state_is_build ? 2'd0 : (state_is_load_records ? 2'd1 : (state_is_load_entries ? 2'd2 : 2'd3));
   wire        [95:0]  _concat_113 = {fetch_item_data_2, fetch_item_data_1, fetch_item_data_0};
   wire        [95:0]  _concat_115 = {fetch_item_data_3, fetch_item_data_2, fetch_item_data_1};
   wire        [95:0]  _shr_116 = _concat_115 >> 20;
@@ -564,8 +571,8 @@ module raster_ir_serial_setup (
   wire        [95:0]  _shr_245 = _concat_159 >> 7;
   wire        [95:0]  _shr_247 = _concat_159 >> 11;
   wire        [95:0]  _shr_249 = _concat_159 >> 31;
-  wire                _and_251 = state_is_3 & fetch_item_valid;
-  wire                setup_triangle_valid = fetch_item_valid & state_is_2;
+  wire                _and_251 = state_is_load_records & fetch_item_valid;
+  wire                setup_triangle_valid = fetch_item_valid & state_is_build;
   wire                _and_301 = setup_record_valid & walker_record_ready;
   wire                filler_table_write = _and_251 ? 1'd1 : _and_301;
   wire signed [51:0]  filler_table_data_planes_0_a = _and_251 ? _concat_113[51:0] : setup_record_data_planes_0_a;
@@ -597,124 +604,124 @@ module raster_ir_serial_setup (
   wire        [10:0]  _add_332 = {1'b0, record_index} + 11'd1;
   wire        [9:0]   record_index_next = (_and_301 | _and_251) ? _add_332[9:0] : (fetch_clear ? 10'd0 : record_index);
   wire                counters_event_triangle = setup_triangle_valid & setup_triangle_ready;
-  wire                _eq_337 = walker_span_data_y[2:0] == 3'd0;
-  wire                queue_0_push_valid = walker_span_valid & _eq_337;
-  wire                _eq_350 = walker_span_data_y[2:0] == 3'd1;
-  wire                queue_1_push_valid = walker_span_valid & _eq_350;
-  wire                _eq_363 = walker_span_data_y[2:0] == 3'd2;
-  wire                queue_2_push_valid = walker_span_valid & _eq_363;
-  wire                _eq_376 = walker_span_data_y[2:0] == 3'd3;
-  wire                queue_3_push_valid = walker_span_valid & _eq_376;
-  wire                _mux_388 = (_eq_376 & queue_3_push_ready) ? 1'd1 : ((_eq_363 & queue_2_push_ready) ? 1'd1 : ((_eq_350 & queue_1_push_ready) ? 1'd1 : (_eq_337 & queue_0_push_ready)));
-  wire                _eq_389 = walker_span_data_y[2:0] == 3'd4;
-  wire                queue_4_push_valid = walker_span_valid & _eq_389;
-  wire                _eq_402 = walker_span_data_y[2:0] == 3'd5;
-  wire                queue_5_push_valid = walker_span_valid & _eq_402;
-  wire                _eq_415 = walker_span_data_y[2:0] == 3'd6;
-  wire                queue_6_push_valid = walker_span_valid & _eq_415;
-  wire                _mux_427 = (_eq_415 & queue_6_push_ready) ? 1'd1 : ((_eq_402 & queue_5_push_ready) ? 1'd1 : ((_eq_389 & queue_4_push_ready) ? 1'd1 : _mux_388));
-  wire                _eq_429 = walker_span_data_y[2:0] == 3'd7;
-  wire                queue_7_push_valid = walker_span_valid & _eq_429;
-  wire                walker_span_ready = (_eq_429 & queue_7_push_ready) ? 1'd1 : _mux_427;
-  wire        [95:0]  _shr_443 = _concat_113 >> 7;
-  wire        [95:0]  _shr_445 = _concat_113 >> 14;
-  wire        [95:0]  _shr_447 = _concat_113 >> 24;
-  wire        [95:0]  _shr_449 = _concat_118 >> 12;
-  wire        [95:0]  _shr_452 = _concat_121 >> 21;
-  wire        [95:0]  _shr_454 = _concat_121 >> 28;
-  wire                _and_467 = (counters_event_filling & (request_line < 8'd128)) & ({1'b0, request_line} < ({1'b0, stream_line} + 9'd8));
-  wire                _and_469 = state_is_4 & fetch_item_valid;
-  wire                inserter_0_load_valid = _and_469 & (_shr_194[2:0] == 3'd0);
-  wire                inserter_0_readout_valid = _and_467 & (request_line[2:0] == 3'd0);
-  wire        [7:0]   _shr_473 = request_line >> 3;
-  wire                inserter_1_load_valid = _and_469 & (_shr_194[2:0] == 3'd1);
-  wire                inserter_1_readout_valid = _and_467 & (request_line[2:0] == 3'd1);
-  wire                inserter_2_load_valid = _and_469 & (_shr_194[2:0] == 3'd2);
-  wire                inserter_2_readout_valid = _and_467 & (request_line[2:0] == 3'd2);
-  wire                inserter_3_load_valid = _and_469 & (_shr_194[2:0] == 3'd3);
-  wire                inserter_3_readout_valid = _and_467 & (request_line[2:0] == 3'd3);
-  wire                _mux_550 = (inserter_3_load_valid & inserter_3_load_ready) ? 1'd1 : ((inserter_2_load_valid & inserter_2_load_ready) ? 1'd1 : ((inserter_1_load_valid & inserter_1_load_ready) ? 1'd1 : (inserter_0_load_valid & inserter_0_load_ready)));
-  wire                _mux_552 = (inserter_3_readout_valid & inserter_3_readout_ready) ? 1'd1 : ((inserter_2_readout_valid & inserter_2_readout_ready) ? 1'd1 : ((inserter_1_readout_valid & inserter_1_readout_ready) ? 1'd1 : (inserter_0_readout_valid & inserter_0_readout_ready)));
-  wire                inserter_4_load_valid = _and_469 & (_shr_194[2:0] == 3'd4);
-  wire                inserter_4_readout_valid = _and_467 & (request_line[2:0] == 3'd4);
-  wire                inserter_5_load_valid = _and_469 & (_shr_194[2:0] == 3'd5);
-  wire                inserter_5_readout_valid = _and_467 & (request_line[2:0] == 3'd5);
-  wire                inserter_6_load_valid = _and_469 & (_shr_194[2:0] == 3'd6);
-  wire                inserter_6_readout_valid = _and_467 & (request_line[2:0] == 3'd6);
-  wire                _mux_613 = (inserter_6_load_valid & inserter_6_load_ready) ? 1'd1 : ((inserter_5_load_valid & inserter_5_load_ready) ? 1'd1 : ((inserter_4_load_valid & inserter_4_load_ready) ? 1'd1 : _mux_550));
-  wire                _mux_615 = (inserter_6_readout_valid & inserter_6_readout_ready) ? 1'd1 : ((inserter_5_readout_valid & inserter_5_readout_ready) ? 1'd1 : ((inserter_4_readout_valid & inserter_4_readout_ready) ? 1'd1 : _mux_552));
-  wire                inserter_7_load_valid = _and_469 & (_shr_194[2:0] == 3'd7);
-  wire                inserter_7_readout_valid = _and_467 & (request_line[2:0] == 3'd7);
-  wire                fetch_item_ready = (counters_event_triangle | _and_251) | ((inserter_7_load_valid & inserter_7_load_ready) ? 1'd1 : _mux_613);
-  wire                _and_642 = counters_event_filling & (stream_line[2:0] == 3'd0);
-  wire                _and_654 = counters_event_filling & (stream_line[2:0] == 3'd1);
-  wire                _and_663 = counters_event_filling & (stream_line[2:0] == 3'd2);
-  wire                _and_672 = counters_event_filling & (stream_line[2:0] == 3'd3);
-  wire        [6:0]   _mux_673 = _and_672 ? inserter_3_entry_data_entry_x0 : (_and_663 ? inserter_2_entry_data_entry_x0 : (_and_654 ? inserter_1_entry_data_entry_x0 : (_and_642 ? inserter_0_entry_data_entry_x0 : 7'd0)));
-  wire        [6:0]   _mux_674 = _and_672 ? inserter_3_entry_data_entry_x1 : (_and_663 ? inserter_2_entry_data_entry_x1 : (_and_654 ? inserter_1_entry_data_entry_x1 : (_and_642 ? inserter_0_entry_data_entry_x1 : 7'd0)));
-  wire        [9:0]   _mux_675 = _and_672 ? inserter_3_entry_data_entry_tri : (_and_663 ? inserter_2_entry_data_entry_tri : (_and_654 ? inserter_1_entry_data_entry_tri : (_and_642 ? inserter_0_entry_data_entry_tri : 10'd0)));
-  wire signed [51:0]  _mux_676 = _and_672 ? inserter_3_entry_data_entry_depth_c : (_and_663 ? inserter_2_entry_data_entry_depth_c : (_and_654 ? inserter_1_entry_data_entry_depth_c : (_and_642 ? inserter_0_entry_data_entry_depth_c : 52'd0)));
-  wire signed [33:0]  _mux_677 = _and_672 ? inserter_3_entry_data_entry_depth_m : (_and_663 ? inserter_2_entry_data_entry_depth_m : (_and_654 ? inserter_1_entry_data_entry_depth_m : (_and_642 ? inserter_0_entry_data_entry_depth_m : 34'd0)));
-  wire                _mux_678 = _and_672 ? inserter_3_entry_valid : (_and_663 ? inserter_2_entry_valid : (_and_654 ? inserter_1_entry_valid : (_and_642 ? inserter_0_entry_valid : 1'd0)));
-  wire                _mux_679 = _and_672 ? inserter_3_entry_data_last : (_and_663 ? inserter_2_entry_data_last : (_and_654 ? inserter_1_entry_data_last : (_and_642 ? inserter_0_entry_data_last : 1'd0)));
-  wire                _and_681 = counters_event_filling & (stream_line[2:0] == 3'd4);
-  wire                _and_690 = counters_event_filling & (stream_line[2:0] == 3'd5);
-  wire                _and_699 = counters_event_filling & (stream_line[2:0] == 3'd6);
-  wire                _and_708 = counters_event_filling & (stream_line[2:0] == 3'd7);
-  wire        [6:0]   filler_span_data_entry_x0 = _and_708 ? inserter_7_entry_data_entry_x0 : (_and_699 ? inserter_6_entry_data_entry_x0 : (_and_690 ? inserter_5_entry_data_entry_x0 : (_and_681 ? inserter_4_entry_data_entry_x0 : _mux_673)));
-  wire        [6:0]   filler_span_data_entry_x1 = _and_708 ? inserter_7_entry_data_entry_x1 : (_and_699 ? inserter_6_entry_data_entry_x1 : (_and_690 ? inserter_5_entry_data_entry_x1 : (_and_681 ? inserter_4_entry_data_entry_x1 : _mux_674)));
-  wire        [9:0]   filler_span_data_entry_tri = _and_708 ? inserter_7_entry_data_entry_tri : (_and_699 ? inserter_6_entry_data_entry_tri : (_and_690 ? inserter_5_entry_data_entry_tri : (_and_681 ? inserter_4_entry_data_entry_tri : _mux_675)));
-  wire signed [51:0]  filler_span_data_entry_depth_c = _and_708 ? inserter_7_entry_data_entry_depth_c : (_and_699 ? inserter_6_entry_data_entry_depth_c : (_and_690 ? inserter_5_entry_data_entry_depth_c : (_and_681 ? inserter_4_entry_data_entry_depth_c : _mux_676)));
-  wire signed [33:0]  filler_span_data_entry_depth_m = _and_708 ? inserter_7_entry_data_entry_depth_m : (_and_699 ? inserter_6_entry_data_entry_depth_m : (_and_690 ? inserter_5_entry_data_entry_depth_m : (_and_681 ? inserter_4_entry_data_entry_depth_m : _mux_677)));
-  wire                filler_span_valid = _and_708 ? inserter_7_entry_valid : (_and_699 ? inserter_6_entry_valid : (_and_690 ? inserter_5_entry_valid : (_and_681 ? inserter_4_entry_valid : _mux_678)));
-  wire                _mux_715 = _and_708 ? inserter_7_entry_data_last : (_and_699 ? inserter_6_entry_data_last : (_and_690 ? inserter_5_entry_data_last : (_and_681 ? inserter_4_entry_data_last : _mux_679)));
-  wire        [8:0]   _add_717 = {1'b0, request_line} + 9'd1;
-  wire                inserter_0_entry_ready = _and_642 & filler_span_ready;
-  wire                inserter_1_entry_ready = _and_654 & filler_span_ready;
-  wire                inserter_2_entry_ready = _and_663 & filler_span_ready;
-  wire                inserter_3_entry_ready = _and_672 & filler_span_ready;
-  wire                inserter_4_entry_ready = _and_681 & filler_span_ready;
-  wire                inserter_5_entry_ready = _and_690 & filler_span_ready;
-  wire                inserter_6_entry_ready = _and_699 & filler_span_ready;
-  wire                inserter_7_entry_ready = _and_708 & filler_span_ready;
+  wire                _eq_338 = walker_span_data_y[2:0] == 3'd0;
+  wire                queue_0_push_valid = walker_span_valid & _eq_338;
+  wire                _eq_352 = walker_span_data_y[2:0] == 3'd1;
+  wire                queue_1_push_valid = walker_span_valid & _eq_352;
+  wire                _eq_366 = walker_span_data_y[2:0] == 3'd2;
+  wire                queue_2_push_valid = walker_span_valid & _eq_366;
+  wire                _eq_380 = walker_span_data_y[2:0] == 3'd3;
+  wire                queue_3_push_valid = walker_span_valid & _eq_380;
+  wire                _mux_392 = (_eq_380 & queue_3_push_ready) ? 1'd1 : ((_eq_366 & queue_2_push_ready) ? 1'd1 : ((_eq_352 & queue_1_push_ready) ? 1'd1 : (_eq_338 & queue_0_push_ready)));
+  wire                _eq_394 = walker_span_data_y[2:0] == 3'd4;
+  wire                queue_4_push_valid = walker_span_valid & _eq_394;
+  wire                _eq_408 = walker_span_data_y[2:0] == 3'd5;
+  wire                queue_5_push_valid = walker_span_valid & _eq_408;
+  wire                _eq_422 = walker_span_data_y[2:0] == 3'd6;
+  wire                queue_6_push_valid = walker_span_valid & _eq_422;
+  wire                _mux_434 = (_eq_422 & queue_6_push_ready) ? 1'd1 : ((_eq_408 & queue_5_push_ready) ? 1'd1 : ((_eq_394 & queue_4_push_ready) ? 1'd1 : _mux_392));
+  wire                _eq_436 = walker_span_data_y[2:0] == 3'd7;
+  wire                queue_7_push_valid = walker_span_valid & _eq_436;
+  wire                walker_span_ready = (_eq_436 & queue_7_push_ready) ? 1'd1 : _mux_434;
+  wire        [95:0]  _shr_450 = _concat_113 >> 7;
+  wire        [95:0]  _shr_452 = _concat_113 >> 14;
+  wire        [95:0]  _shr_454 = _concat_113 >> 24;
+  wire        [95:0]  _shr_456 = _concat_118 >> 12;
+  wire        [95:0]  _shr_459 = _concat_121 >> 21;
+  wire        [95:0]  _shr_461 = _concat_121 >> 28;
+  wire                _and_474 = (counters_event_filling & (request_line < 8'd128)) & ({1'b0, request_line} < ({1'b0, stream_line} + 9'd8));
+  wire                _and_476 = state_is_load_entries & fetch_item_valid;
+  wire                inserter_0_load_valid = _and_476 & (_shr_194[2:0] == 3'd0);
+  wire                inserter_0_readout_valid = _and_474 & (request_line[2:0] == 3'd0);
+  wire        [7:0]   _shr_480 = request_line >> 3;
+  wire                inserter_1_load_valid = _and_476 & (_shr_194[2:0] == 3'd1);
+  wire                inserter_1_readout_valid = _and_474 & (request_line[2:0] == 3'd1);
+  wire                inserter_2_load_valid = _and_476 & (_shr_194[2:0] == 3'd2);
+  wire                inserter_2_readout_valid = _and_474 & (request_line[2:0] == 3'd2);
+  wire                inserter_3_load_valid = _and_476 & (_shr_194[2:0] == 3'd3);
+  wire                inserter_3_readout_valid = _and_474 & (request_line[2:0] == 3'd3);
+  wire                _mux_557 = (inserter_3_load_valid & inserter_3_load_ready) ? 1'd1 : ((inserter_2_load_valid & inserter_2_load_ready) ? 1'd1 : ((inserter_1_load_valid & inserter_1_load_ready) ? 1'd1 : (inserter_0_load_valid & inserter_0_load_ready)));
+  wire                _mux_559 = (inserter_3_readout_valid & inserter_3_readout_ready) ? 1'd1 : ((inserter_2_readout_valid & inserter_2_readout_ready) ? 1'd1 : ((inserter_1_readout_valid & inserter_1_readout_ready) ? 1'd1 : (inserter_0_readout_valid & inserter_0_readout_ready)));
+  wire                inserter_4_load_valid = _and_476 & (_shr_194[2:0] == 3'd4);
+  wire                inserter_4_readout_valid = _and_474 & (request_line[2:0] == 3'd4);
+  wire                inserter_5_load_valid = _and_476 & (_shr_194[2:0] == 3'd5);
+  wire                inserter_5_readout_valid = _and_474 & (request_line[2:0] == 3'd5);
+  wire                inserter_6_load_valid = _and_476 & (_shr_194[2:0] == 3'd6);
+  wire                inserter_6_readout_valid = _and_474 & (request_line[2:0] == 3'd6);
+  wire                _mux_620 = (inserter_6_load_valid & inserter_6_load_ready) ? 1'd1 : ((inserter_5_load_valid & inserter_5_load_ready) ? 1'd1 : ((inserter_4_load_valid & inserter_4_load_ready) ? 1'd1 : _mux_557));
+  wire                _mux_622 = (inserter_6_readout_valid & inserter_6_readout_ready) ? 1'd1 : ((inserter_5_readout_valid & inserter_5_readout_ready) ? 1'd1 : ((inserter_4_readout_valid & inserter_4_readout_ready) ? 1'd1 : _mux_559));
+  wire                inserter_7_load_valid = _and_476 & (_shr_194[2:0] == 3'd7);
+  wire                inserter_7_readout_valid = _and_474 & (request_line[2:0] == 3'd7);
+  wire                fetch_item_ready = (counters_event_triangle | _and_251) | ((inserter_7_load_valid & inserter_7_load_ready) ? 1'd1 : _mux_620);
+  wire                _and_649 = counters_event_filling & (stream_line[2:0] == 3'd0);
+  wire                _and_661 = counters_event_filling & (stream_line[2:0] == 3'd1);
+  wire                _and_670 = counters_event_filling & (stream_line[2:0] == 3'd2);
+  wire                _and_679 = counters_event_filling & (stream_line[2:0] == 3'd3);
+  wire        [6:0]   _mux_680 = _and_679 ? inserter_3_entry_data_entry_x0 : (_and_670 ? inserter_2_entry_data_entry_x0 : (_and_661 ? inserter_1_entry_data_entry_x0 : (_and_649 ? inserter_0_entry_data_entry_x0 : 7'd0)));
+  wire        [6:0]   _mux_681 = _and_679 ? inserter_3_entry_data_entry_x1 : (_and_670 ? inserter_2_entry_data_entry_x1 : (_and_661 ? inserter_1_entry_data_entry_x1 : (_and_649 ? inserter_0_entry_data_entry_x1 : 7'd0)));
+  wire        [9:0]   _mux_682 = _and_679 ? inserter_3_entry_data_entry_tri : (_and_670 ? inserter_2_entry_data_entry_tri : (_and_661 ? inserter_1_entry_data_entry_tri : (_and_649 ? inserter_0_entry_data_entry_tri : 10'd0)));
+  wire signed [51:0]  _mux_683 = _and_679 ? inserter_3_entry_data_entry_depth_c : (_and_670 ? inserter_2_entry_data_entry_depth_c : (_and_661 ? inserter_1_entry_data_entry_depth_c : (_and_649 ? inserter_0_entry_data_entry_depth_c : 52'd0)));
+  wire signed [33:0]  _mux_684 = _and_679 ? inserter_3_entry_data_entry_depth_m : (_and_670 ? inserter_2_entry_data_entry_depth_m : (_and_661 ? inserter_1_entry_data_entry_depth_m : (_and_649 ? inserter_0_entry_data_entry_depth_m : 34'd0)));
+  wire                _mux_685 = _and_679 ? inserter_3_entry_valid : (_and_670 ? inserter_2_entry_valid : (_and_661 ? inserter_1_entry_valid : (_and_649 ? inserter_0_entry_valid : 1'd0)));
+  wire                _mux_686 = _and_679 ? inserter_3_entry_data_last : (_and_670 ? inserter_2_entry_data_last : (_and_661 ? inserter_1_entry_data_last : (_and_649 ? inserter_0_entry_data_last : 1'd0)));
+  wire                _and_688 = counters_event_filling & (stream_line[2:0] == 3'd4);
+  wire                _and_697 = counters_event_filling & (stream_line[2:0] == 3'd5);
+  wire                _and_706 = counters_event_filling & (stream_line[2:0] == 3'd6);
+  wire                _and_715 = counters_event_filling & (stream_line[2:0] == 3'd7);
+  wire        [6:0]   filler_span_data_entry_x0 = _and_715 ? inserter_7_entry_data_entry_x0 : (_and_706 ? inserter_6_entry_data_entry_x0 : (_and_697 ? inserter_5_entry_data_entry_x0 : (_and_688 ? inserter_4_entry_data_entry_x0 : _mux_680)));
+  wire        [6:0]   filler_span_data_entry_x1 = _and_715 ? inserter_7_entry_data_entry_x1 : (_and_706 ? inserter_6_entry_data_entry_x1 : (_and_697 ? inserter_5_entry_data_entry_x1 : (_and_688 ? inserter_4_entry_data_entry_x1 : _mux_681)));
+  wire        [9:0]   filler_span_data_entry_tri = _and_715 ? inserter_7_entry_data_entry_tri : (_and_706 ? inserter_6_entry_data_entry_tri : (_and_697 ? inserter_5_entry_data_entry_tri : (_and_688 ? inserter_4_entry_data_entry_tri : _mux_682)));
+  wire signed [51:0]  filler_span_data_entry_depth_c = _and_715 ? inserter_7_entry_data_entry_depth_c : (_and_706 ? inserter_6_entry_data_entry_depth_c : (_and_697 ? inserter_5_entry_data_entry_depth_c : (_and_688 ? inserter_4_entry_data_entry_depth_c : _mux_683)));
+  wire signed [33:0]  filler_span_data_entry_depth_m = _and_715 ? inserter_7_entry_data_entry_depth_m : (_and_706 ? inserter_6_entry_data_entry_depth_m : (_and_697 ? inserter_5_entry_data_entry_depth_m : (_and_688 ? inserter_4_entry_data_entry_depth_m : _mux_684)));
+  wire                filler_span_valid = _and_715 ? inserter_7_entry_valid : (_and_706 ? inserter_6_entry_valid : (_and_697 ? inserter_5_entry_valid : (_and_688 ? inserter_4_entry_valid : _mux_685)));
+  wire                _mux_722 = _and_715 ? inserter_7_entry_data_last : (_and_706 ? inserter_6_entry_data_last : (_and_697 ? inserter_5_entry_data_last : (_and_688 ? inserter_4_entry_data_last : _mux_686)));
+  wire        [8:0]   _add_724 = {1'b0, request_line} + 9'd1;
+  wire                inserter_0_entry_ready = _and_649 & filler_span_ready;
+  wire                inserter_1_entry_ready = _and_661 & filler_span_ready;
+  wire                inserter_2_entry_ready = _and_670 & filler_span_ready;
+  wire                inserter_3_entry_ready = _and_679 & filler_span_ready;
+  wire                inserter_4_entry_ready = _and_688 & filler_span_ready;
+  wire                inserter_5_entry_ready = _and_697 & filler_span_ready;
+  wire                inserter_6_entry_ready = _and_706 & filler_span_ready;
+  wire                inserter_7_entry_ready = _and_715 & filler_span_ready;
   wire                counters_event_visible_span = filler_span_valid & filler_span_ready;
-  wire        [8:0]   _add_754 = {1'b0, stream_line} + 9'd1;
-  wire        [7:0]   _mux_780 = (8'd0 < {1'b0, inserter_0_peak}) ? {1'b0, inserter_0_peak} : 8'd0;
-  wire        [7:0]   _mux_785 = (_mux_780 < {1'b0, inserter_1_peak}) ? {1'b0, inserter_1_peak} : _mux_780;
-  wire        [7:0]   _mux_790 = (_mux_785 < {1'b0, inserter_2_peak}) ? {1'b0, inserter_2_peak} : _mux_785;
-  wire        [7:0]   _mux_795 = (_mux_790 < {1'b0, inserter_3_peak}) ? {1'b0, inserter_3_peak} : _mux_790;
-  wire                _and_796 = (((inserter_0_idle & inserter_1_idle) & inserter_2_idle) & inserter_3_idle) & inserter_4_idle;
-  wire                _mux_797 = inserter_4_dropped ? 1'd1 : (inserter_3_dropped ? 1'd1 : (inserter_2_dropped ? 1'd1 : (inserter_1_dropped ? 1'd1 : inserter_0_dropped)));
-  wire        [7:0]   _mux_800 = (_mux_795 < {1'b0, inserter_4_peak}) ? {1'b0, inserter_4_peak} : _mux_795;
-  wire        [7:0]   _mux_805 = (_mux_800 < {1'b0, inserter_5_peak}) ? {1'b0, inserter_5_peak} : _mux_800;
-  wire        [7:0]   _mux_810 = (_mux_805 < {1'b0, inserter_6_peak}) ? {1'b0, inserter_6_peak} : _mux_805;
-  wire                _and_811 = ((_and_796 & inserter_5_idle) & inserter_6_idle) & inserter_7_idle;
-  wire                counters_event_span_dropped = inserter_7_dropped ? 1'd1 : (inserter_6_dropped ? 1'd1 : (inserter_5_dropped ? 1'd1 : _mux_797));
-  wire        [7:0]   counters_event_db_peak = (_mux_810 < {1'b0, inserter_7_peak}) ? {1'b0, inserter_7_peak} : _mux_810;
-  wire                _and_819 = (((queue_0_empty & queue_1_empty) & queue_2_empty) & queue_3_empty) & queue_4_empty;
-  wire                _and_822 = ((_and_819 & queue_5_empty) & queue_6_empty) & queue_7_empty;
-  wire                _and_827 = (((state_is_2 & fetch_done) & (record_index == limit)) & walker_idle) & _and_822;
-  wire                _and_828 = _and_827 & _and_811;
-  wire        [7:0]   _mux_830 = _and_828 ? 8'd0 : (((inserter_7_readout_valid & inserter_7_readout_ready) ? 1'd1 : _mux_615) ? _add_717[7:0] : request_line);
-  wire        [2:0]   _mux_833 = (state_is_3 & fetch_done) ? 3'd4 : (_and_828 ? 3'd5 : (fetch_clear ? (mode ? 3'd3 : 3'd2) : (counters_event_start ? 3'd1 : state)));
-  wire                _and_835 = (state_is_4 & fetch_done) & _and_811;
-  wire        [7:0]   request_line_next = _and_835 ? 8'd0 : _mux_830;
-  wire        [7:0]   stream_line_next = _and_835 ? 8'd0 : (_and_828 ? 8'd0 : ((counters_event_visible_span & _mux_715) ? _add_754[7:0] : stream_line));
-  wire        [2:0]   state_next = ((counters_event_filling & (stream_line == 8'd128)) & filler_idle) ? 3'd6 : (_and_835 ? 3'd5 : _mux_833);
-  wire                counters_event_running = ~state_is_0 & ~counters_event_done;
-  wire                counters_event_building = ((fetch_clear | state_is_2) | state_is_3) | state_is_4;
+  wire        [8:0]   _add_761 = {1'b0, stream_line} + 9'd1;
+  wire        [7:0]   _mux_787 = (8'd0 < {1'b0, inserter_0_peak}) ? {1'b0, inserter_0_peak} : 8'd0;
+  wire        [7:0]   _mux_792 = (_mux_787 < {1'b0, inserter_1_peak}) ? {1'b0, inserter_1_peak} : _mux_787;
+  wire        [7:0]   _mux_797 = (_mux_792 < {1'b0, inserter_2_peak}) ? {1'b0, inserter_2_peak} : _mux_792;
+  wire        [7:0]   _mux_802 = (_mux_797 < {1'b0, inserter_3_peak}) ? {1'b0, inserter_3_peak} : _mux_797;
+  wire                _and_803 = (((inserter_0_idle & inserter_1_idle) & inserter_2_idle) & inserter_3_idle) & inserter_4_idle;
+  wire                _mux_804 = inserter_4_dropped ? 1'd1 : (inserter_3_dropped ? 1'd1 : (inserter_2_dropped ? 1'd1 : (inserter_1_dropped ? 1'd1 : inserter_0_dropped)));
+  wire        [7:0]   _mux_807 = (_mux_802 < {1'b0, inserter_4_peak}) ? {1'b0, inserter_4_peak} : _mux_802;
+  wire        [7:0]   _mux_812 = (_mux_807 < {1'b0, inserter_5_peak}) ? {1'b0, inserter_5_peak} : _mux_807;
+  wire        [7:0]   _mux_817 = (_mux_812 < {1'b0, inserter_6_peak}) ? {1'b0, inserter_6_peak} : _mux_812;
+  wire                _and_818 = ((_and_803 & inserter_5_idle) & inserter_6_idle) & inserter_7_idle;
+  wire                counters_event_span_dropped = inserter_7_dropped ? 1'd1 : (inserter_6_dropped ? 1'd1 : (inserter_5_dropped ? 1'd1 : _mux_804));
+  wire        [7:0]   counters_event_db_peak = (_mux_817 < {1'b0, inserter_7_peak}) ? {1'b0, inserter_7_peak} : _mux_817;
+  wire                _and_826 = (((queue_0_empty & queue_1_empty) & queue_2_empty) & queue_3_empty) & queue_4_empty;
+  wire                _and_829 = ((_and_826 & queue_5_empty) & queue_6_empty) & queue_7_empty;
+  wire                _and_834 = (((state_is_build & fetch_done) & (record_index == limit)) & walker_idle) & _and_829;
+  wire                _and_835 = _and_834 & _and_818;
+  wire        [7:0]   _mux_837 = _and_835 ? 8'd0 : (((inserter_7_readout_valid & inserter_7_readout_ready) ? 1'd1 : _mux_622) ? _add_724[7:0] : request_line);
+  wire        [2:0]   _mux_840 = (state_is_load_records & fetch_done) ? LOAD_ENTRIES : (_and_835 ? FILL : (fetch_clear ? (mode ? LOAD_RECORDS : BUILD) : (counters_event_start ? CLEAR : state)));
+  wire                _and_842 = (state_is_load_entries & fetch_done) & _and_818;
+  wire        [7:0]   request_line_next = _and_842 ? 8'd0 : _mux_837;
+  wire        [7:0]   stream_line_next = _and_842 ? 8'd0 : (_and_835 ? 8'd0 : ((counters_event_visible_span & _mux_722) ? _add_761[7:0] : stream_line));
+  wire        [2:0]   state_next = ((counters_event_filling & (stream_line == 8'd128)) & filler_idle) ? DONE : (_and_842 ? FILL : _mux_840);
+  wire                counters_event_running = ~state_is_idle & ~counters_event_done;
+  wire                counters_event_building = ((fetch_clear | state_is_build) | state_is_load_records) | state_is_load_entries;
   wire                counters_event_span = walker_span_valid & walker_span_ready;
   wire                counters_event_fetch_stalled = fetch_item_valid & ~fetch_item_ready;
   wire                counters_event_setup_stalled = setup_record_valid & ~walker_record_ready;
   wire                counters_event_setup_busy = ~setup_triangle_ready | setup_record_valid;
   wire                counters_event_walk_stalled = walker_span_valid & ~walker_span_ready;
   wire                counters_event_walk_busy = ~walker_idle;
-  wire                counters_event_insert_busy = ~_and_811 | ~_and_822;
+  wire                counters_event_insert_busy = ~_and_818 | ~_and_829;
   wire                counters_event_fill_busy = counters_event_filling & ~filler_idle;
 
   always @(posedge clk) begin
     if (rst) begin
-      state <= 3'd0;
+      state <= IDLE;
       mode <= 1'd0;
       limit <= 10'd0;
       entry_limit <= 16'd0;
@@ -1128,16 +1135,16 @@ module raster_ir_serial_setup (
     .span_data_depth_m        (queue_0_pop_data_depth_m),
     .clear                    (fetch_clear),
     .readout_valid            (inserter_0_readout_valid),
-    .readout_data             (_shr_473[3:0]),
+    .readout_data             (_shr_480[3:0]),
     .load_valid               (inserter_0_load_valid),
     .load_data_entry_x0       (_concat_113[6:0]),
-    .load_data_entry_x1       (_shr_443[6:0]),
-    .load_data_entry_tri      (_shr_445[9:0]),
-    .load_data_entry_depth_c  (_shr_447[51:0]),
-    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_entry_x1       (_shr_450[6:0]),
+    .load_data_entry_tri      (_shr_452[9:0]),
+    .load_data_entry_depth_c  (_shr_454[51:0]),
+    .load_data_entry_depth_m  (_shr_456[33:0]),
     .load_data_y              (_shr_194[6:0]),
-    .load_data_index          (_shr_452[6:0]),
-    .load_data_last           (_shr_454[0]),
+    .load_data_index          (_shr_459[6:0]),
+    .load_data_last           (_shr_461[0]),
     .entry_ready              (inserter_0_entry_ready),
     .span_ready               (inserter_0_span_ready),
     .readout_ready            (inserter_0_readout_ready),
@@ -1166,16 +1173,16 @@ module raster_ir_serial_setup (
     .span_data_depth_m        (queue_1_pop_data_depth_m),
     .clear                    (fetch_clear),
     .readout_valid            (inserter_1_readout_valid),
-    .readout_data             (_shr_473[3:0]),
+    .readout_data             (_shr_480[3:0]),
     .load_valid               (inserter_1_load_valid),
     .load_data_entry_x0       (_concat_113[6:0]),
-    .load_data_entry_x1       (_shr_443[6:0]),
-    .load_data_entry_tri      (_shr_445[9:0]),
-    .load_data_entry_depth_c  (_shr_447[51:0]),
-    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_entry_x1       (_shr_450[6:0]),
+    .load_data_entry_tri      (_shr_452[9:0]),
+    .load_data_entry_depth_c  (_shr_454[51:0]),
+    .load_data_entry_depth_m  (_shr_456[33:0]),
     .load_data_y              (_shr_194[6:0]),
-    .load_data_index          (_shr_452[6:0]),
-    .load_data_last           (_shr_454[0]),
+    .load_data_index          (_shr_459[6:0]),
+    .load_data_last           (_shr_461[0]),
     .entry_ready              (inserter_1_entry_ready),
     .span_ready               (inserter_1_span_ready),
     .readout_ready            (inserter_1_readout_ready),
@@ -1204,16 +1211,16 @@ module raster_ir_serial_setup (
     .span_data_depth_m        (queue_2_pop_data_depth_m),
     .clear                    (fetch_clear),
     .readout_valid            (inserter_2_readout_valid),
-    .readout_data             (_shr_473[3:0]),
+    .readout_data             (_shr_480[3:0]),
     .load_valid               (inserter_2_load_valid),
     .load_data_entry_x0       (_concat_113[6:0]),
-    .load_data_entry_x1       (_shr_443[6:0]),
-    .load_data_entry_tri      (_shr_445[9:0]),
-    .load_data_entry_depth_c  (_shr_447[51:0]),
-    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_entry_x1       (_shr_450[6:0]),
+    .load_data_entry_tri      (_shr_452[9:0]),
+    .load_data_entry_depth_c  (_shr_454[51:0]),
+    .load_data_entry_depth_m  (_shr_456[33:0]),
     .load_data_y              (_shr_194[6:0]),
-    .load_data_index          (_shr_452[6:0]),
-    .load_data_last           (_shr_454[0]),
+    .load_data_index          (_shr_459[6:0]),
+    .load_data_last           (_shr_461[0]),
     .entry_ready              (inserter_2_entry_ready),
     .span_ready               (inserter_2_span_ready),
     .readout_ready            (inserter_2_readout_ready),
@@ -1242,16 +1249,16 @@ module raster_ir_serial_setup (
     .span_data_depth_m        (queue_3_pop_data_depth_m),
     .clear                    (fetch_clear),
     .readout_valid            (inserter_3_readout_valid),
-    .readout_data             (_shr_473[3:0]),
+    .readout_data             (_shr_480[3:0]),
     .load_valid               (inserter_3_load_valid),
     .load_data_entry_x0       (_concat_113[6:0]),
-    .load_data_entry_x1       (_shr_443[6:0]),
-    .load_data_entry_tri      (_shr_445[9:0]),
-    .load_data_entry_depth_c  (_shr_447[51:0]),
-    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_entry_x1       (_shr_450[6:0]),
+    .load_data_entry_tri      (_shr_452[9:0]),
+    .load_data_entry_depth_c  (_shr_454[51:0]),
+    .load_data_entry_depth_m  (_shr_456[33:0]),
     .load_data_y              (_shr_194[6:0]),
-    .load_data_index          (_shr_452[6:0]),
-    .load_data_last           (_shr_454[0]),
+    .load_data_index          (_shr_459[6:0]),
+    .load_data_last           (_shr_461[0]),
     .entry_ready              (inserter_3_entry_ready),
     .span_ready               (inserter_3_span_ready),
     .readout_ready            (inserter_3_readout_ready),
@@ -1280,16 +1287,16 @@ module raster_ir_serial_setup (
     .span_data_depth_m        (queue_4_pop_data_depth_m),
     .clear                    (fetch_clear),
     .readout_valid            (inserter_4_readout_valid),
-    .readout_data             (_shr_473[3:0]),
+    .readout_data             (_shr_480[3:0]),
     .load_valid               (inserter_4_load_valid),
     .load_data_entry_x0       (_concat_113[6:0]),
-    .load_data_entry_x1       (_shr_443[6:0]),
-    .load_data_entry_tri      (_shr_445[9:0]),
-    .load_data_entry_depth_c  (_shr_447[51:0]),
-    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_entry_x1       (_shr_450[6:0]),
+    .load_data_entry_tri      (_shr_452[9:0]),
+    .load_data_entry_depth_c  (_shr_454[51:0]),
+    .load_data_entry_depth_m  (_shr_456[33:0]),
     .load_data_y              (_shr_194[6:0]),
-    .load_data_index          (_shr_452[6:0]),
-    .load_data_last           (_shr_454[0]),
+    .load_data_index          (_shr_459[6:0]),
+    .load_data_last           (_shr_461[0]),
     .entry_ready              (inserter_4_entry_ready),
     .span_ready               (inserter_4_span_ready),
     .readout_ready            (inserter_4_readout_ready),
@@ -1318,16 +1325,16 @@ module raster_ir_serial_setup (
     .span_data_depth_m        (queue_5_pop_data_depth_m),
     .clear                    (fetch_clear),
     .readout_valid            (inserter_5_readout_valid),
-    .readout_data             (_shr_473[3:0]),
+    .readout_data             (_shr_480[3:0]),
     .load_valid               (inserter_5_load_valid),
     .load_data_entry_x0       (_concat_113[6:0]),
-    .load_data_entry_x1       (_shr_443[6:0]),
-    .load_data_entry_tri      (_shr_445[9:0]),
-    .load_data_entry_depth_c  (_shr_447[51:0]),
-    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_entry_x1       (_shr_450[6:0]),
+    .load_data_entry_tri      (_shr_452[9:0]),
+    .load_data_entry_depth_c  (_shr_454[51:0]),
+    .load_data_entry_depth_m  (_shr_456[33:0]),
     .load_data_y              (_shr_194[6:0]),
-    .load_data_index          (_shr_452[6:0]),
-    .load_data_last           (_shr_454[0]),
+    .load_data_index          (_shr_459[6:0]),
+    .load_data_last           (_shr_461[0]),
     .entry_ready              (inserter_5_entry_ready),
     .span_ready               (inserter_5_span_ready),
     .readout_ready            (inserter_5_readout_ready),
@@ -1356,16 +1363,16 @@ module raster_ir_serial_setup (
     .span_data_depth_m        (queue_6_pop_data_depth_m),
     .clear                    (fetch_clear),
     .readout_valid            (inserter_6_readout_valid),
-    .readout_data             (_shr_473[3:0]),
+    .readout_data             (_shr_480[3:0]),
     .load_valid               (inserter_6_load_valid),
     .load_data_entry_x0       (_concat_113[6:0]),
-    .load_data_entry_x1       (_shr_443[6:0]),
-    .load_data_entry_tri      (_shr_445[9:0]),
-    .load_data_entry_depth_c  (_shr_447[51:0]),
-    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_entry_x1       (_shr_450[6:0]),
+    .load_data_entry_tri      (_shr_452[9:0]),
+    .load_data_entry_depth_c  (_shr_454[51:0]),
+    .load_data_entry_depth_m  (_shr_456[33:0]),
     .load_data_y              (_shr_194[6:0]),
-    .load_data_index          (_shr_452[6:0]),
-    .load_data_last           (_shr_454[0]),
+    .load_data_index          (_shr_459[6:0]),
+    .load_data_last           (_shr_461[0]),
     .entry_ready              (inserter_6_entry_ready),
     .span_ready               (inserter_6_span_ready),
     .readout_ready            (inserter_6_readout_ready),
@@ -1394,16 +1401,16 @@ module raster_ir_serial_setup (
     .span_data_depth_m        (queue_7_pop_data_depth_m),
     .clear                    (fetch_clear),
     .readout_valid            (inserter_7_readout_valid),
-    .readout_data             (_shr_473[3:0]),
+    .readout_data             (_shr_480[3:0]),
     .load_valid               (inserter_7_load_valid),
     .load_data_entry_x0       (_concat_113[6:0]),
-    .load_data_entry_x1       (_shr_443[6:0]),
-    .load_data_entry_tri      (_shr_445[9:0]),
-    .load_data_entry_depth_c  (_shr_447[51:0]),
-    .load_data_entry_depth_m  (_shr_449[33:0]),
+    .load_data_entry_x1       (_shr_450[6:0]),
+    .load_data_entry_tri      (_shr_452[9:0]),
+    .load_data_entry_depth_c  (_shr_454[51:0]),
+    .load_data_entry_depth_m  (_shr_456[33:0]),
     .load_data_y              (_shr_194[6:0]),
-    .load_data_index          (_shr_452[6:0]),
-    .load_data_last           (_shr_454[0]),
+    .load_data_index          (_shr_459[6:0]),
+    .load_data_last           (_shr_461[0]),
     .entry_ready              (inserter_7_entry_ready),
     .span_ready               (inserter_7_span_ready),
     .readout_ready            (inserter_7_readout_ready),
@@ -1590,7 +1597,7 @@ module raster_ir_serial_setup (
   assign bank_3_read = counters_event_filling ? filler_frame_2_read : fetch_bank_3_read;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _shr_116[95:34], _shr_119[95:34], _shr_122[95:52], _shr_125[95:34], _shr_128[95:34], _shr_131[95:52], _shr_134[95:34], _shr_137[95:34], _shr_140[95:52], _shr_143[95:34], _shr_146[95:34], _shr_151[95:34], _shr_154[95:34], _shr_157[95:52], _shr_160[95:34], _shr_163[95:34], _shr_166[95:52], _shr_169[95:34], _shr_172[95:34], _shr_175[95:1], _shr_177[95:4], _shr_179[95:4], _shr_181[95:20], _shr_184[95:14], _shr_187[95:16], _shr_190[95:26], _shr_192[95:26], _shr_194[95:26], _shr_197[95:26], _shr_199[95:26], _shr_201[95:26], _shr_203[95:16], _shr_205[95:16], _shr_207[95:26], _shr_210[95:26], _shr_212[95:26], _shr_214[95:26], _shr_216[95:26], _shr_218[95:26], _shr_220[95:26], _shr_222[95:16], _shr_224[95:16], _shr_227[95:26], _shr_229[95:26], _shr_232[95:26], _shr_234[95:26], _shr_236[95:26], _shr_239[95:26], _shr_241[95:1], _shr_243[95:4], _shr_245[95:4], _shr_247[95:20], _shr_249[95:14], _add_332[10], _shr_443[95:7], _shr_445[95:10], _shr_447[95:52], _shr_449[95:34], _shr_452[95:7], _shr_454[95:1], _shr_473[7:4], _add_717[8], _add_754[8], 1'b0};
+  wire _unused = &{1'b0, _shr_116[95:34], _shr_119[95:34], _shr_122[95:52], _shr_125[95:34], _shr_128[95:34], _shr_131[95:52], _shr_134[95:34], _shr_137[95:34], _shr_140[95:52], _shr_143[95:34], _shr_146[95:34], _shr_151[95:34], _shr_154[95:34], _shr_157[95:52], _shr_160[95:34], _shr_163[95:34], _shr_166[95:52], _shr_169[95:34], _shr_172[95:34], _shr_175[95:1], _shr_177[95:4], _shr_179[95:4], _shr_181[95:20], _shr_184[95:14], _shr_187[95:16], _shr_190[95:26], _shr_192[95:26], _shr_194[95:26], _shr_197[95:26], _shr_199[95:26], _shr_201[95:26], _shr_203[95:16], _shr_205[95:16], _shr_207[95:26], _shr_210[95:26], _shr_212[95:26], _shr_214[95:26], _shr_216[95:26], _shr_218[95:26], _shr_220[95:26], _shr_222[95:16], _shr_224[95:16], _shr_227[95:26], _shr_229[95:26], _shr_232[95:26], _shr_234[95:26], _shr_236[95:26], _shr_239[95:26], _shr_241[95:1], _shr_243[95:4], _shr_245[95:4], _shr_247[95:20], _shr_249[95:14], _add_332[10], _shr_450[95:7], _shr_452[95:10], _shr_454[95:52], _shr_456[95:34], _shr_459[95:7], _shr_461[95:1], _shr_480[7:4], _add_724[8], _add_761[8], 1'b0};
 
 endmodule
 

@@ -78,12 +78,12 @@ module sensor_stage (
   reg         [13:0]  p1_window_7;
   reg         [13:0]  p1_window_4;
   reg         [13:0]  p2_window_4;
-  reg         [16:0]  p2_add94;
-  reg         [16:0]  p2_add81;
-  reg         [31:0]  p1_xor68;
-  reg         [31:0]  p2_xor68;
-  reg         [18:0]  p3_shr108;
-  reg  signed [7:0]   p3_sub119;
+  reg         [16:0]  p2_edges;
+  reg         [16:0]  p2_corners;
+  reg         [31:0]  p1_hash_round_2;
+  reg         [31:0]  p2_hash_round_2;
+  reg         [18:0]  p3_blur;
+  reg  signed [7:0]   p3_noise;
   reg                 p1_noisy;
   reg                 p2_noisy;
   reg                 p3_noisy;
@@ -93,30 +93,30 @@ module sensor_stage (
   wire        [31:0]  frame_seed_next = configure ? seed : frame_seed;
   wire        [15:0]  frame_next = configure ? frame_number : frame;
   wire                noisy_next = configure ? sensor_on : noisy;
-  wire                _and_35 = active & (step == 4'd10);
-  wire        [31:0]  _xor_46 = ((frame_seed ^ ({{16{1'b0}}, frame} << 20)) ^ ({{25{1'b0}}, py} << 10)) ^ {{25{1'b0}}, px};
-  wire        [31:0]  _xor_48 = _xor_46 ^ (_xor_46 << 13);
+  wire                window_complete = active & (step == 4'd10);
+  wire        [31:0]  hash_in = ((frame_seed ^ ({{16{1'b0}}, frame} << 20)) ^ ({{25{1'b0}}, py} << 10)) ^ {{25{1'b0}}, px};
+  wire        [31:0]  _xor_48 = hash_in ^ (hash_in << 13);
   wire        [31:0]  _xor_50 = _xor_48 ^ (_xor_48 >> 17);
-  wire        [31:0]  _xor_54 = (_xor_50 ^ (_xor_50 << 5)) ^ 32'h9e3779b9;
-  wire        [31:0]  _xor_56 = _xor_54 ^ (_xor_54 << 13);
+  wire        [31:0]  hash_round_0 = (_xor_50 ^ (_xor_50 << 5)) ^ 32'h9e3779b9;
+  wire        [31:0]  _xor_56 = hash_round_0 ^ (hash_round_0 << 13);
   wire        [31:0]  _xor_58 = _xor_56 ^ (_xor_56 >> 17);
-  wire        [31:0]  _xor_61 = (_xor_58 ^ (_xor_58 << 5)) ^ 32'h9e3779b9;
-  wire        [31:0]  _xor_63 = _xor_61 ^ (_xor_61 << 13);
+  wire        [31:0]  hash_round_1 = (_xor_58 ^ (_xor_58 << 5)) ^ 32'h9e3779b9;
+  wire        [31:0]  _xor_63 = hash_round_1 ^ (hash_round_1 << 13);
   wire        [31:0]  _xor_65 = _xor_63 ^ (_xor_63 >> 17);
-  wire        [31:0]  _xor_68 = (_xor_65 ^ (_xor_65 << 5)) ^ 32'h9e3779b9;
+  wire        [31:0]  hash_round_2 = (_xor_65 ^ (_xor_65 << 5)) ^ 32'h9e3779b9;
   wire        [14:0]  _add_73 = {1'b0, p1_window_0} + {1'b0, p1_window_2};
   wire        [15:0]  _add_77 = {1'b0, _add_73} + {{2{1'b0}}, p1_window_6};
-  wire        [16:0]  _add_81 = {1'b0, _add_77} + {{3{1'b0}}, p1_window_8};
+  wire        [16:0]  corners = {1'b0, _add_77} + {{3{1'b0}}, p1_window_8};
   wire        [14:0]  _add_86 = {1'b0, p1_window_1} + {1'b0, p1_window_3};
   wire        [15:0]  _add_90 = {1'b0, _add_86} + {{2{1'b0}}, p1_window_5};
-  wire        [16:0]  _add_94 = {1'b0, _add_90} + {{3{1'b0}}, p1_window_7};
+  wire        [16:0]  edges = {1'b0, _add_90} + {{3{1'b0}}, p1_window_7};
   wire        [15:0]  _shl_98 = {{2{1'b0}}, p2_window_4} << 2;
-  wire        [16:0]  _shl_100 = p2_add94 << 1;
-  wire        [17:0]  _add_104 = {1'b0, p2_add81} + {1'b0, _shl_100};
-  wire        [18:0]  _shr_108 = ({1'b0, _add_104} + {{3{1'b0}}, _shl_98}) >> 4;
-  wire        [6:0]   _add_115 = {1'b0, p2_xor68[5:0]} + {1'b0, p2_xor68[11:6]};
-  wire signed [7:0]   _sub_119 = {1'b0, _add_115} - 8'd63;
-  wire signed [20:0]  _add_124 = {{2{1'b0}}, p3_shr108} + {{13{p3_sub119[7]}}, p3_sub119};
+  wire        [16:0]  _shl_100 = p2_edges << 1;
+  wire        [17:0]  _add_104 = {1'b0, p2_corners} + {1'b0, _shl_100};
+  wire        [18:0]  blur = ({1'b0, _add_104} + {{3{1'b0}}, _shl_98}) >> 4;
+  wire        [6:0]   _add_115 = {1'b0, p2_hash_round_2[5:0]} + {1'b0, p2_hash_round_2[11:6]};
+  wire signed [7:0]   noise = {1'b0, _add_115} - 8'd63;
+  wire signed [20:0]  _add_124 = {{2{1'b0}}, p3_blur} + {{13{p3_noise[7]}}, p3_noise};
   wire        [13:0]  _mux_139 = p3_noisy ? ((~_add_124[20] & |_add_124[19:14]) ? 14'h3fff : (_add_124[20] ? 14'd0 : _add_124[13:0])) : p3_window_4;
   wire                step_is_1 = step == 4'd1;
   wire                step_is_2 = step == 4'd2;
@@ -136,27 +136,29 @@ module sensor_stage (
   wire        [13:0]  window_7_next = active ? (step_is_8 ? upload_q[13:0] : window_7) : window_7;
   wire        [13:0]  window_8_next = active ? ((step == 4'd9) ? upload_q[13:0] : window_8) : window_8;
   wire        [4:0]   _add_180 = {1'b0, step} + 5'd1;
-  wire        [13:0]  out_address_next = _and_35 ? {py, px} : out_address;
+  wire        [13:0]  out_address_next = window_complete ? {py, px} : out_address;
   wire        [7:0]   _add_189 = {1'b0, px} + 8'd1;
   wire                px_is_127 = px == 7'd127;
   wire        [7:0]   _add_195 = {1'b0, py} + 8'd1;
   wire                py_is_127 = py == 7'd127;
   wire                _and_205 = active & (finishing & p3_sensing_valid);
-  wire                finishing_next = _and_205 ? 1'd0 : ((_and_35 & (px_is_127 & py_is_127)) ? 1'd1 : finishing);
-  wire        [6:0]   px_next = start ? 7'd0 : (_and_35 ? _add_189[6:0] : px);
-  wire        [6:0]   py_next = start ? 7'd0 : ((_and_35 & px_is_127) ? _add_195[6:0] : py);
-  wire        [3:0]   step_next = start ? 4'd0 : (_and_35 ? 4'd0 : (active ? _add_180[3:0] : step));
+  wire                finishing_next = _and_205 ? 1'd0 : ((window_complete & (px_is_127 & py_is_127)) ? 1'd1 : finishing);
+  wire        [6:0]   px_next = start ? 7'd0 : (window_complete ? _add_189[6:0] : px);
+  wire        [6:0]   py_next = start ? 7'd0 : ((window_complete & px_is_127) ? _add_195[6:0] : py);
+  wire        [3:0]   step_next = start ? 4'd0 : (window_complete ? 4'd0 : (active ? _add_180[3:0] : step));
   wire signed [7:0]   _sub_213 = {1'b0, px} - 8'd1;
-  wire        [6:0]   _mux_216 = (px == 7'd0) ? px : _sub_213[6:0];
-  wire        [6:0]   _mux_217 = px_is_127 ? px : _add_189[6:0];
+  wire        [6:0]   neighbour_x_0 = (px == 7'd0) ? px : _sub_213[6:0];
+  wire        [6:0]   neighbour_x_2 = px_is_127 ? px : _add_189[6:0];
   wire signed [7:0]   _sub_219 = {1'b0, py} - 8'd1;
-  wire        [6:0]   _mux_222 = (py == 7'd0) ? py : _sub_219[6:0];
-  wire        [6:0]   _mux_223 = py_is_127 ? py : _add_195[6:0];
+  wire        [6:0]   neighbour_y_0 = (py == 7'd0) ? py : _sub_219[6:0];
+  wire        [6:0]   neighbour_y_2 = py_is_127 ? py : _add_195[6:0];
   wire                step_is_0 = step == 4'd0;
-  wire        [6:0]   _mux_231 = step_is_3 ? _mux_216 : (step_is_2 ? _mux_217 : (step_is_1 ? px : (step_is_0 ? _mux_216 : px)));
-  wire        [6:0]   _mux_232 = step_is_3 ? py : (step_is_2 ? _mux_222 : (step_is_1 ? _mux_222 : (step_is_0 ? _mux_222 : py)));
-  wire        [6:0]   _mux_239 = step_is_7 ? px : (step_is_6 ? _mux_216 : (step_is_5 ? _mux_217 : (step_is_4 ? px : _mux_231)));
-  wire        [6:0]   _mux_240 = step_is_7 ? _mux_223 : (step_is_6 ? _mux_223 : (step_is_5 ? py : (step_is_4 ? py : _mux_232)));
+  wire        [6:0]   _mux_231 = step_is_3 ? neighbour_x_0 : (step_is_2 ? neighbour_x_2 : (step_is_1 ? px : (step_is_0 ? neighbour_x_0 : px)));
+  wire        [6:0]   _mux_232 = step_is_3 ? py : (step_is_2 ? neighbour_y_0 : (step_is_1 ? neighbour_y_0 : (step_is_0 ? neighbour_y_0 : py)));
+  wire        [6:0]   _mux_239 = step_is_7 ? px : (step_is_6 ? neighbour_x_0 : (step_is_5 ? neighbour_x_2 : (step_is_4 ? px : _mux_231)));
+  wire        [6:0]   _mux_240 = step_is_7 ? neighbour_y_2 : (step_is_6 ? neighbour_y_2 : (step_is_5 ? py : (step_is_4 ? py : _mux_232)));
+  wire        [6:0]   next_x = step_is_8 ? neighbour_x_2 : _mux_239;
+  wire        [6:0]   next_y = step_is_8 ? neighbour_y_2 : _mux_240;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -196,7 +198,7 @@ module sensor_stage (
       window_7 <= window_7_next;
       window_8 <= window_8_next;
       finishing <= finishing_next;
-      p1_sensing_valid <= _and_35;
+      p1_sensing_valid <= window_complete;
       p2_sensing_valid <= p1_sensing_valid;
       p3_sensing_valid <= p2_sensing_valid;
       frame_seed <= frame_seed_next;
@@ -220,12 +222,12 @@ module sensor_stage (
     p1_window_7 <= window_7;
     p1_window_4 <= window_4;
     p2_window_4 <= p1_window_4;
-    p2_add94 <= _add_94;
-    p2_add81 <= _add_81;
-    p1_xor68 <= _xor_68;
-    p2_xor68 <= p1_xor68;
-    p3_shr108 <= _shr_108;
-    p3_sub119 <= _sub_119;
+    p2_edges <= edges;
+    p2_corners <= corners;
+    p1_hash_round_2 <= hash_round_2;
+    p2_hash_round_2 <= p1_hash_round_2;
+    p3_blur <= blur;
+    p3_noise <= noise;
     p1_noisy <= noisy;
     p2_noisy <= p1_noisy;
     p3_noisy <= p2_noisy;
@@ -233,14 +235,14 @@ module sensor_stage (
   end
 
   assign read = active & (step < 4'd9);
-  assign read_address = {(step_is_8 ? _mux_223 : _mux_240), (step_is_8 ? _mux_217 : _mux_239)};
+  assign read_address = {next_y, next_x};
   assign write = out_go;
   assign write_address = out_address;
   assign write_pixel = out_pixel;
   assign done = _and_205;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, upload_q[15:14], p2_xor68[31:12], _add_180[4], _add_189[7], _add_195[7], _sub_213[7], _sub_219[7], 1'b0};
+  wire _unused = &{1'b0, upload_q[15:14], p2_hash_round_2[31:12], _add_180[4], _add_189[7], _add_195[7], _sub_213[7], _sub_219[7], 1'b0};
 
 endmodule
 

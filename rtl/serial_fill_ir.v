@@ -39,16 +39,16 @@ module serial_fill_ir (
 );
 
   // ---- state ----
-  localparam        [3:0]   EVALUATE = 4'd4;
-  localparam        [3:0]   PIXEL = 4'd7;
-  localparam        [3:0]   STEP = 4'd9;
   localparam        [3:0]   IDLE = 4'd0;
   localparam        [3:0]   HEADER = 4'd1;
   localparam        [3:0]   SPAN = 4'd2;
-  localparam        [3:0]   BACKGROUND = 4'd8;
   localparam        [3:0]   PLANE = 4'd3;
+  localparam        [3:0]   EVALUATE = 4'd4;
   localparam        [3:0]   EXTRAS = 4'd5;
   localparam        [3:0]   TEXEL = 4'd6;
+  localparam        [3:0]   PIXEL = 4'd7;
+  localparam        [3:0]   BACKGROUND = 4'd8;
+  localparam        [3:0]   STEP = 4'd9;
   reg         [3:0]   phase;
   reg         [13:0]  read_addr;
   reg         [3:0]   read_left;
