@@ -131,28 +131,7 @@ struct raster_top : hls::block<D> {
     const auto units = insertion_units();
     change_phase(filling, units);
 
-    raster_events<C, D> e;
-    e.start = starting;
-    e.running = !at(idle_state) & !at(done_state);
-    e.building = clearing | at(build_state) | at(load_records_state) | at(load_entries_state);
-    e.filling = filling;
-    e.done = at(done_state);
-    e.triangle = triangle_in;
-    e.span = walker->out.valid & span_taken;
-    e.span_dropped = units.dropped;
-    e.visible_span = item_fire;
-    e.db_peak = units.peak;
-    e.pixels = filler->pixels;
-    e.textured_pixels = filler->textured_pixels;
-    e.fetch = activity(fetch->busy, fetch->item.valid & !consume);
-    e.setup = activity(!setup->in.ready | setup->out.valid, setup->out.valid & !setup->out.ready);
-    e.walk = activity(!walker->idle, walker->out.valid & !span_taken);
-    // The insertion units and the fill have no next stage that could stall them.
-    e.insert = activity(!units.idle | !units.queues_empty, 0_c);
-    e.fill = activity(filling & !filler->idle, 0_c);
-    counters->events = e;
-    counters.tick();
-    status = counters->status;
+    count(starting, triangle_in, span_taken, consume, item_fire, units);
   }
 
  private:
@@ -345,6 +324,33 @@ struct raster_top : hls::block<D> {
     hls::when(filling & (stream_line == hls::constant<C::height>{}) & filler->idle, [&] {
       state.next = hls::uint<3, D>(done_state);
     });
+  }
+
+  // The counters take the cycle's events last, once every child has ticked.
+  void count(const bit& starting, const bit& triangle_in, const bit& span_taken, const bit& consume, const bit& item_fire,
+             const units_state& units) {
+    raster_events<C, D> e;
+    e.start = starting;
+    e.running = !at(idle_state) & !at(done_state);
+    e.building = at(clear_state) | at(build_state) | at(load_records_state) | at(load_entries_state);
+    e.filling = at(fill_state);
+    e.done = at(done_state);
+    e.triangle = triangle_in;
+    e.span = walker->out.valid & span_taken;
+    e.span_dropped = units.dropped;
+    e.visible_span = item_fire;
+    e.db_peak = units.peak;
+    e.pixels = filler->pixels;
+    e.textured_pixels = filler->textured_pixels;
+    e.fetch = activity(fetch->busy, fetch->item.valid & !consume);
+    e.setup = activity(!setup->in.ready | setup->out.valid, setup->out.valid & !setup->out.ready);
+    e.walk = activity(!walker->idle, walker->out.valid & !span_taken);
+    // The insertion units and the fill have no next stage that could stall them.
+    e.insert = activity(!units.idle | !units.queues_empty, 0_c);
+    e.fill = activity(at(fill_state) & !filler->idle, 0_c);
+    counters->events = e;
+    counters.tick();
+    status = counters->status;
   }
 };
 
