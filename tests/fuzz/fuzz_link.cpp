@@ -76,9 +76,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     b.tick();
     b.commit(true);
   }
-  const auto state = [&] { return static_cast<long long>(b.link.to_uint64()); };
+  using phase = B::link_phase;
+  const auto in = [&](phase p) { return b.link.to_uint64() == static_cast<std::uint64_t>(p); };
   const auto accepting = [&] {
-    return state() == B::l_command.value || state() == B::l_arguments.value || state() == B::l_write.value;
+    return in(phase::command) || in(phase::arguments) || in(phase::write);
   };
   std::array<std::uint64_t, 4> last{};
   std::size_t next = 0, received = 0, waited = 0, sent_at = 0;
@@ -96,7 +97,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       // The end: the last byte taken, then drain_cycles; a fill, a read-back or a reply that
       // is still going may have fill_cycles more.
       const bool all_sent = next == bytes.size() && line.idle();
-      const bool finishing = state() == B::l_fill.value || state() == B::l_read.value || state() == B::l_reply.value;
+      const bool finishing = in(phase::fill) || in(phase::read) || in(phase::reply);
       if (all_sent && t >= sent_at + 10 * cycles_per_bit + drain_cycles && (!finishing || t >= sent_at + drain_cycles + fill_cycles))
         break;
       b.rx = hls::uint<1, V>(t < quiet_cycles || line.step() ? 1 : 0);
@@ -122,6 +123,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::note(last[1] > 0 ? "some bytes counted as bad commands" : "no bad command");
   if (last[2] > 0) fuzz::note("some words dropped, counted");
   if (!replies.bytes.empty()) fuzz::note("the board replied");
-  if (state() == B::l_fill.value) fuzz::note("a fill still running at the end");
+  if (in(phase::fill)) fuzz::note("a fill still running at the end");
   return 0;
 }
