@@ -97,14 +97,7 @@ std::uint32_t builder::intern(node n) {
   return id;
 }
 
-std::uint32_t builder::constant(int width, bool is_signed, u128 bits) {
-  node n;
-  n.kind = op::constant;
-  n.width = static_cast<std::uint16_t>(width);
-  n.is_signed = is_signed;
-  n.value = bits & mask(width);
-  return intern(std::move(n));
-}
+std::uint32_t builder::constant(int width, bool is_signed, u128 bits) { return named_constant(width, is_signed, bits, ""); }
 
 std::uint32_t builder::named_constant(int width, bool is_signed, u128 bits, const std::string& name) {
   node n;

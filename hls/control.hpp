@@ -61,14 +61,9 @@ struct when_chain<value_domain> {
 struct constant_test {
   std::uint32_t subject = net::none;
   u128 value = 0;
-  static constant_test of(const net::builder& b, std::uint32_t c) {
-    const net::node& n = b.at(c);
-    if (n.kind != net::op::eq) return {};
-    for (int k = 0; k < 2; ++k) {
-      const std::uint32_t x = n.in[static_cast<std::size_t>(k)], y = n.in[static_cast<std::size_t>(1 - k)];
-      if (b.at(y).kind == net::op::constant && b.at(x).kind != net::op::constant) return {x, b.at(y).value};
-    }
-    return {};
+  static constant_test of(net::builder& b, std::uint32_t c) {
+    const auto e = net::as_constant_equality(b.mod().nodes, c);
+    return e.subject == net::none ? constant_test{} : constant_test{e.subject, b.at(e.constant).value};
   }
 };
 
@@ -81,7 +76,7 @@ struct when_chain<traced_domain> {
   std::uint32_t subject = net::none;
   std::vector<u128> tested;
 
-  static when_chain first(const net::builder& b, std::uint32_t cond) {
+  static when_chain first(net::builder& b, std::uint32_t cond) {
     const auto t = constant_test::of(b, cond);
     when_chain chain{cond, t.subject, {}};
     if (t.subject != net::none) chain.tested.push_back(t.value);

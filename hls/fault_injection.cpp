@@ -9,7 +9,7 @@ namespace hls::net {
 
 injected_fault parse_injected_fault(const std::string& text) {
   auto parse_op = [&](const std::string& s) {
-    for (int k = 0; k <= static_cast<int>(op::reduce_xor); ++k) {
+    for (int k = 0; k < op_count; ++k) {
       if (s == op_name(static_cast<op>(k))) return static_cast<op>(k);
     }
     throw std::invalid_argument("unknown operator '" + s + "' in fault '" + text + "'");

@@ -137,4 +137,14 @@ std::vector<bool> live_nodes(const module& m) {
   return seen;
 }
 
+constant_equality as_constant_equality(const std::vector<node>& nodes, std::uint32_t id) {
+  const node& n = nodes[id];
+  if (n.kind != op::eq) return {};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::uint32_t x = n.in[k], c = n.in[1 - k];
+    if (nodes[c].kind == op::constant && nodes[x].kind != op::constant) return {x, c};
+  }
+  return {};
+}
+
 }  // namespace hls::net

@@ -48,6 +48,8 @@ enum class op : std::uint8_t {
   reduce_xor,
 };
 
+inline constexpr int op_count = static_cast<int>(op::reduce_xor) + 1;  // reduce_xor is the last
+
 const char* op_name(op kind);
 bool is_source(op kind);
 
@@ -142,6 +144,14 @@ struct design {
   module& top() { return modules.back(); }
   const module* find(const std::string& name) const;
 };
+
+// An equality of a signal and a constant (state == IDLE, 5 == x): which operand is which;
+// both none when node `id` is not one.
+struct constant_equality {
+  std::uint32_t subject = none;
+  std::uint32_t constant = none;
+};
+constant_equality as_constant_equality(const std::vector<node>& nodes, std::uint32_t id);
 
 // Nodes that something observable depends on (outputs, register and memory inputs, instance
 // inputs): the emitter prints only these.

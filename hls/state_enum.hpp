@@ -60,6 +60,12 @@ constexpr int state_bits() {
   return detail::bits_for_states(list.count());
 }
 
+// Whether an integer of W bits (signed or not) holds every state of E.
+template <int W, bool S, state_enum E>
+constexpr bool holds_states() {
+  return W - (S ? 1 : 0) >= state_bits<E>();
+}
+
 template <state_enum E>
 std::string state_name(E e) {
   return std::string(hls_states(e).name(static_cast<int>(e)));

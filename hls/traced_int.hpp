@@ -56,7 +56,7 @@ class int_t<W, S, traced_domain> {
   // A state of a state machine: a constant named after its enumerator (a localparam).
   template <state_enum E>
   int_t(E e) : depth_(net::builder::active_depth()) {
-    static_assert(W - (S ? 1 : 0) >= state_bits<E>(), "hls: this integer type cannot hold every state of the enum");
+    static_assert(holds_states<W, S, E>(), "hls: this integer type cannot hold every state of the enum");
     set(net::builder::current().named_constant(W, S, static_cast<u128>(static_cast<int>(e)), state_name(e)));
   }
   // A native integer at generation time is a constant (a template parameter, a loop index).

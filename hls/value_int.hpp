@@ -109,7 +109,7 @@ class int_t<W, S, value_domain> {
   // A state of a state machine (state_enum.hpp); the type must hold every state.
   template <state_enum E>
   constexpr int_t(E e) : v_(static_cast<storage>(static_cast<int>(e))) {
-    static_assert(W - (S ? 1 : 0) >= state_bits<E>(), "hls: this integer type cannot hold every state of the enum");
+    static_assert(holds_states<W, S, E>(), "hls: this integer type cannot hold every state of the enum");
   }
 
   // From a native integer: explicit, and checked, because a host value out of range

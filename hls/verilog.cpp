@@ -105,7 +105,7 @@ class module_emitter {
     return false;
   }
 
-  // Bits [lo, lo + width) of a declared signal (or a localparam).
+  // A part of a declared signal (or a localparam) that starts at bit lo.
   struct bit_range {
     std::uint32_t signal = none;
     int lo = 0;
@@ -193,10 +193,11 @@ class module_emitter {
   }
 
   // An unnamed operator that one other operator reads (or ~x of a signal, read by several), at
-  // its own width, prints inside that operator's expression, as a person would write it, rather than as a wire of its own;
-  // nested at most max_inline_depth deep, so that a line stays readable. Not a product (Verilog
-  // sizes a * b by its operands, not its result) nor an arithmetic right shift (an unsigned
-  // context makes >>> shift in zeros): those keep their wires. Returns how deep it nests
+  // its own width, prints inside that operator's expression, as a person would write it,
+  // rather than as a wire of its own; nested at most max_inline_depth deep, so that a line
+  // stays readable. Not a product (Verilog sizes a * b by its operands, not its result) nor an
+  // arithmetic right shift (an unsigned context makes >>> shift in zeros): those keep their
+  // wires. Returns how deep it nests
   // (1: its operands are signals), or 0 for a wire of its own; operands are decided first.
   static constexpr int max_inline_depth = 3;
   int inline_depth(std::uint32_t id) const {
@@ -300,7 +301,7 @@ class module_emitter {
       name_[id] = claim(upper);
       localparams_.push_back(id);
     }
-    // In the enum's order, as the source lists them.
+    // In the order of their values: an enum's states as the source lists them.
     std::stable_sort(localparams_.begin(), localparams_.end(),
                      [&](std::uint32_t a, std::uint32_t b) { return m_.nodes[a].value < m_.nodes[b].value; });
     // An unnamed operator that only drives one output is printed as that output's assign.
@@ -370,16 +371,12 @@ class module_emitter {
   // A test of a named signal against a constant, shared by several users, reads as the wire
   // state_is_idle (a named constant) or line_is_5; empty for any other node.
   std::string equality_test_name(std::uint32_t id) const {
-    const node& nd = m_.nodes[id];
-    if (nd.kind != op::eq) return "";
-    for (int k = 0; k < 2; ++k) {
-      const node& c = m_.nodes[nd.in[static_cast<std::size_t>(k)]];
-      const std::uint32_t subject = nd.in[static_cast<std::size_t>(1 - k)];
-      if (c.kind != op::constant || name_[subject].empty() || m_.nodes[subject].kind == op::constant) continue;
-      if (!c.name.empty()) return name_[subject] + "_is_" + legal_name(c.name);
-      const bool negative = c.is_signed && ((c.value >> (c.width - 1)) & 1) != 0;
-      if (!negative && c.value < 1000000) return fmt::format("{}_is_{}", name_[subject], static_cast<unsigned>(c.value));
-    }
+    const auto e = as_constant_equality(m_.nodes, id);
+    if (e.subject == none || name_[e.subject].empty()) return "";
+    const node& c = m_.nodes[e.constant];
+    if (!c.name.empty()) return name_[e.subject] + "_is_" + legal_name(c.name);
+    const bool negative = c.is_signed && ((c.value >> (c.width - 1)) & 1) != 0;
+    if (!negative && c.value < 1000000) return fmt::format("{}_is_{}", name_[e.subject], static_cast<unsigned>(c.value));
     return "";
   }
 
@@ -458,9 +455,8 @@ class module_emitter {
 
   // The fewest bits that hold a constant's value, as a signed operand (a sign bit) or not.
   static int constant_bits(const node& c, bool as_signed) {
-    const u128 mask = c.width >= 128 ? ~u128{0} : (u128{1} << c.width) - 1;
     const bool negative = c.is_signed && ((c.value >> (c.width - 1)) & 1) != 0;
-    u128 magnitude = (negative ? ~c.value : c.value) & mask;
+    u128 magnitude = (negative ? ~c.value : c.value) & mask(c.width);
     int bits = 0;
     for (; magnitude != 0; magnitude >>= 1) ++bits;
     return std::max(1, bits + (as_signed ? 1 : 0));

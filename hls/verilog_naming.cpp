@@ -1,9 +1,10 @@
 // Counts named and anonymous declarations in emitted Verilog (the naming report's figures).
 #include "hls/verilog_naming.hpp"
 
-#include <array>
 #include <cctype>
 #include <sstream>
+
+#include "hls/netlist.hpp"
 
 namespace hls::net {
 
@@ -18,13 +19,10 @@ bool all_digits(std::string_view s) {
 
 // `mux58`, `shr_var873`: an operator's netlist name and a node number.
 bool is_operator_and_number(std::string_view s) {
-  static constexpr std::array<std::string_view, 27> ops = {
-      "const", "input", "reg", "mem_rdata", "inst_out", "add", "sub", "mul", "neg", "not", "and", "or", "xor", "shl",
-      "shr", "shl_var", "shr_var", "eq", "ne", "lt", "le", "mux", "slice", "concat", "resize", "reduce_and", "reduce_or"};
-  for (auto op : ops) {
-    if (s.size() > op.size() && s.substr(0, op.size()) == op && all_digits(s.substr(op.size()))) return true;
+  for (int k = 0; k < op_count; ++k) {
+    const std::string_view name = op_name(static_cast<op>(k));
+    if (s.size() > name.size() && s.substr(0, name.size()) == name && all_digits(s.substr(name.size()))) return true;
   }
-  if (s.size() > 10 && s.substr(0, 10) == "reduce_xor" && all_digits(s.substr(10))) return true;
   return false;
 }
 
