@@ -33,7 +33,8 @@ template <class D>
 struct display_board : hls::block<D> {
   HLS_BLOCK_TYPES(D);
   static constexpr int pixels = video_mode::frame_side * video_mode::frame_side;  // 16384: one SPRAM
-  using pixel_addr = uint<14>;
+  static_assert(pixels == link_command::frame_pixels, "the link protocol addresses the board's frame");
+  using pixel_addr = uint<video_mode::pixel_addr_bits>;
 
   // Link states.
   HLS_STATES(link_phase, command, arguments, write, read, swap, reply, process, fill);

@@ -17,7 +17,7 @@ using namespace hls::literals;
 template <class D>
 struct sensor_stage : hls::block<D> {
   HLS_BLOCK_TYPES(D);
-  using pixel_addr = uint<14>;
+  using pixel_addr = uint<video_mode::pixel_addr_bits>;
   static constexpr int side = video_mode::frame_side;
   static constexpr int steps = link_command::sensor_cycles_per_pixel;
 
@@ -39,7 +39,7 @@ struct sensor_stage : hls::block<D> {
   hls::reg<uint<7>> px{this, "px", 0_c};
   hls::reg<uint<7>> py{this, "py", 0_c};
   hls::reg<uint<4>> step{this, "step", 0_c};
-  hls::reg<std::array<uint<14>, 9>> window{this, "window"};
+  hls::reg<std::array<raster::counts<raster::ir_config, D>, 9>> window{this, "window"};
   hls::reg<bit> finishing{this, "finishing", 0_c};  // the last pixel is in the sensor pipeline
   hls::pipeline<D> sensing{this, "sensing", 3};
   hls::reg<uint<32>> frame_seed{this, "frame_seed", 0_c};
@@ -69,7 +69,7 @@ struct sensor_stage : hls::block<D> {
     // The datapath, pipelined: the noise hash, then raster::sensor_pixel with its own cut
     // points. A pixel enters when its window is complete.
     const bit window_complete = hls::name(active & (step == hls::constant<steps - 1>{}), "window_complete");
-    const auto& win = static_cast<const std::array<uint<14>, 9>&>(window);
+    const auto& win = static_cast<const std::array<raster::counts<raster::ir_config, D>, 9>&>(window);
     const auto sensed = sensing.run(window_complete, 1_c, [&](auto& p) {
       const auto h = hls::name(raster::sensor_hash<D>(frame_seed, frame, px, py), "hash");
       p.stage();
@@ -81,7 +81,7 @@ struct sensor_stage : hls::block<D> {
     bit finished = 0_c;
     hls::when(active, [&] {
       // The 3x3 neighbours, read from the upload buffer a step each.
-      std::array<uint<14>, 9> w = window;
+      std::array<raster::counts<raster::ir_config, D>, 9> w = window;
       for (int k = 1; k <= 9; ++k) {
         hls::when(step == uint<4>(k), [&] { w[static_cast<std::size_t>(k - 1)] = hls::bits<13, 0>(upload_q); });
       }

@@ -2,6 +2,8 @@
 // negative syncs), the 128x128 frame shown scaled up to a centred 480x480 window.
 #pragma once
 
+#include "raster/config.hpp"
+
 namespace tailor::board {
 
 struct video_mode {
@@ -12,7 +14,9 @@ struct video_mode {
   // The scaled frame: source pixel (sx, sy) = (floor((x - left) * 128 / 480), floor(y * 128 / 480)).
   static constexpr int window = 480;
   static constexpr int left = (width - window) / 2;  // 80
-  static constexpr int frame_side = 128;
+  static constexpr int frame_side = raster::ir_config::width;  // the infrared frame the board shows
+  static_assert(raster::ir_config::width == raster::ir_config::height, "the board shows a square frame");
+  static constexpr int pixel_addr_bits = hls::clog2(frame_side * frame_side);
 };
 
 }  // namespace tailor::board

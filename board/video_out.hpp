@@ -16,7 +16,7 @@ using namespace hls::literals;
 template <class D>
 struct video_out : hls::block<D> {
   HLS_BLOCK_TYPES(D);
-  using pixel_addr = uint<14>;
+  using pixel_addr = uint<video_mode::pixel_addr_bits>;
 
   hls::in<std::array<uint<16>, 2>> buffer_q{this, "buffer_q"};  // each frame buffer's word read last cycle
   hls::in<bit> swap{this, "swap"};  // show the back buffer from the next vertical blank

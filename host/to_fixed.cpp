@@ -10,6 +10,8 @@ namespace {
 
 using C = raster::ir_config;
 using V = hls::value_domain;
+using counts = raster::counts<C, V>;
+constexpr long long max_counts = (1LL << C::pixel_bits) - 1;
 
 long long round_clamp(double v, long long lo, long long hi) {
   const double r = std::nearbyint(v);
@@ -45,8 +47,8 @@ raster::frame_job<C> to_fixed(const scene& s, const frame_geometry& g, const tex
   raster::frame_job<C> job;
   job.texture_base = t.base;
   job.texture_words = t.words;
-  job.constants.sky = hls::uint<14>(round_clamp(g.sky, 0, 16383));
-  job.constants.atmosphere = hls::uint<14>(round_clamp(g.atmosphere, 0, 16383));
+  job.constants.sky = counts(round_clamp(g.sky, 0, max_counts));
+  job.constants.atmosphere = counts(round_clamp(g.atmosphere, 0, max_counts));
   job.constants.tau_far = hls::uint<11>(round_clamp(g.tau_far * 1024, 0, 1024));
   job.constants.tau_slope = hls::uint<24>(round_clamp(g.tau_slope * 1024, 0, (1 << 24) - 1));
   constexpr long long coord_max = (1LL << (C::coord_bits - 1)) - 1;
@@ -66,7 +68,7 @@ raster::frame_job<C> to_fixed(const scene& s, const frame_geometry& g, const tex
       f.shading.tex_log2_height = hls::uint<4>(log2_of(tex.height));
       f.shading.tex_base = hls::uint<20>(t.start[static_cast<std::size_t>(tri.texture)]);
     }
-    f.shading.heat = hls::uint<14>(round_clamp(tri.heat, 0, 16383));
+    f.shading.heat = counts(round_clamp(tri.heat, 0, max_counts));
     raster::tri_vertex<C, V>* out[3] = {&f.v0, &f.v1, &f.v2};
     long long sx[3], sy[3];
     for (int k = 0; k < 3; ++k) {
@@ -77,7 +79,7 @@ raster::frame_job<C> to_fixed(const scene& s, const frame_geometry& g, const tex
       o.x = hls::sint<C::coord_bits>(sx[k]);
       o.y = hls::sint<C::coord_bits>(sy[k]);
       o.a[raster::attr_q] = hls::sint<raster::attribute_width>(round_clamp(v.q * 16777216.0, 0, (1 << 24) - 1));
-      o.a[raster::attr_intensity] = hls::sint<raster::attribute_width>(round_clamp(v.intensity, 0, 16383));
+      o.a[raster::attr_intensity] = hls::sint<raster::attribute_width>(round_clamp(v.intensity, 0, max_counts));
       o.a[raster::attr_u] = hls::sint<raster::attribute_width>(round_clamp((v.u - u_offset) * (1 << raster::formats<C>::uv_frac), -(1 << 17), (1 << 17) - 1));
       o.a[raster::attr_v] = hls::sint<raster::attribute_width>(round_clamp((v.v - v_offset) * (1 << raster::formats<C>::uv_frac), -(1 << 17), (1 << 17) - 1));
       o.a[raster::attr_rx] = hls::sint<raster::attribute_width>(round_clamp(v.r.x * 4096, -r_max - 1, r_max));

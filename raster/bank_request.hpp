@@ -3,14 +3,13 @@
 #pragma once
 
 #include "hls/hls.hpp"
+#include "raster/config.hpp"
 
 namespace tailor::raster {
 
-inline constexpr int bank_count = 4;
-
 template <class D>
 struct bank_request {
-  hls::uint<19, D> addr;
+  hls::uint<bank_address_bits, D> addr;
   hls::uint<32, D> wdata;
   hls::uint<4, D> byte_enable;
   hls::uint<1, D> write;

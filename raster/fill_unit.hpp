@@ -41,20 +41,20 @@ struct fill_span_state {
 template <class C, class D>
 struct shade_input {
   line_y<C, D> y;
-  hls::uint<5, D> group;
+  group_index<C, D> group;
   std::array<hls::uint<1, D>, C::lanes> mask;
   std::array<attribute_values<C, D>, C::lanes> values;
   hls::uint<1, D> background;
   hls::uint<1, D> textured;
   hls::uint<2, D> texel_byte;
-  hls::uint<14, D> heat;
+  counts<C, D> heat;
   HLS_FIELDS(y, group, mask, values, background, textured, texel_byte, heat)
 };
 
 template <class C, class D>
 struct shaded_group {
   line_y<C, D> y;
-  hls::uint<5, D> group;
+  group_index<C, D> group;
   std::array<hls::uint<1, D>, C::lanes> mask;
   std::array<hls::uint<C::pixel_bits, D>, C::lanes> pixel;
   HLS_FIELDS(y, group, mask, pixel)
@@ -66,7 +66,9 @@ struct span_filler : hls::block<D> {
   using V = hls::value_domain;
   static constexpr int L = C::lanes;
   static constexpr int groups = C::groups_per_line;
-  static_assert(L % 2 == 0 && groups <= 32, "fill: an even number of lanes, at most 32 groups a line");
+  static_assert(C::spec.hidden == hidden_surface::span_buffer && C::spec.shading == shading_model::infrared &&
+                    C::spec.pixel.per_word() == 2 && L % 2 == 0,
+                "span_filler: the infrared fill (span buffer, infrared shading, two pixels a word, an even number of lanes)");
   static constexpr int shade_stages = 2;
 
   hls::stream_in<fill_item<C, D>> spans{this, "span"};
@@ -88,7 +90,7 @@ struct span_filler : hls::block<D> {
   hls::reg<hls::uint<2, D>> queued{this, "queued", 0_c};
   hls::reg<bit> active{this, "active", 0_c};
   hls::reg<fill_span_state<C, D>> current{this, "current"};
-  hls::reg<hls::uint<5, D>> group{this, "group"};
+  hls::reg<group_index<C, D>> group{this, "group"};
   hls::reg<pixel_x<C, D>> cursor{this, "cursor"};  // textured spans: the next pixel
   hls::reg<bit> staged{this, "staged", 0_c};
   hls::reg<shade_input<C, D>> stage_in{this, "stage_in"};
@@ -107,9 +109,9 @@ struct span_filler : hls::block<D> {
   }
 
   // floor(x / L) for a pixel x, by comparisons against the group boundaries.
-  static hls::uint<5, D> group_of(const pixel_x<C, D>& x) {
-    hls::uint<5, D> g = 0_c;
-    for (int k = 1; k < groups; ++k) hls::when(x >= hls::uint<C::x_bits + 1, D>(k * L), [&] { g = hls::uint<5, D>(k); });
+  static group_index<C, D> group_of(const pixel_x<C, D>& x) {
+    group_index<C, D> g = 0_c;
+    for (int k = 1; k < groups; ++k) hls::when(x >= hls::uint<C::x_bits + 1, D>(k * L), [&] { g = group_index<C, D>(k); });
     return g;
   }
 
@@ -150,19 +152,19 @@ struct span_filler : hls::block<D> {
     const auto base_x = hls::name(hls::wrap<hls::uint<C::x_bits + 1>>(group * hls::constant<L>{}), "base_x");
     for (int l = 0; l < L; ++l) {
       const hls::scope lane{"lane", l};
-      const auto x = hls::name(base_x + hls::uint<4, D>(l), "x");
+      const auto x = hls::name(base_x + hls::uint<C::lane_bits, D>(l), "x");
       const bit inside = hls::name((x >= e.x0) & (x <= e.x1) & (x < hls::constant<C::width>{}), "inside");
       out.mask[l] = inside & (!textured | (x == cursor));
       out.values[l] = hls::name(values_in_lane<C>(cur.lane0, cur.record.planes, l), "value");
     }
     // Textured: the texel of the cursor's pixel, read from bank M0 (data next cycle).
-    const auto cursor_lane = hls::name(hls::wrap<hls::uint<4>>(cursor - base_x), "cursor_lane");
+    const auto cursor_lane = hls::name(hls::wrap<hls::uint<C::lane_bits>>(cursor - base_x), "cursor_lane");
     attribute_values<C, D> at_cursor = out.values[0];
-    for (int l = 1; l < L; ++l) hls::when(cursor_lane == hls::uint<4, D>(l), [&] { at_cursor = out.values[l]; });
+    for (int l = 1; l < L; ++l) hls::when(cursor_lane == hls::uint<C::lane_bits, D>(l), [&] { at_cursor = out.values[l]; });
     const auto texel_at = texel_of<C>(at_cursor, look.tex_log2_width, look.tex_log2_height, look.tex_base);
     out.texel_byte = texel_at.byte;
     bank_request<D> tex;
-    tex.addr = hls::wrap<hls::uint<19>>(texel_at.word);
+    tex.addr = hls::wrap<hls::uint<bank_address_bits>>(texel_at.word);
     tex.read = active & textured;
     texture = tex;
 
@@ -174,7 +176,7 @@ struct span_filler : hls::block<D> {
     stage_in.next = out;
     hls::when(active & textured, [&] { cursor.next = hls::wrap<pixel_x<C, V>>(cursor + 1_c); });
     hls::when(active & advance_group & !span_done, [&] {
-      group.next = hls::wrap<hls::uint<5>>(group + 1_c);
+      group.next = hls::wrap<group_index<C, V>>(group + 1_c);
       fill_span_state<C, D> stepped = cur;
       stepped.lane0 = values_step<C>(cur.lane0, cur.record.planes, L);
       current.next = stepped;
@@ -220,14 +222,14 @@ struct span_filler : hls::block<D> {
     });
     const auto& sg = shaded.data;
     std::array<bank_request<D>, frame_banks<C>> writes;
-    const auto word = hls::name(hls::wrap<hls::uint<19>>(hls::uint<19, D>(sg.y) * hls::constant<groups>{} + sg.group), "frame_word");
-    hls::uint<4, D> covered = 0_c;
+    const auto word = hls::name(hls::wrap<hls::uint<bank_address_bits>>(hls::uint<bank_address_bits, D>(sg.y) * hls::constant<groups>{} + sg.group), "frame_word");
+    hls::uint<C::lane_bits, D> covered = 0_c;
     for (int b = 0; b < frame_banks<C>; ++b) {
       writes[b].addr = word;
-      writes[b].wdata = hls::cat(hls::uint<2, D>(0_c), sg.pixel[2 * b + 1], hls::uint<2, D>(0_c), sg.pixel[2 * b]);
+      writes[b].wdata = hls::cat(hls::uint<16 - C::pixel_bits, D>(0_c), sg.pixel[2 * b + 1], hls::uint<16 - C::pixel_bits, D>(0_c), sg.pixel[2 * b]);
       writes[b].byte_enable = hls::cat(sg.mask[2 * b + 1], sg.mask[2 * b + 1], sg.mask[2 * b], sg.mask[2 * b]);
       writes[b].write = shaded.valid & (sg.mask[2 * b] | sg.mask[2 * b + 1]);
-      covered = hls::wrap<hls::uint<4>>(covered + sg.mask[2 * b] + sg.mask[2 * b + 1]);
+      covered = hls::wrap<hls::uint<C::lane_bits>>(covered + sg.mask[2 * b] + sg.mask[2 * b + 1]);
     }
     frame = writes;
     hls::when(shaded.valid, [&] { pixel_count.next = hls::wrap<hls::uint<32>>(pixel_count + covered); });

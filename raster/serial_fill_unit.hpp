@@ -48,7 +48,7 @@ struct serial_span {
 template <class C>
 struct serial_fill_layout {
   using V = hls::value_domain;
-  static constexpr int memory_words = 1 << 14;
+  static constexpr int memory_words = 1 << 14;  // the board's command buffer (docs/board.md)
   static constexpr int header_words = 8;
   static constexpr int constants_words = 2 * packed_words<frame_constants<C, V>>;
   static constexpr int span_words = 2 * packed_words<serial_span<C, V>>;
@@ -92,7 +92,9 @@ struct serial_fill : hls::block<D> {
   static constexpr int multiplier_a = 34, multiplier_b = 16;
   using mul_schedule = products_in_turn<multiplier_a, multiplier_b, 60, registers_count, D>;
   using product = typename mul_schedule::word;
-  using address = uint<14>;
+  // One address width for the command buffer and the frame: both are 2^14 16-bit words.
+  using address = uint<hls::clog2(L::memory_words)>;
+  static_assert(C::width * C::height <= L::memory_words, "serial fill: the frame must fit the 16K-word frame buffer");
 
   // Phases.
   HLS_STATES(fill_phase, idle, header, span, plane, evaluate, extras, texel, pixel, background, step);

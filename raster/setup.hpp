@@ -14,6 +14,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 
 #include "raster/triangle.hpp"
 
@@ -32,52 +33,58 @@ struct setup_state {
   // Vertices sorted by y: top, mid, bottom.
   si<cw> tx, ty, mx, my, bx, by;
   si<cw + 1> dx1, dy1, dx2, dy2;
-  std::array<si<attribute_width + 1>, attribute_count> da1, da2;
+  std::array<si<attribute_width + 1>, attributes<C>::count> da1, da2;
   si<2 * cw + 2> p1, p2, s1, s2;
-  si<12> top_line, mid_line, bot_line;
+  si<Fm::line> top_line, mid_line, bot_line;
   ui<1> positive, long_is_left;
   // Reciprocals: [0] the area, [1..3] the heights of the long, upper and lower edges.
   std::array<ui<29>, 4> m;  // mantissa in [2^28, 2^29): the value is m >> z
   std::array<si<8>, 4> z;
   std::array<si<32>, 4> r;  // 1/m, 30 fraction bits
   std::array<si<32>, 4> f;  // 2 - m r
-  std::array<si<34>, 4> w;  // barycentric gradients per pixel, 24 fraction bits
-  std::array<si<32>, 3> slope;  // edge x per sub-pixel of y, 16 fraction bits
+  std::array<si<Fm::weight>, 4> w;  // barycentric gradients per pixel, 24 fraction bits
+  std::array<si<Fm::slope_per_subpixel>, 3> slope;  // edge x per sub-pixel of y, 16 fraction bits
   std::array<si<Fm::edge_x>, 3> edge_x;
-  std::array<si<12>, 3> edge_line;
-  std::array<si<62>, attribute_count> gx, gy;
-  std::array<si<Fm::gradient>, attribute_count> dx, dy;
-  std::array<si<50>, attribute_count> offset;
+  std::array<si<Fm::line>, 3> edge_line;
+  std::array<si<Fm::products>, attributes<C>::count> gx, gy;
+  std::array<si<Fm::gradient>, attributes<C>::count> dx, dy;
+  std::array<si<Fm::offset>, attributes<C>::count> offset;
   HLS_FIELDS(in, tx, ty, mx, my, bx, by, dx1, dy1, dx2, dy2, da1, da2, p1, p2, s1, s2, top_line, mid_line, bot_line,
              positive, long_is_left, m, z, r, f, w, slope, edge_x, edge_line, gx, gy, dx, dy, offset)
 };
 
-// Step numbering and the phases that the parallel setup cuts into pipeline stages.
-namespace setup_steps {
-inline constexpr int prelude = 0;
-inline constexpr int products = 1;       // 4 steps
-inline constexpr int normalise = 5;
-inline constexpr int estimate = 6;       // 4 steps
-inline constexpr int newton = 10;        // 3 iterations x (4 + 4) steps
-inline constexpr int weights = 34;       // 4 steps
-inline constexpr int slopes = 38;        // 3 steps
-inline constexpr int edge_starts = 41;   // 3 steps
-inline constexpr int gradients = 44;     // 4 per attribute
-inline constexpr int combine = 72;
-inline constexpr int offsets = 73;       // 2 per attribute
-inline constexpr int finish = 87;
-inline constexpr int count = 88;
-// First step of each phase; a pipeline stage boundary falls before each but the first.
-inline constexpr std::array<int, 14> phase_start = {prelude, products, normalise, estimate, newton, newton + 4,
-                                                    newton + 8, newton + 12, newton + 16, newton + 20, weights,
-                                                    edge_starts, combine, finish};
-}  // namespace setup_steps
+// Step numbering and the phases that the parallel setup cuts into pipeline stages; the
+// gradient and offset steps are as many as the configuration's attributes.
+inline constexpr int setup_phase_count = 14;
+template <class C>
+struct setup_steps {
+  static constexpr int attributes = raster::attributes<C>::count;
+  static constexpr int prelude = 0;
+  static constexpr int products = 1;       // 4 steps
+  static constexpr int normalise = 5;
+  static constexpr int estimate = 6;       // 4 steps
+  static constexpr int newton = 10;        // 3 iterations x (4 + 4) steps
+  static constexpr int weights = 34;       // 4 steps
+  static constexpr int slopes = 38;        // 3 steps
+  static constexpr int edge_starts = 41;   // 3 steps
+  static constexpr int gradients = 44;     // 4 per attribute
+  static constexpr int combine = gradients + 4 * attributes;
+  static constexpr int offsets = combine + 1;  // 2 per attribute
+  static constexpr int finish = offsets + 2 * attributes;
+  static constexpr int count = finish + 1;
+  // First step of each phase; a pipeline stage boundary falls before each but the first.
+  static constexpr std::array<int, setup_phase_count> phase_start = {
+      prelude, products, normalise, estimate, newton, newton + 4, newton + 8, newton + 12, newton + 16, newton + 20,
+      weights, edge_starts, combine, finish};
+};
 
 namespace detail {
 
 // Leading-bit normalisation of a W-bit value: m holds its top 29 bits with bit 28 set, and
 // v = (m / 2^28) * 2^(28 - z); z is negative when v has more than 29 bits. v = 0 gives m = 0.
 // `what` names the values (area_leading_0_to_3 ...).
+inline constexpr int mantissa_frac = 28;  // a normalised mantissa m is m / 2^28, in [1, 2)
+
 template <int W, class D>
 void normalise29(const hls::uint<W, D>& v, hls::uint<29, D>& m, hls::sint<8, D>& z, const std::string& what) {
   static_assert(W >= 29 && W <= 64);
@@ -111,7 +118,7 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
   using Fm = formats<C>;
   using st = setup_state<C, D>;
   using bit = hls::uint<1, D>;
-  namespace ss = setup_steps;
+  using ss = setup_steps<C>;
   const auto& v0 = s.in.v0;
   const auto& v1 = s.in.v1;
   const auto& v2 = s.in.v2;
@@ -137,7 +144,7 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
     s.dy1 = v1.y - v0.y;
     s.dx2 = v2.x - v0.x;
     s.dy2 = v2.y - v0.y;
-    for (int a = 0; a < attribute_count; ++a) {
+    for (int a = 0; a < attributes<C>::count; ++a) {
       s.da1[a] = v1.a[a] - v0.a[a];
       s.da2[a] = v2.a[a] - v0.a[a];
     }
@@ -196,7 +203,7 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
     const int i = k - ss::weights;
     const auto& delta = i == 0 ? s.dy2 : i == 1 ? s.dy1 : i == 2 ? s.dx2 : s.dx1;
     const auto product = mul(delta, s.r[0]);
-    const auto scaled = product >> detail::fit<hls::uint<7>>(hls::constant<34 - Fm::S>{} - s.z[0]);
+    const auto scaled = product >> detail::fit<hls::uint<7>>(hls::constant<Fm::recip_frac + detail::mantissa_frac - Fm::weight_frac - Fm::S>{} - s.z[0]);
     // area = -(dx1 dy2 - dx2 dy1), so the gradients are (-dy2, dy1, dx2, -dx1) / area.
     const auto signed_scaled = (i == 0 || i == 3) ? detail::fit<decltype(scaled)>(-scaled) : scaled;
     s.w[i] = detail::clamp_to<decltype(s.w[i])>(signed_scaled);
@@ -207,7 +214,7 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
     const int e = k - ss::slopes;
     const auto dx = e == 0 ? s.bx - s.tx : e == 1 ? s.mx - s.tx : s.bx - s.mx;
     const auto product = mul(detail::fit<decltype(s.dx1)>(dx), s.r[e + 1]);
-    s.slope[e] = detail::clamp_to<decltype(s.slope[e])>(product >> detail::fit<hls::uint<7>>(42_c - s.z[e + 1]));
+    s.slope[e] = detail::clamp_to<decltype(s.slope[e])>(product >> detail::fit<hls::uint<7>>(hls::constant<Fm::recip_frac + detail::mantissa_frac - Fm::edge_frac>{} - s.z[e + 1]));
     return;
   }
   if (k >= ss::edge_starts && k < ss::gradients) {
@@ -232,10 +239,24 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
     return;
   }
   if (k == ss::combine) {
-    for (int a = 0; a < attribute_count; ++a) {
-      s.dx[a] = detail::clamp_to<decltype(s.dx[a])>(s.gx[a] >> (Fm::weight_frac - Fm::F));
-      s.dy[a] = detail::clamp_to<decltype(s.dy[a])>(s.gy[a] >> (Fm::weight_frac - Fm::F));
-    }
+    // Each attribute's gradients carry its group's fraction bits (the planes' F at most):
+    // the bits below are zero, so a group interpolates no finer than it asked.
+    auto combine = [&]<int A>() {
+      constexpr int coarse = Fm::F - attributes<C>::fraction_bits(A);
+      auto gradient = [&](const auto& g) {
+        if constexpr (coarse == 0) {
+          return detail::clamp_to<hls::sint<Fm::gradient>>(g >> (Fm::weight_frac - Fm::F));
+        } else {
+          const auto rounded = detail::clamp_to<hls::sint<Fm::gradient - coarse>>(g >> (Fm::weight_frac - Fm::F + coarse));
+          return detail::fit<hls::sint<Fm::gradient>>(hls::widen<Fm::gradient>(rounded) << coarse);
+        }
+      };
+      s.dx[A] = gradient(s.gx[A]);
+      s.dy[A] = gradient(s.gy[A]);
+    };
+    [&]<std::size_t... A>(std::index_sequence<A...>) {
+      (combine.template operator()<static_cast<int>(A)>(), ...);
+    }(std::make_index_sequence<attributes<C>::count>{});
     return;
   }
   if (k >= ss::offsets && k < ss::finish) {
@@ -256,7 +277,7 @@ triangle_record<C, D> setup_result(const setup_state<C, D>& s) {
   using Fm = formats<C>;
   triangle_record<C, D> t;
   const auto first = hls::select(s.top_line < 0_c, 0_c, s.top_line);
-  const auto end = hls::select(s.bot_line > hls::constant<C::height>{}, hls::sint<12, D>(hls::constant<C::height>{}), s.bot_line);
+  const auto end = hls::select(s.bot_line > hls::constant<C::height>{}, hls::sint<Fm::line, D>(hls::constant<C::height>{}), s.bot_line);
   t.first_line = detail::fit<decltype(t.first_line)>(first);
   t.end_line = detail::fit<decltype(t.end_line)>(end);
   t.mid_line = detail::fit<decltype(t.mid_line)>(s.mid_line);
@@ -271,7 +292,7 @@ triangle_record<C, D> setup_result(const setup_state<C, D>& s) {
   t.long_edge = walk(0);
   t.upper_edge = walk(1);
   t.lower_edge = walk(2);
-  for (int a = 0; a < attribute_count; ++a) {
+  for (int a = 0; a < attributes<C>::count; ++a) {
     t.planes[a].a = detail::fit<decltype(t.planes[a].a)>((hls::widen<Fm::plane>(s.in.v0.a[a]) << Fm::F) + (s.offset[a] >> Fm::S));
     t.planes[a].dx = s.dx[a];
     t.planes[a].dy = s.dy[a];
@@ -288,8 +309,8 @@ triangle_record<C, D> run_setup(const input_triangle<C, D>& in, Cut&& cut) {
   s.in = in;
   auto natural = [](const auto& a, const auto& b) { return a * b; };
   std::size_t phase = 0;
-  for (int k = 0; k < setup_steps::count; ++k) {
-    if (phase + 1 < setup_steps::phase_start.size() && k == setup_steps::phase_start[phase + 1]) {
+  for (int k = 0; k < setup_steps<C>::count; ++k) {
+    if (phase + 1 < setup_steps<C>::phase_start.size() && k == setup_steps<C>::phase_start[phase + 1]) {
       ++phase;
       hls::name_fields(s);  // what crosses the stage boundary reads by its field's name
       cut(static_cast<int>(phase));

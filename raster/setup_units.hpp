@@ -10,7 +10,7 @@ namespace tailor::raster {
 
 using namespace hls::literals;
 
-inline constexpr int setup_parallel_stages = static_cast<int>(setup_steps::phase_start.size()) - 1;
+inline constexpr int setup_parallel_stages = setup_phase_count - 1;
 
 template <class C, class D>
 struct setup_parallel : hls::block<D> {
@@ -33,13 +33,15 @@ struct setup_parallel : hls::block<D> {
   }
 };
 
-inline constexpr int serial_multiplier_width = 34;
+// Wide enough for every operand of the setup's products at a configuration's widths.
+template <class C>
+inline constexpr int serial_multiplier_width = std::max({34, formats<C>::gradient, formats<C>::weight});
 
 template <class C, class D>
 struct setup_serial : hls::block<D> {
   using bit = hls::uint<1, D>;
-  using operand = hls::sint<serial_multiplier_width, D>;
-  static constexpr int step_bits = hls::clog2(setup_steps::count + 1);
+  using operand = hls::sint<serial_multiplier_width<C>, D>;
+  static constexpr int step_bits = hls::clog2(setup_steps<C>::count + 1);
 
   hls::stream_in<input_triangle<C, D>> in{this, "triangle"};
   hls::stream_out<triangle_record<C, D>> out{this, "record"};
@@ -52,7 +54,7 @@ struct setup_serial : hls::block<D> {
   std::string source_header() const override { return "raster/setup_units.hpp"; }
   std::string purpose() const override { return "polygon setup, one micro-step per cycle through one multiplier"; }
   std::string timing() const override {
-    return std::to_string(setup_steps::count + 1) + " cycles per triangle (one to load, one per micro-step); "
+    return std::to_string(setup_steps<C>::count + 1) + " cycles per triangle (one to load, one per micro-step); "
            "the record waits on out_ready";
   }
 
@@ -64,7 +66,7 @@ struct setup_serial : hls::block<D> {
 
     // The shared multiplier: each step offers its operands when it is the current one.
     operand a{}, b{};
-    for (int k = 0; k < setup_steps::count; ++k) {
+    for (int k = 0; k < setup_steps<C>::count; ++k) {
       hls::when(busy & (step == hls::uint<step_bits, D>(k)), [&] {
         setup_state<C, D> scratch = state;
         setup_step<C>(k, scratch, [&](const auto& x, const auto& y) {
@@ -75,7 +77,7 @@ struct setup_serial : hls::block<D> {
       });
     }
     const auto product = hls::name(a * b, "product");
-    for (int k = 0; k < setup_steps::count; ++k) {
+    for (int k = 0; k < setup_steps<C>::count; ++k) {
       hls::when(busy & (step == hls::uint<step_bits, D>(k)), [&] {
         setup_state<C, D> next = state;
         setup_step<C>(k, next, [&](const auto&, const auto&) { return product; });
@@ -93,7 +95,7 @@ struct setup_serial : hls::block<D> {
     });
     hls::when(busy, [&] {
       step.next = hls::wrap<hls::uint<step_bits>>(step + 1_c);
-      hls::when(step == hls::constant<setup_steps::count - 1>{}, [&] {
+      hls::when(step == hls::constant<setup_steps<C>::count - 1>{}, [&] {
         busy.next = 0_c;
         done.next = 1_c;
       });

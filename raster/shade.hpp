@@ -17,8 +17,8 @@ namespace tailor::raster {
 // Per-frame constants that the host loads into the rasteriser.
 template <class C, class D>
 struct frame_constants {
-  hls::uint<14, D> sky;         // counts of background pixels
-  hls::uint<14, D> atmosphere;  // counts that depth cueing blends towards
+  counts<C, D> sky;             // counts of background pixels
+  counts<C, D> atmosphere;      // counts that depth cueing blends towards
   hls::uint<11, D> tau_far;     // 10 fraction bits (1024 = 1)
   hls::uint<24, D> tau_slope;   // transmittance per unit q, 10 fraction bits
   HLS_FIELDS(sky, atmosphere, tau_far, tau_slope)
@@ -40,14 +40,14 @@ struct natural_product {
 };
 
 // The attribute's name, for the names of its values in the Verilog (u_value, lane3_rx_offset_3).
-inline const char* attribute_name(int a) {
-  static constexpr const char* names[attribute_count] = {"q", "intensity", "u", "v", "rx", "ry", "rz"};
-  return names[a];
+template <class C>
+const char* attribute_name(int a) {
+  return attributes<C>::name(a);
 }
 
 // Attribute values at one pixel (F fraction bits below each attribute's unit).
 template <class C, class D>
-using attribute_values = std::array<hls::sint<formats<C>::plane, D>, attribute_count>;
+using attribute_values = std::array<hls::sint<formats<C>::plane, D>, attributes<C>::count>;
 
 // One plane at pixel (x, y): a + dx x + dy y.
 template <class C, class D, class Mul>
@@ -62,11 +62,11 @@ hls::sint<formats<C>::plane, D> plane_value(const plane_eq<C, D>& plane, const h
 
 // Planes at lane 0 of pixel group g on line y: a + dx (g L) + dy y (two multiplies each).
 template <class C, class D, class Mul>
-attribute_values<C, D> values_at_group(const std::array<plane_eq<C, D>, attribute_count>& planes,
+attribute_values<C, D> values_at_group(const std::array<plane_eq<C, D>, attributes<C>::count>& planes,
                                        const hls::uint<C::x_bits, D>& group_x, const line_y<C, D>& y, Mul&& mul) {
   attribute_values<C, D> v;
-  for (int a = 0; a < attribute_count; ++a) {
-    const hls::scope attribute{attribute_name(a)};
+  for (int a = 0; a < attributes<C>::count; ++a) {
+    const hls::scope attribute{attribute_name<C>(a)};
     v[a] = plane_value<C>(planes[a], group_x, y, mul);
   }
   return v;
@@ -83,10 +83,10 @@ hls::sint<formats<C>::plane, D> value_step(const hls::sint<formats<C>::plane, D>
 // The value in lane l, l pixels right of lane 0 (constant multiples: shifts and adds).
 template <class C, class D>
 attribute_values<C, D> values_in_lane(const attribute_values<C, D>& lane0,
-                                      const std::array<plane_eq<C, D>, attribute_count>& planes, int lane) {
+                                      const std::array<plane_eq<C, D>, attributes<C>::count>& planes, int lane) {
   attribute_values<C, D> v;
-  for (int a = 0; a < attribute_count; ++a) {
-    const hls::scope attribute{attribute_name(a)};
+  for (int a = 0; a < attributes<C>::count; ++a) {
+    const hls::scope attribute{attribute_name<C>(a)};
     v[a] = value_step<C>(lane0[a], planes[a].dx, lane);
   }
   return v;
@@ -94,11 +94,11 @@ attribute_values<C, D> values_in_lane(const attribute_values<C, D>& lane0,
 
 // Values one step of `pixels` to the right (a group step, or one pixel for textures).
 template <class C, class D>
-attribute_values<C, D> values_step(const attribute_values<C, D>& v, const std::array<plane_eq<C, D>, attribute_count>& planes,
+attribute_values<C, D> values_step(const attribute_values<C, D>& v, const std::array<plane_eq<C, D>, attributes<C>::count>& planes,
                                    int pixels) {
   attribute_values<C, D> n;
-  for (int a = 0; a < attribute_count; ++a) {
-    const hls::scope attribute{attribute_name(a)};
+  for (int a = 0; a < attributes<C>::count; ++a) {
+    const hls::scope attribute{attribute_name<C>(a)};
     n[a] = value_step<C>(v[a], planes[a].dx, pixels);
   }
   return n;
@@ -138,7 +138,7 @@ hls::uint<8, D> texel_from_word(const hls::uint<32, D>& word, const hls::uint<2,
 // The shading record: what the fill needs of a setup record.
 template <class C, class D>
 struct shading_record {
-  std::array<plane_eq<C, D>, attribute_count> planes;
+  std::array<plane_eq<C, D>, attributes<C>::count> planes;
   triangle_shading<C, D> shading;
   HLS_FIELDS(planes, shading)
 };
@@ -157,20 +157,20 @@ shading_record<C, D> shading_of(const triangle_record<C, D>& t) {
 // Base radiance, scaled by the texel on textured triangles.
 // Each part takes the schedule of its products (`mul`, the natural product unless given).
 template <class C, class D, class Mul = natural_product>
-hls::uint<14, D> surface_term(const attribute_values<C, D>& v, const hls::uint<8, D>& texel, const hls::uint<1, D>& textured,
+counts<C, D> surface_term(const attribute_values<C, D>& v, const hls::uint<8, D>& texel, const hls::uint<1, D>& textured,
                               Mul&& mul = {}) {
   using namespace hls::literals;
-  const auto base = hls::name(hls::saturate<hls::uint<14>>(v[attr_intensity] >> formats<C>::F), "base");
-  const auto textured_base = hls::name(hls::wrap<hls::uint<14>>(mul(base, texel + 1_c) >> 8), "textured_base");
+  const auto base = hls::name(hls::saturate<counts<C, hls::value_domain>>(v[attr_intensity] >> formats<C>::F), "base");
+  const auto textured_base = hls::name(hls::wrap<counts<C, hls::value_domain>>(mul(base, texel + 1_c) >> 8), "textured_base");
   return mul.keep(hls::select(textured, textured_base, base));
 }
 
 // amplitude * max(0, 1 - |r|^2), |r|^2 with 24 fraction bits; r saturates at +-8, far
 // beyond the reach of any source.
 template <class C, class D, class Mul = natural_product>
-hls::uint<14, D> heat_term(const attribute_values<C, D>& v, const hls::uint<14, D>& heat_amplitude, Mul&& mul = {}) {
+counts<C, D> heat_term(const attribute_values<C, D>& v, const counts<C, D>& heat_amplitude, Mul&& mul = {}) {
   constexpr int F = formats<C>::F;
-  auto component = [&](int a) { return hls::name(hls::saturate<hls::sint<16>>(v[a] >> F), attribute_name(a)); };
+  auto component = [&](int a) { return hls::name(hls::saturate<hls::sint<16>>(v[a] >> F), attribute_name<C>(a)); };
   const auto rx = component(attr_rx), ry = component(attr_ry), rz = component(attr_rz);
   const auto rx2 = hls::name(mul(rx, rx), "rx2");
   const auto ry2 = hls::name(mul(ry, ry), "ry2");
@@ -178,12 +178,12 @@ hls::uint<14, D> heat_term(const attribute_values<C, D>& v, const hls::uint<14, 
   const auto r2 = hls::name(mul.keep(rx2 + ry2 + rz2), "r2");
   const auto inside = hls::name(mul.keep(hls::constant<(1LL << 24)>{} - r2), "inside");  // 1 - |r|^2
   const auto falloff = hls::name(hls::saturate<hls::uint<25>>(inside), "falloff");
-  return hls::wrap<hls::uint<14>>(mul(heat_amplitude, falloff) >> 24);
+  return hls::wrap<counts<C, hls::value_domain>>(mul(heat_amplitude, falloff) >> 24);
 }
 
 // Depth cue: blend towards the atmosphere with transmittance min(1, tau_far + slope q).
 template <class C, class D, class Mul = natural_product>
-hls::uint<C::pixel_bits, D> depth_cue(const attribute_values<C, D>& v, const hls::uint<14, D>& radiance,
+hls::uint<C::pixel_bits, D> depth_cue(const attribute_values<C, D>& v, const counts<C, D>& radiance,
                                       const frame_constants<C, D>& k, Mul&& mul = {}) {
   using namespace hls::literals;
   const auto q = hls::name(hls::saturate<hls::uint<24>>(v[attr_q] >> formats<C>::F), "q");
@@ -206,21 +206,21 @@ enum class heat_term_is { computed, zero };
 // depth cue (a product, the transmittance kept, a product).
 template <class C, class D, class Cut, class Mul = natural_product>
 hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
-                                   const hls::uint<1, D>& textured, const hls::uint<14, D>& heat_amplitude,
+                                   const hls::uint<1, D>& textured, const counts<C, D>& heat_amplitude,
                                    const frame_constants<C, D>& k, Cut&& cut, Mul&& mul = {},
                                    heat_term_is heat_known = heat_term_is::computed) {
   using namespace hls::literals;
   const auto surface = surface_term<C>(v, texel, textured, mul);
-  hls::uint<14, D> heat = 0_c;
+  counts<C, D> heat = 0_c;
   if (heat_known == heat_term_is::computed) heat = heat_term<C>(v, heat_amplitude, mul);
   cut();
-  const auto radiance = mul.keep(hls::saturate<hls::uint<14>>(surface + heat));
+  const auto radiance = mul.keep(hls::saturate<counts<C, hls::value_domain>>(surface + heat));
   return depth_cue<C>(v, radiance, k, mul);
 }
 
 template <class C, class D>
 hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
-                                   const hls::uint<1, D>& textured, const hls::uint<14, D>& heat_amplitude,
+                                   const hls::uint<1, D>& textured, const counts<C, D>& heat_amplitude,
                                    const frame_constants<C, D>& k) {
   return shade<C>(v, texel, textured, heat_amplitude, k, [] {});
 }

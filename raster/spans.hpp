@@ -10,6 +10,9 @@ template <class C, class D>
 using pixel_x = hls::uint<C::x_bits, D>;
 template <class C, class D>
 using line_y = hls::uint<C::y_bits, D>;
+// A group of C::lanes pixels on a line (the fill's unit of work).
+template <class C, class D>
+using group_index = hls::uint<C::group_bits, D>;
 template <class C, class D>
 using triangle_id = hls::uint<C::triangle_bits, D>;
 
@@ -58,7 +61,7 @@ span_extent<C, D> extent(const hls::sint<formats<C>::edge_x, D>& left, const hls
 // Where the walk of one triangle stands: the line, both edges' x, and its depth line.
 template <class C, class D>
 struct walk_state {
-  hls::sint<11, D> y;
+  hls::sint<formats<C>::record_line, D> y;
   hls::sint<formats<C>::edge_x, D> long_x, short_x;
   hls::uint<1, D> on_lower;
   hls::sint<formats<C>::plane, D> c;
@@ -102,7 +105,7 @@ walk_state<C, D> walk_next(const triangle_record<C, D>& t, const walk_state<C, D
   using namespace hls::literals;
   using Fm = formats<C>;
   walk_state<C, D> n;
-  n.y = hls::wrap<hls::sint<11>>(w.y + 1_c);
+  n.y = hls::wrap<hls::sint<Fm::record_line>>(w.y + 1_c);
   n.long_x = hls::wrap<hls::sint<Fm::edge_x>>(w.long_x + t.long_edge.step);
   const auto upper_next = hls::wrap<hls::sint<Fm::edge_x>>(w.short_x + t.upper_edge.step);
   const auto lower_next = hls::wrap<hls::sint<Fm::edge_x>>(w.short_x + t.lower_edge.step);

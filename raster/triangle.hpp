@@ -4,20 +4,16 @@
 #include <array>
 
 #include "hls/hls.hpp"
-#include "raster/config.hpp"
+#include "raster/attributes.hpp"
 
 namespace tailor::raster {
 
-// Attributes interpolated in screen space, in one common signed width for the datapath:
-// q = near/w (uint 24 fraction bits), base radiance (counts), u and v (texels, 8 fraction
-// bits), and the heat offset r (12 fraction bits).
-enum attribute : int { attr_q, attr_intensity, attr_u, attr_v, attr_rx, attr_ry, attr_rz, attribute_count };
-inline constexpr int attribute_width = 26;
-
+// Attributes interpolated in screen space, in one common signed width for the datapath
+// (attribute_width), in the order and with the names of the configuration's attribute set.
 template <class C, class D>
 struct tri_vertex {
   hls::sint<C::coord_bits, D> x, y;  // sub-pixels (y down); pixel centres at +1/2
-  std::array<hls::sint<attribute_width, D>, attribute_count> a;
+  std::array<hls::sint<attribute_width, D>, attributes<C>::count> a;
   HLS_FIELDS(x, y, a)
 };
 
@@ -29,7 +25,7 @@ struct triangle_shading {
   hls::uint<1, D> textured;
   hls::uint<4, D> tex_log2_width, tex_log2_height;  // texture sides are 1 << log2 (at most 256)
   hls::uint<20, D> tex_base;                        // first word of the texture in its bank
-  hls::uint<14, D> heat;                            // heat amplitude where r = 0, counts
+  counts<C, D> heat;                                // heat amplitude where r = 0
   HLS_FIELDS(textured, tex_log2_width, tex_log2_height, tex_base, heat)
 };
 
@@ -61,10 +57,10 @@ struct edge_walk {
 template <class C, class D>
 struct triangle_record {
   hls::uint<1, D> valid;  // positive area and at least one line on screen
-  hls::sint<11, D> first_line, mid_line, end_line;  // lines [first, end) on screen; the short side switches at mid
+  hls::sint<formats<C>::record_line, D> first_line, mid_line, end_line;  // lines [first, end) on screen; the short side switches at mid
   hls::uint<1, D> long_is_left;
   edge_walk<C, D> long_edge, upper_edge, lower_edge;  // at first_line, first_line and mid_line
-  std::array<plane_eq<C, D>, attribute_count> planes;
+  std::array<plane_eq<C, D>, attributes<C>::count> planes;
   triangle_shading<C, D> shading;
   HLS_FIELDS(valid, first_line, mid_line, end_line, long_is_left, long_edge, upper_edge, lower_edge, planes, shading)
 };

@@ -33,6 +33,7 @@ add_executable(raster_unit_tests
   raster/raster_test.cpp
   raster/scene_test.cpp
   raster/setup_test.cpp
+  raster/config_test.cpp
   raster/span_db_test.cpp
   raster/serial_fill_test.cpp
 )
@@ -69,6 +70,13 @@ compile_fail(constant_does_not_fit "the constant does not fit")
 compile_fail(if_on_traced "a traced value cannot be a C++ condition")
 compile_fail(ternary_on_traced "a traced value cannot be a C++ condition")
 compile_fail(behaviour_is_not_an_entry_point "is protected within this context")
+# Configurations that cannot work (raster/config.hpp), each refused with its reason.
+compile_fail(config_infrared_in_colour "infrared shading makes sensor counts, which need a grey pixel format")
+compile_fail(config_depth_bits "a depth buffer has 16 or 24 bits")
+compile_fail(config_depth_lanes "a depth buffer reads and writes its bank per pixel")
+compile_fail(config_frame_too_large "the frame does not fit its banks")
+compile_fail(config_guard_band "the guard band 2^G must cover the frame")
+compile_fail(config_span_buffer_entries "a span buffer needs entries per line and insertion units")
 
 # ---- cosim: Verilog emitted at build time, Verilated, run beside the other views ----
 add_executable(tailor-gen-test support/test_generator.cpp)

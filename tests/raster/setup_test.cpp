@@ -88,7 +88,7 @@ TEST(Setup, SerialUnitMatchesTheFunctionWithOneMultiplier) {
   tailor::raster::setup_serial<C, V> unit;
   long long cycles = 0;
   expect_same_records(through(unit, in, cycles), in);
-  EXPECT_LE(cycles, static_cast<long long>(in.size()) * (tailor::raster::setup_steps::count + 2));
+  EXPECT_LE(cycles, static_cast<long long>(in.size()) * (tailor::raster::setup_steps<C>::count + 2));
 }
 
 TEST(Setup, RandomTrianglesInBothUnits) {
