@@ -15,6 +15,7 @@
 #include <array>
 #include <string>
 
+#include "raster/reciprocal.hpp"
 #include "raster/triangle.hpp"
 
 namespace tailor::raster {
@@ -74,25 +75,6 @@ inline constexpr std::array<int, 14> phase_start = {prelude, products, normalise
 }  // namespace setup_steps
 
 namespace detail {
-
-// Leading-bit normalisation of a W-bit value: m holds its top 29 bits with bit 28 set, and
-// v = (m / 2^28) * 2^(28 - z); z is negative when v has more than 29 bits. v = 0 gives m = 0.
-// `what` names the values (area_leading_0_to_3 ...).
-template <int W, class D>
-void normalise29(const hls::uint<W, D>& v, hls::uint<29, D>& m, hls::sint<8, D>& z, const std::string& what) {
-  static_assert(W >= 29 && W <= 64);
-  const hls::scope named{what};
-  hls::name(v, "magnitude");
-  hls::uint<7, D> leading = hls::uint<7, D>(0);
-  for (int i = 0; i < W; ++i) {
-    // The highest set bit wins (later iterations override).
-    hls::when(v[i], [&] { leading = hls::uint<7, D>(W - 1 - i); });
-    // Named every four bits, where the priority chain would break into wires anyway.
-    if (i % 4 == 3 || i == W - 1) hls::name(leading, "leading_0_to_", i);
-  }
-  z = hls::wrap<hls::sint<8>>(leading - hls::constant<W - 29>{});
-  m = hls::bits<W - 1, W - 29>(v << leading);
-}
 
 template <class T, class X>
 auto fit(const X& x) {
@@ -174,20 +156,16 @@ void setup_step(int k, setup_state<C, D>& s, Mul&& mul) {
   if (k >= ss::estimate && k < ss::newton) {
     // 1/m ~ 24/17 - 8/17 m for m in [1, 2), within 1/17.
     const int i = k - ss::estimate;
-    const hls::uint<30> eight_seventeenths(505290270);
-    const hls::uint<31> twentyfour_seventeenths(1515870810);
-    const auto term = mul(s.m[i], eight_seventeenths) >> 28;
-    s.r[i] = detail::fit<decltype(s.r[i])>(twentyfour_seventeenths - term);
+    s.r[i] = detail::reciprocal_estimate(s.m[i], mul);
     return;
   }
   if (k >= ss::newton && k < ss::weights) {
     // r <- r (2 - m r), three times.
     const int j = (k - ss::newton) % 8, i = j % 4;
     if (j < 4) {
-      const auto e = mul(s.m[i], s.r[i]) >> 28;
-      s.f[i] = detail::fit<decltype(s.f[i])>(hls::uint<32>(0x80000000u) - e);
+      s.f[i] = detail::newton_factor(s.m[i], s.r[i], mul);
     } else {
-      s.r[i] = detail::fit<decltype(s.r[i])>(mul(s.r[i], s.f[i]) >> 30);
+      s.r[i] = detail::newton_refine(s.r[i], s.f[i], mul);
     }
     return;
   }
