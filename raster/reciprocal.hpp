@@ -42,7 +42,8 @@ hls::sint<32, D> reciprocal_estimate(const hls::uint<29, D>& m, Mul&& mul) {
 
 // A Newton-Raphson iteration r <- r (2 - m r) is two products: the factor f = 2 - m r (30
 // fraction bits), then r f. Each truncates; from the estimate, three iterations leave r
-// within 2^-28 of 1/m relative (measured over every m: tests/raster/perspective_test.cpp).
+// within 2^-28 of 1/m relative (-2^-30.0 to 2^-28.9 over the 2^25 mantissas of
+// tests/raster/perspective_test.cpp, every one that a 25-bit value normalises to among them).
 template <class D, class Mul>
 hls::sint<32, D> newton_factor(const hls::uint<29, D>& m, const hls::sint<32, D>& r, Mul&& mul) {
   const auto e = mul(m, r) >> 28;

@@ -34,6 +34,7 @@ add_executable(raster_unit_tests
   raster/scene_test.cpp
   raster/setup_test.cpp
   raster/span_db_test.cpp
+  raster/perspective_test.cpp
   raster/serial_fill_test.cpp
 )
 target_link_libraries(raster_unit_tests PRIVATE tailor_host tailor_reference tailor_tb tailor_raster GTest::gtest_main)
