@@ -1,6 +1,8 @@
-// The rasteriser blocks as the generator lists them; the infrared configuration is shipped.
+// The rasteriser blocks as the generator lists them; the infrared configuration is shipped,
+// and so is the geometric visualisation's perspective divider.
 #include "raster/catalogue.hpp"
 
+#include "raster/perspective_divider.hpp"
 #include "raster/serial_fill_unit.hpp"
 #include "raster/top.hpp"
 
@@ -51,6 +53,9 @@ void register_blocks(hls::registry& r) {
   r.add(entry<span_fifo_ir>("span_fifo_ir", "4-entry register FIFO of spans, ahead of each insertion unit", false));
   r.add(entry<fetch_ir>("command_fetch_ir", "command fetch: a list's items from the four banks, four words a cycle", false,
                         "raster/command_fetch.hpp"));
+  r.add(entry<perspective_divider_gv>("perspective_divider_gv",
+                                      "perspective divider of the geometric visualisation: u = s/q, v = t/q per pixel, pipelined", true,
+                                      "raster/perspective_divider.hpp"));
   r.add(entry<counters_ir>("raster_counters_ir", "the rasteriser's counts and per-stage busy, stalled and idle cycles", false,
                            "raster/counters.hpp"));
 }

@@ -76,6 +76,8 @@ texel_coords<F::uv_width, D> perspective_divide(const perspective_sample<F::s_wi
   detail::normalise29(hls::uint<29, D>(in.q), m, z, "q");
   hls::name(m, "q_mantissa");
   hls::name(z, "q_exponent");
+  // The product's shift past fixed_shift, here where z is made: it crosses the stages narrower.
+  const auto align = hls::name(hls::wrap<hls::uint<F::shift_bits>>(28_c - z), "align");
   const bit q_zero = hls::name(in.q == 0_c, "q_zero");
   cut();
   auto r = hls::name(detail::reciprocal_estimate(m, product), "recip_estimate");
@@ -88,7 +90,6 @@ texel_coords<F::uv_width, D> perspective_divide(const perspective_sample<F::s_wi
   cut();
   const auto s_product = hls::name(in.s * r, "s_product");
   const auto t_product = hls::name(in.t * r, "t_product");
-  const auto align = hls::name(hls::wrap<hls::uint<F::shift_bits>>(28_c - z), "align");
   // Chosen here, from s and t, so that only UW bits of each cross the last stage.
   auto at_q_zero = [](const auto& x, const char* what) {
     const uv largest(hls::constant<(1ll << (F::uv_width - 1)) - 1>{});
@@ -133,8 +134,11 @@ struct perspective_divider : hls::block<D> {
   }
   std::string source_header() const override { return "raster/perspective_divider.hpp"; }
   std::string purpose() const override {
-    return "perspective divide u = s/q, v = t/q (texels, " + std::to_string(UF) +
-           " fraction bits); out of range saturates, q = 0 gives the limit of s's sign (0 for s = 0)";
+    const auto fixed = [](char sign, int width, int frac) {
+      return sign + std::to_string(width - frac - (sign == 'S' ? 1 : 0)) + "." + std::to_string(frac);
+    };
+    return "perspective divide u = s/q, v = t/q (s, t " + fixed('S', SW, SF) + ", q " + fixed('U', QF + 1, QF) + ", u, v " +
+           fixed('S', UW, UF) + " texels); out of range saturates, q = 0 gives the limit of s's sign (0 for s = 0)";
   }
   std::string timing() const override {
     return "latency " + std::to_string(perspective_divider_stages) +
