@@ -130,6 +130,19 @@ target_sources(raster_blocks_cosim_tests PRIVATE ${GEN}/Vfifo_d4_adapter.hpp)
 tailor_verilated_model(raster_blocks_cosim_tests Vfifo_d4 ${GEN}/Vfifo_d4.v)
 gtest_discover_tests(raster_blocks_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
 
+# The geometric visualisation's blocks in every view (an executable of their own), and one
+# emitted with a fault that the harness must catch.
+add_executable(gv_blocks_cosim_tests cosim/gv_blocks_cosim_test.cpp)
+target_link_libraries(gv_blocks_cosim_tests PRIVATE tailor_tb tailor_raster GTest::gtest_main)
+target_include_directories(gv_blocks_cosim_tests PRIVATE ${GEN})
+foreach(model "Vperspective_divider_gv" "Vperspective_divider_gv_fault;--inject-fault;add:sub")
+  list(POP_FRONT model prefix)
+  tailor_emit(${GEN}/${prefix}.v ${GEN}/${prefix}_adapter.hpp ${prefix} tailor-gen-test perspective_divider_gv ${model})
+  target_sources(gv_blocks_cosim_tests PRIVATE ${GEN}/${prefix}_adapter.hpp)
+  tailor_verilated_model(gv_blocks_cosim_tests ${prefix} ${GEN}/${prefix}.v)
+endforeach()
+gtest_discover_tests(gv_blocks_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
+
 # The whole fly-by through the main job: every frame in every view and both partitions.
 # Each frame's hash and cycle counts as recorded (docs/report.md, "Records").
 add_test(NAME ir.flyby_every_view COMMAND tailor-ir --netlist-every 20 --no-frames -o ${CMAKE_CURRENT_BINARY_DIR}/ir_flyby
