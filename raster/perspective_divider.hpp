@@ -7,8 +7,9 @@
 //
 // Arithmetic: q = m 2^-z exactly (normalise29 on q widened to 29 bits), r ~ 2^58 / m as the
 // setup computes it (raster/reciprocal.hpp), and u = s r 2^(z - 58), aligned to u's fraction
-// bits and rounded to nearest (ties up) from the exact product s r, so the error is the
-// rounding plus |u| times r's relative error (below 2^-28 for every m).
+// bits and rounded to nearest from the exact product s r (its ties up), so the error is the
+// rounding plus |u| times r's relative error (below 2^-28, tests/raster/perspective_test.cpp).
+// A tie of the quotient itself may go either way: r falls short of 1/m or passes it a little.
 //
 // Policies (docs/raster.md, "Perspective divider"):
 // - out of range: a quotient beyond the output's range saturates to its largest or smallest
@@ -51,7 +52,7 @@ struct perspective_format {
   static constexpr int product_width = SW + 32;
   static constexpr int aligned_width = product_width - fixed_shift;
   static_assert(aligned_width >= 2 && product_width <= hls::max_width, "perspective_format: s is too narrow or too wide");
-  static_assert(UW >= 2 && UW <= 29, "perspective_format: u and v must have 2 to 29 bits");
+  static_assert(UW >= 2 && UW <= 29, "perspective_format: u and v must have 2 to 29 bits (beyond, r's error passes an ulp)");
   // |u - clamp(s/q)| in ulps of u: 1/2 for the rounding, plus r's relative error (< 2^-28)
   // times the largest |u| (2^(UW - 1) ulps).
   static constexpr int error_exponent = UW - 29;  // the bound is 0.5 + 2^error_exponent ulp

@@ -85,8 +85,8 @@ error_stats exhaustive() {
   return st;
 }
 
-// The fraction bits and widths of three small formats: u mostly saturating (s/q up to 2^11
-// with 4 fraction bits in 12 bits), u with more fraction bits than s, and s narrow.
+// Three small formats: s and q alike (u saturates where q < |s|/128), u with more fraction
+// bits than s (a quarter of the quotients saturate), and q wider than s.
 using small_saturating = perspective_format<12, 10, 10, 12, 4>;
 using small_fine = perspective_format<10, 4, 12, 14, 8>;
 using small_wide_q = perspective_format<8, 7, 14, 10, 3>;
