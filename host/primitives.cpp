@@ -272,6 +272,102 @@ mesh make_terrain(double size, int cells, double height, std::uint32_t seed, con
   return m;
 }
 
+double plot_value(plot_function f, double x, double z) {
+  if (f == plot_function::sinc) {
+    // Four rings out to the square's edge.
+    const double rho = 4 * pi * std::sqrt(x * x + z * z);
+    return rho < 1e-9 ? 1.0 : std::sin(rho) / rho;
+  }
+  // MATLAB's peaks(3x, 3z), scaled to about -0.8..1.
+  const double u = 3 * x, v = 3 * z;
+  return (3 * (1 - u) * (1 - u) * std::exp(-u * u - (v + 1) * (v + 1)) -
+          10 * (u / 5 - u * u * u - std::pow(v, 5)) * std::exp(-u * u - v * v) -
+          std::exp(-(u + 1) * (u + 1) - v * v) / 3) / 8;
+}
+
+glm::dvec3 colour_of(colour_map map, double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  if (map == colour_map::jet) {
+    return glm::clamp(glm::dvec3(1.5 - std::fabs(4 * t - 3), 1.5 - std::fabs(4 * t - 2), 1.5 - std::fabs(4 * t - 1)),
+                      glm::dvec3(0), glm::dvec3(1));
+  }
+  if (map == colour_map::viridis) {
+    // matplotlib's viridis at t = 0, 0.1, ..., 1, interpolated linearly between.
+    static constexpr std::uint32_t table[11] = {0x440154, 0x482475, 0x414487, 0x355f8d, 0x2a788e, 0x21918c,
+                                                0x22a884, 0x44bf70, 0x7ad151, 0xbddf26, 0xfde725};
+    auto rgb = [](std::uint32_t c) { return glm::dvec3((c >> 16) & 0xff, (c >> 8) & 0xff, c & 0xff) / 255.0; };
+    const double x = t * 10;
+    const int i = std::min(9, static_cast<int>(x));
+    return glm::mix(rgb(table[i]), rgb(table[i + 1]), x - i);
+  }
+  return glm::dvec3(1);
+}
+
+mesh make_heightfield(double size, int cells, double height, plot_function f, colour_map map,
+                      const glm::dvec2& uv_span, const placement& p) {
+  mesh m;
+  const double step = size / cells;
+  auto y_of = [&](double x, double z) { return height * plot_value(f, 2 * x / size, 2 * z / size); };
+  for (int j = 0; j <= cells; ++j) {
+    for (int i = 0; i <= cells; ++i) {
+      const double x = -size / 2 + i * step, z = -size / 2 + j * step;
+      const double e = 0.01 * step;
+      const glm::dvec3 dx(2 * e, y_of(x + e, z) - y_of(x - e, z), 0);
+      const glm::dvec3 dz(0, y_of(x, z + e) - y_of(x, z - e), 2 * e);
+      const glm::dvec2 uv(uv_span.x * i / cells, uv_span.y * j / cells);
+      m.vertices.push_back({place_point({x, y_of(x, z), z}, p), place_normal(glm::normalize(glm::cross(dz, dx)), p), uv});
+    }
+  }
+  if (map != colour_map::none) {
+    // By height before placement, so that the map spans the plotted range whatever the scale.
+    std::vector<double> heights;
+    for (int j = 0; j <= cells; ++j)
+      for (int i = 0; i <= cells; ++i) heights.push_back(plot_value(f, 2.0 * i / cells - 1, 2.0 * j / cells - 1));
+    const double lo = *std::min_element(heights.begin(), heights.end());
+    const double hi = *std::max_element(heights.begin(), heights.end());
+    for (std::size_t k = 0; k < heights.size(); ++k) {
+      m.vertices[k].colour = colour_of(map, hi > lo ? (heights[k] - lo) / (hi - lo) : 0.5);
+    }
+    m.vertex_colours = true;
+  }
+  for (int j = 0; j < cells; ++j) {
+    for (int i = 0; i < cells; ++i) {
+      const auto a = static_cast<std::uint32_t>(j * (cells + 1) + i);
+      const auto b = a + 1, c = a + static_cast<std::uint32_t>(cells + 1), d = c + 1;
+      for (std::uint32_t k : {a, c, d, a, d, b}) m.indices.push_back(k);
+    }
+  }
+  return m;
+}
+
+mesh make_torus(double radius, double tube, int segments, int sides, double tilt_degrees, const glm::dvec2& uv_span,
+                const placement& p) {
+  mesh m;
+  const double tilt = tilt_degrees * pi / 180;
+  auto tilted = [&](const glm::dvec3& v) {
+    return glm::dvec3(v.x, v.y * std::cos(tilt) - v.z * std::sin(tilt), v.y * std::sin(tilt) + v.z * std::cos(tilt));
+  };
+  for (int i = 0; i <= segments; ++i) {
+    const double theta = 2 * pi * i / segments;
+    for (int j = 0; j <= sides; ++j) {
+      const double phi = 2 * pi * j / sides;
+      const glm::dvec3 n(std::cos(phi) * std::cos(theta), std::sin(phi), std::cos(phi) * std::sin(theta));
+      const glm::dvec3 centre(radius * std::cos(theta), 0, radius * std::sin(theta));
+      const glm::dvec2 uv(uv_span.x * i / segments, uv_span.y * j / sides);
+      m.vertices.push_back({place_point(tilted(centre + tube * n), p), place_normal(tilted(n), p), uv});
+    }
+  }
+  // Around the tube before around the axis: counter-clockwise seen from outside.
+  for (int i = 0; i < segments; ++i) {
+    for (int j = 0; j < sides; ++j) {
+      const auto a = static_cast<std::uint32_t>(i * (sides + 1) + j);
+      const auto up = a + 1, next = a + static_cast<std::uint32_t>(sides + 1), both = next + 1;
+      for (std::uint32_t k : {a, up, both, a, both, next}) m.indices.push_back(k);
+    }
+  }
+  return m;
+}
+
 mesh load_obj(const std::string& path, const placement& p, const std::string& where) {
   std::string text;
   {
