@@ -26,8 +26,9 @@ glm::dvec3 light_vertex(const light_material& m, const light_model& model, std::
     // A light straight behind the viewer has no half vector: no highlight is seen from there.
     const glm::dvec3 sum = to_light + eye;
     const double sl = glm::length(sum);
-    const double nh = sl > 0 ? std::max(0.0, glm::dot(n, sum / sl)) : 0.0;
-    c += std::pow(nh, m.shininess) * m.specular * l.specular;
+    if (!(sl > 0)) continue;
+    // pow(0, 0) = 1: with shininess 0 the highlight covers the lit side, as in GL.
+    c += std::pow(std::max(0.0, glm::dot(n, sum / sl)), m.shininess) * m.specular * l.specular;
   }
   return glm::clamp(c, glm::dvec3(0), glm::dvec3(1));
 }

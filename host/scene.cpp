@@ -97,7 +97,11 @@ int max_texture_side(pipeline_kind k) { return k == pipeline_kind::gv ? 1024 : 2
 // ir: one 8-bit channel (the average of the colour channels); gv: 8-bit RGBA (grey images
 // give R = G = B, images without alpha A = 255).
 texture load_texture_file(const std::string& name, const std::string& path, const std::string& where, pipeline_kind kind) {
-  auto in = OIIO::ImageInput::open(path);
+  // OpenImageIO premultiplies a PNG's colour by its alpha unless told not to; GL takes the
+  // file's values as they are. (The ir load keeps its behaviour.)
+  OIIO::ImageSpec config;
+  if (kind == pipeline_kind::gv) config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path, kind == pipeline_kind::gv ? &config : nullptr);
   if (!in) throw scene_error(fmt::format("{}: cannot read texture image {}: {}", where, path, OIIO::geterror()));
   const auto& spec = in->spec();
   const int side = max_texture_side(kind);

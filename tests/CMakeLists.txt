@@ -38,6 +38,17 @@ add_executable(raster_unit_tests
 )
 target_link_libraries(raster_unit_tests PRIVATE tailor_host tailor_reference tailor_tb tailor_raster GTest::gtest_main)
 gtest_discover_tests(raster_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
+# The gv host (lighting, scene statements, primitives) and its reference renderer: host
+# libraries only, so it builds without the rasteriser. The reference's frames of the built-in
+# scene are written to gv_frames/ in this folder, to be looked at.
+add_executable(gv_unit_tests
+  host/lighting_test.cpp
+  host/gv_scene_test.cpp
+  reference/gv_reference_test.cpp
+)
+target_link_libraries(gv_unit_tests PRIVATE tailor_host tailor_reference GTest::gtest_main)
+target_compile_definitions(gv_unit_tests PRIVATE TAILOR_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(gv_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 target_compile_definitions(unit_tests PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 if(TAILOR_SANITIZE)
