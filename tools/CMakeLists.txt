@@ -13,3 +13,7 @@ add_executable(tailor-bitgen tailor_bitgen.cpp board_benchmark.cpp)
 target_include_directories(tailor-bitgen PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(tailor-bitgen PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(tailor-bitgen PRIVATE tailor_host tailor_signoff fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+
+# The gv reference renderer's command (docs/gv-model.md): frames of gv scenes as PNGs.
+add_executable(tailor-gv-reference tailor_gv_reference.cpp)
+target_link_libraries(tailor-gv-reference PRIVATE tailor_reference fmt::fmt CLI11::CLI11)

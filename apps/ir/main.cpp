@@ -42,6 +42,13 @@ int main(int argc, char** argv) {
     std::vector<tailor::host::scene> list;
     if (scenes.empty() || builtin) list.push_back(tailor::host::builtin_ir_flyby());
     for (const auto& f : scenes) list.push_back(tailor::host::load_scene(f));
+    for (const auto& s : list) {
+      if (s.pipeline != tailor::host::pipeline_kind::ir) {
+        std::cerr << "tailor-ir: " << s.file << " is a gv scene; tailor-gv-reference renders it (docs/gv-model.md)
+";
+        return 1;
+      }
+    }
     nlohmann::json report = {{"tool", "tailor-ir"}, {"configuration", tailor::raster::ir_config::name},
                              {"clock_mhz", o.clock_mhz}, {"setup", o.serial_setup ? "serial" : "parallel"},
                              {"scenes", nlohmann::json::array()}};

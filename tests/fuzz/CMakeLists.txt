@@ -31,7 +31,7 @@ endfunction()
 # Run lengths: a minute or two each on the 2-core CI machine. The link's inputs run the board
 # core's cycle model at 40 clocks a byte, about one input a second: its test starts first, so
 # that the others run beside it.
-tailor_fuzzer(scene 3000 4096 tailor_host tailor_tb tailor_raster)
+tailor_fuzzer(scene 3000 4096 tailor_host tailor_reference tailor_tb tailor_raster)
 tailor_fuzzer(obj 8000 4096 tailor_host)
 tailor_fuzzer(link 80 256 tailor_host tailor_board)
 tailor_fuzzer(gen 10000 256 tailor_catalogue)

@@ -1,6 +1,7 @@
-// Fuzz target: the scene text format (host/scene.cpp, docs/scene.md), and what tailor-ir does
-// next with a scene that parses: the first and last frames projected, quantised for setup,
-// rendered by the C-sim and laid out for the board in both partitions.
+// Fuzz target: the scene text format (host/scene.cpp, docs/scene.md), and what follows for a
+// scene that parses: an ir scene's first and last frames projected, quantised for setup,
+// rendered by the C-sim and laid out for the board in both partitions (what tailor-ir does);
+// a gv scene's first and last frames rendered by the gv reference, small.
 #include <unistd.h>
 
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include "host/scene.hpp"
 #include "host/to_fixed.hpp"
 #include "raster/csim.hpp"
+#include "reference/gv_reference.hpp"
 #include "tb/raster_run.hpp"
 #include "tests/fuzz/fuzz.hpp"
 
@@ -53,9 +55,18 @@ void frame(const host::scene& s, int f, const host::texture_placement& textures)
   tb::prepare(job, tb::partition::fill_only);
 }
 
+// Small frames: the reference's cost is per pixel as much as per triangle.
+void gv_frame(const host::scene& s, int f) {
+  const auto r = reference::render_gv(s, f, 64, 48);
+  if (r.image.pixels.size() != 64u * 48 * 3) fuzz::fail("the gv reference's frame has " + std::to_string(r.image.pixels.size()) + " bytes");
+  if (r.stats.covered > 64 * 48 || r.stats.written > r.stats.fragments || r.stats.input != static_cast<long long>(s.triangles())) {
+    fuzz::fail("the gv reference's counts disagree");
+  }
+}
+
 }  // namespace
 
-std::vector<std::string> tailor::fuzz::builtin_seeds() { return {host::builtin_ir_flyby_text()}; }
+std::vector<std::string> tailor::fuzz::builtin_seeds() { return {host::builtin_ir_flyby_text(), host::builtin_gv_plot_text()}; }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -83,6 +94,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (m.indices.size() % 3 != 0) fuzz::fail("mesh " + m.name + ": indices are not whole triangles");
     for (const auto i : m.indices)
       if (i >= m.vertices.size()) fuzz::fail("mesh " + m.name + ": an index beyond its vertices");
+  }
+  if (s.pipeline == host::pipeline_kind::gv) {
+    for (const auto& t : s.textures) {
+      if (t.rgba.size() != 4 * static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height)) fuzz::fail("texture " + t.name + ": not width x height RGBA texels");
+    }
+    gv_frame(s, 0);
+    if (s.frames > 1) gv_frame(s, s.frames - 1);
+    fuzz::note("rendered (gv)");
+    return 0;
   }
   const auto textures = host::place_textures(s);
   frame(s, 0, textures);

@@ -50,7 +50,7 @@ TEST(Scene, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of(minimal + "object c box size 1 1 1 material steel\n"), "bad.scene:4: unknown material 'steel'");
   EXPECT_EQ(error_of(minimal + "object c box size 1 1 1\n"), "bad.scene:4: object 'c' needs a material");
   EXPECT_EQ(error_of(minimal + "object c sphere material m\n"),
-            "bad.scene:4: unknown primitive 'sphere' (box, cylinder, pyramid, terrain, obj)");
+            "bad.scene:4: unknown primitive 'sphere' (box, cylinder, pyramid, terrain, heightfield, torus, obj)");
   EXPECT_EQ(error_of(minimal + "material m\n"), "bad.scene:4: material 'm' is defined twice");
   EXPECT_EQ(error_of(minimal + "material n emissivity 1.5\n"), "bad.scene:4: emissivity must be in 0..1, got 1.5");
   EXPECT_EQ(error_of(minimal + "texture t checker 30 32 4 0 255\n"), "bad.scene:4: texture sides must be powers of two");
