@@ -44,8 +44,7 @@ int main(int argc, char** argv) {
     for (const auto& f : scenes) list.push_back(tailor::host::load_scene(f));
     for (const auto& s : list) {
       if (s.pipeline != tailor::host::pipeline_kind::ir) {
-        std::cerr << "tailor-ir: " << s.file << " is a gv scene; tailor-gv-reference renders it (docs/gv-model.md)
-";
+        std::cerr << "tailor-ir: " << s.file << " is a gv scene; tailor-gv-reference renders it (docs/gv-model.md)\n";
         return 1;
       }
     }
