@@ -53,8 +53,9 @@ object b box size 4 4 4 at 0 0 2 texels_per_metre 3 material m
     for (int x = 0; x < 512; ++x) {
       // Pixel centre to the face: screen right is world -x (glm::lookAt along +z).
       const double wx = -((x + 0.5) / 256 - 1) * 4.0 / 3, wy = 1 - (y + 0.5) / 192;
-      // The box's front quad runs a=(-2,-2) b=(-2,2) c=(2,2) d=(-2... (host/primitives.cpp):
-      // u along +y from y = -2, v along +x from x = -2, 3 texels a metre.
+      // The box's front quad is a b c d = (-2, -2) (-2, 2) (2, 2) (2, -2) in (x, y)
+      // (host/primitives.cpp): u runs along a-b (+y from y = -2), v along a-d (+x from
+      // x = -2), 3 texels a metre.
       const double u = (wy + 2) * 3, v = (wx + 2) * 3;
       if (std::fabs(u - std::round(u)) < 1e-6 || std::fabs(v - std::round(v)) < 1e-6) continue;
       const bool odd = (static_cast<int>(std::floor(u)) + static_cast<int>(std::floor(v))) % 2 != 0;
