@@ -40,6 +40,17 @@ add_executable(raster_unit_tests
 )
 target_link_libraries(raster_unit_tests PRIVATE tailor_host tailor_reference tailor_tb tailor_raster GTest::gtest_main)
 gtest_discover_tests(raster_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
+# The gv host (lighting, scene statements, primitives) and its reference renderer: host
+# libraries only, so it builds without the rasteriser. The reference's frames of the built-in
+# scene are written to gv_frames/ in this folder, to be looked at.
+add_executable(gv_unit_tests
+  host/lighting_test.cpp
+  host/gv_scene_test.cpp
+  reference/gv_reference_test.cpp
+)
+target_link_libraries(gv_unit_tests PRIVATE tailor_host tailor_reference GTest::gtest_main)
+target_compile_definitions(gv_unit_tests PRIVATE TAILOR_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(gv_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 target_compile_definitions(unit_tests PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 if(TAILOR_SANITIZE)
@@ -192,11 +203,11 @@ set_tests_properties(verilog.keyword_names_lint_and_synth PROPERTIES LABELS synt
 
 # ---- the examples in docs/ compile and run, so the docs cannot rot ----
 add_executable(extract_examples docs/extract_examples.cpp)
-foreach(doc hls generator scene ir-model banks report raster board bitgen)
+foreach(doc hls generator scene ir-model gv-model banks report raster board bitgen)
   add_test(NAME docs.${doc}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.sh $<TARGET_FILE:extract_examples>
             ${PROJECT_SOURCE_DIR}/docs/${doc}.md ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
-            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_cosim> $<TARGET_FILE:tailor_gen> $<TARGET_FILE:tailor_hls> -lfmt)
+            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link>:$<TARGET_FILE_DIR:tailor-gv-reference> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_cosim> $<TARGET_FILE:tailor_gen> $<TARGET_FILE:tailor_hls> -lfmt)
   set_tests_properties(docs.${doc} PROPERTIES LABELS unit)
 endforeach()
 # The flow's example runs Yosys and nextpnr (about 35 s): with the other tool runs.
