@@ -58,18 +58,10 @@ rgb_image read_png_rgb(const std::string& path) {
   return g;
 }
 
-double psnr(const rgb_image& a, const rgb_image& b) {
-  if (a.width != b.width || a.height != b.height) throw std::invalid_argument("psnr: images differ in size");
-  double sum = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    const double d = static_cast<double>(a.pixels[i]) - b.pixels[i];
-    sum += d * d;
-  }
-  if (sum == 0) return std::numeric_limits<double>::infinity();
-  return 10 * std::log10(255.0 * 255.0 / (sum / static_cast<double>(a.pixels.size())));
-}
-
-double psnr(const grey_image& a, const grey_image& b, double peak) {
+namespace {
+// Over every sample of two images of one size (grey values, or RGB channels).
+template <class Image>
+double psnr_of(const Image& a, const Image& b, double peak) {
   if (a.width != b.width || a.height != b.height) throw std::invalid_argument("psnr: images differ in size");
   double sum = 0;
   for (std::size_t i = 0; i < a.pixels.size(); ++i) {
@@ -80,5 +72,10 @@ double psnr(const grey_image& a, const grey_image& b, double peak) {
   const double mse = sum / static_cast<double>(a.pixels.size());
   return 10 * std::log10(peak * peak / mse);
 }
+}  // namespace
+
+double psnr(const rgb_image& a, const rgb_image& b) { return psnr_of(a, b, 255.0); }
+
+double psnr(const grey_image& a, const grey_image& b, double peak) { return psnr_of(a, b, peak); }
 
 }  // namespace tailor::host

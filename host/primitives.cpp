@@ -19,6 +19,18 @@ namespace tailor::host {
 
 namespace {
 
+// Two triangles a cell of a (cells + 1)^2 grid of vertices, row by row, counter-clockwise
+// seen from above.
+void append_grid_triangles(mesh& m, int cells) {
+  for (int j = 0; j < cells; ++j) {
+    for (int i = 0; i < cells; ++i) {
+      const auto a = static_cast<std::uint32_t>(j * (cells + 1) + i);
+      const auto b = a + 1, c = a + static_cast<std::uint32_t>(cells + 1), d = c + 1;
+      for (std::uint32_t k : {a, c, d, a, d, b}) m.indices.push_back(k);
+    }
+  }
+}
+
 constexpr double pi = 3.14159265358979323846;
 
 glm::dvec3 place_point(const glm::dvec3& v, const placement& p) {
@@ -262,13 +274,7 @@ mesh make_terrain(double size, int cells, double height, std::uint32_t seed, con
       m.vertices.push_back({place_point({x, y, z}, p), place_normal(glm::normalize(glm::cross(dz, dx)), p), {x * t, z * t}});
     }
   }
-  for (int j = 0; j < cells; ++j) {
-    for (int i = 0; i < cells; ++i) {
-      const auto a = static_cast<std::uint32_t>(j * (cells + 1) + i);
-      const auto b = a + 1, c = a + static_cast<std::uint32_t>(cells + 1), d = c + 1;
-      for (std::uint32_t k : {a, c, d, a, d, b}) m.indices.push_back(k);
-    }
-  }
+  append_grid_triangles(m, cells);
   return m;
 }
 
@@ -330,13 +336,7 @@ mesh make_heightfield(double size, int cells, double height, plot_function f, co
     }
     m.vertex_colours = true;
   }
-  for (int j = 0; j < cells; ++j) {
-    for (int i = 0; i < cells; ++i) {
-      const auto a = static_cast<std::uint32_t>(j * (cells + 1) + i);
-      const auto b = a + 1, c = a + static_cast<std::uint32_t>(cells + 1), d = c + 1;
-      for (std::uint32_t k : {a, c, d, a, d, b}) m.indices.push_back(k);
-    }
-  }
+  append_grid_triangles(m, cells);
   return m;
 }
 

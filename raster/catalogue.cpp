@@ -22,6 +22,12 @@ using filler_ir = span_filler<ir_config, D>;
 template <class D>
 using serial_fill_ir = serial_fill<ir_config, D>;
 template <class D>
+using setup_parallel_gv = setup_parallel<gv_config, D>;
+template <class D>
+using setup_serial_gv = setup_serial<gv_config, D>;
+template <class D>
+using walker_gv = span_walker<gv_config, D>;
+template <class D>
 using fetch_ir = command_fetch<ir_config, D>;
 template <class D>
 using counters_ir = raster_counters<ir_config, D>;
@@ -53,6 +59,11 @@ void register_blocks(hls::registry& r) {
   r.add(entry<span_fifo_ir>("span_fifo_ir", "4-entry register FIFO of spans, ahead of each insertion unit", false));
   r.add(entry<fetch_ir>("command_fetch_ir", "command fetch: a list's items from the four banks, four words a cycle", false,
                         "raster/command_fetch.hpp"));
+  // The geometric visualisation's setup and walk: the same source at its widths (512x384,
+  // 16 fraction bits, six attributes).
+  r.add(entry<setup_parallel_gv>("setup_parallel_gv", "polygon setup at the gv widths, pipelined: one triangle a cycle", false));
+  r.add(entry<setup_serial_gv>("setup_serial_gv", "polygon setup at the gv widths through one 41-bit multiplier", false));
+  r.add(entry<walker_gv>("span_walker_gv", "span walker at the gv widths: a triangle's spans, one line a cycle", false));
   r.add(entry<perspective_divider_gv>("perspective_divider_gv",
                                       "perspective divider of the geometric visualisation: u = s/q, v = t/q per pixel, pipelined", true,
                                       "raster/perspective_divider.hpp"));

@@ -1,6 +1,7 @@
 // The gv reference: double-precision transform, lighting, clipping and per-pixel-centre
 // rasterisation with perspective-correct texture and a depth buffer.
 #include "reference/gv_reference.hpp"
+#include "reference/pixel_box.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -125,10 +126,7 @@ gv_frame rasterise(std::span<const gv_triangle> triangles, const glm::dvec3& bac
       const window_vertex& c = win[k + 1];
       const double ar = area(a, b, c);
       if (!(ar > 0)) continue;
-      const int y_lo = std::max(0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))));
-      const int y_hi = std::min(height - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}))));
-      const int x_lo = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))));
-      const int x_hi = std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}))));
+      const auto [x_lo, x_hi, y_lo, y_hi] = pixels_under(a, b, c, width, height);
       for (int y = y_lo; y <= y_hi; ++y) {
         for (int x = x_lo; x <= x_hi; ++x) {
           const double px = x + 0.5, py = y + 0.5;

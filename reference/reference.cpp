@@ -1,5 +1,6 @@
 // Reference rendering: barycentric interpolation in screen space, nearest texel, z-buffer on q.
 #include "reference/reference.hpp"
+#include "reference/pixel_box.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,10 +19,7 @@ host::grey_image render(const host::scene& s, const host::frame_geometry& g, int
     const auto& c = t.v[2];
     const double area = host::twice_area(a, b, c);
     if (!(area > 0)) continue;
-    const int y_lo = std::max(0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))));
-    const int y_hi = std::min(height - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}))));
-    const int x_lo = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))));
-    const int x_hi = std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}))));
+    const auto [x_lo, x_hi, y_lo, y_hi] = pixels_under(a, b, c, width, height);
     for (int y = y_lo; y <= y_hi; ++y) {
       for (int x = x_lo; x <= x_hi; ++x) {
         const double px = x + 0.5, py = y + 0.5;

@@ -160,6 +160,12 @@ foreach(model "Vperspective_divider_gv" "Vperspective_divider_gv_fault;--inject-
   target_sources(gv_blocks_cosim_tests PRIVATE ${GEN}/${prefix}_adapter.hpp)
   tailor_verilated_model(gv_blocks_cosim_tests ${prefix} ${GEN}/${prefix}.v)
 endforeach()
+# The setup and walk at the gv configuration's widths (the same source as the ir blocks).
+foreach(block setup_serial_gv span_walker_gv)
+  tailor_emit(${GEN}/V${block}.v ${GEN}/V${block}_adapter.hpp V${block} tailor-gen-test ${block})
+  target_sources(gv_blocks_cosim_tests PRIVATE ${GEN}/V${block}_adapter.hpp)
+  tailor_verilated_model(gv_blocks_cosim_tests V${block} ${GEN}/V${block}.v)
+endforeach()
 gtest_discover_tests(gv_blocks_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
 
 # The whole fly-by through the main job: every frame in every view and both partitions.

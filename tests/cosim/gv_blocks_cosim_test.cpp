@@ -13,7 +13,11 @@
 
 #include "Vperspective_divider_gv_adapter.hpp"
 #include "Vperspective_divider_gv_fault_adapter.hpp"
+#include "Vsetup_serial_gv_adapter.hpp"
+#include "Vspan_walker_gv_adapter.hpp"
 #include "raster/perspective_divider.hpp"
+#include "raster/setup_units.hpp"
+#include "raster/walker_unit.hpp"
 #include "tb/cosim.hpp"
 #include "tb/rtl_view.hpp"
 
@@ -30,6 +34,10 @@ using hls::u128;
 
 template <class D>
 using divider_gv = raster::perspective_divider_gv<D>;
+template <class D>
+using setup_serial_gv = raster::setup_serial<raster::gv_config, D>;
+template <class D>
+using walker_gv = raster::span_walker<raster::gv_config, D>;
 
 sample make_sample(long long s, long long t, long long q) {
   sample in;
@@ -83,6 +91,24 @@ TEST(GvBlocksCosim, PerspectiveDividerRandomWithBackPressure) {
     EXPECT_EQ(r.views, 3u);
     std::printf("[ cosim    ] %s\n", r.report().c_str());
   }
+}
+
+// The setup and the walk, written once, at the gv configuration's widths: random triangles and
+// records with back-pressure, every cycle in three views.
+template <class Cosim>
+void expect_random_pass(const Cosim& c, unsigned seed) {
+  const auto r = c.run({.cycles = 20000}, std::nullopt, {.seed = seed, .valid_probability = 0.6, .ready_probability = 0.6});
+  EXPECT_TRUE(r.passed()) << r.report();
+  EXPECT_EQ(r.views, 3u);
+  std::printf("[ cosim    ] %s\n", r.report().c_str());
+}
+
+TEST(GvBlocksCosim, SetupSerialAtGvWidthsRandom) {
+  expect_random_pass(block_cosim<setup_serial_gv>().with_rtl<Vsetup_serial_gv_adapter, rtl_view>(), 7);
+}
+
+TEST(GvBlocksCosim, WalkerAtGvWidthsRandom) {
+  expect_random_pass(block_cosim<walker_gv>().with_rtl<Vspan_walker_gv_adapter, rtl_view>(), 8);
 }
 
 TEST(GvBlocksCosim, PerspectiveDividerDirectedEqualsTheFunction) {
