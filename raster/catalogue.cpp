@@ -1,6 +1,8 @@
 // The rasteriser blocks as the generator lists them; the infrared configuration is shipped.
 #include "raster/catalogue.hpp"
 
+#include "raster/depth_unit.hpp"
+#include "raster/pixel_packer_unit.hpp"
 #include "raster/serial_fill_unit.hpp"
 #include "raster/top.hpp"
 
@@ -30,6 +32,14 @@ using raster_ir = raster_top<ir_config, false, D>;
 template <class D>
 using raster_ir_serial = raster_top<ir_config, true, D>;
 
+// The geometric-visualisation units: 512x384, RGB555, 16 fraction bits, a depth buffer.
+template <class D>
+using pixel_packer_rgb555 = pixel_packer<packer_shape<rgb555, 2, 24, 16>, D>;
+template <class D>
+using depth_unit_d16 = depth_unit<gv_depth_buffer<depth16>, D>;
+template <class D>
+using depth_unit_d24 = depth_unit<gv_depth_buffer<depth24>, D>;
+
 template <template <class> class B>
 hls::block_entry entry(const char* name, const char* help, bool shipped, const char* header = "raster/top.hpp") {
   hls::block_entry e{name, help, header, {}, [](const hls::param_values&) { return hls::trace<B>(); }, {}};
@@ -53,6 +63,12 @@ void register_blocks(hls::registry& r) {
                         "raster/command_fetch.hpp"));
   r.add(entry<counters_ir>("raster_counters_ir", "the rasteriser's counts and per-stage busy, stalled and idle cycles", false,
                            "raster/counters.hpp"));
+  r.add(entry<pixel_packer_rgb555>("pixel_packer_rgb555", "two RGB555 pixels from interpolated colour to a bank word with byte enables",
+                                   true, "raster/pixel_packer_unit.hpp"));
+  r.add(entry<depth_unit_d16>("depth_unit_d16", "depth test, 16-bit depth two a word, frame tags on chip (512x384)", true,
+                              "raster/depth_unit.hpp"));
+  r.add(entry<depth_unit_d24>("depth_unit_d24", "depth test, 24-bit depth with an 8-bit frame tag a word (512x384)", true,
+                              "raster/depth_unit.hpp"));
 }
 
 }  // namespace tailor::raster
