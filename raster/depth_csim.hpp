@@ -44,7 +44,12 @@ class depth_csim {
                               std::to_string(words_.size()) + " words");
     }
     const hls::uint<32, V> stored_word(words_[word]);
-    const std::uint64_t stored_tag = F::tag_in_word ? word_tag<F>(stored_word).to_uint64() : tags_[word];
+    std::uint64_t stored_tag = 0;
+    if constexpr (F::tag_in_word) {
+      stored_tag = word_tag<F>(stored_word).to_uint64();
+    } else {
+      stored_tag = tags_[word];
+    }
     const hls::uint<1, V> current(stored_tag == tag_ ? 1 : 0);
     const auto stored = stored_depths<F>(stored_word, current, hls::uint<F::bits, V>(clear_depth));
     mask pass{};

@@ -152,14 +152,15 @@ struct depth_unit : hls::block<D> {
     for (int k = 0; k < P; ++k) {
       const hls::scope s{"pixel", k};
       const auto ks = static_cast<std::size_t>(k);
-      pass[ks] = hls::name(item.covered[ks] & depth_passes(item.depth[ks], stored[ks], func), "pass");
+      const bit tests = hls::name(s2_valid & item.covered[ks], "tests");
+      pass[ks] = hls::name(tests & depth_passes(item.depth[ks], stored[ks], func), "pass");
       const bit written = hls::name(pass[ks] & write_enable, "written");
       merged[ks] = hls::name(hls::select(written, item.depth[ks], stored[ks]), "merged");
       any_write = any_write | written;
-      tested = hls::wrap<uint<2>>(tested + item.covered[ks]);
+      tested = hls::wrap<uint<2>>(tested + tests);
       passed = hls::wrap<uint<2>>(passed + pass[ks]);
     }
-    const bit write_now = hls::name(s2_valid & any_write, "write_now");
+    const bit write_now = hls::name(any_write, "write_now");
     const auto new_word = hls::name(depth_word<F>(merged, frame_tag), "new_word");
 
     // Stage 1 takes an item when the bank is free and every item in flight has a result slot.

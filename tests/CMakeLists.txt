@@ -35,6 +35,8 @@ add_executable(raster_unit_tests
   raster/setup_test.cpp
   raster/span_db_test.cpp
   raster/serial_fill_test.cpp
+  raster/pixel_packer_test.cpp
+  raster/depth_test.cpp
 )
 target_link_libraries(raster_unit_tests PRIVATE tailor_host tailor_reference tailor_tb tailor_raster GTest::gtest_main)
 gtest_discover_tests(raster_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
