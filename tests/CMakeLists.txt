@@ -71,6 +71,8 @@ compile_fail(constant_does_not_fit "the constant does not fit")
 compile_fail(if_on_traced "a traced value cannot be a C++ condition")
 compile_fail(ternary_on_traced "a traced value cannot be a C++ condition")
 compile_fail(behaviour_is_not_an_entry_point "is protected within this context")
+compile_fail(pixel_format_too_wide "more than 32 bits a pixel does not fit a 32-bit bank word")
+compile_fail(depth_format_bad_width "16-bit depth (two a word, tags on chip) or 24-bit depth")
 
 # ---- cosim: Verilog emitted at build time, Verilated, run beside the other views ----
 add_executable(tailor-gen-test support/test_generator.cpp)
@@ -168,6 +170,8 @@ foreach(v ${shipped_verilog})
     set(expect --expect SB_MAC16=1)
   elseif(module STREQUAL "fifo_w16_d512")
     set(expect --expect SB_RAM40_4K=2)
+  elseif(module STREQUAL "depth_unit_d16")
+    set(expect --expect SB_RAM40_4K=96)  # the frame tags, 98304 x 4 bits, in block RAM
   endif()
   add_test(NAME rtl.${module} COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-verilog ${v} ${expect})
   set_tests_properties(rtl.${module} PROPERTIES LABELS synth)

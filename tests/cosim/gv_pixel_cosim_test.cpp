@@ -100,7 +100,7 @@ template <class Cosim>
 void expect_depth_pass(const Cosim& c, int pixels, std::uint64_t cycles) {
   auto seen = std::make_shared<depth_coverage>();
   expect_pass(c, cycles, depth_stimulus(c, pixels, seen));
-  std::printf("[ cosim    ] %llu frames, %llu real clears, %llu cycles with a forward, %llu results (%llu passing pixel 0)\n",
+  std::printf("[ cosim    ] %llu frames, %llu real clears, %llu cycles with a forward, %llu cycles offering a result (%llu passing pixel 0)\n",
               static_cast<unsigned long long>(seen->frames), static_cast<unsigned long long>(seen->clears),
               static_cast<unsigned long long>(seen->forwards), static_cast<unsigned long long>(seen->results),
               static_cast<unsigned long long>(seen->passes));
