@@ -136,7 +136,8 @@ gtest_discover_tests(raster_blocks_cosim_tests PROPERTIES LABELS cosim DISCOVERY
 add_executable(gv_pixel_cosim_tests cosim/gv_pixel_cosim_test.cpp)
 target_link_libraries(gv_pixel_cosim_tests PRIVATE tailor_tb tailor_raster GTest::gtest_main)
 target_include_directories(gv_pixel_cosim_tests PRIVATE ${GEN})
-foreach(block pixel_packer_rgb555 pixel_packer_rgba8888_n2 pixel_packer_grey14_n6 depth_unit_d16_w64 depth_unit_d24_w64)
+foreach(block pixel_packer_rgb555 pixel_packer_rgba8888_n2 pixel_packer_grey14_n6 depth_unit_d16_w64 depth_unit_d24_w64
+              depth_unit_d16 depth_unit_d24)
   tailor_emit(${GEN}/V${block}.v ${GEN}/V${block}_adapter.hpp V${block} tailor-gen-test ${block})
   target_sources(gv_pixel_cosim_tests PRIVATE ${GEN}/V${block}_adapter.hpp)
   tailor_verilated_model(gv_pixel_cosim_tests V${block} ${GEN}/V${block}.v)

@@ -6,7 +6,9 @@
 #include <memory>
 #include <random>
 
+#include "Vdepth_unit_d16_adapter.hpp"
 #include "Vdepth_unit_d16_w64_adapter.hpp"
+#include "Vdepth_unit_d24_adapter.hpp"
 #include "Vdepth_unit_d24_w64_adapter.hpp"
 #include "Vpixel_packer_grey14_n6_adapter.hpp"
 #include "Vpixel_packer_rgb555_adapter.hpp"
@@ -32,6 +34,10 @@ template <class D>
 using depth_d16 = raster::depth_unit<raster::depth_buffer<raster::depth16, 64>, D>;
 template <class D>
 using depth_d24 = raster::depth_unit<raster::depth_buffer<raster::depth24, 64>, D>;
+template <class D>
+using depth_d16_gv = raster::depth_unit<raster::gv_depth_buffer<raster::depth16>, D>;
+template <class D>
+using depth_d24_gv = raster::depth_unit<raster::gv_depth_buffer<raster::depth24>, D>;
 
 template <class Cosim>
 void expect_pass(const Cosim& c, std::uint64_t cycles, std::optional<tb::stimulus> s = std::nullopt) {
@@ -57,9 +63,9 @@ struct depth_coverage {
 
 // Random streams (the harness's), with the words folded onto a few so that they repeat and
 // the depths onto a few values so that they tie, a frame now and then (held until taken), and
-// a 64-word bank that answers the read of the cycle before and applies writes.
+// a bank of the buffer's size that answers the read of the cycle before and applies writes.
 template <class Cosim>
-tb::stimulus depth_stimulus(const Cosim& c, int pixels, std::shared_ptr<depth_coverage> seen) {
+tb::stimulus depth_stimulus(const Cosim& c, int pixels, std::size_t words, std::shared_ptr<depth_coverage> seen) {
   auto random = tb::random_stimulus(c.harness().inputs(), c.harness().outputs(), {.seed = 8, .valid_probability = 0.8, .ready_probability = 0.7});
   const auto word = c.input("in_data_word"), frame_valid = c.input("frame_valid"), base = c.input("base"),
              rdata = c.input("bank_rdata"), func = c.input("func");
@@ -69,7 +75,7 @@ tb::stimulus depth_stimulus(const Cosim& c, int pixels, std::shared_ptr<depth_co
              addr = c.output("bank_addr"), wdata = c.output("bank_wdata"), forwards = c.output("counts_forwards"),
              clears = c.output("counts_clears"), out_valid = c.output("out_valid"), pass0 = c.output("out_data_pass_0");
   constexpr std::uint64_t bank_base = 0x40;
-  return [=, bank = std::vector<std::uint32_t>(64, 0x5a5a5a5a), pending = false, rng = std::mt19937(12),
+  return [=, bank = std::vector<std::uint32_t>(words, 0x5a5a5a5a), pending = false, rng = std::mt19937(12),
           last_forwards = std::uint64_t{0}](std::uint64_t cycle, std::vector<hls::u128>& in,
                                              const std::vector<hls::u128>& prev) mutable {
     random(cycle, in, prev);
@@ -97,20 +103,34 @@ tb::stimulus depth_stimulus(const Cosim& c, int pixels, std::shared_ptr<depth_co
 }
 
 template <class Cosim>
-void expect_depth_pass(const Cosim& c, int pixels, std::uint64_t cycles) {
+void expect_depth_pass(const Cosim& c, int pixels, std::size_t words, std::uint64_t cycles, bool wraps = true) {
   auto seen = std::make_shared<depth_coverage>();
-  expect_pass(c, cycles, depth_stimulus(c, pixels, seen));
+  expect_pass(c, cycles, depth_stimulus(c, pixels, words, seen));
   std::printf("[ cosim    ] %llu frames, %llu real clears, %llu cycles with a forward, %llu cycles offering a result (%llu passing pixel 0)\n",
               static_cast<unsigned long long>(seen->frames), static_cast<unsigned long long>(seen->clears),
               static_cast<unsigned long long>(seen->forwards), static_cast<unsigned long long>(seen->results),
               static_cast<unsigned long long>(seen->passes));
-  EXPECT_GT(seen->clears, 0u);    // a tag wrapped: the real clear ran
+  if (wraps) EXPECT_GT(seen->clears, 0u);  // a tag wrapped: the real clear ran
   EXPECT_GT(seen->forwards, 0u);  // a read met the write in front of it
   EXPECT_GT(seen->passes, 0u);
   EXPECT_LT(seen->passes, seen->results);
 }
 
-TEST(GvPixelUnits, DepthUnit16WithABank) { expect_depth_pass(block_cosim<depth_d16>().with_rtl<Vdepth_unit_d16_w64_adapter, rtl_view>(), 2, 40000); }
-TEST(GvPixelUnits, DepthUnit24WithABank) { expect_depth_pass(block_cosim<depth_d24>().with_rtl<Vdepth_unit_d24_w64_adapter, rtl_view>(), 1, 200000); }
+TEST(GvPixelUnits, DepthUnit16WithABank) {
+  expect_depth_pass(block_cosim<depth_d16>().with_rtl<Vdepth_unit_d16_w64_adapter, rtl_view>(), 2, 64, 40000);
+}
+TEST(GvPixelUnits, DepthUnit24WithABank) {
+  expect_depth_pass(block_cosim<depth_d24>().with_rtl<Vdepth_unit_d24_w64_adapter, rtl_view>(), 1, 64, 200000);
+}
+// The shipped modules (rtl/) at 512x384: the clear after reset (98,304 and 196,608 cycles),
+// then frames; the 16-bit unit's tags wrap and it clears again.
+TEST(GvPixelUnits, ShippedDepthUnit16) {
+  expect_depth_pass(block_cosim<depth_d16_gv>().with_rtl<Vdepth_unit_d16_adapter, rtl_view>(), 2,
+                    raster::gv_depth_buffer<raster::depth16>::words, 230000);
+}
+TEST(GvPixelUnits, ShippedDepthUnit24) {
+  expect_depth_pass(block_cosim<depth_d24_gv>().with_rtl<Vdepth_unit_d24_adapter, rtl_view>(), 1,
+                    raster::gv_depth_buffer<raster::depth24>::words, 230000, false);
+}
 
 }  // namespace
