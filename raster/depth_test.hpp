@@ -2,9 +2,10 @@
 #pragma once
 
 #include <array>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "hls/hls.hpp"
 
@@ -28,11 +29,8 @@ inline const char* depth_func_name(depth_func f) {
 // GL_NEVER .. GL_ALWAYS (0x0200 .. 0x0207) to the function; anything else is refused.
 inline depth_func depth_func_from_gl(unsigned gl) {
   if (gl < gl_never || gl > gl_never + 7) {
-    throw std::invalid_argument("depth_func_from_gl: 0x" + [&] {
-      char b[16];
-      std::snprintf(b, sizeof b, "%04x", gl);
-      return std::string(b);
-    }() + " is not a GL comparison function (GL_NEVER 0x0200 .. GL_ALWAYS 0x0207)");
+    throw std::invalid_argument(
+        fmt::format("depth_func_from_gl: {:#06x} is not a GL comparison function (GL_NEVER 0x0200 .. GL_ALWAYS 0x0207)", gl));
   }
   return static_cast<depth_func>(gl - gl_never);
 }

@@ -43,8 +43,11 @@ struct pixel_packer : hls::block<D> {
   hls::stream_out<writes> out{this, "out"};
   hls::pipeline<D> stages{this, "pack", 1};
 
+  // The geometric-visualisation shape (two pixels, S7.16 colour) is the plain name, as shipped.
   std::string module_name() const override {
-    return "pixel_packer_" + F::name() + (N == 2 && W == 24 && Frac == 16 ? "" : "_n" + std::to_string(N) + "_w" + std::to_string(W) + "_f" + std::to_string(Frac));
+    const bool gv_shape = N == 2 && W == 24 && Frac == 16;
+    return "pixel_packer_" + F::name() +
+           (gv_shape ? "" : "_n" + std::to_string(N) + "_w" + std::to_string(W) + "_f" + std::to_string(Frac));
   }
   std::string source_header() const override { return "raster/pixel_packer_unit.hpp"; }
   std::string purpose() const override {
@@ -61,9 +64,8 @@ struct pixel_packer : hls::block<D> {
         const hls::scope s{"pixel", i};
         auto fields = px[static_cast<std::size_t>(i)].hls_fields();
         [&]<std::size_t... C>(std::index_sequence<C...>) {
-          ((std::get<C>(fields) = hls::name(channel_from_fixed<F::channel_bits[C], Frac>(in.data.colour[static_cast<std::size_t>(i)][C]),
-                                            "channel_" + std::to_string(C))),
-           ...);
+          const auto& colour = in.data.colour[static_cast<std::size_t>(i)];
+          ((std::get<C>(fields) = hls::name(channel_from_fixed<F::channel_bits[C], Frac>(colour[C]), "channel_", C)), ...);
         }(std::make_index_sequence<F::channels>{});
       }
       const auto packed = pack<F, N>(px, in.data.covered);
