@@ -3,10 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 #include <random>
 
 #include "hls/verilog.hpp"
-#include "raster/pixel_packer.hpp"
+#include "raster/pixel_packer_unit.hpp"
 
 namespace {
 
@@ -228,6 +229,50 @@ TEST(PixelPacker, ChannelFromFixedRoundsAndSaturates) {
   // Unsigned input too.
   EXPECT_EQ((channel_from_fixed<4, 2>(hls::uint<8, V>(255)).to_uint64()), 15u);
   EXPECT_EQ((channel_from_fixed<4, 2>(hls::uint<8, V>(5)).to_uint64()), 1u);
+}
+
+// The block: colours in, the words a cycle later, against rounding and shifts by hand.
+TEST(PixelPacker, Rgb555BlockWritesTheRoundedWords) {
+  using S = packer_shape<rgb555, 2, 24, 16>;
+  pixel_packer<S, V> b;
+  b.commit(true);
+  b.commit(true);
+  std::mt19937 rng(13);
+  std::uint64_t checked = 0;
+  std::optional<std::pair<std::uint32_t, unsigned>> pending;  // word and enables due out
+  for (int t = 0; t < 2000; ++t) {
+    colour_group<S, V> g;
+    g.word = hls::uint<19, V>(rng() % (1 << 19));
+    std::uint32_t want = 0;
+    unsigned enables = 0;
+    for (int i = 0; i < 2; ++i) {
+      std::uint32_t px = 0;
+      for (int c = 0; c < 3; ++c) {
+        const long raw = static_cast<long>(rng() % (40 << 16)) - (4 << 16);  // below 0 to past 31
+        g.colour[i][c] = hls::sint<24, V>(raw);
+        px = px << 5 | static_cast<std::uint32_t>(reference_channel(raw, 16, 5));
+      }
+      const bool cover = rng() % 4 != 0;
+      g.covered[i] = bit(cover);
+      want |= px << 16 * i;
+      enables |= cover ? 3u << 2 * i : 0u;
+    }
+    b.in.valid = bit(1);
+    b.in.data = g;
+    b.out.ready = bit(1);
+    b.tick();
+    if (pending) {
+      ASSERT_TRUE(static_cast<bool>(b.out.valid));
+      const auto w = static_cast<std::array<bank_request<V>, 1>>(b.out.data)[0];
+      EXPECT_EQ(w.wdata.to_uint64(), pending->first);
+      EXPECT_EQ(w.byte_enable.to_uint64(), pending->second);
+      EXPECT_EQ(static_cast<bool>(w.write), pending->second != 0);
+      ++checked;
+    }
+    pending = {want, enables};
+    b.commit();
+  }
+  EXPECT_EQ(checked, 1999u);
 }
 
 }  // namespace
