@@ -37,6 +37,8 @@ add_executable(raster_unit_tests
   raster/span_db_test.cpp
   raster/perspective_test.cpp
   raster/serial_fill_test.cpp
+  raster/pixel_packer_test.cpp
+  raster/depth_test.cpp
 )
 target_link_libraries(raster_unit_tests PRIVATE tailor_host tailor_reference tailor_tb tailor_raster GTest::gtest_main)
 gtest_discover_tests(raster_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
@@ -89,6 +91,8 @@ compile_fail(config_depth_lanes "a depth buffer reads and writes its bank per pi
 compile_fail(config_frame_too_large "the frame does not fit its banks")
 compile_fail(config_guard_band "the guard band 2^G must cover the frame")
 compile_fail(config_span_buffer_entries "a span buffer needs entries per line and insertion units")
+compile_fail(pixel_format_too_wide "more than 32 bits a pixel does not fit a 32-bit bank word")
+compile_fail(depth_format_bad_width "16-bit depth (two a word, tags on chip) or 24-bit depth")
 
 # ---- cosim: Verilog emitted at build time, Verilated, run beside the other views ----
 add_executable(tailor-gen-test support/test_generator.cpp)
@@ -148,6 +152,17 @@ tailor_emit(${GEN}/Vfifo_d4.v ${GEN}/Vfifo_d4_adapter.hpp Vfifo_d4 tailor-gen-te
 target_sources(raster_blocks_cosim_tests PRIVATE ${GEN}/Vfifo_d4_adapter.hpp)
 tailor_verilated_model(raster_blocks_cosim_tests Vfifo_d4 ${GEN}/Vfifo_d4.v)
 gtest_discover_tests(raster_blocks_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
+# The geometric-visualisation pixel units: packers and depth units at test sizes.
+add_executable(gv_pixel_cosim_tests cosim/gv_pixel_cosim_test.cpp)
+target_link_libraries(gv_pixel_cosim_tests PRIVATE tailor_tb tailor_raster GTest::gtest_main)
+target_include_directories(gv_pixel_cosim_tests PRIVATE ${GEN})
+foreach(block pixel_packer_rgb555 pixel_packer_rgba8888_n2 pixel_packer_grey14_n6 depth_unit_d16_w64 depth_unit_d24_w64
+              depth_unit_d16 depth_unit_d24)
+  tailor_emit(${GEN}/V${block}.v ${GEN}/V${block}_adapter.hpp V${block} tailor-gen-test ${block})
+  target_sources(gv_pixel_cosim_tests PRIVATE ${GEN}/V${block}_adapter.hpp)
+  tailor_verilated_model(gv_pixel_cosim_tests V${block} ${GEN}/V${block}.v)
+endforeach()
+gtest_discover_tests(gv_pixel_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
 
 # The geometric visualisation's blocks in every view (an executable of their own), and one
 # emitted with a fault that the harness must catch.
@@ -195,6 +210,8 @@ foreach(v ${shipped_verilog})
     set(expect --expect SB_MAC16=1)
   elseif(module STREQUAL "fifo_w16_d512")
     set(expect --expect SB_RAM40_4K=2)
+  elseif(module STREQUAL "depth_unit_d16")
+    set(expect --expect SB_RAM40_4K=96)  # the frame tags, 98304 x 4 bits, in block RAM
   endif()
   add_test(NAME rtl.${module} COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-verilog ${v} ${expect})
   set_tests_properties(rtl.${module} PROPERTIES LABELS synth)
