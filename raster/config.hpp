@@ -6,6 +6,7 @@
 
 #include "hls/ram.hpp"
 #include "hls/types.hpp"
+#include "raster/pixel_format.hpp"
 
 namespace tailor::raster {
 
@@ -32,13 +33,31 @@ struct pixel_spec {
 
   constexpr bool is_grey() const { return grey > 0; }
   constexpr int bits() const { return grey + red + green + blue + alpha; }
-  // Pixels of one 32-bit bank word: two when a pixel fits 16 bits, else one.
-  constexpr int per_word() const { return bits() <= 16 ? 2 : 1; }
+  // Pixels of one 32-bit bank word: each takes a slot of 8, 16 or 32 bits (pixel_format.hpp).
+  constexpr int per_word() const { return bits() <= 8 ? 4 : bits() <= 16 ? 2 : 1; }
 };
-inline constexpr pixel_spec grey14{.grey = 14};
-inline constexpr pixel_spec rgb555{.red = 5, .green = 5, .blue = 5};
-inline constexpr pixel_spec rgb565{.red = 5, .green = 6, .blue = 5};
-inline constexpr pixel_spec rgba8888{.red = 8, .green = 8, .blue = 8, .alpha = 8};
+inline constexpr pixel_spec grey14_pixels{.grey = 14};
+inline constexpr pixel_spec rgb555_pixels{.red = 5, .green = 5, .blue = 5};
+inline constexpr pixel_spec rgb565_pixels{.red = 5, .green = 6, .blue = 5};
+inline constexpr pixel_spec rgba8888_pixels{.red = 8, .green = 8, .blue = 8, .alpha = 8};
+
+// The pixel format type (raster/pixel_format.hpp) of a configuration's pixels.
+namespace detail {
+template <pixel_spec P, bool Grey = P.is_grey(), bool Alpha = (P.alpha > 0)>
+struct format_of_spec {
+  using type = rgb_format<P.red, P.green, P.blue>;
+};
+template <pixel_spec P, bool Alpha>
+struct format_of_spec<P, true, Alpha> {
+  using type = grey_format<P.grey>;
+};
+template <pixel_spec P>
+struct format_of_spec<P, false, true> {
+  using type = rgba_format<P.red, P.green, P.blue, P.alpha>;
+};
+}  // namespace detail
+template <pixel_spec P>
+using pixel_format_of = typename detail::format_of_spec<P>::type;
 
 // Fraction bits below each attribute group's unit, chosen apart: the paper's "decoupled
 // quality of lighting and texture interpolation".
@@ -143,6 +162,8 @@ struct configured {
   static constexpr int subpixel_bits = K.subpixel_bits;
   static constexpr int guard_bits = K.guard_bits;
   static constexpr int pixel_bits = K.pixel.bits();
+  using pixel_format = pixel_format_of<K.pixel>;
+  static_assert(pixel_format::pixels_per_word == K.pixel.per_word());
   static constexpr int lanes = K.lanes;
   static constexpr int db_entries = K.db_entries;
   static constexpr int insert_units = K.insert_units;
@@ -166,7 +187,7 @@ inline constexpr configuration ir_spec{
     .name = "ir",
     .width = 128,
     .height = 128,
-    .pixel = grey14,
+    .pixel = grey14_pixels,
     .subpixel_bits = 6,
     .guard_bits = 9,
     .fraction = {.colour = 9, .texture = 9, .depth = 9},
@@ -191,7 +212,7 @@ inline constexpr configuration gv_spec{
     .name = "gv",
     .width = 512,
     .height = 384,
-    .pixel = rgb555,
+    .pixel = rgb555_pixels,
     .subpixel_bits = 6,
     .guard_bits = 10,
     .fraction = {.colour = 16, .texture = 16, .depth = 16},

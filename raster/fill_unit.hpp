@@ -12,6 +12,7 @@
 #include <string>
 
 #include "raster/bank_request.hpp"
+#include "raster/pixel_packer.hpp"
 #include "raster/span_db.hpp"
 #include "raster/shade.hpp"
 
@@ -27,7 +28,7 @@ struct fill_item {
 };
 
 template <class C>
-inline constexpr int frame_banks = C::lanes / 2;
+inline constexpr int frame_banks = C::lanes / C::pixel_format::pixels_per_word;
 
 template <class C, class D>
 struct fill_span_state {
@@ -221,13 +222,21 @@ struct span_filler : hls::block<D> {
       return s;
     });
     const auto& sg = shaded.data;
+    using P = typename C::pixel_format;
+    constexpr int per_word = P::pixels_per_word;
     std::array<bank_request<D>, frame_banks<C>> writes;
     const auto word = hls::name(hls::wrap<hls::uint<bank_address_bits>>(hls::uint<bank_address_bits, D>(sg.y) * hls::constant<groups>{} + sg.group), "frame_word");
     hls::uint<C::lane_bits, D> covered = 0_c;
     for (int b = 0; b < frame_banks<C>; ++b) {
       writes[b].addr = word;
-      writes[b].wdata = hls::cat(hls::uint<16 - C::pixel_bits, D>(0_c), sg.pixel[2 * b + 1], hls::uint<16 - C::pixel_bits, D>(0_c), sg.pixel[2 * b]);
-      writes[b].byte_enable = hls::cat(sg.mask[2 * b + 1], sg.mask[2 * b + 1], sg.mask[2 * b], sg.mask[2 * b]);
+      word_pixels<P, D> word_px;
+      std::array<bit, per_word> word_covered;
+      for (int k = 0; k < per_word; ++k) {
+        word_px[k].grey = sg.pixel[per_word * b + k];
+        word_covered[k] = sg.mask[per_word * b + k];
+      }
+      writes[b].wdata = pack_word<P>(word_px);
+      writes[b].byte_enable = byte_enables<P>(word_covered);
       writes[b].write = shaded.valid & (sg.mask[2 * b] | sg.mask[2 * b + 1]);
       covered = hls::wrap<hls::uint<C::lane_bits>>(covered + sg.mask[2 * b] + sg.mask[2 * b + 1]);
     }

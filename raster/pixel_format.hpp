@@ -17,17 +17,18 @@ enum class pixel_kind { grey, rgb, rgba };
 // the smallest that holds it, so that byte enables can write one pixel without its
 // neighbours; the slot's spare bits above the data are zero. Slot k of a word is bits
 // slot * k up: the pixel at the lower x is in the lower half, as the infrared fill writes.
-template <pixel_kind Kind, int B0, int B1 = 0, int B2 = 0, int B3 = 0>
+// Channel widths are not called B0.. B3: termios.h defines B0 (the baud rate) as a macro.
+template <pixel_kind Kind, int Bits0, int Bits1 = 0, int Bits2 = 0, int Bits3 = 0>
 struct pixel_format {
   static constexpr pixel_kind kind = Kind;
   static constexpr int channels = Kind == pixel_kind::grey ? 1 : Kind == pixel_kind::rgb ? 3 : 4;
-  static constexpr std::array<int, 4> channel_bits{B0, B1, B2, B3};
+  static constexpr std::array<int, 4> channel_bits{Bits0, Bits1, Bits2, Bits3};
 
-  static_assert(B0 >= 1 && (channels < 2 || B1 >= 1) && (channels < 3 || B2 >= 1) && (channels < 4 || B3 >= 1),
+  static_assert(Bits0 >= 1 && (channels < 2 || Bits1 >= 1) && (channels < 3 || Bits2 >= 1) && (channels < 4 || Bits3 >= 1),
                 "pixel_format: every channel of the format needs at least one bit");
-  static_assert((channels >= 2 || B1 == 0) && (channels >= 3 || B2 == 0) && (channels >= 4 || B3 == 0),
+  static_assert((channels >= 2 || Bits1 == 0) && (channels >= 3 || Bits2 == 0) && (channels >= 4 || Bits3 == 0),
                 "pixel_format: a channel the kind does not have (grey has one, RGB three, RGBA four) must be 0 bits");
-  static constexpr int data_bits = B0 + B1 + B2 + B3;
+  static constexpr int data_bits = Bits0 + Bits1 + Bits2 + Bits3;
   static_assert(data_bits <= 32, "pixel_format: more than 32 bits a pixel does not fit a 32-bit bank word");
 
   static constexpr int slot_bits = data_bits <= 8 ? 8 : data_bits <= 16 ? 16 : 32;

@@ -5,7 +5,7 @@ constexpr r::configuration bad = [] {
   auto k = r::gv_spec;
   k.width = k.height = 2048;
   k.guard_bits = 11;
-  k.pixel = r::rgba8888;
+  k.pixel = r::rgba8888_pixels;
   k.lanes = 1;
   return k;
 }();
