@@ -2,6 +2,7 @@
 #include "raster/catalogue.hpp"
 
 #include "raster/serial_fill_unit.hpp"
+#include "raster/texture_sampler.hpp"
 #include "raster/top.hpp"
 
 namespace tailor::raster {
@@ -30,6 +31,13 @@ using raster_ir = raster_top<ir_config, false, D>;
 template <class D>
 using raster_ir_serial = raster_top<ir_config, true, D>;
 
+// Geometric visualisation's sampler: RGB555, S10.8 texel coordinates, 128 sets of 8-texel lines
+// a quadrant (4 KB of texels); and a small RGBA8888 one whose cache misses often (tests).
+template <class D>
+using texture_sampler_gv = texture_sampler<texel_format::rgb555, 10, 8, 7, 3, D>;
+template <class D>
+using texture_sampler_small_rgba = texture_sampler<texel_format::rgba8888, 10, 8, 2, 2, D>;
+
 template <template <class> class B>
 hls::block_entry entry(const char* name, const char* help, bool shipped, const char* header = "raster/top.hpp") {
   hls::block_entry e{name, help, header, {}, [](const hls::param_values&) { return hls::trace<B>(); }, {}};
@@ -53,6 +61,12 @@ void register_blocks(hls::registry& r) {
                         "raster/command_fetch.hpp"));
   r.add(entry<counters_ir>("raster_counters_ir", "the rasteriser's counts and per-stage busy, stalled and idle cycles", false,
                            "raster/counters.hpp"));
+  r.add(entry<texture_sampler_gv>("texture_sampler_bilinear_rgb555",
+                                  "nearest and bilinear RGB555 texture sampling through a 4 KB texel cache, a sample a cycle on hits",
+                                  true, "raster/texture_sampler.hpp"));
+  r.add(entry<texture_sampler_small_rgba>("texture_sampler_small_rgba8888",
+                                          "RGBA8888 texture sampling through a 4-set texel cache (test configuration)", false,
+                                          "raster/texture_sampler.hpp"));
 }
 
 }  // namespace tailor::raster

@@ -38,6 +38,12 @@ add_executable(raster_unit_tests
 )
 target_link_libraries(raster_unit_tests PRIVATE tailor_host tailor_reference tailor_tb tailor_raster GTest::gtest_main)
 gtest_discover_tests(raster_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
+# The texture sampler: its C-sim function against a reference, its cycle model against the
+# function, and the texel cache's hit rates (printed).
+add_executable(gv_texture_tests raster/texture_test.cpp)
+target_link_libraries(gv_texture_tests PRIVATE tailor_raster GTest::gtest_main)
+target_include_directories(gv_texture_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(gv_texture_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 target_compile_definitions(unit_tests PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 if(TAILOR_SANITIZE)
