@@ -39,8 +39,11 @@ struct texture_descriptor {
 // A texel coordinate pair in texels, signed fixed point: I integer bits after the sign and F
 // fraction bits (S10.8 at geometric-visualisation widths), as the perspective divider gives.
 template <int I, int F, class D>
+using texel_coordinate = hls::sfixed<1 + I + F, 1 + I, D>;
+
+template <int I, int F, class D>
 struct sample_request {
-  hls::sint<1 + I + F, D> u, v;
+  texel_coordinate<I, F, D> u, v;
   texture_descriptor<D> texture;
   HLS_FIELDS(u, v, texture)
 };
@@ -70,7 +73,7 @@ hls::uint<4, D> side_log2(const hls::uint<4, D>& log2_side) {
   return hls::select(log2_side > hls::constant<max_log2_side>{}, hls::uint<4, D>(max_log2_side), log2_side);
 }
 
-// One axis: floor of the coordinate (less 1/2 when bilinear), then repeat (the low bits) or
+// One axis (the coordinate's raw bits): floor of the coordinate (less 1/2 when bilinear), then repeat (the low bits) or
 // clamp to edge (0 .. side - 1) for each of the two texels.
 template <int I, int F, class D>
 axis_footprint<F, D> footprint_axis(const hls::sint<1 + I + F, D>& c, const hls::uint<4, D>& log2_side,
@@ -108,11 +111,11 @@ footprint<F, D> footprint_of(const sample_request<I, F, D>& s) {
   footprint<F, D> p;
   {
     const hls::scope axis{"u"};
-    p.x = footprint_axis<I, F>(s.u, t.log2_width, t.clamp_u, t.bilinear);
+    p.x = footprint_axis<I, F>(s.u.raw_int(), t.log2_width, t.clamp_u, t.bilinear);
   }
   {
     const hls::scope axis{"v"};
-    p.y = footprint_axis<I, F>(s.v, t.log2_height, t.clamp_v, t.bilinear);
+    p.y = footprint_axis<I, F>(s.v.raw_int(), t.log2_height, t.clamp_v, t.bilinear);
   }
   return p;
 }

@@ -18,9 +18,10 @@ namespace tailor::raster {
 template <class D>
 using texel_quad = std::array<rgba8<D>, 4>;
 
-// `cut()` marks where the sampler's pipeline registers (after the products).
+// `cut()` marks where the sampler's pipeline registers (after the products). An opaque
+// format's alpha is 255 in every texel, so its mean is 255 without the four products.
 template <int F, class D, class Cut>
-rgba8<D> blend(const texel_quad<D>& t, const hls::uint<F, D>& fx, const hls::uint<F, D>& fy, Cut&& cut) {
+rgba8<D> blend(const texel_quad<D>& t, const hls::uint<F, D>& fx, const hls::uint<F, D>& fy, bool opaque, Cut&& cut) {
   using one = hls::constant<(1 << F)>;
   const auto wx0 = hls::name(hls::wrap<hls::uint<F + 1>>(one{} - fx), "wx0");
   const auto wy0 = hls::name(hls::wrap<hls::uint<F + 1>>(one{} - fy), "wy0");
@@ -36,7 +37,8 @@ rgba8<D> blend(const texel_quad<D>& t, const hls::uint<F, D>& fx, const hls::uin
   const auto r = channel([](const rgba8<D>& x) { return x.r; }, "r");
   const auto g = channel([](const rgba8<D>& x) { return x.g; }, "g");
   const auto b = channel([](const rgba8<D>& x) { return x.b; }, "b");
-  const auto a = channel([](const rgba8<D>& x) { return x.a; }, "a");
+  std::array<hls::uint<2 * F + 10, D>, 4> a{};
+  if (!opaque) a = channel([](const rgba8<D>& x) { return x.a; }, "a");
   cut();
   auto mean = [&](const auto& p, const char* name) {
     const hls::scope c{name};
@@ -48,7 +50,7 @@ rgba8<D> blend(const texel_quad<D>& t, const hls::uint<F, D>& fx, const hls::uin
   out.r = mean(r, "r");
   out.g = mean(g, "g");
   out.b = mean(b, "b");
-  out.a = mean(a, "a");
+  out.a = opaque ? hls::uint<8, D>(255) : mean(a, "a");
   return out;
 }
 
@@ -63,7 +65,7 @@ rgba8<D> sample_texel(const sample_request<I, F, D>& s, WordAt&& word_at) {
     const auto at = location_of<Fmt>(s.texture, texel_number(s.texture, x, y));
     t[k] = unpack_texel<Fmt>(texel_of_word<Fmt>(word_at(at.word), at.half));
   }
-  return blend<F>(t, p.x.frac, p.y.frac, [] {});
+  return blend<F>(t, p.x.frac, p.y.frac, Fmt == texel_format::rgb555, [] {});
 }
 
 }  // namespace tailor::raster

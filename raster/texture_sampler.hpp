@@ -196,7 +196,7 @@ struct texture_sampler : hls::block<D> {
         const hls::scope corner{"texel", k};
         t[k] = hls::name_fields(unpack_texel<Fmt>(hls::name(hls::element(read, h.source[k]), "stored")));
       }
-      auto out = blend<F>(t, h.fx, h.fy, [&] { p.stage(); });
+      auto out = blend<F>(t, h.fx, h.fy, Fmt == texel_format::rgb555, [&] { p.stage(); });
       p.stage();
       return out;
     });

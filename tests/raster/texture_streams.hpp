@@ -55,6 +55,12 @@ std::vector<texture_descriptor<hls::value_domain>> random_textures(std::mt19937_
   return out;
 }
 
+// A coordinate of `raw` / 2^F texels, saturated to the format's range.
+template <int I, int F>
+raster::texel_coordinate<I, F, hls::value_domain> coordinate(std::int64_t raw) {
+  return raster::texel_coordinate<I, F, hls::value_domain>::from_raw_int(hls::saturate<hls::sint<1 + I + F>>(hls::sint<64>(raw)));
+}
+
 template <int I, int F>
 using request_list = std::vector<raster::sample_request<I, F, hls::value_domain>>;
 
@@ -74,8 +80,8 @@ request_list<I, F> random_requests(std::mt19937_64& rng, const std::vector<textu
                                 : static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(2 * span)) - span;
     const std::int64_t v = near ? static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(2 * near_v)) - near_v / 2
                                 : static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(2 * span)) - span;
-    r.u = hls::saturate<hls::sint<1 + I + F>>(hls::sint<64>(u));
-    r.v = hls::saturate<hls::sint<1 + I + F>>(hls::sint<64>(v));
+    r.u = coordinate<I, F>(u);
+    r.v = coordinate<I, F>(v);
   }
   return out;
 }
@@ -100,8 +106,8 @@ request_list<I, F> span_requests(std::mt19937_64& rng, const std::vector<texture
     for (int k = 0; k < length; ++k) {
       raster::sample_request<I, F, hls::value_domain> r{};
       r.texture = t;
-      r.u = hls::saturate<hls::sint<1 + I + F>>(hls::sint<64>(std::llround(u + k * step * std::cos(angle))));
-      r.v = hls::saturate<hls::sint<1 + I + F>>(hls::sint<64>(std::llround(v + k * step * std::sin(angle))));
+      r.u = coordinate<I, F>(std::llround(u + k * step * std::cos(angle)));
+      r.v = coordinate<I, F>(std::llround(v + k * step * std::sin(angle)));
       out.push_back(r);
     }
   }
@@ -120,8 +126,8 @@ request_list<I, F> screen_requests(const texture_descriptor<hls::value_domain>& 
       raster::sample_request<I, F, hls::value_domain> r{};
       r.texture = t;
       const double px = x + 0.5, py = y + 0.5;
-      r.u = hls::wrap<hls::sint<1 + I + F>>(hls::sint<64>(std::llround(std::ldexp(px * c - py * s, F))));
-      r.v = hls::wrap<hls::sint<1 + I + F>>(hls::sint<64>(std::llround(std::ldexp(px * s + py * c, F))));
+      r.u = coordinate<I, F>(std::llround(std::ldexp(px * c - py * s, F)));
+      r.v = coordinate<I, F>(std::llround(std::ldexp(px * s + py * c, F)));
       out.push_back(r);
     }
   }

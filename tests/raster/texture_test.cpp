@@ -50,7 +50,7 @@ std::array<double, 4> reference(texel_format fmt, const request& s, const std::v
     if (clamp) return std::clamp(i, 0L, side - 1);
     return ((i % side) + side) % side;
   };
-  const double u = static_cast<double>(s.u.to_int64()) / (1 << F), v = static_cast<double>(s.v.to_int64()) / (1 << F);
+  const double u = static_cast<double>(s.u.raw_int().to_int64()) / (1 << F), v = static_cast<double>(s.v.raw_int().to_int64()) / (1 << F);
   const double cu = bilinear ? u - 0.5 : u, cv = bilinear ? v - 0.5 : v;
   const double fu = std::floor(cu), fv = std::floor(cv);
   const double au = bilinear ? cu - fu : 0, av = bilinear ? cv - fv : 0;
@@ -79,7 +79,7 @@ void check_against_reference(std::uint64_t seed) {
       const double error = std::abs(static_cast<double>(got[k]) - want[k]);
       worst = std::max(worst, error);
       if (!static_cast<bool>(s.texture.bilinear)) ASSERT_EQ(static_cast<double>(got[k]), want[k]) << "nearest, channel " << k;
-      else ASSERT_LE(error, 0.5 + 1e-9) << "bilinear, channel " << k << " u " << s.u.to_int64() << " v " << s.v.to_int64();
+      else ASSERT_LE(error, 0.5 + 1e-9) << "bilinear, channel " << k << " u " << s.u.raw_int().to_int64() << " v " << s.v.raw_int().to_int64();
     }
     ++samples;
   }
@@ -100,18 +100,18 @@ TEST(Texture, ExpandsFiveBitsByReplicationAndRoundsTiesUp) {
   s.texture.log2_width = hls::uint<4>(1);
   s.texture.clamp_u = hls::uint<1>(1);
   s.texture.clamp_v = hls::uint<1>(1);
-  s.u = hls::sint<19>(256 + 128);  // the centre of texel 1
+  s.u = texel_coordinate<I, F, V>::from_raw_int(hls::sint<19>(256 + 128));  // the centre of texel 1
   EXPECT_EQ(sample_texel<texel_format::rgb555>(s, bank_reader{&bank}).g.to_uint64(), 255u);
   s.texture.bilinear = hls::uint<1>(1);
-  s.u = hls::sint<19>(256);  // halfway between: 127.5 rounds up
+  s.u = texel_coordinate<I, F, V>::from_raw_int(hls::sint<19>(256));  // halfway between: 127.5 rounds up
   const auto mid = sample_texel<texel_format::rgb555>(s, bank_reader{&bank});
   EXPECT_EQ(mid.r.to_uint64(), 128u);
   EXPECT_EQ(mid.a.to_uint64(), 255u);
-  s.u = hls::sint<19>(-5000);  // clamped to texel 0
+  s.u = texel_coordinate<I, F, V>::from_raw_int(hls::sint<19>(-5000));  // clamped to texel 0
   EXPECT_EQ(sample_texel<texel_format::rgb555>(s, bank_reader{&bank}).b.to_uint64(), 0u);
   bank[100] = 17u << 10;
   s.texture.bilinear = hls::uint<1>(0);
-  s.u = hls::sint<19>(0);
+  s.u = texel_coordinate<I, F, V>::from_raw_int(hls::sint<19>(0));
   EXPECT_EQ(sample_texel<texel_format::rgb555>(s, bank_reader{&bank}).r.to_uint64(), (17u << 3) | (17u >> 2));
 }
 
