@@ -135,6 +135,17 @@ target_sources(raster_blocks_cosim_tests PRIVATE ${GEN}/Vfifo_d4_adapter.hpp)
 tailor_verilated_model(raster_blocks_cosim_tests Vfifo_d4 ${GEN}/Vfifo_d4.v)
 gtest_discover_tests(raster_blocks_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
 
+# The texture sampler in three views: the shipped RGB555 configuration and a small RGBA8888 one.
+add_executable(gv_texture_cosim_tests cosim/gv_texture_cosim_test.cpp)
+target_link_libraries(gv_texture_cosim_tests PRIVATE tailor_tb tailor_raster GTest::gtest_main)
+target_include_directories(gv_texture_cosim_tests PRIVATE ${GEN} ${PROJECT_SOURCE_DIR})
+foreach(block texture_sampler_bilinear_rgb555 texture_sampler_small_rgba8888)
+  tailor_emit(${GEN}/V${block}.v ${GEN}/V${block}_adapter.hpp V${block} tailor-gen-test ${block})
+  target_sources(gv_texture_cosim_tests PRIVATE ${GEN}/V${block}_adapter.hpp)
+  tailor_verilated_model(gv_texture_cosim_tests V${block} ${GEN}/V${block}.v)
+endforeach()
+gtest_discover_tests(gv_texture_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
+
 # The whole fly-by through the main job: every frame in every view and both partitions.
 # Each frame's hash and cycle counts as recorded (docs/report.md, "Records").
 add_test(NAME ir.flyby_every_view COMMAND tailor-ir --netlist-every 20 --no-frames -o ${CMAKE_CURRENT_BINARY_DIR}/ir_flyby
