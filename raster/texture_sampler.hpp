@@ -14,7 +14,8 @@
 //
 // Pipeline: the lookup (tags and texels read), then the check (tags compared; the texels are
 // the RAMs' outputs), then the filter's two stages. `invalidate` clears every tag (2^Log2Sets
-// cycles, also after reset); raise it while `idle`, after the bank's textures changed.
+// cycles, also after reset); raise it while `idle`, after the bank's textures changed (at any
+// other moment it only costs the clear: a held sample is looked up again).
 #pragma once
 
 #include <string>
@@ -132,8 +133,8 @@ struct texture_sampler : hls::block<D> {
   }
   std::string timing() const override {
     return "one sample a cycle on hits, its texel " + std::to_string(2 + filter_stages) +
-           " cycles after it is taken; a line miss stalls for " + std::to_string(line_words + 2) +
-           " cycles (one bank word a cycle, bank_rdata the cycle after the read); " + std::to_string(sets) +
+           " cycles after it is taken; a line miss costs " + std::to_string(line_words + 3) +
+           " cycles (the check that finds it, a bank word a cycle, bank_rdata the cycle after the read, the second look); " + std::to_string(sets) +
            " cycles to clear after reset and invalidate";
   }
 
@@ -186,7 +187,7 @@ struct texture_sampler : hls::block<D> {
       miss[q] = hls::name(h.quadrant[q].needed & !present, "miss");
     }
     const bit hit = hls::name(!(miss[0] | miss[1] | miss[2] | miss[3]), "hit");
-    const bit missed = hls::name(running & held_valid & !hit, "missed");
+    const bit missed = hls::name(running & held_valid & !hit & !invalidate, "missed");
 
     // Filter: the four texels, from the RAMs' outputs, blended in two stages.
     auto filtered = filter.run(running & held_valid & hit, texel.ready, [&](auto& p) {

@@ -34,7 +34,8 @@ struct tally {
 // A stream of requests on `sample`, texels taken at random, the bank model, and an invalidate
 // every 4000 cycles once the sampler is idle (its textures reloaded: new bank contents from then on).
 template <texel_format Fmt, class Cosim>
-tb::stimulus sampler_stimulus(const Cosim& c, test::request_list<I, F> requests, std::uint64_t seed, std::shared_ptr<tally> t) {
+tb::stimulus sampler_stimulus(const Cosim& c, test::request_list<I, F> requests, std::uint64_t seed, std::shared_ptr<tally> t,
+                              bool anytime) {
   struct port_numbers {
     std::size_t valid, ready_out, texel_ready, invalidate, rdata, texel_valid, bank_read, bank_addr, idle;
     std::array<std::size_t, 4> texel;
@@ -48,7 +49,7 @@ tb::stimulus sampler_stimulus(const Cosim& c, test::request_list<I, F> requests,
   auto banks = std::make_shared<std::array<std::vector<std::uint32_t>, 2>>();
   (*banks)[0] = test::random_bank(setup);
   (*banks)[1] = test::random_bank(setup);
-  return [n, requests, banks, t, rng = std::mt19937_64(seed), next = std::size_t{0}, offered = false, ready = false,
+  return [n, requests, banks, t, anytime, rng = std::mt19937_64(seed), next = std::size_t{0}, offered = false, ready = false,
           epoch = 0, reload_due = false, expected = std::vector<raster::rgba8<V>>{}, checked = std::size_t{0}](
              std::uint64_t cycle, std::vector<hls::u128>& in, const std::vector<hls::u128>& prev) mutable {
     const auto& bank = (*banks)[static_cast<std::size_t>(epoch)];
@@ -68,8 +69,11 @@ tb::stimulus sampler_stimulus(const Cosim& c, test::request_list<I, F> requests,
     // Every 4000 cycles the textures are reloaded: no new samples until the sampler is idle,
     // then an invalidate.
     reload_due = reload_due || (cycle > 0 && cycle % 4000 == 0);
-    const bool invalidate = reload_due && prev[n.idle] && !offered && checked == expected.size();
-    if (invalidate) {
+    const bool reload = reload_due && prev[n.idle] && !offered && checked == expected.size();
+    // Or (anytime) an invalidate at any moment now and then, the bank unchanged.
+    const bool invalidate = anytime ? rng() % 256 == 0 : reload;
+    if (anytime && invalidate) ++t->invalidates;
+    if (!anytime && reload) {
       epoch ^= 1;
       reload_due = false;
       ++t->invalidates;
@@ -78,7 +82,7 @@ tb::stimulus sampler_stimulus(const Cosim& c, test::request_list<I, F> requests,
     // The bank answers the read of the cycle before; between reads its data lines hold anything.
     const auto& now = (*banks)[static_cast<std::size_t>(epoch)];
     in[n.rdata] = cycle > 0 && prev[n.bank_read] ? now[static_cast<std::size_t>(prev[n.bank_addr])] : static_cast<std::uint32_t>(rng());
-    offered = offered || (!reload_due && !invalidate && next < requests.size() && rng() % 10 < 7);
+    offered = offered || ((anytime || !reload_due) && !invalidate && next < requests.size() && rng() % 10 < 7);
     in[n.valid] = offered;
     if (next < requests.size()) {
       auto r = requests[next];
@@ -91,9 +95,9 @@ tb::stimulus sampler_stimulus(const Cosim& c, test::request_list<I, F> requests,
 }
 
 template <texel_format Fmt, class Cosim>
-void run(const Cosim& c, const test::request_list<I, F>& requests, std::uint64_t cycles, std::uint64_t seed) {
+void run(const Cosim& c, const test::request_list<I, F>& requests, std::uint64_t cycles, std::uint64_t seed, bool anytime = false) {
   auto t = std::make_shared<tally>();
-  const auto r = c.run({.cycles = cycles}, sampler_stimulus<Fmt>(c, requests, seed, t));
+  const auto r = c.run({.cycles = cycles}, sampler_stimulus<Fmt>(c, requests, seed, t, anytime));
   EXPECT_TRUE(r.passed()) << r.report();
   EXPECT_EQ(t->wrong, 0u);
   EXPECT_GT(t->taken, cycles / 20);
@@ -106,8 +110,8 @@ template <texel_format Fmt>
 test::request_list<I, F> mixed_requests(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const auto textures = test::random_textures<Fmt>(rng, 8);
-  auto spans = test::span_requests<I, F>(rng, textures, 400);
-  const auto scattered = test::random_requests<I, F>(rng, textures, 4000);
+  auto spans = test::span_requests<I, F>(rng, textures, 1000);
+  const auto scattered = test::random_requests<I, F>(rng, textures, 10000);
   spans.insert(spans.end(), scattered.begin(), scattered.end());
   return spans;
 }
@@ -122,4 +126,9 @@ TEST(GvTexture, ShippedSamplerInThreeViews) {
 TEST(GvTexture, SmallRgba8888SamplerInThreeViews) {
   const auto c = tb::block_cosim<small_rgba>().with_rtl<Vtexture_sampler_small_rgba8888_adapter, tb::rtl_view>();
   run<texel_format::rgba8888>(c, mixed_requests<texel_format::rgba8888>(2), 100000, 2);
+}
+
+TEST(GvTexture, ShippedSamplerInvalidatedAtAnyMoment) {
+  const auto c = tb::block_cosim<shipped>().with_rtl<Vtexture_sampler_bilinear_rgb555_adapter, tb::rtl_view>();
+  run<texel_format::rgb555>(c, mixed_requests<texel_format::rgb555>(3), 100000, 3, true);
 }

@@ -185,9 +185,11 @@ struct sampler_driver {
     settle();
   }
 
-  // Every request in order, offered with probability `valid` a cycle, texels taken with `ready`.
+  // Every request in order, offered with probability `valid` a cycle, texels taken with `ready`,
+  // and an invalidate with probability `invalidate` a cycle (at any moment: the bank is unchanged).
   template <int I, int F>
-  std::vector<raster::rgba8<hls::value_domain>> run(const request_list<I, F>& requests, double valid, double ready) {
+  std::vector<raster::rgba8<hls::value_domain>> run(const request_list<I, F>& requests, double valid, double ready,
+                                                    double invalidate = 0) {
     std::vector<raster::rgba8<hls::value_domain>> out;
     std::uniform_real_distribution<double> p(0, 1);
     std::size_t next = 0;
@@ -198,7 +200,7 @@ struct sampler_driver {
       offered = offered || (next < requests.size() && p(rng) < valid);
       const bool take = p(rng) < ready;
       const auto* r = next < requests.size() ? &requests[next] : nullptr;
-      if (step(offered, r, take, false)) {
+      if (step(offered, r, take, p(rng) < invalidate)) {
         ++next;
         offered = false;
       }

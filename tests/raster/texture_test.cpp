@@ -118,14 +118,14 @@ TEST(Texture, ExpandsFiveBitsByReplicationAndRoundsTiesUp) {
 namespace {
 
 template <template <class> class B, texel_format Fmt>
-void check_block_equals_function(std::uint64_t seed, bool coherent) {
+void check_block_equals_function(std::uint64_t seed, bool coherent, double invalidate = 0) {
   std::mt19937_64 rng(seed);
   auto bank = random_bank(rng);
   const auto textures = random_textures<Fmt>(rng, 6);
   const auto requests = coherent ? span_requests<I, F>(rng, textures, 300) : random_requests<I, F>(rng, textures, 6000);
   B<V> block;
   sampler_driver<B<V>> driver{block, bank, seed};
-  const auto out = driver.run(requests, 0.8, 0.7);
+  const auto out = driver.run(requests, 0.8, 0.7, invalidate);
   ASSERT_EQ(out.size(), requests.size());
   for (std::size_t i = 0; i < requests.size(); ++i) {
     const auto want = channels(sample_texel<Fmt>(requests[i], bank_reader{&bank}));
@@ -159,6 +159,10 @@ TEST(TextureSampler, TinyCacheSpans) { check_block_equals_function<tiny_rgb555, 
 TEST(TextureSampler, Rgba8888SmallRandom) { check_block_equals_function<small_rgba, texel_format::rgba8888>(15, false); }
 TEST(TextureSampler, Rgba8888SmallSpans) { check_block_equals_function<small_rgba, texel_format::rgba8888>(16, true); }
 TEST(TextureSampler, Rgba8888Spans) { check_block_equals_function<rgba, texel_format::rgba8888>(17, true); }
+
+// Invalidates at any moment (mid-refill, mid-sweep, with a sample held): the same texels.
+TEST(TextureSampler, InvalidatesAtAnyMoment) { check_block_equals_function<shipped, texel_format::rgb555>(18, true, 0.01); }
+TEST(TextureSampler, InvalidatesAtAnyMomentSmall) { check_block_equals_function<small_rgba, texel_format::rgba8888>(19, false, 0.02); }
 
 TEST(TextureSampler, InvalidateSeesTheReloadedTexture) {
   std::mt19937_64 rng(21);
