@@ -103,10 +103,10 @@ struct texture_sampler : hls::block<D> {
                                                 {this, "tags_2", hls::memory_kind::block_ram, hls::read_during_write::undefined},
                                                 {this, "tags_3", hls::memory_kind::block_ram, hls::read_during_write::undefined}}};
   std::array<hls::ram<stored_texel, sets * line / 2>, 4> texels{
-      {{this, "texels_0", hls::memory_kind::block_ram, hls::read_during_write::undefined},
-       {this, "texels_1", hls::memory_kind::block_ram, hls::read_during_write::undefined},
-       {this, "texels_2", hls::memory_kind::block_ram, hls::read_during_write::undefined},
-       {this, "texels_3", hls::memory_kind::block_ram, hls::read_during_write::undefined}}};
+      {{this, "texels_0", hls::memory_kind::block_ram, hls::read_during_write::write_first},
+       {this, "texels_1", hls::memory_kind::block_ram, hls::read_during_write::write_first},
+       {this, "texels_2", hls::memory_kind::block_ram, hls::read_during_write::write_first},
+       {this, "texels_3", hls::memory_kind::block_ram, hls::read_during_write::write_first}}};
   hls::reg<uint<2>> phase{this, "phase", cache_phase::clearing};
   hls::reg<set_index> sweep{this, "sweep", 0_c};
   hls::reg<bit> held_valid{this, "held_valid", 0_c};  // a sample in the check stage
@@ -133,8 +133,8 @@ struct texture_sampler : hls::block<D> {
   }
   std::string timing() const override {
     return "one sample a cycle on hits, its texel " + std::to_string(2 + filter_stages) +
-           " cycles after it is taken; a line miss costs " + std::to_string(line_words + 3) +
-           " cycles (the check that finds it, a bank word a cycle, bank_rdata the cycle after the read, the second look); " + std::to_string(sets) +
+           " cycles after it is taken; a line miss costs " + std::to_string(line_words + 2) +
+           " cycles (the check that finds it, a bank word a cycle, bank_rdata the cycle after the read, the second look with the last word); " + std::to_string(sets) +
            " cycles to clear after reset and invalidate";
   }
 
@@ -262,10 +262,9 @@ struct texture_sampler : hls::block<D> {
         hls::when(storing & this_row & (hls::bit<0>(arrival) == uint<1>(q & 1)), [&] { texels[q].write(slot, bank_rdata); });
       }
     }
-    hls::when(storing & !reading, [&] { phase.next = cache_phase::replaying; });
-
-    // Second look, after a refill or a clear: the held sample's tags and texels again.
-    hls::when(replaying, [&] {
+    // Second look, after a clear, or with the refill's last word (the texel RAMs read the word
+    // being written): the held sample's tags and texels again.
+    hls::when(replaying | (storing & !reading), [&] {
       for (int q = 0; q < 4; ++q) {
         tags[q].read(h.quadrant[q].set);
         texels[q].read(h.quadrant[q].slot);
