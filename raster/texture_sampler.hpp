@@ -102,6 +102,7 @@ struct texture_sampler : hls::block<D> {
                                                 {this, "tags_1", hls::memory_kind::block_ram, hls::read_during_write::undefined},
                                                 {this, "tags_2", hls::memory_kind::block_ram, hls::read_during_write::undefined},
                                                 {this, "tags_3", hls::memory_kind::block_ram, hls::read_during_write::undefined}}};
+  // Write-first: the second look after a refill reads in the cycle of its last write.
   std::array<hls::ram<stored_texel, sets * line / 2>, 4> texels{
       {{this, "texels_0", hls::memory_kind::block_ram, hls::read_during_write::write_first},
        {this, "texels_1", hls::memory_kind::block_ram, hls::read_during_write::write_first},
