@@ -6,6 +6,7 @@
 #include "raster/depth_unit.hpp"
 #include "raster/pixel_packer_unit.hpp"
 #include "raster/serial_fill_unit.hpp"
+#include "raster/texture_sampler.hpp"
 #include "raster/top.hpp"
 
 namespace tailor::raster {
@@ -47,6 +48,12 @@ template <class D>
 using depth_unit_d16 = depth_unit<gv_depth_buffer<depth16>, D>;
 template <class D>
 using depth_unit_d24 = depth_unit<gv_depth_buffer<depth24>, D>;
+// Geometric visualisation's sampler: RGB555, S10.8 texel coordinates, 128 sets of 8-texel lines
+// a quadrant (4 KB of texels); and a small RGBA8888 one whose cache misses often (tests).
+template <class D>
+using texture_sampler_gv = texture_sampler<texel_format::rgb555, 10, 8, 7, 3, D>;
+template <class D>
+using texture_sampler_small_rgba = texture_sampler<texel_format::rgba8888, 10, 8, 2, 2, D>;
 
 template <template <class> class B>
 hls::block_entry entry(const char* name, const char* help, bool shipped, const char* header = "raster/top.hpp") {
@@ -85,6 +92,12 @@ void register_blocks(hls::registry& r) {
                               "raster/depth_unit.hpp"));
   r.add(entry<depth_unit_d24>("depth_unit_d24", "depth test, 24-bit depth with an 8-bit frame tag a word (512x384)", true,
                               "raster/depth_unit.hpp"));
+  r.add(entry<texture_sampler_gv>("texture_sampler_bilinear_rgb555",
+                                  "nearest and bilinear RGB555 texture sampling through a 4 KB texel cache, a sample a cycle on hits",
+                                  true, "raster/texture_sampler.hpp"));
+  r.add(entry<texture_sampler_small_rgba>("texture_sampler_small_rgba8888",
+                                          "RGBA8888 texture sampling through a 4-set texel cache (test configuration)", false,
+                                          "raster/texture_sampler.hpp"));
 }
 
 }  // namespace tailor::raster

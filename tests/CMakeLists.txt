@@ -53,6 +53,12 @@ add_executable(gv_unit_tests
 target_link_libraries(gv_unit_tests PRIVATE tailor_host tailor_reference GTest::gtest_main)
 target_compile_definitions(gv_unit_tests PRIVATE TAILOR_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(gv_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
+# The texture sampler: its C-sim function against a reference, its cycle model against the
+# function, and the texel cache's hit rates (printed).
+add_executable(gv_texture_tests raster/texture_test.cpp)
+target_link_libraries(gv_texture_tests PRIVATE tailor_raster GTest::gtest_main)
+target_include_directories(gv_texture_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(gv_texture_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 target_compile_definitions(unit_tests PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 if(TAILOR_SANITIZE)
@@ -183,6 +189,17 @@ foreach(block setup_serial_gv span_walker_gv)
 endforeach()
 gtest_discover_tests(gv_blocks_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
 
+# The texture sampler in three views: the shipped RGB555 configuration and a small RGBA8888 one.
+add_executable(gv_texture_cosim_tests cosim/gv_texture_cosim_test.cpp)
+target_link_libraries(gv_texture_cosim_tests PRIVATE tailor_tb tailor_raster GTest::gtest_main)
+target_include_directories(gv_texture_cosim_tests PRIVATE ${GEN} ${PROJECT_SOURCE_DIR})
+foreach(block texture_sampler_bilinear_rgb555 texture_sampler_small_rgba8888)
+  tailor_emit(${GEN}/V${block}.v ${GEN}/V${block}_adapter.hpp V${block} tailor-gen-test ${block})
+  target_sources(gv_texture_cosim_tests PRIVATE ${GEN}/V${block}_adapter.hpp)
+  tailor_verilated_model(gv_texture_cosim_tests V${block} ${GEN}/V${block}.v)
+endforeach()
+gtest_discover_tests(gv_texture_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
+
 # The whole fly-by through the main job: every frame in every view and both partitions.
 # Each frame's hash and cycle counts as recorded (docs/report.md, "Records").
 add_test(NAME ir.flyby_every_view COMMAND tailor-ir --netlist-every 20 --no-frames -o ${CMAKE_CURRENT_BINARY_DIR}/ir_flyby
@@ -212,6 +229,9 @@ foreach(v ${shipped_verilog})
     set(expect --expect SB_RAM40_4K=2)
   elseif(module STREQUAL "depth_unit_d16")
     set(expect --expect SB_RAM40_4K=96)  # the frame tags, 98304 x 4 bits, in block RAM
+  elseif(module STREQUAL "texture_sampler_rgb555_s128_l8")
+    # The texel cache in block RAM: four quadrants of 512 texels and of 128 tags, 2 RAMs each.
+    set(expect --expect SB_RAM40_4K=16 --expect SB_MAC16=16)
   endif()
   add_test(NAME rtl.${module} COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-verilog ${v} ${expect})
   set_tests_properties(rtl.${module} PROPERTIES LABELS synth)
