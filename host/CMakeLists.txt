@@ -20,6 +20,8 @@ add_library(tailor_host
   primitives.cpp
   geometry.cpp
   lighting.cpp
+  gv_geometry.cpp
+  gv_to_fixed.cpp
   image.cpp
   to_fixed.cpp
   link.cpp

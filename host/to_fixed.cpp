@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "host/quantise.hpp"
+
 namespace tailor::host {
 
 namespace {
@@ -13,18 +15,6 @@ using V = hls::value_domain;
 using counts = raster::counts<C, V>;
 constexpr long long max_counts = (1LL << C::pixel_bits) - 1;
 
-long long round_clamp(double v, long long lo, long long hi) {
-  const double r = std::nearbyint(v);
-  if (!(r > static_cast<double>(lo))) return lo;
-  if (r > static_cast<double>(hi)) return hi;
-  return static_cast<long long>(r);
-}
-
-int log2_of(int v) {
-  int l = 0;
-  while ((1 << l) < v) ++l;
-  return l;
-}
 
 }  // namespace
 

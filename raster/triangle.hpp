@@ -2,9 +2,11 @@
 #pragma once
 
 #include <array>
+#include <type_traits>
 
 #include "hls/hls.hpp"
 #include "raster/attributes.hpp"
+#include "raster/texel.hpp"
 
 namespace tailor::raster {
 
@@ -21,13 +23,24 @@ struct tri_vertex {
 // it on unchanged, and every record the fill reads holds it. It comes last in each struct
 // that holds it: the bank and command-buffer words (packing.hpp) keep the order of the leaves.
 template <class C, class D>
-struct triangle_shading {
+struct infrared_shading {
   hls::uint<1, D> textured;
   hls::uint<4, D> tex_log2_width, tex_log2_height;  // texture sides are 1 << log2 (at most 256)
   hls::uint<20, D> tex_base;                        // first word of the texture in its bank
   counts<C, D> heat;                                // heat amplitude where r = 0
   HLS_FIELDS(textured, tex_log2_width, tex_log2_height, tex_base, heat)
 };
+
+// Gouraud colour: whether the triangle is textured, and its texture in the texture bank.
+template <class C, class D>
+struct colour_shading {
+  hls::uint<1, D> textured;
+  texture_descriptor<D> texture;
+  HLS_FIELDS(textured, texture)
+};
+
+template <class C, class D>
+using triangle_shading = std::conditional_t<attributes<C>::infrared, infrared_shading<C, D>, colour_shading<C, D>>;
 
 template <class C, class D>
 struct input_triangle {

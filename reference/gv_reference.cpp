@@ -15,25 +15,6 @@ namespace tailor::reference {
 
 namespace {
 
-gv_vertex lerp(const gv_vertex& a, const gv_vertex& b, double t) {
-  return {a.clip + (b.clip - a.clip) * t, a.colour + (b.colour - a.colour) * t, a.uv + (b.uv - a.uv) * t};
-}
-
-// Sutherland-Hodgman against one plane of clip space: keeps f(v) >= 0. Attributes are
-// interpolated linearly in clip space, which is the perspective-correct value at the cut.
-template <class F>
-std::vector<gv_vertex> clip(const std::vector<gv_vertex>& in, F&& f) {
-  std::vector<gv_vertex> out;
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    const gv_vertex& a = in[i];
-    const gv_vertex& b = in[(i + 1) % in.size()];
-    const double fa = f(a), fb = f(b);
-    if (fa >= 0) out.push_back(a);
-    if ((fa >= 0) != (fb >= 0)) out.push_back(lerp(a, b, fa / (fa - fb)));
-  }
-  return out;
-}
-
 // A vertex in window coordinates: x right, y down, pixel centres at +0.5; z in [0, 1] (GL's
 // default depth range); q = 1/w for perspective correction.
 struct window_vertex {
@@ -97,7 +78,7 @@ gv_frame rasterise(std::span<const gv_triangle> triangles, const glm::dvec3& bac
       continue;
     }
     if (std::any_of(poly.begin(), poly.end(), [&](const gv_vertex& v) { return near_plane(v) < 0 || far_plane(v) < 0; })) {
-      poly = clip(clip(poly, near_plane), far_plane);
+      poly = host::clip_polygon(host::clip_polygon(poly, near_plane), far_plane);
       ++f.stats.clipped;
     }
     // Clipped to the near plane, w >= near > 0 wherever z >= -w (a GL projection): the
@@ -173,43 +154,7 @@ gv_frame rasterise(std::span<const gv_triangle> triangles, const glm::dvec3& bac
 }
 
 gv_frame render_gv(const host::scene& s, int frame, int width, int height) {
-  if (s.pipeline != host::pipeline_kind::gv) throw std::invalid_argument("render_gv: " + s.file + " is not a gv scene");
-  const auto cam = s.camera_at(frame);
-  const glm::dmat4 view = glm::lookAt(cam.position, cam.target, glm::dvec3(0, 1, 0));
-  const glm::dmat4 projection = glm::perspective(glm::radians(s.fov_degrees), static_cast<double>(width) / height,
-                                                 s.near_plane, s.far_plane);
-  // GL transforms a light's position by the modelview when it is given: here, the view (the
-  // lights are fixed in the world). Normals take the inverse transpose.
-  const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(view)));
-  std::vector<host::light_source> lights;
-  for (const auto& l : s.lights) {
-    host::light_source e = l.light;
-    e.direction = glm::dmat3(view) * l.light.direction;
-    lights.push_back(e);
-  }
-  std::vector<gv_triangle> triangles;
-  triangles.reserve(s.triangles());
-  for (const auto& m : s.meshes) {
-    const auto& mat = s.materials[static_cast<std::size_t>(m.material)];
-    std::vector<gv_vertex> lit(m.vertices.size());
-    for (std::size_t k = 0; k < m.vertices.size(); ++k) {
-      const auto& v = m.vertices[k];
-      host::light_material colour = mat.colour;
-      if (m.vertex_colours) colour.ambient = colour.diffuse = v.colour;  // GL_COLOR_MATERIAL
-      lit[k] = {projection * view * glm::dvec4(v.position, 1),
-                host::light_vertex(colour, s.lighting, lights, normal_matrix * v.normal), v.uv};
-    }
-    const host::texture* tex = mat.texture >= 0 ? &s.textures[static_cast<std::size_t>(mat.texture)] : nullptr;
-    for (std::size_t t = 0; t < m.triangles(); ++t) {
-      gv_triangle tri;
-      for (int k = 0; k < 3; ++k) tri.v[k] = lit[m.indices[3 * t + static_cast<std::size_t>(k)]];
-      tri.texture = tex;
-      tri.wrap = mat.wrap;
-      tri.filter = mat.filter;
-      triangles.push_back(tri);
-    }
-  }
-  return rasterise(triangles, s.background, width, height);
+  return rasterise(host::light_gv_frame(s, frame, width, height), s.background, width, height);
 }
 
 }  // namespace tailor::reference

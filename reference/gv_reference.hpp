@@ -10,23 +10,14 @@
 #include <span>
 
 #include "host/image.hpp"
+#include "host/gv_geometry.hpp"
 #include "host/scene.hpp"
 
 namespace tailor::reference {
 
-// A vertex as the rasteriser takes it: clip-space position, lit colour, texel coordinates.
-struct gv_vertex {
-  glm::dvec4 clip{0, 0, 0, 1};
-  glm::dvec3 colour{0};
-  glm::dvec2 uv{0};
-};
-
-struct gv_triangle {
-  gv_vertex v[3];                         // counter-clockwise (seen from the front) in clip space
-  const host::texture* texture = nullptr; // RGBA texels; none: the lit colour alone
-  host::texture_wrap wrap = host::texture_wrap::repeat;
-  host::texture_filter filter = host::texture_filter::bilinear;
-};
+// A lit triangle as the rasteriser takes it (clip space, lit colour, texel coordinates).
+using gv_vertex = host::lit_vertex;
+using gv_triangle = host::lit_triangle;
 
 struct gv_stats {
   long long input = 0;       // triangles in

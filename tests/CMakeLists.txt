@@ -53,6 +53,11 @@ add_executable(gv_unit_tests
 target_link_libraries(gv_unit_tests PRIVATE tailor_host tailor_reference GTest::gtest_main)
 target_compile_definitions(gv_unit_tests PRIVATE TAILOR_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(gv_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
+# The gv frames through the colour C-sim, against the reference (PNGs in gv_frames/).
+add_executable(gv_frame_tests raster/colour_csim_test.cpp)
+target_link_libraries(gv_frame_tests PRIVATE tailor_host tailor_reference GTest::gtest_main)
+target_compile_definitions(gv_frame_tests PRIVATE TAILOR_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(gv_frame_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 # The texture sampler: its C-sim function against a reference, its cycle model against the
 # function, and the texel cache's hit rates (printed).
 add_executable(gv_texture_tests raster/texture_test.cpp)

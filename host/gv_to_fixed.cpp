@@ -1,0 +1,106 @@
+// Quantisation of gv window triangles: round to nearest, clamp to each format's range.
+#include "host/gv_to_fixed.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "host/quantise.hpp"
+
+namespace tailor::host {
+
+namespace {
+
+using C = raster::gv_config;
+using V = hls::value_domain;
+using P = C::pixel_format;
+
+
+raster::pixel<P, V> texel_of(const std::uint8_t* rgba) {
+  raster::pixel<P, V> p;
+  p.r = raster::channel_from_fixed<5, 3>(hls::uint<8, V>(rgba[0]));
+  p.g = raster::channel_from_fixed<5, 3>(hls::uint<8, V>(rgba[1]));
+  p.b = raster::channel_from_fixed<5, 3>(hls::uint<8, V>(rgba[2]));
+  return p;
+}
+
+}  // namespace
+
+gv_texture_placement place_gv_textures(const scene& s) {
+  gv_texture_placement p;
+  for (const auto& t : s.textures) {
+    p.start.push_back(static_cast<std::uint32_t>(p.words.size()));
+    const std::size_t texels = static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height);
+    for (std::size_t n = 0; n < texels; n += 2) {
+      const auto second = n + 1 < texels ? texel_of(&t.rgba[4 * (n + 1)]) : raster::pixel<P, V>{};
+      p.words.push_back(static_cast<std::uint32_t>(raster::pack_word<P>(raster::word_pixels<P, V>{texel_of(&t.rgba[4 * n]), second}).to_uint64()));
+    }
+  }
+  if (p.words.size() > static_cast<std::size_t>(raster::bank_words)) {
+    throw std::length_error("the scene's textures take " + std::to_string(p.words.size()) + " words, more than the texture bank's " +
+                            std::to_string(raster::bank_words));
+  }
+  return p;
+}
+
+raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, const gv_texture_placement& t,
+                                        gv_quantise_stats& stats) {
+  raster::colour_frame_job<C> job;
+  job.texture_words = t.words;
+  for (int k = 0; k < 3; ++k) job.background[static_cast<std::size_t>(k)] = static_cast<int>(round_clamp(s.background[k] * 255, 0, 255));
+  constexpr long long coord_max = (1LL << (C::coord_bits - 1)) - 1;
+  constexpr long long attribute_max = (1LL << (raster::attribute_width - 1)) - 1;
+  constexpr double q_unit = 1 << raster::colour_q_frac;
+  constexpr double channel_unit = 255.0 * (1 << raster::colour_channel_frac);
+  constexpr double st_unit = 1 << raster::colour_st_frac;
+  for (const auto& tri : w.triangles) {
+    raster::input_triangle<C, V> f;
+    double u_offset = 0, v_offset = 0;
+    if (tri.texture >= 0) {
+      const auto& tex = s.textures[static_cast<std::size_t>(tri.texture)];
+      // Repeat: move u and v near zero by whole texture sizes (the u q, v q planes shift by
+      // the same multiple of q). Clamp keeps them where they are.
+      if (tri.wrap == texture_wrap::repeat) {
+        double umin = 1e300, vmin = 1e300;
+        for (const auto& v : tri.v) umin = std::min(umin, v.uv_q.x / v.q), vmin = std::min(vmin, v.uv_q.y / v.q);
+        u_offset = std::floor(umin / tex.width) * tex.width;
+        v_offset = std::floor(vmin / tex.height) * tex.height;
+      }
+      f.shading.textured = hls::uint<1>(1);
+      f.shading.texture.base = hls::uint<raster::texture_word_bits>(t.start[static_cast<std::size_t>(tri.texture)]);
+      f.shading.texture.log2_width = hls::uint<4>(log2_of(tex.width));
+      f.shading.texture.log2_height = hls::uint<4>(log2_of(tex.height));
+      const hls::uint<1> clamp(tri.wrap == texture_wrap::clamp ? 1 : 0);
+      f.shading.texture.clamp_u = clamp;
+      f.shading.texture.clamp_v = clamp;
+      f.shading.texture.bilinear = hls::uint<1>(tri.filter == texture_filter::bilinear ? 1 : 0);
+    }
+    raster::tri_vertex<C, V>* out[3] = {&f.v0, &f.v1, &f.v2};
+    long long sx[3], sy[3];
+    for (int k = 0; k < 3; ++k) {
+      const auto& v = tri.v[k];
+      auto& o = *out[k];
+      sx[k] = round_clamp(v.x * (1 << C::subpixel_bits), -coord_max - 1, coord_max);
+      sy[k] = round_clamp(v.y * (1 << C::subpixel_bits), -coord_max - 1, coord_max);
+      o.x = hls::sint<C::coord_bits>(sx[k]);
+      o.y = hls::sint<C::coord_bits>(sy[k]);
+      auto attribute = [&](int a, double value, long long lo, long long hi) {
+        o.a[static_cast<std::size_t>(a)] = hls::sint<raster::attribute_width>(round_clamp(value, lo, hi));
+      };
+      attribute(raster::attr_colour_q, v.q * q_unit, 0, 1LL << raster::colour_q_frac);
+      attribute(raster::attr_red, v.colour.r * channel_unit, 0, static_cast<long long>(channel_unit));
+      attribute(raster::attr_green, v.colour.g * channel_unit, 0, static_cast<long long>(channel_unit));
+      attribute(raster::attr_blue, v.colour.b * channel_unit, 0, static_cast<long long>(channel_unit));
+      attribute(raster::attr_s, (v.uv_q.x - u_offset * v.q) * st_unit, -attribute_max - 1, attribute_max);
+      attribute(raster::attr_t, (v.uv_q.y - v_offset * v.q) * st_unit, -attribute_max - 1, attribute_max);
+    }
+    const long long area = -((sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]));
+    if (area <= 0) {
+      ++stats.degenerate;
+      continue;
+    }
+    job.triangles.push_back(f);
+  }
+  return job;
+}
+
+}  // namespace tailor::host

@@ -1,0 +1,155 @@
+// The untimed C-sim of a Gouraud, depth-buffered, perspective-textured configuration (gv):
+// setup, the span walk, and per pixel the planes, the depth test, the perspective divide, the
+// texture sample, MODULATE and the pixel packer, each the datapath function its block runs.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "raster/depth_csim.hpp"
+#include "raster/perspective_divider.hpp"
+#include "raster/pixel_packer.hpp"
+#include "raster/setup.hpp"
+#include "raster/shade.hpp"
+#include "raster/spans.hpp"
+#include "raster/texel_filter.hpp"
+
+namespace tailor::raster {
+
+// A frame for a colour configuration: triangles in draw order, the texture bank's words
+// (from word 0) and the background pixel.
+template <class C>
+struct colour_frame_job {
+  std::vector<input_triangle<C, hls::value_domain>> triangles;
+  std::vector<std::uint32_t> texture_words;
+  std::array<int, 3> background{0, 0, 0};  // 8-bit red, green, blue
+};
+
+struct colour_counts {
+  long long triangles = 0, valid_triangles = 0, spans = 0;
+  long long fragments = 0;  // pixel centres covered
+  long long passed = 0;     // fragments that passed the depth test (and were written)
+  long long textured = 0;   // of those, textured
+};
+
+// Vertex attribute formats of the colour configurations (host/gv_to_fixed.cpp quantises to
+// them): q = near/w with 24 fraction bits; colour channels 0..255 with 8 fraction bits; s and
+// t = (u, v) q in texels with 8 fraction bits.
+inline constexpr int colour_q_frac = 24, colour_channel_frac = 8, colour_st_frac = 8;
+
+template <class C>
+class colour_csim {
+  static_assert(C::spec.shading == shading_model::gouraud && C::spec.hidden == hidden_surface::depth_buffer &&
+                    C::spec.depth_bits == 16 && C::spec.pixel.red == 5 && C::spec.pixel.green == 5,
+                "colour_csim: Gouraud colour, a 16-bit depth buffer and RGB555 pixels");
+
+ public:
+  using V = hls::value_domain;
+  using P = typename C::pixel_format;
+  using divider = perspective_format_gv;
+  static constexpr int F = formats<C>::F;
+  static constexpr int words = C::width * C::height / P::pixels_per_word;
+
+  colour_csim() : depth_(words) {}
+
+  // Renders a frame into the colour bank's words (word y * width / 2 + x / 2, pixel x % 2 in
+  // the half of that slot). The depth buffer starts the frame by its next tag.
+  colour_counts render(const colour_frame_job<C>& job, std::vector<std::uint32_t>& frame) {
+    colour_counts n;
+    const auto background = pixel_of({hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]),
+                                      hls::uint<8, V>(job.background[2])});
+    frame.assign(words, static_cast<std::uint32_t>(pack_word<P>(word_pixels<P, V>{background, background}).to_uint64()));
+    depth_.new_frame();
+    auto natural = [](const auto& a, const auto& b) { return a * b; };
+    for (const auto& t : job.triangles) {
+      ++n.triangles;
+      const auto rec = run_setup<C>(t);
+      if (!static_cast<bool>(rec.valid)) continue;
+      ++n.valid_triangles;
+      for (auto w = walk_start<C>(rec, natural); !static_cast<bool>(walk_done<C>(rec, w)); w = walk_next<C>(rec, w)) {
+        hls::uint<1> nonempty;
+        const auto s = walk_span<C>(rec, w, triangle_id<C, V>(0), nonempty);
+        if (!static_cast<bool>(nonempty)) continue;
+        ++n.spans;
+        fill_span(job, rec, static_cast<int>(s.y.to_uint64()), static_cast<int>(s.x0.to_uint64()),
+                  static_cast<int>(s.x1.to_uint64()), frame, n);
+      }
+    }
+    return n;
+  }
+
+ private:
+  pixel<P, V> pixel_of(const std::array<hls::uint<8, V>, 3>& c) const {
+    pixel<P, V> p;
+    p.r = channel_from_fixed<5, 3>(c[0]);
+    p.g = channel_from_fixed<5, 3>(c[1]);
+    p.b = channel_from_fixed<5, 3>(c[2]);
+    return p;
+  }
+
+  // One pixel's colour: Gouraud, times the texel where textured (MODULATE, c (t + 1) / 256).
+  pixel<P, V> shade_pixel(const colour_frame_job<C>& job, const triangle_record<C, V>& rec,
+                          const attribute_values<C, V>& v, const hls::uint<divider::q_width, V>& q, colour_counts& n) const {
+    std::array<hls::uint<8, V>, 3> c;
+    for (int k = 0; k < 3; ++k) c[static_cast<std::size_t>(k)] = channel_from_fixed<8, F + colour_channel_frac>(v[attr_red + k]);
+    if (static_cast<bool>(rec.shading.textured)) {
+      ++n.textured;
+      perspective_sample<divider::s_width, divider::q_frac, V> in;
+      in.s = hls::saturate<hls::sint<divider::s_width>>(v[attr_s]);
+      in.t = hls::saturate<hls::sint<divider::s_width>>(v[attr_t]);
+      in.q = q;
+      const auto uv = perspective_divide<divider>(in);
+      sample_request<10, divider::uv_frac, V> req;
+      req.u = texel_coordinate<10, divider::uv_frac, V>::from_raw_int(hls::saturate<hls::sint<19>>(uv.u));
+      req.v = texel_coordinate<10, divider::uv_frac, V>::from_raw_int(hls::saturate<hls::sint<19>>(uv.v));
+      req.texture = rec.shading.texture;
+      const auto texel = sample_texel<texel_format::rgb555>(req, [&](const hls::uint<texture_word_bits, V>& w) {
+        const auto i = static_cast<std::size_t>(w.to_uint64());
+        return hls::uint<32, V>(i < job.texture_words.size() ? job.texture_words[i] : 0);
+      });
+      const std::array<hls::uint<8, V>, 3> t{texel.r, texel.g, texel.b};
+      for (std::size_t k = 0; k < 3; ++k) c[k] = hls::wrap<hls::uint<8, V>>((c[k] * (t[k] + hls::uint<1, V>(1))) >> 8);
+    }
+    return pixel_of(c);
+  }
+
+  void fill_span(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, int y, int x0, int x1,
+                 std::vector<std::uint32_t>& frame, colour_counts& n) {
+    using depth_format = depth16;
+    constexpr int per_word = P::pixels_per_word;
+    for (int first = x0; first <= x1;) {
+      const int word_x = first - first % per_word;
+      const std::size_t word = static_cast<std::size_t>(y * C::width + word_x) / per_word;
+      typename depth_csim<depth_format>::depths depth{};
+      typename depth_csim<depth_format>::mask covered{};
+      std::array<attribute_values<C, V>, per_word> values;
+      std::array<hls::uint<divider::q_width, V>, per_word> q;
+      for (int k = 0; k < per_word; ++k) {
+        const int x = word_x + k;
+        if (x < x0 || x > x1) continue;
+        covered[static_cast<std::size_t>(k)] = true;
+        for (int a = 0; a < attributes<C>::count; ++a)
+          values[static_cast<std::size_t>(k)][a] =
+              plane_value<C>(rec.planes[a], hls::uint<C::x_bits, V>(x), line_y<C, V>(y), natural_product{});
+        // q = near/w with 24 fraction bits; depth is 1 - q in 16 bits, so that nearer is less.
+        q[static_cast<std::size_t>(k)] = hls::saturate<hls::uint<divider::q_width, V>>(values[static_cast<std::size_t>(k)][attr_colour_q] >> F);
+        const auto far = hls::uint<divider::q_width + 1, V>(1LL << divider::q_frac) - q[static_cast<std::size_t>(k)];
+        depth[static_cast<std::size_t>(k)] = hls::saturate<hls::uint<depth_format::bits, V>>(far >> (divider::q_frac - depth_format::bits));
+        ++n.fragments;
+      }
+      const auto pass = depth_.test(word, depth, covered, depth_func::less, true, (1u << depth_format::bits) - 1);
+      auto px = unpack_word<P>(frame[word]);
+      for (int k = 0; k < per_word; ++k) {
+        if (!pass[static_cast<std::size_t>(k)]) continue;
+        ++n.passed;
+        px[static_cast<std::size_t>(k)] = shade_pixel(job, rec, values[static_cast<std::size_t>(k)], q[static_cast<std::size_t>(k)], n);
+      }
+      frame[word] = static_cast<std::uint32_t>(pack_word<P>(px).to_uint64());
+      first = word_x + per_word;
+    }
+  }
+
+  depth_csim<depth16> depth_;
+};
+
+}  // namespace tailor::raster
