@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "host/gv_geometry.hpp"
+#include "host/image.hpp"
 #include "raster/colour_csim.hpp"
 
 namespace tailor::host {
@@ -24,5 +25,24 @@ struct gv_quantise_stats {
 
 raster::colour_frame_job<raster::gv_config> to_fixed_gv(const scene& s, const window_frame& w, const gv_texture_placement& t,
                                                         gv_quantise_stats& stats);
+
+// A colour bank's words as an 8-bit RGB image (5-bit channels widened by bit replication).
+template <class C>
+rgb_image image_of_frame(const std::vector<std::uint32_t>& words) {
+  using P = typename C::pixel_format;
+  rgb_image img{C::width, C::height, std::vector<std::uint8_t>(3 * static_cast<std::size_t>(C::width) * C::height)};
+  auto widen = [](std::uint64_t c) { return static_cast<std::uint8_t>((c << 3) | (c >> 2)); };
+  for (int y = 0; y < C::height; ++y) {
+    for (int x = 0; x < C::width; ++x) {
+      const auto word = words[static_cast<std::size_t>(y * C::width + x) / P::pixels_per_word];
+      const auto px = raster::unpack_word<P>(word)[static_cast<std::size_t>(x % P::pixels_per_word)];
+      auto* out = img.at(x, y);
+      out[0] = widen(px.r.to_uint64());
+      out[1] = widen(px.g.to_uint64());
+      out[2] = widen(px.b.to_uint64());
+    }
+  }
+  return img;
+}
 
 }  // namespace tailor::host

@@ -16,23 +16,6 @@ namespace r = tailor::raster;
 namespace h = tailor::host;
 using C = r::gv_config;
 
-h::rgb_image image_of(const std::vector<std::uint32_t>& frame) {
-  using P = C::pixel_format;
-  h::rgb_image img{C::width, C::height, std::vector<std::uint8_t>(3 * C::width * C::height)};
-  auto widen = [](std::uint64_t c) { return static_cast<std::uint8_t>((c << 3) | (c >> 2)); };
-  for (int y = 0; y < C::height; ++y) {
-    for (int x = 0; x < C::width; ++x) {
-      const auto word = frame[static_cast<std::size_t>(y * C::width + x) / 2];
-      const auto px = r::unpack_word<P>(word)[static_cast<std::size_t>(x % 2)];
-      auto* out = img.at(x, y);
-      out[0] = widen(px.r.to_uint64());
-      out[1] = widen(px.g.to_uint64());
-      out[2] = widen(px.b.to_uint64());
-    }
-  }
-  return img;
-}
-
 // The reference frame as RGB555 shows it: what the format alone costs.
 h::rgb_image quantised(h::rgb_image img) {
   for (auto& c : img.pixels) {
@@ -57,7 +40,7 @@ TEST(ColourCsim, BuiltinPlotAgainstTheReference) {
     const auto job = h::to_fixed_gv(s, window, textures, q);
     std::vector<std::uint32_t> frame;
     const auto n = sim.render(job, frame);
-    const auto got = image_of(frame);
+    const auto got = h::image_of_frame<C>(frame);
     const auto reference = tailor::reference::render_gv(s, f, C::width, C::height).image;
     const double psnr = h::psnr(got, reference), format_psnr = h::psnr(quantised(reference), reference);
     char name[32];
