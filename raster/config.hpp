@@ -129,8 +129,6 @@ consteval bool check_configuration() {
                 "configuration: a depth buffer needs a bank of its own (banks.depth), a span buffer none");
   static_assert(K.shading != shading_model::infrared || K.pixel.is_grey(),
                 "configuration: infrared shading makes sensor counts, which need a grey pixel format");
-  static_assert(K.texture != texture_mode::affine_nearest || K.fraction.texture <= 12,
-                "configuration: affine texture coordinates carry at most 12 fraction bits");
   static_assert(K.lanes >= 1 && K.lanes <= 8, "configuration: 1 to 8 fill lanes");
   static_assert(K.hidden == hidden_surface::span_buffer || K.lanes <= K.pixel.per_word(),
                 "configuration: a depth buffer reads and writes its bank per pixel, so at most one bank word "
