@@ -47,7 +47,6 @@ raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, c
   raster::colour_frame_job<C> job;
   job.texture_words = t.words;
   for (int k = 0; k < 3; ++k) job.background[static_cast<std::size_t>(k)] = static_cast<int>(round_clamp(s.background[k] * 255, 0, 255));
-  constexpr long long coord_max = (1LL << (C::coord_bits - 1)) - 1;
   constexpr long long attribute_max = (1LL << (raster::attribute_width - 1)) - 1;
   constexpr double q_unit = 1 << raster::colour_q_frac;
   constexpr double channel_unit = 255.0 * (1 << raster::colour_channel_frac);
@@ -79,8 +78,8 @@ raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, c
     for (int k = 0; k < 3; ++k) {
       const auto& v = tri.v[k];
       auto& o = *out[k];
-      sx[k] = round_clamp(v.x * (1 << C::subpixel_bits), -coord_max - 1, coord_max);
-      sy[k] = round_clamp(v.y * (1 << C::subpixel_bits), -coord_max - 1, coord_max);
+      sx[k] = subpixels<C>(v.x);
+      sy[k] = subpixels<C>(v.y);
       o.x = hls::sint<C::coord_bits>(sx[k]);
       o.y = hls::sint<C::coord_bits>(sy[k]);
       auto attribute = [&](int a, double value, long long lo, long long hi) {
@@ -93,8 +92,7 @@ raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, c
       attribute(raster::attr_s, (v.uv_q.x - u_offset * v.q) * st_unit, -attribute_max - 1, attribute_max);
       attribute(raster::attr_t, (v.uv_q.y - v_offset * v.q) * st_unit, -attribute_max - 1, attribute_max);
     }
-    const long long area = -((sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]));
-    if (area <= 0) {
+    if (subpixel_twice_area(sx, sy) <= 0) {
       ++stats.degenerate;
       continue;
     }

@@ -19,4 +19,17 @@ inline int log2_of(int v) {
   return l;
 }
 
+// A vertex coordinate in pixels to the configuration's signed sub-pixel field.
+template <class C>
+long long subpixels(double pixels) {
+  constexpr long long coord_max = (1LL << (C::coord_bits - 1)) - 1;
+  return round_clamp(pixels * (1 << C::subpixel_bits), -coord_max - 1, coord_max);
+}
+
+// Twice a triangle's area on the sub-pixel grid (counter-clockwise with y down is positive):
+// a quantised triangle with none is dropped as degenerate.
+inline long long subpixel_twice_area(const long long (&sx)[3], const long long (&sy)[3]) {
+  return -((sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]));
+}
+
 }  // namespace tailor::host

@@ -41,7 +41,6 @@ raster::frame_job<C> to_fixed(const scene& s, const frame_geometry& g, const tex
   job.constants.atmosphere = counts(round_clamp(g.atmosphere, 0, max_counts));
   job.constants.tau_far = hls::uint<11>(round_clamp(g.tau_far * 1024, 0, 1024));
   job.constants.tau_slope = hls::uint<24>(round_clamp(g.tau_slope * 1024, 0, (1 << 24) - 1));
-  constexpr long long coord_max = (1LL << (C::coord_bits - 1)) - 1;
   constexpr long long r_max = (1LL << (raster::formats<C>::r - 1)) - 1;
   for (const auto& tri : g.triangles) {
     raster::input_triangle<C, V> f;
@@ -64,8 +63,8 @@ raster::frame_job<C> to_fixed(const scene& s, const frame_geometry& g, const tex
     for (int k = 0; k < 3; ++k) {
       const auto& v = tri.v[k];
       auto& o = *out[k];
-      sx[k] = round_clamp(v.x * (1 << C::subpixel_bits), -coord_max - 1, coord_max);
-      sy[k] = round_clamp(v.y * (1 << C::subpixel_bits), -coord_max - 1, coord_max);
+      sx[k] = subpixels<C>(v.x);
+      sy[k] = subpixels<C>(v.y);
       o.x = hls::sint<C::coord_bits>(sx[k]);
       o.y = hls::sint<C::coord_bits>(sy[k]);
       o.a[raster::attr_q] = hls::sint<raster::attribute_width>(round_clamp(v.q * 16777216.0, 0, (1 << 24) - 1));
@@ -76,9 +75,7 @@ raster::frame_job<C> to_fixed(const scene& s, const frame_geometry& g, const tex
       o.a[raster::attr_ry] = hls::sint<raster::attribute_width>(round_clamp(v.r.y * 4096, -r_max - 1, r_max));
       o.a[raster::attr_rz] = hls::sint<raster::attribute_width>(round_clamp(v.r.z * 4096, -r_max - 1, r_max));
     }
-    // Twice the area on the sub-pixel grid (counter-clockwise with y down is positive).
-    const long long area = -((sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]));
-    if (area <= 0) {
+    if (subpixel_twice_area(sx, sy) <= 0) {
       ++stats.degenerate;
       continue;
     }
