@@ -6,11 +6,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "raster/colour_shade.hpp"
 #include "raster/depth_csim.hpp"
-#include "raster/perspective_divider.hpp"
-#include "raster/pixel_packer.hpp"
 #include "raster/setup.hpp"
-#include "raster/shade.hpp"
 #include "raster/spans.hpp"
 #include "raster/texel_filter.hpp"
 
@@ -32,11 +30,6 @@ struct colour_counts {
   long long textured = 0;   // of those, textured
 };
 
-// Vertex attribute formats of the colour configurations (host/gv_to_fixed.cpp quantises to
-// them): q = near/w with 24 fraction bits; colour channels 0..255 with 8 fraction bits; s and
-// t = (u, v) q in texels with 8 fraction bits.
-inline constexpr int colour_q_frac = 24, colour_channel_frac = 8, colour_st_frac = 8;
-
 template <class C>
 class colour_csim {
   static_assert(C::spec.shading == shading_model::gouraud && C::spec.hidden == hidden_surface::depth_buffer &&
@@ -46,7 +39,6 @@ class colour_csim {
  public:
   using V = hls::value_domain;
   using P = typename C::pixel_format;
-  using divider = perspective_format_gv;
   static constexpr int F = formats<C>::F;
   static constexpr int words = C::width * C::height / P::pixels_per_word;
 
@@ -56,8 +48,8 @@ class colour_csim {
   // the half of that slot). The depth buffer starts the frame by its next tag.
   colour_counts render(const colour_frame_job<C>& job, std::vector<std::uint32_t>& frame) {
     colour_counts n;
-    const auto background = pixel_of({hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]),
-                                      hls::uint<8, V>(job.background[2])});
+    const auto background = colour_pixel<C>(rgb8<V>{hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]),
+                                                    hls::uint<8, V>(job.background[2])});
     frame.assign(words, static_cast<std::uint32_t>(pack_word<P>(word_pixels<P, V>{background, background}).to_uint64()));
     depth_.new_frame();
     auto natural = [](const auto& a, const auto& b) { return a * b; };
@@ -79,38 +71,20 @@ class colour_csim {
   }
 
  private:
-  pixel<P, V> pixel_of(const std::array<hls::uint<8, V>, 3>& c) const {
-    pixel<P, V> p;
-    p.r = channel_from_fixed<5, 3>(c[0]);
-    p.g = channel_from_fixed<5, 3>(c[1]);
-    p.b = channel_from_fixed<5, 3>(c[2]);
-    return p;
-  }
-
-  // One pixel's colour: Gouraud, times the texel where textured (MODULATE, c (t + 1) / 256).
+  // One pixel's colour: Gouraud, times the texel where textured (MODULATE).
   pixel<P, V> shade_pixel(const colour_frame_job<C>& job, const triangle_record<C, V>& rec,
-                          const attribute_values<C, V>& v, const hls::uint<divider::q_width, V>& q, colour_counts& n) const {
-    std::array<hls::uint<8, V>, 3> c;
-    for (int k = 0; k < 3; ++k) c[static_cast<std::size_t>(k)] = channel_from_fixed<8, F + colour_channel_frac>(v[attr_red + k]);
+                          const colour_fragment<C, V>& f, colour_counts& n) const {
+    auto c = f.colour;
     if (static_cast<bool>(rec.shading.textured)) {
       ++n.textured;
-      perspective_sample<divider::s_width, divider::q_frac, V> in;
-      in.s = hls::saturate<hls::sint<divider::s_width>>(v[attr_s]);
-      in.t = hls::saturate<hls::sint<divider::s_width>>(v[attr_t]);
-      in.q = q;
-      const auto uv = perspective_divide<divider>(in);
-      sample_request<10, divider::uv_frac, V> req;
-      req.u = texel_coordinate<10, divider::uv_frac, V>::from_raw_int(hls::saturate<hls::sint<19>>(uv.u));
-      req.v = texel_coordinate<10, divider::uv_frac, V>::from_raw_int(hls::saturate<hls::sint<19>>(uv.v));
-      req.texture = rec.shading.texture;
-      const auto texel = sample_texel<texel_format::rgb555>(req, [&](const hls::uint<texture_word_bits, V>& w) {
+      const auto uv = perspective_divide<colour_divider>(divide_request(f.s, f.t, f.q));
+      const auto texel = sample_texel<texel_format::rgb555>(texture_request(uv, rec.shading.texture), [&](const hls::uint<texture_word_bits, V>& w) {
         const auto i = static_cast<std::size_t>(w.to_uint64());
         return hls::uint<32, V>(i < job.texture_words.size() ? job.texture_words[i] : 0);
       });
-      const std::array<hls::uint<8, V>, 3> t{texel.r, texel.g, texel.b};
-      for (std::size_t k = 0; k < 3; ++k) c[k] = hls::wrap<hls::uint<8, V>>((c[k] * (t[k] + hls::uint<1, V>(1))) >> 8);
+      c = modulate(c, texel);
     }
-    return pixel_of(c);
+    return colour_pixel<C>(c);
   }
 
   void fill_span(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, int y, int x0, int x1,
@@ -122,19 +96,17 @@ class colour_csim {
       const std::size_t word = static_cast<std::size_t>(y * C::width + word_x) / per_word;
       typename depth_csim<depth_format>::depths depth{};
       typename depth_csim<depth_format>::mask covered{};
-      std::array<attribute_values<C, V>, per_word> values;
-      std::array<hls::uint<divider::q_width, V>, per_word> q;
+      std::array<colour_fragment<C, V>, per_word> fragments;
       for (int k = 0; k < per_word; ++k) {
         const int x = word_x + k;
         if (x < x0 || x > x1) continue;
-        covered[static_cast<std::size_t>(k)] = true;
+        const auto kk = static_cast<std::size_t>(k);
+        covered[kk] = true;
+        attribute_values<C, V> values;
         for (int a = 0; a < attributes<C>::count; ++a)
-          values[static_cast<std::size_t>(k)][a] =
-              plane_value<C>(rec.planes[a], hls::uint<C::x_bits, V>(x), line_y<C, V>(y), natural_product{});
-        // q = near/w with 24 fraction bits; depth is 1 - q in 16 bits, so that nearer is less.
-        q[static_cast<std::size_t>(k)] = hls::saturate<hls::uint<divider::q_width, V>>(values[static_cast<std::size_t>(k)][attr_colour_q] >> F);
-        const auto far = hls::uint<divider::q_width + 1, V>(1LL << divider::q_frac) - q[static_cast<std::size_t>(k)];
-        depth[static_cast<std::size_t>(k)] = hls::saturate<hls::uint<depth_format::bits, V>>(far >> (divider::q_frac - depth_format::bits));
+          values[a] = plane_value<C>(rec.planes[a], hls::uint<C::x_bits, V>(x), line_y<C, V>(y), natural_product{});
+        fragments[kk] = fragment_of<C>(values);
+        depth[kk] = fragments[kk].depth;
         ++n.fragments;
       }
       const auto pass = depth_.test(word, depth, covered, depth_func::less, true, (1u << depth_format::bits) - 1);
@@ -142,7 +114,7 @@ class colour_csim {
       for (int k = 0; k < per_word; ++k) {
         if (!pass[static_cast<std::size_t>(k)]) continue;
         ++n.passed;
-        px[static_cast<std::size_t>(k)] = shade_pixel(job, rec, values[static_cast<std::size_t>(k)], q[static_cast<std::size_t>(k)], n);
+        px[static_cast<std::size_t>(k)] = shade_pixel(job, rec, fragments[static_cast<std::size_t>(k)], n);
       }
       frame[word] = static_cast<std::uint32_t>(pack_word<P>(px).to_uint64());
       first = word_x + per_word;

@@ -304,3 +304,8 @@ add_test(NAME docs.getting-started
           ${PROJECT_SOURCE_DIR}/docs/getting-started.md ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:tailor-gen>)
 set_tests_properties(docs.getting-started PROPERTIES LABELS package FIXTURES_REQUIRED tailor_package TIMEOUT 600
                      ENVIRONMENT "TAILOR_PREFIX=${package_prefix}")
+
+# The colour rasteriser (gv) in every view: cycle model, Verilated RTL, netlist on a sample.
+add_executable(gv_top_cosim_tests cosim/gv_top_cosim_test.cpp)
+target_link_libraries(gv_top_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster GTest::gtest_main)
+gtest_discover_tests(gv_top_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)

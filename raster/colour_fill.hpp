@@ -1,0 +1,298 @@
+// The colour fill: spans in, Gouraud-shaded, depth-tested, perspective-textured RGB pixels
+// out to their banks, one pixel a cycle at the depth bank's limit (docs/banks.md).
+//
+// Stages, in order, every one of them in order of the pixels:
+//   emit       a span's pixels in pairs (the pixels of one bank word), planes stepped from
+//              the span's first pair; each pixel's fragment (fragment_of: colour, s, t, q,
+//              depth); a pair goes to the depth unit and, beside it, into a queue
+//   depth      depth_unit (bank M2): read, compare, write back; the pass mask, in order
+//   serialise  the pixels that passed, one a cycle
+//   divide     perspective_divide (u = s/q, v = t/q), the same pipelined function as the
+//              perspective divider block, carrying the pixel along
+//   sample     texture_sampler (bank M1, through its texel cache) for textured pixels; the
+//              pixel waits beside it in a queue, untextured ones too, to keep the order
+//   write      MODULATE, the pixel format, one write a pixel (byte enables for its half)
+//              to bank M3
+// A frame starts with the colour clear: the background written to every word of M3 in
+// raster order, one word a cycle, in the cycles the writes leave the bank free. A write to
+// a word the clear has not reached waits for it (the clear runs ahead of the writes).
+#pragma once
+
+#include <string>
+
+#include "hls/reg_fifo.hpp"
+#include "raster/bank_request.hpp"
+#include "raster/colour_divide_unit.hpp"
+#include "raster/colour_walker.hpp"
+#include "raster/depth_unit.hpp"
+#include "raster/texture_sampler.hpp"
+
+namespace tailor::raster {
+
+using namespace hls::literals;
+
+// The depth buffer and the sampler of a colour configuration.
+template <class C>
+using colour_depth_buffer = depth_buffer<depth16, colour_words<C>>;
+template <class D>
+using colour_sampler = texture_sampler<texel_format::rgb555, colour_texel_int_bits, colour_divider::uv_frac, 7, 3, D>;
+
+// A pair of pixels (one bank word) beside its depth test.
+template <class C, class D>
+struct colour_pair {
+  hls::uint<colour_word_bits<C>, D> word;
+  std::array<colour_fragment<C, D>, 2> fragment;
+  hls::uint<1, D> textured;
+  texture_descriptor<D> texture;
+  HLS_FIELDS(word, fragment, textured, texture)
+};
+
+// Since the frame started.
+template <class D>
+struct colour_fill_counts {
+  hls::uint<32, D> spans;            // spans taken
+  hls::uint<32, D> fragments;        // pixels covered (depth-tested)
+  hls::uint<32, D> written;          // pixels that passed and were written
+  hls::uint<32, D> textured;         // of those, textured
+  hls::uint<32, D> emit_busy;        // cycles a span was being emitted
+  hls::uint<32, D> emit_stalled;     // of those, waiting for the depth unit
+  hls::uint<32, D> texel_waits;      // cycles the write waited for its texel
+  hls::uint<32, D> clear_waits;      // cycles the write waited for the colour clear
+  hls::uint<32, D> clear_cycles;     // cycles of the colour clear (words written)
+  HLS_FIELDS(spans, fragments, written, textured, emit_busy, emit_stalled, texel_waits, clear_waits, clear_cycles)
+};
+
+template <class C, class D>
+struct colour_filler : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  static_assert(C::lanes == 2 && C::pixel_format::pixels_per_word == 2 && C::spec.depth_bits == 16,
+                "colour_filler: pixel pairs (two RGB555 pixels and two 16-bit depths a bank word)");
+  using P = typename C::pixel_format;
+  using B = colour_depth_buffer<C>;
+  using word_index = uint<colour_word_bits<C>>;
+  static constexpr int groups = C::width / 2;
+  using group = uint<C::x_bits - 1>;
+
+  hls::stream_in<colour_span<C, D>> spans{this, "span"};
+  hls::in<bit> frame_start{this, "frame_start"};       // a pulse: clear colour, a new depth tag
+  hls::in<uint<32>> background{this, "background"};    // the background's bank word (both pixels)
+  hls::in<uint<depth_func_bits>> depth_function{this, "depth_function"};
+  hls::in<bit> depth_write{this, "depth_write"};
+  hls::out<bank_request<D>> texture_bank{this, "texture_bank"};
+  hls::in<uint<32>> texture_rdata{this, "texture_rdata"};
+  hls::out<bank_request<D>> depth_bank{this, "depth_bank"};
+  hls::in<uint<32>> depth_rdata{this, "depth_rdata"};
+  hls::out<bank_request<D>> colour_bank{this, "colour_bank"};
+  hls::out<bit> idle{this, "idle"};
+  hls::out<colour_fill_counts<D>> counts{this, "counts"};
+  hls::out<depth_counts<D>> depth_counts_out{this, "depth_counts"};
+  hls::out<cache_counts<D>> cache_counts_out{this, "cache_counts"};
+
+  hls::instance<depth_unit<B, D>> depth{this, "depth"};
+  hls::instance<hls::reg_fifo<colour_pair<C, D>, 4, D>> beside_depth{this, "beside_depth", "colour_pair_fifo"};
+  hls::instance<colour_sampler<D>> sampler{this, "sampler"};
+  hls::instance<hls::reg_fifo<colour_pixel_job<C, D>, 8, D>> beside_texel{this, "beside_texel", "colour_pixel_fifo"};
+  hls::instance<colour_divide_unit<C, D>> divider{this, "divider"};
+
+  // Emit: the span being emitted and the one behind it.
+  hls::reg<bit> pending{this, "pending", 0_c};
+  hls::reg<colour_span<C, D>> next_span{this, "next_span"};
+  hls::reg<bit> active{this, "active", 0_c};
+  hls::reg<colour_span<C, D>> current{this, "current"};
+  hls::reg<group> pair{this, "pair"};
+  hls::reg<attribute_values<C, D>> lane0{this, "lane0"};
+  // Serialise: the lower pixel of the head pair has gone.
+  hls::reg<bit> upper_next{this, "upper_next", 0_c};
+  // A new depth frame (tag) asked for and not yet taken: the depth unit may be clearing.
+  hls::reg<bit> depth_frame{this, "depth_frame", 0_c};
+  // The colour clear.
+  hls::reg<bit> clearing{this, "clearing", 0_c};
+  hls::reg<word_index> sweep{this, "sweep", 0_c};
+  hls::reg<uint<32>> background_word{this, "background_word"};
+  hls::reg<colour_fill_counts<D>> count{this, "count"};
+
+  std::string module_name() const override { return std::string("colour_filler_") + C::name; }
+  std::string source_header() const override { return "raster/colour_fill.hpp"; }
+  std::string purpose() const override {
+    return "colour span fill: Gouraud RGB, 16-bit depth test, perspective-correct bilinear texture, RGB555 writes";
+  }
+  std::string timing() const override {
+    return "a pixel pair a cycle from a span (one every two cycles when its depth word is written), a written pixel a "
+           "cycle; a pixel reaches its bank about " +
+           std::to_string(6 + perspective_divider_stages + 4) +
+           " cycles after its pair; the colour clear a word a cycle in free cycles of the colour bank";
+  }
+
+ protected:
+  void behaviour() override {
+    const bit starting = frame_start;
+    auto c = static_cast<const colour_fill_counts<D>&>(count);
+
+    // Emit. The span behind waits in next_span; it becomes current (planes at its first
+    // pair) when the current one has emitted its last pair.
+    const auto& cur = static_cast<const colour_span<C, D>&>(current);
+    const auto pair_x = hls::name(hls::cat(static_cast<const group&>(pair), uint<1>(0_c)), "pair_x");
+    colour_pair<C, D> out;
+    out.word = hls::name(hls::wrap<word_index>(word_index(cur.y) * hls::constant<groups>{} + pair), "pair_word");
+    out.textured = cur.look.shading.textured;
+    out.texture = cur.look.shading.texture;
+    depth_item<B, D> item;
+    item.word = out.word;
+    for (int l = 0; l < 2; ++l) {
+      const hls::scope lane{"lane", l};
+      const auto x = hls::name(pair_x + uint<1>(l), "x");
+      item.covered[static_cast<std::size_t>(l)] = hls::name((x >= cur.x0) & (x <= cur.x1), "covered");
+      const auto values = values_in_lane<C>(static_cast<const attribute_values<C, D>&>(lane0), cur.look.planes, l);
+      out.fragment[static_cast<std::size_t>(l)] = fragment_of<C>(values);
+      item.depth[static_cast<std::size_t>(l)] = out.fragment[static_cast<std::size_t>(l)].depth;
+    }
+    const bit last_pair = hls::name(static_cast<const group&>(pair) == hls::bits<C::x_bits - 1, 1>(cur.x1), "last_pair");
+    depth->in.valid = active;
+    depth->in.data = item;
+    depth->func = depth_function;
+    depth->write_enable = depth_write;
+    depth->clear_depth = hls::uint<16, D>(hls::constant<0xffff>{});
+    depth->base = 0_c;
+    const bit new_depth_frame = hls::name(starting | depth_frame, "new_depth_frame");
+    depth->frame_valid = new_depth_frame;
+    depth->bank_rdata = depth_rdata;
+    depth.tick();
+    depth_frame.next = new_depth_frame & !depth->frame_ready;
+    // The queue beside the depth unit holds exactly the pairs in flight in it, at most its
+    // queue_depth: it has room whenever the depth unit takes a pair.
+    const bit emitted = hls::name(depth->in.fire(), "emitted");
+    beside_depth->push.valid = emitted;
+    beside_depth->push.data = out;
+    beside_depth.tick();
+
+    hls::when(emitted, [&] {
+      pair.next = hls::wrap<group>(pair + 1_c);
+      lane0.next = values_step<C>(static_cast<const attribute_values<C, D>&>(lane0), cur.look.planes, 2);
+      c.fragments = hls::wrap<uint<32>>(c.fragments + item.covered[0] + item.covered[1]);
+    });
+    const bit finishing = hls::name(emitted & last_pair, "finishing");
+    hls::when(finishing, [&] { active.next = 0_c; });
+    const bit take = hls::name(pending & (!active | finishing), "take");
+    const auto& queued = static_cast<const colour_span<C, D>&>(next_span);
+    hls::when(take, [&] {
+      current.next = queued;
+      active.next = 1_c;
+      const auto first = hls::name(hls::bits<C::x_bits - 1, 1>(queued.x0), "first_pair");
+      pair.next = first;
+      lane0.next = values_at_group<C>(queued.look.planes, hls::cat(first, uint<1>(0_c)), queued.y, natural_product{});
+    });
+    spans.ready = !pending | take;
+    hls::when(take, [&] { pending.next = 0_c; });
+    hls::when(spans.fire(), [&] {
+      next_span.next = spans.data;
+      pending.next = 1_c;
+      c.spans = hls::wrap<uint<32>>(c.spans + 1_c);
+    });
+
+    // Serialise the pixels that passed.
+    const auto& result = depth->out.data;
+    const auto& head_pair = beside_depth->pop.data;
+    const bit have = depth->out.valid;
+    const bit lower = hls::name(!upper_next & result.pass[0], "lower");
+    const bit upper = hls::name(result.pass[1], "upper");
+    const bit emits = hls::name(have & (lower | upper), "emits");
+    const bit chosen = hls::name(!lower, "chosen_half");  // 0: the lower pixel
+    undivided_pixel<C, D> passed;
+    auto fragment = head_pair.fragment[0];
+    hls::when(chosen, [&] { fragment = head_pair.fragment[1]; });
+    passed.job.word = head_pair.word;
+    passed.job.half = chosen;
+    passed.job.colour = fragment.colour;
+    passed.job.textured = head_pair.textured;
+    passed.s = fragment.s;
+    passed.t = fragment.t;
+    passed.q = fragment.q;
+    passed.texture = head_pair.texture;
+
+    // Divide every pixel (the untextured ones keep their place in the order).
+    divider->in.valid = emits;
+    divider->in.data = passed;
+    divider.tick();
+    const bit pixel_taken = hls::name(emits & divider->in.ready, "pixel_taken");
+    // The pair is done when its last passing pixel goes (at once when none passed).
+    const bit pair_done = hls::name(have & (!emits | (pixel_taken & !(lower & upper))), "pair_done");
+    depth->out.ready = pair_done;
+    beside_depth->pop.ready = pair_done;
+    hls::when(pixel_taken & lower & upper, [&] { upper_next.next = 1_c; });
+    hls::when(pair_done, [&] { upper_next.next = 0_c; });
+
+    // Sample the textured ones; every pixel waits beside the sampler.
+    const auto& divided = divider->out;
+    const bit needs_texel = hls::name(divided.data.job.textured, "needs_texel");
+    sampler->sample.valid = divided.valid & needs_texel & beside_texel->push.ready;
+    sampler->sample.data = texture_request(divided.data.uv, divided.data.texture);
+    sampler->invalidate = 0_c;
+    sampler->bank_rdata = texture_rdata;
+    sampler.tick();
+    const bit pass_on = hls::name(beside_texel->push.ready & (!needs_texel | sampler->sample.ready), "pass_on");
+    divider->out.ready = pass_on;
+    beside_texel->push.valid = divided.valid & pass_on;
+    beside_texel->push.data = divided.data.job;
+    beside_texel.tick();
+
+    // Write: the head pixel, with its texel, once the clear has passed its word.
+    const auto& w = beside_texel->pop.data;
+    const bit cleared = hls::name(!clearing | (w.word < sweep), "cleared");
+    const bit texel_here = hls::name(!w.textured | sampler->texel.valid, "texel_here");
+    const bit writes = hls::name(beside_texel->pop.valid & texel_here & cleared, "writes");
+    beside_texel->pop.ready = writes;
+    sampler->texel.ready = writes & w.textured;
+    auto shaded = w.colour;
+    hls::when(w.textured, [&] { shaded = modulate(w.colour, sampler->texel.data); });
+    const auto px = colour_pixel<C>(shaded);
+    bank_request<D> write;
+    hls::when(writes, [&] {
+      write.addr = hls::wrap<uint<bank_address_bits>>(w.word);
+      write.wdata = pack_word<P>(word_pixels<P, D>{px, px});
+      write.byte_enable = hls::select(w.half, uint<4>(0b1100_c), uint<4>(0b0011_c));
+      write.write = 1_c;
+      c.written = hls::wrap<uint<32>>(c.written + 1_c);
+      c.textured = hls::wrap<uint<32>>(c.textured + w.textured);
+    }).elsewhen(clearing, [&] {
+      write.addr = hls::wrap<uint<bank_address_bits>>(sweep);
+      write.wdata = background_word;
+      write.byte_enable = 15_c;
+      write.write = 1_c;
+      sweep.next = hls::wrap<word_index>(sweep + 1_c);
+      c.clear_cycles = hls::wrap<uint<32>>(c.clear_cycles + 1_c);
+      hls::when(sweep == hls::constant<colour_words<C> - 1>{}, [&] { clearing.next = 0_c; });
+    });
+    colour_bank = write;
+    hls::when(beside_texel->pop.valid & !texel_here, [&] { c.texel_waits = hls::wrap<uint<32>>(c.texel_waits + 1_c); });
+    hls::when(beside_texel->pop.valid & texel_here & !cleared, [&] { c.clear_waits = hls::wrap<uint<32>>(c.clear_waits + 1_c); });
+    hls::when(active, [&] { c.emit_busy = hls::wrap<uint<32>>(c.emit_busy + 1_c); });
+    hls::when(active & !emitted, [&] { c.emit_stalled = hls::wrap<uint<32>>(c.emit_stalled + 1_c); });
+    texture_bank = sampler->bank;
+    depth_bank = depth->bank;
+
+    hls::when(starting, [&] {
+      clearing.next = 1_c;
+      sweep.next = 0_c;
+      background_word.next = background;
+      c.spans = 0_c;
+      c.fragments = 0_c;
+      c.written = 0_c;
+      c.textured = 0_c;
+      c.emit_busy = 0_c;
+      c.emit_stalled = 0_c;
+      c.texel_waits = 0_c;
+      c.clear_waits = 0_c;
+      c.clear_cycles = 0_c;
+    });
+    count.next = hls::name_fields(c);
+    counts = count;
+    depth_counts_out = depth->counts;
+    cache_counts_out = sampler->counts;
+    idle = hls::name(!depth_frame & !pending & !active & !depth->out.valid & depth->frame_ready & beside_depth->empty & divider->idle &
+                         beside_texel->empty & sampler->idle & !clearing,
+                     "idle");
+  }
+
+};
+
+}  // namespace tailor::raster

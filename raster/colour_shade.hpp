@@ -1,0 +1,104 @@
+// The colour pipeline's per-pixel arithmetic, written once for the C-sim and the fill unit:
+// a pixel's fragment from its plane values (Gouraud colour, perspective s, t, q and depth),
+// the texture request from the divided coordinates, MODULATE, and the packed pixel.
+#pragma once
+
+#include <array>
+
+#include "raster/perspective_divider.hpp"
+#include "raster/pixel_packer.hpp"
+#include "raster/shade.hpp"
+#include "raster/texel.hpp"
+
+namespace tailor::raster {
+
+// Vertex attribute formats of the colour configurations (host/gv_to_fixed.cpp quantises to
+// them): q = near/w with 24 fraction bits; colour channels 0..255 with 8 fraction bits; s and
+// t = (u, v) q in texels with 8 fraction bits.
+inline constexpr int colour_q_frac = 24, colour_channel_frac = 8, colour_st_frac = 8;
+
+// The divider and the sampler of the colour configurations (S11.24 s and t, u and v S11.8,
+// sampled as S10.8 texel coordinates).
+using colour_divider = perspective_format_gv;
+inline constexpr int colour_texel_int_bits = 10;
+
+template <class D>
+using rgb8 = std::array<hls::uint<8, D>, 3>;
+
+// What one pixel carries from the planes to the depth test and the colour write.
+template <class C, class D>
+struct colour_fragment {
+  rgb8<D> colour;                                   // Gouraud, 8 bits a channel
+  hls::sint<colour_divider::s_width, D> s, t;       // u q, v q
+  hls::uint<colour_divider::q_width, D> q;          // near / w
+  hls::uint<16, D> depth;                           // 1 - q: nearer is less
+  HLS_FIELDS(colour, s, t, q, depth)
+};
+
+template <class C, class D>
+colour_fragment<C, D> fragment_of(const attribute_values<C, D>& v) {
+  static_assert(!attributes<C>::infrared, "fragment_of: a colour configuration");
+  constexpr int F = formats<C>::F;
+  using divider = colour_divider;
+  colour_fragment<C, D> f;
+  for (int k = 0; k < 3; ++k) {
+    const hls::scope channel{attribute_name<C>(attr_red + k)};
+    f.colour[static_cast<std::size_t>(k)] = hls::name(channel_from_fixed<8, F + colour_channel_frac>(v[attr_red + k]), "channel");
+  }
+  f.s = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(v[attr_s]), "s");
+  f.t = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(v[attr_t]), "t");
+  f.q = hls::name(hls::saturate<hls::uint<divider::q_width, D>>(v[attr_colour_q] >> F), "q");
+  const auto far = hls::name(hls::uint<divider::q_width + 1, D>(hls::constant<(1LL << divider::q_frac)>{}) - f.q, "far");
+  f.depth = hls::name(hls::saturate<hls::uint<16, D>>(far >> (divider::q_frac - 16)), "depth");
+  return f;
+}
+
+template <class D>
+perspective_sample<colour_divider::s_width, colour_divider::q_frac, D> divide_request(const hls::sint<colour_divider::s_width, D>& s,
+                                                                                     const hls::sint<colour_divider::s_width, D>& t,
+                                                                                     const hls::uint<colour_divider::q_width, D>& q) {
+  perspective_sample<colour_divider::s_width, colour_divider::q_frac, D> in;
+  in.s = s;
+  in.t = t;
+  in.q = q;
+  return in;
+}
+
+// The sampler's request from the divided texel coordinates (saturated to its S10.8 range).
+template <class D>
+sample_request<colour_texel_int_bits, colour_divider::uv_frac, D> texture_request(const texel_coords<colour_divider::uv_width, D>& uv,
+                                                                                  const texture_descriptor<D>& texture) {
+  using coordinate = texel_coordinate<colour_texel_int_bits, colour_divider::uv_frac, D>;
+  constexpr int width = 1 + colour_texel_int_bits + colour_divider::uv_frac;
+  sample_request<colour_texel_int_bits, colour_divider::uv_frac, D> req;
+  req.u = coordinate::from_raw_int(hls::saturate<hls::sint<width, D>>(uv.u));
+  req.v = coordinate::from_raw_int(hls::saturate<hls::sint<width, D>>(uv.v));
+  req.texture = texture;
+  return req;
+}
+
+// GL_MODULATE: c (t + 1) / 256 per channel.
+template <class D>
+rgb8<D> modulate(const rgb8<D>& colour, const rgba8<D>& texel) {
+  const rgb8<D> t{texel.r, texel.g, texel.b};
+  rgb8<D> out;
+  for (std::size_t k = 0; k < 3; ++k) {
+    out[k] = hls::name(hls::wrap<hls::uint<8, D>>((colour[k] * (t[k] + hls::uint<1, D>(1))) >> 8), "modulated");
+  }
+  return out;
+}
+
+// An 8-bit colour in the configuration's RGB pixel format (rounded to its channel bits).
+template <class C, class D>
+pixel<typename C::pixel_format, D> colour_pixel(const rgb8<D>& c) {
+  using P = typename C::pixel_format;
+  static_assert(C::spec.pixel.red == 5 && C::spec.pixel.green == 5 && C::spec.pixel.blue == 5 && C::spec.pixel.alpha == 0,
+                "colour_pixel: RGB555 pixels");
+  pixel<P, D> p;
+  p.r = channel_from_fixed<5, 3>(c[0]);
+  p.g = channel_from_fixed<5, 3>(c[1]);
+  p.b = channel_from_fixed<5, 3>(c[2]);
+  return p;
+}
+
+}  // namespace tailor::raster

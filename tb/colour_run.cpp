@@ -1,0 +1,126 @@
+// Host driver for colour frames: the command bank's triangle list, the texture bank, the
+// frame's control registers, the cycle loop and the colour bank's readback.
+#include "tb/colour_run.hpp"
+
+#include <stdexcept>
+
+#include "raster/colour_top.hpp"
+#include "raster/packing.hpp"
+
+namespace tailor::tb {
+
+namespace {
+
+using V = hls::value_domain;
+
+template <class T>
+void set_leaves(std::map<std::string, hls::u128>& ports, const std::string& prefix, const T& value) {
+  auto copy = value;
+  hls::for_each_leaf(copy, [&](auto& leaf, const std::string& suffix, const std::string&) { ports[prefix + suffix] = leaf.to_bits(); });
+}
+
+}  // namespace
+
+colour_session::colour_session(view& device, const port_names& ports, int reset_cycles)
+    : device_(device), ports_(ports), reset_cycles_(reset_cycles) {
+  for (std::size_t i = 0; i < ports_.inputs.size(); ++i) in_[ports_.inputs[i]] = i;
+  for (std::size_t i = 0; i < ports_.outputs.size(); ++i) out_[ports_.outputs[i]] = i;
+  for (int k = 0; k < board::banks; ++k) {
+    const std::string p = "bank_" + std::to_string(k);
+    rdata_[static_cast<std::size_t>(k)] = input("bank_rdata_" + std::to_string(k));
+    request_[static_cast<std::size_t>(k)] = {output(p + "_addr"), output(p + "_wdata"), output(p + "_byte_enable"),
+                                             output(p + "_write"), output(p + "_read")};
+  }
+  done_ = output("status_done");
+  start_ = input("control_start");
+}
+
+std::size_t colour_session::input(const std::string& n) const {
+  const auto it = in_.find(n);
+  if (it == in_.end()) throw std::logic_error("colour_session: no input port " + n);
+  return it->second;
+}
+
+std::size_t colour_session::output(const std::string& n) const {
+  const auto it = out_.find(n);
+  if (it == out_.end()) throw std::logic_error("colour_session: no output port " + n);
+  return it->second;
+}
+
+// One clock: inputs, settle, the banks answer the requests, the edge. Returns false, before
+// the banks and the edge, when the frame is done.
+bool colour_session::cycle(bool reset, bool start, bool may_finish, const std::map<std::string, hls::u128>& control) {
+  for (std::size_t i = 0; i < ports_.inputs.size(); ++i) device_.set_input(i, 0);
+  if (!reset) {
+    for (const auto& [name, value] : control) device_.set_input(input(name), value);
+    device_.set_input(start_, start ? 1 : 0);
+  }
+  for (int k = 0; k < board::banks; ++k) device_.set_input(rdata_[static_cast<std::size_t>(k)], board_.read_data()[static_cast<std::size_t>(k)]);
+  device_.eval();
+  if (may_finish && device_.output(done_)) return false;
+  std::array<bank_access, board::banks> access;
+  for (int k = 0; k < board::banks; ++k) {
+    const auto& r = request_[static_cast<std::size_t>(k)];
+    auto& a = access[static_cast<std::size_t>(k)];
+    a.addr = static_cast<std::uint32_t>(device_.output(r.addr));
+    a.wdata = static_cast<std::uint32_t>(device_.output(r.wdata));
+    a.byte_enable = static_cast<std::uint32_t>(device_.output(r.byte_enable));
+    a.write = device_.output(r.write) != 0;
+    a.read = device_.output(r.read) != 0;
+  }
+  if (!reset) board_.fpga_cycle(access);
+  device_.clock(reset);
+  return true;
+}
+
+colour_frame_result colour_session::render(const raster::colour_frame_job<gv>& job, std::uint64_t max_cycles) {
+  if (job.triangles.size() > static_cast<std::size_t>(gv::max_triangles)) {
+    throw std::invalid_argument("colour_session: more triangles than the configuration's triangle ids hold");
+  }
+  colour_frame_result result;
+  board_.give_all(bank_owner::host);
+  std::vector<std::uint32_t> commands;
+  for (const auto& t : job.triangles) {
+    const auto words = raster::pack(t);
+    commands.insert(commands.end(), words.begin(), words.end());
+  }
+  result.command_words = static_cast<long long>(commands.size());
+  if (!commands.empty()) board_.host_write(gv::spec.banks.commands, colour_command_base, commands);
+  if (job.texture_words != textures_ && !job.texture_words.empty()) {
+    board_.host_write(gv::spec.banks.texture, 0, job.texture_words);
+    textures_ = job.texture_words;
+  }
+  board_.give_all(bank_owner::fpga);
+
+  using P = gv::pixel_format;
+  raster::colour_control<gv, V> control;
+  control.triangles = hls::uint<gv::triangle_bits>(job.triangles.size());
+  control.command_base = hls::uint<19>(colour_command_base);
+  const auto background = raster::colour_pixel<gv>(raster::rgb8<V>{hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]),
+                                                                    hls::uint<8, V>(job.background[2])});
+  control.background = raster::pack_word<P>(raster::word_pixels<P, V>{background, background});
+  control.depth_function = raster::depth_func_code<V>(raster::depth_func::less);
+  control.depth_write = hls::uint<1>(1);
+  std::map<std::string, hls::u128> ports;
+  set_leaves(ports, "control", control);
+
+  if (!reset_done_) {
+    for (int c = 0; c < reset_cycles_; ++c) cycle(true, false, false, ports);
+    reset_done_ = true;
+  }
+  for (std::uint64_t c = 0; c <= max_cycles; ++c) {
+    if (!cycle(false, c == 0, c > 0, ports)) {
+      result.finished = true;
+      result.cycles = c;
+      for (std::size_t i = 0; i < ports_.outputs.size(); ++i) {
+        if (ports_.outputs[i].rfind("status_", 0) == 0) result.status[ports_.outputs[i].substr(7)] = static_cast<std::uint64_t>(device_.output(i));
+      }
+      break;
+    }
+  }
+  board_.give_all(bank_owner::host);
+  result.frame = board_.host_read(gv::spec.banks.frame, 0, static_cast<std::uint32_t>(raster::colour_words<gv>));
+  return result;
+}
+
+}  // namespace tailor::tb

@@ -1,0 +1,60 @@
+// Running colour frames (the gv pipeline) on a view of colour_top against the board model:
+// the host writes each frame's triangles to the command bank (and the textures once),
+// starts the frame, waits for done and reads the colour bank back. One session keeps its
+// device and board from frame to frame, as the hardware does (the depth buffer's frame
+// tags, the texel cache), so a run of frames costs what it would on the board.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "raster/colour_csim.hpp"
+#include "tb/board.hpp"
+#include "tb/raster_run.hpp"
+#include "tb/view.hpp"
+
+namespace tailor::tb {
+
+using gv = raster::gv_config;
+
+inline constexpr std::uint32_t colour_command_base = 0;
+
+struct colour_frame_result {
+  std::vector<std::uint32_t> frame;             // the colour bank's words
+  std::map<std::string, std::uint64_t> status;  // status_* outputs at done (without the prefix)
+  std::uint64_t cycles = 0;                     // device cycles from start to done
+  bool finished = false;
+  long long command_words = 0;
+};
+
+class colour_session {
+ public:
+  colour_session(view& device, const port_names& ports, int reset_cycles);
+
+  // Renders one frame; the textures are written before the first frame and whenever they change.
+  colour_frame_result render(const raster::colour_frame_job<gv>& job, std::uint64_t max_cycles = 4'000'000);
+  const board& the_board() const { return board_; }
+
+ private:
+  std::size_t input(const std::string& n) const;
+  std::size_t output(const std::string& n) const;
+  bool cycle(bool reset, bool start, bool may_finish, const std::map<std::string, hls::u128>& control);
+
+  view& device_;
+  port_names ports_;
+  int reset_cycles_;
+  bool reset_done_ = false;
+  board board_;
+  std::vector<std::uint32_t> textures_;
+  std::map<std::string, std::size_t> in_, out_;
+  std::array<std::size_t, board::banks> rdata_{};
+  struct request_ports {
+    std::size_t addr, wdata, byte_enable, write, read;
+  };
+  std::array<request_ports, board::banks> request_{};
+  std::size_t done_ = 0, start_ = 0;
+};
+
+}  // namespace tailor::tb
