@@ -43,7 +43,7 @@ gv_texture_placement place_gv_textures(const scene& s) {
 }
 
 raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, const gv_texture_placement& t,
-                                        gv_quantise_stats& stats) {
+                                        gv_quantise_stats& stats, bool send_empty) {
   raster::colour_frame_job<C> job;
   job.texture_words = t.words;
   for (int k = 0; k < 3; ++k) job.background[static_cast<std::size_t>(k)] = static_cast<int>(round_clamp(s.background[k] * 255, 0, 255));
@@ -95,6 +95,10 @@ raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, c
     if (subpixel_twice_area(sx, sy) <= 0) {
       ++stats.degenerate;
       continue;
+    }
+    if (!bounds_hold_a_pixel_centre<C>(sx, sy)) {
+      ++stats.no_pixel;
+      if (!send_empty) continue;
     }
     job.triangles.push_back(f);
   }

@@ -21,10 +21,13 @@ gv_texture_placement place_gv_textures(const scene& s);
 
 struct gv_quantise_stats {
   long long degenerate = 0;  // no area on the sub-pixel grid: dropped
+  long long no_pixel = 0;    // no pixel centre in its bounds: covers nothing, not sent
 };
 
+// `send_empty`: keep the triangles that cover no pixel centre (to show that dropping them
+// changes no pixel).
 raster::colour_frame_job<raster::gv_config> to_fixed_gv(const scene& s, const window_frame& w, const gv_texture_placement& t,
-                                                        gv_quantise_stats& stats);
+                                                        gv_quantise_stats& stats, bool send_empty = false);
 
 // A colour bank's words as an 8-bit RGB image (5-bit channels widened by bit replication).
 template <class C>

@@ -1,6 +1,7 @@
 // Rounding a host value to a fixed-point field: to nearest, clamped to the field's range.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace tailor::host {
@@ -30,6 +31,21 @@ long long subpixels(double pixels) {
 // a quantised triangle with none is dropped as degenerate.
 inline long long subpixel_twice_area(const long long (&sx)[3], const long long (&sy)[3]) {
   return -((sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]));
+}
+
+// Whether a triangle's closed bounding box on the sub-pixel grid holds a pixel centre of
+// the frame (pixel x's centre is at x + 1/2). A triangle that holds none covers no pixel,
+// whatever the edge rules, and the host need not send it.
+template <class C>
+bool bounds_hold_a_pixel_centre(const long long (&sx)[3], const long long (&sy)[3]) {
+  constexpr long long one = 1LL << C::subpixel_bits, half = one / 2;
+  auto axis = [&](const long long (&v)[3], int pixels) {
+    const long long lo = std::min({v[0], v[1], v[2]}), hi = std::max({v[0], v[1], v[2]});
+    // The first centre at or after lo: ceil((lo - half) / one), within the frame.
+    const long long first = std::max<long long>(0, lo - half >= 0 ? (lo - half + one - 1) / one : -((half - lo) / one));
+    return first < pixels && first * one + half <= hi;
+  };
+  return axis(sx, C::width) && axis(sy, C::height);
 }
 
 }  // namespace tailor::host

@@ -7,6 +7,7 @@
 #include "raster/pixel_packer_unit.hpp"
 #include "raster/serial_fill_unit.hpp"
 #include "raster/texture_sampler.hpp"
+#include "raster/colour_top.hpp"
 #include "raster/top.hpp"
 
 namespace tailor::raster {
@@ -55,6 +56,9 @@ using texture_sampler_gv = texture_sampler<texel_format::rgb555, 10, 8, 7, 3, D>
 template <class D>
 using texture_sampler_small_rgba = texture_sampler<texel_format::rgba8888, 10, 8, 2, 2, D>;
 
+template <class D>
+using colour_raster_gv = colour_top<gv_config, D>;
+
 template <template <class> class B>
 hls::block_entry entry(const char* name, const char* help, bool shipped, const char* header = "raster/top.hpp") {
   hls::block_entry e{name, help, header, {}, [](const hls::param_values&) { return hls::trace<B>(); }, {}};
@@ -95,6 +99,10 @@ void register_blocks(hls::registry& r) {
   r.add(entry<texture_sampler_gv>("texture_sampler_bilinear_rgb555",
                                   "nearest and bilinear RGB555 texture sampling through a 4 KB texel cache, a sample a cycle on hits",
                                   true, "raster/texture_sampler.hpp"));
+  r.add(entry<colour_raster_gv>("colour_raster_gv",
+                                 "geometric-visualisation rasteriser: triangle fetch, parallel setup, span walk, depth-tested "
+                                 "perspective-textured RGB555 fill (top)",
+                                 true, "raster/colour_top.hpp"));
   r.add(entry<texture_sampler_small_rgba>("texture_sampler_small_rgba8888",
                                           "RGBA8888 texture sampling through a 4-set texel cache (test configuration)", false,
                                           "raster/texture_sampler.hpp"));

@@ -47,6 +47,16 @@ struct colour_pair {
   HLS_FIELDS(word, fragment, textured, texture)
 };
 
+// A shaded pixel on its way into the colour bank.
+template <class C, class D>
+struct colour_write {
+  hls::uint<colour_word_bits<C>, D> word;
+  hls::uint<1, D> half;
+  pixel<typename C::pixel_format, D> px;
+  hls::uint<1, D> textured;
+  HLS_FIELDS(word, half, px, textured)
+};
+
 // Since the frame started.
 template <class D>
 struct colour_fill_counts {
@@ -57,9 +67,11 @@ struct colour_fill_counts {
   hls::uint<32, D> emit_busy;        // cycles a span was being emitted
   hls::uint<32, D> emit_stalled;     // of those, waiting for the depth unit
   hls::uint<32, D> texel_waits;      // cycles the write waited for its texel
-  hls::uint<32, D> clear_waits;      // cycles the write waited for the colour clear
-  hls::uint<32, D> clear_cycles;     // cycles of the colour clear (words written)
-  HLS_FIELDS(spans, fragments, written, textured, emit_busy, emit_stalled, texel_waits, clear_waits, clear_cycles)
+  hls::uint<32, D> clear_cycles;     // cycles of a full colour clear (after reset, a new background)
+  hls::uint<32, D> resolve_cycles;   // cycles of the resolve at the frame's end
+  hls::uint<32, D> resolve_writes;   // of those, background written to words the frame before wrote
+  HLS_FIELDS(spans, fragments, written, textured, emit_busy, emit_stalled, texel_waits, clear_cycles, resolve_cycles,
+             resolve_writes)
 };
 
 template <class C, class D>
@@ -74,7 +86,8 @@ struct colour_filler : hls::block<D> {
   using group = uint<C::x_bits - 1>;
 
   hls::stream_in<colour_span<C, D>> spans{this, "span"};
-  hls::in<bit> frame_start{this, "frame_start"};       // a pulse: clear colour, a new depth tag
+  hls::in<bit> frame_start{this, "frame_start"};       // a pulse: a new depth tag, the colour clear if needed
+  hls::in<bit> last_span{this, "last_span"};           // no more spans this frame: resolve once drained
   hls::in<uint<32>> background{this, "background"};    // the background's bank word (both pixels)
   hls::in<uint<depth_func_bits>> depth_function{this, "depth_function"};
   hls::in<bit> depth_write{this, "depth_write"};
@@ -105,7 +118,23 @@ struct colour_filler : hls::block<D> {
   hls::reg<bit> upper_next{this, "upper_next", 0_c};
   // A new depth frame (tag) asked for and not yet taken: the depth unit may be clearing.
   hls::reg<bit> depth_frame{this, "depth_frame", 0_c};
-  // The colour clear.
+  // The colour clear: the words written this frame and the frame before, a bit each.
+  static constexpr int map_words = (colour_words<C> + 31) / 32;
+  using map_index = uint<hls::clog2(map_words)>;
+  using map_count = uint<hls::clog2(map_words + 1)>;
+  std::array<hls::ram<uint<32>, map_words>, 2> written{
+      {{this, "written_map_0", hls::memory_kind::block_ram, hls::read_during_write::write_first},
+       {this, "written_map_1", hls::memory_kind::block_ram, hls::read_during_write::write_first}}};
+  hls::reg<bit> map_parity{this, "map_parity", 0_c};  // written_map_1 is this frame's
+  hls::reg<bit> maps_valid{this, "maps_valid", 0_c};  // the maps describe the bank (not after reset)
+  hls::reg<bit> drawing{this, "drawing", 0_c};
+  hls::reg<bit> w2_valid{this, "w2_valid", 0_c};
+  hls::reg<colour_write<C, D>> w2{this, "w2"};
+  hls::reg<bit> resolving{this, "resolving", 0_c};
+  hls::reg<bit> resolve_loaded{this, "resolve_loaded", 0_c};  // the maps' words at resolve_at arrive now
+  hls::reg<map_index> resolve_at{this, "resolve_at"};
+  hls::reg<map_count> resolve_next{this, "resolve_next"};
+  hls::reg<uint<32>> dirty{this, "dirty"};
   hls::reg<bit> clearing{this, "clearing", 0_c};
   hls::reg<word_index> sweep{this, "sweep", 0_c};
   hls::reg<uint<32>> background_word{this, "background_word"};
@@ -224,6 +253,8 @@ struct colour_filler : hls::block<D> {
     // Sample the textured ones; every pixel waits beside the sampler.
     const auto& divided = divider->out;
     const bit needs_texel = hls::name(divided.data.job.textured, "needs_texel");
+    // The queue ticks before its push_ready is read (its push is set below, flowing back).
+    beside_texel.tick();
     sampler->sample.valid = divided.valid & needs_texel & beside_texel->push.ready;
     sampler->sample.data = texture_request(divided.data.uv, divided.data.texture);
     sampler->invalidate = 0_c;
@@ -233,47 +264,129 @@ struct colour_filler : hls::block<D> {
     divider->out.ready = pass_on;
     beside_texel->push.valid = divided.valid & pass_on;
     beside_texel->push.data = divided.data.job;
-    beside_texel.tick();
 
-    // Write: the head pixel, with its texel, once the clear has passed its word.
+    // Write, stage 1: the head pixel, with its texel, shaded; its word's bit of the frame's
+    // written map read. Stage 2: the first write of a word this frame writes all of it (the
+    // other pixel background), a later one its half; the map remembers the word.
     const auto& w = beside_texel->pop.data;
-    const bit cleared = hls::name(!clearing | (w.word < sweep), "cleared");
     const bit texel_here = hls::name(!w.textured | sampler->texel.valid, "texel_here");
-    const bit writes = hls::name(beside_texel->pop.valid & texel_here & cleared, "writes");
-    beside_texel->pop.ready = writes;
-    sampler->texel.ready = writes & w.textured;
+    const bit pops = hls::name(beside_texel->pop.valid & texel_here & !clearing & !resolving, "pops");
+    beside_texel->pop.ready = pops;
+    sampler->texel.ready = pops & w.textured;
     auto shaded = w.colour;
     hls::when(w.textured, [&] { shaded = modulate(w.colour, sampler->texel.data); });
-    const auto px = colour_pixel<C>(shaded);
+    colour_write<C, D> staged;
+    staged.word = w.word;
+    staged.half = w.half;
+    staged.px = colour_pixel<C>(shaded);
+    staged.textured = w.textured;
+    const auto map_of = [](const auto& word) { return hls::name(hls::bits<colour_word_bits<C> - 1, 5>(word), "map_word"); };
+    w2_valid.next = pops;
+    hls::when(pops, [&] {
+      w2.next = staged;
+      for (auto& m : written) m.read(map_of(w.word));
+    });
+
+    const auto& w2_job = static_cast<const colour_write<C, D>&>(w2);
+    const auto this_map = hls::name(hls::select(map_parity, written[1].q(), written[0].q()), "this_map");
+    const auto last_map = hls::name(hls::select(map_parity, written[0].q(), written[1].q()), "last_map");
+    const auto bit_of_word = hls::name(uint<32>(1_c) << hls::bits<4, 0>(w2_job.word), "bit_of_word");
+    const bit seen = hls::name((this_map & bit_of_word) != 0_c, "seen");
+    const auto background_px = unpack_word<P>(static_cast<const uint<32>&>(background_word))[0];
+    word_pixels<P, D> both{w2_job.px, w2_job.px};
+    hls::when(!seen & w2_job.half, [&] { both[0] = background_px; });
+    hls::when(!seen & !w2_job.half, [&] { both[1] = background_px; });
+    const auto write_map = [&](const auto& index, const auto& value) {
+      hls::when(map_parity, [&] { written[1].write(index, value); }).otherwise([&] { written[0].write(index, value); });
+    };
+    const auto write_last_map = [&](const auto& index, const auto& value) {
+      hls::when(map_parity, [&] { written[0].write(index, value); }).otherwise([&] { written[1].write(index, value); });
+    };
+
+    // The resolve, once the frame's last pixel is written: the words written in the frame
+    // before and not in this one get the background (the others have it already), and the
+    // frame before's map is zeroed to be the next frame's.
+    const bit resolve_loaded_now = resolve_loaded;
+    auto dirty_now = hls::name(hls::select(resolve_loaded_now, hls::wrap<uint<32>>(last_map & ~this_map), static_cast<const uint<32>&>(dirty)), "dirty_now");
+    map_index lowest = 0_c;
+    for (int k = 31; k >= 0; --k) hls::when(hls::bit<0>(dirty_now >> k) == 1_c, [&] { lowest = map_index(k); });
+    const bit has_dirty = hls::name(dirty_now != 0_c, "has_dirty");
+    const auto dirty_after = hls::name(hls::wrap<uint<32>>(dirty_now & hls::wrap<uint<32>>(dirty_now - 1_c)), "dirty_after");
+    const bit next_read = hls::name(resolving & (dirty_after == 0_c) & (resolve_next < hls::constant<map_words>{}), "next_read");
+
     bank_request<D> write;
-    hls::when(writes, [&] {
-      write.addr = hls::wrap<uint<bank_address_bits>>(w.word);
-      write.wdata = pack_word<P>(word_pixels<P, D>{px, px});
-      write.byte_enable = hls::select(w.half, uint<4>(0b1100_c), uint<4>(0b0011_c));
+    hls::when(w2_valid, [&] {
+      write.addr = hls::wrap<uint<bank_address_bits>>(w2_job.word);
+      write.wdata = pack_word<P>(both);
+      write.byte_enable = hls::select(seen, hls::select(w2_job.half, uint<4>(0b1100_c), uint<4>(0b0011_c)), uint<4>(15_c));
       write.write = 1_c;
+      write_map(hls::bits<colour_word_bits<C> - 1, 5>(w2_job.word), this_map | bit_of_word);
       c.written = hls::wrap<uint<32>>(c.written + 1_c);
-      c.textured = hls::wrap<uint<32>>(c.textured + w.textured);
     }).elsewhen(clearing, [&] {
+      // The full clear (after reset, or a new background): every word, and both maps zeroed.
       write.addr = hls::wrap<uint<bank_address_bits>>(sweep);
       write.wdata = background_word;
       write.byte_enable = 15_c;
       write.write = 1_c;
+      hls::when(hls::bits<4, 0>(sweep) == 0_c, [&] {
+        for (auto& m : written) m.write(map_of(sweep), uint<32>(0_c));
+      });
       sweep.next = hls::wrap<word_index>(sweep + 1_c);
       c.clear_cycles = hls::wrap<uint<32>>(c.clear_cycles + 1_c);
       hls::when(sweep == hls::constant<colour_words<C> - 1>{}, [&] { clearing.next = 0_c; });
+    }).elsewhen(resolving, [&] {
+      hls::when(has_dirty, [&] {
+        write.addr = hls::wrap<uint<bank_address_bits>>(hls::cat(static_cast<const map_index&>(resolve_at), hls::wrap<uint<5>>(lowest)));
+        write.wdata = background_word;
+        write.byte_enable = 15_c;
+        write.write = 1_c;
+        c.resolve_writes = hls::wrap<uint<32>>(c.resolve_writes + 1_c);
+      });
+      hls::when(resolve_loaded_now, [&] { write_last_map(resolve_at, uint<32>(0_c)); });
+      c.resolve_cycles = hls::wrap<uint<32>>(c.resolve_cycles + 1_c);
+      resolve_loaded.next = next_read;
+      dirty.next = dirty_after;
+      hls::when(next_read, [&] {
+        for (auto& m : written) m.read(hls::wrap<map_index>(resolve_next));
+        resolve_at.next = hls::wrap<map_index>(resolve_next);
+        resolve_next.next = hls::wrap<map_count>(resolve_next + 1_c);
+      });
+      hls::when((dirty_after == 0_c) & (resolve_next == hls::constant<map_words>{}), [&] {
+        resolving.next = 0_c;
+        map_parity.next = !map_parity;
+      });
     });
+    hls::when(w2_valid, [&] { c.textured = hls::wrap<uint<32>>(c.textured + w2_job.textured); });
     colour_bank = write;
+
+    // The frame's last span has gone and every stage has drained: resolve.
+    const bit drained = hls::name(drawing & last_span & !depth_frame & !pending & !active & !depth->out.valid & depth->frame_ready &
+                                      beside_depth->empty & divider->idle & beside_texel->empty & sampler->idle & !w2_valid &
+                                      !clearing,
+                                  "drained");
+    hls::when(drained, [&] {
+      drawing.next = 0_c;
+      resolving.next = 1_c;
+      resolve_loaded.next = 0_c;
+      resolve_next.next = 0_c;
+      dirty.next = 0_c;
+    });
     hls::when(beside_texel->pop.valid & !texel_here, [&] { c.texel_waits = hls::wrap<uint<32>>(c.texel_waits + 1_c); });
-    hls::when(beside_texel->pop.valid & texel_here & !cleared, [&] { c.clear_waits = hls::wrap<uint<32>>(c.clear_waits + 1_c); });
     hls::when(active, [&] { c.emit_busy = hls::wrap<uint<32>>(c.emit_busy + 1_c); });
     hls::when(active & !emitted, [&] { c.emit_stalled = hls::wrap<uint<32>>(c.emit_stalled + 1_c); });
     texture_bank = sampler->bank;
     depth_bank = depth->bank;
 
     hls::when(starting, [&] {
-      clearing.next = 1_c;
-      sweep.next = 0_c;
+      // A full clear when the maps do not describe the bank (after reset) or the background
+      // changed; otherwise the resolve of the frame before has left the background in place.
+      hls::when(!maps_valid | (background != background_word), [&] {
+        clearing.next = 1_c;
+        sweep.next = 0_c;
+        maps_valid.next = 1_c;
+      });
       background_word.next = background;
+      drawing.next = 1_c;
       c.spans = 0_c;
       c.fragments = 0_c;
       c.written = 0_c;
@@ -281,16 +394,15 @@ struct colour_filler : hls::block<D> {
       c.emit_busy = 0_c;
       c.emit_stalled = 0_c;
       c.texel_waits = 0_c;
-      c.clear_waits = 0_c;
       c.clear_cycles = 0_c;
+      c.resolve_cycles = 0_c;
+      c.resolve_writes = 0_c;
     });
     count.next = hls::name_fields(c);
     counts = count;
     depth_counts_out = depth->counts;
     cache_counts_out = sampler->counts;
-    idle = hls::name(!depth_frame & !pending & !active & !depth->out.valid & depth->frame_ready & beside_depth->empty & divider->idle &
-                         beside_texel->empty & sampler->idle & !clearing,
-                     "idle");
+    idle = hls::name(!drawing & !resolving & !clearing & !depth_frame, "idle");
   }
 
 };

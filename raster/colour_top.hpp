@@ -63,6 +63,7 @@ struct colour_top : hls::block<D> {
   hls::reg<bit> frame_start{this, "frame_start", 0_c};  // the cycle after start: the fill's frame begins
   hls::reg<triangle_id<C, D>> records_out{this, "records_out"};
   hls::reg<colour_status<C, D>> counts{this, "counts"};
+  hls::reg<cache_counts<D>> texels_at_start{this, "texels_at_start"};  // the sampler counts from reset
 
   std::string module_name() const override { return std::string("colour_raster_") + C::name; }
   std::string source_header() const override { return "raster/colour_top.hpp"; }
@@ -88,7 +89,10 @@ struct colour_top : hls::block<D> {
     fetch->clear = starting;
     fetch->triangles = k.triangles;
     fetch->base = k.command_base;
-    fetch->bank_rdata = bank_rdata[C::spec.banks.commands];
+    using layout = triangle_layout<C>;
+    std::array<uint<32>, layout::bank_count> fetched_words;
+    for (int b = 0; b < layout::bank_count; ++b) fetched_words[static_cast<std::size_t>(b)] = bank_rdata[layout::banks[static_cast<std::size_t>(b)]];
+    fetch->bank_rdata = fetched_words;
     fetch.tick();
 
     setup->in.valid = fetch->item.valid & running;
@@ -103,6 +107,9 @@ struct colour_top : hls::block<D> {
     const bit record_out = hls::name(setup->out.valid & walker->in.ready, "record_out");
     hls::when(record_out, [&] { records_out.next = hls::wrap<triangle_id<C, hls::value_domain>>(records_out + 1_c); });
 
+    // Every triangle fetched, set up and walked: no span follows.
+    const bit all_spans = hls::name(running & !frame_start & fetch->done & (records_out == k.triangles) & walker->idle, "all_spans");
+    filler->last_span = all_spans;
     filler->spans.valid = walker->out.valid;
     filler->spans.data = walker->out.data;
     filler->frame_start = frame_start;
@@ -114,18 +121,27 @@ struct colour_top : hls::block<D> {
     filler.tick();
     walker->out.ready = filler->spans.ready;
 
-    std::array<bank_request<D>, bank_count> requests;
-    requests[C::spec.banks.commands] = fetch->bank;
-    requests[C::spec.banks.texture] = filler->texture_bank;
-    requests[C::spec.banks.depth] = filler->depth_bank;
-    requests[C::spec.banks.frame] = filler->colour_bank;
+    // Banks: the fill first; the triangle list in the cycles it leaves the depth and colour banks.
+    std::array<bank_request<D>, bank_count> fill_requests;
+    fill_requests[C::spec.banks.texture] = filler->texture_bank;
+    fill_requests[C::spec.banks.depth] = filler->depth_bank;
+    fill_requests[C::spec.banks.frame] = filler->colour_bank;
+    std::array<bit, layout::bank_count> free;
+    for (int b = 0; b < layout::bank_count; ++b) {
+      const auto& r = fill_requests[static_cast<std::size_t>(layout::banks[static_cast<std::size_t>(b)])];
+      free[static_cast<std::size_t>(b)] = !(r.read | r.write);
+    }
+    fetch->bank_free = free;
+    auto requests = fill_requests;
+    for (int b = 0; b < layout::bank_count; ++b) {
+      const auto bank_index = static_cast<std::size_t>(layout::banks[static_cast<std::size_t>(b)]);
+      hls::when(fetch->bank[b].read, [&] { requests[bank_index] = fetch->bank[b]; });
+    }
     bank = requests;
 
     // Done: every triangle fetched, set up and walked, and the fill drained (its colour
     // clear and the depth unit's frame start included).
-    const bit finished = hls::name(running & !frame_start & fetch->done & (records_out == k.triangles) & walker->idle &
-                                       filler->idle,
-                                   "finished");
+    const bit finished = hls::name(all_spans & filler->idle, "finished");
     hls::when(finished, [&] { state.next = uint<2>(top_phase::done); });
 
     count(starting, running, record_out);
@@ -153,7 +169,14 @@ struct colour_top : hls::block<D> {
     stage(s.fill, running, !filler->idle, 0_c);
     s.pixels = fill;
     s.depth = filler->depth_counts_out;
-    s.texels = filler->cache_counts_out;
+    // The texel cache counts since reset; the frame's are the difference.
+    const auto& texels = static_cast<const cache_counts<D>&>(filler->cache_counts_out);
+    const auto& base = static_cast<const cache_counts<D>&>(texels_at_start);
+    s.texels.hits = hls::wrap<uint<32>>(texels.hits - base.hits);
+    s.texels.misses = hls::wrap<uint<32>>(texels.misses - base.misses);
+    s.texels.refills = hls::wrap<uint<32>>(texels.refills - base.refills);
+    s.texels.stall_cycles = hls::wrap<uint<32>>(texels.stall_cycles - base.stall_cycles);
+    hls::when(starting, [&] { texels_at_start.next = texels; });
     counts.next = hls::name_fields(s);
     // The counts as they were when the frame finished; done is the phase itself, so that a
     // new start clears it at once.

@@ -73,25 +73,27 @@ bool colour_session::cycle(bool reset, bool start, bool may_finish, const std::m
   return true;
 }
 
-colour_frame_result colour_session::render(const raster::colour_frame_job<gv>& job, std::uint64_t max_cycles) {
-  if (job.triangles.size() > static_cast<std::size_t>(gv::max_triangles)) {
-    throw std::invalid_argument("colour_session: more triangles than the configuration's triangle ids hold");
-  }
-  colour_frame_result result;
-  board_.give_all(bank_owner::host);
-  std::vector<std::uint32_t> commands;
+long long colour_session::write_commands(board& b, const raster::colour_frame_job<gv>& job) {
+  using layout = raster::triangle_layout<gv>;
+  std::array<std::vector<std::uint32_t>, layout::bank_count> commands;
+  long long words_written = 0;
   for (const auto& t : job.triangles) {
     const auto words = raster::pack(t);
-    commands.insert(commands.end(), words.begin(), words.end());
+    for (int g = 0; g < layout::groups; ++g) {
+      for (int k = 0; k < layout::bank_count; ++k) {
+        const auto w = static_cast<std::size_t>(g * layout::bank_count + k);
+        commands[static_cast<std::size_t>(k)].push_back(w < words.size() ? words[w] : 0);
+      }
+    }
+    words_written += static_cast<long long>(words.size());
   }
-  result.command_words = static_cast<long long>(commands.size());
-  if (!commands.empty()) board_.host_write(gv::spec.banks.commands, colour_command_base, commands);
-  if (job.texture_words != textures_ && !job.texture_words.empty()) {
-    board_.host_write(gv::spec.banks.texture, 0, job.texture_words);
-    textures_ = job.texture_words;
+  for (int k = 0; k < layout::bank_count; ++k) {
+    if (!job.triangles.empty()) b.host_write(layout::banks[static_cast<std::size_t>(k)], colour_command_base, commands[static_cast<std::size_t>(k)]);
   }
-  board_.give_all(bank_owner::fpga);
+  return words_written;
+}
 
+std::map<std::string, hls::u128> colour_session::control_of(const raster::colour_frame_job<gv>& job) {
   using P = gv::pixel_format;
   raster::colour_control<gv, V> control;
   control.triangles = hls::uint<gv::triangle_bits>(job.triangles.size());
@@ -103,6 +105,22 @@ colour_frame_result colour_session::render(const raster::colour_frame_job<gv>& j
   control.depth_write = hls::uint<1>(1);
   std::map<std::string, hls::u128> ports;
   set_leaves(ports, "control", control);
+  return ports;
+}
+
+colour_frame_result colour_session::render(const raster::colour_frame_job<gv>& job, std::uint64_t max_cycles) {
+  if (job.triangles.size() > static_cast<std::size_t>(gv::max_triangles)) {
+    throw std::invalid_argument("colour_session: more triangles than the configuration's triangle ids hold");
+  }
+  colour_frame_result result;
+  board_.give_all(bank_owner::host);
+  result.command_words = write_commands(board_, job);
+  if (job.texture_words != textures_ && !job.texture_words.empty()) {
+    board_.host_write(gv::spec.banks.texture, 0, job.texture_words);
+    textures_ = job.texture_words;
+  }
+  board_.give_all(bank_owner::fpga);
+  const auto ports = control_of(job);
 
   if (!reset_done_) {
     for (int c = 0; c < reset_cycles_; ++c) cycle(true, false, false, ports);

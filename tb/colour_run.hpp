@@ -19,7 +19,8 @@ namespace tailor::tb {
 
 using gv = raster::gv_config;
 
-inline constexpr std::uint32_t colour_command_base = 0;
+// The triangle list's first word in each of its banks: past the depth buffer and the frame.
+inline constexpr std::uint32_t colour_command_base = 0x20000;
 
 struct colour_frame_result {
   std::vector<std::uint32_t> frame;             // the colour bank's words
@@ -36,6 +37,11 @@ class colour_session {
   // Renders one frame; the textures are written before the first frame and whenever they change.
   colour_frame_result render(const raster::colour_frame_job<gv>& job, std::uint64_t max_cycles = 4'000'000);
   const board& the_board() const { return board_; }
+
+  // The host's part of a frame: the triangle list striped over its banks (raster::triangle_layout;
+  // returns the words written), and the control registers (control_* inputs by name).
+  static long long write_commands(board& b, const raster::colour_frame_job<gv>& job);
+  static std::map<std::string, hls::u128> control_of(const raster::colour_frame_job<gv>& job);
 
  private:
   std::size_t input(const std::string& n) const;

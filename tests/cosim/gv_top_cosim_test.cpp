@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "host/gv_to_fixed.hpp"
 #include "raster/colour_top.hpp"
@@ -63,7 +64,7 @@ void print_status(const char* view, int frame, const tb::colour_frame_result& r)
 }  // namespace
 
 TEST(GvTop, CycleModelDrawsTheCsimFrames) {
-  const auto frames = plot_frames({0, 30});
+  const auto frames = plot_frames({0, 30, 31, 50});
   const auto design = hls::trace<top>();
   const auto ports = tb::port_names::of(design);
   const int reset = tb::reset_to_fill_pipelines(design);
@@ -73,8 +74,80 @@ TEST(GvTop, CycleModelDrawsTheCsimFrames) {
     const auto r = session.render(frames[i].job);
     ASSERT_TRUE(r.finished);
     print_status("cycle model", static_cast<int>(i), r);
+    if (std::getenv("GV_STATUS")) for (const auto& [k, v] : r.status) std::printf("    %s = %llu\n", k.c_str(), static_cast<unsigned long long>(v));
     EXPECT_EQ(differing(r.frame, frames[i].expected), 0) << "cycle model vs C-sim, frame " << i;
     EXPECT_EQ(r.status.at("pixels_written"), static_cast<std::uint64_t>(frames[i].counts.passed));
     EXPECT_EQ(r.status.at("pixels_fragments"), static_cast<std::uint64_t>(frames[i].counts.fragments));
   }
 }
+
+#ifdef TAILOR_GV_TOP_RTL
+TEST(GvTop, VerilatedRtlDrawsTheCsimFrames) {
+  // From reset (the full colour clear and the depth buffer's first clear), then two
+  // frames in a row (the resolve of the words the first wrote and the second does not).
+  const auto frames = plot_frames({0, 30, 31});
+  const auto design = hls::trace<top>();
+  const auto ports = tb::port_names::of(design);
+  const int reset = tb::reset_to_fill_pipelines(design);
+  tb::value_view model(std::make_unique<top<V>>());
+  tb::rtl_view<Vcolour_raster_gv_adapter> rtl;
+  tb::colour_session model_session(model, ports, reset), rtl_session(rtl, ports, reset);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto m = model_session.render(frames[i].job);
+    const auto r = rtl_session.render(frames[i].job);
+    ASSERT_TRUE(r.finished);
+    print_status("Verilated RTL", static_cast<int>(i), r);
+    EXPECT_EQ(differing(r.frame, frames[i].expected), 0) << "Verilated RTL vs C-sim, frame " << i;
+    EXPECT_EQ(r.cycles, m.cycles) << "frame " << i;
+    EXPECT_EQ(r.status, m.status) << "frame " << i;
+  }
+}
+
+TEST(GvTop, LockstepEveryCycle) {
+  // Every output of the three views (the netlist interpreter among them) compared every
+  // cycle over a whole frame from reset, the board model answering the cycle model's bank
+  // requests; the frame left in the colour bank is the C-sim's.
+  const auto frames = plot_frames({59});
+  const auto design = hls::trace<top>();
+  const int reset = tb::reset_to_fill_pipelines(design);
+  tb::value_view model(std::make_unique<top<V>>());
+  tb::colour_session session(model, tb::port_names::of(design), reset);
+  const auto cycles = session.render(frames[0].job).cycles + 1;
+  const auto cosim = tb::block_cosim<top>().with_rtl<Vcolour_raster_gv_adapter, tb::rtl_view>();
+  const auto ports = tb::port_names::of(cosim.design());
+  std::map<std::string, std::size_t> in, out;
+  for (std::size_t i = 0; i < ports.inputs.size(); ++i) in[ports.inputs[i]] = i;
+  for (std::size_t i = 0; i < ports.outputs.size(); ++i) out[ports.outputs[i]] = i;
+  // The host's side of the frame, as colour_session writes it.
+  auto board = std::make_shared<tb::board>();
+  tb::colour_session::write_commands(*board, frames[0].job);
+  board->host_write(gv::spec.banks.texture, 0, frames[0].job.texture_words);
+  board->give_all(tb::bank_owner::fpga);
+  const auto control = tb::colour_session::control_of(frames[0].job);
+  tb::stimulus stim = [&, board](std::uint64_t cycle, std::vector<hls::u128>& inputs, const std::vector<hls::u128>& previous) {
+    std::array<tb::bank_access, 4> requests;
+    for (int k = 0; k < 4; ++k) {
+      const std::string p = "bank_" + std::to_string(k) + "_";
+      auto& r = requests[static_cast<std::size_t>(k)];
+      r.addr = static_cast<std::uint32_t>(previous[out[p + "addr"]]);
+      r.wdata = static_cast<std::uint32_t>(previous[out[p + "wdata"]]);
+      r.byte_enable = static_cast<std::uint32_t>(previous[out[p + "byte_enable"]]);
+      r.write = previous[out[p + "write"]] != 0;
+      r.read = previous[out[p + "read"]] != 0;
+    }
+    if (cycle > static_cast<std::uint64_t>(reset)) board->fpga_cycle(requests);
+    std::fill(inputs.begin(), inputs.end(), 0);
+    if (cycle >= static_cast<std::uint64_t>(reset)) {
+      for (const auto& [name, value] : control) inputs[in[name]] = value;
+      inputs[in["control_start"]] = cycle == static_cast<std::uint64_t>(reset);
+    }
+    for (int k = 0; k < 4; ++k) inputs[in["bank_rdata_" + std::to_string(k)]] = board->read_data()[static_cast<std::size_t>(k)];
+  };
+  const auto result = cosim.run({.cycles = cycles, .reset_cycles = reset, .fst_on_mismatch = "gv_lockstep.fst"}, stim);
+  EXPECT_TRUE(result.passed()) << result.report();
+  board->give_all(tb::bank_owner::host);
+  const auto frame = board->host_read(gv::spec.banks.frame, 0, static_cast<std::uint32_t>(raster::colour_words<gv>));
+  EXPECT_EQ(differing(frame, frames[0].expected), 0) << "lockstep frame vs C-sim";
+  std::printf("[ cosim    ] %s\n", result.report().c_str());
+}
+#endif

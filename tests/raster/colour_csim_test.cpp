@@ -58,3 +58,28 @@ TEST(ColourCsim, BuiltinPlotAgainstTheReference) {
   }
   std::printf("[ gv csim ] every frame: worst PSNR %.2f dB (RGB555 alone, worst %.2f dB)\n", worst, worst_format);
 }
+
+TEST(ColourCsim, DroppingTrianglesThatHoldNoPixelCentreChangesNoPixel) {
+  // The host sends no triangle whose bounds hold no pixel centre: a sample of frames drawn
+  // with and without them is the same, bit for bit.
+  const auto s = h::builtin_gv_plot();
+  const auto textures = h::place_gv_textures(s);
+  long long dropped = 0, sent = 0;
+  for (int f = 0; f < s.frames; f += 6) {
+    const auto window = h::project_lit(s, h::light_gv_frame(s, f, C::width, C::height), C::width, C::height, 256);
+    h::gv_quantise_stats q_all, q_culled;
+    const auto all = h::to_fixed_gv(s, window, textures, q_all, true);
+    const auto culled = h::to_fixed_gv(s, window, textures, q_culled);
+    EXPECT_EQ(all.triangles.size(), culled.triangles.size() + static_cast<std::size_t>(q_culled.no_pixel));
+    r::colour_csim<C> a, b;
+    std::vector<std::uint32_t> fa, fb;
+    const auto na = a.render(all, fa);
+    const auto nb = b.render(culled, fb);
+    EXPECT_EQ(fa, fb) << "frame " << f;
+    EXPECT_EQ(na.fragments, nb.fragments);
+    dropped += q_culled.no_pixel;
+    sent += static_cast<long long>(culled.triangles.size());
+  }
+  std::printf("[ gv csim ] every 6th frame: %lld triangles sent, %lld dropped (no pixel centre in their bounds)\n", sent, dropped);
+  EXPECT_GT(dropped, 0);
+}
