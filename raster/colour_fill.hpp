@@ -66,12 +66,14 @@ struct colour_fill_counts {
   hls::uint<32, D> textured;         // of those, textured
   hls::uint<32, D> emit_busy;        // cycles a span was being emitted
   hls::uint<32, D> emit_stalled;     // of those, waiting for the depth unit
+  hls::uint<32, D> long_span_cycles;     // cycles a span of 16 pixels or more was being emitted
+  hls::uint<32, D> long_span_fragments;  // its pixels
   hls::uint<32, D> texel_waits;      // cycles the write waited for its texel
   hls::uint<32, D> clear_cycles;     // cycles of a full colour clear (after reset, a new background)
   hls::uint<32, D> resolve_cycles;   // cycles of the resolve at the frame's end
   hls::uint<32, D> resolve_writes;   // of those, background written to words the frame before wrote
-  HLS_FIELDS(spans, fragments, written, textured, emit_busy, emit_stalled, texel_waits, clear_cycles, resolve_cycles,
-             resolve_writes)
+  HLS_FIELDS(spans, fragments, written, textured, emit_busy, emit_stalled, long_span_cycles, long_span_fragments, texel_waits,
+             clear_cycles, resolve_cycles, resolve_writes)
 };
 
 template <class C, class D>
@@ -113,6 +115,7 @@ struct colour_filler : hls::block<D> {
   hls::reg<bit> active{this, "active", 0_c};
   hls::reg<colour_span<C, D>> current{this, "current"};
   hls::reg<group> pair{this, "pair"};
+  hls::reg<bit> long_span{this, "long_span", 0_c};  // the current span has 16 pixels or more
   hls::reg<attribute_values<C, D>> lane0{this, "lane0"};
   // Serialise: the lower pixel of the head pair has gone.
   hls::reg<bit> upper_next{this, "upper_next", 0_c};
@@ -198,7 +201,11 @@ struct colour_filler : hls::block<D> {
       pair.next = hls::wrap<group>(pair + 1_c);
       lane0.next = values_step<C>(static_cast<const attribute_values<C, D>&>(lane0), cur.look.planes, 2);
       c.fragments = hls::wrap<uint<32>>(c.fragments + item.covered[0] + item.covered[1]);
+      hls::when(long_span, [&] {
+        c.long_span_fragments = hls::wrap<uint<32>>(c.long_span_fragments + item.covered[0] + item.covered[1]);
+      });
     });
+    hls::when(active & long_span, [&] { c.long_span_cycles = hls::wrap<uint<32>>(c.long_span_cycles + 1_c); });
     const bit finishing = hls::name(emitted & last_pair, "finishing");
     hls::when(finishing, [&] { active.next = 0_c; });
     const bit take = hls::name(pending & (!active | finishing), "take");
@@ -208,6 +215,7 @@ struct colour_filler : hls::block<D> {
       active.next = 1_c;
       const auto first = hls::name(hls::bits<C::x_bits - 1, 1>(queued.x0), "first_pair");
       pair.next = first;
+      long_span.next = hls::name(queued.x1 - queued.x0 >= hls::constant<15>{}, "long");
       lane0.next = values_at_group<C>(queued.look.planes, hls::cat(first, uint<1>(0_c)), queued.y, natural_product{});
     });
     spans.ready = !pending | take;
@@ -393,6 +401,8 @@ struct colour_filler : hls::block<D> {
       c.textured = 0_c;
       c.emit_busy = 0_c;
       c.emit_stalled = 0_c;
+      c.long_span_cycles = 0_c;
+      c.long_span_fragments = 0_c;
       c.texel_waits = 0_c;
       c.clear_cycles = 0_c;
       c.resolve_cycles = 0_c;

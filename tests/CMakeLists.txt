@@ -308,9 +308,9 @@ set_tests_properties(docs.getting-started PROPERTIES LABELS package FIXTURES_REQ
 # The colour rasteriser (gv) in every view: cycle model, Verilated RTL, netlist on a sample.
 add_executable(gv_top_cosim_tests cosim/gv_top_cosim_test.cpp)
 target_link_libraries(gv_top_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster GTest::gtest_main)
-target_include_directories(gv_top_cosim_tests PRIVATE ${GEN})
+# The Verilated top is tailor-gv's (built once).
+target_link_libraries(gv_top_cosim_tests PRIVATE Vcolour_raster_gv tailor_verilated)
+target_include_directories(gv_top_cosim_tests PRIVATE ${PROJECT_BINARY_DIR}/apps/gv/gen)
+add_dependencies(gv_top_cosim_tests Vcolour_raster_gv_verilated)
 target_compile_definitions(gv_top_cosim_tests PRIVATE TAILOR_GV_TOP_RTL=1)
-tailor_emit(${GEN}/Vcolour_raster_gv.v ${GEN}/Vcolour_raster_gv_adapter.hpp Vcolour_raster_gv tailor-gen-test colour_raster_gv)
-target_sources(gv_top_cosim_tests PRIVATE ${GEN}/Vcolour_raster_gv_adapter.hpp)
-tailor_verilated_model(gv_top_cosim_tests Vcolour_raster_gv ${GEN}/Vcolour_raster_gv.v)
 gtest_discover_tests(gv_top_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
