@@ -10,3 +10,8 @@ target_link_libraries(raster_bench PRIVATE tailor_host tailor_tb tailor_raster b
                       Vraster_ir tailor_verilated)
 target_include_directories(raster_bench PRIVATE ${PROJECT_BINARY_DIR}/apps/ir/gen)
 add_dependencies(raster_bench Vraster_ir_verilated)
+
+# The geometric visualisation: the C-sim's frames a second against llvmpipe drawing the same
+# window triangles (a plain program: it times every frame of the plot, not one call).
+add_executable(gv_llvmpipe_bench gv_llvmpipe_bench.cpp)
+target_link_libraries(gv_llvmpipe_bench PRIVATE tailor_osmesa fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)

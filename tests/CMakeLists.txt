@@ -64,6 +64,15 @@ add_executable(gv_texture_tests raster/texture_test.cpp)
 target_link_libraries(gv_texture_tests PRIVATE tailor_raster GTest::gtest_main)
 target_include_directories(gv_texture_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(gv_texture_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
+# OSMesa's llvmpipe drawing the gv frames (reference/osmesa_renderer): llvmpipe on one thread,
+# within a bar of the reference (PNGs in gv_frames/). Not in the sanitizer configuration (no
+# tailor_osmesa there).
+if(NOT TAILOR_SANITIZE)
+  add_executable(gv_osmesa_tests reference/osmesa_renderer_test.cpp)
+  target_link_libraries(gv_osmesa_tests PRIVATE tailor_osmesa tailor_reference GTest::gtest_main)
+  target_compile_definitions(gv_osmesa_tests PRIVATE TAILOR_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  gtest_discover_tests(gv_osmesa_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()
 target_compile_definitions(unit_tests PRIVATE TAILOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 if(TAILOR_SANITIZE)
@@ -255,7 +264,7 @@ foreach(doc hls generator scene ir-model gv-model banks report raster board bitg
   add_test(NAME docs.${doc}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.sh $<TARGET_FILE:extract_examples>
             ${PROJECT_SOURCE_DIR}/docs/${doc}.md ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
-            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link>:$<TARGET_FILE_DIR:tailor-gv-reference> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_cosim> $<TARGET_FILE:tailor_gen> $<TARGET_FILE:tailor_hls> -lfmt)
+            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link>:$<TARGET_FILE_DIR:tailor-gv-reference>:$<TARGET_FILE_DIR:gv_llvmpipe_bench> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_cosim> $<TARGET_FILE:tailor_gen> $<TARGET_FILE:tailor_hls> -lfmt)
   set_tests_properties(docs.${doc} PROPERTIES LABELS unit)
 endforeach()
 # The flow's example runs Yosys and nextpnr (about 35 s): with the other tool runs.
