@@ -121,7 +121,7 @@ struct colour_top : hls::block<D> {
     filler.tick();
     walker->out.ready = filler->spans.ready;
 
-    // Banks: the fill first; the triangle list in the cycles it leaves the depth and colour banks.
+    // Banks: the fill first; the triangle list in the cycles it leaves the banks.
     std::array<bank_request<D>, bank_count> fill_requests;
     fill_requests[C::spec.banks.texture] = filler->texture_bank;
     fill_requests[C::spec.banks.depth] = filler->depth_bank;

@@ -1,6 +1,7 @@
-// The triangle fetch: each triangle's packed words striped over the command bank and the
-// depth and colour banks, a group of one word from each read in a cycle that the fill
-// leaves all of them free, assembled and held until setup takes the triangle.
+// The triangle fetch: each triangle's packed words striped over the four banks (the command
+// bank and the texture, depth and colour banks past their contents), a group of one word
+// from each read in a cycle that the fill leaves all of them free, assembled and held until
+// setup takes the triangle.
 #pragma once
 
 #include <array>
@@ -14,13 +15,13 @@ namespace tailor::raster {
 
 using namespace hls::literals;
 
-// Where a triangle's words are (docs/banks.md): word k of triangle i in bank banks[k % 3]
-// at base + i * groups + k / 3. The fill has the depth and colour banks first; the command
-// list takes the cycles it leaves, so a setup-limited frame reads three words a cycle and a
-// fill-limited one about one.
+// Where a triangle's words are (docs/banks.md): word k of triangle i in bank banks[k % 4]
+// at base + i * groups + k / 4. The fill has the texture, depth and colour banks first; the
+// command list takes the cycles it leaves them all, so a setup-limited frame reads four
+// words a cycle and a fill-limited one few.
 template <class C>
 struct triangle_layout {
-  static constexpr std::array<int, 3> banks{C::spec.banks.commands, C::spec.banks.depth, C::spec.banks.frame};
+  static constexpr std::array<int, 4> banks{C::spec.banks.commands, C::spec.banks.texture, C::spec.banks.depth, C::spec.banks.frame};
   static constexpr int bank_count = static_cast<int>(banks.size());
   static constexpr int words = packed_words<input_triangle<C, hls::value_domain>>;
   static constexpr int groups = (words + bank_count - 1) / bank_count;

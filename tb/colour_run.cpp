@@ -2,6 +2,7 @@
 // frame's control registers, the cycle loop and the colour bank's readback.
 #include "tb/colour_run.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "raster/colour_top.hpp"
@@ -73,8 +74,18 @@ bool colour_session::cycle(bool reset, bool start, bool may_finish, const std::m
   return true;
 }
 
+std::uint32_t colour_command_base(const raster::colour_frame_job<gv>& job) {
+  const auto used = std::max<std::size_t>(raster::colour_words<gv>, job.texture_words.size());
+  return static_cast<std::uint32_t>((used + 4095) / 4096 * 4096);
+}
+
 long long colour_session::write_commands(board& b, const raster::colour_frame_job<gv>& job) {
   using layout = raster::triangle_layout<gv>;
+  const auto base = colour_command_base(job);
+  if (base + job.triangles.size() * layout::groups > board::words_per_bank) {
+    throw std::invalid_argument("colour_session: " + std::to_string(job.triangles.size()) + " triangles of " +
+                                std::to_string(layout::groups) + " words a bank do not fit the banks past word " + std::to_string(base));
+  }
   std::array<std::vector<std::uint32_t>, layout::bank_count> commands;
   long long words_written = 0;
   for (const auto& t : job.triangles) {
@@ -88,7 +99,7 @@ long long colour_session::write_commands(board& b, const raster::colour_frame_jo
     words_written += static_cast<long long>(words.size());
   }
   for (int k = 0; k < layout::bank_count; ++k) {
-    if (!job.triangles.empty()) b.host_write(layout::banks[static_cast<std::size_t>(k)], colour_command_base, commands[static_cast<std::size_t>(k)]);
+    if (!job.triangles.empty()) b.host_write(layout::banks[static_cast<std::size_t>(k)], base, commands[static_cast<std::size_t>(k)]);
   }
   return words_written;
 }
@@ -97,7 +108,7 @@ std::map<std::string, hls::u128> colour_session::control_of(const raster::colour
   using P = gv::pixel_format;
   raster::colour_control<gv, V> control;
   control.triangles = hls::uint<gv::triangle_bits>(job.triangles.size());
-  control.command_base = hls::uint<19>(colour_command_base);
+  control.command_base = hls::uint<19>(colour_command_base(job));
   const auto background = raster::colour_pixel<gv>(raster::rgb8<V>{hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]),
                                                                     hls::uint<8, V>(job.background[2])});
   control.background = raster::pack_word<P>(raster::word_pixels<P, V>{background, background});

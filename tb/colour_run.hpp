@@ -19,8 +19,9 @@ namespace tailor::tb {
 
 using gv = raster::gv_config;
 
-// The triangle list's first word in each of its banks: past the depth buffer and the frame.
-inline constexpr std::uint32_t colour_command_base = 0x20000;
+// The triangle list's first word in each of its banks: past the depth buffer, the frame and
+// the textures, on a 4K-word boundary.
+std::uint32_t colour_command_base(const raster::colour_frame_job<gv>& job);
 
 struct colour_frame_result {
   std::vector<std::uint32_t> frame;             // the colour bank's words
