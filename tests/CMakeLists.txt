@@ -264,7 +264,7 @@ foreach(doc hls generator scene ir-model gv-model banks report raster board bitg
   add_test(NAME docs.${doc}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.sh $<TARGET_FILE:extract_examples>
             ${PROJECT_SOURCE_DIR}/docs/${doc}.md ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
-            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link>:$<TARGET_FILE_DIR:tailor-gv-reference>:$<TARGET_FILE_DIR:gv_llvmpipe_bench> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_cosim> $<TARGET_FILE:tailor_gen> $<TARGET_FILE:tailor_hls> -lfmt)
+            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link>:$<TARGET_FILE_DIR:tailor-gv-reference>:$<TARGET_FILE_DIR:tailor-gv>:$<TARGET_FILE_DIR:gv_llvmpipe_bench> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_cosim> $<TARGET_FILE:tailor_gen> $<TARGET_FILE:tailor_hls> -lfmt)
   set_tests_properties(docs.${doc} PROPERTIES LABELS unit)
 endforeach()
 # The flow's example runs Yosys and nextpnr (about 35 s): with the other tool runs.
