@@ -264,7 +264,7 @@ foreach(doc hls generator scene ir-model gv-model banks report raster board bitg
   add_test(NAME docs.${doc}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_examples.sh $<TARGET_FILE:extract_examples>
             ${PROJECT_SOURCE_DIR}/docs/${doc}.md ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
-            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link>:$<TARGET_FILE_DIR:tailor-gv-reference>:$<TARGET_FILE_DIR:tailor-gv>:$<TARGET_FILE_DIR:gv_llvmpipe_bench> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_cosim> $<TARGET_FILE:tailor_gen> $<TARGET_FILE:tailor_hls> -lfmt)
+            $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link>:$<TARGET_FILE_DIR:tailor-gv-reference>:$<TARGET_FILE_DIR:tailor-gv>:$<TARGET_FILE_DIR:tailor-render>:$<TARGET_FILE_DIR:gv_llvmpipe_bench> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_cosim> $<TARGET_FILE:tailor_gen> $<TARGET_FILE:tailor_hls> -lfmt)
   set_tests_properties(docs.${doc} PROPERTIES LABELS unit)
 endforeach()
 # The flow's example runs Yosys and nextpnr (about 35 s): with the other tool runs.
@@ -323,3 +323,13 @@ target_include_directories(gv_top_cosim_tests PRIVATE ${PROJECT_BINARY_DIR}/apps
 add_dependencies(gv_top_cosim_tests Vcolour_raster_gv_verilated)
 target_compile_definitions(gv_top_cosim_tests PRIVATE TAILOR_GV_TOP_RTL=1)
 gtest_discover_tests(gv_top_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
+
+# The one main program: its configurations, picked by name or by the scene's pipeline.
+add_test(NAME render.lists_every_configuration
+  COMMAND sh -c "$<TARGET_FILE:tailor-render> --list | grep -q '^  ir ' && $<TARGET_FILE:tailor-render> --list | grep -q '^  gv '")
+add_test(NAME render.gv_scene_picks_gv
+  COMMAND sh -c "$<TARGET_FILE:tailor-render> ${PROJECT_SOURCE_DIR}/scenes/gv_plot.scene --first 59 --frames 1 --no-cycle-model --no-frames -o render_gv | grep -q 'every view drew every frame bit for bit'"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME render.unknown_configuration_is_refused
+  COMMAND sh -c "$<TARGET_FILE:tailor-render> --config nonesuch 2>&1 | grep -q \"no configuration named 'nonesuch'\"")
+set_tests_properties(render.lists_every_configuration render.gv_scene_picks_gv render.unknown_configuration_is_refused PROPERTIES LABELS unit)

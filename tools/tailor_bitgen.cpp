@@ -78,7 +78,49 @@ struct large_config {
   std::string name, top;
 };
 const std::vector<large_config> large_configs = {{"raster_ir", "raster_ir_parallel_setup"},
-                                                 {"raster_ir_serial", "raster_ir_serial_setup"}};
+                                                 {"raster_ir_serial", "raster_ir_serial_setup"},
+                                                 {"colour_raster_gv", "colour_raster_gv"}};
+
+// A part's resources (its data sheet) and what a synthesis's cells take of them.
+struct part {
+  std::string name;
+  long long luts, ffs, brams, multipliers;
+};
+const std::vector<part> ecp5_parts = {{"LFE5U-12F", 12000, 12000, 32, 28}, {"LFE5U-25F", 24000, 24000, 56, 28},
+                                      {"LFE5U-45F", 44000, 44000, 108, 72}, {"LFE5U-85F", 84000, 84000, 208, 156}};
+const std::vector<part> xc7_parts = {{"XC7A35T", 20800, 41600, 50, 90}, {"XC7A50T", 32600, 65200, 75, 120},
+                                     {"XC7A100T", 63400, 126800, 135, 240}, {"XC7A200T", 134600, 269200, 365, 740}};
+
+// LUTs (carry cells and LUT RAM counted as the LUTs they take), flip-flops, block RAMs
+// (36 Kb on 7-series, an 18 Kb half counting as a half) and multipliers of a cell count.
+json resources_of(const json& cells, const std::string& family) {
+  auto n = [&](const char* c) { return cells.contains(c) ? cells.at(c).get<long long>() : 0LL; };
+  json r;
+  if (family == "ecp5") {
+    r["luts"] = n("LUT4") + 2 * n("CCU2C") + 4 * n("TRELLIS_DPR16X4");
+    r["ffs"] = n("TRELLIS_FF");
+    r["brams"] = n("DP16KD") + n("PDPW16KD");
+    r["multipliers"] = n("MULT18X18D");
+  } else {
+    r["luts"] = n("LUT1") + n("LUT2") + n("LUT3") + n("LUT4") + n("LUT5") + n("LUT6") + 4 * n("RAM32M") + 4 * n("RAM64M") +
+                2 * n("RAM32X1D") + 2 * n("RAM64X1D") + 4 * n("RAM128X1D") + n("SRL16E") + n("SRLC32E");
+    r["ffs"] = n("FDRE") + n("FDSE") + n("FDCE") + n("FDPE");
+    r["brams"] = n("RAMB36E1") + (n("RAMB18E1") + 1) / 2;
+    r["multipliers"] = n("DSP48E1");
+  }
+  return r;
+}
+
+// The smallest part of the family that holds the resources, or "none of" the family's parts.
+std::string smallest_part(const json& r, const std::string& family) {
+  for (const auto& p : family == "ecp5" ? ecp5_parts : xc7_parts) {
+    if (r["luts"].get<long long>() <= p.luts && r["ffs"].get<long long>() <= p.ffs && r["brams"].get<long long>() <= p.brams &&
+        r["multipliers"].get<long long>() <= p.multipliers) {
+      return p.name;
+    }
+  }
+  return "none of " + std::string(family == "ecp5" ? "LFE5U-12F..85F" : "XC7A35T..200T");
+}
 
 class step_timer {
  public:
@@ -344,7 +386,13 @@ void synthesise_large_fpgas(flow& f) {
     const auto script = yosys_script(f.out, "large_" + family, rtl_files, synth + " -top tailor_all_configs", stat);
     run("yosys -q -s " + quote(script), f.out / fmt::format("large_{}_yosys.log", family));
     const auto modules = read_stat_modules(stat);
-    for (const auto& c : large_configs) f.report["large_fpgas"][c.name][family] = hierarchy_cells(modules, c.top);
+    for (const auto& c : large_configs) {
+      const auto cells = hierarchy_cells(modules, c.top);
+      f.report["large_fpgas"][c.name][family] = cells;
+      const auto r = resources_of(cells, family);
+      f.report["large_fpgas"][c.name][family + "_resources"] = r;
+      f.report["large_fpgas"][c.name][family + "_smallest_part"] = smallest_part(r, family);
+    }
     f.report["seconds"]["large_" + family] = t.done();
   }
   f.report["large_fpgas"]["fmax"] =
@@ -399,7 +447,10 @@ std::string summary_text(const flow& f) {
         for (const auto& [cell, n] : r["large_fpgas"][c.name][family].items()) {
           if (n.get<long long>() >= 1) line += fmt::format(" {} {}", cell, n.get<long long>());
         }
-        s << fmt::format("  {} on {}:{}\n", c.name, family, line);
+        const auto& res = r["large_fpgas"][c.name][std::string(family) + "_resources"];
+        s << fmt::format("  {} on {}:{}\n      {} LUTs, {} flip-flops, {} block RAMs, {} multipliers: fits {} (by cell counts, before place and route)\n",
+                         c.name, family, line, res["luts"].get<long long>(), res["ffs"].get<long long>(), res["brams"].get<long long>(),
+                         res["multipliers"].get<long long>(), r["large_fpgas"][c.name][std::string(family) + "_smallest_part"].get<std::string>());
       }
     }
     s << "  large FPGAs  resources only; fmax " << r["large_fpgas"]["fmax"].get<std::string>() << "\n";

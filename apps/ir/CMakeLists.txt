@@ -1,10 +1,15 @@
-# tailor-ir: the main job. Its RTL views are the tops emitted at build time and Verilated.
+# The infrared configuration's job and main program (a library, for tailor-ir and
+# tailor-render). Its RTL views are the tops emitted at build time and Verilated.
 set(IR_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
-add_executable(tailor-ir main.cpp ir_job.cpp frame_record.cpp)
-target_link_libraries(tailor-ir PRIVATE tailor_host tailor_reference tailor_tb tailor_raster nlohmann_json::nlohmann_json CLI11::CLI11)
-target_include_directories(tailor-ir PRIVATE ${IR_GEN})
+add_library(tailor_ir_app STATIC ir_main.cpp ir_job.cpp frame_record.cpp)
+target_link_libraries(tailor_ir_app PUBLIC tailor_host tailor_reference tailor_tb tailor_raster nlohmann_json::nlohmann_json CLI11::CLI11)
+target_include_directories(tailor_ir_app PRIVATE ${IR_GEN})
 foreach(top raster_ir raster_ir_serial)
   tailor_emit(${IR_GEN}/V${top}.v ${IR_GEN}/V${top}_adapter.hpp V${top} tailor-gen ${top})
-  target_sources(tailor-ir PRIVATE ${IR_GEN}/V${top}_adapter.hpp)
-  tailor_verilated_model(tailor-ir V${top} ${IR_GEN}/V${top}.v)
+  target_sources(tailor_ir_app PRIVATE ${IR_GEN}/V${top}_adapter.hpp)
+  tailor_verilated_model(tailor_ir_app V${top} ${IR_GEN}/V${top}.v)
 endforeach()
+# The Verilated models are imported archives: whoever links the app links them too.
+target_link_libraries(tailor_ir_app INTERFACE Vraster_ir Vraster_ir_serial tailor_verilated)
+add_executable(tailor-ir tailor_ir.cpp)
+target_link_libraries(tailor-ir PRIVATE tailor_ir_app)

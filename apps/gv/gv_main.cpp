@@ -1,6 +1,7 @@
-// tailor-gv: renders geometric-visualisation scenes through the colour pipeline in every
-// view, checks them against each other and the reference, and writes frames, a report with
-// each frame's pipeline statistics, the benchmark's figures and a plot of cycles per frame.
+// The geometric-visualisation configuration's main program (tailor-gv, and tailor-render
+// --config gv): renders gv scenes through the colour pipeline in every view, checks them
+// against each other and the reference, and writes frames, a report with each frame's
+// pipeline statistics, the benchmark's figures and a plot of cycles per frame.
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
@@ -8,10 +9,11 @@
 #include <iostream>
 
 #include "apps/gv/gv_job.hpp"
+#include "apps/gv/gv_main.hpp"
 #include "host/scene.hpp"
 #include "raster/config.hpp"
 
-int main(int argc, char** argv) {
+int tailor::gv::gv_main(int argc, char** argv) {
   CLI::App app{"tailor-gv: the geometric-visualisation pipeline on scenes, in every view"};
   std::vector<std::string> scenes;
   tailor::gv::job_options o;

@@ -1,5 +1,6 @@
-// tailor-ir: renders infrared scenes through the bit-accurate pipeline in every view,
-// checks them against each other and the reference, and writes frames and a report.
+// The infrared configuration's main program (tailor-ir, and tailor-render --config ir):
+// renders infrared scenes through the bit-accurate pipeline in every view, checks them
+// against each other and the reference, and writes frames and a report.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -9,10 +10,11 @@
 
 #include "apps/ir/frame_record.hpp"
 #include "apps/ir/ir_job.hpp"
+#include "apps/ir/ir_main.hpp"
 #include "host/scene.hpp"
 #include "raster/config.hpp"
 
-int main(int argc, char** argv) {
+int tailor::ir::ir_main(int argc, char** argv) {
   CLI::App app{"tailor-ir: the infrared pipeline on scenes, in every view"};
   std::vector<std::string> scenes;
   tailor::ir::job_options o;
