@@ -26,12 +26,8 @@ colour_session::colour_session(view& device, const port_names& ports, int reset_
     : device_(device), ports_(ports), reset_cycles_(reset_cycles) {
   for (std::size_t i = 0; i < ports_.inputs.size(); ++i) in_[ports_.inputs[i]] = i;
   for (std::size_t i = 0; i < ports_.outputs.size(); ++i) out_[ports_.outputs[i]] = i;
-  for (int k = 0; k < board::banks; ++k) {
-    const std::string p = "bank_" + std::to_string(k);
-    rdata_[static_cast<std::size_t>(k)] = input("bank_rdata_" + std::to_string(k));
-    request_[static_cast<std::size_t>(k)] = {output(p + "_addr"), output(p + "_wdata"), output(p + "_byte_enable"),
-                                             output(p + "_write"), output(p + "_read")};
-  }
+  banks_ = std::make_unique<bank_ports>([this](const std::string& n) { return input(n); },
+                                        [this](const std::string& n) { return output(n); });
   done_ = output("status_done");
   start_ = input("control_start");
 }
@@ -56,19 +52,10 @@ bool colour_session::cycle(bool reset, bool start, bool may_finish, const std::m
     for (const auto& [name, value] : control) device_.set_input(input(name), value);
     device_.set_input(start_, start ? 1 : 0);
   }
-  for (int k = 0; k < board::banks; ++k) device_.set_input(rdata_[static_cast<std::size_t>(k)], board_.read_data()[static_cast<std::size_t>(k)]);
+  banks_->give_read_data(device_, board_);
   device_.eval();
   if (may_finish && device_.output(done_)) return false;
-  std::array<bank_access, board::banks> access;
-  for (int k = 0; k < board::banks; ++k) {
-    const auto& r = request_[static_cast<std::size_t>(k)];
-    auto& a = access[static_cast<std::size_t>(k)];
-    a.addr = static_cast<std::uint32_t>(device_.output(r.addr));
-    a.wdata = static_cast<std::uint32_t>(device_.output(r.wdata));
-    a.byte_enable = static_cast<std::uint32_t>(device_.output(r.byte_enable));
-    a.write = device_.output(r.write) != 0;
-    a.read = device_.output(r.read) != 0;
-  }
+  const auto access = banks_->requests(device_);
   if (!reset) board_.fpga_cycle(access);
   device_.clock(reset);
   return true;

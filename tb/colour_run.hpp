@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "raster/colour_csim.hpp"
+#include "tb/bank_ports.hpp"
 #include "tb/board.hpp"
 #include "tb/raster_run.hpp"
 #include "tb/view.hpp"
@@ -56,11 +57,7 @@ class colour_session {
   board board_;
   std::vector<std::uint32_t> textures_;
   std::map<std::string, std::size_t> in_, out_;
-  std::array<std::size_t, board::banks> rdata_{};
-  struct request_ports {
-    std::size_t addr, wdata, byte_enable, write, read;
-  };
-  std::array<request_ports, board::banks> request_{};
+  std::unique_ptr<bank_ports> banks_;
   std::size_t done_ = 0, start_ = 0;
 };
 

@@ -5,6 +5,7 @@
 
 #include "raster/packing.hpp"
 #include "raster/top.hpp"
+#include "tb/bank_ports.hpp"
 
 namespace tailor::tb {
 
@@ -133,17 +134,7 @@ run_result run_frame(view& device, const port_names& ports, const board_image& i
     if (it == out_index.end()) throw std::logic_error("run_frame: no output port " + n);
     return it->second;
   };
-  std::array<std::size_t, board::banks> rdata_port;
-  struct request_ports {
-    std::size_t addr, wdata, byte_enable, write, read;
-  };
-  std::array<request_ports, board::banks> request;
-  for (int k = 0; k < board::banks; ++k) {
-    const std::string p = "bank_" + std::to_string(k);
-    rdata_port[static_cast<std::size_t>(k)] = input("bank_rdata_" + std::to_string(k));
-    request[static_cast<std::size_t>(k)] = {output(p + "_addr"), output(p + "_wdata"), output(p + "_byte_enable"),
-                                            output(p + "_write"), output(p + "_read")};
-  }
+  const bank_ports banks(input, output);
   const std::size_t done = output("status_done");
   const std::size_t start = input("control_start");
   run_result result;
@@ -156,7 +147,7 @@ run_result run_frame(view& device, const port_names& ports, const board_image& i
       device.set_input(start, cycle == static_cast<std::uint64_t>(reset_cycles) ? 1 : 0);
       if (started == 0) started = cycle;
     }
-    for (int k = 0; k < board::banks; ++k) device.set_input(rdata_port[static_cast<std::size_t>(k)], b.read_data()[static_cast<std::size_t>(k)]);
+    banks.give_read_data(device, b);
     device.eval();
     if (!reset && cycle > started && device.output(done)) {
       result.finished = true;
@@ -166,16 +157,7 @@ run_result run_frame(view& device, const port_names& ports, const board_image& i
       }
       break;
     }
-    std::array<bank_access, board::banks> access;
-    for (int k = 0; k < board::banks; ++k) {
-      const auto& r = request[static_cast<std::size_t>(k)];
-      auto& a = access[static_cast<std::size_t>(k)];
-      a.addr = static_cast<std::uint32_t>(device.output(r.addr));
-      a.wdata = static_cast<std::uint32_t>(device.output(r.wdata));
-      a.byte_enable = static_cast<std::uint32_t>(device.output(r.byte_enable));
-      a.write = device.output(r.write) != 0;
-      a.read = device.output(r.read) != 0;
-    }
+    const auto access = banks.requests(device);
     if (!reset) b.fpga_cycle(access);
     device.clock(reset);
   }
