@@ -226,7 +226,7 @@ std::string scene_report::summary(const job_options& o) const {
 std::string scene_report::cycles_plot_svg() const {
   // A stacked bar a frame: the fill emitting, the fill waiting on the front end (fetch,
   // setup, walk), the colour clear and resolve; a line at the goal.
-  const int width = 900, height = 420, left = 70, bottom = 40, top_margin = 30;
+  const int width = 900, height = 440, left = 70, bottom = 40, top_margin = 50;
   std::uint64_t peak = 228000;
   for (const auto& f : frames) peak = std::max(peak, f.cycles);
   const double scale = static_cast<double>(height - bottom - top_margin) / static_cast<double>(peak);
@@ -236,6 +236,8 @@ std::string scene_report::cycles_plot_svg() const {
                                 width, height);
   svg += fmt::format("<text x=\"{}\" y=\"18\">{}: cycles per frame (blue: fill emitting; orange: fill waiting on fetch and setup; grey: clear and resolve)</text>\n",
                      left, name);
+  svg += fmt::format("<text x=\"{}\" y=\"{}\">strip under a bar: the frame is fill-limited (dark blue) or setup-limited (dark orange)</text>\n",
+                     left, 36);
   auto y_of = [&](double v) { return static_cast<double>(height - bottom) - v * scale; };
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const auto& f = frames[i];
@@ -249,7 +251,10 @@ std::string scene_report::cycles_plot_svg() const {
                          std::max(1.0, bar - 1), value * scale, colour);
       base += value;
     }
-    if (i % 10 == 0) svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\">{}</text>\n", x, height - bottom + 15, f.frame);
+    // The frame's limiting stage, a strip under its bar.
+    svg += fmt::format("<rect x=\"{:.1f}\" y=\"{}\" width=\"{:.1f}\" height=\"4\" fill=\"{}\"/>\n", x, height - bottom + 2,
+                       std::max(1.0, bar - 1), f.limited_by == "fill" ? "#1d3d6e" : "#a35a10");
+    if (i % 10 == 0) svg += fmt::format("<text x=\"{:.1f}\" y=\"{}\">{}</text>\n", x, height - bottom + 18, f.frame);
   }
   svg += fmt::format("<line x1=\"{}\" x2=\"{}\" y1=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"red\" stroke-dasharray=\"4\"/>\n", left, width - 20,
                      y_of(228000), y_of(228000));
