@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <random>
+#include <string>
 
 #include "host/gv_to_fixed.hpp"
 #include "reference/gv_reference.hpp"
@@ -23,6 +27,91 @@ h::rgb_image quantised(h::rgb_image img) {
     c = static_cast<std::uint8_t>((five << 3) | (five >> 2));
   }
   return img;
+}
+
+// The specification of colour_csim's frames: the pipeline's functions called pixel by pixel in
+// the plainest way (every plane evaluated at the pixel by plane_value(), the depth test, then
+// the divide, the sample, MODULATE and the packer for each pixel that passed). colour_csim
+// calls the same functions in a faster order; its frames and counts must be these, bit for bit.
+class per_pixel_csim {
+ public:
+  using V = hls::value_domain;
+  using P = C::pixel_format;
+  static constexpr int words = C::width * C::height / P::pixels_per_word;
+
+  r::colour_counts render(const r::colour_frame_job<C>& job, std::vector<std::uint32_t>& frame) {
+    r::colour_counts n;
+    const auto background = r::colour_pixel<C>(
+        r::rgb8<V>{hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]), hls::uint<8, V>(job.background[2])});
+    frame.assign(words, static_cast<std::uint32_t>(r::pack_word<P>(r::word_pixels<P, V>{background, background}).to_uint64()));
+    depth_.new_frame();
+    auto natural = [](const auto& a, const auto& b) { return a * b; };
+    for (const auto& t : job.triangles) {
+      ++n.triangles;
+      const auto rec = r::run_setup<C>(t);
+      if (!static_cast<bool>(rec.valid)) continue;
+      ++n.valid_triangles;
+      for (auto w = r::walk_start<C>(rec, natural); !static_cast<bool>(r::walk_done<C>(rec, w)); w = r::walk_next<C>(rec, w)) {
+        hls::uint<1> nonempty;
+        const auto s = r::walk_span<C>(rec, w, r::triangle_id<C, V>(0), nonempty);
+        if (!static_cast<bool>(nonempty)) continue;
+        ++n.spans;
+        const int y = static_cast<int>(s.y.to_uint64()), x0 = static_cast<int>(s.x0.to_uint64()), x1 = static_cast<int>(s.x1.to_uint64());
+        for (int x = x0; x <= x1; ++x) pixel(job, rec, x, y, frame, n);
+      }
+    }
+    return n;
+  }
+
+ private:
+  void pixel(const r::colour_frame_job<C>& job, const r::triangle_record<C, V>& rec, int x, int y, std::vector<std::uint32_t>& frame,
+             r::colour_counts& n) {
+    r::attribute_values<C, V> values;
+    for (int a = 0; a < r::attributes<C>::count; ++a)
+      values[a] = r::plane_value<C>(rec.planes[a], hls::uint<C::x_bits, V>(x), r::line_y<C, V>(y), r::natural_product{});
+    const auto f = r::fragment_of<C>(values);
+    ++n.fragments;
+    const std::size_t word = static_cast<std::size_t>(y * C::width + x) / P::pixels_per_word;
+    const auto k = static_cast<std::size_t>(x % P::pixels_per_word);
+    r::depth_csim<r::depth16>::depths depth{};
+    r::depth_csim<r::depth16>::mask covered{};
+    depth[k] = f.depth;
+    covered[k] = true;
+    if (!depth_.test(word, depth, covered, r::depth_func::less, true, 0xffff)[k]) return;
+    ++n.passed;
+    auto c = f.colour;
+    if (static_cast<bool>(rec.shading.textured)) {
+      ++n.textured;
+      const auto uv = r::perspective_divide<r::colour_divider>(r::divide_request(f.s, f.t, f.q));
+      const auto texel = r::sample_texel<r::texel_format::rgb555>(r::texture_request(uv, rec.shading.texture), [&](const hls::uint<r::texture_word_bits, V>& w) {
+        const auto i = static_cast<std::size_t>(w.to_uint64());
+        return hls::uint<32, V>(i < job.texture_words.size() ? job.texture_words[i] : 0);
+      });
+      c = r::modulate(c, texel);
+    }
+    auto px = r::unpack_word<P>(frame[word]);
+    px[k] = r::colour_pixel<C>(c);
+    frame[word] = static_cast<std::uint32_t>(r::pack_word<P>(px).to_uint64());
+  }
+
+  r::depth_csim<r::depth16> depth_{words};
+};
+
+std::uint64_t fnv1a(const std::vector<std::uint32_t>& words) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const auto w : words) {
+    for (int b = 0; b < 4; ++b) h = (h ^ ((w >> (8 * b)) & 0xff)) * 1099511628211ull;
+  }
+  return h;
+}
+
+void expect_same_counts(const r::colour_counts& a, const r::colour_counts& b, const std::string& where) {
+  EXPECT_EQ(a.triangles, b.triangles) << where;
+  EXPECT_EQ(a.valid_triangles, b.valid_triangles) << where;
+  EXPECT_EQ(a.spans, b.spans) << where;
+  EXPECT_EQ(a.fragments, b.fragments) << where;
+  EXPECT_EQ(a.passed, b.passed) << where;
+  EXPECT_EQ(a.textured, b.textured) << where;
 }
 
 }  // namespace
@@ -82,4 +171,122 @@ TEST(ColourCsim, DroppingTrianglesThatHoldNoPixelCentreChangesNoPixel) {
   }
   std::printf("[ gv csim ] every 6th frame: %lld triangles sent, %lld dropped (no pixel centre in their bounds)\n", sent, dropped);
   EXPECT_GT(dropped, 0);
+}
+
+// Each frame of the built-in plot, drawn in order by one C-sim (its depth tags running on, a
+// real clear every 15th frame): FNV-1a of the colour bank's words (bytes, low first), recorded
+// from the per-pixel C-sim that colour_csim was before it stepped its planes along spans.
+constexpr std::uint64_t plot_frame_hashes[60] = {
+    0x5b3d5907a41514d8ull, 0x5ce970229afa50ccull, 0x20dd7ad5fdc6b66aull, 0x9f9670988a2fbae2ull,  // 0 to 3
+    0xa88d7645b33ee6beull, 0xc9322f2dd9942275ull, 0x4d956ec5658e7b9full, 0xff00d553645bd06dull,  // 4 to 7
+    0x7e65b3ac60a1edd6ull, 0xe96ff558186bd302ull, 0xedad2c7bfa4aca06ull, 0x067d81163616cd05ull,  // 8 to 11
+    0x592f37308c1eab90ull, 0x3d64e8510e545f0cull, 0x7fa920a4968fdce0ull, 0x35967d06048eda9cull,  // 12 to 15
+    0xc8a22ae9b0846217ull, 0x45aeb5e94d320271ull, 0x04903ffa19468f3eull, 0xe4e933854c42aa4cull,  // 16 to 19
+    0x51e68773f7368219ull, 0x8ffd73780d5743b9ull, 0x4ea532635416cea4ull, 0xab947aa4ff888aa5ull,  // 20 to 23
+    0x20826013e1fb38caull, 0x12158e00fe6ed2afull, 0xe7cb7c5a34a40771ull, 0x869149011d7c1708ull,  // 24 to 27
+    0xa22ce45fd4aefab9ull, 0x53be49f48d44f9f5ull, 0xe77a9c1ea259bce8ull, 0x7112a886e04c0dfbull,  // 28 to 31
+    0xb7e9843a27cb615bull, 0xbc60db85badb0c1full, 0xeae04534f1379d81ull, 0xfa1afd156fbf49a0ull,  // 32 to 35
+    0x2053367e3374b7dbull, 0xde692b06e239e98full, 0x73b2a5e24bcf9174ull, 0xe8ac13fe5230866cull,  // 36 to 39
+    0x5a6350baf031c053ull, 0xaec02a5a86ad262bull, 0x0f78c1f3d7b18435ull, 0x6fce585b97040e0eull,  // 40 to 43
+    0xcc6c07fa3f1fe3c1ull, 0x2509633d460b8adeull, 0x156c386fb1615c97ull, 0xa92fbd4859717589ull,  // 44 to 47
+    0x5054ccda0518c01dull, 0x86ed7d89a3d57ec3ull, 0x0a3e84022b4d6681ull, 0x9e6d30b69dc7bd89ull,  // 48 to 51
+    0x52c37208108e6c9aull, 0x945a5b8eea4de08full, 0xedad0b1c6f6dc59cull, 0x87ac0f24fc444740ull,  // 52 to 55
+    0x28e32d72c4991dd3ull, 0xf341b6dc65e8a94aull, 0xdc60e8bc439a5f18ull, 0xa303459adc34382aull,  // 56 to 59
+};
+
+TEST(ColourCsim, BuiltinPlotFramesAreThoseOfThePerPixelSpecification) {
+  const auto s = h::builtin_gv_plot();
+  const auto textures = h::place_gv_textures(s);
+  r::colour_csim<C> sim;
+  per_pixel_csim spec;
+  ASSERT_EQ(s.frames, 60);
+  std::vector<std::uint32_t> got, want;
+  const bool print = std::getenv("GV_CSIM_PRINT_HASHES") != nullptr;
+  for (int f = 0; f < s.frames; ++f) {
+    const auto window = h::project_lit(s, h::light_gv_frame(s, f, C::width, C::height), C::width, C::height, 256);
+    h::gv_quantise_stats q;
+    const auto job = h::to_fixed_gv(s, window, textures, q);
+    const auto n = sim.render(job, got);
+    const auto m = spec.render(job, want);
+    const std::string where = "frame " + std::to_string(f);
+    expect_same_counts(n, m, where);
+    EXPECT_TRUE(got == want) << where << ": the C-sim's frame is not the per-pixel specification's";
+    if (print) std::printf("    0x%016llxull,  // %d\n", static_cast<unsigned long long>(fnv1a(want)), f);
+    EXPECT_EQ(fnv1a(want), plot_frame_hashes[f]) << where << ": the specification's frame changed";
+    EXPECT_EQ(fnv1a(got), plot_frame_hashes[f]) << where;
+  }
+}
+
+namespace {
+
+// Random frames that the plot does not draw: untextured triangles beside textured ones,
+// nearest and bilinear, clamp and repeat, textures of 1 to 2^15 texels a side (past 1024 reads
+// as 1024) some of them past the bank's end, both windings (back faces fail setup), spans of
+// one pixel, spans at the frame's edges, vertices in the guard band, ties in depth.
+r::colour_frame_job<C> random_job(std::mt19937& rng) {
+  using V = hls::value_domain;
+  r::colour_frame_job<C> job;
+  std::uniform_int_distribution<std::uint32_t> word(0, 0xffffffffu);
+  job.texture_words.resize(std::uniform_int_distribution<std::size_t>(1, 5000)(rng));
+  for (auto& w : job.texture_words) w = word(rng);
+  job.background = {static_cast<int>(word(rng) % 256), static_cast<int>(word(rng) % 256), static_cast<int>(word(rng) % 256)};
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  auto chance = [&](double p) { return uniform(0, 1) < p; };
+  const int triangles = std::uniform_int_distribution<int>(1, 400)(rng);
+  const double q_flat = uniform(0.05, 1.0);  // every vertex at one depth now and then: ties
+  for (int i = 0; i < triangles; ++i) {
+    r::input_triangle<C, V> t;
+    // Sizes from a pixel to beyond the frame, anywhere in the guard band.
+    const double size = std::exp(uniform(std::log(0.5), std::log(900.0)));
+    const double cx = uniform(-200, 712), cy = uniform(-200, 584);
+    const bool flat = chance(0.2);
+    for (auto* v : {&t.v0, &t.v1, &t.v2}) {
+      const double x = std::clamp(cx + uniform(-size, size), -1000.0, 1000.0), y = std::clamp(cy + uniform(-size, size), -1000.0, 1000.0);
+      v->x = hls::sint<C::coord_bits, V>(std::lround(x * 64));
+      v->y = hls::sint<C::coord_bits, V>(std::lround(y * 64));
+      const double q = flat ? q_flat : uniform(0.01, 1.0);
+      v->a[r::attr_colour_q] = hls::sint<r::attribute_width, V>(std::lround(q * (1 << 24)));
+      for (int c = r::attr_red; c <= r::attr_blue; ++c) v->a[c] = hls::sint<r::attribute_width, V>(std::lround(uniform(0, 255 * 256)));
+      v->a[r::attr_s] = hls::sint<r::attribute_width, V>(std::lround(uniform(-3000, 3000) * q * 256));
+      v->a[r::attr_t] = hls::sint<r::attribute_width, V>(std::lround(uniform(-3000, 3000) * q * 256));
+    }
+    if (chance(0.7)) {
+      t.shading.textured = hls::uint<1, V>(1);
+      auto& d = t.shading.texture;
+      d.base = hls::uint<r::texture_word_bits, V>(word(rng) % 6000);
+      d.log2_width = hls::uint<4, V>(chance(0.9) ? word(rng) % 8 : word(rng) % 16);
+      d.log2_height = hls::uint<4, V>(chance(0.9) ? word(rng) % 8 : word(rng) % 16);
+      d.clamp_u = hls::uint<1, V>(word(rng) % 2);
+      d.clamp_v = hls::uint<1, V>(word(rng) % 2);
+      d.bilinear = hls::uint<1, V>(word(rng) % 2);
+    }
+    job.triangles.push_back(t);
+  }
+  return job;
+}
+
+}  // namespace
+
+TEST(ColourCsim, RandomFramesAreThoseOfThePerPixelSpecification) {
+  std::mt19937 rng(11);
+  r::colour_csim<C> sim;
+  per_pixel_csim spec;
+  std::vector<std::uint32_t> got, want;
+  long long untextured = 0, textured = 0, failed = 0;
+  for (int f = 0; f < 40; ++f) {  // past two real clears of the depth buffer's tags
+    const auto job = random_job(rng);
+    const auto n = sim.render(job, got);
+    const auto m = spec.render(job, want);
+    const std::string where = "random frame " + std::to_string(f);
+    expect_same_counts(n, m, where);
+    ASSERT_TRUE(got == want) << where << ": the C-sim's frame is not the per-pixel specification's";
+    untextured += m.passed - m.textured;
+    textured += m.textured;
+    failed += m.fragments - m.passed;
+  }
+  std::printf("[ gv csim ] random frames: %lld pixels written untextured, %lld textured, %lld failed the depth test\n", untextured,
+              textured, failed);
+  EXPECT_GT(untextured, 10000);
+  EXPECT_GT(textured, 10000);
+  EXPECT_GT(failed, 10000);
 }
