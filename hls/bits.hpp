@@ -57,7 +57,12 @@ constexpr auto cat(const int_t<Ws, Ss, Ds>&... parts) {
   constexpr int W = (Ws + ...);
   detail::check_result_width<W>();
   using D = detail::domain_of_all<Ds...>;
-  if constexpr (std::is_same_v<D, value_domain>) {
+  if constexpr (std::is_same_v<D, value_domain> && W <= 64) {
+    // One native word: each part's bits are below 2^Ws, so the result is canonical as it is.
+    std::uint64_t r = 0;
+    ((r = (Ws >= 64 ? 0 : r << (Ws % 64)) | static_cast<std::uint64_t>(parts.to_bits())), ...);
+    return int_t<W, false, value_domain>::from_raw(r);
+  } else if constexpr (std::is_same_v<D, value_domain>) {
     u128 r = 0;
     ((r = (Ws >= 128 ? 0 : r << Ws) | parts.to_bits()), ...);
     return int_t<W, false, value_domain>::from_bits(r);

@@ -10,7 +10,6 @@
 namespace hls::net {
 
 namespace {
-thread_local builder* innermost = nullptr;
 thread_local int next_serial = 1;
 
 // The values a node can take, as keys that order like the node's values: the bits for an
@@ -66,18 +65,16 @@ int known_comparison(const module& m, const node& n) {
 }
 }  // namespace
 
-builder::builder(module& m) : m_(m), serial_(next_serial++), outer_(innermost) { innermost = this; }
+builder::builder(module& m) : m_(m), serial_(next_serial++), outer_(innermost_) { innermost_ = this; }
 
-builder::~builder() { innermost = outer_; }
+builder::~builder() { innermost_ = outer_; }
 
 builder& builder::current() {
-  if (!innermost) throw trace_error("hls: a traced value was used outside tracing (no active builder)");
-  return *innermost;
+  if (!innermost_) throw trace_error("hls: a traced value was used outside tracing (no active builder)");
+  return *innermost_;
 }
 
-builder* builder::active() { return innermost; }
-
-int builder::active_depth() { return innermost ? innermost->depth() : 0; }
+int builder::active_depth() { return innermost_ ? innermost_->depth() : 0; }
 
 std::string builder::key_of(const node& n) const {
   std::string k = fmt::format("{}:{}:{}:{}:{}:{:x}:{:x}", static_cast<int>(n.kind), n.width, n.is_signed ? 1 : 0,

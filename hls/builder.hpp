@@ -26,7 +26,9 @@ class builder {
 
   // The innermost builder of this thread; current() throws when there is none.
   static builder& current();
-  static builder* active();
+  // Inline: hls::scope asks it for every scope, also in the value domain, where a datapath
+  // function the C-sim calls per pixel must pay nothing for its names.
+  static builder* active() { return innermost_; }
   // Condition depth of the active builder, 0 when none (objects born outside tracing).
   static int active_depth();
 
@@ -83,6 +85,8 @@ class builder {
   std::uint32_t simplify(const node& n);  // none when no simplification applies
   std::uint32_t narrow_masked(const node& n);  // a part of x & constant as the AND of parts
   std::string key_of(const node& n) const;
+
+  static inline thread_local builder* innermost_ = nullptr;
 
   module& m_;
   int serial_;

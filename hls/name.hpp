@@ -68,15 +68,23 @@ class scope {
   template <class... Parts>
   explicit scope(const Parts&... parts) : b_(net::builder::active()) {
     static_assert(sizeof...(Parts) > 0, "hls::scope: give the name");
-    if (b_) b_->push_scope(detail::join_name(parts...));
+    if (b_) [[unlikely]] push(*b_, parts...);
   }
   ~scope() {
-    if (b_) b_->pop_scope();
+    if (b_) [[unlikely]] pop(*b_);
   }
   scope(const scope&) = delete;
   scope& operator=(const scope&) = delete;
 
  private:
+  // Out of line: outside tracing (a C-sim calling a datapath function per pixel) a scope is
+  // then a load and a test, and the loop around it stays small enough to unroll.
+  template <class... Parts>
+  [[gnu::cold, gnu::noinline]] static void push(net::builder& b, const Parts&... parts) {
+    b.push_scope(detail::join_name(parts...));
+  }
+  [[gnu::cold, gnu::noinline]] static void pop(net::builder& b) { b.pop_scope(); }
+
   net::builder* b_;
 };
 

@@ -71,6 +71,10 @@ constexpr bool fits(T x) {
   throw std::out_of_range("hls: " + std::to_string(x) + " does not fit " + (s ? "sint<" : "uint<") + std::to_string(w) + ">");
 }
 
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_bit_index_out_of_range() {
+  throw std::out_of_range("hls: bit index out of range");
+}
+
 }  // namespace detail
 
 template <int W, bool S>
@@ -160,15 +164,19 @@ class int_t<W, S, value_domain> {
       return R::from_bits(static_cast<u128>(v_) >> Lo);
     }
   }
+  // Up to 64 bits the shift is of the one native word (a 128-bit shift by a runtime amount is
+  // several instructions and a branch).
   template <int I>
   constexpr int_t<1, false, value_domain> bit() const {
     static_assert(0 <= I && I < W, "hls: bit index out of range");
-    return int_t<1, false, value_domain>::from_raw((static_cast<u128>(v_) >> I) & 1);
+    if constexpr (W <= 64) return int_t<1, false, value_domain>::from_raw((static_cast<std::uint64_t>(v_) >> I) & 1);
+    else return int_t<1, false, value_domain>::from_raw(static_cast<std::uint64_t>((static_cast<u128>(v_) >> I) & 1));
   }
   // Runtime bit index (a multiplexer in hardware).
   constexpr int_t<1, false, value_domain> operator[](int i) const {
-    if (i < 0 || i >= W) throw std::out_of_range("hls: bit index out of range");
-    return int_t<1, false, value_domain>::from_raw((static_cast<u128>(v_) >> i) & 1);
+    if (i < 0 || i >= W) [[unlikely]] detail::throw_bit_index_out_of_range();
+    if constexpr (W <= 64) return int_t<1, false, value_domain>::from_raw((static_cast<std::uint64_t>(v_) >> i) & 1);
+    else return int_t<1, false, value_domain>::from_raw(static_cast<std::uint64_t>((static_cast<u128>(v_) >> i) & 1));
   }
 
   static constexpr int_t min() { return from_raw(static_cast<storage>(detail::min_value<W, S>())); }

@@ -24,10 +24,12 @@ struct attributes {
   static constexpr bool textured = C::spec.texture != texture_mode::none;
   static constexpr int count = infrared ? int{attribute_count} : textured ? int{colour_attribute_count} : int{attr_s};
 
+  // The names are static: a datapath function names each attribute's values (a scope) also
+  // in the value domain, per pixel, and a local array would be built at every call.
+  static constexpr std::array<const char*, attribute_count> ir_names = {"q", "intensity", "u", "v", "rx", "ry", "rz"};
+  static constexpr std::array<const char*, colour_attribute_count> colour_names = {"q", "red", "green", "blue", "s", "t"};
   static constexpr const char* name(int a) {
-    constexpr std::array<const char*, attribute_count> ir = {"q", "intensity", "u", "v", "rx", "ry", "rz"};
-    constexpr std::array<const char*, colour_attribute_count> colour = {"q", "red", "green", "blue", "s", "t"};
-    return infrared ? ir[static_cast<std::size_t>(a)] : colour[static_cast<std::size_t>(a)];
+    return infrared ? ir_names[static_cast<std::size_t>(a)] : colour_names[static_cast<std::size_t>(a)];
   }
   static constexpr attribute_group group(int a) {
     if (a == 0) return attribute_group::depth;

@@ -22,6 +22,9 @@ void normalise29(const hls::uint<W, D>& v, hls::uint<29, D>& m, hls::sint<8, D>&
   const hls::scope named{what};
   hls::name(v, "magnitude");
   hls::uint<7, D> leading = hls::uint<7, D>(0);
+  // Unrolled, so that in the value domain each bit's test and leading's value are constants
+  // (the C-sim runs this per textured pixel); tracing records the same nodes either way.
+#pragma GCC unroll 64
   for (int i = 0; i < W; ++i) {
     // The highest set bit wins (later iterations override).
     hls::when(v[i], [&] { leading = hls::uint<7, D>(W - 1 - i); });

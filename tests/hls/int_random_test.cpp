@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
+#include <utility>
 
 #include "hls/types.hpp"
 #include "tests/support/wide_ref.hpp"
@@ -101,4 +103,47 @@ TEST(IntRandom, TriviallyCopyable) {
   static_assert(sizeof(hls::sint<18>) == 8 && sizeof(hls::uint<65>) == 16);
   constexpr auto c = hls::sint<10>(3) * hls::sint<10>(-7) + hls::uint<4>(5);
   static_assert(c.to_int64() == -16, "operators are constexpr");
+}
+
+namespace {
+
+// bit<I>(), x[i] and cat() read one native word up to 64 bits: against the 128-bit bits.
+template <int W, bool S>
+void check_bits(std::mt19937_64& rng) {
+  using T = hls::int_t<W, S>;
+  for (int n = 0; n < 200; ++n) {
+    const u128 raw = (static_cast<u128>(rng()) << 64) | rng();
+    const T x = T::from_bits(n % 4 == 0 ? ~u128{0} : n % 4 == 1 ? u128{1} << (W - 1) : raw);
+    const u128 bits = x.to_bits();
+    auto bit_is = [&]<int I>() {
+      EXPECT_EQ(hls::bit<I>(x).to_uint64(), static_cast<std::uint64_t>((bits >> I) & 1)) << W << " bit " << I;
+    };
+    [&]<std::size_t... I>(std::index_sequence<I...>) { (bit_is.template operator()<static_cast<int>(I)>(), ...); }(std::make_index_sequence<W>{});
+    for (int i = 0; i < W; ++i) EXPECT_EQ(x[i].to_uint64(), static_cast<std::uint64_t>((bits >> i) & 1)) << W << " [" << i << "]";
+    const hls::sint<5> small = hls::sint<5>::from_bits(rng());
+    const auto c = hls::cat(small, x, hls::uint<3>::from_bits(rng()));
+    static_assert(decltype(c)::width == W + 8 && !decltype(c)::is_signed);
+    const u128 want = (((small.to_bits() << W) | bits) << 3) | (c.to_bits() & 7);
+    EXPECT_EQ(c.to_bits(), want) << W;
+    EXPECT_EQ(c.raw(), static_cast<typename decltype(c)::storage>(want)) << W << ": not canonical";
+  }
+  EXPECT_THROW(T::from_bits(0)[W], std::out_of_range);
+  EXPECT_THROW(T::from_bits(0)[-1], std::out_of_range);
+}
+
+}  // namespace
+
+TEST(IntRandom, BitsAndConcatenation) {
+  std::mt19937_64 rng(3);
+  check_bits<1, false>(rng);
+  check_bits<7, true>(rng);
+  check_bits<29, false>(rng);
+  check_bits<36, true>(rng);
+  check_bits<56, true>(rng);
+  check_bits<56, false>(rng);
+  check_bits<57, false>(rng);  // the concatenation is 65 bits: the 128-bit path
+  check_bits<64, true>(rng);
+  check_bits<64, false>(rng);
+  check_bits<65, true>(rng);
+  check_bits<100, false>(rng);
 }
