@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "raster/colour_shade.hpp"
@@ -52,28 +53,58 @@ class colour_csim {
                                                     hls::uint<8, V>(job.background[2])});
     frame.assign(words, static_cast<std::uint32_t>(pack_word<P>(word_pixels<P, V>{background, background}).to_uint64()));
     depth_.new_frame();
-    auto natural = [](const auto& a, const auto& b) { return a * b; };
     for (const auto& t : job.triangles) {
       ++n.triangles;
-      const auto rec = run_setup<C>(t);
+      const auto rec = setup(t);
       if (!static_cast<bool>(rec.valid)) continue;
       ++n.valid_triangles;
-      for (auto w = walk_start<C>(rec, natural); !static_cast<bool>(walk_done<C>(rec, w)); w = walk_next<C>(rec, w)) {
-        hls::uint<1> nonempty;
-        const auto s = walk_span<C>(rec, w, triangle_id<C, V>(0), nonempty);
-        if (!static_cast<bool>(nonempty)) continue;
-        ++n.spans;
-        fill_span(job, rec, static_cast<int>(s.y.to_uint64()), static_cast<int>(s.x0.to_uint64()),
-                  static_cast<int>(s.x1.to_uint64()), frame, n);
-      }
+      walk(job, rec, frame, n);
     }
     return n;
   }
 
  private:
+  using depth_format = depth16;
+  static constexpr int per_word = P::pixels_per_word;
+  static_assert(per_word == 2 && C::lanes == 2, "colour_csim: pixel pairs, as the colour fill (raster/colour_fill.hpp)");
+
+  // Out of line, each with its callees inlined into it (gnu::flatten): the compiler then sees
+  // the datapath functions' constant arguments and folds them.
+ public:
+  // run_setup() as the untimed C-sim needs it: setup_step() for every step in order, then
+  // setup_result(), as run_setup() does (its stage cuts and field names are no-ops in the
+  // value domain), but with each step's number a constant, so that the compiler keeps only
+  // that step's arithmetic. The same record, bit for bit (ColourCsim.SetupIsRunSetup).
+  [[gnu::flatten, gnu::noinline]] static triangle_record<C, V> setup(const input_triangle<C, V>& t) {
+    setup_state<C, V> s;
+    s.in = t;
+    steps_in_order(s, std::make_index_sequence<setup_steps<C>::count>{});
+    return setup_result(s);
+  }
+
+ private:
+  template <std::size_t... K>
+  static void steps_in_order(setup_state<C, V>& s, std::index_sequence<K...>) {
+    auto natural = [](const auto& a, const auto& b) { return a * b; };
+    (setup_step<C>(static_cast<int>(K), s, natural), ...);
+  }
+
+  [[gnu::noinline]] void walk(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, std::vector<std::uint32_t>& frame,
+                              colour_counts& n) {
+    auto natural = [](const auto& a, const auto& b) { return a * b; };
+    for (auto w = walk_start<C>(rec, natural); !static_cast<bool>(walk_done<C>(rec, w)); w = walk_next<C>(rec, w)) {
+      hls::uint<1> nonempty;
+      const auto s = walk_span<C>(rec, w, triangle_id<C, V>(0), nonempty);
+      if (!static_cast<bool>(nonempty)) continue;
+      ++n.spans;
+      fill_span(job, rec, static_cast<int>(s.y.to_uint64()), static_cast<int>(s.x0.to_uint64()), static_cast<int>(s.x1.to_uint64()),
+                frame, n);
+    }
+  }
+
   // One pixel's colour: Gouraud, times the texel where textured (MODULATE).
   pixel<P, V> shade_pixel(const colour_frame_job<C>& job, const triangle_record<C, V>& rec,
-                          const colour_fragment<C, V>& f, colour_counts& n) const {
+                                           const colour_fragment<C, V>& f, colour_counts& n) const {
     auto c = f.colour;
     if (static_cast<bool>(rec.shading.textured)) {
       ++n.textured;
@@ -87,37 +118,41 @@ class colour_csim {
     return colour_pixel<C>(c);
   }
 
-  void fill_span(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, int y, int x0, int x1,
-                 std::vector<std::uint32_t>& frame, colour_counts& n) {
-    using depth_format = depth16;
-    constexpr int per_word = P::pixels_per_word;
-    for (int first = x0; first <= x1;) {
-      const int word_x = first - first % per_word;
-      const std::size_t word = static_cast<std::size_t>(y * C::width + word_x) / per_word;
+  // A span's pixels in pairs (the pixels of one bank word), as the colour fill emits them: the
+  // planes at the span's first pair (values_at_group), the second pixel of a pair
+  // (values_in_lane), the next pair (values_step by 2).
+  [[gnu::flatten, gnu::noinline]] void fill_span(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, int y, int x0, int x1,
+                                  std::vector<std::uint32_t>& frame, colour_counts& n) {
+    int pair_x = x0 - x0 % per_word;
+    std::size_t word = static_cast<std::size_t>(y * C::width + pair_x) / per_word;
+    auto lane0 = values_at_group<C>(rec.planes, hls::uint<C::x_bits, V>(pair_x), line_y<C, V>(y), natural_product{});
+    for (;;) {
       typename depth_csim<depth_format>::depths depth{};
       typename depth_csim<depth_format>::mask covered{};
       std::array<colour_fragment<C, V>, per_word> fragments;
       for (int k = 0; k < per_word; ++k) {
-        const int x = word_x + k;
+        const int x = pair_x + k;
         if (x < x0 || x > x1) continue;
         const auto kk = static_cast<std::size_t>(k);
         covered[kk] = true;
-        attribute_values<C, V> values;
-        for (int a = 0; a < attributes<C>::count; ++a)
-          values[a] = plane_value<C>(rec.planes[a], hls::uint<C::x_bits, V>(x), line_y<C, V>(y), natural_product{});
-        fragments[kk] = fragment_of<C>(values);
+        fragments[kk] = fragment_of<C>(values_in_lane<C>(lane0, rec.planes, k));
         depth[kk] = fragments[kk].depth;
         ++n.fragments;
       }
       const auto pass = depth_.test(word, depth, covered, depth_func::less, true, (1u << depth_format::bits) - 1);
-      auto px = unpack_word<P>(frame[word]);
-      for (int k = 0; k < per_word; ++k) {
-        if (!pass[static_cast<std::size_t>(k)]) continue;
-        ++n.passed;
-        px[static_cast<std::size_t>(k)] = shade_pixel(job, rec, fragments[static_cast<std::size_t>(k)], n);
+      if (pass[0] || pass[1]) {
+        auto px = unpack_word<P>(frame[word]);
+        for (int k = 0; k < per_word; ++k) {
+          if (!pass[static_cast<std::size_t>(k)]) continue;
+          ++n.passed;
+          px[static_cast<std::size_t>(k)] = shade_pixel(job, rec, fragments[static_cast<std::size_t>(k)], n);
+        }
+        frame[word] = static_cast<std::uint32_t>(pack_word<P>(px).to_uint64());
       }
-      frame[word] = static_cast<std::uint32_t>(pack_word<P>(px).to_uint64());
-      first = word_x + per_word;
+      pair_x += per_word;
+      if (pair_x > x1) break;
+      ++word;
+      lane0 = values_step<C>(lane0, rec.planes, per_word);
     }
   }
 

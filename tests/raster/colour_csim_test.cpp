@@ -290,3 +290,40 @@ TEST(ColourCsim, RandomFramesAreThoseOfThePerPixelSpecification) {
   EXPECT_GT(textured, 10000);
   EXPECT_GT(failed, 10000);
 }
+
+namespace {
+
+std::vector<std::uint64_t> leaves_of(const r::triangle_record<C, hls::value_domain>& t) {
+  std::vector<std::uint64_t> out;
+  hls::for_each_leaf_value(t, [&](const auto& leaf) { out.push_back(static_cast<std::uint64_t>(leaf.to_bits())); });
+  return out;
+}
+
+}  // namespace
+
+// The C-sim runs setup_step() for each step with the step's number a constant; the record
+// must be run_setup()'s, every field, on the plot's triangles and on random ones.
+TEST(ColourCsim, SetupIsRunSetup) {
+  const auto s = h::builtin_gv_plot();
+  const auto textures = h::place_gv_textures(s);
+  std::vector<r::input_triangle<C, hls::value_domain>> triangles;
+  for (int f = 0; f < s.frames; f += 10) {
+    const auto window = h::project_lit(s, h::light_gv_frame(s, f, C::width, C::height), C::width, C::height, 256);
+    h::gv_quantise_stats q;
+    const auto job = h::to_fixed_gv(s, window, textures, q, true);
+    triangles.insert(triangles.end(), job.triangles.begin(), job.triangles.end());
+  }
+  std::mt19937 rng(5);
+  for (int k = 0; k < 20; ++k) {
+    const auto job = random_job(rng);
+    triangles.insert(triangles.end(), job.triangles.begin(), job.triangles.end());
+  }
+  long long valid = 0;
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const auto want = r::run_setup<C>(triangles[i]);
+    ASSERT_EQ(leaves_of(r::colour_csim<C>::setup(triangles[i])), leaves_of(want)) << "triangle " << i;
+    valid += static_cast<bool>(want.valid);
+  }
+  EXPECT_GT(valid, 50000);
+  EXPECT_LT(valid, static_cast<long long>(triangles.size()));
+}
