@@ -51,8 +51,12 @@ raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, c
   constexpr double q_unit = 1 << raster::colour_q_frac;
   constexpr double channel_unit = 255.0 * (1 << raster::colour_channel_frac);
   constexpr double st_unit = 1 << raster::colour_st_frac;
+  job.triangles.reserve(w.triangles.size());
+  // One triangle, reused: every vertex field is written below, and the shading is reset (a
+  // new one each time would be cleared in full).
+  raster::input_triangle<C, V> f;
   for (const auto& tri : w.triangles) {
-    raster::input_triangle<C, V> f;
+    f.shading = raster::triangle_shading<C, V>{};
     double u_offset = 0, v_offset = 0;
     if (tri.texture >= 0) {
       const auto& tex = s.textures[static_cast<std::size_t>(tri.texture)];

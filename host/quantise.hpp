@@ -6,8 +6,21 @@
 
 namespace tailor::host {
 
+// std::nearbyint(v) in the default rounding mode (to nearest, ties to even), inline: the
+// library's is a call, and the host quantises some 18 values a triangle. Below 2^52, adding
+// 2^52 to |v| leaves no fraction bits, so the addition rounds |v| to an integer (ties to
+// even) and the subtraction is exact; the sign goes back on after (-0.4 gives -0, as
+// nearbyint's). From 2^52 on a double is an integer already (NaN and the infinities are
+// returned as they are). tests/host/gv_scene_test.cpp checks it against std::nearbyint.
+inline double round_to_nearest(double v) {
+  constexpr double two52 = 0x1p52;
+  const double magnitude = std::fabs(v);
+  if (!(magnitude < two52)) return v;
+  return std::copysign((magnitude + two52) - two52, v);
+}
+
 inline long long round_clamp(double v, long long lo, long long hi) {
-  const double r = std::nearbyint(v);
+  const double r = round_to_nearest(v);
   if (!(r > static_cast<double>(lo))) return lo;  // NaN too
   if (r > static_cast<double>(hi)) return hi;
   return static_cast<long long>(r);

@@ -5,10 +5,14 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <random>
 
 #include "host/primitives.hpp"
+#include "host/quantise.hpp"
 #include "host/scene.hpp"
 
 namespace {
@@ -301,4 +305,41 @@ TEST(GvScene, BuiltinPlotCounts) {
   EXPECT_EQ(s.lights.size(), 1u);
   for (const auto& m : s.materials) EXPECT_GE(m.texture, 0) << m.name;
   for (const auto& t : s.textures) EXPECT_EQ(t.rgba.size(), 4u * static_cast<std::size_t>(t.width * t.height)) << t.name;
+}
+
+// The host's rounding (round_clamp, for every quantised vertex value) is std::nearbyint's,
+// ties to even, inline: the same double for ties, values next to them, both sides of 2^52,
+// signed zeros, NaN and the infinities, and random doubles of every size.
+TEST(Quantise, RoundToNearestIsNearbyint) {
+  auto same = [](double v) {
+    const double want = std::nearbyint(v), got = host::round_to_nearest(v);
+    if (std::isnan(want)) return std::isnan(got);
+    return want == got && std::signbit(want) == std::signbit(got);
+  };
+  std::vector<double> special = {0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, -2.5, 0x1p52, -0x1p52, 0x1p52 - 0.5, -(0x1p52 - 0.5),
+                                 0x1p51 + 0.5, -(0x1p51 + 0.5), 0x1p53, 1e300, -1e300, std::numeric_limits<double>::denorm_min(),
+                                 std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                                 std::numeric_limits<double>::quiet_NaN()};
+  for (long long k = -3000; k <= 3000; ++k) {
+    for (const double d : {0.5, 0.25, 0.75}) special.push_back(static_cast<double>(k) + d);
+  }
+  for (const double v : special) {
+    EXPECT_TRUE(same(v)) << v;
+    EXPECT_TRUE(same(std::nextafter(v, 0.0))) << v;
+    EXPECT_TRUE(same(std::nextafter(v, 1e308))) << v;
+    EXPECT_TRUE(same(std::nextafter(v, -1e308))) << v;
+  }
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 1000000; ++i) {
+    std::uint64_t bits = rng();
+    if (i % 2) bits = (bits & 0x800fffffffffffffull) | (static_cast<std::uint64_t>(1000 + i % 80) << 52);  // |v| from 2^-23 to 2^56
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    ASSERT_TRUE(same(v)) << v;
+  }
+  EXPECT_EQ(host::round_clamp(-0.4, 0, 10), 0);
+  EXPECT_EQ(host::round_clamp(std::nan(""), -5, 10), -5);
+  EXPECT_EQ(host::round_clamp(10.5, 0, 10), 10);
+  EXPECT_EQ(host::round_clamp(9.5, 0, 10), 10);
+  EXPECT_EQ(host::round_clamp(8.5, 0, 10), 8);
 }
