@@ -89,7 +89,7 @@ class colour_csim {
     (setup_step<C>(static_cast<int>(K), s, natural), ...);
   }
 
-  [[gnu::noinline]] void walk(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, std::vector<std::uint32_t>& frame,
+  [[gnu::flatten, gnu::noinline]] void walk(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, std::vector<std::uint32_t>& frame,
                               colour_counts& n) {
     auto natural = [](const auto& a, const auto& b) { return a * b; };
     for (auto w = walk_start<C>(rec, natural); !static_cast<bool>(walk_done<C>(rec, w)); w = walk_next<C>(rec, w)) {
@@ -103,7 +103,7 @@ class colour_csim {
   }
 
   // One pixel's colour: Gouraud, times the texel where textured (MODULATE).
-  pixel<P, V> shade_pixel(const colour_frame_job<C>& job, const triangle_record<C, V>& rec,
+  [[gnu::flatten, gnu::noinline]] pixel<P, V> shade_pixel(const colour_frame_job<C>& job, const triangle_record<C, V>& rec,
                                            const colour_fragment<C, V>& f, colour_counts& n) const {
     auto c = f.colour;
     if (static_cast<bool>(rec.shading.textured)) {
@@ -126,10 +126,10 @@ class colour_csim {
     int pair_x = x0 - x0 % per_word;
     std::size_t word = static_cast<std::size_t>(y * C::width + pair_x) / per_word;
     auto lane0 = values_at_group<C>(rec.planes, hls::uint<C::x_bits, V>(pair_x), line_y<C, V>(y), natural_product{});
+    auto& fragments = fragments_;
     for (;;) {
       typename depth_csim<depth_format>::depths depth{};
       typename depth_csim<depth_format>::mask covered{};
-      std::array<colour_fragment<C, V>, per_word> fragments;
       for (int k = 0; k < per_word; ++k) {
         const int x = pair_x + k;
         if (x < x0 || x > x1) continue;
@@ -157,6 +157,9 @@ class colour_csim {
   }
 
   depth_csim<depth16> depth_;
+  // A pair's fragments, kept here rather than cleared for every pair: a pixel's fragment is
+  // written before it is read, and read only where the pixel is covered.
+  std::array<colour_fragment<C, V>, per_word> fragments_;
 };
 
 }  // namespace tailor::raster

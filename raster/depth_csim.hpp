@@ -12,6 +12,12 @@
 
 namespace tailor::raster {
 
+namespace detail {
+[[noreturn, gnu::cold, gnu::noinline]] inline void word_beyond_the_buffer(std::size_t word, std::size_t words) {
+  throw std::out_of_range("depth_csim: word " + std::to_string(word) + " is beyond the buffer's " + std::to_string(words) + " words");
+}
+}  // namespace detail
+
 // What the depth unit computes, without its timing: the same stored_depths(), depth_passes()
 // and depth_word() on the same word format, and the same tags and real clears.
 template <class F>
@@ -39,31 +45,29 @@ class depth_csim {
   // Tests the covered pixels of one word and writes the word back as the unit does.
   mask test(std::size_t word, const depths& depth, const mask& covered, depth_func func, bool write_enable,
             std::uint64_t clear_depth) {
-    if (word >= words_.size()) {
-      throw std::out_of_range("depth_csim: word " + std::to_string(word) + " is beyond the buffer's " +
-                              std::to_string(words_.size()) + " words");
-    }
-    const hls::uint<32, V> stored_word(words_[word]);
+    if (word >= words_.size()) [[unlikely]] detail::word_beyond_the_buffer(word, words_.size());
+    const auto stored_word = hls::uint<32, V>::from_raw(words_[word]);
     std::uint64_t stored_tag = 0;
     if constexpr (F::tag_in_word) {
       stored_tag = word_tag<F>(stored_word).to_uint64();
     } else {
       stored_tag = tags_[word];
     }
-    const hls::uint<1, V> current(stored_tag == tag_ ? 1 : 0);
+    const auto current = hls::uint<1, V>::from_raw(stored_tag == tag_ ? 1 : 0);
     const auto stored = stored_depths<F>(stored_word, current, hls::uint<F::bits, V>(clear_depth));
+    const auto code = depth_func_code<V>(func);
     mask pass{};
     depths merged = stored;
     bool written = false;
     for (std::size_t k = 0; k < pass.size(); ++k) {
-      pass[k] = covered[k] && static_cast<bool>(depth_passes(depth[k], stored[k], depth_func_code<V>(func)));
+      pass[k] = covered[k] && static_cast<bool>(depth_passes(depth[k], stored[k], code));
       if (pass[k] && write_enable) {
         merged[k] = depth[k];
         written = true;
       }
     }
     if (written) {
-      words_[word] = static_cast<std::uint32_t>(depth_word<F>(merged, hls::uint<F::tag_bits, V>(tag_)).to_uint64());
+      words_[word] = static_cast<std::uint32_t>(depth_word<F>(merged, hls::uint<F::tag_bits, V>::from_raw(tag_)).to_uint64());
       if constexpr (!F::tag_in_word) tags_[word] = static_cast<std::uint8_t>(tag_);
     }
     return pass;
