@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -30,6 +31,12 @@ struct colour_counts {
   long long passed = 0;     // fragments that passed the depth test (and were written)
   long long textured = 0;   // of those, textured
 };
+
+namespace detail {
+[[noreturn, gnu::cold, gnu::noinline]] inline void csim_while_tracing() {
+  throw std::logic_error("colour_csim: the untimed C-sim runs outside tracing (a builder is active)");
+}
+}  // namespace detail
 
 template <class C>
 class colour_csim {
@@ -64,6 +71,14 @@ class colour_csim {
   }
 
  private:
+  // The C-sim runs outside tracing (a datapath function traced here would record into the
+  // active builder's netlist); once this has checked it, the compiler knows that no builder
+  // is active, and every hls::scope in the inlined datapath functions (a test of the active
+  // builder) folds away.
+  static void not_tracing() {
+    if (hls::net::builder::active() != nullptr) [[unlikely]] detail::csim_while_tracing();
+  }
+
   using depth_format = depth16;
   static constexpr int per_word = P::pixels_per_word;
   static_assert(per_word == 2 && C::lanes == 2, "colour_csim: pixel pairs, as the colour fill (raster/colour_fill.hpp)");
@@ -76,6 +91,7 @@ class colour_csim {
   // value domain), but with each step's number a constant, so that the compiler keeps only
   // that step's arithmetic. The same record, bit for bit (ColourCsim.SetupIsRunSetup).
   [[gnu::flatten, gnu::noinline]] static triangle_record<C, V> setup(const input_triangle<C, V>& t) {
+    not_tracing();
     setup_state<C, V> s;
     s.in = t;
     steps_in_order(s, std::make_index_sequence<setup_steps<C>::count>{});
@@ -105,6 +121,7 @@ class colour_csim {
   // One pixel's colour: Gouraud, times the texel where textured (MODULATE).
   [[gnu::flatten, gnu::noinline]] pixel<P, V> shade_pixel(const colour_frame_job<C>& job, const triangle_record<C, V>& rec,
                                            const colour_fragment<C, V>& f, colour_counts& n) const {
+    not_tracing();
     auto c = f.colour;
     if (static_cast<bool>(rec.shading.textured)) {
       ++n.textured;
@@ -123,6 +140,7 @@ class colour_csim {
   // (values_in_lane), the next pair (values_step by 2).
   [[gnu::flatten, gnu::noinline]] void fill_span(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, int y, int x0, int x1,
                                   std::vector<std::uint32_t>& frame, colour_counts& n) {
+    not_tracing();
     int pair_x = x0 - x0 % per_word;
     std::size_t word = static_cast<std::size_t>(y * C::width + pair_x) / per_word;
     auto lane0 = values_at_group<C>(rec.planes, hls::uint<C::x_bits, V>(pair_x), line_y<C, V>(y), natural_product{});
