@@ -327,3 +327,19 @@ TEST(ColourCsim, SetupIsRunSetup) {
   EXPECT_GT(valid, 50000);
   EXPECT_LT(valid, static_cast<long long>(triangles.size()));
 }
+
+// The C-sim runs outside tracing: with a builder active it says so instead of recording.
+TEST(ColourCsim, RefusesToRunWhileTracing) {
+  std::mt19937 rng(2);
+  const auto job = random_job(rng);
+  r::colour_csim<C> sim;
+  std::vector<std::uint32_t> frame;
+  hls::net::module m;
+  hls::net::builder b(m);
+  try {
+    sim.render(job, frame);
+    FAIL() << "the C-sim ran while tracing";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("outside tracing"), std::string::npos) << e.what();
+  }
+}
