@@ -51,7 +51,6 @@ raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, c
   constexpr double q_unit = 1 << raster::colour_q_frac;
   constexpr double channel_unit = 255.0 * (1 << raster::colour_channel_frac);
   constexpr double st_unit = 1 << raster::colour_st_frac;
-  job.triangles.reserve(w.triangles.size());
   // One triangle, reused: every vertex field is written below, and the shading is reset (a
   // new one each time would be cleared in full).
   raster::input_triangle<C, V> f;
