@@ -70,26 +70,14 @@ class colour_csim {
     return n;
   }
 
- private:
-  // The C-sim runs outside tracing (a datapath function traced here would record into the
-  // active builder's netlist); once this has checked it, the compiler knows that no builder
-  // is active, and every hls::scope in the inlined datapath functions (a test of the active
-  // builder) folds away.
-  static void not_tracing() {
-    if (hls::net::builder::active() != nullptr) [[unlikely]] detail::csim_while_tracing();
-  }
-
-  using depth_format = depth16;
-  static constexpr int per_word = P::pixels_per_word;
-  static_assert(per_word == 2 && C::lanes == 2, "colour_csim: pixel pairs, as the colour fill (raster/colour_fill.hpp)");
-
-  // Out of line, each with its callees inlined into it (gnu::flatten): the compiler then sees
-  // the datapath functions' constant arguments and folds them.
- public:
   // run_setup() as the untimed C-sim needs it: setup_step() for every step in order, then
   // setup_result(), as run_setup() does (its stage cuts and field names are no-ops in the
   // value domain), but with each step's number a constant, so that the compiler keeps only
   // that step's arithmetic. The same record, bit for bit (ColourCsim.SetupIsRunSetup).
+  //
+  // This and the walk, the span fill and the pixel shading below are each out of line with
+  // every callee inlined into them (gnu::flatten), so that the compiler sees the datapath
+  // functions' constant arguments and folds them.
   [[gnu::flatten, gnu::noinline]] static triangle_record<C, V> setup(const input_triangle<C, V>& t) {
     not_tracing();
     setup_state<C, V> s;
@@ -99,14 +87,26 @@ class colour_csim {
   }
 
  private:
+  using depth_format = depth16;
+  static constexpr int per_word = P::pixels_per_word;
+  static_assert(per_word == 2 && C::lanes == 2, "colour_csim: pixel pairs, as the colour fill (raster/colour_fill.hpp)");
+
+  // The C-sim runs outside tracing (a datapath function traced here would record into the
+  // active builder's netlist); once this has checked it, the compiler knows that no builder
+  // is active, and every hls::scope in the inlined datapath functions (a test of the active
+  // builder) folds away.
+  static void not_tracing() {
+    if (hls::net::builder::active() != nullptr) [[unlikely]] detail::csim_while_tracing();
+  }
+
   template <std::size_t... K>
   static void steps_in_order(setup_state<C, V>& s, std::index_sequence<K...>) {
     auto natural = [](const auto& a, const auto& b) { return a * b; };
     (setup_step<C>(static_cast<int>(K), s, natural), ...);
   }
 
-  [[gnu::flatten, gnu::noinline]] void walk(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, std::vector<std::uint32_t>& frame,
-                              colour_counts& n) {
+  [[gnu::flatten, gnu::noinline]] void walk(const colour_frame_job<C>& job, const triangle_record<C, V>& rec,
+                                            std::vector<std::uint32_t>& frame, colour_counts& n) {
     auto natural = [](const auto& a, const auto& b) { return a * b; };
     for (auto w = walk_start<C>(rec, natural); !static_cast<bool>(walk_done<C>(rec, w)); w = walk_next<C>(rec, w)) {
       hls::uint<1> nonempty;
@@ -120,7 +120,7 @@ class colour_csim {
 
   // One pixel's colour: Gouraud, times the texel where textured (MODULATE).
   [[gnu::flatten, gnu::noinline]] pixel<P, V> shade_pixel(const colour_frame_job<C>& job, const triangle_record<C, V>& rec,
-                                           const colour_fragment<C, V>& f, colour_counts& n) const {
+                                                          const colour_fragment<C, V>& f, colour_counts& n) const {
     not_tracing();
     auto c = f.colour;
     if (static_cast<bool>(rec.shading.textured)) {
@@ -138,8 +138,8 @@ class colour_csim {
   // A span's pixels in pairs (the pixels of one bank word), as the colour fill emits them: the
   // planes at the span's first pair (values_at_group), the second pixel of a pair
   // (values_in_lane), the next pair (values_step by 2).
-  [[gnu::flatten, gnu::noinline]] void fill_span(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, int y, int x0, int x1,
-                                  std::vector<std::uint32_t>& frame, colour_counts& n) {
+  [[gnu::flatten, gnu::noinline]] void fill_span(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, int y, int x0,
+                                                 int x1, std::vector<std::uint32_t>& frame, colour_counts& n) {
     not_tracing();
     int pair_x = x0 - x0 % per_word;
     std::size_t word = static_cast<std::size_t>(y * C::width + pair_x) / per_word;

@@ -14,7 +14,8 @@ namespace tailor::raster {
 
 namespace detail {
 [[noreturn, gnu::cold, gnu::noinline]] inline void word_beyond_the_buffer(std::size_t word, std::size_t words) {
-  throw std::out_of_range("depth_csim: word " + std::to_string(word) + " is beyond the buffer's " + std::to_string(words) + " words");
+  throw std::out_of_range("depth_csim: word " + std::to_string(word) + " is beyond the buffer's " + std::to_string(words) +
+                          " words");
 }
 }  // namespace detail
 

@@ -56,7 +56,8 @@ class per_pixel_csim {
         const auto s = r::walk_span<C>(rec, w, r::triangle_id<C, V>(0), nonempty);
         if (!static_cast<bool>(nonempty)) continue;
         ++n.spans;
-        const int y = static_cast<int>(s.y.to_uint64()), x0 = static_cast<int>(s.x0.to_uint64()), x1 = static_cast<int>(s.x1.to_uint64());
+        const int y = static_cast<int>(s.y.to_uint64());
+        const int x0 = static_cast<int>(s.x0.to_uint64()), x1 = static_cast<int>(s.x1.to_uint64());
         for (int x = x0; x <= x1; ++x) pixel(job, rec, x, y, frame, n);
       }
     }
@@ -64,8 +65,8 @@ class per_pixel_csim {
   }
 
  private:
-  void pixel(const r::colour_frame_job<C>& job, const r::triangle_record<C, V>& rec, int x, int y, std::vector<std::uint32_t>& frame,
-             r::colour_counts& n) {
+  void pixel(const r::colour_frame_job<C>& job, const r::triangle_record<C, V>& rec, int x, int y,
+             std::vector<std::uint32_t>& frame, r::colour_counts& n) {
     r::attribute_values<C, V> values;
     for (int a = 0; a < r::attributes<C>::count; ++a)
       values[a] = r::plane_value<C>(rec.planes[a], hls::uint<C::x_bits, V>(x), r::line_y<C, V>(y), r::natural_product{});
@@ -83,10 +84,11 @@ class per_pixel_csim {
     if (static_cast<bool>(rec.shading.textured)) {
       ++n.textured;
       const auto uv = r::perspective_divide<r::colour_divider>(r::divide_request(f.s, f.t, f.q));
-      const auto texel = r::sample_texel<r::texel_format::rgb555>(r::texture_request(uv, rec.shading.texture), [&](const hls::uint<r::texture_word_bits, V>& w) {
+      const auto word_at = [&](const hls::uint<r::texture_word_bits, V>& w) {
         const auto i = static_cast<std::size_t>(w.to_uint64());
         return hls::uint<32, V>(i < job.texture_words.size() ? job.texture_words[i] : 0);
-      });
+      };
+      const auto texel = r::sample_texel<r::texel_format::rgb555>(r::texture_request(uv, rec.shading.texture), word_at);
       c = r::modulate(c, texel);
     }
     auto px = r::unpack_word<P>(frame[word]);
@@ -241,12 +243,15 @@ r::colour_frame_job<C> random_job(std::mt19937& rng) {
     const double cx = uniform(-200, 712), cy = uniform(-200, 584);
     const bool flat = chance(0.2);
     for (auto* v : {&t.v0, &t.v1, &t.v2}) {
-      const double x = std::clamp(cx + uniform(-size, size), -1000.0, 1000.0), y = std::clamp(cy + uniform(-size, size), -1000.0, 1000.0);
+      const double x = std::clamp(cx + uniform(-size, size), -1000.0, 1000.0);
+      const double y = std::clamp(cy + uniform(-size, size), -1000.0, 1000.0);
       v->x = hls::sint<C::coord_bits, V>(std::lround(x * 64));
       v->y = hls::sint<C::coord_bits, V>(std::lround(y * 64));
       const double q = flat ? q_flat : uniform(0.01, 1.0);
       v->a[r::attr_colour_q] = hls::sint<r::attribute_width, V>(std::lround(q * (1 << 24)));
-      for (int c = r::attr_red; c <= r::attr_blue; ++c) v->a[c] = hls::sint<r::attribute_width, V>(std::lround(uniform(0, 255 * 256)));
+      for (int c = r::attr_red; c <= r::attr_blue; ++c) {
+        v->a[c] = hls::sint<r::attribute_width, V>(std::lround(uniform(0, 255 * 256)));
+      }
       v->a[r::attr_s] = hls::sint<r::attribute_width, V>(std::lround(uniform(-3000, 3000) * q * 256));
       v->a[r::attr_t] = hls::sint<r::attribute_width, V>(std::lround(uniform(-3000, 3000) * q * 256));
     }
