@@ -140,6 +140,11 @@ std::uint32_t builder::make(op kind, int width, bool is_signed, std::vector<std:
   if (pipe_.active) {
     for (auto& i : in) {
       const int s = stage_of(i);
+      if (s > pipe_.stage) {
+        // Only after rewind_stage(): a lane read another lane's value of a later stage.
+        throw trace_error(fmt::format("hls: a pipeline lane at stage {} read '{}' of stage {} (lanes must be independent)",
+                                      pipe_.stage, m_.nodes[i].name.empty() ? std::string("a value") : m_.nodes[i].name, s));
+      }
       if (s >= 0 && s < pipe_.stage) i = delay_to_stage(i, pipe_.stage);
     }
   }
@@ -324,6 +329,12 @@ void builder::begin_pipeline(int id, std::uint32_t enable) {
 void builder::next_stage() {
   if (!pipe_.active) throw trace_error("hls: stage() outside a pipeline body");
   ++pipe_.stage;
+}
+
+void builder::rewind_stage(int stage) {
+  if (!pipe_.active) throw trace_error("hls: rewind_stage() outside a pipeline body");
+  if (stage < 0 || stage > pipe_.stage) throw trace_error(fmt::format("hls: cannot rewind a pipeline body from stage {} to {}", pipe_.stage, stage));
+  pipe_.stage = stage;
 }
 
 int builder::end_pipeline() {

@@ -68,6 +68,9 @@ class builder {
   // outside the body and must not be assigned in it.
   int pipeline_barrier() const { return pipe_.barrier; }
   int pipeline_stage() const { return pipe_.stage; }
+  // Back to an earlier stage of the open body, for the next of several independent lanes
+  // (pipeline::lanes); a node made there must not read a later stage's (make() refuses).
+  void rewind_stage(int stage);
   std::uint32_t delay_to_stage(std::uint32_t x, int stage);
   // Stage of x as seen from the open pipeline (nodes from outside are stage 0).
   int stage_of(std::uint32_t x) const;

@@ -60,6 +60,42 @@ class pipeline : public member_base {
     if constexpr (std::is_same_v<D, traced_domain>) net::builder::current().next_stage();
   }
 
+  // One lane's view of the body inside lanes(): its stage() cuts this lane only.
+  class lane {
+   public:
+    void stage() {
+      ++cuts_;
+      if constexpr (std::is_same_v<D, traced_domain>) net::builder::current().next_stage();
+    }
+    int cuts() const { return cuts_; }
+
+   private:
+    int cuts_ = 0;
+  };
+
+  // Called by the body: body(i, lane) for i = 0 .. n - 1, n copies of one datapath side by
+  // side (the lanes of a fill), each written for one item and cut by its own lane.stage().
+  // Every lane starts at the body's current stage and must cut as often as lane 0; the body
+  // goes on from the stage they reach. A lane reads only what was computed before lanes() and
+  // its own values (tracing refuses another lane's value of a later stage).
+  template <class F>
+  void lanes(int n, F&& body) {
+    int start = 0;
+    if constexpr (std::is_same_v<D, traced_domain>) start = net::builder::current().pipeline_stage();
+    int cuts = 0;
+    for (int i = 0; i < n; ++i) {
+      if constexpr (std::is_same_v<D, traced_domain>) net::builder::current().rewind_stage(start);
+      lane l;
+      body(i, l);
+      if (i == 0) cuts = l.cuts();
+      if (l.cuts() != cuts) {
+        throw std::logic_error(fmt::format("hls::pipeline '{}': lane {} has {} stage() calls, lane 0 {}", name_, i,
+                                           l.cuts(), cuts));
+      }
+    }
+    counted_ += cuts;
+  }
+
   template <class F>
   auto run(const bit& in_valid, const bit& out_ready, F&& body) {
     using R = std::remove_cvref_t<decltype(body(*this))>;

@@ -5,6 +5,7 @@
 
 #include "hls/hls.hpp"
 #include "hls/interpreter.hpp"
+#include "hls/verilog.hpp"
 #include "hls/verilog_names.hpp"
 #include "tb/cosim.hpp"
 #include "tests/support/small_blocks.hpp"
@@ -289,6 +290,72 @@ TEST(Block, PipelineMisuseIsReported) {
     FAIL() << "expected a stage count error";
   } catch (const std::logic_error& e) {
     EXPECT_STREQ(e.what(), "hls::pipeline 'p': the body has 0 stage() calls but 1 stages were declared");
+  }
+}
+
+namespace {
+// Three lanes of one datapath in a pipeline: a value shared by the lanes, then each lane
+// cut by its own stage(), then a stage for all. Variants misuse lanes(): 1, the last lane
+// cuts once more; 2, lane 1 reads lane 0's value of the stage after its own.
+template <class D>
+struct lane_scaler : hls::block<D> {
+  HLS_BLOCK_TYPES(D);
+  hls::stream_in<std::array<uint<8>, 3>> in{this, "in"};
+  hls::stream_out<std::array<uint<12>, 3>> out{this, "out"};
+  hls::in<uint<4>> gain{this, "gain"};
+  hls::pipeline<D> pipe{this, "scale", 3};
+  int variant;
+  explicit lane_scaler(int v = 0) : variant(v) {}
+  std::string module_name() const override { return "lane_scaler"; }
+ protected:
+  void behaviour() override {
+    auto r = pipe.run(in.valid, out.ready, [&](auto& p) {
+      const auto g = hls::name(gain + 1_c, "g");
+      p.stage();
+      std::array<uint<12>, 3> y;
+      p.lanes(3, [&](int i, auto& lane) {
+        const hls::scope s{"lane", i};
+        const auto data = static_cast<const std::array<uint<8>, 3>&>(in.data)[static_cast<std::size_t>(i)];
+        auto scaled = hls::name(data * g, "scaled");
+        if (variant == 2 && i == 1) scaled = hls::name(hls::wrap<uint<13>>(scaled + y[0]), "mixed");
+        lane.stage();
+        y[static_cast<std::size_t>(i)] = hls::name(hls::wrap<uint<12>>((scaled >> 1) + data), "y");
+        if (variant == 1 && i == 2) lane.stage();
+      });
+      p.stage();
+      return y;
+    });
+    out.valid = r.valid;
+    out.data = r.data;
+    in.ready = r.ready;
+  }
+};
+}  // namespace
+
+TEST(Block, PipelineLanesAgreeInAllViewsAndCutEachLane) {
+  const auto result = tailor::tb::block_cosim<lane_scaler>(0).run({.cycles = 20000});
+  EXPECT_TRUE(result.passed()) << result.report();
+  // Each lane's product is registered at its own cut (stage 2), its sum at the last (stage 3).
+  const auto verilog = hls::net::emit_verilog(hls::trace<lane_scaler>(0)).front().text;
+  for (const char* reg : {"p1_g;", "p2_lane0_scaled;", "p2_lane1_scaled;", "p2_lane2_scaled;", "p3_lane2_y;"}) {
+    EXPECT_NE(verilog.find(reg), std::string::npos) << reg;
+  }
+  EXPECT_EQ(verilog.find("p3_lane0_scaled"), std::string::npos);  // not carried past its own cut
+}
+
+TEST(Block, PipelineLanesMisuseIsReported) {
+  lane_scaler<value_domain> miscounted(1);
+  try {
+    miscounted.tick();
+    FAIL() << "expected a lane count error";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(), "hls::pipeline 'scale': lane 2 has 2 stage() calls, lane 0 1");
+  }
+  try {
+    hls::trace<lane_scaler>(2);
+    FAIL() << "expected a trace error";
+  } catch (const hls::net::trace_error& e) {
+    EXPECT_STREQ(e.what(), "hls: a pipeline lane at stage 1 read 'lane0_y' of stage 2 (lanes must be independent)");
   }
 }
 
