@@ -3,10 +3,12 @@
 #pragma once
 
 #include <algorithm>
+#include <type_traits>
 
 #include "hls/ram.hpp"
 #include "hls/types.hpp"
 #include "raster/pixel_format.hpp"
+#include "raster/shading_unit.hpp"
 
 namespace tailor::raster {
 
@@ -127,8 +129,6 @@ consteval bool check_configuration() {
                 "configuration: a depth buffer has 16 or 24 bits; a span buffer has none (depth_bits 0)");
   static_assert(K.hidden == hidden_surface::span_buffer ? K.banks.depth == -1 : K.banks.depth >= 0,
                 "configuration: a depth buffer needs a bank of its own (banks.depth), a span buffer none");
-  static_assert(K.shading != shading_model::infrared || K.pixel.is_grey(),
-                "configuration: infrared shading makes sensor counts, which need a grey pixel format");
   static_assert(K.lanes >= 1 && K.lanes <= 8, "configuration: 1 to 8 fill lanes");
   static_assert(K.hidden == hidden_surface::span_buffer || K.lanes <= K.pixel.per_word(),
                 "configuration: a depth buffer reads and writes its bank per pixel, so at most one bank word "
@@ -149,11 +149,26 @@ consteval bool check_configuration() {
   return true;
 }
 
-// The type of a configuration: its choices, and every width derived from them.
+// The shading unit of a configuration that names none: its counts are its grey pixels. (A
+// configuration with colour pixels and Gouraud shading has no counts; this only sizes the
+// records' heat field, which it leaves zero.)
 template <const configuration& K>
+using builtin_shading_unit = grey_counts<K.pixel.is_grey() ? K.pixel.grey : K.pixel.bits()>;
+
+// The type of a configuration: its choices, its shading unit (raster/shading_unit.hpp), and
+// every width derived from them.
+template <const configuration& K, class Shader = builtin_shading_unit<K>>
 struct configured {
   static_assert(check_configuration<K>());
+  static_assert(shading_unit<Shader>, "configuration: the shading unit does not keep the contract of raster/shading_unit.hpp");
+  static_assert(K.shading != shading_model::infrared || std::is_same_v<typename Shader::format, pixel_format_of<K.pixel>>,
+                "configuration: infrared shading makes sensor counts, which need a grey pixel format, or a shading "
+                "unit that maps them to the configuration's pixel format (docs/raster.md, \"Writing a shading unit of "
+                "your own\")");
   static constexpr const configuration& spec = K;
+  // Maps the fill's counts to the frame's pixels (the built-in: the counts are grey pixels).
+  using shader = Shader;
+  static constexpr int count_bits = Shader::count_bits;  // sensor counts of the infrared model
   static constexpr const char* name = K.name;
   static constexpr int width = K.width;
   static constexpr int height = K.height;
@@ -261,8 +276,8 @@ struct formats {
   static constexpr int recip_frac = 30;        // reciprocal mantissa: (0.5, 1], 30 fraction bits
 };
 
-// Sensor counts of the infrared model: values of its grey pixel.
+// Sensor counts of the infrared model, as many bits as the configuration's shading unit takes.
 template <class C, class D>
-using counts = hls::uint<C::pixel_bits, D>;
+using counts = hls::uint<C::count_bits, D>;
 
 }  // namespace tailor::raster

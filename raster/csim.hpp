@@ -15,7 +15,12 @@ class csim {
  public:
   using V = hls::value_domain;
 
-  // Renders a frame into `pixels` (row-major, C::width x C::height).
+  // The frame's pixels, as the bits of their slot in a bank word, fit 16 bits (the infrared
+  // fill writes two a word).
+  static_assert(C::pixel_format::slot_bits <= 16, "csim: a frame pixel of more than 16 bits");
+
+  // Renders a frame into `pixels` (row-major, C::width x C::height): each pixel's counts
+  // through the configuration's shading unit (for the built-in one, the counts themselves).
   raster_counts render(const frame_job<C>& job, std::vector<std::uint16_t>& pixels) {
     raster_counts n;
     pixels.assign(static_cast<std::size_t>(C::width) * C::height, 0);
@@ -88,7 +93,8 @@ class csim {
     n.pixels += x1 - x0 + 1;
     if (e.tri.to_uint64() == static_cast<std::uint64_t>(background_id<C>)) {
       n.background_pixels += x1 - x0 + 1;
-      for (int x = x0; x <= x1; ++x) pixels[static_cast<std::size_t>(y) * C::width + x] = static_cast<std::uint16_t>(job.constants.sky.to_uint64());
+      const auto sky = static_cast<std::uint16_t>(shaded_slot<typename C::shader>(job.constants.sky));
+      for (int x = x0; x <= x1; ++x) pixels[static_cast<std::size_t>(y) * C::width + x] = sky;
       return;
     }
     const auto& rec = records_[e.tri.to_uint64()];
@@ -125,7 +131,7 @@ class csim {
           texel = texel_from_word<C>(hls::uint<32>(word), a.byte);
         }
         const auto p = shade<C>(v, texel, look.textured, look.heat, job.constants, [] {}, natural_product{}, heat_known);
-        pixels[static_cast<std::size_t>(y) * C::width + x] = static_cast<std::uint16_t>(p.to_uint64());
+        pixels[static_cast<std::size_t>(y) * C::width + x] = static_cast<std::uint16_t>(shaded_slot<typename C::shader>(p));
       }
       step(lane0, C::lanes);
     }

@@ -4,9 +4,11 @@
 // first pixel group (two multiplies per attribute) while the previous span is still being
 // filled, so spans follow each other without a bubble. Untextured spans fill a group of
 // C::lanes pixels a cycle; textured spans one pixel a cycle (one texel read from bank M0).
-// A two-stage shading pipeline writes two grey pixels per 32-bit word to banks M1, M2 ...,
-// with byte enables for the pixels a group does not cover. Frame memory map: word
-// y * groups_per_line + g of bank 1 + b holds pixels 6g + 2b (bits 15:0) and 6g + 2b + 1.
+// A two-stage shading pipeline makes each pixel's counts, the configuration's shading unit
+// (raster/shading_unit.hpp) maps them to the frame's pixels in its own stages (none for the
+// built-in grey counts), and two pixels per 32-bit word go to banks M1, M2 ..., with byte
+// enables for the pixels a group does not cover. Frame memory map: word y * groups_per_line
+// + g of bank 1 + b holds pixels 6g + 2b (bits 15:0) and 6g + 2b + 1.
 #pragma once
 
 #include <string>
@@ -15,6 +17,7 @@
 #include "raster/pixel_packer.hpp"
 #include "raster/span_db.hpp"
 #include "raster/shade.hpp"
+#include "raster/shading_unit.hpp"
 
 namespace tailor::raster {
 
@@ -52,13 +55,25 @@ struct shade_input {
   HLS_FIELDS(y, group, mask, values, background, textured, texel_byte, heat)
 };
 
+// A group's counts (background pixels: the sky's), before the shading unit. (The field is
+// `pixel` for the names of its pipeline registers, p2_pixel_0 ..., which the Verilog has had.)
 template <class C, class D>
 struct shaded_group {
   line_y<C, D> y;
   group_index<C, D> group;
   std::array<hls::uint<1, D>, C::lanes> mask;
-  std::array<hls::uint<C::pixel_bits, D>, C::lanes> pixel;
+  std::array<counts<C, D>, C::lanes> pixel;
   HLS_FIELDS(y, group, mask, pixel)
+};
+
+// A group's pixels in the frame's format, after it.
+template <class C, class D>
+struct frame_group {
+  line_y<C, D> y;
+  group_index<C, D> group;
+  std::array<hls::uint<1, D>, C::lanes> mask;
+  std::array<pixel<typename C::pixel_format, D>, C::lanes> pixels;
+  HLS_FIELDS(y, group, mask, pixels)
 };
 
 template <class C, class D>
@@ -70,7 +85,9 @@ struct span_filler : hls::block<D> {
   static_assert(C::spec.hidden == hidden_surface::span_buffer && C::spec.shading == shading_model::infrared &&
                     C::spec.pixel.per_word() == 2 && L % 2 == 0,
                 "span_filler: the infrared fill (span buffer, infrared shading, two pixels a word, an even number of lanes)");
-  static constexpr int shade_stages = 2;
+  using shader = typename C::shader;  // makes the configuration's pixels (configured<> checks)
+  // The counts (products, then the sky), then the shading unit's stages.
+  static constexpr int shade_stages = 2 + shader::stages;
 
   hls::stream_in<fill_item<C, D>> spans{this, "span"};
   hls::in<bit> table_write{this, "table_write"};
@@ -102,7 +119,9 @@ struct span_filler : hls::block<D> {
   std::string module_name() const override { return std::string("span_filler_") + C::name; }
   std::string source_header() const override { return "raster/fill_unit.hpp"; }
   std::string purpose() const override {
-    return std::to_string(L) + "-lane span fill: planes, texture, point-source heat, depth cue";
+    std::string p = std::to_string(L) + "-lane span fill: planes, texture, point-source heat, depth cue";
+    if constexpr (!is_grey_counts<shader>) p += ", then the shading unit " + shader::name();
+    return p;
   }
   std::string timing() const override {
     return "one group of " + std::to_string(L) + " pixels a cycle (one pixel on textured spans); frame writes " +
@@ -210,7 +229,7 @@ struct span_filler : hls::block<D> {
       s.y = in.y;
       s.group = in.group;
       s.mask = in.mask;
-      std::array<hls::uint<C::pixel_bits, D>, L> px;
+      std::array<counts<C, D>, L> px;
       for (int l = 0; l < L; ++l) {
         const hls::scope lane{"lane", l};
         px[l] = hls::name(shade<C>(in.values[l], texel, in.textured, in.heat, consts, [] {}), "shaded");
@@ -219,7 +238,16 @@ struct span_filler : hls::block<D> {
       for (int l = 0; l < L; ++l) s.pixel[l] = hls::select(in.background, consts.sky, px[l]);
       hls::name_fields(s);
       p.stage();
-      return s;
+      // The shading unit, a copy a lane, each cut at its own stages.
+      frame_group<C, D> f;
+      f.y = s.y;
+      f.group = s.group;
+      f.mask = s.mask;
+      p.lanes(L, [&](int l, auto& lane) {
+        const hls::scope scope{"lane", l};
+        f.pixels[l] = shader::pixel_of(s.pixel[l], [&] { lane.stage(); });
+      });
+      return f;
     });
     const auto& sg = shaded.data;
     using P = typename C::pixel_format;
@@ -232,7 +260,7 @@ struct span_filler : hls::block<D> {
       word_pixels<P, D> word_px;
       std::array<bit, per_word> word_covered;
       for (int k = 0; k < per_word; ++k) {
-        word_px[k].grey = sg.pixel[per_word * b + k];
+        word_px[k] = sg.pixels[per_word * b + k];
         word_covered[k] = sg.mask[per_word * b + k];
       }
       writes[b].wdata = pack_word<P>(word_px);

@@ -95,6 +95,9 @@ struct serial_fill : hls::block<D> {
   // One address width for the command buffer and the frame: both are 2^14 16-bit words.
   using address = uint<hls::clog2(L::memory_words)>;
   static_assert(C::width * C::height <= L::memory_words, "serial fill: the frame must fit the 16K-word frame buffer");
+  static_assert(is_grey_counts<typename C::shader>,
+                "serial fill: it writes grey counts, which the board's sensor stage and video read; a shading unit "
+                "of a configuration's own runs in the 6-lane fill only");
 
   // Phases.
   HLS_STATES(fill_phase, idle, header, span, plane, evaluate, extras, texel, pixel, background, step);

@@ -183,14 +183,14 @@ counts<C, D> heat_term(const attribute_values<C, D>& v, const counts<C, D>& heat
 
 // Depth cue: blend towards the atmosphere with transmittance min(1, tau_far + slope q).
 template <class C, class D, class Mul = natural_product>
-hls::uint<C::pixel_bits, D> depth_cue(const attribute_values<C, D>& v, const counts<C, D>& radiance,
+counts<C, D> depth_cue(const attribute_values<C, D>& v, const counts<C, D>& radiance,
                                       const frame_constants<C, D>& k, Mul&& mul = {}) {
   using namespace hls::literals;
   const auto q = hls::name(hls::saturate<hls::uint<24>>(v[attr_q] >> formats<C>::F), "q");
   const auto tau = hls::name(hls::saturate<hls::uint<11>>(k.tau_far + (mul(k.tau_slope, q) >> 24)), "tau");
   const auto tau_clamped = hls::name(mul.keep(hls::select(tau > 1024_c, hls::uint<11>(1024), tau)), "tau_clamped");
   const auto blended = hls::name(k.atmosphere + (mul(tau_clamped, radiance - k.atmosphere) >> 10), "blended");
-  return hls::saturate<hls::uint<C::pixel_bits>>(blended);
+  return hls::saturate<hls::uint<C::count_bits>>(blended);
 }
 
 // What a caller may know of the heat term before a pixel. Hardware knows nothing ahead and
@@ -205,7 +205,7 @@ enum class heat_term_is { computed, zero };
 // kept), heat (three squares, |r|^2 and 1 - |r|^2 kept, a product), the radiance kept,
 // depth cue (a product, the transmittance kept, a product).
 template <class C, class D, class Cut, class Mul = natural_product>
-hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
+counts<C, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
                                    const hls::uint<1, D>& textured, const counts<C, D>& heat_amplitude,
                                    const frame_constants<C, D>& k, Cut&& cut, Mul&& mul = {},
                                    heat_term_is heat_known = heat_term_is::computed) {
@@ -219,7 +219,7 @@ hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::ui
 }
 
 template <class C, class D>
-hls::uint<C::pixel_bits, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
+counts<C, D> shade(const attribute_values<C, D>& v, const hls::uint<8, D>& texel,
                                    const hls::uint<1, D>& textured, const counts<C, D>& heat_amplitude,
                                    const frame_constants<C, D>& k) {
   return shade<C>(v, texel, textured, heat_amplitude, k, [] {});

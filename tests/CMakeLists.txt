@@ -205,6 +205,13 @@ foreach(block texture_sampler_bilinear_rgb555 texture_sampler_small_rgba8888)
 endforeach()
 gtest_discover_tests(gv_texture_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 120)
 
+# Every configuration with a shading unit of its own (tailor_shading_unit(), examples/CMakeLists.txt)
+# in every view: its unit, its fill and its top (cmake/TailorShadingUnit.cmake).
+get_property(shading_units GLOBAL PROPERTY TAILOR_SHADING_UNITS)
+foreach(unit IN LISTS shading_units)
+  tailor_shading_unit_tests(${unit} GENERATOR tailor-gen-test GEN_DIR ${GEN} SOURCE cosim/shading_unit_cosim_test.cpp)
+endforeach()
+
 # The whole fly-by through the main job: every frame in every view and both partitions.
 # Each frame's hash and cycle counts as recorded (docs/report.md, "Records").
 add_test(NAME ir.flyby_every_view COMMAND tailor-ir --netlist-every 20 --no-frames -o ${CMAKE_CURRENT_BINARY_DIR}/ir_flyby

@@ -1,6 +1,7 @@
 # The generator command (its command line is the library tailor::gen, in gen/).
 add_library(tailor_catalogue catalogue.cpp)
 target_link_libraries(tailor_catalogue PUBLIC tailor_examples tailor_raster tailor_board)
+tailor_shading_units_register(tailor_catalogue)  # the tailor_shading_unit() calls (examples/CMakeLists.txt)
 
 add_executable(tailor-gen tailor_gen_main.cpp)
 target_link_libraries(tailor-gen PRIVATE tailor_catalogue tailor::gen)

@@ -11,6 +11,7 @@ void register_all_blocks(hls::registry& r) {
   examples::register_blocks(r);
   raster::register_blocks(r);
   board::register_blocks(r);
+  register_shading_units(r);
 }
 
 }  // namespace tailor

@@ -7,4 +7,7 @@ namespace tailor {
 
 void register_all_blocks(hls::registry& r);
 
+// The configurations with a shading unit of their own (tailor_shading_unit() in CMake writes it).
+void register_shading_units(hls::registry& r);
+
 }  // namespace tailor
