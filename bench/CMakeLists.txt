@@ -14,4 +14,4 @@ add_dependencies(raster_bench Vraster_ir_verilated)
 # The geometric visualisation: the C-sim's frames a second against llvmpipe drawing the same
 # window triangles (a plain program: it times every frame of the plot, not one call).
 add_executable(gv_llvmpipe_bench gv_llvmpipe_bench.cpp)
-target_link_libraries(gv_llvmpipe_bench PRIVATE tailor_osmesa fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(gv_llvmpipe_bench PRIVATE tailor_mesa_reference fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)

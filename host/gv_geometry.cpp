@@ -106,7 +106,7 @@ window_frame project_lit(const scene& s, const std::vector<lit_triangle>& lit, i
     const int tex = t.texture ? static_cast<int>(t.texture - s.textures.data()) : -1;
     for (std::size_t k = 1; k + 1 < win.size(); ++k) {
       if (!(twice_area(win[0], win[k], win[k + 1]) > 0)) continue;
-      out.triangles.push_back({{win[0], win[k], win[k + 1]}, tex, t.wrap, t.filter});
+      out.triangles.push_back({{win[0], win[k], win[k + 1]}, tex, t.wrap, t.filter, t.wrap});
       ++out.stats.output;
     }
   }

@@ -26,20 +26,23 @@ struct lit_triangle {
   texture_filter filter = texture_filter::bilinear;
 };
 
-// Sutherland-Hodgman against one plane of clip space: keeps the part where plane(v) >= 0.
-// Attributes are interpolated linearly in clip space: the perspective-correct value at the cut.
-template <class Plane>
-std::vector<lit_vertex> clip_polygon(const std::vector<lit_vertex>& in, Plane&& plane) {
-  std::vector<lit_vertex> out;
+// The vertex a fraction t of the way from a to b (the clipper's cut).
+inline lit_vertex lerp_vertex(const lit_vertex& a, const lit_vertex& b, double t) {
+  return {a.clip + (b.clip - a.clip) * t, a.colour + (b.colour - a.colour) * t, a.uv + (b.uv - a.uv) * t};
+}
+
+// Sutherland-Hodgman against one plane: keeps the part where plane(v) >= 0. The cut is
+// lerp_vertex(a, b, t) for the vertex type (found by argument-dependent lookup); in clip space
+// that is the perspective-correct value at the cut.
+template <class Vertex, class Plane>
+std::vector<Vertex> clip_polygon(const std::vector<Vertex>& in, Plane&& plane) {
+  std::vector<Vertex> out;
   for (std::size_t i = 0; i < in.size(); ++i) {
-    const lit_vertex& a = in[i];
-    const lit_vertex& b = in[(i + 1) % in.size()];
+    const Vertex& a = in[i];
+    const Vertex& b = in[(i + 1) % in.size()];
     const double fa = plane(a), fb = plane(b);
     if (fa >= 0) out.push_back(a);
-    if ((fa >= 0) != (fb >= 0)) {
-      const double t = fa / (fa - fb);
-      out.push_back({a.clip + (b.clip - a.clip) * t, a.colour + (b.colour - a.colour) * t, a.uv + (b.uv - a.uv) * t});
-    }
+    if ((fa >= 0) != (fb >= 0)) out.push_back(lerp_vertex(a, b, fa / (fa - fb)));
   }
   return out;
 }
@@ -57,11 +60,17 @@ struct window_vertex {
   glm::dvec2 uv_q{0};
 };
 
+inline window_vertex lerp_vertex(const window_vertex& a, const window_vertex& b, double t) {
+  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.q + (b.q - a.q) * t, a.colour + (b.colour - a.colour) * t,
+          a.uv_q + (b.uv_q - a.uv_q) * t};
+}
+
 struct window_triangle {
   window_vertex v[3];  // counter-clockwise on screen (positive area with y down)
   int texture = -1;    // scene texture index, -1 for none
-  texture_wrap wrap = texture_wrap::repeat;
+  texture_wrap wrap = texture_wrap::repeat;  // along u
   texture_filter filter = texture_filter::bilinear;
+  texture_wrap wrap_v = texture_wrap::repeat;
 };
 
 struct window_stats {

@@ -25,15 +25,19 @@ raster::pixel<P, V> texel_of(const std::uint8_t* rgba) {
 
 }  // namespace
 
+void append_gv_texture_words(const std::uint8_t* rgba, int width, int height, std::vector<std::uint32_t>& words) {
+  const std::size_t texels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  for (std::size_t n = 0; n < texels; n += 2) {
+    const auto second = n + 1 < texels ? texel_of(&rgba[4 * (n + 1)]) : raster::pixel<P, V>{};
+    words.push_back(static_cast<std::uint32_t>(raster::pack_word<P>(raster::word_pixels<P, V>{texel_of(&rgba[4 * n]), second}).to_uint64()));
+  }
+}
+
 gv_texture_placement place_gv_textures(const scene& s) {
   gv_texture_placement p;
   for (const auto& t : s.textures) {
     p.start.push_back(static_cast<std::uint32_t>(p.words.size()));
-    const std::size_t texels = static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height);
-    for (std::size_t n = 0; n < texels; n += 2) {
-      const auto second = n + 1 < texels ? texel_of(&t.rgba[4 * (n + 1)]) : raster::pixel<P, V>{};
-      p.words.push_back(static_cast<std::uint32_t>(raster::pack_word<P>(raster::word_pixels<P, V>{texel_of(&t.rgba[4 * n]), second}).to_uint64()));
-    }
+    append_gv_texture_words(t.rgba.data(), t.width, t.height, p.words);
   }
   if (p.words.size() > static_cast<std::size_t>(raster::bank_words)) {
     throw std::length_error("the scene's textures take " + std::to_string(p.words.size()) + " words, more than the texture bank's " +
@@ -42,68 +46,74 @@ gv_texture_placement place_gv_textures(const scene& s) {
   return p;
 }
 
+bool quantise_gv_triangle(const window_triangle& tri, const gv_texture_ref* texture, raster::input_triangle<C, V>& f,
+                          gv_quantise_stats& stats, bool send_empty) {
+  constexpr long long attribute_max = (1LL << (raster::attribute_width - 1)) - 1;
+  constexpr double q_unit = 1 << raster::colour_q_frac;
+  constexpr double channel_unit = 255.0 * (1 << raster::colour_channel_frac);
+  constexpr double st_unit = 1 << raster::colour_st_frac;
+  // Every vertex field is written below, and the shading is reset (a new triangle each time
+  // would be cleared in full).
+  f.shading = raster::triangle_shading<C, V>{};
+  double u_offset = 0, v_offset = 0;
+  if (texture != nullptr) {
+    // Repeat: move u and v near zero by whole texture sizes (the u q, v q planes shift by
+    // the same multiple of q). Clamp keeps them where they are.
+    double umin = 1e300, vmin = 1e300;
+    for (const auto& v : tri.v) umin = std::min(umin, v.uv_q.x / v.q), vmin = std::min(vmin, v.uv_q.y / v.q);
+    if (tri.wrap == texture_wrap::repeat) u_offset = std::floor(umin / texture->width) * texture->width;
+    if (tri.wrap_v == texture_wrap::repeat) v_offset = std::floor(vmin / texture->height) * texture->height;
+    f.shading.textured = hls::uint<1>(1);
+    f.shading.texture.base = hls::uint<raster::texture_word_bits>(texture->base);
+    f.shading.texture.log2_width = hls::uint<4>(log2_of(texture->width));
+    f.shading.texture.log2_height = hls::uint<4>(log2_of(texture->height));
+    f.shading.texture.clamp_u = hls::uint<1>(tri.wrap == texture_wrap::clamp ? 1 : 0);
+    f.shading.texture.clamp_v = hls::uint<1>(tri.wrap_v == texture_wrap::clamp ? 1 : 0);
+    f.shading.texture.bilinear = hls::uint<1>(tri.filter == texture_filter::bilinear ? 1 : 0);
+  }
+  raster::tri_vertex<C, V>* out[3] = {&f.v0, &f.v1, &f.v2};
+  long long sx[3], sy[3];
+  for (int k = 0; k < 3; ++k) {
+    const auto& v = tri.v[k];
+    auto& o = *out[k];
+    sx[k] = subpixels<C>(v.x);
+    sy[k] = subpixels<C>(v.y);
+    o.x = hls::sint<C::coord_bits>(sx[k]);
+    o.y = hls::sint<C::coord_bits>(sy[k]);
+    auto attribute = [&](int a, double value, long long lo, long long hi) {
+      o.a[static_cast<std::size_t>(a)] = hls::sint<raster::attribute_width>(round_clamp(value, lo, hi));
+    };
+    attribute(raster::attr_colour_q, v.q * q_unit, 0, 1LL << raster::colour_q_frac);
+    attribute(raster::attr_red, v.colour.r * channel_unit, 0, static_cast<long long>(channel_unit));
+    attribute(raster::attr_green, v.colour.g * channel_unit, 0, static_cast<long long>(channel_unit));
+    attribute(raster::attr_blue, v.colour.b * channel_unit, 0, static_cast<long long>(channel_unit));
+    attribute(raster::attr_s, (v.uv_q.x - u_offset * v.q) * st_unit, -attribute_max - 1, attribute_max);
+    attribute(raster::attr_t, (v.uv_q.y - v_offset * v.q) * st_unit, -attribute_max - 1, attribute_max);
+  }
+  if (subpixel_twice_area(sx, sy) <= 0) {
+    ++stats.degenerate;
+    return false;
+  }
+  if (!bounds_hold_a_pixel_centre<C>(sx, sy)) {
+    ++stats.no_pixel;
+    if (!send_empty) return false;
+  }
+  return true;
+}
+
 raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, const gv_texture_placement& t,
                                         gv_quantise_stats& stats, bool send_empty) {
   raster::colour_frame_job<C> job;
   job.texture_words = t.words;
   for (int k = 0; k < 3; ++k) job.background[static_cast<std::size_t>(k)] = static_cast<int>(round_clamp(s.background[k] * 255, 0, 255));
-  constexpr long long attribute_max = (1LL << (raster::attribute_width - 1)) - 1;
-  constexpr double q_unit = 1 << raster::colour_q_frac;
-  constexpr double channel_unit = 255.0 * (1 << raster::colour_channel_frac);
-  constexpr double st_unit = 1 << raster::colour_st_frac;
-  // One triangle, reused: every vertex field is written below, and the shading is reset (a
-  // new one each time would be cleared in full).
   raster::input_triangle<C, V> f;
   for (const auto& tri : w.triangles) {
-    f.shading = raster::triangle_shading<C, V>{};
-    double u_offset = 0, v_offset = 0;
+    gv_texture_ref ref;
     if (tri.texture >= 0) {
       const auto& tex = s.textures[static_cast<std::size_t>(tri.texture)];
-      // Repeat: move u and v near zero by whole texture sizes (the u q, v q planes shift by
-      // the same multiple of q). Clamp keeps them where they are.
-      if (tri.wrap == texture_wrap::repeat) {
-        double umin = 1e300, vmin = 1e300;
-        for (const auto& v : tri.v) umin = std::min(umin, v.uv_q.x / v.q), vmin = std::min(vmin, v.uv_q.y / v.q);
-        u_offset = std::floor(umin / tex.width) * tex.width;
-        v_offset = std::floor(vmin / tex.height) * tex.height;
-      }
-      f.shading.textured = hls::uint<1>(1);
-      f.shading.texture.base = hls::uint<raster::texture_word_bits>(t.start[static_cast<std::size_t>(tri.texture)]);
-      f.shading.texture.log2_width = hls::uint<4>(log2_of(tex.width));
-      f.shading.texture.log2_height = hls::uint<4>(log2_of(tex.height));
-      const hls::uint<1> clamp(tri.wrap == texture_wrap::clamp ? 1 : 0);
-      f.shading.texture.clamp_u = clamp;
-      f.shading.texture.clamp_v = clamp;
-      f.shading.texture.bilinear = hls::uint<1>(tri.filter == texture_filter::bilinear ? 1 : 0);
+      ref = {t.start[static_cast<std::size_t>(tri.texture)], tex.width, tex.height};
     }
-    raster::tri_vertex<C, V>* out[3] = {&f.v0, &f.v1, &f.v2};
-    long long sx[3], sy[3];
-    for (int k = 0; k < 3; ++k) {
-      const auto& v = tri.v[k];
-      auto& o = *out[k];
-      sx[k] = subpixels<C>(v.x);
-      sy[k] = subpixels<C>(v.y);
-      o.x = hls::sint<C::coord_bits>(sx[k]);
-      o.y = hls::sint<C::coord_bits>(sy[k]);
-      auto attribute = [&](int a, double value, long long lo, long long hi) {
-        o.a[static_cast<std::size_t>(a)] = hls::sint<raster::attribute_width>(round_clamp(value, lo, hi));
-      };
-      attribute(raster::attr_colour_q, v.q * q_unit, 0, 1LL << raster::colour_q_frac);
-      attribute(raster::attr_red, v.colour.r * channel_unit, 0, static_cast<long long>(channel_unit));
-      attribute(raster::attr_green, v.colour.g * channel_unit, 0, static_cast<long long>(channel_unit));
-      attribute(raster::attr_blue, v.colour.b * channel_unit, 0, static_cast<long long>(channel_unit));
-      attribute(raster::attr_s, (v.uv_q.x - u_offset * v.q) * st_unit, -attribute_max - 1, attribute_max);
-      attribute(raster::attr_t, (v.uv_q.y - v_offset * v.q) * st_unit, -attribute_max - 1, attribute_max);
-    }
-    if (subpixel_twice_area(sx, sy) <= 0) {
-      ++stats.degenerate;
-      continue;
-    }
-    if (!bounds_hold_a_pixel_centre<C>(sx, sy)) {
-      ++stats.no_pixel;
-      if (!send_empty) continue;
-    }
-    job.triangles.push_back(f);
+    if (quantise_gv_triangle(tri, tri.texture >= 0 ? &ref : nullptr, f, stats, send_empty)) job.triangles.push_back(f);
   }
   return job;
 }

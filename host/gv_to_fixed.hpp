@@ -19,10 +19,25 @@ struct gv_texture_placement {
 };
 gv_texture_placement place_gv_textures(const scene& s);
 
+// A texture's RGBA texels (row-major) as RGB555 words, two texels a word, appended to `words`.
+void append_gv_texture_words(const std::uint8_t* rgba, int width, int height, std::vector<std::uint32_t>& words);
+
 struct gv_quantise_stats {
   long long degenerate = 0;  // no area on the sub-pixel grid: dropped
   long long no_pixel = 0;    // no pixel centre in its bounds: covers nothing, not sent
 };
+
+// Where a triangle's texture is in the texture bank: its first word and its size in texels
+// (powers of two).
+struct gv_texture_ref {
+  std::uint32_t base = 0;
+  int width = 0, height = 0;
+};
+
+// One window triangle in the pipeline's vertex formats, into `out` (whose every field is
+// written); false, and counted, for a triangle that is not sent (see to_fixed_gv).
+bool quantise_gv_triangle(const window_triangle& tri, const gv_texture_ref* texture, raster::input_triangle<raster::gv_config, hls::value_domain>& out,
+                          gv_quantise_stats& stats, bool send_empty = false);
 
 // `send_empty`: keep the triangles that cover no pixel centre (to show that dropping them
 // changes no pixel).

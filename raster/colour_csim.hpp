@@ -17,12 +17,15 @@
 namespace tailor::raster {
 
 // A frame for a colour configuration: triangles in draw order, the texture bank's words
-// (from word 0) and the background pixel.
+// (from word 0), the background pixel, and the depth test the frame's triangles take (a
+// control register of the hardware, so one for the whole frame).
 template <class C>
 struct colour_frame_job {
   std::vector<input_triangle<C, hls::value_domain>> triangles;
   std::vector<std::uint32_t> texture_words;
   std::array<int, 3> background{0, 0, 0};  // 8-bit red, green, blue
+  depth_func depth_function = depth_func::less;
+  bool depth_write = true;
 };
 
 struct colour_counts {
@@ -55,11 +58,32 @@ class colour_csim {
   // Renders a frame into the colour bank's words (word y * width / 2 + x / 2, pixel x % 2 in
   // the half of that slot). The depth buffer starts the frame by its next tag.
   colour_counts render(const colour_frame_job<C>& job, std::vector<std::uint32_t>& frame) {
-    colour_counts n;
-    const auto background = colour_pixel<C>(rgb8<V>{hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]),
-                                                    hls::uint<8, V>(job.background[2])});
+    clear_colour(job.background, frame);
+    clear_depth();
+    return draw(job, frame);
+  }
+
+  // The parts of a frame, for a host that draws a frame in several jobs (an OpenGL driver
+  // whose state changes within a frame): every word the background; the depth buffer cleared
+  // (its next tag); the job's triangles drawn over the frame as it is, with the job's depth test.
+  static void clear_colour(const std::array<int, 3>& background_rgb, std::vector<std::uint32_t>& frame) {
+    const auto background = colour_pixel<C>(rgb8<V>{hls::uint<8, V>(background_rgb[0]), hls::uint<8, V>(background_rgb[1]),
+                                                    hls::uint<8, V>(background_rgb[2])});
     frame.assign(words, static_cast<std::uint32_t>(pack_word<P>(word_pixels<P, V>{background, background}).to_uint64()));
-    depth_.new_frame();
+  }
+  void clear_depth() { depth_.new_frame(); }
+  // The depth (1 - q, 16 bits) the depth buffer holds for pixel (x, y) in this frame.
+  std::uint16_t depth_at(int x, int y) const {
+    const auto d = depth_.read(static_cast<std::size_t>(y * C::width + x) / per_word, (1u << depth_format::bits) - 1);
+    return static_cast<std::uint16_t>(d[static_cast<std::size_t>(x % per_word)].to_uint64());
+  }
+
+  colour_counts draw(const colour_frame_job<C>& job, std::vector<std::uint32_t>& frame) {
+    if (frame.size() != static_cast<std::size_t>(words)) {
+      throw std::invalid_argument("colour_csim::draw: the frame has " + std::to_string(frame.size()) + " words, not " +
+                                  std::to_string(words));
+    }
+    colour_counts n;
     for (const auto& t : job.triangles) {
       ++n.triangles;
       const auto rec = setup(t);
@@ -157,7 +181,7 @@ class colour_csim {
         depth[kk] = fragments[kk].depth;
         ++n.fragments;
       }
-      const auto pass = depth_.test(word, depth, covered, depth_func::less, true, (1u << depth_format::bits) - 1);
+      const auto pass = depth_.test(word, depth, covered, job.depth_function, job.depth_write, (1u << depth_format::bits) - 1);
       if (pass[0] || pass[1]) {
         auto px = unpack_word<P>(frame[word]);
         for (int k = 0; k < per_word; ++k) {

@@ -74,6 +74,19 @@ class depth_csim {
     return pass;
   }
 
+  // The depths a word holds in this frame (the clear depth where its tag is not the frame's).
+  depths read(std::size_t word, std::uint64_t clear_depth) const {
+    if (word >= words_.size()) [[unlikely]] detail::word_beyond_the_buffer(word, words_.size());
+    const auto stored_word = hls::uint<32, V>::from_raw(words_[word]);
+    std::uint64_t stored_tag = 0;
+    if constexpr (F::tag_in_word) {
+      stored_tag = word_tag<F>(stored_word).to_uint64();
+    } else {
+      stored_tag = tags_[word];
+    }
+    return stored_depths<F>(stored_word, hls::uint<1, V>::from_raw(stored_tag == tag_ ? 1 : 0), hls::uint<F::bits, V>(clear_depth));
+  }
+
   // Clears for real, as after reset.
   void clear() {
     if constexpr (F::tag_in_word) {

@@ -99,8 +99,8 @@ std::map<std::string, hls::u128> colour_session::control_of(const raster::colour
   const auto background = raster::colour_pixel<gv>(raster::rgb8<V>{hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]),
                                                                     hls::uint<8, V>(job.background[2])});
   control.background = raster::pack_word<P>(raster::word_pixels<P, V>{background, background});
-  control.depth_function = raster::depth_func_code<V>(raster::depth_func::less);
-  control.depth_write = hls::uint<1>(1);
+  control.depth_function = raster::depth_func_code<V>(job.depth_function);
+  control.depth_write = hls::uint<1>(job.depth_write ? 1 : 0);
   std::map<std::string, hls::u128> ports;
   set_leaves(ports, "control", control);
   return ports;

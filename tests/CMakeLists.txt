@@ -66,10 +66,10 @@ target_include_directories(gv_texture_tests PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(gv_texture_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 # OSMesa's llvmpipe drawing the gv frames (reference/osmesa_renderer): llvmpipe on one thread,
 # within a bar of the reference (PNGs in gv_frames/). Not in the sanitizer configuration (no
-# tailor_osmesa there).
+# tailor_mesa_reference there).
 if(NOT TAILOR_SANITIZE)
   add_executable(gv_osmesa_tests reference/osmesa_renderer_test.cpp)
-  target_link_libraries(gv_osmesa_tests PRIVATE tailor_osmesa tailor_reference GTest::gtest_main)
+  target_link_libraries(gv_osmesa_tests PRIVATE tailor_mesa_reference tailor_reference GTest::gtest_main)
   target_compile_definitions(gv_osmesa_tests PRIVATE TAILOR_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   gtest_discover_tests(gv_osmesa_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endif()

@@ -2,12 +2,15 @@
 # and tailor-render). Its RTL view is the top emitted at build time and Verilated (the
 # co-simulation tests link the same model).
 set(GV_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set(TAILOR_GV_GEN ${GV_GEN} PARENT_SCOPE)
 add_library(tailor_gv_app STATIC gv_main.cpp gv_job.cpp)
 target_link_libraries(tailor_gv_app PUBLIC tailor_host tailor_reference tailor_tb tailor_raster nlohmann_json::nlohmann_json CLI11::CLI11)
 target_include_directories(tailor_gv_app PRIVATE ${GV_GEN})
 tailor_emit(${GV_GEN}/Vcolour_raster_gv.v ${GV_GEN}/Vcolour_raster_gv_adapter.hpp Vcolour_raster_gv tailor-gen colour_raster_gv)
 target_sources(tailor_gv_app PRIVATE ${GV_GEN}/Vcolour_raster_gv_adapter.hpp)
-tailor_verilated_model(tailor_gv_app Vcolour_raster_gv ${GV_GEN}/Vcolour_raster_gv.v)
+# Position-independent, as the libraries below it: the GL driver's libOSMesa.so.8 (gl/) links
+# the same model for its rtl view.
+tailor_verilated_model(tailor_gv_app Vcolour_raster_gv ${GV_GEN}/Vcolour_raster_gv.v -CFLAGS -fPIC)
 target_link_libraries(tailor_gv_app INTERFACE Vcolour_raster_gv tailor_verilated)
 add_executable(tailor-gv tailor_gv.cpp)
 target_link_libraries(tailor-gv PRIVATE tailor_gv_app)

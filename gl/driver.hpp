@@ -1,0 +1,79 @@
+// The GL driver, the host side of the paper's architecture: window triangles quantised into
+// the configuration's formats and batched into triangle lists, textures placed through the
+// texture cache, batches sent over the board link, the frame read back, and per-frame
+// statistics written to the JSON file TAILOR_STATS names.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gl/board_link.hpp"
+#include "gl/state.hpp"
+#include "gl/texture_cache.hpp"
+#include "host/gv_geometry.hpp"
+#include "host/gv_to_fixed.hpp"
+
+namespace tailor::gl {
+
+// The depth test a batch takes (the hardware's control registers).
+struct depth_state {
+  raster::depth_func func = raster::depth_func::less;
+  bool write = true;
+  bool operator==(const depth_state&) const = default;
+};
+
+struct frame_stats {
+  long long frame = 0, batches = 0, triangles = 0, degenerate = 0, no_pixel = 0;
+  long long command_bytes = 0, texture_bytes = 0;
+  long long texture_hits = 0, texture_misses = 0, texture_evictions = 0;
+  std::uint64_t cycles = 0;  // device cycles, summed over the frame's batches (0 in the C-sim)
+  std::uint64_t fragments = 0, pixels_written = 0;
+  std::string limiting_stage;  // fill or setup, where the view is timed
+};
+
+class driver {
+ public:
+  driver(std::unique_ptr<board_link> link, std::string stats_path);
+  ~driver();
+
+  std::string view() const { return link_->view(); }
+  // Starts a frame (colour) or a new depth frame (depth) with these 8-bit channels.
+  void clear(bool colour, const std::array<int, 3>& background, bool depth);
+  // A window triangle (counter-clockwise on screen, y down) with its texture, if any.
+  void draw(const host::window_triangle& t, const texture_object* texture, GLuint texture_name, const depth_state& depth);
+  // A deleted texture: its words in the bank are free once the batch that uses it is sent.
+  void forget_texture(GLuint name) {
+    flush();
+    cache_.forget(name);
+  }
+  // Sends the batch being built.
+  void flush();
+  // The frame as the board holds it (after a flush).
+  const std::vector<std::uint32_t>& frame();
+  bool depth(int width, int height, std::vector<std::uint16_t>& out) {
+    flush();
+    return link_->depth(width, height, out);
+  }
+  const texture_cache_counts& texture_counts() const { return cache_.counts(); }
+  const std::vector<frame_stats>& frames() const { return frames_; }
+
+ private:
+  void write_stats() const;
+
+  std::unique_ptr<board_link> link_;
+  std::string stats_path_;
+  texture_cache cache_;
+  std::vector<raster::input_triangle<gv, hls::value_domain>> batch_;
+  std::map<texture_cache::key, std::uint32_t> batch_textures_;  // the batch's textures and their bases
+  depth_state batch_depth_;
+  std::vector<std::uint32_t> upload_;
+  std::vector<frame_stats> frames_{frame_stats{}};
+};
+
+}  // namespace tailor::gl

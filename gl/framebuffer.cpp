@@ -1,0 +1,56 @@
+// Reading the colour bank back into the caller's buffer.
+#include "gl/framebuffer.hpp"
+
+#include <GL/osmesa.h>
+
+#include <cstring>
+
+namespace tailor::gl {
+
+std::array<std::uint8_t, 3> window_pixel(const context& c, const std::vector<std::uint32_t>& frame, int x, int y) {
+  using P = gv::pixel_format;
+  const int row = c.height - 1 - y;
+  const auto word = frame[static_cast<std::size_t>(row * gv::width + x) / P::pixels_per_word];
+  const auto px = raster::unpack_word<P>(word)[static_cast<std::size_t>(x % P::pixels_per_word)];
+  auto widen = [](std::uint64_t v) { return static_cast<std::uint8_t>((v << 3) | (v >> 2)); };
+  return {widen(px.r.to_uint64()), widen(px.g.to_uint64()), widen(px.b.to_uint64())};
+}
+
+void write_back(context& c) {
+  if (c.buffer == nullptr) return;
+  const auto& frame = c.board->frame();
+  const int stride = c.row_length > 0 ? c.row_length : c.width;
+  const int bytes = c.format == OSMESA_RGB ? 3 : c.format == OSMESA_RGB_565 ? 2 : 4;
+  auto* base = static_cast<std::uint8_t*>(c.buffer);
+  for (int y = 0; y < c.height; ++y) {
+    const int row = c.y_up ? y : c.height - 1 - y;
+    std::uint8_t* out = base + static_cast<std::size_t>(row) * stride * bytes;
+    for (int x = 0; x < c.width; ++x, out += bytes) {
+      const auto p = window_pixel(c, frame, x, y);
+      switch (c.format) {
+        case OSMESA_RGBA: out[0] = p[0], out[1] = p[1], out[2] = p[2], out[3] = 255; break;
+        case OSMESA_BGRA: out[0] = p[2], out[1] = p[1], out[2] = p[0], out[3] = 255; break;
+        case OSMESA_RGB: out[0] = p[0], out[1] = p[1], out[2] = p[2]; break;
+        default: {
+          const std::uint16_t v = static_cast<std::uint16_t>(((p[0] >> 3) << 11) | ((p[1] >> 2) << 5) | (p[2] >> 3));
+          std::memcpy(out, &v, 2);
+        }
+      }
+    }
+  }
+}
+
+void read_depth(context& c) {
+  std::vector<std::uint16_t> rows;
+  c.depth_copy.assign(static_cast<std::size_t>(c.width) * c.height, 0xffff);
+  if (!c.board->depth(c.width, c.height, rows)) {
+    c.warn_once("OSMesaGetDepthBuffer: the " + c.board->view() + " view keeps the depth tags on chip; the buffer reads as cleared");
+    return;
+  }
+  for (int y = 0; y < c.height; ++y) {
+    std::memcpy(&c.depth_copy[static_cast<std::size_t>(y) * c.width], &rows[static_cast<std::size_t>(c.height - 1 - y) * c.width],
+                2 * static_cast<std::size_t>(c.width));
+  }
+}
+
+}  // namespace tailor::gl
