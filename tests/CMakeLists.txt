@@ -340,3 +340,6 @@ add_test(NAME render.gv_scene_picks_gv
 add_test(NAME render.unknown_configuration_is_refused
   COMMAND sh -c "$<TARGET_FILE:tailor-render> --config nonesuch 2>&1 | grep -q \"no configuration named 'nonesuch'\"")
 set_tests_properties(render.lists_every_configuration render.gv_scene_picks_gv render.unknown_configuration_is_refused PROPERTIES LABELS unit)
+# GL programs through OSMesa: llvmpipe, softpipe and our libOSMesa.so.8 compared image by image
+# (label gl); and the rasterisation-rule experiments (docs/gl-rules.md).
+add_subdirectory(gl)

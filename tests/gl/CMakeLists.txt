@@ -1,0 +1,86 @@
+# GL test programs (tests/gl/programs), built against the system's OSMesa, each rendered by llvmpipe,
+# softpipe and the library under test and compared (gl_compare); and the rasterisation experiments.
+enable_language(C)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GL_TEST_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(GL_TEST_GLU REQUIRED IMPORTED_TARGET glu gl)
+pkg_check_modules(GL_TEST_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_get_variable(GL_TEST_OSMESA_LIBDIR osmesa libdir)
+set(GL_TEST_SYSTEM_OSMESA ${GL_TEST_OSMESA_LIBDIR}/libOSMesa.so.8)
+
+# THE SWITCH: the tests of our own libOSMesa.so.8 (gl/) are registered only when its target is
+# there, as a shared library (reference/ has a static tailor_osmesa of another kind). gl/ must be
+# added before tests/ in the top CMakeLists.txt for the target to be seen here.
+set(TAILOR_GL_TEST_OURS OFF)
+if(TARGET tailor_osmesa)
+  get_target_property(gl_test_osmesa_type tailor_osmesa TYPE)
+  if(gl_test_osmesa_type STREQUAL "SHARED_LIBRARY")
+    set(TAILOR_GL_TEST_OURS ON)
+  endif()
+endif()
+message(STATUS "GL tests of our libOSMesa.so.8: ${TAILOR_GL_TEST_OURS}")
+
+add_executable(gl_compare gl_compare.cpp)
+target_link_libraries(gl_compare PRIVATE PkgConfig::GL_TEST_OIIO nlohmann_json::nlohmann_json CLI11::CLI11)
+
+set(GL_TEST_OUT ${CMAKE_CURRENT_BINARY_DIR})
+set(GL_TEST_RUN ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_test.sh)
+
+# gl_test(<name> <source> [PSNR <dB>] [DEFINE <macro>...] [GLU]): builds the program and registers
+#   gl.<name>                  ours = our libOSMesa.so.8 through LD_LIBRARY_PATH (the switch)
+#   gl_harness.<name>          ours = softpipe: the harness end to end, on any branch
+# A GLU program links libGL before libOSMesa, so every run has LD_PRELOAD (the system's for the
+# references, ours for gl.<name>).
+function(gl_test name source)
+  cmake_parse_arguments(arg "GLU" "PSNR" "DEFINE" ${ARGN})
+  if(NOT arg_PSNR)
+    set(arg_PSNR 40)
+  endif()
+  set(program gl_program_${name})
+  add_executable(${program} programs/${source})
+  set_target_properties(${program} PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON OUTPUT_NAME ${name}
+                        RUNTIME_OUTPUT_DIRECTORY ${GL_TEST_OUT}/programs)
+  target_compile_definitions(${program} PRIVATE ${arg_DEFINE})
+  set(preload "")
+  if(arg_GLU)
+    # libGL first and kept (no --as-needed): its gl* entry points are what LD_PRELOAD must override.
+    target_link_options(${program} PRIVATE -Wl,--no-as-needed)
+    target_link_libraries(${program} PRIVATE PkgConfig::GL_TEST_GLU PkgConfig::GL_TEST_OSMESA m)
+    set(preload ${GL_TEST_SYSTEM_OSMESA})
+  else()
+    target_link_libraries(${program} PRIVATE PkgConfig::GL_TEST_OSMESA m)
+  endif()
+  set(run ${GL_TEST_RUN} $<TARGET_FILE:gl_compare> $<TARGET_FILE:${program}>)
+  add_test(NAME gl_harness.${name}
+           COMMAND ${run} gl_harness.${name} ${GL_TEST_OUT}/harness/${name} ${GL_TEST_OUT}/results softpipe ${arg_PSNR} ${preload})
+  set_tests_properties(gl_harness.${name} PROPERTIES LABELS gl TIMEOUT 300)
+  if(TAILOR_GL_TEST_OURS)
+    if(arg_GLU)
+      set(ours preload:$<TARGET_FILE:tailor_osmesa>)
+    else()
+      set(ours library:$<TARGET_FILE_DIR:tailor_osmesa>)
+    endif()
+    add_test(NAME gl.${name} COMMAND ${run} gl.${name} ${GL_TEST_OUT}/ours/${name} ${GL_TEST_OUT}/results ${ours} ${arg_PSNR} ${preload})
+    set_tests_properties(gl.${name} PROPERTIES LABELS gl TIMEOUT 300)
+  endif()
+endfunction()
+
+# The bar of each: PSNR >= min(softpipe's PSNR, the value here). 40 dB unless a program's smooth
+# gradients cap an RGB555 frame lower (results/<test>.rgb555.json: llvmpipe quantised).
+gl_test(depth depth.c)
+gl_test(texture_nearest perspective_texture.c DEFINE FILTER=GL_NEAREST)
+gl_test(texture_linear perspective_texture.c DEFINE FILTER=GL_LINEAR)
+gl_test(primitives_flat primitives.c DEFINE SHADE=GL_FLAT)
+gl_test(primitives_smooth primitives.c DEFINE SHADE=GL_SMOOTH)
+gl_test(culling culling.c)
+gl_test(matrix_stacks matrix_stacks.c)
+gl_test(lighting lighting.c)
+gl_test(clipping clipping.c)
+gl_test(vertex_arrays vertex_arrays.c)
+gl_test(texture_overflow texture_overflow.c)
+gl_test(display_lists display_lists.c)
+gl_test(colormap_1d colormap_1d.c)
+gl_test(bad_calls bad_calls.c)
+gl_test(preload_glu preload_glu.c GLU)
+
+add_subdirectory(experiments)
