@@ -65,22 +65,25 @@ function(gl_test name source)
   endif()
 endfunction()
 
-# The bar of each: PSNR >= min(softpipe's PSNR, the value here). 40 dB unless a program's smooth
-# gradients cap an RGB555 frame lower (results/<test>.rgb555.json: llvmpipe quantised).
-gl_test(depth depth.c)
-gl_test(texture_nearest perspective_texture.c DEFINE FILTER=GL_NEAREST)
-gl_test(texture_linear perspective_texture.c DEFINE FILTER=GL_LINEAR)
-gl_test(primitives_flat primitives.c DEFINE SHADE=GL_FLAT)
+# The bar of each: PSNR >= min(softpipe's PSNR, the value here). 40 dB unless RGB555 caps the
+# program lower: llvmpipe's own frame rounded to RGB555 (results/<test>.rgb555.json) reaches only
+# 39.1-42.5 dB on these programs (35.1-40.8 dB if truncated), so the value here is about 2 dB
+# below that ceiling where the ceiling is under 42 dB. Where softpipe is further from llvmpipe
+# than this value (clipping, culling, matrix_stacks, primitives_smooth, bad_calls), its PSNR is the bar..
+gl_test(depth depth.c PSNR 38)
+gl_test(texture_nearest perspective_texture.c PSNR 38 DEFINE FILTER=GL_NEAREST)
+gl_test(texture_linear perspective_texture.c PSNR 38 DEFINE FILTER=GL_LINEAR)
+gl_test(primitives_flat primitives.c PSNR 37 DEFINE SHADE=GL_FLAT)
 gl_test(primitives_smooth primitives.c DEFINE SHADE=GL_SMOOTH)
 gl_test(culling culling.c)
 gl_test(matrix_stacks matrix_stacks.c)
-gl_test(lighting lighting.c)
+gl_test(lighting lighting.c PSNR 39)
 gl_test(clipping clipping.c)
-gl_test(vertex_arrays vertex_arrays.c)
-gl_test(texture_overflow texture_overflow.c)
-gl_test(display_lists display_lists.c)
+gl_test(vertex_arrays vertex_arrays.c PSNR 38)
+gl_test(texture_overflow texture_overflow.c PSNR 39)
+gl_test(display_lists display_lists.c PSNR 39)
 gl_test(colormap_1d colormap_1d.c)
 gl_test(bad_calls bad_calls.c)
-gl_test(preload_glu preload_glu.c GLU)
+gl_test(preload_glu preload_glu.c PSNR 39 GLU)
 
 add_subdirectory(experiments)
