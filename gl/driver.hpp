@@ -73,6 +73,7 @@ class driver {
   std::map<texture_cache::key, std::uint32_t> batch_textures_;  // the batch's textures and their bases
   depth_state batch_depth_;
   std::vector<std::uint32_t> upload_;
+  std::vector<std::uint8_t> scaled_;
   std::vector<frame_stats> frames_{frame_stats{}};
 };
 

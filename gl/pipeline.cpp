@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace tailor::gl {
 
@@ -17,8 +18,9 @@ host::light_material material_of(const material_state& m) {
 
 std::vector<host::light_source> enabled_lights(const gl_state& s) {
   std::vector<host::light_source> out;
-  for (const auto& l : s.lights) {
-    if (!l.enabled) continue;
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
+    if (!s.enabled.light[i]) continue;
+    const auto& l = s.lights[i];
     host::light_source h;
     h.ambient = glm::dvec3(l.ambient);
     h.diffuse = glm::dvec3(l.diffuse);
@@ -114,9 +116,146 @@ void warn_unsupported_fragment_state(context& c) {
   if (!(c.s.colour_mask[0] && c.s.colour_mask[1] && c.s.colour_mask[2])) c.warn_once("glColorMask: the gv fill writes every channel");
 }
 
-// A clipped, projected polygon (in clip space already cut) to the driver's window triangles.
+// The pipeline interpolates colour linearly in the window; GL (and llvmpipe) interpolate it
+// perspective-correct. An edge whose ends differ in w by a ratio rho and in colour by dc is
+// off by at most dc (sqrt(rho) - 1) / (sqrt(rho) + 1) in between; the driver halves such edges
+// (in clip space, where the midpoint is the perspective-correct one) until that is below a
+// quarter of an RGB555 step. The test is the edge's alone, so two triangles that share an
+// edge split it alike and the mesh stays watertight.
+constexpr double colour_error_limit = 2.0 / 255;
+
+// The pipeline rounds an 8-bit channel c to 5 bits as c / 8 (raster/colour_shade.hpp) and the
+// read-back widens by bit replication; GL's nearest RGB555 value is c * 31 / 255. Colours
+// sent scaled by 248 / 255 come out as GL's (docs/gl.md, "Colour").
+constexpr double rgb555_scale = 248.0 / 255;
+constexpr int max_subdivision = 6;
+
+bool split_edge(const pipeline_vertex& a, const pipeline_vertex& b) {
+  const double lo = std::min(a.clip.w, b.clip.w), hi = std::max(a.clip.w, b.clip.w);
+  if (!(lo > 0) || hi <= lo * (1 + 1e-9)) return false;
+  const double dc = std::max(glm::length(glm::dvec3(a.front - b.front)), glm::length(glm::dvec3(a.back - b.back)));
+  const double r = std::sqrt(hi / lo);
+  return dc * (r - 1) / (r + 1) > colour_error_limit;
+}
+
+// The midpoint in a canonical order, so that both triangles of an edge get the same bits.
+pipeline_vertex midpoint(const pipeline_vertex& a, const pipeline_vertex& b) {
+  const auto key = [](const pipeline_vertex& v) { return std::tuple(v.clip.x, v.clip.y, v.clip.z, v.clip.w); };
+  return key(a) < key(b) ? lerp_vertex(a, b, 0.5) : lerp_vertex(b, a, 0.5);
+}
+
+template <class Emit>
+void subdivide(const pipeline_vertex& a, const pipeline_vertex& b, const pipeline_vertex& d, int depth, Emit&& emit) {
+  const bool sab = depth < max_subdivision && split_edge(a, b);
+  const bool sbd = depth < max_subdivision && split_edge(b, d);
+  const bool sda = depth < max_subdivision && split_edge(d, a);
+  const int splits = sab + sbd + sda;
+  if (splits == 0) return emit(a, b, d);
+  ++depth;
+  if (splits == 3) {
+    const auto ab = midpoint(a, b), bd = midpoint(b, d), da = midpoint(d, a);
+    subdivide(a, ab, da, depth, emit);
+    subdivide(ab, b, bd, depth, emit);
+    subdivide(da, bd, d, depth, emit);
+    subdivide(ab, bd, da, depth, emit);
+    return;
+  }
+  // Rotate so that the first split edge is (p, q): edges p-q, q-r, r-p.
+  const pipeline_vertex *p = &a, *q = &b, *r = &d;
+  bool s0 = sab, s1 = sbd, s2 = sda;
+  while (!s0 || (splits == 2 && !s1)) {
+    std::tie(p, q, r) = std::tuple(q, r, p);
+    std::tie(s0, s1, s2) = std::tuple(s1, s2, s0);
+  }
+  const auto pq = midpoint(*p, *q);
+  if (splits == 1) {
+    subdivide(*p, pq, *r, depth, emit);
+    subdivide(pq, *q, *r, depth, emit);
+    return;
+  }
+  const auto qr = midpoint(*q, *r);  // two splits: p-q and q-r
+  subdivide(*p, pq, qr, depth, emit);
+  subdivide(pq, *q, qr, depth, emit);
+  subdivide(*p, qr, *r, depth, emit);
+}
+
+struct polygon_setup {
+  const texture_object* texture = nullptr;
+  GLuint texture_name = 0;
+  bool texel_colour = false, back_colour = false, affine = false;
+  depth_state depth;
+  double near = 1;
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // the window or the scissor box, frame rows (y down)
+};
+
+// One triangle in clip space (w > 0) to the driver: the divide, the viewport, q, the colour
+// and texel coordinates, the cut to the window, and the fan.
+void send_triangle(context& c, const polygon_setup& p, const std::array<const pipeline_vertex*, 3>& tri) {
+  const auto& s = c.s;
+  std::vector<host::window_vertex> out;
+  out.reserve(8);
+  for (const pipeline_vertex* v : tri) {
+    const auto w = to_window(s, v->clip);
+    host::window_vertex o;
+    o.x = w.x;
+    o.y = c.height - w.y;
+    // q: near / w with the depth test in perspective (the hardware's depth is 1 - q, in the
+    // same order as GL's window z); with an affine projection, 1 - z, GL's depth itself.
+    if (p.depth.func != raster::depth_func::always && p.affine) {
+      o.q = std::clamp(1 - w.z, p.texture != nullptr ? 1.0 / 256 : 0.0, 1.0);
+    } else {
+      o.q = p.affine ? 1.0 : std::min(1.0, p.near / w.w);
+    }
+    const glm::dvec4 colour = p.back_colour ? v->back : v->front;
+    o.colour = (p.texel_colour ? glm::dvec3(1) : glm::clamp(glm::dvec3(colour), glm::dvec3(0), glm::dvec3(1))) * rgb555_scale;
+    if (p.texture != nullptr) {
+      const double tq = v->tex.w != 0 ? v->tex.w : 1;
+      const double t = p.texture->target == GL_TEXTURE_1D ? 0.5 : v->tex.y / tq * p.texture->height;
+      o.uv_q = glm::dvec2(v->tex.x / tq * p.texture->width, t) * o.q;
+    }
+    out.push_back(o);
+  }
+  out = host::clip_polygon(out, [&](const host::window_vertex& v) { return v.x - p.x0; });
+  out = host::clip_polygon(out, [&](const host::window_vertex& v) { return p.x1 - v.x; });
+  out = host::clip_polygon(out, [&](const host::window_vertex& v) { return v.y - p.y0; });
+  out = host::clip_polygon(out, [&](const host::window_vertex& v) { return p.y1 - v.y; });
+  if (out.size() < 3) return;
+
+  host::window_triangle t;
+  if (p.texture != nullptr) {
+    t.texture = 0;
+    t.wrap = wrap_of(p.texture->wrap_s);
+    t.wrap_v = p.texture->target == GL_TEXTURE_1D ? host::texture_wrap::clamp : wrap_of(p.texture->wrap_t);
+    // Magnified or minified: texels a pixel over the triangle (without mipmaps, one level).
+    double texels = 0, pixels = 0;
+    for (std::size_t i = 1; i + 1 < out.size(); ++i) {
+      const auto uv = [&](std::size_t j) { return out[j].uv_q / out[j].q; };
+      const glm::dvec2 a = uv(i) - uv(0), b = uv(i + 1) - uv(0);
+      texels += std::abs(a.x * b.y - a.y * b.x);
+      pixels += std::abs((out[i].x - out[0].x) * (out[i + 1].y - out[0].y) - (out[i + 1].x - out[0].x) * (out[i].y - out[0].y));
+    }
+    t.filter = filter_of(texels > pixels ? p.texture->min_filter : p.texture->mag_filter);
+  }
+  for (std::size_t i = 1; i + 1 < out.size(); ++i) {
+    t.v[0] = out[0];
+    t.v[1] = out[i];
+    t.v[2] = out[i + 1];
+    // The pipeline takes counter-clockwise triangles (positive area with y down).
+    const double a = -((t.v[1].x - t.v[0].x) * (t.v[2].y - t.v[0].y) - (t.v[2].x - t.v[0].x) * (t.v[1].y - t.v[0].y));
+    if (a == 0) continue;
+    if (a < 0) std::swap(t.v[1], t.v[2]);
+    c.board->draw(t, p.texture, p.texture_name, p.depth);
+  }
+}
+
+// A polygon in clip space to the driver's window triangles: flat colour, clipping, facing and
+// culling, selection, then each triangle of its fan subdivided where colour needs it.
 void rasterise_polygon(context& c, std::vector<pipeline_vertex> poly, const pipeline_vertex* flat) {
   auto& s = c.s;
+  if (flat != nullptr) {
+    const auto front = flat->front, back = flat->back;
+    for (auto& v : poly) v.front = front, v.back = back;
+  }
   for_each_plane(s, [&](auto&& plane) {
     if (poly.size() >= 3) poly = host::clip_polygon(poly, plane);
   });
@@ -140,80 +279,36 @@ void rasterise_polygon(context& c, std::vector<pipeline_vertex> poly, const pipe
   if (s.render_mode != GL_RENDER) return;
   warn_unsupported_fragment_state(c);
 
-  const texture_object* texture = active_texture(c);
+  polygon_setup p;
+  p.texture = active_texture(c);
   const GLenum env = s.tex_env_mode;
-  if (texture != nullptr && env == GL_BLEND) c.warn_once("GL_TEXTURE_ENV_MODE GL_BLEND: drawn as GL_MODULATE");
-  const bool texel_colour = texture != nullptr && (env == GL_REPLACE || env == GL_DECAL);
-  const bool back_colour = s.enabled.lighting && s.two_sided && !front;
-  const depth_state depth = depth_of(s);
-  const bool affine = std::all_of(win.begin(), win.end(), [&](const window_point& w) { return w.w == win[0].w; });
-  const double k = near_w(s);
-
-  std::vector<host::window_vertex> out;
-  out.reserve(poly.size());
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const auto& v = poly[i];
-    const auto& w = win[i];
-    host::window_vertex o;
-    o.x = w.x;
-    o.y = c.height - w.y;
-    // q: near / w with the depth test in perspective (the hardware's depth is 1 - q, in the
-    // same order as GL's window z); with an affine projection, 1 - z, GL's depth itself.
-    if (depth.func != raster::depth_func::always && affine) {
-      o.q = std::clamp(1 - w.z, texture != nullptr ? 1.0 / 256 : 0.0, 1.0);
-    } else {
-      o.q = affine ? 1.0 : std::min(1.0, k / w.w);
-    }
-    const glm::dvec4 colour = flat != nullptr ? (back_colour ? flat->back : flat->front) : (back_colour ? v.back : v.front);
-    o.colour = texel_colour ? glm::dvec3(1) : glm::clamp(glm::dvec3(colour), glm::dvec3(0), glm::dvec3(1));
-    if (texture != nullptr) {
-      const double tq = v.tex.w != 0 ? v.tex.w : 1;
-      o.uv_q = glm::dvec2(v.tex.x / tq * texture->width, texture->target == GL_TEXTURE_1D ? 0.5 : v.tex.y / tq * texture->height) * o.q;
-    }
-    out.push_back(o);
+  if (p.texture != nullptr) {
+    if (env == GL_BLEND) c.warn_once("GL_TEXTURE_ENV_MODE GL_BLEND: drawn as GL_MODULATE");
+    p.texture_name = p.texture->target == GL_TEXTURE_1D ? s.bound_1d : s.bound_2d;
   }
-
-  // The window, or the scissor box, in the frame's rows (y down); a margin beyond the window
-  // keeps the cut where no pixel is read back.
-  double x0 = -16, x1 = std::min(c.width, gv::width) + 16.0, y0 = -16, y1 = std::min(c.height, gv::height) + 16.0;
+  p.texel_colour = p.texture != nullptr && (env == GL_REPLACE || env == GL_DECAL);
+  p.back_colour = s.enabled.lighting && s.two_sided && !front;
+  p.depth = depth_of(s);
+  p.affine = std::all_of(win.begin(), win.end(), [&](const window_point& w) { return w.w == win[0].w; });
+  p.near = near_w(s);
+  // The window with a margin (the cut falls where no pixel is read back), or the scissor box.
+  p.x0 = -16, p.x1 = std::min(c.width, gv::width) + 16.0, p.y0 = -16, p.y1 = std::min(c.height, gv::height) + 16.0;
   if (s.enabled.scissor_test) {
-    x0 = std::max(x0, double(s.scissor[0]));
-    x1 = std::min(x1, double(s.scissor[0] + s.scissor[2]));
-    y0 = std::max(y0, double(c.height - (s.scissor[1] + s.scissor[3])));
-    y1 = std::min(y1, double(c.height - s.scissor[1]));
+    p.x0 = std::max(p.x0, double(s.scissor[0]));
+    p.x1 = std::min(p.x1, double(s.scissor[0] + s.scissor[2]));
+    p.y0 = std::max(p.y0, double(c.height - (s.scissor[1] + s.scissor[3])));
+    p.y1 = std::min(p.y1, double(c.height - s.scissor[1]));
   }
-  out = host::clip_polygon(out, [x0](const host::window_vertex& v) { return v.x - x0; });
-  out = host::clip_polygon(out, [x1](const host::window_vertex& v) { return x1 - v.x; });
-  out = host::clip_polygon(out, [y0](const host::window_vertex& v) { return v.y - y0; });
-  out = host::clip_polygon(out, [y1](const host::window_vertex& v) { return y1 - v.y; });
-  if (out.size() < 3) return;
-
-  host::window_triangle t;
-  GLuint texture_name = 0;
-  if (texture != nullptr) {
-    texture_name = texture->target == GL_TEXTURE_1D ? s.bound_1d : s.bound_2d;
-    t.texture = 0;
-    t.wrap = wrap_of(texture->wrap_s);
-    t.wrap_v = texture->target == GL_TEXTURE_1D ? host::texture_wrap::clamp : wrap_of(texture->wrap_t);
-    // Magnified or minified: texels a pixel over the polygon (without mipmaps, one level).
-    double texels = 0, pixels = 0;
-    for (std::size_t i = 1; i + 1 < out.size(); ++i) {
-      const auto uv = [&](std::size_t j) { return out[j].uv_q / out[j].q; };
-      const glm::dvec2 a = uv(i) - uv(0), b = uv(i + 1) - uv(0);
-      texels += std::abs(a.x * b.y - a.y * b.x);
-      pixels += std::abs((out[i].x - out[0].x) * (out[i + 1].y - out[0].y) - (out[i + 1].x - out[0].x) * (out[i].y - out[0].y));
+  // Colour that does not reach the frame (REPLACE, DECAL) needs no subdivision.
+  const bool colour_matters = !p.texel_colour && !p.affine;
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
+    if (!colour_matters) {
+      send_triangle(c, p, {&poly[0], &poly[i], &poly[i + 1]});
+      continue;
     }
-    t.filter = filter_of(texels > pixels ? texture->min_filter : texture->mag_filter);
-  }
-  for (std::size_t i = 1; i + 1 < out.size(); ++i) {
-    t.v[0] = out[0];
-    t.v[1] = out[i];
-    t.v[2] = out[i + 1];
-    // The pipeline takes counter-clockwise triangles (positive area with y down).
-    const double a = -((t.v[1].x - t.v[0].x) * (t.v[2].y - t.v[0].y) - (t.v[2].x - t.v[0].x) * (t.v[1].y - t.v[0].y));
-    if (a == 0) continue;
-    if (a < 0) std::swap(t.v[1], t.v[2]);
-    c.board->draw(t, texture, texture_name, depth);
+    subdivide(poly[0], poly[i], poly[i + 1], 0, [&](const pipeline_vertex& a, const pipeline_vertex& b, const pipeline_vertex& d) {
+      send_triangle(c, p, {&a, &b, &d});
+    });
   }
 }
 

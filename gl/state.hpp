@@ -35,7 +35,6 @@ struct light_state {
   glm::dvec3 spot_direction{0, 0, -1};
   double spot_exponent = 0, spot_cutoff = 180;
   double constant = 1, linear = 0, quadratic = 0;
-  bool enabled = false;
 };
 
 struct material_state {
@@ -120,7 +119,11 @@ struct gl_state {
   glm::dvec4 texcoord{0, 0, 0, 1};
 
   // Lighting and shading.
-  std::array<light_state, host::max_lights> lights{};
+  std::array<light_state, host::max_lights> lights = [] {
+    std::array<light_state, host::max_lights> l{};
+    l[0].diffuse = l[0].specular = glm::dvec4(1);  // GL_LIGHT0's defaults differ from the others'
+    return l;
+  }();
   std::array<material_state, 2> material{};  // front, back
   glm::dvec4 light_model_ambient{0.2, 0.2, 0.2, 1};
   bool local_viewer = false, two_sided = false;
