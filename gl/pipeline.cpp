@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <tuple>
 
 namespace tailor::gl {
@@ -128,7 +129,7 @@ constexpr double colour_error_limit = 2.0 / 255;
 // read-back widens by bit replication; GL's nearest RGB555 value is c * 31 / 255. Colours
 // sent scaled by 248 / 255 come out as GL's (docs/gl.md, "Colour").
 constexpr double rgb555_scale = 248.0 / 255;
-constexpr int max_subdivision = 6;
+constexpr int max_subdivision = 10;
 
 bool split_edge(const pipeline_vertex& a, const pipeline_vertex& b) {
   const double lo = std::min(a.clip.w, b.clip.w), hi = std::max(a.clip.w, b.clip.w);
@@ -300,7 +301,7 @@ void rasterise_polygon(context& c, std::vector<pipeline_vertex> poly, const pipe
     p.y1 = std::min(p.y1, double(c.height - s.scissor[1]));
   }
   // Colour that does not reach the frame (REPLACE, DECAL) needs no subdivision.
-  const bool colour_matters = !p.texel_colour && !p.affine;
+  const bool colour_matters = !p.texel_colour && !p.affine && !std::getenv("TAILOR_GL_NO_SUBDIVISION");
   for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
     if (!colour_matters) {
       send_triangle(c, p, {&poly[0], &poly[i], &poly[i + 1]});
@@ -435,11 +436,21 @@ void end_primitive(context& c) {
       for (std::size_t i = 2; i < n; ++i) draw_triangle(c, v[0], v[i - 1], v[i], v[i]);
       break;
     case GL_QUADS:
-      // Two triangles a quad, split along the diagonal from its first vertex to its third;
-      // a flat quad takes its last vertex's colour (docs/gl.md).
+      // Two triangles a quad, split as llvmpipe splits it (docs/gl-rules.md): along the
+      // diagonal from its first vertex to its third when the quad lies in the view volume, and
+      // from its second to its fourth when it must be clipped. A flat quad takes its last
+      // vertex's colour.
       for (std::size_t i = 0; i + 3 < n; i += 4) {
-        draw_triangle(c, v[i], v[i + 1], v[i + 2], v[i + 3]);
-        draw_triangle(c, v[i], v[i + 2], v[i + 3], v[i + 3]);
+        const bool inside = std::all_of(&v[i], &v[i] + 4, [](const pipeline_vertex& p) {
+          return std::abs(p.clip.x) <= p.clip.w && std::abs(p.clip.y) <= p.clip.w && std::abs(p.clip.z) <= p.clip.w;
+        });
+        if (inside) {
+          draw_triangle(c, v[i], v[i + 1], v[i + 2], v[i + 3]);
+          draw_triangle(c, v[i], v[i + 2], v[i + 3], v[i + 3]);
+        } else {
+          draw_triangle(c, v[i], v[i + 1], v[i + 3], v[i + 3]);
+          draw_triangle(c, v[i + 1], v[i + 2], v[i + 3], v[i + 3]);
+        }
       }
       break;
     case GL_QUAD_STRIP:
