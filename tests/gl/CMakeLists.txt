@@ -87,3 +87,12 @@ gl_test(bad_calls bad_calls.c)
 gl_test(preload_glu preload_glu.c PSNR 39 GLU)
 
 add_subdirectory(experiments)
+
+# The same frames in every view (issue 12): depth draws each frame in one batch after a full
+# clear, which the cycle model and the Verilated RTL take as the hardware does.
+if(TAILOR_GL_TEST_OURS)
+  add_test(NAME gl_views.depth
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_depth> $<TARGET_FILE_DIR:tailor_osmesa>
+                   ${GL_TEST_OUT}/views/depth)
+  set_tests_properties(gl_views.depth PROPERTIES LABELS gl TIMEOUT 600)
+endif()
