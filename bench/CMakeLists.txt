@@ -15,3 +15,4 @@ add_dependencies(raster_bench Vraster_ir_verilated)
 # window triangles (a plain program: it times every frame of the plot, not one call).
 add_executable(gv_llvmpipe_bench gv_llvmpipe_bench.cpp)
 target_link_libraries(gv_llvmpipe_bench PRIVATE tailor_mesa_reference fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+add_subdirectory(gl)

@@ -46,6 +46,7 @@ void GLAPIENTRY glBegin(GLenum mode) {
     c.in_begin = true;
     c.primitive = mode;
     c.vertices.clear();
+    tailor::gl::begin_primitive(c);
   });
 }
 

@@ -52,6 +52,10 @@ struct context {
   bool in_begin = false;
   GLenum primitive = 0;
   std::vector<pipeline_vertex> vertices;
+  // What lighting needs of the state that cannot change between glBegin and glEnd: the
+  // enabled lights and the normal matrix, taken at glBegin.
+  std::vector<host::light_source> primitive_lights;
+  glm::dmat3 primitive_normal_matrix{1};
 
   // Selection (GL_SELECT), done on the host.
   std::vector<GLuint> name_stack;

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <tuple>
 
 namespace tailor::gl {
@@ -216,11 +215,16 @@ void send_triangle(context& c, const polygon_setup& p, const std::array<const pi
     }
     out.push_back(o);
   }
-  out = host::clip_polygon(out, [&](const host::window_vertex& v) { return v.x - p.x0; });
-  out = host::clip_polygon(out, [&](const host::window_vertex& v) { return p.x1 - v.x; });
-  out = host::clip_polygon(out, [&](const host::window_vertex& v) { return v.y - p.y0; });
-  out = host::clip_polygon(out, [&](const host::window_vertex& v) { return p.y1 - v.y; });
-  if (out.size() < 3) return;
+  const bool inside = std::all_of(out.begin(), out.end(), [&](const host::window_vertex& v) {
+    return v.x >= p.x0 && v.x <= p.x1 && v.y >= p.y0 && v.y <= p.y1;
+  });
+  if (!inside) {
+    out = host::clip_polygon(out, [&](const host::window_vertex& v) { return v.x - p.x0; });
+    out = host::clip_polygon(out, [&](const host::window_vertex& v) { return p.x1 - v.x; });
+    out = host::clip_polygon(out, [&](const host::window_vertex& v) { return v.y - p.y0; });
+    out = host::clip_polygon(out, [&](const host::window_vertex& v) { return p.y1 - v.y; });
+    if (out.size() < 3) return;
+  }
 
   host::window_triangle t;
   if (p.texture != nullptr) {
@@ -257,8 +261,11 @@ void rasterise_polygon(context& c, std::vector<pipeline_vertex> poly, const pipe
     const auto front = flat->front, back = flat->back;
     for (auto& v : poly) v.front = front, v.back = back;
   }
+  // Most polygons lie inside every plane: the clipper (and its copies) only for the others.
   for_each_plane(s, [&](auto&& plane) {
-    if (poly.size() >= 3) poly = host::clip_polygon(poly, plane);
+    if (poly.size() < 3) return;
+    if (std::all_of(poly.begin(), poly.end(), [&](const pipeline_vertex& v) { return plane(v) >= 0; })) return;
+    poly = host::clip_polygon(poly, plane);
   });
   if (poly.size() < 3) return;
   std::vector<window_point> win;
@@ -301,7 +308,7 @@ void rasterise_polygon(context& c, std::vector<pipeline_vertex> poly, const pipe
     p.y1 = std::min(p.y1, double(c.height - s.scissor[1]));
   }
   // Colour that does not reach the frame (REPLACE, DECAL) needs no subdivision.
-  const bool colour_matters = !p.texel_colour && !p.affine && !std::getenv("TAILOR_GL_NO_SUBDIVISION");
+  const bool colour_matters = !p.texel_colour && !p.affine;
   for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
     if (!colour_matters) {
       send_triangle(c, p, {&poly[0], &poly[i], &poly[i + 1]});
@@ -315,6 +322,12 @@ void rasterise_polygon(context& c, std::vector<pipeline_vertex> poly, const pipe
 
 }  // namespace
 
+void begin_primitive(context& c) {
+  if (!c.s.enabled.lighting) return;
+  c.primitive_lights = enabled_lights(c.s);
+  c.primitive_normal_matrix = glm::inverseTranspose(glm::dmat3(c.s.modelview.top()));
+}
+
 pipeline_vertex process_vertex(context& c, const glm::dvec4& object) {
   const auto& s = c.s;
   pipeline_vertex v;
@@ -325,9 +338,9 @@ pipeline_vertex process_vertex(context& c, const glm::dvec4& object) {
     v.front = v.back = s.colour;
     return v;
   }
-  const glm::dvec3 normal = glm::inverseTranspose(glm::dmat3(s.modelview.top())) * s.normal;
+  const glm::dvec3 normal = c.primitive_normal_matrix * s.normal;
   const glm::dvec3 eye = v.eye.w != 0 ? glm::dvec3(v.eye) / v.eye.w : glm::dvec3(v.eye);
-  const auto lights = enabled_lights(s);
+  const auto& lights = c.primitive_lights;
   const host::light_model model{glm::dvec3(s.light_model_ambient), s.local_viewer};
   const bool normalise = s.enabled.normalize || s.enabled.rescale_normal;
   const auto lit = [&](int face, const glm::dvec3& n) {

@@ -7,6 +7,9 @@
 
 namespace tailor::gl {
 
+// At glBegin: the lights and the normal matrix every vertex of the primitive uses.
+void begin_primitive(context& c);
+
 // A vertex at object position `object` with the context's current attributes.
 pipeline_vertex process_vertex(context& c, const glm::dvec4& object);
 
