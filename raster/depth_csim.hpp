@@ -46,16 +46,7 @@ class depth_csim {
   // Tests the covered pixels of one word and writes the word back as the unit does.
   mask test(std::size_t word, const depths& depth, const mask& covered, depth_func func, bool write_enable,
             std::uint64_t clear_depth) {
-    if (word >= words_.size()) [[unlikely]] detail::word_beyond_the_buffer(word, words_.size());
-    const auto stored_word = hls::uint<32, V>::from_raw(words_[word]);
-    std::uint64_t stored_tag = 0;
-    if constexpr (F::tag_in_word) {
-      stored_tag = word_tag<F>(stored_word).to_uint64();
-    } else {
-      stored_tag = tags_[word];
-    }
-    const auto current = hls::uint<1, V>::from_raw(stored_tag == tag_ ? 1 : 0);
-    const auto stored = stored_depths<F>(stored_word, current, hls::uint<F::bits, V>(clear_depth));
+    const auto stored = read(word, clear_depth);
     const auto code = depth_func_code<V>(func);
     mask pass{};
     depths merged = stored;
