@@ -164,6 +164,55 @@ constexpr auto saturate(const X& x) {
   return resize<T, quant::truncate, overflow::saturate>(x);
 }
 
+// ---- raw integers ----
+// Where a datapath steps a fixed-point value bit by bit (a shared multiplier's operands, a
+// bank word, an exact quotient of two values of one format), it works on the raw integer.
+
+// The raw integer of a fixed-point value (value * 2^F); an integer is its own.
+template <class X>
+constexpr auto raw(const X& x0) {
+  static_assert(is_number_v<X>, "hls::raw: the argument must be an integer or fixed-point value");
+  const number_base_t<X>& x = x0;
+  return detail::raw_of(x);
+}
+
+// A value of T's shape whose raw integer is the low bits of r (as wrap<T> for an integer T);
+// the result takes the domain of r.
+template <class T, class R>
+constexpr auto from_raw(const R& r) {
+  using D = typename number_base_t<R>::domain;
+  using target = detail::shape<number_base_t<T>>;
+  const auto bits = wrap<int_t<target::width, target::is_signed>>(raw(r));
+  using Out = typename target::template in<D>;
+  if constexpr (is_fixed<Out>::value) return Out::from_raw_int(bits);
+  else return bits;
+}
+
+// floor(x) as an integer of x's width: the raw integer shifted right by the fraction bits.
+template <class X>
+constexpr auto floor_int(const X& x0) {
+  static_assert(is_number_v<X>, "hls::floor_int: the argument must be an integer or fixed-point value");
+  const number_base_t<X>& x = x0;
+  if constexpr (is_fixed<number_base_t<X>>::value) {
+    constexpr int F = number_base_t<X>::frac_bits;
+    static_assert(F >= 0, "hls::floor_int: a format with negative fraction bits has no fraction to drop");
+    if constexpr (F == 0) return x.raw_int();
+    else return x.raw_int() >> F;
+  } else {
+    return x;
+  }
+}
+
+// Bits H..L of x, bit 0 the units (negative indices: fraction bits): bits<H + F, L + F> of the
+// raw integer, a slice and no shift.
+template <int H, int L, class X>
+constexpr auto integer_bits(const X& x0) {
+  static_assert(is_number_v<X>, "hls::integer_bits: the argument must be an integer or fixed-point value");
+  constexpr int F = detail::shape<number_base_t<X>>::frac;
+  static_assert(L + F >= 0, "hls::integer_bits: the bits must lie in the value");
+  return bits<H + F, L + F>(raw(x0));
+}
+
 // A host number in a fixed-point or integer type of the value domain.
 template <class T, quant Q, overflow O>
 T from_double(double v) {

@@ -43,11 +43,14 @@ colour_fragment<C, D> fragment_of(const attribute_values<C, D>& v) {
   colour_fragment<C, D> f;
   for (int k = 0; k < 3; ++k) {
     const hls::scope channel{attribute_name<C>(attr_red + k)};
-    f.colour[static_cast<std::size_t>(k)] = hls::name(channel_from_fixed<8, F + colour_channel_frac>(v[attr_red + k]), "channel");
+    f.colour[static_cast<std::size_t>(k)] = hls::name(channel_from_fixed<8, colour_channel_frac>(v[attr_red + k]), "channel");
   }
-  f.s = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(v[attr_s]), "s");
-  f.t = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(v[attr_t]), "t");
-  f.q = hls::name(hls::saturate<hls::uint<divider::q_width, D>>(v[attr_colour_q] >> F), "q");
+  // s and t count texels in units of 2^-colour_st_frac: their raw integers are the divider's
+  // fixed-point s and t.
+  static_assert(F + colour_st_frac == divider::s_frac, "fragment_of: s and t in the divider's format");
+  f.s = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(hls::raw(v[attr_s])), "s");
+  f.t = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(hls::raw(v[attr_t])), "t");
+  f.q = hls::name(hls::saturate<hls::uint<divider::q_width, D>>(hls::floor_int(v[attr_colour_q])), "q");
   const auto far = hls::name(hls::uint<divider::q_width + 1, D>(hls::constant<(1LL << divider::q_frac)>{}) - f.q, "far");
   f.depth = hls::name(hls::saturate<hls::uint<16, D>>(far >> (divider::q_frac - 16)), "depth");
   return f;

@@ -17,6 +17,10 @@ template <int W, bool S, class D>
 struct packed_width<hls::int_t<W, S, D>> {
   static constexpr int value = W;
 };
+template <int W, int I, bool S, class D>
+struct packed_width<hls::fixed_t<W, I, S, D>> {  // its raw integer
+  static constexpr int value = W;
+};
 template <class T, std::size_t N>
 struct packed_width<std::array<T, N>> {
   static constexpr int value = static_cast<int>(N) * packed_width<T>::value;

@@ -15,11 +15,15 @@ using namespace hls::literals;
 // An interpolated colour channel to the format's width: `value` is a fixed-point number with
 // Frac fraction bits in channel units (0 .. 2^Bits - 1, as the planes carry intensity),
 // rounded to nearest (ties up) and saturated, so overshoot past a vertex's colour and the
-// negative undershoot of an extrapolated edge pixel clamp instead of wrapping.
+// negative undershoot of an extrapolated edge pixel clamp instead of wrapping. A value of
+// an hls::sfixed type has its own fraction bits besides these (a plane value: F below an
+// attribute whose unit is 2^-Frac channel).
 template <int Bits, int Frac, class T>
 auto channel_from_fixed(const T& value) {
   static_assert(Frac >= 0, "channel_from_fixed: the fraction bits cannot be negative");
-  if constexpr (Frac == 0) {
+  if constexpr (hls::is_fixed<T>::value) {
+    return channel_from_fixed<Bits, Frac + T::frac_bits>(hls::raw(value));
+  } else if constexpr (Frac == 0) {
     return hls::saturate<hls::uint<Bits, typename T::domain>>(value);
   } else {
     return hls::saturate<hls::uint<Bits, typename T::domain>>((value + hls::constant<(1LL << (Frac - 1))>{}) >> Frac);

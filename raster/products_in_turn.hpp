@@ -16,6 +16,8 @@
 // The shared multiplier is A x B bits, signed, with B the narrow side (one DSP digit,
 // hls/digit_multiplier.hpp): a product whose factors both are wider than B is made of three
 // operations, x times the low B - 1 bits of y, x times the rest, and their exact sum kept.
+// Fixed-point factors and values pass as their raw integers (a product's fraction bits are
+// its factors' together), so registers and the multiplier hold bits whatever their format.
 #pragma once
 
 #include <array>
@@ -49,17 +51,19 @@ class products_in_turn {
       return issue<P>(y, x);  // the narrow factor on the narrow side
     } else {
       constexpr int L = B - 1;  // y = high 2^L + low, low unsigned (a signed B-bit operand)
-      const auto low = hls::bits<L - 1, 0>(y);
-      const auto high_bits = hls::bits<Y::width - 1, L>(y);
+      const auto xr = hls::raw(x), yr = hls::raw(y);
+      using Pr = decltype(xr * yr);
+      const auto low = hls::bits<L - 1, 0>(yr);
+      const auto high_bits = hls::bits<Y::width - 1, L>(yr);
       const auto high = [&] {
         if constexpr (Y::is_signed) return hls::as_signed(high_bits);
         else return high_bits;
       }();
       static_assert(fits_b<std::remove_cvref_t<decltype(high)>>, "products_in_turn: a factor is too wide for two passes");
-      const auto from_low = issue<decltype(x * low)>(x, low);
-      const auto from_high = issue<decltype(x * high)>(x, high);
+      const auto from_low = issue<decltype(xr * low)>(xr, low);
+      const auto from_high = issue<decltype(xr * high)>(xr, high);
       // Their sum is a kept value: the add stays off the paths that read the product.
-      return keep(hls::wrap<hls::rebind_t<P, hls::value_domain>>((P(from_high) << L) + from_low));
+      return hls::from_raw<P>(keep(hls::wrap<hls::rebind_t<Pr, hls::value_domain>>((Pr(from_high) << L) + from_low)));
     }
   }
 
@@ -67,8 +71,8 @@ class products_in_turn {
   X keep(const X& x) {
     const int i = begin(operation::kept);
     X r{};
-    if (i == step_) (*next_)[static_cast<std::size_t>(i)] = word(x);  // must fit a register word
-    if (i < step_) r = hls::wrap<hls::rebind_t<X, hls::value_domain>>((*registers_)[static_cast<std::size_t>(i)]);
+    if (i == step_) (*next_)[static_cast<std::size_t>(i)] = word(hls::raw(x));  // must fit a register word
+    if (i < step_) r = hls::from_raw<X>((*registers_)[static_cast<std::size_t>(i)]);
     return r;
   }
 
@@ -87,10 +91,10 @@ class products_in_turn {
     P r{};
     // The operands must fit the shared multiplier (a compile-time error otherwise).
     if (i == step_) {
-      *a_ = operand_a(u);
-      *b_ = operand_b(v);
+      *a_ = operand_a(hls::raw(u));
+      *b_ = operand_b(hls::raw(v));
     }
-    if (i < step_) r = hls::wrap<hls::rebind_t<P, hls::value_domain>>((*registers_)[static_cast<std::size_t>(i)]);
+    if (i < step_) r = hls::from_raw<P>((*registers_)[static_cast<std::size_t>(i)]);
     return r;
   }
 

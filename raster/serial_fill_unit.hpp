@@ -132,7 +132,7 @@ struct serial_fill : hls::block<D> {
   hls::reg<line_y<C, D>> y{this, "y", 0_c};
   hls::reg<uint<3>> attribute{this, "attribute", 0_c};
   hls::reg<attribute_values<C, D>> values{this, "values"};
-  hls::reg<std::array<sint<formats<C>::gradient>, attribute_count>> dx{this, "dx"};
+  hls::reg<std::array<attribute_gradient<C, D>, attribute_count>> dx{this, "dx"};
   hls::reg<triangle_shading<C, D>> extras{this, "extras"};  // of the span's triangle
   hls::reg<uint<8>> texel{this, "texel", 0_c};
   hls::reg<address> texel_addr{this, "texel_addr", 0_c};
@@ -268,7 +268,7 @@ struct serial_fill : hls::block<D> {
     // Values and gradients rotate through one adder: a plane's value at the span's first
     // pixel enters at the end (seven planes bring attribute 0 back to slot 0), and after a
     // pixel seven rotations step each attribute by dx in turn.
-    const auto& g = static_cast<const std::array<sint<formats<C>::gradient>, attribute_count>&>(dx);
+    const auto& g = static_cast<const std::array<attribute_gradient<C, D>, attribute_count>&>(dx);
     const bit stepping = phase == fill_phase::step;
     hls::when(plane_done | stepping, [&] {
       auto rotated_values = v;

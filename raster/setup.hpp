@@ -269,9 +269,11 @@ triangle_record<C, D> setup_result(const setup_state<C, D>& s) {
   t.upper_edge = walk(1);
   t.lower_edge = walk(2);
   for (int a = 0; a < attributes<C>::count; ++a) {
-    t.planes[a].a = detail::fit<decltype(t.planes[a].a)>((hls::widen<Fm::plane>(s.in.v0.a[a]) << Fm::F) + (s.offset[a] >> Fm::S));
-    t.planes[a].dx = s.dx[a];
-    t.planes[a].dy = s.dy[a];
+    // The steps' raw integers hold F fraction bits here (the offsets F + S): the record's
+    // planes say so in their type.
+    t.planes[a].a = hls::from_raw<attribute_value<C>>((hls::widen<Fm::plane>(s.in.v0.a[a]) << Fm::F) + (s.offset[a] >> Fm::S));
+    t.planes[a].dx = hls::from_raw<attribute_gradient<C>>(s.dx[a]);
+    t.planes[a].dy = hls::from_raw<attribute_gradient<C>>(s.dy[a]);
   }
   t.shading = s.in.shading;
   return t;

@@ -47,17 +47,17 @@ const char* attribute_name(int a) {
 
 // Attribute values at one pixel (F fraction bits below each attribute's unit).
 template <class C, class D>
-using attribute_values = std::array<hls::sint<formats<C>::plane, D>, attributes<C>::count>;
+using attribute_values = std::array<attribute_value<C, D>, attributes<C>::count>;
 
 // One plane at pixel (x, y): a + dx x + dy y.
 template <class C, class D, class Mul>
-hls::sint<formats<C>::plane, D> plane_value(const plane_eq<C, D>& plane, const hls::uint<C::x_bits, D>& x,
+attribute_value<C, D> plane_value(const plane_eq<C, D>& plane, const hls::uint<C::x_bits, D>& x,
                                             const line_y<C, D>& y, Mul&& mul) {
   // Operations in statements of their own: a serial schedule needs them in a fixed order.
   const auto along_x = hls::name(mul(plane.dx, x), "along_x");
   const auto partial = hls::name(mul.keep(plane.a + along_x), "partial");  // one long carry chain a step
   const auto along_y = hls::name(mul(plane.dy, y), "along_y");
-  return hls::name(hls::wrap<hls::sint<formats<C>::plane>>(partial + along_y), "value");
+  return hls::name(hls::wrap<attribute_value<C>>(partial + along_y), "value");
 }
 
 // Planes at lane 0 of pixel group g on line y: a + dx (g L) + dy y (two multiplies each).
@@ -74,10 +74,9 @@ attribute_values<C, D> values_at_group(const std::array<plane_eq<C, D>, attribut
 
 // One attribute's value `pixels` to the right (a constant multiple: shifts and adds).
 template <class C, class D>
-hls::sint<formats<C>::plane, D> value_step(const hls::sint<formats<C>::plane, D>& value,
-                                           const hls::sint<formats<C>::gradient, D>& dx, int pixels) {
+attribute_value<C, D> value_step(const attribute_value<C, D>& value, const attribute_gradient<C, D>& dx, int pixels) {
   const auto offset = hls::name(dx * hls::uint<4, D>(pixels), "offset_", pixels);
-  return hls::wrap<hls::sint<formats<C>::plane>>(value + offset);
+  return hls::wrap<attribute_value<C>>(value + offset);
 }
 
 // The value in lane l, l pixels right of lane 0 (constant multiples: shifts and adds).
@@ -116,9 +115,11 @@ template <class C, class D>
 texel_address<C, D> texel_of(const attribute_values<C, D>& v, const hls::uint<4, D>& log2_width,
                              const hls::uint<4, D>& log2_height, const hls::uint<20, D>& base) {
   using namespace hls::literals;
-  constexpr int drop = formats<C>::F + formats<C>::uv_frac;
-  const auto u = hls::as_unsigned(hls::bits<drop + 7, drop>(v[attr_u]));  // texel column, 8 bits
-  const auto t = hls::as_unsigned(hls::bits<drop + 7, drop>(v[attr_v]));  // texel row, 8 bits
+  // u and v count texels in units of 2^-uv_frac: the texel's column and row are the 8 bits
+  // above those.
+  constexpr int texel = formats<C>::uv_frac;
+  const auto u = hls::as_unsigned(hls::integer_bits<texel + 7, texel>(v[attr_u]));  // texel column, 8 bits
+  const auto t = hls::as_unsigned(hls::integer_bits<texel + 7, texel>(v[attr_v]));  // texel row, 8 bits
   const auto u_mask = hls::wrap<hls::uint<8>>((hls::uint<9, D>(1_c) << log2_width) - 1_c);
   const auto v_mask = hls::wrap<hls::uint<8>>((hls::uint<9, D>(1_c) << log2_height) - 1_c);
   const auto column = u & u_mask;
@@ -160,7 +161,7 @@ template <class C, class D, class Mul = natural_product>
 counts<C, D> surface_term(const attribute_values<C, D>& v, const hls::uint<8, D>& texel, const hls::uint<1, D>& textured,
                               Mul&& mul = {}) {
   using namespace hls::literals;
-  const auto base = hls::name(hls::saturate<counts<C, hls::value_domain>>(v[attr_intensity] >> formats<C>::F), "base");
+  const auto base = hls::name(hls::saturate<counts<C, hls::value_domain>>(hls::floor_int(v[attr_intensity])), "base");
   const auto textured_base = hls::name(hls::wrap<counts<C, hls::value_domain>>(mul(base, texel + 1_c) >> 8), "textured_base");
   return mul.keep(hls::select(textured, textured_base, base));
 }
@@ -169,8 +170,7 @@ counts<C, D> surface_term(const attribute_values<C, D>& v, const hls::uint<8, D>
 // beyond the reach of any source.
 template <class C, class D, class Mul = natural_product>
 counts<C, D> heat_term(const attribute_values<C, D>& v, const counts<C, D>& heat_amplitude, Mul&& mul = {}) {
-  constexpr int F = formats<C>::F;
-  auto component = [&](int a) { return hls::name(hls::saturate<hls::sint<16>>(v[a] >> F), attribute_name<C>(a)); };
+  auto component = [&](int a) { return hls::name(hls::saturate<hls::sint<16>>(hls::floor_int(v[a])), attribute_name<C>(a)); };
   const auto rx = component(attr_rx), ry = component(attr_ry), rz = component(attr_rz);
   const auto rx2 = hls::name(mul(rx, rx), "rx2");
   const auto ry2 = hls::name(mul(ry, ry), "ry2");
@@ -186,7 +186,7 @@ template <class C, class D, class Mul = natural_product>
 counts<C, D> depth_cue(const attribute_values<C, D>& v, const counts<C, D>& radiance,
                                       const frame_constants<C, D>& k, Mul&& mul = {}) {
   using namespace hls::literals;
-  const auto q = hls::name(hls::saturate<hls::uint<24>>(v[attr_q] >> formats<C>::F), "q");
+  const auto q = hls::name(hls::saturate<hls::uint<24>>(hls::floor_int(v[attr_q])), "q");
   const auto tau = hls::name(hls::saturate<hls::uint<11>>(k.tau_far + (mul(k.tau_slope, q) >> 24)), "tau");
   const auto tau_clamped = hls::name(mul.keep(hls::select(tau > 1024_c, hls::uint<11>(1024), tau)), "tau_clamped");
   const auto blended = hls::name(k.atmosphere + (mul(tau_clamped, radiance - k.atmosphere) >> 10), "blended");

@@ -86,11 +86,13 @@ resolution<C, D> resolve(const db_entry<C, D>& e, const db_entry<C, D>& n) {
   const hls::uint<1, D> overlaps = (e.x0 <= n.x1) & (e.x1 >= n.x0);
   const auto s = hls::select(e.x0 > n.x0, e.x0, n.x0);
   const auto t = hls::select(e.x1 < n.x1, e.x1, n.x1);
-  const auto ds = depth_difference<C>(n.depth, e.depth, s);
-  const auto dt = depth_difference<C>(n.depth, e.depth, t);
+  // Depths and slopes as raw integers of their one format: whose sign tells the winner, and
+  // whose ratio is a count of pixels.
+  const auto ds = hls::raw(depth_difference<C>(n.depth, e.depth, s));
+  const auto dt = hls::raw(depth_difference<C>(n.depth, e.depth, t));
   const hls::uint<1, D> front_s = ds > 0_c, front_t = dt > 0_c;
   // Where the depths cross: k pixels from s keep s's winner; k = floor(num / |slope|) + 1.
-  const auto slope = n.depth.m - e.depth.m;
+  const auto slope = hls::raw(n.depth.m - e.depth.m);
   const auto magnitude = hls::select(slope < 0_c, -slope, slope);
   const auto numerator = hls::select(front_s, ds - 1_c, -ds);
   const auto quotient = detail::divide_saturating<C::x_bits + 1>(

@@ -19,8 +19,8 @@ using triangle_id = hls::uint<C::triangle_bits, D>;
 // q(x) = c + m x along one line (F fraction bits below q's unit): depth for visibility.
 template <class C, class D>
 struct depth_line {
-  hls::sint<formats<C>::plane, D> c;
-  hls::sint<formats<C>::gradient, D> m;
+  attribute_value<C, D> c;
+  attribute_gradient<C, D> m;
   HLS_FIELDS(c, m)
 };
 
@@ -64,7 +64,7 @@ struct walk_state {
   hls::sint<formats<C>::record_line, D> y;
   hls::sint<formats<C>::edge_x, D> long_x, short_x;
   hls::uint<1, D> on_lower;
-  hls::sint<formats<C>::plane, D> c;
+  attribute_value<C, D> c;
   HLS_FIELDS(y, long_x, short_x, on_lower, c)
 };
 
@@ -77,7 +77,7 @@ walk_state<C, D> walk_start(const triangle_record<C, D>& t, Mul&& mul) {
   w.long_x = t.long_edge.x;
   w.on_lower = t.mid_line <= t.first_line;
   w.short_x = hls::select(w.on_lower, t.lower_edge.x, t.upper_edge.x);
-  w.c = hls::wrap<hls::sint<formats<C>::plane>>(t.planes[attr_q].a + mul(t.planes[attr_q].dy, t.first_line));
+  w.c = hls::wrap<attribute_value<C>>(t.planes[attr_q].a + mul(t.planes[attr_q].dy, t.first_line));
   return w;
 }
 
@@ -112,7 +112,7 @@ walk_state<C, D> walk_next(const triangle_record<C, D>& t, const walk_state<C, D
   const hls::uint<1, D> switching = (!w.on_lower) & (n.y == t.mid_line);
   n.on_lower = w.on_lower | switching;
   n.short_x = hls::select(switching, t.lower_edge.x, hls::select(w.on_lower, lower_next, upper_next));
-  n.c = hls::wrap<hls::sint<Fm::plane>>(w.c + t.planes[attr_q].dy);
+  n.c = hls::wrap<attribute_value<C>>(w.c + t.planes[attr_q].dy);
   return n;
 }
 

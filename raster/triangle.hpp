@@ -49,12 +49,18 @@ struct input_triangle {
   HLS_FIELDS(v0, v1, v2, shading)
 };
 
-// a(x, y) = a + dx * x + dy * y at the centre of pixel (x, y), F fraction bits below the
-// attribute's own unit.
+// An attribute's value at a pixel, and its gradient per pixel: F fraction bits below the
+// attribute's own unit (which is the attribute's, not the type's: docs/raster.md, "Formats").
+template <class C, class D = hls::value_domain>
+using attribute_value = hls::sfixed<formats<C>::plane, formats<C>::plane - formats<C>::F, D>;
+template <class C, class D = hls::value_domain>
+using attribute_gradient = hls::sfixed<formats<C>::gradient, formats<C>::gradient - formats<C>::F, D>;
+
+// a(x, y) = a + dx * x + dy * y at the centre of pixel (x, y).
 template <class C, class D>
 struct plane_eq {
-  hls::sint<formats<C>::plane, D> a;
-  hls::sint<formats<C>::gradient, D> dx, dy;
+  attribute_value<C, D> a;
+  attribute_gradient<C, D> dx, dy;
   HLS_FIELDS(a, dx, dy)
 };
 

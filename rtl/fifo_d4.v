@@ -13,8 +13,8 @@
 //   input  push_data_x0       uint<7> U7.0
 //   input  push_data_x1       uint<7> U7.0
 //   input  push_data_tri      uint<10> U10.0
-//   input  push_data_depth_c  sint<52> S51.0
-//   input  push_data_depth_m  sint<34> S33.0
+//   input  push_data_depth_c  sfixed<52,43> S42.9
+//   input  push_data_depth_m  sfixed<34,25> S24.9
 //   input  pop_ready          uint<1> U1.0
 //   output push_ready         uint<1> U1.0
 //   output pop_valid          uint<1> U1.0
@@ -22,8 +22,8 @@
 //   output pop_data_x0        uint<7> U7.0
 //   output pop_data_x1        uint<7> U7.0
 //   output pop_data_tri       uint<10> U10.0
-//   output pop_data_depth_c   sint<52> S51.0
-//   output pop_data_depth_m   sint<34> S33.0
+//   output pop_data_depth_c   sfixed<52,43> S42.9
+//   output pop_data_depth_m   sfixed<34,25> S24.9
 //   output empty              uint<1> U1.0
 //
 // State: 474 register bits.

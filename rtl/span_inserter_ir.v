@@ -13,8 +13,8 @@
 //   input  span_data_x0              uint<7> U7.0
 //   input  span_data_x1              uint<7> U7.0
 //   input  span_data_tri             uint<10> U10.0
-//   input  span_data_depth_c         sint<52> S51.0
-//   input  span_data_depth_m         sint<34> S33.0
+//   input  span_data_depth_c         sfixed<52,43> S42.9
+//   input  span_data_depth_m         sfixed<34,25> S24.9
 //   input  clear                     uint<1> U1.0
 //   input  readout_valid             uint<1> U1.0
 //   input  readout_data              uint<4> U4.0
@@ -22,8 +22,8 @@
 //   input  load_data_entry_x0        uint<7> U7.0
 //   input  load_data_entry_x1        uint<7> U7.0
 //   input  load_data_entry_tri       uint<10> U10.0
-//   input  load_data_entry_depth_c   sint<52> S51.0
-//   input  load_data_entry_depth_m   sint<34> S33.0
+//   input  load_data_entry_depth_c   sfixed<52,43> S42.9
+//   input  load_data_entry_depth_m   sfixed<34,25> S24.9
 //   input  load_data_y               uint<7> U7.0
 //   input  load_data_index           uint<7> U7.0
 //   input  load_data_last            uint<1> U1.0
@@ -35,8 +35,8 @@
 //   output entry_data_entry_x0       uint<7> U7.0
 //   output entry_data_entry_x1       uint<7> U7.0
 //   output entry_data_entry_tri      uint<10> U10.0
-//   output entry_data_entry_depth_c  sint<52> S51.0
-//   output entry_data_entry_depth_m  sint<34> S33.0
+//   output entry_data_entry_depth_c  sfixed<52,43> S42.9
+//   output entry_data_entry_depth_m  sfixed<34,25> S24.9
 //   output entry_data_last           uint<1> U1.0
 //   output idle                      uint<1> U1.0
 //   output dropped                   uint<1> U1.0

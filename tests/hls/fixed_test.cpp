@@ -112,6 +112,31 @@ TEST(Fixed, WideningIsImplicit) {
   EXPECT_DOUBLE_EQ(to_d(c), -9.0);
 }
 
+// Raw integers: a fixed-point value's bits as an integer and back, its integer part, and
+// bits of its integer part; an integer is its own raw integer.
+TEST(Fixed, RawIntegersAndIntegerParts) {
+  using T = hls::sfixed<16, 7>;  // S6.9
+  const auto x = hls::from_double<T, quant::truncate, overflow::wrap>(-5.25);
+  EXPECT_EQ(hls::raw(x).to_int64(), -5.25 * 512);
+  static_assert(std::is_same_v<decltype(hls::raw(x)), hls::sint<16>>);
+  EXPECT_EQ(hls::raw(hls::sint<5>(-3)).to_int64(), -3);
+  // from_raw: the low bits of an integer reinterpreted in T's format (wrapped to its width).
+  const auto back = hls::from_raw<T>(hls::sint<20>(-5 * 512 - 128));
+  static_assert(std::is_same_v<decltype(back), const T>);
+  EXPECT_DOUBLE_EQ(to_d(back), -5.25);
+  EXPECT_DOUBLE_EQ(to_d(hls::from_raw<T>(hls::uint<17>(0x10000 + 3 * 512))), 3.0);  // bit 16 wraps away
+  EXPECT_EQ((hls::from_raw<hls::uint<4>>(hls::uint<8>(0x35))).to_int64(), 5);
+  // floor_int: floor(x) in x's width; an integer stays as it is.
+  EXPECT_EQ(hls::floor_int(x).to_int64(), -6);
+  static_assert(std::is_same_v<decltype(hls::floor_int(x)), hls::sint<16>>);
+  EXPECT_EQ(hls::floor_int(hls::from_double<T, quant::truncate, overflow::wrap>(5.75)).to_int64(), 5);
+  EXPECT_EQ(hls::floor_int(hls::sint<8>(-7)).to_int64(), -7);
+  // integer_bits: bits of x, 0 the units: -5.25 is ...11010.11.
+  EXPECT_EQ((hls::integer_bits<2, 0>(x)).to_int64(), 2);
+  EXPECT_EQ((hls::integer_bits<0, -1>(hls::from_double<T, quant::truncate, overflow::wrap>(2.5))).to_int64(), 1);
+  EXPECT_EQ((hls::integer_bits<3, 1>(hls::uint<8>(0x5a))).to_int64(), 5);
+}
+
 // A lossy conversion does not exist as far as the traits and overload resolution can tell
 // (it is a deleted overload), so a call picks the overload that keeps every value.
 namespace {

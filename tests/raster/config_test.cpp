@@ -115,7 +115,7 @@ TEST(Configuration, EachAttributeGroupInterpolatesWithItsOwnFractionBits) {
     const auto record = r::run_setup<C>(t);
     for (int a = 0; a < A::count; ++a) {
       const long long below = (1LL << (C::frac_bits - A::fraction_bits(a))) - 1;  // bits the group does without
-      for (const auto g : {record.planes[a].dx.to_int64(), record.planes[a].dy.to_int64()}) {
+      for (const auto g : {hls::raw(record.planes[a].dx).to_int64(), hls::raw(record.planes[a].dy).to_int64()}) {
         if (A::group(a) == r::attribute_group::colour) EXPECT_EQ(g & 0xff, 0) << A::name(a);
         EXPECT_EQ(g & below, 0) << A::name(a);
         if (A::group(a) == r::attribute_group::texture && (g & 0xff) != 0) ++fine_texture;
@@ -154,7 +154,7 @@ TYPED_TEST(SetupAtConfiguration, PlanesInterpolateExactly) {
         for (int k = 0; k < 3; ++k) expected += w[k] * static_cast<double>(v[k]->a[a].to_int64());
         const auto got = r::plane_value<C>(record.planes[a], hls::uint<C::x_bits>(px), r::line_y<C, V>(py),
                                            r::natural_product{});
-        worst = std::max(worst, std::abs(static_cast<double>(got.to_int64()) / (1 << F) - expected));
+        worst = std::max(worst, std::abs(got.to_double() - expected));
         ++samples;
       }
     }

@@ -229,6 +229,11 @@ TEST(PixelPacker, ChannelFromFixedRoundsAndSaturates) {
   // Unsigned input too.
   EXPECT_EQ((channel_from_fixed<4, 2>(hls::uint<8, V>(255)).to_uint64()), 15u);
   EXPECT_EQ((channel_from_fixed<4, 2>(hls::uint<8, V>(5)).to_uint64()), 1u);
+  // A fixed-point value's own fraction bits add to Frac: 9 of its own and 3 more, 12 in all.
+  for (long raw = -(1L << 11); raw < (1L << 11); ++raw) {
+    const auto f = hls::from_raw<hls::sfixed<12, 3>>(hls::sint<12, V>(raw));
+    ASSERT_EQ((channel_from_fixed<5, 3>(f).to_uint64()), (channel_from_fixed<5, 12>(hls::sint<12, V>(raw)).to_uint64())) << raw;
+  }
 }
 
 // The block: colours in, the words a cycle later, against rounding and shifts by hand.

@@ -16,8 +16,8 @@ entry span_of(int x0, int x1, int tri, long long c, long long m = 0) {
   e.x0 = hls::uint<C::x_bits>(x0);
   e.x1 = hls::uint<C::x_bits>(x1);
   e.tri = hls::uint<C::triangle_bits>(tri);
-  e.depth.c = hls::sint<tailor::raster::formats<C>::plane>(c);
-  e.depth.m = hls::sint<tailor::raster::formats<C>::gradient>(m);
+  e.depth.c = hls::from_raw<tailor::raster::attribute_value<C>>(hls::sint<tailor::raster::formats<C>::plane>(c));
+  e.depth.m = hls::from_raw<tailor::raster::attribute_gradient<C>>(hls::sint<tailor::raster::formats<C>::gradient>(m));
   return e;
 }
 
