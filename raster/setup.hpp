@@ -261,8 +261,8 @@ triangle_record<C, D> setup_result(const setup_state<C, D>& s) {
   t.long_is_left = s.long_is_left;
   auto walk = [&](int e) {
     edge_walk<C, D> w;
-    w.x = s.edge_x[e];
-    w.step = detail::fit<decltype(w.step)>(hls::widen<Fm::slope>(s.slope[e]) << Fm::S);
+    w.x = hls::from_raw<edge_position<C>>(s.edge_x[e]);
+    w.step = hls::from_raw<edge_step<C>>(hls::widen<Fm::slope>(s.slope[e]) << Fm::S);  // per sub-pixel to per line
     return w;
   };
   t.long_edge = walk(0);

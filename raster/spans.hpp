@@ -40,14 +40,14 @@ struct span_extent {
   HLS_FIELDS(nonempty, x0, x1)
 };
 
-// Pixels whose centres lie in [left, right) on a line, clipped to the screen. Edge x has
-// S + 16 fraction bits below the pixel; a centre is at x + 1/2.
+// Pixels whose centres lie in [left, right) on a line, clipped to the screen; a centre is at
+// x + 1/2. The rounding works on the edges' raw integers (S + 16 fraction bits).
 template <class C, class D>
-span_extent<C, D> extent(const hls::sint<formats<C>::edge_x, D>& left, const hls::sint<formats<C>::edge_x, D>& right) {
+span_extent<C, D> extent(const edge_position<C, D>& left, const edge_position<C, D>& right) {
   using namespace hls::literals;
-  constexpr int shift = formats<C>::S + formats<C>::edge_frac;
+  constexpr int shift = edge_position<C, D>::frac_bits;
   constexpr long long half = 1LL << (shift - 1), below_one = (1LL << shift) - 1;
-  auto ceil_centre = [&](const auto& e) { return (e - hls::constant<half>{} + hls::constant<below_one>{}) >> shift; };
+  auto ceil_centre = [&](const auto& e) { return (hls::raw(e) - hls::constant<half>{} + hls::constant<below_one>{}) >> shift; };
   const auto first = ceil_centre(left);
   const auto last = ceil_centre(right) - 1_c;
   const auto hi = hls::constant<C::width - 1>{};
@@ -62,7 +62,7 @@ span_extent<C, D> extent(const hls::sint<formats<C>::edge_x, D>& left, const hls
 template <class C, class D>
 struct walk_state {
   hls::sint<formats<C>::record_line, D> y;
-  hls::sint<formats<C>::edge_x, D> long_x, short_x;
+  edge_position<C, D> long_x, short_x;
   hls::uint<1, D> on_lower;
   attribute_value<C, D> c;
   HLS_FIELDS(y, long_x, short_x, on_lower, c)
@@ -87,7 +87,7 @@ span<C, D> walk_span(const triangle_record<C, D>& t, const walk_state<C, D>& w, 
                      hls::uint<1, D>& nonempty) {
   const auto left = hls::select(t.long_is_left, w.long_x, w.short_x);
   const auto right = hls::select(t.long_is_left, w.short_x, w.long_x);
-  const auto e = extent<C>(hls::wrap<hls::sint<formats<C>::edge_x>>(left), hls::wrap<hls::sint<formats<C>::edge_x>>(right));
+  const auto e = extent<C>(hls::wrap<edge_position<C>>(left), hls::wrap<edge_position<C>>(right));
   span<C, D> s;
   s.y = hls::wrap<line_y<C, hls::value_domain>>(w.y);
   s.x0 = e.x0;
@@ -106,9 +106,9 @@ walk_state<C, D> walk_next(const triangle_record<C, D>& t, const walk_state<C, D
   using Fm = formats<C>;
   walk_state<C, D> n;
   n.y = hls::wrap<hls::sint<Fm::record_line>>(w.y + 1_c);
-  n.long_x = hls::wrap<hls::sint<Fm::edge_x>>(w.long_x + t.long_edge.step);
-  const auto upper_next = hls::wrap<hls::sint<Fm::edge_x>>(w.short_x + t.upper_edge.step);
-  const auto lower_next = hls::wrap<hls::sint<Fm::edge_x>>(w.short_x + t.lower_edge.step);
+  n.long_x = hls::wrap<edge_position<C>>(w.long_x + t.long_edge.step);
+  const auto upper_next = hls::wrap<edge_position<C>>(w.short_x + t.upper_edge.step);
+  const auto lower_next = hls::wrap<edge_position<C>>(w.short_x + t.lower_edge.step);
   const hls::uint<1, D> switching = (!w.on_lower) & (n.y == t.mid_line);
   n.on_lower = w.on_lower | switching;
   n.short_x = hls::select(switching, t.lower_edge.x, hls::select(w.on_lower, lower_next, upper_next));

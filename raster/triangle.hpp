@@ -64,12 +64,17 @@ struct plane_eq {
   HLS_FIELDS(a, dx, dy)
 };
 
-// An edge stepped line by line: x at the centre of `line` (sub-pixels, 16 more fraction
-// bits), and the step per line.
+// An edge's x in pixels and its step per line: the sub-pixels' S fraction bits and 16 more.
+template <class C, class D = hls::value_domain>
+using edge_position = hls::sfixed<formats<C>::edge_x, formats<C>::edge_x - formats<C>::S - formats<C>::edge_frac, D>;
+template <class C, class D = hls::value_domain>
+using edge_step = hls::sfixed<formats<C>::slope, formats<C>::slope - formats<C>::S - formats<C>::edge_frac, D>;
+
+// An edge stepped line by line: x at the centre of `line`, and the step per line.
 template <class C, class D>
 struct edge_walk {
-  hls::sint<formats<C>::edge_x, D> x;
-  hls::sint<formats<C>::slope, D> step;
+  edge_position<C, D> x;
+  edge_step<C, D> step;
   HLS_FIELDS(x, step)
 };
 
