@@ -82,14 +82,15 @@ struct leaf_entry {
   std::string suffix;
   std::string format;
   std::unique_ptr<leaf_access> access;
+  int frac = 0;  // fraction bits of a fixed-point leaf
 };
 
 template <class T>
 std::vector<leaf_entry> leaves_of(T& v) {
   std::vector<leaf_entry> out;
-  for_each_leaf(v, [&](auto& leaf, const std::string& suffix, const std::string& format) {
+  for_each_leaf(v, [&](auto& leaf, const std::string& suffix, const std::string& format, int frac) {
     using N = std::remove_cvref_t<decltype(leaf)>;
-    out.push_back({suffix, format, std::make_unique<leaf_ref<N>>(leaf)});
+    out.push_back({suffix, format, std::make_unique<leaf_ref<N>>(leaf), frac});
   });
   return out;
 }

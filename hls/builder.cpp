@@ -378,4 +378,11 @@ void builder::set_name(std::uint32_t id, const std::string& name) {
   n.name = scoped(name);
 }
 
+void builder::note_fraction(std::uint32_t id, int frac) {
+  node& n = m_.nodes[id];
+  if (n.kind == op::constant) return;  // shared by every value with its bits; printed as literals
+  if (n.frac == node::frac_none) n.frac = static_cast<std::int16_t>(frac);
+  else if (n.frac != frac) n.frac = node::frac_mixed;
+}
+
 }  // namespace hls::net

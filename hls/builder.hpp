@@ -82,6 +82,8 @@ class builder {
   void pop_scope() { scopes_.pop_back(); }
   std::string scoped(const std::string& name) const;
   void set_name(std::uint32_t id, const std::string& name);
+  // The source reads node `id` as a fixed-point value with `frac` fraction bits.
+  void note_fraction(std::uint32_t id, int frac);
 
  private:
   std::uint32_t intern(node n);

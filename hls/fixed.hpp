@@ -54,6 +54,12 @@ constexpr int_t<W + K, S, D> scale_up(const int_t<W, S, D>& x) {
 
 }  // namespace detail
 
+// The fixed-point notation of a format: S<integer bits after the sign>.<fraction bits>.
+inline std::string fixed_notation(int width, int frac, bool is_signed) {
+  const int int_bits = width - frac;
+  return (is_signed ? "S" : "U") + std::to_string(is_signed ? int_bits - 1 : int_bits) + "." + std::to_string(frac);
+}
+
 template <int W, int I, bool S, class D>
 class fixed_t {
  public:
@@ -69,6 +75,10 @@ class fixed_t {
   static constexpr fixed_t from_raw_int(const raw_type& r) {
     fixed_t f;
     f.raw_ = r;
+    if constexpr (!std::is_same_v<D, value_domain> && frac_bits != 0) {
+      // The netlist learns the format, for the comments of the value's declaration.
+      if (!r.is_lazy_zero()) net::builder::current().note_fraction(r.node(), frac_bits);
+    }
     return f;
   }
   template <class R>
@@ -110,9 +120,7 @@ class fixed_t {
   }
 
   // The fixed-point notation of this type: S<integer bits after the sign>.<fraction bits>.
-  static std::string notation() {
-    return (S ? "S" : "U") + std::to_string(S ? I - 1 : I) + "." + std::to_string(frac_bits);
-  }
+  static std::string notation() { return fixed_notation(W, frac_bits, S); }
 
  private:
   raw_type raw_{};

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "hls/number_base.hpp"
@@ -61,7 +62,17 @@ std::string leaf_format() {
   }
 }
 
-// f(int_t& leaf, const std::string& suffix, const std::string& format) for every leaf.
+namespace detail {
+// f(leaf, suffix, format), or f(leaf, suffix, format, fraction bits) if f takes them.
+template <class F, class L>
+void visit_leaf(F& f, L& leaf, const std::string& suffix, const std::string& format, int frac) {
+  if constexpr (std::is_invocable_v<F&, L&, const std::string&, const std::string&, int>) f(leaf, suffix, format, frac);
+  else f(leaf, suffix, format);
+}
+}  // namespace detail
+
+// f(int_t& leaf, const std::string& suffix, const std::string& format) for every leaf; a
+// callback with a fourth parameter (int) also gets the leaf's fraction bits (0: an integer).
 template <class T, class F>
 void for_each_leaf(T& v, F&& f, const std::string& suffix = "") {
   using U = std::remove_const_t<T>;
@@ -69,9 +80,9 @@ void for_each_leaf(T& v, F&& f, const std::string& suffix = "") {
     using N = number_base_t<U>;
     auto& n = as_number(v);
     if constexpr (is_fixed<N>::value) {
-      f(n.raw_int(), suffix, leaf_format<N>());
+      detail::visit_leaf(f, n.raw_int(), suffix, leaf_format<N>(), N::frac_bits);
     } else {
-      f(n, suffix, leaf_format<N>());
+      detail::visit_leaf(f, n, suffix, leaf_format<N>(), 0);
     }
   } else if constexpr (detail::is_std_array<U>::value) {
     for (std::size_t i = 0; i < v.size(); ++i) for_each_leaf(v[i], f, suffix + "_" + std::to_string(i));

@@ -64,6 +64,11 @@ struct node {
   std::string name;  // source-level name; empty for temporaries
   std::int32_t pipeline = -1;
   std::int32_t stage = 0;
+  // Fraction bits of the fixed-point value this node is in the source (for the comments of
+  // its declaration): frac_none for an integer, frac_mixed when the source reads it in more
+  // than one format.
+  std::int16_t frac = frac_none;
+  static constexpr std::int16_t frac_none = INT16_MIN, frac_mixed = INT16_MIN + 1;
 };
 
 struct port {
@@ -78,6 +83,7 @@ struct reg {
   std::string name;
   int width = 1;
   bool is_signed = false;
+  int frac = 0;  // fraction bits of its fixed-point type in the source (0: an integer)
   std::uint32_t q = none;
   std::uint32_t next = none;
   std::uint32_t enable = none;  // none: loads every cycle

@@ -61,6 +61,7 @@ class reg : public T, public member_base {
       r.name = name_ + l.suffix;
       r.width = l.access->width();
       r.is_signed = l.access->is_signed();
+      r.frac = l.frac;
       r.init = init_bits_[i];
       r.has_reset = true;
       const int index = static_cast<int>(b.mod().regs.size());

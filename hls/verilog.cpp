@@ -12,6 +12,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "hls/fixed.hpp"
 #include "hls/net_eval.hpp"
 #include "hls/verilog_lint_sink.hpp"
 #include "hls/verilog_naming.hpp"
@@ -536,6 +537,17 @@ class module_emitter {
     return fmt::format("{:<7}{:<8}", is_signed ? "signed" : "", range_text(width));
   }
 
+  // A declaration's fixed-point format as the source has it, as a comment ("  // S42.9");
+  // nothing for an integer, or for a value the source reads in more than one format.
+  static std::string format_comment(int width, bool is_signed, int frac) {
+    if (frac == 0 || frac == node::frac_none || frac == node::frac_mixed) return "";
+    return "  // " + fixed_notation(width, frac, is_signed);
+  }
+  std::string format_comment(const reg& r) const {
+    const int frac = r.frac != 0 ? r.frac : r.delayed != none ? m_.nodes[r.delayed].frac : 0;
+    return format_comment(r.width, r.is_signed, frac);
+  }
+
   std::string header() const {
     std::string h = "// " + std::string(78, '=') + "\n";
     h += fmt::format("// {}{}\n", verilog_module_name(m_), m_.purpose.empty() ? "" : ": " + m_.purpose);
@@ -600,7 +612,7 @@ class module_emitter {
     }
     for (std::size_t i = 0; i < m_.regs.size(); ++i) {
       const reg& r = m_.regs[i];
-      state += fmt::format("  reg  {}{};\n", decl_type(r.width, r.is_signed), reg_names_[i]);
+      state += fmt::format("  reg  {}{};{}\n", decl_type(r.width, r.is_signed), reg_names_[i], format_comment(r));
     }
     for (std::size_t i = 0; i < m_.memories.size(); ++i) {
       const memory& mem = m_.memories[i];
@@ -628,7 +640,8 @@ class module_emitter {
     // Combinational logic, in dependency order.
     for (auto id : wires_) {
       const node& nd = m_.nodes[id];
-      logic += fmt::format("  wire {}{} = {};\n", decl_type(nd.width, nd.is_signed), name_[id], expression(id));
+      logic += fmt::format("  wire {}{} = {};{}\n", decl_type(nd.width, nd.is_signed), name_[id], expression(id),
+                           format_comment(nd.width, nd.is_signed, nd.frac));
     }
 
     // Registers with reset, then pipeline registers grouped by enable.

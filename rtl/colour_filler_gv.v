@@ -173,24 +173,24 @@ module colour_filler_gv (
   reg         [8:0]   next_span_y;
   reg         [8:0]   next_span_x0;
   reg         [8:0]   next_span_x1;
-  reg  signed [59:0]  next_span_look_planes_0_a;
-  reg  signed [40:0]  next_span_look_planes_0_dx;
-  reg  signed [40:0]  next_span_look_planes_0_dy;
-  reg  signed [59:0]  next_span_look_planes_1_a;
-  reg  signed [40:0]  next_span_look_planes_1_dx;
-  reg  signed [40:0]  next_span_look_planes_1_dy;
-  reg  signed [59:0]  next_span_look_planes_2_a;
-  reg  signed [40:0]  next_span_look_planes_2_dx;
-  reg  signed [40:0]  next_span_look_planes_2_dy;
-  reg  signed [59:0]  next_span_look_planes_3_a;
-  reg  signed [40:0]  next_span_look_planes_3_dx;
-  reg  signed [40:0]  next_span_look_planes_3_dy;
-  reg  signed [59:0]  next_span_look_planes_4_a;
-  reg  signed [40:0]  next_span_look_planes_4_dx;
-  reg  signed [40:0]  next_span_look_planes_4_dy;
-  reg  signed [59:0]  next_span_look_planes_5_a;
-  reg  signed [40:0]  next_span_look_planes_5_dx;
-  reg  signed [40:0]  next_span_look_planes_5_dy;
+  reg  signed [59:0]  next_span_look_planes_0_a;  // S43.16
+  reg  signed [40:0]  next_span_look_planes_0_dx;  // S24.16
+  reg  signed [40:0]  next_span_look_planes_0_dy;  // S24.16
+  reg  signed [59:0]  next_span_look_planes_1_a;  // S43.16
+  reg  signed [40:0]  next_span_look_planes_1_dx;  // S24.16
+  reg  signed [40:0]  next_span_look_planes_1_dy;  // S24.16
+  reg  signed [59:0]  next_span_look_planes_2_a;  // S43.16
+  reg  signed [40:0]  next_span_look_planes_2_dx;  // S24.16
+  reg  signed [40:0]  next_span_look_planes_2_dy;  // S24.16
+  reg  signed [59:0]  next_span_look_planes_3_a;  // S43.16
+  reg  signed [40:0]  next_span_look_planes_3_dx;  // S24.16
+  reg  signed [40:0]  next_span_look_planes_3_dy;  // S24.16
+  reg  signed [59:0]  next_span_look_planes_4_a;  // S43.16
+  reg  signed [40:0]  next_span_look_planes_4_dx;  // S24.16
+  reg  signed [40:0]  next_span_look_planes_4_dy;  // S24.16
+  reg  signed [59:0]  next_span_look_planes_5_a;  // S43.16
+  reg  signed [40:0]  next_span_look_planes_5_dx;  // S24.16
+  reg  signed [40:0]  next_span_look_planes_5_dy;  // S24.16
   reg                 next_span_look_shading_textured;
   reg         [18:0]  next_span_look_shading_texture_base;
   reg         [3:0]   next_span_look_shading_texture_log2_width;
@@ -202,24 +202,24 @@ module colour_filler_gv (
   reg         [8:0]   current_y;
   reg         [8:0]   current_x0;
   reg         [8:0]   current_x1;
-  reg  signed [59:0]  current_look_planes_0_a;
-  reg  signed [40:0]  current_look_planes_0_dx;
-  reg  signed [40:0]  current_look_planes_0_dy;
-  reg  signed [59:0]  current_look_planes_1_a;
-  reg  signed [40:0]  current_look_planes_1_dx;
-  reg  signed [40:0]  current_look_planes_1_dy;
-  reg  signed [59:0]  current_look_planes_2_a;
-  reg  signed [40:0]  current_look_planes_2_dx;
-  reg  signed [40:0]  current_look_planes_2_dy;
-  reg  signed [59:0]  current_look_planes_3_a;
-  reg  signed [40:0]  current_look_planes_3_dx;
-  reg  signed [40:0]  current_look_planes_3_dy;
-  reg  signed [59:0]  current_look_planes_4_a;
-  reg  signed [40:0]  current_look_planes_4_dx;
-  reg  signed [40:0]  current_look_planes_4_dy;
-  reg  signed [59:0]  current_look_planes_5_a;
-  reg  signed [40:0]  current_look_planes_5_dx;
-  reg  signed [40:0]  current_look_planes_5_dy;
+  reg  signed [59:0]  current_look_planes_0_a;  // S43.16
+  reg  signed [40:0]  current_look_planes_0_dx;  // S24.16
+  reg  signed [40:0]  current_look_planes_0_dy;  // S24.16
+  reg  signed [59:0]  current_look_planes_1_a;  // S43.16
+  reg  signed [40:0]  current_look_planes_1_dx;  // S24.16
+  reg  signed [40:0]  current_look_planes_1_dy;  // S24.16
+  reg  signed [59:0]  current_look_planes_2_a;  // S43.16
+  reg  signed [40:0]  current_look_planes_2_dx;  // S24.16
+  reg  signed [40:0]  current_look_planes_2_dy;  // S24.16
+  reg  signed [59:0]  current_look_planes_3_a;  // S43.16
+  reg  signed [40:0]  current_look_planes_3_dx;  // S24.16
+  reg  signed [40:0]  current_look_planes_3_dy;  // S24.16
+  reg  signed [59:0]  current_look_planes_4_a;  // S43.16
+  reg  signed [40:0]  current_look_planes_4_dx;  // S24.16
+  reg  signed [40:0]  current_look_planes_4_dy;  // S24.16
+  reg  signed [59:0]  current_look_planes_5_a;  // S43.16
+  reg  signed [40:0]  current_look_planes_5_dx;  // S24.16
+  reg  signed [40:0]  current_look_planes_5_dy;  // S24.16
   reg                 current_look_shading_textured;
   reg         [18:0]  current_look_shading_texture_base;
   reg         [3:0]   current_look_shading_texture_log2_width;
@@ -229,12 +229,12 @@ module colour_filler_gv (
   reg                 current_look_shading_texture_bilinear;
   reg         [7:0]   pair;
   reg                 long_span;
-  reg  signed [59:0]  lane0_0;
-  reg  signed [59:0]  lane0_1;
-  reg  signed [59:0]  lane0_2;
-  reg  signed [59:0]  lane0_3;
-  reg  signed [59:0]  lane0_4;
-  reg  signed [59:0]  lane0_5;
+  reg  signed [59:0]  lane0_0;  // S43.16
+  reg  signed [59:0]  lane0_1;  // S43.16
+  reg  signed [59:0]  lane0_2;  // S43.16
+  reg  signed [59:0]  lane0_3;  // S43.16
+  reg  signed [59:0]  lane0_4;  // S43.16
+  reg  signed [59:0]  lane0_5;  // S43.16
   reg                 upper_next;
   reg                 depth_frame;
   reg                 map_parity;
@@ -367,12 +367,12 @@ module colour_filler_gv (
   wire        [16:0]  pair_word = pair_word_full[16:0];
   wire        [9:0]   lane0_x = {1'b0, pair_x};
   wire                lane0_covered = ({1'b0, current_x0} <= lane0_x) & (lane0_x <= {1'b0, current_x1});
-  wire signed [44:0]  lane1_q_offset_1 = {{4{current_look_planes_0_dx[40]}}, current_look_planes_0_dx};
-  wire signed [44:0]  lane1_red_offset_1 = {{4{current_look_planes_1_dx[40]}}, current_look_planes_1_dx};
-  wire signed [44:0]  lane1_green_offset_1 = {{4{current_look_planes_2_dx[40]}}, current_look_planes_2_dx};
-  wire signed [44:0]  lane1_blue_offset_1 = {{4{current_look_planes_3_dx[40]}}, current_look_planes_3_dx};
-  wire signed [44:0]  lane1_s_offset_1 = {{4{current_look_planes_4_dx[40]}}, current_look_planes_4_dx};
-  wire signed [44:0]  lane1_t_offset_1 = {{4{current_look_planes_5_dx[40]}}, current_look_planes_5_dx};
+  wire signed [44:0]  lane1_q_offset_1 = {{4{current_look_planes_0_dx[40]}}, current_look_planes_0_dx};  // S28.16
+  wire signed [44:0]  lane1_red_offset_1 = {{4{current_look_planes_1_dx[40]}}, current_look_planes_1_dx};  // S28.16
+  wire signed [44:0]  lane1_green_offset_1 = {{4{current_look_planes_2_dx[40]}}, current_look_planes_2_dx};  // S28.16
+  wire signed [44:0]  lane1_blue_offset_1 = {{4{current_look_planes_3_dx[40]}}, current_look_planes_3_dx};  // S28.16
+  wire signed [44:0]  lane1_s_offset_1 = {{4{current_look_planes_4_dx[40]}}, current_look_planes_4_dx};  // S28.16
+  wire signed [44:0]  lane1_t_offset_1 = {{4{current_look_planes_5_dx[40]}}, current_look_planes_5_dx};  // S28.16
   wire signed [60:0]  _shr_172 = $signed({lane0_1[59], lane0_1} + 61'h800000) >>> 24;
   wire        [7:0]   lane0_red_channel = (~_shr_172[60] & |_shr_172[59:8]) ? 8'd255 : (_shr_172[60] ? 8'd0 : _shr_172[7:0]);
   wire signed [60:0]  _shr_184 = $signed({lane0_2[59], lane0_2} + 61'h800000) >>> 24;
@@ -390,12 +390,12 @@ module colour_filler_gv (
   wire        [15:0]  lane0_depth = (~_shr_244[26] & |_shr_244[25:16]) ? 16'hffff : (_shr_244[26] ? 16'd0 : _shr_244[15:0]);
   wire        [9:0]   lane1_x = lane0_x + 10'd1;
   wire                lane1_covered = ({1'b0, current_x0} <= lane1_x) & (lane1_x <= {1'b0, current_x1});
-  wire signed [60:0]  _add_264 = {lane0_0[59], lane0_0} + {{16{lane1_q_offset_1[44]}}, lane1_q_offset_1};
-  wire signed [60:0]  _add_267 = {lane0_1[59], lane0_1} + {{16{lane1_red_offset_1[44]}}, lane1_red_offset_1};
-  wire signed [60:0]  _add_270 = {lane0_2[59], lane0_2} + {{16{lane1_green_offset_1[44]}}, lane1_green_offset_1};
-  wire signed [60:0]  _add_273 = {lane0_3[59], lane0_3} + {{16{lane1_blue_offset_1[44]}}, lane1_blue_offset_1};
-  wire signed [60:0]  _add_276 = {lane0_4[59], lane0_4} + {{16{lane1_s_offset_1[44]}}, lane1_s_offset_1};
-  wire signed [60:0]  _add_279 = {lane0_5[59], lane0_5} + {{16{lane1_t_offset_1[44]}}, lane1_t_offset_1};
+  wire signed [60:0]  _add_264 = {lane0_0[59], lane0_0} + {{16{lane1_q_offset_1[44]}}, lane1_q_offset_1};  // S44.16
+  wire signed [60:0]  _add_267 = {lane0_1[59], lane0_1} + {{16{lane1_red_offset_1[44]}}, lane1_red_offset_1};  // S44.16
+  wire signed [60:0]  _add_270 = {lane0_2[59], lane0_2} + {{16{lane1_green_offset_1[44]}}, lane1_green_offset_1};  // S44.16
+  wire signed [60:0]  _add_273 = {lane0_3[59], lane0_3} + {{16{lane1_blue_offset_1[44]}}, lane1_blue_offset_1};  // S44.16
+  wire signed [60:0]  _add_276 = {lane0_4[59], lane0_4} + {{16{lane1_s_offset_1[44]}}, lane1_s_offset_1};  // S44.16
+  wire signed [60:0]  _add_279 = {lane0_5[59], lane0_5} + {{16{lane1_t_offset_1[44]}}, lane1_t_offset_1};  // S44.16
   wire signed [60:0]  _shr_283 = $signed({_add_267[59], _add_267[59:0]} + 61'h800000) >>> 24;
   wire        [7:0]   lane1_red_channel = (~_shr_283[60] & |_shr_283[59:8]) ? 8'd255 : (_shr_283[60] ? 8'd0 : _shr_283[7:0]);
   wire signed [60:0]  _shr_294 = $signed({_add_270[59], _add_270[59:0]} + 61'h800000) >>> 24;
@@ -416,18 +416,18 @@ module colour_filler_gv (
   wire                depth_frame_next = new_depth_frame & ~depth_frame_ready;
   wire                emitted = active & depth_in_ready;
   wire        [8:0]   _add_411 = {1'b0, pair} + 9'd1;
-  wire signed [44:0]  q_offset_2 = current_look_planes_0_dx * $signed(4'd2);
-  wire signed [60:0]  _add_418 = {lane0_0[59], lane0_0} + {{16{q_offset_2[44]}}, q_offset_2};
-  wire signed [44:0]  red_offset_2 = current_look_planes_1_dx * $signed(4'd2);
-  wire signed [60:0]  _add_422 = {lane0_1[59], lane0_1} + {{16{red_offset_2[44]}}, red_offset_2};
-  wire signed [44:0]  green_offset_2 = current_look_planes_2_dx * $signed(4'd2);
-  wire signed [60:0]  _add_426 = {lane0_2[59], lane0_2} + {{16{green_offset_2[44]}}, green_offset_2};
-  wire signed [44:0]  blue_offset_2 = current_look_planes_3_dx * $signed(4'd2);
-  wire signed [60:0]  _add_430 = {lane0_3[59], lane0_3} + {{16{blue_offset_2[44]}}, blue_offset_2};
-  wire signed [44:0]  s_offset_2 = current_look_planes_4_dx * $signed(4'd2);
-  wire signed [60:0]  _add_434 = {lane0_4[59], lane0_4} + {{16{s_offset_2[44]}}, s_offset_2};
-  wire signed [44:0]  t_offset_2 = current_look_planes_5_dx * $signed(4'd2);
-  wire signed [60:0]  _add_438 = {lane0_5[59], lane0_5} + {{16{t_offset_2[44]}}, t_offset_2};
+  wire signed [44:0]  q_offset_2 = current_look_planes_0_dx * $signed(4'd2);  // S28.16
+  wire signed [60:0]  _add_418 = {lane0_0[59], lane0_0} + {{16{q_offset_2[44]}}, q_offset_2};  // S44.16
+  wire signed [44:0]  red_offset_2 = current_look_planes_1_dx * $signed(4'd2);  // S28.16
+  wire signed [60:0]  _add_422 = {lane0_1[59], lane0_1} + {{16{red_offset_2[44]}}, red_offset_2};  // S44.16
+  wire signed [44:0]  green_offset_2 = current_look_planes_2_dx * $signed(4'd2);  // S28.16
+  wire signed [60:0]  _add_426 = {lane0_2[59], lane0_2} + {{16{green_offset_2[44]}}, green_offset_2};  // S44.16
+  wire signed [44:0]  blue_offset_2 = current_look_planes_3_dx * $signed(4'd2);  // S28.16
+  wire signed [60:0]  _add_430 = {lane0_3[59], lane0_3} + {{16{blue_offset_2[44]}}, blue_offset_2};  // S44.16
+  wire signed [44:0]  s_offset_2 = current_look_planes_4_dx * $signed(4'd2);  // S28.16
+  wire signed [60:0]  _add_434 = {lane0_4[59], lane0_4} + {{16{s_offset_2[44]}}, s_offset_2};  // S44.16
+  wire signed [44:0]  t_offset_2 = current_look_planes_5_dx * $signed(4'd2);  // S28.16
+  wire signed [60:0]  _add_438 = {lane0_5[59], lane0_5} + {{16{t_offset_2[44]}}, t_offset_2};  // S44.16
   wire        [32:0]  _add_448 = {1'b0, count_fragments} + {{32{1'b0}}, lane0_covered};
   wire        [33:0]  _add_451 = {1'b0, _add_448} + {{33{1'b0}}, lane1_covered};
   wire        [32:0]  _add_455 = {1'b0, count_long_span_fragments} + {{32{1'b0}}, lane0_covered};
@@ -469,36 +469,36 @@ module colour_filler_gv (
   wire                long_ = $signed(10'd15) <= $signed({1'b0, next_span_x1} - {1'b0, next_span_x0});
   wire                long_span_next = take ? long_ : long_span;
   wire        [8:0]   _concat_510 = {first_pair, 1'd0};
-  wire signed [49:0]  q_along_x = next_span_look_planes_0_dx * $signed({1'b0, _concat_510});
-  wire signed [60:0]  q_partial = {next_span_look_planes_0_a[59], next_span_look_planes_0_a} + {{11{q_along_x[49]}}, q_along_x};
-  wire signed [49:0]  q_along_y = next_span_look_planes_0_dy * $signed({1'b0, next_span_y});
-  wire signed [61:0]  q_value_full = {q_partial[60], q_partial} + {{12{q_along_y[49]}}, q_along_y};
-  wire signed [59:0]  q_value = q_value_full[59:0];
-  wire signed [49:0]  red_along_x = next_span_look_planes_1_dx * $signed({1'b0, _concat_510});
-  wire signed [60:0]  red_partial = {next_span_look_planes_1_a[59], next_span_look_planes_1_a} + {{11{red_along_x[49]}}, red_along_x};
-  wire signed [49:0]  red_along_y = next_span_look_planes_1_dy * $signed({1'b0, next_span_y});
-  wire signed [61:0]  red_value_full = {red_partial[60], red_partial} + {{12{red_along_y[49]}}, red_along_y};
-  wire signed [59:0]  red_value = red_value_full[59:0];
-  wire signed [49:0]  green_along_x = next_span_look_planes_2_dx * $signed({1'b0, _concat_510});
-  wire signed [60:0]  green_partial = {next_span_look_planes_2_a[59], next_span_look_planes_2_a} + {{11{green_along_x[49]}}, green_along_x};
-  wire signed [49:0]  green_along_y = next_span_look_planes_2_dy * $signed({1'b0, next_span_y});
-  wire signed [61:0]  green_value_full = {green_partial[60], green_partial} + {{12{green_along_y[49]}}, green_along_y};
-  wire signed [59:0]  green_value = green_value_full[59:0];
-  wire signed [49:0]  blue_along_x = next_span_look_planes_3_dx * $signed({1'b0, _concat_510});
-  wire signed [60:0]  blue_partial = {next_span_look_planes_3_a[59], next_span_look_planes_3_a} + {{11{blue_along_x[49]}}, blue_along_x};
-  wire signed [49:0]  blue_along_y = next_span_look_planes_3_dy * $signed({1'b0, next_span_y});
-  wire signed [61:0]  blue_value_full = {blue_partial[60], blue_partial} + {{12{blue_along_y[49]}}, blue_along_y};
-  wire signed [59:0]  blue_value = blue_value_full[59:0];
-  wire signed [49:0]  s_along_x = next_span_look_planes_4_dx * $signed({1'b0, _concat_510});
-  wire signed [60:0]  s_partial = {next_span_look_planes_4_a[59], next_span_look_planes_4_a} + {{11{s_along_x[49]}}, s_along_x};
-  wire signed [49:0]  s_along_y = next_span_look_planes_4_dy * $signed({1'b0, next_span_y});
-  wire signed [61:0]  s_value_full = {s_partial[60], s_partial} + {{12{s_along_y[49]}}, s_along_y};
-  wire signed [59:0]  s_value = s_value_full[59:0];
-  wire signed [49:0]  t_along_x = next_span_look_planes_5_dx * $signed({1'b0, _concat_510});
-  wire signed [60:0]  t_partial = {next_span_look_planes_5_a[59], next_span_look_planes_5_a} + {{11{t_along_x[49]}}, t_along_x};
-  wire signed [49:0]  t_along_y = next_span_look_planes_5_dy * $signed({1'b0, next_span_y});
-  wire signed [61:0]  t_value_full = {t_partial[60], t_partial} + {{12{t_along_y[49]}}, t_along_y};
-  wire signed [59:0]  t_value = t_value_full[59:0];
+  wire signed [49:0]  q_along_x = next_span_look_planes_0_dx * $signed({1'b0, _concat_510});  // S33.16
+  wire signed [60:0]  q_partial = {next_span_look_planes_0_a[59], next_span_look_planes_0_a} + {{11{q_along_x[49]}}, q_along_x};  // S44.16
+  wire signed [49:0]  q_along_y = next_span_look_planes_0_dy * $signed({1'b0, next_span_y});  // S33.16
+  wire signed [61:0]  q_value_full = {q_partial[60], q_partial} + {{12{q_along_y[49]}}, q_along_y};  // S45.16
+  wire signed [59:0]  q_value = q_value_full[59:0];  // S43.16
+  wire signed [49:0]  red_along_x = next_span_look_planes_1_dx * $signed({1'b0, _concat_510});  // S33.16
+  wire signed [60:0]  red_partial = {next_span_look_planes_1_a[59], next_span_look_planes_1_a} + {{11{red_along_x[49]}}, red_along_x};  // S44.16
+  wire signed [49:0]  red_along_y = next_span_look_planes_1_dy * $signed({1'b0, next_span_y});  // S33.16
+  wire signed [61:0]  red_value_full = {red_partial[60], red_partial} + {{12{red_along_y[49]}}, red_along_y};  // S45.16
+  wire signed [59:0]  red_value = red_value_full[59:0];  // S43.16
+  wire signed [49:0]  green_along_x = next_span_look_planes_2_dx * $signed({1'b0, _concat_510});  // S33.16
+  wire signed [60:0]  green_partial = {next_span_look_planes_2_a[59], next_span_look_planes_2_a} + {{11{green_along_x[49]}}, green_along_x};  // S44.16
+  wire signed [49:0]  green_along_y = next_span_look_planes_2_dy * $signed({1'b0, next_span_y});  // S33.16
+  wire signed [61:0]  green_value_full = {green_partial[60], green_partial} + {{12{green_along_y[49]}}, green_along_y};  // S45.16
+  wire signed [59:0]  green_value = green_value_full[59:0];  // S43.16
+  wire signed [49:0]  blue_along_x = next_span_look_planes_3_dx * $signed({1'b0, _concat_510});  // S33.16
+  wire signed [60:0]  blue_partial = {next_span_look_planes_3_a[59], next_span_look_planes_3_a} + {{11{blue_along_x[49]}}, blue_along_x};  // S44.16
+  wire signed [49:0]  blue_along_y = next_span_look_planes_3_dy * $signed({1'b0, next_span_y});  // S33.16
+  wire signed [61:0]  blue_value_full = {blue_partial[60], blue_partial} + {{12{blue_along_y[49]}}, blue_along_y};  // S45.16
+  wire signed [59:0]  blue_value = blue_value_full[59:0];  // S43.16
+  wire signed [49:0]  s_along_x = next_span_look_planes_4_dx * $signed({1'b0, _concat_510});  // S33.16
+  wire signed [60:0]  s_partial = {next_span_look_planes_4_a[59], next_span_look_planes_4_a} + {{11{s_along_x[49]}}, s_along_x};  // S44.16
+  wire signed [49:0]  s_along_y = next_span_look_planes_4_dy * $signed({1'b0, next_span_y});  // S33.16
+  wire signed [61:0]  s_value_full = {s_partial[60], s_partial} + {{12{s_along_y[49]}}, s_along_y};  // S45.16
+  wire signed [59:0]  s_value = s_value_full[59:0];  // S43.16
+  wire signed [49:0]  t_along_x = next_span_look_planes_5_dx * $signed({1'b0, _concat_510});  // S33.16
+  wire signed [60:0]  t_partial = {next_span_look_planes_5_a[59], next_span_look_planes_5_a} + {{11{t_along_x[49]}}, t_along_x};  // S44.16
+  wire signed [49:0]  t_along_y = next_span_look_planes_5_dy * $signed({1'b0, next_span_y});  // S33.16
+  wire signed [61:0]  t_value_full = {t_partial[60], t_partial} + {{12{t_along_y[49]}}, t_along_y};  // S45.16
+  wire signed [59:0]  t_value = t_value_full[59:0];  // S43.16
   wire signed [59:0]  lane0_0_next = take ? q_value : (emitted ? _add_418[59:0] : lane0_0);
   wire signed [59:0]  lane0_1_next = take ? red_value : (emitted ? _add_422[59:0] : lane0_1);
   wire signed [59:0]  lane0_2_next = take ? green_value : (emitted ? _add_426[59:0] : lane0_2);
@@ -552,9 +552,9 @@ module colour_filler_gv (
   wire                upper_next_next = pair_done ? 1'd0 : (((pixel_taken & lower) & depth_out_data_pass_1) ? 1'd1 : upper_next);
   wire                sampler_sample_valid = (divider_divided_valid & divider_divided_data_job_textured) & beside_texel_push_ready;
   wire signed [18:0]  _mux_680 = (divider_divided_data_uv_u[19] & ~(&divider_divided_data_uv_u[19:18])) ? 19'h40000 : divider_divided_data_uv_u[18:0];
-  wire signed [18:0]  sampler_sample_data_u = (~divider_divided_data_uv_u[19] & |divider_divided_data_uv_u[18]) ? 19'h3ffff : _mux_680;
+  wire signed [18:0]  sampler_sample_data_u = (~divider_divided_data_uv_u[19] & |divider_divided_data_uv_u[18]) ? 19'h3ffff : _mux_680;  // S10.8
   wire signed [18:0]  _mux_693 = (divider_divided_data_uv_v[19] & ~(&divider_divided_data_uv_v[19:18])) ? 19'h40000 : divider_divided_data_uv_v[18:0];
-  wire signed [18:0]  sampler_sample_data_v = (~divider_divided_data_uv_v[19] & |divider_divided_data_uv_v[18]) ? 19'h3ffff : _mux_693;
+  wire signed [18:0]  sampler_sample_data_v = (~divider_divided_data_uv_v[19] & |divider_divided_data_uv_v[18]) ? 19'h3ffff : _mux_693;  // S10.8
   wire                pass_on = beside_texel_push_ready & (~divider_divided_data_job_textured | sampler_sample_ready);
   wire                beside_texel_push_valid = divider_divided_valid & pass_on;
   wire                texel_here = ~beside_texel_pop_data_textured | sampler_texel_valid;

@@ -162,30 +162,30 @@ module colour_walker_gv (
   reg  signed [11:0]  current_mid_line;
   reg  signed [11:0]  current_end_line;
   reg                 current_long_is_left;
-  reg  signed [34:0]  current_long_edge_x;
-  reg  signed [40:0]  current_long_edge_step;
-  reg  signed [34:0]  current_upper_edge_x;
-  reg  signed [40:0]  current_upper_edge_step;
-  reg  signed [34:0]  current_lower_edge_x;
-  reg  signed [40:0]  current_lower_edge_step;
-  reg  signed [59:0]  current_planes_0_a;
-  reg  signed [40:0]  current_planes_0_dx;
-  reg  signed [40:0]  current_planes_0_dy;
-  reg  signed [59:0]  current_planes_1_a;
-  reg  signed [40:0]  current_planes_1_dx;
-  reg  signed [40:0]  current_planes_1_dy;
-  reg  signed [59:0]  current_planes_2_a;
-  reg  signed [40:0]  current_planes_2_dx;
-  reg  signed [40:0]  current_planes_2_dy;
-  reg  signed [59:0]  current_planes_3_a;
-  reg  signed [40:0]  current_planes_3_dx;
-  reg  signed [40:0]  current_planes_3_dy;
-  reg  signed [59:0]  current_planes_4_a;
-  reg  signed [40:0]  current_planes_4_dx;
-  reg  signed [40:0]  current_planes_4_dy;
-  reg  signed [59:0]  current_planes_5_a;
-  reg  signed [40:0]  current_planes_5_dx;
-  reg  signed [40:0]  current_planes_5_dy;
+  reg  signed [34:0]  current_long_edge_x;  // S12.22
+  reg  signed [40:0]  current_long_edge_step;  // S18.22
+  reg  signed [34:0]  current_upper_edge_x;  // S12.22
+  reg  signed [40:0]  current_upper_edge_step;  // S18.22
+  reg  signed [34:0]  current_lower_edge_x;  // S12.22
+  reg  signed [40:0]  current_lower_edge_step;  // S18.22
+  reg  signed [59:0]  current_planes_0_a;  // S43.16
+  reg  signed [40:0]  current_planes_0_dx;  // S24.16
+  reg  signed [40:0]  current_planes_0_dy;  // S24.16
+  reg  signed [59:0]  current_planes_1_a;  // S43.16
+  reg  signed [40:0]  current_planes_1_dx;  // S24.16
+  reg  signed [40:0]  current_planes_1_dy;  // S24.16
+  reg  signed [59:0]  current_planes_2_a;  // S43.16
+  reg  signed [40:0]  current_planes_2_dx;  // S24.16
+  reg  signed [40:0]  current_planes_2_dy;  // S24.16
+  reg  signed [59:0]  current_planes_3_a;  // S43.16
+  reg  signed [40:0]  current_planes_3_dx;  // S24.16
+  reg  signed [40:0]  current_planes_3_dy;  // S24.16
+  reg  signed [59:0]  current_planes_4_a;  // S43.16
+  reg  signed [40:0]  current_planes_4_dx;  // S24.16
+  reg  signed [40:0]  current_planes_4_dy;  // S24.16
+  reg  signed [59:0]  current_planes_5_a;  // S43.16
+  reg  signed [40:0]  current_planes_5_dx;  // S24.16
+  reg  signed [40:0]  current_planes_5_dy;  // S24.16
   reg                 current_shading_textured;
   reg         [18:0]  current_shading_texture_base;
   reg         [3:0]   current_shading_texture_log2_width;
@@ -194,15 +194,15 @@ module colour_walker_gv (
   reg                 current_shading_texture_clamp_v;
   reg                 current_shading_texture_bilinear;
   reg  signed [11:0]  walk_y;
-  reg  signed [34:0]  walk_long_x;
-  reg  signed [34:0]  walk_short_x;
+  reg  signed [34:0]  walk_long_x;  // S12.22
+  reg  signed [34:0]  walk_short_x;  // S12.22
   reg                 walk_on_lower;
-  reg  signed [59:0]  walk_c;
+  reg  signed [59:0]  walk_c;  // S43.16
   reg                 busy;
 
   // ---- combinational logic ----
-  wire signed [34:0]  _mux_80 = current_long_is_left ? walk_long_x : walk_short_x;
-  wire signed [34:0]  _mux_81 = current_long_is_left ? walk_short_x : walk_long_x;
+  wire signed [34:0]  _mux_80 = current_long_is_left ? walk_long_x : walk_short_x;  // S12.22
+  wire signed [34:0]  _mux_81 = current_long_is_left ? walk_short_x : walk_long_x;  // S12.22
   wire signed [35:0]  _sub_85 = {_mux_80[34], _mux_80} - 36'h200000;
   wire signed [36:0]  _shr_90 = $signed({_sub_85[35], _sub_85} + 37'h3fffff) >>> 22;
   wire signed [35:0]  _sub_92 = {_mux_81[34], _mux_81} - 36'h200000;
@@ -217,11 +217,11 @@ module colour_walker_gv (
   wire                _or_129 = _not_128 | _le_124;
   wire                _and_132 = _and_126 & (~_and_109 | span_ready);
   wire signed [12:0]  _add_135 = {walk_y[11], walk_y} + 13'd1;
-  wire signed [41:0]  _add_139 = {{7{walk_long_x[34]}}, walk_long_x} + {current_long_edge_step[40], current_long_edge_step};
-  wire signed [41:0]  _add_143 = {{7{walk_short_x[34]}}, walk_short_x} + {current_upper_edge_step[40], current_upper_edge_step};
-  wire signed [41:0]  _add_146 = {{7{walk_short_x[34]}}, walk_short_x} + {current_lower_edge_step[40], current_lower_edge_step};
+  wire signed [41:0]  _add_139 = {{7{walk_long_x[34]}}, walk_long_x} + {current_long_edge_step[40], current_long_edge_step};  // S19.22
+  wire signed [41:0]  _add_143 = {{7{walk_short_x[34]}}, walk_short_x} + {current_upper_edge_step[40], current_upper_edge_step};  // S19.22
+  wire signed [41:0]  _add_146 = {{7{walk_short_x[34]}}, walk_short_x} + {current_lower_edge_step[40], current_lower_edge_step};  // S19.22
   wire                _and_150 = ~walk_on_lower & (_add_135[11:0] == current_mid_line);
-  wire signed [60:0]  _add_156 = {walk_c[59], walk_c} + {{20{current_planes_0_dy[40]}}, current_planes_0_dy};
+  wire signed [60:0]  _add_156 = {walk_c[59], walk_c} + {{20{current_planes_0_dy[40]}}, current_planes_0_dy};  // S44.16
   wire                _and_165 = record_valid & _or_129;
   wire                current_valid_next = _and_165 ? record_data_valid : current_valid;
   wire signed [11:0]  current_first_line_next = _and_165 ? record_data_first_line : current_first_line;
@@ -260,8 +260,8 @@ module colour_walker_gv (
   wire                current_shading_texture_clamp_v_next = _and_165 ? record_data_shading_texture_clamp_v : current_shading_texture_clamp_v;
   wire                current_shading_texture_bilinear_next = _and_165 ? record_data_shading_texture_bilinear : current_shading_texture_bilinear;
   wire                _le_202 = record_data_mid_line <= record_data_first_line;
-  wire signed [52:0]  _mul_206 = record_data_planes_0_dy * record_data_first_line;
-  wire signed [60:0]  _add_209 = {record_data_planes_0_a[59], record_data_planes_0_a} + {{8{_mul_206[52]}}, _mul_206};
+  wire signed [52:0]  _mul_206 = record_data_planes_0_dy * record_data_first_line;  // S36.16
+  wire signed [60:0]  _add_209 = {record_data_planes_0_a[59], record_data_planes_0_a} + {{8{_mul_206[52]}}, _mul_206};  // S44.16
   wire signed [11:0]  walk_y_next = _and_165 ? record_data_first_line : (_and_132 ? _add_135[11:0] : walk_y);
   wire signed [34:0]  walk_long_x_next = _and_165 ? record_data_long_edge_x : (_and_132 ? _add_139[34:0] : walk_long_x);
   wire signed [34:0]  walk_short_x_next = _and_165 ? (_le_202 ? record_data_lower_edge_x : record_data_upper_edge_x) : (_and_132 ? (_and_150 ? current_lower_edge_x : (walk_on_lower ? _add_146[34:0] : _add_143[34:0])) : walk_short_x);

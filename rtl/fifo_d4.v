@@ -57,26 +57,26 @@ module fifo_d4 (
   reg         [6:0]   slots_0_x0;
   reg         [6:0]   slots_0_x1;
   reg         [9:0]   slots_0_tri;
-  reg  signed [51:0]  slots_0_depth_c;
-  reg  signed [33:0]  slots_0_depth_m;
+  reg  signed [51:0]  slots_0_depth_c;  // S42.9
+  reg  signed [33:0]  slots_0_depth_m;  // S24.9
   reg         [6:0]   slots_1_y;
   reg         [6:0]   slots_1_x0;
   reg         [6:0]   slots_1_x1;
   reg         [9:0]   slots_1_tri;
-  reg  signed [51:0]  slots_1_depth_c;
-  reg  signed [33:0]  slots_1_depth_m;
+  reg  signed [51:0]  slots_1_depth_c;  // S42.9
+  reg  signed [33:0]  slots_1_depth_m;  // S24.9
   reg         [6:0]   slots_2_y;
   reg         [6:0]   slots_2_x0;
   reg         [6:0]   slots_2_x1;
   reg         [9:0]   slots_2_tri;
-  reg  signed [51:0]  slots_2_depth_c;
-  reg  signed [33:0]  slots_2_depth_m;
+  reg  signed [51:0]  slots_2_depth_c;  // S42.9
+  reg  signed [33:0]  slots_2_depth_m;  // S24.9
   reg         [6:0]   slots_3_y;
   reg         [6:0]   slots_3_x0;
   reg         [6:0]   slots_3_x1;
   reg         [9:0]   slots_3_tri;
-  reg  signed [51:0]  slots_3_depth_c;
-  reg  signed [33:0]  slots_3_depth_m;
+  reg  signed [51:0]  slots_3_depth_c;  // S42.9
+  reg  signed [33:0]  slots_3_depth_m;  // S24.9
   reg         [2:0]   head;
   reg         [2:0]   tail;
 

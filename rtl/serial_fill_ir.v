@@ -66,20 +66,20 @@ module serial_fill_ir (
   reg         [6:0]   x1;
   reg         [6:0]   y;
   reg         [2:0]   attribute;
-  reg  signed [51:0]  values_0;
-  reg  signed [51:0]  values_1;
-  reg  signed [51:0]  values_2;
-  reg  signed [51:0]  values_3;
-  reg  signed [51:0]  values_4;
-  reg  signed [51:0]  values_5;
-  reg  signed [51:0]  values_6;
-  reg  signed [33:0]  dx_0;
-  reg  signed [33:0]  dx_1;
-  reg  signed [33:0]  dx_2;
-  reg  signed [33:0]  dx_3;
-  reg  signed [33:0]  dx_4;
-  reg  signed [33:0]  dx_5;
-  reg  signed [33:0]  dx_6;
+  reg  signed [51:0]  values_0;  // S42.9
+  reg  signed [51:0]  values_1;  // S42.9
+  reg  signed [51:0]  values_2;  // S42.9
+  reg  signed [51:0]  values_3;  // S42.9
+  reg  signed [51:0]  values_4;  // S42.9
+  reg  signed [51:0]  values_5;  // S42.9
+  reg  signed [51:0]  values_6;  // S42.9
+  reg  signed [33:0]  dx_0;  // S24.9
+  reg  signed [33:0]  dx_1;  // S24.9
+  reg  signed [33:0]  dx_2;  // S24.9
+  reg  signed [33:0]  dx_3;  // S24.9
+  reg  signed [33:0]  dx_4;  // S24.9
+  reg  signed [33:0]  dx_5;  // S24.9
+  reg  signed [33:0]  dx_6;  // S24.9
   reg                 extras_textured;
   reg         [3:0]   extras_tex_log2_width;
   reg         [3:0]   extras_tex_log2_height;
@@ -120,12 +120,12 @@ module serial_fill_ir (
   wire        [95:0]  _shr_94 = {window[127:96], window[95:64], window[63:32]} >> 20;
   wire        [95:0]  _concat_96 = {window[127:96], window[127:96], window[95:64]};
   wire        [95:0]  _shr_97 = _concat_96 >> 22;
-  wire signed [40:0]  along_x = products_0[40:0];
-  wire signed [52:0]  _add_102 = {_concat_91[51], _concat_91[51:0]} + {{12{along_x[40]}}, along_x};
-  wire signed [52:0]  partial = products_1[52:0];
-  wire signed [40:0]  along_y = products_2[40:0];
-  wire signed [53:0]  value_full = {partial[52], partial} + {{13{along_y[40]}}, along_y};
-  wire signed [51:0]  value = value_full[51:0];
+  wire signed [40:0]  along_x = products_0[40:0];  // S31.9
+  wire signed [52:0]  _add_102 = {_concat_91[51], _concat_91[51:0]} + {{12{along_x[40]}}, along_x};  // S43.9
+  wire signed [52:0]  partial = products_1[52:0];  // S43.9
+  wire signed [40:0]  along_y = products_2[40:0];  // S31.9
+  wire signed [53:0]  value_full = {partial[52], partial} + {{13{along_y[40]}}, along_y};  // S44.9
+  wire signed [51:0]  value = value_full[51:0];  // S42.9
   wire signed [51:0]  _shr_109 = values_1 >>> 9;
   wire        [13:0]  base = (~_shr_109[51] & |_shr_109[50:14]) ? 14'h3fff : (_shr_109[51] ? 14'd0 : _shr_109[13:0]);
   wire        [8:0]   _add_122 = {1'b0, texel} + 9'd1;
@@ -216,8 +216,8 @@ module serial_fill_ir (
   wire                pixel_done = phase_is_pixel & (cycle == 6'd38);
   wire                phase_is_step = phase == STEP;
   wire                _or_456 = plane_done | phase_is_step;
-  wire signed [37:0]  offset_1 = {{4{dx_0[33]}}, dx_0};
-  wire signed [52:0]  _add_462 = {values_0[51], values_0} + {{15{offset_1[37]}}, offset_1};
+  wire signed [37:0]  offset_1 = {{4{dx_0[33]}}, dx_0};  // S28.9
+  wire signed [52:0]  _add_462 = {values_0[51], values_0} + {{15{offset_1[37]}}, offset_1};  // S43.9
   wire signed [51:0]  values_0_next = _or_456 ? values_1 : values_0;
   wire signed [51:0]  values_1_next = _or_456 ? values_2 : values_1;
   wire signed [51:0]  values_2_next = _or_456 ? values_3 : values_2;

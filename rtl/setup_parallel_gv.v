@@ -697,24 +697,24 @@ module setup_parallel_gv (
   reg                 p11_long_is_left;
   reg                 p12_long_is_left;
   reg                 p13_long_is_left;
-  reg  signed [34:0]  p12_edge_x_0;
-  reg  signed [34:0]  p13_edge_x_0;
-  reg  signed [34:0]  p12_edge_x_1;
-  reg  signed [34:0]  p13_edge_x_1;
-  reg  signed [34:0]  p12_edge_x_2;
-  reg  signed [34:0]  p13_edge_x_2;
-  reg  signed [40:0]  p13_dx_0;
-  reg  signed [40:0]  p13_dy_0;
-  reg  signed [40:0]  p13_dx_1;
-  reg  signed [40:0]  p13_dy_1;
-  reg  signed [40:0]  p13_dx_2;
-  reg  signed [40:0]  p13_dy_2;
-  reg  signed [40:0]  p13_dx_3;
-  reg  signed [40:0]  p13_dy_3;
-  reg  signed [40:0]  p13_dx_4;
-  reg  signed [40:0]  p13_dy_4;
-  reg  signed [40:0]  p13_dx_5;
-  reg  signed [40:0]  p13_dy_5;
+  reg  signed [34:0]  p12_edge_x_0;  // S12.22
+  reg  signed [34:0]  p13_edge_x_0;  // S12.22
+  reg  signed [34:0]  p12_edge_x_1;  // S12.22
+  reg  signed [34:0]  p13_edge_x_1;  // S12.22
+  reg  signed [34:0]  p12_edge_x_2;  // S12.22
+  reg  signed [34:0]  p13_edge_x_2;  // S12.22
+  reg  signed [40:0]  p13_dx_0;  // S24.16
+  reg  signed [40:0]  p13_dy_0;  // S24.16
+  reg  signed [40:0]  p13_dx_1;  // S24.16
+  reg  signed [40:0]  p13_dy_1;  // S24.16
+  reg  signed [40:0]  p13_dx_2;  // S24.16
+  reg  signed [40:0]  p13_dy_2;  // S24.16
+  reg  signed [40:0]  p13_dx_3;  // S24.16
+  reg  signed [40:0]  p13_dy_3;  // S24.16
+  reg  signed [40:0]  p13_dx_4;  // S24.16
+  reg  signed [40:0]  p13_dy_4;  // S24.16
+  reg  signed [40:0]  p13_dx_5;  // S24.16
+  reg  signed [40:0]  p13_dy_5;  // S24.16
   reg                 p1_triangle_data_shading_textured;
   reg                 p2_triangle_data_shading_textured;
   reg                 p3_triangle_data_shading_textured;
@@ -1050,10 +1050,10 @@ module setup_parallel_gv (
   wire signed [50:0]  _mul_1000 = p11_slope_0 * $signed(_sub_995[17:0]);
   wire signed [34:0]  _shl_1003 = {{18{p11_sort_3_upper_x[16]}}, p11_sort_3_upper_x} << 16;
   wire signed [51:0]  edge_x_0_full = {{17{_shl_1003[34]}}, _shl_1003} + {_mul_1000[50], _mul_1000};
-  wire signed [34:0]  edge_x_0 = edge_x_0_full[34:0];
+  wire signed [34:0]  edge_x_0 = edge_x_0_full[34:0];  // S12.22
   wire signed [50:0]  _mul_1010 = p11_slope_1 * $signed(_sub_995[17:0]);
   wire signed [51:0]  edge_x_1_full = {{17{_shl_1003[34]}}, _shl_1003} + {_mul_1010[50], _mul_1010};
-  wire signed [34:0]  edge_x_1 = edge_x_1_full[34:0];
+  wire signed [34:0]  edge_x_1 = edge_x_1_full[34:0];  // S12.22
   wire signed [12:0]  edge_line_2 = (p11_mid_line < $signed(13'd0)) ? 13'd0 : p11_mid_line;
   wire signed [17:0]  _shl_1028 = {{5{edge_line_2[12]}}, edge_line_2} << 6;
   wire signed [18:0]  _add_1030 = {_shl_1028[17], _shl_1028} + 19'd32;
@@ -1061,7 +1061,7 @@ module setup_parallel_gv (
   wire signed [50:0]  _mul_1047 = p11_slope_2 * $signed(_sub_1042[17:0]);
   wire signed [34:0]  _shl_1050 = {{18{p11_sort_3_lower_x[16]}}, p11_sort_3_lower_x} << 16;
   wire signed [51:0]  edge_x_2_full = {{17{_shl_1050[34]}}, _shl_1050} + {_mul_1047[50], _mul_1047};
-  wire signed [34:0]  edge_x_2 = edge_x_2_full[34:0];
+  wire signed [34:0]  edge_x_2 = edge_x_2_full[34:0];  // S12.22
   wire signed [60:0]  _mul_1069 = p11_da1_0 * p11_w_0;
   wire signed [60:0]  _mul_1085 = p11_da2_0 * p11_w_1;
   wire signed [62:0]  gx_0_full = {{2{_mul_1069[60]}}, _mul_1069} + {{2{_mul_1085[60]}}, _mul_1085};
@@ -1112,40 +1112,40 @@ module setup_parallel_gv (
   wire signed [61:0]  gy_5 = gy_5_full[61:0];
   wire signed [61:0]  _shr_1292 = p12_gx_0 >>> 8;
   wire signed [40:0]  _mux_1300 = (_shr_1292[61] & ~(&_shr_1292[61:40])) ? 41'h10000000000 : _shr_1292[40:0];
-  wire signed [40:0]  dx_0 = (~_shr_1292[61] & |_shr_1292[60:40]) ? 41'hffffffffff : _mux_1300;
+  wire signed [40:0]  dx_0 = (~_shr_1292[61] & |_shr_1292[60:40]) ? 41'hffffffffff : _mux_1300;  // S24.16
   wire signed [61:0]  _shr_1308 = p12_gy_0 >>> 8;
   wire signed [40:0]  _mux_1315 = (_shr_1308[61] & ~(&_shr_1308[61:40])) ? 41'h10000000000 : _shr_1308[40:0];
-  wire signed [40:0]  dy_0 = (~_shr_1308[61] & |_shr_1308[60:40]) ? 41'hffffffffff : _mux_1315;
+  wire signed [40:0]  dy_0 = (~_shr_1308[61] & |_shr_1308[60:40]) ? 41'hffffffffff : _mux_1315;  // S24.16
   wire signed [61:0]  _shr_1322 = p12_gx_1 >>> 8;
   wire signed [40:0]  _mux_1329 = (_shr_1322[61] & ~(&_shr_1322[61:40])) ? 41'h10000000000 : _shr_1322[40:0];
-  wire signed [40:0]  dx_1 = (~_shr_1322[61] & |_shr_1322[60:40]) ? 41'hffffffffff : _mux_1329;
+  wire signed [40:0]  dx_1 = (~_shr_1322[61] & |_shr_1322[60:40]) ? 41'hffffffffff : _mux_1329;  // S24.16
   wire signed [61:0]  _shr_1336 = p12_gy_1 >>> 8;
   wire signed [40:0]  _mux_1343 = (_shr_1336[61] & ~(&_shr_1336[61:40])) ? 41'h10000000000 : _shr_1336[40:0];
-  wire signed [40:0]  dy_1 = (~_shr_1336[61] & |_shr_1336[60:40]) ? 41'hffffffffff : _mux_1343;
+  wire signed [40:0]  dy_1 = (~_shr_1336[61] & |_shr_1336[60:40]) ? 41'hffffffffff : _mux_1343;  // S24.16
   wire signed [61:0]  _shr_1350 = p12_gx_2 >>> 8;
   wire signed [40:0]  _mux_1357 = (_shr_1350[61] & ~(&_shr_1350[61:40])) ? 41'h10000000000 : _shr_1350[40:0];
-  wire signed [40:0]  dx_2 = (~_shr_1350[61] & |_shr_1350[60:40]) ? 41'hffffffffff : _mux_1357;
+  wire signed [40:0]  dx_2 = (~_shr_1350[61] & |_shr_1350[60:40]) ? 41'hffffffffff : _mux_1357;  // S24.16
   wire signed [61:0]  _shr_1364 = p12_gy_2 >>> 8;
   wire signed [40:0]  _mux_1371 = (_shr_1364[61] & ~(&_shr_1364[61:40])) ? 41'h10000000000 : _shr_1364[40:0];
-  wire signed [40:0]  dy_2 = (~_shr_1364[61] & |_shr_1364[60:40]) ? 41'hffffffffff : _mux_1371;
+  wire signed [40:0]  dy_2 = (~_shr_1364[61] & |_shr_1364[60:40]) ? 41'hffffffffff : _mux_1371;  // S24.16
   wire signed [61:0]  _shr_1378 = p12_gx_3 >>> 8;
   wire signed [40:0]  _mux_1385 = (_shr_1378[61] & ~(&_shr_1378[61:40])) ? 41'h10000000000 : _shr_1378[40:0];
-  wire signed [40:0]  dx_3 = (~_shr_1378[61] & |_shr_1378[60:40]) ? 41'hffffffffff : _mux_1385;
+  wire signed [40:0]  dx_3 = (~_shr_1378[61] & |_shr_1378[60:40]) ? 41'hffffffffff : _mux_1385;  // S24.16
   wire signed [61:0]  _shr_1392 = p12_gy_3 >>> 8;
   wire signed [40:0]  _mux_1399 = (_shr_1392[61] & ~(&_shr_1392[61:40])) ? 41'h10000000000 : _shr_1392[40:0];
-  wire signed [40:0]  dy_3 = (~_shr_1392[61] & |_shr_1392[60:40]) ? 41'hffffffffff : _mux_1399;
+  wire signed [40:0]  dy_3 = (~_shr_1392[61] & |_shr_1392[60:40]) ? 41'hffffffffff : _mux_1399;  // S24.16
   wire signed [61:0]  _shr_1406 = p12_gx_4 >>> 8;
   wire signed [40:0]  _mux_1413 = (_shr_1406[61] & ~(&_shr_1406[61:40])) ? 41'h10000000000 : _shr_1406[40:0];
-  wire signed [40:0]  dx_4 = (~_shr_1406[61] & |_shr_1406[60:40]) ? 41'hffffffffff : _mux_1413;
+  wire signed [40:0]  dx_4 = (~_shr_1406[61] & |_shr_1406[60:40]) ? 41'hffffffffff : _mux_1413;  // S24.16
   wire signed [61:0]  _shr_1420 = p12_gy_4 >>> 8;
   wire signed [40:0]  _mux_1427 = (_shr_1420[61] & ~(&_shr_1420[61:40])) ? 41'h10000000000 : _shr_1420[40:0];
-  wire signed [40:0]  dy_4 = (~_shr_1420[61] & |_shr_1420[60:40]) ? 41'hffffffffff : _mux_1427;
+  wire signed [40:0]  dy_4 = (~_shr_1420[61] & |_shr_1420[60:40]) ? 41'hffffffffff : _mux_1427;  // S24.16
   wire signed [61:0]  _shr_1434 = p12_gx_5 >>> 8;
   wire signed [40:0]  _mux_1441 = (_shr_1434[61] & ~(&_shr_1434[61:40])) ? 41'h10000000000 : _shr_1434[40:0];
-  wire signed [40:0]  dx_5 = (~_shr_1434[61] & |_shr_1434[60:40]) ? 41'hffffffffff : _mux_1441;
+  wire signed [40:0]  dx_5 = (~_shr_1434[61] & |_shr_1434[60:40]) ? 41'hffffffffff : _mux_1441;  // S24.16
   wire signed [61:0]  _shr_1448 = p12_gy_5 >>> 8;
   wire signed [40:0]  _mux_1455 = (_shr_1448[61] & ~(&_shr_1448[61:40])) ? 41'h10000000000 : _shr_1448[40:0];
-  wire signed [40:0]  dy_5 = (~_shr_1448[61] & |_shr_1448[60:40]) ? 41'hffffffffff : _mux_1455;
+  wire signed [40:0]  dy_5 = (~_shr_1448[61] & |_shr_1448[60:40]) ? 41'hffffffffff : _mux_1455;  // S24.16
   wire signed [17:0]  _sub_1475 = 18'd32 - {p12_triangle_data_v0_x[16], p12_triangle_data_v0_x};
   wire signed [58:0]  _mul_1478 = dx_0 * _sub_1475;
   wire signed [17:0]  _sub_1493 = 18'd32 - {p12_triangle_data_v0_y[16], p12_triangle_data_v0_y};

@@ -739,26 +739,26 @@ module setup_parallel_ir (
   reg                 p11_long_is_left;
   reg                 p12_long_is_left;
   reg                 p13_long_is_left;
-  reg  signed [33:0]  p12_edge_x_0;
-  reg  signed [33:0]  p13_edge_x_0;
-  reg  signed [33:0]  p12_edge_x_1;
-  reg  signed [33:0]  p13_edge_x_1;
-  reg  signed [33:0]  p12_edge_x_2;
-  reg  signed [33:0]  p13_edge_x_2;
-  reg  signed [33:0]  p13_dx_0;
-  reg  signed [33:0]  p13_dy_0;
-  reg  signed [33:0]  p13_dx_1;
-  reg  signed [33:0]  p13_dy_1;
-  reg  signed [33:0]  p13_dx_2;
-  reg  signed [33:0]  p13_dy_2;
-  reg  signed [33:0]  p13_dx_3;
-  reg  signed [33:0]  p13_dy_3;
-  reg  signed [33:0]  p13_dx_4;
-  reg  signed [33:0]  p13_dy_4;
-  reg  signed [33:0]  p13_dx_5;
-  reg  signed [33:0]  p13_dy_5;
-  reg  signed [33:0]  p13_dx_6;
-  reg  signed [33:0]  p13_dy_6;
+  reg  signed [33:0]  p12_edge_x_0;  // S11.22
+  reg  signed [33:0]  p13_edge_x_0;  // S11.22
+  reg  signed [33:0]  p12_edge_x_1;  // S11.22
+  reg  signed [33:0]  p13_edge_x_1;  // S11.22
+  reg  signed [33:0]  p12_edge_x_2;  // S11.22
+  reg  signed [33:0]  p13_edge_x_2;  // S11.22
+  reg  signed [33:0]  p13_dx_0;  // S24.9
+  reg  signed [33:0]  p13_dy_0;  // S24.9
+  reg  signed [33:0]  p13_dx_1;  // S24.9
+  reg  signed [33:0]  p13_dy_1;  // S24.9
+  reg  signed [33:0]  p13_dx_2;  // S24.9
+  reg  signed [33:0]  p13_dy_2;  // S24.9
+  reg  signed [33:0]  p13_dx_3;  // S24.9
+  reg  signed [33:0]  p13_dy_3;  // S24.9
+  reg  signed [33:0]  p13_dx_4;  // S24.9
+  reg  signed [33:0]  p13_dy_4;  // S24.9
+  reg  signed [33:0]  p13_dx_5;  // S24.9
+  reg  signed [33:0]  p13_dy_5;  // S24.9
+  reg  signed [33:0]  p13_dx_6;  // S24.9
+  reg  signed [33:0]  p13_dy_6;  // S24.9
   reg                 p1_triangle_data_shading_textured;
   reg                 p2_triangle_data_shading_textured;
   reg                 p3_triangle_data_shading_textured;
@@ -1070,10 +1070,10 @@ module setup_parallel_ir (
   wire signed [48:0]  _mul_996 = p11_slope_0 * $signed(_sub_991[16:0]);
   wire signed [33:0]  _shl_999 = {{18{p11_sort_3_upper_x[15]}}, p11_sort_3_upper_x} << 16;
   wire signed [49:0]  edge_x_0_full = {{16{_shl_999[33]}}, _shl_999} + {_mul_996[48], _mul_996};
-  wire signed [33:0]  edge_x_0 = edge_x_0_full[33:0];
+  wire signed [33:0]  edge_x_0 = edge_x_0_full[33:0];  // S11.22
   wire signed [48:0]  _mul_1006 = p11_slope_1 * $signed(_sub_991[16:0]);
   wire signed [49:0]  edge_x_1_full = {{16{_shl_999[33]}}, _shl_999} + {_mul_1006[48], _mul_1006};
-  wire signed [33:0]  edge_x_1 = edge_x_1_full[33:0];
+  wire signed [33:0]  edge_x_1 = edge_x_1_full[33:0];  // S11.22
   wire signed [11:0]  edge_line_2 = (p11_mid_line < $signed(12'd0)) ? 12'd0 : p11_mid_line;
   wire signed [16:0]  _shl_1024 = {{5{edge_line_2[11]}}, edge_line_2} << 6;
   wire signed [17:0]  _add_1026 = {_shl_1024[16], _shl_1024} + 18'd32;
@@ -1081,7 +1081,7 @@ module setup_parallel_ir (
   wire signed [48:0]  _mul_1043 = p11_slope_2 * $signed(_sub_1038[16:0]);
   wire signed [33:0]  _shl_1046 = {{18{p11_sort_3_lower_x[15]}}, p11_sort_3_lower_x} << 16;
   wire signed [49:0]  edge_x_2_full = {{16{_shl_1046[33]}}, _shl_1046} + {_mul_1043[48], _mul_1043};
-  wire signed [33:0]  edge_x_2 = edge_x_2_full[33:0];
+  wire signed [33:0]  edge_x_2 = edge_x_2_full[33:0];  // S11.22
   wire signed [60:0]  _mul_1065 = p11_da1_0 * p11_w_0;
   wire signed [60:0]  _mul_1081 = p11_da2_0 * p11_w_1;
   wire signed [62:0]  gx_0_full = {{2{_mul_1065[60]}}, _mul_1065} + {{2{_mul_1081[60]}}, _mul_1081};
@@ -1140,46 +1140,46 @@ module setup_parallel_ir (
   wire signed [61:0]  gy_6 = gy_6_full[61:0];
   wire signed [61:0]  _shr_1326 = p12_gx_0 >>> 15;
   wire signed [33:0]  _mux_1333 = (_shr_1326[61] & ~(&_shr_1326[61:33])) ? 34'h200000000 : _shr_1326[33:0];
-  wire signed [33:0]  dx_0 = (~_shr_1326[61] & |_shr_1326[60:33]) ? 34'h1ffffffff : _mux_1333;
+  wire signed [33:0]  dx_0 = (~_shr_1326[61] & |_shr_1326[60:33]) ? 34'h1ffffffff : _mux_1333;  // S24.9
   wire signed [61:0]  _shr_1340 = p12_gy_0 >>> 15;
   wire signed [33:0]  _mux_1347 = (_shr_1340[61] & ~(&_shr_1340[61:33])) ? 34'h200000000 : _shr_1340[33:0];
-  wire signed [33:0]  dy_0 = (~_shr_1340[61] & |_shr_1340[60:33]) ? 34'h1ffffffff : _mux_1347;
+  wire signed [33:0]  dy_0 = (~_shr_1340[61] & |_shr_1340[60:33]) ? 34'h1ffffffff : _mux_1347;  // S24.9
   wire signed [61:0]  _shr_1354 = p12_gx_1 >>> 15;
   wire signed [33:0]  _mux_1361 = (_shr_1354[61] & ~(&_shr_1354[61:33])) ? 34'h200000000 : _shr_1354[33:0];
-  wire signed [33:0]  dx_1 = (~_shr_1354[61] & |_shr_1354[60:33]) ? 34'h1ffffffff : _mux_1361;
+  wire signed [33:0]  dx_1 = (~_shr_1354[61] & |_shr_1354[60:33]) ? 34'h1ffffffff : _mux_1361;  // S24.9
   wire signed [61:0]  _shr_1368 = p12_gy_1 >>> 15;
   wire signed [33:0]  _mux_1375 = (_shr_1368[61] & ~(&_shr_1368[61:33])) ? 34'h200000000 : _shr_1368[33:0];
-  wire signed [33:0]  dy_1 = (~_shr_1368[61] & |_shr_1368[60:33]) ? 34'h1ffffffff : _mux_1375;
+  wire signed [33:0]  dy_1 = (~_shr_1368[61] & |_shr_1368[60:33]) ? 34'h1ffffffff : _mux_1375;  // S24.9
   wire signed [61:0]  _shr_1382 = p12_gx_2 >>> 15;
   wire signed [33:0]  _mux_1389 = (_shr_1382[61] & ~(&_shr_1382[61:33])) ? 34'h200000000 : _shr_1382[33:0];
-  wire signed [33:0]  dx_2 = (~_shr_1382[61] & |_shr_1382[60:33]) ? 34'h1ffffffff : _mux_1389;
+  wire signed [33:0]  dx_2 = (~_shr_1382[61] & |_shr_1382[60:33]) ? 34'h1ffffffff : _mux_1389;  // S24.9
   wire signed [61:0]  _shr_1396 = p12_gy_2 >>> 15;
   wire signed [33:0]  _mux_1403 = (_shr_1396[61] & ~(&_shr_1396[61:33])) ? 34'h200000000 : _shr_1396[33:0];
-  wire signed [33:0]  dy_2 = (~_shr_1396[61] & |_shr_1396[60:33]) ? 34'h1ffffffff : _mux_1403;
+  wire signed [33:0]  dy_2 = (~_shr_1396[61] & |_shr_1396[60:33]) ? 34'h1ffffffff : _mux_1403;  // S24.9
   wire signed [61:0]  _shr_1410 = p12_gx_3 >>> 15;
   wire signed [33:0]  _mux_1417 = (_shr_1410[61] & ~(&_shr_1410[61:33])) ? 34'h200000000 : _shr_1410[33:0];
-  wire signed [33:0]  dx_3 = (~_shr_1410[61] & |_shr_1410[60:33]) ? 34'h1ffffffff : _mux_1417;
+  wire signed [33:0]  dx_3 = (~_shr_1410[61] & |_shr_1410[60:33]) ? 34'h1ffffffff : _mux_1417;  // S24.9
   wire signed [61:0]  _shr_1424 = p12_gy_3 >>> 15;
   wire signed [33:0]  _mux_1431 = (_shr_1424[61] & ~(&_shr_1424[61:33])) ? 34'h200000000 : _shr_1424[33:0];
-  wire signed [33:0]  dy_3 = (~_shr_1424[61] & |_shr_1424[60:33]) ? 34'h1ffffffff : _mux_1431;
+  wire signed [33:0]  dy_3 = (~_shr_1424[61] & |_shr_1424[60:33]) ? 34'h1ffffffff : _mux_1431;  // S24.9
   wire signed [61:0]  _shr_1438 = p12_gx_4 >>> 15;
   wire signed [33:0]  _mux_1445 = (_shr_1438[61] & ~(&_shr_1438[61:33])) ? 34'h200000000 : _shr_1438[33:0];
-  wire signed [33:0]  dx_4 = (~_shr_1438[61] & |_shr_1438[60:33]) ? 34'h1ffffffff : _mux_1445;
+  wire signed [33:0]  dx_4 = (~_shr_1438[61] & |_shr_1438[60:33]) ? 34'h1ffffffff : _mux_1445;  // S24.9
   wire signed [61:0]  _shr_1452 = p12_gy_4 >>> 15;
   wire signed [33:0]  _mux_1459 = (_shr_1452[61] & ~(&_shr_1452[61:33])) ? 34'h200000000 : _shr_1452[33:0];
-  wire signed [33:0]  dy_4 = (~_shr_1452[61] & |_shr_1452[60:33]) ? 34'h1ffffffff : _mux_1459;
+  wire signed [33:0]  dy_4 = (~_shr_1452[61] & |_shr_1452[60:33]) ? 34'h1ffffffff : _mux_1459;  // S24.9
   wire signed [61:0]  _shr_1466 = p12_gx_5 >>> 15;
   wire signed [33:0]  _mux_1473 = (_shr_1466[61] & ~(&_shr_1466[61:33])) ? 34'h200000000 : _shr_1466[33:0];
-  wire signed [33:0]  dx_5 = (~_shr_1466[61] & |_shr_1466[60:33]) ? 34'h1ffffffff : _mux_1473;
+  wire signed [33:0]  dx_5 = (~_shr_1466[61] & |_shr_1466[60:33]) ? 34'h1ffffffff : _mux_1473;  // S24.9
   wire signed [61:0]  _shr_1480 = p12_gy_5 >>> 15;
   wire signed [33:0]  _mux_1487 = (_shr_1480[61] & ~(&_shr_1480[61:33])) ? 34'h200000000 : _shr_1480[33:0];
-  wire signed [33:0]  dy_5 = (~_shr_1480[61] & |_shr_1480[60:33]) ? 34'h1ffffffff : _mux_1487;
+  wire signed [33:0]  dy_5 = (~_shr_1480[61] & |_shr_1480[60:33]) ? 34'h1ffffffff : _mux_1487;  // S24.9
   wire signed [61:0]  _shr_1494 = p12_gx_6 >>> 15;
   wire signed [33:0]  _mux_1501 = (_shr_1494[61] & ~(&_shr_1494[61:33])) ? 34'h200000000 : _shr_1494[33:0];
-  wire signed [33:0]  dx_6 = (~_shr_1494[61] & |_shr_1494[60:33]) ? 34'h1ffffffff : _mux_1501;
+  wire signed [33:0]  dx_6 = (~_shr_1494[61] & |_shr_1494[60:33]) ? 34'h1ffffffff : _mux_1501;  // S24.9
   wire signed [61:0]  _shr_1508 = p12_gy_6 >>> 15;
   wire signed [33:0]  _mux_1515 = (_shr_1508[61] & ~(&_shr_1508[61:33])) ? 34'h200000000 : _shr_1508[33:0];
-  wire signed [33:0]  dy_6 = (~_shr_1508[61] & |_shr_1508[60:33]) ? 34'h1ffffffff : _mux_1515;
+  wire signed [33:0]  dy_6 = (~_shr_1508[61] & |_shr_1508[60:33]) ? 34'h1ffffffff : _mux_1515;  // S24.9
   wire signed [16:0]  _sub_1535 = 17'd32 - {p12_triangle_data_v0_x[15], p12_triangle_data_v0_x};
   wire signed [50:0]  _mul_1538 = dx_0 * _sub_1535;
   wire signed [16:0]  _sub_1553 = 17'd32 - {p12_triangle_data_v0_y[15], p12_triangle_data_v0_y};

@@ -153,87 +153,87 @@ module span_filler_ir (
   reg         [6:0]   fetched_item_entry_x0;
   reg         [6:0]   fetched_item_entry_x1;
   reg         [9:0]   fetched_item_entry_tri;
-  reg  signed [51:0]  fetched_item_entry_depth_c;
-  reg  signed [33:0]  fetched_item_entry_depth_m;
+  reg  signed [51:0]  fetched_item_entry_depth_c;  // S42.9
+  reg  signed [33:0]  fetched_item_entry_depth_m;  // S24.9
   reg         [6:0]   queue_0_item_y;
   reg         [6:0]   queue_0_item_entry_x0;
   reg         [6:0]   queue_0_item_entry_x1;
   reg         [9:0]   queue_0_item_entry_tri;
-  reg  signed [51:0]  queue_0_item_entry_depth_c;
-  reg  signed [33:0]  queue_0_item_entry_depth_m;
-  reg  signed [51:0]  queue_0_record_planes_0_a;
-  reg  signed [33:0]  queue_0_record_planes_0_dx;
-  reg  signed [33:0]  queue_0_record_planes_0_dy;
-  reg  signed [51:0]  queue_0_record_planes_1_a;
-  reg  signed [33:0]  queue_0_record_planes_1_dx;
-  reg  signed [33:0]  queue_0_record_planes_1_dy;
-  reg  signed [51:0]  queue_0_record_planes_2_a;
-  reg  signed [33:0]  queue_0_record_planes_2_dx;
-  reg  signed [33:0]  queue_0_record_planes_2_dy;
-  reg  signed [51:0]  queue_0_record_planes_3_a;
-  reg  signed [33:0]  queue_0_record_planes_3_dx;
-  reg  signed [33:0]  queue_0_record_planes_3_dy;
-  reg  signed [51:0]  queue_0_record_planes_4_a;
-  reg  signed [33:0]  queue_0_record_planes_4_dx;
-  reg  signed [33:0]  queue_0_record_planes_4_dy;
-  reg  signed [51:0]  queue_0_record_planes_5_a;
-  reg  signed [33:0]  queue_0_record_planes_5_dx;
-  reg  signed [33:0]  queue_0_record_planes_5_dy;
-  reg  signed [51:0]  queue_0_record_planes_6_a;
-  reg  signed [33:0]  queue_0_record_planes_6_dx;
-  reg  signed [33:0]  queue_0_record_planes_6_dy;
+  reg  signed [51:0]  queue_0_item_entry_depth_c;  // S42.9
+  reg  signed [33:0]  queue_0_item_entry_depth_m;  // S24.9
+  reg  signed [51:0]  queue_0_record_planes_0_a;  // S42.9
+  reg  signed [33:0]  queue_0_record_planes_0_dx;  // S24.9
+  reg  signed [33:0]  queue_0_record_planes_0_dy;  // S24.9
+  reg  signed [51:0]  queue_0_record_planes_1_a;  // S42.9
+  reg  signed [33:0]  queue_0_record_planes_1_dx;  // S24.9
+  reg  signed [33:0]  queue_0_record_planes_1_dy;  // S24.9
+  reg  signed [51:0]  queue_0_record_planes_2_a;  // S42.9
+  reg  signed [33:0]  queue_0_record_planes_2_dx;  // S24.9
+  reg  signed [33:0]  queue_0_record_planes_2_dy;  // S24.9
+  reg  signed [51:0]  queue_0_record_planes_3_a;  // S42.9
+  reg  signed [33:0]  queue_0_record_planes_3_dx;  // S24.9
+  reg  signed [33:0]  queue_0_record_planes_3_dy;  // S24.9
+  reg  signed [51:0]  queue_0_record_planes_4_a;  // S42.9
+  reg  signed [33:0]  queue_0_record_planes_4_dx;  // S24.9
+  reg  signed [33:0]  queue_0_record_planes_4_dy;  // S24.9
+  reg  signed [51:0]  queue_0_record_planes_5_a;  // S42.9
+  reg  signed [33:0]  queue_0_record_planes_5_dx;  // S24.9
+  reg  signed [33:0]  queue_0_record_planes_5_dy;  // S24.9
+  reg  signed [51:0]  queue_0_record_planes_6_a;  // S42.9
+  reg  signed [33:0]  queue_0_record_planes_6_dx;  // S24.9
+  reg  signed [33:0]  queue_0_record_planes_6_dy;  // S24.9
   reg                 queue_0_record_shading_textured;
   reg         [3:0]   queue_0_record_shading_tex_log2_width;
   reg         [3:0]   queue_0_record_shading_tex_log2_height;
   reg         [19:0]  queue_0_record_shading_tex_base;
   reg         [13:0]  queue_0_record_shading_heat;
-  reg  signed [51:0]  queue_0_lane0_0;
-  reg  signed [51:0]  queue_0_lane0_1;
-  reg  signed [51:0]  queue_0_lane0_2;
-  reg  signed [51:0]  queue_0_lane0_3;
-  reg  signed [51:0]  queue_0_lane0_4;
-  reg  signed [51:0]  queue_0_lane0_5;
-  reg  signed [51:0]  queue_0_lane0_6;
+  reg  signed [51:0]  queue_0_lane0_0;  // S42.9
+  reg  signed [51:0]  queue_0_lane0_1;  // S42.9
+  reg  signed [51:0]  queue_0_lane0_2;  // S42.9
+  reg  signed [51:0]  queue_0_lane0_3;  // S42.9
+  reg  signed [51:0]  queue_0_lane0_4;  // S42.9
+  reg  signed [51:0]  queue_0_lane0_5;  // S42.9
+  reg  signed [51:0]  queue_0_lane0_6;  // S42.9
   reg                 queue_0_background;
   reg         [6:0]   queue_1_item_y;
   reg         [6:0]   queue_1_item_entry_x0;
   reg         [6:0]   queue_1_item_entry_x1;
   reg         [9:0]   queue_1_item_entry_tri;
-  reg  signed [51:0]  queue_1_item_entry_depth_c;
-  reg  signed [33:0]  queue_1_item_entry_depth_m;
-  reg  signed [51:0]  queue_1_record_planes_0_a;
-  reg  signed [33:0]  queue_1_record_planes_0_dx;
-  reg  signed [33:0]  queue_1_record_planes_0_dy;
-  reg  signed [51:0]  queue_1_record_planes_1_a;
-  reg  signed [33:0]  queue_1_record_planes_1_dx;
-  reg  signed [33:0]  queue_1_record_planes_1_dy;
-  reg  signed [51:0]  queue_1_record_planes_2_a;
-  reg  signed [33:0]  queue_1_record_planes_2_dx;
-  reg  signed [33:0]  queue_1_record_planes_2_dy;
-  reg  signed [51:0]  queue_1_record_planes_3_a;
-  reg  signed [33:0]  queue_1_record_planes_3_dx;
-  reg  signed [33:0]  queue_1_record_planes_3_dy;
-  reg  signed [51:0]  queue_1_record_planes_4_a;
-  reg  signed [33:0]  queue_1_record_planes_4_dx;
-  reg  signed [33:0]  queue_1_record_planes_4_dy;
-  reg  signed [51:0]  queue_1_record_planes_5_a;
-  reg  signed [33:0]  queue_1_record_planes_5_dx;
-  reg  signed [33:0]  queue_1_record_planes_5_dy;
-  reg  signed [51:0]  queue_1_record_planes_6_a;
-  reg  signed [33:0]  queue_1_record_planes_6_dx;
-  reg  signed [33:0]  queue_1_record_planes_6_dy;
+  reg  signed [51:0]  queue_1_item_entry_depth_c;  // S42.9
+  reg  signed [33:0]  queue_1_item_entry_depth_m;  // S24.9
+  reg  signed [51:0]  queue_1_record_planes_0_a;  // S42.9
+  reg  signed [33:0]  queue_1_record_planes_0_dx;  // S24.9
+  reg  signed [33:0]  queue_1_record_planes_0_dy;  // S24.9
+  reg  signed [51:0]  queue_1_record_planes_1_a;  // S42.9
+  reg  signed [33:0]  queue_1_record_planes_1_dx;  // S24.9
+  reg  signed [33:0]  queue_1_record_planes_1_dy;  // S24.9
+  reg  signed [51:0]  queue_1_record_planes_2_a;  // S42.9
+  reg  signed [33:0]  queue_1_record_planes_2_dx;  // S24.9
+  reg  signed [33:0]  queue_1_record_planes_2_dy;  // S24.9
+  reg  signed [51:0]  queue_1_record_planes_3_a;  // S42.9
+  reg  signed [33:0]  queue_1_record_planes_3_dx;  // S24.9
+  reg  signed [33:0]  queue_1_record_planes_3_dy;  // S24.9
+  reg  signed [51:0]  queue_1_record_planes_4_a;  // S42.9
+  reg  signed [33:0]  queue_1_record_planes_4_dx;  // S24.9
+  reg  signed [33:0]  queue_1_record_planes_4_dy;  // S24.9
+  reg  signed [51:0]  queue_1_record_planes_5_a;  // S42.9
+  reg  signed [33:0]  queue_1_record_planes_5_dx;  // S24.9
+  reg  signed [33:0]  queue_1_record_planes_5_dy;  // S24.9
+  reg  signed [51:0]  queue_1_record_planes_6_a;  // S42.9
+  reg  signed [33:0]  queue_1_record_planes_6_dx;  // S24.9
+  reg  signed [33:0]  queue_1_record_planes_6_dy;  // S24.9
   reg                 queue_1_record_shading_textured;
   reg         [3:0]   queue_1_record_shading_tex_log2_width;
   reg         [3:0]   queue_1_record_shading_tex_log2_height;
   reg         [19:0]  queue_1_record_shading_tex_base;
   reg         [13:0]  queue_1_record_shading_heat;
-  reg  signed [51:0]  queue_1_lane0_0;
-  reg  signed [51:0]  queue_1_lane0_1;
-  reg  signed [51:0]  queue_1_lane0_2;
-  reg  signed [51:0]  queue_1_lane0_3;
-  reg  signed [51:0]  queue_1_lane0_4;
-  reg  signed [51:0]  queue_1_lane0_5;
-  reg  signed [51:0]  queue_1_lane0_6;
+  reg  signed [51:0]  queue_1_lane0_0;  // S42.9
+  reg  signed [51:0]  queue_1_lane0_1;  // S42.9
+  reg  signed [51:0]  queue_1_lane0_2;  // S42.9
+  reg  signed [51:0]  queue_1_lane0_3;  // S42.9
+  reg  signed [51:0]  queue_1_lane0_4;  // S42.9
+  reg  signed [51:0]  queue_1_lane0_5;  // S42.9
+  reg  signed [51:0]  queue_1_lane0_6;  // S42.9
   reg                 queue_1_background;
   reg         [1:0]   queued;
   reg                 active;
@@ -241,41 +241,41 @@ module span_filler_ir (
   reg         [6:0]   current_item_entry_x0;
   reg         [6:0]   current_item_entry_x1;
   reg         [9:0]   current_item_entry_tri;
-  reg  signed [51:0]  current_item_entry_depth_c;
-  reg  signed [33:0]  current_item_entry_depth_m;
-  reg  signed [51:0]  current_record_planes_0_a;
-  reg  signed [33:0]  current_record_planes_0_dx;
-  reg  signed [33:0]  current_record_planes_0_dy;
-  reg  signed [51:0]  current_record_planes_1_a;
-  reg  signed [33:0]  current_record_planes_1_dx;
-  reg  signed [33:0]  current_record_planes_1_dy;
-  reg  signed [51:0]  current_record_planes_2_a;
-  reg  signed [33:0]  current_record_planes_2_dx;
-  reg  signed [33:0]  current_record_planes_2_dy;
-  reg  signed [51:0]  current_record_planes_3_a;
-  reg  signed [33:0]  current_record_planes_3_dx;
-  reg  signed [33:0]  current_record_planes_3_dy;
-  reg  signed [51:0]  current_record_planes_4_a;
-  reg  signed [33:0]  current_record_planes_4_dx;
-  reg  signed [33:0]  current_record_planes_4_dy;
-  reg  signed [51:0]  current_record_planes_5_a;
-  reg  signed [33:0]  current_record_planes_5_dx;
-  reg  signed [33:0]  current_record_planes_5_dy;
-  reg  signed [51:0]  current_record_planes_6_a;
-  reg  signed [33:0]  current_record_planes_6_dx;
-  reg  signed [33:0]  current_record_planes_6_dy;
+  reg  signed [51:0]  current_item_entry_depth_c;  // S42.9
+  reg  signed [33:0]  current_item_entry_depth_m;  // S24.9
+  reg  signed [51:0]  current_record_planes_0_a;  // S42.9
+  reg  signed [33:0]  current_record_planes_0_dx;  // S24.9
+  reg  signed [33:0]  current_record_planes_0_dy;  // S24.9
+  reg  signed [51:0]  current_record_planes_1_a;  // S42.9
+  reg  signed [33:0]  current_record_planes_1_dx;  // S24.9
+  reg  signed [33:0]  current_record_planes_1_dy;  // S24.9
+  reg  signed [51:0]  current_record_planes_2_a;  // S42.9
+  reg  signed [33:0]  current_record_planes_2_dx;  // S24.9
+  reg  signed [33:0]  current_record_planes_2_dy;  // S24.9
+  reg  signed [51:0]  current_record_planes_3_a;  // S42.9
+  reg  signed [33:0]  current_record_planes_3_dx;  // S24.9
+  reg  signed [33:0]  current_record_planes_3_dy;  // S24.9
+  reg  signed [51:0]  current_record_planes_4_a;  // S42.9
+  reg  signed [33:0]  current_record_planes_4_dx;  // S24.9
+  reg  signed [33:0]  current_record_planes_4_dy;  // S24.9
+  reg  signed [51:0]  current_record_planes_5_a;  // S42.9
+  reg  signed [33:0]  current_record_planes_5_dx;  // S24.9
+  reg  signed [33:0]  current_record_planes_5_dy;  // S24.9
+  reg  signed [51:0]  current_record_planes_6_a;  // S42.9
+  reg  signed [33:0]  current_record_planes_6_dx;  // S24.9
+  reg  signed [33:0]  current_record_planes_6_dy;  // S24.9
   reg                 current_record_shading_textured;
   reg         [3:0]   current_record_shading_tex_log2_width;
   reg         [3:0]   current_record_shading_tex_log2_height;
   reg         [19:0]  current_record_shading_tex_base;
   reg         [13:0]  current_record_shading_heat;
-  reg  signed [51:0]  current_lane0_0;
-  reg  signed [51:0]  current_lane0_1;
-  reg  signed [51:0]  current_lane0_2;
-  reg  signed [51:0]  current_lane0_3;
-  reg  signed [51:0]  current_lane0_4;
-  reg  signed [51:0]  current_lane0_5;
-  reg  signed [51:0]  current_lane0_6;
+  reg  signed [51:0]  current_lane0_0;  // S42.9
+  reg  signed [51:0]  current_lane0_1;  // S42.9
+  reg  signed [51:0]  current_lane0_2;  // S42.9
+  reg  signed [51:0]  current_lane0_3;  // S42.9
+  reg  signed [51:0]  current_lane0_4;  // S42.9
+  reg  signed [51:0]  current_lane0_5;  // S42.9
+  reg  signed [51:0]  current_lane0_6;  // S42.9
   reg                 current_background;
   reg         [4:0]   group;
   reg         [6:0]   cursor;
@@ -288,48 +288,48 @@ module span_filler_ir (
   reg                 stage_in_mask_3;
   reg                 stage_in_mask_4;
   reg                 stage_in_mask_5;
-  reg  signed [51:0]  stage_in_values_0_0;
-  reg  signed [51:0]  stage_in_values_0_1;
-  reg  signed [51:0]  stage_in_values_0_2;
-  reg  signed [51:0]  stage_in_values_0_3;
-  reg  signed [51:0]  stage_in_values_0_4;
-  reg  signed [51:0]  stage_in_values_0_5;
-  reg  signed [51:0]  stage_in_values_0_6;
-  reg  signed [51:0]  stage_in_values_1_0;
-  reg  signed [51:0]  stage_in_values_1_1;
-  reg  signed [51:0]  stage_in_values_1_2;
-  reg  signed [51:0]  stage_in_values_1_3;
-  reg  signed [51:0]  stage_in_values_1_4;
-  reg  signed [51:0]  stage_in_values_1_5;
-  reg  signed [51:0]  stage_in_values_1_6;
-  reg  signed [51:0]  stage_in_values_2_0;
-  reg  signed [51:0]  stage_in_values_2_1;
-  reg  signed [51:0]  stage_in_values_2_2;
-  reg  signed [51:0]  stage_in_values_2_3;
-  reg  signed [51:0]  stage_in_values_2_4;
-  reg  signed [51:0]  stage_in_values_2_5;
-  reg  signed [51:0]  stage_in_values_2_6;
-  reg  signed [51:0]  stage_in_values_3_0;
-  reg  signed [51:0]  stage_in_values_3_1;
-  reg  signed [51:0]  stage_in_values_3_2;
-  reg  signed [51:0]  stage_in_values_3_3;
-  reg  signed [51:0]  stage_in_values_3_4;
-  reg  signed [51:0]  stage_in_values_3_5;
-  reg  signed [51:0]  stage_in_values_3_6;
-  reg  signed [51:0]  stage_in_values_4_0;
-  reg  signed [51:0]  stage_in_values_4_1;
-  reg  signed [51:0]  stage_in_values_4_2;
-  reg  signed [51:0]  stage_in_values_4_3;
-  reg  signed [51:0]  stage_in_values_4_4;
-  reg  signed [51:0]  stage_in_values_4_5;
-  reg  signed [51:0]  stage_in_values_4_6;
-  reg  signed [51:0]  stage_in_values_5_0;
-  reg  signed [51:0]  stage_in_values_5_1;
-  reg  signed [51:0]  stage_in_values_5_2;
-  reg  signed [51:0]  stage_in_values_5_3;
-  reg  signed [51:0]  stage_in_values_5_4;
-  reg  signed [51:0]  stage_in_values_5_5;
-  reg  signed [51:0]  stage_in_values_5_6;
+  reg  signed [51:0]  stage_in_values_0_0;  // S42.9
+  reg  signed [51:0]  stage_in_values_0_1;  // S42.9
+  reg  signed [51:0]  stage_in_values_0_2;  // S42.9
+  reg  signed [51:0]  stage_in_values_0_3;  // S42.9
+  reg  signed [51:0]  stage_in_values_0_4;  // S42.9
+  reg  signed [51:0]  stage_in_values_0_5;  // S42.9
+  reg  signed [51:0]  stage_in_values_0_6;  // S42.9
+  reg  signed [51:0]  stage_in_values_1_0;  // S42.9
+  reg  signed [51:0]  stage_in_values_1_1;  // S42.9
+  reg  signed [51:0]  stage_in_values_1_2;  // S42.9
+  reg  signed [51:0]  stage_in_values_1_3;  // S42.9
+  reg  signed [51:0]  stage_in_values_1_4;  // S42.9
+  reg  signed [51:0]  stage_in_values_1_5;  // S42.9
+  reg  signed [51:0]  stage_in_values_1_6;  // S42.9
+  reg  signed [51:0]  stage_in_values_2_0;  // S42.9
+  reg  signed [51:0]  stage_in_values_2_1;  // S42.9
+  reg  signed [51:0]  stage_in_values_2_2;  // S42.9
+  reg  signed [51:0]  stage_in_values_2_3;  // S42.9
+  reg  signed [51:0]  stage_in_values_2_4;  // S42.9
+  reg  signed [51:0]  stage_in_values_2_5;  // S42.9
+  reg  signed [51:0]  stage_in_values_2_6;  // S42.9
+  reg  signed [51:0]  stage_in_values_3_0;  // S42.9
+  reg  signed [51:0]  stage_in_values_3_1;  // S42.9
+  reg  signed [51:0]  stage_in_values_3_2;  // S42.9
+  reg  signed [51:0]  stage_in_values_3_3;  // S42.9
+  reg  signed [51:0]  stage_in_values_3_4;  // S42.9
+  reg  signed [51:0]  stage_in_values_3_5;  // S42.9
+  reg  signed [51:0]  stage_in_values_3_6;  // S42.9
+  reg  signed [51:0]  stage_in_values_4_0;  // S42.9
+  reg  signed [51:0]  stage_in_values_4_1;  // S42.9
+  reg  signed [51:0]  stage_in_values_4_2;  // S42.9
+  reg  signed [51:0]  stage_in_values_4_3;  // S42.9
+  reg  signed [51:0]  stage_in_values_4_4;  // S42.9
+  reg  signed [51:0]  stage_in_values_4_5;  // S42.9
+  reg  signed [51:0]  stage_in_values_4_6;  // S42.9
+  reg  signed [51:0]  stage_in_values_5_0;  // S42.9
+  reg  signed [51:0]  stage_in_values_5_1;  // S42.9
+  reg  signed [51:0]  stage_in_values_5_2;  // S42.9
+  reg  signed [51:0]  stage_in_values_5_3;  // S42.9
+  reg  signed [51:0]  stage_in_values_5_4;  // S42.9
+  reg  signed [51:0]  stage_in_values_5_5;  // S42.9
+  reg  signed [51:0]  stage_in_values_5_6;  // S42.9
   reg                 stage_in_background;
   reg                 stage_in_textured;
   reg         [1:0]   stage_in_texel_byte;
@@ -489,41 +489,41 @@ module span_filler_ir (
   wire        [4:0]   first_group = (8'd126 <= {1'b0, fetched_item_entry_x0}) ? 5'd21 : ((8'd120 <= {1'b0, fetched_item_entry_x0}) ? 5'd20 : ((8'd114 <= {1'b0, fetched_item_entry_x0}) ? 5'd19 : _mux_374));
   wire        [7:0]   first_group_x_full = first_group * 3'd6;
   wire        [6:0]   first_group_x = first_group_x_full[6:0];
-  wire signed [40:0]  q_along_x = table_planes_0_dx_q * $signed({1'b0, first_group_x});
-  wire signed [52:0]  q_partial = {table_planes_0_a_q[51], table_planes_0_a_q} + {{12{q_along_x[40]}}, q_along_x};
-  wire signed [40:0]  q_along_y = table_planes_0_dy_q * $signed({1'b0, fetched_item_y});
-  wire signed [53:0]  q_value_full = {q_partial[52], q_partial} + {{13{q_along_y[40]}}, q_along_y};
-  wire signed [51:0]  q_value = q_value_full[51:0];
-  wire signed [40:0]  intensity_along_x = table_planes_1_dx_q * $signed({1'b0, first_group_x});
-  wire signed [52:0]  intensity_partial = {table_planes_1_a_q[51], table_planes_1_a_q} + {{12{intensity_along_x[40]}}, intensity_along_x};
-  wire signed [40:0]  intensity_along_y = table_planes_1_dy_q * $signed({1'b0, fetched_item_y});
-  wire signed [53:0]  intensity_value_full = {intensity_partial[52], intensity_partial} + {{13{intensity_along_y[40]}}, intensity_along_y};
-  wire signed [51:0]  intensity_value = intensity_value_full[51:0];
-  wire signed [40:0]  u_along_x = table_planes_2_dx_q * $signed({1'b0, first_group_x});
-  wire signed [52:0]  u_partial = {table_planes_2_a_q[51], table_planes_2_a_q} + {{12{u_along_x[40]}}, u_along_x};
-  wire signed [40:0]  u_along_y = table_planes_2_dy_q * $signed({1'b0, fetched_item_y});
-  wire signed [53:0]  u_value_full = {u_partial[52], u_partial} + {{13{u_along_y[40]}}, u_along_y};
-  wire signed [51:0]  u_value = u_value_full[51:0];
-  wire signed [40:0]  v_along_x = table_planes_3_dx_q * $signed({1'b0, first_group_x});
-  wire signed [52:0]  v_partial = {table_planes_3_a_q[51], table_planes_3_a_q} + {{12{v_along_x[40]}}, v_along_x};
-  wire signed [40:0]  v_along_y = table_planes_3_dy_q * $signed({1'b0, fetched_item_y});
-  wire signed [53:0]  v_value_full = {v_partial[52], v_partial} + {{13{v_along_y[40]}}, v_along_y};
-  wire signed [51:0]  v_value = v_value_full[51:0];
-  wire signed [40:0]  rx_along_x = table_planes_4_dx_q * $signed({1'b0, first_group_x});
-  wire signed [52:0]  rx_partial = {table_planes_4_a_q[51], table_planes_4_a_q} + {{12{rx_along_x[40]}}, rx_along_x};
-  wire signed [40:0]  rx_along_y = table_planes_4_dy_q * $signed({1'b0, fetched_item_y});
-  wire signed [53:0]  rx_value_full = {rx_partial[52], rx_partial} + {{13{rx_along_y[40]}}, rx_along_y};
-  wire signed [51:0]  rx_value = rx_value_full[51:0];
-  wire signed [40:0]  ry_along_x = table_planes_5_dx_q * $signed({1'b0, first_group_x});
-  wire signed [52:0]  ry_partial = {table_planes_5_a_q[51], table_planes_5_a_q} + {{12{ry_along_x[40]}}, ry_along_x};
-  wire signed [40:0]  ry_along_y = table_planes_5_dy_q * $signed({1'b0, fetched_item_y});
-  wire signed [53:0]  ry_value_full = {ry_partial[52], ry_partial} + {{13{ry_along_y[40]}}, ry_along_y};
-  wire signed [51:0]  ry_value = ry_value_full[51:0];
-  wire signed [40:0]  rz_along_x = table_planes_6_dx_q * $signed({1'b0, first_group_x});
-  wire signed [52:0]  rz_partial = {table_planes_6_a_q[51], table_planes_6_a_q} + {{12{rz_along_x[40]}}, rz_along_x};
-  wire signed [40:0]  rz_along_y = table_planes_6_dy_q * $signed({1'b0, fetched_item_y});
-  wire signed [53:0]  rz_value_full = {rz_partial[52], rz_partial} + {{13{rz_along_y[40]}}, rz_along_y};
-  wire signed [51:0]  rz_value = rz_value_full[51:0];
+  wire signed [40:0]  q_along_x = table_planes_0_dx_q * $signed({1'b0, first_group_x});  // S31.9
+  wire signed [52:0]  q_partial = {table_planes_0_a_q[51], table_planes_0_a_q} + {{12{q_along_x[40]}}, q_along_x};  // S43.9
+  wire signed [40:0]  q_along_y = table_planes_0_dy_q * $signed({1'b0, fetched_item_y});  // S31.9
+  wire signed [53:0]  q_value_full = {q_partial[52], q_partial} + {{13{q_along_y[40]}}, q_along_y};  // S44.9
+  wire signed [51:0]  q_value = q_value_full[51:0];  // S42.9
+  wire signed [40:0]  intensity_along_x = table_planes_1_dx_q * $signed({1'b0, first_group_x});  // S31.9
+  wire signed [52:0]  intensity_partial = {table_planes_1_a_q[51], table_planes_1_a_q} + {{12{intensity_along_x[40]}}, intensity_along_x};  // S43.9
+  wire signed [40:0]  intensity_along_y = table_planes_1_dy_q * $signed({1'b0, fetched_item_y});  // S31.9
+  wire signed [53:0]  intensity_value_full = {intensity_partial[52], intensity_partial} + {{13{intensity_along_y[40]}}, intensity_along_y};  // S44.9
+  wire signed [51:0]  intensity_value = intensity_value_full[51:0];  // S42.9
+  wire signed [40:0]  u_along_x = table_planes_2_dx_q * $signed({1'b0, first_group_x});  // S31.9
+  wire signed [52:0]  u_partial = {table_planes_2_a_q[51], table_planes_2_a_q} + {{12{u_along_x[40]}}, u_along_x};  // S43.9
+  wire signed [40:0]  u_along_y = table_planes_2_dy_q * $signed({1'b0, fetched_item_y});  // S31.9
+  wire signed [53:0]  u_value_full = {u_partial[52], u_partial} + {{13{u_along_y[40]}}, u_along_y};  // S44.9
+  wire signed [51:0]  u_value = u_value_full[51:0];  // S42.9
+  wire signed [40:0]  v_along_x = table_planes_3_dx_q * $signed({1'b0, first_group_x});  // S31.9
+  wire signed [52:0]  v_partial = {table_planes_3_a_q[51], table_planes_3_a_q} + {{12{v_along_x[40]}}, v_along_x};  // S43.9
+  wire signed [40:0]  v_along_y = table_planes_3_dy_q * $signed({1'b0, fetched_item_y});  // S31.9
+  wire signed [53:0]  v_value_full = {v_partial[52], v_partial} + {{13{v_along_y[40]}}, v_along_y};  // S44.9
+  wire signed [51:0]  v_value = v_value_full[51:0];  // S42.9
+  wire signed [40:0]  rx_along_x = table_planes_4_dx_q * $signed({1'b0, first_group_x});  // S31.9
+  wire signed [52:0]  rx_partial = {table_planes_4_a_q[51], table_planes_4_a_q} + {{12{rx_along_x[40]}}, rx_along_x};  // S43.9
+  wire signed [40:0]  rx_along_y = table_planes_4_dy_q * $signed({1'b0, fetched_item_y});  // S31.9
+  wire signed [53:0]  rx_value_full = {rx_partial[52], rx_partial} + {{13{rx_along_y[40]}}, rx_along_y};  // S44.9
+  wire signed [51:0]  rx_value = rx_value_full[51:0];  // S42.9
+  wire signed [40:0]  ry_along_x = table_planes_5_dx_q * $signed({1'b0, first_group_x});  // S31.9
+  wire signed [52:0]  ry_partial = {table_planes_5_a_q[51], table_planes_5_a_q} + {{12{ry_along_x[40]}}, ry_along_x};  // S43.9
+  wire signed [40:0]  ry_along_y = table_planes_5_dy_q * $signed({1'b0, fetched_item_y});  // S31.9
+  wire signed [53:0]  ry_value_full = {ry_partial[52], ry_partial} + {{13{ry_along_y[40]}}, ry_along_y};  // S44.9
+  wire signed [51:0]  ry_value = ry_value_full[51:0];  // S42.9
+  wire signed [40:0]  rz_along_x = table_planes_6_dx_q * $signed({1'b0, first_group_x});  // S31.9
+  wire signed [52:0]  rz_partial = {table_planes_6_a_q[51], table_planes_6_a_q} + {{12{rz_along_x[40]}}, rz_along_x};  // S43.9
+  wire signed [40:0]  rz_along_y = table_planes_6_dy_q * $signed({1'b0, fetched_item_y});  // S31.9
+  wire signed [53:0]  rz_value_full = {rz_partial[52], rz_partial} + {{13{rz_along_y[40]}}, rz_along_y};  // S44.9
+  wire signed [51:0]  rz_value = rz_value_full[51:0];  // S42.9
   wire        [4:0]   _mux_476 = (8'd18 <= {1'b0, current_item_entry_x1}) ? 5'd3 : ((8'd12 <= {1'b0, current_item_entry_x1}) ? 5'd2 : ((8'd6 <= {1'b0, current_item_entry_x1}) ? 5'd1 : 5'd0));
   wire        [4:0]   _mux_482 = (8'd36 <= {1'b0, current_item_entry_x1}) ? 5'd6 : ((8'd30 <= {1'b0, current_item_entry_x1}) ? 5'd5 : ((8'd24 <= {1'b0, current_item_entry_x1}) ? 5'd4 : _mux_476));
   wire        [4:0]   _mux_488 = (8'd54 <= {1'b0, current_item_entry_x1}) ? 5'd9 : ((8'd48 <= {1'b0, current_item_entry_x1}) ? 5'd8 : ((8'd42 <= {1'b0, current_item_entry_x1}) ? 5'd7 : _mux_482));
@@ -536,126 +536,126 @@ module span_filler_ir (
   wire        [8:0]   lane0_x = {1'b0, base_x};
   wire                lane0_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane0_x) & (lane0_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane0_x < 9'd128);
   wire                stage_in_mask_0_next = lane0_inside & (~textured | (lane0_x == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  lane1_q_offset_1 = {{4{current_record_planes_0_dx[33]}}, current_record_planes_0_dx};
-  wire signed [37:0]  lane1_intensity_offset_1 = {{4{current_record_planes_1_dx[33]}}, current_record_planes_1_dx};
-  wire signed [37:0]  lane1_u_offset_1 = {{4{current_record_planes_2_dx[33]}}, current_record_planes_2_dx};
-  wire signed [37:0]  lane1_v_offset_1 = {{4{current_record_planes_3_dx[33]}}, current_record_planes_3_dx};
-  wire signed [37:0]  lane1_rx_offset_1 = {{4{current_record_planes_4_dx[33]}}, current_record_planes_4_dx};
-  wire signed [37:0]  lane1_ry_offset_1 = {{4{current_record_planes_5_dx[33]}}, current_record_planes_5_dx};
-  wire signed [37:0]  lane1_rz_offset_1 = {{4{current_record_planes_6_dx[33]}}, current_record_planes_6_dx};
+  wire signed [37:0]  lane1_q_offset_1 = {{4{current_record_planes_0_dx[33]}}, current_record_planes_0_dx};  // S28.9
+  wire signed [37:0]  lane1_intensity_offset_1 = {{4{current_record_planes_1_dx[33]}}, current_record_planes_1_dx};  // S28.9
+  wire signed [37:0]  lane1_u_offset_1 = {{4{current_record_planes_2_dx[33]}}, current_record_planes_2_dx};  // S28.9
+  wire signed [37:0]  lane1_v_offset_1 = {{4{current_record_planes_3_dx[33]}}, current_record_planes_3_dx};  // S28.9
+  wire signed [37:0]  lane1_rx_offset_1 = {{4{current_record_planes_4_dx[33]}}, current_record_planes_4_dx};  // S28.9
+  wire signed [37:0]  lane1_ry_offset_1 = {{4{current_record_planes_5_dx[33]}}, current_record_planes_5_dx};  // S28.9
+  wire signed [37:0]  lane1_rz_offset_1 = {{4{current_record_planes_6_dx[33]}}, current_record_planes_6_dx};  // S28.9
   wire        [8:0]   lane1_x = lane0_x + 9'd1;
   wire                lane1_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane1_x) & (lane1_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane1_x < 9'd128);
   wire                stage_in_mask_1_next = lane1_inside & (~textured | (lane1_x == {{2{1'b0}}, cursor}));
-  wire signed [52:0]  lane1_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane1_q_offset_1[37]}}, lane1_q_offset_1};
-  wire signed [51:0]  lane1_value_0 = lane1_value_0_full[51:0];
-  wire signed [52:0]  lane1_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane1_intensity_offset_1[37]}}, lane1_intensity_offset_1};
-  wire signed [51:0]  lane1_value_1 = lane1_value_1_full[51:0];
-  wire signed [52:0]  lane1_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane1_u_offset_1[37]}}, lane1_u_offset_1};
-  wire signed [51:0]  lane1_value_2 = lane1_value_2_full[51:0];
-  wire signed [52:0]  lane1_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane1_v_offset_1[37]}}, lane1_v_offset_1};
-  wire signed [51:0]  lane1_value_3 = lane1_value_3_full[51:0];
-  wire signed [52:0]  lane1_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane1_rx_offset_1[37]}}, lane1_rx_offset_1};
-  wire signed [51:0]  lane1_value_4 = lane1_value_4_full[51:0];
-  wire signed [52:0]  lane1_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane1_ry_offset_1[37]}}, lane1_ry_offset_1};
-  wire signed [51:0]  lane1_value_5 = lane1_value_5_full[51:0];
-  wire signed [52:0]  lane1_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane1_rz_offset_1[37]}}, lane1_rz_offset_1};
-  wire signed [51:0]  lane1_value_6 = lane1_value_6_full[51:0];
+  wire signed [52:0]  lane1_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane1_q_offset_1[37]}}, lane1_q_offset_1};  // S43.9
+  wire signed [51:0]  lane1_value_0 = lane1_value_0_full[51:0];  // S42.9
+  wire signed [52:0]  lane1_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane1_intensity_offset_1[37]}}, lane1_intensity_offset_1};  // S43.9
+  wire signed [51:0]  lane1_value_1 = lane1_value_1_full[51:0];  // S42.9
+  wire signed [52:0]  lane1_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane1_u_offset_1[37]}}, lane1_u_offset_1};  // S43.9
+  wire signed [51:0]  lane1_value_2 = lane1_value_2_full[51:0];  // S42.9
+  wire signed [52:0]  lane1_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane1_v_offset_1[37]}}, lane1_v_offset_1};  // S43.9
+  wire signed [51:0]  lane1_value_3 = lane1_value_3_full[51:0];  // S42.9
+  wire signed [52:0]  lane1_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane1_rx_offset_1[37]}}, lane1_rx_offset_1};  // S43.9
+  wire signed [51:0]  lane1_value_4 = lane1_value_4_full[51:0];  // S42.9
+  wire signed [52:0]  lane1_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane1_ry_offset_1[37]}}, lane1_ry_offset_1};  // S43.9
+  wire signed [51:0]  lane1_value_5 = lane1_value_5_full[51:0];  // S42.9
+  wire signed [52:0]  lane1_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane1_rz_offset_1[37]}}, lane1_rz_offset_1};  // S43.9
+  wire signed [51:0]  lane1_value_6 = lane1_value_6_full[51:0];  // S42.9
   wire        [8:0]   lane2_x = lane0_x + 9'd2;
   wire                lane2_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane2_x) & (lane2_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane2_x < 9'd128);
   wire                stage_in_mask_2_next = lane2_inside & (~textured | (lane2_x == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  lane2_q_offset_2 = current_record_planes_0_dx * $signed(4'd2);
-  wire signed [52:0]  lane2_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane2_q_offset_2[37]}}, lane2_q_offset_2};
-  wire signed [51:0]  lane2_value_0 = lane2_value_0_full[51:0];
-  wire signed [37:0]  lane2_intensity_offset_2 = current_record_planes_1_dx * $signed(4'd2);
-  wire signed [52:0]  lane2_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane2_intensity_offset_2[37]}}, lane2_intensity_offset_2};
-  wire signed [51:0]  lane2_value_1 = lane2_value_1_full[51:0];
-  wire signed [37:0]  lane2_u_offset_2 = current_record_planes_2_dx * $signed(4'd2);
-  wire signed [52:0]  lane2_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane2_u_offset_2[37]}}, lane2_u_offset_2};
-  wire signed [51:0]  lane2_value_2 = lane2_value_2_full[51:0];
-  wire signed [37:0]  lane2_v_offset_2 = current_record_planes_3_dx * $signed(4'd2);
-  wire signed [52:0]  lane2_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane2_v_offset_2[37]}}, lane2_v_offset_2};
-  wire signed [51:0]  lane2_value_3 = lane2_value_3_full[51:0];
-  wire signed [37:0]  lane2_rx_offset_2 = current_record_planes_4_dx * $signed(4'd2);
-  wire signed [52:0]  lane2_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane2_rx_offset_2[37]}}, lane2_rx_offset_2};
-  wire signed [51:0]  lane2_value_4 = lane2_value_4_full[51:0];
-  wire signed [37:0]  lane2_ry_offset_2 = current_record_planes_5_dx * $signed(4'd2);
-  wire signed [52:0]  lane2_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane2_ry_offset_2[37]}}, lane2_ry_offset_2};
-  wire signed [51:0]  lane2_value_5 = lane2_value_5_full[51:0];
-  wire signed [37:0]  lane2_rz_offset_2 = current_record_planes_6_dx * $signed(4'd2);
-  wire signed [52:0]  lane2_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane2_rz_offset_2[37]}}, lane2_rz_offset_2};
-  wire signed [51:0]  lane2_value_6 = lane2_value_6_full[51:0];
+  wire signed [37:0]  lane2_q_offset_2 = current_record_planes_0_dx * $signed(4'd2);  // S28.9
+  wire signed [52:0]  lane2_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane2_q_offset_2[37]}}, lane2_q_offset_2};  // S43.9
+  wire signed [51:0]  lane2_value_0 = lane2_value_0_full[51:0];  // S42.9
+  wire signed [37:0]  lane2_intensity_offset_2 = current_record_planes_1_dx * $signed(4'd2);  // S28.9
+  wire signed [52:0]  lane2_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane2_intensity_offset_2[37]}}, lane2_intensity_offset_2};  // S43.9
+  wire signed [51:0]  lane2_value_1 = lane2_value_1_full[51:0];  // S42.9
+  wire signed [37:0]  lane2_u_offset_2 = current_record_planes_2_dx * $signed(4'd2);  // S28.9
+  wire signed [52:0]  lane2_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane2_u_offset_2[37]}}, lane2_u_offset_2};  // S43.9
+  wire signed [51:0]  lane2_value_2 = lane2_value_2_full[51:0];  // S42.9
+  wire signed [37:0]  lane2_v_offset_2 = current_record_planes_3_dx * $signed(4'd2);  // S28.9
+  wire signed [52:0]  lane2_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane2_v_offset_2[37]}}, lane2_v_offset_2};  // S43.9
+  wire signed [51:0]  lane2_value_3 = lane2_value_3_full[51:0];  // S42.9
+  wire signed [37:0]  lane2_rx_offset_2 = current_record_planes_4_dx * $signed(4'd2);  // S28.9
+  wire signed [52:0]  lane2_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane2_rx_offset_2[37]}}, lane2_rx_offset_2};  // S43.9
+  wire signed [51:0]  lane2_value_4 = lane2_value_4_full[51:0];  // S42.9
+  wire signed [37:0]  lane2_ry_offset_2 = current_record_planes_5_dx * $signed(4'd2);  // S28.9
+  wire signed [52:0]  lane2_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane2_ry_offset_2[37]}}, lane2_ry_offset_2};  // S43.9
+  wire signed [51:0]  lane2_value_5 = lane2_value_5_full[51:0];  // S42.9
+  wire signed [37:0]  lane2_rz_offset_2 = current_record_planes_6_dx * $signed(4'd2);  // S28.9
+  wire signed [52:0]  lane2_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane2_rz_offset_2[37]}}, lane2_rz_offset_2};  // S43.9
+  wire signed [51:0]  lane2_value_6 = lane2_value_6_full[51:0];  // S42.9
   wire        [8:0]   lane3_x = lane0_x + 9'd3;
   wire                lane3_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane3_x) & (lane3_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane3_x < 9'd128);
   wire                stage_in_mask_3_next = lane3_inside & (~textured | (lane3_x == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  lane3_q_offset_3 = current_record_planes_0_dx * $signed(4'd3);
-  wire signed [52:0]  lane3_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane3_q_offset_3[37]}}, lane3_q_offset_3};
-  wire signed [51:0]  lane3_value_0 = lane3_value_0_full[51:0];
-  wire signed [37:0]  lane3_intensity_offset_3 = current_record_planes_1_dx * $signed(4'd3);
-  wire signed [52:0]  lane3_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane3_intensity_offset_3[37]}}, lane3_intensity_offset_3};
-  wire signed [51:0]  lane3_value_1 = lane3_value_1_full[51:0];
-  wire signed [37:0]  lane3_u_offset_3 = current_record_planes_2_dx * $signed(4'd3);
-  wire signed [52:0]  lane3_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane3_u_offset_3[37]}}, lane3_u_offset_3};
-  wire signed [51:0]  lane3_value_2 = lane3_value_2_full[51:0];
-  wire signed [37:0]  lane3_v_offset_3 = current_record_planes_3_dx * $signed(4'd3);
-  wire signed [52:0]  lane3_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane3_v_offset_3[37]}}, lane3_v_offset_3};
-  wire signed [51:0]  lane3_value_3 = lane3_value_3_full[51:0];
-  wire signed [37:0]  lane3_rx_offset_3 = current_record_planes_4_dx * $signed(4'd3);
-  wire signed [52:0]  lane3_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane3_rx_offset_3[37]}}, lane3_rx_offset_3};
-  wire signed [51:0]  lane3_value_4 = lane3_value_4_full[51:0];
-  wire signed [37:0]  lane3_ry_offset_3 = current_record_planes_5_dx * $signed(4'd3);
-  wire signed [52:0]  lane3_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane3_ry_offset_3[37]}}, lane3_ry_offset_3};
-  wire signed [51:0]  lane3_value_5 = lane3_value_5_full[51:0];
-  wire signed [37:0]  lane3_rz_offset_3 = current_record_planes_6_dx * $signed(4'd3);
-  wire signed [52:0]  lane3_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane3_rz_offset_3[37]}}, lane3_rz_offset_3};
-  wire signed [51:0]  lane3_value_6 = lane3_value_6_full[51:0];
+  wire signed [37:0]  lane3_q_offset_3 = current_record_planes_0_dx * $signed(4'd3);  // S28.9
+  wire signed [52:0]  lane3_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane3_q_offset_3[37]}}, lane3_q_offset_3};  // S43.9
+  wire signed [51:0]  lane3_value_0 = lane3_value_0_full[51:0];  // S42.9
+  wire signed [37:0]  lane3_intensity_offset_3 = current_record_planes_1_dx * $signed(4'd3);  // S28.9
+  wire signed [52:0]  lane3_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane3_intensity_offset_3[37]}}, lane3_intensity_offset_3};  // S43.9
+  wire signed [51:0]  lane3_value_1 = lane3_value_1_full[51:0];  // S42.9
+  wire signed [37:0]  lane3_u_offset_3 = current_record_planes_2_dx * $signed(4'd3);  // S28.9
+  wire signed [52:0]  lane3_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane3_u_offset_3[37]}}, lane3_u_offset_3};  // S43.9
+  wire signed [51:0]  lane3_value_2 = lane3_value_2_full[51:0];  // S42.9
+  wire signed [37:0]  lane3_v_offset_3 = current_record_planes_3_dx * $signed(4'd3);  // S28.9
+  wire signed [52:0]  lane3_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane3_v_offset_3[37]}}, lane3_v_offset_3};  // S43.9
+  wire signed [51:0]  lane3_value_3 = lane3_value_3_full[51:0];  // S42.9
+  wire signed [37:0]  lane3_rx_offset_3 = current_record_planes_4_dx * $signed(4'd3);  // S28.9
+  wire signed [52:0]  lane3_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane3_rx_offset_3[37]}}, lane3_rx_offset_3};  // S43.9
+  wire signed [51:0]  lane3_value_4 = lane3_value_4_full[51:0];  // S42.9
+  wire signed [37:0]  lane3_ry_offset_3 = current_record_planes_5_dx * $signed(4'd3);  // S28.9
+  wire signed [52:0]  lane3_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane3_ry_offset_3[37]}}, lane3_ry_offset_3};  // S43.9
+  wire signed [51:0]  lane3_value_5 = lane3_value_5_full[51:0];  // S42.9
+  wire signed [37:0]  lane3_rz_offset_3 = current_record_planes_6_dx * $signed(4'd3);  // S28.9
+  wire signed [52:0]  lane3_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane3_rz_offset_3[37]}}, lane3_rz_offset_3};  // S43.9
+  wire signed [51:0]  lane3_value_6 = lane3_value_6_full[51:0];  // S42.9
   wire        [8:0]   lane4_x = lane0_x + 9'd4;
   wire                lane4_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane4_x) & (lane4_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane4_x < 9'd128);
   wire                stage_in_mask_4_next = lane4_inside & (~textured | (lane4_x == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  lane4_q_offset_4 = current_record_planes_0_dx * $signed(4'd4);
-  wire signed [52:0]  lane4_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane4_q_offset_4[37]}}, lane4_q_offset_4};
-  wire signed [51:0]  lane4_value_0 = lane4_value_0_full[51:0];
-  wire signed [37:0]  lane4_intensity_offset_4 = current_record_planes_1_dx * $signed(4'd4);
-  wire signed [52:0]  lane4_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane4_intensity_offset_4[37]}}, lane4_intensity_offset_4};
-  wire signed [51:0]  lane4_value_1 = lane4_value_1_full[51:0];
-  wire signed [37:0]  lane4_u_offset_4 = current_record_planes_2_dx * $signed(4'd4);
-  wire signed [52:0]  lane4_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane4_u_offset_4[37]}}, lane4_u_offset_4};
-  wire signed [51:0]  lane4_value_2 = lane4_value_2_full[51:0];
-  wire signed [37:0]  lane4_v_offset_4 = current_record_planes_3_dx * $signed(4'd4);
-  wire signed [52:0]  lane4_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane4_v_offset_4[37]}}, lane4_v_offset_4};
-  wire signed [51:0]  lane4_value_3 = lane4_value_3_full[51:0];
-  wire signed [37:0]  lane4_rx_offset_4 = current_record_planes_4_dx * $signed(4'd4);
-  wire signed [52:0]  lane4_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane4_rx_offset_4[37]}}, lane4_rx_offset_4};
-  wire signed [51:0]  lane4_value_4 = lane4_value_4_full[51:0];
-  wire signed [37:0]  lane4_ry_offset_4 = current_record_planes_5_dx * $signed(4'd4);
-  wire signed [52:0]  lane4_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane4_ry_offset_4[37]}}, lane4_ry_offset_4};
-  wire signed [51:0]  lane4_value_5 = lane4_value_5_full[51:0];
-  wire signed [37:0]  lane4_rz_offset_4 = current_record_planes_6_dx * $signed(4'd4);
-  wire signed [52:0]  lane4_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane4_rz_offset_4[37]}}, lane4_rz_offset_4};
-  wire signed [51:0]  lane4_value_6 = lane4_value_6_full[51:0];
+  wire signed [37:0]  lane4_q_offset_4 = current_record_planes_0_dx * $signed(4'd4);  // S28.9
+  wire signed [52:0]  lane4_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane4_q_offset_4[37]}}, lane4_q_offset_4};  // S43.9
+  wire signed [51:0]  lane4_value_0 = lane4_value_0_full[51:0];  // S42.9
+  wire signed [37:0]  lane4_intensity_offset_4 = current_record_planes_1_dx * $signed(4'd4);  // S28.9
+  wire signed [52:0]  lane4_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane4_intensity_offset_4[37]}}, lane4_intensity_offset_4};  // S43.9
+  wire signed [51:0]  lane4_value_1 = lane4_value_1_full[51:0];  // S42.9
+  wire signed [37:0]  lane4_u_offset_4 = current_record_planes_2_dx * $signed(4'd4);  // S28.9
+  wire signed [52:0]  lane4_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane4_u_offset_4[37]}}, lane4_u_offset_4};  // S43.9
+  wire signed [51:0]  lane4_value_2 = lane4_value_2_full[51:0];  // S42.9
+  wire signed [37:0]  lane4_v_offset_4 = current_record_planes_3_dx * $signed(4'd4);  // S28.9
+  wire signed [52:0]  lane4_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane4_v_offset_4[37]}}, lane4_v_offset_4};  // S43.9
+  wire signed [51:0]  lane4_value_3 = lane4_value_3_full[51:0];  // S42.9
+  wire signed [37:0]  lane4_rx_offset_4 = current_record_planes_4_dx * $signed(4'd4);  // S28.9
+  wire signed [52:0]  lane4_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane4_rx_offset_4[37]}}, lane4_rx_offset_4};  // S43.9
+  wire signed [51:0]  lane4_value_4 = lane4_value_4_full[51:0];  // S42.9
+  wire signed [37:0]  lane4_ry_offset_4 = current_record_planes_5_dx * $signed(4'd4);  // S28.9
+  wire signed [52:0]  lane4_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane4_ry_offset_4[37]}}, lane4_ry_offset_4};  // S43.9
+  wire signed [51:0]  lane4_value_5 = lane4_value_5_full[51:0];  // S42.9
+  wire signed [37:0]  lane4_rz_offset_4 = current_record_planes_6_dx * $signed(4'd4);  // S28.9
+  wire signed [52:0]  lane4_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane4_rz_offset_4[37]}}, lane4_rz_offset_4};  // S43.9
+  wire signed [51:0]  lane4_value_6 = lane4_value_6_full[51:0];  // S42.9
   wire        [8:0]   lane5_x = lane0_x + 9'd5;
   wire                lane5_inside = (({{2{1'b0}}, current_item_entry_x0} <= lane5_x) & (lane5_x <= {{2{1'b0}}, current_item_entry_x1})) & (lane5_x < 9'd128);
   wire                stage_in_mask_5_next = lane5_inside & (~textured | (lane5_x == {{2{1'b0}}, cursor}));
-  wire signed [37:0]  lane5_q_offset_5 = current_record_planes_0_dx * $signed(4'd5);
-  wire signed [52:0]  lane5_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane5_q_offset_5[37]}}, lane5_q_offset_5};
-  wire signed [51:0]  lane5_value_0 = lane5_value_0_full[51:0];
-  wire signed [37:0]  lane5_intensity_offset_5 = current_record_planes_1_dx * $signed(4'd5);
-  wire signed [52:0]  lane5_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane5_intensity_offset_5[37]}}, lane5_intensity_offset_5};
-  wire signed [51:0]  lane5_value_1 = lane5_value_1_full[51:0];
-  wire signed [37:0]  lane5_u_offset_5 = current_record_planes_2_dx * $signed(4'd5);
-  wire signed [52:0]  lane5_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane5_u_offset_5[37]}}, lane5_u_offset_5};
-  wire signed [51:0]  lane5_value_2 = lane5_value_2_full[51:0];
-  wire signed [37:0]  lane5_v_offset_5 = current_record_planes_3_dx * $signed(4'd5);
-  wire signed [52:0]  lane5_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane5_v_offset_5[37]}}, lane5_v_offset_5};
-  wire signed [51:0]  lane5_value_3 = lane5_value_3_full[51:0];
-  wire signed [37:0]  lane5_rx_offset_5 = current_record_planes_4_dx * $signed(4'd5);
-  wire signed [52:0]  lane5_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane5_rx_offset_5[37]}}, lane5_rx_offset_5};
-  wire signed [51:0]  lane5_value_4 = lane5_value_4_full[51:0];
-  wire signed [37:0]  lane5_ry_offset_5 = current_record_planes_5_dx * $signed(4'd5);
-  wire signed [52:0]  lane5_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane5_ry_offset_5[37]}}, lane5_ry_offset_5};
-  wire signed [51:0]  lane5_value_5 = lane5_value_5_full[51:0];
-  wire signed [37:0]  lane5_rz_offset_5 = current_record_planes_6_dx * $signed(4'd5);
-  wire signed [52:0]  lane5_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane5_rz_offset_5[37]}}, lane5_rz_offset_5};
-  wire signed [51:0]  lane5_value_6 = lane5_value_6_full[51:0];
+  wire signed [37:0]  lane5_q_offset_5 = current_record_planes_0_dx * $signed(4'd5);  // S28.9
+  wire signed [52:0]  lane5_value_0_full = {current_lane0_0[51], current_lane0_0} + {{15{lane5_q_offset_5[37]}}, lane5_q_offset_5};  // S43.9
+  wire signed [51:0]  lane5_value_0 = lane5_value_0_full[51:0];  // S42.9
+  wire signed [37:0]  lane5_intensity_offset_5 = current_record_planes_1_dx * $signed(4'd5);  // S28.9
+  wire signed [52:0]  lane5_value_1_full = {current_lane0_1[51], current_lane0_1} + {{15{lane5_intensity_offset_5[37]}}, lane5_intensity_offset_5};  // S43.9
+  wire signed [51:0]  lane5_value_1 = lane5_value_1_full[51:0];  // S42.9
+  wire signed [37:0]  lane5_u_offset_5 = current_record_planes_2_dx * $signed(4'd5);  // S28.9
+  wire signed [52:0]  lane5_value_2_full = {current_lane0_2[51], current_lane0_2} + {{15{lane5_u_offset_5[37]}}, lane5_u_offset_5};  // S43.9
+  wire signed [51:0]  lane5_value_2 = lane5_value_2_full[51:0];  // S42.9
+  wire signed [37:0]  lane5_v_offset_5 = current_record_planes_3_dx * $signed(4'd5);  // S28.9
+  wire signed [52:0]  lane5_value_3_full = {current_lane0_3[51], current_lane0_3} + {{15{lane5_v_offset_5[37]}}, lane5_v_offset_5};  // S43.9
+  wire signed [51:0]  lane5_value_3 = lane5_value_3_full[51:0];  // S42.9
+  wire signed [37:0]  lane5_rx_offset_5 = current_record_planes_4_dx * $signed(4'd5);  // S28.9
+  wire signed [52:0]  lane5_value_4_full = {current_lane0_4[51], current_lane0_4} + {{15{lane5_rx_offset_5[37]}}, lane5_rx_offset_5};  // S43.9
+  wire signed [51:0]  lane5_value_4 = lane5_value_4_full[51:0];  // S42.9
+  wire signed [37:0]  lane5_ry_offset_5 = current_record_planes_5_dx * $signed(4'd5);  // S28.9
+  wire signed [52:0]  lane5_value_5_full = {current_lane0_5[51], current_lane0_5} + {{15{lane5_ry_offset_5[37]}}, lane5_ry_offset_5};  // S43.9
+  wire signed [51:0]  lane5_value_5 = lane5_value_5_full[51:0];  // S42.9
+  wire signed [37:0]  lane5_rz_offset_5 = current_record_planes_6_dx * $signed(4'd5);  // S28.9
+  wire signed [52:0]  lane5_value_6_full = {current_lane0_6[51], current_lane0_6} + {{15{lane5_rz_offset_5[37]}}, lane5_rz_offset_5};  // S43.9
+  wire signed [51:0]  lane5_value_6 = lane5_value_6_full[51:0];  // S42.9
   wire signed [8:0]   cursor_lane_full = {{2{1'b0}}, cursor} - {1'b0, base_x};
   wire        [3:0]   cursor_lane = cursor_lane_full[3:0];
   wire                cursor_lane_is_1 = cursor_lane == 4'd1;
@@ -684,20 +684,20 @@ module span_filler_ir (
   wire        [7:0]   _add_822 = {1'b0, cursor} + 8'd1;
   wire                _and_827 = (active & advance_group) & ~span_done;
   wire        [5:0]   _add_830 = {1'b0, group} + 6'd1;
-  wire signed [37:0]  q_offset_6 = current_record_planes_0_dx * $signed(4'd6);
-  wire signed [52:0]  _add_837 = {current_lane0_0[51], current_lane0_0} + {{15{q_offset_6[37]}}, q_offset_6};
-  wire signed [37:0]  intensity_offset_6 = current_record_planes_1_dx * $signed(4'd6);
-  wire signed [52:0]  _add_841 = {current_lane0_1[51], current_lane0_1} + {{15{intensity_offset_6[37]}}, intensity_offset_6};
-  wire signed [37:0]  u_offset_6 = current_record_planes_2_dx * $signed(4'd6);
-  wire signed [52:0]  _add_845 = {current_lane0_2[51], current_lane0_2} + {{15{u_offset_6[37]}}, u_offset_6};
-  wire signed [37:0]  v_offset_6 = current_record_planes_3_dx * $signed(4'd6);
-  wire signed [52:0]  _add_849 = {current_lane0_3[51], current_lane0_3} + {{15{v_offset_6[37]}}, v_offset_6};
-  wire signed [37:0]  rx_offset_6 = current_record_planes_4_dx * $signed(4'd6);
-  wire signed [52:0]  _add_853 = {current_lane0_4[51], current_lane0_4} + {{15{rx_offset_6[37]}}, rx_offset_6};
-  wire signed [37:0]  ry_offset_6 = current_record_planes_5_dx * $signed(4'd6);
-  wire signed [52:0]  _add_857 = {current_lane0_5[51], current_lane0_5} + {{15{ry_offset_6[37]}}, ry_offset_6};
-  wire signed [37:0]  rz_offset_6 = current_record_planes_6_dx * $signed(4'd6);
-  wire signed [52:0]  _add_861 = {current_lane0_6[51], current_lane0_6} + {{15{rz_offset_6[37]}}, rz_offset_6};
+  wire signed [37:0]  q_offset_6 = current_record_planes_0_dx * $signed(4'd6);  // S28.9
+  wire signed [52:0]  _add_837 = {current_lane0_0[51], current_lane0_0} + {{15{q_offset_6[37]}}, q_offset_6};  // S43.9
+  wire signed [37:0]  intensity_offset_6 = current_record_planes_1_dx * $signed(4'd6);  // S28.9
+  wire signed [52:0]  _add_841 = {current_lane0_1[51], current_lane0_1} + {{15{intensity_offset_6[37]}}, intensity_offset_6};  // S43.9
+  wire signed [37:0]  u_offset_6 = current_record_planes_2_dx * $signed(4'd6);  // S28.9
+  wire signed [52:0]  _add_845 = {current_lane0_2[51], current_lane0_2} + {{15{u_offset_6[37]}}, u_offset_6};  // S43.9
+  wire signed [37:0]  v_offset_6 = current_record_planes_3_dx * $signed(4'd6);  // S28.9
+  wire signed [52:0]  _add_849 = {current_lane0_3[51], current_lane0_3} + {{15{v_offset_6[37]}}, v_offset_6};  // S43.9
+  wire signed [37:0]  rx_offset_6 = current_record_planes_4_dx * $signed(4'd6);  // S28.9
+  wire signed [52:0]  _add_853 = {current_lane0_4[51], current_lane0_4} + {{15{rx_offset_6[37]}}, rx_offset_6};  // S43.9
+  wire signed [37:0]  ry_offset_6 = current_record_planes_5_dx * $signed(4'd6);  // S28.9
+  wire signed [52:0]  _add_857 = {current_lane0_5[51], current_lane0_5} + {{15{ry_offset_6[37]}}, ry_offset_6};  // S43.9
+  wire signed [37:0]  rz_offset_6 = current_record_planes_6_dx * $signed(4'd6);  // S28.9
+  wire signed [52:0]  _add_861 = {current_lane0_6[51], current_lane0_6} + {{15{rz_offset_6[37]}}, rz_offset_6};  // S43.9
   wire                take = (2'd0 < queued) & (~active | span_done);
   wire        [6:0]   current_item_y_next = take ? queue_0_item_y : current_item_y;
   wire        [6:0]   current_item_entry_x0_next = take ? queue_0_item_entry_x0 : current_item_entry_x0;

@@ -141,8 +141,8 @@ module span_inserter_ir (
   reg         [6:0]   incoming_x0;
   reg         [6:0]   incoming_x1;
   reg         [9:0]   incoming_tri;
-  reg  signed [51:0]  incoming_depth_c;
-  reg  signed [33:0]  incoming_depth_m;
+  reg  signed [51:0]  incoming_depth_c;  // S42.9
+  reg  signed [33:0]  incoming_depth_m;  // S24.9
   reg         [3:0]   line;
   reg         [6:0]   position;
   reg         [1:0]   cursor;
@@ -150,8 +150,8 @@ module span_inserter_ir (
   reg         [6:0]   last_x0;
   reg         [6:0]   last_x1;
   reg         [9:0]   last_tri;
-  reg  signed [51:0]  last_depth_c;
-  reg  signed [33:0]  last_depth_m;
+  reg  signed [51:0]  last_depth_c;  // S42.9
+  reg  signed [33:0]  last_depth_m;  // S24.9
   reg                 has_last;
   reg                 overflow;
   reg                 pending;
@@ -207,11 +207,11 @@ module span_inserter_ir (
   wire                resolved_used_1 = (resolved_piece_0_x0 <= incoming_x1) & (incoming_x0 <= resolved_piece_3_x1);
   wire        [6:0]   resolved_piece_1_x0 = (incoming_x0 < resolved_piece_0_x0) ? resolved_piece_0_x0 : incoming_x0;
   wire        [6:0]   resolved_piece_2_x1 = (resolved_piece_3_x1 < incoming_x1) ? resolved_piece_3_x1 : incoming_x1;
-  wire signed [34:0]  _sub_246 = {incoming_depth_m[33], incoming_depth_m} - {resolved_piece_0_depth_m[33], resolved_piece_0_depth_m};
-  wire signed [41:0]  _mul_249 = _sub_246 * $signed({1'b0, resolved_piece_1_x0});
-  wire signed [52:0]  _sub_252 = {incoming_depth_c[51], incoming_depth_c} - {resolved_piece_0_depth_c[51], resolved_piece_0_depth_c};
-  wire signed [53:0]  _add_255 = {_sub_252[52], _sub_252} + {{12{_mul_249[41]}}, _mul_249};
-  wire signed [41:0]  _mul_257 = _sub_246 * $signed({1'b0, resolved_piece_2_x1});
+  wire signed [34:0]  _sub_246 = {incoming_depth_m[33], incoming_depth_m} - {resolved_piece_0_depth_m[33], resolved_piece_0_depth_m};  // S25.9
+  wire signed [41:0]  _mul_249 = _sub_246 * $signed({1'b0, resolved_piece_1_x0});  // S32.9
+  wire signed [52:0]  _sub_252 = {incoming_depth_c[51], incoming_depth_c} - {resolved_piece_0_depth_c[51], resolved_piece_0_depth_c};  // S43.9
+  wire signed [53:0]  _add_255 = {_sub_252[52], _sub_252} + {{12{_mul_249[41]}}, _mul_249};  // S44.9
+  wire signed [41:0]  _mul_257 = _sub_246 * $signed({1'b0, resolved_piece_2_x1});  // S32.9
   wire                _lt_261 = $signed(54'd0) < _add_255;
   wire                _lt_262 = $signed(54'd0) < $signed({_sub_252[52], _sub_252} + {{12{_mul_257[41]}}, _mul_257});
   wire signed [35:0]  _mux_267 = (_sub_246 < $signed(35'd0)) ? (-{_sub_246[34], _sub_246}) : {_sub_246[34], _sub_246};

@@ -122,33 +122,33 @@ module span_walker_ir (
   reg  signed [10:0]  current_mid_line;
   reg  signed [10:0]  current_end_line;
   reg                 current_long_is_left;
-  reg  signed [33:0]  current_long_edge_x;
-  reg  signed [39:0]  current_long_edge_step;
-  reg  signed [33:0]  current_upper_edge_x;
-  reg  signed [39:0]  current_upper_edge_step;
-  reg  signed [33:0]  current_lower_edge_x;
-  reg  signed [39:0]  current_lower_edge_step;
-  reg  signed [51:0]  current_planes_0_a;
-  reg  signed [33:0]  current_planes_0_dx;
-  reg  signed [33:0]  current_planes_0_dy;
-  reg  signed [51:0]  current_planes_1_a;
-  reg  signed [33:0]  current_planes_1_dx;
-  reg  signed [33:0]  current_planes_1_dy;
-  reg  signed [51:0]  current_planes_2_a;
-  reg  signed [33:0]  current_planes_2_dx;
-  reg  signed [33:0]  current_planes_2_dy;
-  reg  signed [51:0]  current_planes_3_a;
-  reg  signed [33:0]  current_planes_3_dx;
-  reg  signed [33:0]  current_planes_3_dy;
-  reg  signed [51:0]  current_planes_4_a;
-  reg  signed [33:0]  current_planes_4_dx;
-  reg  signed [33:0]  current_planes_4_dy;
-  reg  signed [51:0]  current_planes_5_a;
-  reg  signed [33:0]  current_planes_5_dx;
-  reg  signed [33:0]  current_planes_5_dy;
-  reg  signed [51:0]  current_planes_6_a;
-  reg  signed [33:0]  current_planes_6_dx;
-  reg  signed [33:0]  current_planes_6_dy;
+  reg  signed [33:0]  current_long_edge_x;  // S11.22
+  reg  signed [39:0]  current_long_edge_step;  // S17.22
+  reg  signed [33:0]  current_upper_edge_x;  // S11.22
+  reg  signed [39:0]  current_upper_edge_step;  // S17.22
+  reg  signed [33:0]  current_lower_edge_x;  // S11.22
+  reg  signed [39:0]  current_lower_edge_step;  // S17.22
+  reg  signed [51:0]  current_planes_0_a;  // S42.9
+  reg  signed [33:0]  current_planes_0_dx;  // S24.9
+  reg  signed [33:0]  current_planes_0_dy;  // S24.9
+  reg  signed [51:0]  current_planes_1_a;  // S42.9
+  reg  signed [33:0]  current_planes_1_dx;  // S24.9
+  reg  signed [33:0]  current_planes_1_dy;  // S24.9
+  reg  signed [51:0]  current_planes_2_a;  // S42.9
+  reg  signed [33:0]  current_planes_2_dx;  // S24.9
+  reg  signed [33:0]  current_planes_2_dy;  // S24.9
+  reg  signed [51:0]  current_planes_3_a;  // S42.9
+  reg  signed [33:0]  current_planes_3_dx;  // S24.9
+  reg  signed [33:0]  current_planes_3_dy;  // S24.9
+  reg  signed [51:0]  current_planes_4_a;  // S42.9
+  reg  signed [33:0]  current_planes_4_dx;  // S24.9
+  reg  signed [33:0]  current_planes_4_dy;  // S24.9
+  reg  signed [51:0]  current_planes_5_a;  // S42.9
+  reg  signed [33:0]  current_planes_5_dx;  // S24.9
+  reg  signed [33:0]  current_planes_5_dy;  // S24.9
+  reg  signed [51:0]  current_planes_6_a;  // S42.9
+  reg  signed [33:0]  current_planes_6_dx;  // S24.9
+  reg  signed [33:0]  current_planes_6_dy;  // S24.9
   reg                 current_shading_textured;
   reg         [3:0]   current_shading_tex_log2_width;
   reg         [3:0]   current_shading_tex_log2_height;
@@ -156,15 +156,15 @@ module span_walker_ir (
   reg         [13:0]  current_shading_heat;
   reg         [9:0]   id;
   reg  signed [10:0]  walk_y;
-  reg  signed [33:0]  walk_long_x;
-  reg  signed [33:0]  walk_short_x;
+  reg  signed [33:0]  walk_long_x;  // S11.22
+  reg  signed [33:0]  walk_short_x;  // S11.22
   reg                 walk_on_lower;
-  reg  signed [51:0]  walk_c;
+  reg  signed [51:0]  walk_c;  // S42.9
   reg                 busy;
 
   // ---- combinational logic ----
-  wire signed [33:0]  _mux_84 = current_long_is_left ? walk_long_x : walk_short_x;
-  wire signed [33:0]  _mux_85 = current_long_is_left ? walk_short_x : walk_long_x;
+  wire signed [33:0]  _mux_84 = current_long_is_left ? walk_long_x : walk_short_x;  // S11.22
+  wire signed [33:0]  _mux_85 = current_long_is_left ? walk_short_x : walk_long_x;  // S11.22
   wire signed [34:0]  _sub_89 = {_mux_84[33], _mux_84} - 35'h200000;
   wire signed [35:0]  _shr_94 = $signed({_sub_89[34], _sub_89} + 36'h3fffff) >>> 22;
   wire signed [34:0]  _sub_96 = {_mux_85[33], _mux_85} - 35'h200000;
@@ -179,11 +179,11 @@ module span_walker_ir (
   wire                _or_132 = _not_131 | _le_127;
   wire                _and_135 = _and_129 & (~_and_113 | span_ready);
   wire signed [11:0]  _add_138 = {walk_y[10], walk_y} + 12'd1;
-  wire signed [40:0]  _add_142 = {{7{walk_long_x[33]}}, walk_long_x} + {current_long_edge_step[39], current_long_edge_step};
-  wire signed [40:0]  _add_146 = {{7{walk_short_x[33]}}, walk_short_x} + {current_upper_edge_step[39], current_upper_edge_step};
-  wire signed [40:0]  _add_149 = {{7{walk_short_x[33]}}, walk_short_x} + {current_lower_edge_step[39], current_lower_edge_step};
+  wire signed [40:0]  _add_142 = {{7{walk_long_x[33]}}, walk_long_x} + {current_long_edge_step[39], current_long_edge_step};  // S18.22
+  wire signed [40:0]  _add_146 = {{7{walk_short_x[33]}}, walk_short_x} + {current_upper_edge_step[39], current_upper_edge_step};  // S18.22
+  wire signed [40:0]  _add_149 = {{7{walk_short_x[33]}}, walk_short_x} + {current_lower_edge_step[39], current_lower_edge_step};  // S18.22
   wire                _and_153 = ~walk_on_lower & (_add_138[10:0] == current_mid_line);
-  wire signed [52:0]  _add_159 = {walk_c[51], walk_c} + {{19{current_planes_0_dy[33]}}, current_planes_0_dy};
+  wire signed [52:0]  _add_159 = {walk_c[51], walk_c} + {{19{current_planes_0_dy[33]}}, current_planes_0_dy};  // S43.9
   wire                _and_168 = record_valid & _or_132;
   wire                current_valid_next = _and_168 ? record_data_rec_valid : current_valid;
   wire signed [10:0]  current_first_line_next = _and_168 ? record_data_rec_first_line : current_first_line;
@@ -224,8 +224,8 @@ module span_walker_ir (
   wire        [13:0]  current_shading_heat_next = _and_168 ? record_data_rec_shading_heat : current_shading_heat;
   wire        [9:0]   id_next = _and_168 ? record_data_id : id;
   wire                _le_207 = record_data_rec_mid_line <= record_data_rec_first_line;
-  wire signed [44:0]  _mul_211 = record_data_rec_planes_0_dy * record_data_rec_first_line;
-  wire signed [52:0]  _add_214 = {record_data_rec_planes_0_a[51], record_data_rec_planes_0_a} + {{8{_mul_211[44]}}, _mul_211};
+  wire signed [44:0]  _mul_211 = record_data_rec_planes_0_dy * record_data_rec_first_line;  // S35.9
+  wire signed [52:0]  _add_214 = {record_data_rec_planes_0_a[51], record_data_rec_planes_0_a} + {{8{_mul_211[44]}}, _mul_211};  // S43.9
   wire signed [10:0]  walk_y_next = _and_168 ? record_data_rec_first_line : (_and_135 ? _add_138[10:0] : walk_y);
   wire signed [33:0]  walk_long_x_next = _and_168 ? record_data_rec_long_edge_x : (_and_135 ? _add_142[33:0] : walk_long_x);
   wire signed [33:0]  walk_short_x_next = _and_168 ? (_le_207 ? record_data_rec_lower_edge_x : record_data_rec_upper_edge_x) : (_and_135 ? (_and_153 ? current_lower_edge_x : (walk_on_lower ? _add_149[33:0] : _add_146[33:0])) : walk_short_x);
