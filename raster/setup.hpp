@@ -261,17 +261,19 @@ triangle_record<C, D> setup_result(const setup_state<C, D>& s) {
   t.long_is_left = s.long_is_left;
   auto walk = [&](int e) {
     edge_walk<C, D> w;
-    w.x = s.edge_x[e];
-    w.step = detail::fit<decltype(w.step)>(hls::widen<Fm::slope>(s.slope[e]) << Fm::S);
+    w.x = hls::from_raw<edge_position<C>>(s.edge_x[e]);
+    w.step = hls::from_raw<edge_step<C>>(hls::widen<Fm::slope>(s.slope[e]) << Fm::S);  // per sub-pixel to per line
     return w;
   };
   t.long_edge = walk(0);
   t.upper_edge = walk(1);
   t.lower_edge = walk(2);
   for (int a = 0; a < attributes<C>::count; ++a) {
-    t.planes[a].a = detail::fit<decltype(t.planes[a].a)>((hls::widen<Fm::plane>(s.in.v0.a[a]) << Fm::F) + (s.offset[a] >> Fm::S));
-    t.planes[a].dx = s.dx[a];
-    t.planes[a].dy = s.dy[a];
+    // The steps' raw integers hold F fraction bits here (the offsets F + S): the record's
+    // planes say so in their type.
+    t.planes[a].a = hls::from_raw<attribute_value<C>>((hls::widen<Fm::plane>(s.in.v0.a[a]) << Fm::F) + (s.offset[a] >> Fm::S));
+    t.planes[a].dx = hls::from_raw<attribute_gradient<C>>(s.dx[a]);
+    t.planes[a].dy = hls::from_raw<attribute_gradient<C>>(s.dy[a]);
   }
   t.shading = s.in.shading;
   return t;

@@ -49,21 +49,32 @@ struct input_triangle {
   HLS_FIELDS(v0, v1, v2, shading)
 };
 
-// a(x, y) = a + dx * x + dy * y at the centre of pixel (x, y), F fraction bits below the
-// attribute's own unit.
+// An attribute's value at a pixel, and its gradient per pixel: F fraction bits below the
+// attribute's own unit (which is the attribute's, not the type's: docs/raster.md, "Formats").
+template <class C, class D = hls::value_domain>
+using attribute_value = hls::sfixed<formats<C>::plane, formats<C>::plane - formats<C>::F, D>;
+template <class C, class D = hls::value_domain>
+using attribute_gradient = hls::sfixed<formats<C>::gradient, formats<C>::gradient - formats<C>::F, D>;
+
+// a(x, y) = a + dx * x + dy * y at the centre of pixel (x, y).
 template <class C, class D>
 struct plane_eq {
-  hls::sint<formats<C>::plane, D> a;
-  hls::sint<formats<C>::gradient, D> dx, dy;
+  attribute_value<C, D> a;
+  attribute_gradient<C, D> dx, dy;
   HLS_FIELDS(a, dx, dy)
 };
 
-// An edge stepped line by line: x at the centre of `line` (sub-pixels, 16 more fraction
-// bits), and the step per line.
+// An edge's x in pixels and its step per line: the sub-pixels' S fraction bits and 16 more.
+template <class C, class D = hls::value_domain>
+using edge_position = hls::sfixed<formats<C>::edge_x, formats<C>::edge_x - formats<C>::S - formats<C>::edge_frac, D>;
+template <class C, class D = hls::value_domain>
+using edge_step = hls::sfixed<formats<C>::slope, formats<C>::slope - formats<C>::S - formats<C>::edge_frac, D>;
+
+// An edge stepped line by line: x at the centre of `line`, and the step per line.
 template <class C, class D>
 struct edge_walk {
-  hls::sint<formats<C>::edge_x, D> x;
-  hls::sint<formats<C>::slope, D> step;
+  edge_position<C, D> x;
+  edge_step<C, D> step;
   HLS_FIELDS(x, step)
 };
 
