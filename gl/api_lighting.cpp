@@ -116,6 +116,16 @@ void apply_colour_material(context& c) {
 
 }  // namespace tailor::gl
 
+namespace {
+// The scalar forms take only single-valued names: a vector name would read past `param`.
+bool scalar_name(GLenum pname) {
+  if (value_count(pname) == 1) return true;
+  if (auto* c = tailor::gl::current()) c->error(GL_INVALID_ENUM);
+  return false;
+}
+
+}  // namespace
+
 extern "C" {
 
 void GLAPIENTRY glLightfv(GLenum which, GLenum pname, const GLfloat* params) {
@@ -127,11 +137,7 @@ void GLAPIENTRY glLightiv(GLenum which, GLenum pname, const GLint* params) {
   TAILOR_GL_LISTED(light(c, which, pname, v));
 }
 void GLAPIENTRY glLightf(GLenum which, GLenum pname, GLfloat param) {
-  if (value_count(pname) != 1) {
-    TAILOR_GL_CONTEXT();
-    return c->error(GL_INVALID_ENUM);
-  }
-  glLightfv(which, pname, &param);
+  if (scalar_name(pname)) glLightfv(which, pname, &param);
 }
 void GLAPIENTRY glLighti(GLenum which, GLenum pname, GLint param) { glLightf(which, pname, static_cast<GLfloat>(param)); }
 
@@ -143,10 +149,12 @@ void GLAPIENTRY glLightModeliv(GLenum pname, const GLint* params) {
   const auto v = read(pname, params, true);
   TAILOR_GL_LISTED(light_model(c, pname, v));
 }
-void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param) { glLightModelfv(pname, &param); }
+void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param) {
+  if (scalar_name(pname)) glLightModelfv(pname, &param);
+}
 void GLAPIENTRY glLightModeli(GLenum pname, GLint param) {
   const GLfloat f = static_cast<GLfloat>(param);
-  glLightModelfv(pname, &f);
+  if (scalar_name(pname)) glLightModelfv(pname, &f);
 }
 
 void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
@@ -157,7 +165,9 @@ void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint* params) {
   const auto v = read(pname, params, true);
   TAILOR_GL_LISTED_ANYWHERE(material(c, face, pname, v));
 }
-void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param) { glMaterialfv(face, pname, &param); }
+void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param) {
+  if (scalar_name(pname)) glMaterialfv(face, pname, &param);
+}
 void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param) { glMaterialf(face, pname, static_cast<GLfloat>(param)); }
 
 void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode) {
