@@ -7,6 +7,7 @@
 #include <string>
 
 #include "gl/api.hpp"
+#include "gl/frame_colour.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/pipeline.hpp"
 #include "gl/queries.hpp"
@@ -28,7 +29,6 @@ void set_capability(context& c, GLenum cap, bool on) {
   if (cap == GL_COLOR_MATERIAL && on) tailor::gl::apply_colour_material(c);
 }
 
-int channel(double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); }
 
 template <class T, class Convert>
 void get(GLenum pname, T* out, Convert&& convert) {
@@ -122,7 +122,8 @@ void GLAPIENTRY glClear(GLbitfield mask) {
     const bool colour = (mask & GL_COLOR_BUFFER_BIT) != 0, depth = (mask & GL_DEPTH_BUFFER_BIT) != 0;
     if (!colour && !depth) return;
     const auto& k = c.s.clear_colour;
-    c.board->clear(colour, {channel(k.r), channel(k.g), channel(k.b)}, depth);
+    using tailor::gl::frame_channel;
+    c.board->clear(colour, {frame_channel(k.r), frame_channel(k.g), frame_channel(k.b)}, depth);
   });
 }
 

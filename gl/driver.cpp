@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "gl/frame_colour.hpp"
 #include "raster/triangle_fetch.hpp"
 
 namespace tailor::gl {
@@ -65,11 +66,9 @@ void driver::draw(const host::window_triangle& t, const texture_object* texture,
       auto& f = frames_.back();
       if (p->uploaded) {
         upload_.clear();
-        // Texels scaled as vertex colours are (gl/pipeline.cpp): rounded to 5 bits as GL rounds.
+        // Texels scaled as vertex colours are: rounded to 5 bits as GL rounds.
         scaled_.resize(texture->rgba.size());
-        for (std::size_t i = 0; i < scaled_.size(); ++i) {
-          scaled_[i] = static_cast<std::uint8_t>((texture->rgba[i] * 248 + 127) / 255);
-        }
+        for (std::size_t i = 0; i < scaled_.size(); ++i) scaled_[i] = frame_channel(texture->rgba[i]);
         host::append_gv_texture_words(scaled_.data(), texture->width, texture->height, upload_);
         link_->write_texture_words(p->base, upload_);
         f.texture_bytes += 4LL * static_cast<long long>(upload_.size());

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <tuple>
 
+#include "gl/frame_colour.hpp"
+
 namespace tailor::gl {
 
 namespace {
@@ -124,10 +126,6 @@ void warn_unsupported_fragment_state(context& c) {
 // edge split it alike and the mesh stays watertight.
 constexpr double colour_error_limit = 2.0 / 255;
 
-// The pipeline rounds an 8-bit channel c to 5 bits as c / 8 (raster/colour_shade.hpp) and the
-// read-back widens by bit replication; GL's nearest RGB555 value is c * 31 / 255. Colours
-// sent scaled by 248 / 255 come out as GL's (docs/gl.md, "Colour").
-constexpr double rgb555_scale = 248.0 / 255;
 constexpr int max_subdivision = 10;
 
 bool split_edge(const pipeline_vertex& a, const pipeline_vertex& b) {
@@ -207,7 +205,7 @@ void send_triangle(context& c, const polygon_setup& p, const std::array<const pi
       o.q = p.affine ? 1.0 : std::min(1.0, p.near / w.w);
     }
     const glm::dvec4 colour = p.back_colour ? v->back : v->front;
-    o.colour = (p.texel_colour ? glm::dvec3(1) : glm::clamp(glm::dvec3(colour), glm::dvec3(0), glm::dvec3(1))) * rgb555_scale;
+    o.colour = (p.texel_colour ? glm::dvec3(1) : glm::clamp(glm::dvec3(colour), glm::dvec3(0), glm::dvec3(1))) * frame_colour_scale;
     if (p.texture != nullptr) {
       const double tq = v->tex.w != 0 ? v->tex.w : 1;
       const double t = p.texture->target == GL_TEXTURE_1D ? 0.5 : v->tex.y / tq * p.texture->height;

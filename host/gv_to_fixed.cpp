@@ -23,6 +23,46 @@ raster::pixel<P, V> texel_of(const std::uint8_t* rgba) {
   return p;
 }
 
+// A vertex's attributes where its rounding to the sub-pixel grid put it. Setup makes each
+// attribute's plane from the vertices it is sent, so a vertex moved by the rounding with its
+// attributes unchanged tilts the plane: by a gradient times up to half a sub-pixel at every
+// pixel, which is a texel and more where a minified texture has tens of texels a pixel.
+// Sent instead the exact plane's value at the rounded position, the three vertices span the
+// exact plane again, as a GL rasteriser interpolates from the unrounded vertices. Where the
+// rounding changes the triangle's area by more than a factor of two (slivers, sub-pixel
+// triangles) the exact plane is no better a guess, and the vertices keep their values.
+class snapped_planes {
+ public:
+  snapped_planes(const window_triangle& t, const long long (&sx)[3], const long long (&sy)[3], double subpixel) : t_(t) {
+    const double ex1 = t.v[1].x - t.v[0].x, ey1 = t.v[1].y - t.v[0].y, ex2 = t.v[2].x - t.v[0].x, ey2 = t.v[2].y - t.v[0].y;
+    det_ = ex1 * ey2 - ex2 * ey1;
+    const double snapped = static_cast<double>((sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0])) /
+                           (subpixel * subpixel);
+    exact_ = det_ != 0 && snapped / det_ >= 0.5 && snapped / det_ <= 2;
+    for (int k = 0; k < 3; ++k) {
+      dx_[k] = static_cast<double>(sx[k]) / subpixel - t.v[0].x;
+      dy_[k] = static_cast<double>(sy[k]) / subpixel - t.v[0].y;
+    }
+    ex1_ = ex1, ey1_ = ey1, ex2_ = ex2, ey2_ = ey2;
+  }
+
+  // The attribute `value_of(vertex)` at vertex k's rounded position.
+  template <class F>
+  double at(int k, F value_of) const {
+    if (!exact_) return value_of(t_.v[k]);
+    const double a0 = value_of(t_.v[0]), a1 = value_of(t_.v[1]) - a0, a2 = value_of(t_.v[2]) - a0;
+    // The gradients of the plane through the exact vertices (Cramer's rule).
+    const double gx = (a1 * ey2_ - a2 * ey1_) / det_, gy = (ex1_ * a2 - ex2_ * a1) / det_;
+    return a0 + gx * dx_[k] + gy * dy_[k];
+  }
+
+ private:
+  const window_triangle& t_;
+  double det_ = 0, ex1_ = 0, ey1_ = 0, ex2_ = 0, ey2_ = 0;
+  double dx_[3] = {}, dy_[3] = {};
+  bool exact_ = false;
+};
+
 }  // namespace
 
 void append_gv_texture_words(const std::uint8_t* rgba, int width, int height, std::vector<std::uint32_t>& words) {
@@ -74,21 +114,27 @@ bool quantise_gv_triangle(const window_triangle& tri, const gv_texture_ref* text
   raster::tri_vertex<C, V>* out[3] = {&f.v0, &f.v1, &f.v2};
   long long sx[3], sy[3];
   for (int k = 0; k < 3; ++k) {
-    const auto& v = tri.v[k];
+    sx[k] = subpixels<C>(tri.v[k].x);
+    sy[k] = subpixels<C>(tri.v[k].y);
+  }
+  const snapped_planes planes(tri, sx, sy, 1 << C::subpixel_bits);
+  for (int k = 0; k < 3; ++k) {
     auto& o = *out[k];
-    sx[k] = subpixels<C>(v.x);
-    sy[k] = subpixels<C>(v.y);
     o.x = hls::sint<C::coord_bits>(sx[k]);
     o.y = hls::sint<C::coord_bits>(sy[k]);
     auto attribute = [&](int a, double value, long long lo, long long hi) {
       o.a[static_cast<std::size_t>(a)] = hls::sint<raster::attribute_width>(round_clamp(value, lo, hi));
     };
-    attribute(raster::attr_colour_q, v.q * q_unit, 0, 1LL << raster::colour_q_frac);
-    attribute(raster::attr_red, v.colour.r * channel_unit, 0, static_cast<long long>(channel_unit));
-    attribute(raster::attr_green, v.colour.g * channel_unit, 0, static_cast<long long>(channel_unit));
-    attribute(raster::attr_blue, v.colour.b * channel_unit, 0, static_cast<long long>(channel_unit));
-    attribute(raster::attr_s, (v.uv_q.x - u_offset * v.q) * st_unit, -attribute_max - 1, attribute_max);
-    attribute(raster::attr_t, (v.uv_q.y - v_offset * v.q) * st_unit, -attribute_max - 1, attribute_max);
+    auto at = [&](auto value_of) { return planes.at(k, value_of); };
+    attribute(raster::attr_colour_q, at([](const window_vertex& w) { return w.q; }) * q_unit, 0, 1LL << raster::colour_q_frac);
+    for (int c = 0; c < 3; ++c) {
+      attribute(raster::attr_red + c, at([c](const window_vertex& w) { return w.colour[c]; }) * channel_unit, 0,
+                static_cast<long long>(channel_unit));
+    }
+    attribute(raster::attr_s, at([&](const window_vertex& w) { return w.uv_q.x - u_offset * w.q; }) * st_unit, -attribute_max - 1,
+              attribute_max);
+    attribute(raster::attr_t, at([&](const window_vertex& w) { return w.uv_q.y - v_offset * w.q; }) * st_unit, -attribute_max - 1,
+              attribute_max);
   }
   if (subpixel_twice_area(sx, sy) <= 0) {
     ++stats.degenerate;

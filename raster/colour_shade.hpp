@@ -14,8 +14,11 @@ namespace tailor::raster {
 
 // Vertex attribute formats of the colour configurations (host/gv_to_fixed.cpp quantises to
 // them): q = near/w with 24 fraction bits; colour channels 0..255 with 8 fraction bits; s and
-// t = (u, v) q in texels with 8 fraction bits.
-inline constexpr int colour_q_frac = 24, colour_channel_frac = 8, colour_st_frac = 8;
+// t = (u, v) q in texels with 12 fraction bits. A vertex's u is s / q, so its error is s's
+// rounding over q: 2^-13 / q texels, a tenth of a texel at q = 1/800 (a horizon 800 near
+// distances away). With 8 bits it was a texel at q = 1/256, and a minified texture picked
+// other texels than GL near the horizon.
+inline constexpr int colour_q_frac = 24, colour_channel_frac = 8, colour_st_frac = 12;
 
 // The divider and the sampler of the colour configurations (S11.24 s and t, u and v S11.8,
 // sampled as S10.8 texel coordinates).
@@ -45,11 +48,12 @@ colour_fragment<C, D> fragment_of(const attribute_values<C, D>& v) {
     const hls::scope channel{attribute_name<C>(attr_red + k)};
     f.colour[static_cast<std::size_t>(k)] = hls::name(channel_from_fixed<8, colour_channel_frac>(v[attr_red + k]), "channel");
   }
-  // s and t count texels in units of 2^-colour_st_frac: their raw integers are the divider's
-  // fixed-point s and t.
-  static_assert(F + colour_st_frac == divider::s_frac, "fragment_of: s and t in the divider's format");
-  f.s = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(hls::raw(v[attr_s])), "s");
-  f.t = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(hls::raw(v[attr_t])), "t");
+  // s and t count texels in units of 2^-colour_st_frac: their raw integers, the bits below
+  // the divider's fraction dropped (floor), are the divider's fixed-point s and t.
+  constexpr int st_drop = F + colour_st_frac - divider::s_frac;
+  static_assert(st_drop >= 0, "fragment_of: s and t have at least the divider's fraction bits");
+  f.s = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(hls::raw(v[attr_s]) >> st_drop), "s");
+  f.t = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(hls::raw(v[attr_t]) >> st_drop), "t");
   f.q = hls::name(hls::saturate<hls::uint<divider::q_width, D>>(hls::floor_int(v[attr_colour_q])), "q");
   const auto far = hls::name(hls::uint<divider::q_width + 1, D>(hls::constant<(1LL << divider::q_frac)>{}) - f.q, "far");
   f.depth = hls::name(hls::saturate<hls::uint<16, D>>(far >> (divider::q_frac - 16)), "depth");

@@ -254,7 +254,14 @@ foreach(v ${shipped_verilog})
     # The texel cache in block RAM: four quadrants of 512 texels and of 128 tags, 2 RAMs each.
     set(expect --expect SB_RAM40_4K=16 --expect SB_MAC16=16)
   endif()
-  add_test(NAME rtl.${module} COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-verilog ${v} ${expect})
+  # The modules whose iCE40 cells are counted go through synth_ice40; the others through
+  # Yosys's generic synthesis and the same checks (its LUT mapping takes minutes on the large
+  # datapaths), and scripts/bench maps every one of them (bench/rtl_synth.sh).
+  set(coarse "")
+  if(NOT expect)
+    set(coarse --coarse)
+  endif()
+  add_test(NAME rtl.${module} COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-verilog ${coarse} ${v} ${expect})
   set_tests_properties(rtl.${module} PROPERTIES LABELS synth)
 endforeach()
 

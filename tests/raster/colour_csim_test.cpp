@@ -177,23 +177,25 @@ TEST(ColourCsim, DroppingTrianglesThatHoldNoPixelCentreChangesNoPixel) {
 
 // Each frame of the built-in plot, drawn in order by one C-sim (its depth tags running on, a
 // real clear every 15th frame): FNV-1a of the colour bank's words (bytes, low first), recorded
-// from the per-pixel C-sim that colour_csim was before it stepped its planes along spans.
+// from the per-pixel C-sim that colour_csim was before it stepped its planes along spans (and
+// recorded again when s and t gained fraction bits and vertices their plane-exact attributes:
+// GV_CSIM_PRINT_HASHES=1 prints them).
 constexpr std::uint64_t plot_frame_hashes[60] = {
-    0x5b3d5907a41514d8ull, 0x5ce970229afa50ccull, 0x20dd7ad5fdc6b66aull, 0x9f9670988a2fbae2ull,  // 0 to 3
-    0xa88d7645b33ee6beull, 0xc9322f2dd9942275ull, 0x4d956ec5658e7b9full, 0xff00d553645bd06dull,  // 4 to 7
-    0x7e65b3ac60a1edd6ull, 0xe96ff558186bd302ull, 0xedad2c7bfa4aca06ull, 0x067d81163616cd05ull,  // 8 to 11
-    0x592f37308c1eab90ull, 0x3d64e8510e545f0cull, 0x7fa920a4968fdce0ull, 0x35967d06048eda9cull,  // 12 to 15
-    0xc8a22ae9b0846217ull, 0x45aeb5e94d320271ull, 0x04903ffa19468f3eull, 0xe4e933854c42aa4cull,  // 16 to 19
-    0x51e68773f7368219ull, 0x8ffd73780d5743b9ull, 0x4ea532635416cea4ull, 0xab947aa4ff888aa5ull,  // 20 to 23
-    0x20826013e1fb38caull, 0x12158e00fe6ed2afull, 0xe7cb7c5a34a40771ull, 0x869149011d7c1708ull,  // 24 to 27
-    0xa22ce45fd4aefab9ull, 0x53be49f48d44f9f5ull, 0xe77a9c1ea259bce8ull, 0x7112a886e04c0dfbull,  // 28 to 31
-    0xb7e9843a27cb615bull, 0xbc60db85badb0c1full, 0xeae04534f1379d81ull, 0xfa1afd156fbf49a0ull,  // 32 to 35
-    0x2053367e3374b7dbull, 0xde692b06e239e98full, 0x73b2a5e24bcf9174ull, 0xe8ac13fe5230866cull,  // 36 to 39
-    0x5a6350baf031c053ull, 0xaec02a5a86ad262bull, 0x0f78c1f3d7b18435ull, 0x6fce585b97040e0eull,  // 40 to 43
-    0xcc6c07fa3f1fe3c1ull, 0x2509633d460b8adeull, 0x156c386fb1615c97ull, 0xa92fbd4859717589ull,  // 44 to 47
-    0x5054ccda0518c01dull, 0x86ed7d89a3d57ec3ull, 0x0a3e84022b4d6681ull, 0x9e6d30b69dc7bd89ull,  // 48 to 51
-    0x52c37208108e6c9aull, 0x945a5b8eea4de08full, 0xedad0b1c6f6dc59cull, 0x87ac0f24fc444740ull,  // 52 to 55
-    0x28e32d72c4991dd3ull, 0xf341b6dc65e8a94aull, 0xdc60e8bc439a5f18ull, 0xa303459adc34382aull,  // 56 to 59
+    0x771dbb480f05809dull, 0x2e5213dd425dce34ull, 0x88b15b80272aee37ull, 0x9d17c9dfa6a18fcdull,  // 0 to 3
+    0x54306bfd99c5afcfull, 0xfa713d12154cc557ull, 0x20c138cc8772255dull, 0x3241f0eb92c0042cull,  // 4 to 7
+    0x1dd16f68bc4785e5ull, 0xce91068ec43aaa27ull, 0x8ed05d1a891927e9ull, 0xdf55319d9781874eull,  // 8 to 11
+    0xb45612ebd1108e6full, 0x6167bcd41f90d81bull, 0x24b9d7556a2f06dfull, 0xa86742dd05a5e2f4ull,  // 12 to 15
+    0xfccfc685365bcf35ull, 0x3e029529282861c8ull, 0x9c1925a6fbecdddaull, 0xf9894cc731223890ull,  // 16 to 19
+    0xa3ae25b1a370f775ull, 0xb0e51aae5045b2a8ull, 0x5900a7337b9bbbe4ull, 0xfdd5082592b79247ull,  // 20 to 23
+    0xa48875a3f1fa8cacull, 0x742af1a0eee3d3bbull, 0x3c8fa362f1ca2f10ull, 0xa95eb074126c94b5ull,  // 24 to 27
+    0x84ac97a9b0b4c81aull, 0x490bb20ab4a216deull, 0x5f4b8977d8b4ce4full, 0x06024cb80b786b95ull,  // 28 to 31
+    0x7a194c0899b705ceull, 0xd52abe98f18bf191ull, 0xf5c933a8d6e4c726ull, 0x73ab09099afd848bull,  // 32 to 35
+    0x04b44d38cc79f99full, 0x53577885c89498e1ull, 0x7dc2ab2785eb7f0bull, 0xecd14b1b1957d03full,  // 36 to 39
+    0x9d3926e775174a0bull, 0x4954e273639ea4c8ull, 0x56aae51d1d7910ddull, 0x7326e9ba4a9f2b1cull,  // 40 to 43
+    0x721c9e25d35b078full, 0x6c2d3cf7ec1d803dull, 0x39594153a7aa69d2ull, 0xef1ed1d0be3baa4dull,  // 44 to 47
+    0xbb9feba991d0453aull, 0xb9bc9a02568f852aull, 0xf04cf8cbe9d1d29bull, 0x72e7c61a2a6c9c5bull,  // 48 to 51
+    0x0f56d28003ffd2ffull, 0xcdbb573f33c8e365ull, 0xdb72f23d3421ffbfull, 0x8bddd7f87784a485ull,  // 52 to 55
+    0xfc6e4630c71843f0ull, 0xa18e9a4beb6b3224ull, 0x3acdc5176080c193ull, 0x6feb6a677dff115dull,  // 56 to 59
 };
 
 TEST(ColourCsim, BuiltinPlotFramesAreThoseOfThePerPixelSpecification) {
