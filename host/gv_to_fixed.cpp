@@ -2,6 +2,7 @@
 #include "host/gv_to_fixed.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "host/quantise.hpp"
@@ -46,14 +47,17 @@ class snapped_planes {
     ex1_ = ex1, ey1_ = ey1, ex2_ = ex2, ey2_ = ey2;
   }
 
-  // The attribute `value_of(vertex)` at vertex k's rounded position.
+  // The attribute `value_of(vertex)` at each vertex's rounded position.
   template <class F>
-  double at(int k, F value_of) const {
-    if (!exact_) return value_of(t_.v[k]);
-    const double a0 = value_of(t_.v[0]), a1 = value_of(t_.v[1]) - a0, a2 = value_of(t_.v[2]) - a0;
+  std::array<double, 3> at(F value_of) const {
+    const std::array<double, 3> a{value_of(t_.v[0]), value_of(t_.v[1]), value_of(t_.v[2])};
+    if (!exact_) return a;
+    const double a1 = a[1] - a[0], a2 = a[2] - a[0];
     // The gradients of the plane through the exact vertices (Cramer's rule).
     const double gx = (a1 * ey2_ - a2 * ey1_) / det_, gy = (ex1_ * a2 - ex2_ * a1) / det_;
-    return a0 + gx * dx_[k] + gy * dy_[k];
+    std::array<double, 3> out;
+    for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(k)] = a[0] + gx * dx_[k] + gy * dy_[k];
+    return out;
   }
 
  private:
@@ -118,23 +122,26 @@ bool quantise_gv_triangle(const window_triangle& tri, const gv_texture_ref* text
     sy[k] = subpixels<C>(tri.v[k].y);
   }
   const snapped_planes planes(tri, sx, sy, 1 << C::subpixel_bits);
+  const auto q = planes.at([](const window_vertex& w) { return w.q; });
+  const std::array<std::array<double, 3>, 3> colour{planes.at([](const window_vertex& w) { return w.colour.r; }),
+                                                    planes.at([](const window_vertex& w) { return w.colour.g; }),
+                                                    planes.at([](const window_vertex& w) { return w.colour.b; })};
+  const auto s = planes.at([&](const window_vertex& w) { return w.uv_q.x - u_offset * w.q; });
+  const auto t = planes.at([&](const window_vertex& w) { return w.uv_q.y - v_offset * w.q; });
   for (int k = 0; k < 3; ++k) {
+    const auto i = static_cast<std::size_t>(k);
     auto& o = *out[k];
     o.x = hls::sint<C::coord_bits>(sx[k]);
     o.y = hls::sint<C::coord_bits>(sy[k]);
     auto attribute = [&](int a, double value, long long lo, long long hi) {
       o.a[static_cast<std::size_t>(a)] = hls::sint<raster::attribute_width>(round_clamp(value, lo, hi));
     };
-    auto at = [&](auto value_of) { return planes.at(k, value_of); };
-    attribute(raster::attr_colour_q, at([](const window_vertex& w) { return w.q; }) * q_unit, 0, 1LL << raster::colour_q_frac);
-    for (int c = 0; c < 3; ++c) {
-      attribute(raster::attr_red + c, at([c](const window_vertex& w) { return w.colour[c]; }) * channel_unit, 0,
-                static_cast<long long>(channel_unit));
+    attribute(raster::attr_colour_q, q[i] * q_unit, 0, 1LL << raster::colour_q_frac);
+    for (std::size_t c = 0; c < 3; ++c) {
+      attribute(raster::attr_red + static_cast<int>(c), colour[c][i] * channel_unit, 0, static_cast<long long>(channel_unit));
     }
-    attribute(raster::attr_s, at([&](const window_vertex& w) { return w.uv_q.x - u_offset * w.q; }) * st_unit, -attribute_max - 1,
-              attribute_max);
-    attribute(raster::attr_t, at([&](const window_vertex& w) { return w.uv_q.y - v_offset * w.q; }) * st_unit, -attribute_max - 1,
-              attribute_max);
+    attribute(raster::attr_s, s[i] * st_unit, -attribute_max - 1, attribute_max);
+    attribute(raster::attr_t, t[i] * st_unit, -attribute_max - 1, attribute_max);
   }
   if (subpixel_twice_area(sx, sy) <= 0) {
     ++stats.degenerate;
