@@ -4,16 +4,37 @@
 #include <GL/osmesa.h>
 
 #include <cstring>
+#include <vector>
 
 namespace tailor::gl {
 
+namespace {
+
+using P = gv::pixel_format;
+static_assert(P::slot_bits <= 16, "write_back: a table of every slot value");
+
+// A bank-word slot's bits to the 8-bit channels GL reads (bit replication), for every value a
+// slot can hold: built once from unpack_word, so the layout has one source.
+const std::vector<std::array<std::uint8_t, 3>>& widened_slots() {
+  static const auto table = [] {
+    std::vector<std::array<std::uint8_t, 3>> t(std::size_t{1} << P::slot_bits);
+    auto widen = [](std::uint64_t v) { return static_cast<std::uint8_t>((v << 3) | (v >> 2)); };
+    for (std::uint32_t v = 0; v < t.size(); ++v) {
+      const auto px = raster::unpack_word<P>(v)[0];
+      t[v] = {widen(px.r.to_uint64()), widen(px.g.to_uint64()), widen(px.b.to_uint64())};
+    }
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
 std::array<std::uint8_t, 3> window_pixel(const context& c, const std::vector<std::uint32_t>& frame, int x, int y) {
-  using P = gv::pixel_format;
   const int row = c.height - 1 - y;
   const auto word = frame[static_cast<std::size_t>(row * gv::width + x) / P::pixels_per_word];
-  const auto px = raster::unpack_word<P>(word)[static_cast<std::size_t>(x % P::pixels_per_word)];
-  auto widen = [](std::uint64_t v) { return static_cast<std::uint8_t>((v << 3) | (v >> 2)); };
-  return {widen(px.r.to_uint64()), widen(px.g.to_uint64()), widen(px.b.to_uint64())};
+  const int slot = x % P::pixels_per_word;
+  return widened_slots()[(word >> (slot * P::slot_bits)) & ((1u << P::slot_bits) - 1)];
 }
 
 void write_back(context& c) {
