@@ -29,7 +29,6 @@ void set_capability(context& c, GLenum cap, bool on) {
   if (cap == GL_COLOR_MATERIAL && on) tailor::gl::apply_colour_material(c);
 }
 
-
 template <class T, class Convert>
 void get(GLenum pname, T* out, Convert&& convert) {
   TAILOR_GL_CONTEXT();

@@ -34,17 +34,23 @@ raster::pixel<P, V> texel_of(const std::uint8_t* rgba) {
 // triangles) the exact plane is no better a guess, and the vertices keep their values.
 class snapped_planes {
  public:
-  snapped_planes(const window_triangle& t, const long long (&sx)[3], const long long (&sy)[3], double subpixel) : t_(t) {
-    const double ex1 = t.v[1].x - t.v[0].x, ey1 = t.v[1].y - t.v[0].y, ex2 = t.v[2].x - t.v[0].x, ey2 = t.v[2].y - t.v[0].y;
-    det_ = ex1 * ey2 - ex2 * ey1;
-    const double snapped = static_cast<double>((sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0])) /
-                           (subpixel * subpixel);
-    exact_ = det_ != 0 && snapped / det_ >= 0.5 && snapped / det_ <= 2;
+  // `twice_area`: subpixel_twice_area() of the rounded vertices.
+  snapped_planes(const window_triangle& t, const long long (&sx)[3], const long long (&sy)[3], long long twice_area, double subpixel)
+      : t_(t),
+        ex1_(t.v[1].x - t.v[0].x),
+        ey1_(t.v[1].y - t.v[0].y),
+        ex2_(t.v[2].x - t.v[0].x),
+        ey2_(t.v[2].y - t.v[0].y),
+        det_(ex1_ * ey2_ - ex2_ * ey1_) {
+    // subpixel_twice_area() is positive counter-clockwise with y down, det_ the other way.
+    if (det_ != 0) {
+      const double ratio = -static_cast<double>(twice_area) / (subpixel * subpixel) / det_;
+      exact_ = ratio >= 0.5 && ratio <= 2;
+    }
     for (int k = 0; k < 3; ++k) {
       dx_[k] = static_cast<double>(sx[k]) / subpixel - t.v[0].x;
       dy_[k] = static_cast<double>(sy[k]) / subpixel - t.v[0].y;
     }
-    ex1_ = ex1, ey1_ = ey1, ex2_ = ex2, ey2_ = ey2;
   }
 
   // The attribute `value_of(vertex)` at each vertex's rounded position.
@@ -62,7 +68,7 @@ class snapped_planes {
 
  private:
   const window_triangle& t_;
-  double det_ = 0, ex1_ = 0, ey1_ = 0, ex2_ = 0, ey2_ = 0;
+  double ex1_, ey1_, ex2_, ey2_, det_;
   double dx_[3] = {}, dy_[3] = {};
   bool exact_ = false;
 };
@@ -121,7 +127,8 @@ bool quantise_gv_triangle(const window_triangle& tri, const gv_texture_ref* text
     sx[k] = subpixels<C>(tri.v[k].x);
     sy[k] = subpixels<C>(tri.v[k].y);
   }
-  const snapped_planes planes(tri, sx, sy, 1 << C::subpixel_bits);
+  const long long twice_area = subpixel_twice_area(sx, sy);
+  const snapped_planes planes(tri, sx, sy, twice_area, 1 << C::subpixel_bits);
   const auto q = planes.at([](const window_vertex& w) { return w.q; });
   const std::array<std::array<double, 3>, 3> colour{planes.at([](const window_vertex& w) { return w.colour.r; }),
                                                     planes.at([](const window_vertex& w) { return w.colour.g; }),
@@ -143,7 +150,7 @@ bool quantise_gv_triangle(const window_triangle& tri, const gv_texture_ref* text
     attribute(raster::attr_s, s[i] * st_unit, -attribute_max - 1, attribute_max);
     attribute(raster::attr_t, t[i] * st_unit, -attribute_max - 1, attribute_max);
   }
-  if (subpixel_twice_area(sx, sy) <= 0) {
+  if (twice_area <= 0) {
     ++stats.degenerate;
     return false;
   }
