@@ -7,6 +7,11 @@ set(unit_label unit)
 if(TAILOR_SANITIZE)
   set(unit_label sanitize)
 endif()
+# The tests' own objects at -O1 (the libraries they test keep the build type's -O3): -O3 spends
+# twice as long compiling a test as -O1, and the suite runs no faster for it.
+if(NOT TAILOR_SANITIZE)
+  add_compile_options(-O1)
+endif()
 
 # ---- unit ----
 add_executable(unit_tests
