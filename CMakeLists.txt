@@ -24,6 +24,8 @@ add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Wno-parenthes
 # tests and the fuzzers (cmake/TailorSanitize.cmake; scripts/test builds it in build-sanitize).
 option(TAILOR_SANITIZE "Build the unit tests and fuzzers only, with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+# The generator's catalogues only trace each block once: -O1 compiles them in half the time.
+set(TAILOR_CATALOGUE_OPTIMISATION -O1)
 if(TAILOR_SANITIZE)
   include(TailorSanitize)
 endif()

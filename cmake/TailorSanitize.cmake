@@ -14,3 +14,7 @@ foreach(config RELEASE RELWITHDEBINFO MINSIZEREL DEBUG)
   set(CMAKE_CXX_FLAGS_${config} "-O1")
 endforeach()
 
+# The generator's catalogues (every block traced, raster/catalogue.cpp and the like) at -O0:
+# under the sanitizers -O1 compiles the raster catalogue alone in three and a half minutes,
+# the longest job of the build; the fuzzers and tests run them once a block.
+set(TAILOR_CATALOGUE_OPTIMISATION -O0)

@@ -1,6 +1,6 @@
 # Example blocks that exercise every construct of the HLS core.
 add_library(tailor_examples catalogue.cpp)
-target_compile_options(tailor_examples PRIVATE -O1)  # a catalogue, as raster/CMakeLists.txt says
+target_compile_options(tailor_examples PRIVATE ${TAILOR_CATALOGUE_OPTIMISATION})  # the generator's catalogue (CMakeLists.txt)
 target_link_libraries(tailor_examples PUBLIC tailor_hls)
 
 # Shading units of a user's own, one registration each: the generator knows the configuration's

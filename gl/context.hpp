@@ -56,6 +56,14 @@ struct context {
   // enabled lights and the normal matrix, taken at glBegin.
   std::vector<host::light_source> primitive_lights;
   glm::dmat3 primitive_normal_matrix{1};
+  // The vertex pipeline's working polygons (gl/pipeline.cpp), kept so that a triangle on its
+  // way to the driver allocates nothing: the polygon in clip space, its window points (x, y
+  // up, depth, clip w), and one triangle's window vertices.
+  struct pipeline_scratch {
+    std::vector<pipeline_vertex> polygon;
+    std::vector<glm::dvec4> window;
+    std::vector<host::window_vertex> triangle;
+  } scratch;
 
   // Selection (GL_SELECT), done on the host.
   std::vector<GLuint> name_stack;

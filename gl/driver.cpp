@@ -31,6 +31,7 @@ driver::driver(std::unique_ptr<board_link> link, std::string stats_path)
 driver::~driver() {
   try {
     flush();
+    account();
     write_stats();
   } catch (const std::exception& e) {
     std::cerr << "tailor gl: " << e.what() << "\n";
@@ -39,6 +40,7 @@ driver::~driver() {
 
 void driver::clear(bool colour, const std::array<int, 3>& background, bool depth) {
   flush();
+  if (colour) account();
   if (colour && (frames_.back().batches > 0 || frames_.back().frame > 0 || frames_.size() > 1)) {
     frame_stats next;
     next.frame = frames_.back().frame + 1;
@@ -48,7 +50,8 @@ void driver::clear(bool colour, const std::array<int, 3>& background, bool depth
 }
 
 void driver::draw(const host::window_triangle& t, const texture_object* texture, GLuint texture_name, const depth_state& depth) {
-  if (!batch_.empty() && (depth != batch_depth_ || batch_.size() >= batch_limit)) flush();
+  const std::size_t open = batch_sent_ + batch_.size();
+  if (open > 0 && (depth != batch_depth_ || open >= batch_limit)) flush();
   batch_depth_ = depth;
   host::gv_texture_ref ref;
   if (texture != nullptr) {
@@ -85,15 +88,31 @@ void driver::draw(const host::window_triangle& t, const texture_object* texture,
   if (host::quantise_gv_triangle(t, texture != nullptr ? &ref : nullptr, fixed, q)) batch_.push_back(fixed);
   frames_.back().degenerate += q.degenerate;
   frames_.back().no_pixel += q.no_pixel;
+  if (link_->part_size() > 0 && batch_.size() >= link_->part_size()) send_part();
+}
+
+void driver::send_part() {
+  if (batch_.empty()) return;
+  frames_.back().command_bytes += 4LL * static_cast<long long>(batch_.size()) * raster::triangle_layout<gv>::words;
+  batch_sent_ += batch_.size();
+  link_->draw(batch_, batch_depth_.func, batch_depth_.write);
+  batch_.clear();
 }
 
 void driver::flush() {
-  if (batch_.empty()) return;
+  send_part();
+  if (batch_sent_ == 0) return;
   auto& f = frames_.back();
-  f.triangles += static_cast<long long>(batch_.size());
+  f.triangles += static_cast<long long>(batch_sent_);
   ++f.batches;
-  const auto r = link_->draw(batch_, batch_depth_.func, batch_depth_.write);
-  f.command_bytes += 4LL * static_cast<long long>(batch_.size()) * raster::triangle_layout<gv>::words;
+  f.texture_evictions = cache_.counts().evictions;
+  batch_sent_ = 0;
+  batch_textures_.clear();
+}
+
+void driver::account() {
+  const auto r = link_->drawn();
+  auto& f = frames_.back();
   f.cycles += r.cycles;
   f.fragments += at(r.status, "fragments") + at(r.status, "pixels_fragments");
   f.pixels_written += at(r.status, "pixels_written");
@@ -102,13 +121,11 @@ void driver::flush() {
     const auto starved = r.cycles > busy ? r.cycles - busy : 0;
     f.limiting_stage = at(r.status, "walk_stalled") >= starved ? "fill" : "setup";
   }
-  f.texture_evictions = cache_.counts().evictions;
-  batch_.clear();
-  batch_textures_.clear();
 }
 
 const std::vector<std::uint32_t>& driver::frame() {
   flush();
+  account();
   write_stats();
   return link_->frame();
 }

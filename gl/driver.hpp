@@ -52,24 +52,30 @@ class driver {
     flush();
     cache_.forget(name);
   }
-  // Sends the batch being built.
+  // Ends the batch being built: its last part sent.
   void flush();
   // The frame as the board holds it (after a flush).
   const std::vector<std::uint32_t>& frame();
   bool depth(int width, int height, std::vector<std::uint16_t>& out) {
     flush();
+    account();
     return link_->depth(width, height, out);
   }
   const texture_cache_counts& texture_counts() const { return cache_.counts(); }
   const std::vector<frame_stats>& frames() const { return frames_; }
 
  private:
+  // Sends the triangles the batch has gathered since its last part.
+  void send_part();
+  // The costs of the draws sent, once they are drawn, into the frame's statistics.
+  void account();
   void write_stats() const;
 
   std::unique_ptr<board_link> link_;
   std::string stats_path_;
   texture_cache cache_;
-  std::vector<raster::input_triangle<gv, hls::value_domain>> batch_;
+  std::vector<raster::input_triangle<gv, hls::value_domain>> batch_;  // not yet sent
+  std::size_t batch_sent_ = 0;  // triangles of the batch sent in parts
   std::map<texture_cache::key, std::uint32_t> batch_textures_;  // the batch's textures and their bases
   depth_state batch_depth_;
   std::vector<std::uint32_t> upload_;

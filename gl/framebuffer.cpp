@@ -28,36 +28,59 @@ const std::vector<std::array<std::uint8_t, 3>>& widened_slots() {
   return table;
 }
 
+// Pixel x of a row's word, widened.
+const std::array<std::uint8_t, 3>& pixel_of_word(const std::vector<std::array<std::uint8_t, 3>>& widened, std::uint32_t word, int x) {
+  return widened[(word >> (x % P::pixels_per_word * P::slot_bits)) & ((1u << P::slot_bits) - 1)];
+}
+
 }  // namespace
 
 std::array<std::uint8_t, 3> window_pixel(const context& c, const std::vector<std::uint32_t>& frame, int x, int y) {
   const int row = c.height - 1 - y;
   const auto word = frame[static_cast<std::size_t>(row * gv::width + x) / P::pixels_per_word];
-  const int slot = x % P::pixels_per_word;
-  return widened_slots()[(word >> (slot * P::slot_bits)) & ((1u << P::slot_bits) - 1)];
+  return pixel_of_word(widened_slots(), word, x);
 }
+
+namespace {
+
+// The frame's rows into the caller's buffer, `put` writing one pixel's bytes: the format's
+// choice made once a frame, not once a pixel.
+template <int Bytes, class Put>
+void write_rows(const context& c, const std::vector<std::uint32_t>& frame, Put&& put) {
+  const auto& widened = widened_slots();
+  const int stride = c.row_length > 0 ? c.row_length : c.width;
+  auto* base = static_cast<std::uint8_t*>(c.buffer);
+  for (int y = 0; y < c.height; ++y) {
+    const int row = c.y_up ? y : c.height - 1 - y;
+    std::uint8_t* out = base + static_cast<std::size_t>(row) * stride * Bytes;
+    const std::uint32_t* words = &frame[static_cast<std::size_t>(c.height - 1 - y) * gv::width / P::pixels_per_word];
+    for (int x = 0; x < c.width; ++x, out += Bytes) {
+      put(out, pixel_of_word(widened, words[x / P::pixels_per_word], x));
+    }
+  }
+}
+
+}  // namespace
 
 void write_back(context& c) {
   if (c.buffer == nullptr) return;
   const auto& frame = c.board->frame();
-  const int stride = c.row_length > 0 ? c.row_length : c.width;
-  const int bytes = c.format == OSMESA_RGB ? 3 : c.format == OSMESA_RGB_565 ? 2 : 4;
-  auto* base = static_cast<std::uint8_t*>(c.buffer);
-  for (int y = 0; y < c.height; ++y) {
-    const int row = c.y_up ? y : c.height - 1 - y;
-    std::uint8_t* out = base + static_cast<std::size_t>(row) * stride * bytes;
-    for (int x = 0; x < c.width; ++x, out += bytes) {
-      const auto p = window_pixel(c, frame, x, y);
-      switch (c.format) {
-        case OSMESA_RGBA: out[0] = p[0], out[1] = p[1], out[2] = p[2], out[3] = 255; break;
-        case OSMESA_BGRA: out[0] = p[2], out[1] = p[1], out[2] = p[0], out[3] = 255; break;
-        case OSMESA_RGB: out[0] = p[0], out[1] = p[1], out[2] = p[2]; break;
-        default: {
-          const std::uint16_t v = static_cast<std::uint16_t>(((p[0] >> 3) << 11) | ((p[1] >> 2) << 5) | (p[2] >> 3));
-          std::memcpy(out, &v, 2);
-        }
-      }
-    }
+  using rgb = std::array<std::uint8_t, 3>;
+  switch (c.format) {
+    case OSMESA_RGBA:
+      write_rows<4>(c, frame, [](std::uint8_t* out, const rgb& p) { out[0] = p[0], out[1] = p[1], out[2] = p[2], out[3] = 255; });
+      break;
+    case OSMESA_BGRA:
+      write_rows<4>(c, frame, [](std::uint8_t* out, const rgb& p) { out[0] = p[2], out[1] = p[1], out[2] = p[0], out[3] = 255; });
+      break;
+    case OSMESA_RGB:
+      write_rows<3>(c, frame, [](std::uint8_t* out, const rgb& p) { out[0] = p[0], out[1] = p[1], out[2] = p[2]; });
+      break;
+    default:
+      write_rows<2>(c, frame, [](std::uint8_t* out, const rgb& p) {
+        const auto v = static_cast<std::uint16_t>(((p[0] >> 3) << 11) | ((p[1] >> 2) << 5) | (p[2] >> 3));
+        std::memcpy(out, &v, 2);
+      });
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <stdexcept>
 
 #include "gl/context.hpp"
 #include "gl/framebuffer.hpp"
@@ -35,7 +36,9 @@ context* create(GLenum format, GLint depth_bits) {
     return nullptr;
   }
   try {
-    auto link = tailor::gl::make_board_link(env("TAILOR_VIEW", "csim"));
+    const auto overlap = env("TAILOR_OVERLAP", "1");
+    if (overlap != "0" && overlap != "1") throw std::invalid_argument("TAILOR_OVERLAP: '" + overlap + "' is not 0 or 1");
+    auto link = tailor::gl::make_board_link(env("TAILOR_VIEW", "csim"), overlap == "1");
     return new context(format, depth_bits, std::make_unique<tailor::gl::driver>(std::move(link), env("TAILOR_STATS", "")));
   } catch (const std::exception& e) {
     std::cerr << "tailor gl: OSMesaCreateContext: " << e.what() << "\n";

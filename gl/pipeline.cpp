@@ -63,9 +63,8 @@ void for_each_plane(const gl_state& s, F&& f) {
   }
 }
 
-struct window_point {
-  double x = 0, y = 0, z = 0, w = 1;  // window x, y (y up), depth in [0, 1], clip w
-};
+// A clip-space position in the window: x, y (y up), depth in [0, 1], and the clip w.
+using window_point = glm::dvec4;
 
 window_point to_window(const gl_state& s, const glm::dvec4& clip) {
   const double inv_w = 1 / clip.w;
@@ -190,8 +189,8 @@ struct polygon_setup {
 // and texel coordinates, the cut to the window, and the fan.
 void send_triangle(context& c, const polygon_setup& p, const std::array<const pipeline_vertex*, 3>& tri) {
   const auto& s = c.s;
-  std::vector<host::window_vertex> out;
-  out.reserve(8);
+  auto& out = c.scratch.triangle;
+  out.clear();
   for (const pipeline_vertex* v : tri) {
     const auto w = to_window(s, v->clip);
     host::window_vertex o;
@@ -251,10 +250,12 @@ void send_triangle(context& c, const polygon_setup& p, const std::array<const pi
   }
 }
 
-// A polygon in clip space to the driver's window triangles: flat colour, clipping, facing and
-// culling, selection, then each triangle of its fan subdivided where colour needs it.
-void rasterise_polygon(context& c, std::vector<pipeline_vertex> poly, const pipeline_vertex* flat) {
+// The polygon in c.scratch.polygon (clip space) to the driver's window triangles: flat colour,
+// clipping, facing and culling, selection, then each triangle of its fan subdivided where
+// colour needs it.
+void rasterise_polygon(context& c, const pipeline_vertex* flat) {
   auto& s = c.s;
+  auto& poly = c.scratch.polygon;
   if (flat != nullptr) {
     const auto front = flat->front, back = flat->back;
     for (auto& v : poly) v.front = front, v.back = back;
@@ -266,8 +267,8 @@ void rasterise_polygon(context& c, std::vector<pipeline_vertex> poly, const pipe
     poly = host::clip_polygon(poly, plane);
   });
   if (poly.size() < 3) return;
-  std::vector<window_point> win;
-  win.reserve(poly.size());
+  auto& win = c.scratch.window;
+  win.clear();
   for (const auto& v : poly) win.push_back(to_window(s, v.clip));
   double area = 0;  // twice the area, y up: positive counter-clockwise
   for (std::size_t k = 1; k + 1 < win.size(); ++k) {
@@ -352,7 +353,8 @@ pipeline_vertex process_vertex(context& c, const glm::dvec4& object) {
 
 void draw_triangle(context& c, const pipeline_vertex& a, const pipeline_vertex& b, const pipeline_vertex& d,
                    const pipeline_vertex& provoking) {
-  rasterise_polygon(c, {a, b, d}, c.s.shade_model == GL_FLAT ? &provoking : nullptr);
+  c.scratch.polygon.assign({a, b, d});
+  rasterise_polygon(c, c.s.shade_model == GL_FLAT ? &provoking : nullptr);
 }
 
 namespace {
@@ -365,7 +367,8 @@ void draw_window_quad(context& c, const pipeline_vertex& from, const pipeline_ve
   // moved window x and y at the end's w and depth, so that the rest of the pipeline (the
   // divide, q, depth, clipping to the window) treats it as any vertex.
   const auto& s = c.s;
-  std::vector<pipeline_vertex> quad;
+  auto& quad = c.scratch.polygon;
+  quad.clear();
   for (int k = 0; k < 4; ++k) {
     pipeline_vertex v = end[static_cast<std::size_t>(k)] == 0 ? from : to;
     const double w = v.clip.w;
@@ -374,7 +377,7 @@ void draw_window_quad(context& c, const pipeline_vertex& from, const pipeline_ve
     v.clip.y = ((corners[static_cast<std::size_t>(k)].y - vp[1]) / (0.5 * vp[3]) - 1) * w;
     quad.push_back(v);
   }
-  rasterise_polygon(c, quad, c.s.shade_model == GL_FLAT ? &to : nullptr);
+  rasterise_polygon(c, c.s.shade_model == GL_FLAT ? &to : nullptr);
 }
 
 template <class V>

@@ -91,7 +91,10 @@ class builder {
   std::uint32_t narrow_masked(const node& n);  // a part of x & constant as the AND of parts
   std::string key_of(const node& n) const;
 
-  static inline thread_local builder* innermost_ = nullptr;
+  // initial-exec: a shared library that holds the C-sim (libOSMesa.so.8) would otherwise ask
+  // __tls_get_addr for it at every hls::scope, 3% of a GL program's time. The library is
+  // loaded with the program, or dlopen'ed into the static TLS space glibc keeps for that.
+  [[gnu::tls_model("initial-exec")]] static inline thread_local builder* innermost_ = nullptr;
 
   module& m_;
   int serial_;

@@ -1,6 +1,6 @@
 # The generator command (its command line is the library tailor::gen, in gen/).
 add_library(tailor_catalogue catalogue.cpp)
-target_compile_options(tailor_catalogue PRIVATE -O1)  # a catalogue, as raster/CMakeLists.txt says
+target_compile_options(tailor_catalogue PRIVATE ${TAILOR_CATALOGUE_OPTIMISATION})  # the generator's catalogue (CMakeLists.txt)
 target_link_libraries(tailor_catalogue PUBLIC tailor_examples tailor_raster tailor_board)
 tailor_shading_units_register(tailor_catalogue)  # the tailor_shading_unit() calls (examples/CMakeLists.txt)
 

@@ -100,6 +100,12 @@ if(TAILOR_GL_TEST_OURS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_depth> $<TARGET_FILE_DIR:tailor_osmesa>
                    ${GL_TEST_OUT}/views/depth)
   set_tests_properties(gl_views.depth PROPERTIES LABELS gl TIMEOUT 600)
+  # The C-sim's thread (TAILOR_OVERLAP) where the driver sends most: frames of several
+  # batches, and texture uploads between them that evict textures drawn before.
+  add_test(NAME gl_views.texture_overflow_overlap
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_texture_overflow>
+                   $<TARGET_FILE_DIR:tailor_osmesa> ${GL_TEST_OUT}/views/texture_overflow csim-serial)
+  set_tests_properties(gl_views.texture_overflow_overlap PROPERTIES LABELS gl TIMEOUT 300)
 endif()
 
 # docs/gl.md's example: a program built against Mesa, run on our library.
