@@ -35,7 +35,7 @@ using namespace hls::literals;
 template <class C>
 using colour_depth_buffer = depth_buffer<depth16, colour_words<C>>;
 template <class D>
-using colour_sampler = texture_sampler<texel_format::rgb555, colour_texel_int_bits, colour_divider::uv_frac, 9, 3, D>;
+using colour_sampler = texture_sampler<texel_format::rgb555, colour_texel_int_bits, colour_sample_frac, 9, 3, D>;
 
 // A pair of pixels (one bank word) beside its depth test.
 template <class C, class D>

@@ -20,10 +20,10 @@ namespace tailor::raster {
 // other texels than GL near the horizon.
 inline constexpr int colour_q_frac = 24, colour_channel_frac = 8, colour_st_frac = 12;
 
-// The divider and the sampler of the colour configurations (S11.24 s and t, u and v S11.8,
+// The divider and the sampler of the colour configurations (S11.24 s and t, u and v S11.12,
 // sampled as S10.8 texel coordinates).
 using colour_divider = perspective_format_gv;
-inline constexpr int colour_texel_int_bits = 10;
+inline constexpr int colour_texel_int_bits = 10, colour_sample_frac = 8;
 
 template <class D>
 using rgb8 = std::array<hls::uint<8, D>, 3>;
@@ -71,15 +71,27 @@ perspective_sample<colour_divider::s_width, colour_divider::q_frac, D> divide_re
   return in;
 }
 
-// The sampler's request from the divided texel coordinates (saturated to its S10.8 range).
+// The sampler's request from the divided texel coordinates, to its 8 fraction bits and
+// saturated to its S10.8 range. A nearest texel is the one that holds u (the bits below
+// dropped: floor), so that u's 12 bits decide it; bilinear weights round to nearest.
 template <class D>
-sample_request<colour_texel_int_bits, colour_divider::uv_frac, D> texture_request(const texel_coords<colour_divider::uv_width, D>& uv,
-                                                                                  const texture_descriptor<D>& texture) {
-  using coordinate = texel_coordinate<colour_texel_int_bits, colour_divider::uv_frac, D>;
-  constexpr int width = 1 + colour_texel_int_bits + colour_divider::uv_frac;
-  sample_request<colour_texel_int_bits, colour_divider::uv_frac, D> req;
-  req.u = coordinate::from_raw_int(hls::saturate<hls::sint<width, D>>(uv.u));
-  req.v = coordinate::from_raw_int(hls::saturate<hls::sint<width, D>>(uv.v));
+sample_request<colour_texel_int_bits, colour_sample_frac, D> texture_request(const texel_coords<colour_divider::uv_width, D>& uv,
+                                                                             const texture_descriptor<D>& texture) {
+  using coordinate = texel_coordinate<colour_texel_int_bits, colour_sample_frac, D>;
+  constexpr int width = 1 + colour_texel_int_bits + colour_sample_frac;
+  constexpr int drop = colour_divider::uv_frac - colour_sample_frac;
+  static_assert(drop >= 1, "texture_request: u and v have more fraction bits than the sampler");
+  using uv_raw = hls::sint<colour_divider::uv_width, D>;
+  auto to_sampler = [&](const uv_raw& x, const char* what) {
+    const hls::scope named{what};
+    const auto floored = hls::name(x >> drop, "floored");
+    const auto rounded = hls::name((x + hls::constant<(1 << (drop - 1))>{}) >> drop, "rounded");
+    return coordinate::from_raw_int(
+        hls::saturate<hls::sint<width, D>>(hls::name(hls::select(texture.bilinear, rounded, floored), "sampled")));
+  };
+  sample_request<colour_texel_int_bits, colour_sample_frac, D> req;
+  req.u = to_sampler(uv.u, "u");
+  req.v = to_sampler(uv.v, "v");
   req.texture = texture;
   return req;
 }

@@ -157,10 +157,12 @@ struct perspective_divider : hls::block<D> {
 };
 
 // The geometric-visualisation preset's widths (512x384, textures up to 1024x1024 texels,
-// q = near/w with 24 fraction bits): s and t S11.24, u and v S11.8 (two tiles of the
-// largest texture either way, 8 fraction bits for bilinear weights).
-using perspective_format_gv = perspective_format<36, 24, 24, 20, 8>;
+// q = near/w with 24 fraction bits): s and t S11.24, u and v S11.12 (two tiles of the
+// largest texture either way). The sampler takes 8 fraction bits for its bilinear weights;
+// the 4 more decide a nearest texel, which 8 bits rounded picked wrongly within 1/512 texel
+// of a texel's edge (raster/colour_shade.hpp, texture_request).
+using perspective_format_gv = perspective_format<36, 24, 24, 24, 12>;
 template <class D>
-using perspective_divider_gv = perspective_divider<36, 24, 24, 20, 8, D>;
+using perspective_divider_gv = perspective_divider<36, 24, 24, 24, 12, D>;
 
 }  // namespace tailor::raster

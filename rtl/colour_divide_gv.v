@@ -33,8 +33,8 @@
 //   output divided_data_job_colour_1         uint<8> U8.0
 //   output divided_data_job_colour_2         uint<8> U8.0
 //   output divided_data_job_textured         uint<1> U1.0
-//   output divided_data_uv_u                 sint<20> S19.0
-//   output divided_data_uv_v                 sint<20> S19.0
+//   output divided_data_uv_u                 sint<24> S23.0
+//   output divided_data_uv_v                 sint<24> S23.0
 //   output divided_data_texture_base         uint<19> U19.0
 //   output divided_data_texture_log2_width   uint<4> U4.0
 //   output divided_data_texture_log2_height  uint<4> U4.0
@@ -43,7 +43,7 @@
 //   output divided_data_texture_bilinear     uint<1> U1.0
 //   output idle                              uint<1> U1.0
 //
-// State: 2080 register bits.
+// State: 2096 register bits.
 // Pipeline divide: 10 stages, one item per cycle, all stages advance together.
 // ==============================================================================
 `default_nettype none
@@ -76,8 +76,8 @@ module colour_divide_gv (
   output wire        [7:0]   divided_data_job_colour_1,
   output wire        [7:0]   divided_data_job_colour_2,
   output wire                divided_data_job_textured,
-  output wire signed [19:0]  divided_data_uv_u,
-  output wire signed [19:0]  divided_data_uv_v,
+  output wire signed [23:0]  divided_data_uv_u,
+  output wire signed [23:0]  divided_data_uv_v,
   output wire        [18:0]  divided_data_texture_base,
   output wire        [3:0]   divided_data_texture_log2_width,
   output wire        [3:0]   divided_data_texture_log2_height,
@@ -149,9 +149,9 @@ module colour_divide_gv (
   reg                 p7_q_zero;
   reg                 p8_q_zero;
   reg                 p9_q_zero;
-  reg  signed [19:0]  p9_u_at_q_zero;
+  reg  signed [23:0]  p9_u_at_q_zero;
   reg  signed [67:0]  p9_t_product;
-  reg  signed [19:0]  p9_v_at_q_zero;
+  reg  signed [23:0]  p9_v_at_q_zero;
   reg         [16:0]  p1_pixel_data_job_word;
   reg         [16:0]  p2_pixel_data_job_word;
   reg         [16:0]  p3_pixel_data_job_word;
@@ -212,8 +212,8 @@ module colour_divide_gv (
   reg                 p8_pixel_data_job_textured;
   reg                 p9_pixel_data_job_textured;
   reg                 p10_pixel_data_job_textured;
-  reg  signed [19:0]  p10_u_quotient;
-  reg  signed [19:0]  p10_v_quotient;
+  reg  signed [23:0]  p10_u_quotient;
+  reg  signed [23:0]  p10_v_quotient;
   reg         [18:0]  p1_pixel_data_texture_base;
   reg         [18:0]  p2_pixel_data_texture_base;
   reg         [18:0]  p3_pixel_data_texture_base;
@@ -318,18 +318,18 @@ module colour_divide_gv (
   wire signed [31:0]  newton_3_recip = newton_3_recip_full[31:0];
   wire signed [67:0]  s_product = p8_pixel_data_s * p8_newton_3_recip;
   wire signed [67:0]  t_product = p8_pixel_data_t * p8_newton_3_recip;
-  wire signed [19:0]  u_at_q_zero = (p8_pixel_data_s < $signed(36'd0)) ? 20'h80000 : ((p8_pixel_data_s == 36'd0) ? 20'd0 : 20'h7ffff);
-  wire signed [19:0]  v_at_q_zero = (p8_pixel_data_t < $signed(36'd0)) ? 20'h80000 : ((p8_pixel_data_t == 36'd0) ? 20'd0 : 20'h7ffff);
-  wire signed [67:0]  _shr_227 = p9_s_product >>> 21;
-  wire signed [46:0]  u_aligned = $signed(_shr_227[46:0]) >>> p9_align;
-  wire signed [47:0]  u_rounded = $signed({u_aligned[46], u_aligned} + 48'd1) >>> 1;
-  wire signed [19:0]  _mux_249 = (u_rounded[47] & ~(&u_rounded[47:19])) ? 20'h80000 : u_rounded[19:0];
-  wire signed [19:0]  u_quotient = p9_q_zero ? p9_u_at_q_zero : ((~u_rounded[47] & |u_rounded[46:19]) ? 20'h7ffff : _mux_249);
-  wire signed [67:0]  _shr_267 = p9_t_product >>> 21;
-  wire signed [46:0]  v_aligned = $signed(_shr_267[46:0]) >>> p9_align;
-  wire signed [47:0]  v_rounded = $signed({v_aligned[46], v_aligned} + 48'd1) >>> 1;
-  wire signed [19:0]  _mux_279 = (v_rounded[47] & ~(&v_rounded[47:19])) ? 20'h80000 : v_rounded[19:0];
-  wire signed [19:0]  v_quotient = p9_q_zero ? p9_v_at_q_zero : ((~v_rounded[47] & |v_rounded[46:19]) ? 20'h7ffff : _mux_279);
+  wire signed [23:0]  u_at_q_zero = (p8_pixel_data_s < $signed(36'd0)) ? 24'h800000 : ((p8_pixel_data_s == 36'd0) ? 24'd0 : 24'h7fffff);
+  wire signed [23:0]  v_at_q_zero = (p8_pixel_data_t < $signed(36'd0)) ? 24'h800000 : ((p8_pixel_data_t == 36'd0) ? 24'd0 : 24'h7fffff);
+  wire signed [67:0]  _shr_227 = p9_s_product >>> 17;
+  wire signed [50:0]  u_aligned = $signed(_shr_227[50:0]) >>> p9_align;
+  wire signed [51:0]  u_rounded = $signed({u_aligned[50], u_aligned} + 52'd1) >>> 1;
+  wire signed [23:0]  _mux_249 = (u_rounded[51] & ~(&u_rounded[51:23])) ? 24'h800000 : u_rounded[23:0];
+  wire signed [23:0]  u_quotient = p9_q_zero ? p9_u_at_q_zero : ((~u_rounded[51] & |u_rounded[50:23]) ? 24'h7fffff : _mux_249);
+  wire signed [67:0]  _shr_267 = p9_t_product >>> 17;
+  wire signed [50:0]  v_aligned = $signed(_shr_267[50:0]) >>> p9_align;
+  wire signed [51:0]  v_rounded = $signed({v_aligned[50], v_aligned} + 52'd1) >>> 1;
+  wire signed [23:0]  _mux_279 = (v_rounded[51] & ~(&v_rounded[51:23])) ? 24'h800000 : v_rounded[23:0];
+  wire signed [23:0]  v_quotient = p9_q_zero ? p9_v_at_q_zero : ((~v_rounded[51] & |v_rounded[50:23]) ? 24'h7fffff : _mux_279);
   wire                _or_412 = (((p1_divide_valid | p2_divide_valid) | p3_divide_valid) | p4_divide_valid) | p5_divide_valid;
   wire                _or_416 = (((_or_412 | p6_divide_valid) | p7_divide_valid) | p8_divide_valid) | p9_divide_valid;
 
@@ -558,7 +558,7 @@ module colour_divide_gv (
   assign idle = ~(_or_416 | p10_divide_valid);
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, align_full[8:5], recip_estimate_full[59:32], newton_1_factor_full[61:32], newton_1_recip_full[63:32], newton_2_factor_full[61:32], newton_2_recip_full[63:32], newton_3_factor_full[61:32], newton_3_recip_full[63:32], _shr_227[67:47], _shr_267[67:47], 1'b0};
+  wire _unused = &{1'b0, align_full[8:5], recip_estimate_full[59:32], newton_1_factor_full[61:32], newton_1_recip_full[63:32], newton_2_factor_full[61:32], newton_2_recip_full[63:32], newton_3_factor_full[61:32], newton_3_recip_full[63:32], _shr_227[67:51], _shr_267[67:51], 1'b0};
 
 endmodule
 

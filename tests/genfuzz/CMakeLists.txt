@@ -65,7 +65,9 @@ set(genfuzz_avoid_args "")
 if(GENFUZZ_AVOID)
   set(genfuzz_avoid_args --avoid ${GENFUZZ_AVOID})
 endif()
-set(GENFUZZ_SEEDS 1 2 3 4 5 6 7 8 9 10 11 12)
+# A sample of six (each costs half a minute of the build): scripts/genfuzz's long run goes
+# through these seeds and every later one (docs/cosim.md, "The long run").
+set(GENFUZZ_SEEDS 1 2 3 4 5 6)
 # Emitted again with every equality printed as an inequality: all of them, so that a change in
 # what the tracer folds (or in the generator's choices) cannot move the one fault out of sight.
 # Each seed's random outputs hide many faults behind saturations; comparisons gate when()s.

@@ -70,24 +70,24 @@ endfunction()
 # 39.1-42.5 dB on these programs (35.1-40.8 dB if truncated), so the value here is about 2 dB
 # below that ceiling where the ceiling is under 42 dB. Where softpipe is further from llvmpipe
 # than this value (clipping, culling, matrix_stacks, primitives_smooth, bad_calls), its PSNR is the bar.
-# Five images miss the issue's bar (min of softpipe's PSNR and 40 dB) on our library today, and
-# primitives_flat, whose RGB555 ceiling is under 40 dB, misses 40 dB;
+# Three textured images miss the issue's bar (min of softpipe's PSNR and 40 dB) on our library
+# today, and primitives_flat, whose RGB555 ceiling is under 40 dB, misses 40 dB;
 # their value here is a regression floor, 1 dB under what the library measured, marked
 # "floor" (docs/gl.md, "Against Mesa", has the table and the reasons). The harness's softpipe
 # runs pass these floors trivially.
 gl_test(depth depth.c PSNR 38)
-gl_test(texture_nearest perspective_texture.c PSNR 33.2 DEFINE FILTER=GL_NEAREST)  # floor: measured 34.22
+gl_test(texture_nearest perspective_texture.c PSNR 34.1 DEFINE FILTER=GL_NEAREST)  # floor: measured 35.10
 gl_test(texture_linear perspective_texture.c PSNR 36.5 DEFINE FILTER=GL_LINEAR)  # floor: measured 37.50
 gl_test(primitives_flat primitives.c PSNR 37 DEFINE SHADE=GL_FLAT)
 gl_test(primitives_smooth primitives.c DEFINE SHADE=GL_SMOOTH)
 gl_test(culling culling.c)
-gl_test(matrix_stacks matrix_stacks.c PSNR 35.5)  # floor: measured 36.50
+gl_test(matrix_stacks matrix_stacks.c)
 gl_test(lighting lighting.c PSNR 39)
 gl_test(clipping clipping.c)
 gl_test(vertex_arrays vertex_arrays.c PSNR 38)
 gl_test(texture_overflow texture_overflow.c PSNR 35.7)  # floor: measured 36.78
 gl_test(display_lists display_lists.c)
-gl_test(colormap_1d colormap_1d.c PSNR 37.9)  # floor: measured 38.91
+gl_test(colormap_1d colormap_1d.c)
 gl_test(bad_calls bad_calls.c)
 gl_test(preload_glu preload_glu.c PSNR 39 GLU)
 

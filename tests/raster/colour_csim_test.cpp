@@ -178,24 +178,24 @@ TEST(ColourCsim, DroppingTrianglesThatHoldNoPixelCentreChangesNoPixel) {
 // Each frame of the built-in plot, drawn in order by one C-sim (its depth tags running on, a
 // real clear every 15th frame): FNV-1a of the colour bank's words (bytes, low first), recorded
 // from the per-pixel C-sim that colour_csim was before it stepped its planes along spans (and
-// recorded again when s and t gained fraction bits and vertices their plane-exact attributes:
-// GV_CSIM_PRINT_HASHES=1 prints them).
+// recorded again when s and t gained fraction bits and vertices their plane-exact attributes,
+// and when u and v did: GV_CSIM_PRINT_HASHES=1 prints them).
 constexpr std::uint64_t plot_frame_hashes[60] = {
-    0x771dbb480f05809dull, 0x2e5213dd425dce34ull, 0x88b15b80272aee37ull, 0x9d17c9dfa6a18fcdull,  // 0 to 3
-    0x54306bfd99c5afcfull, 0xfa713d12154cc557ull, 0x20c138cc8772255dull, 0x3241f0eb92c0042cull,  // 4 to 7
-    0x1dd16f68bc4785e5ull, 0xce91068ec43aaa27ull, 0x8ed05d1a891927e9ull, 0xdf55319d9781874eull,  // 8 to 11
-    0xb45612ebd1108e6full, 0x6167bcd41f90d81bull, 0x24b9d7556a2f06dfull, 0xa86742dd05a5e2f4ull,  // 12 to 15
-    0xfccfc685365bcf35ull, 0x3e029529282861c8ull, 0x9c1925a6fbecdddaull, 0xf9894cc731223890ull,  // 16 to 19
-    0xa3ae25b1a370f775ull, 0xb0e51aae5045b2a8ull, 0x5900a7337b9bbbe4ull, 0xfdd5082592b79247ull,  // 20 to 23
-    0xa48875a3f1fa8cacull, 0x742af1a0eee3d3bbull, 0x3c8fa362f1ca2f10ull, 0xa95eb074126c94b5ull,  // 24 to 27
-    0x84ac97a9b0b4c81aull, 0x490bb20ab4a216deull, 0x5f4b8977d8b4ce4full, 0x06024cb80b786b95ull,  // 28 to 31
-    0x7a194c0899b705ceull, 0xd52abe98f18bf191ull, 0xf5c933a8d6e4c726ull, 0x73ab09099afd848bull,  // 32 to 35
-    0x04b44d38cc79f99full, 0x53577885c89498e1ull, 0x7dc2ab2785eb7f0bull, 0xecd14b1b1957d03full,  // 36 to 39
-    0x9d3926e775174a0bull, 0x4954e273639ea4c8ull, 0x56aae51d1d7910ddull, 0x7326e9ba4a9f2b1cull,  // 40 to 43
-    0x721c9e25d35b078full, 0x6c2d3cf7ec1d803dull, 0x39594153a7aa69d2ull, 0xef1ed1d0be3baa4dull,  // 44 to 47
-    0xbb9feba991d0453aull, 0xb9bc9a02568f852aull, 0xf04cf8cbe9d1d29bull, 0x72e7c61a2a6c9c5bull,  // 48 to 51
-    0x0f56d28003ffd2ffull, 0xcdbb573f33c8e365ull, 0xdb72f23d3421ffbfull, 0x8bddd7f87784a485ull,  // 52 to 55
-    0xfc6e4630c71843f0ull, 0xa18e9a4beb6b3224ull, 0x3acdc5176080c193ull, 0x6feb6a677dff115dull,  // 56 to 59
+    0x771dbb480f05809dull, 0x9973a9f83bed5a7bull, 0xd988a66fd9bc734bull, 0xbe0d757a5d1692adull,  // 0 to 3
+    0xe4140fc145d81c72ull, 0x7ae054bc263b721bull, 0x20c138cc8772255dull, 0x74de2e54fe4f2d96ull,  // 4 to 7
+    0x1dd16f68bc4785e5ull, 0xa5cd61fe519664e7ull, 0xe6b2a0bad2253d5bull, 0xa17b1a52753f3afaull,  // 8 to 11
+    0xdaaf99c49a46c91cull, 0xc92e1a5a11adf17bull, 0x41fc69f751a088f7ull, 0x5b31adef1c2c4a4cull,  // 12 to 15
+    0x6fe8675e31798c02ull, 0x6480185444ae3acaull, 0xa2d2f972478252d9ull, 0xe156d51d64cbc7adull,  // 16 to 19
+    0xa52f24cbb84e8810ull, 0x05410fe082b5c96eull, 0xa22fbb9ec8a872e0ull, 0x7f91af80c69a5b5bull,  // 20 to 23
+    0xb628056d03475dcdull, 0xaff24b512e591d3aull, 0xd8870e2a17653d01ull, 0xa64eae057d7196e2ull,  // 24 to 27
+    0x70f663ae538dce5eull, 0xc573cad3e8f05a81ull, 0x5f36025b4966cab6ull, 0xac29e7bbfea9a775ull,  // 28 to 31
+    0x3ac71aa4ae6b023eull, 0xe83f64f34c88ddb4ull, 0xf6fb6cfb2ec792aeull, 0xac2f7d17813070d5ull,  // 32 to 35
+    0xab2a583a75c5bcc6ull, 0x1ef09da11195bfb5ull, 0x6efe8d690c66899dull, 0x543a1b24e804ef70ull,  // 36 to 39
+    0x140871f80ebd8087ull, 0xa1e2c8d2a4670f5dull, 0xc3268fcbabb21c95ull, 0x7c146f9da60db4c3ull,  // 40 to 43
+    0x4238f444841c8463ull, 0xef540bcfd29d268eull, 0xe57e00b7b2206cccull, 0x82e8988a4f1417bfull,  // 44 to 47
+    0xbc1cc9d7cf9bc682ull, 0x67ab293a4a0bafdcull, 0x6fc692634fe77c85ull, 0x3179d86286f2a568ull,  // 48 to 51
+    0xdbb6405d28878e1eull, 0xdfa5224a737ceb9aull, 0xf56616f8ebb92ddbull, 0x8bddd7f87784a485ull,  // 52 to 55
+    0xc0c181b723c12d2eull, 0xd8208255ce6e406dull, 0x9a9bcbbb60fdd731ull, 0x6a0914c97409636dull,  // 56 to 59
 };
 
 TEST(ColourCsim, BuiltinPlotFramesAreThoseOfThePerPixelSpecification) {

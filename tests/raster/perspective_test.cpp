@@ -106,7 +106,7 @@ TEST(Perspective, ExhaustiveAtSmallWidthsWithinTheBound) {
 
 TEST(Perspective, SweepAtTheShippedWidthWithinTheBound) {
   using F = perspective_format_gv;
-  static_assert(F::s_width == 36 && F::q_frac == 24 && F::uv_width == 20 && F::uv_frac == 8);
+  static_assert(F::s_width == 36 && F::q_frac == 24 && F::uv_width == 24 && F::uv_frac == 12);
   constexpr long long s_max = (1ll << (F::s_width - 1)) - 1, s_min = -s_max - 1;
   constexpr long long q_top = (1ll << F::q_width) - 1;
   std::mt19937_64 rng(29);
@@ -139,12 +139,14 @@ TEST(Perspective, SweepAtTheShippedWidthWithinTheBound) {
   }
   EXPECT_GT(st.divisions, 10000000);
   EXPECT_GT(st.saturated, 0);
-  expect_within_bound<F>(st, "sweep s36.24 / q.24 -> u20.8 (perspective_divider_gv)");
+  expect_within_bound<F>(st, "sweep s36.24 / q.24 -> u24.12 (perspective_divider_gv)");
 }
 
 TEST(Perspective, PoliciesAndExactQuotients) {
   using F = perspective_format_gv;
-  constexpr long long largest = (1 << 19) - 1, smallest = -(1 << 19);
+  static_assert(F::uv_width == 24 && F::uv_frac == 12);
+  constexpr long long largest = (1 << 23) - 1, smallest = -(1 << 23);
+  constexpr long long texel = 1ll << F::uv_frac;  // 1.0 in u
   auto divide = [](long long s, long long t, long long q) {
     perspective_sample<F::s_width, F::q_frac, V> in;
     in.s = hls::sint<F::s_width>(s);
@@ -159,17 +161,17 @@ TEST(Perspective, PoliciesAndExactQuotients) {
   EXPECT_EQ(divide(0, (1ll << 35) - 1, 0), std::pair(0ll, largest));
   // Out of range saturates: 2048 texels and more, either sign; the smallest q.
   EXPECT_EQ(divide(1500 * one, -1500 * one, one / 2), std::pair(largest, smallest));
-  EXPECT_EQ(divide(1, -1, 1), std::pair(256ll, -256ll));  // 2^-24 / 2^-24 = 1 texel, in range
+  EXPECT_EQ(divide(1, -1, 1), std::pair(texel, -texel));  // 2^-24 / 2^-24 = 1 texel, in range
   EXPECT_EQ(divide(2048, -2048, 1), std::pair(largest, smallest));
   // Exact quotients come out exact: q = 1, 1/2, 3/4, and the largest q (just below 2).
-  EXPECT_EQ(divide(3 * one + one / 4, -one / 256, one), std::pair(3 * 256ll + 64, -1ll));
-  EXPECT_EQ(divide(-3 * one / 2, 1000 * one, one / 2), std::pair(-3 * 256ll, 2000 * 256ll));
-  EXPECT_EQ(divide(3 * one / 8, 300 * one, 3 * one / 4), std::pair(128ll, 400 * 256ll));
-  EXPECT_EQ(divide(2 * one - 1, -(2 * one - 1), 2 * one - 1), std::pair(256ll, -256ll));
-  // Rounding to nearest: 2/3 texel is 170.67 ulp, 4/3 is 341.33. A tie (1/512 texel is
+  EXPECT_EQ(divide(3 * one + one / 4, -one / 256, one), std::pair(3 * texel + texel / 4, -texel / 256));
+  EXPECT_EQ(divide(-3 * one / 2, 1000 * one, one / 2), std::pair(-3 * texel, 2000 * texel));
+  EXPECT_EQ(divide(3 * one / 8, 300 * one, 3 * one / 4), std::pair(texel / 2, 400 * texel));
+  EXPECT_EQ(divide(2 * one - 1, -(2 * one - 1), 2 * one - 1), std::pair(texel, -texel));
+  // Rounding to nearest: 2/3 texel is 2730.67 ulp, 4/3 is 5461.33. A tie (1/8192 texel is
   // 1/2 ulp) goes either way: the reciprocal of 1 is 1 - 2^-30, so here it goes toward 0.
-  EXPECT_EQ(divide(one, 2 * one, 3 * one / 2), std::pair(171ll, 341ll));
-  EXPECT_EQ(divide(-one / 512, one / 512, one), std::pair(0ll, 0ll));
+  EXPECT_EQ(divide(one, 2 * one, 3 * one / 2), std::pair(2731ll, 5461ll));
+  EXPECT_EQ(divide(-one / 8192, one / 8192, one), std::pair(0ll, 0ll));
 }
 
 TEST(Perspective, ReciprocalOfEveryMantissaWithin2ToMinus28) {
