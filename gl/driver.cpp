@@ -26,7 +26,7 @@ std::uint64_t at(const std::map<std::string, std::uint64_t>& m, const std::strin
 }  // namespace
 
 driver::driver(std::unique_ptr<board_link> link, std::string stats_path)
-    : link_(std::move(link)), stats_path_(std::move(stats_path)), cache_(texture_region_words) {}
+    : link_(std::move(link)), part_size_(link_->part_size()), stats_path_(std::move(stats_path)), cache_(texture_region_words) {}
 
 driver::~driver() {
   try {
@@ -88,7 +88,7 @@ void driver::draw(const host::window_triangle& t, const texture_object* texture,
   if (host::quantise_gv_triangle(t, texture != nullptr ? &ref : nullptr, fixed, q)) batch_.push_back(fixed);
   frames_.back().degenerate += q.degenerate;
   frames_.back().no_pixel += q.no_pixel;
-  if (link_->part_size() > 0 && batch_.size() >= link_->part_size()) send_part();
+  if (part_size_ > 0 && batch_.size() >= part_size_) send_part();
 }
 
 void driver::send_part() {

@@ -72,6 +72,7 @@ class driver {
   void write_stats() const;
 
   std::unique_ptr<board_link> link_;
+  std::size_t part_size_;  // the link's, asked once: a triangle's test, not a virtual call
   std::string stats_path_;
   texture_cache cache_;
   std::vector<raster::input_triangle<gv, hls::value_domain>> batch_;  // not yet sent

@@ -33,12 +33,15 @@ const std::array<std::uint8_t, 3>& pixel_of_word(const std::vector<std::array<st
   return widened[(word >> (x % P::pixels_per_word * P::slot_bits)) & ((1u << P::slot_bits) - 1)];
 }
 
+// The words of the frame row that holds window row y (y up; the frame's rows go down).
+const std::uint32_t* frame_row(const context& c, const std::vector<std::uint32_t>& frame, int y) {
+  return &frame[static_cast<std::size_t>(c.height - 1 - y) * gv::width / P::pixels_per_word];
+}
+
 }  // namespace
 
 std::array<std::uint8_t, 3> window_pixel(const context& c, const std::vector<std::uint32_t>& frame, int x, int y) {
-  const int row = c.height - 1 - y;
-  const auto word = frame[static_cast<std::size_t>(row * gv::width + x) / P::pixels_per_word];
-  return pixel_of_word(widened_slots(), word, x);
+  return pixel_of_word(widened_slots(), frame_row(c, frame, y)[x / P::pixels_per_word], x);
 }
 
 namespace {
@@ -53,7 +56,7 @@ void write_rows(const context& c, const std::vector<std::uint32_t>& frame, Put&&
   for (int y = 0; y < c.height; ++y) {
     const int row = c.y_up ? y : c.height - 1 - y;
     std::uint8_t* out = base + static_cast<std::size_t>(row) * stride * Bytes;
-    const std::uint32_t* words = &frame[static_cast<std::size_t>(c.height - 1 - y) * gv::width / P::pixels_per_word];
+    const std::uint32_t* words = frame_row(c, frame, y);
     for (int x = 0; x < c.width; ++x, out += Bytes) {
       put(out, pixel_of_word(widened, words[x / P::pixels_per_word], x));
     }
