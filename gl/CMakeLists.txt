@@ -1,7 +1,7 @@
 # libOSMesa.so.8: Tailor's OpenGL 1.1 front end with Mesa's OSMesa interface (docs/gl.md). It
 # takes the place of Mesa's library for an unchanged OSMesa program (LD_LIBRARY_PATH, or
-# LD_PRELOAD beside the system's libGL), and draws through the gv configuration in the view
-# TAILOR_VIEW names.
+# LD_PRELOAD beside the system's libGL), and draws through the configuration TAILOR_CONFIG names
+# (gv or ir) in the view TAILOR_VIEW names.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GL_HEADERS REQUIRED IMPORTED_TARGET osmesa)
 
@@ -22,15 +22,16 @@ add_custom_command(
   VERBATIM)
 
 add_library(tailor_osmesa SHARED
-  osmesa.cpp context.cpp framebuffer.cpp queries.cpp pipeline.cpp driver.cpp texture_cache.cpp board_links.cpp
+  osmesa.cpp context.cpp framebuffer.cpp queries.cpp pipeline.cpp driver.cpp texture_cache.cpp links.cpp gv_links.cpp
+  ir_links.cpp
   api_state.cpp api_transform.cpp api_vertex.cpp api_arrays.cpp api_lighting.cpp api_texture.cpp api_lists.cpp
   ${stubs})
-target_include_directories(tailor_osmesa PRIVATE ${TAILOR_GV_GEN})
+target_include_directories(tailor_osmesa PRIVATE ${TAILOR_GV_GEN} ${TAILOR_IR_GEN})
 # Mesa's headers only (GL/gl.h, GL/osmesa.h): the library is linked against nothing of Mesa's.
 target_include_directories(tailor_osmesa SYSTEM PRIVATE ${GL_HEADERS_INCLUDE_DIRS})
-target_link_libraries(tailor_osmesa PRIVATE tailor_host tailor_tb tailor_raster Vcolour_raster_gv tailor::verilated
+target_link_libraries(tailor_osmesa PRIVATE tailor_host tailor_tb tailor_raster Vcolour_raster_gv Vraster_ir tailor::verilated
                       nlohmann_json::nlohmann_json)
-add_dependencies(tailor_osmesa Vcolour_raster_gv_verilated)
+add_dependencies(tailor_osmesa Vcolour_raster_gv_verilated Vraster_ir_verilated)
 set_target_properties(tailor_osmesa PROPERTIES
   OUTPUT_NAME OSMesa
   VERSION 8.0.0

@@ -7,7 +7,6 @@
 #include <string>
 
 #include "gl/api.hpp"
-#include "gl/frame_colour.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/pipeline.hpp"
 #include "gl/queries.hpp"
@@ -72,7 +71,7 @@ const GLubyte* GLAPIENTRY glGetString(GLenum name) {
   switch (name) {
     case GL_VENDOR: return reinterpret_cast<const GLubyte*>("Tailor");
     case GL_RENDERER:
-      renderer = std::string("Tailor ") + tailor::gl::gv::name + " (" + c->board->view() + ")";
+      renderer = std::string("Tailor ") + c->board->configuration().name + " (" + c->board->view() + ")";
       return reinterpret_cast<const GLubyte*>(renderer.c_str());
     case GL_VERSION: return reinterpret_cast<const GLubyte*>("1.1 Tailor");
     case GL_EXTENSIONS: return reinterpret_cast<const GLubyte*>("");
@@ -121,8 +120,7 @@ void GLAPIENTRY glClear(GLbitfield mask) {
     const bool colour = (mask & GL_COLOR_BUFFER_BIT) != 0, depth = (mask & GL_DEPTH_BUFFER_BIT) != 0;
     if (!colour && !depth) return;
     const auto& k = c.s.clear_colour;
-    using tailor::gl::frame_channel;
-    c.board->clear(colour, {frame_channel(k.r), frame_channel(k.g), frame_channel(k.b)}, depth);
+    c.board->clear(colour, {std::clamp<double>(k.r, 0, 1), std::clamp<double>(k.g, 0, 1), std::clamp<double>(k.b, 0, 1)}, depth);
   });
 }
 

@@ -6,17 +6,9 @@
 #include <fstream>
 #include <iostream>
 
-#include "gl/frame_colour.hpp"
-#include "raster/triangle_fetch.hpp"
-
 namespace tailor::gl {
 
 namespace {
-
-// A batch's triangle list must fit in the banks past the texture region (docs/banks.md,
-// docs/gl.md): 5 words of each bank a triangle.
-constexpr std::size_t batch_limit = std::min<std::size_t>(
-    gv::max_triangles, (static_cast<std::size_t>(raster::bank_words) - texture_region_words) / raster::triangle_layout<gv>::groups);
 
 std::uint64_t at(const std::map<std::string, std::uint64_t>& m, const std::string& k) {
   const auto it = m.find(k);
@@ -26,7 +18,15 @@ std::uint64_t at(const std::map<std::string, std::uint64_t>& m, const std::strin
 }  // namespace
 
 driver::driver(std::unique_ptr<board_link> link, std::string stats_path)
-    : link_(std::move(link)), part_size_(link_->part_size()), stats_path_(std::move(stats_path)), cache_(texture_region_words) {}
+    : link_(std::move(link)),
+      config_(link_->configuration()),
+      part_size_(link_->part_size()),
+      stats_path_(std::move(stats_path)),
+      cache_(config_.texture_region_words) {}
+
+void driver::warn_once(const std::string& what) {
+  if (warned_.insert(what).second) std::cerr << "tailor gl: " << what << "\n";
+}
 
 driver::~driver() {
   try {
@@ -38,9 +38,16 @@ driver::~driver() {
   }
 }
 
-void driver::clear(bool colour, const std::array<int, 3>& background, bool depth) {
+void driver::clear(bool colour, const std::array<double, 3>& background, bool depth) {
+  if (config_.whole_frame && !colour) {
+    // A span buffer has no depth buffer to clear: each frame's list is resolved whole.
+    warn_once(std::string("glClear of the depth buffer alone: the ") + config_.name +
+              " configuration's span buffer resolves a frame's triangles together; not applied");
+    return;
+  }
   flush();
   if (colour) account();
+  if (colour && config_.whole_frame) batch_textures_.clear();
   if (colour && (frames_.back().batches > 0 || frames_.back().frame > 0 || frames_.size() > 1)) {
     frame_stats next;
     next.frame = frames_.back().frame + 1;
@@ -49,54 +56,73 @@ void driver::clear(bool colour, const std::array<int, 3>& background, bool depth
   link_->clear(colour, background, depth);
 }
 
-void driver::draw(const host::window_triangle& t, const texture_object* texture, GLuint texture_name, const depth_state& depth) {
-  const std::size_t open = batch_sent_ + batch_.size();
-  if (open > 0 && (depth != batch_depth_ || open >= batch_limit)) flush();
-  batch_depth_ = depth;
-  host::gv_texture_ref ref;
-  if (texture != nullptr) {
-    const texture_cache::key k{texture_name, texture->generation};
-    // One lookup a texture a batch: the batch's triangles share its place.
-    auto known = batch_textures_.find(k);
-    if (known == batch_textures_.end()) {
-      const auto words = static_cast<std::uint32_t>((static_cast<std::size_t>(texture->width) * texture->height + 1) / 2);
-      auto in_use = [&](const texture_cache::key& u) { return batch_textures_.count(u) != 0; };
-      auto p = cache_.place(k, words, in_use);
-      if (!p) {
-        flush();
-        p = cache_.place(k, words, in_use);
-      }
-      auto& f = frames_.back();
-      if (p->uploaded) {
-        upload_.clear();
-        // Texels scaled as vertex colours are: rounded to 5 bits as GL rounds.
-        scaled_.resize(texture->rgba.size());
-        for (std::size_t i = 0; i < scaled_.size(); ++i) scaled_[i] = frame_channel(texture->rgba[i]);
-        host::append_gv_texture_words(scaled_.data(), texture->width, texture->height, upload_);
-        link_->write_texture_words(p->base, upload_);
-        f.texture_bytes += 4LL * static_cast<long long>(upload_.size());
-        ++f.texture_misses;
-      } else {
-        ++f.texture_hits;
-      }
-      known = batch_textures_.emplace(k, p->base).first;
-    }
-    ref = {known->second, texture->width, texture->height};
+const texture_place* driver::place_texture(const texture_object& texture, GLuint name) {
+  const texture_cache::key k{name, texture.generation};
+  // One lookup a texture a batch: the batch's triangles share its place.
+  if (const auto known = batch_textures_.find(k); known != batch_textures_.end()) return &known->second;
+  auto& f = frames_.back();
+  if (texture.width > config_.max_texture_side || texture.height > config_.max_texture_side) {
+    warn_once(std::string("a texture of ") + std::to_string(texture.width) + "x" + std::to_string(texture.height) + ": the " +
+              config_.name + " configuration samples at most " + std::to_string(config_.max_texture_side) +
+              " texels a side; drawn untextured");
+    ++f.untextured;
+    return nullptr;
   }
-  host::gv_quantise_stats q;
-  raster::input_triangle<gv, hls::value_domain> fixed;
-  if (host::quantise_gv_triangle(t, texture != nullptr ? &ref : nullptr, fixed, q)) batch_.push_back(fixed);
-  frames_.back().degenerate += q.degenerate;
-  frames_.back().no_pixel += q.no_pixel;
-  if (part_size_ > 0 && batch_.size() >= part_size_) send_part();
+  const auto words = link_->texture_words(texture.width, texture.height);
+  auto in_use = [&](const texture_cache::key& u) { return batch_textures_.count(u) != 0; };
+  auto p = cache_.place(k, words, in_use);
+  if (!p && !config_.whole_frame) {
+    flush();
+    p = cache_.place(k, words, in_use);
+  }
+  if (!p) {
+    // A whole-frame link draws the frame's list at once: its textures must all be in the bank.
+    warn_once(std::string("the textures of one frame exceed the ") + config_.name +
+              " configuration's texture region; the triangles of those that do not fit are drawn untextured");
+    ++f.untextured;
+    return nullptr;
+  }
+  if (p->uploaded) {
+    f.texture_bytes += 4LL * link_->write_texture(p->base, texture.rgba.data(), texture.width, texture.height);
+    ++f.texture_misses;
+  } else {
+    ++f.texture_hits;
+  }
+  return &batch_textures_.emplace(k, texture_place{p->base, texture.width, texture.height}).first->second;
+}
+
+void driver::draw(const host::window_triangle& t, const texture_object* texture, GLuint texture_name, const depth_state& depth) {
+  if (config_.whole_frame) {
+    const bool nearest_wins = depth.func == raster::depth_func::less || depth.func == raster::depth_func::lequal;
+    if (!nearest_wins || !depth.write) {
+      warn_once(std::string("a depth test other than GL_LESS or GL_LEQUAL with writes on: the ") + config_.name +
+                " configuration's span buffer draws the nearest surface of every pixel");
+    }
+  } else {
+    const std::size_t open = batch_sent_ + batch_pending_;
+    if (open > 0 && (depth != batch_depth_ || open >= config_.batch_limit)) flush();
+    batch_depth_ = depth;
+  }
+  const texture_place* place = texture != nullptr ? place_texture(*texture, texture_name) : nullptr;
+  quantise_counts q;
+  if (link_->add(t, place, q)) ++batch_pending_;
+  auto& f = frames_.back();
+  f.degenerate += q.degenerate;
+  f.no_pixel += q.no_pixel;
+  if (q.over_limit > 0) {
+    f.over_limit += q.over_limit;
+    warn_once(std::string("more than ") + std::to_string(config_.batch_limit) + " triangles in one frame: the " + config_.name +
+              " configuration's triangle ids hold no more; the rest are not drawn (counted in TAILOR_STATS)");
+  }
+  if (part_size_ > 0 && batch_pending_ >= part_size_) send_part();
 }
 
 void driver::send_part() {
-  if (batch_.empty()) return;
-  frames_.back().command_bytes += 4LL * static_cast<long long>(batch_.size()) * raster::triangle_layout<gv>::words;
-  batch_sent_ += batch_.size();
-  link_->draw(batch_, batch_depth_.func, batch_depth_.write);
-  batch_.clear();
+  if (batch_pending_ == 0) return;
+  frames_.back().command_bytes += 4LL * static_cast<long long>(batch_pending_) * config_.triangle_words;
+  batch_sent_ += batch_pending_;
+  batch_pending_ = 0;
+  link_->draw(batch_depth_.func, batch_depth_.write);
 }
 
 void driver::flush() {
@@ -107,7 +133,8 @@ void driver::flush() {
   ++f.batches;
   f.texture_evictions = cache_.counts().evictions;
   batch_sent_ = 0;
-  batch_textures_.clear();
+  // A whole-frame link keeps the frame's textures in place until the next frame.
+  if (!config_.whole_frame) batch_textures_.clear();
 }
 
 void driver::account() {
@@ -116,14 +143,11 @@ void driver::account() {
   f.cycles += r.cycles;
   f.fragments += at(r.status, "fragments") + at(r.status, "pixels_fragments");
   f.pixels_written += at(r.status, "pixels_written");
-  if (r.cycles > 0) {
-    const auto busy = at(r.status, "pixels_emit_busy") + at(r.status, "pixels_resolve_cycles") + at(r.status, "pixels_clear_cycles");
-    const auto starved = r.cycles > busy ? r.cycles - busy : 0;
-    f.limiting_stage = at(r.status, "walk_stalled") >= starved ? "fill" : "setup";
-  }
+  f.spans_dropped += at(r.status, "spans_dropped");
+  if (!r.limiting_stage.empty()) f.limiting_stage = r.limiting_stage;
 }
 
-const std::vector<std::uint32_t>& driver::frame() {
+frame_words driver::frame() {
   flush();
   account();
   write_stats();
@@ -139,6 +163,9 @@ void driver::write_stats() const {
                       {"triangles", f.triangles},
                       {"degenerate", f.degenerate},
                       {"no_pixel_centre", f.no_pixel},
+                      {"over_limit", f.over_limit},
+                      {"untextured", f.untextured},
+                      {"spans_dropped", f.spans_dropped},
                       {"dma_bytes", f.command_bytes + f.texture_bytes},
                       {"command_bytes", f.command_bytes},
                       {"texture_bytes", f.texture_bytes},
@@ -151,7 +178,7 @@ void driver::write_stats() const {
   }
   const auto& c = cache_.counts();
   const long long lookups = c.hits + c.misses;
-  nlohmann::json j{{"configuration", gv::name},
+  nlohmann::json j{{"configuration", config_.name},
                    {"view", link_->view()},
                    {"frames", frames},
                    {"texture_cache",

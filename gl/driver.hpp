@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,6 @@
 #include "gl/state.hpp"
 #include "gl/texture_cache.hpp"
 #include "host/gv_geometry.hpp"
-#include "host/gv_to_fixed.hpp"
 
 namespace tailor::gl {
 
@@ -30,10 +30,12 @@ struct depth_state {
 
 struct frame_stats {
   long long frame = 0, batches = 0, triangles = 0, degenerate = 0, no_pixel = 0;
+  long long over_limit = 0, untextured = 0;  // whole-frame links: triangles dropped, textures that did not fit
   long long command_bytes = 0, texture_bytes = 0;
   long long texture_hits = 0, texture_misses = 0, texture_evictions = 0;
   std::uint64_t cycles = 0;  // device cycles, summed over the frame's batches (0 in the C-sim)
   std::uint64_t fragments = 0, pixels_written = 0;
+  std::uint64_t spans_dropped = 0;  // span buffer: a line's database full (the documented policy drops the span)
   std::string limiting_stage;  // fill or setup, where the view is timed
 };
 
@@ -43,8 +45,9 @@ class driver {
   ~driver();
 
   std::string view() const { return link_->view(); }
-  // Starts a frame (colour) or a new depth frame (depth) with these 8-bit channels.
-  void clear(bool colour, const std::array<int, 3>& background, bool depth);
+  const link_configuration& configuration() const { return link_->configuration(); }
+  // Starts a frame (colour, GL's clear colour in [0, 1]) or a new depth frame (depth).
+  void clear(bool colour, const std::array<double, 3>& background, bool depth);
   // A window triangle (counter-clockwise on screen, y down) with its texture, if any.
   void draw(const host::window_triangle& t, const texture_object* texture, GLuint texture_name, const depth_state& depth);
   // A deleted texture: its words in the bank are free once the batch that uses it is sent.
@@ -55,7 +58,7 @@ class driver {
   // Ends the batch being built: its last part sent.
   void flush();
   // The frame as the board holds it (after a flush).
-  const std::vector<std::uint32_t>& frame();
+  frame_words frame();
   bool depth(int width, int height, std::vector<std::uint16_t>& out) {
     flush();
     account();
@@ -70,18 +73,22 @@ class driver {
   // The costs of the draws sent, once they are drawn, into the frame's statistics.
   void account();
   void write_stats() const;
+  // The texture's place in the bank for the batch being built, uploaded on a miss; null
+  // where a whole-frame link has no room left for it this frame.
+  const texture_place* place_texture(const texture_object& texture, GLuint name);
+  void warn_once(const std::string& what);
 
   std::unique_ptr<board_link> link_;
+  const link_configuration& config_;
   std::size_t part_size_;  // the link's, asked once: a triangle's test, not a virtual call
   std::string stats_path_;
   texture_cache cache_;
-  std::vector<raster::input_triangle<gv, hls::value_domain>> batch_;  // not yet sent
-  std::size_t batch_sent_ = 0;  // triangles of the batch sent in parts
-  std::map<texture_cache::key, std::uint32_t> batch_textures_;  // the batch's textures and their bases
+  std::size_t batch_pending_ = 0;  // triangles added to the link, not yet sent
+  std::size_t batch_sent_ = 0;     // triangles of the batch sent in parts
+  std::map<texture_cache::key, texture_place> batch_textures_;  // the batch's textures and their places
   depth_state batch_depth_;
-  std::vector<std::uint32_t> upload_;
-  std::vector<std::uint8_t> scaled_;
   std::vector<frame_stats> frames_{frame_stats{}};
+  std::set<std::string> warned_;
 };
 
 }  // namespace tailor::gl

@@ -9,9 +9,9 @@
 
 namespace tailor::gl {
 
-// Pixel (x, y) of the window (GL's rows: 0 at the bottom) as 8-bit RGB, from the frame's RGB555
-// by bit replication.
-std::array<std::uint8_t, 3> window_pixel(const context& c, const std::vector<std::uint32_t>& frame, int x, int y);
+// Pixel (x, y) of the window (GL's rows: 0 at the bottom) as 8-bit RGB, from the frame's
+// pixels by bit replication.
+std::array<std::uint8_t, 3> window_pixel(const context& c, const frame_words& frame, int x, int y);
 
 // Sends the batch and writes the frame into the buffer made current, in its format.
 void write_back(context& c);

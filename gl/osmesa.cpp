@@ -30,15 +30,11 @@ context* create(GLenum format, GLint depth_bits) {
               << " is not one of OSMESA_RGBA, OSMESA_BGRA, OSMESA_RGB, OSMESA_RGB_565\n";
     return nullptr;
   }
-  const auto config = env("TAILOR_CONFIG", "gv");
-  if (config != "gv") {
-    std::cerr << "tailor gl: TAILOR_CONFIG=" << config << ": the GL driver draws through the gv configuration only (docs/gl.md)\n";
-    return nullptr;
-  }
   try {
     const auto overlap = env("TAILOR_OVERLAP", "1");
     if (overlap != "0" && overlap != "1") throw std::invalid_argument("TAILOR_OVERLAP: '" + overlap + "' is not 0 or 1");
-    auto link = tailor::gl::make_board_link(env("TAILOR_VIEW", "csim"), overlap == "1");
+    auto link = tailor::gl::make_board_link(env("TAILOR_CONFIG", tailor::gl::gl_configurations().front()->name),
+                                            env("TAILOR_VIEW", "csim"), overlap == "1");
     return new context(format, depth_bits, std::make_unique<tailor::gl::driver>(std::move(link), env("TAILOR_STATS", "")));
   } catch (const std::exception& e) {
     std::cerr << "tailor gl: OSMesaCreateContext: " << e.what() << "\n";
@@ -109,9 +105,10 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GL
               << " pixels and a positive size is needed\n";
     return GL_FALSE;
   }
-  if (width > tailor::gl::gv::width || height > tailor::gl::gv::height) {
-    std::cerr << "tailor gl: OSMesaMakeCurrent: " << width << "x" << height << " is larger than the gv configuration's frame ("
-              << tailor::gl::gv::width << "x" << tailor::gl::gv::height << ", OSMESA_MAX_WIDTH and OSMESA_MAX_HEIGHT)\n";
+  const auto& k = c->board->configuration();
+  if (width > k.width || height > k.height) {
+    std::cerr << "tailor gl: OSMesaMakeCurrent: " << width << "x" << height << " is larger than the " << k.name << " configuration's frame ("
+              << k.width << "x" << k.height << ", OSMESA_MAX_WIDTH and OSMESA_MAX_HEIGHT)\n";
     return GL_FALSE;
   }
   c->buffer = buffer;
@@ -148,8 +145,20 @@ GLAPI void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint* value) {
     case OSMESA_TYPE: *value = c ? (c->format == OSMESA_RGB_565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE) : 0; break;
     case OSMESA_ROW_LENGTH: *value = c ? c->row_length : 0; break;
     case OSMESA_Y_UP: *value = c ? c->y_up : 1; break;
-    case OSMESA_MAX_WIDTH: *value = tailor::gl::gv::width; break;
-    case OSMESA_MAX_HEIGHT: *value = tailor::gl::gv::height; break;
+    case OSMESA_MAX_WIDTH:
+    case OSMESA_MAX_HEIGHT: {
+      // Without a context, of the configuration a new one would take.
+      const tailor::gl::link_configuration* k = nullptr;
+      try {
+        k = c ? &c->board->configuration() : &tailor::gl::gl_configuration(env("TAILOR_CONFIG", tailor::gl::gl_configurations().front()->name));
+      } catch (const std::exception& e) {
+        std::cerr << "tailor gl: OSMesaGetIntegerv: " << e.what() << "\n";
+        *value = 0;
+        break;
+      }
+      *value = pname == OSMESA_MAX_WIDTH ? k->width : k->height;
+      break;
+    }
     default: std::cerr << "tailor gl: OSMesaGetIntegerv: unknown pname " << pname << "\n"; break;
   }
 }

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <tuple>
 
-#include "gl/frame_colour.hpp"
 
 namespace tailor::gl {
 
@@ -109,12 +108,16 @@ depth_state depth_of(const gl_state& s) {
 
 void warn_unsupported_fragment_state(context& c) {
   const auto& e = c.s.enabled;
-  if (e.blend) c.warn_once("blending: the gv configuration's fill does not read the frame; drawn opaque");
-  if (e.alpha_test) c.warn_once("the alpha test: the gv configuration has no alpha; every fragment passes");
-  if (e.fog) c.warn_once("fog: the gv configuration has no depth cueing; drawn without fog");
-  if (e.stencil_test) c.warn_once("the stencil test: the gv configuration has no stencil buffer; ignored");
+  const std::string the = std::string("the ") + c.board->configuration().name + " configuration";
+  if (e.blend) c.warn_once("blending: " + the + "'s fill does not read the frame; drawn opaque");
+  if (e.alpha_test) c.warn_once("the alpha test: " + the + " has no alpha; every fragment passes");
+  if (e.fog) {
+    c.warn_once("fog: " + the + (c.board->configuration().grey ? "'s depth cue is linear in near/w, which GL's fog is not" : " has no depth cueing") +
+                "; drawn without fog");
+  }
+  if (e.stencil_test) c.warn_once("the stencil test: " + the + " has no stencil buffer; ignored");
   if (e.polygon_offset_fill) c.warn_once("polygon offset: not applied (docs/gl.md)");
-  if (!(c.s.colour_mask[0] && c.s.colour_mask[1] && c.s.colour_mask[2])) c.warn_once("glColorMask: the gv fill writes every channel");
+  if (!(c.s.colour_mask[0] && c.s.colour_mask[1] && c.s.colour_mask[2])) c.warn_once("glColorMask: " + the + "'s fill writes every channel");
 }
 
 // The pipeline interpolates colour linearly in the window; GL (and llvmpipe) interpolate it
@@ -180,6 +183,7 @@ struct polygon_setup {
   const texture_object* texture = nullptr;
   GLuint texture_name = 0;
   bool texel_colour = false, back_colour = false, affine = false;
+  double colour_scale = 1;  // the link's (link_configuration::colour_scale)
   depth_state depth;
   double near = 1;
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // the window or the scissor box, frame rows (y down)
@@ -204,7 +208,7 @@ void send_triangle(context& c, const polygon_setup& p, const std::array<const pi
       o.q = p.affine ? 1.0 : std::min(1.0, p.near / w.w);
     }
     const glm::dvec4 colour = p.back_colour ? v->back : v->front;
-    o.colour = (p.texel_colour ? glm::dvec3(1) : glm::clamp(glm::dvec3(colour), glm::dvec3(0), glm::dvec3(1))) * frame_colour_scale;
+    o.colour = (p.texel_colour ? glm::dvec3(1) : glm::clamp(glm::dvec3(colour), glm::dvec3(0), glm::dvec3(1))) * p.colour_scale;
     if (p.texture != nullptr) {
       const double tq = v->tex.w != 0 ? v->tex.w : 1;
       const double t = p.texture->target == GL_TEXTURE_1D ? 0.5 : v->tex.y / tq * p.texture->height;
@@ -288,6 +292,7 @@ void rasterise_polygon(context& c, const pipeline_vertex* flat) {
 
   polygon_setup p;
   p.texture = active_texture(c);
+  p.colour_scale = c.board->configuration().colour_scale;
   const GLenum env = s.tex_env_mode;
   if (p.texture != nullptr) {
     if (env == GL_BLEND) c.warn_once("GL_TEXTURE_ENV_MODE GL_BLEND: drawn as GL_MODULATE");
@@ -299,7 +304,8 @@ void rasterise_polygon(context& c, const pipeline_vertex* flat) {
   p.affine = std::all_of(win.begin(), win.end(), [&](const window_point& w) { return w.w == win[0].w; });
   p.near = near_w(s);
   // The window with a margin (the cut falls where no pixel is read back), or the scissor box.
-  p.x0 = -16, p.x1 = std::min(c.width, gv::width) + 16.0, p.y0 = -16, p.y1 = std::min(c.height, gv::height) + 16.0;
+  const auto& k = c.board->configuration();
+  p.x0 = -16, p.x1 = std::min(c.width, k.width) + 16.0, p.y0 = -16, p.y1 = std::min(c.height, k.height) + 16.0;
   if (s.enabled.scissor_test) {
     p.x0 = std::max(p.x0, double(s.scissor[0]));
     p.x1 = std::min(p.x1, double(s.scissor[0] + s.scissor[2]));

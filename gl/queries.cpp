@@ -91,17 +91,17 @@ bool state_values(context& c, GLenum pname, std::vector<double>& v, bool& colour
     case GL_MAX_LIGHTS: v.push_back(host::max_lights); break;
     case GL_MAX_CLIP_PLANES: v.push_back(6); break;
     case GL_MAX_TEXTURE_SIZE: v.push_back(1024); break;
-    case GL_MAX_VIEWPORT_DIMS: v.insert(v.end(), {double(gv::width), double(gv::height)}); break;
+    case GL_MAX_VIEWPORT_DIMS: v.insert(v.end(), {double(c.board->configuration().width), double(c.board->configuration().height)}); break;
     case GL_MAX_LIST_NESTING: v.push_back(64); break;
     case GL_MAX_NAME_STACK_DEPTH: v.push_back(64); break;
     case GL_MAX_ATTRIB_STACK_DEPTH: v.push_back(16); break;
     case GL_MAX_EVAL_ORDER: v.push_back(8); break;
-    case GL_SUBPIXEL_BITS: v.push_back(gv::subpixel_bits); break;
+    case GL_SUBPIXEL_BITS: v.push_back(c.board->configuration().subpixel_bits); break;
     case GL_TEXTURE_BINDING_1D: v.push_back(s.bound_1d); break;
     case GL_TEXTURE_BINDING_2D: v.push_back(s.bound_2d); break;
     case GL_RED_BITS:
     case GL_GREEN_BITS:
-    case GL_BLUE_BITS: v.push_back(5); break;
+    case GL_BLUE_BITS: v.push_back(c.board->configuration().channel_bits); break;
     case GL_ALPHA_BITS:
     case GL_STENCIL_BITS:
     case GL_INDEX_BITS:

@@ -31,8 +31,16 @@ set(GL_TEST_RUN ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_test.sh)
 #   gl_harness.<name>          ours = softpipe: the harness end to end, on any branch
 # A GLU program links libGL before libOSMesa, so every run has LD_PRELOAD (the system's for the
 # references, ours for gl.<name>).
+# CONFIG <name> draws ours through that configuration (TAILOR_CONFIG); GREY compares luma.
 function(gl_test name source)
-  cmake_parse_arguments(arg "GLU" "PSNR" "DEFINE" ${ARGN})
+  cmake_parse_arguments(arg "GLU;GREY" "PSNR;CONFIG" "DEFINE" ${ARGN})
+  set(environment "")
+  if(arg_CONFIG)
+    list(APPEND environment TAILOR_CONFIG=${arg_CONFIG})
+  endif()
+  if(arg_GREY)
+    list(APPEND environment GL_TEST_GREY=1)
+  endif()
   if(NOT arg_PSNR)
     set(arg_PSNR 40)
   endif()
@@ -53,7 +61,7 @@ function(gl_test name source)
   set(run ${GL_TEST_RUN} $<TARGET_FILE:gl_compare> $<TARGET_FILE:${program}>)
   add_test(NAME gl_harness.${name}
            COMMAND ${run} gl_harness.${name} ${GL_TEST_OUT}/harness/${name} ${GL_TEST_OUT}/results softpipe ${arg_PSNR} ${preload})
-  set_tests_properties(gl_harness.${name} PROPERTIES LABELS gl TIMEOUT 300)
+  set_tests_properties(gl_harness.${name} PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT "${environment}")
   if(TAILOR_GL_TEST_OURS)
     if(arg_GLU)
       set(ours preload:$<TARGET_FILE:tailor_osmesa>)
@@ -61,7 +69,7 @@ function(gl_test name source)
       set(ours library:$<TARGET_FILE_DIR:tailor_osmesa>)
     endif()
     add_test(NAME gl.${name} COMMAND ${run} gl.${name} ${GL_TEST_OUT}/ours/${name} ${GL_TEST_OUT}/results ${ours} ${arg_PSNR} ${preload})
-    set_tests_properties(gl.${name} PROPERTIES LABELS gl TIMEOUT 300)
+    set_tests_properties(gl.${name} PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT "${environment}")
   endif()
 endfunction()
 
@@ -90,6 +98,8 @@ gl_test(display_lists display_lists.c)
 gl_test(colormap_1d colormap_1d.c)
 gl_test(bad_calls bad_calls.c)
 gl_test(preload_glu preload_glu.c PSNR 39 GLU)
+# The ir configuration: grey 128x128, a span buffer, affine nearest texture (docs/gl.md).
+gl_test(infrared infrared.c CONFIG ir GREY)
 
 add_subdirectory(experiments)
 
@@ -106,6 +116,12 @@ if(TAILOR_GL_TEST_OURS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_texture_overflow>
                    $<TARGET_FILE_DIR:tailor_osmesa> ${GL_TEST_OUT}/views/texture_overflow csim-serial)
   set_tests_properties(gl_views.texture_overflow_overlap PROPERTIES LABELS gl TIMEOUT 300)
+  # The ir configuration (TAILOR_CONFIG=ir): grey frames from the span buffer, the same in the
+  # C-sim, the cycle model and the Verilated RTL.
+  add_test(NAME gl_views.infrared
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_infrared> $<TARGET_FILE_DIR:tailor_osmesa>
+                   ${GL_TEST_OUT}/views/infrared cycle rtl)
+  set_tests_properties(gl_views.infrared PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT TAILOR_CONFIG=ir)
 endif()
 
 # docs/gl.md's example: a program built against Mesa, run on our library.

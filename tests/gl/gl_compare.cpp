@@ -98,6 +98,15 @@ void quantise_rgb555(Image& image) {
   }
 }
 
+// Every pixel as its Rec. 601 luma, rounded, in all three channels: what a grey configuration
+// (ir) draws of a colour scene (the driver's weights, gl/ir_links.cpp).
+void to_grey(Image& image) {
+  for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
+    const auto l = std::uint8_t(std::lround(0.299 * image.rgb[i] + 0.587 * image.rgb[i + 1] + 0.114 * image.rgb[i + 2]));
+    image.rgb[i] = image.rgb[i + 1] = image.rgb[i + 2] = l;
+  }
+}
+
 // Prints the JSON lines of a results folder as a markdown table.
 int table(const std::string& folder) {
   std::vector<std::filesystem::path> files;
@@ -133,15 +142,19 @@ int main(int argc, char** argv) {
   app.add_option("--gain", gain, "the diff image's amplification (default 8)");
   app.add_option("--json", json_path, "write the results to this file as one JSON line");
   app.add_option("--ours-label", ours_label, "what produced the image under test, for the report");
-  bool rgb555 = false, report_only = false;
+  bool rgb555 = false, report_only = false, grey = false;
   app.add_flag("--quantise-ours-rgb555", rgb555, "quantise the image under test to RGB555 first");
   app.add_flag("--report-only", report_only, "exit 0 whether or not the bar is met (a report)");
+  app.add_flag("--grey", grey, "compare every image's luma (a grey configuration's frame against Mesa's colour)");
   if (argc > 1 && std::string(argv[1]) == "--table" && argc == 3) return table(argv[2]);
   CLI11_PARSE(app, argc, argv);
 
   auto ours = read_rgb(ours_path), llvmpipe = read_rgb(llvmpipe_path), softpipe = read_rgb(softpipe_path);
   if (!ours || !llvmpipe || !softpipe) return 2;
   if (rgb555) quantise_rgb555(*ours);
+  if (grey) {
+    for (Image* image : {&*ours, &*llvmpipe, &*softpipe}) to_grey(*image);
+  }
   for (const Image* other : {&*ours, &*softpipe})
     if (other->width != llvmpipe->width || other->height != llvmpipe->height) {
       std::fprintf(stderr, "gl_compare: %s: the images' sizes differ (%dx%d against llvmpipe's %dx%d)\n", name.c_str(),
@@ -165,6 +178,7 @@ int main(int argc, char** argv) {
   if (!json_path.empty()) {
     nlohmann::json line = {{"name", name},
                            {"ours", ours_label},
+                           {"grey", grey},
                            {"width", llvmpipe->width},
                            {"height", llvmpipe->height},
                            {"psnr_ours_llvmpipe", finite_or_null(mine.psnr)},

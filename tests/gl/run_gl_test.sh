@@ -11,6 +11,8 @@
 #              preload:<libOSMesa.so.8>      LD_PRELOAD=<file>
 #   REFERENCE_PRELOAD  if given, llvmpipe's and softpipe's runs have LD_PRELOAD=<it>, for a
 #              program that links libGL before libOSMesa (preload_glu).
+# With GL_TEST_GREY=1 in the environment (a grey configuration, TAILOR_CONFIG=ir), every image
+# is compared as its luma, and there is no RGB555 ceiling.
 # Also reports, never fails on, llvmpipe's image quantised to RGB555 against the same references
 # (RESULTS/NAME.rgb555.json): the ceiling that the gv configuration's frame puts on ours.
 set -euo pipefail
@@ -40,9 +42,13 @@ case $ours in
   *) echo "run_gl_test.sh: unknown OURS '$ours'" >&2; exit 2 ;;
 esac
 references=(--llvmpipe "$dir/llvmpipe.ppm" --softpipe "$dir/softpipe.ppm" --psnr "$psnr")
-echo "== the ceiling: llvmpipe quantised to RGB555 (reported only)"
-"$compare" --report-only --quantise-ours-rgb555 --name "$name" --ours-label llvmpipe-rgb555 --ours "$dir/llvmpipe.ppm" \
-  "${references[@]}" --json "$results/$name.rgb555.json"
+if [[ ${GL_TEST_GREY:-0} == 1 ]]; then
+  references+=(--grey)
+else
+  echo "== the ceiling: llvmpipe quantised to RGB555 (reported only)"
+  "$compare" --report-only --quantise-ours-rgb555 --name "$name" --ours-label llvmpipe-rgb555 --ours "$dir/llvmpipe.ppm" \
+    "${references[@]}" --json "$results/$name.rgb555.json"
+fi
 echo "== the test"
 "$compare" --name "$name" --ours-label "${ours%%:*}" --ours "$dir/ours.ppm" "${references[@]}" \
   --diff "$dir/diff.png" --json "$results/$name.json"

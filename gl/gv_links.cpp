@@ -11,7 +11,9 @@
 
 #include "Vcolour_raster_gv_adapter.hpp"
 #include "gl/board_link.hpp"
+#include "gl/frame_colour.hpp"
 #include "raster/colour_top.hpp"
+#include "raster/triangle_fetch.hpp"
 #include "tb/colour_run.hpp"
 #include "tb/cosim.hpp"
 #include "tb/rtl_view.hpp"
@@ -20,8 +22,14 @@ namespace tailor::gl {
 
 namespace {
 
+using gv = raster::gv_config;
 using V = hls::value_domain;
+using P = gv::pixel_format;
 using triangles = std::vector<raster::input_triangle<gv, V>>;
+
+// The texture bank's words that the driver's texture cache may use; the rest of the bank
+// holds the triangle list (docs/gl.md, "The board").
+constexpr std::uint32_t texture_region_words = 1u << 18;
 
 void check_region(std::uint32_t first, std::size_t words) {
   if (first + words > texture_region_words) {
@@ -30,10 +38,70 @@ void check_region(std::uint32_t first, std::size_t words) {
   }
 }
 
+// A bank-word slot's bits to the 8-bit channels GL reads (bit replication), for every value a
+// slot can hold: built once from unpack_word, so the layout has one source.
+const std::vector<std::array<std::uint8_t, 3>>& widened_slots() {
+  static_assert(P::slot_bits <= 16, "widened_slots: a table of every slot value");
+  static const auto table = [] {
+    std::vector<std::array<std::uint8_t, 3>> t(std::size_t{1} << P::slot_bits);
+    auto widen = [](std::uint64_t v) { return static_cast<std::uint8_t>((v << 3) | (v >> 2)); };
+    for (std::uint32_t v = 0; v < t.size(); ++v) {
+      const auto px = raster::unpack_word<P>(v)[0];
+      t[v] = {widen(px.r.to_uint64()), widen(px.g.to_uint64()), widen(px.b.to_uint64())};
+    }
+    return t;
+  }();
+  return table;
+}
+
+frame_words words_of(const std::vector<std::uint32_t>& frame) {
+  return {&frame, gv::width / P::pixels_per_word, P::pixels_per_word, P::slot_bits, &widened_slots()};
+}
+
+std::array<int, 3> channels_of(const std::array<double, 3>& colour) {
+  return {frame_channel(colour[0]), frame_channel(colour[1]), frame_channel(colour[2])};
+}
+
+// What the gv links share: the configuration, the texel format, and the quantisation into the
+// list of the next draw (on the host's thread).
+class gv_link : public board_link {
+ public:
+  const link_configuration& configuration() const override { return gv_link_configuration(); }
+  std::uint32_t texture_words(int width, int height) const override {
+    return static_cast<std::uint32_t>((static_cast<std::size_t>(width) * static_cast<std::size_t>(height) + 1) / 2);
+  }
+  std::uint32_t write_texture(std::uint32_t first, const std::uint8_t* rgba, int width, int height) override {
+    // Texels scaled as vertex colours are: rounded to 5 bits as GL rounds.
+    scaled_.resize(4 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+    for (std::size_t i = 0; i < scaled_.size(); ++i) scaled_[i] = frame_channel(rgba[i]);
+    upload_.clear();
+    host::append_gv_texture_words(scaled_.data(), width, height, upload_);
+    write_texture_words(first, upload_);
+    return static_cast<std::uint32_t>(upload_.size());
+  }
+  bool add(const host::window_triangle& t, const texture_place* texture, quantise_counts& counts) override {
+    host::gv_quantise_stats q;
+    const bool sent = host::quantise_gv_triangle(t, texture, fixed_, q);
+    if (sent) pending_.push_back(fixed_);
+    counts.degenerate += q.degenerate;
+    counts.no_pixel += q.no_pixel;
+    return sent;
+  }
+
+ protected:
+  virtual void write_texture_words(std::uint32_t first, const std::vector<std::uint32_t>& words) = 0;
+  triangles pending_;  // added since the last draw
+
+ private:
+  raster::input_triangle<gv, V> fixed_;
+  std::vector<std::uint8_t> scaled_;
+  std::vector<std::uint32_t> upload_;
+};
+
 // The C-sim keeps the frame and the depth buffer between batches, as the board's banks do.
 // With overlap, a thread of its own carries out the commands in order while the host goes on
 // with its geometry; the host waits for it where it reads the board.
-class csim_link final : public board_link {
+class csim_link final : public gv_link {
  public:
   explicit csim_link(bool overlap) {
     job_.texture_words.assign(texture_region_words, 0);
@@ -50,22 +118,17 @@ class csim_link final : public board_link {
     worker_.join();
   }
   std::string view() const override { return "csim"; }
-  void write_texture_words(std::uint32_t first, std::span<const std::uint32_t> words) override {
-    check_region(first, words.size());
-    command c{.kind = command::texture, .first = first};
-    c.words.assign(words.begin(), words.end());
-    submit(std::move(c));
+  void clear(bool colour, const std::array<double, 3>& background, bool depth) override {
+    submit(command{.kind = command::clear, .colour = colour, .depth = depth, .background = channels_of(background)});
   }
-  void clear(bool colour, const std::array<int, 3>& background, bool depth) override {
-    submit(command{.kind = command::clear, .colour = colour, .depth = depth, .background = background});
-  }
-  void draw(triangles& t, raster::depth_func depth, bool depth_write) override {
+  void draw(raster::depth_func depth, bool depth_write) override {
+    if (pending_.empty()) return;
     command c{.kind = command::draw, .func = depth, .depth_write = depth_write};
-    c.list.swap(t);
+    c.list.swap(pending_);
     {
       std::lock_guard lock(mutex_);
       if (!spare_.empty()) {
-        t.swap(spare_.back());
+        pending_.swap(spare_.back());
         spare_.pop_back();
       }
     }
@@ -78,9 +141,9 @@ class csim_link final : public board_link {
     wait_idle(lock);
     return std::exchange(drawn_, {});
   }
-  const std::vector<std::uint32_t>& frame() override {
+  frame_words frame() override {
     drawn_so_far();
-    return frame_;
+    return words_of(frame_);
   }
   bool depth(int width, int height, std::vector<std::uint16_t>& out) override {
     drawn_so_far();
@@ -92,6 +155,13 @@ class csim_link final : public board_link {
   }
 
  private:
+  void write_texture_words(std::uint32_t first, const std::vector<std::uint32_t>& words) override {
+    check_region(first, words.size());
+    command c{.kind = command::texture, .first = first};
+    c.words.assign(words.begin(), words.end());
+    submit(std::move(c));
+  }
+
   struct command {
     enum { texture, clear, draw } kind;
     std::uint32_t first = 0;  // texture
@@ -201,64 +271,76 @@ class csim_link final : public board_link {
   std::thread worker_;  // last: it starts once the rest is built
 };
 
+// Named apart from ir_links.cpp's ir_top (see there).
 template <class D>
-using top = raster::colour_top<gv, D>;
+using gv_top = raster::colour_top<gv, D>;
 
 // The hardware draws a frame from its start: colour and depth cleared together, then one
 // list of triangles with one depth test (control registers). A frame the driver sends as
 // one batch after a full clear runs as it is; anything else is refused by name.
-class hardware_link final : public board_link {
+class hardware_link final : public gv_link {
  public:
-  explicit hardware_link(bool rtl) : rtl_(rtl), design_(hls::trace<top>()), ports_(tb::port_names::of(design_)) {
+  explicit hardware_link(bool rtl) : rtl_(rtl), design_(hls::trace<gv_top>()), ports_(tb::port_names::of(design_)) {
     const int reset = tb::reset_to_fill_pipelines(design_);
     if (rtl_) {
       rtl_view_.emplace();
       session_.emplace(*rtl_view_, ports_, reset);
     } else {
-      model_view_.emplace(std::make_unique<top<V>>());
+      model_view_.emplace(std::make_unique<gv_top<V>>());
       session_.emplace(*model_view_, ports_, reset);
     }
     job_.texture_words.assign(texture_region_words, 0);
   }
   std::string view() const override { return rtl_ ? "rtl" : "cycle"; }
-  void write_texture_words(std::uint32_t first, std::span<const std::uint32_t> words) override {
-    check_region(first, words.size());
-    std::copy(words.begin(), words.end(), job_.texture_words.begin() + first);
-  }
-  void clear(bool colour, const std::array<int, 3>& background, bool depth) override {
+  void clear(bool colour, const std::array<double, 3>& background, bool depth) override {
     if (!colour || !depth) {
       throw std::runtime_error("the " + view() + " view clears colour and depth together, at the start of a frame (docs/gl.md)");
     }
-    job_.background = background;
+    job_.background = channels_of(background);
     pending_clear_ = true;
   }
-  void draw(triangles& t, raster::depth_func depth, bool depth_write) override {
+  void draw(raster::depth_func depth, bool depth_write) override {
     if (!pending_clear_) {
       throw std::runtime_error("the " + view() + " view draws a frame in one batch after a clear of colour and depth; this frame "
                                "needs another (a change of depth test or of textures past the bank, docs/gl.md)");
     }
-    job_.triangles.swap(t);
+    job_.triangles.swap(pending_);
     job_.depth_function = depth;
     job_.depth_write = depth_write;
     const auto r = session_->render(job_);
-    job_.triangles.swap(t);
+    job_.triangles.swap(pending_);
+    pending_.clear();
     pending_clear_ = false;
     if (!r.finished) throw std::runtime_error("the " + view() + " view did not finish the frame");
     frame_ = r.frame;
-    drawn_ += batch_result{r.cycles, r.status, r.command_words};
+    batch_result b{r.cycles, r.status, r.command_words};
+    b.limiting_stage = limiting_stage(r.cycles, r.status);
+    drawn_ += b;
   }
   batch_result drawn() override { return std::exchange(drawn_, {}); }
-  const std::vector<std::uint32_t>& frame() override {
-    if (pending_clear_) {
-      triangles none;
-      draw(none, raster::depth_func::less, true);
-    }
+  frame_words frame() override {
+    if (pending_clear_) draw(raster::depth_func::less, true);
     if (frame_.empty()) raster::colour_csim<gv>::clear_colour({0, 0, 0}, frame_);
-    return frame_;
+    return words_of(frame_);
   }
   bool depth(int, int, std::vector<std::uint16_t>&) override { return false; }
 
  private:
+  void write_texture_words(std::uint32_t first, const std::vector<std::uint32_t>& words) override {
+    check_region(first, words.size());
+    std::copy(words.begin(), words.end(), job_.texture_words.begin() + first);
+  }
+  // Fill-limited where the walker waited on the fill for longer than the fill waited for work.
+  static std::string limiting_stage(std::uint64_t cycles, const std::map<std::string, std::uint64_t>& status) {
+    auto at = [&](const std::string& k) {
+      const auto it = status.find(k);
+      return it == status.end() ? std::uint64_t{0} : it->second;
+    };
+    const auto busy = at("pixels_emit_busy") + at("pixels_resolve_cycles") + at("pixels_clear_cycles");
+    const auto starved = cycles > busy ? cycles - busy : 0;
+    return at("walk_stalled") >= starved ? "fill" : "setup";
+  }
+
   bool rtl_;
   hls::net::design design_;
   tb::port_names ports_;
@@ -273,7 +355,31 @@ class hardware_link final : public board_link {
 
 }  // namespace
 
-std::unique_ptr<board_link> make_board_link(const std::string& view, bool overlap) {
+const link_configuration& gv_link_configuration() {
+  static const link_configuration k = [] {
+    link_configuration c;
+    c.name = gv::name;
+    c.purpose = "colour: 512x384 RGB555, 16-bit depth buffer, Gouraud, perspective-correct bilinear texture";
+    c.width = gv::width;
+    c.height = gv::height;
+    c.subpixel_bits = gv::subpixel_bits;
+    c.channel_bits = P::channel_bits[0];
+    c.depth_buffer = true;
+    c.perspective_texture = c.bilinear = c.clamp = true;
+    c.max_texture_side = 1024;
+    // A batch's triangle list must fit in the banks past the texture region (docs/banks.md,
+    // docs/gl.md): 5 words of each bank a triangle.
+    c.batch_limit = std::min<std::size_t>(gv::max_triangles, (static_cast<std::size_t>(raster::bank_words) - texture_region_words) /
+                                                                 raster::triangle_layout<gv>::groups);
+    c.texture_region_words = texture_region_words;
+    c.triangle_words = raster::triangle_layout<gv>::words;
+    c.colour_scale = frame_colour_scale;
+    return c;
+  }();
+  return k;
+}
+
+std::unique_ptr<board_link> make_gv_link(const std::string& view, bool overlap) {
   if (view == "csim") return std::make_unique<csim_link>(overlap);
   if (view == "cycle") return std::make_unique<hardware_link>(false);
   if (view == "rtl") return std::make_unique<hardware_link>(true);
