@@ -122,6 +122,17 @@ if(TAILOR_GL_TEST_OURS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_infrared> $<TARGET_FILE_DIR:tailor_osmesa>
                    ${GL_TEST_OUT}/views/infrared cycle rtl)
   set_tests_properties(gl_views.infrared PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT TAILOR_CONFIG=ir)
+  # The ir configuration's limits, each met and counted: 21 textures in a frame past the
+  # region (16 fit) or the largest side, and 1,242 triangles for 1,023 ids.
+  add_executable(gl_program_ir_limits programs/ir_limits.c)
+  set_target_properties(gl_program_ir_limits PROPERTIES C_STANDARD 11 OUTPUT_NAME ir_limits RUNTIME_OUTPUT_DIRECTORY ${GL_TEST_OUT}/programs)
+  target_link_libraries(gl_program_ir_limits PRIVATE PkgConfig::GL_TEST_OSMESA)
+  add_test(NAME gl.ir_limits
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_stats.sh $<TARGET_FILE:gl_program_ir_limits> $<TARGET_FILE_DIR:tailor_osmesa>
+                   ${GL_TEST_OUT}/ours/ir_limits triangles=1023 over_limit=219 untextured=10 texture_misses=16 degenerate=0
+                   no_pixel_centre=0 "out:GL_MAX_VIEWPORT_DIMS 128 128" "out:more than 1023 triangles in one frame"
+                   "out:the textures of one frame exceed" "out:samples at most 256 texels a side")
+  set_tests_properties(gl.ir_limits PROPERTIES LABELS gl TIMEOUT 120 ENVIRONMENT TAILOR_CONFIG=ir)
 endif()
 
 # docs/gl.md's example: a program built against Mesa, run on our library.
