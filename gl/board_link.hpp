@@ -56,11 +56,12 @@ struct link_configuration {
 };
 
 // The frame as the board holds it: row by row, `pixels_per_word` pixels a word, each in a
-// slot of `slot_bits` bits from the low end, and what each slot value is as 8-bit RGB.
+// slot of `slot_bits` bits (at most 16: `widened` has an entry for every slot value) from the
+// low end, and what each slot value is as 8-bit RGB.
 struct frame_words {
   const std::vector<std::uint32_t>* words = nullptr;
   int row_words = 0;
-  int pixels_per_word = 1, slot_bits = 32;
+  int pixels_per_word = 2, slot_bits = 16;
   const std::vector<std::array<std::uint8_t, 3>>* widened = nullptr;
 
   const std::array<std::uint8_t, 3>& pixel(const std::uint32_t* row, int x) const {

@@ -19,11 +19,19 @@ template <int Bytes, class Put>
 void write_rows(const context& c, const frame_words& frame, Put&& put) {
   const int stride = c.row_length > 0 ? c.row_length : c.width;
   auto* base = static_cast<std::uint8_t*>(c.buffer);
+  const auto& widened = *frame.widened;
   for (int y = 0; y < c.height; ++y) {
     const int row = c.y_up ? y : c.height - 1 - y;
     std::uint8_t* out = base + static_cast<std::size_t>(row) * stride * Bytes;
     const std::uint32_t* words = frame_row(c, frame, y);
-    for (int x = 0; x < c.width; ++x, out += Bytes) put(out, frame.pixel(words, x));
+    // Word by word, each word's slots from the low end: no division a pixel.
+    const std::uint32_t mask = (1u << frame.slot_bits) - 1;
+    for (int x = 0; x < c.width; ++words) {
+      std::uint32_t word = *words;
+      for (int k = 0; k < frame.pixels_per_word && x < c.width; ++k, ++x, out += Bytes, word >>= frame.slot_bits) {
+        put(out, widened[word & mask]);
+      }
+    }
   }
 }
 

@@ -1,8 +1,10 @@
 /* A GL program's frames per second: an unchanged OSMesa program that draws a scene for a
  * number of frames and times its frame loop (context creation excluded). Two scenes:
  *   vis: a geometric visualisation: lit, smooth-shaded spheres over a textured floor, depth buffer;
- *   ir:  an infrared-like fly-by: a grey, flat-shaded terrain of small triangles, no texture.
- * Usage: gl_fps vis|ir FRAMES  (prints "<scene> <frames> frames <seconds> s <fps> fps") */
+ *   ir:  an infrared-like fly-by: a grey, flat-shaded terrain of small triangles, no texture;
+ *   ir128: the same fly-by at the ir configuration's 128x128 and within its 1,023 triangles
+ *        a frame (960), for TAILOR_CONFIG=ir.
+ * Usage: gl_fps vis|ir|ir128 FRAMES  (prints "<scene> <frames> frames <seconds> s <fps> fps") */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <math.h>
@@ -11,7 +13,7 @@
 #include <string.h>
 #include <time.h>
 
-enum { W = 320, H = 240 };
+enum { W = 320, H = 240, SMALL = 128 };
 
 static double now(void) {
   struct timespec t;
@@ -96,7 +98,8 @@ static void ir_setup(void) {
   glEnable(GL_DEPTH_TEST);
 }
 
-static void ir_frame(int f) {
+/* The terrain's rows z0 .. z1 - 1 and columns -half .. half. */
+static void ir_frame_of(int f, int z0, int z1, int half) {
   glClearColor(0.05f, 0.05f, 0.05f, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
@@ -105,9 +108,9 @@ static void ir_frame(int f) {
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glTranslatef(0, -2.5f, -(float)f * 0.3f);
-  for (int z = -40; z < 10; ++z) {
+  for (int z = z0; z < z1; ++z) {
     glBegin(GL_TRIANGLE_STRIP);
-    for (int x = -24; x <= 24; ++x) {
+    for (int x = -half; x <= half; ++x) {
       const float g = 0.35f + 0.25f * sinf(x * 0.5f + z * 0.3f);
       glColor3f(g, g, g);
       glVertex3f((float)x, height(x, z), (float)z);
@@ -117,15 +120,18 @@ static void ir_frame(int f) {
   }
 }
 
+static void ir_frame(int f) { ir_frame_of(f, -40, 10, 24); }
+static void ir128_frame(int f) { ir_frame_of(f, -20, 0, 12); } /* 20 strips of 48 triangles */
+
 int main(int argc, char **argv) {
-  if (argc != 3 || (strcmp(argv[1], "vis") != 0 && strcmp(argv[1], "ir") != 0)) {
-    fprintf(stderr, "usage: gl_fps vis|ir FRAMES\n");
+  if (argc != 3 || (strcmp(argv[1], "vis") != 0 && strcmp(argv[1], "ir") != 0 && strcmp(argv[1], "ir128") != 0)) {
+    fprintf(stderr, "usage: gl_fps vis|ir|ir128 FRAMES\n");
     return 2;
   }
-  const int vis = strcmp(argv[1], "vis") == 0, frames = atoi(argv[2]);
+  const int vis = strcmp(argv[1], "vis") == 0, small = strcmp(argv[1], "ir128") == 0, frames = atoi(argv[2]);
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
   static unsigned char buffer[W * H * 4];
-  if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H)) {
+  if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, small ? SMALL : W, small ? SMALL : H)) {
     fprintf(stderr, "gl_fps: no OSMesa context\n");
     return 1;
   }
@@ -134,6 +140,7 @@ int main(int argc, char **argv) {
   const double start = now();
   for (int f = 0; f < frames; ++f) {
     if (vis) vis_frame(f);
+    else if (small) ir128_frame(f);
     else ir_frame(f);
     glFinish();
   }
