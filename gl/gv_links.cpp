@@ -1,17 +1,13 @@
 // The views of the gv configuration behind the driver's board interface: the untimed C-sim,
 // and the cycle model and Verilated RTL on the board model (tb::colour_session).
-#include <condition_variable>
-#include <deque>
-#include <exception>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
-#include <thread>
 #include <utility>
 
 #include "Vcolour_raster_gv_adapter.hpp"
 #include "gl/board_link.hpp"
 #include "gl/frame_colour.hpp"
+#include "gl/ordered_worker.hpp"
 #include "raster/colour_top.hpp"
 #include "raster/triangle_fetch.hpp"
 #include "tb/colour_run.hpp"
@@ -106,16 +102,9 @@ class csim_link final : public gv_link {
   explicit csim_link(bool overlap) {
     job_.texture_words.assign(texture_region_words, 0);
     raster::colour_csim<gv>::clear_colour({0, 0, 0}, frame_);
-    if (overlap) worker_ = std::thread([this] { serve(); });
-  }
-  ~csim_link() override {
-    if (!worker_.joinable()) return;
-    {
-      std::lock_guard lock(mutex_);
-      stopping_ = true;
+    if (overlap) {
+      worker_.emplace([this](command& c) { drawn_ += carry_out(c); }, [this](command& c) { recycle(c); }, queue_limit);
     }
-    wake_.notify_all();
-    worker_.join();
   }
   std::string view() const override { return "csim"; }
   void clear(bool colour, const std::array<double, 3>& background, bool depth) override {
@@ -125,28 +114,30 @@ class csim_link final : public gv_link {
     if (pending_.empty()) return;
     command c{.kind = command::draw, .func = depth, .depth_write = depth_write};
     c.list.swap(pending_);
-    {
-      std::lock_guard lock(mutex_);
-      if (!spare_.empty()) {
-        pending_.swap(spare_.back());
-        spare_.pop_back();
-      }
+    auto take_spare = [&] {
+      if (spare_.empty()) return;
+      pending_.swap(spare_.back());
+      spare_.pop_back();
+    };
+    if (worker_) {
+      worker_->locked(take_spare);
+    } else {
+      take_spare();
     }
     submit(std::move(c));
   }
   // Parts small enough that the thread starts drawing soon after the host starts a batch.
-  std::size_t part_size() const override { return worker_.joinable() ? 256 : 0; }
+  std::size_t part_size() const override { return worker_ ? 256 : 0; }
   batch_result drawn() override {
-    std::unique_lock lock(mutex_);
-    wait_idle(lock);
+    if (worker_) worker_->wait();
     return std::exchange(drawn_, {});
   }
   frame_words frame() override {
-    drawn_so_far();
+    if (worker_) worker_->wait();
     return words_of(frame_);
   }
   bool depth(int width, int height, std::vector<std::uint16_t>& out) override {
-    drawn_so_far();
+    if (worker_) worker_->wait();
     out.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
     for (int y = 0; y < height; ++y) {
       for (int x = 0; x < width; ++x) out[static_cast<std::size_t>(y * width + x)] = sim_.depth_at(x, y);
@@ -177,42 +168,9 @@ class csim_link final : public gv_link {
   static constexpr std::size_t queue_limit = 4;
 
   void submit(command c) {
-    if (!worker_.joinable()) {
-      drawn_ += carry_out(c);
-      recycle(c);
-      return;
-    }
-    std::unique_lock lock(mutex_);
-    idle_.wait(lock, [&] { return queue_.size() < queue_limit; });
-    rethrow(lock);
-    queue_.push_back(std::move(c));
-    lock.unlock();
-    wake_.notify_one();
-  }
-
-  void serve() {
-    std::unique_lock lock(mutex_);
-    for (;;) {
-      wake_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
-      if (queue_.empty()) return;
-      command c = std::move(queue_.front());
-      busy_ = true;
-      lock.unlock();
-      batch_result r;
-      std::exception_ptr error;
-      try {
-        r = carry_out(c);
-      } catch (...) {
-        error = std::current_exception();
-      }
-      lock.lock();
-      queue_.pop_front();
-      busy_ = false;
-      drawn_ += r;
-      if (error && !error_) error_ = error;
-      recycle(c);
-      idle_.notify_all();
-    }
+    if (worker_) return worker_->submit(std::move(c));
+    drawn_ += carry_out(c);
+    recycle(c);
   }
 
   batch_result carry_out(command& c) {
@@ -238,46 +196,31 @@ class csim_link final : public gv_link {
     return {};
   }
 
-  // A drawn list's storage, for the host's next (under the lock, or with no thread).
+  // A drawn list's storage, for the host's next (under the worker's lock, or with no thread).
   void recycle(command& c) {
     if (c.kind != command::draw) return;
     c.list.clear();
     spare_.push_back(std::move(c.list));
   }
-  void wait_idle(std::unique_lock<std::mutex>& lock) {
-    idle_.wait(lock, [&] { return queue_.empty() && !busy_; });
-    rethrow(lock);
-  }
-  void rethrow(std::unique_lock<std::mutex>&) {
-    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-  }
-  void drawn_so_far() {
-    std::unique_lock lock(mutex_);
-    wait_idle(lock);
-  }
 
-  // The thread's alone while it runs: the C-sim, its job and the frame.
+  // The thread's alone while it runs (the host reads them after worker_->wait()): the C-sim,
+  // its job, the frame and the costs drawn.
   raster::colour_csim<gv> sim_;
   raster::colour_frame_job<gv> job_;
   std::vector<std::uint32_t> frame_;
-
-  std::mutex mutex_;
-  std::condition_variable wake_, idle_;
-  std::deque<command> queue_;  // the front is the one carried out while busy_
-  std::vector<triangles> spare_;  // drawn triangle lists, their storage for the host's next
   batch_result drawn_;
-  std::exception_ptr error_;
-  bool busy_ = false, stopping_ = false;
-  std::thread worker_;  // last: it starts once the rest is built
+  std::vector<triangles> spare_;  // drawn triangle lists, their storage for the host's next
+  std::optional<ordered_worker<command>> worker_;  // last: its thread starts once the rest is built
 };
 
 // Named apart from ir_links.cpp's ir_top (see there).
 template <class D>
 using gv_top = raster::colour_top<gv, D>;
 
-// The hardware draws a frame from its start: colour and depth cleared together, then one
-// list of triangles with one depth test (control registers). A frame the driver sends as
-// one batch after a full clear runs as it is; anything else is refused by name.
+// The hardware draws each batch as a list of triangles with one depth test (control
+// registers); a batch clears the colour (a new frame) and/or takes a new depth frame where
+// the driver cleared them since the batch before, and keeps them otherwise (keep_colour,
+// keep_depth), so a frame of several batches is drawn as the C-sim draws it.
 class hardware_link final : public gv_link {
  public:
   explicit hardware_link(bool rtl) : rtl_(rtl), design_(hls::trace<gv_top>()), ports_(tb::port_names::of(design_)) {
@@ -293,24 +236,24 @@ class hardware_link final : public gv_link {
   }
   std::string view() const override { return rtl_ ? "rtl" : "cycle"; }
   void clear(bool colour, const std::array<double, 3>& background, bool depth) override {
-    if (!colour || !depth) {
-      throw std::runtime_error("the " + view() + " view clears colour and depth together, at the start of a frame (docs/gl.md)");
+    if (colour) {
+      job_.background = channels_of(background);
+      clear_colour_ = true;
     }
-    job_.background = channels_of(background);
-    pending_clear_ = true;
+    clear_depth_ = clear_depth_ || depth;
   }
   void draw(raster::depth_func depth, bool depth_write) override {
-    if (!pending_clear_) {
-      throw std::runtime_error("the " + view() + " view draws a frame in one batch after a clear of colour and depth; this frame "
-                               "needs another (a change of depth test or of textures past the bank, docs/gl.md)");
-    }
     job_.triangles.swap(pending_);
     job_.depth_function = depth;
     job_.depth_write = depth_write;
+    // The device's first batch starts a frame (black, as the C-sim's first), whatever was cleared.
+    job_.keep_colour = started_ && !clear_colour_;
+    job_.keep_depth = started_ && !clear_depth_;
     const auto r = session_->render(job_);
     job_.triangles.swap(pending_);
     pending_.clear();
-    pending_clear_ = false;
+    started_ = true;
+    clear_colour_ = clear_depth_ = false;
     if (!r.finished) throw std::runtime_error("the " + view() + " view did not finish the frame");
     frame_ = r.frame;
     batch_result b{r.cycles, r.status, r.command_words};
@@ -319,7 +262,7 @@ class hardware_link final : public gv_link {
   }
   batch_result drawn() override { return std::exchange(drawn_, {}); }
   frame_words frame() override {
-    if (pending_clear_) draw(raster::depth_func::less, true);
+    if (clear_colour_ || clear_depth_) draw(raster::depth_func::less, true);
     if (frame_.empty()) raster::colour_csim<gv>::clear_colour({0, 0, 0}, frame_);
     return words_of(frame_);
   }
@@ -350,7 +293,8 @@ class hardware_link final : public gv_link {
   raster::colour_frame_job<gv> job_;
   std::vector<std::uint32_t> frame_;
   batch_result drawn_;
-  bool pending_clear_ = false;
+  bool started_ = false;                            // a batch has run since reset
+  bool clear_colour_ = false, clear_depth_ = false;  // cleared since the last batch
 };
 
 }  // namespace

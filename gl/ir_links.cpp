@@ -56,8 +56,12 @@ const std::vector<std::array<std::uint8_t, 3>>& widened_counts() {
 template <class D>
 using ir_top = raster::raster_top<ir, false, D>;
 
-// One link for every view: the frame's list is kept until the frame is read (a span buffer
-// resolves a frame's triangles together), then drawn in the view.
+// One link for every view. A span buffer resolves a frame's triangles together: the hardware
+// views keep the frame's list until the frame is read, then draw it; the C-sim sets up and
+// inserts each triangle as it comes and fills the frame where it is read. It does so on the
+// program's thread: a thread of its own (as gv's) made the ir128 benchmark slower, 1,270 to
+// 1,370 fps against 1,500 to 1,540, since a frame of a few hundred triangles is over before
+// the thread's wake-ups pay (docs/gl.md, TAILOR_OVERLAP).
 class ir_link final : public board_link {
  public:
   explicit ir_link(std::string view) : view_(std::move(view)) {
@@ -76,6 +80,7 @@ class ir_link final : public board_link {
     } else if (view_ != "csim") {
       throw std::invalid_argument("TAILOR_VIEW: unknown view '" + view_ + "' (csim, cycle or rtl)");
     }
+    sim_.begin();
     pack({});
   }
 
@@ -99,6 +104,8 @@ class ir_link final : public board_link {
   }
   void clear(bool colour, const std::array<double, 3>& background, bool) override {
     if (!colour) return;  // no depth buffer: each frame's list resolves itself
+    sim_.begin();
+    frame_triangles_ = 0;
     job_.triangles.clear();
     job_.constants.sky = counts(host::round_clamp(luminance(background[0], background[1], background[2]) * max_counts, 0, max_counts));
     dirty_ = true;
@@ -121,7 +128,7 @@ class ir_link final : public board_link {
     dirty_ = false;
     batch_result r;
     if (device_ == nullptr) {
-      const auto n = sim_.render(job_, pixels_);
+      const auto n = sim_.fill(job_, pixels_);
       for (const auto& [name, value] : {std::pair{"triangles", n.triangles}, {"spans", n.spans}, {"spans_dropped", n.spans_dropped},
                                         {"visible_spans", n.visible_spans}, {"pixels", n.pixels}, {"textured_pixels", n.textured_pixels}}) {
         r.status[name] = static_cast<std::uint64_t>(value);
@@ -149,7 +156,8 @@ class ir_link final : public board_link {
   }
 
   std::string view_;
-  raster::frame_job<ir> job_;  // the frame's list, its textures and constants
+  raster::frame_job<ir> job_;  // the hardware views' list; every view's textures and constants
+  std::size_t frame_triangles_ = 0;
   raster::input_triangle<ir, V> fixed_;
   bool dirty_ = false;  // the list, the textures or the sky changed since the frame was drawn
   batch_result drawn_;
@@ -163,7 +171,7 @@ class ir_link final : public board_link {
 };
 
 bool ir_link::add(const host::window_triangle& tri, const texture_place* texture, quantise_counts& n) {
-  if (job_.triangles.size() >= configuration().batch_limit) {
+  if (frame_triangles_ >= configuration().batch_limit) {
     ++n.over_limit;
     return false;
   }
@@ -222,7 +230,12 @@ bool ir_link::add(const host::window_triangle& tri, const texture_place* texture
     ++n.no_pixel;
     return false;
   }
-  job_.triangles.push_back(f);
+  ++frame_triangles_;
+  if (device_ != nullptr) {
+    job_.triangles.push_back(f);
+  } else {
+    sim_.add(f);
+  }
   dirty_ = true;
   return true;
 }

@@ -57,8 +57,10 @@ std::string leaf_format() {
     return std::string(N::is_signed ? "sfixed<" : "ufixed<") + std::to_string(N::width) + "," +
            std::to_string(N::int_bits) + "> " + N::notation();
   } else {
-    return std::string(N::is_signed ? "sint<" : "uint<") + std::to_string(N::width) + "> " +
-           (N::is_signed ? "S" + std::to_string(N::width - 1) : "U" + std::to_string(N::width)) + ".0";
+    // Appended, not "S" + std::to_string(...): GCC 12 warns falsely (-Wrestrict) on that.
+    std::string notation(N::is_signed ? "S" : "U");
+    notation += std::to_string(N::is_signed ? N::width - 1 : N::width);
+    return std::string(N::is_signed ? "sint<" : "uint<") + std::to_string(N::width) + "> " + notation + ".0";
   }
 }
 

@@ -26,6 +26,9 @@ struct colour_frame_job {
   std::array<int, 3> background{0, 0, 0};  // 8-bit red, green, blue
   depth_func depth_function = depth_func::less;
   bool depth_write = true;
+  // A later batch of a frame: drawn over the frame's colour as it is (no clear to the
+  // background), and/or over its depth buffer as it is (no new depth frame).
+  bool keep_colour = false, keep_depth = false;
 };
 
 struct colour_counts {
@@ -58,8 +61,8 @@ class colour_csim {
   // Renders a frame into the colour bank's words (word y * width / 2 + x / 2, pixel x % 2 in
   // the half of that slot). The depth buffer starts the frame by its next tag.
   colour_counts render(const colour_frame_job<C>& job, std::vector<std::uint32_t>& frame) {
-    clear_colour(job.background, frame);
-    clear_depth();
+    if (!job.keep_colour) clear_colour(job.background, frame);
+    if (!job.keep_depth) clear_depth();
     return draw(job, frame);
   }
 
@@ -94,20 +97,14 @@ class colour_csim {
     return n;
   }
 
-  // run_setup() as the untimed C-sim needs it: setup_step() for every step in order, then
-  // setup_result(), as run_setup() does (its stage cuts and field names are no-ops in the
-  // value domain), but with each step's number a constant, so that the compiler keeps only
-  // that step's arithmetic. The same record, bit for bit (ColourCsim.SetupIsRunSetup).
+  // setup_in_order() (raster/setup.hpp): run_setup() with every step's number a constant.
   //
-  // This and the walk, the span fill and the pixel shading below are each out of line with
-  // every callee inlined into them (gnu::flatten), so that the compiler sees the datapath
+  // The walk, the span fill and the pixel shading below are each out of line with every
+  // callee inlined into them (gnu::flatten), so that the compiler sees the datapath
   // functions' constant arguments and folds them.
-  [[gnu::flatten, gnu::noinline]] static triangle_record<C, V> setup(const input_triangle<C, V>& t) {
+  static triangle_record<C, V> setup(const input_triangle<C, V>& t) {
     not_tracing();
-    setup_state<C, V> s;
-    s.in = t;
-    steps_in_order(s, std::make_index_sequence<setup_steps<C>::count>{});
-    return setup_result(s);
+    return setup_in_order<C>(t);
   }
 
  private:
@@ -121,12 +118,6 @@ class colour_csim {
   // builder) folds away.
   static void not_tracing() {
     if (hls::net::builder::active() != nullptr) [[unlikely]] detail::csim_while_tracing();
-  }
-
-  template <std::size_t... K>
-  static void steps_in_order(setup_state<C, V>& s, std::index_sequence<K...>) {
-    auto natural = [](const auto& a, const auto& b) { return a * b; };
-    (setup_step<C>(static_cast<int>(K), s, natural), ...);
   }
 
   [[gnu::flatten, gnu::noinline]] void walk(const colour_frame_job<C>& job, const triangle_record<C, V>& rec,

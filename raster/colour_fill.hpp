@@ -88,7 +88,10 @@ struct colour_filler : hls::block<D> {
   using group = uint<C::x_bits - 1>;
 
   hls::stream_in<colour_span<C, D>> spans{this, "span"};
-  hls::in<bit> frame_start{this, "frame_start"};       // a pulse: a new depth tag, the colour clear if needed
+  hls::in<bit> frame_start{this, "frame_start"};       // a pulse: a batch starts (see the three below)
+  hls::in<bit> keep_colour{this, "keep_colour"};       // at frame_start: the frame goes on, no colour clear
+  hls::in<bit> keep_depth{this, "keep_depth"};         // at frame_start: no new depth tag
+  hls::in<bit> new_textures{this, "new_textures"};     // at frame_start: the texture bank changed, clear the texel cache
   hls::in<bit> last_span{this, "last_span"};           // no more spans this frame: resolve once drained
   hls::in<uint<32>> background{this, "background"};    // the background's bank word (both pixels)
   hls::in<uint<depth_func_bits>> depth_function{this, "depth_function"};
@@ -185,7 +188,7 @@ struct colour_filler : hls::block<D> {
     depth->write_enable = depth_write;
     depth->clear_depth = hls::uint<16, D>(hls::constant<0xffff>{});
     depth->base = 0_c;
-    const bit new_depth_frame = hls::name(starting | depth_frame, "new_depth_frame");
+    const bit new_depth_frame = hls::name((starting & !keep_depth) | depth_frame, "new_depth_frame");
     depth->frame_valid = new_depth_frame;
     depth->bank_rdata = depth_rdata;
     depth.tick();
@@ -265,7 +268,7 @@ struct colour_filler : hls::block<D> {
     beside_texel.tick();
     sampler->sample.valid = divided.valid & needs_texel & beside_texel->push.ready;
     sampler->sample.data = texture_request(divided.data.uv, divided.data.texture);
-    sampler->invalidate = 0_c;
+    sampler->invalidate = starting & new_textures;  // every stage is idle at a start
     sampler->bank_rdata = texture_rdata;
     sampler.tick();
     const bit pass_on = hls::name(beside_texel->push.ready & (!needs_texel | sampler->sample.ready), "pass_on");
@@ -385,7 +388,7 @@ struct colour_filler : hls::block<D> {
     texture_bank = sampler->bank;
     depth_bank = depth->bank;
 
-    hls::when(starting, [&] {
+    hls::when(starting & !keep_colour, [&] {
       // A full clear when the maps do not describe the bank (after reset) or the background
       // changed; otherwise the resolve of the frame before has left the background in place.
       hls::when(!maps_valid | (background != background_word), [&] {
@@ -394,6 +397,12 @@ struct colour_filler : hls::block<D> {
         maps_valid.next = 1_c;
       });
       background_word.next = background;
+    });
+    // A batch that keeps the frame: the resolve of the batch before swapped the maps and
+    // zeroed the older one; swapped back, the frame's map goes on (so a word it wrote keeps
+    // its other pixel) and the older one, zero, makes this batch's resolve write nothing.
+    hls::when(starting & keep_colour, [&] { map_parity.next = !map_parity; });
+    hls::when(starting, [&] {
       drawing.next = 1_c;
       c.spans = 0_c;
       c.fragments = 0_c;

@@ -25,7 +25,11 @@ struct colour_control {
   hls::uint<32, D> background;    // the background's colour word (both pixels)
   hls::uint<depth_func_bits, D> depth_function;
   hls::uint<1, D> depth_write;
-  HLS_FIELDS(start, triangles, command_base, background, depth_function, depth_write)
+  // A batch of a frame drawn already: keep its colour (no clear; its written-word map goes on),
+  // keep its depth (no new depth frame); and the texture bank changed since the last start
+  // (the texel cache is cleared first). All 0: a new frame, as after reset.
+  hls::uint<1, D> keep_colour, keep_depth, new_textures;
+  HLS_FIELDS(start, triangles, command_base, background, depth_function, depth_write, keep_colour, keep_depth, new_textures)
 };
 
 template <class C, class D>
@@ -113,6 +117,9 @@ struct colour_top : hls::block<D> {
     filler->spans.valid = walker->out.valid;
     filler->spans.data = walker->out.data;
     filler->frame_start = frame_start;
+    filler->keep_colour = k.keep_colour;
+    filler->keep_depth = k.keep_depth;
+    filler->new_textures = k.new_textures;
     filler->background = k.background;
     filler->depth_function = k.depth_function;
     filler->depth_write = k.depth_write;

@@ -22,28 +22,38 @@ class csim {
   // Renders a frame into `pixels` (row-major, C::width x C::height): each pixel's counts
   // through the configuration's shading unit (for the built-in one, the counts themselves).
   raster_counts render(const frame_job<C>& job, std::vector<std::uint16_t>& pixels) {
-    raster_counts n;
-    pixels.assign(static_cast<std::size_t>(C::width) * C::height, 0);
+    begin();
+    for (const auto& t : job.triangles) add(t);
+    return fill(job, pixels);
+  }
+
+  // The same frame in parts, for a host that sends its triangles as they come (the GL
+  // driver): begin(), add() for each triangle in order (setup and span insertion; its id is
+  // its place in that order), then fill() with the frame's textures and constants.
+  void begin() {
+    n_ = {};
     records_.clear();
     for (auto& line : lines_) line.clear();
+  }
+  void add(const input_triangle<C, V>& t) {
     auto natural = [](const auto& a, const auto& b) { return a * b; };
-    // Setup and span insertion, in triangle order.
-    for (std::size_t i = 0; i < job.triangles.size(); ++i) {
-      ++n.triangles;
-      const auto rec = run_setup<C>(job.triangles[i]);
-      records_.push_back(rec);
-      if (!static_cast<bool>(rec.valid)) continue;
-      ++n.valid_triangles;
-      const triangle_id<C, V> id(static_cast<long long>(i));
-      for (auto w = walk_start<C>(rec, natural); !static_cast<bool>(walk_done<C>(rec, w)); w = walk_next<C>(rec, w)) {
-        hls::uint<1> nonempty;
-        const auto s = walk_span<C>(rec, w, id, nonempty);
-        if (!static_cast<bool>(nonempty)) continue;
-        ++n.spans;
-        if (!lines_[s.y.to_uint64()].insert(entry_of<C>(s))) ++n.spans_dropped;
-      }
+    ++n_.triangles;
+    const triangle_id<C, V> id(static_cast<long long>(records_.size()));
+    const auto& rec = records_.emplace_back(setup_in_order<C>(t));
+    if (!static_cast<bool>(rec.valid)) return;
+    ++n_.valid_triangles;
+    for (auto w = walk_start<C>(rec, natural); !static_cast<bool>(walk_done<C>(rec, w)); w = walk_next<C>(rec, w)) {
+      hls::uint<1> nonempty;
+      const auto s = walk_span<C>(rec, w, id, nonempty);
+      if (!static_cast<bool>(nonempty)) continue;
+      ++n_.spans;
+      if (!lines_[s.y.to_uint64()].insert(entry_of<C>(s))) ++n_.spans_dropped;
     }
-    // Fill: every line's visible spans, left to right.
+  }
+  // Fill: every line's visible spans, left to right.
+  raster_counts fill(const frame_job<C>& job, std::vector<std::uint16_t>& pixels) {
+    raster_counts n = n_;
+    pixels.assign(static_cast<std::size_t>(C::width) * C::height, 0);
     for (int y = 0; y < C::height; ++y) {
       const auto& line = lines_[static_cast<std::size_t>(y)];
       n.db_peak = std::max<long long>(n.db_peak, line.peak);
@@ -137,6 +147,7 @@ class csim {
     }
   }
 
+  raster_counts n_;  // setup's and insertion's counts since begin()
   std::vector<triangle_record<C, V>> records_;
   std::array<line_db<C>, C::height> lines_;
 };

@@ -303,4 +303,26 @@ triangle_record<C, D> run_setup(const input_triangle<C, D>& in) {
   return run_setup<C>(in, [](int) {});
 }
 
+namespace detail {
+template <class C, std::size_t... K>
+void setup_steps_in_order(setup_state<C, hls::value_domain>& s, std::index_sequence<K...>) {
+  auto natural = [](const auto& a, const auto& b) { return a * b; };
+  (setup_step<C>(static_cast<int>(K), s, natural), ...);
+}
+}  // namespace detail
+
+// run_setup() as the untimed C-sims need it: setup_step() for every step in order, then
+// setup_result(), as run_setup() does (its stage cuts and field names are no-ops in the value
+// domain), but with each step's number a constant, so that the compiler keeps only that step's
+// arithmetic; out of line with every callee inlined (gnu::flatten), so that it folds the
+// datapath functions' constant arguments. The same record, bit for bit (ColourCsim.SetupIsRunSetup,
+// and the infrared frames' hashes).
+template <class C>
+[[gnu::flatten, gnu::noinline]] triangle_record<C, hls::value_domain> setup_in_order(const input_triangle<C, hls::value_domain>& t) {
+  setup_state<C, hls::value_domain> s;
+  s.in = t;
+  detail::setup_steps_in_order<C>(s, std::make_index_sequence<setup_steps<C>::count>{});
+  return setup_result(s);
+}
+
 }  // namespace tailor::raster

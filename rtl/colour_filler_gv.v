@@ -38,6 +38,9 @@
 //   input  span_data_look_shading_texture_clamp_v      uint<1> U1.0
 //   input  span_data_look_shading_texture_bilinear     uint<1> U1.0
 //   input  frame_start                                 uint<1> U1.0
+//   input  keep_colour                                 uint<1> U1.0
+//   input  keep_depth                                  uint<1> U1.0
+//   input  new_textures                                uint<1> U1.0
 //   input  last_span                                   uint<1> U1.0
 //   input  background                                  uint<32> U32.0
 //   input  depth_function                              uint<3> U3.0
@@ -121,6 +124,9 @@ module colour_filler_gv (
   input  wire                span_data_look_shading_texture_clamp_v,
   input  wire                span_data_look_shading_texture_bilinear,
   input  wire                frame_start,
+  input  wire                keep_colour,
+  input  wire                keep_depth,
+  input  wire                new_textures,
   input  wire                last_span,
   input  wire        [31:0]  background,
   input  wire        [2:0]   depth_function,
@@ -362,8 +368,8 @@ module colour_filler_gv (
 
   // ---- combinational logic ----
   wire        [8:0]   pair_x = {pair, 1'd0};
-  wire        [25:0]  _mul_142 = current_y * 17'd256;
-  wire        [26:0]  pair_word_full = {1'b0, _mul_142} + {{19{1'b0}}, pair};
+  wire        [25:0]  _mul_145 = current_y * 17'd256;
+  wire        [26:0]  pair_word_full = {1'b0, _mul_145} + {{19{1'b0}}, pair};
   wire        [16:0]  pair_word = pair_word_full[16:0];
   wire        [9:0]   lane0_x = {1'b0, pair_x};
   wire                lane0_covered = ({1'b0, current_x0} <= lane0_x) & (lane0_x <= {1'b0, current_x1});
@@ -373,70 +379,70 @@ module colour_filler_gv (
   wire signed [44:0]  lane1_blue_offset_1 = {{4{current_look_planes_3_dx[40]}}, current_look_planes_3_dx};  // S28.16
   wire signed [44:0]  lane1_s_offset_1 = {{4{current_look_planes_4_dx[40]}}, current_look_planes_4_dx};  // S28.16
   wire signed [44:0]  lane1_t_offset_1 = {{4{current_look_planes_5_dx[40]}}, current_look_planes_5_dx};  // S28.16
-  wire signed [60:0]  _shr_172 = $signed({lane0_1[59], lane0_1} + 61'h800000) >>> 24;
-  wire        [7:0]   lane0_red_channel = (~_shr_172[60] & |_shr_172[59:8]) ? 8'd255 : (_shr_172[60] ? 8'd0 : _shr_172[7:0]);
-  wire signed [60:0]  _shr_184 = $signed({lane0_2[59], lane0_2} + 61'h800000) >>> 24;
-  wire        [7:0]   lane0_green_channel = (~_shr_184[60] & |_shr_184[59:8]) ? 8'd255 : (_shr_184[60] ? 8'd0 : _shr_184[7:0]);
-  wire signed [60:0]  _shr_194 = $signed({lane0_3[59], lane0_3} + 61'h800000) >>> 24;
-  wire        [7:0]   lane0_blue_channel = (~_shr_194[60] & |_shr_194[59:8]) ? 8'd255 : (_shr_194[60] ? 8'd0 : _shr_194[7:0]);
-  wire signed [59:0]  _shr_203 = lane0_4 >>> 4;
-  wire signed [35:0]  _mux_211 = (_shr_203[59] & ~(&_shr_203[59:35])) ? 36'h800000000 : _shr_203[35:0];
-  wire signed [35:0]  lane0_s = (~_shr_203[59] & |_shr_203[58:35]) ? 36'h7ffffffff : _mux_211;
-  wire signed [59:0]  _shr_218 = lane0_5 >>> 4;
-  wire signed [35:0]  _mux_225 = (_shr_218[59] & ~(&_shr_218[59:35])) ? 36'h800000000 : _shr_218[35:0];
-  wire signed [35:0]  lane0_t = (~_shr_218[59] & |_shr_218[58:35]) ? 36'h7ffffffff : _mux_225;
-  wire signed [59:0]  _shr_231 = lane0_0 >>> 16;
-  wire        [24:0]  lane0_q = (~_shr_231[59] & |_shr_231[58:25]) ? 25'h1ffffff : (_shr_231[59] ? 25'd0 : _shr_231[24:0]);
+  wire signed [60:0]  _shr_175 = $signed({lane0_1[59], lane0_1} + 61'h800000) >>> 24;
+  wire        [7:0]   lane0_red_channel = (~_shr_175[60] & |_shr_175[59:8]) ? 8'd255 : (_shr_175[60] ? 8'd0 : _shr_175[7:0]);
+  wire signed [60:0]  _shr_187 = $signed({lane0_2[59], lane0_2} + 61'h800000) >>> 24;
+  wire        [7:0]   lane0_green_channel = (~_shr_187[60] & |_shr_187[59:8]) ? 8'd255 : (_shr_187[60] ? 8'd0 : _shr_187[7:0]);
+  wire signed [60:0]  _shr_197 = $signed({lane0_3[59], lane0_3} + 61'h800000) >>> 24;
+  wire        [7:0]   lane0_blue_channel = (~_shr_197[60] & |_shr_197[59:8]) ? 8'd255 : (_shr_197[60] ? 8'd0 : _shr_197[7:0]);
+  wire signed [59:0]  _shr_206 = lane0_4 >>> 4;
+  wire signed [35:0]  _mux_214 = (_shr_206[59] & ~(&_shr_206[59:35])) ? 36'h800000000 : _shr_206[35:0];
+  wire signed [35:0]  lane0_s = (~_shr_206[59] & |_shr_206[58:35]) ? 36'h7ffffffff : _mux_214;
+  wire signed [59:0]  _shr_221 = lane0_5 >>> 4;
+  wire signed [35:0]  _mux_228 = (_shr_221[59] & ~(&_shr_221[59:35])) ? 36'h800000000 : _shr_221[35:0];
+  wire signed [35:0]  lane0_t = (~_shr_221[59] & |_shr_221[58:35]) ? 36'h7ffffffff : _mux_228;
+  wire signed [59:0]  _shr_234 = lane0_0 >>> 16;
+  wire        [24:0]  lane0_q = (~_shr_234[59] & |_shr_234[58:25]) ? 25'h1ffffff : (_shr_234[59] ? 25'd0 : _shr_234[24:0]);
   wire signed [26:0]  lane0_far = 27'h1000000 - {{2{1'b0}}, lane0_q};
-  wire signed [26:0]  _shr_246 = lane0_far >>> 8;
-  wire        [15:0]  lane0_depth = (~_shr_246[26] & |_shr_246[25:16]) ? 16'hffff : (_shr_246[26] ? 16'd0 : _shr_246[15:0]);
+  wire signed [26:0]  _shr_249 = lane0_far >>> 8;
+  wire        [15:0]  lane0_depth = (~_shr_249[26] & |_shr_249[25:16]) ? 16'hffff : (_shr_249[26] ? 16'd0 : _shr_249[15:0]);
   wire        [9:0]   lane1_x = lane0_x + 10'd1;
   wire                lane1_covered = ({1'b0, current_x0} <= lane1_x) & (lane1_x <= {1'b0, current_x1});
-  wire signed [60:0]  _add_266 = {lane0_0[59], lane0_0} + {{16{lane1_q_offset_1[44]}}, lane1_q_offset_1};  // S44.16
-  wire signed [60:0]  _add_269 = {lane0_1[59], lane0_1} + {{16{lane1_red_offset_1[44]}}, lane1_red_offset_1};  // S44.16
-  wire signed [60:0]  _add_272 = {lane0_2[59], lane0_2} + {{16{lane1_green_offset_1[44]}}, lane1_green_offset_1};  // S44.16
-  wire signed [60:0]  _add_275 = {lane0_3[59], lane0_3} + {{16{lane1_blue_offset_1[44]}}, lane1_blue_offset_1};  // S44.16
-  wire signed [60:0]  _add_278 = {lane0_4[59], lane0_4} + {{16{lane1_s_offset_1[44]}}, lane1_s_offset_1};  // S44.16
-  wire signed [60:0]  _add_281 = {lane0_5[59], lane0_5} + {{16{lane1_t_offset_1[44]}}, lane1_t_offset_1};  // S44.16
-  wire signed [60:0]  _shr_285 = $signed({_add_269[59], _add_269[59:0]} + 61'h800000) >>> 24;
-  wire        [7:0]   lane1_red_channel = (~_shr_285[60] & |_shr_285[59:8]) ? 8'd255 : (_shr_285[60] ? 8'd0 : _shr_285[7:0]);
-  wire signed [60:0]  _shr_296 = $signed({_add_272[59], _add_272[59:0]} + 61'h800000) >>> 24;
-  wire        [7:0]   lane1_green_channel = (~_shr_296[60] & |_shr_296[59:8]) ? 8'd255 : (_shr_296[60] ? 8'd0 : _shr_296[7:0]);
-  wire signed [60:0]  _shr_307 = $signed({_add_275[59], _add_275[59:0]} + 61'h800000) >>> 24;
-  wire        [7:0]   lane1_blue_channel = (~_shr_307[60] & |_shr_307[59:8]) ? 8'd255 : (_shr_307[60] ? 8'd0 : _shr_307[7:0]);
-  wire signed [59:0]  _shr_316 = $signed(_add_278[59:0]) >>> 4;
-  wire signed [35:0]  _mux_323 = (_shr_316[59] & ~(&_shr_316[59:35])) ? 36'h800000000 : _shr_316[35:0];
-  wire signed [35:0]  lane1_s = (~_shr_316[59] & |_shr_316[58:35]) ? 36'h7ffffffff : _mux_323;
-  wire signed [59:0]  _shr_329 = $signed(_add_281[59:0]) >>> 4;
-  wire signed [35:0]  _mux_336 = (_shr_329[59] & ~(&_shr_329[59:35])) ? 36'h800000000 : _shr_329[35:0];
-  wire signed [35:0]  lane1_t = (~_shr_329[59] & |_shr_329[58:35]) ? 36'h7ffffffff : _mux_336;
-  wire signed [59:0]  _shr_342 = $signed(_add_266[59:0]) >>> 16;
-  wire        [24:0]  lane1_q = (~_shr_342[59] & |_shr_342[58:25]) ? 25'h1ffffff : (_shr_342[59] ? 25'd0 : _shr_342[24:0]);
+  wire signed [60:0]  _add_269 = {lane0_0[59], lane0_0} + {{16{lane1_q_offset_1[44]}}, lane1_q_offset_1};  // S44.16
+  wire signed [60:0]  _add_272 = {lane0_1[59], lane0_1} + {{16{lane1_red_offset_1[44]}}, lane1_red_offset_1};  // S44.16
+  wire signed [60:0]  _add_275 = {lane0_2[59], lane0_2} + {{16{lane1_green_offset_1[44]}}, lane1_green_offset_1};  // S44.16
+  wire signed [60:0]  _add_278 = {lane0_3[59], lane0_3} + {{16{lane1_blue_offset_1[44]}}, lane1_blue_offset_1};  // S44.16
+  wire signed [60:0]  _add_281 = {lane0_4[59], lane0_4} + {{16{lane1_s_offset_1[44]}}, lane1_s_offset_1};  // S44.16
+  wire signed [60:0]  _add_284 = {lane0_5[59], lane0_5} + {{16{lane1_t_offset_1[44]}}, lane1_t_offset_1};  // S44.16
+  wire signed [60:0]  _shr_288 = $signed({_add_272[59], _add_272[59:0]} + 61'h800000) >>> 24;
+  wire        [7:0]   lane1_red_channel = (~_shr_288[60] & |_shr_288[59:8]) ? 8'd255 : (_shr_288[60] ? 8'd0 : _shr_288[7:0]);
+  wire signed [60:0]  _shr_299 = $signed({_add_275[59], _add_275[59:0]} + 61'h800000) >>> 24;
+  wire        [7:0]   lane1_green_channel = (~_shr_299[60] & |_shr_299[59:8]) ? 8'd255 : (_shr_299[60] ? 8'd0 : _shr_299[7:0]);
+  wire signed [60:0]  _shr_310 = $signed({_add_278[59], _add_278[59:0]} + 61'h800000) >>> 24;
+  wire        [7:0]   lane1_blue_channel = (~_shr_310[60] & |_shr_310[59:8]) ? 8'd255 : (_shr_310[60] ? 8'd0 : _shr_310[7:0]);
+  wire signed [59:0]  _shr_319 = $signed(_add_281[59:0]) >>> 4;
+  wire signed [35:0]  _mux_326 = (_shr_319[59] & ~(&_shr_319[59:35])) ? 36'h800000000 : _shr_319[35:0];
+  wire signed [35:0]  lane1_s = (~_shr_319[59] & |_shr_319[58:35]) ? 36'h7ffffffff : _mux_326;
+  wire signed [59:0]  _shr_332 = $signed(_add_284[59:0]) >>> 4;
+  wire signed [35:0]  _mux_339 = (_shr_332[59] & ~(&_shr_332[59:35])) ? 36'h800000000 : _shr_332[35:0];
+  wire signed [35:0]  lane1_t = (~_shr_332[59] & |_shr_332[58:35]) ? 36'h7ffffffff : _mux_339;
+  wire signed [59:0]  _shr_345 = $signed(_add_269[59:0]) >>> 16;
+  wire        [24:0]  lane1_q = (~_shr_345[59] & |_shr_345[58:25]) ? 25'h1ffffff : (_shr_345[59] ? 25'd0 : _shr_345[24:0]);
   wire signed [26:0]  lane1_far = 27'h1000000 - {{2{1'b0}}, lane1_q};
-  wire signed [26:0]  _shr_353 = lane1_far >>> 8;
-  wire        [15:0]  lane1_depth = (~_shr_353[26] & |_shr_353[25:16]) ? 16'hffff : (_shr_353[26] ? 16'd0 : _shr_353[15:0]);
+  wire signed [26:0]  _shr_356 = lane1_far >>> 8;
+  wire        [15:0]  lane1_depth = (~_shr_356[26] & |_shr_356[25:16]) ? 16'hffff : (_shr_356[26] ? 16'd0 : _shr_356[15:0]);
   wire                last_pair = pair == current_x1[8:1];
-  wire                new_depth_frame = frame_start | depth_frame;
+  wire                new_depth_frame = (frame_start & ~keep_depth) | depth_frame;
   wire                depth_frame_next = new_depth_frame & ~depth_frame_ready;
   wire                emitted = active & depth_in_ready;
-  wire        [8:0]   _add_415 = {1'b0, pair} + 9'd1;
+  wire        [8:0]   _add_420 = {1'b0, pair} + 9'd1;
   wire signed [44:0]  q_offset_2 = current_look_planes_0_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_422 = {lane0_0[59], lane0_0} + {{16{q_offset_2[44]}}, q_offset_2};  // S44.16
+  wire signed [60:0]  _add_427 = {lane0_0[59], lane0_0} + {{16{q_offset_2[44]}}, q_offset_2};  // S44.16
   wire signed [44:0]  red_offset_2 = current_look_planes_1_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_426 = {lane0_1[59], lane0_1} + {{16{red_offset_2[44]}}, red_offset_2};  // S44.16
+  wire signed [60:0]  _add_431 = {lane0_1[59], lane0_1} + {{16{red_offset_2[44]}}, red_offset_2};  // S44.16
   wire signed [44:0]  green_offset_2 = current_look_planes_2_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_430 = {lane0_2[59], lane0_2} + {{16{green_offset_2[44]}}, green_offset_2};  // S44.16
+  wire signed [60:0]  _add_435 = {lane0_2[59], lane0_2} + {{16{green_offset_2[44]}}, green_offset_2};  // S44.16
   wire signed [44:0]  blue_offset_2 = current_look_planes_3_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_434 = {lane0_3[59], lane0_3} + {{16{blue_offset_2[44]}}, blue_offset_2};  // S44.16
+  wire signed [60:0]  _add_439 = {lane0_3[59], lane0_3} + {{16{blue_offset_2[44]}}, blue_offset_2};  // S44.16
   wire signed [44:0]  s_offset_2 = current_look_planes_4_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_438 = {lane0_4[59], lane0_4} + {{16{s_offset_2[44]}}, s_offset_2};  // S44.16
+  wire signed [60:0]  _add_443 = {lane0_4[59], lane0_4} + {{16{s_offset_2[44]}}, s_offset_2};  // S44.16
   wire signed [44:0]  t_offset_2 = current_look_planes_5_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_442 = {lane0_5[59], lane0_5} + {{16{t_offset_2[44]}}, t_offset_2};  // S44.16
-  wire        [32:0]  _add_452 = {1'b0, count_fragments} + {{32{1'b0}}, lane0_covered};
-  wire        [33:0]  _add_455 = {1'b0, _add_452} + {{33{1'b0}}, lane1_covered};
-  wire        [32:0]  _add_459 = {1'b0, count_long_span_fragments} + {{32{1'b0}}, lane0_covered};
-  wire        [33:0]  _add_461 = {1'b0, _add_459} + {{33{1'b0}}, lane1_covered};
-  wire        [32:0]  _add_468 = {1'b0, count_long_span_cycles} + 33'd1;
+  wire signed [60:0]  _add_447 = {lane0_5[59], lane0_5} + {{16{t_offset_2[44]}}, t_offset_2};  // S44.16
+  wire        [32:0]  _add_457 = {1'b0, count_fragments} + {{32{1'b0}}, lane0_covered};
+  wire        [33:0]  _add_460 = {1'b0, _add_457} + {{33{1'b0}}, lane1_covered};
+  wire        [32:0]  _add_464 = {1'b0, count_long_span_fragments} + {{32{1'b0}}, lane0_covered};
+  wire        [33:0]  _add_466 = {1'b0, _add_464} + {{33{1'b0}}, lane1_covered};
+  wire        [32:0]  _add_473 = {1'b0, count_long_span_cycles} + 33'd1;
   wire                finishing = emitted & last_pair;
   wire                take = pending & (~active | finishing);
   wire        [8:0]   current_y_next = take ? next_span_y : current_y;
@@ -469,78 +475,78 @@ module colour_filler_gv (
   wire                current_look_shading_texture_bilinear_next = take ? next_span_look_shading_texture_bilinear : current_look_shading_texture_bilinear;
   wire                active_next = take ? 1'd1 : (finishing ? 1'd0 : active);
   wire        [7:0]   first_pair = next_span_x0[8:1];
-  wire        [7:0]   pair_next = take ? first_pair : (emitted ? _add_415[7:0] : pair);
+  wire        [7:0]   pair_next = take ? first_pair : (emitted ? _add_420[7:0] : pair);
   wire                long_ = $signed(10'd15) <= $signed({1'b0, next_span_x1} - {1'b0, next_span_x0});
   wire                long_span_next = take ? long_ : long_span;
-  wire        [8:0]   _concat_514 = {first_pair, 1'd0};
-  wire signed [49:0]  q_along_x = next_span_look_planes_0_dx * $signed({1'b0, _concat_514});  // S33.16
+  wire        [8:0]   _concat_519 = {first_pair, 1'd0};
+  wire signed [49:0]  q_along_x = next_span_look_planes_0_dx * $signed({1'b0, _concat_519});  // S33.16
   wire signed [60:0]  q_partial = {next_span_look_planes_0_a[59], next_span_look_planes_0_a} + {{11{q_along_x[49]}}, q_along_x};  // S44.16
   wire signed [49:0]  q_along_y = next_span_look_planes_0_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  q_value_full = {q_partial[60], q_partial} + {{12{q_along_y[49]}}, q_along_y};  // S45.16
   wire signed [59:0]  q_value = q_value_full[59:0];  // S43.16
-  wire signed [49:0]  red_along_x = next_span_look_planes_1_dx * $signed({1'b0, _concat_514});  // S33.16
+  wire signed [49:0]  red_along_x = next_span_look_planes_1_dx * $signed({1'b0, _concat_519});  // S33.16
   wire signed [60:0]  red_partial = {next_span_look_planes_1_a[59], next_span_look_planes_1_a} + {{11{red_along_x[49]}}, red_along_x};  // S44.16
   wire signed [49:0]  red_along_y = next_span_look_planes_1_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  red_value_full = {red_partial[60], red_partial} + {{12{red_along_y[49]}}, red_along_y};  // S45.16
   wire signed [59:0]  red_value = red_value_full[59:0];  // S43.16
-  wire signed [49:0]  green_along_x = next_span_look_planes_2_dx * $signed({1'b0, _concat_514});  // S33.16
+  wire signed [49:0]  green_along_x = next_span_look_planes_2_dx * $signed({1'b0, _concat_519});  // S33.16
   wire signed [60:0]  green_partial = {next_span_look_planes_2_a[59], next_span_look_planes_2_a} + {{11{green_along_x[49]}}, green_along_x};  // S44.16
   wire signed [49:0]  green_along_y = next_span_look_planes_2_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  green_value_full = {green_partial[60], green_partial} + {{12{green_along_y[49]}}, green_along_y};  // S45.16
   wire signed [59:0]  green_value = green_value_full[59:0];  // S43.16
-  wire signed [49:0]  blue_along_x = next_span_look_planes_3_dx * $signed({1'b0, _concat_514});  // S33.16
+  wire signed [49:0]  blue_along_x = next_span_look_planes_3_dx * $signed({1'b0, _concat_519});  // S33.16
   wire signed [60:0]  blue_partial = {next_span_look_planes_3_a[59], next_span_look_planes_3_a} + {{11{blue_along_x[49]}}, blue_along_x};  // S44.16
   wire signed [49:0]  blue_along_y = next_span_look_planes_3_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  blue_value_full = {blue_partial[60], blue_partial} + {{12{blue_along_y[49]}}, blue_along_y};  // S45.16
   wire signed [59:0]  blue_value = blue_value_full[59:0];  // S43.16
-  wire signed [49:0]  s_along_x = next_span_look_planes_4_dx * $signed({1'b0, _concat_514});  // S33.16
+  wire signed [49:0]  s_along_x = next_span_look_planes_4_dx * $signed({1'b0, _concat_519});  // S33.16
   wire signed [60:0]  s_partial = {next_span_look_planes_4_a[59], next_span_look_planes_4_a} + {{11{s_along_x[49]}}, s_along_x};  // S44.16
   wire signed [49:0]  s_along_y = next_span_look_planes_4_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  s_value_full = {s_partial[60], s_partial} + {{12{s_along_y[49]}}, s_along_y};  // S45.16
   wire signed [59:0]  s_value = s_value_full[59:0];  // S43.16
-  wire signed [49:0]  t_along_x = next_span_look_planes_5_dx * $signed({1'b0, _concat_514});  // S33.16
+  wire signed [49:0]  t_along_x = next_span_look_planes_5_dx * $signed({1'b0, _concat_519});  // S33.16
   wire signed [60:0]  t_partial = {next_span_look_planes_5_a[59], next_span_look_planes_5_a} + {{11{t_along_x[49]}}, t_along_x};  // S44.16
   wire signed [49:0]  t_along_y = next_span_look_planes_5_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  t_value_full = {t_partial[60], t_partial} + {{12{t_along_y[49]}}, t_along_y};  // S45.16
   wire signed [59:0]  t_value = t_value_full[59:0];  // S43.16
-  wire signed [59:0]  lane0_0_next = take ? q_value : (emitted ? _add_422[59:0] : lane0_0);
-  wire signed [59:0]  lane0_1_next = take ? red_value : (emitted ? _add_426[59:0] : lane0_1);
-  wire signed [59:0]  lane0_2_next = take ? green_value : (emitted ? _add_430[59:0] : lane0_2);
-  wire signed [59:0]  lane0_3_next = take ? blue_value : (emitted ? _add_434[59:0] : lane0_3);
-  wire signed [59:0]  lane0_4_next = take ? s_value : (emitted ? _add_438[59:0] : lane0_4);
-  wire signed [59:0]  lane0_5_next = take ? t_value : (emitted ? _add_442[59:0] : lane0_5);
-  wire                _or_590 = ~pending | take;
-  wire                _and_592 = span_valid & _or_590;
-  wire        [8:0]   next_span_y_next = _and_592 ? span_data_y : next_span_y;
-  wire        [8:0]   next_span_x0_next = _and_592 ? span_data_x0 : next_span_x0;
-  wire        [8:0]   next_span_x1_next = _and_592 ? span_data_x1 : next_span_x1;
-  wire signed [59:0]  next_span_look_planes_0_a_next = _and_592 ? span_data_look_planes_0_a : next_span_look_planes_0_a;
-  wire signed [40:0]  next_span_look_planes_0_dx_next = _and_592 ? span_data_look_planes_0_dx : next_span_look_planes_0_dx;
-  wire signed [40:0]  next_span_look_planes_0_dy_next = _and_592 ? span_data_look_planes_0_dy : next_span_look_planes_0_dy;
-  wire signed [59:0]  next_span_look_planes_1_a_next = _and_592 ? span_data_look_planes_1_a : next_span_look_planes_1_a;
-  wire signed [40:0]  next_span_look_planes_1_dx_next = _and_592 ? span_data_look_planes_1_dx : next_span_look_planes_1_dx;
-  wire signed [40:0]  next_span_look_planes_1_dy_next = _and_592 ? span_data_look_planes_1_dy : next_span_look_planes_1_dy;
-  wire signed [59:0]  next_span_look_planes_2_a_next = _and_592 ? span_data_look_planes_2_a : next_span_look_planes_2_a;
-  wire signed [40:0]  next_span_look_planes_2_dx_next = _and_592 ? span_data_look_planes_2_dx : next_span_look_planes_2_dx;
-  wire signed [40:0]  next_span_look_planes_2_dy_next = _and_592 ? span_data_look_planes_2_dy : next_span_look_planes_2_dy;
-  wire signed [59:0]  next_span_look_planes_3_a_next = _and_592 ? span_data_look_planes_3_a : next_span_look_planes_3_a;
-  wire signed [40:0]  next_span_look_planes_3_dx_next = _and_592 ? span_data_look_planes_3_dx : next_span_look_planes_3_dx;
-  wire signed [40:0]  next_span_look_planes_3_dy_next = _and_592 ? span_data_look_planes_3_dy : next_span_look_planes_3_dy;
-  wire signed [59:0]  next_span_look_planes_4_a_next = _and_592 ? span_data_look_planes_4_a : next_span_look_planes_4_a;
-  wire signed [40:0]  next_span_look_planes_4_dx_next = _and_592 ? span_data_look_planes_4_dx : next_span_look_planes_4_dx;
-  wire signed [40:0]  next_span_look_planes_4_dy_next = _and_592 ? span_data_look_planes_4_dy : next_span_look_planes_4_dy;
-  wire signed [59:0]  next_span_look_planes_5_a_next = _and_592 ? span_data_look_planes_5_a : next_span_look_planes_5_a;
-  wire signed [40:0]  next_span_look_planes_5_dx_next = _and_592 ? span_data_look_planes_5_dx : next_span_look_planes_5_dx;
-  wire signed [40:0]  next_span_look_planes_5_dy_next = _and_592 ? span_data_look_planes_5_dy : next_span_look_planes_5_dy;
-  wire                next_span_look_shading_textured_next = _and_592 ? span_data_look_shading_textured : next_span_look_shading_textured;
-  wire        [18:0]  next_span_look_shading_texture_base_next = _and_592 ? span_data_look_shading_texture_base : next_span_look_shading_texture_base;
-  wire        [3:0]   next_span_look_shading_texture_log2_width_next = _and_592 ? span_data_look_shading_texture_log2_width : next_span_look_shading_texture_log2_width;
-  wire        [3:0]   next_span_look_shading_texture_log2_height_next = _and_592 ? span_data_look_shading_texture_log2_height : next_span_look_shading_texture_log2_height;
-  wire                next_span_look_shading_texture_clamp_u_next = _and_592 ? span_data_look_shading_texture_clamp_u : next_span_look_shading_texture_clamp_u;
-  wire                next_span_look_shading_texture_clamp_v_next = _and_592 ? span_data_look_shading_texture_clamp_v : next_span_look_shading_texture_clamp_v;
-  wire                next_span_look_shading_texture_bilinear_next = _and_592 ? span_data_look_shading_texture_bilinear : next_span_look_shading_texture_bilinear;
-  wire                pending_next = _and_592 ? 1'd1 : (take ? 1'd0 : pending);
-  wire        [32:0]  _add_623 = {1'b0, count_spans} + 33'd1;
+  wire signed [59:0]  lane0_0_next = take ? q_value : (emitted ? _add_427[59:0] : lane0_0);
+  wire signed [59:0]  lane0_1_next = take ? red_value : (emitted ? _add_431[59:0] : lane0_1);
+  wire signed [59:0]  lane0_2_next = take ? green_value : (emitted ? _add_435[59:0] : lane0_2);
+  wire signed [59:0]  lane0_3_next = take ? blue_value : (emitted ? _add_439[59:0] : lane0_3);
+  wire signed [59:0]  lane0_4_next = take ? s_value : (emitted ? _add_443[59:0] : lane0_4);
+  wire signed [59:0]  lane0_5_next = take ? t_value : (emitted ? _add_447[59:0] : lane0_5);
+  wire                _or_595 = ~pending | take;
+  wire                _and_597 = span_valid & _or_595;
+  wire        [8:0]   next_span_y_next = _and_597 ? span_data_y : next_span_y;
+  wire        [8:0]   next_span_x0_next = _and_597 ? span_data_x0 : next_span_x0;
+  wire        [8:0]   next_span_x1_next = _and_597 ? span_data_x1 : next_span_x1;
+  wire signed [59:0]  next_span_look_planes_0_a_next = _and_597 ? span_data_look_planes_0_a : next_span_look_planes_0_a;
+  wire signed [40:0]  next_span_look_planes_0_dx_next = _and_597 ? span_data_look_planes_0_dx : next_span_look_planes_0_dx;
+  wire signed [40:0]  next_span_look_planes_0_dy_next = _and_597 ? span_data_look_planes_0_dy : next_span_look_planes_0_dy;
+  wire signed [59:0]  next_span_look_planes_1_a_next = _and_597 ? span_data_look_planes_1_a : next_span_look_planes_1_a;
+  wire signed [40:0]  next_span_look_planes_1_dx_next = _and_597 ? span_data_look_planes_1_dx : next_span_look_planes_1_dx;
+  wire signed [40:0]  next_span_look_planes_1_dy_next = _and_597 ? span_data_look_planes_1_dy : next_span_look_planes_1_dy;
+  wire signed [59:0]  next_span_look_planes_2_a_next = _and_597 ? span_data_look_planes_2_a : next_span_look_planes_2_a;
+  wire signed [40:0]  next_span_look_planes_2_dx_next = _and_597 ? span_data_look_planes_2_dx : next_span_look_planes_2_dx;
+  wire signed [40:0]  next_span_look_planes_2_dy_next = _and_597 ? span_data_look_planes_2_dy : next_span_look_planes_2_dy;
+  wire signed [59:0]  next_span_look_planes_3_a_next = _and_597 ? span_data_look_planes_3_a : next_span_look_planes_3_a;
+  wire signed [40:0]  next_span_look_planes_3_dx_next = _and_597 ? span_data_look_planes_3_dx : next_span_look_planes_3_dx;
+  wire signed [40:0]  next_span_look_planes_3_dy_next = _and_597 ? span_data_look_planes_3_dy : next_span_look_planes_3_dy;
+  wire signed [59:0]  next_span_look_planes_4_a_next = _and_597 ? span_data_look_planes_4_a : next_span_look_planes_4_a;
+  wire signed [40:0]  next_span_look_planes_4_dx_next = _and_597 ? span_data_look_planes_4_dx : next_span_look_planes_4_dx;
+  wire signed [40:0]  next_span_look_planes_4_dy_next = _and_597 ? span_data_look_planes_4_dy : next_span_look_planes_4_dy;
+  wire signed [59:0]  next_span_look_planes_5_a_next = _and_597 ? span_data_look_planes_5_a : next_span_look_planes_5_a;
+  wire signed [40:0]  next_span_look_planes_5_dx_next = _and_597 ? span_data_look_planes_5_dx : next_span_look_planes_5_dx;
+  wire signed [40:0]  next_span_look_planes_5_dy_next = _and_597 ? span_data_look_planes_5_dy : next_span_look_planes_5_dy;
+  wire                next_span_look_shading_textured_next = _and_597 ? span_data_look_shading_textured : next_span_look_shading_textured;
+  wire        [18:0]  next_span_look_shading_texture_base_next = _and_597 ? span_data_look_shading_texture_base : next_span_look_shading_texture_base;
+  wire        [3:0]   next_span_look_shading_texture_log2_width_next = _and_597 ? span_data_look_shading_texture_log2_width : next_span_look_shading_texture_log2_width;
+  wire        [3:0]   next_span_look_shading_texture_log2_height_next = _and_597 ? span_data_look_shading_texture_log2_height : next_span_look_shading_texture_log2_height;
+  wire                next_span_look_shading_texture_clamp_u_next = _and_597 ? span_data_look_shading_texture_clamp_u : next_span_look_shading_texture_clamp_u;
+  wire                next_span_look_shading_texture_clamp_v_next = _and_597 ? span_data_look_shading_texture_clamp_v : next_span_look_shading_texture_clamp_v;
+  wire                next_span_look_shading_texture_bilinear_next = _and_597 ? span_data_look_shading_texture_bilinear : next_span_look_shading_texture_bilinear;
+  wire                pending_next = _and_597 ? 1'd1 : (take ? 1'd0 : pending);
+  wire        [32:0]  _add_628 = {1'b0, count_spans} + 33'd1;
   wire                lower = ~upper_next & depth_out_data_pass_0;
   wire                emits = depth_out_valid & (lower | depth_out_data_pass_1);
   wire                chosen_half = ~lower;
@@ -551,166 +557,168 @@ module colour_filler_gv (
   wire signed [35:0]  divider_pixel_data_t = chosen_half ? beside_depth_pop_data_fragment_1_t : beside_depth_pop_data_fragment_0_t;
   wire        [24:0]  divider_pixel_data_q = chosen_half ? beside_depth_pop_data_fragment_1_q : beside_depth_pop_data_fragment_0_q;
   wire                pixel_taken = emits & divider_pixel_ready;
-  wire                _or_660 = ~emits | (pixel_taken & ~(lower & depth_out_data_pass_1));
-  wire                pair_done = depth_out_valid & _or_660;
+  wire                _or_665 = ~emits | (pixel_taken & ~(lower & depth_out_data_pass_1));
+  wire                pair_done = depth_out_valid & _or_665;
   wire                upper_next_next = pair_done ? 1'd0 : (((pixel_taken & lower) & depth_out_data_pass_1) ? 1'd1 : upper_next);
   wire                sampler_sample_valid = (divider_divided_valid & divider_divided_data_job_textured) & beside_texel_push_ready;
   wire signed [23:0]  u_floored = divider_divided_data_uv_u >>> 4;
   wire signed [24:0]  u_rounded = $signed({divider_divided_data_uv_u[23], divider_divided_data_uv_u} + 25'd8) >>> 4;
   wire signed [24:0]  u_sampled = divider_divided_data_texture_bilinear ? u_rounded : {u_floored[23], u_floored};
-  wire signed [18:0]  _mux_692 = (u_sampled[24] & ~(&u_sampled[24:18])) ? 19'h40000 : u_sampled[18:0];
-  wire signed [18:0]  sampler_sample_data_u = (~u_sampled[24] & |u_sampled[23:18]) ? 19'h3ffff : _mux_692;  // S10.8
+  wire signed [18:0]  _mux_697 = (u_sampled[24] & ~(&u_sampled[24:18])) ? 19'h40000 : u_sampled[18:0];
+  wire signed [18:0]  sampler_sample_data_u = (~u_sampled[24] & |u_sampled[23:18]) ? 19'h3ffff : _mux_697;  // S10.8
   wire signed [23:0]  v_floored = divider_divided_data_uv_v >>> 4;
   wire signed [24:0]  v_rounded = $signed({divider_divided_data_uv_v[23], divider_divided_data_uv_v} + 25'd8) >>> 4;
   wire signed [24:0]  v_sampled = divider_divided_data_texture_bilinear ? v_rounded : {v_floored[23], v_floored};
-  wire signed [18:0]  _mux_711 = (v_sampled[24] & ~(&v_sampled[24:18])) ? 19'h40000 : v_sampled[18:0];
-  wire signed [18:0]  sampler_sample_data_v = (~v_sampled[24] & |v_sampled[23:18]) ? 19'h3ffff : _mux_711;  // S10.8
+  wire signed [18:0]  _mux_716 = (v_sampled[24] & ~(&v_sampled[24:18])) ? 19'h40000 : v_sampled[18:0];
+  wire signed [18:0]  sampler_sample_data_v = (~v_sampled[24] & |v_sampled[23:18]) ? 19'h3ffff : _mux_716;  // S10.8
+  wire                sampler_invalidate = frame_start & new_textures;
   wire                pass_on = beside_texel_push_ready & (~divider_divided_data_job_textured | sampler_sample_ready);
   wire                beside_texel_push_valid = divider_divided_valid & pass_on;
   wire                texel_here = ~beside_texel_pop_data_textured | sampler_texel_valid;
   wire                pops = ((beside_texel_pop_valid & texel_here) & ~clearing) & ~resolving;
   wire                sampler_texel_ready = pops & beside_texel_pop_data_textured;
-  wire        [8:0]   _add_746 = {1'b0, sampler_texel_data_r} + 9'd1;
-  wire        [16:0]  _mul_749 = beside_texel_pop_data_colour_0 * _add_746;
-  wire        [16:0]  modulated_full = _mul_749 >> 8;
+  wire        [8:0]   _add_752 = {1'b0, sampler_texel_data_r} + 9'd1;
+  wire        [16:0]  _mul_755 = beside_texel_pop_data_colour_0 * _add_752;
+  wire        [16:0]  modulated_full = _mul_755 >> 8;
   wire        [7:0]   modulated = modulated_full[7:0];
-  wire        [8:0]   _add_753 = {1'b0, sampler_texel_data_g} + 9'd1;
-  wire        [16:0]  _mul_756 = beside_texel_pop_data_colour_1 * _add_753;
-  wire        [16:0]  modulated_full_2 = _mul_756 >> 8;
+  wire        [8:0]   _add_759 = {1'b0, sampler_texel_data_g} + 9'd1;
+  wire        [16:0]  _mul_762 = beside_texel_pop_data_colour_1 * _add_759;
+  wire        [16:0]  modulated_full_2 = _mul_762 >> 8;
   wire        [7:0]   modulated_2 = modulated_full_2[7:0];
-  wire        [8:0]   _add_760 = {1'b0, sampler_texel_data_b} + 9'd1;
-  wire        [16:0]  _mul_763 = beside_texel_pop_data_colour_2 * _add_760;
-  wire        [16:0]  modulated_full_3 = _mul_763 >> 8;
+  wire        [8:0]   _add_766 = {1'b0, sampler_texel_data_b} + 9'd1;
+  wire        [16:0]  _mul_769 = beside_texel_pop_data_colour_2 * _add_766;
+  wire        [16:0]  modulated_full_3 = _mul_769 >> 8;
   wire        [7:0]   modulated_3 = modulated_full_3[7:0];
-  wire        [7:0]   _mux_766 = beside_texel_pop_data_textured ? modulated : beside_texel_pop_data_colour_0;
-  wire        [7:0]   _mux_767 = beside_texel_pop_data_textured ? modulated_2 : beside_texel_pop_data_colour_1;
-  wire        [7:0]   _mux_768 = beside_texel_pop_data_textured ? modulated_3 : beside_texel_pop_data_colour_2;
-  wire        [8:0]   _shr_773 = ({1'b0, _mux_766} + 9'd4) >> 3;
-  wire        [8:0]   _shr_781 = ({1'b0, _mux_767} + 9'd4) >> 3;
-  wire        [8:0]   _shr_788 = ({1'b0, _mux_768} + 9'd4) >> 3;
+  wire        [7:0]   _mux_772 = beside_texel_pop_data_textured ? modulated : beside_texel_pop_data_colour_0;
+  wire        [7:0]   _mux_773 = beside_texel_pop_data_textured ? modulated_2 : beside_texel_pop_data_colour_1;
+  wire        [7:0]   _mux_774 = beside_texel_pop_data_textured ? modulated_3 : beside_texel_pop_data_colour_2;
+  wire        [8:0]   _shr_779 = ({1'b0, _mux_772} + 9'd4) >> 3;
+  wire        [8:0]   _shr_787 = ({1'b0, _mux_773} + 9'd4) >> 3;
+  wire        [8:0]   _shr_794 = ({1'b0, _mux_774} + 9'd4) >> 3;
   wire        [16:0]  w2_word_next = pops ? beside_texel_pop_data_word : w2_word;
   wire                w2_half_next = pops ? beside_texel_pop_data_half : w2_half;
-  wire        [4:0]   w2_px_r_next = pops ? (|_shr_773[8:5] ? 5'd31 : _shr_773[4:0]) : w2_px_r;
-  wire        [4:0]   w2_px_g_next = pops ? (|_shr_781[8:5] ? 5'd31 : _shr_781[4:0]) : w2_px_g;
-  wire        [4:0]   w2_px_b_next = pops ? (|_shr_788[8:5] ? 5'd31 : _shr_788[4:0]) : w2_px_b;
+  wire        [4:0]   w2_px_r_next = pops ? (|_shr_779[8:5] ? 5'd31 : _shr_779[4:0]) : w2_px_r;
+  wire        [4:0]   w2_px_g_next = pops ? (|_shr_787[8:5] ? 5'd31 : _shr_787[4:0]) : w2_px_g;
+  wire        [4:0]   w2_px_b_next = pops ? (|_shr_794[8:5] ? 5'd31 : _shr_794[4:0]) : w2_px_b;
   wire                w2_textured_next = pops ? beside_texel_pop_data_textured : w2_textured;
   wire        [11:0]  map_word = beside_texel_pop_data_word[16:5];
   wire        [31:0]  this_map = map_parity ? written_map_1_q : written_map_0_q;
   wire        [31:0]  last_map = map_parity ? written_map_0_q : written_map_1_q;
   wire        [31:0]  bit_of_word = 32'd1 << w2_word[4:0];
   wire                seen = (this_map & bit_of_word) != 32'd0;
-  wire                _and_817 = ~seen & w2_half;
-  wire                _and_822 = ~seen & ~w2_half;
+  wire                _and_823 = ~seen & w2_half;
+  wire                _and_828 = ~seen & ~w2_half;
   wire        [31:0]  dirty_now = resolve_loaded ? (last_map & ~this_map) : dirty;
-  wire        [31:0]  _shr_829 = dirty_now >> 31;
-  wire        [31:0]  _shr_834 = dirty_now >> 30;
-  wire        [31:0]  _shr_839 = dirty_now >> 29;
-  wire        [11:0]  _mux_843 = (_shr_839[0] == 1'd1) ? 12'd29 : ((_shr_834[0] == 1'd1) ? 12'd30 : ((_shr_829[0] == 1'd1) ? 12'd31 : 12'd0));
-  wire        [31:0]  _shr_844 = dirty_now >> 28;
-  wire        [31:0]  _shr_849 = dirty_now >> 27;
-  wire        [31:0]  _shr_854 = dirty_now >> 26;
-  wire        [11:0]  _mux_858 = (_shr_854[0] == 1'd1) ? 12'd26 : ((_shr_849[0] == 1'd1) ? 12'd27 : ((_shr_844[0] == 1'd1) ? 12'd28 : _mux_843));
-  wire        [31:0]  _shr_859 = dirty_now >> 25;
-  wire        [31:0]  _shr_864 = dirty_now >> 24;
-  wire        [31:0]  _shr_869 = dirty_now >> 23;
-  wire        [11:0]  _mux_873 = (_shr_869[0] == 1'd1) ? 12'd23 : ((_shr_864[0] == 1'd1) ? 12'd24 : ((_shr_859[0] == 1'd1) ? 12'd25 : _mux_858));
-  wire        [31:0]  _shr_874 = dirty_now >> 22;
-  wire        [31:0]  _shr_879 = dirty_now >> 21;
-  wire        [31:0]  _shr_884 = dirty_now >> 20;
-  wire        [11:0]  _mux_888 = (_shr_884[0] == 1'd1) ? 12'd20 : ((_shr_879[0] == 1'd1) ? 12'd21 : ((_shr_874[0] == 1'd1) ? 12'd22 : _mux_873));
-  wire        [31:0]  _shr_889 = dirty_now >> 19;
-  wire        [31:0]  _shr_894 = dirty_now >> 18;
-  wire        [31:0]  _shr_899 = dirty_now >> 17;
-  wire        [11:0]  _mux_903 = (_shr_899[0] == 1'd1) ? 12'd17 : ((_shr_894[0] == 1'd1) ? 12'd18 : ((_shr_889[0] == 1'd1) ? 12'd19 : _mux_888));
-  wire        [31:0]  _shr_904 = dirty_now >> 16;
-  wire        [31:0]  _shr_909 = dirty_now >> 15;
-  wire        [31:0]  _shr_914 = dirty_now >> 14;
-  wire        [11:0]  _mux_918 = (_shr_914[0] == 1'd1) ? 12'd14 : ((_shr_909[0] == 1'd1) ? 12'd15 : ((_shr_904[0] == 1'd1) ? 12'd16 : _mux_903));
-  wire        [31:0]  _shr_919 = dirty_now >> 13;
-  wire        [31:0]  _shr_924 = dirty_now >> 12;
-  wire        [31:0]  _shr_929 = dirty_now >> 11;
-  wire        [11:0]  _mux_933 = (_shr_929[0] == 1'd1) ? 12'd11 : ((_shr_924[0] == 1'd1) ? 12'd12 : ((_shr_919[0] == 1'd1) ? 12'd13 : _mux_918));
-  wire        [31:0]  _shr_934 = dirty_now >> 10;
-  wire        [31:0]  _shr_939 = dirty_now >> 9;
-  wire        [31:0]  _shr_944 = dirty_now >> 8;
-  wire        [11:0]  _mux_948 = (_shr_944[0] == 1'd1) ? 12'd8 : ((_shr_939[0] == 1'd1) ? 12'd9 : ((_shr_934[0] == 1'd1) ? 12'd10 : _mux_933));
-  wire        [31:0]  _shr_949 = dirty_now >> 7;
-  wire        [31:0]  _shr_954 = dirty_now >> 6;
-  wire        [31:0]  _shr_959 = dirty_now >> 5;
-  wire        [11:0]  _mux_963 = (_shr_959[0] == 1'd1) ? 12'd5 : ((_shr_954[0] == 1'd1) ? 12'd6 : ((_shr_949[0] == 1'd1) ? 12'd7 : _mux_948));
-  wire        [31:0]  _shr_964 = dirty_now >> 4;
-  wire        [31:0]  _shr_969 = dirty_now >> 3;
-  wire        [31:0]  _shr_974 = dirty_now >> 2;
-  wire        [11:0]  _mux_978 = (_shr_974[0] == 1'd1) ? 12'd2 : ((_shr_969[0] == 1'd1) ? 12'd3 : ((_shr_964[0] == 1'd1) ? 12'd4 : _mux_963));
-  wire        [31:0]  _shr_979 = dirty_now >> 1;
-  wire        [11:0]  _mux_986 = (dirty_now[0] == 1'd1) ? 12'd0 : ((_shr_979[0] == 1'd1) ? 12'd1 : _mux_978);
+  wire        [31:0]  _shr_835 = dirty_now >> 31;
+  wire        [31:0]  _shr_840 = dirty_now >> 30;
+  wire        [31:0]  _shr_845 = dirty_now >> 29;
+  wire        [11:0]  _mux_849 = (_shr_845[0] == 1'd1) ? 12'd29 : ((_shr_840[0] == 1'd1) ? 12'd30 : ((_shr_835[0] == 1'd1) ? 12'd31 : 12'd0));
+  wire        [31:0]  _shr_850 = dirty_now >> 28;
+  wire        [31:0]  _shr_855 = dirty_now >> 27;
+  wire        [31:0]  _shr_860 = dirty_now >> 26;
+  wire        [11:0]  _mux_864 = (_shr_860[0] == 1'd1) ? 12'd26 : ((_shr_855[0] == 1'd1) ? 12'd27 : ((_shr_850[0] == 1'd1) ? 12'd28 : _mux_849));
+  wire        [31:0]  _shr_865 = dirty_now >> 25;
+  wire        [31:0]  _shr_870 = dirty_now >> 24;
+  wire        [31:0]  _shr_875 = dirty_now >> 23;
+  wire        [11:0]  _mux_879 = (_shr_875[0] == 1'd1) ? 12'd23 : ((_shr_870[0] == 1'd1) ? 12'd24 : ((_shr_865[0] == 1'd1) ? 12'd25 : _mux_864));
+  wire        [31:0]  _shr_880 = dirty_now >> 22;
+  wire        [31:0]  _shr_885 = dirty_now >> 21;
+  wire        [31:0]  _shr_890 = dirty_now >> 20;
+  wire        [11:0]  _mux_894 = (_shr_890[0] == 1'd1) ? 12'd20 : ((_shr_885[0] == 1'd1) ? 12'd21 : ((_shr_880[0] == 1'd1) ? 12'd22 : _mux_879));
+  wire        [31:0]  _shr_895 = dirty_now >> 19;
+  wire        [31:0]  _shr_900 = dirty_now >> 18;
+  wire        [31:0]  _shr_905 = dirty_now >> 17;
+  wire        [11:0]  _mux_909 = (_shr_905[0] == 1'd1) ? 12'd17 : ((_shr_900[0] == 1'd1) ? 12'd18 : ((_shr_895[0] == 1'd1) ? 12'd19 : _mux_894));
+  wire        [31:0]  _shr_910 = dirty_now >> 16;
+  wire        [31:0]  _shr_915 = dirty_now >> 15;
+  wire        [31:0]  _shr_920 = dirty_now >> 14;
+  wire        [11:0]  _mux_924 = (_shr_920[0] == 1'd1) ? 12'd14 : ((_shr_915[0] == 1'd1) ? 12'd15 : ((_shr_910[0] == 1'd1) ? 12'd16 : _mux_909));
+  wire        [31:0]  _shr_925 = dirty_now >> 13;
+  wire        [31:0]  _shr_930 = dirty_now >> 12;
+  wire        [31:0]  _shr_935 = dirty_now >> 11;
+  wire        [11:0]  _mux_939 = (_shr_935[0] == 1'd1) ? 12'd11 : ((_shr_930[0] == 1'd1) ? 12'd12 : ((_shr_925[0] == 1'd1) ? 12'd13 : _mux_924));
+  wire        [31:0]  _shr_940 = dirty_now >> 10;
+  wire        [31:0]  _shr_945 = dirty_now >> 9;
+  wire        [31:0]  _shr_950 = dirty_now >> 8;
+  wire        [11:0]  _mux_954 = (_shr_950[0] == 1'd1) ? 12'd8 : ((_shr_945[0] == 1'd1) ? 12'd9 : ((_shr_940[0] == 1'd1) ? 12'd10 : _mux_939));
+  wire        [31:0]  _shr_955 = dirty_now >> 7;
+  wire        [31:0]  _shr_960 = dirty_now >> 6;
+  wire        [31:0]  _shr_965 = dirty_now >> 5;
+  wire        [11:0]  _mux_969 = (_shr_965[0] == 1'd1) ? 12'd5 : ((_shr_960[0] == 1'd1) ? 12'd6 : ((_shr_955[0] == 1'd1) ? 12'd7 : _mux_954));
+  wire        [31:0]  _shr_970 = dirty_now >> 4;
+  wire        [31:0]  _shr_975 = dirty_now >> 3;
+  wire        [31:0]  _shr_980 = dirty_now >> 2;
+  wire        [11:0]  _mux_984 = (_shr_980[0] == 1'd1) ? 12'd2 : ((_shr_975[0] == 1'd1) ? 12'd3 : ((_shr_970[0] == 1'd1) ? 12'd4 : _mux_969));
+  wire        [31:0]  _shr_985 = dirty_now >> 1;
+  wire        [11:0]  _mux_992 = (dirty_now[0] == 1'd1) ? 12'd0 : ((_shr_985[0] == 1'd1) ? 12'd1 : _mux_984);
   wire                has_dirty = dirty_now != 32'd0;
-  wire signed [32:0]  _sub_990 = {1'b0, dirty_now} - 33'd1;
-  wire        [31:0]  dirty_after = dirty_now & _sub_990[31:0];
+  wire signed [32:0]  _sub_996 = {1'b0, dirty_now} - 33'd1;
+  wire        [31:0]  dirty_after = dirty_now & _sub_996[31:0];
   wire                dirty_after_is_0 = dirty_after == 32'd0;
   wire                next_read = (resolving & dirty_after_is_0) & (resolve_next < 12'hc00);
-  wire        [31:0]  _or_1007 = this_map | bit_of_word;
-  wire                _and_1009 = w2_valid & map_parity;
-  wire                _and_1013 = w2_valid & ~map_parity;
-  wire        [32:0]  _add_1017 = {1'b0, count_written} + 33'd1;
-  wire                _and_1021 = ~w2_valid & clearing;
-  wire        [31:0]  _mux_1024 = _and_1021 ? background_word : (w2_valid ? {1'd0, (_and_822 ? background_word[14:10] : w2_px_r), (_and_822 ? background_word[9:5] : w2_px_g), (_and_822 ? background_word[4:0] : w2_px_b), 1'd0, (_and_817 ? background_word[14:10] : w2_px_r), (_and_817 ? background_word[9:5] : w2_px_g), (_and_817 ? background_word[4:0] : w2_px_b)} : 32'd0);
-  wire        [3:0]   _mux_1025 = _and_1021 ? 4'd15 : (w2_valid ? (seen ? (w2_half ? 4'd12 : 4'd3) : 4'd15) : 4'd0);
+  wire        [31:0]  _or_1013 = this_map | bit_of_word;
+  wire                _and_1015 = w2_valid & map_parity;
+  wire                _and_1019 = w2_valid & ~map_parity;
+  wire        [32:0]  _add_1023 = {1'b0, count_written} + 33'd1;
+  wire                _and_1027 = ~w2_valid & clearing;
+  wire        [31:0]  _mux_1030 = _and_1027 ? background_word : (w2_valid ? {1'd0, (_and_828 ? background_word[14:10] : w2_px_r), (_and_828 ? background_word[9:5] : w2_px_g), (_and_828 ? background_word[4:0] : w2_px_b), 1'd0, (_and_823 ? background_word[14:10] : w2_px_r), (_and_823 ? background_word[9:5] : w2_px_g), (_and_823 ? background_word[4:0] : w2_px_b)} : 32'd0);
+  wire        [3:0]   _mux_1031 = _and_1027 ? 4'd15 : (w2_valid ? (seen ? (w2_half ? 4'd12 : 4'd3) : 4'd15) : 4'd0);
   wire        [11:0]  map_word_2 = sweep[16:5];
-  wire                _and_1031 = _and_1021 & (sweep[4:0] == 5'd0);
-  wire        [17:0]  _add_1040 = {1'b0, sweep} + 18'd1;
-  wire        [32:0]  _add_1044 = {1'b0, count_clear_cycles} + 33'd1;
-  wire                _and_1053 = ~(w2_valid | clearing) & resolving;
-  wire        [16:0]  _concat_1055 = {resolve_at, _mux_986[4:0]};
-  wire                _and_1057 = _and_1053 & has_dirty;
-  wire        [32:0]  _add_1063 = {1'b0, count_resolve_writes} + 33'd1;
-  wire                _and_1066 = _and_1053 & resolve_loaded;
-  wire                _and_1067 = _and_1066 & map_parity;
-  wire        [11:0]  written_map_0_waddr = _and_1067 ? resolve_at : (_and_1031 ? map_word_2 : (_and_1013 ? w2_word[16:5] : 12'd0));
-  wire        [31:0]  written_map_0_wdata = _and_1067 ? 32'd0 : (_and_1031 ? 32'd0 : (_and_1013 ? _or_1007 : 32'd0));
-  wire                written_map_0_wen = _and_1067 ? 1'd1 : (_and_1031 ? 1'd1 : _and_1013);
-  wire                _and_1071 = _and_1066 & ~map_parity;
-  wire        [11:0]  written_map_1_waddr = _and_1071 ? resolve_at : (_and_1031 ? map_word_2 : (_and_1009 ? w2_word[16:5] : 12'd0));
-  wire        [31:0]  written_map_1_wdata = _and_1071 ? 32'd0 : (_and_1031 ? 32'd0 : (_and_1009 ? _or_1007 : 32'd0));
-  wire                written_map_1_wen = _and_1071 ? 1'd1 : (_and_1031 ? 1'd1 : _and_1009);
-  wire        [32:0]  _add_1076 = {1'b0, count_resolve_cycles} + 33'd1;
-  wire                _and_1081 = _and_1053 & next_read;
-  wire        [11:0]  written_map_0_raddr = _and_1081 ? resolve_next : (pops ? map_word : 12'd0);
-  wire                written_map_0_ren = _and_1081 ? 1'd1 : pops;
-  wire        [11:0]  resolve_at_next = _and_1081 ? resolve_next : resolve_at;
-  wire        [12:0]  _add_1087 = {1'b0, resolve_next} + 13'd1;
-  wire                _and_1092 = _and_1053 & (dirty_after_is_0 & (resolve_next == 12'hc00));
-  wire                map_parity_next = _and_1092 ? ~map_parity : map_parity;
-  wire        [32:0]  _add_1098 = {1'b0, count_textured} + {{32{1'b0}}, w2_textured};
-  wire                _and_1106 = (((drawing & last_span) & ~depth_frame) & ~pending) & ~active;
-  wire                _and_1109 = ((_and_1106 & ~depth_out_valid) & depth_frame_ready) & beside_depth_empty;
-  wire                _and_1113 = (((_and_1109 & divider_idle) & beside_texel_empty) & sampler_idle) & ~w2_valid;
-  wire                drained = _and_1113 & ~clearing;
-  wire                resolving_next = drained ? 1'd1 : (_and_1092 ? 1'd0 : resolving);
-  wire                resolve_loaded_next = drained ? 1'd0 : (_and_1053 ? next_read : resolve_loaded);
-  wire        [11:0]  resolve_next_next = drained ? 12'd0 : (_and_1081 ? _add_1087[11:0] : resolve_next);
-  wire        [31:0]  dirty_next = drained ? 32'd0 : (_and_1053 ? dirty_after : dirty);
-  wire        [32:0]  _add_1123 = {1'b0, count_texel_waits} + 33'd1;
-  wire        [32:0]  _add_1127 = {1'b0, count_emit_busy} + 33'd1;
-  wire        [32:0]  _add_1133 = {1'b0, count_emit_stalled} + 33'd1;
-  wire                _and_1139 = frame_start & (~maps_valid | (background != background_word));
-  wire                clearing_next = _and_1139 ? 1'd1 : ((_and_1021 & (sweep == 17'h17fff)) ? 1'd0 : clearing);
-  wire        [16:0]  sweep_next = _and_1139 ? 17'd0 : (_and_1021 ? _add_1040[16:0] : sweep);
-  wire                maps_valid_next = _and_1139 ? 1'd1 : maps_valid;
-  wire        [31:0]  background_word_next = frame_start ? background : background_word;
+  wire                _and_1037 = _and_1027 & (sweep[4:0] == 5'd0);
+  wire        [17:0]  _add_1046 = {1'b0, sweep} + 18'd1;
+  wire        [32:0]  _add_1050 = {1'b0, count_clear_cycles} + 33'd1;
+  wire                _and_1059 = ~(w2_valid | clearing) & resolving;
+  wire        [16:0]  _concat_1061 = {resolve_at, _mux_992[4:0]};
+  wire                _and_1063 = _and_1059 & has_dirty;
+  wire        [32:0]  _add_1069 = {1'b0, count_resolve_writes} + 33'd1;
+  wire                _and_1072 = _and_1059 & resolve_loaded;
+  wire                _and_1073 = _and_1072 & map_parity;
+  wire        [11:0]  written_map_0_waddr = _and_1073 ? resolve_at : (_and_1037 ? map_word_2 : (_and_1019 ? w2_word[16:5] : 12'd0));
+  wire        [31:0]  written_map_0_wdata = _and_1073 ? 32'd0 : (_and_1037 ? 32'd0 : (_and_1019 ? _or_1013 : 32'd0));
+  wire                written_map_0_wen = _and_1073 ? 1'd1 : (_and_1037 ? 1'd1 : _and_1019);
+  wire                _and_1077 = _and_1072 & ~map_parity;
+  wire        [11:0]  written_map_1_waddr = _and_1077 ? resolve_at : (_and_1037 ? map_word_2 : (_and_1015 ? w2_word[16:5] : 12'd0));
+  wire        [31:0]  written_map_1_wdata = _and_1077 ? 32'd0 : (_and_1037 ? 32'd0 : (_and_1015 ? _or_1013 : 32'd0));
+  wire                written_map_1_wen = _and_1077 ? 1'd1 : (_and_1037 ? 1'd1 : _and_1015);
+  wire        [32:0]  _add_1082 = {1'b0, count_resolve_cycles} + 33'd1;
+  wire                _and_1087 = _and_1059 & next_read;
+  wire        [11:0]  written_map_0_raddr = _and_1087 ? resolve_next : (pops ? map_word : 12'd0);
+  wire                written_map_0_ren = _and_1087 ? 1'd1 : pops;
+  wire        [11:0]  resolve_at_next = _and_1087 ? resolve_next : resolve_at;
+  wire        [12:0]  _add_1093 = {1'b0, resolve_next} + 13'd1;
+  wire                _and_1098 = _and_1059 & (dirty_after_is_0 & (resolve_next == 12'hc00));
+  wire        [32:0]  _add_1104 = {1'b0, count_textured} + {{32{1'b0}}, w2_textured};
+  wire                _and_1112 = (((drawing & last_span) & ~depth_frame) & ~pending) & ~active;
+  wire                _and_1115 = ((_and_1112 & ~depth_out_valid) & depth_frame_ready) & beside_depth_empty;
+  wire                _and_1119 = (((_and_1115 & divider_idle) & beside_texel_empty) & sampler_idle) & ~w2_valid;
+  wire                drained = _and_1119 & ~clearing;
+  wire                resolving_next = drained ? 1'd1 : (_and_1098 ? 1'd0 : resolving);
+  wire                resolve_loaded_next = drained ? 1'd0 : (_and_1059 ? next_read : resolve_loaded);
+  wire        [11:0]  resolve_next_next = drained ? 12'd0 : (_and_1087 ? _add_1093[11:0] : resolve_next);
+  wire        [31:0]  dirty_next = drained ? 32'd0 : (_and_1059 ? dirty_after : dirty);
+  wire        [32:0]  _add_1129 = {1'b0, count_texel_waits} + 33'd1;
+  wire        [32:0]  _add_1133 = {1'b0, count_emit_busy} + 33'd1;
+  wire        [32:0]  _add_1139 = {1'b0, count_emit_stalled} + 33'd1;
+  wire                _and_1143 = frame_start & ~keep_colour;
+  wire                _and_1147 = _and_1143 & (~maps_valid | (background != background_word));
+  wire                clearing_next = _and_1147 ? 1'd1 : ((_and_1027 & (sweep == 17'h17fff)) ? 1'd0 : clearing);
+  wire        [16:0]  sweep_next = _and_1147 ? 17'd0 : (_and_1027 ? _add_1046[16:0] : sweep);
+  wire                maps_valid_next = _and_1147 ? 1'd1 : maps_valid;
+  wire        [31:0]  background_word_next = _and_1143 ? background : background_word;
+  wire                map_parity_next = (frame_start & keep_colour) ? ~map_parity : (_and_1098 ? ~map_parity : map_parity);
   wire                drawing_next = frame_start ? 1'd1 : (drained ? 1'd0 : drawing);
-  wire        [31:0]  spans = frame_start ? 32'd0 : (_and_592 ? _add_623[31:0] : count_spans);
-  wire        [31:0]  fragments = frame_start ? 32'd0 : (emitted ? _add_455[31:0] : count_fragments);
-  wire        [31:0]  written = frame_start ? 32'd0 : (w2_valid ? _add_1017[31:0] : count_written);
-  wire        [31:0]  textured = frame_start ? 32'd0 : (w2_valid ? _add_1098[31:0] : count_textured);
-  wire        [31:0]  emit_busy = frame_start ? 32'd0 : (active ? _add_1127[31:0] : count_emit_busy);
-  wire        [31:0]  emit_stalled = frame_start ? 32'd0 : ((active & ~emitted) ? _add_1133[31:0] : count_emit_stalled);
-  wire        [31:0]  long_span_cycles = frame_start ? 32'd0 : ((active & long_span) ? _add_468[31:0] : count_long_span_cycles);
-  wire        [31:0]  long_span_fragments = frame_start ? 32'd0 : ((emitted & long_span) ? _add_461[31:0] : count_long_span_fragments);
-  wire        [31:0]  texel_waits = frame_start ? 32'd0 : ((beside_texel_pop_valid & ~texel_here) ? _add_1123[31:0] : count_texel_waits);
-  wire        [31:0]  clear_cycles = frame_start ? 32'd0 : (_and_1021 ? _add_1044[31:0] : count_clear_cycles);
-  wire        [31:0]  resolve_cycles = frame_start ? 32'd0 : (_and_1053 ? _add_1076[31:0] : count_resolve_cycles);
-  wire        [31:0]  resolve_writes = frame_start ? 32'd0 : (_and_1057 ? _add_1063[31:0] : count_resolve_writes);
+  wire        [31:0]  spans = frame_start ? 32'd0 : (_and_597 ? _add_628[31:0] : count_spans);
+  wire        [31:0]  fragments = frame_start ? 32'd0 : (emitted ? _add_460[31:0] : count_fragments);
+  wire        [31:0]  written = frame_start ? 32'd0 : (w2_valid ? _add_1023[31:0] : count_written);
+  wire        [31:0]  textured = frame_start ? 32'd0 : (w2_valid ? _add_1104[31:0] : count_textured);
+  wire        [31:0]  emit_busy = frame_start ? 32'd0 : (active ? _add_1133[31:0] : count_emit_busy);
+  wire        [31:0]  emit_stalled = frame_start ? 32'd0 : ((active & ~emitted) ? _add_1139[31:0] : count_emit_stalled);
+  wire        [31:0]  long_span_cycles = frame_start ? 32'd0 : ((active & long_span) ? _add_473[31:0] : count_long_span_cycles);
+  wire        [31:0]  long_span_fragments = frame_start ? 32'd0 : ((emitted & long_span) ? _add_466[31:0] : count_long_span_fragments);
+  wire        [31:0]  texel_waits = frame_start ? 32'd0 : ((beside_texel_pop_valid & ~texel_here) ? _add_1129[31:0] : count_texel_waits);
+  wire        [31:0]  clear_cycles = frame_start ? 32'd0 : (_and_1027 ? _add_1050[31:0] : count_clear_cycles);
+  wire        [31:0]  resolve_cycles = frame_start ? 32'd0 : (_and_1059 ? _add_1082[31:0] : count_resolve_cycles);
+  wire        [31:0]  resolve_writes = frame_start ? 32'd0 : (_and_1063 ? _add_1069[31:0] : count_resolve_writes);
   wire                idle_2 = ((~drawing & ~resolving) & ~clearing) & ~depth_frame;
 
   always @(posedge clk) begin
@@ -1090,7 +1098,7 @@ module colour_filler_gv (
     .sample_data_texture_clamp_v     (divider_divided_data_texture_clamp_v),
     .sample_data_texture_bilinear    (divider_divided_data_texture_bilinear),
     .texel_ready                     (sampler_texel_ready),
-    .invalidate                      (1'd0),
+    .invalidate                      (sampler_invalidate),
     .bank_rdata                      (texture_rdata),
     .sample_ready                    (sampler_sample_ready),
     .texel_valid                     (sampler_texel_valid),
@@ -1110,7 +1118,7 @@ module colour_filler_gv (
     .counts_stall_cycles             (sampler_counts_stall_cycles)
   );
 
-  assign span_ready = _or_590;
+  assign span_ready = _or_595;
   assign texture_bank_addr = sampler_bank_addr;
   assign texture_bank_wdata = sampler_bank_wdata;
   assign texture_bank_byte_enable = sampler_bank_byte_enable;
@@ -1121,10 +1129,10 @@ module colour_filler_gv (
   assign depth_bank_byte_enable = depth_bank_byte_enable_2;
   assign depth_bank_write = depth_bank_write_2;
   assign depth_bank_read = depth_bank_read_2;
-  assign colour_bank_addr = _and_1057 ? {{2{1'b0}}, _concat_1055} : (_and_1021 ? {{2{1'b0}}, sweep} : (w2_valid ? {{2{1'b0}}, w2_word} : 19'd0));
-  assign colour_bank_wdata = _and_1057 ? background_word : _mux_1024;
-  assign colour_bank_byte_enable = _and_1057 ? 4'd15 : _mux_1025;
-  assign colour_bank_write = _and_1057 ? 1'd1 : (_and_1021 ? 1'd1 : w2_valid);
+  assign colour_bank_addr = _and_1063 ? {{2{1'b0}}, _concat_1061} : (_and_1027 ? {{2{1'b0}}, sweep} : (w2_valid ? {{2{1'b0}}, w2_word} : 19'd0));
+  assign colour_bank_wdata = _and_1063 ? background_word : _mux_1030;
+  assign colour_bank_byte_enable = _and_1063 ? 4'd15 : _mux_1031;
+  assign colour_bank_write = _and_1063 ? 1'd1 : (_and_1027 ? 1'd1 : w2_valid);
   assign colour_bank_read = 1'd0;
   assign idle = idle_2;
   assign counts_spans = count_spans;
@@ -1151,7 +1159,7 @@ module colour_filler_gv (
   assign cache_counts_stall_cycles = sampler_counts_stall_cycles;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, depth_out_data_word, depth_tag, depth_clearing, beside_depth_push_ready, beside_depth_pop_valid, beside_depth_pop_data_fragment_0_depth, beside_depth_pop_data_fragment_1_depth, sampler_texel_data_a, pair_word_full[26:17], _add_266[60], _add_269[60], _add_272[60], _add_275[60], _add_278[60], _add_281[60], _add_415[8], _add_422[60], _add_426[60], _add_430[60], _add_434[60], _add_438[60], _add_442[60], _add_455[33:32], _add_461[33:32], _add_468[32], q_value_full[61:60], red_value_full[61:60], green_value_full[61:60], blue_value_full[61:60], s_value_full[61:60], t_value_full[61:60], _add_623[32], modulated_full[16:8], modulated_full_2[16:8], modulated_full_3[16:8], _shr_829[31:1], _shr_834[31:1], _shr_839[31:1], _shr_844[31:1], _shr_849[31:1], _shr_854[31:1], _shr_859[31:1], _shr_864[31:1], _shr_869[31:1], _shr_874[31:1], _shr_879[31:1], _shr_884[31:1], _shr_889[31:1], _shr_894[31:1], _shr_899[31:1], _shr_904[31:1], _shr_909[31:1], _shr_914[31:1], _shr_919[31:1], _shr_924[31:1], _shr_929[31:1], _shr_934[31:1], _shr_939[31:1], _shr_944[31:1], _shr_949[31:1], _shr_954[31:1], _shr_959[31:1], _shr_964[31:1], _shr_969[31:1], _shr_974[31:1], _shr_979[31:1], _mux_986[11:5], _sub_990[32], _add_1017[32], _add_1040[17], _add_1044[32], _add_1063[32], _add_1076[32], _add_1087[12], _add_1098[32], _add_1123[32], _add_1127[32], _add_1133[32], 1'b0};
+  wire _unused = &{1'b0, depth_out_data_word, depth_tag, depth_clearing, beside_depth_push_ready, beside_depth_pop_valid, beside_depth_pop_data_fragment_0_depth, beside_depth_pop_data_fragment_1_depth, sampler_texel_data_a, pair_word_full[26:17], _add_269[60], _add_272[60], _add_275[60], _add_278[60], _add_281[60], _add_284[60], _add_420[8], _add_427[60], _add_431[60], _add_435[60], _add_439[60], _add_443[60], _add_447[60], _add_460[33:32], _add_466[33:32], _add_473[32], q_value_full[61:60], red_value_full[61:60], green_value_full[61:60], blue_value_full[61:60], s_value_full[61:60], t_value_full[61:60], _add_628[32], modulated_full[16:8], modulated_full_2[16:8], modulated_full_3[16:8], _shr_835[31:1], _shr_840[31:1], _shr_845[31:1], _shr_850[31:1], _shr_855[31:1], _shr_860[31:1], _shr_865[31:1], _shr_870[31:1], _shr_875[31:1], _shr_880[31:1], _shr_885[31:1], _shr_890[31:1], _shr_895[31:1], _shr_900[31:1], _shr_905[31:1], _shr_910[31:1], _shr_915[31:1], _shr_920[31:1], _shr_925[31:1], _shr_930[31:1], _shr_935[31:1], _shr_940[31:1], _shr_945[31:1], _shr_950[31:1], _shr_955[31:1], _shr_960[31:1], _shr_965[31:1], _shr_970[31:1], _shr_975[31:1], _shr_980[31:1], _shr_985[31:1], _mux_992[11:5], _sub_996[32], _add_1023[32], _add_1046[17], _add_1050[32], _add_1069[32], _add_1082[32], _add_1093[12], _add_1104[32], _add_1129[32], _add_1133[32], _add_1139[32], 1'b0};
 
 endmodule
 

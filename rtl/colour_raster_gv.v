@@ -14,6 +14,9 @@
 //   input  control_background                 uint<32> U32.0
 //   input  control_depth_function             uint<3> U3.0
 //   input  control_depth_write                uint<1> U1.0
+//   input  control_keep_colour                uint<1> U1.0
+//   input  control_keep_depth                 uint<1> U1.0
+//   input  control_new_textures               uint<1> U1.0
 //   input  bank_rdata_0                       uint<32> U32.0
 //   input  bank_rdata_1                       uint<32> U32.0
 //   input  bank_rdata_2                       uint<32> U32.0
@@ -77,7 +80,7 @@
 //   output bank_3_write                       uint<1> U1.0
 //   output bank_3_read                        uint<1> U1.0
 //
-// State: 1404 register bits.
+// State: 1407 register bits.
 // ==============================================================================
 `default_nettype none
 
@@ -90,6 +93,9 @@ module colour_raster_gv (
   input  wire        [31:0]  control_background,
   input  wire        [2:0]   control_depth_function,
   input  wire                control_depth_write,
+  input  wire                control_keep_colour,
+  input  wire                control_keep_depth,
+  input  wire                control_new_textures,
   input  wire        [31:0]  bank_rdata_0,
   input  wire        [31:0]  bank_rdata_1,
   input  wire        [31:0]  bank_rdata_2,
@@ -165,6 +171,9 @@ module colour_raster_gv (
   reg         [31:0]  latched_background;
   reg         [2:0]   latched_depth_function;
   reg                 latched_depth_write;
+  reg                 latched_keep_colour;
+  reg                 latched_keep_depth;
+  reg                 latched_new_textures;
   reg                 frame_start;
   reg         [15:0]  records_out;
   reg                 counts_done;
@@ -370,104 +379,107 @@ module colour_raster_gv (
   wire        [31:0]  latched_background_next = starting ? control_background : latched_background;
   wire        [2:0]   latched_depth_function_next = starting ? control_depth_function : latched_depth_function;
   wire                latched_depth_write_next = starting ? control_depth_write : latched_depth_write;
+  wire                latched_keep_colour_next = starting ? control_keep_colour : latched_keep_colour;
+  wire                latched_keep_depth_next = starting ? control_keep_depth : latched_keep_depth;
+  wire                latched_new_textures_next = starting ? control_new_textures : latched_new_textures;
   wire                setup_triangle_valid = fetch_triangle_valid & running;
-  wire        [95:0]  _concat_122 = {fetch_triangle_data_2, fetch_triangle_data_1, fetch_triangle_data_0};
-  wire        [95:0]  _shr_124 = _concat_122 >> 17;
-  wire        [95:0]  _concat_126 = {fetch_triangle_data_3, fetch_triangle_data_2, fetch_triangle_data_1};
-  wire        [95:0]  _shr_127 = _concat_126 >> 2;
-  wire        [95:0]  _shr_129 = _concat_126 >> 28;
-  wire        [95:0]  _shr_132 = {fetch_triangle_data_4, fetch_triangle_data_3, fetch_triangle_data_2} >> 22;
-  wire        [95:0]  _shr_135 = {fetch_triangle_data_5, fetch_triangle_data_4, fetch_triangle_data_3} >> 16;
-  wire        [95:0]  _shr_138 = {fetch_triangle_data_6, fetch_triangle_data_5, fetch_triangle_data_4} >> 10;
-  wire        [95:0]  _concat_140 = {fetch_triangle_data_7, fetch_triangle_data_6, fetch_triangle_data_5};
-  wire        [95:0]  _shr_141 = _concat_140 >> 4;
-  wire        [95:0]  _shr_143 = _concat_140 >> 30;
-  wire        [95:0]  _shr_146 = {fetch_triangle_data_8, fetch_triangle_data_7, fetch_triangle_data_6} >> 15;
-  wire        [95:0]  _concat_148 = {fetch_triangle_data_9, fetch_triangle_data_8, fetch_triangle_data_7};
-  wire        [95:0]  _shr_150 = _concat_148 >> 26;
-  wire        [95:0]  _shr_153 = {fetch_triangle_data_10, fetch_triangle_data_9, fetch_triangle_data_8} >> 20;
-  wire        [95:0]  _shr_156 = {fetch_triangle_data_11, fetch_triangle_data_10, fetch_triangle_data_9} >> 14;
-  wire        [95:0]  _shr_159 = {fetch_triangle_data_12, fetch_triangle_data_11, fetch_triangle_data_10} >> 8;
-  wire        [95:0]  _concat_161 = {fetch_triangle_data_13, fetch_triangle_data_12, fetch_triangle_data_11};
-  wire        [95:0]  _shr_162 = _concat_161 >> 2;
-  wire        [95:0]  _shr_164 = _concat_161 >> 28;
-  wire        [95:0]  _concat_166 = {fetch_triangle_data_14, fetch_triangle_data_13, fetch_triangle_data_12};
-  wire        [95:0]  _shr_167 = _concat_166 >> 13;
-  wire        [95:0]  _shr_169 = _concat_166 >> 30;
-  wire        [95:0]  _shr_172 = {fetch_triangle_data_15, fetch_triangle_data_14, fetch_triangle_data_13} >> 24;
-  wire        [95:0]  _shr_175 = {fetch_triangle_data_16, fetch_triangle_data_15, fetch_triangle_data_14} >> 18;
-  wire        [95:0]  _shr_178 = {fetch_triangle_data_17, fetch_triangle_data_16, fetch_triangle_data_15} >> 12;
-  wire        [95:0]  _shr_181 = {fetch_triangle_data_18, fetch_triangle_data_17, fetch_triangle_data_16} >> 6;
-  wire        [95:0]  _concat_183 = {fetch_triangle_data_18, fetch_triangle_data_18, fetch_triangle_data_17};
-  wire        [95:0]  _shr_185 = _concat_183 >> 26;
-  wire        [95:0]  _shr_187 = _concat_183 >> 27;
-  wire        [95:0]  _concat_189 = {fetch_triangle_data_18, fetch_triangle_data_18, fetch_triangle_data_18};
-  wire        [95:0]  _shr_190 = _concat_189 >> 14;
-  wire        [95:0]  _shr_192 = _concat_189 >> 18;
-  wire        [95:0]  _shr_194 = _concat_189 >> 22;
-  wire        [95:0]  _shr_196 = _concat_189 >> 23;
-  wire        [95:0]  _shr_198 = _concat_189 >> 24;
+  wire        [95:0]  _concat_131 = {fetch_triangle_data_2, fetch_triangle_data_1, fetch_triangle_data_0};
+  wire        [95:0]  _shr_133 = _concat_131 >> 17;
+  wire        [95:0]  _concat_135 = {fetch_triangle_data_3, fetch_triangle_data_2, fetch_triangle_data_1};
+  wire        [95:0]  _shr_136 = _concat_135 >> 2;
+  wire        [95:0]  _shr_138 = _concat_135 >> 28;
+  wire        [95:0]  _shr_141 = {fetch_triangle_data_4, fetch_triangle_data_3, fetch_triangle_data_2} >> 22;
+  wire        [95:0]  _shr_144 = {fetch_triangle_data_5, fetch_triangle_data_4, fetch_triangle_data_3} >> 16;
+  wire        [95:0]  _shr_147 = {fetch_triangle_data_6, fetch_triangle_data_5, fetch_triangle_data_4} >> 10;
+  wire        [95:0]  _concat_149 = {fetch_triangle_data_7, fetch_triangle_data_6, fetch_triangle_data_5};
+  wire        [95:0]  _shr_150 = _concat_149 >> 4;
+  wire        [95:0]  _shr_152 = _concat_149 >> 30;
+  wire        [95:0]  _shr_155 = {fetch_triangle_data_8, fetch_triangle_data_7, fetch_triangle_data_6} >> 15;
+  wire        [95:0]  _concat_157 = {fetch_triangle_data_9, fetch_triangle_data_8, fetch_triangle_data_7};
+  wire        [95:0]  _shr_159 = _concat_157 >> 26;
+  wire        [95:0]  _shr_162 = {fetch_triangle_data_10, fetch_triangle_data_9, fetch_triangle_data_8} >> 20;
+  wire        [95:0]  _shr_165 = {fetch_triangle_data_11, fetch_triangle_data_10, fetch_triangle_data_9} >> 14;
+  wire        [95:0]  _shr_168 = {fetch_triangle_data_12, fetch_triangle_data_11, fetch_triangle_data_10} >> 8;
+  wire        [95:0]  _concat_170 = {fetch_triangle_data_13, fetch_triangle_data_12, fetch_triangle_data_11};
+  wire        [95:0]  _shr_171 = _concat_170 >> 2;
+  wire        [95:0]  _shr_173 = _concat_170 >> 28;
+  wire        [95:0]  _concat_175 = {fetch_triangle_data_14, fetch_triangle_data_13, fetch_triangle_data_12};
+  wire        [95:0]  _shr_176 = _concat_175 >> 13;
+  wire        [95:0]  _shr_178 = _concat_175 >> 30;
+  wire        [95:0]  _shr_181 = {fetch_triangle_data_15, fetch_triangle_data_14, fetch_triangle_data_13} >> 24;
+  wire        [95:0]  _shr_184 = {fetch_triangle_data_16, fetch_triangle_data_15, fetch_triangle_data_14} >> 18;
+  wire        [95:0]  _shr_187 = {fetch_triangle_data_17, fetch_triangle_data_16, fetch_triangle_data_15} >> 12;
+  wire        [95:0]  _shr_190 = {fetch_triangle_data_18, fetch_triangle_data_17, fetch_triangle_data_16} >> 6;
+  wire        [95:0]  _concat_192 = {fetch_triangle_data_18, fetch_triangle_data_18, fetch_triangle_data_17};
+  wire        [95:0]  _shr_194 = _concat_192 >> 26;
+  wire        [95:0]  _shr_196 = _concat_192 >> 27;
+  wire        [95:0]  _concat_198 = {fetch_triangle_data_18, fetch_triangle_data_18, fetch_triangle_data_18};
+  wire        [95:0]  _shr_199 = _concat_198 >> 14;
+  wire        [95:0]  _shr_201 = _concat_198 >> 18;
+  wire        [95:0]  _shr_203 = _concat_198 >> 22;
+  wire        [95:0]  _shr_205 = _concat_198 >> 23;
+  wire        [95:0]  _shr_207 = _concat_198 >> 24;
   wire                fetch_triangle_ready = setup_triangle_ready & running;
   wire                record_out = setup_record_valid & walker_record_ready;
-  wire        [16:0]  _add_273 = {1'b0, records_out} + 17'd1;
-  wire        [15:0]  records_out_next = record_out ? _add_273[15:0] : (starting ? 16'd0 : records_out);
-  wire                _and_280 = ((running & ~frame_start) & fetch_done) & (records_out == latched_triangles);
-  wire                all_spans = _and_280 & walker_idle;
+  wire        [16:0]  _add_282 = {1'b0, records_out} + 17'd1;
+  wire        [15:0]  records_out_next = record_out ? _add_282[15:0] : (starting ? 16'd0 : records_out);
+  wire                _and_289 = ((running & ~frame_start) & fetch_done) & (records_out == latched_triangles);
+  wire                all_spans = _and_289 & walker_idle;
   wire                fetch_bank_free_1 = ~(filler_texture_bank_read | filler_texture_bank_write);
   wire                fetch_bank_free_2 = ~(filler_depth_bank_read | filler_depth_bank_write);
   wire                fetch_bank_free_3 = ~(filler_colour_bank_read | filler_colour_bank_write);
   wire                finished = all_spans & filler_idle;
   wire        [1:0]   state_next = finished ? DONE : (starting ? RUN : state);
   wire                done = starting ? 1'd0 : counts_done;
-  wire        [31:0]  _mux_354 = starting ? 32'd0 : counts_cycles;
-  wire        [31:0]  _mux_355 = starting ? 32'd0 : counts_triangles;
-  wire        [31:0]  _mux_356 = starting ? 32'd0 : counts_records;
-  wire        [31:0]  _mux_357 = starting ? 32'd0 : counts_fetch_busy;
-  wire        [31:0]  _mux_358 = starting ? 32'd0 : counts_fetch_stalled;
-  wire        [31:0]  _mux_359 = starting ? 32'd0 : counts_fetch_idle;
-  wire        [31:0]  _mux_360 = starting ? 32'd0 : counts_setup_busy;
-  wire        [31:0]  _mux_361 = starting ? 32'd0 : counts_setup_stalled;
-  wire        [31:0]  _mux_362 = starting ? 32'd0 : counts_setup_idle;
-  wire        [31:0]  _mux_363 = starting ? 32'd0 : counts_walk_busy;
-  wire        [31:0]  _mux_364 = starting ? 32'd0 : counts_walk_stalled;
-  wire        [31:0]  _mux_365 = starting ? 32'd0 : counts_walk_idle;
-  wire        [31:0]  _mux_366 = starting ? 32'd0 : counts_fill_busy;
+  wire        [31:0]  _mux_363 = starting ? 32'd0 : counts_cycles;
+  wire        [31:0]  _mux_364 = starting ? 32'd0 : counts_triangles;
+  wire        [31:0]  _mux_365 = starting ? 32'd0 : counts_records;
+  wire        [31:0]  _mux_366 = starting ? 32'd0 : counts_fetch_busy;
+  wire        [31:0]  _mux_367 = starting ? 32'd0 : counts_fetch_stalled;
+  wire        [31:0]  _mux_368 = starting ? 32'd0 : counts_fetch_idle;
+  wire        [31:0]  _mux_369 = starting ? 32'd0 : counts_setup_busy;
+  wire        [31:0]  _mux_370 = starting ? 32'd0 : counts_setup_stalled;
+  wire        [31:0]  _mux_371 = starting ? 32'd0 : counts_setup_idle;
+  wire        [31:0]  _mux_372 = starting ? 32'd0 : counts_walk_busy;
+  wire        [31:0]  _mux_373 = starting ? 32'd0 : counts_walk_stalled;
+  wire        [31:0]  _mux_374 = starting ? 32'd0 : counts_walk_idle;
+  wire        [31:0]  _mux_375 = starting ? 32'd0 : counts_fill_busy;
   wire        [31:0]  fill_stalled = starting ? 32'd0 : counts_fill_stalled;
-  wire        [31:0]  _mux_368 = starting ? 32'd0 : counts_fill_idle;
-  wire        [32:0]  _add_393 = {1'b0, _mux_354} + 33'd1;
-  wire        [31:0]  cycles = running ? _add_393[31:0] : _mux_354;
-  wire        [32:0]  _add_398 = {1'b0, _mux_355} + 33'd1;
-  wire        [31:0]  triangles = (setup_triangle_valid & setup_triangle_ready) ? _add_398[31:0] : _mux_355;
-  wire        [32:0]  _add_403 = {1'b0, _mux_356} + 33'd1;
-  wire        [31:0]  records = (record_out & setup_record_data_valid) ? _add_403[31:0] : _mux_356;
-  wire                _and_407 = fetch_triangle_valid & ~fetch_triangle_ready;
-  wire                _or_408 = fetch_busy | fetch_triangle_valid;
-  wire        [32:0]  _add_413 = {1'b0, _mux_357} + 33'd1;
-  wire        [31:0]  fetch_busy_2 = ((running & _or_408) & ~_and_407) ? _add_413[31:0] : _mux_357;
-  wire        [32:0]  _add_418 = {1'b0, _mux_358} + 33'd1;
-  wire        [31:0]  fetch_stalled = (running & _and_407) ? _add_418[31:0] : _mux_358;
-  wire        [32:0]  _add_425 = {1'b0, _mux_359} + 33'd1;
-  wire        [31:0]  fetch_idle = ((running & ~_or_408) & ~_and_407) ? _add_425[31:0] : _mux_359;
-  wire                _and_429 = setup_record_valid & ~walker_record_ready;
-  wire                _or_431 = ~setup_triangle_ready | setup_record_valid;
-  wire        [32:0]  _add_436 = {1'b0, _mux_360} + 33'd1;
-  wire        [31:0]  setup_busy = ((running & _or_431) & ~_and_429) ? _add_436[31:0] : _mux_360;
-  wire        [32:0]  _add_441 = {1'b0, _mux_361} + 33'd1;
-  wire        [31:0]  setup_stalled = (running & _and_429) ? _add_441[31:0] : _mux_361;
-  wire        [32:0]  _add_448 = {1'b0, _mux_362} + 33'd1;
-  wire        [31:0]  setup_idle = ((running & ~_or_431) & ~_and_429) ? _add_448[31:0] : _mux_362;
-  wire                _and_452 = walker_span_valid & ~filler_span_ready;
-  wire        [32:0]  _add_458 = {1'b0, _mux_363} + 33'd1;
-  wire        [31:0]  walk_busy = ((running & ~walker_idle) & ~_and_452) ? _add_458[31:0] : _mux_363;
-  wire        [32:0]  _add_463 = {1'b0, _mux_364} + 33'd1;
-  wire        [31:0]  walk_stalled = (running & _and_452) ? _add_463[31:0] : _mux_364;
-  wire                _and_468 = (running & ~(~walker_idle)) & ~_and_452;
-  wire        [32:0]  _add_470 = {1'b0, _mux_365} + 33'd1;
-  wire        [31:0]  walk_idle = _and_468 ? _add_470[31:0] : _mux_365;
-  wire        [32:0]  _add_476 = {1'b0, _mux_366} + 33'd1;
-  wire        [31:0]  fill_busy = (running & ~filler_idle) ? _add_476[31:0] : _mux_366;
-  wire        [32:0]  _add_485 = {1'b0, _mux_368} + 33'd1;
-  wire        [31:0]  fill_idle = (running & ~(~filler_idle)) ? _add_485[31:0] : _mux_368;
+  wire        [31:0]  _mux_377 = starting ? 32'd0 : counts_fill_idle;
+  wire        [32:0]  _add_402 = {1'b0, _mux_363} + 33'd1;
+  wire        [31:0]  cycles = running ? _add_402[31:0] : _mux_363;
+  wire        [32:0]  _add_407 = {1'b0, _mux_364} + 33'd1;
+  wire        [31:0]  triangles = (setup_triangle_valid & setup_triangle_ready) ? _add_407[31:0] : _mux_364;
+  wire        [32:0]  _add_412 = {1'b0, _mux_365} + 33'd1;
+  wire        [31:0]  records = (record_out & setup_record_data_valid) ? _add_412[31:0] : _mux_365;
+  wire                _and_416 = fetch_triangle_valid & ~fetch_triangle_ready;
+  wire                _or_417 = fetch_busy | fetch_triangle_valid;
+  wire        [32:0]  _add_422 = {1'b0, _mux_366} + 33'd1;
+  wire        [31:0]  fetch_busy_2 = ((running & _or_417) & ~_and_416) ? _add_422[31:0] : _mux_366;
+  wire        [32:0]  _add_427 = {1'b0, _mux_367} + 33'd1;
+  wire        [31:0]  fetch_stalled = (running & _and_416) ? _add_427[31:0] : _mux_367;
+  wire        [32:0]  _add_434 = {1'b0, _mux_368} + 33'd1;
+  wire        [31:0]  fetch_idle = ((running & ~_or_417) & ~_and_416) ? _add_434[31:0] : _mux_368;
+  wire                _and_438 = setup_record_valid & ~walker_record_ready;
+  wire                _or_440 = ~setup_triangle_ready | setup_record_valid;
+  wire        [32:0]  _add_445 = {1'b0, _mux_369} + 33'd1;
+  wire        [31:0]  setup_busy = ((running & _or_440) & ~_and_438) ? _add_445[31:0] : _mux_369;
+  wire        [32:0]  _add_450 = {1'b0, _mux_370} + 33'd1;
+  wire        [31:0]  setup_stalled = (running & _and_438) ? _add_450[31:0] : _mux_370;
+  wire        [32:0]  _add_457 = {1'b0, _mux_371} + 33'd1;
+  wire        [31:0]  setup_idle = ((running & ~_or_440) & ~_and_438) ? _add_457[31:0] : _mux_371;
+  wire                _and_461 = walker_span_valid & ~filler_span_ready;
+  wire        [32:0]  _add_467 = {1'b0, _mux_372} + 33'd1;
+  wire        [31:0]  walk_busy = ((running & ~walker_idle) & ~_and_461) ? _add_467[31:0] : _mux_372;
+  wire        [32:0]  _add_472 = {1'b0, _mux_373} + 33'd1;
+  wire        [31:0]  walk_stalled = (running & _and_461) ? _add_472[31:0] : _mux_373;
+  wire                _and_477 = (running & ~(~walker_idle)) & ~_and_461;
+  wire        [32:0]  _add_479 = {1'b0, _mux_374} + 33'd1;
+  wire        [31:0]  walk_idle = _and_477 ? _add_479[31:0] : _mux_374;
+  wire        [32:0]  _add_485 = {1'b0, _mux_375} + 33'd1;
+  wire        [31:0]  fill_busy = (running & ~filler_idle) ? _add_485[31:0] : _mux_375;
+  wire        [32:0]  _add_494 = {1'b0, _mux_377} + 33'd1;
+  wire        [31:0]  fill_idle = (running & ~(~filler_idle)) ? _add_494[31:0] : _mux_377;
   wire signed [32:0]  texels_hits_full = {1'b0, filler_cache_counts_hits} - {1'b0, texels_at_start_hits};
   wire        [31:0]  texels_hits = texels_hits_full[31:0];
   wire signed [32:0]  texels_misses_full = {1'b0, filler_cache_counts_misses} - {1'b0, texels_at_start_misses};
@@ -490,6 +502,9 @@ module colour_raster_gv (
       latched_background <= 32'd0;
       latched_depth_function <= 3'd0;
       latched_depth_write <= 1'd0;
+      latched_keep_colour <= 1'd0;
+      latched_keep_depth <= 1'd0;
+      latched_new_textures <= 1'd0;
       frame_start <= 1'd0;
       records_out <= 16'd0;
       counts_done <= 1'd0;
@@ -542,6 +557,9 @@ module colour_raster_gv (
       latched_background <= latched_background_next;
       latched_depth_function <= latched_depth_function_next;
       latched_depth_write <= latched_depth_write_next;
+      latched_keep_colour <= latched_keep_colour_next;
+      latched_keep_depth <= latched_keep_depth_next;
+      latched_new_textures <= latched_new_textures_next;
       frame_start <= starting;
       records_out <= records_out_next;
       counts_done <= done;
@@ -652,37 +670,37 @@ module colour_raster_gv (
     .clk                                       (clk),
     .rst                                       (rst),
     .triangle_valid                            (setup_triangle_valid),
-    .triangle_data_v0_x                        (_concat_122[16:0]),
-    .triangle_data_v0_y                        (_shr_124[16:0]),
-    .triangle_data_v0_a_0                      (_shr_127[25:0]),
-    .triangle_data_v0_a_1                      (_shr_129[25:0]),
-    .triangle_data_v0_a_2                      (_shr_132[25:0]),
-    .triangle_data_v0_a_3                      (_shr_135[25:0]),
-    .triangle_data_v0_a_4                      (_shr_138[25:0]),
-    .triangle_data_v0_a_5                      (_shr_141[25:0]),
-    .triangle_data_v1_x                        (_shr_143[16:0]),
-    .triangle_data_v1_y                        (_shr_146[16:0]),
-    .triangle_data_v1_a_0                      (_concat_148[25:0]),
-    .triangle_data_v1_a_1                      (_shr_150[25:0]),
-    .triangle_data_v1_a_2                      (_shr_153[25:0]),
-    .triangle_data_v1_a_3                      (_shr_156[25:0]),
-    .triangle_data_v1_a_4                      (_shr_159[25:0]),
-    .triangle_data_v1_a_5                      (_shr_162[25:0]),
-    .triangle_data_v2_x                        (_shr_164[16:0]),
-    .triangle_data_v2_y                        (_shr_167[16:0]),
-    .triangle_data_v2_a_0                      (_shr_169[25:0]),
-    .triangle_data_v2_a_1                      (_shr_172[25:0]),
-    .triangle_data_v2_a_2                      (_shr_175[25:0]),
-    .triangle_data_v2_a_3                      (_shr_178[25:0]),
-    .triangle_data_v2_a_4                      (_shr_181[25:0]),
-    .triangle_data_v2_a_5                      (_concat_183[25:0]),
-    .triangle_data_shading_textured            (_shr_185[0]),
-    .triangle_data_shading_texture_base        (_shr_187[18:0]),
-    .triangle_data_shading_texture_log2_width  (_shr_190[3:0]),
-    .triangle_data_shading_texture_log2_height (_shr_192[3:0]),
-    .triangle_data_shading_texture_clamp_u     (_shr_194[0]),
-    .triangle_data_shading_texture_clamp_v     (_shr_196[0]),
-    .triangle_data_shading_texture_bilinear    (_shr_198[0]),
+    .triangle_data_v0_x                        (_concat_131[16:0]),
+    .triangle_data_v0_y                        (_shr_133[16:0]),
+    .triangle_data_v0_a_0                      (_shr_136[25:0]),
+    .triangle_data_v0_a_1                      (_shr_138[25:0]),
+    .triangle_data_v0_a_2                      (_shr_141[25:0]),
+    .triangle_data_v0_a_3                      (_shr_144[25:0]),
+    .triangle_data_v0_a_4                      (_shr_147[25:0]),
+    .triangle_data_v0_a_5                      (_shr_150[25:0]),
+    .triangle_data_v1_x                        (_shr_152[16:0]),
+    .triangle_data_v1_y                        (_shr_155[16:0]),
+    .triangle_data_v1_a_0                      (_concat_157[25:0]),
+    .triangle_data_v1_a_1                      (_shr_159[25:0]),
+    .triangle_data_v1_a_2                      (_shr_162[25:0]),
+    .triangle_data_v1_a_3                      (_shr_165[25:0]),
+    .triangle_data_v1_a_4                      (_shr_168[25:0]),
+    .triangle_data_v1_a_5                      (_shr_171[25:0]),
+    .triangle_data_v2_x                        (_shr_173[16:0]),
+    .triangle_data_v2_y                        (_shr_176[16:0]),
+    .triangle_data_v2_a_0                      (_shr_178[25:0]),
+    .triangle_data_v2_a_1                      (_shr_181[25:0]),
+    .triangle_data_v2_a_2                      (_shr_184[25:0]),
+    .triangle_data_v2_a_3                      (_shr_187[25:0]),
+    .triangle_data_v2_a_4                      (_shr_190[25:0]),
+    .triangle_data_v2_a_5                      (_concat_192[25:0]),
+    .triangle_data_shading_textured            (_shr_194[0]),
+    .triangle_data_shading_texture_base        (_shr_196[18:0]),
+    .triangle_data_shading_texture_log2_width  (_shr_199[3:0]),
+    .triangle_data_shading_texture_log2_height (_shr_201[3:0]),
+    .triangle_data_shading_texture_clamp_u     (_shr_203[0]),
+    .triangle_data_shading_texture_clamp_v     (_shr_205[0]),
+    .triangle_data_shading_texture_bilinear    (_shr_207[0]),
     .record_ready                              (walker_record_ready),
     .triangle_ready                            (setup_triangle_ready),
     .record_valid                              (setup_record_valid),
@@ -831,6 +849,9 @@ module colour_raster_gv (
     .span_data_look_shading_texture_clamp_v     (walker_span_data_look_shading_texture_clamp_v),
     .span_data_look_shading_texture_bilinear    (walker_span_data_look_shading_texture_bilinear),
     .frame_start                                (frame_start),
+    .keep_colour                                (latched_keep_colour),
+    .keep_depth                                 (latched_keep_depth),
+    .new_textures                               (latched_new_textures),
     .last_span                                  (all_spans),
     .background                                 (latched_background),
     .depth_function                             (latched_depth_function),
@@ -938,7 +959,7 @@ module colour_raster_gv (
   assign bank_3_read = fetch_bank_3_read ? fetch_bank_3_read : filler_colour_bank_read;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _shr_124[95:17], _shr_127[95:26], _shr_129[95:26], _shr_132[95:26], _shr_135[95:26], _shr_138[95:26], _shr_141[95:26], _shr_143[95:17], _shr_146[95:17], _shr_150[95:26], _shr_153[95:26], _shr_156[95:26], _shr_159[95:26], _shr_162[95:26], _shr_164[95:17], _shr_167[95:17], _shr_169[95:26], _shr_172[95:26], _shr_175[95:26], _shr_178[95:26], _shr_181[95:26], _shr_185[95:1], _shr_187[95:19], _shr_190[95:4], _shr_192[95:4], _shr_194[95:1], _shr_196[95:1], _shr_198[95:1], _add_273[16], _add_393[32], _add_398[32], _add_403[32], _add_413[32], _add_418[32], _add_425[32], _add_436[32], _add_441[32], _add_448[32], _add_458[32], _add_463[32], _add_470[32], _add_476[32], _add_485[32], texels_hits_full[32], texels_misses_full[32], texels_refills_full[32], texels_stall_cycles_full[32], 1'b0};
+  wire _unused = &{1'b0, _shr_133[95:17], _shr_136[95:26], _shr_138[95:26], _shr_141[95:26], _shr_144[95:26], _shr_147[95:26], _shr_150[95:26], _shr_152[95:17], _shr_155[95:17], _shr_159[95:26], _shr_162[95:26], _shr_165[95:26], _shr_168[95:26], _shr_171[95:26], _shr_173[95:17], _shr_176[95:17], _shr_178[95:26], _shr_181[95:26], _shr_184[95:26], _shr_187[95:26], _shr_190[95:26], _shr_194[95:1], _shr_196[95:19], _shr_199[95:4], _shr_201[95:4], _shr_203[95:1], _shr_205[95:1], _shr_207[95:1], _add_282[16], _add_402[32], _add_407[32], _add_412[32], _add_422[32], _add_427[32], _add_434[32], _add_445[32], _add_450[32], _add_457[32], _add_467[32], _add_472[32], _add_479[32], _add_485[32], _add_494[32], texels_hits_full[32], texels_misses_full[32], texels_refills_full[32], texels_stall_cycles_full[32], 1'b0};
 
 endmodule
 

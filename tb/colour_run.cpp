@@ -101,6 +101,8 @@ std::map<std::string, hls::u128> colour_session::control_of(const raster::colour
   control.background = raster::pack_word<P>(raster::word_pixels<P, V>{background, background});
   control.depth_function = raster::depth_func_code<V>(job.depth_function);
   control.depth_write = hls::uint<1>(job.depth_write ? 1 : 0);
+  control.keep_colour = hls::uint<1>(job.keep_colour ? 1 : 0);
+  control.keep_depth = hls::uint<1>(job.keep_depth ? 1 : 0);
   std::map<std::string, hls::u128> ports;
   set_leaves(ports, "control", control);
   return ports;
@@ -110,15 +112,21 @@ colour_frame_result colour_session::render(const raster::colour_frame_job<gv>& j
   if (job.triangles.size() > static_cast<std::size_t>(gv::max_triangles)) {
     throw std::invalid_argument("colour_session: more triangles than the configuration's triangle ids hold");
   }
+  if (!reset_done_ && (job.keep_colour || job.keep_depth)) {
+    throw std::invalid_argument("colour_session: the first batch after reset starts a frame (keep_colour and keep_depth 0)");
+  }
   colour_frame_result result;
   board_.give_all(bank_owner::host);
   result.command_words = write_commands(board_, job);
+  bool new_textures = false;
   if (job.texture_words != textures_ && !job.texture_words.empty()) {
     board_.host_write(gv::spec.banks.texture, 0, job.texture_words);
     textures_ = job.texture_words;
+    new_textures = reset_done_;  // reset clears the texel cache anyway
   }
   board_.give_all(bank_owner::fpga);
-  const auto ports = control_of(job);
+  auto ports = control_of(job);
+  ports["control_new_textures"] = new_textures ? 1 : 0;
 
   if (!reset_done_) {
     for (int c = 0; c < reset_cycles_; ++c) cycle(true, false, false, ports);

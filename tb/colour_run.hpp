@@ -36,7 +36,8 @@ class colour_session {
  public:
   colour_session(view& device, const port_names& ports, int reset_cycles);
 
-  // Renders one frame; the textures are written before the first frame and whenever they change.
+  // Renders one frame, or one batch of a frame (job.keep_colour, keep_depth); the textures are
+  // written before the first and whenever they change, and the texel cache cleared then.
   colour_frame_result render(const raster::colour_frame_job<gv>& job, std::uint64_t max_cycles = 4'000'000);
   const board& the_board() const { return board_; }
 

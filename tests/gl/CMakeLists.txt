@@ -104,23 +104,30 @@ gl_test(infrared infrared.c CONFIG ir GREY)
 add_subdirectory(experiments)
 
 # The same frames in every view (issue 12): depth draws each frame in one batch after a full
-# clear, which the cycle model and the Verilated RTL take as the hardware does.
+# clear; texture_overflow and colormap_1d draw frames of several batches, which the hardware
+# views take batch by batch (control_keep_colour, keep_depth, new_textures).
 if(TAILOR_GL_TEST_OURS)
   add_test(NAME gl_views.depth
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_depth> $<TARGET_FILE_DIR:tailor_osmesa>
                    ${GL_TEST_OUT}/views/depth)
   set_tests_properties(gl_views.depth PROPERTIES LABELS gl TIMEOUT 600)
-  # The C-sim's thread (TAILOR_OVERLAP) where the driver sends most: frames of several
-  # batches, and texture uploads between them that evict textures drawn before.
-  add_test(NAME gl_views.texture_overflow_overlap
+  # Where the driver sends most: frames of several batches, and texture uploads between them
+  # that evict textures drawn before; in the C-sim on its thread and on the program's
+  # (TAILOR_OVERLAP), the cycle model and the Verilated RTL.
+  add_test(NAME gl_views.texture_overflow
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_texture_overflow>
-                   $<TARGET_FILE_DIR:tailor_osmesa> ${GL_TEST_OUT}/views/texture_overflow csim-serial)
-  set_tests_properties(gl_views.texture_overflow_overlap PROPERTIES LABELS gl TIMEOUT 300)
+                   $<TARGET_FILE_DIR:tailor_osmesa> ${GL_TEST_OUT}/views/texture_overflow csim-serial cycle rtl)
+  set_tests_properties(gl_views.texture_overflow PROPERTIES LABELS gl TIMEOUT 600)
+  # A change of depth test within a frame: two batches, the second keeping colour and depth.
+  add_test(NAME gl_views.colormap_1d
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_colormap_1d>
+                   $<TARGET_FILE_DIR:tailor_osmesa> ${GL_TEST_OUT}/views/colormap_1d cycle rtl)
+  set_tests_properties(gl_views.colormap_1d PROPERTIES LABELS gl TIMEOUT 600)
   # The ir configuration (TAILOR_CONFIG=ir): grey frames from the span buffer, the same in the
   # C-sim, the cycle model and the Verilated RTL.
   add_test(NAME gl_views.infrared
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_infrared> $<TARGET_FILE_DIR:tailor_osmesa>
-                   ${GL_TEST_OUT}/views/infrared cycle rtl)
+                   ${GL_TEST_OUT}/views/infrared csim-serial cycle rtl)
   set_tests_properties(gl_views.infrared PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT TAILOR_CONFIG=ir)
   # The ir configuration's limits, each met and counted: 21 textures in a frame past the
   # region (16 fit) or the largest side, and 1,242 triangles for 1,023 ids.
