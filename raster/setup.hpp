@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -304,6 +305,9 @@ triangle_record<C, D> run_setup(const input_triangle<C, D>& in) {
 }
 
 namespace detail {
+[[noreturn, gnu::cold, gnu::noinline]] inline void setup_while_tracing() {
+  throw std::logic_error("setup_in_order: the untimed C-sim runs outside tracing (a builder is active)");
+}
 template <class C, std::size_t... K>
 void setup_steps_in_order(setup_state<C, hls::value_domain>& s, std::index_sequence<K...>) {
   auto natural = [](const auto& a, const auto& b) { return a * b; };
@@ -316,9 +320,11 @@ void setup_steps_in_order(setup_state<C, hls::value_domain>& s, std::index_seque
 // domain), but with each step's number a constant, so that the compiler keeps only that step's
 // arithmetic; out of line with every callee inlined (gnu::flatten), so that it folds the
 // datapath functions' constant arguments. The same record, bit for bit (ColourCsim.SetupIsRunSetup,
-// and the infrared frames' hashes).
+// and the infrared frames' hashes). Once it has checked that no builder is active, the
+// compiler knows it, and every hls::scope in the inlined steps (a test of the builder) folds.
 template <class C>
 [[gnu::flatten, gnu::noinline]] triangle_record<C, hls::value_domain> setup_in_order(const input_triangle<C, hls::value_domain>& t) {
+  if (hls::net::builder::active() != nullptr) [[unlikely]] detail::setup_while_tracing();
   setup_state<C, hls::value_domain> s;
   s.in = t;
   detail::setup_steps_in_order<C>(s, std::make_index_sequence<setup_steps<C>::count>{});
