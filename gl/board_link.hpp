@@ -5,13 +5,12 @@
 
 #include <array>
 #include <cstdint>
-#include <iostream>
 #include <map>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
+#include "gl/once_warnings.hpp"
 #include "host/gv_geometry.hpp"
 #include "host/gv_to_fixed.hpp"
 #include "raster/depth_test.hpp"
@@ -112,13 +111,11 @@ class board_link {
   virtual bool depth(int width, int height, std::vector<std::uint16_t>& out) = 0;
 
  protected:
-  // Prints a refusal once for the link's life ("tailor gl: ...").
-  void warn_once(const std::string& what) {
-    if (warned_.insert(what).second) std::cerr << "tailor gl: " << what << "\n";
-  }
+  // Prints a refusal once for the link's life.
+  void warn_once(const std::string& what) { warnings_.warn(what); }
 
  private:
-  std::set<std::string> warned_;
+  once_warnings warnings_;
 };
 
 // The configurations the GL driver draws through (TAILOR_CONFIG), first the default; and one

@@ -21,8 +21,5 @@ context* outside_begin() {
   return c;
 }
 
-void context::warn_once(const std::string& what) {
-  if (warned.insert(what).second) std::cerr << "tailor gl: " << what << "\n";
-}
 
 }  // namespace tailor::gl

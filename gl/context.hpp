@@ -6,7 +6,6 @@
 
 #include <map>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -74,7 +73,7 @@ struct context {
   bool select_hit = false, select_overflow = false;
   double select_min_z = 1, select_max_z = 0;
 
-  std::set<std::string> warned;
+  once_warnings warnings;
 
   // Runs a command now, or records it into the list being compiled (and runs it too in
   // GL_COMPILE_AND_EXECUTE mode), as GL does for the commands a list can hold.
@@ -92,7 +91,7 @@ struct context {
     if (s.error == GL_NO_ERROR) s.error = e;
   }
   // Prints one warning per kind to stderr ("tailor gl: ...").
-  void warn_once(const std::string& what);
+  void warn_once(const std::string& what) { warnings.warn(what); }
 
   texture_object& bound_texture(GLenum target) {
     return textures[target == GL_TEXTURE_1D ? s.bound_1d : s.bound_2d];

@@ -24,10 +24,6 @@ driver::driver(std::unique_ptr<board_link> link, std::string stats_path)
       stats_path_(std::move(stats_path)),
       cache_(config_.texture_region_words) {}
 
-void driver::warn_once(const std::string& what) {
-  if (warned_.insert(what).second) std::cerr << "tailor gl: " << what << "\n";
-}
-
 driver::~driver() {
   try {
     flush();

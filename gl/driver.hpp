@@ -10,7 +10,6 @@
 #include <cstdint>
 #include <memory>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -76,7 +75,7 @@ class driver {
   // The texture's place in the bank for the batch being built, uploaded on a miss; null
   // where a whole-frame link has no room left for it this frame.
   const texture_place* place_texture(const texture_object& texture, GLuint name);
-  void warn_once(const std::string& what);
+  void warn_once(const std::string& what) { warnings_.warn(what); }
 
   std::unique_ptr<board_link> link_;
   const link_configuration& config_;
@@ -88,7 +87,7 @@ class driver {
   std::map<texture_cache::key, texture_place> batch_textures_;  // the batch's textures and their places
   depth_state batch_depth_;
   std::vector<frame_stats> frames_{frame_stats{}};
-  std::set<std::string> warned_;
+  once_warnings warnings_;
 };
 
 }  // namespace tailor::gl

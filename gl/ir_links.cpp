@@ -11,6 +11,7 @@
 #include "gl/board_link.hpp"
 #include "host/quantise.hpp"
 #include "host/snapped_planes.hpp"
+#include "host/to_fixed.hpp"
 #include "raster/csim.hpp"
 #include "raster/packing.hpp"
 #include "raster/top.hpp"
@@ -89,18 +90,17 @@ class ir_link final : public board_link {
   std::uint32_t texture_words(int width, int height) const override {
     return static_cast<std::uint32_t>((static_cast<std::size_t>(width) * static_cast<std::size_t>(height) + 3) / 4);
   }
-  // Texels as 8-bit luminance, four a word, the first in the low byte (host::place_textures).
+  // Texels as 8-bit luminance, packed as the infrared scenes' are (host::append_texel_words).
   std::uint32_t write_texture(std::uint32_t first, const std::uint8_t* rgba, int width, int height) override {
     const std::size_t texels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    const std::uint32_t words = texture_words(width, height);
-    if (first + words > texture_region_words) throw std::out_of_range("ir link: texture words past the texture region");
-    for (std::uint32_t w = 0; w < words; ++w) {
-      std::uint32_t word = 0;
-      for (std::size_t b = 0; b < 4 && 4 * w + b < texels; ++b) word |= std::uint32_t{luminance8(&rgba[4 * (4 * w + b)])} << (8 * b);
-      job_.texture_words[first + w] = word;
-    }
+    luma_.resize(texels);
+    for (std::size_t i = 0; i < texels; ++i) luma_[i] = luminance8(&rgba[4 * i]);
+    upload_.clear();
+    host::append_texel_words(luma_.data(), texels, upload_);
+    if (first + upload_.size() > texture_region_words) throw std::out_of_range("ir link: texture words past the texture region");
+    std::copy(upload_.begin(), upload_.end(), job_.texture_words.begin() + first);
     dirty_ = true;
-    return words;
+    return static_cast<std::uint32_t>(upload_.size());
   }
   void clear(bool colour, const std::array<double, 3>& background, bool) override {
     if (!colour) return;  // no depth buffer: each frame's list resolves itself
@@ -159,6 +159,8 @@ class ir_link final : public board_link {
   raster::frame_job<ir> job_;  // the hardware views' list; every view's textures and constants
   std::size_t frame_triangles_ = 0;
   raster::input_triangle<ir, V> fixed_;
+  std::vector<std::uint8_t> luma_;      // a texture's texels being uploaded
+  std::vector<std::uint32_t> upload_;   // and their words
   bool dirty_ = false;  // the list, the textures or the sky changed since the frame was drawn
   batch_result drawn_;
   std::vector<std::uint16_t> pixels_;

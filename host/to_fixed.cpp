@@ -23,14 +23,17 @@ texture_placement place_textures(const scene& s, std::uint32_t base) {
   p.base = base;
   for (const auto& t : s.textures) {
     p.start.push_back(base + static_cast<std::uint32_t>(p.words.size()));
-    const std::size_t n = t.texels.size();
-    for (std::size_t i = 0; i < n; i += 4) {
-      std::uint32_t w = 0;
-      for (std::size_t b = 0; b < 4 && i + b < n; ++b) w |= static_cast<std::uint32_t>(t.texels[i + b]) << (8 * b);
-      p.words.push_back(w);
-    }
+    append_texel_words(t.texels.data(), t.texels.size(), p.words);
   }
   return p;
+}
+
+void append_texel_words(const std::uint8_t* texels, std::size_t count, std::vector<std::uint32_t>& words) {
+  for (std::size_t i = 0; i < count; i += 4) {
+    std::uint32_t w = 0;
+    for (std::size_t b = 0; b < 4 && i + b < count; ++b) w |= static_cast<std::uint32_t>(texels[i + b]) << (8 * b);
+    words.push_back(w);
+  }
 }
 
 raster::frame_job<C> to_fixed(const scene& s, const frame_geometry& g, const texture_placement& t, quantise_stats& stats) {

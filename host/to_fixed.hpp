@@ -15,6 +15,9 @@ struct texture_placement {
 
 texture_placement place_textures(const scene& s, std::uint32_t base = 0x40000);
 
+// 8-bit texels as texture-bank words appended to `words`: four a word, the first in the low byte.
+void append_texel_words(const std::uint8_t* texels, std::size_t count, std::vector<std::uint32_t>& words);
+
 struct quantise_stats {
   long long degenerate = 0;  // no area once the vertices are on the sub-pixel grid
 };
