@@ -29,9 +29,9 @@ add_library(tailor_osmesa SHARED
 target_include_directories(tailor_osmesa PRIVATE ${TAILOR_GV_GEN} ${TAILOR_IR_GEN})
 # Mesa's headers only (GL/gl.h, GL/osmesa.h): the library is linked against nothing of Mesa's.
 target_include_directories(tailor_osmesa SYSTEM PRIVATE ${GL_HEADERS_INCLUDE_DIRS})
-target_link_libraries(tailor_osmesa PRIVATE tailor_host tailor_tb tailor_raster Vcolour_raster_gv Vraster_ir tailor::verilated
+target_link_libraries(tailor_osmesa PRIVATE tailor_host tailor_tb tailor_raster Vcolour_raster_gv Vcolour_raster_gv32 Vraster_ir tailor::verilated
                       nlohmann_json::nlohmann_json)
-add_dependencies(tailor_osmesa Vcolour_raster_gv_verilated Vraster_ir_verilated)
+add_dependencies(tailor_osmesa Vcolour_raster_gv_verilated Vcolour_raster_gv32_verilated tailor_gv_app Vraster_ir_verilated)
 set_target_properties(tailor_osmesa PROPERTIES
   OUTPUT_NAME OSMesa
   VERSION 8.0.0

@@ -36,7 +36,7 @@ struct batch_result {
 // What the driver and the GL state must know of the configuration behind a link.
 struct link_configuration {
   const char* name = "";
-  const char* purpose = "";
+  std::string purpose;
   int width = 0, height = 0;  // the frame: the largest OSMesa buffer
   int subpixel_bits = 0;
   int channel_bits = 0;       // bits of each colour channel the frame reads back as (GL_RED_BITS)
@@ -55,16 +55,24 @@ struct link_configuration {
 };
 
 // The frame as the board holds it: row by row, `pixels_per_word` pixels a word, each in a
-// slot of `slot_bits` bits (at most 16: `widened` has an entry for every slot value) from the
-// low end, and what each slot value is as 8-bit RGB.
+// slot of `slot_bits` bits from the low end. A slot of at most 16 bits is read through
+// `widened`, its 8-bit RGB for every slot value; a 32-bit slot holds 8-bit channels as they
+// are, red, green and blue at bits channel_shift[0], [1] and [2] up.
 struct frame_words {
   const std::vector<std::uint32_t>* words = nullptr;
   int row_words = 0;
   int pixels_per_word = 2, slot_bits = 16;
   const std::vector<std::array<std::uint8_t, 3>>* widened = nullptr;
+  std::array<int, 3> channel_shift{};
 
-  const std::array<std::uint8_t, 3>& pixel(const std::uint32_t* row, int x) const {
-    return (*widened)[(row[x / pixels_per_word] >> (x % pixels_per_word * slot_bits)) & ((1u << slot_bits) - 1)];
+  std::uint32_t slot_mask() const { return slot_bits >= 32 ? ~0u : (1u << slot_bits) - 1; }
+  std::array<std::uint8_t, 3> of_slot(std::uint32_t slot) const {
+    if (widened != nullptr) return (*widened)[slot];
+    return {static_cast<std::uint8_t>(slot >> channel_shift[0]), static_cast<std::uint8_t>(slot >> channel_shift[1]),
+            static_cast<std::uint8_t>(slot >> channel_shift[2])};
+  }
+  std::array<std::uint8_t, 3> pixel(const std::uint32_t* row, int x) const {
+    return of_slot(static_cast<std::uint32_t>(std::uint64_t{row[x / pixels_per_word]} >> (x % pixels_per_word * slot_bits)) & slot_mask());
   }
   const std::uint32_t* row(int frame_row) const { return &(*words)[static_cast<std::size_t>(frame_row) * row_words]; }
 };
@@ -130,8 +138,10 @@ std::unique_ptr<board_link> make_board_link(const std::string& configuration, co
 
 // Each configuration's own (gl/gv_links.cpp, gl/ir_links.cpp).
 const link_configuration& gv_link_configuration();
+const link_configuration& gv32_link_configuration();
 const link_configuration& ir_link_configuration();
 std::unique_ptr<board_link> make_gv_link(const std::string& view, bool overlap);
+std::unique_ptr<board_link> make_gv32_link(const std::string& view, bool overlap);
 std::unique_ptr<board_link> make_ir_link(const std::string& view);
 
 }  // namespace tailor::gl

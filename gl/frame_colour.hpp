@@ -1,6 +1,7 @@
-// GL colours as the driver sends them to the gv frame: scaled by 248/255, so that the
-// pipeline's rounding of an 8-bit channel c to 5 bits, (c + 4) / 8, gives GL's nearest RGB555
-// level, c 31 / 255 rounded (docs/gl.md, "Rasterisation rules").
+// GL colours as the driver sends them to a colour frame of N-bit channels: scaled by
+// (2^N - 1) 2^(8-N) / 255 (248/255 for RGB555, 1 for 8-bit channels), so that the pipeline's
+// rounding of an 8-bit channel c to N bits gives GL's nearest N-bit level (docs/gl.md,
+// "Rasterisation rules").
 #pragma once
 
 #include <algorithm>
@@ -9,14 +10,19 @@
 
 namespace tailor::gl {
 
-// A full channel (255) is sent as 248: 31 steps of 8.
-inline constexpr int frame_channel_full = 248;
-inline constexpr double frame_colour_scale = frame_channel_full / 255.0;
+// A full channel (255) as sent to a frame of `bits`-bit channels: 2^bits - 1 steps of
+// 2^(8 - bits) (5 bits: 31 steps of 8, 248).
+constexpr int frame_channel_full(int bits) { return ((1 << bits) - 1) << (8 - bits); }
+constexpr double frame_colour_scale(int bits) { return frame_channel_full(bits) / 255.0; }
 
 // A colour component in [0, 1] (clamped) as the 8-bit channel the pipeline takes: the clear colour.
-inline int frame_channel(double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255 * frame_colour_scale)); }
+inline int frame_channel(double v, int bits) {
+  return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * frame_channel_full(bits)));
+}
 
 // An 8-bit texel channel, scaled alike.
-inline std::uint8_t frame_channel(std::uint8_t c) { return static_cast<std::uint8_t>((c * frame_channel_full + 127) / 255); }
+inline std::uint8_t frame_channel(std::uint8_t c, int bits) {
+  return static_cast<std::uint8_t>((c * frame_channel_full(bits) + 127) / 255);
+}
 
 }  // namespace tailor::gl

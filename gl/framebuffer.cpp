@@ -13,25 +13,34 @@ namespace {
 // The frame row that holds window row y (y up; the frame's rows go down).
 const std::uint32_t* frame_row(const context& c, const frame_words& frame, int y) { return frame.row(c.height - 1 - y); }
 
-// The frame's rows into the caller's buffer, `put` writing one pixel's bytes: the format's
-// choice made once a frame, not once a pixel.
-template <int Bytes, class Put>
-void write_rows(const context& c, const frame_words& frame, Put&& put) {
+// The frame's rows into the caller's buffer, `rgb_of` giving a slot's colour and `put`
+// writing one pixel's bytes: the formats' choices made once a frame, not once a pixel.
+template <int Bytes, class RgbOf, class Put>
+void write_slots(const context& c, const frame_words& frame, RgbOf&& rgb_of, Put&& put) {
   const int stride = c.row_length > 0 ? c.row_length : c.width;
   auto* base = static_cast<std::uint8_t*>(c.buffer);
-  const auto& widened = *frame.widened;
   for (int y = 0; y < c.height; ++y) {
     const int row = c.y_up ? y : c.height - 1 - y;
     std::uint8_t* out = base + static_cast<std::size_t>(row) * stride * Bytes;
     const std::uint32_t* words = frame_row(c, frame, y);
     // Word by word, each word's slots from the low end: no division a pixel.
-    const std::uint32_t mask = (1u << frame.slot_bits) - 1;
+    const std::uint32_t mask = frame.slot_mask();
     for (int x = 0; x < c.width; ++words) {
-      std::uint32_t word = *words;
+      std::uint64_t word = *words;
       for (int k = 0; k < frame.pixels_per_word && x < c.width; ++k, ++x, out += Bytes, word >>= frame.slot_bits) {
-        put(out, widened[word & mask]);
+        put(out, rgb_of(static_cast<std::uint32_t>(word) & mask));
       }
     }
+  }
+}
+
+template <int Bytes, class Put>
+void write_rows(const context& c, const frame_words& frame, Put&& put) {
+  if (frame.widened != nullptr) {
+    const auto& widened = *frame.widened;
+    write_slots<Bytes>(c, frame, [&](std::uint32_t slot) -> const std::array<std::uint8_t, 3>& { return widened[slot]; }, put);
+  } else {
+    write_slots<Bytes>(c, frame, [&](std::uint32_t slot) { return frame.of_slot(slot); }, put);
   }
 }
 

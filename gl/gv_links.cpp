@@ -1,9 +1,10 @@
-// The views of the gv configuration behind the driver's board interface: the untimed C-sim,
-// and the cycle model and Verilated RTL on the board model (tb::colour_session).
+// The views of the colour configurations (gv, gv32) behind the driver's board interface: the
+// untimed C-sim, and the cycle model and Verilated RTL on the board model (tb::colour_session_for).
 #include <optional>
 #include <stdexcept>
 #include <utility>
 
+#include "Vcolour_raster_gv32_adapter.hpp"
 #include "Vcolour_raster_gv_adapter.hpp"
 #include "gl/board_link.hpp"
 #include "gl/frame_colour.hpp"
@@ -18,10 +19,9 @@ namespace tailor::gl {
 
 namespace {
 
-using gv = raster::gv_config;
 using V = hls::value_domain;
-using P = gv::pixel_format;
-using triangles = std::vector<raster::input_triangle<gv, V>>;
+template <class C>
+using triangles = std::vector<raster::input_triangle<C, V>>;
 
 // The texture bank's words that the driver's texture cache may use; the rest of the bank
 // holds the triangle list (docs/gl.md, "The board").
@@ -36,42 +36,66 @@ void check_region(std::uint32_t first, std::size_t words) {
 
 // A bank-word slot's bits to the 8-bit channels GL reads (bit replication), for every value a
 // slot can hold: built once from unpack_word, so the layout has one source.
+template <class C>
 const std::vector<std::array<std::uint8_t, 3>>& widened_slots() {
+  using P = typename C::pixel_format;
   static_assert(P::slot_bits <= 16, "widened_slots: a table of every slot value");
   static const auto table = [] {
     std::vector<std::array<std::uint8_t, 3>> t(std::size_t{1} << P::slot_bits);
-    auto widen = [](std::uint64_t v) { return static_cast<std::uint8_t>((v << 3) | (v >> 2)); };
     for (std::uint32_t v = 0; v < t.size(); ++v) {
       const auto px = raster::unpack_word<P>(v)[0];
-      t[v] = {widen(px.r.to_uint64()), widen(px.g.to_uint64()), widen(px.b.to_uint64())};
+      t[v] = {host::widen_channel(px.r.to_uint64(), P::channel_bits[0]), host::widen_channel(px.g.to_uint64(), P::channel_bits[1]),
+              host::widen_channel(px.b.to_uint64(), P::channel_bits[2])};
     }
     return t;
   }();
   return table;
 }
 
+template <class C>
 frame_words words_of(const std::vector<std::uint32_t>& frame) {
-  return {&frame, gv::width / P::pixels_per_word, P::pixels_per_word, P::slot_bits, &widened_slots()};
+  using P = typename C::pixel_format;
+  frame_words f{&frame, C::width / P::pixels_per_word, P::pixels_per_word, P::slot_bits};
+  if constexpr (P::slot_bits <= 16) {
+    f.widened = &widened_slots<C>();
+  } else {
+    static_assert(P::channel_bits[0] == 8 && P::channel_bits[1] == 8 && P::channel_bits[2] == 8,
+                  "words_of: a 32-bit pixel is read back as 8-bit channels");
+    f.channel_shift = {P::position(0), P::position(1), P::position(2)};
+  }
+  return f;
 }
 
+// GL colours to the 8-bit channels the configuration's pixels round as GL does (gl/frame_colour.hpp).
+template <class C>
 std::array<int, 3> channels_of(const std::array<double, 3>& colour) {
-  return {frame_channel(colour[0]), frame_channel(colour[1]), frame_channel(colour[2])};
+  using P = typename C::pixel_format;
+  return {frame_channel(colour[0], P::channel_bits[0]), frame_channel(colour[1], P::channel_bits[1]),
+          frame_channel(colour[2], P::channel_bits[2])};
 }
 
-// What the gv links share: the configuration, the texel format, and the quantisation into the
-// list of the next draw (on the host's thread).
+// Bits of a texel channel in the configuration's texture bank.
+template <class C>
+constexpr int texel_channel_bits = raster::colour_texel_format<C> == raster::texel_format::rgb555 ? 5 : 8;
+
+template <class C>
+const link_configuration& colour_link_configuration();
+
+// What the colour links share: the configuration, the texel format, and the quantisation into
+// the list of the next draw (on the host's thread).
+template <class C>
 class gv_link : public board_link {
  public:
-  const link_configuration& configuration() const override { return gv_link_configuration(); }
+  const link_configuration& configuration() const override { return colour_link_configuration<C>(); }
   std::uint32_t texture_words(int width, int height) const override {
-    return static_cast<std::uint32_t>((static_cast<std::size_t>(width) * static_cast<std::size_t>(height) + 1) / 2);
+    return static_cast<std::uint32_t>(host::gv_texture_word_count<C>(width, height));
   }
   std::uint32_t write_texture(std::uint32_t first, const std::uint8_t* rgba, int width, int height) override {
-    // Texels scaled as vertex colours are: rounded to 5 bits as GL rounds.
+    // Texels scaled as vertex colours are: rounded to the texel's bits as GL rounds.
     scaled_.resize(4 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-    for (std::size_t i = 0; i < scaled_.size(); ++i) scaled_[i] = frame_channel(rgba[i]);
+    for (std::size_t i = 0; i < scaled_.size(); ++i) scaled_[i] = frame_channel(rgba[i], texel_channel_bits<C>);
     upload_.clear();
-    host::append_gv_texture_words(scaled_.data(), width, height, upload_);
+    host::append_gv_texture_words<C>(scaled_.data(), width, height, upload_);
     write_texture_words(first, upload_);
     return static_cast<std::uint32_t>(upload_.size());
   }
@@ -86,10 +110,10 @@ class gv_link : public board_link {
 
  protected:
   virtual void write_texture_words(std::uint32_t first, const std::vector<std::uint32_t>& words) = 0;
-  triangles pending_;  // added since the last draw
+  triangles<C> pending_;  // added since the last draw
 
  private:
-  raster::input_triangle<gv, V> fixed_;
+  raster::input_triangle<C, V> fixed_;
   std::vector<std::uint8_t> scaled_;
   std::vector<std::uint32_t> upload_;
 };
@@ -97,18 +121,21 @@ class gv_link : public board_link {
 // The C-sim keeps the frame and the depth buffer between batches, as the board's banks do.
 // With overlap, a thread of its own carries out the commands in order while the host goes on
 // with its geometry; the host waits for it where it reads the board.
-class csim_link final : public gv_link {
+template <class C>
+class csim_link final : public gv_link<C> {
+  using gv_link<C>::pending_;
+
  public:
   explicit csim_link(bool overlap) {
     job_.texture_words.assign(texture_region_words, 0);
-    raster::colour_csim<gv>::clear_colour({0, 0, 0}, frame_);
+    raster::colour_csim<C>::clear_colour({0, 0, 0}, frame_);
     if (overlap) {
       worker_.emplace([this](command& c) { drawn_ += carry_out(c); }, [this](command& c) { recycle(c); }, queue_limit);
     }
   }
   std::string view() const override { return "csim"; }
   void clear(bool colour, const std::array<double, 3>& background, bool depth) override {
-    submit(command{.kind = command::clear, .colour = colour, .depth = depth, .background = channels_of(background)});
+    submit(command{.kind = command::clear, .colour = colour, .depth = depth, .background = channels_of<C>(background)});
   }
   void draw(raster::depth_func depth, bool depth_write) override {
     if (pending_.empty()) return;
@@ -134,13 +161,16 @@ class csim_link final : public gv_link {
   }
   frame_words frame() override {
     if (worker_) worker_->wait();
-    return words_of(frame_);
+    return words_of<C>(frame_);
   }
+  // The depth buffer's top 16 bits.
   bool depth(int width, int height, std::vector<std::uint16_t>& out) override {
     if (worker_) worker_->wait();
     out.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
     for (int y = 0; y < height; ++y) {
-      for (int x = 0; x < width; ++x) out[static_cast<std::size_t>(y * width + x)] = sim_.depth_at(x, y);
+      for (int x = 0; x < width; ++x) {
+        out[static_cast<std::size_t>(y * width + x)] = static_cast<std::uint16_t>(sim_.depth_at(x, y) >> (C::spec.depth_bits - 16));
+      }
     }
     return true;
   }
@@ -159,7 +189,7 @@ class csim_link final : public gv_link {
     std::vector<std::uint32_t> words;
     bool colour = false, depth = false;  // clear
     std::array<int, 3> background{};
-    triangles list;  // draw
+    triangles<C> list;  // draw
     raster::depth_func func = raster::depth_func::less;
     bool depth_write = true;
   };
@@ -177,7 +207,7 @@ class csim_link final : public gv_link {
     switch (c.kind) {
       case command::texture: std::copy(c.words.begin(), c.words.end(), job_.texture_words.begin() + c.first); break;
       case command::clear:
-        if (c.colour) raster::colour_csim<gv>::clear_colour(c.background, frame_);
+        if (c.colour) raster::colour_csim<C>::clear_colour(c.background, frame_);
         if (c.depth) sim_.clear_depth();
         break;
       case command::draw: {
@@ -205,31 +235,38 @@ class csim_link final : public gv_link {
 
   // The thread's alone while it runs (the host reads them after worker_->wait()): the C-sim,
   // its job, the frame and the costs drawn.
-  raster::colour_csim<gv> sim_;
-  raster::colour_frame_job<gv> job_;
+  raster::colour_csim<C> sim_;
+  raster::colour_frame_job<C> job_;
   std::vector<std::uint32_t> frame_;
   batch_result drawn_;
-  std::vector<triangles> spare_;  // drawn triangle lists, their storage for the host's next
+  std::vector<triangles<C>> spare_;  // drawn triangle lists, their storage for the host's next
   std::optional<ordered_worker<command>> worker_;  // last: its thread starts once the rest is built
 };
 
 // Named apart from ir_links.cpp's ir_top (see there).
-template <class D>
-using gv_top = raster::colour_top<gv, D>;
+template <class C>
+struct gv_top {
+  template <class D>
+  using type = raster::colour_top<C, D>;
+};
 
 // The hardware draws each batch as a list of triangles with one depth test (control
 // registers); a batch clears the colour (a new frame) and/or takes a new depth frame where
 // the driver cleared them since the batch before, and keeps them otherwise (keep_colour,
 // keep_depth), so a frame of several batches is drawn as the C-sim draws it.
-class hardware_link final : public gv_link {
+template <class C, class Adapter>
+class hardware_link final : public gv_link<C> {
+  using gv_link<C>::pending_;
+
  public:
-  explicit hardware_link(bool rtl) : rtl_(rtl), design_(hls::trace<gv_top>()), ports_(tb::port_names::of(design_)) {
+  explicit hardware_link(bool rtl)
+      : rtl_(rtl), design_(hls::trace<gv_top<C>::template type>()), ports_(tb::port_names::of(design_)) {
     const int reset = tb::reset_to_fill_pipelines(design_);
     if (rtl_) {
       rtl_view_.emplace();
       session_.emplace(*rtl_view_, ports_, reset);
     } else {
-      model_view_.emplace(std::make_unique<gv_top<V>>());
+      model_view_.emplace(std::make_unique<raster::colour_top<C, V>>());
       session_.emplace(*model_view_, ports_, reset);
     }
     job_.texture_words.assign(texture_region_words, 0);
@@ -237,7 +274,7 @@ class hardware_link final : public gv_link {
   std::string view() const override { return rtl_ ? "rtl" : "cycle"; }
   void clear(bool colour, const std::array<double, 3>& background, bool depth) override {
     if (colour) {
-      job_.background = channels_of(background);
+      job_.background = channels_of<C>(background);
       clear_colour_ = true;
     }
     clear_depth_ = clear_depth_ || depth;
@@ -263,8 +300,8 @@ class hardware_link final : public gv_link {
   batch_result drawn() override { return std::exchange(drawn_, {}); }
   frame_words frame() override {
     if (clear_colour_ || clear_depth_) draw(raster::depth_func::less, true);
-    if (frame_.empty()) raster::colour_csim<gv>::clear_colour({0, 0, 0}, frame_);
-    return words_of(frame_);
+    if (frame_.empty()) raster::colour_csim<C>::clear_colour({0, 0, 0}, frame_);
+    return words_of<C>(frame_);
   }
   bool depth(int, int, std::vector<std::uint16_t>&) override { return false; }
 
@@ -288,46 +325,62 @@ class hardware_link final : public gv_link {
   hls::net::design design_;
   tb::port_names ports_;
   std::optional<tb::value_view> model_view_;
-  std::optional<tb::rtl_view<Vcolour_raster_gv_adapter>> rtl_view_;
-  std::optional<tb::colour_session> session_;
-  raster::colour_frame_job<gv> job_;
+  std::optional<tb::rtl_view<Adapter>> rtl_view_;
+  std::optional<tb::colour_session_for<C>> session_;
+  raster::colour_frame_job<C> job_;
   std::vector<std::uint32_t> frame_;
   batch_result drawn_;
   bool started_ = false;                            // a batch has run since reset
   bool clear_colour_ = false, clear_depth_ = false;  // cleared since the last batch
 };
 
-}  // namespace
 
-const link_configuration& gv_link_configuration() {
+template <class C>
+const link_configuration& colour_link_configuration() {
+  using P = typename C::pixel_format;
   static const link_configuration k = [] {
     link_configuration c;
-    c.name = gv::name;
-    c.purpose = "colour: 512x384 RGB555, 16-bit depth buffer, Gouraud, perspective-correct bilinear texture";
-    c.width = gv::width;
-    c.height = gv::height;
-    c.subpixel_bits = gv::subpixel_bits;
+    c.name = C::name;
+    c.purpose = "colour: " + std::to_string(C::width) + "x" + std::to_string(C::height) + " " + P::name() + ", " +
+                std::to_string(C::spec.depth_bits) + "-bit depth buffer, Gouraud, perspective-correct bilinear texture (" +
+                raster::format_name(raster::colour_texel_format<C>) + " texels)";
+    c.width = C::width;
+    c.height = C::height;
+    c.subpixel_bits = C::subpixel_bits;
     c.channel_bits = P::channel_bits[0];
     c.depth_buffer = true;
     c.perspective_texture = c.bilinear = c.clamp = true;
     c.max_texture_side = 1024;
     // A batch's triangle list must fit in the banks past the texture region (docs/banks.md,
     // docs/gl.md): 5 words of each bank a triangle.
-    c.batch_limit = std::min<std::size_t>(gv::max_triangles, (static_cast<std::size_t>(raster::bank_words) - texture_region_words) /
-                                                                 raster::triangle_layout<gv>::groups);
+    c.batch_limit = std::min<std::size_t>(C::max_triangles, (static_cast<std::size_t>(raster::bank_words) - texture_region_words) /
+                                                                raster::triangle_layout<C>::groups);
     c.texture_region_words = texture_region_words;
-    c.triangle_words = raster::triangle_layout<gv>::words;
-    c.colour_scale = frame_colour_scale;
+    c.triangle_words = raster::triangle_layout<C>::words;
+    c.colour_scale = frame_colour_scale(P::channel_bits[0]);
     return c;
   }();
   return k;
 }
 
-std::unique_ptr<board_link> make_gv_link(const std::string& view, bool overlap) {
-  if (view == "csim") return std::make_unique<csim_link>(overlap);
-  if (view == "cycle") return std::make_unique<hardware_link>(false);
-  if (view == "rtl") return std::make_unique<hardware_link>(true);
+template <class C, class Adapter>
+std::unique_ptr<board_link> make_colour_link(const std::string& view, bool overlap) {
+  if (view == "csim") return std::make_unique<csim_link<C>>(overlap);
+  if (view == "cycle") return std::make_unique<hardware_link<C, Adapter>>(false);
+  if (view == "rtl") return std::make_unique<hardware_link<C, Adapter>>(true);
   throw std::invalid_argument("TAILOR_VIEW: unknown view '" + view + "' (csim, cycle or rtl)");
+}
+
+}  // namespace
+
+const link_configuration& gv_link_configuration() { return colour_link_configuration<raster::gv_config>(); }
+const link_configuration& gv32_link_configuration() { return colour_link_configuration<raster::gv32_config>(); }
+
+std::unique_ptr<board_link> make_gv_link(const std::string& view, bool overlap) {
+  return make_colour_link<raster::gv_config, Vcolour_raster_gv_adapter>(view, overlap);
+}
+std::unique_ptr<board_link> make_gv32_link(const std::string& view, bool overlap) {
+  return make_colour_link<raster::gv32_config, Vcolour_raster_gv32_adapter>(view, overlap);
 }
 
 }  // namespace tailor::gl

@@ -6,7 +6,8 @@
 namespace tailor::gl {
 
 const std::vector<const link_configuration*>& gl_configurations() {
-  static const std::vector<const link_configuration*> list = {&gv_link_configuration(), &ir_link_configuration()};
+  static const std::vector<const link_configuration*> list = {&gv_link_configuration(), &gv32_link_configuration(),
+                                                                     &ir_link_configuration()};
   return list;
 }
 
@@ -22,6 +23,7 @@ const link_configuration& gl_configuration(const std::string& name) {
 std::unique_ptr<board_link> make_board_link(const std::string& configuration, const std::string& view, bool overlap) {
   const auto& k = gl_configuration(configuration);
   if (&k == &ir_link_configuration()) return make_ir_link(view);
+  if (&k == &gv32_link_configuration()) return make_gv32_link(view, overlap);
   return make_gv_link(view, overlap);
 }
 

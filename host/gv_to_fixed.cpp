@@ -12,13 +12,12 @@ namespace tailor::host {
 
 namespace {
 
-using C = raster::gv_config;
 using V = hls::value_domain;
-using P = C::pixel_format;
+using rgb555 = raster::rgb555;
 
-
-raster::pixel<P, V> texel_of(const std::uint8_t* rgba) {
-  raster::pixel<P, V> p;
+// An RGB555 texel (x1r5g5b5, as the frame's RGB555 pixels), each channel rounded to 5 bits.
+raster::pixel<rgb555, V> rgb555_texel(const std::uint8_t* rgba) {
+  raster::pixel<rgb555, V> p;
   p.r = raster::channel_from_fixed<5, 3>(hls::uint<8, V>(rgba[0]));
   p.g = raster::channel_from_fixed<5, 3>(hls::uint<8, V>(rgba[1]));
   p.b = raster::channel_from_fixed<5, 3>(hls::uint<8, V>(rgba[2]));
@@ -27,19 +26,37 @@ raster::pixel<P, V> texel_of(const std::uint8_t* rgba) {
 
 }  // namespace
 
+template <class C>
+std::size_t gv_texture_word_count(int width, int height) {
+  const std::size_t texels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  return raster::colour_texel_format<C> == raster::texel_format::rgb555 ? (texels + 1) / 2 : texels;
+}
+
+template <class C>
 void append_gv_texture_words(const std::uint8_t* rgba, int width, int height, std::vector<std::uint32_t>& words) {
   const std::size_t texels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  for (std::size_t n = 0; n < texels; n += 2) {
-    const auto second = n + 1 < texels ? texel_of(&rgba[4 * (n + 1)]) : raster::pixel<P, V>{};
-    words.push_back(static_cast<std::uint32_t>(raster::pack_word<P>(raster::word_pixels<P, V>{texel_of(&rgba[4 * n]), second}).to_uint64()));
+  if constexpr (raster::colour_texel_format<C> == raster::texel_format::rgb555) {
+    for (std::size_t n = 0; n < texels; n += 2) {
+      const auto second = n + 1 < texels ? rgb555_texel(&rgba[4 * (n + 1)]) : raster::pixel<rgb555, V>{};
+      words.push_back(
+          static_cast<std::uint32_t>(raster::pack_word<rgb555>(raster::word_pixels<rgb555, V>{rgb555_texel(&rgba[4 * n]), second}).to_uint64()));
+    }
+  } else {
+    // RGBA8888 (raster/texel.hpp): red in bits 7:0 up to alpha in 31:24.
+    for (std::size_t n = 0; n < texels; ++n) {
+      const std::uint8_t* t = &rgba[4 * n];
+      words.push_back(static_cast<std::uint32_t>(t[0]) | static_cast<std::uint32_t>(t[1]) << 8 | static_cast<std::uint32_t>(t[2]) << 16 |
+                      static_cast<std::uint32_t>(t[3]) << 24);
+    }
   }
 }
 
+template <class C>
 gv_texture_placement place_gv_textures(const scene& s) {
   gv_texture_placement p;
   for (const auto& t : s.textures) {
     p.start.push_back(static_cast<std::uint32_t>(p.words.size()));
-    append_gv_texture_words(t.rgba.data(), t.width, t.height, p.words);
+    append_gv_texture_words<C>(t.rgba.data(), t.width, t.height, p.words);
   }
   if (p.words.size() > static_cast<std::size_t>(raster::bank_words)) {
     throw std::length_error("the scene's textures take " + std::to_string(p.words.size()) + " words, more than the texture bank's " +
@@ -48,6 +65,7 @@ gv_texture_placement place_gv_textures(const scene& s) {
   return p;
 }
 
+template <class C>
 bool quantise_gv_triangle(const window_triangle& tri, const gv_texture_ref* texture, raster::input_triangle<C, V>& f,
                           gv_quantise_stats& stats, bool send_empty) {
   constexpr long long attribute_max = (1LL << (raster::attribute_width - 1)) - 1;
@@ -113,6 +131,7 @@ bool quantise_gv_triangle(const window_triangle& tri, const gv_texture_ref* text
   return true;
 }
 
+template <class C>
 raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, const gv_texture_placement& t,
                                         gv_quantise_stats& stats, bool send_empty) {
   raster::colour_frame_job<C> job;
@@ -129,5 +148,18 @@ raster::colour_frame_job<C> to_fixed_gv(const scene& s, const window_frame& w, c
   }
   return job;
 }
+
+// The colour configurations.
+#define TAILOR_GV_TO_FIXED(C)                                                                                                  \
+  template std::size_t gv_texture_word_count<C>(int, int);                                                                      \
+  template void append_gv_texture_words<C>(const std::uint8_t*, int, int, std::vector<std::uint32_t>&);                          \
+  template gv_texture_placement place_gv_textures<C>(const scene&);                                                             \
+  template bool quantise_gv_triangle<C>(const window_triangle&, const gv_texture_ref*, raster::input_triangle<C, V>&,           \
+                                        gv_quantise_stats&, bool);                                                              \
+  template raster::colour_frame_job<C> to_fixed_gv<C>(const scene&, const window_frame&, const gv_texture_placement&,           \
+                                                      gv_quantise_stats&, bool);
+TAILOR_GV_TO_FIXED(raster::gv_config)
+TAILOR_GV_TO_FIXED(raster::gv32_config)
+#undef TAILOR_GV_TO_FIXED
 
 }  // namespace tailor::host

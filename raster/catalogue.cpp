@@ -58,6 +58,8 @@ using texture_sampler_small_rgba = texture_sampler<texel_format::rgba8888, 10, 8
 
 template <class D>
 using colour_raster_gv = colour_top<gv_config, D>;
+template <class D>
+using colour_raster_gv32 = colour_top<gv32_config, D>;
 
 template <template <class> class B>
 hls::block_entry entry(const char* name, const char* help, bool shipped, const char* header = "raster/top.hpp") {
@@ -103,6 +105,10 @@ void register_blocks(hls::registry& r) {
                                  "geometric-visualisation rasteriser: triangle fetch, parallel setup, span walk, depth-tested "
                                  "perspective-textured RGB555 fill (top)",
                                  true, "raster/colour_top.hpp"));
+  r.add(entry<colour_raster_gv32>("colour_raster_gv32",
+                                   "geometric visualisation at 8 bits a channel: the colour rasteriser with RGBA8888 pixels and "
+                                   "texels and a 24-bit depth buffer (top)",
+                                   true, "raster/colour_top.hpp"));
   r.add(entry<texture_sampler_small_rgba>("texture_sampler_small_rgba8888",
                                           "RGBA8888 texture sampling through a 4-set texel cache (test configuration)", false,
                                           "raster/texture_sampler.hpp"));

@@ -3,12 +3,13 @@
 // texture sample, MODULATE and the pixel packer, each the datapath function its block runs.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
-#include "raster/colour_shade.hpp"
+#include "raster/colour_divide_unit.hpp"
 #include "raster/depth_csim.hpp"
 #include "raster/setup.hpp"
 #include "raster/spans.hpp"
@@ -46,9 +47,8 @@ namespace detail {
 
 template <class C>
 class colour_csim {
-  static_assert(C::spec.shading == shading_model::gouraud && C::spec.hidden == hidden_surface::depth_buffer &&
-                    C::spec.depth_bits == 16 && C::spec.pixel.red == 5 && C::spec.pixel.green == 5,
-                "colour_csim: Gouraud colour, a 16-bit depth buffer and RGB555 pixels");
+  static_assert(C::spec.shading == shading_model::gouraud && C::spec.hidden == hidden_surface::depth_buffer,
+                "colour_csim: Gouraud colour and a depth buffer");
 
  public:
   using V = hls::value_domain;
@@ -58,8 +58,8 @@ class colour_csim {
 
   colour_csim() : depth_(words) {}
 
-  // Renders a frame into the colour bank's words (word y * width / 2 + x / 2, pixel x % 2 in
-  // the half of that slot). The depth buffer starts the frame by its next tag.
+  // Renders a frame into the colour bank's words (word (y * width + x) / P, pixel x % P in
+  // slot x % P of that word, P the pixels a word). The depth buffer starts the frame by its next tag.
   colour_counts render(const colour_frame_job<C>& job, std::vector<std::uint32_t>& frame) {
     if (!job.keep_colour) clear_colour(job.background, frame);
     if (!job.keep_depth) clear_depth();
@@ -72,13 +72,15 @@ class colour_csim {
   static void clear_colour(const std::array<int, 3>& background_rgb, std::vector<std::uint32_t>& frame) {
     const auto background = colour_pixel<C>(rgb8<V>{hls::uint<8, V>(background_rgb[0]), hls::uint<8, V>(background_rgb[1]),
                                                     hls::uint<8, V>(background_rgb[2])});
-    frame.assign(words, static_cast<std::uint32_t>(pack_word<P>(word_pixels<P, V>{background, background}).to_uint64()));
+    word_pixels<P, V> slots;
+    slots.fill(background);
+    frame.assign(words, static_cast<std::uint32_t>(pack_word<P>(slots).to_uint64()));
   }
   void clear_depth() { depth_.new_frame(); }
-  // The depth (1 - q, 16 bits) the depth buffer holds for pixel (x, y) in this frame.
-  std::uint16_t depth_at(int x, int y) const {
+  // The depth (1 - q, the configuration's depth bits) the depth buffer holds for pixel (x, y) in this frame.
+  std::uint32_t depth_at(int x, int y) const {
     const auto d = depth_.read(static_cast<std::size_t>(y * C::width + x) / per_word, (1u << depth_format::bits) - 1);
-    return static_cast<std::uint16_t>(d[static_cast<std::size_t>(x % per_word)].to_uint64());
+    return static_cast<std::uint32_t>(d[static_cast<std::size_t>(x % per_word)].to_uint64());
   }
 
   colour_counts draw(const colour_frame_job<C>& job, std::vector<std::uint32_t>& frame) {
@@ -108,9 +110,11 @@ class colour_csim {
   }
 
  private:
-  using depth_format = depth16;
-  static constexpr int per_word = P::pixels_per_word;
-  static_assert(per_word == 2 && C::lanes == 2, "colour_csim: pixel pairs, as the colour fill (raster/colour_fill.hpp)");
+  using depth_format = depth_format_of<C::spec.depth_bits>;
+  static constexpr int per_word = colour_group_pixels<C>;
+  static_assert(depth_format::pixels_per_word == per_word && C::lanes == per_word,
+                "colour_csim: a bank word's pixels together, as many as its depth word holds, as the colour fill "
+                "(raster/colour_fill.hpp)");
 
   // The C-sim runs outside tracing (a datapath function traced here would record into the
   // active builder's netlist); once this has checked it, the compiler knows that no builder
@@ -141,7 +145,7 @@ class colour_csim {
     if (static_cast<bool>(rec.shading.textured)) {
       ++n.textured;
       const auto uv = perspective_divide<colour_divider>(divide_request(f.s, f.t, f.q));
-      const auto texel = sample_texel<texel_format::rgb555>(texture_request(uv, rec.shading.texture), [&](const hls::uint<texture_word_bits, V>& w) {
+      const auto texel = sample_texel<colour_texel_format<C>>(texture_request(uv, rec.shading.texture), [&](const hls::uint<texture_word_bits, V>& w) {
         const auto i = static_cast<std::size_t>(w.to_uint64());
         return hls::uint<32, V>(i < job.texture_words.size() ? job.texture_words[i] : 0);
       });
@@ -150,9 +154,9 @@ class colour_csim {
     return colour_pixel<C>(c);
   }
 
-  // A span's pixels in pairs (the pixels of one bank word), as the colour fill emits them: the
-  // planes at the span's first pair (values_at_group), the second pixel of a pair
-  // (values_in_lane), the next pair (values_step by 2).
+  // A span's pixels a bank word at a time (a pair, or one), as the colour fill emits them: the
+  // planes at the span's first word (values_at_group), the second pixel of a pair
+  // (values_in_lane), the next word (values_step by its pixels).
   [[gnu::flatten, gnu::noinline]] void fill_span(const colour_frame_job<C>& job, const triangle_record<C, V>& rec, int y, int x0,
                                                  int x1, std::vector<std::uint32_t>& frame, colour_counts& n) {
     not_tracing();
@@ -173,7 +177,7 @@ class colour_csim {
         ++n.fragments;
       }
       const auto pass = depth_.test(word, depth, covered, job.depth_function, job.depth_write, (1u << depth_format::bits) - 1);
-      if (pass[0] || pass[1]) {
+      if (std::find(pass.begin(), pass.end(), true) != pass.end()) {
         auto px = unpack_word<P>(frame[word]);
         for (int k = 0; k < per_word; ++k) {
           if (!pass[static_cast<std::size_t>(k)]) continue;
@@ -189,7 +193,7 @@ class colour_csim {
     }
   }
 
-  depth_csim<depth16> depth_;
+  depth_csim<depth_format> depth_;
   // A pair's fragments, kept here rather than cleared for every pair: a pixel's fragment is
   // written before it is read, and read only where the pixel is covered.
   std::array<colour_fragment<C, V>, per_word> fragments_;

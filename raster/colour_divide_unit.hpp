@@ -14,11 +14,16 @@ inline constexpr int colour_words = C::width * C::height / C::pixel_format::pixe
 template <class C>
 inline constexpr int colour_word_bits = hls::clog2(colour_words<C>);
 
+// The pixels of one colour bank word, which the colour fill takes together (as the depth
+// buffer's word holds as many depths): 2 (16-bit pixels) or 1 (32-bit).
+template <class C>
+inline constexpr int colour_group_pixels = C::pixel_format::pixels_per_word;
+
 // A pixel that passed its depth test, on its way to the colour bank.
 template <class C, class D>
 struct colour_pixel_job {
   hls::uint<colour_word_bits<C>, D> word;
-  hls::uint<1, D> half;  // the upper pixel of the word
+  hls::uint<1, D> half;  // the upper pixel of the word (0 where a word is one pixel)
   rgb8<D> colour;
   hls::uint<1, D> textured;
   HLS_FIELDS(word, half, colour, textured)

@@ -2,17 +2,18 @@
 // out to their banks, one pixel a cycle at the depth bank's limit (docs/banks.md).
 //
 // Stages, in order, every one of them in order of the pixels:
-//   emit       a span's pixels in pairs (the pixels of one bank word), planes stepped from
-//              the span's first pair; each pixel's fragment (fragment_of: colour, s, t, q,
-//              depth); a pair goes to the depth unit and, beside it, into a queue
+//   emit       a span's pixels a bank word at a time (a pair of 16-bit pixels, or one 32-bit
+//              pixel), planes stepped from the span's first word; each pixel's fragment
+//              (fragment_of: colour, s, t, q, depth); a word's pixels go to the depth unit
+//              and, beside it, into a queue
 //   depth      depth_unit (bank M2): read, compare, write back; the pass mask, in order
 //   serialise  the pixels that passed, one a cycle
 //   divide     perspective_divide (u = s/q, v = t/q), the same pipelined function as the
 //              perspective divider block, carrying the pixel along
 //   sample     texture_sampler (bank M1, through its texel cache) for textured pixels; the
 //              pixel waits beside it in a queue, untextured ones too, to keep the order
-//   write      MODULATE, the pixel format, one write a pixel (byte enables for its half)
-//              to bank M3
+//   write      MODULATE, the pixel format, one write a pixel (byte enables for its half of
+//              a pair's word) to bank M3
 // A frame starts with the colour clear: the background written to every word of M3 in
 // raster order, one word a cycle, in the cycles the writes leave the bank free. A write to
 // a word the clear has not reached waits for it (the clear runs ahead of the writes).
@@ -31,17 +32,20 @@ namespace tailor::raster {
 
 using namespace hls::literals;
 
-// The depth buffer and the sampler of a colour configuration.
+// The depth buffer and the sampler of a colour configuration: the depth format of its depth
+// bits (16: two a word, 24: one), the sampler of its texel format.
 template <class C>
-using colour_depth_buffer = depth_buffer<depth16, colour_words<C>>;
-template <class D>
-using colour_sampler = texture_sampler<texel_format::rgb555, colour_texel_int_bits, colour_sample_frac, 9, 3, D>;
+using colour_depth_format = depth_format_of<C::spec.depth_bits>;
+template <class C>
+using colour_depth_buffer = depth_buffer<colour_depth_format<C>, colour_words<C>>;
+template <class C, class D>
+using colour_sampler = texture_sampler<colour_texel_format<C>, colour_texel_int_bits, colour_sample_frac, 9, 3, D>;
 
-// A pair of pixels (one bank word) beside its depth test.
+// The pixels of one bank word (a pair, or one) beside their depth test.
 template <class C, class D>
 struct colour_pair {
   hls::uint<colour_word_bits<C>, D> word;
-  std::array<colour_fragment<C, D>, 2> fragment;
+  std::array<colour_fragment<C, D>, colour_group_pixels<C>> fragment;
   hls::uint<1, D> textured;
   texture_descriptor<D> texture;
   HLS_FIELDS(word, fragment, textured, texture)
@@ -79,13 +83,18 @@ struct colour_fill_counts {
 template <class C, class D>
 struct colour_filler : hls::block<D> {
   HLS_BLOCK_TYPES(D);
-  static_assert(C::lanes == 2 && C::pixel_format::pixels_per_word == 2 && C::spec.depth_bits == 16,
-                "colour_filler: pixel pairs (two RGB555 pixels and two 16-bit depths a bank word)");
   using P = typename C::pixel_format;
   using B = colour_depth_buffer<C>;
+  // Pixels a bank word: the fill emits a word's pixels together, so the colour word and the
+  // depth word must hold the same pixels.
+  static constexpr int PW = colour_group_pixels<C>;
+  static_assert((PW == 1 || PW == 2) && C::lanes == PW && B::format::pixels_per_word == PW,
+                "colour_filler: a bank word of pixels a cycle, as many depths a depth word: 16-bit pixels (two a word) "
+                "with 16-bit depth and 2 lanes, or 32-bit pixels (one a word) with 24-bit depth and 1 lane");
+  static constexpr int group_shift = PW == 2 ? 1 : 0;  // x to its word in the line
   using word_index = uint<colour_word_bits<C>>;
-  static constexpr int groups = C::width / 2;
-  using group = uint<C::x_bits - 1>;
+  static constexpr int groups = C::width / PW;
+  using group = uint<C::x_bits - group_shift>;
 
   hls::stream_in<colour_span<C, D>> spans{this, "span"};
   hls::in<bit> frame_start{this, "frame_start"};       // a pulse: a batch starts (see the three below)
@@ -107,9 +116,9 @@ struct colour_filler : hls::block<D> {
   hls::out<cache_counts<D>> cache_counts_out{this, "cache_counts"};
 
   hls::instance<depth_unit<B, D>> depth{this, "depth"};
-  hls::instance<hls::reg_fifo<colour_pair<C, D>, 4, D>> beside_depth{this, "beside_depth", "colour_pair_fifo"};
-  hls::instance<colour_sampler<D>> sampler{this, "sampler"};
-  hls::instance<hls::reg_fifo<colour_pixel_job<C, D>, 8, D>> beside_texel{this, "beside_texel", "colour_pixel_fifo"};
+  hls::instance<hls::reg_fifo<colour_pair<C, D>, 4, D>> beside_depth{this, "beside_depth", std::string("colour_pair_fifo_") + C::name};
+  hls::instance<colour_sampler<C, D>> sampler{this, "sampler"};
+  hls::instance<hls::reg_fifo<colour_pixel_job<C, D>, 8, D>> beside_texel{this, "beside_texel", std::string("colour_pixel_fifo_") + C::name};
   hls::instance<colour_divide_unit<C, D>> divider{this, "divider"};
 
   // Emit: the span being emitted and the one behind it.
@@ -149,10 +158,12 @@ struct colour_filler : hls::block<D> {
   std::string module_name() const override { return std::string("colour_filler_") + C::name; }
   std::string source_header() const override { return "raster/colour_fill.hpp"; }
   std::string purpose() const override {
-    return "colour span fill: Gouraud RGB, 16-bit depth test, perspective-correct bilinear texture, RGB555 writes";
+    return "colour span fill: Gouraud RGB, " + std::to_string(C::spec.depth_bits) +
+           "-bit depth test, perspective-correct bilinear texture, " + P::name() + " writes";
   }
   std::string timing() const override {
-    return "a pixel pair a cycle from a span (one every two cycles when its depth word is written), a written pixel a "
+    return std::string(PW == 2 ? "a pixel pair" : "a pixel") +
+           " a cycle from a span (one every two cycles when its depth word is written), a written pixel a "
            "cycle; a pixel reaches its bank about " +
            std::to_string(6 + perspective_divider_stages + 4) +
            " cycles after its pair; the colour clear a word a cycle in free cycles of the colour bank";
@@ -166,14 +177,21 @@ struct colour_filler : hls::block<D> {
     // Emit. The span behind waits in next_span; it becomes current (planes at its first
     // pair) when the current one has emitted its last pair.
     const auto& cur = static_cast<const colour_span<C, D>&>(current);
-    const auto pair_x = hls::name(hls::cat(static_cast<const group&>(pair), uint<1>(0_c)), "pair_x");
+    const auto x_of_group = [](const group& g) {
+      if constexpr (PW == 2) {
+        return hls::cat(g, uint<1>(0_c));
+      } else {
+        return g;
+      }
+    };
+    const auto pair_x = hls::name(x_of_group(pair), "pair_x");
     colour_pair<C, D> out;
     out.word = hls::name(hls::wrap<word_index>(word_index(cur.y) * hls::constant<groups>{} + pair), "pair_word");
     out.textured = cur.look.shading.textured;
     out.texture = cur.look.shading.texture;
     depth_item<B, D> item;
     item.word = out.word;
-    for (int l = 0; l < 2; ++l) {
+    for (int l = 0; l < PW; ++l) {
       const hls::scope lane{"lane", l};
       const auto x = hls::name(pair_x + uint<1>(l), "x");
       item.covered[static_cast<std::size_t>(l)] = hls::name((x >= cur.x0) & (x <= cur.x1), "covered");
@@ -181,12 +199,12 @@ struct colour_filler : hls::block<D> {
       out.fragment[static_cast<std::size_t>(l)] = fragment_of<C>(values);
       item.depth[static_cast<std::size_t>(l)] = out.fragment[static_cast<std::size_t>(l)].depth;
     }
-    const bit last_pair = hls::name(static_cast<const group&>(pair) == hls::bits<C::x_bits - 1, 1>(cur.x1), "last_pair");
+    const bit last_pair = hls::name(static_cast<const group&>(pair) == hls::bits<C::x_bits - 1, group_shift>(cur.x1), "last_pair");
     depth->in.valid = active;
     depth->in.data = item;
     depth->func = depth_function;
     depth->write_enable = depth_write;
-    depth->clear_depth = hls::uint<16, D>(hls::constant<0xffff>{});
+    depth->clear_depth = hls::uint<B::format::bits, D>(hls::constant<(1 << B::format::bits) - 1>{});
     depth->base = 0_c;
     const bit new_depth_frame = hls::name((starting & !keep_depth) | depth_frame, "new_depth_frame");
     depth->frame_valid = new_depth_frame;
@@ -200,13 +218,18 @@ struct colour_filler : hls::block<D> {
     beside_depth->push.data = out;
     beside_depth.tick();
 
+    const auto plus_covered = [&](const auto& n) {
+      if constexpr (PW == 2) {
+        return hls::wrap<uint<32>>(n + item.covered[0] + item.covered[1]);
+      } else {
+        return hls::wrap<uint<32>>(n + item.covered[0]);
+      }
+    };
     hls::when(emitted, [&] {
       pair.next = hls::wrap<group>(pair + 1_c);
-      lane0.next = values_step<C>(static_cast<const attribute_values<C, D>&>(lane0), cur.look.planes, 2);
-      c.fragments = hls::wrap<uint<32>>(c.fragments + item.covered[0] + item.covered[1]);
-      hls::when(long_span, [&] {
-        c.long_span_fragments = hls::wrap<uint<32>>(c.long_span_fragments + item.covered[0] + item.covered[1]);
-      });
+      lane0.next = values_step<C>(static_cast<const attribute_values<C, D>&>(lane0), cur.look.planes, PW);
+      c.fragments = plus_covered(c.fragments);
+      hls::when(long_span, [&] { c.long_span_fragments = plus_covered(c.long_span_fragments); });
     });
     hls::when(active & long_span, [&] { c.long_span_cycles = hls::wrap<uint<32>>(c.long_span_cycles + 1_c); });
     const bit finishing = hls::name(emitted & last_pair, "finishing");
@@ -216,10 +239,10 @@ struct colour_filler : hls::block<D> {
     hls::when(take, [&] {
       current.next = queued;
       active.next = 1_c;
-      const auto first = hls::name(hls::bits<C::x_bits - 1, 1>(queued.x0), "first_pair");
+      const auto first = hls::name(hls::bits<C::x_bits - 1, group_shift>(queued.x0), "first_pair");
       pair.next = first;
       long_span.next = hls::name(queued.x1 - queued.x0 >= hls::constant<15>{}, "long");
-      lane0.next = values_at_group<C>(queued.look.planes, hls::cat(first, uint<1>(0_c)), queued.y, natural_product{});
+      lane0.next = values_at_group<C>(queued.look.planes, x_of_group(first), queued.y, natural_product{});
     });
     spans.ready = !pending | take;
     hls::when(take, [&] { pending.next = 0_c; });
@@ -234,12 +257,19 @@ struct colour_filler : hls::block<D> {
     const auto& head_pair = beside_depth->pop.data;
     const bit have = depth->out.valid;
     const bit lower = hls::name(!upper_next & result.pass[0], "lower");
-    const bit upper = hls::name(result.pass[1], "upper");
+    // A word of one pixel has no upper one: its pixel goes as the lower.
+    const bit upper = [&] {
+      if constexpr (PW == 2) {
+        return hls::name(result.pass[1], "upper");
+      } else {
+        return bit(0_c);
+      }
+    }();
     const bit emits = hls::name(have & (lower | upper), "emits");
     const bit chosen = hls::name(!lower, "chosen_half");  // 0: the lower pixel
     undivided_pixel<C, D> passed;
     auto fragment = head_pair.fragment[0];
-    hls::when(chosen, [&] { fragment = head_pair.fragment[1]; });
+    if constexpr (PW == 2) hls::when(chosen, [&] { fragment = head_pair.fragment[1]; });
     passed.job.word = head_pair.word;
     passed.job.half = chosen;
     passed.job.colour = fragment.colour;
@@ -303,10 +333,18 @@ struct colour_filler : hls::block<D> {
     const auto last_map = hls::name(hls::select(map_parity, written[0].q(), written[1].q()), "last_map");
     const auto bit_of_word = hls::name(uint<32>(1_c) << hls::bits<4, 0>(w2_job.word), "bit_of_word");
     const bit seen = hls::name((this_map & bit_of_word) != 0_c, "seen");
-    const auto background_px = unpack_word<P>(static_cast<const uint<32>&>(background_word))[0];
-    word_pixels<P, D> both{w2_job.px, w2_job.px};
-    hls::when(!seen & w2_job.half, [&] { both[0] = background_px; });
-    hls::when(!seen & !w2_job.half, [&] { both[1] = background_px; });
+    auto both = [&] {
+      if constexpr (PW == 2) {
+        return word_pixels<P, D>{w2_job.px, w2_job.px};
+      } else {
+        return word_pixels<P, D>{w2_job.px};
+      }
+    }();
+    if constexpr (PW == 2) {
+      const auto background_px = unpack_word<P>(static_cast<const uint<32>&>(background_word))[0];
+      hls::when(!seen & w2_job.half, [&] { both[0] = background_px; });
+      hls::when(!seen & !w2_job.half, [&] { both[1] = background_px; });
+    }
     const auto write_map = [&](const auto& index, const auto& value) {
       hls::when(map_parity, [&] { written[1].write(index, value); }).otherwise([&] { written[0].write(index, value); });
     };
@@ -329,7 +367,11 @@ struct colour_filler : hls::block<D> {
     hls::when(w2_valid, [&] {
       write.addr = hls::wrap<uint<bank_address_bits>>(w2_job.word);
       write.wdata = pack_word<P>(both);
-      write.byte_enable = hls::select(seen, hls::select(w2_job.half, uint<4>(0b1100_c), uint<4>(0b0011_c)), uint<4>(15_c));
+      if constexpr (PW == 2) {
+        write.byte_enable = hls::select(seen, hls::select(w2_job.half, uint<4>(0b1100_c), uint<4>(0b0011_c)), uint<4>(15_c));
+      } else {
+        write.byte_enable = 15_c;  // a word is its pixel
+      }
       write.write = 1_c;
       write_map(hls::bits<colour_word_bits<C> - 1, 5>(w2_job.word), this_map | bit_of_word);
       c.written = hls::wrap<uint<32>>(c.written + 1_c);

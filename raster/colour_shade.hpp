@@ -28,13 +28,18 @@ inline constexpr int colour_texel_int_bits = 10, colour_sample_frac = 8;
 template <class D>
 using rgb8 = std::array<hls::uint<8, D>, 3>;
 
+// The texels of a colour configuration's texture bank: RGB555 beside 16-bit pixels (two a
+// word), RGBA8888 beside 32-bit ones (one a word), so that texture and frame keep one precision.
+template <class C>
+inline constexpr texel_format colour_texel_format = C::pixel_format::slot_bits <= 16 ? texel_format::rgb555 : texel_format::rgba8888;
+
 // What one pixel carries from the planes to the depth test and the colour write.
 template <class C, class D>
 struct colour_fragment {
   rgb8<D> colour;                                   // Gouraud, 8 bits a channel
   hls::sint<colour_divider::s_width, D> s, t;       // u q, v q
   hls::uint<colour_divider::q_width, D> q;          // near / w
-  hls::uint<16, D> depth;                           // 1 - q: nearer is less
+  hls::uint<C::spec.depth_bits, D> depth;          // 1 - q: nearer is less
   HLS_FIELDS(colour, s, t, q, depth)
 };
 
@@ -56,7 +61,9 @@ colour_fragment<C, D> fragment_of(const attribute_values<C, D>& v) {
   f.t = hls::name(hls::saturate<hls::sint<divider::s_width, D>>(hls::raw(v[attr_t]) >> st_drop), "t");
   f.q = hls::name(hls::saturate<hls::uint<divider::q_width, D>>(hls::floor_int(v[attr_colour_q])), "q");
   const auto far = hls::name(hls::uint<divider::q_width + 1, D>(hls::constant<(1LL << divider::q_frac)>{}) - f.q, "far");
-  f.depth = hls::name(hls::saturate<hls::uint<16, D>>(far >> (divider::q_frac - 16)), "depth");
+  constexpr int depth_bits = C::spec.depth_bits;
+  static_assert(depth_bits <= divider::q_frac, "fragment_of: the depth is q's fraction bits, or fewer");
+  f.depth = hls::name(hls::saturate<hls::uint<depth_bits, D>>(far >> (divider::q_frac - depth_bits)), "depth");
   return f;
 }
 
@@ -107,16 +114,18 @@ rgb8<D> modulate(const rgb8<D>& colour, const rgba8<D>& texel) {
   return out;
 }
 
-// An 8-bit colour in the configuration's RGB pixel format (rounded to its channel bits).
+// An 8-bit colour in the configuration's RGB(A) pixel format, each channel rounded to its
+// bits (an 8-bit channel as it is); alpha, where the format has it, is opaque.
 template <class C, class D>
 pixel<typename C::pixel_format, D> colour_pixel(const rgb8<D>& c) {
   using P = typename C::pixel_format;
-  static_assert(C::spec.pixel.red == 5 && C::spec.pixel.green == 5 && C::spec.pixel.blue == 5 && C::spec.pixel.alpha == 0,
-                "colour_pixel: RGB555 pixels");
+  static_assert(P::kind != pixel_kind::grey && P::channel_bits[0] <= 8 && P::channel_bits[1] <= 8 && P::channel_bits[2] <= 8,
+                "colour_pixel: RGB or RGBA pixels of at most 8 bits a channel");
   pixel<P, D> p;
-  p.r = channel_from_fixed<5, 3>(c[0]);
-  p.g = channel_from_fixed<5, 3>(c[1]);
-  p.b = channel_from_fixed<5, 3>(c[2]);
+  p.r = channel_from_fixed<P::channel_bits[0], 8 - P::channel_bits[0]>(c[0]);
+  p.g = channel_from_fixed<P::channel_bits[1], 8 - P::channel_bits[1]>(c[1]);
+  p.b = channel_from_fixed<P::channel_bits[2], 8 - P::channel_bits[2]>(c[2]);
+  if constexpr (P::kind == pixel_kind::rgba) p.a = hls::uint<P::channel_bits[3], D>(hls::constant<(1 << P::channel_bits[3]) - 1>{});
   return p;
 }
 

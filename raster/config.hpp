@@ -243,6 +243,32 @@ inline constexpr configuration gv_spec{
 };
 struct gv_config : configured<gv_spec> {};
 
+// The geometric visualisation at GL's own precision: the same pipeline with RGBA8888 pixels
+// (one a bank word), a 24-bit depth buffer (one depth a word, its frame tag in the word) and
+// RGBA8888 texels, for programs that are compared with Mesa channel for channel. A written
+// pixel costs the depth bank two accesses, so it fills a pixel every two cycles where gv fills one.
+inline constexpr configuration gv32_spec{
+    .name = "gv32",
+    .width = 512,
+    .height = 384,
+    .pixel = rgba8888_pixels,
+    .subpixel_bits = 6,
+    .guard_bits = 10,
+    .fraction = {.colour = 16, .texture = 16, .depth = 16},
+    .hidden = hidden_surface::depth_buffer,
+    .depth_bits = 24,
+    .shading = shading_model::gouraud,
+    .texture = texture_mode::perspective_bilinear,
+    .setup = setup_variant::parallel,
+    .lanes = 1,  // a bank word is one pixel, and one 24-bit depth
+    .banks = {.commands = 0, .texture = 1, .depth = 2, .frame = 3, .frame_banks = 1},
+    .split = partition::fpga,
+    .db_entries = 0,
+    .insert_units = 0,
+    .triangle_bits = 16,
+};
+struct gv32_config : configured<gv32_spec> {};
+
 // Vertex attributes enter setup in one common signed width (their own fraction bits:
 // docs/raster.md, "Formats").
 inline constexpr int attribute_width = 26;

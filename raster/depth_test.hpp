@@ -4,6 +4,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -72,6 +73,10 @@ struct depth_format {
 
 using depth16 = depth_format<16, 4>;
 using depth24 = depth_format<24, 8>;
+
+// The format of a depth buffer of Bits bits (a configuration's depth_bits).
+template <int Bits>
+using depth_format_of = std::conditional_t<Bits == 24, depth24, depth16>;
 
 template <class F, class D>
 using word_depths = std::array<hls::uint<F::bits, D>, F::pixels_per_word>;

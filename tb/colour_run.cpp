@@ -22,7 +22,8 @@ void set_leaves(std::map<std::string, hls::u128>& ports, const std::string& pref
 
 }  // namespace
 
-colour_session::colour_session(view& device, const port_names& ports, int reset_cycles)
+template <class C>
+colour_session_for<C>::colour_session_for(view& device, const port_names& ports, int reset_cycles)
     : device_(device), ports_(ports), reset_cycles_(reset_cycles) {
   for (std::size_t i = 0; i < ports_.inputs.size(); ++i) in_[ports_.inputs[i]] = i;
   for (std::size_t i = 0; i < ports_.outputs.size(); ++i) out_[ports_.outputs[i]] = i;
@@ -32,13 +33,15 @@ colour_session::colour_session(view& device, const port_names& ports, int reset_
   start_ = input("control_start");
 }
 
-std::size_t colour_session::input(const std::string& n) const {
+template <class C>
+std::size_t colour_session_for<C>::input(const std::string& n) const {
   const auto it = in_.find(n);
   if (it == in_.end()) throw std::logic_error("colour_session: no input port " + n);
   return it->second;
 }
 
-std::size_t colour_session::output(const std::string& n) const {
+template <class C>
+std::size_t colour_session_for<C>::output(const std::string& n) const {
   const auto it = out_.find(n);
   if (it == out_.end()) throw std::logic_error("colour_session: no output port " + n);
   return it->second;
@@ -46,7 +49,8 @@ std::size_t colour_session::output(const std::string& n) const {
 
 // One clock: inputs, settle, the banks answer the requests, the edge. Returns false, before
 // the banks and the edge, when the frame is done.
-bool colour_session::cycle(bool reset, bool start, bool may_finish, const std::map<std::string, hls::u128>& control) {
+template <class C>
+bool colour_session_for<C>::cycle(bool reset, bool start, bool may_finish, const std::map<std::string, hls::u128>& control) {
   for (std::size_t i = 0; i < ports_.inputs.size(); ++i) device_.set_input(i, 0);
   if (!reset) {
     for (const auto& [name, value] : control) device_.set_input(input(name), value);
@@ -61,13 +65,15 @@ bool colour_session::cycle(bool reset, bool start, bool may_finish, const std::m
   return true;
 }
 
-std::uint32_t colour_command_base(const raster::colour_frame_job<gv>& job) {
-  const auto used = std::max<std::size_t>(raster::colour_words<gv>, job.texture_words.size());
+template <class C>
+std::uint32_t colour_command_base(const raster::colour_frame_job<C>& job) {
+  const auto used = std::max<std::size_t>(raster::colour_words<C>, job.texture_words.size());
   return static_cast<std::uint32_t>((used + 4095) / 4096 * 4096);
 }
 
-long long colour_session::write_commands(board& b, const raster::colour_frame_job<gv>& job) {
-  using layout = raster::triangle_layout<gv>;
+template <class C>
+long long colour_session_for<C>::write_commands(board& b, const raster::colour_frame_job<C>& job) {
+  using layout = raster::triangle_layout<C>;
   const auto base = colour_command_base(job);
   if (base + job.triangles.size() * layout::groups > board::words_per_bank) {
     throw std::invalid_argument("colour_session: " + std::to_string(job.triangles.size()) + " triangles of " +
@@ -91,14 +97,17 @@ long long colour_session::write_commands(board& b, const raster::colour_frame_jo
   return words_written;
 }
 
-std::map<std::string, hls::u128> colour_session::control_of(const raster::colour_frame_job<gv>& job) {
-  using P = gv::pixel_format;
-  raster::colour_control<gv, V> control;
-  control.triangles = hls::uint<gv::triangle_bits>(job.triangles.size());
+template <class C>
+std::map<std::string, hls::u128> colour_session_for<C>::control_of(const raster::colour_frame_job<C>& job) {
+  using P = typename C::pixel_format;
+  raster::colour_control<C, V> control;
+  control.triangles = hls::uint<C::triangle_bits>(job.triangles.size());
   control.command_base = hls::uint<19>(colour_command_base(job));
-  const auto background = raster::colour_pixel<gv>(raster::rgb8<V>{hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]),
+  const auto background = raster::colour_pixel<C>(raster::rgb8<V>{hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]),
                                                                     hls::uint<8, V>(job.background[2])});
-  control.background = raster::pack_word<P>(raster::word_pixels<P, V>{background, background});
+  raster::word_pixels<P, V> slots;
+  slots.fill(background);
+  control.background = raster::pack_word<P>(slots);
   control.depth_function = raster::depth_func_code<V>(job.depth_function);
   control.depth_write = hls::uint<1>(job.depth_write ? 1 : 0);
   control.keep_colour = hls::uint<1>(job.keep_colour ? 1 : 0);
@@ -108,8 +117,9 @@ std::map<std::string, hls::u128> colour_session::control_of(const raster::colour
   return ports;
 }
 
-colour_frame_result colour_session::render(const raster::colour_frame_job<gv>& job, std::uint64_t max_cycles) {
-  if (job.triangles.size() > static_cast<std::size_t>(gv::max_triangles)) {
+template <class C>
+colour_frame_result colour_session_for<C>::render(const raster::colour_frame_job<C>& job, std::uint64_t max_cycles) {
+  if (job.triangles.size() > static_cast<std::size_t>(C::max_triangles)) {
     throw std::invalid_argument("colour_session: more triangles than the configuration's triangle ids hold");
   }
   if (!reset_done_ && (job.keep_colour || job.keep_depth)) {
@@ -120,7 +130,7 @@ colour_frame_result colour_session::render(const raster::colour_frame_job<gv>& j
   result.command_words = write_commands(board_, job);
   bool new_textures = false;
   if (job.texture_words != textures_ && !job.texture_words.empty()) {
-    board_.host_write(gv::spec.banks.texture, 0, job.texture_words);
+    board_.host_write(C::spec.banks.texture, 0, job.texture_words);
     textures_ = job.texture_words;
     new_textures = reset_done_;  // reset clears the texel cache anyway
   }
@@ -143,8 +153,13 @@ colour_frame_result colour_session::render(const raster::colour_frame_job<gv>& j
     }
   }
   board_.give_all(bank_owner::host);
-  result.frame = board_.host_read(gv::spec.banks.frame, 0, static_cast<std::uint32_t>(raster::colour_words<gv>));
+  result.frame = board_.host_read(C::spec.banks.frame, 0, static_cast<std::uint32_t>(raster::colour_words<C>));
   return result;
 }
+
+template std::uint32_t colour_command_base(const raster::colour_frame_job<raster::gv_config>&);
+template std::uint32_t colour_command_base(const raster::colour_frame_job<raster::gv32_config>&);
+template class colour_session_for<raster::gv_config>;
+template class colour_session_for<raster::gv32_config>;
 
 }  // namespace tailor::tb

@@ -1,4 +1,4 @@
-// Running colour frames (the gv pipeline) on a view of colour_top against the board model:
+// Running colour frames (a colour configuration: gv, gv32) on a view of colour_top against the board model:
 // the host writes each frame's triangles to the command bank (and the textures once),
 // starts the frame, waits for done and reads the colour bank back. One session keeps its
 // device and board from frame to frame, as the hardware does (the depth buffer's frame
@@ -18,11 +18,10 @@
 
 namespace tailor::tb {
 
-using gv = raster::gv_config;
-
 // The triangle list's first word in each of its banks: past the depth buffer, the frame and
 // the textures, on a 4K-word boundary.
-std::uint32_t colour_command_base(const raster::colour_frame_job<gv>& job);
+template <class C>
+std::uint32_t colour_command_base(const raster::colour_frame_job<C>& job);
 
 struct colour_frame_result {
   std::vector<std::uint32_t> frame;             // the colour bank's words
@@ -32,19 +31,20 @@ struct colour_frame_result {
   long long command_words = 0;
 };
 
-class colour_session {
+template <class C>
+class colour_session_for {
  public:
-  colour_session(view& device, const port_names& ports, int reset_cycles);
+  colour_session_for(view& device, const port_names& ports, int reset_cycles);
 
   // Renders one frame, or one batch of a frame (job.keep_colour, keep_depth); the textures are
   // written before the first and whenever they change, and the texel cache cleared then.
-  colour_frame_result render(const raster::colour_frame_job<gv>& job, std::uint64_t max_cycles = 4'000'000);
+  colour_frame_result render(const raster::colour_frame_job<C>& job, std::uint64_t max_cycles = 4'000'000);
   const board& the_board() const { return board_; }
 
   // The host's part of a frame: the triangle list striped over its banks (raster::triangle_layout;
   // returns the words written), and the control registers (control_* inputs by name).
-  static long long write_commands(board& b, const raster::colour_frame_job<gv>& job);
-  static std::map<std::string, hls::u128> control_of(const raster::colour_frame_job<gv>& job);
+  static long long write_commands(board& b, const raster::colour_frame_job<C>& job);
+  static std::map<std::string, hls::u128> control_of(const raster::colour_frame_job<C>& job);
 
  private:
   std::size_t input(const std::string& n) const;
@@ -61,5 +61,9 @@ class colour_session {
   std::unique_ptr<bank_ports> banks_;
   std::size_t done_ = 0, start_ = 0;
 };
+
+// The configurations' sessions (tb/colour_run.cpp instantiates these).
+using colour_session = colour_session_for<raster::gv_config>;
+using colour_session_gv32 = colour_session_for<raster::gv32_config>;
 
 }  // namespace tailor::tb

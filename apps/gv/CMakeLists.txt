@@ -12,5 +12,9 @@ target_sources(tailor_gv_app PRIVATE ${GV_GEN}/Vcolour_raster_gv_adapter.hpp)
 # the same model for its rtl view.
 tailor_verilated_model(tailor_gv_app Vcolour_raster_gv ${GV_GEN}/Vcolour_raster_gv.v -CFLAGS -fPIC)
 target_link_libraries(tailor_gv_app INTERFACE Vcolour_raster_gv tailor_verilated)
+# gv32 (8 bits a channel, 24-bit depth): the GL driver's rtl view of it.
+tailor_emit(${GV_GEN}/Vcolour_raster_gv32.v ${GV_GEN}/Vcolour_raster_gv32_adapter.hpp Vcolour_raster_gv32 tailor-gen colour_raster_gv32)
+target_sources(tailor_gv_app PRIVATE ${GV_GEN}/Vcolour_raster_gv32_adapter.hpp)
+tailor_verilated_model(tailor_gv_app Vcolour_raster_gv32 ${GV_GEN}/Vcolour_raster_gv32.v -CFLAGS -fPIC)
 add_executable(tailor-gv tailor_gv.cpp)
 target_link_libraries(tailor-gv PRIVATE tailor_gv_app)

@@ -31,15 +31,20 @@ set(GL_TEST_RUN ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_test.sh)
 #   gl_harness.<name>          ours = softpipe: the harness end to end, on any branch
 # A GLU program links libGL before libOSMesa, so every run has LD_PRELOAD (the system's for the
 # references, ours for gl.<name>).
-# CONFIG <name> draws ours through that configuration (TAILOR_CONFIG); GREY compares luma.
+# CONFIG <name> draws ours through that configuration (TAILOR_CONFIG); GREY compares luma;
+# EIGHT_BIT (a configuration of 8-bit channels) skips the RGB555 ceiling, and the harness run,
+# which the same program's RGB555 registration has already.
 function(gl_test name source)
-  cmake_parse_arguments(arg "GLU;GREY" "PSNR;CONFIG" "DEFINE" ${ARGN})
+  cmake_parse_arguments(arg "GLU;GREY;EIGHT_BIT" "PSNR;CONFIG" "DEFINE" ${ARGN})
   set(environment "")
   if(arg_CONFIG)
     list(APPEND environment TAILOR_CONFIG=${arg_CONFIG})
   endif()
   if(arg_GREY)
     list(APPEND environment GL_TEST_GREY=1)
+  endif()
+  if(arg_EIGHT_BIT)
+    list(APPEND environment GL_TEST_NO_CEILING=1)
   endif()
   if(NOT arg_PSNR)
     set(arg_PSNR 40)
@@ -59,9 +64,11 @@ function(gl_test name source)
     target_link_libraries(${program} PRIVATE PkgConfig::GL_TEST_OSMESA m)
   endif()
   set(run ${GL_TEST_RUN} $<TARGET_FILE:gl_compare> $<TARGET_FILE:${program}>)
-  add_test(NAME gl_harness.${name}
-           COMMAND ${run} gl_harness.${name} ${GL_TEST_OUT}/harness/${name} ${GL_TEST_OUT}/results softpipe ${arg_PSNR} ${preload})
-  set_tests_properties(gl_harness.${name} PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT "${environment}")
+  if(NOT arg_EIGHT_BIT)
+    add_test(NAME gl_harness.${name}
+             COMMAND ${run} gl_harness.${name} ${GL_TEST_OUT}/harness/${name} ${GL_TEST_OUT}/results softpipe ${arg_PSNR} ${preload})
+    set_tests_properties(gl_harness.${name} PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT "${environment}")
+  endif()
   if(TAILOR_GL_TEST_OURS)
     if(arg_GLU)
       set(ours preload:$<TARGET_FILE:tailor_osmesa>)
@@ -100,6 +107,24 @@ gl_test(bad_calls bad_calls.c)
 gl_test(preload_glu preload_glu.c PSNR 39 GLU)
 # The ir configuration: grey 128x128, a span buffer, affine nearest texture (docs/gl.md).
 gl_test(infrared infrared.c CONFIG ir GREY)
+# The gv32 configuration: the colour programs again at 8 bits a channel (RGBA8888 pixels and
+# texels, a 24-bit depth buffer), where no RGB555 ceiling applies: 40 dB, or softpipe's PSNR
+# where softpipe is further from llvmpipe, is the bar of each but the floors marked.
+gl_test(depth_gv32 depth.c CONFIG gv32 EIGHT_BIT)
+gl_test(texture_nearest_gv32 perspective_texture.c CONFIG gv32 EIGHT_BIT PSNR 35.7 DEFINE FILTER=GL_NEAREST)  # floor: measured 36.75
+gl_test(texture_linear_gv32 perspective_texture.c CONFIG gv32 EIGHT_BIT DEFINE FILTER=GL_LINEAR)
+gl_test(primitives_flat_gv32 primitives.c CONFIG gv32 EIGHT_BIT DEFINE SHADE=GL_FLAT)
+gl_test(primitives_smooth_gv32 primitives.c CONFIG gv32 EIGHT_BIT DEFINE SHADE=GL_SMOOTH)
+gl_test(culling_gv32 culling.c CONFIG gv32 EIGHT_BIT)
+gl_test(matrix_stacks_gv32 matrix_stacks.c CONFIG gv32 EIGHT_BIT)
+gl_test(lighting_gv32 lighting.c CONFIG gv32 EIGHT_BIT)
+gl_test(clipping_gv32 clipping.c CONFIG gv32 EIGHT_BIT)
+gl_test(vertex_arrays_gv32 vertex_arrays.c CONFIG gv32 EIGHT_BIT)
+gl_test(texture_overflow_gv32 texture_overflow.c CONFIG gv32 EIGHT_BIT PSNR 38.2)  # floor: measured 39.17
+gl_test(display_lists_gv32 display_lists.c CONFIG gv32 EIGHT_BIT)
+gl_test(colormap_1d_gv32 colormap_1d.c CONFIG gv32 EIGHT_BIT)
+gl_test(bad_calls_gv32 bad_calls.c CONFIG gv32 EIGHT_BIT)
+gl_test(preload_glu_gv32 preload_glu.c CONFIG gv32 EIGHT_BIT GLU)
 
 add_subdirectory(experiments)
 
@@ -129,6 +154,16 @@ if(TAILOR_GL_TEST_OURS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_infrared> $<TARGET_FILE_DIR:tailor_osmesa>
                    ${GL_TEST_OUT}/views/infrared csim-serial cycle rtl)
   set_tests_properties(gl_views.infrared PROPERTIES LABELS gl TIMEOUT 300 ENVIRONMENT TAILOR_CONFIG=ir)
+  # gv32: one pixel and one 24-bit depth a bank word, RGBA8888 texels; depth in one batch,
+  # colormap_1d in two (the second keeping colour and depth).
+  add_test(NAME gl_views.depth_gv32
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_depth> $<TARGET_FILE_DIR:tailor_osmesa>
+                   ${GL_TEST_OUT}/views/depth_gv32 csim-serial cycle rtl)
+  set_tests_properties(gl_views.depth_gv32 PROPERTIES LABELS gl TIMEOUT 600 ENVIRONMENT TAILOR_CONFIG=gv32)
+  add_test(NAME gl_views.colormap_1d_gv32
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gl_views.sh $<TARGET_FILE:gl_program_colormap_1d>
+                   $<TARGET_FILE_DIR:tailor_osmesa> ${GL_TEST_OUT}/views/colormap_1d_gv32 cycle rtl)
+  set_tests_properties(gl_views.colormap_1d_gv32 PROPERTIES LABELS gl TIMEOUT 600 ENVIRONMENT TAILOR_CONFIG=gv32)
   # The ir configuration's limits, each met and counted: 21 textures in a frame past the
   # region (16 fit) or the largest side, and 1,242 triangles for 1,023 ids.
   add_executable(gl_program_ir_limits programs/ir_limits.c)

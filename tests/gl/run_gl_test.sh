@@ -12,7 +12,8 @@
 #   REFERENCE_PRELOAD  if given, llvmpipe's and softpipe's runs have LD_PRELOAD=<it>, for a
 #              program that links libGL before libOSMesa (preload_glu).
 # With GL_TEST_GREY=1 in the environment (a grey configuration, TAILOR_CONFIG=ir), every image
-# is compared as its luma, and there is no RGB555 ceiling.
+# is compared as its luma, and there is no RGB555 ceiling; with GL_TEST_NO_CEILING=1 (a
+# configuration of 8-bit channels, TAILOR_CONFIG=gv32) there is none either.
 # Also reports, never fails on, llvmpipe's image quantised to RGB555 against the same references
 # (RESULTS/NAME.rgb555.json): the ceiling that the gv configuration's frame puts on ours.
 set -euo pipefail
@@ -44,6 +45,8 @@ esac
 references=(--llvmpipe "$dir/llvmpipe.ppm" --softpipe "$dir/softpipe.ppm" --psnr "$psnr")
 if [[ ${GL_TEST_GREY:-0} == 1 ]]; then
   references+=(--grey)
+elif [[ ${GL_TEST_NO_CEILING:-0} == 1 ]]; then
+  echo "== no RGB555 ceiling: the configuration has 8-bit channels"
 else
   echo "== the ceiling: llvmpipe quantised to RGB555 (reported only)"
   "$compare" --report-only --quantise-ours-rgb555 --name "$name" --ours-label llvmpipe-rgb555 --ours "$dir/llvmpipe.ppm" \
