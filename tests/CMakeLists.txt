@@ -337,9 +337,9 @@ set_tests_properties(docs.getting-started PROPERTIES LABELS package FIXTURES_REQ
 add_executable(gv_top_cosim_tests cosim/gv_top_cosim_test.cpp)
 target_link_libraries(gv_top_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster GTest::gtest_main)
 # The Verilated top is tailor-gv's (built once).
-target_link_libraries(gv_top_cosim_tests PRIVATE Vcolour_raster_gv tailor_verilated)
+target_link_libraries(gv_top_cosim_tests PRIVATE Vcolour_raster_gv Vcolour_raster_gv32 tailor_verilated)
 target_include_directories(gv_top_cosim_tests PRIVATE ${PROJECT_BINARY_DIR}/apps/gv/gen)
-add_dependencies(gv_top_cosim_tests Vcolour_raster_gv_verilated)
+add_dependencies(gv_top_cosim_tests Vcolour_raster_gv_verilated Vcolour_raster_gv32_verilated tailor_gv_app)
 target_compile_definitions(gv_top_cosim_tests PRIVATE TAILOR_GV_TOP_RTL=1)
 gtest_discover_tests(gv_top_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
 

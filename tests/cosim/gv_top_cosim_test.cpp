@@ -1,6 +1,7 @@
-// The colour rasteriser (gv) in every view on the built-in plot: the cycle model, the
-// Verilated RTL and (on a sample) the netlist interpreter draw the colour C-sim's frames bit
-// for bit, run back to back on one device as on the board (depth tags, texel cache).
+// The colour rasteriser (gv, and gv32 on a sample) in every view on the built-in plot: the
+// cycle model, the Verilated RTL and (on a sample) the netlist interpreter draw the colour
+// C-sim's frames bit for bit, run back to back on one device as on the board (depth tags,
+// texel cache).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "tb/cosim.hpp"
 #ifdef TAILOR_GV_TOP_RTL
 #include "tb/rtl_view.hpp"
+#include "Vcolour_raster_gv32_adapter.hpp"
 #include "Vcolour_raster_gv_adapter.hpp"
 #endif
 
@@ -19,27 +21,32 @@ namespace {
 
 using namespace tailor;
 using gv = raster::gv_config;
+using gv32 = raster::gv32_config;
 template <class D>
 using top = raster::colour_top<gv, D>;
+template <class D>
+using top32 = raster::colour_top<gv32, D>;
 using V = hls::value_domain;
 
+template <class C = gv>
 struct gv_frame {
-  raster::colour_frame_job<gv> job;
+  raster::colour_frame_job<C> job;
   std::vector<std::uint32_t> expected;
   raster::colour_counts counts;
 };
 
 // Frames of the built-in plot, through one C-sim in order (its depth tags as the device's).
-std::vector<gv_frame> plot_frames(const std::vector<int>& frames) {
+template <class C = gv>
+std::vector<gv_frame<C>> plot_frames(const std::vector<int>& frames) {
   static const auto scene = host::builtin_gv_plot();
-  static const auto textures = host::place_gv_textures(scene);
-  raster::colour_csim<gv> sim;
-  std::vector<gv_frame> out;
+  static const auto textures = host::place_gv_textures<C>(scene);
+  raster::colour_csim<C> sim;
+  std::vector<gv_frame<C>> out;
   for (int f : frames) {
-    const auto window = host::project_lit(scene, host::light_gv_frame(scene, f, gv::width, gv::height), gv::width, gv::height, 256);
+    const auto window = host::project_lit(scene, host::light_gv_frame(scene, f, C::width, C::height), C::width, C::height, 256);
     host::gv_quantise_stats q;
-    gv_frame g;
-    g.job = host::to_fixed_gv(scene, window, textures, q);
+    gv_frame<C> g;
+    g.job = host::to_fixed_gv<C>(scene, window, textures, q);
     g.counts = sim.render(g.job, g.expected);
     out.push_back(std::move(g));
   }
@@ -50,6 +57,20 @@ int differing(const std::vector<std::uint32_t>& a, const std::vector<std::uint32
   int n = 0;
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) n += a[i] != b[i];
   return n + static_cast<int>(std::max(a.size(), b.size()) - std::min(a.size(), b.size()));
+}
+
+template <class Frames, class Session>
+void expect_csim_frames(const char* view, const Frames& frames, Session& session) {
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto r = session.render(frames[i].job);
+    ASSERT_TRUE(r.finished);
+    std::printf("[ gv32 top ] %s frame %zu: %llu cycles, %llu written, depth accesses %llu\n", view, i,
+                static_cast<unsigned long long>(r.cycles), static_cast<unsigned long long>(r.status.at("pixels_written")),
+                static_cast<unsigned long long>(r.status.at("depth_accesses")));
+    EXPECT_EQ(differing(r.frame, frames[i].expected), 0) << view << " vs C-sim, frame " << i;
+    EXPECT_EQ(r.status.at("pixels_written"), static_cast<std::uint64_t>(frames[i].counts.passed));
+    EXPECT_EQ(r.status.at("pixels_fragments"), static_cast<std::uint64_t>(frames[i].counts.fragments));
+  }
 }
 
 void print_status(const char* view, int frame, const tb::colour_frame_result& r) {
@@ -81,7 +102,25 @@ TEST(GvTop, CycleModelDrawsTheCsimFrames) {
   }
 }
 
+// gv32 (RGBA8888, 24-bit depth, one pixel a word): the same source at other widths, two
+// frames in a row from reset.
+TEST(Gv32Top, CycleModelDrawsTheCsimFrames) {
+  const auto frames = plot_frames<gv32>({0, 31});
+  const auto design = hls::trace<top32>();
+  tb::value_view model(std::make_unique<top32<V>>());
+  tb::colour_session_gv32 session(model, tb::port_names::of(design), tb::reset_to_fill_pipelines(design));
+  expect_csim_frames("cycle model", frames, session);
+}
+
 #ifdef TAILOR_GV_TOP_RTL
+TEST(Gv32Top, VerilatedRtlDrawsTheCsimFrames) {
+  const auto frames = plot_frames<gv32>({0, 31});
+  const auto design = hls::trace<top32>();
+  tb::rtl_view<Vcolour_raster_gv32_adapter> rtl;
+  tb::colour_session_gv32 session(rtl, tb::port_names::of(design), tb::reset_to_fill_pipelines(design));
+  expect_csim_frames("Verilated RTL", frames, session);
+}
+
 TEST(GvTop, VerilatedRtlDrawsTheCsimFrames) {
   // From reset (the full colour clear and the depth buffer's first clear), then two
   // frames in a row (the resolve of the words the first wrote and the second does not).

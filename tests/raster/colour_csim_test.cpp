@@ -150,6 +150,37 @@ TEST(ColourCsim, BuiltinPlotAgainstTheReference) {
   std::printf("[ gv csim ] every frame: worst PSNR %.2f dB (RGB555 alone, worst %.2f dB)\n", worst, worst_format);
 }
 
+TEST(ColourCsim, Gv32PlotAgainstTheReference) {
+  // gv32: the same pipeline at 8 bits a channel (RGBA8888 pixels and texels, a 24-bit depth
+  // buffer), on a sample of the plot's frames; with no RGB555 rounding it comes closer to the
+  // reference than gv does on every frame.
+  using C32 = r::gv32_config;
+  const auto s = h::builtin_gv_plot();
+  const auto textures = h::place_gv_textures<C32>(s);
+  const auto textures_gv = h::place_gv_textures(s);
+  r::colour_csim<C32> sim;
+  r::colour_csim<C> sim_gv;
+  double worst = 1e9, least_gain = 1e9;
+  for (int f = 0; f < s.frames; f += 10) {
+    const auto window = h::project_lit(s, h::light_gv_frame(s, f, C::width, C::height), C::width, C::height, 256);
+    h::gv_quantise_stats q;
+    std::vector<std::uint32_t> frame, frame_gv;
+    const auto n = sim.render(h::to_fixed_gv<C32>(s, window, textures, q), frame);
+    const auto n_gv = sim_gv.render(h::to_fixed_gv(s, window, textures_gv, q), frame_gv);
+    const auto reference = tailor::reference::render_gv(s, f, C::width, C::height).image;
+    const double psnr = h::psnr(h::image_of_frame<C32>(frame), reference);
+    const double psnr_gv = h::psnr(h::image_of_frame<C>(frame_gv), reference);
+    std::printf("[ gv32 csim ] frame %2d: %lld written; PSNR %.2f dB (gv %.2f dB)\n", f, n.passed, psnr, psnr_gv);
+    EXPECT_EQ(n.fragments, n_gv.fragments) << "the same coverage, frame " << f;
+    // Measured 56.25 to 62.33 dB on this sample (gv: 36.73 to 39.35).
+    EXPECT_GE(psnr, 50.0) << "frame " << f;
+    worst = std::min(worst, psnr);
+    least_gain = std::min(least_gain, psnr - psnr_gv);
+  }
+  std::printf("[ gv32 csim ] worst PSNR %.2f dB, at least %.2f dB over gv\n", worst, least_gain);
+  EXPECT_GT(least_gain, 0.0);
+}
+
 TEST(ColourCsim, DroppingTrianglesThatHoldNoPixelCentreChangesNoPixel) {
   // The host sends no triangle whose bounds hold no pixel centre: a sample of frames drawn
   // with and without them is the same, bit for bit.
