@@ -252,7 +252,7 @@ inline constexpr configuration gv32_spec{
     .width = 512,
     .height = 384,
     .pixel = rgba8888_pixels,
-    .subpixel_bits = 6,
+    .subpixel_bits = 8,  // llvmpipe's grid, 1/256 pixel
     .guard_bits = 10,
     .fraction = {.colour = 16, .texture = 16, .depth = 16},
     .hidden = hidden_surface::depth_buffer,

@@ -12,22 +12,22 @@
 //   input  span_data_y                                 uint<9> U9.0
 //   input  span_data_x0                                uint<9> U9.0
 //   input  span_data_x1                                uint<9> U9.0
-//   input  span_data_look_planes_0_a                   sfixed<60,44> S43.16
+//   input  span_data_look_planes_0_a                   sfixed<62,46> S45.16
 //   input  span_data_look_planes_0_dx                  sfixed<41,25> S24.16
 //   input  span_data_look_planes_0_dy                  sfixed<41,25> S24.16
-//   input  span_data_look_planes_1_a                   sfixed<60,44> S43.16
+//   input  span_data_look_planes_1_a                   sfixed<62,46> S45.16
 //   input  span_data_look_planes_1_dx                  sfixed<41,25> S24.16
 //   input  span_data_look_planes_1_dy                  sfixed<41,25> S24.16
-//   input  span_data_look_planes_2_a                   sfixed<60,44> S43.16
+//   input  span_data_look_planes_2_a                   sfixed<62,46> S45.16
 //   input  span_data_look_planes_2_dx                  sfixed<41,25> S24.16
 //   input  span_data_look_planes_2_dy                  sfixed<41,25> S24.16
-//   input  span_data_look_planes_3_a                   sfixed<60,44> S43.16
+//   input  span_data_look_planes_3_a                   sfixed<62,46> S45.16
 //   input  span_data_look_planes_3_dx                  sfixed<41,25> S24.16
 //   input  span_data_look_planes_3_dy                  sfixed<41,25> S24.16
-//   input  span_data_look_planes_4_a                   sfixed<60,44> S43.16
+//   input  span_data_look_planes_4_a                   sfixed<62,46> S45.16
 //   input  span_data_look_planes_4_dx                  sfixed<41,25> S24.16
 //   input  span_data_look_planes_4_dy                  sfixed<41,25> S24.16
-//   input  span_data_look_planes_5_a                   sfixed<60,44> S43.16
+//   input  span_data_look_planes_5_a                   sfixed<62,46> S45.16
 //   input  span_data_look_planes_5_dx                  sfixed<41,25> S24.16
 //   input  span_data_look_planes_5_dy                  sfixed<41,25> S24.16
 //   input  span_data_look_shading_textured             uint<1> U1.0
@@ -87,7 +87,7 @@
 //   output cache_counts_refills                        uint<32> U32.0
 //   output cache_counts_stall_cycles                   uint<32> U32.0
 //
-// State: 2745 register bits, 393216 memory bits.
+// State: 2781 register bits, 393216 memory bits.
 // ==============================================================================
 `default_nettype none
 
@@ -98,22 +98,22 @@ module colour_filler_gv32 (
   input  wire        [8:0]   span_data_y,
   input  wire        [8:0]   span_data_x0,
   input  wire        [8:0]   span_data_x1,
-  input  wire signed [59:0]  span_data_look_planes_0_a,
+  input  wire signed [61:0]  span_data_look_planes_0_a,
   input  wire signed [40:0]  span_data_look_planes_0_dx,
   input  wire signed [40:0]  span_data_look_planes_0_dy,
-  input  wire signed [59:0]  span_data_look_planes_1_a,
+  input  wire signed [61:0]  span_data_look_planes_1_a,
   input  wire signed [40:0]  span_data_look_planes_1_dx,
   input  wire signed [40:0]  span_data_look_planes_1_dy,
-  input  wire signed [59:0]  span_data_look_planes_2_a,
+  input  wire signed [61:0]  span_data_look_planes_2_a,
   input  wire signed [40:0]  span_data_look_planes_2_dx,
   input  wire signed [40:0]  span_data_look_planes_2_dy,
-  input  wire signed [59:0]  span_data_look_planes_3_a,
+  input  wire signed [61:0]  span_data_look_planes_3_a,
   input  wire signed [40:0]  span_data_look_planes_3_dx,
   input  wire signed [40:0]  span_data_look_planes_3_dy,
-  input  wire signed [59:0]  span_data_look_planes_4_a,
+  input  wire signed [61:0]  span_data_look_planes_4_a,
   input  wire signed [40:0]  span_data_look_planes_4_dx,
   input  wire signed [40:0]  span_data_look_planes_4_dy,
-  input  wire signed [59:0]  span_data_look_planes_5_a,
+  input  wire signed [61:0]  span_data_look_planes_5_a,
   input  wire signed [40:0]  span_data_look_planes_5_dx,
   input  wire signed [40:0]  span_data_look_planes_5_dy,
   input  wire                span_data_look_shading_textured,
@@ -179,22 +179,22 @@ module colour_filler_gv32 (
   reg         [8:0]   next_span_y;
   reg         [8:0]   next_span_x0;
   reg         [8:0]   next_span_x1;
-  reg  signed [59:0]  next_span_look_planes_0_a;  // S43.16
+  reg  signed [61:0]  next_span_look_planes_0_a;  // S45.16
   reg  signed [40:0]  next_span_look_planes_0_dx;  // S24.16
   reg  signed [40:0]  next_span_look_planes_0_dy;  // S24.16
-  reg  signed [59:0]  next_span_look_planes_1_a;  // S43.16
+  reg  signed [61:0]  next_span_look_planes_1_a;  // S45.16
   reg  signed [40:0]  next_span_look_planes_1_dx;  // S24.16
   reg  signed [40:0]  next_span_look_planes_1_dy;  // S24.16
-  reg  signed [59:0]  next_span_look_planes_2_a;  // S43.16
+  reg  signed [61:0]  next_span_look_planes_2_a;  // S45.16
   reg  signed [40:0]  next_span_look_planes_2_dx;  // S24.16
   reg  signed [40:0]  next_span_look_planes_2_dy;  // S24.16
-  reg  signed [59:0]  next_span_look_planes_3_a;  // S43.16
+  reg  signed [61:0]  next_span_look_planes_3_a;  // S45.16
   reg  signed [40:0]  next_span_look_planes_3_dx;  // S24.16
   reg  signed [40:0]  next_span_look_planes_3_dy;  // S24.16
-  reg  signed [59:0]  next_span_look_planes_4_a;  // S43.16
+  reg  signed [61:0]  next_span_look_planes_4_a;  // S45.16
   reg  signed [40:0]  next_span_look_planes_4_dx;  // S24.16
   reg  signed [40:0]  next_span_look_planes_4_dy;  // S24.16
-  reg  signed [59:0]  next_span_look_planes_5_a;  // S43.16
+  reg  signed [61:0]  next_span_look_planes_5_a;  // S45.16
   reg  signed [40:0]  next_span_look_planes_5_dx;  // S24.16
   reg  signed [40:0]  next_span_look_planes_5_dy;  // S24.16
   reg                 next_span_look_shading_textured;
@@ -208,22 +208,22 @@ module colour_filler_gv32 (
   reg         [8:0]   current_y;
   reg         [8:0]   current_x0;
   reg         [8:0]   current_x1;
-  reg  signed [59:0]  current_look_planes_0_a;  // S43.16
+  reg  signed [61:0]  current_look_planes_0_a;  // S45.16
   reg  signed [40:0]  current_look_planes_0_dx;  // S24.16
   reg  signed [40:0]  current_look_planes_0_dy;  // S24.16
-  reg  signed [59:0]  current_look_planes_1_a;  // S43.16
+  reg  signed [61:0]  current_look_planes_1_a;  // S45.16
   reg  signed [40:0]  current_look_planes_1_dx;  // S24.16
   reg  signed [40:0]  current_look_planes_1_dy;  // S24.16
-  reg  signed [59:0]  current_look_planes_2_a;  // S43.16
+  reg  signed [61:0]  current_look_planes_2_a;  // S45.16
   reg  signed [40:0]  current_look_planes_2_dx;  // S24.16
   reg  signed [40:0]  current_look_planes_2_dy;  // S24.16
-  reg  signed [59:0]  current_look_planes_3_a;  // S43.16
+  reg  signed [61:0]  current_look_planes_3_a;  // S45.16
   reg  signed [40:0]  current_look_planes_3_dx;  // S24.16
   reg  signed [40:0]  current_look_planes_3_dy;  // S24.16
-  reg  signed [59:0]  current_look_planes_4_a;  // S43.16
+  reg  signed [61:0]  current_look_planes_4_a;  // S45.16
   reg  signed [40:0]  current_look_planes_4_dx;  // S24.16
   reg  signed [40:0]  current_look_planes_4_dy;  // S24.16
-  reg  signed [59:0]  current_look_planes_5_a;  // S43.16
+  reg  signed [61:0]  current_look_planes_5_a;  // S45.16
   reg  signed [40:0]  current_look_planes_5_dx;  // S24.16
   reg  signed [40:0]  current_look_planes_5_dy;  // S24.16
   reg                 current_look_shading_textured;
@@ -235,12 +235,12 @@ module colour_filler_gv32 (
   reg                 current_look_shading_texture_bilinear;
   reg         [8:0]   pair;
   reg                 long_span;
-  reg  signed [59:0]  lane0_0;  // S43.16
-  reg  signed [59:0]  lane0_1;  // S43.16
-  reg  signed [59:0]  lane0_2;  // S43.16
-  reg  signed [59:0]  lane0_3;  // S43.16
-  reg  signed [59:0]  lane0_4;  // S43.16
-  reg  signed [59:0]  lane0_5;  // S43.16
+  reg  signed [61:0]  lane0_0;  // S45.16
+  reg  signed [61:0]  lane0_1;  // S45.16
+  reg  signed [61:0]  lane0_2;  // S45.16
+  reg  signed [61:0]  lane0_3;  // S45.16
+  reg  signed [61:0]  lane0_4;  // S45.16
+  reg  signed [61:0]  lane0_5;  // S45.16
   reg                 upper_next;
   reg                 depth_frame;
   reg                 map_parity;
@@ -371,20 +371,20 @@ module colour_filler_gv32 (
   wire signed [44:0]  blue_offset_1 = {{4{current_look_planes_3_dx[40]}}, current_look_planes_3_dx};  // S28.16
   wire signed [44:0]  s_offset_1 = {{4{current_look_planes_4_dx[40]}}, current_look_planes_4_dx};  // S28.16
   wire signed [44:0]  t_offset_1 = {{4{current_look_planes_5_dx[40]}}, current_look_planes_5_dx};  // S28.16
-  wire signed [60:0]  _shr_175 = $signed({lane0_1[59], lane0_1} + 61'h800000) >>> 24;
-  wire        [7:0]   lane0_red_channel = (~_shr_175[60] & |_shr_175[59:8]) ? 8'd255 : (_shr_175[60] ? 8'd0 : _shr_175[7:0]);
-  wire signed [60:0]  _shr_187 = $signed({lane0_2[59], lane0_2} + 61'h800000) >>> 24;
-  wire        [7:0]   lane0_green_channel = (~_shr_187[60] & |_shr_187[59:8]) ? 8'd255 : (_shr_187[60] ? 8'd0 : _shr_187[7:0]);
-  wire signed [60:0]  _shr_197 = $signed({lane0_3[59], lane0_3} + 61'h800000) >>> 24;
-  wire        [7:0]   lane0_blue_channel = (~_shr_197[60] & |_shr_197[59:8]) ? 8'd255 : (_shr_197[60] ? 8'd0 : _shr_197[7:0]);
-  wire signed [59:0]  _shr_206 = lane0_4 >>> 4;
-  wire signed [35:0]  _mux_214 = (_shr_206[59] & ~(&_shr_206[59:35])) ? 36'h800000000 : _shr_206[35:0];
-  wire signed [35:0]  lane0_s = (~_shr_206[59] & |_shr_206[58:35]) ? 36'h7ffffffff : _mux_214;
-  wire signed [59:0]  _shr_221 = lane0_5 >>> 4;
-  wire signed [35:0]  _mux_228 = (_shr_221[59] & ~(&_shr_221[59:35])) ? 36'h800000000 : _shr_221[35:0];
-  wire signed [35:0]  lane0_t = (~_shr_221[59] & |_shr_221[58:35]) ? 36'h7ffffffff : _mux_228;
-  wire signed [59:0]  _shr_234 = lane0_0 >>> 16;
-  wire        [24:0]  lane0_q = (~_shr_234[59] & |_shr_234[58:25]) ? 25'h1ffffff : (_shr_234[59] ? 25'd0 : _shr_234[24:0]);
+  wire signed [62:0]  _shr_175 = $signed({lane0_1[61], lane0_1} + 63'h800000) >>> 24;
+  wire        [7:0]   lane0_red_channel = (~_shr_175[62] & |_shr_175[61:8]) ? 8'd255 : (_shr_175[62] ? 8'd0 : _shr_175[7:0]);
+  wire signed [62:0]  _shr_187 = $signed({lane0_2[61], lane0_2} + 63'h800000) >>> 24;
+  wire        [7:0]   lane0_green_channel = (~_shr_187[62] & |_shr_187[61:8]) ? 8'd255 : (_shr_187[62] ? 8'd0 : _shr_187[7:0]);
+  wire signed [62:0]  _shr_197 = $signed({lane0_3[61], lane0_3} + 63'h800000) >>> 24;
+  wire        [7:0]   lane0_blue_channel = (~_shr_197[62] & |_shr_197[61:8]) ? 8'd255 : (_shr_197[62] ? 8'd0 : _shr_197[7:0]);
+  wire signed [61:0]  _shr_206 = lane0_4 >>> 4;
+  wire signed [35:0]  _mux_214 = (_shr_206[61] & ~(&_shr_206[61:35])) ? 36'h800000000 : _shr_206[35:0];
+  wire signed [35:0]  lane0_s = (~_shr_206[61] & |_shr_206[60:35]) ? 36'h7ffffffff : _mux_214;
+  wire signed [61:0]  _shr_221 = lane0_5 >>> 4;
+  wire signed [35:0]  _mux_228 = (_shr_221[61] & ~(&_shr_221[61:35])) ? 36'h800000000 : _shr_221[35:0];
+  wire signed [35:0]  lane0_t = (~_shr_221[61] & |_shr_221[60:35]) ? 36'h7ffffffff : _mux_228;
+  wire signed [61:0]  _shr_234 = lane0_0 >>> 16;
+  wire        [24:0]  lane0_q = (~_shr_234[61] & |_shr_234[60:25]) ? 25'h1ffffff : (_shr_234[61] ? 25'd0 : _shr_234[24:0]);
   wire signed [26:0]  lane0_far = 27'h1000000 - {{2{1'b0}}, lane0_q};
   wire        [23:0]  lane0_depth = (~lane0_far[26] & |lane0_far[25:24]) ? 24'hffffff : (lane0_far[26] ? 24'd0 : lane0_far[23:0]);
   wire                last_pair = pair == current_x1;
@@ -392,12 +392,12 @@ module colour_filler_gv32 (
   wire                depth_frame_next = new_depth_frame & ~depth_frame_ready;
   wire                emitted = active & depth_in_ready;
   wire        [9:0]   _add_305 = lane0_x + 10'd1;
-  wire signed [60:0]  _add_311 = {lane0_0[59], lane0_0} + {{16{q_offset_1[44]}}, q_offset_1};  // S44.16
-  wire signed [60:0]  _add_314 = {lane0_1[59], lane0_1} + {{16{red_offset_1[44]}}, red_offset_1};  // S44.16
-  wire signed [60:0]  _add_317 = {lane0_2[59], lane0_2} + {{16{green_offset_1[44]}}, green_offset_1};  // S44.16
-  wire signed [60:0]  _add_320 = {lane0_3[59], lane0_3} + {{16{blue_offset_1[44]}}, blue_offset_1};  // S44.16
-  wire signed [60:0]  _add_323 = {lane0_4[59], lane0_4} + {{16{s_offset_1[44]}}, s_offset_1};  // S44.16
-  wire signed [60:0]  _add_326 = {lane0_5[59], lane0_5} + {{16{t_offset_1[44]}}, t_offset_1};  // S44.16
+  wire signed [62:0]  _add_311 = {lane0_0[61], lane0_0} + {{18{q_offset_1[44]}}, q_offset_1};  // S46.16
+  wire signed [62:0]  _add_314 = {lane0_1[61], lane0_1} + {{18{red_offset_1[44]}}, red_offset_1};  // S46.16
+  wire signed [62:0]  _add_317 = {lane0_2[61], lane0_2} + {{18{green_offset_1[44]}}, green_offset_1};  // S46.16
+  wire signed [62:0]  _add_320 = {lane0_3[61], lane0_3} + {{18{blue_offset_1[44]}}, blue_offset_1};  // S46.16
+  wire signed [62:0]  _add_323 = {lane0_4[61], lane0_4} + {{18{s_offset_1[44]}}, s_offset_1};  // S46.16
+  wire signed [62:0]  _add_326 = {lane0_5[61], lane0_5} + {{18{t_offset_1[44]}}, t_offset_1};  // S46.16
   wire        [32:0]  _add_336 = {1'b0, count_fragments} + {{32{1'b0}}, lane0_covered};
   wire        [32:0]  _add_340 = {1'b0, count_long_span_fragments} + {{32{1'b0}}, lane0_covered};
   wire        [32:0]  _add_347 = {1'b0, count_long_span_cycles} + 33'd1;
@@ -406,22 +406,22 @@ module colour_filler_gv32 (
   wire        [8:0]   current_y_next = take ? next_span_y : current_y;
   wire        [8:0]   current_x0_next = take ? next_span_x0 : current_x0;
   wire        [8:0]   current_x1_next = take ? next_span_x1 : current_x1;
-  wire signed [59:0]  current_look_planes_0_a_next = take ? next_span_look_planes_0_a : current_look_planes_0_a;
+  wire signed [61:0]  current_look_planes_0_a_next = take ? next_span_look_planes_0_a : current_look_planes_0_a;
   wire signed [40:0]  current_look_planes_0_dx_next = take ? next_span_look_planes_0_dx : current_look_planes_0_dx;
   wire signed [40:0]  current_look_planes_0_dy_next = take ? next_span_look_planes_0_dy : current_look_planes_0_dy;
-  wire signed [59:0]  current_look_planes_1_a_next = take ? next_span_look_planes_1_a : current_look_planes_1_a;
+  wire signed [61:0]  current_look_planes_1_a_next = take ? next_span_look_planes_1_a : current_look_planes_1_a;
   wire signed [40:0]  current_look_planes_1_dx_next = take ? next_span_look_planes_1_dx : current_look_planes_1_dx;
   wire signed [40:0]  current_look_planes_1_dy_next = take ? next_span_look_planes_1_dy : current_look_planes_1_dy;
-  wire signed [59:0]  current_look_planes_2_a_next = take ? next_span_look_planes_2_a : current_look_planes_2_a;
+  wire signed [61:0]  current_look_planes_2_a_next = take ? next_span_look_planes_2_a : current_look_planes_2_a;
   wire signed [40:0]  current_look_planes_2_dx_next = take ? next_span_look_planes_2_dx : current_look_planes_2_dx;
   wire signed [40:0]  current_look_planes_2_dy_next = take ? next_span_look_planes_2_dy : current_look_planes_2_dy;
-  wire signed [59:0]  current_look_planes_3_a_next = take ? next_span_look_planes_3_a : current_look_planes_3_a;
+  wire signed [61:0]  current_look_planes_3_a_next = take ? next_span_look_planes_3_a : current_look_planes_3_a;
   wire signed [40:0]  current_look_planes_3_dx_next = take ? next_span_look_planes_3_dx : current_look_planes_3_dx;
   wire signed [40:0]  current_look_planes_3_dy_next = take ? next_span_look_planes_3_dy : current_look_planes_3_dy;
-  wire signed [59:0]  current_look_planes_4_a_next = take ? next_span_look_planes_4_a : current_look_planes_4_a;
+  wire signed [61:0]  current_look_planes_4_a_next = take ? next_span_look_planes_4_a : current_look_planes_4_a;
   wire signed [40:0]  current_look_planes_4_dx_next = take ? next_span_look_planes_4_dx : current_look_planes_4_dx;
   wire signed [40:0]  current_look_planes_4_dy_next = take ? next_span_look_planes_4_dy : current_look_planes_4_dy;
-  wire signed [59:0]  current_look_planes_5_a_next = take ? next_span_look_planes_5_a : current_look_planes_5_a;
+  wire signed [61:0]  current_look_planes_5_a_next = take ? next_span_look_planes_5_a : current_look_planes_5_a;
   wire signed [40:0]  current_look_planes_5_dx_next = take ? next_span_look_planes_5_dx : current_look_planes_5_dx;
   wire signed [40:0]  current_look_planes_5_dy_next = take ? next_span_look_planes_5_dy : current_look_planes_5_dy;
   wire                current_look_shading_textured_next = take ? next_span_look_shading_textured : current_look_shading_textured;
@@ -436,62 +436,62 @@ module colour_filler_gv32 (
   wire                long_ = $signed(10'd15) <= $signed({1'b0, next_span_x1} - {1'b0, next_span_x0});
   wire                long_span_next = take ? long_ : long_span;
   wire signed [49:0]  q_along_x = next_span_look_planes_0_dx * $signed({1'b0, next_span_x0});  // S33.16
-  wire signed [60:0]  q_partial = {next_span_look_planes_0_a[59], next_span_look_planes_0_a} + {{11{q_along_x[49]}}, q_along_x};  // S44.16
+  wire signed [62:0]  q_partial = {next_span_look_planes_0_a[61], next_span_look_planes_0_a} + {{13{q_along_x[49]}}, q_along_x};  // S46.16
   wire signed [49:0]  q_along_y = next_span_look_planes_0_dy * $signed({1'b0, next_span_y});  // S33.16
-  wire signed [61:0]  q_value_full = {q_partial[60], q_partial} + {{12{q_along_y[49]}}, q_along_y};  // S45.16
-  wire signed [59:0]  q_value = q_value_full[59:0];  // S43.16
+  wire signed [63:0]  q_value_full = {q_partial[62], q_partial} + {{14{q_along_y[49]}}, q_along_y};  // S47.16
+  wire signed [61:0]  q_value = q_value_full[61:0];  // S45.16
   wire signed [49:0]  red_along_x = next_span_look_planes_1_dx * $signed({1'b0, next_span_x0});  // S33.16
-  wire signed [60:0]  red_partial = {next_span_look_planes_1_a[59], next_span_look_planes_1_a} + {{11{red_along_x[49]}}, red_along_x};  // S44.16
+  wire signed [62:0]  red_partial = {next_span_look_planes_1_a[61], next_span_look_planes_1_a} + {{13{red_along_x[49]}}, red_along_x};  // S46.16
   wire signed [49:0]  red_along_y = next_span_look_planes_1_dy * $signed({1'b0, next_span_y});  // S33.16
-  wire signed [61:0]  red_value_full = {red_partial[60], red_partial} + {{12{red_along_y[49]}}, red_along_y};  // S45.16
-  wire signed [59:0]  red_value = red_value_full[59:0];  // S43.16
+  wire signed [63:0]  red_value_full = {red_partial[62], red_partial} + {{14{red_along_y[49]}}, red_along_y};  // S47.16
+  wire signed [61:0]  red_value = red_value_full[61:0];  // S45.16
   wire signed [49:0]  green_along_x = next_span_look_planes_2_dx * $signed({1'b0, next_span_x0});  // S33.16
-  wire signed [60:0]  green_partial = {next_span_look_planes_2_a[59], next_span_look_planes_2_a} + {{11{green_along_x[49]}}, green_along_x};  // S44.16
+  wire signed [62:0]  green_partial = {next_span_look_planes_2_a[61], next_span_look_planes_2_a} + {{13{green_along_x[49]}}, green_along_x};  // S46.16
   wire signed [49:0]  green_along_y = next_span_look_planes_2_dy * $signed({1'b0, next_span_y});  // S33.16
-  wire signed [61:0]  green_value_full = {green_partial[60], green_partial} + {{12{green_along_y[49]}}, green_along_y};  // S45.16
-  wire signed [59:0]  green_value = green_value_full[59:0];  // S43.16
+  wire signed [63:0]  green_value_full = {green_partial[62], green_partial} + {{14{green_along_y[49]}}, green_along_y};  // S47.16
+  wire signed [61:0]  green_value = green_value_full[61:0];  // S45.16
   wire signed [49:0]  blue_along_x = next_span_look_planes_3_dx * $signed({1'b0, next_span_x0});  // S33.16
-  wire signed [60:0]  blue_partial = {next_span_look_planes_3_a[59], next_span_look_planes_3_a} + {{11{blue_along_x[49]}}, blue_along_x};  // S44.16
+  wire signed [62:0]  blue_partial = {next_span_look_planes_3_a[61], next_span_look_planes_3_a} + {{13{blue_along_x[49]}}, blue_along_x};  // S46.16
   wire signed [49:0]  blue_along_y = next_span_look_planes_3_dy * $signed({1'b0, next_span_y});  // S33.16
-  wire signed [61:0]  blue_value_full = {blue_partial[60], blue_partial} + {{12{blue_along_y[49]}}, blue_along_y};  // S45.16
-  wire signed [59:0]  blue_value = blue_value_full[59:0];  // S43.16
+  wire signed [63:0]  blue_value_full = {blue_partial[62], blue_partial} + {{14{blue_along_y[49]}}, blue_along_y};  // S47.16
+  wire signed [61:0]  blue_value = blue_value_full[61:0];  // S45.16
   wire signed [49:0]  s_along_x = next_span_look_planes_4_dx * $signed({1'b0, next_span_x0});  // S33.16
-  wire signed [60:0]  s_partial = {next_span_look_planes_4_a[59], next_span_look_planes_4_a} + {{11{s_along_x[49]}}, s_along_x};  // S44.16
+  wire signed [62:0]  s_partial = {next_span_look_planes_4_a[61], next_span_look_planes_4_a} + {{13{s_along_x[49]}}, s_along_x};  // S46.16
   wire signed [49:0]  s_along_y = next_span_look_planes_4_dy * $signed({1'b0, next_span_y});  // S33.16
-  wire signed [61:0]  s_value_full = {s_partial[60], s_partial} + {{12{s_along_y[49]}}, s_along_y};  // S45.16
-  wire signed [59:0]  s_value = s_value_full[59:0];  // S43.16
+  wire signed [63:0]  s_value_full = {s_partial[62], s_partial} + {{14{s_along_y[49]}}, s_along_y};  // S47.16
+  wire signed [61:0]  s_value = s_value_full[61:0];  // S45.16
   wire signed [49:0]  t_along_x = next_span_look_planes_5_dx * $signed({1'b0, next_span_x0});  // S33.16
-  wire signed [60:0]  t_partial = {next_span_look_planes_5_a[59], next_span_look_planes_5_a} + {{11{t_along_x[49]}}, t_along_x};  // S44.16
+  wire signed [62:0]  t_partial = {next_span_look_planes_5_a[61], next_span_look_planes_5_a} + {{13{t_along_x[49]}}, t_along_x};  // S46.16
   wire signed [49:0]  t_along_y = next_span_look_planes_5_dy * $signed({1'b0, next_span_y});  // S33.16
-  wire signed [61:0]  t_value_full = {t_partial[60], t_partial} + {{12{t_along_y[49]}}, t_along_y};  // S45.16
-  wire signed [59:0]  t_value = t_value_full[59:0];  // S43.16
-  wire signed [59:0]  lane0_0_next = take ? q_value : (emitted ? _add_311[59:0] : lane0_0);
-  wire signed [59:0]  lane0_1_next = take ? red_value : (emitted ? _add_314[59:0] : lane0_1);
-  wire signed [59:0]  lane0_2_next = take ? green_value : (emitted ? _add_317[59:0] : lane0_2);
-  wire signed [59:0]  lane0_3_next = take ? blue_value : (emitted ? _add_320[59:0] : lane0_3);
-  wire signed [59:0]  lane0_4_next = take ? s_value : (emitted ? _add_323[59:0] : lane0_4);
-  wire signed [59:0]  lane0_5_next = take ? t_value : (emitted ? _add_326[59:0] : lane0_5);
+  wire signed [63:0]  t_value_full = {t_partial[62], t_partial} + {{14{t_along_y[49]}}, t_along_y};  // S47.16
+  wire signed [61:0]  t_value = t_value_full[61:0];  // S45.16
+  wire signed [61:0]  lane0_0_next = take ? q_value : (emitted ? _add_311[61:0] : lane0_0);
+  wire signed [61:0]  lane0_1_next = take ? red_value : (emitted ? _add_314[61:0] : lane0_1);
+  wire signed [61:0]  lane0_2_next = take ? green_value : (emitted ? _add_317[61:0] : lane0_2);
+  wire signed [61:0]  lane0_3_next = take ? blue_value : (emitted ? _add_320[61:0] : lane0_3);
+  wire signed [61:0]  lane0_4_next = take ? s_value : (emitted ? _add_323[61:0] : lane0_4);
+  wire signed [61:0]  lane0_5_next = take ? t_value : (emitted ? _add_326[61:0] : lane0_5);
   wire                _or_467 = ~pending | take;
   wire                _and_469 = span_valid & _or_467;
   wire        [8:0]   next_span_y_next = _and_469 ? span_data_y : next_span_y;
   wire        [8:0]   next_span_x0_next = _and_469 ? span_data_x0 : next_span_x0;
   wire        [8:0]   next_span_x1_next = _and_469 ? span_data_x1 : next_span_x1;
-  wire signed [59:0]  next_span_look_planes_0_a_next = _and_469 ? span_data_look_planes_0_a : next_span_look_planes_0_a;
+  wire signed [61:0]  next_span_look_planes_0_a_next = _and_469 ? span_data_look_planes_0_a : next_span_look_planes_0_a;
   wire signed [40:0]  next_span_look_planes_0_dx_next = _and_469 ? span_data_look_planes_0_dx : next_span_look_planes_0_dx;
   wire signed [40:0]  next_span_look_planes_0_dy_next = _and_469 ? span_data_look_planes_0_dy : next_span_look_planes_0_dy;
-  wire signed [59:0]  next_span_look_planes_1_a_next = _and_469 ? span_data_look_planes_1_a : next_span_look_planes_1_a;
+  wire signed [61:0]  next_span_look_planes_1_a_next = _and_469 ? span_data_look_planes_1_a : next_span_look_planes_1_a;
   wire signed [40:0]  next_span_look_planes_1_dx_next = _and_469 ? span_data_look_planes_1_dx : next_span_look_planes_1_dx;
   wire signed [40:0]  next_span_look_planes_1_dy_next = _and_469 ? span_data_look_planes_1_dy : next_span_look_planes_1_dy;
-  wire signed [59:0]  next_span_look_planes_2_a_next = _and_469 ? span_data_look_planes_2_a : next_span_look_planes_2_a;
+  wire signed [61:0]  next_span_look_planes_2_a_next = _and_469 ? span_data_look_planes_2_a : next_span_look_planes_2_a;
   wire signed [40:0]  next_span_look_planes_2_dx_next = _and_469 ? span_data_look_planes_2_dx : next_span_look_planes_2_dx;
   wire signed [40:0]  next_span_look_planes_2_dy_next = _and_469 ? span_data_look_planes_2_dy : next_span_look_planes_2_dy;
-  wire signed [59:0]  next_span_look_planes_3_a_next = _and_469 ? span_data_look_planes_3_a : next_span_look_planes_3_a;
+  wire signed [61:0]  next_span_look_planes_3_a_next = _and_469 ? span_data_look_planes_3_a : next_span_look_planes_3_a;
   wire signed [40:0]  next_span_look_planes_3_dx_next = _and_469 ? span_data_look_planes_3_dx : next_span_look_planes_3_dx;
   wire signed [40:0]  next_span_look_planes_3_dy_next = _and_469 ? span_data_look_planes_3_dy : next_span_look_planes_3_dy;
-  wire signed [59:0]  next_span_look_planes_4_a_next = _and_469 ? span_data_look_planes_4_a : next_span_look_planes_4_a;
+  wire signed [61:0]  next_span_look_planes_4_a_next = _and_469 ? span_data_look_planes_4_a : next_span_look_planes_4_a;
   wire signed [40:0]  next_span_look_planes_4_dx_next = _and_469 ? span_data_look_planes_4_dx : next_span_look_planes_4_dx;
   wire signed [40:0]  next_span_look_planes_4_dy_next = _and_469 ? span_data_look_planes_4_dy : next_span_look_planes_4_dy;
-  wire signed [59:0]  next_span_look_planes_5_a_next = _and_469 ? span_data_look_planes_5_a : next_span_look_planes_5_a;
+  wire signed [61:0]  next_span_look_planes_5_a_next = _and_469 ? span_data_look_planes_5_a : next_span_look_planes_5_a;
   wire signed [40:0]  next_span_look_planes_5_dx_next = _and_469 ? span_data_look_planes_5_dx : next_span_look_planes_5_dx;
   wire signed [40:0]  next_span_look_planes_5_dy_next = _and_469 ? span_data_look_planes_5_dy : next_span_look_planes_5_dy;
   wire                next_span_look_shading_textured_next = _and_469 ? span_data_look_shading_textured : next_span_look_shading_textured;
@@ -666,22 +666,22 @@ module colour_filler_gv32 (
       next_span_y <= 9'd0;
       next_span_x0 <= 9'd0;
       next_span_x1 <= 9'd0;
-      next_span_look_planes_0_a <= 60'd0;
+      next_span_look_planes_0_a <= 62'd0;
       next_span_look_planes_0_dx <= 41'd0;
       next_span_look_planes_0_dy <= 41'd0;
-      next_span_look_planes_1_a <= 60'd0;
+      next_span_look_planes_1_a <= 62'd0;
       next_span_look_planes_1_dx <= 41'd0;
       next_span_look_planes_1_dy <= 41'd0;
-      next_span_look_planes_2_a <= 60'd0;
+      next_span_look_planes_2_a <= 62'd0;
       next_span_look_planes_2_dx <= 41'd0;
       next_span_look_planes_2_dy <= 41'd0;
-      next_span_look_planes_3_a <= 60'd0;
+      next_span_look_planes_3_a <= 62'd0;
       next_span_look_planes_3_dx <= 41'd0;
       next_span_look_planes_3_dy <= 41'd0;
-      next_span_look_planes_4_a <= 60'd0;
+      next_span_look_planes_4_a <= 62'd0;
       next_span_look_planes_4_dx <= 41'd0;
       next_span_look_planes_4_dy <= 41'd0;
-      next_span_look_planes_5_a <= 60'd0;
+      next_span_look_planes_5_a <= 62'd0;
       next_span_look_planes_5_dx <= 41'd0;
       next_span_look_planes_5_dy <= 41'd0;
       next_span_look_shading_textured <= 1'd0;
@@ -695,22 +695,22 @@ module colour_filler_gv32 (
       current_y <= 9'd0;
       current_x0 <= 9'd0;
       current_x1 <= 9'd0;
-      current_look_planes_0_a <= 60'd0;
+      current_look_planes_0_a <= 62'd0;
       current_look_planes_0_dx <= 41'd0;
       current_look_planes_0_dy <= 41'd0;
-      current_look_planes_1_a <= 60'd0;
+      current_look_planes_1_a <= 62'd0;
       current_look_planes_1_dx <= 41'd0;
       current_look_planes_1_dy <= 41'd0;
-      current_look_planes_2_a <= 60'd0;
+      current_look_planes_2_a <= 62'd0;
       current_look_planes_2_dx <= 41'd0;
       current_look_planes_2_dy <= 41'd0;
-      current_look_planes_3_a <= 60'd0;
+      current_look_planes_3_a <= 62'd0;
       current_look_planes_3_dx <= 41'd0;
       current_look_planes_3_dy <= 41'd0;
-      current_look_planes_4_a <= 60'd0;
+      current_look_planes_4_a <= 62'd0;
       current_look_planes_4_dx <= 41'd0;
       current_look_planes_4_dy <= 41'd0;
-      current_look_planes_5_a <= 60'd0;
+      current_look_planes_5_a <= 62'd0;
       current_look_planes_5_dx <= 41'd0;
       current_look_planes_5_dy <= 41'd0;
       current_look_shading_textured <= 1'd0;
@@ -722,12 +722,12 @@ module colour_filler_gv32 (
       current_look_shading_texture_bilinear <= 1'd0;
       pair <= 9'd0;
       long_span <= 1'd0;
-      lane0_0 <= 60'd0;
-      lane0_1 <= 60'd0;
-      lane0_2 <= 60'd0;
-      lane0_3 <= 60'd0;
-      lane0_4 <= 60'd0;
-      lane0_5 <= 60'd0;
+      lane0_0 <= 62'd0;
+      lane0_1 <= 62'd0;
+      lane0_2 <= 62'd0;
+      lane0_3 <= 62'd0;
+      lane0_4 <= 62'd0;
+      lane0_5 <= 62'd0;
       upper_next <= 1'd0;
       depth_frame <= 1'd0;
       map_parity <= 1'd0;
@@ -1083,7 +1083,7 @@ module colour_filler_gv32 (
   assign cache_counts_stall_cycles = sampler_counts_stall_cycles;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, depth_out_data_word, depth_tag, depth_clearing, beside_depth_push_ready, beside_depth_pop_valid, beside_depth_pop_data_fragment_0_depth, sampler_texel_data_a, pair_word_full[28:18], _add_305[9], _add_311[60], _add_314[60], _add_317[60], _add_320[60], _add_323[60], _add_326[60], _add_336[32], _add_340[32], _add_347[32], q_value_full[61:60], red_value_full[61:60], green_value_full[61:60], blue_value_full[61:60], s_value_full[61:60], t_value_full[61:60], _add_500[32], modulated_full[16:8], modulated_full_2[16:8], modulated_full_3[16:8], _shr_656[31:1], _shr_661[31:1], _shr_666[31:1], _shr_671[31:1], _shr_676[31:1], _shr_681[31:1], _shr_686[31:1], _shr_691[31:1], _shr_696[31:1], _shr_701[31:1], _shr_706[31:1], _shr_711[31:1], _shr_716[31:1], _shr_721[31:1], _shr_726[31:1], _shr_731[31:1], _shr_736[31:1], _shr_741[31:1], _shr_746[31:1], _shr_751[31:1], _shr_756[31:1], _shr_761[31:1], _shr_766[31:1], _shr_771[31:1], _shr_776[31:1], _shr_781[31:1], _shr_786[31:1], _shr_791[31:1], _shr_796[31:1], _shr_801[31:1], _shr_806[31:1], _mux_813[12:5], _sub_817[32], _add_840[32], _add_862[18], _add_866[32], _add_885[32], _add_898[32], _add_909[13], _add_920[32], _add_945[32], _add_949[32], _add_955[32], 1'b0};
+  wire _unused = &{1'b0, depth_out_data_word, depth_tag, depth_clearing, beside_depth_push_ready, beside_depth_pop_valid, beside_depth_pop_data_fragment_0_depth, sampler_texel_data_a, pair_word_full[28:18], _add_305[9], _add_311[62], _add_314[62], _add_317[62], _add_320[62], _add_323[62], _add_326[62], _add_336[32], _add_340[32], _add_347[32], q_value_full[63:62], red_value_full[63:62], green_value_full[63:62], blue_value_full[63:62], s_value_full[63:62], t_value_full[63:62], _add_500[32], modulated_full[16:8], modulated_full_2[16:8], modulated_full_3[16:8], _shr_656[31:1], _shr_661[31:1], _shr_666[31:1], _shr_671[31:1], _shr_676[31:1], _shr_681[31:1], _shr_686[31:1], _shr_691[31:1], _shr_696[31:1], _shr_701[31:1], _shr_706[31:1], _shr_711[31:1], _shr_716[31:1], _shr_721[31:1], _shr_726[31:1], _shr_731[31:1], _shr_736[31:1], _shr_741[31:1], _shr_746[31:1], _shr_751[31:1], _shr_756[31:1], _shr_761[31:1], _shr_766[31:1], _shr_771[31:1], _shr_776[31:1], _shr_781[31:1], _shr_786[31:1], _shr_791[31:1], _shr_796[31:1], _shr_801[31:1], _shr_806[31:1], _mux_813[12:5], _sub_817[32], _add_840[32], _add_862[18], _add_866[32], _add_885[32], _add_898[32], _add_909[13], _add_920[32], _add_945[32], _add_949[32], _add_955[32], 1'b0};
 
 endmodule
 

@@ -238,6 +238,7 @@ module colour_raster_gv32 (
   wire        [31:0]  fetch_triangle_data_16;
   wire        [31:0]  fetch_triangle_data_17;
   wire        [31:0]  fetch_triangle_data_18;
+  wire        [31:0]  fetch_triangle_data_19;
   wire        [18:0]  fetch_bank_0_addr;
   wire        [31:0]  fetch_bank_0_wdata;
   wire        [3:0]   fetch_bank_0_byte_enable;
@@ -267,28 +268,28 @@ module colour_raster_gv32 (
   wire signed [11:0]  setup_record_data_mid_line;
   wire signed [11:0]  setup_record_data_end_line;
   wire                setup_record_data_long_is_left;
-  wire signed [34:0]  setup_record_data_long_edge_x;
-  wire signed [40:0]  setup_record_data_long_edge_step;
-  wire signed [34:0]  setup_record_data_upper_edge_x;
-  wire signed [40:0]  setup_record_data_upper_edge_step;
-  wire signed [34:0]  setup_record_data_lower_edge_x;
-  wire signed [40:0]  setup_record_data_lower_edge_step;
-  wire signed [59:0]  setup_record_data_planes_0_a;
+  wire signed [36:0]  setup_record_data_long_edge_x;
+  wire signed [44:0]  setup_record_data_long_edge_step;
+  wire signed [36:0]  setup_record_data_upper_edge_x;
+  wire signed [44:0]  setup_record_data_upper_edge_step;
+  wire signed [36:0]  setup_record_data_lower_edge_x;
+  wire signed [44:0]  setup_record_data_lower_edge_step;
+  wire signed [61:0]  setup_record_data_planes_0_a;
   wire signed [40:0]  setup_record_data_planes_0_dx;
   wire signed [40:0]  setup_record_data_planes_0_dy;
-  wire signed [59:0]  setup_record_data_planes_1_a;
+  wire signed [61:0]  setup_record_data_planes_1_a;
   wire signed [40:0]  setup_record_data_planes_1_dx;
   wire signed [40:0]  setup_record_data_planes_1_dy;
-  wire signed [59:0]  setup_record_data_planes_2_a;
+  wire signed [61:0]  setup_record_data_planes_2_a;
   wire signed [40:0]  setup_record_data_planes_2_dx;
   wire signed [40:0]  setup_record_data_planes_2_dy;
-  wire signed [59:0]  setup_record_data_planes_3_a;
+  wire signed [61:0]  setup_record_data_planes_3_a;
   wire signed [40:0]  setup_record_data_planes_3_dx;
   wire signed [40:0]  setup_record_data_planes_3_dy;
-  wire signed [59:0]  setup_record_data_planes_4_a;
+  wire signed [61:0]  setup_record_data_planes_4_a;
   wire signed [40:0]  setup_record_data_planes_4_dx;
   wire signed [40:0]  setup_record_data_planes_4_dy;
-  wire signed [59:0]  setup_record_data_planes_5_a;
+  wire signed [61:0]  setup_record_data_planes_5_a;
   wire signed [40:0]  setup_record_data_planes_5_dx;
   wire signed [40:0]  setup_record_data_planes_5_dy;
   wire                setup_record_data_shading_textured;
@@ -303,22 +304,22 @@ module colour_raster_gv32 (
   wire        [8:0]   walker_span_data_y;
   wire        [8:0]   walker_span_data_x0;
   wire        [8:0]   walker_span_data_x1;
-  wire signed [59:0]  walker_span_data_look_planes_0_a;
+  wire signed [61:0]  walker_span_data_look_planes_0_a;
   wire signed [40:0]  walker_span_data_look_planes_0_dx;
   wire signed [40:0]  walker_span_data_look_planes_0_dy;
-  wire signed [59:0]  walker_span_data_look_planes_1_a;
+  wire signed [61:0]  walker_span_data_look_planes_1_a;
   wire signed [40:0]  walker_span_data_look_planes_1_dx;
   wire signed [40:0]  walker_span_data_look_planes_1_dy;
-  wire signed [59:0]  walker_span_data_look_planes_2_a;
+  wire signed [61:0]  walker_span_data_look_planes_2_a;
   wire signed [40:0]  walker_span_data_look_planes_2_dx;
   wire signed [40:0]  walker_span_data_look_planes_2_dy;
-  wire signed [59:0]  walker_span_data_look_planes_3_a;
+  wire signed [61:0]  walker_span_data_look_planes_3_a;
   wire signed [40:0]  walker_span_data_look_planes_3_dx;
   wire signed [40:0]  walker_span_data_look_planes_3_dy;
-  wire signed [59:0]  walker_span_data_look_planes_4_a;
+  wire signed [61:0]  walker_span_data_look_planes_4_a;
   wire signed [40:0]  walker_span_data_look_planes_4_dx;
   wire signed [40:0]  walker_span_data_look_planes_4_dy;
-  wire signed [59:0]  walker_span_data_look_planes_5_a;
+  wire signed [61:0]  walker_span_data_look_planes_5_a;
   wire signed [40:0]  walker_span_data_look_planes_5_dx;
   wire signed [40:0]  walker_span_data_look_planes_5_dy;
   wire                walker_span_data_look_shading_textured;
@@ -383,103 +384,104 @@ module colour_raster_gv32 (
   wire                latched_keep_depth_next = starting ? control_keep_depth : latched_keep_depth;
   wire                latched_new_textures_next = starting ? control_new_textures : latched_new_textures;
   wire                setup_triangle_valid = fetch_triangle_valid & running;
-  wire        [95:0]  _concat_131 = {fetch_triangle_data_2, fetch_triangle_data_1, fetch_triangle_data_0};
-  wire        [95:0]  _shr_133 = _concat_131 >> 17;
-  wire        [95:0]  _concat_135 = {fetch_triangle_data_3, fetch_triangle_data_2, fetch_triangle_data_1};
-  wire        [95:0]  _shr_136 = _concat_135 >> 2;
-  wire        [95:0]  _shr_138 = _concat_135 >> 28;
-  wire        [95:0]  _shr_141 = {fetch_triangle_data_4, fetch_triangle_data_3, fetch_triangle_data_2} >> 22;
-  wire        [95:0]  _shr_144 = {fetch_triangle_data_5, fetch_triangle_data_4, fetch_triangle_data_3} >> 16;
-  wire        [95:0]  _shr_147 = {fetch_triangle_data_6, fetch_triangle_data_5, fetch_triangle_data_4} >> 10;
-  wire        [95:0]  _concat_149 = {fetch_triangle_data_7, fetch_triangle_data_6, fetch_triangle_data_5};
-  wire        [95:0]  _shr_150 = _concat_149 >> 4;
-  wire        [95:0]  _shr_152 = _concat_149 >> 30;
-  wire        [95:0]  _shr_155 = {fetch_triangle_data_8, fetch_triangle_data_7, fetch_triangle_data_6} >> 15;
-  wire        [95:0]  _concat_157 = {fetch_triangle_data_9, fetch_triangle_data_8, fetch_triangle_data_7};
-  wire        [95:0]  _shr_159 = _concat_157 >> 26;
-  wire        [95:0]  _shr_162 = {fetch_triangle_data_10, fetch_triangle_data_9, fetch_triangle_data_8} >> 20;
-  wire        [95:0]  _shr_165 = {fetch_triangle_data_11, fetch_triangle_data_10, fetch_triangle_data_9} >> 14;
-  wire        [95:0]  _shr_168 = {fetch_triangle_data_12, fetch_triangle_data_11, fetch_triangle_data_10} >> 8;
-  wire        [95:0]  _concat_170 = {fetch_triangle_data_13, fetch_triangle_data_12, fetch_triangle_data_11};
-  wire        [95:0]  _shr_171 = _concat_170 >> 2;
-  wire        [95:0]  _shr_173 = _concat_170 >> 28;
-  wire        [95:0]  _concat_175 = {fetch_triangle_data_14, fetch_triangle_data_13, fetch_triangle_data_12};
-  wire        [95:0]  _shr_176 = _concat_175 >> 13;
-  wire        [95:0]  _shr_178 = _concat_175 >> 30;
-  wire        [95:0]  _shr_181 = {fetch_triangle_data_15, fetch_triangle_data_14, fetch_triangle_data_13} >> 24;
-  wire        [95:0]  _shr_184 = {fetch_triangle_data_16, fetch_triangle_data_15, fetch_triangle_data_14} >> 18;
-  wire        [95:0]  _shr_187 = {fetch_triangle_data_17, fetch_triangle_data_16, fetch_triangle_data_15} >> 12;
-  wire        [95:0]  _shr_190 = {fetch_triangle_data_18, fetch_triangle_data_17, fetch_triangle_data_16} >> 6;
-  wire        [95:0]  _concat_192 = {fetch_triangle_data_18, fetch_triangle_data_18, fetch_triangle_data_17};
-  wire        [95:0]  _shr_194 = _concat_192 >> 26;
-  wire        [95:0]  _shr_196 = _concat_192 >> 27;
-  wire        [95:0]  _concat_198 = {fetch_triangle_data_18, fetch_triangle_data_18, fetch_triangle_data_18};
-  wire        [95:0]  _shr_199 = _concat_198 >> 14;
-  wire        [95:0]  _shr_201 = _concat_198 >> 18;
-  wire        [95:0]  _shr_203 = _concat_198 >> 22;
-  wire        [95:0]  _shr_205 = _concat_198 >> 23;
-  wire        [95:0]  _shr_207 = _concat_198 >> 24;
+  wire        [95:0]  _concat_132 = {fetch_triangle_data_2, fetch_triangle_data_1, fetch_triangle_data_0};
+  wire        [95:0]  _shr_134 = _concat_132 >> 19;
+  wire        [95:0]  _shr_137 = {fetch_triangle_data_3, fetch_triangle_data_2, fetch_triangle_data_1} >> 6;
+  wire        [95:0]  _concat_139 = {fetch_triangle_data_4, fetch_triangle_data_3, fetch_triangle_data_2};
+  wire        [95:0]  _shr_141 = _concat_139 >> 26;
+  wire        [95:0]  _shr_144 = {fetch_triangle_data_5, fetch_triangle_data_4, fetch_triangle_data_3} >> 20;
+  wire        [95:0]  _shr_147 = {fetch_triangle_data_6, fetch_triangle_data_5, fetch_triangle_data_4} >> 14;
+  wire        [95:0]  _shr_150 = {fetch_triangle_data_7, fetch_triangle_data_6, fetch_triangle_data_5} >> 8;
+  wire        [95:0]  _concat_152 = {fetch_triangle_data_8, fetch_triangle_data_7, fetch_triangle_data_6};
+  wire        [95:0]  _shr_153 = _concat_152 >> 2;
+  wire        [95:0]  _shr_155 = _concat_152 >> 21;
+  wire        [95:0]  _shr_158 = {fetch_triangle_data_9, fetch_triangle_data_8, fetch_triangle_data_7} >> 8;
+  wire        [95:0]  _concat_160 = {fetch_triangle_data_10, fetch_triangle_data_9, fetch_triangle_data_8};
+  wire        [95:0]  _shr_161 = _concat_160 >> 2;
+  wire        [95:0]  _shr_163 = _concat_160 >> 28;
+  wire        [95:0]  _shr_166 = {fetch_triangle_data_11, fetch_triangle_data_10, fetch_triangle_data_9} >> 22;
+  wire        [95:0]  _shr_169 = {fetch_triangle_data_12, fetch_triangle_data_11, fetch_triangle_data_10} >> 16;
+  wire        [95:0]  _shr_172 = {fetch_triangle_data_13, fetch_triangle_data_12, fetch_triangle_data_11} >> 10;
+  wire        [95:0]  _concat_174 = {fetch_triangle_data_14, fetch_triangle_data_13, fetch_triangle_data_12};
+  wire        [95:0]  _shr_175 = _concat_174 >> 4;
+  wire        [95:0]  _shr_177 = _concat_174 >> 23;
+  wire        [95:0]  _shr_180 = {fetch_triangle_data_15, fetch_triangle_data_14, fetch_triangle_data_13} >> 10;
+  wire        [95:0]  _concat_182 = {fetch_triangle_data_16, fetch_triangle_data_15, fetch_triangle_data_14};
+  wire        [95:0]  _shr_183 = _concat_182 >> 4;
+  wire        [95:0]  _shr_185 = _concat_182 >> 30;
+  wire        [95:0]  _shr_188 = {fetch_triangle_data_17, fetch_triangle_data_16, fetch_triangle_data_15} >> 24;
+  wire        [95:0]  _shr_191 = {fetch_triangle_data_18, fetch_triangle_data_17, fetch_triangle_data_16} >> 18;
+  wire        [95:0]  _shr_194 = {fetch_triangle_data_19, fetch_triangle_data_18, fetch_triangle_data_17} >> 12;
+  wire        [95:0]  _concat_196 = {fetch_triangle_data_19, fetch_triangle_data_19, fetch_triangle_data_18};
+  wire        [95:0]  _shr_197 = _concat_196 >> 6;
+  wire        [95:0]  _shr_199 = _concat_196 >> 7;
+  wire        [95:0]  _shr_201 = _concat_196 >> 26;
+  wire        [95:0]  _shr_203 = _concat_196 >> 30;
+  wire        [95:0]  _concat_205 = {fetch_triangle_data_19, fetch_triangle_data_19, fetch_triangle_data_19};
+  wire        [95:0]  _shr_206 = _concat_205 >> 2;
+  wire        [95:0]  _shr_208 = _concat_205 >> 3;
+  wire        [95:0]  _shr_210 = _concat_205 >> 4;
   wire                fetch_triangle_ready = setup_triangle_ready & running;
   wire                record_out = setup_record_valid & walker_record_ready;
-  wire        [16:0]  _add_282 = {1'b0, records_out} + 17'd1;
-  wire        [15:0]  records_out_next = record_out ? _add_282[15:0] : (starting ? 16'd0 : records_out);
-  wire                _and_289 = ((running & ~frame_start) & fetch_done) & (records_out == latched_triangles);
-  wire                all_spans = _and_289 & walker_idle;
+  wire        [16:0]  _add_285 = {1'b0, records_out} + 17'd1;
+  wire        [15:0]  records_out_next = record_out ? _add_285[15:0] : (starting ? 16'd0 : records_out);
+  wire                _and_292 = ((running & ~frame_start) & fetch_done) & (records_out == latched_triangles);
+  wire                all_spans = _and_292 & walker_idle;
   wire                fetch_bank_free_1 = ~(filler_texture_bank_read | filler_texture_bank_write);
   wire                fetch_bank_free_2 = ~(filler_depth_bank_read | filler_depth_bank_write);
   wire                fetch_bank_free_3 = ~(filler_colour_bank_read | filler_colour_bank_write);
   wire                finished = all_spans & filler_idle;
   wire        [1:0]   state_next = finished ? DONE : (starting ? RUN : state);
   wire                done = starting ? 1'd0 : counts_done;
-  wire        [31:0]  _mux_363 = starting ? 32'd0 : counts_cycles;
-  wire        [31:0]  _mux_364 = starting ? 32'd0 : counts_triangles;
-  wire        [31:0]  _mux_365 = starting ? 32'd0 : counts_records;
-  wire        [31:0]  _mux_366 = starting ? 32'd0 : counts_fetch_busy;
-  wire        [31:0]  _mux_367 = starting ? 32'd0 : counts_fetch_stalled;
-  wire        [31:0]  _mux_368 = starting ? 32'd0 : counts_fetch_idle;
-  wire        [31:0]  _mux_369 = starting ? 32'd0 : counts_setup_busy;
-  wire        [31:0]  _mux_370 = starting ? 32'd0 : counts_setup_stalled;
-  wire        [31:0]  _mux_371 = starting ? 32'd0 : counts_setup_idle;
-  wire        [31:0]  _mux_372 = starting ? 32'd0 : counts_walk_busy;
-  wire        [31:0]  _mux_373 = starting ? 32'd0 : counts_walk_stalled;
-  wire        [31:0]  _mux_374 = starting ? 32'd0 : counts_walk_idle;
-  wire        [31:0]  _mux_375 = starting ? 32'd0 : counts_fill_busy;
+  wire        [31:0]  _mux_366 = starting ? 32'd0 : counts_cycles;
+  wire        [31:0]  _mux_367 = starting ? 32'd0 : counts_triangles;
+  wire        [31:0]  _mux_368 = starting ? 32'd0 : counts_records;
+  wire        [31:0]  _mux_369 = starting ? 32'd0 : counts_fetch_busy;
+  wire        [31:0]  _mux_370 = starting ? 32'd0 : counts_fetch_stalled;
+  wire        [31:0]  _mux_371 = starting ? 32'd0 : counts_fetch_idle;
+  wire        [31:0]  _mux_372 = starting ? 32'd0 : counts_setup_busy;
+  wire        [31:0]  _mux_373 = starting ? 32'd0 : counts_setup_stalled;
+  wire        [31:0]  _mux_374 = starting ? 32'd0 : counts_setup_idle;
+  wire        [31:0]  _mux_375 = starting ? 32'd0 : counts_walk_busy;
+  wire        [31:0]  _mux_376 = starting ? 32'd0 : counts_walk_stalled;
+  wire        [31:0]  _mux_377 = starting ? 32'd0 : counts_walk_idle;
+  wire        [31:0]  _mux_378 = starting ? 32'd0 : counts_fill_busy;
   wire        [31:0]  fill_stalled = starting ? 32'd0 : counts_fill_stalled;
-  wire        [31:0]  _mux_377 = starting ? 32'd0 : counts_fill_idle;
-  wire        [32:0]  _add_402 = {1'b0, _mux_363} + 33'd1;
-  wire        [31:0]  cycles = running ? _add_402[31:0] : _mux_363;
-  wire        [32:0]  _add_407 = {1'b0, _mux_364} + 33'd1;
-  wire        [31:0]  triangles = (setup_triangle_valid & setup_triangle_ready) ? _add_407[31:0] : _mux_364;
-  wire        [32:0]  _add_412 = {1'b0, _mux_365} + 33'd1;
-  wire        [31:0]  records = (record_out & setup_record_data_valid) ? _add_412[31:0] : _mux_365;
-  wire                _and_416 = fetch_triangle_valid & ~fetch_triangle_ready;
-  wire                _or_417 = fetch_busy | fetch_triangle_valid;
-  wire        [32:0]  _add_422 = {1'b0, _mux_366} + 33'd1;
-  wire        [31:0]  fetch_busy_2 = ((running & _or_417) & ~_and_416) ? _add_422[31:0] : _mux_366;
-  wire        [32:0]  _add_427 = {1'b0, _mux_367} + 33'd1;
-  wire        [31:0]  fetch_stalled = (running & _and_416) ? _add_427[31:0] : _mux_367;
-  wire        [32:0]  _add_434 = {1'b0, _mux_368} + 33'd1;
-  wire        [31:0]  fetch_idle = ((running & ~_or_417) & ~_and_416) ? _add_434[31:0] : _mux_368;
-  wire                _and_438 = setup_record_valid & ~walker_record_ready;
-  wire                _or_440 = ~setup_triangle_ready | setup_record_valid;
-  wire        [32:0]  _add_445 = {1'b0, _mux_369} + 33'd1;
-  wire        [31:0]  setup_busy = ((running & _or_440) & ~_and_438) ? _add_445[31:0] : _mux_369;
-  wire        [32:0]  _add_450 = {1'b0, _mux_370} + 33'd1;
-  wire        [31:0]  setup_stalled = (running & _and_438) ? _add_450[31:0] : _mux_370;
-  wire        [32:0]  _add_457 = {1'b0, _mux_371} + 33'd1;
-  wire        [31:0]  setup_idle = ((running & ~_or_440) & ~_and_438) ? _add_457[31:0] : _mux_371;
-  wire                _and_461 = walker_span_valid & ~filler_span_ready;
-  wire        [32:0]  _add_467 = {1'b0, _mux_372} + 33'd1;
-  wire        [31:0]  walk_busy = ((running & ~walker_idle) & ~_and_461) ? _add_467[31:0] : _mux_372;
-  wire        [32:0]  _add_472 = {1'b0, _mux_373} + 33'd1;
-  wire        [31:0]  walk_stalled = (running & _and_461) ? _add_472[31:0] : _mux_373;
-  wire                _and_477 = (running & ~(~walker_idle)) & ~_and_461;
-  wire        [32:0]  _add_479 = {1'b0, _mux_374} + 33'd1;
-  wire        [31:0]  walk_idle = _and_477 ? _add_479[31:0] : _mux_374;
-  wire        [32:0]  _add_485 = {1'b0, _mux_375} + 33'd1;
-  wire        [31:0]  fill_busy = (running & ~filler_idle) ? _add_485[31:0] : _mux_375;
-  wire        [32:0]  _add_494 = {1'b0, _mux_377} + 33'd1;
-  wire        [31:0]  fill_idle = (running & ~(~filler_idle)) ? _add_494[31:0] : _mux_377;
+  wire        [31:0]  _mux_380 = starting ? 32'd0 : counts_fill_idle;
+  wire        [32:0]  _add_405 = {1'b0, _mux_366} + 33'd1;
+  wire        [31:0]  cycles = running ? _add_405[31:0] : _mux_366;
+  wire        [32:0]  _add_410 = {1'b0, _mux_367} + 33'd1;
+  wire        [31:0]  triangles = (setup_triangle_valid & setup_triangle_ready) ? _add_410[31:0] : _mux_367;
+  wire        [32:0]  _add_415 = {1'b0, _mux_368} + 33'd1;
+  wire        [31:0]  records = (record_out & setup_record_data_valid) ? _add_415[31:0] : _mux_368;
+  wire                _and_419 = fetch_triangle_valid & ~fetch_triangle_ready;
+  wire                _or_420 = fetch_busy | fetch_triangle_valid;
+  wire        [32:0]  _add_425 = {1'b0, _mux_369} + 33'd1;
+  wire        [31:0]  fetch_busy_2 = ((running & _or_420) & ~_and_419) ? _add_425[31:0] : _mux_369;
+  wire        [32:0]  _add_430 = {1'b0, _mux_370} + 33'd1;
+  wire        [31:0]  fetch_stalled = (running & _and_419) ? _add_430[31:0] : _mux_370;
+  wire        [32:0]  _add_437 = {1'b0, _mux_371} + 33'd1;
+  wire        [31:0]  fetch_idle = ((running & ~_or_420) & ~_and_419) ? _add_437[31:0] : _mux_371;
+  wire                _and_441 = setup_record_valid & ~walker_record_ready;
+  wire                _or_443 = ~setup_triangle_ready | setup_record_valid;
+  wire        [32:0]  _add_448 = {1'b0, _mux_372} + 33'd1;
+  wire        [31:0]  setup_busy = ((running & _or_443) & ~_and_441) ? _add_448[31:0] : _mux_372;
+  wire        [32:0]  _add_453 = {1'b0, _mux_373} + 33'd1;
+  wire        [31:0]  setup_stalled = (running & _and_441) ? _add_453[31:0] : _mux_373;
+  wire        [32:0]  _add_460 = {1'b0, _mux_374} + 33'd1;
+  wire        [31:0]  setup_idle = ((running & ~_or_443) & ~_and_441) ? _add_460[31:0] : _mux_374;
+  wire                _and_464 = walker_span_valid & ~filler_span_ready;
+  wire        [32:0]  _add_470 = {1'b0, _mux_375} + 33'd1;
+  wire        [31:0]  walk_busy = ((running & ~walker_idle) & ~_and_464) ? _add_470[31:0] : _mux_375;
+  wire        [32:0]  _add_475 = {1'b0, _mux_376} + 33'd1;
+  wire        [31:0]  walk_stalled = (running & _and_464) ? _add_475[31:0] : _mux_376;
+  wire                _and_480 = (running & ~(~walker_idle)) & ~_and_464;
+  wire        [32:0]  _add_482 = {1'b0, _mux_377} + 33'd1;
+  wire        [31:0]  walk_idle = _and_480 ? _add_482[31:0] : _mux_377;
+  wire        [32:0]  _add_488 = {1'b0, _mux_378} + 33'd1;
+  wire        [31:0]  fill_busy = (running & ~filler_idle) ? _add_488[31:0] : _mux_378;
+  wire        [32:0]  _add_497 = {1'b0, _mux_380} + 33'd1;
+  wire        [31:0]  fill_idle = (running & ~(~filler_idle)) ? _add_497[31:0] : _mux_380;
   wire signed [32:0]  texels_hits_full = {1'b0, filler_cache_counts_hits} - {1'b0, texels_at_start_hits};
   wire        [31:0]  texels_hits = texels_hits_full[31:0];
   wire signed [32:0]  texels_misses_full = {1'b0, filler_cache_counts_misses} - {1'b0, texels_at_start_misses};
@@ -642,6 +644,7 @@ module colour_raster_gv32 (
     .triangle_data_16   (fetch_triangle_data_16),
     .triangle_data_17   (fetch_triangle_data_17),
     .triangle_data_18   (fetch_triangle_data_18),
+    .triangle_data_19   (fetch_triangle_data_19),
     .bank_0_addr        (fetch_bank_0_addr),
     .bank_0_wdata       (fetch_bank_0_wdata),
     .bank_0_byte_enable (fetch_bank_0_byte_enable),
@@ -670,37 +673,37 @@ module colour_raster_gv32 (
     .clk                                       (clk),
     .rst                                       (rst),
     .triangle_valid                            (setup_triangle_valid),
-    .triangle_data_v0_x                        (_concat_131[16:0]),
-    .triangle_data_v0_y                        (_shr_133[16:0]),
-    .triangle_data_v0_a_0                      (_shr_136[25:0]),
-    .triangle_data_v0_a_1                      (_shr_138[25:0]),
+    .triangle_data_v0_x                        (_concat_132[18:0]),
+    .triangle_data_v0_y                        (_shr_134[18:0]),
+    .triangle_data_v0_a_0                      (_shr_137[25:0]),
+    .triangle_data_v0_a_1                      (_concat_139[25:0]),
     .triangle_data_v0_a_2                      (_shr_141[25:0]),
     .triangle_data_v0_a_3                      (_shr_144[25:0]),
     .triangle_data_v0_a_4                      (_shr_147[25:0]),
     .triangle_data_v0_a_5                      (_shr_150[25:0]),
-    .triangle_data_v1_x                        (_shr_152[16:0]),
-    .triangle_data_v1_y                        (_shr_155[16:0]),
-    .triangle_data_v1_a_0                      (_concat_157[25:0]),
-    .triangle_data_v1_a_1                      (_shr_159[25:0]),
-    .triangle_data_v1_a_2                      (_shr_162[25:0]),
-    .triangle_data_v1_a_3                      (_shr_165[25:0]),
-    .triangle_data_v1_a_4                      (_shr_168[25:0]),
-    .triangle_data_v1_a_5                      (_shr_171[25:0]),
-    .triangle_data_v2_x                        (_shr_173[16:0]),
-    .triangle_data_v2_y                        (_shr_176[16:0]),
-    .triangle_data_v2_a_0                      (_shr_178[25:0]),
-    .triangle_data_v2_a_1                      (_shr_181[25:0]),
-    .triangle_data_v2_a_2                      (_shr_184[25:0]),
-    .triangle_data_v2_a_3                      (_shr_187[25:0]),
-    .triangle_data_v2_a_4                      (_shr_190[25:0]),
-    .triangle_data_v2_a_5                      (_concat_192[25:0]),
-    .triangle_data_shading_textured            (_shr_194[0]),
-    .triangle_data_shading_texture_base        (_shr_196[18:0]),
-    .triangle_data_shading_texture_log2_width  (_shr_199[3:0]),
-    .triangle_data_shading_texture_log2_height (_shr_201[3:0]),
-    .triangle_data_shading_texture_clamp_u     (_shr_203[0]),
-    .triangle_data_shading_texture_clamp_v     (_shr_205[0]),
-    .triangle_data_shading_texture_bilinear    (_shr_207[0]),
+    .triangle_data_v1_x                        (_shr_153[18:0]),
+    .triangle_data_v1_y                        (_shr_155[18:0]),
+    .triangle_data_v1_a_0                      (_shr_158[25:0]),
+    .triangle_data_v1_a_1                      (_shr_161[25:0]),
+    .triangle_data_v1_a_2                      (_shr_163[25:0]),
+    .triangle_data_v1_a_3                      (_shr_166[25:0]),
+    .triangle_data_v1_a_4                      (_shr_169[25:0]),
+    .triangle_data_v1_a_5                      (_shr_172[25:0]),
+    .triangle_data_v2_x                        (_shr_175[18:0]),
+    .triangle_data_v2_y                        (_shr_177[18:0]),
+    .triangle_data_v2_a_0                      (_shr_180[25:0]),
+    .triangle_data_v2_a_1                      (_shr_183[25:0]),
+    .triangle_data_v2_a_2                      (_shr_185[25:0]),
+    .triangle_data_v2_a_3                      (_shr_188[25:0]),
+    .triangle_data_v2_a_4                      (_shr_191[25:0]),
+    .triangle_data_v2_a_5                      (_shr_194[25:0]),
+    .triangle_data_shading_textured            (_shr_197[0]),
+    .triangle_data_shading_texture_base        (_shr_199[18:0]),
+    .triangle_data_shading_texture_log2_width  (_shr_201[3:0]),
+    .triangle_data_shading_texture_log2_height (_shr_203[3:0]),
+    .triangle_data_shading_texture_clamp_u     (_shr_206[0]),
+    .triangle_data_shading_texture_clamp_v     (_shr_208[0]),
+    .triangle_data_shading_texture_bilinear    (_shr_210[0]),
     .record_ready                              (walker_record_ready),
     .triangle_ready                            (setup_triangle_ready),
     .record_valid                              (setup_record_valid),
@@ -959,7 +962,7 @@ module colour_raster_gv32 (
   assign bank_3_read = fetch_bank_3_read ? fetch_bank_3_read : filler_colour_bank_read;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _shr_133[95:17], _shr_136[95:26], _shr_138[95:26], _shr_141[95:26], _shr_144[95:26], _shr_147[95:26], _shr_150[95:26], _shr_152[95:17], _shr_155[95:17], _shr_159[95:26], _shr_162[95:26], _shr_165[95:26], _shr_168[95:26], _shr_171[95:26], _shr_173[95:17], _shr_176[95:17], _shr_178[95:26], _shr_181[95:26], _shr_184[95:26], _shr_187[95:26], _shr_190[95:26], _shr_194[95:1], _shr_196[95:19], _shr_199[95:4], _shr_201[95:4], _shr_203[95:1], _shr_205[95:1], _shr_207[95:1], _add_282[16], _add_402[32], _add_407[32], _add_412[32], _add_422[32], _add_427[32], _add_434[32], _add_445[32], _add_450[32], _add_457[32], _add_467[32], _add_472[32], _add_479[32], _add_485[32], _add_494[32], texels_hits_full[32], texels_misses_full[32], texels_refills_full[32], texels_stall_cycles_full[32], 1'b0};
+  wire _unused = &{1'b0, _shr_134[95:19], _shr_137[95:26], _shr_141[95:26], _shr_144[95:26], _shr_147[95:26], _shr_150[95:26], _shr_153[95:19], _shr_155[95:19], _shr_158[95:26], _shr_161[95:26], _shr_163[95:26], _shr_166[95:26], _shr_169[95:26], _shr_172[95:26], _shr_175[95:19], _shr_177[95:19], _shr_180[95:26], _shr_183[95:26], _shr_185[95:26], _shr_188[95:26], _shr_191[95:26], _shr_194[95:26], _shr_197[95:1], _shr_199[95:19], _shr_201[95:4], _shr_203[95:4], _shr_206[95:1], _shr_208[95:1], _shr_210[95:1], _add_285[16], _add_405[32], _add_410[32], _add_415[32], _add_425[32], _add_430[32], _add_437[32], _add_448[32], _add_453[32], _add_460[32], _add_470[32], _add_475[32], _add_482[32], _add_488[32], _add_497[32], texels_hits_full[32], texels_misses_full[32], texels_refills_full[32], texels_stall_cycles_full[32], 1'b0};
 
 endmodule
 

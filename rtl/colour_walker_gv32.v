@@ -14,28 +14,28 @@
 //   input  record_data_mid_line                        sint<12> S11.0
 //   input  record_data_end_line                        sint<12> S11.0
 //   input  record_data_long_is_left                    uint<1> U1.0
-//   input  record_data_long_edge_x                     sfixed<35,13> S12.22
-//   input  record_data_long_edge_step                  sfixed<41,19> S18.22
-//   input  record_data_upper_edge_x                    sfixed<35,13> S12.22
-//   input  record_data_upper_edge_step                 sfixed<41,19> S18.22
-//   input  record_data_lower_edge_x                    sfixed<35,13> S12.22
-//   input  record_data_lower_edge_step                 sfixed<41,19> S18.22
-//   input  record_data_planes_0_a                      sfixed<60,44> S43.16
+//   input  record_data_long_edge_x                     sfixed<37,13> S12.24
+//   input  record_data_long_edge_step                  sfixed<45,21> S20.24
+//   input  record_data_upper_edge_x                    sfixed<37,13> S12.24
+//   input  record_data_upper_edge_step                 sfixed<45,21> S20.24
+//   input  record_data_lower_edge_x                    sfixed<37,13> S12.24
+//   input  record_data_lower_edge_step                 sfixed<45,21> S20.24
+//   input  record_data_planes_0_a                      sfixed<62,46> S45.16
 //   input  record_data_planes_0_dx                     sfixed<41,25> S24.16
 //   input  record_data_planes_0_dy                     sfixed<41,25> S24.16
-//   input  record_data_planes_1_a                      sfixed<60,44> S43.16
+//   input  record_data_planes_1_a                      sfixed<62,46> S45.16
 //   input  record_data_planes_1_dx                     sfixed<41,25> S24.16
 //   input  record_data_planes_1_dy                     sfixed<41,25> S24.16
-//   input  record_data_planes_2_a                      sfixed<60,44> S43.16
+//   input  record_data_planes_2_a                      sfixed<62,46> S45.16
 //   input  record_data_planes_2_dx                     sfixed<41,25> S24.16
 //   input  record_data_planes_2_dy                     sfixed<41,25> S24.16
-//   input  record_data_planes_3_a                      sfixed<60,44> S43.16
+//   input  record_data_planes_3_a                      sfixed<62,46> S45.16
 //   input  record_data_planes_3_dx                     sfixed<41,25> S24.16
 //   input  record_data_planes_3_dy                     sfixed<41,25> S24.16
-//   input  record_data_planes_4_a                      sfixed<60,44> S43.16
+//   input  record_data_planes_4_a                      sfixed<62,46> S45.16
 //   input  record_data_planes_4_dx                     sfixed<41,25> S24.16
 //   input  record_data_planes_4_dy                     sfixed<41,25> S24.16
-//   input  record_data_planes_5_a                      sfixed<60,44> S43.16
+//   input  record_data_planes_5_a                      sfixed<62,46> S45.16
 //   input  record_data_planes_5_dx                     sfixed<41,25> S24.16
 //   input  record_data_planes_5_dy                     sfixed<41,25> S24.16
 //   input  record_data_shading_textured                uint<1> U1.0
@@ -51,22 +51,22 @@
 //   output span_data_y                                 uint<9> U9.0
 //   output span_data_x0                                uint<9> U9.0
 //   output span_data_x1                                uint<9> U9.0
-//   output span_data_look_planes_0_a                   sfixed<60,44> S43.16
+//   output span_data_look_planes_0_a                   sfixed<62,46> S45.16
 //   output span_data_look_planes_0_dx                  sfixed<41,25> S24.16
 //   output span_data_look_planes_0_dy                  sfixed<41,25> S24.16
-//   output span_data_look_planes_1_a                   sfixed<60,44> S43.16
+//   output span_data_look_planes_1_a                   sfixed<62,46> S45.16
 //   output span_data_look_planes_1_dx                  sfixed<41,25> S24.16
 //   output span_data_look_planes_1_dy                  sfixed<41,25> S24.16
-//   output span_data_look_planes_2_a                   sfixed<60,44> S43.16
+//   output span_data_look_planes_2_a                   sfixed<62,46> S45.16
 //   output span_data_look_planes_2_dx                  sfixed<41,25> S24.16
 //   output span_data_look_planes_2_dy                  sfixed<41,25> S24.16
-//   output span_data_look_planes_3_a                   sfixed<60,44> S43.16
+//   output span_data_look_planes_3_a                   sfixed<62,46> S45.16
 //   output span_data_look_planes_3_dx                  sfixed<41,25> S24.16
 //   output span_data_look_planes_3_dy                  sfixed<41,25> S24.16
-//   output span_data_look_planes_4_a                   sfixed<60,44> S43.16
+//   output span_data_look_planes_4_a                   sfixed<62,46> S45.16
 //   output span_data_look_planes_4_dx                  sfixed<41,25> S24.16
 //   output span_data_look_planes_4_dy                  sfixed<41,25> S24.16
-//   output span_data_look_planes_5_a                   sfixed<60,44> S43.16
+//   output span_data_look_planes_5_a                   sfixed<62,46> S45.16
 //   output span_data_look_planes_5_dx                  sfixed<41,25> S24.16
 //   output span_data_look_planes_5_dy                  sfixed<41,25> S24.16
 //   output span_data_look_shading_textured             uint<1> U1.0
@@ -78,7 +78,7 @@
 //   output span_data_look_shading_texture_bilinear     uint<1> U1.0
 //   output idle                                        uint<1> U1.0
 //
-// State: 1293 register bits.
+// State: 1329 register bits.
 // ==============================================================================
 `default_nettype none
 
@@ -91,28 +91,28 @@ module colour_walker_gv32 (
   input  wire signed [11:0]  record_data_mid_line,
   input  wire signed [11:0]  record_data_end_line,
   input  wire                record_data_long_is_left,
-  input  wire signed [34:0]  record_data_long_edge_x,
-  input  wire signed [40:0]  record_data_long_edge_step,
-  input  wire signed [34:0]  record_data_upper_edge_x,
-  input  wire signed [40:0]  record_data_upper_edge_step,
-  input  wire signed [34:0]  record_data_lower_edge_x,
-  input  wire signed [40:0]  record_data_lower_edge_step,
-  input  wire signed [59:0]  record_data_planes_0_a,
+  input  wire signed [36:0]  record_data_long_edge_x,
+  input  wire signed [44:0]  record_data_long_edge_step,
+  input  wire signed [36:0]  record_data_upper_edge_x,
+  input  wire signed [44:0]  record_data_upper_edge_step,
+  input  wire signed [36:0]  record_data_lower_edge_x,
+  input  wire signed [44:0]  record_data_lower_edge_step,
+  input  wire signed [61:0]  record_data_planes_0_a,
   input  wire signed [40:0]  record_data_planes_0_dx,
   input  wire signed [40:0]  record_data_planes_0_dy,
-  input  wire signed [59:0]  record_data_planes_1_a,
+  input  wire signed [61:0]  record_data_planes_1_a,
   input  wire signed [40:0]  record_data_planes_1_dx,
   input  wire signed [40:0]  record_data_planes_1_dy,
-  input  wire signed [59:0]  record_data_planes_2_a,
+  input  wire signed [61:0]  record_data_planes_2_a,
   input  wire signed [40:0]  record_data_planes_2_dx,
   input  wire signed [40:0]  record_data_planes_2_dy,
-  input  wire signed [59:0]  record_data_planes_3_a,
+  input  wire signed [61:0]  record_data_planes_3_a,
   input  wire signed [40:0]  record_data_planes_3_dx,
   input  wire signed [40:0]  record_data_planes_3_dy,
-  input  wire signed [59:0]  record_data_planes_4_a,
+  input  wire signed [61:0]  record_data_planes_4_a,
   input  wire signed [40:0]  record_data_planes_4_dx,
   input  wire signed [40:0]  record_data_planes_4_dy,
-  input  wire signed [59:0]  record_data_planes_5_a,
+  input  wire signed [61:0]  record_data_planes_5_a,
   input  wire signed [40:0]  record_data_planes_5_dx,
   input  wire signed [40:0]  record_data_planes_5_dy,
   input  wire                record_data_shading_textured,
@@ -128,22 +128,22 @@ module colour_walker_gv32 (
   output wire        [8:0]   span_data_y,
   output wire        [8:0]   span_data_x0,
   output wire        [8:0]   span_data_x1,
-  output wire signed [59:0]  span_data_look_planes_0_a,
+  output wire signed [61:0]  span_data_look_planes_0_a,
   output wire signed [40:0]  span_data_look_planes_0_dx,
   output wire signed [40:0]  span_data_look_planes_0_dy,
-  output wire signed [59:0]  span_data_look_planes_1_a,
+  output wire signed [61:0]  span_data_look_planes_1_a,
   output wire signed [40:0]  span_data_look_planes_1_dx,
   output wire signed [40:0]  span_data_look_planes_1_dy,
-  output wire signed [59:0]  span_data_look_planes_2_a,
+  output wire signed [61:0]  span_data_look_planes_2_a,
   output wire signed [40:0]  span_data_look_planes_2_dx,
   output wire signed [40:0]  span_data_look_planes_2_dy,
-  output wire signed [59:0]  span_data_look_planes_3_a,
+  output wire signed [61:0]  span_data_look_planes_3_a,
   output wire signed [40:0]  span_data_look_planes_3_dx,
   output wire signed [40:0]  span_data_look_planes_3_dy,
-  output wire signed [59:0]  span_data_look_planes_4_a,
+  output wire signed [61:0]  span_data_look_planes_4_a,
   output wire signed [40:0]  span_data_look_planes_4_dx,
   output wire signed [40:0]  span_data_look_planes_4_dy,
-  output wire signed [59:0]  span_data_look_planes_5_a,
+  output wire signed [61:0]  span_data_look_planes_5_a,
   output wire signed [40:0]  span_data_look_planes_5_dx,
   output wire signed [40:0]  span_data_look_planes_5_dy,
   output wire                span_data_look_shading_textured,
@@ -162,28 +162,28 @@ module colour_walker_gv32 (
   reg  signed [11:0]  current_mid_line;
   reg  signed [11:0]  current_end_line;
   reg                 current_long_is_left;
-  reg  signed [34:0]  current_long_edge_x;  // S12.22
-  reg  signed [40:0]  current_long_edge_step;  // S18.22
-  reg  signed [34:0]  current_upper_edge_x;  // S12.22
-  reg  signed [40:0]  current_upper_edge_step;  // S18.22
-  reg  signed [34:0]  current_lower_edge_x;  // S12.22
-  reg  signed [40:0]  current_lower_edge_step;  // S18.22
-  reg  signed [59:0]  current_planes_0_a;  // S43.16
+  reg  signed [36:0]  current_long_edge_x;  // S12.24
+  reg  signed [44:0]  current_long_edge_step;  // S20.24
+  reg  signed [36:0]  current_upper_edge_x;  // S12.24
+  reg  signed [44:0]  current_upper_edge_step;  // S20.24
+  reg  signed [36:0]  current_lower_edge_x;  // S12.24
+  reg  signed [44:0]  current_lower_edge_step;  // S20.24
+  reg  signed [61:0]  current_planes_0_a;  // S45.16
   reg  signed [40:0]  current_planes_0_dx;  // S24.16
   reg  signed [40:0]  current_planes_0_dy;  // S24.16
-  reg  signed [59:0]  current_planes_1_a;  // S43.16
+  reg  signed [61:0]  current_planes_1_a;  // S45.16
   reg  signed [40:0]  current_planes_1_dx;  // S24.16
   reg  signed [40:0]  current_planes_1_dy;  // S24.16
-  reg  signed [59:0]  current_planes_2_a;  // S43.16
+  reg  signed [61:0]  current_planes_2_a;  // S45.16
   reg  signed [40:0]  current_planes_2_dx;  // S24.16
   reg  signed [40:0]  current_planes_2_dy;  // S24.16
-  reg  signed [59:0]  current_planes_3_a;  // S43.16
+  reg  signed [61:0]  current_planes_3_a;  // S45.16
   reg  signed [40:0]  current_planes_3_dx;  // S24.16
   reg  signed [40:0]  current_planes_3_dy;  // S24.16
-  reg  signed [59:0]  current_planes_4_a;  // S43.16
+  reg  signed [61:0]  current_planes_4_a;  // S45.16
   reg  signed [40:0]  current_planes_4_dx;  // S24.16
   reg  signed [40:0]  current_planes_4_dy;  // S24.16
-  reg  signed [59:0]  current_planes_5_a;  // S43.16
+  reg  signed [61:0]  current_planes_5_a;  // S45.16
   reg  signed [40:0]  current_planes_5_dx;  // S24.16
   reg  signed [40:0]  current_planes_5_dy;  // S24.16
   reg                 current_shading_textured;
@@ -194,62 +194,62 @@ module colour_walker_gv32 (
   reg                 current_shading_texture_clamp_v;
   reg                 current_shading_texture_bilinear;
   reg  signed [11:0]  walk_y;
-  reg  signed [34:0]  walk_long_x;  // S12.22
-  reg  signed [34:0]  walk_short_x;  // S12.22
+  reg  signed [36:0]  walk_long_x;  // S12.24
+  reg  signed [36:0]  walk_short_x;  // S12.24
   reg                 walk_on_lower;
-  reg  signed [59:0]  walk_c;  // S43.16
+  reg  signed [61:0]  walk_c;  // S45.16
   reg                 busy;
 
   // ---- combinational logic ----
-  wire signed [34:0]  _mux_80 = current_long_is_left ? walk_long_x : walk_short_x;  // S12.22
-  wire signed [34:0]  _mux_81 = current_long_is_left ? walk_short_x : walk_long_x;  // S12.22
-  wire signed [35:0]  _sub_85 = {_mux_80[34], _mux_80} - 36'h200000;
-  wire signed [36:0]  _shr_90 = $signed({_sub_85[35], _sub_85} + 37'h3fffff) >>> 22;
-  wire signed [35:0]  _sub_92 = {_mux_81[34], _mux_81} - 36'h200000;
-  wire signed [36:0]  _shr_95 = $signed({_sub_92[35], _sub_92} + 37'h3fffff) >>> 22;
-  wire signed [37:0]  _sub_99 = {_shr_95[36], _shr_95} - 38'd1;
-  wire                _and_109 = (($signed({_shr_90[36], _shr_90}) <= _sub_99) & (_shr_90 <= $signed(37'd511))) & ($signed(38'd0) <= _sub_99);
-  wire signed [36:0]  _mux_114 = (_shr_90 < $signed(37'd0)) ? 37'd0 : (($signed(37'd511) < _shr_90) ? 37'd511 : _shr_90);
-  wire signed [37:0]  _mux_120 = (_sub_99 < $signed(38'd0)) ? 38'd0 : (($signed(38'd511) < _sub_99) ? 38'd511 : _sub_99);
+  wire signed [36:0]  _mux_80 = current_long_is_left ? walk_long_x : walk_short_x;  // S12.24
+  wire signed [36:0]  _mux_81 = current_long_is_left ? walk_short_x : walk_long_x;  // S12.24
+  wire signed [37:0]  _sub_85 = {_mux_80[36], _mux_80} - 38'h800000;
+  wire signed [38:0]  _shr_90 = $signed({_sub_85[37], _sub_85} + 39'hffffff) >>> 24;
+  wire signed [37:0]  _sub_92 = {_mux_81[36], _mux_81} - 38'h800000;
+  wire signed [38:0]  _shr_95 = $signed({_sub_92[37], _sub_92} + 39'hffffff) >>> 24;
+  wire signed [39:0]  _sub_99 = {_shr_95[38], _shr_95} - 40'd1;
+  wire                _and_109 = (($signed({_shr_90[38], _shr_90}) <= _sub_99) & (_shr_90 <= $signed(39'd511))) & ($signed(40'd0) <= _sub_99);
+  wire signed [38:0]  _mux_114 = (_shr_90 < $signed(39'd0)) ? 39'd0 : (($signed(39'd511) < _shr_90) ? 39'd511 : _shr_90);
+  wire signed [39:0]  _mux_120 = (_sub_99 < $signed(40'd0)) ? 40'd0 : (($signed(40'd511) < _sub_99) ? 40'd511 : _sub_99);
   wire                _le_124 = current_end_line <= walk_y;
   wire                _and_126 = busy & ~_le_124;
   wire                _not_128 = ~busy;
   wire                _or_129 = _not_128 | _le_124;
   wire                _and_132 = _and_126 & (~_and_109 | span_ready);
   wire signed [12:0]  _add_135 = {walk_y[11], walk_y} + 13'd1;
-  wire signed [41:0]  _add_139 = {{7{walk_long_x[34]}}, walk_long_x} + {current_long_edge_step[40], current_long_edge_step};  // S19.22
-  wire signed [41:0]  _add_143 = {{7{walk_short_x[34]}}, walk_short_x} + {current_upper_edge_step[40], current_upper_edge_step};  // S19.22
-  wire signed [41:0]  _add_146 = {{7{walk_short_x[34]}}, walk_short_x} + {current_lower_edge_step[40], current_lower_edge_step};  // S19.22
+  wire signed [45:0]  _add_139 = {{9{walk_long_x[36]}}, walk_long_x} + {current_long_edge_step[44], current_long_edge_step};  // S21.24
+  wire signed [45:0]  _add_143 = {{9{walk_short_x[36]}}, walk_short_x} + {current_upper_edge_step[44], current_upper_edge_step};  // S21.24
+  wire signed [45:0]  _add_146 = {{9{walk_short_x[36]}}, walk_short_x} + {current_lower_edge_step[44], current_lower_edge_step};  // S21.24
   wire                _and_150 = ~walk_on_lower & (_add_135[11:0] == current_mid_line);
-  wire signed [60:0]  _add_156 = {walk_c[59], walk_c} + {{20{current_planes_0_dy[40]}}, current_planes_0_dy};  // S44.16
+  wire signed [62:0]  _add_156 = {walk_c[61], walk_c} + {{22{current_planes_0_dy[40]}}, current_planes_0_dy};  // S46.16
   wire                _and_165 = record_valid & _or_129;
   wire                current_valid_next = _and_165 ? record_data_valid : current_valid;
   wire signed [11:0]  current_first_line_next = _and_165 ? record_data_first_line : current_first_line;
   wire signed [11:0]  current_mid_line_next = _and_165 ? record_data_mid_line : current_mid_line;
   wire signed [11:0]  current_end_line_next = _and_165 ? record_data_end_line : current_end_line;
   wire                current_long_is_left_next = _and_165 ? record_data_long_is_left : current_long_is_left;
-  wire signed [34:0]  current_long_edge_x_next = _and_165 ? record_data_long_edge_x : current_long_edge_x;
-  wire signed [40:0]  current_long_edge_step_next = _and_165 ? record_data_long_edge_step : current_long_edge_step;
-  wire signed [34:0]  current_upper_edge_x_next = _and_165 ? record_data_upper_edge_x : current_upper_edge_x;
-  wire signed [40:0]  current_upper_edge_step_next = _and_165 ? record_data_upper_edge_step : current_upper_edge_step;
-  wire signed [34:0]  current_lower_edge_x_next = _and_165 ? record_data_lower_edge_x : current_lower_edge_x;
-  wire signed [40:0]  current_lower_edge_step_next = _and_165 ? record_data_lower_edge_step : current_lower_edge_step;
-  wire signed [59:0]  current_planes_0_a_next = _and_165 ? record_data_planes_0_a : current_planes_0_a;
+  wire signed [36:0]  current_long_edge_x_next = _and_165 ? record_data_long_edge_x : current_long_edge_x;
+  wire signed [44:0]  current_long_edge_step_next = _and_165 ? record_data_long_edge_step : current_long_edge_step;
+  wire signed [36:0]  current_upper_edge_x_next = _and_165 ? record_data_upper_edge_x : current_upper_edge_x;
+  wire signed [44:0]  current_upper_edge_step_next = _and_165 ? record_data_upper_edge_step : current_upper_edge_step;
+  wire signed [36:0]  current_lower_edge_x_next = _and_165 ? record_data_lower_edge_x : current_lower_edge_x;
+  wire signed [44:0]  current_lower_edge_step_next = _and_165 ? record_data_lower_edge_step : current_lower_edge_step;
+  wire signed [61:0]  current_planes_0_a_next = _and_165 ? record_data_planes_0_a : current_planes_0_a;
   wire signed [40:0]  current_planes_0_dx_next = _and_165 ? record_data_planes_0_dx : current_planes_0_dx;
   wire signed [40:0]  current_planes_0_dy_next = _and_165 ? record_data_planes_0_dy : current_planes_0_dy;
-  wire signed [59:0]  current_planes_1_a_next = _and_165 ? record_data_planes_1_a : current_planes_1_a;
+  wire signed [61:0]  current_planes_1_a_next = _and_165 ? record_data_planes_1_a : current_planes_1_a;
   wire signed [40:0]  current_planes_1_dx_next = _and_165 ? record_data_planes_1_dx : current_planes_1_dx;
   wire signed [40:0]  current_planes_1_dy_next = _and_165 ? record_data_planes_1_dy : current_planes_1_dy;
-  wire signed [59:0]  current_planes_2_a_next = _and_165 ? record_data_planes_2_a : current_planes_2_a;
+  wire signed [61:0]  current_planes_2_a_next = _and_165 ? record_data_planes_2_a : current_planes_2_a;
   wire signed [40:0]  current_planes_2_dx_next = _and_165 ? record_data_planes_2_dx : current_planes_2_dx;
   wire signed [40:0]  current_planes_2_dy_next = _and_165 ? record_data_planes_2_dy : current_planes_2_dy;
-  wire signed [59:0]  current_planes_3_a_next = _and_165 ? record_data_planes_3_a : current_planes_3_a;
+  wire signed [61:0]  current_planes_3_a_next = _and_165 ? record_data_planes_3_a : current_planes_3_a;
   wire signed [40:0]  current_planes_3_dx_next = _and_165 ? record_data_planes_3_dx : current_planes_3_dx;
   wire signed [40:0]  current_planes_3_dy_next = _and_165 ? record_data_planes_3_dy : current_planes_3_dy;
-  wire signed [59:0]  current_planes_4_a_next = _and_165 ? record_data_planes_4_a : current_planes_4_a;
+  wire signed [61:0]  current_planes_4_a_next = _and_165 ? record_data_planes_4_a : current_planes_4_a;
   wire signed [40:0]  current_planes_4_dx_next = _and_165 ? record_data_planes_4_dx : current_planes_4_dx;
   wire signed [40:0]  current_planes_4_dy_next = _and_165 ? record_data_planes_4_dy : current_planes_4_dy;
-  wire signed [59:0]  current_planes_5_a_next = _and_165 ? record_data_planes_5_a : current_planes_5_a;
+  wire signed [61:0]  current_planes_5_a_next = _and_165 ? record_data_planes_5_a : current_planes_5_a;
   wire signed [40:0]  current_planes_5_dx_next = _and_165 ? record_data_planes_5_dx : current_planes_5_dx;
   wire signed [40:0]  current_planes_5_dy_next = _and_165 ? record_data_planes_5_dy : current_planes_5_dy;
   wire                current_shading_textured_next = _and_165 ? record_data_shading_textured : current_shading_textured;
@@ -261,12 +261,12 @@ module colour_walker_gv32 (
   wire                current_shading_texture_bilinear_next = _and_165 ? record_data_shading_texture_bilinear : current_shading_texture_bilinear;
   wire                _le_202 = record_data_mid_line <= record_data_first_line;
   wire signed [52:0]  _mul_206 = record_data_planes_0_dy * record_data_first_line;  // S36.16
-  wire signed [60:0]  _add_209 = {record_data_planes_0_a[59], record_data_planes_0_a} + {{8{_mul_206[52]}}, _mul_206};  // S44.16
+  wire signed [62:0]  _add_209 = {record_data_planes_0_a[61], record_data_planes_0_a} + {{10{_mul_206[52]}}, _mul_206};  // S46.16
   wire signed [11:0]  walk_y_next = _and_165 ? record_data_first_line : (_and_132 ? _add_135[11:0] : walk_y);
-  wire signed [34:0]  walk_long_x_next = _and_165 ? record_data_long_edge_x : (_and_132 ? _add_139[34:0] : walk_long_x);
-  wire signed [34:0]  walk_short_x_next = _and_165 ? (_le_202 ? record_data_lower_edge_x : record_data_upper_edge_x) : (_and_132 ? (_and_150 ? current_lower_edge_x : (walk_on_lower ? _add_146[34:0] : _add_143[34:0])) : walk_short_x);
+  wire signed [36:0]  walk_long_x_next = _and_165 ? record_data_long_edge_x : (_and_132 ? _add_139[36:0] : walk_long_x);
+  wire signed [36:0]  walk_short_x_next = _and_165 ? (_le_202 ? record_data_lower_edge_x : record_data_upper_edge_x) : (_and_132 ? (_and_150 ? current_lower_edge_x : (walk_on_lower ? _add_146[36:0] : _add_143[36:0])) : walk_short_x);
   wire                walk_on_lower_next = _and_165 ? _le_202 : (_and_132 ? (walk_on_lower | _and_150) : walk_on_lower);
-  wire signed [59:0]  walk_c_next = _and_165 ? _add_209[59:0] : (_and_132 ? _add_156[59:0] : walk_c);
+  wire signed [61:0]  walk_c_next = _and_165 ? _add_209[61:0] : (_and_132 ? _add_156[61:0] : walk_c);
   wire                busy_next = _and_165 ? record_data_valid : ((busy & _le_124) ? 1'd0 : busy);
 
   always @(posedge clk) begin
@@ -276,28 +276,28 @@ module colour_walker_gv32 (
       current_mid_line <= 12'd0;
       current_end_line <= 12'd0;
       current_long_is_left <= 1'd0;
-      current_long_edge_x <= 35'd0;
-      current_long_edge_step <= 41'd0;
-      current_upper_edge_x <= 35'd0;
-      current_upper_edge_step <= 41'd0;
-      current_lower_edge_x <= 35'd0;
-      current_lower_edge_step <= 41'd0;
-      current_planes_0_a <= 60'd0;
+      current_long_edge_x <= 37'd0;
+      current_long_edge_step <= 45'd0;
+      current_upper_edge_x <= 37'd0;
+      current_upper_edge_step <= 45'd0;
+      current_lower_edge_x <= 37'd0;
+      current_lower_edge_step <= 45'd0;
+      current_planes_0_a <= 62'd0;
       current_planes_0_dx <= 41'd0;
       current_planes_0_dy <= 41'd0;
-      current_planes_1_a <= 60'd0;
+      current_planes_1_a <= 62'd0;
       current_planes_1_dx <= 41'd0;
       current_planes_1_dy <= 41'd0;
-      current_planes_2_a <= 60'd0;
+      current_planes_2_a <= 62'd0;
       current_planes_2_dx <= 41'd0;
       current_planes_2_dy <= 41'd0;
-      current_planes_3_a <= 60'd0;
+      current_planes_3_a <= 62'd0;
       current_planes_3_dx <= 41'd0;
       current_planes_3_dy <= 41'd0;
-      current_planes_4_a <= 60'd0;
+      current_planes_4_a <= 62'd0;
       current_planes_4_dx <= 41'd0;
       current_planes_4_dy <= 41'd0;
-      current_planes_5_a <= 60'd0;
+      current_planes_5_a <= 62'd0;
       current_planes_5_dx <= 41'd0;
       current_planes_5_dy <= 41'd0;
       current_shading_textured <= 1'd0;
@@ -308,10 +308,10 @@ module colour_walker_gv32 (
       current_shading_texture_clamp_v <= 1'd0;
       current_shading_texture_bilinear <= 1'd0;
       walk_y <= 12'd0;
-      walk_long_x <= 35'd0;
-      walk_short_x <= 35'd0;
+      walk_long_x <= 37'd0;
+      walk_short_x <= 37'd0;
       walk_on_lower <= 1'd0;
-      walk_c <= 60'd0;
+      walk_c <= 62'd0;
       busy <= 1'd0;
     end else begin
       current_valid <= current_valid_next;
@@ -392,7 +392,7 @@ module colour_walker_gv32 (
   assign idle = _not_128;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _mux_114[36:9], _mux_120[37:9], _add_135[12], _add_139[41:35], _add_143[41:35], _add_146[41:35], _add_156[60], _add_209[60], 1'b0};
+  wire _unused = &{1'b0, _mux_114[38:9], _mux_120[39:9], _add_135[12], _add_139[45:37], _add_143[45:37], _add_146[45:37], _add_156[62], _add_209[62], 1'b0};
 
 endmodule
 

@@ -9,24 +9,24 @@
 //
 // Ports (fixed-point formats: S<integer bits>.<fraction bits> after the sign):
 //   input  triangle_valid                             uint<1> U1.0
-//   input  triangle_data_v0_x                         sint<17> S16.0
-//   input  triangle_data_v0_y                         sint<17> S16.0
+//   input  triangle_data_v0_x                         sint<19> S18.0
+//   input  triangle_data_v0_y                         sint<19> S18.0
 //   input  triangle_data_v0_a_0                       sint<26> S25.0
 //   input  triangle_data_v0_a_1                       sint<26> S25.0
 //   input  triangle_data_v0_a_2                       sint<26> S25.0
 //   input  triangle_data_v0_a_3                       sint<26> S25.0
 //   input  triangle_data_v0_a_4                       sint<26> S25.0
 //   input  triangle_data_v0_a_5                       sint<26> S25.0
-//   input  triangle_data_v1_x                         sint<17> S16.0
-//   input  triangle_data_v1_y                         sint<17> S16.0
+//   input  triangle_data_v1_x                         sint<19> S18.0
+//   input  triangle_data_v1_y                         sint<19> S18.0
 //   input  triangle_data_v1_a_0                       sint<26> S25.0
 //   input  triangle_data_v1_a_1                       sint<26> S25.0
 //   input  triangle_data_v1_a_2                       sint<26> S25.0
 //   input  triangle_data_v1_a_3                       sint<26> S25.0
 //   input  triangle_data_v1_a_4                       sint<26> S25.0
 //   input  triangle_data_v1_a_5                       sint<26> S25.0
-//   input  triangle_data_v2_x                         sint<17> S16.0
-//   input  triangle_data_v2_y                         sint<17> S16.0
+//   input  triangle_data_v2_x                         sint<19> S18.0
+//   input  triangle_data_v2_y                         sint<19> S18.0
 //   input  triangle_data_v2_a_0                       sint<26> S25.0
 //   input  triangle_data_v2_a_1                       sint<26> S25.0
 //   input  triangle_data_v2_a_2                       sint<26> S25.0
@@ -48,28 +48,28 @@
 //   output record_data_mid_line                       sint<12> S11.0
 //   output record_data_end_line                       sint<12> S11.0
 //   output record_data_long_is_left                   uint<1> U1.0
-//   output record_data_long_edge_x                    sfixed<35,13> S12.22
-//   output record_data_long_edge_step                 sfixed<41,19> S18.22
-//   output record_data_upper_edge_x                   sfixed<35,13> S12.22
-//   output record_data_upper_edge_step                sfixed<41,19> S18.22
-//   output record_data_lower_edge_x                   sfixed<35,13> S12.22
-//   output record_data_lower_edge_step                sfixed<41,19> S18.22
-//   output record_data_planes_0_a                     sfixed<60,44> S43.16
+//   output record_data_long_edge_x                    sfixed<37,13> S12.24
+//   output record_data_long_edge_step                 sfixed<45,21> S20.24
+//   output record_data_upper_edge_x                   sfixed<37,13> S12.24
+//   output record_data_upper_edge_step                sfixed<45,21> S20.24
+//   output record_data_lower_edge_x                   sfixed<37,13> S12.24
+//   output record_data_lower_edge_step                sfixed<45,21> S20.24
+//   output record_data_planes_0_a                     sfixed<62,46> S45.16
 //   output record_data_planes_0_dx                    sfixed<41,25> S24.16
 //   output record_data_planes_0_dy                    sfixed<41,25> S24.16
-//   output record_data_planes_1_a                     sfixed<60,44> S43.16
+//   output record_data_planes_1_a                     sfixed<62,46> S45.16
 //   output record_data_planes_1_dx                    sfixed<41,25> S24.16
 //   output record_data_planes_1_dy                    sfixed<41,25> S24.16
-//   output record_data_planes_2_a                     sfixed<60,44> S43.16
+//   output record_data_planes_2_a                     sfixed<62,46> S45.16
 //   output record_data_planes_2_dx                    sfixed<41,25> S24.16
 //   output record_data_planes_2_dy                    sfixed<41,25> S24.16
-//   output record_data_planes_3_a                     sfixed<60,44> S43.16
+//   output record_data_planes_3_a                     sfixed<62,46> S45.16
 //   output record_data_planes_3_dx                    sfixed<41,25> S24.16
 //   output record_data_planes_3_dy                    sfixed<41,25> S24.16
-//   output record_data_planes_4_a                     sfixed<60,44> S43.16
+//   output record_data_planes_4_a                     sfixed<62,46> S45.16
 //   output record_data_planes_4_dx                    sfixed<41,25> S24.16
 //   output record_data_planes_4_dy                    sfixed<41,25> S24.16
-//   output record_data_planes_5_a                     sfixed<60,44> S43.16
+//   output record_data_planes_5_a                     sfixed<62,46> S45.16
 //   output record_data_planes_5_dx                    sfixed<41,25> S24.16
 //   output record_data_planes_5_dy                    sfixed<41,25> S24.16
 //   output record_data_shading_textured               uint<1> U1.0
@@ -80,7 +80,7 @@
 //   output record_data_shading_texture_clamp_v        uint<1> U1.0
 //   output record_data_shading_texture_bilinear       uint<1> U1.0
 //
-// State: 13220 register bits.
+// State: 13518 register bits.
 // Pipeline setup: 13 stages, one item per cycle, all stages advance together.
 // ==============================================================================
 `default_nettype none
@@ -89,24 +89,24 @@ module setup_parallel_gv32 (
   input  wire                clk,
   input  wire                rst,
   input  wire                triangle_valid,
-  input  wire signed [16:0]  triangle_data_v0_x,
-  input  wire signed [16:0]  triangle_data_v0_y,
+  input  wire signed [18:0]  triangle_data_v0_x,
+  input  wire signed [18:0]  triangle_data_v0_y,
   input  wire signed [25:0]  triangle_data_v0_a_0,
   input  wire signed [25:0]  triangle_data_v0_a_1,
   input  wire signed [25:0]  triangle_data_v0_a_2,
   input  wire signed [25:0]  triangle_data_v0_a_3,
   input  wire signed [25:0]  triangle_data_v0_a_4,
   input  wire signed [25:0]  triangle_data_v0_a_5,
-  input  wire signed [16:0]  triangle_data_v1_x,
-  input  wire signed [16:0]  triangle_data_v1_y,
+  input  wire signed [18:0]  triangle_data_v1_x,
+  input  wire signed [18:0]  triangle_data_v1_y,
   input  wire signed [25:0]  triangle_data_v1_a_0,
   input  wire signed [25:0]  triangle_data_v1_a_1,
   input  wire signed [25:0]  triangle_data_v1_a_2,
   input  wire signed [25:0]  triangle_data_v1_a_3,
   input  wire signed [25:0]  triangle_data_v1_a_4,
   input  wire signed [25:0]  triangle_data_v1_a_5,
-  input  wire signed [16:0]  triangle_data_v2_x,
-  input  wire signed [16:0]  triangle_data_v2_y,
+  input  wire signed [18:0]  triangle_data_v2_x,
+  input  wire signed [18:0]  triangle_data_v2_y,
   input  wire signed [25:0]  triangle_data_v2_a_0,
   input  wire signed [25:0]  triangle_data_v2_a_1,
   input  wire signed [25:0]  triangle_data_v2_a_2,
@@ -128,28 +128,28 @@ module setup_parallel_gv32 (
   output wire signed [11:0]  record_data_mid_line,
   output wire signed [11:0]  record_data_end_line,
   output wire                record_data_long_is_left,
-  output wire signed [34:0]  record_data_long_edge_x,
-  output wire signed [40:0]  record_data_long_edge_step,
-  output wire signed [34:0]  record_data_upper_edge_x,
-  output wire signed [40:0]  record_data_upper_edge_step,
-  output wire signed [34:0]  record_data_lower_edge_x,
-  output wire signed [40:0]  record_data_lower_edge_step,
-  output wire signed [59:0]  record_data_planes_0_a,
+  output wire signed [36:0]  record_data_long_edge_x,
+  output wire signed [44:0]  record_data_long_edge_step,
+  output wire signed [36:0]  record_data_upper_edge_x,
+  output wire signed [44:0]  record_data_upper_edge_step,
+  output wire signed [36:0]  record_data_lower_edge_x,
+  output wire signed [44:0]  record_data_lower_edge_step,
+  output wire signed [61:0]  record_data_planes_0_a,
   output wire signed [40:0]  record_data_planes_0_dx,
   output wire signed [40:0]  record_data_planes_0_dy,
-  output wire signed [59:0]  record_data_planes_1_a,
+  output wire signed [61:0]  record_data_planes_1_a,
   output wire signed [40:0]  record_data_planes_1_dx,
   output wire signed [40:0]  record_data_planes_1_dy,
-  output wire signed [59:0]  record_data_planes_2_a,
+  output wire signed [61:0]  record_data_planes_2_a,
   output wire signed [40:0]  record_data_planes_2_dx,
   output wire signed [40:0]  record_data_planes_2_dy,
-  output wire signed [59:0]  record_data_planes_3_a,
+  output wire signed [61:0]  record_data_planes_3_a,
   output wire signed [40:0]  record_data_planes_3_dx,
   output wire signed [40:0]  record_data_planes_3_dy,
-  output wire signed [59:0]  record_data_planes_4_a,
+  output wire signed [61:0]  record_data_planes_4_a,
   output wire signed [40:0]  record_data_planes_4_dx,
   output wire signed [40:0]  record_data_planes_4_dy,
-  output wire signed [59:0]  record_data_planes_5_a,
+  output wire signed [61:0]  record_data_planes_5_a,
   output wire signed [40:0]  record_data_planes_5_dx,
   output wire signed [40:0]  record_data_planes_5_dy,
   output wire                record_data_shading_textured,
@@ -175,23 +175,23 @@ module setup_parallel_gv32 (
   reg                 p11_setup_valid;
   reg                 p12_setup_valid;
   reg                 p13_setup_valid;
-  reg  signed [17:0]  p1_dx1;
-  reg  signed [17:0]  p1_dy2;
-  reg  signed [17:0]  p1_dx2;
-  reg  signed [17:0]  p1_dy1;
-  reg  signed [16:0]  p1_sort_2_lower_y;
-  reg  signed [16:0]  p1_sort_3_upper_y;
-  reg  signed [16:0]  p1_sort_3_lower_x;
-  reg  signed [16:0]  p1_sort_3_upper_x;
-  reg  signed [16:0]  p1_sort_2_lower_x;
-  reg  signed [16:0]  p1_sort_3_lower_y;
-  reg  signed [35:0]  p2_p2;
-  reg  signed [35:0]  p2_p1;
-  reg  signed [35:0]  p2_s1;
-  reg  signed [35:0]  p2_s2;
-  reg  signed [16:0]  p2_sort_2_lower_y;
-  reg  signed [16:0]  p2_sort_3_upper_y;
-  reg  signed [16:0]  p2_sort_3_lower_y;
+  reg  signed [19:0]  p1_dx1;
+  reg  signed [19:0]  p1_dy2;
+  reg  signed [19:0]  p1_dx2;
+  reg  signed [19:0]  p1_dy1;
+  reg  signed [18:0]  p1_sort_2_lower_y;
+  reg  signed [18:0]  p1_sort_3_upper_y;
+  reg  signed [18:0]  p1_sort_3_lower_x;
+  reg  signed [18:0]  p1_sort_3_upper_x;
+  reg  signed [18:0]  p1_sort_2_lower_x;
+  reg  signed [18:0]  p1_sort_3_lower_y;
+  reg  signed [39:0]  p2_p2;
+  reg  signed [39:0]  p2_p1;
+  reg  signed [39:0]  p2_s1;
+  reg  signed [39:0]  p2_s2;
+  reg  signed [18:0]  p2_sort_2_lower_y;
+  reg  signed [18:0]  p2_sort_3_upper_y;
+  reg  signed [18:0]  p2_sort_3_lower_y;
   reg         [28:0]  p3_m_0;
   reg         [28:0]  p3_m_1;
   reg         [28:0]  p3_m_2;
@@ -252,15 +252,15 @@ module setup_parallel_gv32 (
   reg  signed [31:0]  p9_f_2;
   reg  signed [31:0]  p9_r_3;
   reg  signed [31:0]  p9_f_3;
-  reg  signed [17:0]  p2_dy2;
-  reg  signed [17:0]  p3_dy2;
-  reg  signed [17:0]  p4_dy2;
-  reg  signed [17:0]  p5_dy2;
-  reg  signed [17:0]  p6_dy2;
-  reg  signed [17:0]  p7_dy2;
-  reg  signed [17:0]  p8_dy2;
-  reg  signed [17:0]  p9_dy2;
-  reg  signed [17:0]  p10_dy2;
+  reg  signed [19:0]  p2_dy2;
+  reg  signed [19:0]  p3_dy2;
+  reg  signed [19:0]  p4_dy2;
+  reg  signed [19:0]  p5_dy2;
+  reg  signed [19:0]  p6_dy2;
+  reg  signed [19:0]  p7_dy2;
+  reg  signed [19:0]  p8_dy2;
+  reg  signed [19:0]  p9_dy2;
+  reg  signed [19:0]  p10_dy2;
   reg  signed [31:0]  p10_r_0;
   reg  signed [7:0]   p3_z_0;
   reg  signed [7:0]   p4_z_0;
@@ -270,51 +270,51 @@ module setup_parallel_gv32 (
   reg  signed [7:0]   p8_z_0;
   reg  signed [7:0]   p9_z_0;
   reg  signed [7:0]   p10_z_0;
-  reg  signed [17:0]  p2_dy1;
-  reg  signed [17:0]  p3_dy1;
-  reg  signed [17:0]  p4_dy1;
-  reg  signed [17:0]  p5_dy1;
-  reg  signed [17:0]  p6_dy1;
-  reg  signed [17:0]  p7_dy1;
-  reg  signed [17:0]  p8_dy1;
-  reg  signed [17:0]  p9_dy1;
-  reg  signed [17:0]  p10_dy1;
-  reg  signed [17:0]  p2_dx2;
-  reg  signed [17:0]  p3_dx2;
-  reg  signed [17:0]  p4_dx2;
-  reg  signed [17:0]  p5_dx2;
-  reg  signed [17:0]  p6_dx2;
-  reg  signed [17:0]  p7_dx2;
-  reg  signed [17:0]  p8_dx2;
-  reg  signed [17:0]  p9_dx2;
-  reg  signed [17:0]  p10_dx2;
-  reg  signed [17:0]  p2_dx1;
-  reg  signed [17:0]  p3_dx1;
-  reg  signed [17:0]  p4_dx1;
-  reg  signed [17:0]  p5_dx1;
-  reg  signed [17:0]  p6_dx1;
-  reg  signed [17:0]  p7_dx1;
-  reg  signed [17:0]  p8_dx1;
-  reg  signed [17:0]  p9_dx1;
-  reg  signed [17:0]  p10_dx1;
-  reg  signed [16:0]  p2_sort_2_lower_x;
-  reg  signed [16:0]  p3_sort_2_lower_x;
-  reg  signed [16:0]  p4_sort_2_lower_x;
-  reg  signed [16:0]  p5_sort_2_lower_x;
-  reg  signed [16:0]  p6_sort_2_lower_x;
-  reg  signed [16:0]  p7_sort_2_lower_x;
-  reg  signed [16:0]  p8_sort_2_lower_x;
-  reg  signed [16:0]  p9_sort_2_lower_x;
-  reg  signed [16:0]  p10_sort_2_lower_x;
-  reg  signed [16:0]  p2_sort_3_upper_x;
-  reg  signed [16:0]  p3_sort_3_upper_x;
-  reg  signed [16:0]  p4_sort_3_upper_x;
-  reg  signed [16:0]  p5_sort_3_upper_x;
-  reg  signed [16:0]  p6_sort_3_upper_x;
-  reg  signed [16:0]  p7_sort_3_upper_x;
-  reg  signed [16:0]  p8_sort_3_upper_x;
-  reg  signed [16:0]  p9_sort_3_upper_x;
-  reg  signed [16:0]  p10_sort_3_upper_x;
+  reg  signed [19:0]  p2_dy1;
+  reg  signed [19:0]  p3_dy1;
+  reg  signed [19:0]  p4_dy1;
+  reg  signed [19:0]  p5_dy1;
+  reg  signed [19:0]  p6_dy1;
+  reg  signed [19:0]  p7_dy1;
+  reg  signed [19:0]  p8_dy1;
+  reg  signed [19:0]  p9_dy1;
+  reg  signed [19:0]  p10_dy1;
+  reg  signed [19:0]  p2_dx2;
+  reg  signed [19:0]  p3_dx2;
+  reg  signed [19:0]  p4_dx2;
+  reg  signed [19:0]  p5_dx2;
+  reg  signed [19:0]  p6_dx2;
+  reg  signed [19:0]  p7_dx2;
+  reg  signed [19:0]  p8_dx2;
+  reg  signed [19:0]  p9_dx2;
+  reg  signed [19:0]  p10_dx2;
+  reg  signed [19:0]  p2_dx1;
+  reg  signed [19:0]  p3_dx1;
+  reg  signed [19:0]  p4_dx1;
+  reg  signed [19:0]  p5_dx1;
+  reg  signed [19:0]  p6_dx1;
+  reg  signed [19:0]  p7_dx1;
+  reg  signed [19:0]  p8_dx1;
+  reg  signed [19:0]  p9_dx1;
+  reg  signed [19:0]  p10_dx1;
+  reg  signed [18:0]  p2_sort_2_lower_x;
+  reg  signed [18:0]  p3_sort_2_lower_x;
+  reg  signed [18:0]  p4_sort_2_lower_x;
+  reg  signed [18:0]  p5_sort_2_lower_x;
+  reg  signed [18:0]  p6_sort_2_lower_x;
+  reg  signed [18:0]  p7_sort_2_lower_x;
+  reg  signed [18:0]  p8_sort_2_lower_x;
+  reg  signed [18:0]  p9_sort_2_lower_x;
+  reg  signed [18:0]  p10_sort_2_lower_x;
+  reg  signed [18:0]  p2_sort_3_upper_x;
+  reg  signed [18:0]  p3_sort_3_upper_x;
+  reg  signed [18:0]  p4_sort_3_upper_x;
+  reg  signed [18:0]  p5_sort_3_upper_x;
+  reg  signed [18:0]  p6_sort_3_upper_x;
+  reg  signed [18:0]  p7_sort_3_upper_x;
+  reg  signed [18:0]  p8_sort_3_upper_x;
+  reg  signed [18:0]  p9_sort_3_upper_x;
+  reg  signed [18:0]  p10_sort_3_upper_x;
   reg  signed [31:0]  p10_r_1;
   reg  signed [7:0]   p3_z_1;
   reg  signed [7:0]   p4_z_1;
@@ -324,15 +324,15 @@ module setup_parallel_gv32 (
   reg  signed [7:0]   p8_z_1;
   reg  signed [7:0]   p9_z_1;
   reg  signed [7:0]   p10_z_1;
-  reg  signed [16:0]  p2_sort_3_lower_x;
-  reg  signed [16:0]  p3_sort_3_lower_x;
-  reg  signed [16:0]  p4_sort_3_lower_x;
-  reg  signed [16:0]  p5_sort_3_lower_x;
-  reg  signed [16:0]  p6_sort_3_lower_x;
-  reg  signed [16:0]  p7_sort_3_lower_x;
-  reg  signed [16:0]  p8_sort_3_lower_x;
-  reg  signed [16:0]  p9_sort_3_lower_x;
-  reg  signed [16:0]  p10_sort_3_lower_x;
+  reg  signed [18:0]  p2_sort_3_lower_x;
+  reg  signed [18:0]  p3_sort_3_lower_x;
+  reg  signed [18:0]  p4_sort_3_lower_x;
+  reg  signed [18:0]  p5_sort_3_lower_x;
+  reg  signed [18:0]  p6_sort_3_lower_x;
+  reg  signed [18:0]  p7_sort_3_lower_x;
+  reg  signed [18:0]  p8_sort_3_lower_x;
+  reg  signed [18:0]  p9_sort_3_lower_x;
+  reg  signed [18:0]  p10_sort_3_lower_x;
   reg  signed [31:0]  p10_r_2;
   reg  signed [7:0]   p3_z_2;
   reg  signed [7:0]   p4_z_2;
@@ -362,18 +362,18 @@ module setup_parallel_gv32 (
   reg  signed [12:0]  p9_top_line;
   reg  signed [12:0]  p10_top_line;
   reg  signed [12:0]  p11_top_line;
-  reg  signed [16:0]  p3_sort_3_upper_y;
-  reg  signed [16:0]  p4_sort_3_upper_y;
-  reg  signed [16:0]  p5_sort_3_upper_y;
-  reg  signed [16:0]  p6_sort_3_upper_y;
-  reg  signed [16:0]  p7_sort_3_upper_y;
-  reg  signed [16:0]  p8_sort_3_upper_y;
-  reg  signed [16:0]  p9_sort_3_upper_y;
-  reg  signed [16:0]  p10_sort_3_upper_y;
-  reg  signed [16:0]  p11_sort_3_upper_y;
-  reg  signed [32:0]  p11_slope_0;
-  reg  signed [16:0]  p11_sort_3_upper_x;
-  reg  signed [32:0]  p11_slope_1;
+  reg  signed [18:0]  p3_sort_3_upper_y;
+  reg  signed [18:0]  p4_sort_3_upper_y;
+  reg  signed [18:0]  p5_sort_3_upper_y;
+  reg  signed [18:0]  p6_sort_3_upper_y;
+  reg  signed [18:0]  p7_sort_3_upper_y;
+  reg  signed [18:0]  p8_sort_3_upper_y;
+  reg  signed [18:0]  p9_sort_3_upper_y;
+  reg  signed [18:0]  p10_sort_3_upper_y;
+  reg  signed [18:0]  p11_sort_3_upper_y;
+  reg  signed [34:0]  p11_slope_0;
+  reg  signed [18:0]  p11_sort_3_upper_x;
+  reg  signed [34:0]  p11_slope_1;
   reg  signed [12:0]  p1_mid_line;
   reg  signed [12:0]  p2_mid_line;
   reg  signed [12:0]  p3_mid_line;
@@ -385,17 +385,17 @@ module setup_parallel_gv32 (
   reg  signed [12:0]  p9_mid_line;
   reg  signed [12:0]  p10_mid_line;
   reg  signed [12:0]  p11_mid_line;
-  reg  signed [16:0]  p3_sort_3_lower_y;
-  reg  signed [16:0]  p4_sort_3_lower_y;
-  reg  signed [16:0]  p5_sort_3_lower_y;
-  reg  signed [16:0]  p6_sort_3_lower_y;
-  reg  signed [16:0]  p7_sort_3_lower_y;
-  reg  signed [16:0]  p8_sort_3_lower_y;
-  reg  signed [16:0]  p9_sort_3_lower_y;
-  reg  signed [16:0]  p10_sort_3_lower_y;
-  reg  signed [16:0]  p11_sort_3_lower_y;
-  reg  signed [32:0]  p11_slope_2;
-  reg  signed [16:0]  p11_sort_3_lower_x;
+  reg  signed [18:0]  p3_sort_3_lower_y;
+  reg  signed [18:0]  p4_sort_3_lower_y;
+  reg  signed [18:0]  p5_sort_3_lower_y;
+  reg  signed [18:0]  p6_sort_3_lower_y;
+  reg  signed [18:0]  p7_sort_3_lower_y;
+  reg  signed [18:0]  p8_sort_3_lower_y;
+  reg  signed [18:0]  p9_sort_3_lower_y;
+  reg  signed [18:0]  p10_sort_3_lower_y;
+  reg  signed [18:0]  p11_sort_3_lower_y;
+  reg  signed [34:0]  p11_slope_2;
+  reg  signed [18:0]  p11_sort_3_lower_x;
   reg  signed [26:0]  p1_da1_0;
   reg  signed [26:0]  p2_da1_0;
   reg  signed [26:0]  p3_da1_0;
@@ -544,30 +544,30 @@ module setup_parallel_gv32 (
   reg  signed [61:0]  p12_gy_4;
   reg  signed [61:0]  p12_gx_5;
   reg  signed [61:0]  p12_gy_5;
-  reg  signed [16:0]  p1_triangle_data_v0_x;
-  reg  signed [16:0]  p2_triangle_data_v0_x;
-  reg  signed [16:0]  p3_triangle_data_v0_x;
-  reg  signed [16:0]  p4_triangle_data_v0_x;
-  reg  signed [16:0]  p5_triangle_data_v0_x;
-  reg  signed [16:0]  p6_triangle_data_v0_x;
-  reg  signed [16:0]  p7_triangle_data_v0_x;
-  reg  signed [16:0]  p8_triangle_data_v0_x;
-  reg  signed [16:0]  p9_triangle_data_v0_x;
-  reg  signed [16:0]  p10_triangle_data_v0_x;
-  reg  signed [16:0]  p11_triangle_data_v0_x;
-  reg  signed [16:0]  p12_triangle_data_v0_x;
-  reg  signed [16:0]  p1_triangle_data_v0_y;
-  reg  signed [16:0]  p2_triangle_data_v0_y;
-  reg  signed [16:0]  p3_triangle_data_v0_y;
-  reg  signed [16:0]  p4_triangle_data_v0_y;
-  reg  signed [16:0]  p5_triangle_data_v0_y;
-  reg  signed [16:0]  p6_triangle_data_v0_y;
-  reg  signed [16:0]  p7_triangle_data_v0_y;
-  reg  signed [16:0]  p8_triangle_data_v0_y;
-  reg  signed [16:0]  p9_triangle_data_v0_y;
-  reg  signed [16:0]  p10_triangle_data_v0_y;
-  reg  signed [16:0]  p11_triangle_data_v0_y;
-  reg  signed [16:0]  p12_triangle_data_v0_y;
+  reg  signed [18:0]  p1_triangle_data_v0_x;
+  reg  signed [18:0]  p2_triangle_data_v0_x;
+  reg  signed [18:0]  p3_triangle_data_v0_x;
+  reg  signed [18:0]  p4_triangle_data_v0_x;
+  reg  signed [18:0]  p5_triangle_data_v0_x;
+  reg  signed [18:0]  p6_triangle_data_v0_x;
+  reg  signed [18:0]  p7_triangle_data_v0_x;
+  reg  signed [18:0]  p8_triangle_data_v0_x;
+  reg  signed [18:0]  p9_triangle_data_v0_x;
+  reg  signed [18:0]  p10_triangle_data_v0_x;
+  reg  signed [18:0]  p11_triangle_data_v0_x;
+  reg  signed [18:0]  p12_triangle_data_v0_x;
+  reg  signed [18:0]  p1_triangle_data_v0_y;
+  reg  signed [18:0]  p2_triangle_data_v0_y;
+  reg  signed [18:0]  p3_triangle_data_v0_y;
+  reg  signed [18:0]  p4_triangle_data_v0_y;
+  reg  signed [18:0]  p5_triangle_data_v0_y;
+  reg  signed [18:0]  p6_triangle_data_v0_y;
+  reg  signed [18:0]  p7_triangle_data_v0_y;
+  reg  signed [18:0]  p8_triangle_data_v0_y;
+  reg  signed [18:0]  p9_triangle_data_v0_y;
+  reg  signed [18:0]  p10_triangle_data_v0_y;
+  reg  signed [18:0]  p11_triangle_data_v0_y;
+  reg  signed [18:0]  p12_triangle_data_v0_y;
   reg  signed [12:0]  p12_top_line;
   reg  signed [12:0]  p13_top_line;
   reg  signed [12:0]  p1_bot_line;
@@ -596,13 +596,13 @@ module setup_parallel_gv32 (
   reg                 p11_positive;
   reg                 p12_positive;
   reg                 p13_positive;
-  reg  signed [32:0]  p12_slope_0;
-  reg  signed [32:0]  p13_slope_0;
-  reg  signed [32:0]  p12_slope_1;
-  reg  signed [32:0]  p13_slope_1;
-  reg  signed [32:0]  p12_slope_2;
-  reg  signed [32:0]  p13_slope_2;
-  reg  signed [57:0]  p13_offset_0;
+  reg  signed [34:0]  p12_slope_0;
+  reg  signed [34:0]  p13_slope_0;
+  reg  signed [34:0]  p12_slope_1;
+  reg  signed [34:0]  p13_slope_1;
+  reg  signed [34:0]  p12_slope_2;
+  reg  signed [34:0]  p13_slope_2;
+  reg  signed [59:0]  p13_offset_0;
   reg  signed [25:0]  p1_triangle_data_v0_a_0;
   reg  signed [25:0]  p2_triangle_data_v0_a_0;
   reg  signed [25:0]  p3_triangle_data_v0_a_0;
@@ -616,7 +616,7 @@ module setup_parallel_gv32 (
   reg  signed [25:0]  p11_triangle_data_v0_a_0;
   reg  signed [25:0]  p12_triangle_data_v0_a_0;
   reg  signed [25:0]  p13_triangle_data_v0_a_0;
-  reg  signed [57:0]  p13_offset_1;
+  reg  signed [59:0]  p13_offset_1;
   reg  signed [25:0]  p1_triangle_data_v0_a_1;
   reg  signed [25:0]  p2_triangle_data_v0_a_1;
   reg  signed [25:0]  p3_triangle_data_v0_a_1;
@@ -630,7 +630,7 @@ module setup_parallel_gv32 (
   reg  signed [25:0]  p11_triangle_data_v0_a_1;
   reg  signed [25:0]  p12_triangle_data_v0_a_1;
   reg  signed [25:0]  p13_triangle_data_v0_a_1;
-  reg  signed [57:0]  p13_offset_2;
+  reg  signed [59:0]  p13_offset_2;
   reg  signed [25:0]  p1_triangle_data_v0_a_2;
   reg  signed [25:0]  p2_triangle_data_v0_a_2;
   reg  signed [25:0]  p3_triangle_data_v0_a_2;
@@ -644,7 +644,7 @@ module setup_parallel_gv32 (
   reg  signed [25:0]  p11_triangle_data_v0_a_2;
   reg  signed [25:0]  p12_triangle_data_v0_a_2;
   reg  signed [25:0]  p13_triangle_data_v0_a_2;
-  reg  signed [57:0]  p13_offset_3;
+  reg  signed [59:0]  p13_offset_3;
   reg  signed [25:0]  p1_triangle_data_v0_a_3;
   reg  signed [25:0]  p2_triangle_data_v0_a_3;
   reg  signed [25:0]  p3_triangle_data_v0_a_3;
@@ -658,7 +658,7 @@ module setup_parallel_gv32 (
   reg  signed [25:0]  p11_triangle_data_v0_a_3;
   reg  signed [25:0]  p12_triangle_data_v0_a_3;
   reg  signed [25:0]  p13_triangle_data_v0_a_3;
-  reg  signed [57:0]  p13_offset_4;
+  reg  signed [59:0]  p13_offset_4;
   reg  signed [25:0]  p1_triangle_data_v0_a_4;
   reg  signed [25:0]  p2_triangle_data_v0_a_4;
   reg  signed [25:0]  p3_triangle_data_v0_a_4;
@@ -672,7 +672,7 @@ module setup_parallel_gv32 (
   reg  signed [25:0]  p11_triangle_data_v0_a_4;
   reg  signed [25:0]  p12_triangle_data_v0_a_4;
   reg  signed [25:0]  p13_triangle_data_v0_a_4;
-  reg  signed [57:0]  p13_offset_5;
+  reg  signed [59:0]  p13_offset_5;
   reg  signed [25:0]  p1_triangle_data_v0_a_5;
   reg  signed [25:0]  p2_triangle_data_v0_a_5;
   reg  signed [25:0]  p3_triangle_data_v0_a_5;
@@ -697,12 +697,12 @@ module setup_parallel_gv32 (
   reg                 p11_long_is_left;
   reg                 p12_long_is_left;
   reg                 p13_long_is_left;
-  reg  signed [34:0]  p12_edge_x_0;  // S12.22
-  reg  signed [34:0]  p13_edge_x_0;  // S12.22
-  reg  signed [34:0]  p12_edge_x_1;  // S12.22
-  reg  signed [34:0]  p13_edge_x_1;  // S12.22
-  reg  signed [34:0]  p12_edge_x_2;  // S12.22
-  reg  signed [34:0]  p13_edge_x_2;  // S12.22
+  reg  signed [36:0]  p12_edge_x_0;  // S12.24
+  reg  signed [36:0]  p13_edge_x_0;  // S12.24
+  reg  signed [36:0]  p12_edge_x_1;  // S12.24
+  reg  signed [36:0]  p13_edge_x_1;  // S12.24
+  reg  signed [36:0]  p12_edge_x_2;  // S12.24
+  reg  signed [36:0]  p13_edge_x_2;  // S12.24
   reg  signed [40:0]  p13_dx_0;  // S24.16
   reg  signed [40:0]  p13_dy_0;  // S24.16
   reg  signed [40:0]  p13_dx_1;  // S24.16
@@ -810,24 +810,24 @@ module setup_parallel_gv32 (
   // ---- combinational logic ----
   wire                setup_advance = ~p13_setup_valid | record_ready;
   wire                sort_1_swap = triangle_data_v1_y < triangle_data_v0_y;
-  wire signed [16:0]  sort_1_upper_x = sort_1_swap ? triangle_data_v1_x : triangle_data_v0_x;
-  wire signed [16:0]  sort_1_upper_y = sort_1_swap ? triangle_data_v1_y : triangle_data_v0_y;
-  wire signed [16:0]  sort_1_lower_x = sort_1_swap ? triangle_data_v0_x : triangle_data_v1_x;
-  wire signed [16:0]  sort_1_lower_y = sort_1_swap ? triangle_data_v0_y : triangle_data_v1_y;
+  wire signed [18:0]  sort_1_upper_x = sort_1_swap ? triangle_data_v1_x : triangle_data_v0_x;
+  wire signed [18:0]  sort_1_upper_y = sort_1_swap ? triangle_data_v1_y : triangle_data_v0_y;
+  wire signed [18:0]  sort_1_lower_x = sort_1_swap ? triangle_data_v0_x : triangle_data_v1_x;
+  wire signed [18:0]  sort_1_lower_y = sort_1_swap ? triangle_data_v0_y : triangle_data_v1_y;
   wire                sort_2_swap = triangle_data_v2_y < sort_1_lower_y;
-  wire signed [16:0]  sort_2_upper_x = sort_2_swap ? triangle_data_v2_x : sort_1_lower_x;
-  wire signed [16:0]  sort_2_upper_y = sort_2_swap ? triangle_data_v2_y : sort_1_lower_y;
-  wire signed [16:0]  sort_2_lower_x = sort_2_swap ? sort_1_lower_x : triangle_data_v2_x;
-  wire signed [16:0]  sort_2_lower_y = sort_2_swap ? sort_1_lower_y : triangle_data_v2_y;
+  wire signed [18:0]  sort_2_upper_x = sort_2_swap ? triangle_data_v2_x : sort_1_lower_x;
+  wire signed [18:0]  sort_2_upper_y = sort_2_swap ? triangle_data_v2_y : sort_1_lower_y;
+  wire signed [18:0]  sort_2_lower_x = sort_2_swap ? sort_1_lower_x : triangle_data_v2_x;
+  wire signed [18:0]  sort_2_lower_y = sort_2_swap ? sort_1_lower_y : triangle_data_v2_y;
   wire                sort_3_swap = sort_2_upper_y < sort_1_upper_y;
-  wire signed [16:0]  sort_3_upper_x = sort_3_swap ? sort_2_upper_x : sort_1_upper_x;
-  wire signed [16:0]  sort_3_upper_y = sort_3_swap ? sort_2_upper_y : sort_1_upper_y;
-  wire signed [16:0]  sort_3_lower_x = sort_3_swap ? sort_1_upper_x : sort_2_upper_x;
-  wire signed [16:0]  sort_3_lower_y = sort_3_swap ? sort_1_upper_y : sort_2_upper_y;
-  wire signed [17:0]  dx1 = {triangle_data_v1_x[16], triangle_data_v1_x} - {triangle_data_v0_x[16], triangle_data_v0_x};
-  wire signed [17:0]  dy1 = {triangle_data_v1_y[16], triangle_data_v1_y} - {triangle_data_v0_y[16], triangle_data_v0_y};
-  wire signed [17:0]  dx2 = {triangle_data_v2_x[16], triangle_data_v2_x} - {triangle_data_v0_x[16], triangle_data_v0_x};
-  wire signed [17:0]  dy2 = {triangle_data_v2_y[16], triangle_data_v2_y} - {triangle_data_v0_y[16], triangle_data_v0_y};
+  wire signed [18:0]  sort_3_upper_x = sort_3_swap ? sort_2_upper_x : sort_1_upper_x;
+  wire signed [18:0]  sort_3_upper_y = sort_3_swap ? sort_2_upper_y : sort_1_upper_y;
+  wire signed [18:0]  sort_3_lower_x = sort_3_swap ? sort_1_upper_x : sort_2_upper_x;
+  wire signed [18:0]  sort_3_lower_y = sort_3_swap ? sort_1_upper_y : sort_2_upper_y;
+  wire signed [19:0]  dx1 = {triangle_data_v1_x[18], triangle_data_v1_x} - {triangle_data_v0_x[18], triangle_data_v0_x};
+  wire signed [19:0]  dy1 = {triangle_data_v1_y[18], triangle_data_v1_y} - {triangle_data_v0_y[18], triangle_data_v0_y};
+  wire signed [19:0]  dx2 = {triangle_data_v2_x[18], triangle_data_v2_x} - {triangle_data_v0_x[18], triangle_data_v0_x};
+  wire signed [19:0]  dy2 = {triangle_data_v2_y[18], triangle_data_v2_y} - {triangle_data_v0_y[18], triangle_data_v0_y};
   wire signed [26:0]  da1_0 = {triangle_data_v1_a_0[25], triangle_data_v1_a_0} - {triangle_data_v0_a_0[25], triangle_data_v0_a_0};
   wire signed [26:0]  da2_0 = {triangle_data_v2_a_0[25], triangle_data_v2_a_0} - {triangle_data_v0_a_0[25], triangle_data_v0_a_0};
   wire signed [26:0]  da1_1 = {triangle_data_v1_a_1[25], triangle_data_v1_a_1} - {triangle_data_v0_a_1[25], triangle_data_v0_a_1};
@@ -840,38 +840,39 @@ module setup_parallel_gv32 (
   wire signed [26:0]  da2_4 = {triangle_data_v2_a_4[25], triangle_data_v2_a_4} - {triangle_data_v0_a_4[25], triangle_data_v0_a_4};
   wire signed [26:0]  da1_5 = {triangle_data_v1_a_5[25], triangle_data_v1_a_5} - {triangle_data_v0_a_5[25], triangle_data_v0_a_5};
   wire signed [26:0]  da2_5 = {triangle_data_v2_a_5[25], triangle_data_v2_a_5} - {triangle_data_v0_a_5[25], triangle_data_v0_a_5};
-  wire signed [17:0]  top_line_full = $signed({sort_3_upper_y[16], sort_3_upper_y} + 18'd31) >>> 6;
+  wire signed [19:0]  top_line_full = $signed({sort_3_upper_y[18], sort_3_upper_y} + 20'd127) >>> 8;
   wire signed [12:0]  top_line = top_line_full[12:0];
-  wire signed [17:0]  mid_line_full = $signed({sort_3_lower_y[16], sort_3_lower_y} + 18'd31) >>> 6;
+  wire signed [19:0]  mid_line_full = $signed({sort_3_lower_y[18], sort_3_lower_y} + 20'd127) >>> 8;
   wire signed [12:0]  mid_line = mid_line_full[12:0];
-  wire signed [17:0]  bot_line_full = $signed({sort_2_lower_y[16], sort_2_lower_y} + 18'd31) >>> 6;
+  wire signed [19:0]  bot_line_full = $signed({sort_2_lower_y[18], sort_2_lower_y} + 20'd127) >>> 8;
   wire signed [12:0]  bot_line = bot_line_full[12:0];
-  wire signed [35:0]  p1 = p1_dx1 * p1_dy2;
-  wire signed [35:0]  p2 = p1_dx2 * p1_dy1;
-  wire signed [17:0]  _sub_144 = {p1_sort_2_lower_y[16], p1_sort_2_lower_y} - {p1_sort_3_upper_y[16], p1_sort_3_upper_y};
-  wire signed [17:0]  _sub_149 = {p1_sort_3_lower_x[16], p1_sort_3_lower_x} - {p1_sort_3_upper_x[16], p1_sort_3_upper_x};
-  wire signed [35:0]  s1 = _sub_149 * _sub_144;
-  wire signed [17:0]  _sub_155 = {p1_sort_2_lower_x[16], p1_sort_2_lower_x} - {p1_sort_3_upper_x[16], p1_sort_3_upper_x};
-  wire signed [17:0]  _sub_158 = {p1_sort_3_lower_y[16], p1_sort_3_lower_y} - {p1_sort_3_upper_y[16], p1_sort_3_upper_y};
-  wire signed [35:0]  s2 = _sub_158 * _sub_155;
-  wire signed [36:0]  area = {p2_p2[35], p2_p2} - {p2_p1[35], p2_p1};
-  wire                positive = $signed(37'd0) < area;
-  wire                long_is_left = $signed(37'd0) < $signed({p2_s1[35], p2_s1} - {p2_s2[35], p2_s2});
-  wire        [35:0]  area_magnitude = area[36] ? 36'd0 : area[35:0];
-  wire        [6:0]   area_leading_0_to_3 = area_magnitude[3] ? 7'd32 : (area_magnitude[2] ? 7'd33 : (area_magnitude[1] ? 7'd34 : (area_magnitude[0] ? 7'd35 : 7'd0)));
-  wire        [6:0]   area_leading_0_to_7 = area_magnitude[7] ? 7'd28 : (area_magnitude[6] ? 7'd29 : (area_magnitude[5] ? 7'd30 : (area_magnitude[4] ? 7'd31 : area_leading_0_to_3)));
-  wire        [6:0]   area_leading_0_to_11 = area_magnitude[11] ? 7'd24 : (area_magnitude[10] ? 7'd25 : (area_magnitude[9] ? 7'd26 : (area_magnitude[8] ? 7'd27 : area_leading_0_to_7)));
-  wire        [6:0]   area_leading_0_to_15 = area_magnitude[15] ? 7'd20 : (area_magnitude[14] ? 7'd21 : (area_magnitude[13] ? 7'd22 : (area_magnitude[12] ? 7'd23 : area_leading_0_to_11)));
-  wire        [6:0]   area_leading_0_to_19 = area_magnitude[19] ? 7'd16 : (area_magnitude[18] ? 7'd17 : (area_magnitude[17] ? 7'd18 : (area_magnitude[16] ? 7'd19 : area_leading_0_to_15)));
-  wire        [6:0]   area_leading_0_to_23 = area_magnitude[23] ? 7'd12 : (area_magnitude[22] ? 7'd13 : (area_magnitude[21] ? 7'd14 : (area_magnitude[20] ? 7'd15 : area_leading_0_to_19)));
-  wire        [6:0]   area_leading_0_to_27 = area_magnitude[27] ? 7'd8 : (area_magnitude[26] ? 7'd9 : (area_magnitude[25] ? 7'd10 : (area_magnitude[24] ? 7'd11 : area_leading_0_to_23)));
-  wire        [6:0]   area_leading_0_to_31 = area_magnitude[31] ? 7'd4 : (area_magnitude[30] ? 7'd5 : (area_magnitude[29] ? 7'd6 : (area_magnitude[28] ? 7'd7 : area_leading_0_to_27)));
-  wire        [6:0]   area_leading_0_to_35 = area_magnitude[35] ? 7'd0 : (area_magnitude[34] ? 7'd1 : (area_magnitude[33] ? 7'd2 : (area_magnitude[32] ? 7'd3 : area_leading_0_to_31)));
-  wire signed [7:0]   z_0 = {1'b0, area_leading_0_to_35} - 8'd7;
-  wire        [35:0]  m_0_full = area_magnitude << area_leading_0_to_35;
-  wire        [28:0]  m_0 = m_0_full[35:7];
-  wire signed [17:0]  long_height = {p2_sort_2_lower_y[16], p2_sort_2_lower_y} - {p2_sort_3_upper_y[16], p2_sort_3_upper_y};
-  wire        [28:0]  long_height_magnitude = long_height[17] ? 29'd0 : {{11{long_height[17]}}, long_height};
+  wire signed [39:0]  p1 = p1_dx1 * p1_dy2;
+  wire signed [39:0]  p2 = p1_dx2 * p1_dy1;
+  wire signed [19:0]  _sub_144 = {p1_sort_2_lower_y[18], p1_sort_2_lower_y} - {p1_sort_3_upper_y[18], p1_sort_3_upper_y};
+  wire signed [19:0]  _sub_149 = {p1_sort_3_lower_x[18], p1_sort_3_lower_x} - {p1_sort_3_upper_x[18], p1_sort_3_upper_x};
+  wire signed [39:0]  s1 = _sub_149 * _sub_144;
+  wire signed [19:0]  _sub_155 = {p1_sort_2_lower_x[18], p1_sort_2_lower_x} - {p1_sort_3_upper_x[18], p1_sort_3_upper_x};
+  wire signed [19:0]  _sub_158 = {p1_sort_3_lower_y[18], p1_sort_3_lower_y} - {p1_sort_3_upper_y[18], p1_sort_3_upper_y};
+  wire signed [39:0]  s2 = _sub_158 * _sub_155;
+  wire signed [40:0]  area = {p2_p2[39], p2_p2} - {p2_p1[39], p2_p1};
+  wire                positive = $signed(41'd0) < area;
+  wire                long_is_left = $signed(41'd0) < $signed({p2_s1[39], p2_s1} - {p2_s2[39], p2_s2});
+  wire        [39:0]  area_magnitude = area[40] ? 40'd0 : area[39:0];
+  wire        [6:0]   area_leading_0_to_3 = area_magnitude[3] ? 7'd36 : (area_magnitude[2] ? 7'd37 : (area_magnitude[1] ? 7'd38 : (area_magnitude[0] ? 7'd39 : 7'd0)));
+  wire        [6:0]   area_leading_0_to_7 = area_magnitude[7] ? 7'd32 : (area_magnitude[6] ? 7'd33 : (area_magnitude[5] ? 7'd34 : (area_magnitude[4] ? 7'd35 : area_leading_0_to_3)));
+  wire        [6:0]   area_leading_0_to_11 = area_magnitude[11] ? 7'd28 : (area_magnitude[10] ? 7'd29 : (area_magnitude[9] ? 7'd30 : (area_magnitude[8] ? 7'd31 : area_leading_0_to_7)));
+  wire        [6:0]   area_leading_0_to_15 = area_magnitude[15] ? 7'd24 : (area_magnitude[14] ? 7'd25 : (area_magnitude[13] ? 7'd26 : (area_magnitude[12] ? 7'd27 : area_leading_0_to_11)));
+  wire        [6:0]   area_leading_0_to_19 = area_magnitude[19] ? 7'd20 : (area_magnitude[18] ? 7'd21 : (area_magnitude[17] ? 7'd22 : (area_magnitude[16] ? 7'd23 : area_leading_0_to_15)));
+  wire        [6:0]   area_leading_0_to_23 = area_magnitude[23] ? 7'd16 : (area_magnitude[22] ? 7'd17 : (area_magnitude[21] ? 7'd18 : (area_magnitude[20] ? 7'd19 : area_leading_0_to_19)));
+  wire        [6:0]   area_leading_0_to_27 = area_magnitude[27] ? 7'd12 : (area_magnitude[26] ? 7'd13 : (area_magnitude[25] ? 7'd14 : (area_magnitude[24] ? 7'd15 : area_leading_0_to_23)));
+  wire        [6:0]   area_leading_0_to_31 = area_magnitude[31] ? 7'd8 : (area_magnitude[30] ? 7'd9 : (area_magnitude[29] ? 7'd10 : (area_magnitude[28] ? 7'd11 : area_leading_0_to_27)));
+  wire        [6:0]   area_leading_0_to_35 = area_magnitude[35] ? 7'd4 : (area_magnitude[34] ? 7'd5 : (area_magnitude[33] ? 7'd6 : (area_magnitude[32] ? 7'd7 : area_leading_0_to_31)));
+  wire        [6:0]   area_leading_0_to_39 = area_magnitude[39] ? 7'd0 : (area_magnitude[38] ? 7'd1 : (area_magnitude[37] ? 7'd2 : (area_magnitude[36] ? 7'd3 : area_leading_0_to_35)));
+  wire signed [7:0]   z_0 = {1'b0, area_leading_0_to_39} - 8'd11;
+  wire        [39:0]  m_0_full = area_magnitude << area_leading_0_to_39;
+  wire        [28:0]  m_0 = m_0_full[39:11];
+  wire signed [19:0]  long_height = {p2_sort_2_lower_y[18], p2_sort_2_lower_y} - {p2_sort_3_upper_y[18], p2_sort_3_upper_y};
+  wire        [28:0]  long_height_magnitude = long_height[19] ? 29'd0 : {{9{long_height[19]}}, long_height};
   wire        [6:0]   long_height_leading_0_to_3 = long_height_magnitude[3] ? 7'd25 : (long_height_magnitude[2] ? 7'd26 : (long_height_magnitude[1] ? 7'd27 : (long_height_magnitude[0] ? 7'd28 : 7'd0)));
   wire        [6:0]   long_height_leading_0_to_7 = long_height_magnitude[7] ? 7'd21 : (long_height_magnitude[6] ? 7'd22 : (long_height_magnitude[5] ? 7'd23 : (long_height_magnitude[4] ? 7'd24 : long_height_leading_0_to_3)));
   wire        [6:0]   long_height_leading_0_to_11 = long_height_magnitude[11] ? 7'd17 : (long_height_magnitude[10] ? 7'd18 : (long_height_magnitude[9] ? 7'd19 : (long_height_magnitude[8] ? 7'd20 : long_height_leading_0_to_7)));
@@ -882,8 +883,8 @@ module setup_parallel_gv32 (
   wire        [6:0]   long_height_leading_0_to_28 = long_height_magnitude[28] ? 7'd0 : long_height_leading_0_to_27;
   wire signed [7:0]   z_1 = {1'b0, long_height_leading_0_to_28};
   wire        [28:0]  m_1 = long_height_magnitude << long_height_leading_0_to_28;
-  wire signed [17:0]  upper_height = {p2_sort_3_lower_y[16], p2_sort_3_lower_y} - {p2_sort_3_upper_y[16], p2_sort_3_upper_y};
-  wire        [28:0]  upper_height_magnitude = upper_height[17] ? 29'd0 : {{11{upper_height[17]}}, upper_height};
+  wire signed [19:0]  upper_height = {p2_sort_3_lower_y[18], p2_sort_3_lower_y} - {p2_sort_3_upper_y[18], p2_sort_3_upper_y};
+  wire        [28:0]  upper_height_magnitude = upper_height[19] ? 29'd0 : {{9{upper_height[19]}}, upper_height};
   wire        [6:0]   upper_height_leading_0_to_3 = upper_height_magnitude[3] ? 7'd25 : (upper_height_magnitude[2] ? 7'd26 : (upper_height_magnitude[1] ? 7'd27 : (upper_height_magnitude[0] ? 7'd28 : 7'd0)));
   wire        [6:0]   upper_height_leading_0_to_7 = upper_height_magnitude[7] ? 7'd21 : (upper_height_magnitude[6] ? 7'd22 : (upper_height_magnitude[5] ? 7'd23 : (upper_height_magnitude[4] ? 7'd24 : upper_height_leading_0_to_3)));
   wire        [6:0]   upper_height_leading_0_to_11 = upper_height_magnitude[11] ? 7'd17 : (upper_height_magnitude[10] ? 7'd18 : (upper_height_magnitude[9] ? 7'd19 : (upper_height_magnitude[8] ? 7'd20 : upper_height_leading_0_to_7)));
@@ -894,8 +895,8 @@ module setup_parallel_gv32 (
   wire        [6:0]   upper_height_leading_0_to_28 = upper_height_magnitude[28] ? 7'd0 : upper_height_leading_0_to_27;
   wire signed [7:0]   z_2 = {1'b0, upper_height_leading_0_to_28};
   wire        [28:0]  m_2 = upper_height_magnitude << upper_height_leading_0_to_28;
-  wire signed [17:0]  lower_height = {p2_sort_2_lower_y[16], p2_sort_2_lower_y} - {p2_sort_3_lower_y[16], p2_sort_3_lower_y};
-  wire        [28:0]  lower_height_magnitude = lower_height[17] ? 29'd0 : {{11{lower_height[17]}}, lower_height};
+  wire signed [19:0]  lower_height = {p2_sort_2_lower_y[18], p2_sort_2_lower_y} - {p2_sort_3_lower_y[18], p2_sort_3_lower_y};
+  wire        [28:0]  lower_height_magnitude = lower_height[19] ? 29'd0 : {{9{lower_height[19]}}, lower_height};
   wire        [6:0]   lower_height_leading_0_to_3 = lower_height_magnitude[3] ? 7'd25 : (lower_height_magnitude[2] ? 7'd26 : (lower_height_magnitude[1] ? 7'd27 : (lower_height_magnitude[0] ? 7'd28 : 7'd0)));
   wire        [6:0]   lower_height_leading_0_to_7 = lower_height_magnitude[7] ? 7'd21 : (lower_height_magnitude[6] ? 7'd22 : (lower_height_magnitude[5] ? 7'd23 : (lower_height_magnitude[4] ? 7'd24 : lower_height_leading_0_to_3)));
   wire        [6:0]   lower_height_leading_0_to_11 = lower_height_magnitude[11] ? 7'd17 : (lower_height_magnitude[10] ? 7'd18 : (lower_height_magnitude[9] ? 7'd19 : (lower_height_magnitude[8] ? 7'd20 : lower_height_leading_0_to_7)));
@@ -906,292 +907,292 @@ module setup_parallel_gv32 (
   wire        [6:0]   lower_height_leading_0_to_28 = lower_height_magnitude[28] ? 7'd0 : lower_height_leading_0_to_27;
   wire signed [7:0]   z_3 = {1'b0, lower_height_leading_0_to_28};
   wire        [28:0]  m_3 = lower_height_magnitude << lower_height_leading_0_to_28;
-  wire        [58:0]  _mul_495 = p3_m_0 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_496 = _mul_495 >> 28;
-  wire signed [59:0]  r_0_full = 60'h5a5a5a5a - {1'b0, _shr_496};
+  wire        [58:0]  _mul_506 = p3_m_0 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_507 = _mul_506 >> 28;
+  wire signed [59:0]  r_0_full = 60'h5a5a5a5a - {1'b0, _shr_507};
   wire signed [31:0]  r_0 = r_0_full[31:0];
-  wire        [58:0]  _mul_504 = p3_m_1 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_505 = _mul_504 >> 28;
-  wire signed [59:0]  r_1_full = 60'h5a5a5a5a - {1'b0, _shr_505};
+  wire        [58:0]  _mul_515 = p3_m_1 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_516 = _mul_515 >> 28;
+  wire signed [59:0]  r_1_full = 60'h5a5a5a5a - {1'b0, _shr_516};
   wire signed [31:0]  r_1 = r_1_full[31:0];
-  wire        [58:0]  _mul_511 = p3_m_2 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_512 = _mul_511 >> 28;
-  wire signed [59:0]  r_2_full = 60'h5a5a5a5a - {1'b0, _shr_512};
+  wire        [58:0]  _mul_522 = p3_m_2 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_523 = _mul_522 >> 28;
+  wire signed [59:0]  r_2_full = 60'h5a5a5a5a - {1'b0, _shr_523};
   wire signed [31:0]  r_2 = r_2_full[31:0];
-  wire        [58:0]  _mul_518 = p3_m_3 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_519 = _mul_518 >> 28;
-  wire signed [59:0]  r_3_full = 60'h5a5a5a5a - {1'b0, _shr_519};
+  wire        [58:0]  _mul_529 = p3_m_3 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_530 = _mul_529 >> 28;
+  wire signed [59:0]  r_3_full = 60'h5a5a5a5a - {1'b0, _shr_530};
   wire signed [31:0]  r_3 = r_3_full[31:0];
-  wire signed [60:0]  _mul_527 = $signed({1'b0, p4_m_0}) * p4_r_0;
-  wire signed [60:0]  _shr_528 = _mul_527 >>> 28;
-  wire signed [61:0]  f_0_full = 62'h80000000 - {_shr_528[60], _shr_528};
-  wire signed [31:0]  f_0 = f_0_full[31:0];
-  wire signed [60:0]  _mul_538 = $signed({1'b0, p4_m_1}) * p4_r_1;
+  wire signed [60:0]  _mul_538 = $signed({1'b0, p4_m_0}) * p4_r_0;
   wire signed [60:0]  _shr_539 = _mul_538 >>> 28;
-  wire signed [61:0]  f_1_full = 62'h80000000 - {_shr_539[60], _shr_539};
+  wire signed [61:0]  f_0_full = 62'h80000000 - {_shr_539[60], _shr_539};
+  wire signed [31:0]  f_0 = f_0_full[31:0];
+  wire signed [60:0]  _mul_549 = $signed({1'b0, p4_m_1}) * p4_r_1;
+  wire signed [60:0]  _shr_550 = _mul_549 >>> 28;
+  wire signed [61:0]  f_1_full = 62'h80000000 - {_shr_550[60], _shr_550};
   wire signed [31:0]  f_1 = f_1_full[31:0];
-  wire signed [60:0]  _mul_547 = $signed({1'b0, p4_m_2}) * p4_r_2;
-  wire signed [60:0]  _shr_548 = _mul_547 >>> 28;
-  wire signed [61:0]  f_2_full = 62'h80000000 - {_shr_548[60], _shr_548};
+  wire signed [60:0]  _mul_558 = $signed({1'b0, p4_m_2}) * p4_r_2;
+  wire signed [60:0]  _shr_559 = _mul_558 >>> 28;
+  wire signed [61:0]  f_2_full = 62'h80000000 - {_shr_559[60], _shr_559};
   wire signed [31:0]  f_2 = f_2_full[31:0];
-  wire signed [60:0]  _mul_556 = $signed({1'b0, p4_m_3}) * p4_r_3;
-  wire signed [60:0]  _shr_557 = _mul_556 >>> 28;
-  wire signed [61:0]  f_3_full = 62'h80000000 - {_shr_557[60], _shr_557};
+  wire signed [60:0]  _mul_567 = $signed({1'b0, p4_m_3}) * p4_r_3;
+  wire signed [60:0]  _shr_568 = _mul_567 >>> 28;
+  wire signed [61:0]  f_3_full = 62'h80000000 - {_shr_568[60], _shr_568};
   wire signed [31:0]  f_3 = f_3_full[31:0];
-  wire signed [63:0]  _mul_565 = p5_r_0 * p5_f_0;
-  wire signed [63:0]  r_0_full_2 = _mul_565 >>> 30;
+  wire signed [63:0]  _mul_576 = p5_r_0 * p5_f_0;
+  wire signed [63:0]  r_0_full_2 = _mul_576 >>> 30;
   wire signed [31:0]  r_0_2 = r_0_full_2[31:0];
-  wire signed [63:0]  _mul_572 = p5_r_1 * p5_f_1;
-  wire signed [63:0]  r_1_full_2 = _mul_572 >>> 30;
+  wire signed [63:0]  _mul_583 = p5_r_1 * p5_f_1;
+  wire signed [63:0]  r_1_full_2 = _mul_583 >>> 30;
   wire signed [31:0]  r_1_2 = r_1_full_2[31:0];
-  wire signed [63:0]  _mul_579 = p5_r_2 * p5_f_2;
-  wire signed [63:0]  r_2_full_2 = _mul_579 >>> 30;
+  wire signed [63:0]  _mul_590 = p5_r_2 * p5_f_2;
+  wire signed [63:0]  r_2_full_2 = _mul_590 >>> 30;
   wire signed [31:0]  r_2_2 = r_2_full_2[31:0];
-  wire signed [63:0]  _mul_586 = p5_r_3 * p5_f_3;
-  wire signed [63:0]  r_3_full_2 = _mul_586 >>> 30;
+  wire signed [63:0]  _mul_597 = p5_r_3 * p5_f_3;
+  wire signed [63:0]  r_3_full_2 = _mul_597 >>> 30;
   wire signed [31:0]  r_3_2 = r_3_full_2[31:0];
-  wire signed [60:0]  _mul_594 = $signed({1'b0, p6_m_0}) * p6_r_0;
-  wire signed [60:0]  _shr_595 = _mul_594 >>> 28;
-  wire signed [61:0]  f_0_full_2 = 62'h80000000 - {_shr_595[60], _shr_595};
+  wire signed [60:0]  _mul_605 = $signed({1'b0, p6_m_0}) * p6_r_0;
+  wire signed [60:0]  _shr_606 = _mul_605 >>> 28;
+  wire signed [61:0]  f_0_full_2 = 62'h80000000 - {_shr_606[60], _shr_606};
   wire signed [31:0]  f_0_2 = f_0_full_2[31:0];
-  wire signed [60:0]  _mul_604 = $signed({1'b0, p6_m_1}) * p6_r_1;
-  wire signed [60:0]  _shr_605 = _mul_604 >>> 28;
-  wire signed [61:0]  f_1_full_2 = 62'h80000000 - {_shr_605[60], _shr_605};
+  wire signed [60:0]  _mul_615 = $signed({1'b0, p6_m_1}) * p6_r_1;
+  wire signed [60:0]  _shr_616 = _mul_615 >>> 28;
+  wire signed [61:0]  f_1_full_2 = 62'h80000000 - {_shr_616[60], _shr_616};
   wire signed [31:0]  f_1_2 = f_1_full_2[31:0];
-  wire signed [60:0]  _mul_614 = $signed({1'b0, p6_m_2}) * p6_r_2;
-  wire signed [60:0]  _shr_615 = _mul_614 >>> 28;
-  wire signed [61:0]  f_2_full_2 = 62'h80000000 - {_shr_615[60], _shr_615};
+  wire signed [60:0]  _mul_625 = $signed({1'b0, p6_m_2}) * p6_r_2;
+  wire signed [60:0]  _shr_626 = _mul_625 >>> 28;
+  wire signed [61:0]  f_2_full_2 = 62'h80000000 - {_shr_626[60], _shr_626};
   wire signed [31:0]  f_2_2 = f_2_full_2[31:0];
-  wire signed [60:0]  _mul_624 = $signed({1'b0, p6_m_3}) * p6_r_3;
-  wire signed [60:0]  _shr_625 = _mul_624 >>> 28;
-  wire signed [61:0]  f_3_full_2 = 62'h80000000 - {_shr_625[60], _shr_625};
+  wire signed [60:0]  _mul_635 = $signed({1'b0, p6_m_3}) * p6_r_3;
+  wire signed [60:0]  _shr_636 = _mul_635 >>> 28;
+  wire signed [61:0]  f_3_full_2 = 62'h80000000 - {_shr_636[60], _shr_636};
   wire signed [31:0]  f_3_2 = f_3_full_2[31:0];
-  wire signed [63:0]  _mul_633 = p7_r_0 * p7_f_0;
-  wire signed [63:0]  r_0_full_3 = _mul_633 >>> 30;
+  wire signed [63:0]  _mul_644 = p7_r_0 * p7_f_0;
+  wire signed [63:0]  r_0_full_3 = _mul_644 >>> 30;
   wire signed [31:0]  r_0_3 = r_0_full_3[31:0];
-  wire signed [63:0]  _mul_640 = p7_r_1 * p7_f_1;
-  wire signed [63:0]  r_1_full_3 = _mul_640 >>> 30;
+  wire signed [63:0]  _mul_651 = p7_r_1 * p7_f_1;
+  wire signed [63:0]  r_1_full_3 = _mul_651 >>> 30;
   wire signed [31:0]  r_1_3 = r_1_full_3[31:0];
-  wire signed [63:0]  _mul_647 = p7_r_2 * p7_f_2;
-  wire signed [63:0]  r_2_full_3 = _mul_647 >>> 30;
+  wire signed [63:0]  _mul_658 = p7_r_2 * p7_f_2;
+  wire signed [63:0]  r_2_full_3 = _mul_658 >>> 30;
   wire signed [31:0]  r_2_3 = r_2_full_3[31:0];
-  wire signed [63:0]  _mul_654 = p7_r_3 * p7_f_3;
-  wire signed [63:0]  r_3_full_3 = _mul_654 >>> 30;
+  wire signed [63:0]  _mul_665 = p7_r_3 * p7_f_3;
+  wire signed [63:0]  r_3_full_3 = _mul_665 >>> 30;
   wire signed [31:0]  r_3_3 = r_3_full_3[31:0];
-  wire signed [60:0]  _mul_662 = $signed({1'b0, p8_m_0}) * p8_r_0;
-  wire signed [60:0]  _shr_663 = _mul_662 >>> 28;
-  wire signed [61:0]  f_0_full_3 = 62'h80000000 - {_shr_663[60], _shr_663};
+  wire signed [60:0]  _mul_673 = $signed({1'b0, p8_m_0}) * p8_r_0;
+  wire signed [60:0]  _shr_674 = _mul_673 >>> 28;
+  wire signed [61:0]  f_0_full_3 = 62'h80000000 - {_shr_674[60], _shr_674};
   wire signed [31:0]  f_0_3 = f_0_full_3[31:0];
-  wire signed [60:0]  _mul_672 = $signed({1'b0, p8_m_1}) * p8_r_1;
-  wire signed [60:0]  _shr_673 = _mul_672 >>> 28;
-  wire signed [61:0]  f_1_full_3 = 62'h80000000 - {_shr_673[60], _shr_673};
+  wire signed [60:0]  _mul_683 = $signed({1'b0, p8_m_1}) * p8_r_1;
+  wire signed [60:0]  _shr_684 = _mul_683 >>> 28;
+  wire signed [61:0]  f_1_full_3 = 62'h80000000 - {_shr_684[60], _shr_684};
   wire signed [31:0]  f_1_3 = f_1_full_3[31:0];
-  wire signed [60:0]  _mul_682 = $signed({1'b0, p8_m_2}) * p8_r_2;
-  wire signed [60:0]  _shr_683 = _mul_682 >>> 28;
-  wire signed [61:0]  f_2_full_3 = 62'h80000000 - {_shr_683[60], _shr_683};
+  wire signed [60:0]  _mul_693 = $signed({1'b0, p8_m_2}) * p8_r_2;
+  wire signed [60:0]  _shr_694 = _mul_693 >>> 28;
+  wire signed [61:0]  f_2_full_3 = 62'h80000000 - {_shr_694[60], _shr_694};
   wire signed [31:0]  f_2_3 = f_2_full_3[31:0];
-  wire signed [60:0]  _mul_692 = $signed({1'b0, p8_m_3}) * p8_r_3;
-  wire signed [60:0]  _shr_693 = _mul_692 >>> 28;
-  wire signed [61:0]  f_3_full_3 = 62'h80000000 - {_shr_693[60], _shr_693};
+  wire signed [60:0]  _mul_703 = $signed({1'b0, p8_m_3}) * p8_r_3;
+  wire signed [60:0]  _shr_704 = _mul_703 >>> 28;
+  wire signed [61:0]  f_3_full_3 = 62'h80000000 - {_shr_704[60], _shr_704};
   wire signed [31:0]  f_3_3 = f_3_full_3[31:0];
-  wire signed [63:0]  _mul_701 = p9_r_0 * p9_f_0;
-  wire signed [63:0]  r_0_full_4 = _mul_701 >>> 30;
+  wire signed [63:0]  _mul_712 = p9_r_0 * p9_f_0;
+  wire signed [63:0]  r_0_full_4 = _mul_712 >>> 30;
   wire signed [31:0]  r_0_4 = r_0_full_4[31:0];
-  wire signed [63:0]  _mul_708 = p9_r_1 * p9_f_1;
-  wire signed [63:0]  r_1_full_4 = _mul_708 >>> 30;
+  wire signed [63:0]  _mul_719 = p9_r_1 * p9_f_1;
+  wire signed [63:0]  r_1_full_4 = _mul_719 >>> 30;
   wire signed [31:0]  r_1_4 = r_1_full_4[31:0];
-  wire signed [63:0]  _mul_715 = p9_r_2 * p9_f_2;
-  wire signed [63:0]  r_2_full_4 = _mul_715 >>> 30;
+  wire signed [63:0]  _mul_726 = p9_r_2 * p9_f_2;
+  wire signed [63:0]  r_2_full_4 = _mul_726 >>> 30;
   wire signed [31:0]  r_2_4 = r_2_full_4[31:0];
-  wire signed [63:0]  _mul_722 = p9_r_3 * p9_f_3;
-  wire signed [63:0]  r_3_full_4 = _mul_722 >>> 30;
+  wire signed [63:0]  _mul_733 = p9_r_3 * p9_f_3;
+  wire signed [63:0]  r_3_full_4 = _mul_733 >>> 30;
   wire signed [31:0]  r_3_4 = r_3_full_4[31:0];
-  wire signed [49:0]  _mul_737 = p10_dy2 * p10_r_0;
-  wire signed [8:0]   _sub_749 = 9'd28 - {p10_z_0[7], p10_z_0};
-  wire signed [49:0]  _shr_var_751 = _mul_737 >>> _sub_749[6:0];
-  wire signed [50:0]  _neg_753 = -{_shr_var_751[49], _shr_var_751};
-  wire signed [33:0]  _mux_762 = (_neg_753[49] & ~(&_neg_753[49:33])) ? 34'h200000000 : _neg_753[33:0];
-  wire signed [33:0]  w_0 = (~_neg_753[49] & |_neg_753[48:33]) ? 34'h1ffffffff : _mux_762;
-  wire signed [49:0]  _mul_779 = p10_dy1 * p10_r_0;
-  wire signed [49:0]  _shr_var_780 = _mul_779 >>> _sub_749[6:0];
-  wire signed [33:0]  _mux_787 = (_shr_var_780[49] & ~(&_shr_var_780[49:33])) ? 34'h200000000 : _shr_var_780[33:0];
-  wire signed [33:0]  w_1 = (~_shr_var_780[49] & |_shr_var_780[48:33]) ? 34'h1ffffffff : _mux_787;
-  wire signed [49:0]  _mul_803 = p10_dx2 * p10_r_0;
-  wire signed [49:0]  _shr_var_804 = _mul_803 >>> _sub_749[6:0];
-  wire signed [33:0]  _mux_811 = (_shr_var_804[49] & ~(&_shr_var_804[49:33])) ? 34'h200000000 : _shr_var_804[33:0];
-  wire signed [33:0]  w_2 = (~_shr_var_804[49] & |_shr_var_804[48:33]) ? 34'h1ffffffff : _mux_811;
-  wire signed [49:0]  _mul_827 = p10_dx1 * p10_r_0;
-  wire signed [49:0]  _shr_var_828 = _mul_827 >>> _sub_749[6:0];
-  wire signed [50:0]  _neg_830 = -{_shr_var_828[49], _shr_var_828};
-  wire signed [33:0]  _mux_838 = (_neg_830[49] & ~(&_neg_830[49:33])) ? 34'h200000000 : _neg_830[33:0];
-  wire signed [33:0]  w_3 = (~_neg_830[49] & |_neg_830[48:33]) ? 34'h1ffffffff : _mux_838;
-  wire signed [17:0]  _sub_864 = {p10_sort_2_lower_x[16], p10_sort_2_lower_x} - {p10_sort_3_upper_x[16], p10_sort_3_upper_x};
-  wire signed [49:0]  _mul_868 = _sub_864 * p10_r_1;
-  wire signed [8:0]   _sub_880 = 9'd42 - {p10_z_1[7], p10_z_1};
-  wire signed [49:0]  _shr_var_882 = _mul_868 >>> _sub_880[6:0];
-  wire signed [32:0]  _mux_890 = (_shr_var_882[49] & ~(&_shr_var_882[49:32])) ? 33'h100000000 : _shr_var_882[32:0];
-  wire signed [32:0]  slope_0 = (~_shr_var_882[49] & |_shr_var_882[48:32]) ? 33'hffffffff : _mux_890;
-  wire signed [17:0]  _sub_907 = {p10_sort_3_lower_x[16], p10_sort_3_lower_x} - {p10_sort_3_upper_x[16], p10_sort_3_upper_x};
-  wire signed [49:0]  _mul_911 = _sub_907 * p10_r_2;
-  wire signed [8:0]   _sub_921 = 9'd42 - {p10_z_2[7], p10_z_2};
-  wire signed [49:0]  _shr_var_923 = _mul_911 >>> _sub_921[6:0];
-  wire signed [32:0]  _mux_930 = (_shr_var_923[49] & ~(&_shr_var_923[49:32])) ? 33'h100000000 : _shr_var_923[32:0];
-  wire signed [32:0]  slope_1 = (~_shr_var_923[49] & |_shr_var_923[48:32]) ? 33'hffffffff : _mux_930;
-  wire signed [17:0]  _sub_936 = {p10_sort_2_lower_x[16], p10_sort_2_lower_x} - {p10_sort_3_lower_x[16], p10_sort_3_lower_x};
-  wire signed [49:0]  _mul_940 = _sub_936 * p10_r_3;
-  wire signed [8:0]   _sub_950 = 9'd42 - {p10_z_3[7], p10_z_3};
-  wire signed [49:0]  _shr_var_952 = _mul_940 >>> _sub_950[6:0];
-  wire signed [32:0]  _mux_959 = (_shr_var_952[49] & ~(&_shr_var_952[49:32])) ? 33'h100000000 : _shr_var_952[32:0];
-  wire signed [32:0]  slope_2 = (~_shr_var_952[49] & |_shr_var_952[48:32]) ? 33'hffffffff : _mux_959;
+  wire signed [51:0]  _mul_748 = p10_dy2 * p10_r_0;
+  wire signed [8:0]   _sub_760 = 9'd26 - {p10_z_0[7], p10_z_0};
+  wire signed [51:0]  _shr_var_762 = _mul_748 >>> _sub_760[6:0];
+  wire signed [52:0]  _neg_764 = -{_shr_var_762[51], _shr_var_762};
+  wire signed [33:0]  _mux_773 = (_neg_764[51] & ~(&_neg_764[51:33])) ? 34'h200000000 : _neg_764[33:0];
+  wire signed [33:0]  w_0 = (~_neg_764[51] & |_neg_764[50:33]) ? 34'h1ffffffff : _mux_773;
+  wire signed [51:0]  _mul_790 = p10_dy1 * p10_r_0;
+  wire signed [51:0]  _shr_var_791 = _mul_790 >>> _sub_760[6:0];
+  wire signed [33:0]  _mux_798 = (_shr_var_791[51] & ~(&_shr_var_791[51:33])) ? 34'h200000000 : _shr_var_791[33:0];
+  wire signed [33:0]  w_1 = (~_shr_var_791[51] & |_shr_var_791[50:33]) ? 34'h1ffffffff : _mux_798;
+  wire signed [51:0]  _mul_814 = p10_dx2 * p10_r_0;
+  wire signed [51:0]  _shr_var_815 = _mul_814 >>> _sub_760[6:0];
+  wire signed [33:0]  _mux_822 = (_shr_var_815[51] & ~(&_shr_var_815[51:33])) ? 34'h200000000 : _shr_var_815[33:0];
+  wire signed [33:0]  w_2 = (~_shr_var_815[51] & |_shr_var_815[50:33]) ? 34'h1ffffffff : _mux_822;
+  wire signed [51:0]  _mul_838 = p10_dx1 * p10_r_0;
+  wire signed [51:0]  _shr_var_839 = _mul_838 >>> _sub_760[6:0];
+  wire signed [52:0]  _neg_841 = -{_shr_var_839[51], _shr_var_839};
+  wire signed [33:0]  _mux_849 = (_neg_841[51] & ~(&_neg_841[51:33])) ? 34'h200000000 : _neg_841[33:0];
+  wire signed [33:0]  w_3 = (~_neg_841[51] & |_neg_841[50:33]) ? 34'h1ffffffff : _mux_849;
+  wire signed [19:0]  _sub_875 = {p10_sort_2_lower_x[18], p10_sort_2_lower_x} - {p10_sort_3_upper_x[18], p10_sort_3_upper_x};
+  wire signed [51:0]  _mul_879 = _sub_875 * p10_r_1;
+  wire signed [8:0]   _sub_891 = 9'd42 - {p10_z_1[7], p10_z_1};
+  wire signed [51:0]  _shr_var_893 = _mul_879 >>> _sub_891[6:0];
+  wire signed [34:0]  _mux_901 = (_shr_var_893[51] & ~(&_shr_var_893[51:34])) ? 35'h400000000 : _shr_var_893[34:0];
+  wire signed [34:0]  slope_0 = (~_shr_var_893[51] & |_shr_var_893[50:34]) ? 35'h3ffffffff : _mux_901;
+  wire signed [19:0]  _sub_918 = {p10_sort_3_lower_x[18], p10_sort_3_lower_x} - {p10_sort_3_upper_x[18], p10_sort_3_upper_x};
+  wire signed [51:0]  _mul_922 = _sub_918 * p10_r_2;
+  wire signed [8:0]   _sub_932 = 9'd42 - {p10_z_2[7], p10_z_2};
+  wire signed [51:0]  _shr_var_934 = _mul_922 >>> _sub_932[6:0];
+  wire signed [34:0]  _mux_941 = (_shr_var_934[51] & ~(&_shr_var_934[51:34])) ? 35'h400000000 : _shr_var_934[34:0];
+  wire signed [34:0]  slope_1 = (~_shr_var_934[51] & |_shr_var_934[50:34]) ? 35'h3ffffffff : _mux_941;
+  wire signed [19:0]  _sub_947 = {p10_sort_2_lower_x[18], p10_sort_2_lower_x} - {p10_sort_3_lower_x[18], p10_sort_3_lower_x};
+  wire signed [51:0]  _mul_951 = _sub_947 * p10_r_3;
+  wire signed [8:0]   _sub_961 = 9'd42 - {p10_z_3[7], p10_z_3};
+  wire signed [51:0]  _shr_var_963 = _mul_951 >>> _sub_961[6:0];
+  wire signed [34:0]  _mux_970 = (_shr_var_963[51] & ~(&_shr_var_963[51:34])) ? 35'h400000000 : _shr_var_963[34:0];
+  wire signed [34:0]  slope_2 = (~_shr_var_963[51] & |_shr_var_963[50:34]) ? 35'h3ffffffff : _mux_970;
   wire signed [12:0]  edge_line_0 = (p11_top_line < $signed(13'd0)) ? 13'd0 : p11_top_line;
-  wire signed [17:0]  _shl_979 = {{5{edge_line_0[12]}}, edge_line_0} << 6;
-  wire signed [18:0]  _add_983 = {_shl_979[17], _shl_979} + 19'd32;
-  wire signed [19:0]  _sub_995 = {_add_983[18], _add_983} - {{3{p11_sort_3_upper_y[16]}}, p11_sort_3_upper_y};
-  wire signed [50:0]  _mul_1000 = p11_slope_0 * $signed(_sub_995[17:0]);
-  wire signed [34:0]  _shl_1003 = {{18{p11_sort_3_upper_x[16]}}, p11_sort_3_upper_x} << 16;
-  wire signed [51:0]  edge_x_0_full = {{17{_shl_1003[34]}}, _shl_1003} + {_mul_1000[50], _mul_1000};
-  wire signed [34:0]  edge_x_0 = edge_x_0_full[34:0];  // S12.22
-  wire signed [50:0]  _mul_1010 = p11_slope_1 * $signed(_sub_995[17:0]);
-  wire signed [51:0]  edge_x_1_full = {{17{_shl_1003[34]}}, _shl_1003} + {_mul_1010[50], _mul_1010};
-  wire signed [34:0]  edge_x_1 = edge_x_1_full[34:0];  // S12.22
+  wire signed [19:0]  _shl_990 = {{7{edge_line_0[12]}}, edge_line_0} << 8;
+  wire signed [20:0]  _add_994 = {_shl_990[19], _shl_990} + 21'd128;
+  wire signed [21:0]  _sub_1006 = {_add_994[20], _add_994} - {{3{p11_sort_3_upper_y[18]}}, p11_sort_3_upper_y};
+  wire signed [54:0]  _mul_1011 = p11_slope_0 * $signed(_sub_1006[19:0]);
+  wire signed [36:0]  _shl_1014 = {{18{p11_sort_3_upper_x[18]}}, p11_sort_3_upper_x} << 16;
+  wire signed [55:0]  edge_x_0_full = {{19{_shl_1014[36]}}, _shl_1014} + {_mul_1011[54], _mul_1011};
+  wire signed [36:0]  edge_x_0 = edge_x_0_full[36:0];  // S12.24
+  wire signed [54:0]  _mul_1021 = p11_slope_1 * $signed(_sub_1006[19:0]);
+  wire signed [55:0]  edge_x_1_full = {{19{_shl_1014[36]}}, _shl_1014} + {_mul_1021[54], _mul_1021};
+  wire signed [36:0]  edge_x_1 = edge_x_1_full[36:0];  // S12.24
   wire signed [12:0]  edge_line_2 = (p11_mid_line < $signed(13'd0)) ? 13'd0 : p11_mid_line;
-  wire signed [17:0]  _shl_1028 = {{5{edge_line_2[12]}}, edge_line_2} << 6;
-  wire signed [18:0]  _add_1030 = {_shl_1028[17], _shl_1028} + 19'd32;
-  wire signed [19:0]  _sub_1042 = {_add_1030[18], _add_1030} - {{3{p11_sort_3_lower_y[16]}}, p11_sort_3_lower_y};
-  wire signed [50:0]  _mul_1047 = p11_slope_2 * $signed(_sub_1042[17:0]);
-  wire signed [34:0]  _shl_1050 = {{18{p11_sort_3_lower_x[16]}}, p11_sort_3_lower_x} << 16;
-  wire signed [51:0]  edge_x_2_full = {{17{_shl_1050[34]}}, _shl_1050} + {_mul_1047[50], _mul_1047};
-  wire signed [34:0]  edge_x_2 = edge_x_2_full[34:0];  // S12.22
-  wire signed [60:0]  _mul_1069 = p11_da1_0 * p11_w_0;
-  wire signed [60:0]  _mul_1085 = p11_da2_0 * p11_w_1;
-  wire signed [62:0]  gx_0_full = {{2{_mul_1069[60]}}, _mul_1069} + {{2{_mul_1085[60]}}, _mul_1085};
+  wire signed [19:0]  _shl_1039 = {{7{edge_line_2[12]}}, edge_line_2} << 8;
+  wire signed [20:0]  _add_1041 = {_shl_1039[19], _shl_1039} + 21'd128;
+  wire signed [21:0]  _sub_1053 = {_add_1041[20], _add_1041} - {{3{p11_sort_3_lower_y[18]}}, p11_sort_3_lower_y};
+  wire signed [54:0]  _mul_1058 = p11_slope_2 * $signed(_sub_1053[19:0]);
+  wire signed [36:0]  _shl_1061 = {{18{p11_sort_3_lower_x[18]}}, p11_sort_3_lower_x} << 16;
+  wire signed [55:0]  edge_x_2_full = {{19{_shl_1061[36]}}, _shl_1061} + {_mul_1058[54], _mul_1058};
+  wire signed [36:0]  edge_x_2 = edge_x_2_full[36:0];  // S12.24
+  wire signed [60:0]  _mul_1080 = p11_da1_0 * p11_w_0;
+  wire signed [60:0]  _mul_1096 = p11_da2_0 * p11_w_1;
+  wire signed [62:0]  gx_0_full = {{2{_mul_1080[60]}}, _mul_1080} + {{2{_mul_1096[60]}}, _mul_1096};
   wire signed [61:0]  gx_0 = gx_0_full[61:0];
-  wire signed [60:0]  _mul_1092 = p11_da1_0 * p11_w_2;
-  wire signed [60:0]  _mul_1096 = p11_da2_0 * p11_w_3;
-  wire signed [62:0]  gy_0_full = {{2{_mul_1092[60]}}, _mul_1092} + {{2{_mul_1096[60]}}, _mul_1096};
+  wire signed [60:0]  _mul_1103 = p11_da1_0 * p11_w_2;
+  wire signed [60:0]  _mul_1107 = p11_da2_0 * p11_w_3;
+  wire signed [62:0]  gy_0_full = {{2{_mul_1103[60]}}, _mul_1103} + {{2{_mul_1107[60]}}, _mul_1107};
   wire signed [61:0]  gy_0 = gy_0_full[61:0];
-  wire signed [60:0]  _mul_1113 = p11_da1_1 * p11_w_0;
-  wire signed [60:0]  _mul_1127 = p11_da2_1 * p11_w_1;
-  wire signed [62:0]  gx_1_full = {{2{_mul_1113[60]}}, _mul_1113} + {{2{_mul_1127[60]}}, _mul_1127};
+  wire signed [60:0]  _mul_1124 = p11_da1_1 * p11_w_0;
+  wire signed [60:0]  _mul_1138 = p11_da2_1 * p11_w_1;
+  wire signed [62:0]  gx_1_full = {{2{_mul_1124[60]}}, _mul_1124} + {{2{_mul_1138[60]}}, _mul_1138};
   wire signed [61:0]  gx_1 = gx_1_full[61:0];
-  wire signed [60:0]  _mul_1132 = p11_da1_1 * p11_w_2;
-  wire signed [60:0]  _mul_1134 = p11_da2_1 * p11_w_3;
-  wire signed [62:0]  gy_1_full = {{2{_mul_1132[60]}}, _mul_1132} + {{2{_mul_1134[60]}}, _mul_1134};
+  wire signed [60:0]  _mul_1143 = p11_da1_1 * p11_w_2;
+  wire signed [60:0]  _mul_1145 = p11_da2_1 * p11_w_3;
+  wire signed [62:0]  gy_1_full = {{2{_mul_1143[60]}}, _mul_1143} + {{2{_mul_1145[60]}}, _mul_1145};
   wire signed [61:0]  gy_1 = gy_1_full[61:0];
-  wire signed [60:0]  _mul_1151 = p11_da1_2 * p11_w_0;
-  wire signed [60:0]  _mul_1165 = p11_da2_2 * p11_w_1;
-  wire signed [62:0]  gx_2_full = {{2{_mul_1151[60]}}, _mul_1151} + {{2{_mul_1165[60]}}, _mul_1165};
+  wire signed [60:0]  _mul_1162 = p11_da1_2 * p11_w_0;
+  wire signed [60:0]  _mul_1176 = p11_da2_2 * p11_w_1;
+  wire signed [62:0]  gx_2_full = {{2{_mul_1162[60]}}, _mul_1162} + {{2{_mul_1176[60]}}, _mul_1176};
   wire signed [61:0]  gx_2 = gx_2_full[61:0];
-  wire signed [60:0]  _mul_1170 = p11_da1_2 * p11_w_2;
-  wire signed [60:0]  _mul_1172 = p11_da2_2 * p11_w_3;
-  wire signed [62:0]  gy_2_full = {{2{_mul_1170[60]}}, _mul_1170} + {{2{_mul_1172[60]}}, _mul_1172};
+  wire signed [60:0]  _mul_1181 = p11_da1_2 * p11_w_2;
+  wire signed [60:0]  _mul_1183 = p11_da2_2 * p11_w_3;
+  wire signed [62:0]  gy_2_full = {{2{_mul_1181[60]}}, _mul_1181} + {{2{_mul_1183[60]}}, _mul_1183};
   wire signed [61:0]  gy_2 = gy_2_full[61:0];
-  wire signed [60:0]  _mul_1189 = p11_da1_3 * p11_w_0;
-  wire signed [60:0]  _mul_1203 = p11_da2_3 * p11_w_1;
-  wire signed [62:0]  gx_3_full = {{2{_mul_1189[60]}}, _mul_1189} + {{2{_mul_1203[60]}}, _mul_1203};
+  wire signed [60:0]  _mul_1200 = p11_da1_3 * p11_w_0;
+  wire signed [60:0]  _mul_1214 = p11_da2_3 * p11_w_1;
+  wire signed [62:0]  gx_3_full = {{2{_mul_1200[60]}}, _mul_1200} + {{2{_mul_1214[60]}}, _mul_1214};
   wire signed [61:0]  gx_3 = gx_3_full[61:0];
-  wire signed [60:0]  _mul_1208 = p11_da1_3 * p11_w_2;
-  wire signed [60:0]  _mul_1210 = p11_da2_3 * p11_w_3;
-  wire signed [62:0]  gy_3_full = {{2{_mul_1208[60]}}, _mul_1208} + {{2{_mul_1210[60]}}, _mul_1210};
+  wire signed [60:0]  _mul_1219 = p11_da1_3 * p11_w_2;
+  wire signed [60:0]  _mul_1221 = p11_da2_3 * p11_w_3;
+  wire signed [62:0]  gy_3_full = {{2{_mul_1219[60]}}, _mul_1219} + {{2{_mul_1221[60]}}, _mul_1221};
   wire signed [61:0]  gy_3 = gy_3_full[61:0];
-  wire signed [60:0]  _mul_1227 = p11_da1_4 * p11_w_0;
-  wire signed [60:0]  _mul_1241 = p11_da2_4 * p11_w_1;
-  wire signed [62:0]  gx_4_full = {{2{_mul_1227[60]}}, _mul_1227} + {{2{_mul_1241[60]}}, _mul_1241};
+  wire signed [60:0]  _mul_1238 = p11_da1_4 * p11_w_0;
+  wire signed [60:0]  _mul_1252 = p11_da2_4 * p11_w_1;
+  wire signed [62:0]  gx_4_full = {{2{_mul_1238[60]}}, _mul_1238} + {{2{_mul_1252[60]}}, _mul_1252};
   wire signed [61:0]  gx_4 = gx_4_full[61:0];
-  wire signed [60:0]  _mul_1246 = p11_da1_4 * p11_w_2;
-  wire signed [60:0]  _mul_1248 = p11_da2_4 * p11_w_3;
-  wire signed [62:0]  gy_4_full = {{2{_mul_1246[60]}}, _mul_1246} + {{2{_mul_1248[60]}}, _mul_1248};
+  wire signed [60:0]  _mul_1257 = p11_da1_4 * p11_w_2;
+  wire signed [60:0]  _mul_1259 = p11_da2_4 * p11_w_3;
+  wire signed [62:0]  gy_4_full = {{2{_mul_1257[60]}}, _mul_1257} + {{2{_mul_1259[60]}}, _mul_1259};
   wire signed [61:0]  gy_4 = gy_4_full[61:0];
-  wire signed [60:0]  _mul_1265 = p11_da1_5 * p11_w_0;
-  wire signed [60:0]  _mul_1279 = p11_da2_5 * p11_w_1;
-  wire signed [62:0]  gx_5_full = {{2{_mul_1265[60]}}, _mul_1265} + {{2{_mul_1279[60]}}, _mul_1279};
+  wire signed [60:0]  _mul_1276 = p11_da1_5 * p11_w_0;
+  wire signed [60:0]  _mul_1290 = p11_da2_5 * p11_w_1;
+  wire signed [62:0]  gx_5_full = {{2{_mul_1276[60]}}, _mul_1276} + {{2{_mul_1290[60]}}, _mul_1290};
   wire signed [61:0]  gx_5 = gx_5_full[61:0];
-  wire signed [60:0]  _mul_1284 = p11_da1_5 * p11_w_2;
-  wire signed [60:0]  _mul_1286 = p11_da2_5 * p11_w_3;
-  wire signed [62:0]  gy_5_full = {{2{_mul_1284[60]}}, _mul_1284} + {{2{_mul_1286[60]}}, _mul_1286};
+  wire signed [60:0]  _mul_1295 = p11_da1_5 * p11_w_2;
+  wire signed [60:0]  _mul_1297 = p11_da2_5 * p11_w_3;
+  wire signed [62:0]  gy_5_full = {{2{_mul_1295[60]}}, _mul_1295} + {{2{_mul_1297[60]}}, _mul_1297};
   wire signed [61:0]  gy_5 = gy_5_full[61:0];
-  wire signed [61:0]  _shr_1292 = p12_gx_0 >>> 8;
-  wire signed [40:0]  _mux_1300 = (_shr_1292[61] & ~(&_shr_1292[61:40])) ? 41'h10000000000 : _shr_1292[40:0];
-  wire signed [40:0]  dx_0 = (~_shr_1292[61] & |_shr_1292[60:40]) ? 41'hffffffffff : _mux_1300;  // S24.16
-  wire signed [61:0]  _shr_1308 = p12_gy_0 >>> 8;
-  wire signed [40:0]  _mux_1315 = (_shr_1308[61] & ~(&_shr_1308[61:40])) ? 41'h10000000000 : _shr_1308[40:0];
-  wire signed [40:0]  dy_0 = (~_shr_1308[61] & |_shr_1308[60:40]) ? 41'hffffffffff : _mux_1315;  // S24.16
-  wire signed [61:0]  _shr_1322 = p12_gx_1 >>> 8;
-  wire signed [40:0]  _mux_1329 = (_shr_1322[61] & ~(&_shr_1322[61:40])) ? 41'h10000000000 : _shr_1322[40:0];
-  wire signed [40:0]  dx_1 = (~_shr_1322[61] & |_shr_1322[60:40]) ? 41'hffffffffff : _mux_1329;  // S24.16
-  wire signed [61:0]  _shr_1336 = p12_gy_1 >>> 8;
-  wire signed [40:0]  _mux_1343 = (_shr_1336[61] & ~(&_shr_1336[61:40])) ? 41'h10000000000 : _shr_1336[40:0];
-  wire signed [40:0]  dy_1 = (~_shr_1336[61] & |_shr_1336[60:40]) ? 41'hffffffffff : _mux_1343;  // S24.16
-  wire signed [61:0]  _shr_1350 = p12_gx_2 >>> 8;
-  wire signed [40:0]  _mux_1357 = (_shr_1350[61] & ~(&_shr_1350[61:40])) ? 41'h10000000000 : _shr_1350[40:0];
-  wire signed [40:0]  dx_2 = (~_shr_1350[61] & |_shr_1350[60:40]) ? 41'hffffffffff : _mux_1357;  // S24.16
-  wire signed [61:0]  _shr_1364 = p12_gy_2 >>> 8;
-  wire signed [40:0]  _mux_1371 = (_shr_1364[61] & ~(&_shr_1364[61:40])) ? 41'h10000000000 : _shr_1364[40:0];
-  wire signed [40:0]  dy_2 = (~_shr_1364[61] & |_shr_1364[60:40]) ? 41'hffffffffff : _mux_1371;  // S24.16
-  wire signed [61:0]  _shr_1378 = p12_gx_3 >>> 8;
-  wire signed [40:0]  _mux_1385 = (_shr_1378[61] & ~(&_shr_1378[61:40])) ? 41'h10000000000 : _shr_1378[40:0];
-  wire signed [40:0]  dx_3 = (~_shr_1378[61] & |_shr_1378[60:40]) ? 41'hffffffffff : _mux_1385;  // S24.16
-  wire signed [61:0]  _shr_1392 = p12_gy_3 >>> 8;
-  wire signed [40:0]  _mux_1399 = (_shr_1392[61] & ~(&_shr_1392[61:40])) ? 41'h10000000000 : _shr_1392[40:0];
-  wire signed [40:0]  dy_3 = (~_shr_1392[61] & |_shr_1392[60:40]) ? 41'hffffffffff : _mux_1399;  // S24.16
-  wire signed [61:0]  _shr_1406 = p12_gx_4 >>> 8;
-  wire signed [40:0]  _mux_1413 = (_shr_1406[61] & ~(&_shr_1406[61:40])) ? 41'h10000000000 : _shr_1406[40:0];
-  wire signed [40:0]  dx_4 = (~_shr_1406[61] & |_shr_1406[60:40]) ? 41'hffffffffff : _mux_1413;  // S24.16
-  wire signed [61:0]  _shr_1420 = p12_gy_4 >>> 8;
-  wire signed [40:0]  _mux_1427 = (_shr_1420[61] & ~(&_shr_1420[61:40])) ? 41'h10000000000 : _shr_1420[40:0];
-  wire signed [40:0]  dy_4 = (~_shr_1420[61] & |_shr_1420[60:40]) ? 41'hffffffffff : _mux_1427;  // S24.16
-  wire signed [61:0]  _shr_1434 = p12_gx_5 >>> 8;
-  wire signed [40:0]  _mux_1441 = (_shr_1434[61] & ~(&_shr_1434[61:40])) ? 41'h10000000000 : _shr_1434[40:0];
-  wire signed [40:0]  dx_5 = (~_shr_1434[61] & |_shr_1434[60:40]) ? 41'hffffffffff : _mux_1441;  // S24.16
-  wire signed [61:0]  _shr_1448 = p12_gy_5 >>> 8;
-  wire signed [40:0]  _mux_1455 = (_shr_1448[61] & ~(&_shr_1448[61:40])) ? 41'h10000000000 : _shr_1448[40:0];
-  wire signed [40:0]  dy_5 = (~_shr_1448[61] & |_shr_1448[60:40]) ? 41'hffffffffff : _mux_1455;  // S24.16
-  wire signed [17:0]  _sub_1475 = 18'd32 - {p12_triangle_data_v0_x[16], p12_triangle_data_v0_x};
-  wire signed [58:0]  _mul_1478 = dx_0 * _sub_1475;
-  wire signed [17:0]  _sub_1493 = 18'd32 - {p12_triangle_data_v0_y[16], p12_triangle_data_v0_y};
-  wire signed [58:0]  _mul_1496 = dy_0 * _sub_1493;
-  wire signed [59:0]  offset_0_full = {{2{_mul_1478[57]}}, _mul_1478[57:0]} + {_mul_1496[58], _mul_1496};
-  wire signed [57:0]  offset_0 = offset_0_full[57:0];
-  wire signed [58:0]  _mul_1502 = dx_1 * _sub_1475;
-  wire signed [58:0]  _mul_1505 = dy_1 * _sub_1493;
-  wire signed [59:0]  offset_1_full = {{2{_mul_1502[57]}}, _mul_1502[57:0]} + {_mul_1505[58], _mul_1505};
-  wire signed [57:0]  offset_1 = offset_1_full[57:0];
-  wire signed [58:0]  _mul_1511 = dx_2 * _sub_1475;
-  wire signed [58:0]  _mul_1514 = dy_2 * _sub_1493;
-  wire signed [59:0]  offset_2_full = {{2{_mul_1511[57]}}, _mul_1511[57:0]} + {_mul_1514[58], _mul_1514};
-  wire signed [57:0]  offset_2 = offset_2_full[57:0];
-  wire signed [58:0]  _mul_1520 = dx_3 * _sub_1475;
-  wire signed [58:0]  _mul_1523 = dy_3 * _sub_1493;
-  wire signed [59:0]  offset_3_full = {{2{_mul_1520[57]}}, _mul_1520[57:0]} + {_mul_1523[58], _mul_1523};
-  wire signed [57:0]  offset_3 = offset_3_full[57:0];
-  wire signed [58:0]  _mul_1529 = dx_4 * _sub_1475;
-  wire signed [58:0]  _mul_1532 = dy_4 * _sub_1493;
-  wire signed [59:0]  offset_4_full = {{2{_mul_1529[57]}}, _mul_1529[57:0]} + {_mul_1532[58], _mul_1532};
-  wire signed [57:0]  offset_4 = offset_4_full[57:0];
-  wire signed [58:0]  _mul_1538 = dx_5 * _sub_1475;
-  wire signed [58:0]  _mul_1541 = dy_5 * _sub_1493;
-  wire signed [59:0]  offset_5_full = {{2{_mul_1538[57]}}, _mul_1538[57:0]} + {_mul_1541[58], _mul_1541};
-  wire signed [57:0]  offset_5 = offset_5_full[57:0];
-  wire signed [12:0]  _mux_1549 = (p13_top_line < $signed(13'd0)) ? 13'd0 : p13_top_line;
-  wire signed [12:0]  _mux_1566 = ($signed(13'd384) < p13_bot_line) ? 13'd384 : p13_bot_line;
-  wire signed [57:0]  _shr_1598 = p13_offset_0 >>> 6;
-  wire signed [59:0]  _shl_1613 = {{34{p13_triangle_data_v0_a_0[25]}}, p13_triangle_data_v0_a_0} << 16;
-  wire signed [60:0]  _add_1616 = {_shl_1613[59], _shl_1613} + {{3{_shr_1598[57]}}, _shr_1598};
-  wire signed [57:0]  _shr_1619 = p13_offset_1 >>> 6;
-  wire signed [59:0]  _shl_1634 = {{34{p13_triangle_data_v0_a_1[25]}}, p13_triangle_data_v0_a_1} << 16;
-  wire signed [60:0]  _add_1637 = {_shl_1634[59], _shl_1634} + {{3{_shr_1619[57]}}, _shr_1619};
-  wire signed [57:0]  _shr_1640 = p13_offset_2 >>> 6;
-  wire signed [59:0]  _shl_1655 = {{34{p13_triangle_data_v0_a_2[25]}}, p13_triangle_data_v0_a_2} << 16;
-  wire signed [60:0]  _add_1658 = {_shl_1655[59], _shl_1655} + {{3{_shr_1640[57]}}, _shr_1640};
-  wire signed [57:0]  _shr_1661 = p13_offset_3 >>> 6;
-  wire signed [59:0]  _shl_1676 = {{34{p13_triangle_data_v0_a_3[25]}}, p13_triangle_data_v0_a_3} << 16;
-  wire signed [60:0]  _add_1679 = {_shl_1676[59], _shl_1676} + {{3{_shr_1661[57]}}, _shr_1661};
-  wire signed [57:0]  _shr_1682 = p13_offset_4 >>> 6;
-  wire signed [59:0]  _shl_1697 = {{34{p13_triangle_data_v0_a_4[25]}}, p13_triangle_data_v0_a_4} << 16;
-  wire signed [60:0]  _add_1700 = {_shl_1697[59], _shl_1697} + {{3{_shr_1682[57]}}, _shr_1682};
-  wire signed [57:0]  _shr_1703 = p13_offset_5 >>> 6;
-  wire signed [59:0]  _shl_1718 = {{34{p13_triangle_data_v0_a_5[25]}}, p13_triangle_data_v0_a_5} << 16;
-  wire signed [60:0]  _add_1721 = {_shl_1718[59], _shl_1718} + {{3{_shr_1703[57]}}, _shr_1703};
+  wire signed [61:0]  _shr_1303 = p12_gx_0 >>> 8;
+  wire signed [40:0]  _mux_1311 = (_shr_1303[61] & ~(&_shr_1303[61:40])) ? 41'h10000000000 : _shr_1303[40:0];
+  wire signed [40:0]  dx_0 = (~_shr_1303[61] & |_shr_1303[60:40]) ? 41'hffffffffff : _mux_1311;  // S24.16
+  wire signed [61:0]  _shr_1319 = p12_gy_0 >>> 8;
+  wire signed [40:0]  _mux_1326 = (_shr_1319[61] & ~(&_shr_1319[61:40])) ? 41'h10000000000 : _shr_1319[40:0];
+  wire signed [40:0]  dy_0 = (~_shr_1319[61] & |_shr_1319[60:40]) ? 41'hffffffffff : _mux_1326;  // S24.16
+  wire signed [61:0]  _shr_1333 = p12_gx_1 >>> 8;
+  wire signed [40:0]  _mux_1340 = (_shr_1333[61] & ~(&_shr_1333[61:40])) ? 41'h10000000000 : _shr_1333[40:0];
+  wire signed [40:0]  dx_1 = (~_shr_1333[61] & |_shr_1333[60:40]) ? 41'hffffffffff : _mux_1340;  // S24.16
+  wire signed [61:0]  _shr_1347 = p12_gy_1 >>> 8;
+  wire signed [40:0]  _mux_1354 = (_shr_1347[61] & ~(&_shr_1347[61:40])) ? 41'h10000000000 : _shr_1347[40:0];
+  wire signed [40:0]  dy_1 = (~_shr_1347[61] & |_shr_1347[60:40]) ? 41'hffffffffff : _mux_1354;  // S24.16
+  wire signed [61:0]  _shr_1361 = p12_gx_2 >>> 8;
+  wire signed [40:0]  _mux_1368 = (_shr_1361[61] & ~(&_shr_1361[61:40])) ? 41'h10000000000 : _shr_1361[40:0];
+  wire signed [40:0]  dx_2 = (~_shr_1361[61] & |_shr_1361[60:40]) ? 41'hffffffffff : _mux_1368;  // S24.16
+  wire signed [61:0]  _shr_1375 = p12_gy_2 >>> 8;
+  wire signed [40:0]  _mux_1382 = (_shr_1375[61] & ~(&_shr_1375[61:40])) ? 41'h10000000000 : _shr_1375[40:0];
+  wire signed [40:0]  dy_2 = (~_shr_1375[61] & |_shr_1375[60:40]) ? 41'hffffffffff : _mux_1382;  // S24.16
+  wire signed [61:0]  _shr_1389 = p12_gx_3 >>> 8;
+  wire signed [40:0]  _mux_1396 = (_shr_1389[61] & ~(&_shr_1389[61:40])) ? 41'h10000000000 : _shr_1389[40:0];
+  wire signed [40:0]  dx_3 = (~_shr_1389[61] & |_shr_1389[60:40]) ? 41'hffffffffff : _mux_1396;  // S24.16
+  wire signed [61:0]  _shr_1403 = p12_gy_3 >>> 8;
+  wire signed [40:0]  _mux_1410 = (_shr_1403[61] & ~(&_shr_1403[61:40])) ? 41'h10000000000 : _shr_1403[40:0];
+  wire signed [40:0]  dy_3 = (~_shr_1403[61] & |_shr_1403[60:40]) ? 41'hffffffffff : _mux_1410;  // S24.16
+  wire signed [61:0]  _shr_1417 = p12_gx_4 >>> 8;
+  wire signed [40:0]  _mux_1424 = (_shr_1417[61] & ~(&_shr_1417[61:40])) ? 41'h10000000000 : _shr_1417[40:0];
+  wire signed [40:0]  dx_4 = (~_shr_1417[61] & |_shr_1417[60:40]) ? 41'hffffffffff : _mux_1424;  // S24.16
+  wire signed [61:0]  _shr_1431 = p12_gy_4 >>> 8;
+  wire signed [40:0]  _mux_1438 = (_shr_1431[61] & ~(&_shr_1431[61:40])) ? 41'h10000000000 : _shr_1431[40:0];
+  wire signed [40:0]  dy_4 = (~_shr_1431[61] & |_shr_1431[60:40]) ? 41'hffffffffff : _mux_1438;  // S24.16
+  wire signed [61:0]  _shr_1445 = p12_gx_5 >>> 8;
+  wire signed [40:0]  _mux_1452 = (_shr_1445[61] & ~(&_shr_1445[61:40])) ? 41'h10000000000 : _shr_1445[40:0];
+  wire signed [40:0]  dx_5 = (~_shr_1445[61] & |_shr_1445[60:40]) ? 41'hffffffffff : _mux_1452;  // S24.16
+  wire signed [61:0]  _shr_1459 = p12_gy_5 >>> 8;
+  wire signed [40:0]  _mux_1466 = (_shr_1459[61] & ~(&_shr_1459[61:40])) ? 41'h10000000000 : _shr_1459[40:0];
+  wire signed [40:0]  dy_5 = (~_shr_1459[61] & |_shr_1459[60:40]) ? 41'hffffffffff : _mux_1466;  // S24.16
+  wire signed [19:0]  _sub_1486 = 20'd128 - {p12_triangle_data_v0_x[18], p12_triangle_data_v0_x};
+  wire signed [60:0]  _mul_1489 = dx_0 * _sub_1486;
+  wire signed [19:0]  _sub_1504 = 20'd128 - {p12_triangle_data_v0_y[18], p12_triangle_data_v0_y};
+  wire signed [60:0]  _mul_1507 = dy_0 * _sub_1504;
+  wire signed [61:0]  offset_0_full = {{2{_mul_1489[59]}}, _mul_1489[59:0]} + {_mul_1507[60], _mul_1507};
+  wire signed [59:0]  offset_0 = offset_0_full[59:0];
+  wire signed [60:0]  _mul_1513 = dx_1 * _sub_1486;
+  wire signed [60:0]  _mul_1516 = dy_1 * _sub_1504;
+  wire signed [61:0]  offset_1_full = {{2{_mul_1513[59]}}, _mul_1513[59:0]} + {_mul_1516[60], _mul_1516};
+  wire signed [59:0]  offset_1 = offset_1_full[59:0];
+  wire signed [60:0]  _mul_1522 = dx_2 * _sub_1486;
+  wire signed [60:0]  _mul_1525 = dy_2 * _sub_1504;
+  wire signed [61:0]  offset_2_full = {{2{_mul_1522[59]}}, _mul_1522[59:0]} + {_mul_1525[60], _mul_1525};
+  wire signed [59:0]  offset_2 = offset_2_full[59:0];
+  wire signed [60:0]  _mul_1531 = dx_3 * _sub_1486;
+  wire signed [60:0]  _mul_1534 = dy_3 * _sub_1504;
+  wire signed [61:0]  offset_3_full = {{2{_mul_1531[59]}}, _mul_1531[59:0]} + {_mul_1534[60], _mul_1534};
+  wire signed [59:0]  offset_3 = offset_3_full[59:0];
+  wire signed [60:0]  _mul_1540 = dx_4 * _sub_1486;
+  wire signed [60:0]  _mul_1543 = dy_4 * _sub_1504;
+  wire signed [61:0]  offset_4_full = {{2{_mul_1540[59]}}, _mul_1540[59:0]} + {_mul_1543[60], _mul_1543};
+  wire signed [59:0]  offset_4 = offset_4_full[59:0];
+  wire signed [60:0]  _mul_1549 = dx_5 * _sub_1486;
+  wire signed [60:0]  _mul_1552 = dy_5 * _sub_1504;
+  wire signed [61:0]  offset_5_full = {{2{_mul_1549[59]}}, _mul_1549[59:0]} + {_mul_1552[60], _mul_1552};
+  wire signed [59:0]  offset_5 = offset_5_full[59:0];
+  wire signed [12:0]  _mux_1560 = (p13_top_line < $signed(13'd0)) ? 13'd0 : p13_top_line;
+  wire signed [12:0]  _mux_1577 = ($signed(13'd384) < p13_bot_line) ? 13'd384 : p13_bot_line;
+  wire signed [59:0]  _shr_1609 = p13_offset_0 >>> 8;
+  wire signed [61:0]  _shl_1624 = {{36{p13_triangle_data_v0_a_0[25]}}, p13_triangle_data_v0_a_0} << 16;
+  wire signed [62:0]  _add_1627 = {_shl_1624[61], _shl_1624} + {{3{_shr_1609[59]}}, _shr_1609};
+  wire signed [59:0]  _shr_1630 = p13_offset_1 >>> 8;
+  wire signed [61:0]  _shl_1645 = {{36{p13_triangle_data_v0_a_1[25]}}, p13_triangle_data_v0_a_1} << 16;
+  wire signed [62:0]  _add_1648 = {_shl_1645[61], _shl_1645} + {{3{_shr_1630[59]}}, _shr_1630};
+  wire signed [59:0]  _shr_1651 = p13_offset_2 >>> 8;
+  wire signed [61:0]  _shl_1666 = {{36{p13_triangle_data_v0_a_2[25]}}, p13_triangle_data_v0_a_2} << 16;
+  wire signed [62:0]  _add_1669 = {_shl_1666[61], _shl_1666} + {{3{_shr_1651[59]}}, _shr_1651};
+  wire signed [59:0]  _shr_1672 = p13_offset_3 >>> 8;
+  wire signed [61:0]  _shl_1687 = {{36{p13_triangle_data_v0_a_3[25]}}, p13_triangle_data_v0_a_3} << 16;
+  wire signed [62:0]  _add_1690 = {_shl_1687[61], _shl_1687} + {{3{_shr_1672[59]}}, _shr_1672};
+  wire signed [59:0]  _shr_1693 = p13_offset_4 >>> 8;
+  wire signed [61:0]  _shl_1708 = {{36{p13_triangle_data_v0_a_4[25]}}, p13_triangle_data_v0_a_4} << 16;
+  wire signed [62:0]  _add_1711 = {_shl_1708[61], _shl_1708} + {{3{_shr_1693[59]}}, _shr_1693};
+  wire signed [59:0]  _shr_1714 = p13_offset_5 >>> 8;
+  wire signed [61:0]  _shl_1729 = {{36{p13_triangle_data_v0_a_5[25]}}, p13_triangle_data_v0_a_5} << 16;
+  wire signed [62:0]  _add_1732 = {_shl_1729[61], _shl_1729} + {{3{_shr_1714[59]}}, _shr_1714};
 
   always @(posedge clk) begin
     if (rst) begin
@@ -1862,33 +1863,33 @@ module setup_parallel_gv32 (
 
   assign triangle_ready = setup_advance;
   assign record_valid = p13_setup_valid;
-  assign record_data_valid = p13_positive & (_mux_1549 < _mux_1566);
-  assign record_data_first_line = _mux_1549[11:0];
+  assign record_data_valid = p13_positive & (_mux_1560 < _mux_1577);
+  assign record_data_first_line = _mux_1560[11:0];
   assign record_data_mid_line = p13_mid_line[11:0];
-  assign record_data_end_line = _mux_1566[11:0];
+  assign record_data_end_line = _mux_1577[11:0];
   assign record_data_long_is_left = p13_long_is_left;
   assign record_data_long_edge_x = p13_edge_x_0;
-  assign record_data_long_edge_step = {{8{p13_slope_0[32]}}, p13_slope_0} << 6;
+  assign record_data_long_edge_step = {{10{p13_slope_0[34]}}, p13_slope_0} << 8;
   assign record_data_upper_edge_x = p13_edge_x_1;
-  assign record_data_upper_edge_step = {{8{p13_slope_1[32]}}, p13_slope_1} << 6;
+  assign record_data_upper_edge_step = {{10{p13_slope_1[34]}}, p13_slope_1} << 8;
   assign record_data_lower_edge_x = p13_edge_x_2;
-  assign record_data_lower_edge_step = {{8{p13_slope_2[32]}}, p13_slope_2} << 6;
-  assign record_data_planes_0_a = _add_1616[59:0];
+  assign record_data_lower_edge_step = {{10{p13_slope_2[34]}}, p13_slope_2} << 8;
+  assign record_data_planes_0_a = _add_1627[61:0];
   assign record_data_planes_0_dx = p13_dx_0;
   assign record_data_planes_0_dy = p13_dy_0;
-  assign record_data_planes_1_a = _add_1637[59:0];
+  assign record_data_planes_1_a = _add_1648[61:0];
   assign record_data_planes_1_dx = p13_dx_1;
   assign record_data_planes_1_dy = p13_dy_1;
-  assign record_data_planes_2_a = _add_1658[59:0];
+  assign record_data_planes_2_a = _add_1669[61:0];
   assign record_data_planes_2_dx = p13_dx_2;
   assign record_data_planes_2_dy = p13_dy_2;
-  assign record_data_planes_3_a = _add_1679[59:0];
+  assign record_data_planes_3_a = _add_1690[61:0];
   assign record_data_planes_3_dx = p13_dx_3;
   assign record_data_planes_3_dy = p13_dy_3;
-  assign record_data_planes_4_a = _add_1700[59:0];
+  assign record_data_planes_4_a = _add_1711[61:0];
   assign record_data_planes_4_dx = p13_dx_4;
   assign record_data_planes_4_dy = p13_dy_4;
-  assign record_data_planes_5_a = _add_1721[59:0];
+  assign record_data_planes_5_a = _add_1732[61:0];
   assign record_data_planes_5_dx = p13_dx_5;
   assign record_data_planes_5_dy = p13_dy_5;
   assign record_data_shading_textured = p13_triangle_data_shading_textured;
@@ -1900,7 +1901,7 @@ module setup_parallel_gv32 (
   assign record_data_shading_texture_bilinear = p13_triangle_data_shading_texture_bilinear;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, p13_mid_line[12], top_line_full[17:13], mid_line_full[17:13], bot_line_full[17:13], m_0_full[6:0], r_0_full[59:32], r_1_full[59:32], r_2_full[59:32], r_3_full[59:32], f_0_full[61:32], f_1_full[61:32], f_2_full[61:32], f_3_full[61:32], r_0_full_2[63:32], r_1_full_2[63:32], r_2_full_2[63:32], r_3_full_2[63:32], f_0_full_2[61:32], f_1_full_2[61:32], f_2_full_2[61:32], f_3_full_2[61:32], r_0_full_3[63:32], r_1_full_3[63:32], r_2_full_3[63:32], r_3_full_3[63:32], f_0_full_3[61:32], f_1_full_3[61:32], f_2_full_3[61:32], f_3_full_3[61:32], r_0_full_4[63:32], r_1_full_4[63:32], r_2_full_4[63:32], r_3_full_4[63:32], _sub_749[8:7], _neg_753[50], _neg_830[50], _sub_880[8:7], _sub_921[8:7], _sub_950[8:7], _sub_995[19:18], edge_x_0_full[51:35], edge_x_1_full[51:35], _sub_1042[19:18], edge_x_2_full[51:35], gx_0_full[62], gy_0_full[62], gx_1_full[62], gy_1_full[62], gx_2_full[62], gy_2_full[62], gx_3_full[62], gy_3_full[62], gx_4_full[62], gy_4_full[62], gx_5_full[62], gy_5_full[62], _mul_1478[58], offset_0_full[59:58], _mul_1502[58], offset_1_full[59:58], _mul_1511[58], offset_2_full[59:58], _mul_1520[58], offset_3_full[59:58], _mul_1529[58], offset_4_full[59:58], _mul_1538[58], offset_5_full[59:58], _add_1616[60], _add_1637[60], _add_1658[60], _add_1679[60], _add_1700[60], _add_1721[60], 1'b0};
+  wire _unused = &{1'b0, p13_mid_line[12], top_line_full[19:13], mid_line_full[19:13], bot_line_full[19:13], m_0_full[10:0], r_0_full[59:32], r_1_full[59:32], r_2_full[59:32], r_3_full[59:32], f_0_full[61:32], f_1_full[61:32], f_2_full[61:32], f_3_full[61:32], r_0_full_2[63:32], r_1_full_2[63:32], r_2_full_2[63:32], r_3_full_2[63:32], f_0_full_2[61:32], f_1_full_2[61:32], f_2_full_2[61:32], f_3_full_2[61:32], r_0_full_3[63:32], r_1_full_3[63:32], r_2_full_3[63:32], r_3_full_3[63:32], f_0_full_3[61:32], f_1_full_3[61:32], f_2_full_3[61:32], f_3_full_3[61:32], r_0_full_4[63:32], r_1_full_4[63:32], r_2_full_4[63:32], r_3_full_4[63:32], _sub_760[8:7], _neg_764[52], _neg_841[52], _sub_891[8:7], _sub_932[8:7], _sub_961[8:7], _sub_1006[21:20], edge_x_0_full[55:37], edge_x_1_full[55:37], _sub_1053[21:20], edge_x_2_full[55:37], gx_0_full[62], gy_0_full[62], gx_1_full[62], gy_1_full[62], gx_2_full[62], gy_2_full[62], gx_3_full[62], gy_3_full[62], gx_4_full[62], gy_4_full[62], gx_5_full[62], gy_5_full[62], _mul_1489[60], offset_0_full[61:60], _mul_1513[60], offset_1_full[61:60], _mul_1522[60], offset_2_full[61:60], _mul_1531[60], offset_3_full[61:60], _mul_1540[60], offset_4_full[61:60], _mul_1549[60], offset_5_full[61:60], _add_1627[62], _add_1648[62], _add_1669[62], _add_1690[62], _add_1711[62], _add_1732[62], 1'b0};
 
 endmodule
 

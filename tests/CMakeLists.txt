@@ -345,13 +345,18 @@ gtest_discover_tests(gv_top_cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOU
 
 # The one main program: its configurations, picked by name or by the scene's pipeline.
 add_test(NAME render.lists_every_configuration
-  COMMAND sh -c "$<TARGET_FILE:tailor-render> --list | grep -q '^  ir ' && $<TARGET_FILE:tailor-render> --list | grep -q '^  gv '")
+  COMMAND sh -c "$<TARGET_FILE:tailor-render> --list | grep -q '^  ir ' && $<TARGET_FILE:tailor-render> --list | grep -q '^  gv ' && $<TARGET_FILE:tailor-render> --list | grep -q '^  gv32 '")
 add_test(NAME render.gv_scene_picks_gv
   COMMAND sh -c "$<TARGET_FILE:tailor-render> ${PROJECT_SOURCE_DIR}/scenes/gv_plot.scene --first 59 --frames 1 --no-cycle-model --no-frames -o render_gv | grep -q 'every view drew every frame bit for bit'"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# gv32, the same scene at 8 bits a channel: the C-sim and the Verilated RTL the same frame, at
+# least 50 dB against the reference (56 to 62 dB measured on the plot's frames).
+add_test(NAME render.gv32_renders_the_gv_scene
+  COMMAND sh -c "$<TARGET_FILE:tailor-render> --config gv32 ${PROJECT_SOURCE_DIR}/scenes/gv_plot.scene --first 31 --frames 1 --no-cycle-model --no-frames --psnr-bar 50 -o render_gv32 | grep -q 'every view drew every frame bit for bit' && grep -q '\"configuration\": \"gv32\"' render_gv32/report.json")
 add_test(NAME render.unknown_configuration_is_refused
   COMMAND sh -c "$<TARGET_FILE:tailor-render> --config nonesuch 2>&1 | grep -q \"no configuration named 'nonesuch'\"")
-set_tests_properties(render.lists_every_configuration render.gv_scene_picks_gv render.unknown_configuration_is_refused PROPERTIES LABELS unit)
+set_tests_properties(render.lists_every_configuration render.gv_scene_picks_gv render.gv32_renders_the_gv_scene
+                     render.unknown_configuration_is_refused PROPERTIES LABELS unit)
 # GL programs through OSMesa: llvmpipe, softpipe and our libOSMesa.so.8 compared image by image
 # (label gl); and the rasterisation-rule experiments (docs/gl-rules.md).
 add_subdirectory(gl)

@@ -10,6 +10,7 @@
 #include <numeric>
 #include <optional>
 
+#include "Vcolour_raster_gv32_adapter.hpp"
 #include "Vcolour_raster_gv_adapter.hpp"
 #include "host/gv_to_fixed.hpp"
 #include "raster/colour_top.hpp"
@@ -22,10 +23,13 @@ namespace tailor::gv {
 
 namespace {
 
-using C = raster::gv_config;
 using V = hls::value_domain;
-template <class D>
-using top = raster::colour_top<C, D>;
+// Named apart from the GL links' (gl/gv_links.cpp) and the tests' alias templates.
+template <class C>
+struct job_top {
+  template <class D>
+  using type = raster::colour_top<C, D>;
+};
 
 std::uint64_t at(const std::map<std::string, std::uint64_t>& m, const std::string& k) {
   const auto it = m.find(k);
@@ -48,19 +52,18 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
 }
 
-}  // namespace
-
-scene_report run_scene(const host::scene& s, const job_options& o, const std::function<void(const std::string&)>& progress) {
+template <class C, class Adapter>
+scene_report run_scene_in(const host::scene& s, const job_options& o, const std::function<void(const std::string&)>& progress) {
   scene_report report;
   report.name = s.name;
   report.timed = o.cycle_model || o.rtl;
-  const auto textures = host::place_gv_textures(s);
-  const auto design = hls::trace<top>();
+  const auto textures = host::place_gv_textures<C>(s);
+  const auto design = hls::trace<job_top<C>::template type>();
   const auto ports = tb::port_names::of(design);
   const int reset = tb::reset_to_fill_pipelines(design);
-  tb::value_view model_view(std::make_unique<top<V>>());
-  tb::rtl_view<Vcolour_raster_gv_adapter> rtl_view;
-  std::optional<tb::colour_session> model, rtl;
+  tb::value_view model_view(std::make_unique<raster::colour_top<C, V>>());
+  tb::rtl_view<Adapter> rtl_view;
+  std::optional<tb::colour_session_for<C>> model, rtl;
   if (o.cycle_model) model.emplace(model_view, ports, reset);
   if (o.rtl) rtl.emplace(rtl_view, ports, reset);
   raster::colour_csim<C> csim;
@@ -72,7 +75,7 @@ scene_report run_scene(const host::scene& s, const job_options& o, const std::fu
     r.frame = f;
     const auto window = host::project_lit(s, host::light_gv_frame(s, f, C::width, C::height), C::width, C::height, 256);
     host::gv_quantise_stats q;
-    const auto job = host::to_fixed_gv(s, window, textures, q);
+    const auto job = host::to_fixed_gv<C>(s, window, textures, q);
     r.sent = static_cast<long long>(job.triangles.size());
     r.degenerate = q.degenerate;
     r.no_pixel = q.no_pixel;
@@ -114,7 +117,7 @@ scene_report run_scene(const host::scene& s, const job_options& o, const std::fu
     if (o.netlist_every > 0 && (f - o.first_frame) % o.netlist_every == 0) {
       // From reset: the netlist is slow and runs only the sampled frames.
       tb::netlist_view netlist(design);
-      tb::colour_session once(netlist, ports, reset);
+      tb::colour_session_for<C> once(netlist, ports, reset);
       const auto got = once.render(job);
       if (!got.finished || got.frame != expected) {
         r.views_match = false;
@@ -132,6 +135,16 @@ scene_report run_scene(const host::scene& s, const job_options& o, const std::fu
     report.frames.push_back(std::move(r));
   }
   return report;
+}
+
+}  // namespace
+
+scene_report run_scene(const host::scene& s, const job_options& o, const std::function<void(const std::string&)>& progress) {
+  if (o.configuration == raster::gv_config::name) return run_scene_in<raster::gv_config, Vcolour_raster_gv_adapter>(s, o, progress);
+  if (o.configuration == raster::gv32_config::name) {
+    return run_scene_in<raster::gv32_config, Vcolour_raster_gv32_adapter>(s, o, progress);
+  }
+  throw std::invalid_argument("run_scene: '" + o.configuration + "' is not a colour configuration (gv, gv32)");
 }
 
 nlohmann::json scene_report::figures(const job_options& o) const {
@@ -172,9 +185,9 @@ nlohmann::json scene_report::figures(const job_options& o) const {
   j["frames_per_second_at_clock"] = o.clock_mhz * 1e6 / mean;
   j["fill_limited_frames"] = fill_limited;
   j["setup_limited_frames"] = setup_limited;
-  // One pixel a cycle is the bank limit (docs/banks.md): the depth bank's read and write.
+  // The depth bank's read and write set the bank limit (docs/banks.md).
   j["textured_pixels_per_cycle_on_long_spans"] = long_cycles ? static_cast<double>(long_pixels) / static_cast<double>(long_cycles) : 0;
-  j["bank_limit_pixels_per_cycle"] = 1.0;
+  j["bank_limit_pixels_per_cycle"] = o.bank_limit;
   j["front_end_cycles_per_triangle_setup_limited"] = setup_triangles ? static_cast<double>(setup_cycles) / static_cast<double>(setup_triangles) : 0;
   j["setup_cycles_per_triangle"] = triangles ? static_cast<double>(setup_busy) / static_cast<double>(triangles) : 0;
   j["texel_cache_hit_rate"] = hits + misses ? static_cast<double>(hits) / static_cast<double>(hits + misses) : 0;
@@ -215,8 +228,8 @@ std::string scene_report::summary(const job_options& o) const {
                    j["mean_cycles_per_frame"].get<double>(), j["max_cycles_per_frame"].get<std::uint64_t>(),
                    j["frames_per_second_at_clock"].get<double>(), o.clock_mhz);
   s += fmt::format("  frames fill-limited {}, setup-limited {}\n", j["fill_limited_frames"].get<int>(), j["setup_limited_frames"].get<int>());
-  s += fmt::format("  textured pixels a cycle on spans of 16 or more: {:.3f} (bank limit 1; goal 0.95 of it)\n",
-                   j["textured_pixels_per_cycle_on_long_spans"].get<double>());
+  s += fmt::format("  textured pixels a cycle on spans of 16 or more: {:.3f} (bank limit {:g}; goal 0.95 of it)\n",
+                   j["textured_pixels_per_cycle_on_long_spans"].get<double>(), o.bank_limit);
   s += fmt::format("  setup: {:.2f} cycles a triangle in the setup unit; the front end {:.2f} a triangle on setup-limited frames\n",
                    j["setup_cycles_per_triangle"].get<double>(), j["front_end_cycles_per_triangle_setup_limited"].get<double>());
   s += fmt::format("  texel cache hit rate: {:.2f} %\n", 100 * j["texel_cache_hit_rate"].get<double>());

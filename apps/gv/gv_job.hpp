@@ -16,6 +16,10 @@
 namespace tailor::gv {
 
 struct job_options {
+  std::string configuration = "gv";  // a colour configuration: gv, or gv32 (raster/config.hpp)
+  // Written pixels a cycle the depth bank allows (docs/banks.md): 1 with 16-bit depth (a word of
+  // two read and written in two cycles), 0.5 with 24-bit (one a word).
+  double bank_limit = 1;
   std::string out_dir = "out/gv";
   int first_frame = 0;
   int frame_count = -1;     // -1: every frame of the scene

@@ -13,12 +13,19 @@
 #include "host/scene.hpp"
 #include "raster/config.hpp"
 
-int tailor::gv::gv_main(int argc, char** argv) {
-  CLI::App app{"tailor-gv: the geometric-visualisation pipeline on scenes, in every view"};
+namespace {
+
+template <class C>
+int colour_main(int argc, char** argv) {
+  const std::string configuration = C::name;
+  CLI::App app{"tailor-gv: the geometric-visualisation pipeline (" + configuration + ") on scenes, in every view"};
   std::vector<std::string> scenes;
   tailor::gv::job_options o;
+  o.configuration = configuration;
+  o.bank_limit = C::spec.depth_bits == 24 ? 0.5 : 1.0;
+  o.out_dir = "out/" + configuration;
   app.add_option("scenes", scenes, "gv scene files (docs/scene.md); none: the built-in plot");
-  app.add_option("-o,--out", o.out_dir, "output folder (default: out/gv)");
+  app.add_option("-o,--out", o.out_dir, "output folder (default: out/" + configuration + ")");
   app.add_option("--first", o.first_frame, "first frame (default: 0)");
   app.add_option("--frames", o.frame_count, "number of frames (default: all)");
   app.add_option("--netlist-every", o.netlist_every, "also interpret the netlist every n-th frame, from reset (default: 0, never)");
@@ -42,7 +49,7 @@ int tailor::gv::gv_main(int argc, char** argv) {
         return 1;
       }
     }
-    nlohmann::json report = {{"tool", "tailor-gv"}, {"configuration", tailor::raster::gv_config::name},
+    nlohmann::json report = {{"tool", "tailor-gv"}, {"configuration", configuration},
                              {"clock_mhz", o.clock_mhz}, {"scenes", nlohmann::json::array()}};
     std::string summary;
     const std::string root = o.out_dir;
@@ -53,7 +60,7 @@ int tailor::gv::gv_main(int argc, char** argv) {
       std::filesystem::create_directories(so.out_dir);
       std::cerr << "tailor-gv: scene " << s.name << " (" << s.triangles() << " triangles, " << s.frames << " frames)\n";
       const auto r = tailor::gv::run_scene(s, so, [](const std::string& line) { std::cerr << "  " << line << "\n"; });
-      const auto j = r.to_json(so);
+      const nlohmann::json j = r.to_json(so);
       ok = ok && j["all_views_matched"].get<bool>() && j["figures"]["worst_psnr_db"].get<double>() >= so.psnr_bar;
       report["scenes"].push_back(j);
       summary += r.summary(so);
@@ -73,3 +80,8 @@ int tailor::gv::gv_main(int argc, char** argv) {
     return 2;
   }
 }
+
+}  // namespace
+
+int tailor::gv::gv_main(int argc, char** argv) { return colour_main<tailor::raster::gv_config>(argc, argv); }
+int tailor::gv::gv32_main(int argc, char** argv) { return colour_main<tailor::raster::gv32_config>(argc, argv); }

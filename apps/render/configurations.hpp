@@ -13,7 +13,7 @@ struct registered_configuration {
   std::string name;                 // raster/config.hpp's preset name
   host::pipeline_kind pipeline;     // the scenes it renders (docs/scene.md, `pipeline`)
   std::string purpose;
-  std::string program;              // the program's own name for it
+  std::string program;              // the program's own name for it, if it has one
   int (*main)(int argc, char** argv);
 };
 

@@ -17,7 +17,9 @@ void usage(std::ostream& out) {
   out << "usage: tailor-render [--config NAME] [the configuration's options and scenes ...]\n"
          "       tailor-render --list\n"
          "configurations:\n";
-  for (const auto& c : tailor::render::configurations()) out << "  " << c.name << "  " << c.purpose << " (also " << c.program << ")\n";
+  for (const auto& c : tailor::render::configurations()) {
+    out << "  " << c.name << "  " << c.purpose << (c.program.empty() ? "" : " (also " + c.program + ")") << "\n";
+  }
 }
 
 }  // namespace
@@ -55,7 +57,7 @@ int main(int argc, char** argv) {
         try {
           const auto kind = tailor::host::load_scene(a).pipeline;
           for (const auto& c : configurations()) {
-            if (c.pipeline == kind) name = c.name;
+            if (c.pipeline == kind && name.empty()) name = c.name;  // the first registered for the pipeline
           }
         } catch (const std::exception& e) {
           std::cerr << "tailor-render: " << e.what() << "\n";

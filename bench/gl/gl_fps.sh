@@ -4,9 +4,10 @@
 # median fps and the median of the pairwise ratios. Tailor's C-sim runs twice: on the program's
 # thread alone (TAILOR_OVERLAP=0), and with the board's side on a thread of its own, overlapped
 # with the host's geometry as the board's FPGA is (TAILOR_OVERLAP=1, the default).
-# Scenes vis and ir draw through the gv configuration; ir128, the infrared fly-by at 128x128,
-# through the ir configuration (TAILOR_CONFIG=ir, whose C-sim draws a frame's list whole, on
-# the program's thread in both modes).
+# Scenes vis and ir draw through the gv configuration, vis also through gv32 (8 bits a
+# channel); ir128, the infrared fly-by at 128x128, through the ir configuration
+# (TAILOR_CONFIG=ir, whose C-sim draws a frame's list whole, on the program's thread in both
+# modes). GL_FPS_SCENES picks some of the scene:configuration pairs ("vis:gv vis:gv32").
 #
 # gl_fps.sh GL_FPS LIBRARY_DIR [FRAMES [RUNS]]
 set -euo pipefail
@@ -20,7 +21,7 @@ summary() { # summary <label> <ratios...>: the median ratio and its range
   printf '%s %sx (min %s, max %s)' "$label" "$(printf '%s\n' "$@" | median)" "$(printf '%s\n' "$@" | sort -g | head -1)" \
     "$(printf '%s\n' "$@" | sort -g | tail -1)"
 }
-for entry in vis:gv ir:gv ir128:ir; do
+for entry in ${GL_FPS_SCENES:-vis:gv vis:gv32 ir:gv ir128:ir}; do
   scene=${entry%%:*} config=${entry#*:}
   mesa=() serial=() overlapped=() serial_ratio=() overlapped_ratio=()
   for ((k = 0; k < runs; ++k)); do

@@ -111,7 +111,7 @@ gl_test(infrared infrared.c CONFIG ir GREY)
 # texels, a 24-bit depth buffer), where no RGB555 ceiling applies: 40 dB, or softpipe's PSNR
 # where softpipe is further from llvmpipe, is the bar of each but the floors marked.
 gl_test(depth_gv32 depth.c CONFIG gv32 EIGHT_BIT)
-gl_test(texture_nearest_gv32 perspective_texture.c CONFIG gv32 EIGHT_BIT PSNR 35.7 DEFINE FILTER=GL_NEAREST)  # floor: measured 36.75
+gl_test(texture_nearest_gv32 perspective_texture.c CONFIG gv32 EIGHT_BIT PSNR 36.1 DEFINE FILTER=GL_NEAREST)  # floor: measured 37.10
 gl_test(texture_linear_gv32 perspective_texture.c CONFIG gv32 EIGHT_BIT DEFINE FILTER=GL_LINEAR)
 gl_test(primitives_flat_gv32 primitives.c CONFIG gv32 EIGHT_BIT DEFINE SHADE=GL_FLAT)
 gl_test(primitives_smooth_gv32 primitives.c CONFIG gv32 EIGHT_BIT DEFINE SHADE=GL_SMOOTH)
@@ -120,7 +120,7 @@ gl_test(matrix_stacks_gv32 matrix_stacks.c CONFIG gv32 EIGHT_BIT)
 gl_test(lighting_gv32 lighting.c CONFIG gv32 EIGHT_BIT)
 gl_test(clipping_gv32 clipping.c CONFIG gv32 EIGHT_BIT)
 gl_test(vertex_arrays_gv32 vertex_arrays.c CONFIG gv32 EIGHT_BIT)
-gl_test(texture_overflow_gv32 texture_overflow.c CONFIG gv32 EIGHT_BIT PSNR 38.2)  # floor: measured 39.17
+gl_test(texture_overflow_gv32 texture_overflow.c CONFIG gv32 EIGHT_BIT PSNR 38.6)  # floor: measured 39.63
 gl_test(display_lists_gv32 display_lists.c CONFIG gv32 EIGHT_BIT)
 gl_test(colormap_1d_gv32 colormap_1d.c CONFIG gv32 EIGHT_BIT)
 gl_test(bad_calls_gv32 bad_calls.c CONFIG gv32 EIGHT_BIT)

@@ -152,8 +152,8 @@ TEST(ColourCsim, BuiltinPlotAgainstTheReference) {
 
 TEST(ColourCsim, Gv32PlotAgainstTheReference) {
   // gv32: the same pipeline at 8 bits a channel (RGBA8888 pixels and texels, a 24-bit depth
-  // buffer), on a sample of the plot's frames; with no RGB555 rounding it comes closer to the
-  // reference than gv does on every frame.
+  // buffer, 1/256-pixel vertices), on a sample of the plot's frames; with no RGB555 rounding
+  // it comes closer to the reference than gv does on every frame.
   using C32 = r::gv32_config;
   const auto s = h::builtin_gv_plot();
   const auto textures = h::place_gv_textures<C32>(s);
@@ -171,9 +171,10 @@ TEST(ColourCsim, Gv32PlotAgainstTheReference) {
     const double psnr = h::psnr(h::image_of_frame<C32>(frame), reference);
     const double psnr_gv = h::psnr(h::image_of_frame<C>(frame_gv), reference);
     std::printf("[ gv32 csim ] frame %2d: %lld written; PSNR %.2f dB (gv %.2f dB)\n", f, n.passed, psnr, psnr_gv);
-    EXPECT_EQ(n.fragments, n_gv.fragments) << "the same coverage, frame " << f;
-    // Measured 56.25 to 62.33 dB on this sample (gv: 36.73 to 39.35).
-    EXPECT_GE(psnr, 50.0) << "frame " << f;
+    // gv32 snaps vertices to 1/256 pixel (gv: 1/64), so a few pixel centres on edges differ.
+    EXPECT_LE(std::abs(n.fragments - n_gv.fragments), n_gv.fragments / 1000 + 2) << "the coverage, frame " << f;
+    // Measured 59.5 to 70.1 dB on this sample (gv: 36.7 to 39.4).
+    EXPECT_GE(psnr, 55.0) << "frame " << f;
     worst = std::min(worst, psnr);
     least_gain = std::min(least_gain, psnr - psnr_gv);
   }
