@@ -158,6 +158,15 @@ void tex_parameter(context& c, GLenum target, GLenum pname, GLenum v) {
   }
 }
 
+// GL_CLAMP's border colour is the default, (0, 0, 0, 0), always: another is not applied, with a warning.
+template <class T>
+void border_colour(const T* rgba) {
+  TAILOR_GL_CONTEXT();
+  if (rgba[0] != 0 || rgba[1] != 0 || rgba[2] != 0 || rgba[3] != 0) {
+    c->warn_once("GL_TEXTURE_BORDER_COLOR: the border colour is (0, 0, 0, 0) always");
+  }
+}
+
 }  // namespace
 
 extern "C" {
@@ -242,11 +251,11 @@ void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param) {
 }
 void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param) { glTexParameteri(target, pname, static_cast<GLint>(param)); }
 void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
-  if (pname == GL_TEXTURE_BORDER_COLOR) return;
+  if (pname == GL_TEXTURE_BORDER_COLOR) return border_colour(params);
   glTexParameteri(target, pname, params[0]);
 }
 void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
-  if (pname == GL_TEXTURE_BORDER_COLOR) return;
+  if (pname == GL_TEXTURE_BORDER_COLOR) return border_colour(params);
   glTexParameterf(target, pname, params[0]);
 }
 

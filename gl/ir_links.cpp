@@ -187,7 +187,7 @@ bool ir_link::add(const host::window_triangle& tri, const texture_place* texture
   double u_offset = 0, v_offset = 0;
   if (texture != nullptr) {
     if (tri.filter == host::texture_filter::bilinear) warn_once("linear texture filters: the ir configuration samples the nearest texel");
-    if (tri.wrap == host::texture_wrap::clamp || (tri.wrap_v == host::texture_wrap::clamp && texture->height > 1)) {
+    if (tri.wrap != host::texture_wrap::repeat || (tri.wrap_v != host::texture_wrap::repeat && texture->height > 1)) {
       warn_once("GL_CLAMP: the ir configuration's textures repeat");
     }
     // Repeat: u and v near zero by whole texture sizes.

@@ -95,7 +95,10 @@ const texture_object* active_texture(context& c) {
   return nullptr;
 }
 
-host::texture_wrap wrap_of(GLenum w) { return w == GL_REPEAT ? host::texture_wrap::repeat : host::texture_wrap::clamp; }
+// GL_CLAMP is GL 1.1's clamp with the border colour; GL_CLAMP_TO_EDGE clamps to the edge texel.
+host::texture_wrap wrap_of(GLenum w) {
+  return w == GL_REPEAT ? host::texture_wrap::repeat : w == GL_CLAMP ? host::texture_wrap::border : host::texture_wrap::clamp;
+}
 host::texture_filter filter_of(GLenum f) {
   return f == GL_NEAREST || f == GL_NEAREST_MIPMAP_NEAREST || f == GL_NEAREST_MIPMAP_LINEAR ? host::texture_filter::nearest
                                                                                               : host::texture_filter::bilinear;

@@ -87,8 +87,10 @@ bool quantise_gv_triangle(const window_triangle& tri, const gv_texture_ref* text
     f.shading.texture.base = hls::uint<raster::texture_word_bits>(texture->base);
     f.shading.texture.log2_width = hls::uint<4>(log2_of(texture->width));
     f.shading.texture.log2_height = hls::uint<4>(log2_of(texture->height));
-    f.shading.texture.clamp_u = hls::uint<1>(tri.wrap == texture_wrap::clamp ? 1 : 0);
-    f.shading.texture.clamp_v = hls::uint<1>(tri.wrap_v == texture_wrap::clamp ? 1 : 0);
+    f.shading.texture.clamp_u = hls::uint<1>(tri.wrap != texture_wrap::repeat ? 1 : 0);
+    f.shading.texture.clamp_v = hls::uint<1>(tri.wrap_v != texture_wrap::repeat ? 1 : 0);
+    f.shading.texture.border_u = hls::uint<1>(tri.wrap == texture_wrap::border ? 1 : 0);
+    f.shading.texture.border_v = hls::uint<1>(tri.wrap_v == texture_wrap::border ? 1 : 0);
     f.shading.texture.bilinear = hls::uint<1>(tri.filter == texture_filter::bilinear ? 1 : 0);
   }
   raster::tri_vertex<C, V>* out[3] = {&f.v0, &f.v1, &f.v2};

@@ -30,7 +30,9 @@ struct texture {
 };
 
 // How texel coordinates outside the texture are brought into it (GL_REPEAT, GL_CLAMP_TO_EDGE).
-enum class texture_wrap { repeat, clamp };
+// clamp: to the edge texel; border: GL 1.1's GL_CLAMP, a linear sample within half a texel
+// of the edge blending the border colour, black (GL programs only: a scene's clamp is to the edge).
+enum class texture_wrap { repeat, clamp, border };
 enum class texture_filter { nearest, bilinear };
 
 struct material {

@@ -30,10 +30,14 @@ struct texture_descriptor {
   hls::uint<texture_word_bits, D> base;  // the texture's first word in the bank
   hls::uint<4, D> log2_width;             // 0 to 10 (larger reads as 10)
   hls::uint<4, D> log2_height;
-  hls::uint<1, D> clamp_u;   // 1: clamp to edge, 0: repeat
+  hls::uint<1, D> clamp_u;   // 1: clamp, 0: repeat
   hls::uint<1, D> clamp_v;
   hls::uint<1, D> bilinear;  // 1: the 2x2 footprint around (u - 1/2, v - 1/2); 0: nearest
-  HLS_FIELDS(base, log2_width, log2_height, clamp_u, clamp_v, bilinear)
+  // With clamp: 1, GL 1.1's GL_CLAMP (the coordinate clamped to [0, side], a footprint texel
+  // beyond the edge the border colour, (0, 0, 0, 0)); 0, clamp to the edge texel.
+  hls::uint<1, D> border_u;
+  hls::uint<1, D> border_v;
+  HLS_FIELDS(base, log2_width, log2_height, clamp_u, clamp_v, bilinear, border_u, border_v)
 };
 
 // A texel coordinate pair in texels, signed fixed point: I integer bits after the sign and F
@@ -59,12 +63,14 @@ template <class D>
 using texel_index = hls::uint<max_log2_side, D>;
 
 // Where a sample reads along one axis: texels i0 and i1 (i1 = i0 + 1 before addressing,
-// i0 for nearest), and the weight of i1 in F fraction bits (0 for nearest).
+// i0 for nearest), the weight of i1 in F fraction bits (0 for nearest), and whether each is
+// beyond the edge, the border colour's (GL_CLAMP only; its address is then the edge texel's).
 template <int F, class D>
 struct axis_footprint {
   texel_index<D> i0, i1;
   hls::uint<F, D> frac;
-  HLS_FIELDS(i0, i1, frac)
+  hls::uint<1, D> border0, border1;
+  HLS_FIELDS(i0, i1, frac, border0, border1)
 };
 
 // log2 of a side, read as at most 10.
@@ -74,12 +80,21 @@ hls::uint<4, D> side_log2(const hls::uint<4, D>& log2_side) {
 }
 
 // One axis (the coordinate's raw bits): floor of the coordinate (less 1/2 when bilinear), then repeat (the low bits) or
-// clamp to edge (0 .. side - 1) for each of the two texels.
+// clamp to edge (0 .. side - 1) for each of the two texels. With clamp, border and bilinear
+// (GL_CLAMP, linear), the coordinate is first clamped to [0, side], and a texel beyond the
+// edge is marked as the border colour's.
 template <int I, int F, class D>
-axis_footprint<F, D> footprint_axis(const hls::sint<1 + I + F, D>& c, const hls::uint<4, D>& log2_side,
-                                    const hls::uint<1, D>& clamp, const hls::uint<1, D>& bilinear) {
+axis_footprint<F, D> footprint_axis(const hls::sint<1 + I + F, D>& c_in, const hls::uint<4, D>& log2_side, const hls::uint<1, D>& clamp,
+                                    const hls::uint<1, D>& bilinear, const hls::uint<1, D>& border) {
   using namespace hls::literals;
   static_assert(F >= 1 && I + F + 2 > max_log2_side, "texel: at least one fraction bit and room for a 1024 side");
+  using coordinate = hls::sint<1 + I + F, D>;
+  const hls::uint<1, D> to_border = hls::name(clamp & border & bilinear, "to_border");
+  // side texels, saturated (a 1024 side's end is one step below 1024, which the coordinate's range does not reach).
+  const auto side_end = hls::name(
+      hls::saturate<coordinate>(hls::uint<max_log2_side + F + 1, D>(1_c) << (side_log2(log2_side) + hls::uint<5, D>(F))), "side_end");
+  const auto limited = hls::select(c_in < 0_c, coordinate(0_c), hls::select(c_in > side_end, side_end, c_in));
+  const auto c = hls::name(hls::select(to_border, limited, c_in), "limited");
   const auto half = hls::select(bilinear, hls::uint<F, D>(1 << (F - 1)), hls::uint<F, D>(0));
   const auto centred = hls::name(c - half, "centred");
   const auto first = hls::name(centred >> F, "first");  // floor: the shift is arithmetic
@@ -94,6 +109,8 @@ axis_footprint<F, D> footprint_axis(const hls::sint<1 + I + F, D>& c, const hls:
   axis_footprint<F, D> a;
   a.i0 = address(first, "i0");
   a.i1 = address(second, "i1");
+  a.border0 = hls::name(to_border & (first < 0_c), "border0");
+  a.border1 = hls::name(to_border & (second > last), "border1");
   a.frac = hls::name(hls::bits<F - 1, 0>(centred) & hls::select(bilinear, hls::uint<F, D>((1 << F) - 1), hls::uint<F, D>(0)),
                      "frac");
   return a;
@@ -105,17 +122,24 @@ struct footprint {
   HLS_FIELDS(x, y)
 };
 
+// Which texels of a footprint (00, 10, 01, 11) are the border colour's.
+template <int F, class D>
+std::array<hls::uint<1, D>, 4> border_texels(const footprint<F, D>& p) {
+  return {hls::name(p.x.border0 | p.y.border0, "border_00"), hls::name(p.x.border1 | p.y.border0, "border_10"),
+          hls::name(p.x.border0 | p.y.border1, "border_01"), hls::name(p.x.border1 | p.y.border1, "border_11")};
+}
+
 template <int I, int F, class D>
 footprint<F, D> footprint_of(const sample_request<I, F, D>& s) {
   const auto& t = s.texture;
   footprint<F, D> p;
   {
     const hls::scope axis{"u"};
-    p.x = footprint_axis<I, F>(s.u.raw_int(), t.log2_width, t.clamp_u, t.bilinear);
+    p.x = footprint_axis<I, F>(s.u.raw_int(), t.log2_width, t.clamp_u, t.bilinear, t.border_u);
   }
   {
     const hls::scope axis{"v"};
-    p.y = footprint_axis<I, F>(s.v.raw_int(), t.log2_height, t.clamp_v, t.bilinear);
+    p.y = footprint_axis<I, F>(s.v.raw_int(), t.log2_height, t.clamp_v, t.bilinear, t.border_v);
   }
   return p;
 }

@@ -19,15 +19,20 @@ template <class D>
 using texel_quad = std::array<rgba8<D>, 4>;
 
 // `cut()` marks where the sampler's pipeline registers (after the products). An opaque
-// format's alpha is 255 in every texel, so its mean is 255 without the four products.
+// format's alpha is 255 in every texel, so its mean is 255 without the four products. A texel
+// marked `border` is the border colour, (0, 0, 0, 0): its weight is dropped from the sum, which
+// blends black in by that weight (and an opaque format's alpha stays 255).
 template <int F, class D, class Cut>
-rgba8<D> blend(const texel_quad<D>& t, const hls::uint<F, D>& fx, const hls::uint<F, D>& fy, bool opaque, Cut&& cut) {
+rgba8<D> blend(const texel_quad<D>& t, const hls::uint<F, D>& fx, const hls::uint<F, D>& fy, const std::array<hls::uint<1, D>, 4>& border,
+               bool opaque, Cut&& cut) {
   using one = hls::constant<(1 << F)>;
   const auto wx0 = hls::name(hls::wrap<hls::uint<F + 1>>(one{} - fx), "wx0");
   const auto wy0 = hls::name(hls::wrap<hls::uint<F + 1>>(one{} - fy), "wy0");
   const hls::uint<F + 1, D> wx1 = fx, wy1 = fy;
-  const std::array<hls::uint<2 * F + 2, D>, 4> w{hls::name(wx0 * wy0, "w00"), hls::name(wx1 * wy0, "w10"),
-                                                 hls::name(wx0 * wy1, "w01"), hls::name(wx1 * wy1, "w11")};
+  using weight = hls::uint<2 * F + 2, D>;
+  const auto weighed = [&](const weight& w, int k, const char* name) { return hls::name(hls::select(border[k], weight(0), w), name); };
+  const std::array<weight, 4> w{weighed(wx0 * wy0, 0, "w00"), weighed(wx1 * wy0, 1, "w10"), weighed(wx0 * wy1, 2, "w01"),
+                                weighed(wx1 * wy1, 3, "w11")};
   auto channel = [&](auto field, const char* name) {
     const hls::scope c{name};
     std::array<hls::uint<2 * F + 10, D>, 4> p;
@@ -65,7 +70,7 @@ rgba8<D> sample_texel(const sample_request<I, F, D>& s, WordAt&& word_at) {
     const auto at = location_of<Fmt>(s.texture, texel_number(s.texture, x, y));
     t[k] = unpack_texel<Fmt>(texel_of_word<Fmt>(word_at(at.word), at.half));
   }
-  return blend<F>(t, p.x.frac, p.y.frac, Fmt == texel_format::rgb555, [] {});
+  return blend<F>(t, p.x.frac, p.y.frac, border_texels(p), Fmt == texel_format::rgb555, [] {});
 }
 
 }  // namespace tailor::raster

@@ -43,7 +43,8 @@ struct cache_lookup {
   std::array<quadrant_lookup<Log2Sets, SlotBits, D>, 4> quadrant;
   std::array<hls::uint<2, D>, 4> source;  // the quadrant of each texel of the footprint (00, 10, 01, 11)
   hls::uint<F, D> fx, fy;
-  HLS_FIELDS(quadrant, source, fx, fy)
+  std::array<hls::uint<1, D>, 4> border;  // the footprint's texels that are the border colour's
+  HLS_FIELDS(quadrant, source, fx, fy, border)
 };
 
 template <class D>
@@ -167,6 +168,7 @@ struct texture_sampler : hls::block<D> {
     for (int k = 0; k < 4; ++k) l.source[k] = hls::cat(hls::bit<0>(ys[k >> 1]), hls::bit<0>(xs[k & 1]));
     l.fx = p.x.frac;
     l.fy = p.y.frac;
+    l.border = border_texels(p);
     return hls::name_fields(l);
   }
 
@@ -198,7 +200,7 @@ struct texture_sampler : hls::block<D> {
         const hls::scope corner{"texel", k};
         t[k] = hls::name_fields(unpack_texel<Fmt>(hls::name(hls::element(read, h.source[k]), "stored")));
       }
-      auto out = blend<F>(t, h.fx, h.fy, Fmt == texel_format::rgb555, [&] { p.stage(); });
+      auto out = blend<F>(t, h.fx, h.fy, h.border, Fmt == texel_format::rgb555, [&] { p.stage(); });
       p.stage();
       return out;
     });

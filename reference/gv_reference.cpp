@@ -29,8 +29,10 @@ double area(const window_vertex& a, const window_vertex& b, const window_vertex&
   return -((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
 }
 
+// (A scene's textures repeat or clamp to the edge; GL_CLAMP's border, which only GL programs
+// ask for, is read here as the edge.)
 int wrap_index(int i, int n, host::texture_wrap wrap) {
-  if (wrap == host::texture_wrap::clamp) return std::clamp(i, 0, n - 1);
+  if (wrap != host::texture_wrap::repeat) return std::clamp(i, 0, n - 1);
   return ((i % n) + n) % n;
 }
 

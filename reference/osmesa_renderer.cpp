@@ -116,7 +116,7 @@ osmesa_renderer::osmesa_renderer(const host::scene& s, int width, int height, gl
       GLuint id = 0;
       glGenTextures(1, &id);
       glBindTexture(GL_TEXTURE_2D, id);
-      const GLint wrap = m.wrap == host::texture_wrap::clamp ? GL_CLAMP_TO_EDGE : GL_REPEAT;
+      const GLint wrap = m.wrap == host::texture_wrap::clamp ? GL_CLAMP_TO_EDGE : m.wrap == host::texture_wrap::border ? GL_CLAMP : GL_REPEAT;
       const GLint filter = m.filter == host::texture_filter::bilinear ? GL_LINEAR : GL_NEAREST;
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);

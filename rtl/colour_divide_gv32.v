@@ -24,6 +24,8 @@
 //   input  pixel_data_texture_clamp_u        uint<1> U1.0
 //   input  pixel_data_texture_clamp_v        uint<1> U1.0
 //   input  pixel_data_texture_bilinear       uint<1> U1.0
+//   input  pixel_data_texture_border_u       uint<1> U1.0
+//   input  pixel_data_texture_border_v       uint<1> U1.0
 //   input  divided_ready                     uint<1> U1.0
 //   output pixel_ready                       uint<1> U1.0
 //   output divided_valid                     uint<1> U1.0
@@ -41,9 +43,11 @@
 //   output divided_data_texture_clamp_u      uint<1> U1.0
 //   output divided_data_texture_clamp_v      uint<1> U1.0
 //   output divided_data_texture_bilinear     uint<1> U1.0
+//   output divided_data_texture_border_u     uint<1> U1.0
+//   output divided_data_texture_border_v     uint<1> U1.0
 //   output idle                              uint<1> U1.0
 //
-// State: 2106 register bits.
+// State: 2126 register bits.
 // Pipeline divide: 10 stages, one item per cycle, all stages advance together.
 // ==============================================================================
 `default_nettype none
@@ -67,6 +71,8 @@ module colour_divide_gv32 (
   input  wire                pixel_data_texture_clamp_u,
   input  wire                pixel_data_texture_clamp_v,
   input  wire                pixel_data_texture_bilinear,
+  input  wire                pixel_data_texture_border_u,
+  input  wire                pixel_data_texture_border_v,
   input  wire                divided_ready,
   output wire                pixel_ready,
   output wire                divided_valid,
@@ -84,6 +90,8 @@ module colour_divide_gv32 (
   output wire                divided_data_texture_clamp_u,
   output wire                divided_data_texture_clamp_v,
   output wire                divided_data_texture_bilinear,
+  output wire                divided_data_texture_border_u,
+  output wire                divided_data_texture_border_v,
   output wire                idle
 );
 
@@ -274,6 +282,26 @@ module colour_divide_gv32 (
   reg                 p8_pixel_data_texture_bilinear;
   reg                 p9_pixel_data_texture_bilinear;
   reg                 p10_pixel_data_texture_bilinear;
+  reg                 p1_pixel_data_texture_border_u;
+  reg                 p2_pixel_data_texture_border_u;
+  reg                 p3_pixel_data_texture_border_u;
+  reg                 p4_pixel_data_texture_border_u;
+  reg                 p5_pixel_data_texture_border_u;
+  reg                 p6_pixel_data_texture_border_u;
+  reg                 p7_pixel_data_texture_border_u;
+  reg                 p8_pixel_data_texture_border_u;
+  reg                 p9_pixel_data_texture_border_u;
+  reg                 p10_pixel_data_texture_border_u;
+  reg                 p1_pixel_data_texture_border_v;
+  reg                 p2_pixel_data_texture_border_v;
+  reg                 p3_pixel_data_texture_border_v;
+  reg                 p4_pixel_data_texture_border_v;
+  reg                 p5_pixel_data_texture_border_v;
+  reg                 p6_pixel_data_texture_border_v;
+  reg                 p7_pixel_data_texture_border_v;
+  reg                 p8_pixel_data_texture_border_v;
+  reg                 p9_pixel_data_texture_border_v;
+  reg                 p10_pixel_data_texture_border_v;
 
   // ---- combinational logic ----
   wire                divide_advance = ~p10_divide_valid | divided_ready;
@@ -291,47 +319,47 @@ module colour_divide_gv32 (
   wire signed [8:0]   align_full = 9'd28 - {q_exponent[7], q_exponent};
   wire        [4:0]   align = align_full[4:0];
   wire                q_zero = pixel_data_q == 25'd0;
-  wire        [58:0]  _mul_133 = p1_q_mantissa * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_134 = _mul_133 >> 28;
-  wire signed [59:0]  recip_estimate_full = 60'h5a5a5a5a - {1'b0, _shr_134};
+  wire        [58:0]  _mul_135 = p1_q_mantissa * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_136 = _mul_135 >> 28;
+  wire signed [59:0]  recip_estimate_full = 60'h5a5a5a5a - {1'b0, _shr_136};
   wire signed [31:0]  recip_estimate = recip_estimate_full[31:0];
-  wire signed [60:0]  _mul_144 = $signed({1'b0, p2_q_mantissa}) * p2_recip_estimate;
-  wire signed [60:0]  _shr_145 = _mul_144 >>> 28;
-  wire signed [61:0]  newton_1_factor_full = 62'h80000000 - {_shr_145[60], _shr_145};
+  wire signed [60:0]  _mul_146 = $signed({1'b0, p2_q_mantissa}) * p2_recip_estimate;
+  wire signed [60:0]  _shr_147 = _mul_146 >>> 28;
+  wire signed [61:0]  newton_1_factor_full = 62'h80000000 - {_shr_147[60], _shr_147};
   wire signed [31:0]  newton_1_factor = newton_1_factor_full[31:0];
-  wire signed [63:0]  _mul_155 = p3_recip_estimate * p3_newton_1_factor;
-  wire signed [63:0]  newton_1_recip_full = _mul_155 >>> 30;
+  wire signed [63:0]  _mul_157 = p3_recip_estimate * p3_newton_1_factor;
+  wire signed [63:0]  newton_1_recip_full = _mul_157 >>> 30;
   wire signed [31:0]  newton_1_recip = newton_1_recip_full[31:0];
-  wire signed [60:0]  _mul_163 = $signed({1'b0, p4_q_mantissa}) * p4_newton_1_recip;
-  wire signed [60:0]  _shr_164 = _mul_163 >>> 28;
-  wire signed [61:0]  newton_2_factor_full = 62'h80000000 - {_shr_164[60], _shr_164};
+  wire signed [60:0]  _mul_165 = $signed({1'b0, p4_q_mantissa}) * p4_newton_1_recip;
+  wire signed [60:0]  _shr_166 = _mul_165 >>> 28;
+  wire signed [61:0]  newton_2_factor_full = 62'h80000000 - {_shr_166[60], _shr_166};
   wire signed [31:0]  newton_2_factor = newton_2_factor_full[31:0];
-  wire signed [63:0]  _mul_172 = p5_newton_1_recip * p5_newton_2_factor;
-  wire signed [63:0]  newton_2_recip_full = _mul_172 >>> 30;
+  wire signed [63:0]  _mul_174 = p5_newton_1_recip * p5_newton_2_factor;
+  wire signed [63:0]  newton_2_recip_full = _mul_174 >>> 30;
   wire signed [31:0]  newton_2_recip = newton_2_recip_full[31:0];
-  wire signed [60:0]  _mul_180 = $signed({1'b0, p6_q_mantissa}) * p6_newton_2_recip;
-  wire signed [60:0]  _shr_181 = _mul_180 >>> 28;
-  wire signed [61:0]  newton_3_factor_full = 62'h80000000 - {_shr_181[60], _shr_181};
+  wire signed [60:0]  _mul_182 = $signed({1'b0, p6_q_mantissa}) * p6_newton_2_recip;
+  wire signed [60:0]  _shr_183 = _mul_182 >>> 28;
+  wire signed [61:0]  newton_3_factor_full = 62'h80000000 - {_shr_183[60], _shr_183};
   wire signed [31:0]  newton_3_factor = newton_3_factor_full[31:0];
-  wire signed [63:0]  _mul_189 = p7_newton_2_recip * p7_newton_3_factor;
-  wire signed [63:0]  newton_3_recip_full = _mul_189 >>> 30;
+  wire signed [63:0]  _mul_191 = p7_newton_2_recip * p7_newton_3_factor;
+  wire signed [63:0]  newton_3_recip_full = _mul_191 >>> 30;
   wire signed [31:0]  newton_3_recip = newton_3_recip_full[31:0];
   wire signed [67:0]  s_product = p8_pixel_data_s * p8_newton_3_recip;
   wire signed [67:0]  t_product = p8_pixel_data_t * p8_newton_3_recip;
   wire signed [23:0]  u_at_q_zero = (p8_pixel_data_s < $signed(36'd0)) ? 24'h800000 : ((p8_pixel_data_s == 36'd0) ? 24'd0 : 24'h7fffff);
   wire signed [23:0]  v_at_q_zero = (p8_pixel_data_t < $signed(36'd0)) ? 24'h800000 : ((p8_pixel_data_t == 36'd0) ? 24'd0 : 24'h7fffff);
-  wire signed [67:0]  _shr_227 = p9_s_product >>> 17;
-  wire signed [50:0]  u_aligned = $signed(_shr_227[50:0]) >>> p9_align;
+  wire signed [67:0]  _shr_229 = p9_s_product >>> 17;
+  wire signed [50:0]  u_aligned = $signed(_shr_229[50:0]) >>> p9_align;
   wire signed [51:0]  u_rounded = $signed({u_aligned[50], u_aligned} + 52'd1) >>> 1;
-  wire signed [23:0]  _mux_249 = (u_rounded[51] & ~(&u_rounded[51:23])) ? 24'h800000 : u_rounded[23:0];
-  wire signed [23:0]  u_quotient = p9_q_zero ? p9_u_at_q_zero : ((~u_rounded[51] & |u_rounded[50:23]) ? 24'h7fffff : _mux_249);
-  wire signed [67:0]  _shr_267 = p9_t_product >>> 17;
-  wire signed [50:0]  v_aligned = $signed(_shr_267[50:0]) >>> p9_align;
+  wire signed [23:0]  _mux_251 = (u_rounded[51] & ~(&u_rounded[51:23])) ? 24'h800000 : u_rounded[23:0];
+  wire signed [23:0]  u_quotient = p9_q_zero ? p9_u_at_q_zero : ((~u_rounded[51] & |u_rounded[50:23]) ? 24'h7fffff : _mux_251);
+  wire signed [67:0]  _shr_269 = p9_t_product >>> 17;
+  wire signed [50:0]  v_aligned = $signed(_shr_269[50:0]) >>> p9_align;
   wire signed [51:0]  v_rounded = $signed({v_aligned[50], v_aligned} + 52'd1) >>> 1;
-  wire signed [23:0]  _mux_279 = (v_rounded[51] & ~(&v_rounded[51:23])) ? 24'h800000 : v_rounded[23:0];
-  wire signed [23:0]  v_quotient = p9_q_zero ? p9_v_at_q_zero : ((~v_rounded[51] & |v_rounded[50:23]) ? 24'h7fffff : _mux_279);
-  wire                _or_412 = (((p1_divide_valid | p2_divide_valid) | p3_divide_valid) | p4_divide_valid) | p5_divide_valid;
-  wire                _or_416 = (((_or_412 | p6_divide_valid) | p7_divide_valid) | p8_divide_valid) | p9_divide_valid;
+  wire signed [23:0]  _mux_281 = (v_rounded[51] & ~(&v_rounded[51:23])) ? 24'h800000 : v_rounded[23:0];
+  wire signed [23:0]  v_quotient = p9_q_zero ? p9_v_at_q_zero : ((~v_rounded[51] & |v_rounded[50:23]) ? 24'h7fffff : _mux_281);
+  wire                _or_434 = (((p1_divide_valid | p2_divide_valid) | p3_divide_valid) | p4_divide_valid) | p5_divide_valid;
+  wire                _or_438 = (((_or_434 | p6_divide_valid) | p7_divide_valid) | p8_divide_valid) | p9_divide_valid;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -537,6 +565,26 @@ module colour_divide_gv32 (
     if (divide_advance) p8_pixel_data_texture_bilinear <= p7_pixel_data_texture_bilinear;
     if (divide_advance) p9_pixel_data_texture_bilinear <= p8_pixel_data_texture_bilinear;
     if (divide_advance) p10_pixel_data_texture_bilinear <= p9_pixel_data_texture_bilinear;
+    if (divide_advance) p1_pixel_data_texture_border_u <= pixel_data_texture_border_u;
+    if (divide_advance) p2_pixel_data_texture_border_u <= p1_pixel_data_texture_border_u;
+    if (divide_advance) p3_pixel_data_texture_border_u <= p2_pixel_data_texture_border_u;
+    if (divide_advance) p4_pixel_data_texture_border_u <= p3_pixel_data_texture_border_u;
+    if (divide_advance) p5_pixel_data_texture_border_u <= p4_pixel_data_texture_border_u;
+    if (divide_advance) p6_pixel_data_texture_border_u <= p5_pixel_data_texture_border_u;
+    if (divide_advance) p7_pixel_data_texture_border_u <= p6_pixel_data_texture_border_u;
+    if (divide_advance) p8_pixel_data_texture_border_u <= p7_pixel_data_texture_border_u;
+    if (divide_advance) p9_pixel_data_texture_border_u <= p8_pixel_data_texture_border_u;
+    if (divide_advance) p10_pixel_data_texture_border_u <= p9_pixel_data_texture_border_u;
+    if (divide_advance) p1_pixel_data_texture_border_v <= pixel_data_texture_border_v;
+    if (divide_advance) p2_pixel_data_texture_border_v <= p1_pixel_data_texture_border_v;
+    if (divide_advance) p3_pixel_data_texture_border_v <= p2_pixel_data_texture_border_v;
+    if (divide_advance) p4_pixel_data_texture_border_v <= p3_pixel_data_texture_border_v;
+    if (divide_advance) p5_pixel_data_texture_border_v <= p4_pixel_data_texture_border_v;
+    if (divide_advance) p6_pixel_data_texture_border_v <= p5_pixel_data_texture_border_v;
+    if (divide_advance) p7_pixel_data_texture_border_v <= p6_pixel_data_texture_border_v;
+    if (divide_advance) p8_pixel_data_texture_border_v <= p7_pixel_data_texture_border_v;
+    if (divide_advance) p9_pixel_data_texture_border_v <= p8_pixel_data_texture_border_v;
+    if (divide_advance) p10_pixel_data_texture_border_v <= p9_pixel_data_texture_border_v;
   end
 
   assign pixel_ready = divide_advance;
@@ -555,10 +603,12 @@ module colour_divide_gv32 (
   assign divided_data_texture_clamp_u = p10_pixel_data_texture_clamp_u;
   assign divided_data_texture_clamp_v = p10_pixel_data_texture_clamp_v;
   assign divided_data_texture_bilinear = p10_pixel_data_texture_bilinear;
-  assign idle = ~(_or_416 | p10_divide_valid);
+  assign divided_data_texture_border_u = p10_pixel_data_texture_border_u;
+  assign divided_data_texture_border_v = p10_pixel_data_texture_border_v;
+  assign idle = ~(_or_438 | p10_divide_valid);
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, align_full[8:5], recip_estimate_full[59:32], newton_1_factor_full[61:32], newton_1_recip_full[63:32], newton_2_factor_full[61:32], newton_2_recip_full[63:32], newton_3_factor_full[61:32], newton_3_recip_full[63:32], _shr_227[67:51], _shr_267[67:51], 1'b0};
+  wire _unused = &{1'b0, align_full[8:5], recip_estimate_full[59:32], newton_1_factor_full[61:32], newton_1_recip_full[63:32], newton_2_factor_full[61:32], newton_2_recip_full[63:32], newton_3_factor_full[61:32], newton_3_recip_full[63:32], _shr_229[67:51], _shr_269[67:51], 1'b0};
 
 endmodule
 

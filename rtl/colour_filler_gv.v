@@ -37,6 +37,8 @@
 //   input  span_data_look_shading_texture_clamp_u      uint<1> U1.0
 //   input  span_data_look_shading_texture_clamp_v      uint<1> U1.0
 //   input  span_data_look_shading_texture_bilinear     uint<1> U1.0
+//   input  span_data_look_shading_texture_border_u     uint<1> U1.0
+//   input  span_data_look_shading_texture_border_v     uint<1> U1.0
 //   input  frame_start                                 uint<1> U1.0
 //   input  keep_colour                                 uint<1> U1.0
 //   input  keep_depth                                  uint<1> U1.0
@@ -87,7 +89,7 @@
 //   output cache_counts_refills                        uint<32> U32.0
 //   output cache_counts_stall_cycles                   uint<32> U32.0
 //
-// State: 2723 register bits, 196608 memory bits.
+// State: 2727 register bits, 196608 memory bits.
 // ==============================================================================
 `default_nettype none
 
@@ -123,6 +125,8 @@ module colour_filler_gv (
   input  wire                span_data_look_shading_texture_clamp_u,
   input  wire                span_data_look_shading_texture_clamp_v,
   input  wire                span_data_look_shading_texture_bilinear,
+  input  wire                span_data_look_shading_texture_border_u,
+  input  wire                span_data_look_shading_texture_border_v,
   input  wire                frame_start,
   input  wire                keep_colour,
   input  wire                keep_depth,
@@ -204,6 +208,8 @@ module colour_filler_gv (
   reg                 next_span_look_shading_texture_clamp_u;
   reg                 next_span_look_shading_texture_clamp_v;
   reg                 next_span_look_shading_texture_bilinear;
+  reg                 next_span_look_shading_texture_border_u;
+  reg                 next_span_look_shading_texture_border_v;
   reg                 active;
   reg         [8:0]   current_y;
   reg         [8:0]   current_x0;
@@ -233,6 +239,8 @@ module colour_filler_gv (
   reg                 current_look_shading_texture_clamp_u;
   reg                 current_look_shading_texture_clamp_v;
   reg                 current_look_shading_texture_bilinear;
+  reg                 current_look_shading_texture_border_u;
+  reg                 current_look_shading_texture_border_v;
   reg         [7:0]   pair;
   reg                 long_span;
   reg  signed [59:0]  lane0_0;  // S43.16
@@ -322,6 +330,8 @@ module colour_filler_gv (
   wire                beside_depth_pop_data_texture_clamp_u;
   wire                beside_depth_pop_data_texture_clamp_v;
   wire                beside_depth_pop_data_texture_bilinear;
+  wire                beside_depth_pop_data_texture_border_u;
+  wire                beside_depth_pop_data_texture_border_v;
   wire                beside_depth_empty;
   wire                divider_pixel_ready;
   wire                divider_divided_valid;
@@ -339,6 +349,8 @@ module colour_filler_gv (
   wire                divider_divided_data_texture_clamp_u;
   wire                divider_divided_data_texture_clamp_v;
   wire                divider_divided_data_texture_bilinear;
+  wire                divider_divided_data_texture_border_u;
+  wire                divider_divided_data_texture_border_v;
   wire                divider_idle;
   wire                beside_texel_push_ready;
   wire                beside_texel_pop_valid;
@@ -368,8 +380,8 @@ module colour_filler_gv (
 
   // ---- combinational logic ----
   wire        [8:0]   pair_x = {pair, 1'd0};
-  wire        [25:0]  _mul_145 = current_y * 17'd256;
-  wire        [26:0]  pair_word_full = {1'b0, _mul_145} + {{19{1'b0}}, pair};
+  wire        [25:0]  _mul_151 = current_y * 17'd256;
+  wire        [26:0]  pair_word_full = {1'b0, _mul_151} + {{19{1'b0}}, pair};
   wire        [16:0]  pair_word = pair_word_full[16:0];
   wire        [9:0]   lane0_x = {1'b0, pair_x};
   wire                lane0_covered = ({1'b0, current_x0} <= lane0_x) & (lane0_x <= {1'b0, current_x1});
@@ -379,70 +391,70 @@ module colour_filler_gv (
   wire signed [44:0]  lane1_blue_offset_1 = {{4{current_look_planes_3_dx[40]}}, current_look_planes_3_dx};  // S28.16
   wire signed [44:0]  lane1_s_offset_1 = {{4{current_look_planes_4_dx[40]}}, current_look_planes_4_dx};  // S28.16
   wire signed [44:0]  lane1_t_offset_1 = {{4{current_look_planes_5_dx[40]}}, current_look_planes_5_dx};  // S28.16
-  wire signed [60:0]  _shr_175 = $signed({lane0_1[59], lane0_1} + 61'h800000) >>> 24;
-  wire        [7:0]   lane0_red_channel = (~_shr_175[60] & |_shr_175[59:8]) ? 8'd255 : (_shr_175[60] ? 8'd0 : _shr_175[7:0]);
-  wire signed [60:0]  _shr_187 = $signed({lane0_2[59], lane0_2} + 61'h800000) >>> 24;
-  wire        [7:0]   lane0_green_channel = (~_shr_187[60] & |_shr_187[59:8]) ? 8'd255 : (_shr_187[60] ? 8'd0 : _shr_187[7:0]);
-  wire signed [60:0]  _shr_197 = $signed({lane0_3[59], lane0_3} + 61'h800000) >>> 24;
-  wire        [7:0]   lane0_blue_channel = (~_shr_197[60] & |_shr_197[59:8]) ? 8'd255 : (_shr_197[60] ? 8'd0 : _shr_197[7:0]);
-  wire signed [59:0]  _shr_206 = lane0_4 >>> 4;
-  wire signed [35:0]  _mux_214 = (_shr_206[59] & ~(&_shr_206[59:35])) ? 36'h800000000 : _shr_206[35:0];
-  wire signed [35:0]  lane0_s = (~_shr_206[59] & |_shr_206[58:35]) ? 36'h7ffffffff : _mux_214;
-  wire signed [59:0]  _shr_221 = lane0_5 >>> 4;
-  wire signed [35:0]  _mux_228 = (_shr_221[59] & ~(&_shr_221[59:35])) ? 36'h800000000 : _shr_221[35:0];
-  wire signed [35:0]  lane0_t = (~_shr_221[59] & |_shr_221[58:35]) ? 36'h7ffffffff : _mux_228;
-  wire signed [59:0]  _shr_234 = lane0_0 >>> 16;
-  wire        [24:0]  lane0_q = (~_shr_234[59] & |_shr_234[58:25]) ? 25'h1ffffff : (_shr_234[59] ? 25'd0 : _shr_234[24:0]);
+  wire signed [60:0]  _shr_181 = $signed({lane0_1[59], lane0_1} + 61'h800000) >>> 24;
+  wire        [7:0]   lane0_red_channel = (~_shr_181[60] & |_shr_181[59:8]) ? 8'd255 : (_shr_181[60] ? 8'd0 : _shr_181[7:0]);
+  wire signed [60:0]  _shr_193 = $signed({lane0_2[59], lane0_2} + 61'h800000) >>> 24;
+  wire        [7:0]   lane0_green_channel = (~_shr_193[60] & |_shr_193[59:8]) ? 8'd255 : (_shr_193[60] ? 8'd0 : _shr_193[7:0]);
+  wire signed [60:0]  _shr_203 = $signed({lane0_3[59], lane0_3} + 61'h800000) >>> 24;
+  wire        [7:0]   lane0_blue_channel = (~_shr_203[60] & |_shr_203[59:8]) ? 8'd255 : (_shr_203[60] ? 8'd0 : _shr_203[7:0]);
+  wire signed [59:0]  _shr_212 = lane0_4 >>> 4;
+  wire signed [35:0]  _mux_220 = (_shr_212[59] & ~(&_shr_212[59:35])) ? 36'h800000000 : _shr_212[35:0];
+  wire signed [35:0]  lane0_s = (~_shr_212[59] & |_shr_212[58:35]) ? 36'h7ffffffff : _mux_220;
+  wire signed [59:0]  _shr_227 = lane0_5 >>> 4;
+  wire signed [35:0]  _mux_234 = (_shr_227[59] & ~(&_shr_227[59:35])) ? 36'h800000000 : _shr_227[35:0];
+  wire signed [35:0]  lane0_t = (~_shr_227[59] & |_shr_227[58:35]) ? 36'h7ffffffff : _mux_234;
+  wire signed [59:0]  _shr_240 = lane0_0 >>> 16;
+  wire        [24:0]  lane0_q = (~_shr_240[59] & |_shr_240[58:25]) ? 25'h1ffffff : (_shr_240[59] ? 25'd0 : _shr_240[24:0]);
   wire signed [26:0]  lane0_far = 27'h1000000 - {{2{1'b0}}, lane0_q};
-  wire signed [26:0]  _shr_249 = lane0_far >>> 8;
-  wire        [15:0]  lane0_depth = (~_shr_249[26] & |_shr_249[25:16]) ? 16'hffff : (_shr_249[26] ? 16'd0 : _shr_249[15:0]);
+  wire signed [26:0]  _shr_255 = lane0_far >>> 8;
+  wire        [15:0]  lane0_depth = (~_shr_255[26] & |_shr_255[25:16]) ? 16'hffff : (_shr_255[26] ? 16'd0 : _shr_255[15:0]);
   wire        [9:0]   lane1_x = lane0_x + 10'd1;
   wire                lane1_covered = ({1'b0, current_x0} <= lane1_x) & (lane1_x <= {1'b0, current_x1});
-  wire signed [60:0]  _add_269 = {lane0_0[59], lane0_0} + {{16{lane1_q_offset_1[44]}}, lane1_q_offset_1};  // S44.16
-  wire signed [60:0]  _add_272 = {lane0_1[59], lane0_1} + {{16{lane1_red_offset_1[44]}}, lane1_red_offset_1};  // S44.16
-  wire signed [60:0]  _add_275 = {lane0_2[59], lane0_2} + {{16{lane1_green_offset_1[44]}}, lane1_green_offset_1};  // S44.16
-  wire signed [60:0]  _add_278 = {lane0_3[59], lane0_3} + {{16{lane1_blue_offset_1[44]}}, lane1_blue_offset_1};  // S44.16
-  wire signed [60:0]  _add_281 = {lane0_4[59], lane0_4} + {{16{lane1_s_offset_1[44]}}, lane1_s_offset_1};  // S44.16
-  wire signed [60:0]  _add_284 = {lane0_5[59], lane0_5} + {{16{lane1_t_offset_1[44]}}, lane1_t_offset_1};  // S44.16
-  wire signed [60:0]  _shr_288 = $signed({_add_272[59], _add_272[59:0]} + 61'h800000) >>> 24;
-  wire        [7:0]   lane1_red_channel = (~_shr_288[60] & |_shr_288[59:8]) ? 8'd255 : (_shr_288[60] ? 8'd0 : _shr_288[7:0]);
-  wire signed [60:0]  _shr_299 = $signed({_add_275[59], _add_275[59:0]} + 61'h800000) >>> 24;
-  wire        [7:0]   lane1_green_channel = (~_shr_299[60] & |_shr_299[59:8]) ? 8'd255 : (_shr_299[60] ? 8'd0 : _shr_299[7:0]);
-  wire signed [60:0]  _shr_310 = $signed({_add_278[59], _add_278[59:0]} + 61'h800000) >>> 24;
-  wire        [7:0]   lane1_blue_channel = (~_shr_310[60] & |_shr_310[59:8]) ? 8'd255 : (_shr_310[60] ? 8'd0 : _shr_310[7:0]);
-  wire signed [59:0]  _shr_319 = $signed(_add_281[59:0]) >>> 4;
-  wire signed [35:0]  _mux_326 = (_shr_319[59] & ~(&_shr_319[59:35])) ? 36'h800000000 : _shr_319[35:0];
-  wire signed [35:0]  lane1_s = (~_shr_319[59] & |_shr_319[58:35]) ? 36'h7ffffffff : _mux_326;
-  wire signed [59:0]  _shr_332 = $signed(_add_284[59:0]) >>> 4;
-  wire signed [35:0]  _mux_339 = (_shr_332[59] & ~(&_shr_332[59:35])) ? 36'h800000000 : _shr_332[35:0];
-  wire signed [35:0]  lane1_t = (~_shr_332[59] & |_shr_332[58:35]) ? 36'h7ffffffff : _mux_339;
-  wire signed [59:0]  _shr_345 = $signed(_add_269[59:0]) >>> 16;
-  wire        [24:0]  lane1_q = (~_shr_345[59] & |_shr_345[58:25]) ? 25'h1ffffff : (_shr_345[59] ? 25'd0 : _shr_345[24:0]);
+  wire signed [60:0]  _add_275 = {lane0_0[59], lane0_0} + {{16{lane1_q_offset_1[44]}}, lane1_q_offset_1};  // S44.16
+  wire signed [60:0]  _add_278 = {lane0_1[59], lane0_1} + {{16{lane1_red_offset_1[44]}}, lane1_red_offset_1};  // S44.16
+  wire signed [60:0]  _add_281 = {lane0_2[59], lane0_2} + {{16{lane1_green_offset_1[44]}}, lane1_green_offset_1};  // S44.16
+  wire signed [60:0]  _add_284 = {lane0_3[59], lane0_3} + {{16{lane1_blue_offset_1[44]}}, lane1_blue_offset_1};  // S44.16
+  wire signed [60:0]  _add_287 = {lane0_4[59], lane0_4} + {{16{lane1_s_offset_1[44]}}, lane1_s_offset_1};  // S44.16
+  wire signed [60:0]  _add_290 = {lane0_5[59], lane0_5} + {{16{lane1_t_offset_1[44]}}, lane1_t_offset_1};  // S44.16
+  wire signed [60:0]  _shr_294 = $signed({_add_278[59], _add_278[59:0]} + 61'h800000) >>> 24;
+  wire        [7:0]   lane1_red_channel = (~_shr_294[60] & |_shr_294[59:8]) ? 8'd255 : (_shr_294[60] ? 8'd0 : _shr_294[7:0]);
+  wire signed [60:0]  _shr_305 = $signed({_add_281[59], _add_281[59:0]} + 61'h800000) >>> 24;
+  wire        [7:0]   lane1_green_channel = (~_shr_305[60] & |_shr_305[59:8]) ? 8'd255 : (_shr_305[60] ? 8'd0 : _shr_305[7:0]);
+  wire signed [60:0]  _shr_316 = $signed({_add_284[59], _add_284[59:0]} + 61'h800000) >>> 24;
+  wire        [7:0]   lane1_blue_channel = (~_shr_316[60] & |_shr_316[59:8]) ? 8'd255 : (_shr_316[60] ? 8'd0 : _shr_316[7:0]);
+  wire signed [59:0]  _shr_325 = $signed(_add_287[59:0]) >>> 4;
+  wire signed [35:0]  _mux_332 = (_shr_325[59] & ~(&_shr_325[59:35])) ? 36'h800000000 : _shr_325[35:0];
+  wire signed [35:0]  lane1_s = (~_shr_325[59] & |_shr_325[58:35]) ? 36'h7ffffffff : _mux_332;
+  wire signed [59:0]  _shr_338 = $signed(_add_290[59:0]) >>> 4;
+  wire signed [35:0]  _mux_345 = (_shr_338[59] & ~(&_shr_338[59:35])) ? 36'h800000000 : _shr_338[35:0];
+  wire signed [35:0]  lane1_t = (~_shr_338[59] & |_shr_338[58:35]) ? 36'h7ffffffff : _mux_345;
+  wire signed [59:0]  _shr_351 = $signed(_add_275[59:0]) >>> 16;
+  wire        [24:0]  lane1_q = (~_shr_351[59] & |_shr_351[58:25]) ? 25'h1ffffff : (_shr_351[59] ? 25'd0 : _shr_351[24:0]);
   wire signed [26:0]  lane1_far = 27'h1000000 - {{2{1'b0}}, lane1_q};
-  wire signed [26:0]  _shr_356 = lane1_far >>> 8;
-  wire        [15:0]  lane1_depth = (~_shr_356[26] & |_shr_356[25:16]) ? 16'hffff : (_shr_356[26] ? 16'd0 : _shr_356[15:0]);
+  wire signed [26:0]  _shr_362 = lane1_far >>> 8;
+  wire        [15:0]  lane1_depth = (~_shr_362[26] & |_shr_362[25:16]) ? 16'hffff : (_shr_362[26] ? 16'd0 : _shr_362[15:0]);
   wire                last_pair = pair == current_x1[8:1];
   wire                new_depth_frame = (frame_start & ~keep_depth) | depth_frame;
   wire                depth_frame_next = new_depth_frame & ~depth_frame_ready;
   wire                emitted = active & depth_in_ready;
-  wire        [8:0]   _add_420 = {1'b0, pair} + 9'd1;
+  wire        [8:0]   _add_428 = {1'b0, pair} + 9'd1;
   wire signed [44:0]  q_offset_2 = current_look_planes_0_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_427 = {lane0_0[59], lane0_0} + {{16{q_offset_2[44]}}, q_offset_2};  // S44.16
+  wire signed [60:0]  _add_435 = {lane0_0[59], lane0_0} + {{16{q_offset_2[44]}}, q_offset_2};  // S44.16
   wire signed [44:0]  red_offset_2 = current_look_planes_1_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_431 = {lane0_1[59], lane0_1} + {{16{red_offset_2[44]}}, red_offset_2};  // S44.16
+  wire signed [60:0]  _add_439 = {lane0_1[59], lane0_1} + {{16{red_offset_2[44]}}, red_offset_2};  // S44.16
   wire signed [44:0]  green_offset_2 = current_look_planes_2_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_435 = {lane0_2[59], lane0_2} + {{16{green_offset_2[44]}}, green_offset_2};  // S44.16
+  wire signed [60:0]  _add_443 = {lane0_2[59], lane0_2} + {{16{green_offset_2[44]}}, green_offset_2};  // S44.16
   wire signed [44:0]  blue_offset_2 = current_look_planes_3_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_439 = {lane0_3[59], lane0_3} + {{16{blue_offset_2[44]}}, blue_offset_2};  // S44.16
+  wire signed [60:0]  _add_447 = {lane0_3[59], lane0_3} + {{16{blue_offset_2[44]}}, blue_offset_2};  // S44.16
   wire signed [44:0]  s_offset_2 = current_look_planes_4_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_443 = {lane0_4[59], lane0_4} + {{16{s_offset_2[44]}}, s_offset_2};  // S44.16
+  wire signed [60:0]  _add_451 = {lane0_4[59], lane0_4} + {{16{s_offset_2[44]}}, s_offset_2};  // S44.16
   wire signed [44:0]  t_offset_2 = current_look_planes_5_dx * $signed(4'd2);  // S28.16
-  wire signed [60:0]  _add_447 = {lane0_5[59], lane0_5} + {{16{t_offset_2[44]}}, t_offset_2};  // S44.16
-  wire        [32:0]  _add_457 = {1'b0, count_fragments} + {{32{1'b0}}, lane0_covered};
-  wire        [33:0]  _add_460 = {1'b0, _add_457} + {{33{1'b0}}, lane1_covered};
-  wire        [32:0]  _add_464 = {1'b0, count_long_span_fragments} + {{32{1'b0}}, lane0_covered};
-  wire        [33:0]  _add_466 = {1'b0, _add_464} + {{33{1'b0}}, lane1_covered};
-  wire        [32:0]  _add_473 = {1'b0, count_long_span_cycles} + 33'd1;
+  wire signed [60:0]  _add_455 = {lane0_5[59], lane0_5} + {{16{t_offset_2[44]}}, t_offset_2};  // S44.16
+  wire        [32:0]  _add_465 = {1'b0, count_fragments} + {{32{1'b0}}, lane0_covered};
+  wire        [33:0]  _add_468 = {1'b0, _add_465} + {{33{1'b0}}, lane1_covered};
+  wire        [32:0]  _add_472 = {1'b0, count_long_span_fragments} + {{32{1'b0}}, lane0_covered};
+  wire        [33:0]  _add_474 = {1'b0, _add_472} + {{33{1'b0}}, lane1_covered};
+  wire        [32:0]  _add_481 = {1'b0, count_long_span_cycles} + 33'd1;
   wire                finishing = emitted & last_pair;
   wire                take = pending & (~active | finishing);
   wire        [8:0]   current_y_next = take ? next_span_y : current_y;
@@ -473,80 +485,84 @@ module colour_filler_gv (
   wire                current_look_shading_texture_clamp_u_next = take ? next_span_look_shading_texture_clamp_u : current_look_shading_texture_clamp_u;
   wire                current_look_shading_texture_clamp_v_next = take ? next_span_look_shading_texture_clamp_v : current_look_shading_texture_clamp_v;
   wire                current_look_shading_texture_bilinear_next = take ? next_span_look_shading_texture_bilinear : current_look_shading_texture_bilinear;
+  wire                current_look_shading_texture_border_u_next = take ? next_span_look_shading_texture_border_u : current_look_shading_texture_border_u;
+  wire                current_look_shading_texture_border_v_next = take ? next_span_look_shading_texture_border_v : current_look_shading_texture_border_v;
   wire                active_next = take ? 1'd1 : (finishing ? 1'd0 : active);
   wire        [7:0]   first_pair = next_span_x0[8:1];
-  wire        [7:0]   pair_next = take ? first_pair : (emitted ? _add_420[7:0] : pair);
+  wire        [7:0]   pair_next = take ? first_pair : (emitted ? _add_428[7:0] : pair);
   wire                long_ = $signed(10'd15) <= $signed({1'b0, next_span_x1} - {1'b0, next_span_x0});
   wire                long_span_next = take ? long_ : long_span;
-  wire        [8:0]   _concat_519 = {first_pair, 1'd0};
-  wire signed [49:0]  q_along_x = next_span_look_planes_0_dx * $signed({1'b0, _concat_519});  // S33.16
+  wire        [8:0]   _concat_529 = {first_pair, 1'd0};
+  wire signed [49:0]  q_along_x = next_span_look_planes_0_dx * $signed({1'b0, _concat_529});  // S33.16
   wire signed [60:0]  q_partial = {next_span_look_planes_0_a[59], next_span_look_planes_0_a} + {{11{q_along_x[49]}}, q_along_x};  // S44.16
   wire signed [49:0]  q_along_y = next_span_look_planes_0_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  q_value_full = {q_partial[60], q_partial} + {{12{q_along_y[49]}}, q_along_y};  // S45.16
   wire signed [59:0]  q_value = q_value_full[59:0];  // S43.16
-  wire signed [49:0]  red_along_x = next_span_look_planes_1_dx * $signed({1'b0, _concat_519});  // S33.16
+  wire signed [49:0]  red_along_x = next_span_look_planes_1_dx * $signed({1'b0, _concat_529});  // S33.16
   wire signed [60:0]  red_partial = {next_span_look_planes_1_a[59], next_span_look_planes_1_a} + {{11{red_along_x[49]}}, red_along_x};  // S44.16
   wire signed [49:0]  red_along_y = next_span_look_planes_1_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  red_value_full = {red_partial[60], red_partial} + {{12{red_along_y[49]}}, red_along_y};  // S45.16
   wire signed [59:0]  red_value = red_value_full[59:0];  // S43.16
-  wire signed [49:0]  green_along_x = next_span_look_planes_2_dx * $signed({1'b0, _concat_519});  // S33.16
+  wire signed [49:0]  green_along_x = next_span_look_planes_2_dx * $signed({1'b0, _concat_529});  // S33.16
   wire signed [60:0]  green_partial = {next_span_look_planes_2_a[59], next_span_look_planes_2_a} + {{11{green_along_x[49]}}, green_along_x};  // S44.16
   wire signed [49:0]  green_along_y = next_span_look_planes_2_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  green_value_full = {green_partial[60], green_partial} + {{12{green_along_y[49]}}, green_along_y};  // S45.16
   wire signed [59:0]  green_value = green_value_full[59:0];  // S43.16
-  wire signed [49:0]  blue_along_x = next_span_look_planes_3_dx * $signed({1'b0, _concat_519});  // S33.16
+  wire signed [49:0]  blue_along_x = next_span_look_planes_3_dx * $signed({1'b0, _concat_529});  // S33.16
   wire signed [60:0]  blue_partial = {next_span_look_planes_3_a[59], next_span_look_planes_3_a} + {{11{blue_along_x[49]}}, blue_along_x};  // S44.16
   wire signed [49:0]  blue_along_y = next_span_look_planes_3_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  blue_value_full = {blue_partial[60], blue_partial} + {{12{blue_along_y[49]}}, blue_along_y};  // S45.16
   wire signed [59:0]  blue_value = blue_value_full[59:0];  // S43.16
-  wire signed [49:0]  s_along_x = next_span_look_planes_4_dx * $signed({1'b0, _concat_519});  // S33.16
+  wire signed [49:0]  s_along_x = next_span_look_planes_4_dx * $signed({1'b0, _concat_529});  // S33.16
   wire signed [60:0]  s_partial = {next_span_look_planes_4_a[59], next_span_look_planes_4_a} + {{11{s_along_x[49]}}, s_along_x};  // S44.16
   wire signed [49:0]  s_along_y = next_span_look_planes_4_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  s_value_full = {s_partial[60], s_partial} + {{12{s_along_y[49]}}, s_along_y};  // S45.16
   wire signed [59:0]  s_value = s_value_full[59:0];  // S43.16
-  wire signed [49:0]  t_along_x = next_span_look_planes_5_dx * $signed({1'b0, _concat_519});  // S33.16
+  wire signed [49:0]  t_along_x = next_span_look_planes_5_dx * $signed({1'b0, _concat_529});  // S33.16
   wire signed [60:0]  t_partial = {next_span_look_planes_5_a[59], next_span_look_planes_5_a} + {{11{t_along_x[49]}}, t_along_x};  // S44.16
   wire signed [49:0]  t_along_y = next_span_look_planes_5_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [61:0]  t_value_full = {t_partial[60], t_partial} + {{12{t_along_y[49]}}, t_along_y};  // S45.16
   wire signed [59:0]  t_value = t_value_full[59:0];  // S43.16
-  wire signed [59:0]  lane0_0_next = take ? q_value : (emitted ? _add_427[59:0] : lane0_0);
-  wire signed [59:0]  lane0_1_next = take ? red_value : (emitted ? _add_431[59:0] : lane0_1);
-  wire signed [59:0]  lane0_2_next = take ? green_value : (emitted ? _add_435[59:0] : lane0_2);
-  wire signed [59:0]  lane0_3_next = take ? blue_value : (emitted ? _add_439[59:0] : lane0_3);
-  wire signed [59:0]  lane0_4_next = take ? s_value : (emitted ? _add_443[59:0] : lane0_4);
-  wire signed [59:0]  lane0_5_next = take ? t_value : (emitted ? _add_447[59:0] : lane0_5);
-  wire                _or_595 = ~pending | take;
-  wire                _and_597 = span_valid & _or_595;
-  wire        [8:0]   next_span_y_next = _and_597 ? span_data_y : next_span_y;
-  wire        [8:0]   next_span_x0_next = _and_597 ? span_data_x0 : next_span_x0;
-  wire        [8:0]   next_span_x1_next = _and_597 ? span_data_x1 : next_span_x1;
-  wire signed [59:0]  next_span_look_planes_0_a_next = _and_597 ? span_data_look_planes_0_a : next_span_look_planes_0_a;
-  wire signed [40:0]  next_span_look_planes_0_dx_next = _and_597 ? span_data_look_planes_0_dx : next_span_look_planes_0_dx;
-  wire signed [40:0]  next_span_look_planes_0_dy_next = _and_597 ? span_data_look_planes_0_dy : next_span_look_planes_0_dy;
-  wire signed [59:0]  next_span_look_planes_1_a_next = _and_597 ? span_data_look_planes_1_a : next_span_look_planes_1_a;
-  wire signed [40:0]  next_span_look_planes_1_dx_next = _and_597 ? span_data_look_planes_1_dx : next_span_look_planes_1_dx;
-  wire signed [40:0]  next_span_look_planes_1_dy_next = _and_597 ? span_data_look_planes_1_dy : next_span_look_planes_1_dy;
-  wire signed [59:0]  next_span_look_planes_2_a_next = _and_597 ? span_data_look_planes_2_a : next_span_look_planes_2_a;
-  wire signed [40:0]  next_span_look_planes_2_dx_next = _and_597 ? span_data_look_planes_2_dx : next_span_look_planes_2_dx;
-  wire signed [40:0]  next_span_look_planes_2_dy_next = _and_597 ? span_data_look_planes_2_dy : next_span_look_planes_2_dy;
-  wire signed [59:0]  next_span_look_planes_3_a_next = _and_597 ? span_data_look_planes_3_a : next_span_look_planes_3_a;
-  wire signed [40:0]  next_span_look_planes_3_dx_next = _and_597 ? span_data_look_planes_3_dx : next_span_look_planes_3_dx;
-  wire signed [40:0]  next_span_look_planes_3_dy_next = _and_597 ? span_data_look_planes_3_dy : next_span_look_planes_3_dy;
-  wire signed [59:0]  next_span_look_planes_4_a_next = _and_597 ? span_data_look_planes_4_a : next_span_look_planes_4_a;
-  wire signed [40:0]  next_span_look_planes_4_dx_next = _and_597 ? span_data_look_planes_4_dx : next_span_look_planes_4_dx;
-  wire signed [40:0]  next_span_look_planes_4_dy_next = _and_597 ? span_data_look_planes_4_dy : next_span_look_planes_4_dy;
-  wire signed [59:0]  next_span_look_planes_5_a_next = _and_597 ? span_data_look_planes_5_a : next_span_look_planes_5_a;
-  wire signed [40:0]  next_span_look_planes_5_dx_next = _and_597 ? span_data_look_planes_5_dx : next_span_look_planes_5_dx;
-  wire signed [40:0]  next_span_look_planes_5_dy_next = _and_597 ? span_data_look_planes_5_dy : next_span_look_planes_5_dy;
-  wire                next_span_look_shading_textured_next = _and_597 ? span_data_look_shading_textured : next_span_look_shading_textured;
-  wire        [18:0]  next_span_look_shading_texture_base_next = _and_597 ? span_data_look_shading_texture_base : next_span_look_shading_texture_base;
-  wire        [3:0]   next_span_look_shading_texture_log2_width_next = _and_597 ? span_data_look_shading_texture_log2_width : next_span_look_shading_texture_log2_width;
-  wire        [3:0]   next_span_look_shading_texture_log2_height_next = _and_597 ? span_data_look_shading_texture_log2_height : next_span_look_shading_texture_log2_height;
-  wire                next_span_look_shading_texture_clamp_u_next = _and_597 ? span_data_look_shading_texture_clamp_u : next_span_look_shading_texture_clamp_u;
-  wire                next_span_look_shading_texture_clamp_v_next = _and_597 ? span_data_look_shading_texture_clamp_v : next_span_look_shading_texture_clamp_v;
-  wire                next_span_look_shading_texture_bilinear_next = _and_597 ? span_data_look_shading_texture_bilinear : next_span_look_shading_texture_bilinear;
-  wire                pending_next = _and_597 ? 1'd1 : (take ? 1'd0 : pending);
-  wire        [32:0]  _add_628 = {1'b0, count_spans} + 33'd1;
+  wire signed [59:0]  lane0_0_next = take ? q_value : (emitted ? _add_435[59:0] : lane0_0);
+  wire signed [59:0]  lane0_1_next = take ? red_value : (emitted ? _add_439[59:0] : lane0_1);
+  wire signed [59:0]  lane0_2_next = take ? green_value : (emitted ? _add_443[59:0] : lane0_2);
+  wire signed [59:0]  lane0_3_next = take ? blue_value : (emitted ? _add_447[59:0] : lane0_3);
+  wire signed [59:0]  lane0_4_next = take ? s_value : (emitted ? _add_451[59:0] : lane0_4);
+  wire signed [59:0]  lane0_5_next = take ? t_value : (emitted ? _add_455[59:0] : lane0_5);
+  wire                _or_605 = ~pending | take;
+  wire                _and_607 = span_valid & _or_605;
+  wire        [8:0]   next_span_y_next = _and_607 ? span_data_y : next_span_y;
+  wire        [8:0]   next_span_x0_next = _and_607 ? span_data_x0 : next_span_x0;
+  wire        [8:0]   next_span_x1_next = _and_607 ? span_data_x1 : next_span_x1;
+  wire signed [59:0]  next_span_look_planes_0_a_next = _and_607 ? span_data_look_planes_0_a : next_span_look_planes_0_a;
+  wire signed [40:0]  next_span_look_planes_0_dx_next = _and_607 ? span_data_look_planes_0_dx : next_span_look_planes_0_dx;
+  wire signed [40:0]  next_span_look_planes_0_dy_next = _and_607 ? span_data_look_planes_0_dy : next_span_look_planes_0_dy;
+  wire signed [59:0]  next_span_look_planes_1_a_next = _and_607 ? span_data_look_planes_1_a : next_span_look_planes_1_a;
+  wire signed [40:0]  next_span_look_planes_1_dx_next = _and_607 ? span_data_look_planes_1_dx : next_span_look_planes_1_dx;
+  wire signed [40:0]  next_span_look_planes_1_dy_next = _and_607 ? span_data_look_planes_1_dy : next_span_look_planes_1_dy;
+  wire signed [59:0]  next_span_look_planes_2_a_next = _and_607 ? span_data_look_planes_2_a : next_span_look_planes_2_a;
+  wire signed [40:0]  next_span_look_planes_2_dx_next = _and_607 ? span_data_look_planes_2_dx : next_span_look_planes_2_dx;
+  wire signed [40:0]  next_span_look_planes_2_dy_next = _and_607 ? span_data_look_planes_2_dy : next_span_look_planes_2_dy;
+  wire signed [59:0]  next_span_look_planes_3_a_next = _and_607 ? span_data_look_planes_3_a : next_span_look_planes_3_a;
+  wire signed [40:0]  next_span_look_planes_3_dx_next = _and_607 ? span_data_look_planes_3_dx : next_span_look_planes_3_dx;
+  wire signed [40:0]  next_span_look_planes_3_dy_next = _and_607 ? span_data_look_planes_3_dy : next_span_look_planes_3_dy;
+  wire signed [59:0]  next_span_look_planes_4_a_next = _and_607 ? span_data_look_planes_4_a : next_span_look_planes_4_a;
+  wire signed [40:0]  next_span_look_planes_4_dx_next = _and_607 ? span_data_look_planes_4_dx : next_span_look_planes_4_dx;
+  wire signed [40:0]  next_span_look_planes_4_dy_next = _and_607 ? span_data_look_planes_4_dy : next_span_look_planes_4_dy;
+  wire signed [59:0]  next_span_look_planes_5_a_next = _and_607 ? span_data_look_planes_5_a : next_span_look_planes_5_a;
+  wire signed [40:0]  next_span_look_planes_5_dx_next = _and_607 ? span_data_look_planes_5_dx : next_span_look_planes_5_dx;
+  wire signed [40:0]  next_span_look_planes_5_dy_next = _and_607 ? span_data_look_planes_5_dy : next_span_look_planes_5_dy;
+  wire                next_span_look_shading_textured_next = _and_607 ? span_data_look_shading_textured : next_span_look_shading_textured;
+  wire        [18:0]  next_span_look_shading_texture_base_next = _and_607 ? span_data_look_shading_texture_base : next_span_look_shading_texture_base;
+  wire        [3:0]   next_span_look_shading_texture_log2_width_next = _and_607 ? span_data_look_shading_texture_log2_width : next_span_look_shading_texture_log2_width;
+  wire        [3:0]   next_span_look_shading_texture_log2_height_next = _and_607 ? span_data_look_shading_texture_log2_height : next_span_look_shading_texture_log2_height;
+  wire                next_span_look_shading_texture_clamp_u_next = _and_607 ? span_data_look_shading_texture_clamp_u : next_span_look_shading_texture_clamp_u;
+  wire                next_span_look_shading_texture_clamp_v_next = _and_607 ? span_data_look_shading_texture_clamp_v : next_span_look_shading_texture_clamp_v;
+  wire                next_span_look_shading_texture_bilinear_next = _and_607 ? span_data_look_shading_texture_bilinear : next_span_look_shading_texture_bilinear;
+  wire                next_span_look_shading_texture_border_u_next = _and_607 ? span_data_look_shading_texture_border_u : next_span_look_shading_texture_border_u;
+  wire                next_span_look_shading_texture_border_v_next = _and_607 ? span_data_look_shading_texture_border_v : next_span_look_shading_texture_border_v;
+  wire                pending_next = _and_607 ? 1'd1 : (take ? 1'd0 : pending);
+  wire        [32:0]  _add_640 = {1'b0, count_spans} + 33'd1;
   wire                lower = ~upper_next & depth_out_data_pass_0;
   wire                emits = depth_out_valid & (lower | depth_out_data_pass_1);
   wire                chosen_half = ~lower;
@@ -557,168 +573,168 @@ module colour_filler_gv (
   wire signed [35:0]  divider_pixel_data_t = chosen_half ? beside_depth_pop_data_fragment_1_t : beside_depth_pop_data_fragment_0_t;
   wire        [24:0]  divider_pixel_data_q = chosen_half ? beside_depth_pop_data_fragment_1_q : beside_depth_pop_data_fragment_0_q;
   wire                pixel_taken = emits & divider_pixel_ready;
-  wire                _or_665 = ~emits | (pixel_taken & ~(lower & depth_out_data_pass_1));
-  wire                pair_done = depth_out_valid & _or_665;
+  wire                _or_679 = ~emits | (pixel_taken & ~(lower & depth_out_data_pass_1));
+  wire                pair_done = depth_out_valid & _or_679;
   wire                upper_next_next = pair_done ? 1'd0 : (((pixel_taken & lower) & depth_out_data_pass_1) ? 1'd1 : upper_next);
   wire                sampler_sample_valid = (divider_divided_valid & divider_divided_data_job_textured) & beside_texel_push_ready;
   wire signed [23:0]  u_floored = divider_divided_data_uv_u >>> 4;
   wire signed [24:0]  u_rounded = $signed({divider_divided_data_uv_u[23], divider_divided_data_uv_u} + 25'd8) >>> 4;
   wire signed [24:0]  u_sampled = divider_divided_data_texture_bilinear ? u_rounded : {u_floored[23], u_floored};
-  wire signed [18:0]  _mux_697 = (u_sampled[24] & ~(&u_sampled[24:18])) ? 19'h40000 : u_sampled[18:0];
-  wire signed [18:0]  sampler_sample_data_u = (~u_sampled[24] & |u_sampled[23:18]) ? 19'h3ffff : _mux_697;  // S10.8
+  wire signed [18:0]  _mux_711 = (u_sampled[24] & ~(&u_sampled[24:18])) ? 19'h40000 : u_sampled[18:0];
+  wire signed [18:0]  sampler_sample_data_u = (~u_sampled[24] & |u_sampled[23:18]) ? 19'h3ffff : _mux_711;  // S10.8
   wire signed [23:0]  v_floored = divider_divided_data_uv_v >>> 4;
   wire signed [24:0]  v_rounded = $signed({divider_divided_data_uv_v[23], divider_divided_data_uv_v} + 25'd8) >>> 4;
   wire signed [24:0]  v_sampled = divider_divided_data_texture_bilinear ? v_rounded : {v_floored[23], v_floored};
-  wire signed [18:0]  _mux_716 = (v_sampled[24] & ~(&v_sampled[24:18])) ? 19'h40000 : v_sampled[18:0];
-  wire signed [18:0]  sampler_sample_data_v = (~v_sampled[24] & |v_sampled[23:18]) ? 19'h3ffff : _mux_716;  // S10.8
+  wire signed [18:0]  _mux_730 = (v_sampled[24] & ~(&v_sampled[24:18])) ? 19'h40000 : v_sampled[18:0];
+  wire signed [18:0]  sampler_sample_data_v = (~v_sampled[24] & |v_sampled[23:18]) ? 19'h3ffff : _mux_730;  // S10.8
   wire                sampler_invalidate = frame_start & new_textures;
   wire                pass_on = beside_texel_push_ready & (~divider_divided_data_job_textured | sampler_sample_ready);
   wire                beside_texel_push_valid = divider_divided_valid & pass_on;
   wire                texel_here = ~beside_texel_pop_data_textured | sampler_texel_valid;
   wire                pops = ((beside_texel_pop_valid & texel_here) & ~clearing) & ~resolving;
   wire                sampler_texel_ready = pops & beside_texel_pop_data_textured;
-  wire        [8:0]   _add_752 = {1'b0, sampler_texel_data_r} + 9'd1;
-  wire        [16:0]  _mul_755 = beside_texel_pop_data_colour_0 * _add_752;
-  wire        [16:0]  modulated_full = _mul_755 >> 8;
+  wire        [8:0]   _add_766 = {1'b0, sampler_texel_data_r} + 9'd1;
+  wire        [16:0]  _mul_769 = beside_texel_pop_data_colour_0 * _add_766;
+  wire        [16:0]  modulated_full = _mul_769 >> 8;
   wire        [7:0]   modulated = modulated_full[7:0];
-  wire        [8:0]   _add_759 = {1'b0, sampler_texel_data_g} + 9'd1;
-  wire        [16:0]  _mul_762 = beside_texel_pop_data_colour_1 * _add_759;
-  wire        [16:0]  modulated_full_2 = _mul_762 >> 8;
+  wire        [8:0]   _add_773 = {1'b0, sampler_texel_data_g} + 9'd1;
+  wire        [16:0]  _mul_776 = beside_texel_pop_data_colour_1 * _add_773;
+  wire        [16:0]  modulated_full_2 = _mul_776 >> 8;
   wire        [7:0]   modulated_2 = modulated_full_2[7:0];
-  wire        [8:0]   _add_766 = {1'b0, sampler_texel_data_b} + 9'd1;
-  wire        [16:0]  _mul_769 = beside_texel_pop_data_colour_2 * _add_766;
-  wire        [16:0]  modulated_full_3 = _mul_769 >> 8;
+  wire        [8:0]   _add_780 = {1'b0, sampler_texel_data_b} + 9'd1;
+  wire        [16:0]  _mul_783 = beside_texel_pop_data_colour_2 * _add_780;
+  wire        [16:0]  modulated_full_3 = _mul_783 >> 8;
   wire        [7:0]   modulated_3 = modulated_full_3[7:0];
-  wire        [7:0]   _mux_772 = beside_texel_pop_data_textured ? modulated : beside_texel_pop_data_colour_0;
-  wire        [7:0]   _mux_773 = beside_texel_pop_data_textured ? modulated_2 : beside_texel_pop_data_colour_1;
-  wire        [7:0]   _mux_774 = beside_texel_pop_data_textured ? modulated_3 : beside_texel_pop_data_colour_2;
-  wire        [8:0]   _shr_779 = ({1'b0, _mux_772} + 9'd4) >> 3;
-  wire        [8:0]   _shr_787 = ({1'b0, _mux_773} + 9'd4) >> 3;
-  wire        [8:0]   _shr_794 = ({1'b0, _mux_774} + 9'd4) >> 3;
+  wire        [7:0]   _mux_786 = beside_texel_pop_data_textured ? modulated : beside_texel_pop_data_colour_0;
+  wire        [7:0]   _mux_787 = beside_texel_pop_data_textured ? modulated_2 : beside_texel_pop_data_colour_1;
+  wire        [7:0]   _mux_788 = beside_texel_pop_data_textured ? modulated_3 : beside_texel_pop_data_colour_2;
+  wire        [8:0]   _shr_793 = ({1'b0, _mux_786} + 9'd4) >> 3;
+  wire        [8:0]   _shr_801 = ({1'b0, _mux_787} + 9'd4) >> 3;
+  wire        [8:0]   _shr_808 = ({1'b0, _mux_788} + 9'd4) >> 3;
   wire        [16:0]  w2_word_next = pops ? beside_texel_pop_data_word : w2_word;
   wire                w2_half_next = pops ? beside_texel_pop_data_half : w2_half;
-  wire        [4:0]   w2_px_r_next = pops ? (|_shr_779[8:5] ? 5'd31 : _shr_779[4:0]) : w2_px_r;
-  wire        [4:0]   w2_px_g_next = pops ? (|_shr_787[8:5] ? 5'd31 : _shr_787[4:0]) : w2_px_g;
-  wire        [4:0]   w2_px_b_next = pops ? (|_shr_794[8:5] ? 5'd31 : _shr_794[4:0]) : w2_px_b;
+  wire        [4:0]   w2_px_r_next = pops ? (|_shr_793[8:5] ? 5'd31 : _shr_793[4:0]) : w2_px_r;
+  wire        [4:0]   w2_px_g_next = pops ? (|_shr_801[8:5] ? 5'd31 : _shr_801[4:0]) : w2_px_g;
+  wire        [4:0]   w2_px_b_next = pops ? (|_shr_808[8:5] ? 5'd31 : _shr_808[4:0]) : w2_px_b;
   wire                w2_textured_next = pops ? beside_texel_pop_data_textured : w2_textured;
   wire        [11:0]  map_word = beside_texel_pop_data_word[16:5];
   wire        [31:0]  this_map = map_parity ? written_map_1_q : written_map_0_q;
   wire        [31:0]  last_map = map_parity ? written_map_0_q : written_map_1_q;
   wire        [31:0]  bit_of_word = 32'd1 << w2_word[4:0];
   wire                seen = (this_map & bit_of_word) != 32'd0;
-  wire                _and_823 = ~seen & w2_half;
-  wire                _and_828 = ~seen & ~w2_half;
+  wire                _and_837 = ~seen & w2_half;
+  wire                _and_842 = ~seen & ~w2_half;
   wire        [31:0]  dirty_now = resolve_loaded ? (last_map & ~this_map) : dirty;
-  wire        [31:0]  _shr_835 = dirty_now >> 31;
-  wire        [31:0]  _shr_840 = dirty_now >> 30;
-  wire        [31:0]  _shr_845 = dirty_now >> 29;
-  wire        [11:0]  _mux_849 = (_shr_845[0] == 1'd1) ? 12'd29 : ((_shr_840[0] == 1'd1) ? 12'd30 : ((_shr_835[0] == 1'd1) ? 12'd31 : 12'd0));
-  wire        [31:0]  _shr_850 = dirty_now >> 28;
-  wire        [31:0]  _shr_855 = dirty_now >> 27;
-  wire        [31:0]  _shr_860 = dirty_now >> 26;
-  wire        [11:0]  _mux_864 = (_shr_860[0] == 1'd1) ? 12'd26 : ((_shr_855[0] == 1'd1) ? 12'd27 : ((_shr_850[0] == 1'd1) ? 12'd28 : _mux_849));
-  wire        [31:0]  _shr_865 = dirty_now >> 25;
-  wire        [31:0]  _shr_870 = dirty_now >> 24;
-  wire        [31:0]  _shr_875 = dirty_now >> 23;
-  wire        [11:0]  _mux_879 = (_shr_875[0] == 1'd1) ? 12'd23 : ((_shr_870[0] == 1'd1) ? 12'd24 : ((_shr_865[0] == 1'd1) ? 12'd25 : _mux_864));
-  wire        [31:0]  _shr_880 = dirty_now >> 22;
-  wire        [31:0]  _shr_885 = dirty_now >> 21;
-  wire        [31:0]  _shr_890 = dirty_now >> 20;
-  wire        [11:0]  _mux_894 = (_shr_890[0] == 1'd1) ? 12'd20 : ((_shr_885[0] == 1'd1) ? 12'd21 : ((_shr_880[0] == 1'd1) ? 12'd22 : _mux_879));
-  wire        [31:0]  _shr_895 = dirty_now >> 19;
-  wire        [31:0]  _shr_900 = dirty_now >> 18;
-  wire        [31:0]  _shr_905 = dirty_now >> 17;
-  wire        [11:0]  _mux_909 = (_shr_905[0] == 1'd1) ? 12'd17 : ((_shr_900[0] == 1'd1) ? 12'd18 : ((_shr_895[0] == 1'd1) ? 12'd19 : _mux_894));
-  wire        [31:0]  _shr_910 = dirty_now >> 16;
-  wire        [31:0]  _shr_915 = dirty_now >> 15;
-  wire        [31:0]  _shr_920 = dirty_now >> 14;
-  wire        [11:0]  _mux_924 = (_shr_920[0] == 1'd1) ? 12'd14 : ((_shr_915[0] == 1'd1) ? 12'd15 : ((_shr_910[0] == 1'd1) ? 12'd16 : _mux_909));
-  wire        [31:0]  _shr_925 = dirty_now >> 13;
-  wire        [31:0]  _shr_930 = dirty_now >> 12;
-  wire        [31:0]  _shr_935 = dirty_now >> 11;
-  wire        [11:0]  _mux_939 = (_shr_935[0] == 1'd1) ? 12'd11 : ((_shr_930[0] == 1'd1) ? 12'd12 : ((_shr_925[0] == 1'd1) ? 12'd13 : _mux_924));
-  wire        [31:0]  _shr_940 = dirty_now >> 10;
-  wire        [31:0]  _shr_945 = dirty_now >> 9;
-  wire        [31:0]  _shr_950 = dirty_now >> 8;
-  wire        [11:0]  _mux_954 = (_shr_950[0] == 1'd1) ? 12'd8 : ((_shr_945[0] == 1'd1) ? 12'd9 : ((_shr_940[0] == 1'd1) ? 12'd10 : _mux_939));
-  wire        [31:0]  _shr_955 = dirty_now >> 7;
-  wire        [31:0]  _shr_960 = dirty_now >> 6;
-  wire        [31:0]  _shr_965 = dirty_now >> 5;
-  wire        [11:0]  _mux_969 = (_shr_965[0] == 1'd1) ? 12'd5 : ((_shr_960[0] == 1'd1) ? 12'd6 : ((_shr_955[0] == 1'd1) ? 12'd7 : _mux_954));
-  wire        [31:0]  _shr_970 = dirty_now >> 4;
-  wire        [31:0]  _shr_975 = dirty_now >> 3;
-  wire        [31:0]  _shr_980 = dirty_now >> 2;
-  wire        [11:0]  _mux_984 = (_shr_980[0] == 1'd1) ? 12'd2 : ((_shr_975[0] == 1'd1) ? 12'd3 : ((_shr_970[0] == 1'd1) ? 12'd4 : _mux_969));
-  wire        [31:0]  _shr_985 = dirty_now >> 1;
-  wire        [11:0]  _mux_992 = (dirty_now[0] == 1'd1) ? 12'd0 : ((_shr_985[0] == 1'd1) ? 12'd1 : _mux_984);
+  wire        [31:0]  _shr_849 = dirty_now >> 31;
+  wire        [31:0]  _shr_854 = dirty_now >> 30;
+  wire        [31:0]  _shr_859 = dirty_now >> 29;
+  wire        [11:0]  _mux_863 = (_shr_859[0] == 1'd1) ? 12'd29 : ((_shr_854[0] == 1'd1) ? 12'd30 : ((_shr_849[0] == 1'd1) ? 12'd31 : 12'd0));
+  wire        [31:0]  _shr_864 = dirty_now >> 28;
+  wire        [31:0]  _shr_869 = dirty_now >> 27;
+  wire        [31:0]  _shr_874 = dirty_now >> 26;
+  wire        [11:0]  _mux_878 = (_shr_874[0] == 1'd1) ? 12'd26 : ((_shr_869[0] == 1'd1) ? 12'd27 : ((_shr_864[0] == 1'd1) ? 12'd28 : _mux_863));
+  wire        [31:0]  _shr_879 = dirty_now >> 25;
+  wire        [31:0]  _shr_884 = dirty_now >> 24;
+  wire        [31:0]  _shr_889 = dirty_now >> 23;
+  wire        [11:0]  _mux_893 = (_shr_889[0] == 1'd1) ? 12'd23 : ((_shr_884[0] == 1'd1) ? 12'd24 : ((_shr_879[0] == 1'd1) ? 12'd25 : _mux_878));
+  wire        [31:0]  _shr_894 = dirty_now >> 22;
+  wire        [31:0]  _shr_899 = dirty_now >> 21;
+  wire        [31:0]  _shr_904 = dirty_now >> 20;
+  wire        [11:0]  _mux_908 = (_shr_904[0] == 1'd1) ? 12'd20 : ((_shr_899[0] == 1'd1) ? 12'd21 : ((_shr_894[0] == 1'd1) ? 12'd22 : _mux_893));
+  wire        [31:0]  _shr_909 = dirty_now >> 19;
+  wire        [31:0]  _shr_914 = dirty_now >> 18;
+  wire        [31:0]  _shr_919 = dirty_now >> 17;
+  wire        [11:0]  _mux_923 = (_shr_919[0] == 1'd1) ? 12'd17 : ((_shr_914[0] == 1'd1) ? 12'd18 : ((_shr_909[0] == 1'd1) ? 12'd19 : _mux_908));
+  wire        [31:0]  _shr_924 = dirty_now >> 16;
+  wire        [31:0]  _shr_929 = dirty_now >> 15;
+  wire        [31:0]  _shr_934 = dirty_now >> 14;
+  wire        [11:0]  _mux_938 = (_shr_934[0] == 1'd1) ? 12'd14 : ((_shr_929[0] == 1'd1) ? 12'd15 : ((_shr_924[0] == 1'd1) ? 12'd16 : _mux_923));
+  wire        [31:0]  _shr_939 = dirty_now >> 13;
+  wire        [31:0]  _shr_944 = dirty_now >> 12;
+  wire        [31:0]  _shr_949 = dirty_now >> 11;
+  wire        [11:0]  _mux_953 = (_shr_949[0] == 1'd1) ? 12'd11 : ((_shr_944[0] == 1'd1) ? 12'd12 : ((_shr_939[0] == 1'd1) ? 12'd13 : _mux_938));
+  wire        [31:0]  _shr_954 = dirty_now >> 10;
+  wire        [31:0]  _shr_959 = dirty_now >> 9;
+  wire        [31:0]  _shr_964 = dirty_now >> 8;
+  wire        [11:0]  _mux_968 = (_shr_964[0] == 1'd1) ? 12'd8 : ((_shr_959[0] == 1'd1) ? 12'd9 : ((_shr_954[0] == 1'd1) ? 12'd10 : _mux_953));
+  wire        [31:0]  _shr_969 = dirty_now >> 7;
+  wire        [31:0]  _shr_974 = dirty_now >> 6;
+  wire        [31:0]  _shr_979 = dirty_now >> 5;
+  wire        [11:0]  _mux_983 = (_shr_979[0] == 1'd1) ? 12'd5 : ((_shr_974[0] == 1'd1) ? 12'd6 : ((_shr_969[0] == 1'd1) ? 12'd7 : _mux_968));
+  wire        [31:0]  _shr_984 = dirty_now >> 4;
+  wire        [31:0]  _shr_989 = dirty_now >> 3;
+  wire        [31:0]  _shr_994 = dirty_now >> 2;
+  wire        [11:0]  _mux_998 = (_shr_994[0] == 1'd1) ? 12'd2 : ((_shr_989[0] == 1'd1) ? 12'd3 : ((_shr_984[0] == 1'd1) ? 12'd4 : _mux_983));
+  wire        [31:0]  _shr_999 = dirty_now >> 1;
+  wire        [11:0]  _mux_1006 = (dirty_now[0] == 1'd1) ? 12'd0 : ((_shr_999[0] == 1'd1) ? 12'd1 : _mux_998);
   wire                has_dirty = dirty_now != 32'd0;
-  wire signed [32:0]  _sub_996 = {1'b0, dirty_now} - 33'd1;
-  wire        [31:0]  dirty_after = dirty_now & _sub_996[31:0];
+  wire signed [32:0]  _sub_1010 = {1'b0, dirty_now} - 33'd1;
+  wire        [31:0]  dirty_after = dirty_now & _sub_1010[31:0];
   wire                dirty_after_is_0 = dirty_after == 32'd0;
   wire                next_read = (resolving & dirty_after_is_0) & (resolve_next < 12'hc00);
-  wire        [31:0]  _or_1013 = this_map | bit_of_word;
-  wire                _and_1015 = w2_valid & map_parity;
-  wire                _and_1019 = w2_valid & ~map_parity;
-  wire        [32:0]  _add_1023 = {1'b0, count_written} + 33'd1;
-  wire                _and_1027 = ~w2_valid & clearing;
-  wire        [31:0]  _mux_1030 = _and_1027 ? background_word : (w2_valid ? {1'd0, (_and_828 ? background_word[14:10] : w2_px_r), (_and_828 ? background_word[9:5] : w2_px_g), (_and_828 ? background_word[4:0] : w2_px_b), 1'd0, (_and_823 ? background_word[14:10] : w2_px_r), (_and_823 ? background_word[9:5] : w2_px_g), (_and_823 ? background_word[4:0] : w2_px_b)} : 32'd0);
-  wire        [3:0]   _mux_1031 = _and_1027 ? 4'd15 : (w2_valid ? (seen ? (w2_half ? 4'd12 : 4'd3) : 4'd15) : 4'd0);
+  wire        [31:0]  _or_1027 = this_map | bit_of_word;
+  wire                _and_1029 = w2_valid & map_parity;
+  wire                _and_1033 = w2_valid & ~map_parity;
+  wire        [32:0]  _add_1037 = {1'b0, count_written} + 33'd1;
+  wire                _and_1041 = ~w2_valid & clearing;
+  wire        [31:0]  _mux_1044 = _and_1041 ? background_word : (w2_valid ? {1'd0, (_and_842 ? background_word[14:10] : w2_px_r), (_and_842 ? background_word[9:5] : w2_px_g), (_and_842 ? background_word[4:0] : w2_px_b), 1'd0, (_and_837 ? background_word[14:10] : w2_px_r), (_and_837 ? background_word[9:5] : w2_px_g), (_and_837 ? background_word[4:0] : w2_px_b)} : 32'd0);
+  wire        [3:0]   _mux_1045 = _and_1041 ? 4'd15 : (w2_valid ? (seen ? (w2_half ? 4'd12 : 4'd3) : 4'd15) : 4'd0);
   wire        [11:0]  map_word_2 = sweep[16:5];
-  wire                _and_1037 = _and_1027 & (sweep[4:0] == 5'd0);
-  wire        [17:0]  _add_1046 = {1'b0, sweep} + 18'd1;
-  wire        [32:0]  _add_1050 = {1'b0, count_clear_cycles} + 33'd1;
-  wire                _and_1059 = ~(w2_valid | clearing) & resolving;
-  wire        [16:0]  _concat_1061 = {resolve_at, _mux_992[4:0]};
-  wire                _and_1063 = _and_1059 & has_dirty;
-  wire        [32:0]  _add_1069 = {1'b0, count_resolve_writes} + 33'd1;
-  wire                _and_1072 = _and_1059 & resolve_loaded;
-  wire                _and_1073 = _and_1072 & map_parity;
-  wire        [11:0]  written_map_0_waddr = _and_1073 ? resolve_at : (_and_1037 ? map_word_2 : (_and_1019 ? w2_word[16:5] : 12'd0));
-  wire        [31:0]  written_map_0_wdata = _and_1073 ? 32'd0 : (_and_1037 ? 32'd0 : (_and_1019 ? _or_1013 : 32'd0));
-  wire                written_map_0_wen = _and_1073 ? 1'd1 : (_and_1037 ? 1'd1 : _and_1019);
-  wire                _and_1077 = _and_1072 & ~map_parity;
-  wire        [11:0]  written_map_1_waddr = _and_1077 ? resolve_at : (_and_1037 ? map_word_2 : (_and_1015 ? w2_word[16:5] : 12'd0));
-  wire        [31:0]  written_map_1_wdata = _and_1077 ? 32'd0 : (_and_1037 ? 32'd0 : (_and_1015 ? _or_1013 : 32'd0));
-  wire                written_map_1_wen = _and_1077 ? 1'd1 : (_and_1037 ? 1'd1 : _and_1015);
-  wire        [32:0]  _add_1082 = {1'b0, count_resolve_cycles} + 33'd1;
-  wire                _and_1087 = _and_1059 & next_read;
-  wire        [11:0]  written_map_0_raddr = _and_1087 ? resolve_next : (pops ? map_word : 12'd0);
-  wire                written_map_0_ren = _and_1087 ? 1'd1 : pops;
-  wire        [11:0]  resolve_at_next = _and_1087 ? resolve_next : resolve_at;
-  wire        [12:0]  _add_1093 = {1'b0, resolve_next} + 13'd1;
-  wire                _and_1098 = _and_1059 & (dirty_after_is_0 & (resolve_next == 12'hc00));
-  wire        [32:0]  _add_1104 = {1'b0, count_textured} + {{32{1'b0}}, w2_textured};
-  wire                _and_1112 = (((drawing & last_span) & ~depth_frame) & ~pending) & ~active;
-  wire                _and_1115 = ((_and_1112 & ~depth_out_valid) & depth_frame_ready) & beside_depth_empty;
-  wire                _and_1119 = (((_and_1115 & divider_idle) & beside_texel_empty) & sampler_idle) & ~w2_valid;
-  wire                drained = _and_1119 & ~clearing;
-  wire                resolving_next = drained ? 1'd1 : (_and_1098 ? 1'd0 : resolving);
-  wire                resolve_loaded_next = drained ? 1'd0 : (_and_1059 ? next_read : resolve_loaded);
-  wire        [11:0]  resolve_next_next = drained ? 12'd0 : (_and_1087 ? _add_1093[11:0] : resolve_next);
-  wire        [31:0]  dirty_next = drained ? 32'd0 : (_and_1059 ? dirty_after : dirty);
-  wire        [32:0]  _add_1129 = {1'b0, count_texel_waits} + 33'd1;
-  wire        [32:0]  _add_1133 = {1'b0, count_emit_busy} + 33'd1;
-  wire        [32:0]  _add_1139 = {1'b0, count_emit_stalled} + 33'd1;
-  wire                _and_1143 = frame_start & ~keep_colour;
-  wire                _and_1147 = _and_1143 & (~maps_valid | (background != background_word));
-  wire                clearing_next = _and_1147 ? 1'd1 : ((_and_1027 & (sweep == 17'h17fff)) ? 1'd0 : clearing);
-  wire        [16:0]  sweep_next = _and_1147 ? 17'd0 : (_and_1027 ? _add_1046[16:0] : sweep);
-  wire                maps_valid_next = _and_1147 ? 1'd1 : maps_valid;
-  wire        [31:0]  background_word_next = _and_1143 ? background : background_word;
-  wire                map_parity_next = (frame_start & keep_colour) ? ~map_parity : (_and_1098 ? ~map_parity : map_parity);
+  wire                _and_1051 = _and_1041 & (sweep[4:0] == 5'd0);
+  wire        [17:0]  _add_1060 = {1'b0, sweep} + 18'd1;
+  wire        [32:0]  _add_1064 = {1'b0, count_clear_cycles} + 33'd1;
+  wire                _and_1073 = ~(w2_valid | clearing) & resolving;
+  wire        [16:0]  _concat_1075 = {resolve_at, _mux_1006[4:0]};
+  wire                _and_1077 = _and_1073 & has_dirty;
+  wire        [32:0]  _add_1083 = {1'b0, count_resolve_writes} + 33'd1;
+  wire                _and_1086 = _and_1073 & resolve_loaded;
+  wire                _and_1087 = _and_1086 & map_parity;
+  wire        [11:0]  written_map_0_waddr = _and_1087 ? resolve_at : (_and_1051 ? map_word_2 : (_and_1033 ? w2_word[16:5] : 12'd0));
+  wire        [31:0]  written_map_0_wdata = _and_1087 ? 32'd0 : (_and_1051 ? 32'd0 : (_and_1033 ? _or_1027 : 32'd0));
+  wire                written_map_0_wen = _and_1087 ? 1'd1 : (_and_1051 ? 1'd1 : _and_1033);
+  wire                _and_1091 = _and_1086 & ~map_parity;
+  wire        [11:0]  written_map_1_waddr = _and_1091 ? resolve_at : (_and_1051 ? map_word_2 : (_and_1029 ? w2_word[16:5] : 12'd0));
+  wire        [31:0]  written_map_1_wdata = _and_1091 ? 32'd0 : (_and_1051 ? 32'd0 : (_and_1029 ? _or_1027 : 32'd0));
+  wire                written_map_1_wen = _and_1091 ? 1'd1 : (_and_1051 ? 1'd1 : _and_1029);
+  wire        [32:0]  _add_1096 = {1'b0, count_resolve_cycles} + 33'd1;
+  wire                _and_1101 = _and_1073 & next_read;
+  wire        [11:0]  written_map_0_raddr = _and_1101 ? resolve_next : (pops ? map_word : 12'd0);
+  wire                written_map_0_ren = _and_1101 ? 1'd1 : pops;
+  wire        [11:0]  resolve_at_next = _and_1101 ? resolve_next : resolve_at;
+  wire        [12:0]  _add_1107 = {1'b0, resolve_next} + 13'd1;
+  wire                _and_1112 = _and_1073 & (dirty_after_is_0 & (resolve_next == 12'hc00));
+  wire        [32:0]  _add_1118 = {1'b0, count_textured} + {{32{1'b0}}, w2_textured};
+  wire                _and_1126 = (((drawing & last_span) & ~depth_frame) & ~pending) & ~active;
+  wire                _and_1129 = ((_and_1126 & ~depth_out_valid) & depth_frame_ready) & beside_depth_empty;
+  wire                _and_1133 = (((_and_1129 & divider_idle) & beside_texel_empty) & sampler_idle) & ~w2_valid;
+  wire                drained = _and_1133 & ~clearing;
+  wire                resolving_next = drained ? 1'd1 : (_and_1112 ? 1'd0 : resolving);
+  wire                resolve_loaded_next = drained ? 1'd0 : (_and_1073 ? next_read : resolve_loaded);
+  wire        [11:0]  resolve_next_next = drained ? 12'd0 : (_and_1101 ? _add_1107[11:0] : resolve_next);
+  wire        [31:0]  dirty_next = drained ? 32'd0 : (_and_1073 ? dirty_after : dirty);
+  wire        [32:0]  _add_1143 = {1'b0, count_texel_waits} + 33'd1;
+  wire        [32:0]  _add_1147 = {1'b0, count_emit_busy} + 33'd1;
+  wire        [32:0]  _add_1153 = {1'b0, count_emit_stalled} + 33'd1;
+  wire                _and_1157 = frame_start & ~keep_colour;
+  wire                _and_1161 = _and_1157 & (~maps_valid | (background != background_word));
+  wire                clearing_next = _and_1161 ? 1'd1 : ((_and_1041 & (sweep == 17'h17fff)) ? 1'd0 : clearing);
+  wire        [16:0]  sweep_next = _and_1161 ? 17'd0 : (_and_1041 ? _add_1060[16:0] : sweep);
+  wire                maps_valid_next = _and_1161 ? 1'd1 : maps_valid;
+  wire        [31:0]  background_word_next = _and_1157 ? background : background_word;
+  wire                map_parity_next = (frame_start & keep_colour) ? ~map_parity : (_and_1112 ? ~map_parity : map_parity);
   wire                drawing_next = frame_start ? 1'd1 : (drained ? 1'd0 : drawing);
-  wire        [31:0]  spans = frame_start ? 32'd0 : (_and_597 ? _add_628[31:0] : count_spans);
-  wire        [31:0]  fragments = frame_start ? 32'd0 : (emitted ? _add_460[31:0] : count_fragments);
-  wire        [31:0]  written = frame_start ? 32'd0 : (w2_valid ? _add_1023[31:0] : count_written);
-  wire        [31:0]  textured = frame_start ? 32'd0 : (w2_valid ? _add_1104[31:0] : count_textured);
-  wire        [31:0]  emit_busy = frame_start ? 32'd0 : (active ? _add_1133[31:0] : count_emit_busy);
-  wire        [31:0]  emit_stalled = frame_start ? 32'd0 : ((active & ~emitted) ? _add_1139[31:0] : count_emit_stalled);
-  wire        [31:0]  long_span_cycles = frame_start ? 32'd0 : ((active & long_span) ? _add_473[31:0] : count_long_span_cycles);
-  wire        [31:0]  long_span_fragments = frame_start ? 32'd0 : ((emitted & long_span) ? _add_466[31:0] : count_long_span_fragments);
-  wire        [31:0]  texel_waits = frame_start ? 32'd0 : ((beside_texel_pop_valid & ~texel_here) ? _add_1129[31:0] : count_texel_waits);
-  wire        [31:0]  clear_cycles = frame_start ? 32'd0 : (_and_1027 ? _add_1050[31:0] : count_clear_cycles);
-  wire        [31:0]  resolve_cycles = frame_start ? 32'd0 : (_and_1059 ? _add_1082[31:0] : count_resolve_cycles);
-  wire        [31:0]  resolve_writes = frame_start ? 32'd0 : (_and_1063 ? _add_1069[31:0] : count_resolve_writes);
+  wire        [31:0]  spans = frame_start ? 32'd0 : (_and_607 ? _add_640[31:0] : count_spans);
+  wire        [31:0]  fragments = frame_start ? 32'd0 : (emitted ? _add_468[31:0] : count_fragments);
+  wire        [31:0]  written = frame_start ? 32'd0 : (w2_valid ? _add_1037[31:0] : count_written);
+  wire        [31:0]  textured = frame_start ? 32'd0 : (w2_valid ? _add_1118[31:0] : count_textured);
+  wire        [31:0]  emit_busy = frame_start ? 32'd0 : (active ? _add_1147[31:0] : count_emit_busy);
+  wire        [31:0]  emit_stalled = frame_start ? 32'd0 : ((active & ~emitted) ? _add_1153[31:0] : count_emit_stalled);
+  wire        [31:0]  long_span_cycles = frame_start ? 32'd0 : ((active & long_span) ? _add_481[31:0] : count_long_span_cycles);
+  wire        [31:0]  long_span_fragments = frame_start ? 32'd0 : ((emitted & long_span) ? _add_474[31:0] : count_long_span_fragments);
+  wire        [31:0]  texel_waits = frame_start ? 32'd0 : ((beside_texel_pop_valid & ~texel_here) ? _add_1143[31:0] : count_texel_waits);
+  wire        [31:0]  clear_cycles = frame_start ? 32'd0 : (_and_1041 ? _add_1064[31:0] : count_clear_cycles);
+  wire        [31:0]  resolve_cycles = frame_start ? 32'd0 : (_and_1073 ? _add_1096[31:0] : count_resolve_cycles);
+  wire        [31:0]  resolve_writes = frame_start ? 32'd0 : (_and_1077 ? _add_1083[31:0] : count_resolve_writes);
   wire                idle_2 = ((~drawing & ~resolving) & ~clearing) & ~depth_frame;
 
   always @(posedge clk) begin
@@ -752,6 +768,8 @@ module colour_filler_gv (
       next_span_look_shading_texture_clamp_u <= 1'd0;
       next_span_look_shading_texture_clamp_v <= 1'd0;
       next_span_look_shading_texture_bilinear <= 1'd0;
+      next_span_look_shading_texture_border_u <= 1'd0;
+      next_span_look_shading_texture_border_v <= 1'd0;
       active <= 1'd0;
       current_y <= 9'd0;
       current_x0 <= 9'd0;
@@ -781,6 +799,8 @@ module colour_filler_gv (
       current_look_shading_texture_clamp_u <= 1'd0;
       current_look_shading_texture_clamp_v <= 1'd0;
       current_look_shading_texture_bilinear <= 1'd0;
+      current_look_shading_texture_border_u <= 1'd0;
+      current_look_shading_texture_border_v <= 1'd0;
       pair <= 8'd0;
       long_span <= 1'd0;
       lane0_0 <= 60'd0;
@@ -851,6 +871,8 @@ module colour_filler_gv (
       next_span_look_shading_texture_clamp_u <= next_span_look_shading_texture_clamp_u_next;
       next_span_look_shading_texture_clamp_v <= next_span_look_shading_texture_clamp_v_next;
       next_span_look_shading_texture_bilinear <= next_span_look_shading_texture_bilinear_next;
+      next_span_look_shading_texture_border_u <= next_span_look_shading_texture_border_u_next;
+      next_span_look_shading_texture_border_v <= next_span_look_shading_texture_border_v_next;
       active <= active_next;
       current_y <= current_y_next;
       current_x0 <= current_x0_next;
@@ -880,6 +902,8 @@ module colour_filler_gv (
       current_look_shading_texture_clamp_u <= current_look_shading_texture_clamp_u_next;
       current_look_shading_texture_clamp_v <= current_look_shading_texture_clamp_v_next;
       current_look_shading_texture_bilinear <= current_look_shading_texture_bilinear_next;
+      current_look_shading_texture_border_u <= current_look_shading_texture_border_u_next;
+      current_look_shading_texture_border_v <= current_look_shading_texture_border_v_next;
       pair <= pair_next;
       long_span <= long_span_next;
       lane0_0 <= lane0_0_next;
@@ -996,6 +1020,8 @@ module colour_filler_gv (
     .push_data_texture_clamp_u     (current_look_shading_texture_clamp_u),
     .push_data_texture_clamp_v     (current_look_shading_texture_clamp_v),
     .push_data_texture_bilinear    (current_look_shading_texture_bilinear),
+    .push_data_texture_border_u    (current_look_shading_texture_border_u),
+    .push_data_texture_border_v    (current_look_shading_texture_border_v),
     .pop_ready                     (pair_done),
     .push_ready                    (beside_depth_push_ready),
     .pop_valid                     (beside_depth_pop_valid),
@@ -1021,6 +1047,8 @@ module colour_filler_gv (
     .pop_data_texture_clamp_u      (beside_depth_pop_data_texture_clamp_u),
     .pop_data_texture_clamp_v      (beside_depth_pop_data_texture_clamp_v),
     .pop_data_texture_bilinear     (beside_depth_pop_data_texture_bilinear),
+    .pop_data_texture_border_u     (beside_depth_pop_data_texture_border_u),
+    .pop_data_texture_border_v     (beside_depth_pop_data_texture_border_v),
     .empty                         (beside_depth_empty)
   );
 
@@ -1043,6 +1071,8 @@ module colour_filler_gv (
     .pixel_data_texture_clamp_u       (beside_depth_pop_data_texture_clamp_u),
     .pixel_data_texture_clamp_v       (beside_depth_pop_data_texture_clamp_v),
     .pixel_data_texture_bilinear      (beside_depth_pop_data_texture_bilinear),
+    .pixel_data_texture_border_u      (beside_depth_pop_data_texture_border_u),
+    .pixel_data_texture_border_v      (beside_depth_pop_data_texture_border_v),
     .divided_ready                    (pass_on),
     .pixel_ready                      (divider_pixel_ready),
     .divided_valid                    (divider_divided_valid),
@@ -1060,6 +1090,8 @@ module colour_filler_gv (
     .divided_data_texture_clamp_u     (divider_divided_data_texture_clamp_u),
     .divided_data_texture_clamp_v     (divider_divided_data_texture_clamp_v),
     .divided_data_texture_bilinear    (divider_divided_data_texture_bilinear),
+    .divided_data_texture_border_u    (divider_divided_data_texture_border_u),
+    .divided_data_texture_border_v    (divider_divided_data_texture_border_v),
     .idle                             (divider_idle)
   );
 
@@ -1097,6 +1129,8 @@ module colour_filler_gv (
     .sample_data_texture_clamp_u     (divider_divided_data_texture_clamp_u),
     .sample_data_texture_clamp_v     (divider_divided_data_texture_clamp_v),
     .sample_data_texture_bilinear    (divider_divided_data_texture_bilinear),
+    .sample_data_texture_border_u    (divider_divided_data_texture_border_u),
+    .sample_data_texture_border_v    (divider_divided_data_texture_border_v),
     .texel_ready                     (sampler_texel_ready),
     .invalidate                      (sampler_invalidate),
     .bank_rdata                      (texture_rdata),
@@ -1118,7 +1152,7 @@ module colour_filler_gv (
     .counts_stall_cycles             (sampler_counts_stall_cycles)
   );
 
-  assign span_ready = _or_595;
+  assign span_ready = _or_605;
   assign texture_bank_addr = sampler_bank_addr;
   assign texture_bank_wdata = sampler_bank_wdata;
   assign texture_bank_byte_enable = sampler_bank_byte_enable;
@@ -1129,10 +1163,10 @@ module colour_filler_gv (
   assign depth_bank_byte_enable = depth_bank_byte_enable_2;
   assign depth_bank_write = depth_bank_write_2;
   assign depth_bank_read = depth_bank_read_2;
-  assign colour_bank_addr = _and_1063 ? {{2{1'b0}}, _concat_1061} : (_and_1027 ? {{2{1'b0}}, sweep} : (w2_valid ? {{2{1'b0}}, w2_word} : 19'd0));
-  assign colour_bank_wdata = _and_1063 ? background_word : _mux_1030;
-  assign colour_bank_byte_enable = _and_1063 ? 4'd15 : _mux_1031;
-  assign colour_bank_write = _and_1063 ? 1'd1 : (_and_1027 ? 1'd1 : w2_valid);
+  assign colour_bank_addr = _and_1077 ? {{2{1'b0}}, _concat_1075} : (_and_1041 ? {{2{1'b0}}, sweep} : (w2_valid ? {{2{1'b0}}, w2_word} : 19'd0));
+  assign colour_bank_wdata = _and_1077 ? background_word : _mux_1044;
+  assign colour_bank_byte_enable = _and_1077 ? 4'd15 : _mux_1045;
+  assign colour_bank_write = _and_1077 ? 1'd1 : (_and_1041 ? 1'd1 : w2_valid);
   assign colour_bank_read = 1'd0;
   assign idle = idle_2;
   assign counts_spans = count_spans;
@@ -1159,7 +1193,7 @@ module colour_filler_gv (
   assign cache_counts_stall_cycles = sampler_counts_stall_cycles;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, depth_out_data_word, depth_tag, depth_clearing, beside_depth_push_ready, beside_depth_pop_valid, beside_depth_pop_data_fragment_0_depth, beside_depth_pop_data_fragment_1_depth, sampler_texel_data_a, pair_word_full[26:17], _add_269[60], _add_272[60], _add_275[60], _add_278[60], _add_281[60], _add_284[60], _add_420[8], _add_427[60], _add_431[60], _add_435[60], _add_439[60], _add_443[60], _add_447[60], _add_460[33:32], _add_466[33:32], _add_473[32], q_value_full[61:60], red_value_full[61:60], green_value_full[61:60], blue_value_full[61:60], s_value_full[61:60], t_value_full[61:60], _add_628[32], modulated_full[16:8], modulated_full_2[16:8], modulated_full_3[16:8], _shr_835[31:1], _shr_840[31:1], _shr_845[31:1], _shr_850[31:1], _shr_855[31:1], _shr_860[31:1], _shr_865[31:1], _shr_870[31:1], _shr_875[31:1], _shr_880[31:1], _shr_885[31:1], _shr_890[31:1], _shr_895[31:1], _shr_900[31:1], _shr_905[31:1], _shr_910[31:1], _shr_915[31:1], _shr_920[31:1], _shr_925[31:1], _shr_930[31:1], _shr_935[31:1], _shr_940[31:1], _shr_945[31:1], _shr_950[31:1], _shr_955[31:1], _shr_960[31:1], _shr_965[31:1], _shr_970[31:1], _shr_975[31:1], _shr_980[31:1], _shr_985[31:1], _mux_992[11:5], _sub_996[32], _add_1023[32], _add_1046[17], _add_1050[32], _add_1069[32], _add_1082[32], _add_1093[12], _add_1104[32], _add_1129[32], _add_1133[32], _add_1139[32], 1'b0};
+  wire _unused = &{1'b0, depth_out_data_word, depth_tag, depth_clearing, beside_depth_push_ready, beside_depth_pop_valid, beside_depth_pop_data_fragment_0_depth, beside_depth_pop_data_fragment_1_depth, sampler_texel_data_a, pair_word_full[26:17], _add_275[60], _add_278[60], _add_281[60], _add_284[60], _add_287[60], _add_290[60], _add_428[8], _add_435[60], _add_439[60], _add_443[60], _add_447[60], _add_451[60], _add_455[60], _add_468[33:32], _add_474[33:32], _add_481[32], q_value_full[61:60], red_value_full[61:60], green_value_full[61:60], blue_value_full[61:60], s_value_full[61:60], t_value_full[61:60], _add_640[32], modulated_full[16:8], modulated_full_2[16:8], modulated_full_3[16:8], _shr_849[31:1], _shr_854[31:1], _shr_859[31:1], _shr_864[31:1], _shr_869[31:1], _shr_874[31:1], _shr_879[31:1], _shr_884[31:1], _shr_889[31:1], _shr_894[31:1], _shr_899[31:1], _shr_904[31:1], _shr_909[31:1], _shr_914[31:1], _shr_919[31:1], _shr_924[31:1], _shr_929[31:1], _shr_934[31:1], _shr_939[31:1], _shr_944[31:1], _shr_949[31:1], _shr_954[31:1], _shr_959[31:1], _shr_964[31:1], _shr_969[31:1], _shr_974[31:1], _shr_979[31:1], _shr_984[31:1], _shr_989[31:1], _shr_994[31:1], _shr_999[31:1], _mux_1006[11:5], _sub_1010[32], _add_1037[32], _add_1060[17], _add_1064[32], _add_1083[32], _add_1096[32], _add_1107[12], _add_1118[32], _add_1143[32], _add_1147[32], _add_1153[32], 1'b0};
 
 endmodule
 

@@ -37,6 +37,8 @@
 //   input  span_data_look_shading_texture_clamp_u      uint<1> U1.0
 //   input  span_data_look_shading_texture_clamp_v      uint<1> U1.0
 //   input  span_data_look_shading_texture_bilinear     uint<1> U1.0
+//   input  span_data_look_shading_texture_border_u     uint<1> U1.0
+//   input  span_data_look_shading_texture_border_v     uint<1> U1.0
 //   input  frame_start                                 uint<1> U1.0
 //   input  keep_colour                                 uint<1> U1.0
 //   input  keep_depth                                  uint<1> U1.0
@@ -87,7 +89,7 @@
 //   output cache_counts_refills                        uint<32> U32.0
 //   output cache_counts_stall_cycles                   uint<32> U32.0
 //
-// State: 2781 register bits, 393216 memory bits.
+// State: 2785 register bits, 393216 memory bits.
 // ==============================================================================
 `default_nettype none
 
@@ -123,6 +125,8 @@ module colour_filler_gv32 (
   input  wire                span_data_look_shading_texture_clamp_u,
   input  wire                span_data_look_shading_texture_clamp_v,
   input  wire                span_data_look_shading_texture_bilinear,
+  input  wire                span_data_look_shading_texture_border_u,
+  input  wire                span_data_look_shading_texture_border_v,
   input  wire                frame_start,
   input  wire                keep_colour,
   input  wire                keep_depth,
@@ -204,6 +208,8 @@ module colour_filler_gv32 (
   reg                 next_span_look_shading_texture_clamp_u;
   reg                 next_span_look_shading_texture_clamp_v;
   reg                 next_span_look_shading_texture_bilinear;
+  reg                 next_span_look_shading_texture_border_u;
+  reg                 next_span_look_shading_texture_border_v;
   reg                 active;
   reg         [8:0]   current_y;
   reg         [8:0]   current_x0;
@@ -233,6 +239,8 @@ module colour_filler_gv32 (
   reg                 current_look_shading_texture_clamp_u;
   reg                 current_look_shading_texture_clamp_v;
   reg                 current_look_shading_texture_bilinear;
+  reg                 current_look_shading_texture_border_u;
+  reg                 current_look_shading_texture_border_v;
   reg         [8:0]   pair;
   reg                 long_span;
   reg  signed [61:0]  lane0_0;  // S45.16
@@ -315,6 +323,8 @@ module colour_filler_gv32 (
   wire                beside_depth_pop_data_texture_clamp_u;
   wire                beside_depth_pop_data_texture_clamp_v;
   wire                beside_depth_pop_data_texture_bilinear;
+  wire                beside_depth_pop_data_texture_border_u;
+  wire                beside_depth_pop_data_texture_border_v;
   wire                beside_depth_empty;
   wire                divider_pixel_ready;
   wire                divider_divided_valid;
@@ -332,6 +342,8 @@ module colour_filler_gv32 (
   wire                divider_divided_data_texture_clamp_u;
   wire                divider_divided_data_texture_clamp_v;
   wire                divider_divided_data_texture_bilinear;
+  wire                divider_divided_data_texture_border_u;
+  wire                divider_divided_data_texture_border_v;
   wire                divider_idle;
   wire                beside_texel_push_ready;
   wire                beside_texel_pop_valid;
@@ -360,8 +372,8 @@ module colour_filler_gv32 (
   wire        [31:0]  sampler_counts_stall_cycles;
 
   // ---- combinational logic ----
-  wire        [27:0]  _mul_144 = current_y * 19'd512;
-  wire        [28:0]  pair_word_full = {1'b0, _mul_144} + {{20{1'b0}}, pair};
+  wire        [27:0]  _mul_150 = current_y * 19'd512;
+  wire        [28:0]  pair_word_full = {1'b0, _mul_150} + {{20{1'b0}}, pair};
   wire        [17:0]  pair_word = pair_word_full[17:0];
   wire        [9:0]   lane0_x = {1'b0, pair};
   wire                lane0_covered = ({1'b0, current_x0} <= lane0_x) & (lane0_x <= {1'b0, current_x1});
@@ -371,36 +383,36 @@ module colour_filler_gv32 (
   wire signed [44:0]  blue_offset_1 = {{4{current_look_planes_3_dx[40]}}, current_look_planes_3_dx};  // S28.16
   wire signed [44:0]  s_offset_1 = {{4{current_look_planes_4_dx[40]}}, current_look_planes_4_dx};  // S28.16
   wire signed [44:0]  t_offset_1 = {{4{current_look_planes_5_dx[40]}}, current_look_planes_5_dx};  // S28.16
-  wire signed [62:0]  _shr_175 = $signed({lane0_1[61], lane0_1} + 63'h800000) >>> 24;
-  wire        [7:0]   lane0_red_channel = (~_shr_175[62] & |_shr_175[61:8]) ? 8'd255 : (_shr_175[62] ? 8'd0 : _shr_175[7:0]);
-  wire signed [62:0]  _shr_187 = $signed({lane0_2[61], lane0_2} + 63'h800000) >>> 24;
-  wire        [7:0]   lane0_green_channel = (~_shr_187[62] & |_shr_187[61:8]) ? 8'd255 : (_shr_187[62] ? 8'd0 : _shr_187[7:0]);
-  wire signed [62:0]  _shr_197 = $signed({lane0_3[61], lane0_3} + 63'h800000) >>> 24;
-  wire        [7:0]   lane0_blue_channel = (~_shr_197[62] & |_shr_197[61:8]) ? 8'd255 : (_shr_197[62] ? 8'd0 : _shr_197[7:0]);
-  wire signed [61:0]  _shr_206 = lane0_4 >>> 4;
-  wire signed [35:0]  _mux_214 = (_shr_206[61] & ~(&_shr_206[61:35])) ? 36'h800000000 : _shr_206[35:0];
-  wire signed [35:0]  lane0_s = (~_shr_206[61] & |_shr_206[60:35]) ? 36'h7ffffffff : _mux_214;
-  wire signed [61:0]  _shr_221 = lane0_5 >>> 4;
-  wire signed [35:0]  _mux_228 = (_shr_221[61] & ~(&_shr_221[61:35])) ? 36'h800000000 : _shr_221[35:0];
-  wire signed [35:0]  lane0_t = (~_shr_221[61] & |_shr_221[60:35]) ? 36'h7ffffffff : _mux_228;
-  wire signed [61:0]  _shr_234 = lane0_0 >>> 16;
-  wire        [24:0]  lane0_q = (~_shr_234[61] & |_shr_234[60:25]) ? 25'h1ffffff : (_shr_234[61] ? 25'd0 : _shr_234[24:0]);
+  wire signed [62:0]  _shr_181 = $signed({lane0_1[61], lane0_1} + 63'h800000) >>> 24;
+  wire        [7:0]   lane0_red_channel = (~_shr_181[62] & |_shr_181[61:8]) ? 8'd255 : (_shr_181[62] ? 8'd0 : _shr_181[7:0]);
+  wire signed [62:0]  _shr_193 = $signed({lane0_2[61], lane0_2} + 63'h800000) >>> 24;
+  wire        [7:0]   lane0_green_channel = (~_shr_193[62] & |_shr_193[61:8]) ? 8'd255 : (_shr_193[62] ? 8'd0 : _shr_193[7:0]);
+  wire signed [62:0]  _shr_203 = $signed({lane0_3[61], lane0_3} + 63'h800000) >>> 24;
+  wire        [7:0]   lane0_blue_channel = (~_shr_203[62] & |_shr_203[61:8]) ? 8'd255 : (_shr_203[62] ? 8'd0 : _shr_203[7:0]);
+  wire signed [61:0]  _shr_212 = lane0_4 >>> 4;
+  wire signed [35:0]  _mux_220 = (_shr_212[61] & ~(&_shr_212[61:35])) ? 36'h800000000 : _shr_212[35:0];
+  wire signed [35:0]  lane0_s = (~_shr_212[61] & |_shr_212[60:35]) ? 36'h7ffffffff : _mux_220;
+  wire signed [61:0]  _shr_227 = lane0_5 >>> 4;
+  wire signed [35:0]  _mux_234 = (_shr_227[61] & ~(&_shr_227[61:35])) ? 36'h800000000 : _shr_227[35:0];
+  wire signed [35:0]  lane0_t = (~_shr_227[61] & |_shr_227[60:35]) ? 36'h7ffffffff : _mux_234;
+  wire signed [61:0]  _shr_240 = lane0_0 >>> 16;
+  wire        [24:0]  lane0_q = (~_shr_240[61] & |_shr_240[60:25]) ? 25'h1ffffff : (_shr_240[61] ? 25'd0 : _shr_240[24:0]);
   wire signed [26:0]  lane0_far = 27'h1000000 - {{2{1'b0}}, lane0_q};
   wire        [23:0]  lane0_depth = (~lane0_far[26] & |lane0_far[25:24]) ? 24'hffffff : (lane0_far[26] ? 24'd0 : lane0_far[23:0]);
   wire                last_pair = pair == current_x1;
   wire                new_depth_frame = (frame_start & ~keep_depth) | depth_frame;
   wire                depth_frame_next = new_depth_frame & ~depth_frame_ready;
   wire                emitted = active & depth_in_ready;
-  wire        [9:0]   _add_305 = lane0_x + 10'd1;
-  wire signed [62:0]  _add_311 = {lane0_0[61], lane0_0} + {{18{q_offset_1[44]}}, q_offset_1};  // S46.16
-  wire signed [62:0]  _add_314 = {lane0_1[61], lane0_1} + {{18{red_offset_1[44]}}, red_offset_1};  // S46.16
-  wire signed [62:0]  _add_317 = {lane0_2[61], lane0_2} + {{18{green_offset_1[44]}}, green_offset_1};  // S46.16
-  wire signed [62:0]  _add_320 = {lane0_3[61], lane0_3} + {{18{blue_offset_1[44]}}, blue_offset_1};  // S46.16
-  wire signed [62:0]  _add_323 = {lane0_4[61], lane0_4} + {{18{s_offset_1[44]}}, s_offset_1};  // S46.16
-  wire signed [62:0]  _add_326 = {lane0_5[61], lane0_5} + {{18{t_offset_1[44]}}, t_offset_1};  // S46.16
-  wire        [32:0]  _add_336 = {1'b0, count_fragments} + {{32{1'b0}}, lane0_covered};
-  wire        [32:0]  _add_340 = {1'b0, count_long_span_fragments} + {{32{1'b0}}, lane0_covered};
-  wire        [32:0]  _add_347 = {1'b0, count_long_span_cycles} + 33'd1;
+  wire        [9:0]   _add_313 = lane0_x + 10'd1;
+  wire signed [62:0]  _add_319 = {lane0_0[61], lane0_0} + {{18{q_offset_1[44]}}, q_offset_1};  // S46.16
+  wire signed [62:0]  _add_322 = {lane0_1[61], lane0_1} + {{18{red_offset_1[44]}}, red_offset_1};  // S46.16
+  wire signed [62:0]  _add_325 = {lane0_2[61], lane0_2} + {{18{green_offset_1[44]}}, green_offset_1};  // S46.16
+  wire signed [62:0]  _add_328 = {lane0_3[61], lane0_3} + {{18{blue_offset_1[44]}}, blue_offset_1};  // S46.16
+  wire signed [62:0]  _add_331 = {lane0_4[61], lane0_4} + {{18{s_offset_1[44]}}, s_offset_1};  // S46.16
+  wire signed [62:0]  _add_334 = {lane0_5[61], lane0_5} + {{18{t_offset_1[44]}}, t_offset_1};  // S46.16
+  wire        [32:0]  _add_344 = {1'b0, count_fragments} + {{32{1'b0}}, lane0_covered};
+  wire        [32:0]  _add_348 = {1'b0, count_long_span_fragments} + {{32{1'b0}}, lane0_covered};
+  wire        [32:0]  _add_355 = {1'b0, count_long_span_cycles} + 33'd1;
   wire                finishing = emitted & last_pair;
   wire                take = pending & (~active | finishing);
   wire        [8:0]   current_y_next = take ? next_span_y : current_y;
@@ -431,8 +443,10 @@ module colour_filler_gv32 (
   wire                current_look_shading_texture_clamp_u_next = take ? next_span_look_shading_texture_clamp_u : current_look_shading_texture_clamp_u;
   wire                current_look_shading_texture_clamp_v_next = take ? next_span_look_shading_texture_clamp_v : current_look_shading_texture_clamp_v;
   wire                current_look_shading_texture_bilinear_next = take ? next_span_look_shading_texture_bilinear : current_look_shading_texture_bilinear;
+  wire                current_look_shading_texture_border_u_next = take ? next_span_look_shading_texture_border_u : current_look_shading_texture_border_u;
+  wire                current_look_shading_texture_border_v_next = take ? next_span_look_shading_texture_border_v : current_look_shading_texture_border_v;
   wire                active_next = take ? 1'd1 : (finishing ? 1'd0 : active);
-  wire        [8:0]   pair_next = take ? next_span_x0 : (emitted ? _add_305[8:0] : pair);
+  wire        [8:0]   pair_next = take ? next_span_x0 : (emitted ? _add_313[8:0] : pair);
   wire                long_ = $signed(10'd15) <= $signed({1'b0, next_span_x1} - {1'b0, next_span_x0});
   wire                long_span_next = take ? long_ : long_span;
   wire signed [49:0]  q_along_x = next_span_look_planes_0_dx * $signed({1'b0, next_span_x0});  // S33.16
@@ -465,44 +479,46 @@ module colour_filler_gv32 (
   wire signed [49:0]  t_along_y = next_span_look_planes_5_dy * $signed({1'b0, next_span_y});  // S33.16
   wire signed [63:0]  t_value_full = {t_partial[62], t_partial} + {{14{t_along_y[49]}}, t_along_y};  // S47.16
   wire signed [61:0]  t_value = t_value_full[61:0];  // S45.16
-  wire signed [61:0]  lane0_0_next = take ? q_value : (emitted ? _add_311[61:0] : lane0_0);
-  wire signed [61:0]  lane0_1_next = take ? red_value : (emitted ? _add_314[61:0] : lane0_1);
-  wire signed [61:0]  lane0_2_next = take ? green_value : (emitted ? _add_317[61:0] : lane0_2);
-  wire signed [61:0]  lane0_3_next = take ? blue_value : (emitted ? _add_320[61:0] : lane0_3);
-  wire signed [61:0]  lane0_4_next = take ? s_value : (emitted ? _add_323[61:0] : lane0_4);
-  wire signed [61:0]  lane0_5_next = take ? t_value : (emitted ? _add_326[61:0] : lane0_5);
-  wire                _or_467 = ~pending | take;
-  wire                _and_469 = span_valid & _or_467;
-  wire        [8:0]   next_span_y_next = _and_469 ? span_data_y : next_span_y;
-  wire        [8:0]   next_span_x0_next = _and_469 ? span_data_x0 : next_span_x0;
-  wire        [8:0]   next_span_x1_next = _and_469 ? span_data_x1 : next_span_x1;
-  wire signed [61:0]  next_span_look_planes_0_a_next = _and_469 ? span_data_look_planes_0_a : next_span_look_planes_0_a;
-  wire signed [40:0]  next_span_look_planes_0_dx_next = _and_469 ? span_data_look_planes_0_dx : next_span_look_planes_0_dx;
-  wire signed [40:0]  next_span_look_planes_0_dy_next = _and_469 ? span_data_look_planes_0_dy : next_span_look_planes_0_dy;
-  wire signed [61:0]  next_span_look_planes_1_a_next = _and_469 ? span_data_look_planes_1_a : next_span_look_planes_1_a;
-  wire signed [40:0]  next_span_look_planes_1_dx_next = _and_469 ? span_data_look_planes_1_dx : next_span_look_planes_1_dx;
-  wire signed [40:0]  next_span_look_planes_1_dy_next = _and_469 ? span_data_look_planes_1_dy : next_span_look_planes_1_dy;
-  wire signed [61:0]  next_span_look_planes_2_a_next = _and_469 ? span_data_look_planes_2_a : next_span_look_planes_2_a;
-  wire signed [40:0]  next_span_look_planes_2_dx_next = _and_469 ? span_data_look_planes_2_dx : next_span_look_planes_2_dx;
-  wire signed [40:0]  next_span_look_planes_2_dy_next = _and_469 ? span_data_look_planes_2_dy : next_span_look_planes_2_dy;
-  wire signed [61:0]  next_span_look_planes_3_a_next = _and_469 ? span_data_look_planes_3_a : next_span_look_planes_3_a;
-  wire signed [40:0]  next_span_look_planes_3_dx_next = _and_469 ? span_data_look_planes_3_dx : next_span_look_planes_3_dx;
-  wire signed [40:0]  next_span_look_planes_3_dy_next = _and_469 ? span_data_look_planes_3_dy : next_span_look_planes_3_dy;
-  wire signed [61:0]  next_span_look_planes_4_a_next = _and_469 ? span_data_look_planes_4_a : next_span_look_planes_4_a;
-  wire signed [40:0]  next_span_look_planes_4_dx_next = _and_469 ? span_data_look_planes_4_dx : next_span_look_planes_4_dx;
-  wire signed [40:0]  next_span_look_planes_4_dy_next = _and_469 ? span_data_look_planes_4_dy : next_span_look_planes_4_dy;
-  wire signed [61:0]  next_span_look_planes_5_a_next = _and_469 ? span_data_look_planes_5_a : next_span_look_planes_5_a;
-  wire signed [40:0]  next_span_look_planes_5_dx_next = _and_469 ? span_data_look_planes_5_dx : next_span_look_planes_5_dx;
-  wire signed [40:0]  next_span_look_planes_5_dy_next = _and_469 ? span_data_look_planes_5_dy : next_span_look_planes_5_dy;
-  wire                next_span_look_shading_textured_next = _and_469 ? span_data_look_shading_textured : next_span_look_shading_textured;
-  wire        [18:0]  next_span_look_shading_texture_base_next = _and_469 ? span_data_look_shading_texture_base : next_span_look_shading_texture_base;
-  wire        [3:0]   next_span_look_shading_texture_log2_width_next = _and_469 ? span_data_look_shading_texture_log2_width : next_span_look_shading_texture_log2_width;
-  wire        [3:0]   next_span_look_shading_texture_log2_height_next = _and_469 ? span_data_look_shading_texture_log2_height : next_span_look_shading_texture_log2_height;
-  wire                next_span_look_shading_texture_clamp_u_next = _and_469 ? span_data_look_shading_texture_clamp_u : next_span_look_shading_texture_clamp_u;
-  wire                next_span_look_shading_texture_clamp_v_next = _and_469 ? span_data_look_shading_texture_clamp_v : next_span_look_shading_texture_clamp_v;
-  wire                next_span_look_shading_texture_bilinear_next = _and_469 ? span_data_look_shading_texture_bilinear : next_span_look_shading_texture_bilinear;
-  wire                pending_next = _and_469 ? 1'd1 : (take ? 1'd0 : pending);
-  wire        [32:0]  _add_500 = {1'b0, count_spans} + 33'd1;
+  wire signed [61:0]  lane0_0_next = take ? q_value : (emitted ? _add_319[61:0] : lane0_0);
+  wire signed [61:0]  lane0_1_next = take ? red_value : (emitted ? _add_322[61:0] : lane0_1);
+  wire signed [61:0]  lane0_2_next = take ? green_value : (emitted ? _add_325[61:0] : lane0_2);
+  wire signed [61:0]  lane0_3_next = take ? blue_value : (emitted ? _add_328[61:0] : lane0_3);
+  wire signed [61:0]  lane0_4_next = take ? s_value : (emitted ? _add_331[61:0] : lane0_4);
+  wire signed [61:0]  lane0_5_next = take ? t_value : (emitted ? _add_334[61:0] : lane0_5);
+  wire                _or_477 = ~pending | take;
+  wire                _and_479 = span_valid & _or_477;
+  wire        [8:0]   next_span_y_next = _and_479 ? span_data_y : next_span_y;
+  wire        [8:0]   next_span_x0_next = _and_479 ? span_data_x0 : next_span_x0;
+  wire        [8:0]   next_span_x1_next = _and_479 ? span_data_x1 : next_span_x1;
+  wire signed [61:0]  next_span_look_planes_0_a_next = _and_479 ? span_data_look_planes_0_a : next_span_look_planes_0_a;
+  wire signed [40:0]  next_span_look_planes_0_dx_next = _and_479 ? span_data_look_planes_0_dx : next_span_look_planes_0_dx;
+  wire signed [40:0]  next_span_look_planes_0_dy_next = _and_479 ? span_data_look_planes_0_dy : next_span_look_planes_0_dy;
+  wire signed [61:0]  next_span_look_planes_1_a_next = _and_479 ? span_data_look_planes_1_a : next_span_look_planes_1_a;
+  wire signed [40:0]  next_span_look_planes_1_dx_next = _and_479 ? span_data_look_planes_1_dx : next_span_look_planes_1_dx;
+  wire signed [40:0]  next_span_look_planes_1_dy_next = _and_479 ? span_data_look_planes_1_dy : next_span_look_planes_1_dy;
+  wire signed [61:0]  next_span_look_planes_2_a_next = _and_479 ? span_data_look_planes_2_a : next_span_look_planes_2_a;
+  wire signed [40:0]  next_span_look_planes_2_dx_next = _and_479 ? span_data_look_planes_2_dx : next_span_look_planes_2_dx;
+  wire signed [40:0]  next_span_look_planes_2_dy_next = _and_479 ? span_data_look_planes_2_dy : next_span_look_planes_2_dy;
+  wire signed [61:0]  next_span_look_planes_3_a_next = _and_479 ? span_data_look_planes_3_a : next_span_look_planes_3_a;
+  wire signed [40:0]  next_span_look_planes_3_dx_next = _and_479 ? span_data_look_planes_3_dx : next_span_look_planes_3_dx;
+  wire signed [40:0]  next_span_look_planes_3_dy_next = _and_479 ? span_data_look_planes_3_dy : next_span_look_planes_3_dy;
+  wire signed [61:0]  next_span_look_planes_4_a_next = _and_479 ? span_data_look_planes_4_a : next_span_look_planes_4_a;
+  wire signed [40:0]  next_span_look_planes_4_dx_next = _and_479 ? span_data_look_planes_4_dx : next_span_look_planes_4_dx;
+  wire signed [40:0]  next_span_look_planes_4_dy_next = _and_479 ? span_data_look_planes_4_dy : next_span_look_planes_4_dy;
+  wire signed [61:0]  next_span_look_planes_5_a_next = _and_479 ? span_data_look_planes_5_a : next_span_look_planes_5_a;
+  wire signed [40:0]  next_span_look_planes_5_dx_next = _and_479 ? span_data_look_planes_5_dx : next_span_look_planes_5_dx;
+  wire signed [40:0]  next_span_look_planes_5_dy_next = _and_479 ? span_data_look_planes_5_dy : next_span_look_planes_5_dy;
+  wire                next_span_look_shading_textured_next = _and_479 ? span_data_look_shading_textured : next_span_look_shading_textured;
+  wire        [18:0]  next_span_look_shading_texture_base_next = _and_479 ? span_data_look_shading_texture_base : next_span_look_shading_texture_base;
+  wire        [3:0]   next_span_look_shading_texture_log2_width_next = _and_479 ? span_data_look_shading_texture_log2_width : next_span_look_shading_texture_log2_width;
+  wire        [3:0]   next_span_look_shading_texture_log2_height_next = _and_479 ? span_data_look_shading_texture_log2_height : next_span_look_shading_texture_log2_height;
+  wire                next_span_look_shading_texture_clamp_u_next = _and_479 ? span_data_look_shading_texture_clamp_u : next_span_look_shading_texture_clamp_u;
+  wire                next_span_look_shading_texture_clamp_v_next = _and_479 ? span_data_look_shading_texture_clamp_v : next_span_look_shading_texture_clamp_v;
+  wire                next_span_look_shading_texture_bilinear_next = _and_479 ? span_data_look_shading_texture_bilinear : next_span_look_shading_texture_bilinear;
+  wire                next_span_look_shading_texture_border_u_next = _and_479 ? span_data_look_shading_texture_border_u : next_span_look_shading_texture_border_u;
+  wire                next_span_look_shading_texture_border_v_next = _and_479 ? span_data_look_shading_texture_border_v : next_span_look_shading_texture_border_v;
+  wire                pending_next = _and_479 ? 1'd1 : (take ? 1'd0 : pending);
+  wire        [32:0]  _add_512 = {1'b0, count_spans} + 33'd1;
   wire                lower = ~upper_next & depth_out_data_pass_0;
   wire                emits = depth_out_valid & lower;
   wire                chosen_half = ~lower;
@@ -513,30 +529,30 @@ module colour_filler_gv32 (
   wire signed [23:0]  u_floored = divider_divided_data_uv_u >>> 4;
   wire signed [24:0]  u_rounded = $signed({divider_divided_data_uv_u[23], divider_divided_data_uv_u} + 25'd8) >>> 4;
   wire signed [24:0]  u_sampled = divider_divided_data_texture_bilinear ? u_rounded : {u_floored[23], u_floored};
-  wire signed [18:0]  _mux_556 = (u_sampled[24] & ~(&u_sampled[24:18])) ? 19'h40000 : u_sampled[18:0];
-  wire signed [18:0]  sampler_sample_data_u = (~u_sampled[24] & |u_sampled[23:18]) ? 19'h3ffff : _mux_556;  // S10.8
+  wire signed [18:0]  _mux_570 = (u_sampled[24] & ~(&u_sampled[24:18])) ? 19'h40000 : u_sampled[18:0];
+  wire signed [18:0]  sampler_sample_data_u = (~u_sampled[24] & |u_sampled[23:18]) ? 19'h3ffff : _mux_570;  // S10.8
   wire signed [23:0]  v_floored = divider_divided_data_uv_v >>> 4;
   wire signed [24:0]  v_rounded = $signed({divider_divided_data_uv_v[23], divider_divided_data_uv_v} + 25'd8) >>> 4;
   wire signed [24:0]  v_sampled = divider_divided_data_texture_bilinear ? v_rounded : {v_floored[23], v_floored};
-  wire signed [18:0]  _mux_575 = (v_sampled[24] & ~(&v_sampled[24:18])) ? 19'h40000 : v_sampled[18:0];
-  wire signed [18:0]  sampler_sample_data_v = (~v_sampled[24] & |v_sampled[23:18]) ? 19'h3ffff : _mux_575;  // S10.8
+  wire signed [18:0]  _mux_589 = (v_sampled[24] & ~(&v_sampled[24:18])) ? 19'h40000 : v_sampled[18:0];
+  wire signed [18:0]  sampler_sample_data_v = (~v_sampled[24] & |v_sampled[23:18]) ? 19'h3ffff : _mux_589;  // S10.8
   wire                sampler_invalidate = frame_start & new_textures;
   wire                pass_on = beside_texel_push_ready & (~divider_divided_data_job_textured | sampler_sample_ready);
   wire                beside_texel_push_valid = divider_divided_valid & pass_on;
   wire                texel_here = ~beside_texel_pop_data_textured | sampler_texel_valid;
   wire                pops = ((beside_texel_pop_valid & texel_here) & ~clearing) & ~resolving;
   wire                sampler_texel_ready = pops & beside_texel_pop_data_textured;
-  wire        [8:0]   _add_612 = {1'b0, sampler_texel_data_r} + 9'd1;
-  wire        [16:0]  _mul_615 = beside_texel_pop_data_colour_0 * _add_612;
-  wire        [16:0]  modulated_full = _mul_615 >> 8;
+  wire        [8:0]   _add_626 = {1'b0, sampler_texel_data_r} + 9'd1;
+  wire        [16:0]  _mul_629 = beside_texel_pop_data_colour_0 * _add_626;
+  wire        [16:0]  modulated_full = _mul_629 >> 8;
   wire        [7:0]   modulated = modulated_full[7:0];
-  wire        [8:0]   _add_619 = {1'b0, sampler_texel_data_g} + 9'd1;
-  wire        [16:0]  _mul_622 = beside_texel_pop_data_colour_1 * _add_619;
-  wire        [16:0]  modulated_full_2 = _mul_622 >> 8;
+  wire        [8:0]   _add_633 = {1'b0, sampler_texel_data_g} + 9'd1;
+  wire        [16:0]  _mul_636 = beside_texel_pop_data_colour_1 * _add_633;
+  wire        [16:0]  modulated_full_2 = _mul_636 >> 8;
   wire        [7:0]   modulated_2 = modulated_full_2[7:0];
-  wire        [8:0]   _add_626 = {1'b0, sampler_texel_data_b} + 9'd1;
-  wire        [16:0]  _mul_629 = beside_texel_pop_data_colour_2 * _add_626;
-  wire        [16:0]  modulated_full_3 = _mul_629 >> 8;
+  wire        [8:0]   _add_640 = {1'b0, sampler_texel_data_b} + 9'd1;
+  wire        [16:0]  _mul_643 = beside_texel_pop_data_colour_2 * _add_640;
+  wire        [16:0]  modulated_full_3 = _mul_643 >> 8;
   wire        [7:0]   modulated_3 = modulated_full_3[7:0];
   wire        [17:0]  w2_word_next = pops ? beside_texel_pop_data_word : w2_word;
   wire                w2_half_next = pops ? beside_texel_pop_data_half : w2_half;
@@ -550,114 +566,114 @@ module colour_filler_gv32 (
   wire        [31:0]  last_map = map_parity ? written_map_0_q : written_map_1_q;
   wire        [31:0]  bit_of_word = 32'd1 << w2_word[4:0];
   wire        [31:0]  dirty_now = resolve_loaded ? (last_map & ~this_map) : dirty;
-  wire        [31:0]  _shr_656 = dirty_now >> 31;
-  wire        [31:0]  _shr_661 = dirty_now >> 30;
-  wire        [31:0]  _shr_666 = dirty_now >> 29;
-  wire        [12:0]  _mux_670 = (_shr_666[0] == 1'd1) ? 13'd29 : ((_shr_661[0] == 1'd1) ? 13'd30 : ((_shr_656[0] == 1'd1) ? 13'd31 : 13'd0));
-  wire        [31:0]  _shr_671 = dirty_now >> 28;
-  wire        [31:0]  _shr_676 = dirty_now >> 27;
-  wire        [31:0]  _shr_681 = dirty_now >> 26;
-  wire        [12:0]  _mux_685 = (_shr_681[0] == 1'd1) ? 13'd26 : ((_shr_676[0] == 1'd1) ? 13'd27 : ((_shr_671[0] == 1'd1) ? 13'd28 : _mux_670));
-  wire        [31:0]  _shr_686 = dirty_now >> 25;
-  wire        [31:0]  _shr_691 = dirty_now >> 24;
-  wire        [31:0]  _shr_696 = dirty_now >> 23;
-  wire        [12:0]  _mux_700 = (_shr_696[0] == 1'd1) ? 13'd23 : ((_shr_691[0] == 1'd1) ? 13'd24 : ((_shr_686[0] == 1'd1) ? 13'd25 : _mux_685));
-  wire        [31:0]  _shr_701 = dirty_now >> 22;
-  wire        [31:0]  _shr_706 = dirty_now >> 21;
-  wire        [31:0]  _shr_711 = dirty_now >> 20;
-  wire        [12:0]  _mux_715 = (_shr_711[0] == 1'd1) ? 13'd20 : ((_shr_706[0] == 1'd1) ? 13'd21 : ((_shr_701[0] == 1'd1) ? 13'd22 : _mux_700));
-  wire        [31:0]  _shr_716 = dirty_now >> 19;
-  wire        [31:0]  _shr_721 = dirty_now >> 18;
-  wire        [31:0]  _shr_726 = dirty_now >> 17;
-  wire        [12:0]  _mux_730 = (_shr_726[0] == 1'd1) ? 13'd17 : ((_shr_721[0] == 1'd1) ? 13'd18 : ((_shr_716[0] == 1'd1) ? 13'd19 : _mux_715));
-  wire        [31:0]  _shr_731 = dirty_now >> 16;
-  wire        [31:0]  _shr_736 = dirty_now >> 15;
-  wire        [31:0]  _shr_741 = dirty_now >> 14;
-  wire        [12:0]  _mux_745 = (_shr_741[0] == 1'd1) ? 13'd14 : ((_shr_736[0] == 1'd1) ? 13'd15 : ((_shr_731[0] == 1'd1) ? 13'd16 : _mux_730));
-  wire        [31:0]  _shr_746 = dirty_now >> 13;
-  wire        [31:0]  _shr_751 = dirty_now >> 12;
-  wire        [31:0]  _shr_756 = dirty_now >> 11;
-  wire        [12:0]  _mux_760 = (_shr_756[0] == 1'd1) ? 13'd11 : ((_shr_751[0] == 1'd1) ? 13'd12 : ((_shr_746[0] == 1'd1) ? 13'd13 : _mux_745));
-  wire        [31:0]  _shr_761 = dirty_now >> 10;
-  wire        [31:0]  _shr_766 = dirty_now >> 9;
-  wire        [31:0]  _shr_771 = dirty_now >> 8;
-  wire        [12:0]  _mux_775 = (_shr_771[0] == 1'd1) ? 13'd8 : ((_shr_766[0] == 1'd1) ? 13'd9 : ((_shr_761[0] == 1'd1) ? 13'd10 : _mux_760));
-  wire        [31:0]  _shr_776 = dirty_now >> 7;
-  wire        [31:0]  _shr_781 = dirty_now >> 6;
-  wire        [31:0]  _shr_786 = dirty_now >> 5;
-  wire        [12:0]  _mux_790 = (_shr_786[0] == 1'd1) ? 13'd5 : ((_shr_781[0] == 1'd1) ? 13'd6 : ((_shr_776[0] == 1'd1) ? 13'd7 : _mux_775));
-  wire        [31:0]  _shr_791 = dirty_now >> 4;
-  wire        [31:0]  _shr_796 = dirty_now >> 3;
-  wire        [31:0]  _shr_801 = dirty_now >> 2;
-  wire        [12:0]  _mux_805 = (_shr_801[0] == 1'd1) ? 13'd2 : ((_shr_796[0] == 1'd1) ? 13'd3 : ((_shr_791[0] == 1'd1) ? 13'd4 : _mux_790));
-  wire        [31:0]  _shr_806 = dirty_now >> 1;
-  wire        [12:0]  _mux_813 = (dirty_now[0] == 1'd1) ? 13'd0 : ((_shr_806[0] == 1'd1) ? 13'd1 : _mux_805);
+  wire        [31:0]  _shr_670 = dirty_now >> 31;
+  wire        [31:0]  _shr_675 = dirty_now >> 30;
+  wire        [31:0]  _shr_680 = dirty_now >> 29;
+  wire        [12:0]  _mux_684 = (_shr_680[0] == 1'd1) ? 13'd29 : ((_shr_675[0] == 1'd1) ? 13'd30 : ((_shr_670[0] == 1'd1) ? 13'd31 : 13'd0));
+  wire        [31:0]  _shr_685 = dirty_now >> 28;
+  wire        [31:0]  _shr_690 = dirty_now >> 27;
+  wire        [31:0]  _shr_695 = dirty_now >> 26;
+  wire        [12:0]  _mux_699 = (_shr_695[0] == 1'd1) ? 13'd26 : ((_shr_690[0] == 1'd1) ? 13'd27 : ((_shr_685[0] == 1'd1) ? 13'd28 : _mux_684));
+  wire        [31:0]  _shr_700 = dirty_now >> 25;
+  wire        [31:0]  _shr_705 = dirty_now >> 24;
+  wire        [31:0]  _shr_710 = dirty_now >> 23;
+  wire        [12:0]  _mux_714 = (_shr_710[0] == 1'd1) ? 13'd23 : ((_shr_705[0] == 1'd1) ? 13'd24 : ((_shr_700[0] == 1'd1) ? 13'd25 : _mux_699));
+  wire        [31:0]  _shr_715 = dirty_now >> 22;
+  wire        [31:0]  _shr_720 = dirty_now >> 21;
+  wire        [31:0]  _shr_725 = dirty_now >> 20;
+  wire        [12:0]  _mux_729 = (_shr_725[0] == 1'd1) ? 13'd20 : ((_shr_720[0] == 1'd1) ? 13'd21 : ((_shr_715[0] == 1'd1) ? 13'd22 : _mux_714));
+  wire        [31:0]  _shr_730 = dirty_now >> 19;
+  wire        [31:0]  _shr_735 = dirty_now >> 18;
+  wire        [31:0]  _shr_740 = dirty_now >> 17;
+  wire        [12:0]  _mux_744 = (_shr_740[0] == 1'd1) ? 13'd17 : ((_shr_735[0] == 1'd1) ? 13'd18 : ((_shr_730[0] == 1'd1) ? 13'd19 : _mux_729));
+  wire        [31:0]  _shr_745 = dirty_now >> 16;
+  wire        [31:0]  _shr_750 = dirty_now >> 15;
+  wire        [31:0]  _shr_755 = dirty_now >> 14;
+  wire        [12:0]  _mux_759 = (_shr_755[0] == 1'd1) ? 13'd14 : ((_shr_750[0] == 1'd1) ? 13'd15 : ((_shr_745[0] == 1'd1) ? 13'd16 : _mux_744));
+  wire        [31:0]  _shr_760 = dirty_now >> 13;
+  wire        [31:0]  _shr_765 = dirty_now >> 12;
+  wire        [31:0]  _shr_770 = dirty_now >> 11;
+  wire        [12:0]  _mux_774 = (_shr_770[0] == 1'd1) ? 13'd11 : ((_shr_765[0] == 1'd1) ? 13'd12 : ((_shr_760[0] == 1'd1) ? 13'd13 : _mux_759));
+  wire        [31:0]  _shr_775 = dirty_now >> 10;
+  wire        [31:0]  _shr_780 = dirty_now >> 9;
+  wire        [31:0]  _shr_785 = dirty_now >> 8;
+  wire        [12:0]  _mux_789 = (_shr_785[0] == 1'd1) ? 13'd8 : ((_shr_780[0] == 1'd1) ? 13'd9 : ((_shr_775[0] == 1'd1) ? 13'd10 : _mux_774));
+  wire        [31:0]  _shr_790 = dirty_now >> 7;
+  wire        [31:0]  _shr_795 = dirty_now >> 6;
+  wire        [31:0]  _shr_800 = dirty_now >> 5;
+  wire        [12:0]  _mux_804 = (_shr_800[0] == 1'd1) ? 13'd5 : ((_shr_795[0] == 1'd1) ? 13'd6 : ((_shr_790[0] == 1'd1) ? 13'd7 : _mux_789));
+  wire        [31:0]  _shr_805 = dirty_now >> 4;
+  wire        [31:0]  _shr_810 = dirty_now >> 3;
+  wire        [31:0]  _shr_815 = dirty_now >> 2;
+  wire        [12:0]  _mux_819 = (_shr_815[0] == 1'd1) ? 13'd2 : ((_shr_810[0] == 1'd1) ? 13'd3 : ((_shr_805[0] == 1'd1) ? 13'd4 : _mux_804));
+  wire        [31:0]  _shr_820 = dirty_now >> 1;
+  wire        [12:0]  _mux_827 = (dirty_now[0] == 1'd1) ? 13'd0 : ((_shr_820[0] == 1'd1) ? 13'd1 : _mux_819);
   wire                has_dirty = dirty_now != 32'd0;
-  wire signed [32:0]  _sub_817 = {1'b0, dirty_now} - 33'd1;
-  wire        [31:0]  dirty_after = dirty_now & _sub_817[31:0];
+  wire signed [32:0]  _sub_831 = {1'b0, dirty_now} - 33'd1;
+  wire        [31:0]  dirty_after = dirty_now & _sub_831[31:0];
   wire                dirty_after_is_0 = dirty_after == 32'd0;
   wire                next_read = (resolving & dirty_after_is_0) & (resolve_next < 13'h1800);
-  wire        [31:0]  _or_830 = this_map | bit_of_word;
-  wire                _and_832 = w2_valid & map_parity;
-  wire                _and_836 = w2_valid & ~map_parity;
-  wire        [32:0]  _add_840 = {1'b0, count_written} + 33'd1;
-  wire                _and_844 = ~w2_valid & clearing;
+  wire        [31:0]  _or_844 = this_map | bit_of_word;
+  wire                _and_846 = w2_valid & map_parity;
+  wire                _and_850 = w2_valid & ~map_parity;
+  wire        [32:0]  _add_854 = {1'b0, count_written} + 33'd1;
+  wire                _and_858 = ~w2_valid & clearing;
   wire        [12:0]  map_word_2 = sweep[17:5];
-  wire                _and_854 = _and_844 & (sweep[4:0] == 5'd0);
-  wire        [18:0]  _add_862 = {1'b0, sweep} + 19'd1;
-  wire        [32:0]  _add_866 = {1'b0, count_clear_cycles} + 33'd1;
-  wire                _and_875 = ~(w2_valid | clearing) & resolving;
-  wire        [17:0]  _concat_877 = {resolve_at, _mux_813[4:0]};
-  wire                _and_879 = _and_875 & has_dirty;
-  wire        [32:0]  _add_885 = {1'b0, count_resolve_writes} + 33'd1;
-  wire                _and_888 = _and_875 & resolve_loaded;
-  wire                _and_889 = _and_888 & map_parity;
-  wire        [12:0]  written_map_0_waddr = _and_889 ? resolve_at : (_and_854 ? map_word_2 : (_and_836 ? w2_word[17:5] : 13'd0));
-  wire        [31:0]  written_map_0_wdata = _and_889 ? 32'd0 : (_and_854 ? 32'd0 : (_and_836 ? _or_830 : 32'd0));
-  wire                written_map_0_wen = _and_889 ? 1'd1 : (_and_854 ? 1'd1 : _and_836);
-  wire                _and_893 = _and_888 & ~map_parity;
-  wire        [12:0]  written_map_1_waddr = _and_893 ? resolve_at : (_and_854 ? map_word_2 : (_and_832 ? w2_word[17:5] : 13'd0));
-  wire        [31:0]  written_map_1_wdata = _and_893 ? 32'd0 : (_and_854 ? 32'd0 : (_and_832 ? _or_830 : 32'd0));
-  wire                written_map_1_wen = _and_893 ? 1'd1 : (_and_854 ? 1'd1 : _and_832);
-  wire        [32:0]  _add_898 = {1'b0, count_resolve_cycles} + 33'd1;
-  wire                _and_903 = _and_875 & next_read;
-  wire        [12:0]  written_map_0_raddr = _and_903 ? resolve_next : (pops ? map_word : 13'd0);
-  wire                written_map_0_ren = _and_903 ? 1'd1 : pops;
-  wire        [12:0]  resolve_at_next = _and_903 ? resolve_next : resolve_at;
-  wire        [13:0]  _add_909 = {1'b0, resolve_next} + 14'd1;
-  wire                _and_914 = _and_875 & (dirty_after_is_0 & (resolve_next == 13'h1800));
-  wire        [32:0]  _add_920 = {1'b0, count_textured} + {{32{1'b0}}, w2_textured};
-  wire                _and_928 = (((drawing & last_span) & ~depth_frame) & ~pending) & ~active;
-  wire                _and_931 = ((_and_928 & ~depth_out_valid) & depth_frame_ready) & beside_depth_empty;
-  wire                _and_935 = (((_and_931 & divider_idle) & beside_texel_empty) & sampler_idle) & ~w2_valid;
-  wire                drained = _and_935 & ~clearing;
-  wire                resolving_next = drained ? 1'd1 : (_and_914 ? 1'd0 : resolving);
-  wire                resolve_loaded_next = drained ? 1'd0 : (_and_875 ? next_read : resolve_loaded);
-  wire        [12:0]  resolve_next_next = drained ? 13'd0 : (_and_903 ? _add_909[12:0] : resolve_next);
-  wire        [31:0]  dirty_next = drained ? 32'd0 : (_and_875 ? dirty_after : dirty);
-  wire        [32:0]  _add_945 = {1'b0, count_texel_waits} + 33'd1;
-  wire        [32:0]  _add_949 = {1'b0, count_emit_busy} + 33'd1;
-  wire        [32:0]  _add_955 = {1'b0, count_emit_stalled} + 33'd1;
-  wire                _and_959 = frame_start & ~keep_colour;
-  wire                _and_963 = _and_959 & (~maps_valid | (background != background_word));
-  wire                clearing_next = _and_963 ? 1'd1 : ((_and_844 & (sweep == 18'h2ffff)) ? 1'd0 : clearing);
-  wire        [17:0]  sweep_next = _and_963 ? 18'd0 : (_and_844 ? _add_862[17:0] : sweep);
-  wire                maps_valid_next = _and_963 ? 1'd1 : maps_valid;
-  wire        [31:0]  background_word_next = _and_959 ? background : background_word;
-  wire                map_parity_next = (frame_start & keep_colour) ? ~map_parity : (_and_914 ? ~map_parity : map_parity);
+  wire                _and_868 = _and_858 & (sweep[4:0] == 5'd0);
+  wire        [18:0]  _add_876 = {1'b0, sweep} + 19'd1;
+  wire        [32:0]  _add_880 = {1'b0, count_clear_cycles} + 33'd1;
+  wire                _and_889 = ~(w2_valid | clearing) & resolving;
+  wire        [17:0]  _concat_891 = {resolve_at, _mux_827[4:0]};
+  wire                _and_893 = _and_889 & has_dirty;
+  wire        [32:0]  _add_899 = {1'b0, count_resolve_writes} + 33'd1;
+  wire                _and_902 = _and_889 & resolve_loaded;
+  wire                _and_903 = _and_902 & map_parity;
+  wire        [12:0]  written_map_0_waddr = _and_903 ? resolve_at : (_and_868 ? map_word_2 : (_and_850 ? w2_word[17:5] : 13'd0));
+  wire        [31:0]  written_map_0_wdata = _and_903 ? 32'd0 : (_and_868 ? 32'd0 : (_and_850 ? _or_844 : 32'd0));
+  wire                written_map_0_wen = _and_903 ? 1'd1 : (_and_868 ? 1'd1 : _and_850);
+  wire                _and_907 = _and_902 & ~map_parity;
+  wire        [12:0]  written_map_1_waddr = _and_907 ? resolve_at : (_and_868 ? map_word_2 : (_and_846 ? w2_word[17:5] : 13'd0));
+  wire        [31:0]  written_map_1_wdata = _and_907 ? 32'd0 : (_and_868 ? 32'd0 : (_and_846 ? _or_844 : 32'd0));
+  wire                written_map_1_wen = _and_907 ? 1'd1 : (_and_868 ? 1'd1 : _and_846);
+  wire        [32:0]  _add_912 = {1'b0, count_resolve_cycles} + 33'd1;
+  wire                _and_917 = _and_889 & next_read;
+  wire        [12:0]  written_map_0_raddr = _and_917 ? resolve_next : (pops ? map_word : 13'd0);
+  wire                written_map_0_ren = _and_917 ? 1'd1 : pops;
+  wire        [12:0]  resolve_at_next = _and_917 ? resolve_next : resolve_at;
+  wire        [13:0]  _add_923 = {1'b0, resolve_next} + 14'd1;
+  wire                _and_928 = _and_889 & (dirty_after_is_0 & (resolve_next == 13'h1800));
+  wire        [32:0]  _add_934 = {1'b0, count_textured} + {{32{1'b0}}, w2_textured};
+  wire                _and_942 = (((drawing & last_span) & ~depth_frame) & ~pending) & ~active;
+  wire                _and_945 = ((_and_942 & ~depth_out_valid) & depth_frame_ready) & beside_depth_empty;
+  wire                _and_949 = (((_and_945 & divider_idle) & beside_texel_empty) & sampler_idle) & ~w2_valid;
+  wire                drained = _and_949 & ~clearing;
+  wire                resolving_next = drained ? 1'd1 : (_and_928 ? 1'd0 : resolving);
+  wire                resolve_loaded_next = drained ? 1'd0 : (_and_889 ? next_read : resolve_loaded);
+  wire        [12:0]  resolve_next_next = drained ? 13'd0 : (_and_917 ? _add_923[12:0] : resolve_next);
+  wire        [31:0]  dirty_next = drained ? 32'd0 : (_and_889 ? dirty_after : dirty);
+  wire        [32:0]  _add_959 = {1'b0, count_texel_waits} + 33'd1;
+  wire        [32:0]  _add_963 = {1'b0, count_emit_busy} + 33'd1;
+  wire        [32:0]  _add_969 = {1'b0, count_emit_stalled} + 33'd1;
+  wire                _and_973 = frame_start & ~keep_colour;
+  wire                _and_977 = _and_973 & (~maps_valid | (background != background_word));
+  wire                clearing_next = _and_977 ? 1'd1 : ((_and_858 & (sweep == 18'h2ffff)) ? 1'd0 : clearing);
+  wire        [17:0]  sweep_next = _and_977 ? 18'd0 : (_and_858 ? _add_876[17:0] : sweep);
+  wire                maps_valid_next = _and_977 ? 1'd1 : maps_valid;
+  wire        [31:0]  background_word_next = _and_973 ? background : background_word;
+  wire                map_parity_next = (frame_start & keep_colour) ? ~map_parity : (_and_928 ? ~map_parity : map_parity);
   wire                drawing_next = frame_start ? 1'd1 : (drained ? 1'd0 : drawing);
-  wire        [31:0]  spans = frame_start ? 32'd0 : (_and_469 ? _add_500[31:0] : count_spans);
-  wire        [31:0]  fragments = frame_start ? 32'd0 : (emitted ? _add_336[31:0] : count_fragments);
-  wire        [31:0]  written = frame_start ? 32'd0 : (w2_valid ? _add_840[31:0] : count_written);
-  wire        [31:0]  textured = frame_start ? 32'd0 : (w2_valid ? _add_920[31:0] : count_textured);
-  wire        [31:0]  emit_busy = frame_start ? 32'd0 : (active ? _add_949[31:0] : count_emit_busy);
-  wire        [31:0]  emit_stalled = frame_start ? 32'd0 : ((active & ~emitted) ? _add_955[31:0] : count_emit_stalled);
-  wire        [31:0]  long_span_cycles = frame_start ? 32'd0 : ((active & long_span) ? _add_347[31:0] : count_long_span_cycles);
-  wire        [31:0]  long_span_fragments = frame_start ? 32'd0 : ((emitted & long_span) ? _add_340[31:0] : count_long_span_fragments);
-  wire        [31:0]  texel_waits = frame_start ? 32'd0 : ((beside_texel_pop_valid & ~texel_here) ? _add_945[31:0] : count_texel_waits);
-  wire        [31:0]  clear_cycles = frame_start ? 32'd0 : (_and_844 ? _add_866[31:0] : count_clear_cycles);
-  wire        [31:0]  resolve_cycles = frame_start ? 32'd0 : (_and_875 ? _add_898[31:0] : count_resolve_cycles);
-  wire        [31:0]  resolve_writes = frame_start ? 32'd0 : (_and_879 ? _add_885[31:0] : count_resolve_writes);
+  wire        [31:0]  spans = frame_start ? 32'd0 : (_and_479 ? _add_512[31:0] : count_spans);
+  wire        [31:0]  fragments = frame_start ? 32'd0 : (emitted ? _add_344[31:0] : count_fragments);
+  wire        [31:0]  written = frame_start ? 32'd0 : (w2_valid ? _add_854[31:0] : count_written);
+  wire        [31:0]  textured = frame_start ? 32'd0 : (w2_valid ? _add_934[31:0] : count_textured);
+  wire        [31:0]  emit_busy = frame_start ? 32'd0 : (active ? _add_963[31:0] : count_emit_busy);
+  wire        [31:0]  emit_stalled = frame_start ? 32'd0 : ((active & ~emitted) ? _add_969[31:0] : count_emit_stalled);
+  wire        [31:0]  long_span_cycles = frame_start ? 32'd0 : ((active & long_span) ? _add_355[31:0] : count_long_span_cycles);
+  wire        [31:0]  long_span_fragments = frame_start ? 32'd0 : ((emitted & long_span) ? _add_348[31:0] : count_long_span_fragments);
+  wire        [31:0]  texel_waits = frame_start ? 32'd0 : ((beside_texel_pop_valid & ~texel_here) ? _add_959[31:0] : count_texel_waits);
+  wire        [31:0]  clear_cycles = frame_start ? 32'd0 : (_and_858 ? _add_880[31:0] : count_clear_cycles);
+  wire        [31:0]  resolve_cycles = frame_start ? 32'd0 : (_and_889 ? _add_912[31:0] : count_resolve_cycles);
+  wire        [31:0]  resolve_writes = frame_start ? 32'd0 : (_and_893 ? _add_899[31:0] : count_resolve_writes);
   wire                idle_2 = ((~drawing & ~resolving) & ~clearing) & ~depth_frame;
 
   always @(posedge clk) begin
@@ -691,6 +707,8 @@ module colour_filler_gv32 (
       next_span_look_shading_texture_clamp_u <= 1'd0;
       next_span_look_shading_texture_clamp_v <= 1'd0;
       next_span_look_shading_texture_bilinear <= 1'd0;
+      next_span_look_shading_texture_border_u <= 1'd0;
+      next_span_look_shading_texture_border_v <= 1'd0;
       active <= 1'd0;
       current_y <= 9'd0;
       current_x0 <= 9'd0;
@@ -720,6 +738,8 @@ module colour_filler_gv32 (
       current_look_shading_texture_clamp_u <= 1'd0;
       current_look_shading_texture_clamp_v <= 1'd0;
       current_look_shading_texture_bilinear <= 1'd0;
+      current_look_shading_texture_border_u <= 1'd0;
+      current_look_shading_texture_border_v <= 1'd0;
       pair <= 9'd0;
       long_span <= 1'd0;
       lane0_0 <= 62'd0;
@@ -791,6 +811,8 @@ module colour_filler_gv32 (
       next_span_look_shading_texture_clamp_u <= next_span_look_shading_texture_clamp_u_next;
       next_span_look_shading_texture_clamp_v <= next_span_look_shading_texture_clamp_v_next;
       next_span_look_shading_texture_bilinear <= next_span_look_shading_texture_bilinear_next;
+      next_span_look_shading_texture_border_u <= next_span_look_shading_texture_border_u_next;
+      next_span_look_shading_texture_border_v <= next_span_look_shading_texture_border_v_next;
       active <= active_next;
       current_y <= current_y_next;
       current_x0 <= current_x0_next;
@@ -820,6 +842,8 @@ module colour_filler_gv32 (
       current_look_shading_texture_clamp_u <= current_look_shading_texture_clamp_u_next;
       current_look_shading_texture_clamp_v <= current_look_shading_texture_clamp_v_next;
       current_look_shading_texture_bilinear <= current_look_shading_texture_bilinear_next;
+      current_look_shading_texture_border_u <= current_look_shading_texture_border_u_next;
+      current_look_shading_texture_border_v <= current_look_shading_texture_border_v_next;
       pair <= pair_next;
       long_span <= long_span_next;
       lane0_0 <= lane0_0_next;
@@ -927,6 +951,8 @@ module colour_filler_gv32 (
     .push_data_texture_clamp_u     (current_look_shading_texture_clamp_u),
     .push_data_texture_clamp_v     (current_look_shading_texture_clamp_v),
     .push_data_texture_bilinear    (current_look_shading_texture_bilinear),
+    .push_data_texture_border_u    (current_look_shading_texture_border_u),
+    .push_data_texture_border_v    (current_look_shading_texture_border_v),
     .pop_ready                     (pair_done),
     .push_ready                    (beside_depth_push_ready),
     .pop_valid                     (beside_depth_pop_valid),
@@ -945,6 +971,8 @@ module colour_filler_gv32 (
     .pop_data_texture_clamp_u      (beside_depth_pop_data_texture_clamp_u),
     .pop_data_texture_clamp_v      (beside_depth_pop_data_texture_clamp_v),
     .pop_data_texture_bilinear     (beside_depth_pop_data_texture_bilinear),
+    .pop_data_texture_border_u     (beside_depth_pop_data_texture_border_u),
+    .pop_data_texture_border_v     (beside_depth_pop_data_texture_border_v),
     .empty                         (beside_depth_empty)
   );
 
@@ -967,6 +995,8 @@ module colour_filler_gv32 (
     .pixel_data_texture_clamp_u       (beside_depth_pop_data_texture_clamp_u),
     .pixel_data_texture_clamp_v       (beside_depth_pop_data_texture_clamp_v),
     .pixel_data_texture_bilinear      (beside_depth_pop_data_texture_bilinear),
+    .pixel_data_texture_border_u      (beside_depth_pop_data_texture_border_u),
+    .pixel_data_texture_border_v      (beside_depth_pop_data_texture_border_v),
     .divided_ready                    (pass_on),
     .pixel_ready                      (divider_pixel_ready),
     .divided_valid                    (divider_divided_valid),
@@ -984,6 +1014,8 @@ module colour_filler_gv32 (
     .divided_data_texture_clamp_u     (divider_divided_data_texture_clamp_u),
     .divided_data_texture_clamp_v     (divider_divided_data_texture_clamp_v),
     .divided_data_texture_bilinear    (divider_divided_data_texture_bilinear),
+    .divided_data_texture_border_u    (divider_divided_data_texture_border_u),
+    .divided_data_texture_border_v    (divider_divided_data_texture_border_v),
     .idle                             (divider_idle)
   );
 
@@ -1021,6 +1053,8 @@ module colour_filler_gv32 (
     .sample_data_texture_clamp_u     (divider_divided_data_texture_clamp_u),
     .sample_data_texture_clamp_v     (divider_divided_data_texture_clamp_v),
     .sample_data_texture_bilinear    (divider_divided_data_texture_bilinear),
+    .sample_data_texture_border_u    (divider_divided_data_texture_border_u),
+    .sample_data_texture_border_v    (divider_divided_data_texture_border_v),
     .texel_ready                     (sampler_texel_ready),
     .invalidate                      (sampler_invalidate),
     .bank_rdata                      (texture_rdata),
@@ -1042,7 +1076,7 @@ module colour_filler_gv32 (
     .counts_stall_cycles             (sampler_counts_stall_cycles)
   );
 
-  assign span_ready = _or_467;
+  assign span_ready = _or_477;
   assign texture_bank_addr = sampler_bank_addr;
   assign texture_bank_wdata = sampler_bank_wdata;
   assign texture_bank_byte_enable = sampler_bank_byte_enable;
@@ -1053,10 +1087,10 @@ module colour_filler_gv32 (
   assign depth_bank_byte_enable = depth_bank_byte_enable_2;
   assign depth_bank_write = depth_bank_write_2;
   assign depth_bank_read = depth_bank_read_2;
-  assign colour_bank_addr = _and_879 ? {1'b0, _concat_877} : (_and_844 ? {1'b0, sweep} : (w2_valid ? {1'b0, w2_word} : 19'd0));
-  assign colour_bank_wdata = _and_879 ? background_word : (_and_844 ? background_word : (w2_valid ? {w2_px_r, w2_px_g, w2_px_b, w2_px_a} : 32'd0));
-  assign colour_bank_byte_enable = _and_879 ? 4'd15 : (_and_844 ? 4'd15 : (w2_valid ? 4'd15 : 4'd0));
-  assign colour_bank_write = _and_879 ? 1'd1 : (_and_844 ? 1'd1 : w2_valid);
+  assign colour_bank_addr = _and_893 ? {1'b0, _concat_891} : (_and_858 ? {1'b0, sweep} : (w2_valid ? {1'b0, w2_word} : 19'd0));
+  assign colour_bank_wdata = _and_893 ? background_word : (_and_858 ? background_word : (w2_valid ? {w2_px_r, w2_px_g, w2_px_b, w2_px_a} : 32'd0));
+  assign colour_bank_byte_enable = _and_893 ? 4'd15 : (_and_858 ? 4'd15 : (w2_valid ? 4'd15 : 4'd0));
+  assign colour_bank_write = _and_893 ? 1'd1 : (_and_858 ? 1'd1 : w2_valid);
   assign colour_bank_read = 1'd0;
   assign idle = idle_2;
   assign counts_spans = count_spans;
@@ -1083,7 +1117,7 @@ module colour_filler_gv32 (
   assign cache_counts_stall_cycles = sampler_counts_stall_cycles;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, depth_out_data_word, depth_tag, depth_clearing, beside_depth_push_ready, beside_depth_pop_valid, beside_depth_pop_data_fragment_0_depth, sampler_texel_data_a, pair_word_full[28:18], _add_305[9], _add_311[62], _add_314[62], _add_317[62], _add_320[62], _add_323[62], _add_326[62], _add_336[32], _add_340[32], _add_347[32], q_value_full[63:62], red_value_full[63:62], green_value_full[63:62], blue_value_full[63:62], s_value_full[63:62], t_value_full[63:62], _add_500[32], modulated_full[16:8], modulated_full_2[16:8], modulated_full_3[16:8], _shr_656[31:1], _shr_661[31:1], _shr_666[31:1], _shr_671[31:1], _shr_676[31:1], _shr_681[31:1], _shr_686[31:1], _shr_691[31:1], _shr_696[31:1], _shr_701[31:1], _shr_706[31:1], _shr_711[31:1], _shr_716[31:1], _shr_721[31:1], _shr_726[31:1], _shr_731[31:1], _shr_736[31:1], _shr_741[31:1], _shr_746[31:1], _shr_751[31:1], _shr_756[31:1], _shr_761[31:1], _shr_766[31:1], _shr_771[31:1], _shr_776[31:1], _shr_781[31:1], _shr_786[31:1], _shr_791[31:1], _shr_796[31:1], _shr_801[31:1], _shr_806[31:1], _mux_813[12:5], _sub_817[32], _add_840[32], _add_862[18], _add_866[32], _add_885[32], _add_898[32], _add_909[13], _add_920[32], _add_945[32], _add_949[32], _add_955[32], 1'b0};
+  wire _unused = &{1'b0, depth_out_data_word, depth_tag, depth_clearing, beside_depth_push_ready, beside_depth_pop_valid, beside_depth_pop_data_fragment_0_depth, sampler_texel_data_a, pair_word_full[28:18], _add_313[9], _add_319[62], _add_322[62], _add_325[62], _add_328[62], _add_331[62], _add_334[62], _add_344[32], _add_348[32], _add_355[32], q_value_full[63:62], red_value_full[63:62], green_value_full[63:62], blue_value_full[63:62], s_value_full[63:62], t_value_full[63:62], _add_512[32], modulated_full[16:8], modulated_full_2[16:8], modulated_full_3[16:8], _shr_670[31:1], _shr_675[31:1], _shr_680[31:1], _shr_685[31:1], _shr_690[31:1], _shr_695[31:1], _shr_700[31:1], _shr_705[31:1], _shr_710[31:1], _shr_715[31:1], _shr_720[31:1], _shr_725[31:1], _shr_730[31:1], _shr_735[31:1], _shr_740[31:1], _shr_745[31:1], _shr_750[31:1], _shr_755[31:1], _shr_760[31:1], _shr_765[31:1], _shr_770[31:1], _shr_775[31:1], _shr_780[31:1], _shr_785[31:1], _shr_790[31:1], _shr_795[31:1], _shr_800[31:1], _shr_805[31:1], _shr_810[31:1], _shr_815[31:1], _shr_820[31:1], _mux_827[12:5], _sub_831[32], _add_854[32], _add_876[18], _add_880[32], _add_899[32], _add_912[32], _add_923[13], _add_934[32], _add_959[32], _add_963[32], _add_969[32], 1'b0};
 
 endmodule
 

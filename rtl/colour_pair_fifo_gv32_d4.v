@@ -24,6 +24,8 @@
 //   input  push_data_texture_clamp_u      uint<1> U1.0
 //   input  push_data_texture_clamp_v      uint<1> U1.0
 //   input  push_data_texture_bilinear     uint<1> U1.0
+//   input  push_data_texture_border_u     uint<1> U1.0
+//   input  push_data_texture_border_v     uint<1> U1.0
 //   input  pop_ready                      uint<1> U1.0
 //   output push_ready                     uint<1> U1.0
 //   output pop_valid                      uint<1> U1.0
@@ -42,9 +44,11 @@
 //   output pop_data_texture_clamp_u       uint<1> U1.0
 //   output pop_data_texture_clamp_v       uint<1> U1.0
 //   output pop_data_texture_bilinear      uint<1> U1.0
+//   output pop_data_texture_border_u      uint<1> U1.0
+//   output pop_data_texture_border_v      uint<1> U1.0
 //   output empty                          uint<1> U1.0
 //
-// State: 782 register bits.
+// State: 790 register bits.
 // ==============================================================================
 `default_nettype none
 
@@ -67,6 +71,8 @@ module colour_pair_fifo_gv32_d4 (
   input  wire                push_data_texture_clamp_u,
   input  wire                push_data_texture_clamp_v,
   input  wire                push_data_texture_bilinear,
+  input  wire                push_data_texture_border_u,
+  input  wire                push_data_texture_border_v,
   input  wire                pop_ready,
   output wire                push_ready,
   output wire                pop_valid,
@@ -85,6 +91,8 @@ module colour_pair_fifo_gv32_d4 (
   output wire                pop_data_texture_clamp_u,
   output wire                pop_data_texture_clamp_v,
   output wire                pop_data_texture_bilinear,
+  output wire                pop_data_texture_border_u,
+  output wire                pop_data_texture_border_v,
   output wire                empty
 );
 
@@ -104,6 +112,8 @@ module colour_pair_fifo_gv32_d4 (
   reg                 slots_0_texture_clamp_u;
   reg                 slots_0_texture_clamp_v;
   reg                 slots_0_texture_bilinear;
+  reg                 slots_0_texture_border_u;
+  reg                 slots_0_texture_border_v;
   reg         [17:0]  slots_1_word;
   reg         [7:0]   slots_1_fragment_0_colour_0;
   reg         [7:0]   slots_1_fragment_0_colour_1;
@@ -119,6 +129,8 @@ module colour_pair_fifo_gv32_d4 (
   reg                 slots_1_texture_clamp_u;
   reg                 slots_1_texture_clamp_v;
   reg                 slots_1_texture_bilinear;
+  reg                 slots_1_texture_border_u;
+  reg                 slots_1_texture_border_v;
   reg         [17:0]  slots_2_word;
   reg         [7:0]   slots_2_fragment_0_colour_0;
   reg         [7:0]   slots_2_fragment_0_colour_1;
@@ -134,6 +146,8 @@ module colour_pair_fifo_gv32_d4 (
   reg                 slots_2_texture_clamp_u;
   reg                 slots_2_texture_clamp_v;
   reg                 slots_2_texture_bilinear;
+  reg                 slots_2_texture_border_u;
+  reg                 slots_2_texture_border_v;
   reg         [17:0]  slots_3_word;
   reg         [7:0]   slots_3_fragment_0_colour_0;
   reg         [7:0]   slots_3_fragment_0_colour_1;
@@ -149,86 +163,96 @@ module colour_pair_fifo_gv32_d4 (
   reg                 slots_3_texture_clamp_u;
   reg                 slots_3_texture_clamp_v;
   reg                 slots_3_texture_bilinear;
+  reg                 slots_3_texture_border_u;
+  reg                 slots_3_texture_border_v;
   reg         [2:0]   head;
   reg         [2:0]   tail;
 
   // ---- combinational logic ----
-  wire signed [3:0]   _sub_81 = {1'b0, tail} - {1'b0, head};
-  wire                _eq_85 = _sub_81[2:0] == 3'd0;
-  wire                _lt_87 = _sub_81[2:0] < 3'd4;
-  wire                _not_88 = ~_eq_85;
-  wire                _eq_91 = head[1:0] == 2'd1;
-  wire                _eq_109 = head[1:0] == 2'd2;
-  wire                _eq_126 = head[1:0] == 2'd3;
-  wire                _and_142 = push_valid & _lt_87;
-  wire                _eq_145 = tail[1:0] == 2'd0;
-  wire                _eq_161 = tail[1:0] == 2'd1;
-  wire                _eq_177 = tail[1:0] == 2'd2;
-  wire                _eq_193 = tail[1:0] == 2'd3;
-  wire        [17:0]  slots_0_word_next = _and_142 ? (_eq_145 ? push_data_word : slots_0_word) : slots_0_word;
-  wire        [7:0]   slots_0_fragment_0_colour_0_next = _and_142 ? (_eq_145 ? push_data_fragment_0_colour_0 : slots_0_fragment_0_colour_0) : slots_0_fragment_0_colour_0;
-  wire        [7:0]   slots_0_fragment_0_colour_1_next = _and_142 ? (_eq_145 ? push_data_fragment_0_colour_1 : slots_0_fragment_0_colour_1) : slots_0_fragment_0_colour_1;
-  wire        [7:0]   slots_0_fragment_0_colour_2_next = _and_142 ? (_eq_145 ? push_data_fragment_0_colour_2 : slots_0_fragment_0_colour_2) : slots_0_fragment_0_colour_2;
-  wire signed [35:0]  slots_0_fragment_0_s_next = _and_142 ? (_eq_145 ? push_data_fragment_0_s : slots_0_fragment_0_s) : slots_0_fragment_0_s;
-  wire signed [35:0]  slots_0_fragment_0_t_next = _and_142 ? (_eq_145 ? push_data_fragment_0_t : slots_0_fragment_0_t) : slots_0_fragment_0_t;
-  wire        [24:0]  slots_0_fragment_0_q_next = _and_142 ? (_eq_145 ? push_data_fragment_0_q : slots_0_fragment_0_q) : slots_0_fragment_0_q;
-  wire        [23:0]  slots_0_fragment_0_depth_next = _and_142 ? (_eq_145 ? push_data_fragment_0_depth : slots_0_fragment_0_depth) : slots_0_fragment_0_depth;
-  wire                slots_0_textured_next = _and_142 ? (_eq_145 ? push_data_textured : slots_0_textured) : slots_0_textured;
-  wire        [18:0]  slots_0_texture_base_next = _and_142 ? (_eq_145 ? push_data_texture_base : slots_0_texture_base) : slots_0_texture_base;
-  wire        [3:0]   slots_0_texture_log2_width_next = _and_142 ? (_eq_145 ? push_data_texture_log2_width : slots_0_texture_log2_width) : slots_0_texture_log2_width;
-  wire        [3:0]   slots_0_texture_log2_height_next = _and_142 ? (_eq_145 ? push_data_texture_log2_height : slots_0_texture_log2_height) : slots_0_texture_log2_height;
-  wire                slots_0_texture_clamp_u_next = _and_142 ? (_eq_145 ? push_data_texture_clamp_u : slots_0_texture_clamp_u) : slots_0_texture_clamp_u;
-  wire                slots_0_texture_clamp_v_next = _and_142 ? (_eq_145 ? push_data_texture_clamp_v : slots_0_texture_clamp_v) : slots_0_texture_clamp_v;
-  wire                slots_0_texture_bilinear_next = _and_142 ? (_eq_145 ? push_data_texture_bilinear : slots_0_texture_bilinear) : slots_0_texture_bilinear;
-  wire        [17:0]  slots_1_word_next = _and_142 ? (_eq_161 ? push_data_word : slots_1_word) : slots_1_word;
-  wire        [7:0]   slots_1_fragment_0_colour_0_next = _and_142 ? (_eq_161 ? push_data_fragment_0_colour_0 : slots_1_fragment_0_colour_0) : slots_1_fragment_0_colour_0;
-  wire        [7:0]   slots_1_fragment_0_colour_1_next = _and_142 ? (_eq_161 ? push_data_fragment_0_colour_1 : slots_1_fragment_0_colour_1) : slots_1_fragment_0_colour_1;
-  wire        [7:0]   slots_1_fragment_0_colour_2_next = _and_142 ? (_eq_161 ? push_data_fragment_0_colour_2 : slots_1_fragment_0_colour_2) : slots_1_fragment_0_colour_2;
-  wire signed [35:0]  slots_1_fragment_0_s_next = _and_142 ? (_eq_161 ? push_data_fragment_0_s : slots_1_fragment_0_s) : slots_1_fragment_0_s;
-  wire signed [35:0]  slots_1_fragment_0_t_next = _and_142 ? (_eq_161 ? push_data_fragment_0_t : slots_1_fragment_0_t) : slots_1_fragment_0_t;
-  wire        [24:0]  slots_1_fragment_0_q_next = _and_142 ? (_eq_161 ? push_data_fragment_0_q : slots_1_fragment_0_q) : slots_1_fragment_0_q;
-  wire        [23:0]  slots_1_fragment_0_depth_next = _and_142 ? (_eq_161 ? push_data_fragment_0_depth : slots_1_fragment_0_depth) : slots_1_fragment_0_depth;
-  wire                slots_1_textured_next = _and_142 ? (_eq_161 ? push_data_textured : slots_1_textured) : slots_1_textured;
-  wire        [18:0]  slots_1_texture_base_next = _and_142 ? (_eq_161 ? push_data_texture_base : slots_1_texture_base) : slots_1_texture_base;
-  wire        [3:0]   slots_1_texture_log2_width_next = _and_142 ? (_eq_161 ? push_data_texture_log2_width : slots_1_texture_log2_width) : slots_1_texture_log2_width;
-  wire        [3:0]   slots_1_texture_log2_height_next = _and_142 ? (_eq_161 ? push_data_texture_log2_height : slots_1_texture_log2_height) : slots_1_texture_log2_height;
-  wire                slots_1_texture_clamp_u_next = _and_142 ? (_eq_161 ? push_data_texture_clamp_u : slots_1_texture_clamp_u) : slots_1_texture_clamp_u;
-  wire                slots_1_texture_clamp_v_next = _and_142 ? (_eq_161 ? push_data_texture_clamp_v : slots_1_texture_clamp_v) : slots_1_texture_clamp_v;
-  wire                slots_1_texture_bilinear_next = _and_142 ? (_eq_161 ? push_data_texture_bilinear : slots_1_texture_bilinear) : slots_1_texture_bilinear;
-  wire        [17:0]  slots_2_word_next = _and_142 ? (_eq_177 ? push_data_word : slots_2_word) : slots_2_word;
-  wire        [7:0]   slots_2_fragment_0_colour_0_next = _and_142 ? (_eq_177 ? push_data_fragment_0_colour_0 : slots_2_fragment_0_colour_0) : slots_2_fragment_0_colour_0;
-  wire        [7:0]   slots_2_fragment_0_colour_1_next = _and_142 ? (_eq_177 ? push_data_fragment_0_colour_1 : slots_2_fragment_0_colour_1) : slots_2_fragment_0_colour_1;
-  wire        [7:0]   slots_2_fragment_0_colour_2_next = _and_142 ? (_eq_177 ? push_data_fragment_0_colour_2 : slots_2_fragment_0_colour_2) : slots_2_fragment_0_colour_2;
-  wire signed [35:0]  slots_2_fragment_0_s_next = _and_142 ? (_eq_177 ? push_data_fragment_0_s : slots_2_fragment_0_s) : slots_2_fragment_0_s;
-  wire signed [35:0]  slots_2_fragment_0_t_next = _and_142 ? (_eq_177 ? push_data_fragment_0_t : slots_2_fragment_0_t) : slots_2_fragment_0_t;
-  wire        [24:0]  slots_2_fragment_0_q_next = _and_142 ? (_eq_177 ? push_data_fragment_0_q : slots_2_fragment_0_q) : slots_2_fragment_0_q;
-  wire        [23:0]  slots_2_fragment_0_depth_next = _and_142 ? (_eq_177 ? push_data_fragment_0_depth : slots_2_fragment_0_depth) : slots_2_fragment_0_depth;
-  wire                slots_2_textured_next = _and_142 ? (_eq_177 ? push_data_textured : slots_2_textured) : slots_2_textured;
-  wire        [18:0]  slots_2_texture_base_next = _and_142 ? (_eq_177 ? push_data_texture_base : slots_2_texture_base) : slots_2_texture_base;
-  wire        [3:0]   slots_2_texture_log2_width_next = _and_142 ? (_eq_177 ? push_data_texture_log2_width : slots_2_texture_log2_width) : slots_2_texture_log2_width;
-  wire        [3:0]   slots_2_texture_log2_height_next = _and_142 ? (_eq_177 ? push_data_texture_log2_height : slots_2_texture_log2_height) : slots_2_texture_log2_height;
-  wire                slots_2_texture_clamp_u_next = _and_142 ? (_eq_177 ? push_data_texture_clamp_u : slots_2_texture_clamp_u) : slots_2_texture_clamp_u;
-  wire                slots_2_texture_clamp_v_next = _and_142 ? (_eq_177 ? push_data_texture_clamp_v : slots_2_texture_clamp_v) : slots_2_texture_clamp_v;
-  wire                slots_2_texture_bilinear_next = _and_142 ? (_eq_177 ? push_data_texture_bilinear : slots_2_texture_bilinear) : slots_2_texture_bilinear;
-  wire        [17:0]  slots_3_word_next = _and_142 ? (_eq_193 ? push_data_word : slots_3_word) : slots_3_word;
-  wire        [7:0]   slots_3_fragment_0_colour_0_next = _and_142 ? (_eq_193 ? push_data_fragment_0_colour_0 : slots_3_fragment_0_colour_0) : slots_3_fragment_0_colour_0;
-  wire        [7:0]   slots_3_fragment_0_colour_1_next = _and_142 ? (_eq_193 ? push_data_fragment_0_colour_1 : slots_3_fragment_0_colour_1) : slots_3_fragment_0_colour_1;
-  wire        [7:0]   slots_3_fragment_0_colour_2_next = _and_142 ? (_eq_193 ? push_data_fragment_0_colour_2 : slots_3_fragment_0_colour_2) : slots_3_fragment_0_colour_2;
-  wire signed [35:0]  slots_3_fragment_0_s_next = _and_142 ? (_eq_193 ? push_data_fragment_0_s : slots_3_fragment_0_s) : slots_3_fragment_0_s;
-  wire signed [35:0]  slots_3_fragment_0_t_next = _and_142 ? (_eq_193 ? push_data_fragment_0_t : slots_3_fragment_0_t) : slots_3_fragment_0_t;
-  wire        [24:0]  slots_3_fragment_0_q_next = _and_142 ? (_eq_193 ? push_data_fragment_0_q : slots_3_fragment_0_q) : slots_3_fragment_0_q;
-  wire        [23:0]  slots_3_fragment_0_depth_next = _and_142 ? (_eq_193 ? push_data_fragment_0_depth : slots_3_fragment_0_depth) : slots_3_fragment_0_depth;
-  wire                slots_3_textured_next = _and_142 ? (_eq_193 ? push_data_textured : slots_3_textured) : slots_3_textured;
-  wire        [18:0]  slots_3_texture_base_next = _and_142 ? (_eq_193 ? push_data_texture_base : slots_3_texture_base) : slots_3_texture_base;
-  wire        [3:0]   slots_3_texture_log2_width_next = _and_142 ? (_eq_193 ? push_data_texture_log2_width : slots_3_texture_log2_width) : slots_3_texture_log2_width;
-  wire        [3:0]   slots_3_texture_log2_height_next = _and_142 ? (_eq_193 ? push_data_texture_log2_height : slots_3_texture_log2_height) : slots_3_texture_log2_height;
-  wire                slots_3_texture_clamp_u_next = _and_142 ? (_eq_193 ? push_data_texture_clamp_u : slots_3_texture_clamp_u) : slots_3_texture_clamp_u;
-  wire                slots_3_texture_clamp_v_next = _and_142 ? (_eq_193 ? push_data_texture_clamp_v : slots_3_texture_clamp_v) : slots_3_texture_clamp_v;
-  wire                slots_3_texture_bilinear_next = _and_142 ? (_eq_193 ? push_data_texture_bilinear : slots_3_texture_bilinear) : slots_3_texture_bilinear;
-  wire        [3:0]   _add_271 = {1'b0, tail} + 4'd1;
-  wire        [2:0]   tail_next = _and_142 ? _add_271[2:0] : tail;
-  wire        [3:0]   _add_276 = {1'b0, head} + 4'd1;
-  wire        [2:0]   head_next = (_not_88 & pop_ready) ? _add_276[2:0] : head;
+  wire signed [3:0]   _sub_91 = {1'b0, tail} - {1'b0, head};
+  wire                _eq_95 = _sub_91[2:0] == 3'd0;
+  wire                _lt_97 = _sub_91[2:0] < 3'd4;
+  wire                _not_98 = ~_eq_95;
+  wire                _eq_101 = head[1:0] == 2'd1;
+  wire                _eq_121 = head[1:0] == 2'd2;
+  wire                _eq_140 = head[1:0] == 2'd3;
+  wire                _and_158 = push_valid & _lt_97;
+  wire                _eq_161 = tail[1:0] == 2'd0;
+  wire                _eq_179 = tail[1:0] == 2'd1;
+  wire                _eq_197 = tail[1:0] == 2'd2;
+  wire                _eq_215 = tail[1:0] == 2'd3;
+  wire        [17:0]  slots_0_word_next = _and_158 ? (_eq_161 ? push_data_word : slots_0_word) : slots_0_word;
+  wire        [7:0]   slots_0_fragment_0_colour_0_next = _and_158 ? (_eq_161 ? push_data_fragment_0_colour_0 : slots_0_fragment_0_colour_0) : slots_0_fragment_0_colour_0;
+  wire        [7:0]   slots_0_fragment_0_colour_1_next = _and_158 ? (_eq_161 ? push_data_fragment_0_colour_1 : slots_0_fragment_0_colour_1) : slots_0_fragment_0_colour_1;
+  wire        [7:0]   slots_0_fragment_0_colour_2_next = _and_158 ? (_eq_161 ? push_data_fragment_0_colour_2 : slots_0_fragment_0_colour_2) : slots_0_fragment_0_colour_2;
+  wire signed [35:0]  slots_0_fragment_0_s_next = _and_158 ? (_eq_161 ? push_data_fragment_0_s : slots_0_fragment_0_s) : slots_0_fragment_0_s;
+  wire signed [35:0]  slots_0_fragment_0_t_next = _and_158 ? (_eq_161 ? push_data_fragment_0_t : slots_0_fragment_0_t) : slots_0_fragment_0_t;
+  wire        [24:0]  slots_0_fragment_0_q_next = _and_158 ? (_eq_161 ? push_data_fragment_0_q : slots_0_fragment_0_q) : slots_0_fragment_0_q;
+  wire        [23:0]  slots_0_fragment_0_depth_next = _and_158 ? (_eq_161 ? push_data_fragment_0_depth : slots_0_fragment_0_depth) : slots_0_fragment_0_depth;
+  wire                slots_0_textured_next = _and_158 ? (_eq_161 ? push_data_textured : slots_0_textured) : slots_0_textured;
+  wire        [18:0]  slots_0_texture_base_next = _and_158 ? (_eq_161 ? push_data_texture_base : slots_0_texture_base) : slots_0_texture_base;
+  wire        [3:0]   slots_0_texture_log2_width_next = _and_158 ? (_eq_161 ? push_data_texture_log2_width : slots_0_texture_log2_width) : slots_0_texture_log2_width;
+  wire        [3:0]   slots_0_texture_log2_height_next = _and_158 ? (_eq_161 ? push_data_texture_log2_height : slots_0_texture_log2_height) : slots_0_texture_log2_height;
+  wire                slots_0_texture_clamp_u_next = _and_158 ? (_eq_161 ? push_data_texture_clamp_u : slots_0_texture_clamp_u) : slots_0_texture_clamp_u;
+  wire                slots_0_texture_clamp_v_next = _and_158 ? (_eq_161 ? push_data_texture_clamp_v : slots_0_texture_clamp_v) : slots_0_texture_clamp_v;
+  wire                slots_0_texture_bilinear_next = _and_158 ? (_eq_161 ? push_data_texture_bilinear : slots_0_texture_bilinear) : slots_0_texture_bilinear;
+  wire                slots_0_texture_border_u_next = _and_158 ? (_eq_161 ? push_data_texture_border_u : slots_0_texture_border_u) : slots_0_texture_border_u;
+  wire                slots_0_texture_border_v_next = _and_158 ? (_eq_161 ? push_data_texture_border_v : slots_0_texture_border_v) : slots_0_texture_border_v;
+  wire        [17:0]  slots_1_word_next = _and_158 ? (_eq_179 ? push_data_word : slots_1_word) : slots_1_word;
+  wire        [7:0]   slots_1_fragment_0_colour_0_next = _and_158 ? (_eq_179 ? push_data_fragment_0_colour_0 : slots_1_fragment_0_colour_0) : slots_1_fragment_0_colour_0;
+  wire        [7:0]   slots_1_fragment_0_colour_1_next = _and_158 ? (_eq_179 ? push_data_fragment_0_colour_1 : slots_1_fragment_0_colour_1) : slots_1_fragment_0_colour_1;
+  wire        [7:0]   slots_1_fragment_0_colour_2_next = _and_158 ? (_eq_179 ? push_data_fragment_0_colour_2 : slots_1_fragment_0_colour_2) : slots_1_fragment_0_colour_2;
+  wire signed [35:0]  slots_1_fragment_0_s_next = _and_158 ? (_eq_179 ? push_data_fragment_0_s : slots_1_fragment_0_s) : slots_1_fragment_0_s;
+  wire signed [35:0]  slots_1_fragment_0_t_next = _and_158 ? (_eq_179 ? push_data_fragment_0_t : slots_1_fragment_0_t) : slots_1_fragment_0_t;
+  wire        [24:0]  slots_1_fragment_0_q_next = _and_158 ? (_eq_179 ? push_data_fragment_0_q : slots_1_fragment_0_q) : slots_1_fragment_0_q;
+  wire        [23:0]  slots_1_fragment_0_depth_next = _and_158 ? (_eq_179 ? push_data_fragment_0_depth : slots_1_fragment_0_depth) : slots_1_fragment_0_depth;
+  wire                slots_1_textured_next = _and_158 ? (_eq_179 ? push_data_textured : slots_1_textured) : slots_1_textured;
+  wire        [18:0]  slots_1_texture_base_next = _and_158 ? (_eq_179 ? push_data_texture_base : slots_1_texture_base) : slots_1_texture_base;
+  wire        [3:0]   slots_1_texture_log2_width_next = _and_158 ? (_eq_179 ? push_data_texture_log2_width : slots_1_texture_log2_width) : slots_1_texture_log2_width;
+  wire        [3:0]   slots_1_texture_log2_height_next = _and_158 ? (_eq_179 ? push_data_texture_log2_height : slots_1_texture_log2_height) : slots_1_texture_log2_height;
+  wire                slots_1_texture_clamp_u_next = _and_158 ? (_eq_179 ? push_data_texture_clamp_u : slots_1_texture_clamp_u) : slots_1_texture_clamp_u;
+  wire                slots_1_texture_clamp_v_next = _and_158 ? (_eq_179 ? push_data_texture_clamp_v : slots_1_texture_clamp_v) : slots_1_texture_clamp_v;
+  wire                slots_1_texture_bilinear_next = _and_158 ? (_eq_179 ? push_data_texture_bilinear : slots_1_texture_bilinear) : slots_1_texture_bilinear;
+  wire                slots_1_texture_border_u_next = _and_158 ? (_eq_179 ? push_data_texture_border_u : slots_1_texture_border_u) : slots_1_texture_border_u;
+  wire                slots_1_texture_border_v_next = _and_158 ? (_eq_179 ? push_data_texture_border_v : slots_1_texture_border_v) : slots_1_texture_border_v;
+  wire        [17:0]  slots_2_word_next = _and_158 ? (_eq_197 ? push_data_word : slots_2_word) : slots_2_word;
+  wire        [7:0]   slots_2_fragment_0_colour_0_next = _and_158 ? (_eq_197 ? push_data_fragment_0_colour_0 : slots_2_fragment_0_colour_0) : slots_2_fragment_0_colour_0;
+  wire        [7:0]   slots_2_fragment_0_colour_1_next = _and_158 ? (_eq_197 ? push_data_fragment_0_colour_1 : slots_2_fragment_0_colour_1) : slots_2_fragment_0_colour_1;
+  wire        [7:0]   slots_2_fragment_0_colour_2_next = _and_158 ? (_eq_197 ? push_data_fragment_0_colour_2 : slots_2_fragment_0_colour_2) : slots_2_fragment_0_colour_2;
+  wire signed [35:0]  slots_2_fragment_0_s_next = _and_158 ? (_eq_197 ? push_data_fragment_0_s : slots_2_fragment_0_s) : slots_2_fragment_0_s;
+  wire signed [35:0]  slots_2_fragment_0_t_next = _and_158 ? (_eq_197 ? push_data_fragment_0_t : slots_2_fragment_0_t) : slots_2_fragment_0_t;
+  wire        [24:0]  slots_2_fragment_0_q_next = _and_158 ? (_eq_197 ? push_data_fragment_0_q : slots_2_fragment_0_q) : slots_2_fragment_0_q;
+  wire        [23:0]  slots_2_fragment_0_depth_next = _and_158 ? (_eq_197 ? push_data_fragment_0_depth : slots_2_fragment_0_depth) : slots_2_fragment_0_depth;
+  wire                slots_2_textured_next = _and_158 ? (_eq_197 ? push_data_textured : slots_2_textured) : slots_2_textured;
+  wire        [18:0]  slots_2_texture_base_next = _and_158 ? (_eq_197 ? push_data_texture_base : slots_2_texture_base) : slots_2_texture_base;
+  wire        [3:0]   slots_2_texture_log2_width_next = _and_158 ? (_eq_197 ? push_data_texture_log2_width : slots_2_texture_log2_width) : slots_2_texture_log2_width;
+  wire        [3:0]   slots_2_texture_log2_height_next = _and_158 ? (_eq_197 ? push_data_texture_log2_height : slots_2_texture_log2_height) : slots_2_texture_log2_height;
+  wire                slots_2_texture_clamp_u_next = _and_158 ? (_eq_197 ? push_data_texture_clamp_u : slots_2_texture_clamp_u) : slots_2_texture_clamp_u;
+  wire                slots_2_texture_clamp_v_next = _and_158 ? (_eq_197 ? push_data_texture_clamp_v : slots_2_texture_clamp_v) : slots_2_texture_clamp_v;
+  wire                slots_2_texture_bilinear_next = _and_158 ? (_eq_197 ? push_data_texture_bilinear : slots_2_texture_bilinear) : slots_2_texture_bilinear;
+  wire                slots_2_texture_border_u_next = _and_158 ? (_eq_197 ? push_data_texture_border_u : slots_2_texture_border_u) : slots_2_texture_border_u;
+  wire                slots_2_texture_border_v_next = _and_158 ? (_eq_197 ? push_data_texture_border_v : slots_2_texture_border_v) : slots_2_texture_border_v;
+  wire        [17:0]  slots_3_word_next = _and_158 ? (_eq_215 ? push_data_word : slots_3_word) : slots_3_word;
+  wire        [7:0]   slots_3_fragment_0_colour_0_next = _and_158 ? (_eq_215 ? push_data_fragment_0_colour_0 : slots_3_fragment_0_colour_0) : slots_3_fragment_0_colour_0;
+  wire        [7:0]   slots_3_fragment_0_colour_1_next = _and_158 ? (_eq_215 ? push_data_fragment_0_colour_1 : slots_3_fragment_0_colour_1) : slots_3_fragment_0_colour_1;
+  wire        [7:0]   slots_3_fragment_0_colour_2_next = _and_158 ? (_eq_215 ? push_data_fragment_0_colour_2 : slots_3_fragment_0_colour_2) : slots_3_fragment_0_colour_2;
+  wire signed [35:0]  slots_3_fragment_0_s_next = _and_158 ? (_eq_215 ? push_data_fragment_0_s : slots_3_fragment_0_s) : slots_3_fragment_0_s;
+  wire signed [35:0]  slots_3_fragment_0_t_next = _and_158 ? (_eq_215 ? push_data_fragment_0_t : slots_3_fragment_0_t) : slots_3_fragment_0_t;
+  wire        [24:0]  slots_3_fragment_0_q_next = _and_158 ? (_eq_215 ? push_data_fragment_0_q : slots_3_fragment_0_q) : slots_3_fragment_0_q;
+  wire        [23:0]  slots_3_fragment_0_depth_next = _and_158 ? (_eq_215 ? push_data_fragment_0_depth : slots_3_fragment_0_depth) : slots_3_fragment_0_depth;
+  wire                slots_3_textured_next = _and_158 ? (_eq_215 ? push_data_textured : slots_3_textured) : slots_3_textured;
+  wire        [18:0]  slots_3_texture_base_next = _and_158 ? (_eq_215 ? push_data_texture_base : slots_3_texture_base) : slots_3_texture_base;
+  wire        [3:0]   slots_3_texture_log2_width_next = _and_158 ? (_eq_215 ? push_data_texture_log2_width : slots_3_texture_log2_width) : slots_3_texture_log2_width;
+  wire        [3:0]   slots_3_texture_log2_height_next = _and_158 ? (_eq_215 ? push_data_texture_log2_height : slots_3_texture_log2_height) : slots_3_texture_log2_height;
+  wire                slots_3_texture_clamp_u_next = _and_158 ? (_eq_215 ? push_data_texture_clamp_u : slots_3_texture_clamp_u) : slots_3_texture_clamp_u;
+  wire                slots_3_texture_clamp_v_next = _and_158 ? (_eq_215 ? push_data_texture_clamp_v : slots_3_texture_clamp_v) : slots_3_texture_clamp_v;
+  wire                slots_3_texture_bilinear_next = _and_158 ? (_eq_215 ? push_data_texture_bilinear : slots_3_texture_bilinear) : slots_3_texture_bilinear;
+  wire                slots_3_texture_border_u_next = _and_158 ? (_eq_215 ? push_data_texture_border_u : slots_3_texture_border_u) : slots_3_texture_border_u;
+  wire                slots_3_texture_border_v_next = _and_158 ? (_eq_215 ? push_data_texture_border_v : slots_3_texture_border_v) : slots_3_texture_border_v;
+  wire        [3:0]   _add_303 = {1'b0, tail} + 4'd1;
+  wire        [2:0]   tail_next = _and_158 ? _add_303[2:0] : tail;
+  wire        [3:0]   _add_308 = {1'b0, head} + 4'd1;
+  wire        [2:0]   head_next = (_not_98 & pop_ready) ? _add_308[2:0] : head;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -247,6 +271,8 @@ module colour_pair_fifo_gv32_d4 (
       slots_0_texture_clamp_u <= 1'd0;
       slots_0_texture_clamp_v <= 1'd0;
       slots_0_texture_bilinear <= 1'd0;
+      slots_0_texture_border_u <= 1'd0;
+      slots_0_texture_border_v <= 1'd0;
       slots_1_word <= 18'd0;
       slots_1_fragment_0_colour_0 <= 8'd0;
       slots_1_fragment_0_colour_1 <= 8'd0;
@@ -262,6 +288,8 @@ module colour_pair_fifo_gv32_d4 (
       slots_1_texture_clamp_u <= 1'd0;
       slots_1_texture_clamp_v <= 1'd0;
       slots_1_texture_bilinear <= 1'd0;
+      slots_1_texture_border_u <= 1'd0;
+      slots_1_texture_border_v <= 1'd0;
       slots_2_word <= 18'd0;
       slots_2_fragment_0_colour_0 <= 8'd0;
       slots_2_fragment_0_colour_1 <= 8'd0;
@@ -277,6 +305,8 @@ module colour_pair_fifo_gv32_d4 (
       slots_2_texture_clamp_u <= 1'd0;
       slots_2_texture_clamp_v <= 1'd0;
       slots_2_texture_bilinear <= 1'd0;
+      slots_2_texture_border_u <= 1'd0;
+      slots_2_texture_border_v <= 1'd0;
       slots_3_word <= 18'd0;
       slots_3_fragment_0_colour_0 <= 8'd0;
       slots_3_fragment_0_colour_1 <= 8'd0;
@@ -292,6 +322,8 @@ module colour_pair_fifo_gv32_d4 (
       slots_3_texture_clamp_u <= 1'd0;
       slots_3_texture_clamp_v <= 1'd0;
       slots_3_texture_bilinear <= 1'd0;
+      slots_3_texture_border_u <= 1'd0;
+      slots_3_texture_border_v <= 1'd0;
       head <= 3'd0;
       tail <= 3'd0;
     end else begin
@@ -310,6 +342,8 @@ module colour_pair_fifo_gv32_d4 (
       slots_0_texture_clamp_u <= slots_0_texture_clamp_u_next;
       slots_0_texture_clamp_v <= slots_0_texture_clamp_v_next;
       slots_0_texture_bilinear <= slots_0_texture_bilinear_next;
+      slots_0_texture_border_u <= slots_0_texture_border_u_next;
+      slots_0_texture_border_v <= slots_0_texture_border_v_next;
       slots_1_word <= slots_1_word_next;
       slots_1_fragment_0_colour_0 <= slots_1_fragment_0_colour_0_next;
       slots_1_fragment_0_colour_1 <= slots_1_fragment_0_colour_1_next;
@@ -325,6 +359,8 @@ module colour_pair_fifo_gv32_d4 (
       slots_1_texture_clamp_u <= slots_1_texture_clamp_u_next;
       slots_1_texture_clamp_v <= slots_1_texture_clamp_v_next;
       slots_1_texture_bilinear <= slots_1_texture_bilinear_next;
+      slots_1_texture_border_u <= slots_1_texture_border_u_next;
+      slots_1_texture_border_v <= slots_1_texture_border_v_next;
       slots_2_word <= slots_2_word_next;
       slots_2_fragment_0_colour_0 <= slots_2_fragment_0_colour_0_next;
       slots_2_fragment_0_colour_1 <= slots_2_fragment_0_colour_1_next;
@@ -340,6 +376,8 @@ module colour_pair_fifo_gv32_d4 (
       slots_2_texture_clamp_u <= slots_2_texture_clamp_u_next;
       slots_2_texture_clamp_v <= slots_2_texture_clamp_v_next;
       slots_2_texture_bilinear <= slots_2_texture_bilinear_next;
+      slots_2_texture_border_u <= slots_2_texture_border_u_next;
+      slots_2_texture_border_v <= slots_2_texture_border_v_next;
       slots_3_word <= slots_3_word_next;
       slots_3_fragment_0_colour_0 <= slots_3_fragment_0_colour_0_next;
       slots_3_fragment_0_colour_1 <= slots_3_fragment_0_colour_1_next;
@@ -355,32 +393,36 @@ module colour_pair_fifo_gv32_d4 (
       slots_3_texture_clamp_u <= slots_3_texture_clamp_u_next;
       slots_3_texture_clamp_v <= slots_3_texture_clamp_v_next;
       slots_3_texture_bilinear <= slots_3_texture_bilinear_next;
+      slots_3_texture_border_u <= slots_3_texture_border_u_next;
+      slots_3_texture_border_v <= slots_3_texture_border_v_next;
       head <= head_next;
       tail <= tail_next;
     end
   end
 
-  assign push_ready = _lt_87;
-  assign pop_valid = _not_88;
-  assign pop_data_word = _eq_126 ? slots_3_word : (_eq_109 ? slots_2_word : (_eq_91 ? slots_1_word : slots_0_word));
-  assign pop_data_fragment_0_colour_0 = _eq_126 ? slots_3_fragment_0_colour_0 : (_eq_109 ? slots_2_fragment_0_colour_0 : (_eq_91 ? slots_1_fragment_0_colour_0 : slots_0_fragment_0_colour_0));
-  assign pop_data_fragment_0_colour_1 = _eq_126 ? slots_3_fragment_0_colour_1 : (_eq_109 ? slots_2_fragment_0_colour_1 : (_eq_91 ? slots_1_fragment_0_colour_1 : slots_0_fragment_0_colour_1));
-  assign pop_data_fragment_0_colour_2 = _eq_126 ? slots_3_fragment_0_colour_2 : (_eq_109 ? slots_2_fragment_0_colour_2 : (_eq_91 ? slots_1_fragment_0_colour_2 : slots_0_fragment_0_colour_2));
-  assign pop_data_fragment_0_s = _eq_126 ? slots_3_fragment_0_s : (_eq_109 ? slots_2_fragment_0_s : (_eq_91 ? slots_1_fragment_0_s : slots_0_fragment_0_s));
-  assign pop_data_fragment_0_t = _eq_126 ? slots_3_fragment_0_t : (_eq_109 ? slots_2_fragment_0_t : (_eq_91 ? slots_1_fragment_0_t : slots_0_fragment_0_t));
-  assign pop_data_fragment_0_q = _eq_126 ? slots_3_fragment_0_q : (_eq_109 ? slots_2_fragment_0_q : (_eq_91 ? slots_1_fragment_0_q : slots_0_fragment_0_q));
-  assign pop_data_fragment_0_depth = _eq_126 ? slots_3_fragment_0_depth : (_eq_109 ? slots_2_fragment_0_depth : (_eq_91 ? slots_1_fragment_0_depth : slots_0_fragment_0_depth));
-  assign pop_data_textured = _eq_126 ? slots_3_textured : (_eq_109 ? slots_2_textured : (_eq_91 ? slots_1_textured : slots_0_textured));
-  assign pop_data_texture_base = _eq_126 ? slots_3_texture_base : (_eq_109 ? slots_2_texture_base : (_eq_91 ? slots_1_texture_base : slots_0_texture_base));
-  assign pop_data_texture_log2_width = _eq_126 ? slots_3_texture_log2_width : (_eq_109 ? slots_2_texture_log2_width : (_eq_91 ? slots_1_texture_log2_width : slots_0_texture_log2_width));
-  assign pop_data_texture_log2_height = _eq_126 ? slots_3_texture_log2_height : (_eq_109 ? slots_2_texture_log2_height : (_eq_91 ? slots_1_texture_log2_height : slots_0_texture_log2_height));
-  assign pop_data_texture_clamp_u = _eq_126 ? slots_3_texture_clamp_u : (_eq_109 ? slots_2_texture_clamp_u : (_eq_91 ? slots_1_texture_clamp_u : slots_0_texture_clamp_u));
-  assign pop_data_texture_clamp_v = _eq_126 ? slots_3_texture_clamp_v : (_eq_109 ? slots_2_texture_clamp_v : (_eq_91 ? slots_1_texture_clamp_v : slots_0_texture_clamp_v));
-  assign pop_data_texture_bilinear = _eq_126 ? slots_3_texture_bilinear : (_eq_109 ? slots_2_texture_bilinear : (_eq_91 ? slots_1_texture_bilinear : slots_0_texture_bilinear));
-  assign empty = _eq_85;
+  assign push_ready = _lt_97;
+  assign pop_valid = _not_98;
+  assign pop_data_word = _eq_140 ? slots_3_word : (_eq_121 ? slots_2_word : (_eq_101 ? slots_1_word : slots_0_word));
+  assign pop_data_fragment_0_colour_0 = _eq_140 ? slots_3_fragment_0_colour_0 : (_eq_121 ? slots_2_fragment_0_colour_0 : (_eq_101 ? slots_1_fragment_0_colour_0 : slots_0_fragment_0_colour_0));
+  assign pop_data_fragment_0_colour_1 = _eq_140 ? slots_3_fragment_0_colour_1 : (_eq_121 ? slots_2_fragment_0_colour_1 : (_eq_101 ? slots_1_fragment_0_colour_1 : slots_0_fragment_0_colour_1));
+  assign pop_data_fragment_0_colour_2 = _eq_140 ? slots_3_fragment_0_colour_2 : (_eq_121 ? slots_2_fragment_0_colour_2 : (_eq_101 ? slots_1_fragment_0_colour_2 : slots_0_fragment_0_colour_2));
+  assign pop_data_fragment_0_s = _eq_140 ? slots_3_fragment_0_s : (_eq_121 ? slots_2_fragment_0_s : (_eq_101 ? slots_1_fragment_0_s : slots_0_fragment_0_s));
+  assign pop_data_fragment_0_t = _eq_140 ? slots_3_fragment_0_t : (_eq_121 ? slots_2_fragment_0_t : (_eq_101 ? slots_1_fragment_0_t : slots_0_fragment_0_t));
+  assign pop_data_fragment_0_q = _eq_140 ? slots_3_fragment_0_q : (_eq_121 ? slots_2_fragment_0_q : (_eq_101 ? slots_1_fragment_0_q : slots_0_fragment_0_q));
+  assign pop_data_fragment_0_depth = _eq_140 ? slots_3_fragment_0_depth : (_eq_121 ? slots_2_fragment_0_depth : (_eq_101 ? slots_1_fragment_0_depth : slots_0_fragment_0_depth));
+  assign pop_data_textured = _eq_140 ? slots_3_textured : (_eq_121 ? slots_2_textured : (_eq_101 ? slots_1_textured : slots_0_textured));
+  assign pop_data_texture_base = _eq_140 ? slots_3_texture_base : (_eq_121 ? slots_2_texture_base : (_eq_101 ? slots_1_texture_base : slots_0_texture_base));
+  assign pop_data_texture_log2_width = _eq_140 ? slots_3_texture_log2_width : (_eq_121 ? slots_2_texture_log2_width : (_eq_101 ? slots_1_texture_log2_width : slots_0_texture_log2_width));
+  assign pop_data_texture_log2_height = _eq_140 ? slots_3_texture_log2_height : (_eq_121 ? slots_2_texture_log2_height : (_eq_101 ? slots_1_texture_log2_height : slots_0_texture_log2_height));
+  assign pop_data_texture_clamp_u = _eq_140 ? slots_3_texture_clamp_u : (_eq_121 ? slots_2_texture_clamp_u : (_eq_101 ? slots_1_texture_clamp_u : slots_0_texture_clamp_u));
+  assign pop_data_texture_clamp_v = _eq_140 ? slots_3_texture_clamp_v : (_eq_121 ? slots_2_texture_clamp_v : (_eq_101 ? slots_1_texture_clamp_v : slots_0_texture_clamp_v));
+  assign pop_data_texture_bilinear = _eq_140 ? slots_3_texture_bilinear : (_eq_121 ? slots_2_texture_bilinear : (_eq_101 ? slots_1_texture_bilinear : slots_0_texture_bilinear));
+  assign pop_data_texture_border_u = _eq_140 ? slots_3_texture_border_u : (_eq_121 ? slots_2_texture_border_u : (_eq_101 ? slots_1_texture_border_u : slots_0_texture_border_u));
+  assign pop_data_texture_border_v = _eq_140 ? slots_3_texture_border_v : (_eq_121 ? slots_2_texture_border_v : (_eq_101 ? slots_1_texture_border_v : slots_0_texture_border_v));
+  assign empty = _eq_95;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _sub_81[3], _add_271[3], _add_276[3], 1'b0};
+  wire _unused = &{1'b0, _sub_91[3], _add_303[3], _add_308[3], 1'b0};
 
 endmodule
 

@@ -31,6 +31,8 @@
 //   input  push_data_texture_clamp_u      uint<1> U1.0
 //   input  push_data_texture_clamp_v      uint<1> U1.0
 //   input  push_data_texture_bilinear     uint<1> U1.0
+//   input  push_data_texture_border_u     uint<1> U1.0
+//   input  push_data_texture_border_v     uint<1> U1.0
 //   input  pop_ready                      uint<1> U1.0
 //   output push_ready                     uint<1> U1.0
 //   output pop_valid                      uint<1> U1.0
@@ -56,9 +58,11 @@
 //   output pop_data_texture_clamp_u       uint<1> U1.0
 //   output pop_data_texture_clamp_v       uint<1> U1.0
 //   output pop_data_texture_bilinear      uint<1> U1.0
+//   output pop_data_texture_border_u      uint<1> U1.0
+//   output pop_data_texture_border_v      uint<1> U1.0
 //   output empty                          uint<1> U1.0
 //
-// State: 1294 register bits.
+// State: 1302 register bits.
 // ==============================================================================
 `default_nettype none
 
@@ -88,6 +92,8 @@ module colour_pair_fifo_gv_d4 (
   input  wire                push_data_texture_clamp_u,
   input  wire                push_data_texture_clamp_v,
   input  wire                push_data_texture_bilinear,
+  input  wire                push_data_texture_border_u,
+  input  wire                push_data_texture_border_v,
   input  wire                pop_ready,
   output wire                push_ready,
   output wire                pop_valid,
@@ -113,6 +119,8 @@ module colour_pair_fifo_gv_d4 (
   output wire                pop_data_texture_clamp_u,
   output wire                pop_data_texture_clamp_v,
   output wire                pop_data_texture_bilinear,
+  output wire                pop_data_texture_border_u,
+  output wire                pop_data_texture_border_v,
   output wire                empty
 );
 
@@ -139,6 +147,8 @@ module colour_pair_fifo_gv_d4 (
   reg                 slots_0_texture_clamp_u;
   reg                 slots_0_texture_clamp_v;
   reg                 slots_0_texture_bilinear;
+  reg                 slots_0_texture_border_u;
+  reg                 slots_0_texture_border_v;
   reg         [16:0]  slots_1_word;
   reg         [7:0]   slots_1_fragment_0_colour_0;
   reg         [7:0]   slots_1_fragment_0_colour_1;
@@ -161,6 +171,8 @@ module colour_pair_fifo_gv_d4 (
   reg                 slots_1_texture_clamp_u;
   reg                 slots_1_texture_clamp_v;
   reg                 slots_1_texture_bilinear;
+  reg                 slots_1_texture_border_u;
+  reg                 slots_1_texture_border_v;
   reg         [16:0]  slots_2_word;
   reg         [7:0]   slots_2_fragment_0_colour_0;
   reg         [7:0]   slots_2_fragment_0_colour_1;
@@ -183,6 +195,8 @@ module colour_pair_fifo_gv_d4 (
   reg                 slots_2_texture_clamp_u;
   reg                 slots_2_texture_clamp_v;
   reg                 slots_2_texture_bilinear;
+  reg                 slots_2_texture_border_u;
+  reg                 slots_2_texture_border_v;
   reg         [16:0]  slots_3_word;
   reg         [7:0]   slots_3_fragment_0_colour_0;
   reg         [7:0]   slots_3_fragment_0_colour_1;
@@ -205,114 +219,124 @@ module colour_pair_fifo_gv_d4 (
   reg                 slots_3_texture_clamp_u;
   reg                 slots_3_texture_clamp_v;
   reg                 slots_3_texture_bilinear;
+  reg                 slots_3_texture_border_u;
+  reg                 slots_3_texture_border_v;
   reg         [2:0]   head;
   reg         [2:0]   tail;
 
   // ---- combinational logic ----
-  wire signed [3:0]   _sub_116 = {1'b0, tail} - {1'b0, head};
-  wire                _eq_120 = _sub_116[2:0] == 3'd0;
-  wire                _lt_122 = _sub_116[2:0] < 3'd4;
-  wire                _not_123 = ~_eq_120;
-  wire                _eq_126 = head[1:0] == 2'd1;
-  wire                _eq_151 = head[1:0] == 2'd2;
-  wire                _eq_175 = head[1:0] == 2'd3;
-  wire                _and_198 = push_valid & _lt_122;
-  wire                _eq_201 = tail[1:0] == 2'd0;
-  wire                _eq_224 = tail[1:0] == 2'd1;
-  wire                _eq_247 = tail[1:0] == 2'd2;
-  wire                _eq_270 = tail[1:0] == 2'd3;
-  wire        [16:0]  slots_0_word_next = _and_198 ? (_eq_201 ? push_data_word : slots_0_word) : slots_0_word;
-  wire        [7:0]   slots_0_fragment_0_colour_0_next = _and_198 ? (_eq_201 ? push_data_fragment_0_colour_0 : slots_0_fragment_0_colour_0) : slots_0_fragment_0_colour_0;
-  wire        [7:0]   slots_0_fragment_0_colour_1_next = _and_198 ? (_eq_201 ? push_data_fragment_0_colour_1 : slots_0_fragment_0_colour_1) : slots_0_fragment_0_colour_1;
-  wire        [7:0]   slots_0_fragment_0_colour_2_next = _and_198 ? (_eq_201 ? push_data_fragment_0_colour_2 : slots_0_fragment_0_colour_2) : slots_0_fragment_0_colour_2;
-  wire signed [35:0]  slots_0_fragment_0_s_next = _and_198 ? (_eq_201 ? push_data_fragment_0_s : slots_0_fragment_0_s) : slots_0_fragment_0_s;
-  wire signed [35:0]  slots_0_fragment_0_t_next = _and_198 ? (_eq_201 ? push_data_fragment_0_t : slots_0_fragment_0_t) : slots_0_fragment_0_t;
-  wire        [24:0]  slots_0_fragment_0_q_next = _and_198 ? (_eq_201 ? push_data_fragment_0_q : slots_0_fragment_0_q) : slots_0_fragment_0_q;
-  wire        [15:0]  slots_0_fragment_0_depth_next = _and_198 ? (_eq_201 ? push_data_fragment_0_depth : slots_0_fragment_0_depth) : slots_0_fragment_0_depth;
-  wire        [7:0]   slots_0_fragment_1_colour_0_next = _and_198 ? (_eq_201 ? push_data_fragment_1_colour_0 : slots_0_fragment_1_colour_0) : slots_0_fragment_1_colour_0;
-  wire        [7:0]   slots_0_fragment_1_colour_1_next = _and_198 ? (_eq_201 ? push_data_fragment_1_colour_1 : slots_0_fragment_1_colour_1) : slots_0_fragment_1_colour_1;
-  wire        [7:0]   slots_0_fragment_1_colour_2_next = _and_198 ? (_eq_201 ? push_data_fragment_1_colour_2 : slots_0_fragment_1_colour_2) : slots_0_fragment_1_colour_2;
-  wire signed [35:0]  slots_0_fragment_1_s_next = _and_198 ? (_eq_201 ? push_data_fragment_1_s : slots_0_fragment_1_s) : slots_0_fragment_1_s;
-  wire signed [35:0]  slots_0_fragment_1_t_next = _and_198 ? (_eq_201 ? push_data_fragment_1_t : slots_0_fragment_1_t) : slots_0_fragment_1_t;
-  wire        [24:0]  slots_0_fragment_1_q_next = _and_198 ? (_eq_201 ? push_data_fragment_1_q : slots_0_fragment_1_q) : slots_0_fragment_1_q;
-  wire        [15:0]  slots_0_fragment_1_depth_next = _and_198 ? (_eq_201 ? push_data_fragment_1_depth : slots_0_fragment_1_depth) : slots_0_fragment_1_depth;
-  wire                slots_0_textured_next = _and_198 ? (_eq_201 ? push_data_textured : slots_0_textured) : slots_0_textured;
-  wire        [18:0]  slots_0_texture_base_next = _and_198 ? (_eq_201 ? push_data_texture_base : slots_0_texture_base) : slots_0_texture_base;
-  wire        [3:0]   slots_0_texture_log2_width_next = _and_198 ? (_eq_201 ? push_data_texture_log2_width : slots_0_texture_log2_width) : slots_0_texture_log2_width;
-  wire        [3:0]   slots_0_texture_log2_height_next = _and_198 ? (_eq_201 ? push_data_texture_log2_height : slots_0_texture_log2_height) : slots_0_texture_log2_height;
-  wire                slots_0_texture_clamp_u_next = _and_198 ? (_eq_201 ? push_data_texture_clamp_u : slots_0_texture_clamp_u) : slots_0_texture_clamp_u;
-  wire                slots_0_texture_clamp_v_next = _and_198 ? (_eq_201 ? push_data_texture_clamp_v : slots_0_texture_clamp_v) : slots_0_texture_clamp_v;
-  wire                slots_0_texture_bilinear_next = _and_198 ? (_eq_201 ? push_data_texture_bilinear : slots_0_texture_bilinear) : slots_0_texture_bilinear;
-  wire        [16:0]  slots_1_word_next = _and_198 ? (_eq_224 ? push_data_word : slots_1_word) : slots_1_word;
-  wire        [7:0]   slots_1_fragment_0_colour_0_next = _and_198 ? (_eq_224 ? push_data_fragment_0_colour_0 : slots_1_fragment_0_colour_0) : slots_1_fragment_0_colour_0;
-  wire        [7:0]   slots_1_fragment_0_colour_1_next = _and_198 ? (_eq_224 ? push_data_fragment_0_colour_1 : slots_1_fragment_0_colour_1) : slots_1_fragment_0_colour_1;
-  wire        [7:0]   slots_1_fragment_0_colour_2_next = _and_198 ? (_eq_224 ? push_data_fragment_0_colour_2 : slots_1_fragment_0_colour_2) : slots_1_fragment_0_colour_2;
-  wire signed [35:0]  slots_1_fragment_0_s_next = _and_198 ? (_eq_224 ? push_data_fragment_0_s : slots_1_fragment_0_s) : slots_1_fragment_0_s;
-  wire signed [35:0]  slots_1_fragment_0_t_next = _and_198 ? (_eq_224 ? push_data_fragment_0_t : slots_1_fragment_0_t) : slots_1_fragment_0_t;
-  wire        [24:0]  slots_1_fragment_0_q_next = _and_198 ? (_eq_224 ? push_data_fragment_0_q : slots_1_fragment_0_q) : slots_1_fragment_0_q;
-  wire        [15:0]  slots_1_fragment_0_depth_next = _and_198 ? (_eq_224 ? push_data_fragment_0_depth : slots_1_fragment_0_depth) : slots_1_fragment_0_depth;
-  wire        [7:0]   slots_1_fragment_1_colour_0_next = _and_198 ? (_eq_224 ? push_data_fragment_1_colour_0 : slots_1_fragment_1_colour_0) : slots_1_fragment_1_colour_0;
-  wire        [7:0]   slots_1_fragment_1_colour_1_next = _and_198 ? (_eq_224 ? push_data_fragment_1_colour_1 : slots_1_fragment_1_colour_1) : slots_1_fragment_1_colour_1;
-  wire        [7:0]   slots_1_fragment_1_colour_2_next = _and_198 ? (_eq_224 ? push_data_fragment_1_colour_2 : slots_1_fragment_1_colour_2) : slots_1_fragment_1_colour_2;
-  wire signed [35:0]  slots_1_fragment_1_s_next = _and_198 ? (_eq_224 ? push_data_fragment_1_s : slots_1_fragment_1_s) : slots_1_fragment_1_s;
-  wire signed [35:0]  slots_1_fragment_1_t_next = _and_198 ? (_eq_224 ? push_data_fragment_1_t : slots_1_fragment_1_t) : slots_1_fragment_1_t;
-  wire        [24:0]  slots_1_fragment_1_q_next = _and_198 ? (_eq_224 ? push_data_fragment_1_q : slots_1_fragment_1_q) : slots_1_fragment_1_q;
-  wire        [15:0]  slots_1_fragment_1_depth_next = _and_198 ? (_eq_224 ? push_data_fragment_1_depth : slots_1_fragment_1_depth) : slots_1_fragment_1_depth;
-  wire                slots_1_textured_next = _and_198 ? (_eq_224 ? push_data_textured : slots_1_textured) : slots_1_textured;
-  wire        [18:0]  slots_1_texture_base_next = _and_198 ? (_eq_224 ? push_data_texture_base : slots_1_texture_base) : slots_1_texture_base;
-  wire        [3:0]   slots_1_texture_log2_width_next = _and_198 ? (_eq_224 ? push_data_texture_log2_width : slots_1_texture_log2_width) : slots_1_texture_log2_width;
-  wire        [3:0]   slots_1_texture_log2_height_next = _and_198 ? (_eq_224 ? push_data_texture_log2_height : slots_1_texture_log2_height) : slots_1_texture_log2_height;
-  wire                slots_1_texture_clamp_u_next = _and_198 ? (_eq_224 ? push_data_texture_clamp_u : slots_1_texture_clamp_u) : slots_1_texture_clamp_u;
-  wire                slots_1_texture_clamp_v_next = _and_198 ? (_eq_224 ? push_data_texture_clamp_v : slots_1_texture_clamp_v) : slots_1_texture_clamp_v;
-  wire                slots_1_texture_bilinear_next = _and_198 ? (_eq_224 ? push_data_texture_bilinear : slots_1_texture_bilinear) : slots_1_texture_bilinear;
-  wire        [16:0]  slots_2_word_next = _and_198 ? (_eq_247 ? push_data_word : slots_2_word) : slots_2_word;
-  wire        [7:0]   slots_2_fragment_0_colour_0_next = _and_198 ? (_eq_247 ? push_data_fragment_0_colour_0 : slots_2_fragment_0_colour_0) : slots_2_fragment_0_colour_0;
-  wire        [7:0]   slots_2_fragment_0_colour_1_next = _and_198 ? (_eq_247 ? push_data_fragment_0_colour_1 : slots_2_fragment_0_colour_1) : slots_2_fragment_0_colour_1;
-  wire        [7:0]   slots_2_fragment_0_colour_2_next = _and_198 ? (_eq_247 ? push_data_fragment_0_colour_2 : slots_2_fragment_0_colour_2) : slots_2_fragment_0_colour_2;
-  wire signed [35:0]  slots_2_fragment_0_s_next = _and_198 ? (_eq_247 ? push_data_fragment_0_s : slots_2_fragment_0_s) : slots_2_fragment_0_s;
-  wire signed [35:0]  slots_2_fragment_0_t_next = _and_198 ? (_eq_247 ? push_data_fragment_0_t : slots_2_fragment_0_t) : slots_2_fragment_0_t;
-  wire        [24:0]  slots_2_fragment_0_q_next = _and_198 ? (_eq_247 ? push_data_fragment_0_q : slots_2_fragment_0_q) : slots_2_fragment_0_q;
-  wire        [15:0]  slots_2_fragment_0_depth_next = _and_198 ? (_eq_247 ? push_data_fragment_0_depth : slots_2_fragment_0_depth) : slots_2_fragment_0_depth;
-  wire        [7:0]   slots_2_fragment_1_colour_0_next = _and_198 ? (_eq_247 ? push_data_fragment_1_colour_0 : slots_2_fragment_1_colour_0) : slots_2_fragment_1_colour_0;
-  wire        [7:0]   slots_2_fragment_1_colour_1_next = _and_198 ? (_eq_247 ? push_data_fragment_1_colour_1 : slots_2_fragment_1_colour_1) : slots_2_fragment_1_colour_1;
-  wire        [7:0]   slots_2_fragment_1_colour_2_next = _and_198 ? (_eq_247 ? push_data_fragment_1_colour_2 : slots_2_fragment_1_colour_2) : slots_2_fragment_1_colour_2;
-  wire signed [35:0]  slots_2_fragment_1_s_next = _and_198 ? (_eq_247 ? push_data_fragment_1_s : slots_2_fragment_1_s) : slots_2_fragment_1_s;
-  wire signed [35:0]  slots_2_fragment_1_t_next = _and_198 ? (_eq_247 ? push_data_fragment_1_t : slots_2_fragment_1_t) : slots_2_fragment_1_t;
-  wire        [24:0]  slots_2_fragment_1_q_next = _and_198 ? (_eq_247 ? push_data_fragment_1_q : slots_2_fragment_1_q) : slots_2_fragment_1_q;
-  wire        [15:0]  slots_2_fragment_1_depth_next = _and_198 ? (_eq_247 ? push_data_fragment_1_depth : slots_2_fragment_1_depth) : slots_2_fragment_1_depth;
-  wire                slots_2_textured_next = _and_198 ? (_eq_247 ? push_data_textured : slots_2_textured) : slots_2_textured;
-  wire        [18:0]  slots_2_texture_base_next = _and_198 ? (_eq_247 ? push_data_texture_base : slots_2_texture_base) : slots_2_texture_base;
-  wire        [3:0]   slots_2_texture_log2_width_next = _and_198 ? (_eq_247 ? push_data_texture_log2_width : slots_2_texture_log2_width) : slots_2_texture_log2_width;
-  wire        [3:0]   slots_2_texture_log2_height_next = _and_198 ? (_eq_247 ? push_data_texture_log2_height : slots_2_texture_log2_height) : slots_2_texture_log2_height;
-  wire                slots_2_texture_clamp_u_next = _and_198 ? (_eq_247 ? push_data_texture_clamp_u : slots_2_texture_clamp_u) : slots_2_texture_clamp_u;
-  wire                slots_2_texture_clamp_v_next = _and_198 ? (_eq_247 ? push_data_texture_clamp_v : slots_2_texture_clamp_v) : slots_2_texture_clamp_v;
-  wire                slots_2_texture_bilinear_next = _and_198 ? (_eq_247 ? push_data_texture_bilinear : slots_2_texture_bilinear) : slots_2_texture_bilinear;
-  wire        [16:0]  slots_3_word_next = _and_198 ? (_eq_270 ? push_data_word : slots_3_word) : slots_3_word;
-  wire        [7:0]   slots_3_fragment_0_colour_0_next = _and_198 ? (_eq_270 ? push_data_fragment_0_colour_0 : slots_3_fragment_0_colour_0) : slots_3_fragment_0_colour_0;
-  wire        [7:0]   slots_3_fragment_0_colour_1_next = _and_198 ? (_eq_270 ? push_data_fragment_0_colour_1 : slots_3_fragment_0_colour_1) : slots_3_fragment_0_colour_1;
-  wire        [7:0]   slots_3_fragment_0_colour_2_next = _and_198 ? (_eq_270 ? push_data_fragment_0_colour_2 : slots_3_fragment_0_colour_2) : slots_3_fragment_0_colour_2;
-  wire signed [35:0]  slots_3_fragment_0_s_next = _and_198 ? (_eq_270 ? push_data_fragment_0_s : slots_3_fragment_0_s) : slots_3_fragment_0_s;
-  wire signed [35:0]  slots_3_fragment_0_t_next = _and_198 ? (_eq_270 ? push_data_fragment_0_t : slots_3_fragment_0_t) : slots_3_fragment_0_t;
-  wire        [24:0]  slots_3_fragment_0_q_next = _and_198 ? (_eq_270 ? push_data_fragment_0_q : slots_3_fragment_0_q) : slots_3_fragment_0_q;
-  wire        [15:0]  slots_3_fragment_0_depth_next = _and_198 ? (_eq_270 ? push_data_fragment_0_depth : slots_3_fragment_0_depth) : slots_3_fragment_0_depth;
-  wire        [7:0]   slots_3_fragment_1_colour_0_next = _and_198 ? (_eq_270 ? push_data_fragment_1_colour_0 : slots_3_fragment_1_colour_0) : slots_3_fragment_1_colour_0;
-  wire        [7:0]   slots_3_fragment_1_colour_1_next = _and_198 ? (_eq_270 ? push_data_fragment_1_colour_1 : slots_3_fragment_1_colour_1) : slots_3_fragment_1_colour_1;
-  wire        [7:0]   slots_3_fragment_1_colour_2_next = _and_198 ? (_eq_270 ? push_data_fragment_1_colour_2 : slots_3_fragment_1_colour_2) : slots_3_fragment_1_colour_2;
-  wire signed [35:0]  slots_3_fragment_1_s_next = _and_198 ? (_eq_270 ? push_data_fragment_1_s : slots_3_fragment_1_s) : slots_3_fragment_1_s;
-  wire signed [35:0]  slots_3_fragment_1_t_next = _and_198 ? (_eq_270 ? push_data_fragment_1_t : slots_3_fragment_1_t) : slots_3_fragment_1_t;
-  wire        [24:0]  slots_3_fragment_1_q_next = _and_198 ? (_eq_270 ? push_data_fragment_1_q : slots_3_fragment_1_q) : slots_3_fragment_1_q;
-  wire        [15:0]  slots_3_fragment_1_depth_next = _and_198 ? (_eq_270 ? push_data_fragment_1_depth : slots_3_fragment_1_depth) : slots_3_fragment_1_depth;
-  wire                slots_3_textured_next = _and_198 ? (_eq_270 ? push_data_textured : slots_3_textured) : slots_3_textured;
-  wire        [18:0]  slots_3_texture_base_next = _and_198 ? (_eq_270 ? push_data_texture_base : slots_3_texture_base) : slots_3_texture_base;
-  wire        [3:0]   slots_3_texture_log2_width_next = _and_198 ? (_eq_270 ? push_data_texture_log2_width : slots_3_texture_log2_width) : slots_3_texture_log2_width;
-  wire        [3:0]   slots_3_texture_log2_height_next = _and_198 ? (_eq_270 ? push_data_texture_log2_height : slots_3_texture_log2_height) : slots_3_texture_log2_height;
-  wire                slots_3_texture_clamp_u_next = _and_198 ? (_eq_270 ? push_data_texture_clamp_u : slots_3_texture_clamp_u) : slots_3_texture_clamp_u;
-  wire                slots_3_texture_clamp_v_next = _and_198 ? (_eq_270 ? push_data_texture_clamp_v : slots_3_texture_clamp_v) : slots_3_texture_clamp_v;
-  wire                slots_3_texture_bilinear_next = _and_198 ? (_eq_270 ? push_data_texture_bilinear : slots_3_texture_bilinear) : slots_3_texture_bilinear;
-  wire        [3:0]   _add_383 = {1'b0, tail} + 4'd1;
-  wire        [2:0]   tail_next = _and_198 ? _add_383[2:0] : tail;
-  wire        [3:0]   _add_388 = {1'b0, head} + 4'd1;
-  wire        [2:0]   head_next = (_not_123 & pop_ready) ? _add_388[2:0] : head;
+  wire signed [3:0]   _sub_126 = {1'b0, tail} - {1'b0, head};
+  wire                _eq_130 = _sub_126[2:0] == 3'd0;
+  wire                _lt_132 = _sub_126[2:0] < 3'd4;
+  wire                _not_133 = ~_eq_130;
+  wire                _eq_136 = head[1:0] == 2'd1;
+  wire                _eq_163 = head[1:0] == 2'd2;
+  wire                _eq_189 = head[1:0] == 2'd3;
+  wire                _and_214 = push_valid & _lt_132;
+  wire                _eq_217 = tail[1:0] == 2'd0;
+  wire                _eq_242 = tail[1:0] == 2'd1;
+  wire                _eq_267 = tail[1:0] == 2'd2;
+  wire                _eq_292 = tail[1:0] == 2'd3;
+  wire        [16:0]  slots_0_word_next = _and_214 ? (_eq_217 ? push_data_word : slots_0_word) : slots_0_word;
+  wire        [7:0]   slots_0_fragment_0_colour_0_next = _and_214 ? (_eq_217 ? push_data_fragment_0_colour_0 : slots_0_fragment_0_colour_0) : slots_0_fragment_0_colour_0;
+  wire        [7:0]   slots_0_fragment_0_colour_1_next = _and_214 ? (_eq_217 ? push_data_fragment_0_colour_1 : slots_0_fragment_0_colour_1) : slots_0_fragment_0_colour_1;
+  wire        [7:0]   slots_0_fragment_0_colour_2_next = _and_214 ? (_eq_217 ? push_data_fragment_0_colour_2 : slots_0_fragment_0_colour_2) : slots_0_fragment_0_colour_2;
+  wire signed [35:0]  slots_0_fragment_0_s_next = _and_214 ? (_eq_217 ? push_data_fragment_0_s : slots_0_fragment_0_s) : slots_0_fragment_0_s;
+  wire signed [35:0]  slots_0_fragment_0_t_next = _and_214 ? (_eq_217 ? push_data_fragment_0_t : slots_0_fragment_0_t) : slots_0_fragment_0_t;
+  wire        [24:0]  slots_0_fragment_0_q_next = _and_214 ? (_eq_217 ? push_data_fragment_0_q : slots_0_fragment_0_q) : slots_0_fragment_0_q;
+  wire        [15:0]  slots_0_fragment_0_depth_next = _and_214 ? (_eq_217 ? push_data_fragment_0_depth : slots_0_fragment_0_depth) : slots_0_fragment_0_depth;
+  wire        [7:0]   slots_0_fragment_1_colour_0_next = _and_214 ? (_eq_217 ? push_data_fragment_1_colour_0 : slots_0_fragment_1_colour_0) : slots_0_fragment_1_colour_0;
+  wire        [7:0]   slots_0_fragment_1_colour_1_next = _and_214 ? (_eq_217 ? push_data_fragment_1_colour_1 : slots_0_fragment_1_colour_1) : slots_0_fragment_1_colour_1;
+  wire        [7:0]   slots_0_fragment_1_colour_2_next = _and_214 ? (_eq_217 ? push_data_fragment_1_colour_2 : slots_0_fragment_1_colour_2) : slots_0_fragment_1_colour_2;
+  wire signed [35:0]  slots_0_fragment_1_s_next = _and_214 ? (_eq_217 ? push_data_fragment_1_s : slots_0_fragment_1_s) : slots_0_fragment_1_s;
+  wire signed [35:0]  slots_0_fragment_1_t_next = _and_214 ? (_eq_217 ? push_data_fragment_1_t : slots_0_fragment_1_t) : slots_0_fragment_1_t;
+  wire        [24:0]  slots_0_fragment_1_q_next = _and_214 ? (_eq_217 ? push_data_fragment_1_q : slots_0_fragment_1_q) : slots_0_fragment_1_q;
+  wire        [15:0]  slots_0_fragment_1_depth_next = _and_214 ? (_eq_217 ? push_data_fragment_1_depth : slots_0_fragment_1_depth) : slots_0_fragment_1_depth;
+  wire                slots_0_textured_next = _and_214 ? (_eq_217 ? push_data_textured : slots_0_textured) : slots_0_textured;
+  wire        [18:0]  slots_0_texture_base_next = _and_214 ? (_eq_217 ? push_data_texture_base : slots_0_texture_base) : slots_0_texture_base;
+  wire        [3:0]   slots_0_texture_log2_width_next = _and_214 ? (_eq_217 ? push_data_texture_log2_width : slots_0_texture_log2_width) : slots_0_texture_log2_width;
+  wire        [3:0]   slots_0_texture_log2_height_next = _and_214 ? (_eq_217 ? push_data_texture_log2_height : slots_0_texture_log2_height) : slots_0_texture_log2_height;
+  wire                slots_0_texture_clamp_u_next = _and_214 ? (_eq_217 ? push_data_texture_clamp_u : slots_0_texture_clamp_u) : slots_0_texture_clamp_u;
+  wire                slots_0_texture_clamp_v_next = _and_214 ? (_eq_217 ? push_data_texture_clamp_v : slots_0_texture_clamp_v) : slots_0_texture_clamp_v;
+  wire                slots_0_texture_bilinear_next = _and_214 ? (_eq_217 ? push_data_texture_bilinear : slots_0_texture_bilinear) : slots_0_texture_bilinear;
+  wire                slots_0_texture_border_u_next = _and_214 ? (_eq_217 ? push_data_texture_border_u : slots_0_texture_border_u) : slots_0_texture_border_u;
+  wire                slots_0_texture_border_v_next = _and_214 ? (_eq_217 ? push_data_texture_border_v : slots_0_texture_border_v) : slots_0_texture_border_v;
+  wire        [16:0]  slots_1_word_next = _and_214 ? (_eq_242 ? push_data_word : slots_1_word) : slots_1_word;
+  wire        [7:0]   slots_1_fragment_0_colour_0_next = _and_214 ? (_eq_242 ? push_data_fragment_0_colour_0 : slots_1_fragment_0_colour_0) : slots_1_fragment_0_colour_0;
+  wire        [7:0]   slots_1_fragment_0_colour_1_next = _and_214 ? (_eq_242 ? push_data_fragment_0_colour_1 : slots_1_fragment_0_colour_1) : slots_1_fragment_0_colour_1;
+  wire        [7:0]   slots_1_fragment_0_colour_2_next = _and_214 ? (_eq_242 ? push_data_fragment_0_colour_2 : slots_1_fragment_0_colour_2) : slots_1_fragment_0_colour_2;
+  wire signed [35:0]  slots_1_fragment_0_s_next = _and_214 ? (_eq_242 ? push_data_fragment_0_s : slots_1_fragment_0_s) : slots_1_fragment_0_s;
+  wire signed [35:0]  slots_1_fragment_0_t_next = _and_214 ? (_eq_242 ? push_data_fragment_0_t : slots_1_fragment_0_t) : slots_1_fragment_0_t;
+  wire        [24:0]  slots_1_fragment_0_q_next = _and_214 ? (_eq_242 ? push_data_fragment_0_q : slots_1_fragment_0_q) : slots_1_fragment_0_q;
+  wire        [15:0]  slots_1_fragment_0_depth_next = _and_214 ? (_eq_242 ? push_data_fragment_0_depth : slots_1_fragment_0_depth) : slots_1_fragment_0_depth;
+  wire        [7:0]   slots_1_fragment_1_colour_0_next = _and_214 ? (_eq_242 ? push_data_fragment_1_colour_0 : slots_1_fragment_1_colour_0) : slots_1_fragment_1_colour_0;
+  wire        [7:0]   slots_1_fragment_1_colour_1_next = _and_214 ? (_eq_242 ? push_data_fragment_1_colour_1 : slots_1_fragment_1_colour_1) : slots_1_fragment_1_colour_1;
+  wire        [7:0]   slots_1_fragment_1_colour_2_next = _and_214 ? (_eq_242 ? push_data_fragment_1_colour_2 : slots_1_fragment_1_colour_2) : slots_1_fragment_1_colour_2;
+  wire signed [35:0]  slots_1_fragment_1_s_next = _and_214 ? (_eq_242 ? push_data_fragment_1_s : slots_1_fragment_1_s) : slots_1_fragment_1_s;
+  wire signed [35:0]  slots_1_fragment_1_t_next = _and_214 ? (_eq_242 ? push_data_fragment_1_t : slots_1_fragment_1_t) : slots_1_fragment_1_t;
+  wire        [24:0]  slots_1_fragment_1_q_next = _and_214 ? (_eq_242 ? push_data_fragment_1_q : slots_1_fragment_1_q) : slots_1_fragment_1_q;
+  wire        [15:0]  slots_1_fragment_1_depth_next = _and_214 ? (_eq_242 ? push_data_fragment_1_depth : slots_1_fragment_1_depth) : slots_1_fragment_1_depth;
+  wire                slots_1_textured_next = _and_214 ? (_eq_242 ? push_data_textured : slots_1_textured) : slots_1_textured;
+  wire        [18:0]  slots_1_texture_base_next = _and_214 ? (_eq_242 ? push_data_texture_base : slots_1_texture_base) : slots_1_texture_base;
+  wire        [3:0]   slots_1_texture_log2_width_next = _and_214 ? (_eq_242 ? push_data_texture_log2_width : slots_1_texture_log2_width) : slots_1_texture_log2_width;
+  wire        [3:0]   slots_1_texture_log2_height_next = _and_214 ? (_eq_242 ? push_data_texture_log2_height : slots_1_texture_log2_height) : slots_1_texture_log2_height;
+  wire                slots_1_texture_clamp_u_next = _and_214 ? (_eq_242 ? push_data_texture_clamp_u : slots_1_texture_clamp_u) : slots_1_texture_clamp_u;
+  wire                slots_1_texture_clamp_v_next = _and_214 ? (_eq_242 ? push_data_texture_clamp_v : slots_1_texture_clamp_v) : slots_1_texture_clamp_v;
+  wire                slots_1_texture_bilinear_next = _and_214 ? (_eq_242 ? push_data_texture_bilinear : slots_1_texture_bilinear) : slots_1_texture_bilinear;
+  wire                slots_1_texture_border_u_next = _and_214 ? (_eq_242 ? push_data_texture_border_u : slots_1_texture_border_u) : slots_1_texture_border_u;
+  wire                slots_1_texture_border_v_next = _and_214 ? (_eq_242 ? push_data_texture_border_v : slots_1_texture_border_v) : slots_1_texture_border_v;
+  wire        [16:0]  slots_2_word_next = _and_214 ? (_eq_267 ? push_data_word : slots_2_word) : slots_2_word;
+  wire        [7:0]   slots_2_fragment_0_colour_0_next = _and_214 ? (_eq_267 ? push_data_fragment_0_colour_0 : slots_2_fragment_0_colour_0) : slots_2_fragment_0_colour_0;
+  wire        [7:0]   slots_2_fragment_0_colour_1_next = _and_214 ? (_eq_267 ? push_data_fragment_0_colour_1 : slots_2_fragment_0_colour_1) : slots_2_fragment_0_colour_1;
+  wire        [7:0]   slots_2_fragment_0_colour_2_next = _and_214 ? (_eq_267 ? push_data_fragment_0_colour_2 : slots_2_fragment_0_colour_2) : slots_2_fragment_0_colour_2;
+  wire signed [35:0]  slots_2_fragment_0_s_next = _and_214 ? (_eq_267 ? push_data_fragment_0_s : slots_2_fragment_0_s) : slots_2_fragment_0_s;
+  wire signed [35:0]  slots_2_fragment_0_t_next = _and_214 ? (_eq_267 ? push_data_fragment_0_t : slots_2_fragment_0_t) : slots_2_fragment_0_t;
+  wire        [24:0]  slots_2_fragment_0_q_next = _and_214 ? (_eq_267 ? push_data_fragment_0_q : slots_2_fragment_0_q) : slots_2_fragment_0_q;
+  wire        [15:0]  slots_2_fragment_0_depth_next = _and_214 ? (_eq_267 ? push_data_fragment_0_depth : slots_2_fragment_0_depth) : slots_2_fragment_0_depth;
+  wire        [7:0]   slots_2_fragment_1_colour_0_next = _and_214 ? (_eq_267 ? push_data_fragment_1_colour_0 : slots_2_fragment_1_colour_0) : slots_2_fragment_1_colour_0;
+  wire        [7:0]   slots_2_fragment_1_colour_1_next = _and_214 ? (_eq_267 ? push_data_fragment_1_colour_1 : slots_2_fragment_1_colour_1) : slots_2_fragment_1_colour_1;
+  wire        [7:0]   slots_2_fragment_1_colour_2_next = _and_214 ? (_eq_267 ? push_data_fragment_1_colour_2 : slots_2_fragment_1_colour_2) : slots_2_fragment_1_colour_2;
+  wire signed [35:0]  slots_2_fragment_1_s_next = _and_214 ? (_eq_267 ? push_data_fragment_1_s : slots_2_fragment_1_s) : slots_2_fragment_1_s;
+  wire signed [35:0]  slots_2_fragment_1_t_next = _and_214 ? (_eq_267 ? push_data_fragment_1_t : slots_2_fragment_1_t) : slots_2_fragment_1_t;
+  wire        [24:0]  slots_2_fragment_1_q_next = _and_214 ? (_eq_267 ? push_data_fragment_1_q : slots_2_fragment_1_q) : slots_2_fragment_1_q;
+  wire        [15:0]  slots_2_fragment_1_depth_next = _and_214 ? (_eq_267 ? push_data_fragment_1_depth : slots_2_fragment_1_depth) : slots_2_fragment_1_depth;
+  wire                slots_2_textured_next = _and_214 ? (_eq_267 ? push_data_textured : slots_2_textured) : slots_2_textured;
+  wire        [18:0]  slots_2_texture_base_next = _and_214 ? (_eq_267 ? push_data_texture_base : slots_2_texture_base) : slots_2_texture_base;
+  wire        [3:0]   slots_2_texture_log2_width_next = _and_214 ? (_eq_267 ? push_data_texture_log2_width : slots_2_texture_log2_width) : slots_2_texture_log2_width;
+  wire        [3:0]   slots_2_texture_log2_height_next = _and_214 ? (_eq_267 ? push_data_texture_log2_height : slots_2_texture_log2_height) : slots_2_texture_log2_height;
+  wire                slots_2_texture_clamp_u_next = _and_214 ? (_eq_267 ? push_data_texture_clamp_u : slots_2_texture_clamp_u) : slots_2_texture_clamp_u;
+  wire                slots_2_texture_clamp_v_next = _and_214 ? (_eq_267 ? push_data_texture_clamp_v : slots_2_texture_clamp_v) : slots_2_texture_clamp_v;
+  wire                slots_2_texture_bilinear_next = _and_214 ? (_eq_267 ? push_data_texture_bilinear : slots_2_texture_bilinear) : slots_2_texture_bilinear;
+  wire                slots_2_texture_border_u_next = _and_214 ? (_eq_267 ? push_data_texture_border_u : slots_2_texture_border_u) : slots_2_texture_border_u;
+  wire                slots_2_texture_border_v_next = _and_214 ? (_eq_267 ? push_data_texture_border_v : slots_2_texture_border_v) : slots_2_texture_border_v;
+  wire        [16:0]  slots_3_word_next = _and_214 ? (_eq_292 ? push_data_word : slots_3_word) : slots_3_word;
+  wire        [7:0]   slots_3_fragment_0_colour_0_next = _and_214 ? (_eq_292 ? push_data_fragment_0_colour_0 : slots_3_fragment_0_colour_0) : slots_3_fragment_0_colour_0;
+  wire        [7:0]   slots_3_fragment_0_colour_1_next = _and_214 ? (_eq_292 ? push_data_fragment_0_colour_1 : slots_3_fragment_0_colour_1) : slots_3_fragment_0_colour_1;
+  wire        [7:0]   slots_3_fragment_0_colour_2_next = _and_214 ? (_eq_292 ? push_data_fragment_0_colour_2 : slots_3_fragment_0_colour_2) : slots_3_fragment_0_colour_2;
+  wire signed [35:0]  slots_3_fragment_0_s_next = _and_214 ? (_eq_292 ? push_data_fragment_0_s : slots_3_fragment_0_s) : slots_3_fragment_0_s;
+  wire signed [35:0]  slots_3_fragment_0_t_next = _and_214 ? (_eq_292 ? push_data_fragment_0_t : slots_3_fragment_0_t) : slots_3_fragment_0_t;
+  wire        [24:0]  slots_3_fragment_0_q_next = _and_214 ? (_eq_292 ? push_data_fragment_0_q : slots_3_fragment_0_q) : slots_3_fragment_0_q;
+  wire        [15:0]  slots_3_fragment_0_depth_next = _and_214 ? (_eq_292 ? push_data_fragment_0_depth : slots_3_fragment_0_depth) : slots_3_fragment_0_depth;
+  wire        [7:0]   slots_3_fragment_1_colour_0_next = _and_214 ? (_eq_292 ? push_data_fragment_1_colour_0 : slots_3_fragment_1_colour_0) : slots_3_fragment_1_colour_0;
+  wire        [7:0]   slots_3_fragment_1_colour_1_next = _and_214 ? (_eq_292 ? push_data_fragment_1_colour_1 : slots_3_fragment_1_colour_1) : slots_3_fragment_1_colour_1;
+  wire        [7:0]   slots_3_fragment_1_colour_2_next = _and_214 ? (_eq_292 ? push_data_fragment_1_colour_2 : slots_3_fragment_1_colour_2) : slots_3_fragment_1_colour_2;
+  wire signed [35:0]  slots_3_fragment_1_s_next = _and_214 ? (_eq_292 ? push_data_fragment_1_s : slots_3_fragment_1_s) : slots_3_fragment_1_s;
+  wire signed [35:0]  slots_3_fragment_1_t_next = _and_214 ? (_eq_292 ? push_data_fragment_1_t : slots_3_fragment_1_t) : slots_3_fragment_1_t;
+  wire        [24:0]  slots_3_fragment_1_q_next = _and_214 ? (_eq_292 ? push_data_fragment_1_q : slots_3_fragment_1_q) : slots_3_fragment_1_q;
+  wire        [15:0]  slots_3_fragment_1_depth_next = _and_214 ? (_eq_292 ? push_data_fragment_1_depth : slots_3_fragment_1_depth) : slots_3_fragment_1_depth;
+  wire                slots_3_textured_next = _and_214 ? (_eq_292 ? push_data_textured : slots_3_textured) : slots_3_textured;
+  wire        [18:0]  slots_3_texture_base_next = _and_214 ? (_eq_292 ? push_data_texture_base : slots_3_texture_base) : slots_3_texture_base;
+  wire        [3:0]   slots_3_texture_log2_width_next = _and_214 ? (_eq_292 ? push_data_texture_log2_width : slots_3_texture_log2_width) : slots_3_texture_log2_width;
+  wire        [3:0]   slots_3_texture_log2_height_next = _and_214 ? (_eq_292 ? push_data_texture_log2_height : slots_3_texture_log2_height) : slots_3_texture_log2_height;
+  wire                slots_3_texture_clamp_u_next = _and_214 ? (_eq_292 ? push_data_texture_clamp_u : slots_3_texture_clamp_u) : slots_3_texture_clamp_u;
+  wire                slots_3_texture_clamp_v_next = _and_214 ? (_eq_292 ? push_data_texture_clamp_v : slots_3_texture_clamp_v) : slots_3_texture_clamp_v;
+  wire                slots_3_texture_bilinear_next = _and_214 ? (_eq_292 ? push_data_texture_bilinear : slots_3_texture_bilinear) : slots_3_texture_bilinear;
+  wire                slots_3_texture_border_u_next = _and_214 ? (_eq_292 ? push_data_texture_border_u : slots_3_texture_border_u) : slots_3_texture_border_u;
+  wire                slots_3_texture_border_v_next = _and_214 ? (_eq_292 ? push_data_texture_border_v : slots_3_texture_border_v) : slots_3_texture_border_v;
+  wire        [3:0]   _add_415 = {1'b0, tail} + 4'd1;
+  wire        [2:0]   tail_next = _and_214 ? _add_415[2:0] : tail;
+  wire        [3:0]   _add_420 = {1'b0, head} + 4'd1;
+  wire        [2:0]   head_next = (_not_133 & pop_ready) ? _add_420[2:0] : head;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -338,6 +362,8 @@ module colour_pair_fifo_gv_d4 (
       slots_0_texture_clamp_u <= 1'd0;
       slots_0_texture_clamp_v <= 1'd0;
       slots_0_texture_bilinear <= 1'd0;
+      slots_0_texture_border_u <= 1'd0;
+      slots_0_texture_border_v <= 1'd0;
       slots_1_word <= 17'd0;
       slots_1_fragment_0_colour_0 <= 8'd0;
       slots_1_fragment_0_colour_1 <= 8'd0;
@@ -360,6 +386,8 @@ module colour_pair_fifo_gv_d4 (
       slots_1_texture_clamp_u <= 1'd0;
       slots_1_texture_clamp_v <= 1'd0;
       slots_1_texture_bilinear <= 1'd0;
+      slots_1_texture_border_u <= 1'd0;
+      slots_1_texture_border_v <= 1'd0;
       slots_2_word <= 17'd0;
       slots_2_fragment_0_colour_0 <= 8'd0;
       slots_2_fragment_0_colour_1 <= 8'd0;
@@ -382,6 +410,8 @@ module colour_pair_fifo_gv_d4 (
       slots_2_texture_clamp_u <= 1'd0;
       slots_2_texture_clamp_v <= 1'd0;
       slots_2_texture_bilinear <= 1'd0;
+      slots_2_texture_border_u <= 1'd0;
+      slots_2_texture_border_v <= 1'd0;
       slots_3_word <= 17'd0;
       slots_3_fragment_0_colour_0 <= 8'd0;
       slots_3_fragment_0_colour_1 <= 8'd0;
@@ -404,6 +434,8 @@ module colour_pair_fifo_gv_d4 (
       slots_3_texture_clamp_u <= 1'd0;
       slots_3_texture_clamp_v <= 1'd0;
       slots_3_texture_bilinear <= 1'd0;
+      slots_3_texture_border_u <= 1'd0;
+      slots_3_texture_border_v <= 1'd0;
       head <= 3'd0;
       tail <= 3'd0;
     end else begin
@@ -429,6 +461,8 @@ module colour_pair_fifo_gv_d4 (
       slots_0_texture_clamp_u <= slots_0_texture_clamp_u_next;
       slots_0_texture_clamp_v <= slots_0_texture_clamp_v_next;
       slots_0_texture_bilinear <= slots_0_texture_bilinear_next;
+      slots_0_texture_border_u <= slots_0_texture_border_u_next;
+      slots_0_texture_border_v <= slots_0_texture_border_v_next;
       slots_1_word <= slots_1_word_next;
       slots_1_fragment_0_colour_0 <= slots_1_fragment_0_colour_0_next;
       slots_1_fragment_0_colour_1 <= slots_1_fragment_0_colour_1_next;
@@ -451,6 +485,8 @@ module colour_pair_fifo_gv_d4 (
       slots_1_texture_clamp_u <= slots_1_texture_clamp_u_next;
       slots_1_texture_clamp_v <= slots_1_texture_clamp_v_next;
       slots_1_texture_bilinear <= slots_1_texture_bilinear_next;
+      slots_1_texture_border_u <= slots_1_texture_border_u_next;
+      slots_1_texture_border_v <= slots_1_texture_border_v_next;
       slots_2_word <= slots_2_word_next;
       slots_2_fragment_0_colour_0 <= slots_2_fragment_0_colour_0_next;
       slots_2_fragment_0_colour_1 <= slots_2_fragment_0_colour_1_next;
@@ -473,6 +509,8 @@ module colour_pair_fifo_gv_d4 (
       slots_2_texture_clamp_u <= slots_2_texture_clamp_u_next;
       slots_2_texture_clamp_v <= slots_2_texture_clamp_v_next;
       slots_2_texture_bilinear <= slots_2_texture_bilinear_next;
+      slots_2_texture_border_u <= slots_2_texture_border_u_next;
+      slots_2_texture_border_v <= slots_2_texture_border_v_next;
       slots_3_word <= slots_3_word_next;
       slots_3_fragment_0_colour_0 <= slots_3_fragment_0_colour_0_next;
       slots_3_fragment_0_colour_1 <= slots_3_fragment_0_colour_1_next;
@@ -495,39 +533,43 @@ module colour_pair_fifo_gv_d4 (
       slots_3_texture_clamp_u <= slots_3_texture_clamp_u_next;
       slots_3_texture_clamp_v <= slots_3_texture_clamp_v_next;
       slots_3_texture_bilinear <= slots_3_texture_bilinear_next;
+      slots_3_texture_border_u <= slots_3_texture_border_u_next;
+      slots_3_texture_border_v <= slots_3_texture_border_v_next;
       head <= head_next;
       tail <= tail_next;
     end
   end
 
-  assign push_ready = _lt_122;
-  assign pop_valid = _not_123;
-  assign pop_data_word = _eq_175 ? slots_3_word : (_eq_151 ? slots_2_word : (_eq_126 ? slots_1_word : slots_0_word));
-  assign pop_data_fragment_0_colour_0 = _eq_175 ? slots_3_fragment_0_colour_0 : (_eq_151 ? slots_2_fragment_0_colour_0 : (_eq_126 ? slots_1_fragment_0_colour_0 : slots_0_fragment_0_colour_0));
-  assign pop_data_fragment_0_colour_1 = _eq_175 ? slots_3_fragment_0_colour_1 : (_eq_151 ? slots_2_fragment_0_colour_1 : (_eq_126 ? slots_1_fragment_0_colour_1 : slots_0_fragment_0_colour_1));
-  assign pop_data_fragment_0_colour_2 = _eq_175 ? slots_3_fragment_0_colour_2 : (_eq_151 ? slots_2_fragment_0_colour_2 : (_eq_126 ? slots_1_fragment_0_colour_2 : slots_0_fragment_0_colour_2));
-  assign pop_data_fragment_0_s = _eq_175 ? slots_3_fragment_0_s : (_eq_151 ? slots_2_fragment_0_s : (_eq_126 ? slots_1_fragment_0_s : slots_0_fragment_0_s));
-  assign pop_data_fragment_0_t = _eq_175 ? slots_3_fragment_0_t : (_eq_151 ? slots_2_fragment_0_t : (_eq_126 ? slots_1_fragment_0_t : slots_0_fragment_0_t));
-  assign pop_data_fragment_0_q = _eq_175 ? slots_3_fragment_0_q : (_eq_151 ? slots_2_fragment_0_q : (_eq_126 ? slots_1_fragment_0_q : slots_0_fragment_0_q));
-  assign pop_data_fragment_0_depth = _eq_175 ? slots_3_fragment_0_depth : (_eq_151 ? slots_2_fragment_0_depth : (_eq_126 ? slots_1_fragment_0_depth : slots_0_fragment_0_depth));
-  assign pop_data_fragment_1_colour_0 = _eq_175 ? slots_3_fragment_1_colour_0 : (_eq_151 ? slots_2_fragment_1_colour_0 : (_eq_126 ? slots_1_fragment_1_colour_0 : slots_0_fragment_1_colour_0));
-  assign pop_data_fragment_1_colour_1 = _eq_175 ? slots_3_fragment_1_colour_1 : (_eq_151 ? slots_2_fragment_1_colour_1 : (_eq_126 ? slots_1_fragment_1_colour_1 : slots_0_fragment_1_colour_1));
-  assign pop_data_fragment_1_colour_2 = _eq_175 ? slots_3_fragment_1_colour_2 : (_eq_151 ? slots_2_fragment_1_colour_2 : (_eq_126 ? slots_1_fragment_1_colour_2 : slots_0_fragment_1_colour_2));
-  assign pop_data_fragment_1_s = _eq_175 ? slots_3_fragment_1_s : (_eq_151 ? slots_2_fragment_1_s : (_eq_126 ? slots_1_fragment_1_s : slots_0_fragment_1_s));
-  assign pop_data_fragment_1_t = _eq_175 ? slots_3_fragment_1_t : (_eq_151 ? slots_2_fragment_1_t : (_eq_126 ? slots_1_fragment_1_t : slots_0_fragment_1_t));
-  assign pop_data_fragment_1_q = _eq_175 ? slots_3_fragment_1_q : (_eq_151 ? slots_2_fragment_1_q : (_eq_126 ? slots_1_fragment_1_q : slots_0_fragment_1_q));
-  assign pop_data_fragment_1_depth = _eq_175 ? slots_3_fragment_1_depth : (_eq_151 ? slots_2_fragment_1_depth : (_eq_126 ? slots_1_fragment_1_depth : slots_0_fragment_1_depth));
-  assign pop_data_textured = _eq_175 ? slots_3_textured : (_eq_151 ? slots_2_textured : (_eq_126 ? slots_1_textured : slots_0_textured));
-  assign pop_data_texture_base = _eq_175 ? slots_3_texture_base : (_eq_151 ? slots_2_texture_base : (_eq_126 ? slots_1_texture_base : slots_0_texture_base));
-  assign pop_data_texture_log2_width = _eq_175 ? slots_3_texture_log2_width : (_eq_151 ? slots_2_texture_log2_width : (_eq_126 ? slots_1_texture_log2_width : slots_0_texture_log2_width));
-  assign pop_data_texture_log2_height = _eq_175 ? slots_3_texture_log2_height : (_eq_151 ? slots_2_texture_log2_height : (_eq_126 ? slots_1_texture_log2_height : slots_0_texture_log2_height));
-  assign pop_data_texture_clamp_u = _eq_175 ? slots_3_texture_clamp_u : (_eq_151 ? slots_2_texture_clamp_u : (_eq_126 ? slots_1_texture_clamp_u : slots_0_texture_clamp_u));
-  assign pop_data_texture_clamp_v = _eq_175 ? slots_3_texture_clamp_v : (_eq_151 ? slots_2_texture_clamp_v : (_eq_126 ? slots_1_texture_clamp_v : slots_0_texture_clamp_v));
-  assign pop_data_texture_bilinear = _eq_175 ? slots_3_texture_bilinear : (_eq_151 ? slots_2_texture_bilinear : (_eq_126 ? slots_1_texture_bilinear : slots_0_texture_bilinear));
-  assign empty = _eq_120;
+  assign push_ready = _lt_132;
+  assign pop_valid = _not_133;
+  assign pop_data_word = _eq_189 ? slots_3_word : (_eq_163 ? slots_2_word : (_eq_136 ? slots_1_word : slots_0_word));
+  assign pop_data_fragment_0_colour_0 = _eq_189 ? slots_3_fragment_0_colour_0 : (_eq_163 ? slots_2_fragment_0_colour_0 : (_eq_136 ? slots_1_fragment_0_colour_0 : slots_0_fragment_0_colour_0));
+  assign pop_data_fragment_0_colour_1 = _eq_189 ? slots_3_fragment_0_colour_1 : (_eq_163 ? slots_2_fragment_0_colour_1 : (_eq_136 ? slots_1_fragment_0_colour_1 : slots_0_fragment_0_colour_1));
+  assign pop_data_fragment_0_colour_2 = _eq_189 ? slots_3_fragment_0_colour_2 : (_eq_163 ? slots_2_fragment_0_colour_2 : (_eq_136 ? slots_1_fragment_0_colour_2 : slots_0_fragment_0_colour_2));
+  assign pop_data_fragment_0_s = _eq_189 ? slots_3_fragment_0_s : (_eq_163 ? slots_2_fragment_0_s : (_eq_136 ? slots_1_fragment_0_s : slots_0_fragment_0_s));
+  assign pop_data_fragment_0_t = _eq_189 ? slots_3_fragment_0_t : (_eq_163 ? slots_2_fragment_0_t : (_eq_136 ? slots_1_fragment_0_t : slots_0_fragment_0_t));
+  assign pop_data_fragment_0_q = _eq_189 ? slots_3_fragment_0_q : (_eq_163 ? slots_2_fragment_0_q : (_eq_136 ? slots_1_fragment_0_q : slots_0_fragment_0_q));
+  assign pop_data_fragment_0_depth = _eq_189 ? slots_3_fragment_0_depth : (_eq_163 ? slots_2_fragment_0_depth : (_eq_136 ? slots_1_fragment_0_depth : slots_0_fragment_0_depth));
+  assign pop_data_fragment_1_colour_0 = _eq_189 ? slots_3_fragment_1_colour_0 : (_eq_163 ? slots_2_fragment_1_colour_0 : (_eq_136 ? slots_1_fragment_1_colour_0 : slots_0_fragment_1_colour_0));
+  assign pop_data_fragment_1_colour_1 = _eq_189 ? slots_3_fragment_1_colour_1 : (_eq_163 ? slots_2_fragment_1_colour_1 : (_eq_136 ? slots_1_fragment_1_colour_1 : slots_0_fragment_1_colour_1));
+  assign pop_data_fragment_1_colour_2 = _eq_189 ? slots_3_fragment_1_colour_2 : (_eq_163 ? slots_2_fragment_1_colour_2 : (_eq_136 ? slots_1_fragment_1_colour_2 : slots_0_fragment_1_colour_2));
+  assign pop_data_fragment_1_s = _eq_189 ? slots_3_fragment_1_s : (_eq_163 ? slots_2_fragment_1_s : (_eq_136 ? slots_1_fragment_1_s : slots_0_fragment_1_s));
+  assign pop_data_fragment_1_t = _eq_189 ? slots_3_fragment_1_t : (_eq_163 ? slots_2_fragment_1_t : (_eq_136 ? slots_1_fragment_1_t : slots_0_fragment_1_t));
+  assign pop_data_fragment_1_q = _eq_189 ? slots_3_fragment_1_q : (_eq_163 ? slots_2_fragment_1_q : (_eq_136 ? slots_1_fragment_1_q : slots_0_fragment_1_q));
+  assign pop_data_fragment_1_depth = _eq_189 ? slots_3_fragment_1_depth : (_eq_163 ? slots_2_fragment_1_depth : (_eq_136 ? slots_1_fragment_1_depth : slots_0_fragment_1_depth));
+  assign pop_data_textured = _eq_189 ? slots_3_textured : (_eq_163 ? slots_2_textured : (_eq_136 ? slots_1_textured : slots_0_textured));
+  assign pop_data_texture_base = _eq_189 ? slots_3_texture_base : (_eq_163 ? slots_2_texture_base : (_eq_136 ? slots_1_texture_base : slots_0_texture_base));
+  assign pop_data_texture_log2_width = _eq_189 ? slots_3_texture_log2_width : (_eq_163 ? slots_2_texture_log2_width : (_eq_136 ? slots_1_texture_log2_width : slots_0_texture_log2_width));
+  assign pop_data_texture_log2_height = _eq_189 ? slots_3_texture_log2_height : (_eq_163 ? slots_2_texture_log2_height : (_eq_136 ? slots_1_texture_log2_height : slots_0_texture_log2_height));
+  assign pop_data_texture_clamp_u = _eq_189 ? slots_3_texture_clamp_u : (_eq_163 ? slots_2_texture_clamp_u : (_eq_136 ? slots_1_texture_clamp_u : slots_0_texture_clamp_u));
+  assign pop_data_texture_clamp_v = _eq_189 ? slots_3_texture_clamp_v : (_eq_163 ? slots_2_texture_clamp_v : (_eq_136 ? slots_1_texture_clamp_v : slots_0_texture_clamp_v));
+  assign pop_data_texture_bilinear = _eq_189 ? slots_3_texture_bilinear : (_eq_163 ? slots_2_texture_bilinear : (_eq_136 ? slots_1_texture_bilinear : slots_0_texture_bilinear));
+  assign pop_data_texture_border_u = _eq_189 ? slots_3_texture_border_u : (_eq_163 ? slots_2_texture_border_u : (_eq_136 ? slots_1_texture_border_u : slots_0_texture_border_u));
+  assign pop_data_texture_border_v = _eq_189 ? slots_3_texture_border_v : (_eq_163 ? slots_2_texture_border_v : (_eq_136 ? slots_1_texture_border_v : slots_0_texture_border_v));
+  assign empty = _eq_130;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _sub_116[3], _add_383[3], _add_388[3], 1'b0};
+  wire _unused = &{1'b0, _sub_126[3], _add_415[3], _add_420[3], 1'b0};
 
 endmodule
 

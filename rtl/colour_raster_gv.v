@@ -298,6 +298,8 @@ module colour_raster_gv (
   wire                setup_record_data_shading_texture_clamp_u;
   wire                setup_record_data_shading_texture_clamp_v;
   wire                setup_record_data_shading_texture_bilinear;
+  wire                setup_record_data_shading_texture_border_u;
+  wire                setup_record_data_shading_texture_border_v;
   wire                walker_record_ready;
   wire                walker_span_valid;
   wire        [8:0]   walker_span_data_y;
@@ -328,6 +330,8 @@ module colour_raster_gv (
   wire                walker_span_data_look_shading_texture_clamp_u;
   wire                walker_span_data_look_shading_texture_clamp_v;
   wire                walker_span_data_look_shading_texture_bilinear;
+  wire                walker_span_data_look_shading_texture_border_u;
+  wire                walker_span_data_look_shading_texture_border_v;
   wire                walker_idle;
   wire                filler_span_ready;
   wire        [18:0]  filler_texture_bank_addr;
@@ -419,67 +423,69 @@ module colour_raster_gv (
   wire        [95:0]  _shr_203 = _concat_198 >> 22;
   wire        [95:0]  _shr_205 = _concat_198 >> 23;
   wire        [95:0]  _shr_207 = _concat_198 >> 24;
+  wire        [95:0]  _shr_209 = _concat_198 >> 25;
+  wire        [95:0]  _shr_211 = _concat_198 >> 26;
   wire                fetch_triangle_ready = setup_triangle_ready & running;
   wire                record_out = setup_record_valid & walker_record_ready;
-  wire        [16:0]  _add_282 = {1'b0, records_out} + 17'd1;
-  wire        [15:0]  records_out_next = record_out ? _add_282[15:0] : (starting ? 16'd0 : records_out);
-  wire                _and_289 = ((running & ~frame_start) & fetch_done) & (records_out == latched_triangles);
-  wire                all_spans = _and_289 & walker_idle;
+  wire        [16:0]  _add_290 = {1'b0, records_out} + 17'd1;
+  wire        [15:0]  records_out_next = record_out ? _add_290[15:0] : (starting ? 16'd0 : records_out);
+  wire                _and_297 = ((running & ~frame_start) & fetch_done) & (records_out == latched_triangles);
+  wire                all_spans = _and_297 & walker_idle;
   wire                fetch_bank_free_1 = ~(filler_texture_bank_read | filler_texture_bank_write);
   wire                fetch_bank_free_2 = ~(filler_depth_bank_read | filler_depth_bank_write);
   wire                fetch_bank_free_3 = ~(filler_colour_bank_read | filler_colour_bank_write);
   wire                finished = all_spans & filler_idle;
   wire        [1:0]   state_next = finished ? DONE : (starting ? RUN : state);
   wire                done = starting ? 1'd0 : counts_done;
-  wire        [31:0]  _mux_363 = starting ? 32'd0 : counts_cycles;
-  wire        [31:0]  _mux_364 = starting ? 32'd0 : counts_triangles;
-  wire        [31:0]  _mux_365 = starting ? 32'd0 : counts_records;
-  wire        [31:0]  _mux_366 = starting ? 32'd0 : counts_fetch_busy;
-  wire        [31:0]  _mux_367 = starting ? 32'd0 : counts_fetch_stalled;
-  wire        [31:0]  _mux_368 = starting ? 32'd0 : counts_fetch_idle;
-  wire        [31:0]  _mux_369 = starting ? 32'd0 : counts_setup_busy;
-  wire        [31:0]  _mux_370 = starting ? 32'd0 : counts_setup_stalled;
-  wire        [31:0]  _mux_371 = starting ? 32'd0 : counts_setup_idle;
-  wire        [31:0]  _mux_372 = starting ? 32'd0 : counts_walk_busy;
-  wire        [31:0]  _mux_373 = starting ? 32'd0 : counts_walk_stalled;
-  wire        [31:0]  _mux_374 = starting ? 32'd0 : counts_walk_idle;
-  wire        [31:0]  _mux_375 = starting ? 32'd0 : counts_fill_busy;
+  wire        [31:0]  _mux_371 = starting ? 32'd0 : counts_cycles;
+  wire        [31:0]  _mux_372 = starting ? 32'd0 : counts_triangles;
+  wire        [31:0]  _mux_373 = starting ? 32'd0 : counts_records;
+  wire        [31:0]  _mux_374 = starting ? 32'd0 : counts_fetch_busy;
+  wire        [31:0]  _mux_375 = starting ? 32'd0 : counts_fetch_stalled;
+  wire        [31:0]  _mux_376 = starting ? 32'd0 : counts_fetch_idle;
+  wire        [31:0]  _mux_377 = starting ? 32'd0 : counts_setup_busy;
+  wire        [31:0]  _mux_378 = starting ? 32'd0 : counts_setup_stalled;
+  wire        [31:0]  _mux_379 = starting ? 32'd0 : counts_setup_idle;
+  wire        [31:0]  _mux_380 = starting ? 32'd0 : counts_walk_busy;
+  wire        [31:0]  _mux_381 = starting ? 32'd0 : counts_walk_stalled;
+  wire        [31:0]  _mux_382 = starting ? 32'd0 : counts_walk_idle;
+  wire        [31:0]  _mux_383 = starting ? 32'd0 : counts_fill_busy;
   wire        [31:0]  fill_stalled = starting ? 32'd0 : counts_fill_stalled;
-  wire        [31:0]  _mux_377 = starting ? 32'd0 : counts_fill_idle;
-  wire        [32:0]  _add_402 = {1'b0, _mux_363} + 33'd1;
-  wire        [31:0]  cycles = running ? _add_402[31:0] : _mux_363;
-  wire        [32:0]  _add_407 = {1'b0, _mux_364} + 33'd1;
-  wire        [31:0]  triangles = (setup_triangle_valid & setup_triangle_ready) ? _add_407[31:0] : _mux_364;
-  wire        [32:0]  _add_412 = {1'b0, _mux_365} + 33'd1;
-  wire        [31:0]  records = (record_out & setup_record_data_valid) ? _add_412[31:0] : _mux_365;
-  wire                _and_416 = fetch_triangle_valid & ~fetch_triangle_ready;
-  wire                _or_417 = fetch_busy | fetch_triangle_valid;
-  wire        [32:0]  _add_422 = {1'b0, _mux_366} + 33'd1;
-  wire        [31:0]  fetch_busy_2 = ((running & _or_417) & ~_and_416) ? _add_422[31:0] : _mux_366;
-  wire        [32:0]  _add_427 = {1'b0, _mux_367} + 33'd1;
-  wire        [31:0]  fetch_stalled = (running & _and_416) ? _add_427[31:0] : _mux_367;
-  wire        [32:0]  _add_434 = {1'b0, _mux_368} + 33'd1;
-  wire        [31:0]  fetch_idle = ((running & ~_or_417) & ~_and_416) ? _add_434[31:0] : _mux_368;
-  wire                _and_438 = setup_record_valid & ~walker_record_ready;
-  wire                _or_440 = ~setup_triangle_ready | setup_record_valid;
-  wire        [32:0]  _add_445 = {1'b0, _mux_369} + 33'd1;
-  wire        [31:0]  setup_busy = ((running & _or_440) & ~_and_438) ? _add_445[31:0] : _mux_369;
-  wire        [32:0]  _add_450 = {1'b0, _mux_370} + 33'd1;
-  wire        [31:0]  setup_stalled = (running & _and_438) ? _add_450[31:0] : _mux_370;
-  wire        [32:0]  _add_457 = {1'b0, _mux_371} + 33'd1;
-  wire        [31:0]  setup_idle = ((running & ~_or_440) & ~_and_438) ? _add_457[31:0] : _mux_371;
-  wire                _and_461 = walker_span_valid & ~filler_span_ready;
-  wire        [32:0]  _add_467 = {1'b0, _mux_372} + 33'd1;
-  wire        [31:0]  walk_busy = ((running & ~walker_idle) & ~_and_461) ? _add_467[31:0] : _mux_372;
-  wire        [32:0]  _add_472 = {1'b0, _mux_373} + 33'd1;
-  wire        [31:0]  walk_stalled = (running & _and_461) ? _add_472[31:0] : _mux_373;
-  wire                _and_477 = (running & ~(~walker_idle)) & ~_and_461;
-  wire        [32:0]  _add_479 = {1'b0, _mux_374} + 33'd1;
-  wire        [31:0]  walk_idle = _and_477 ? _add_479[31:0] : _mux_374;
-  wire        [32:0]  _add_485 = {1'b0, _mux_375} + 33'd1;
-  wire        [31:0]  fill_busy = (running & ~filler_idle) ? _add_485[31:0] : _mux_375;
-  wire        [32:0]  _add_494 = {1'b0, _mux_377} + 33'd1;
-  wire        [31:0]  fill_idle = (running & ~(~filler_idle)) ? _add_494[31:0] : _mux_377;
+  wire        [31:0]  _mux_385 = starting ? 32'd0 : counts_fill_idle;
+  wire        [32:0]  _add_410 = {1'b0, _mux_371} + 33'd1;
+  wire        [31:0]  cycles = running ? _add_410[31:0] : _mux_371;
+  wire        [32:0]  _add_415 = {1'b0, _mux_372} + 33'd1;
+  wire        [31:0]  triangles = (setup_triangle_valid & setup_triangle_ready) ? _add_415[31:0] : _mux_372;
+  wire        [32:0]  _add_420 = {1'b0, _mux_373} + 33'd1;
+  wire        [31:0]  records = (record_out & setup_record_data_valid) ? _add_420[31:0] : _mux_373;
+  wire                _and_424 = fetch_triangle_valid & ~fetch_triangle_ready;
+  wire                _or_425 = fetch_busy | fetch_triangle_valid;
+  wire        [32:0]  _add_430 = {1'b0, _mux_374} + 33'd1;
+  wire        [31:0]  fetch_busy_2 = ((running & _or_425) & ~_and_424) ? _add_430[31:0] : _mux_374;
+  wire        [32:0]  _add_435 = {1'b0, _mux_375} + 33'd1;
+  wire        [31:0]  fetch_stalled = (running & _and_424) ? _add_435[31:0] : _mux_375;
+  wire        [32:0]  _add_442 = {1'b0, _mux_376} + 33'd1;
+  wire        [31:0]  fetch_idle = ((running & ~_or_425) & ~_and_424) ? _add_442[31:0] : _mux_376;
+  wire                _and_446 = setup_record_valid & ~walker_record_ready;
+  wire                _or_448 = ~setup_triangle_ready | setup_record_valid;
+  wire        [32:0]  _add_453 = {1'b0, _mux_377} + 33'd1;
+  wire        [31:0]  setup_busy = ((running & _or_448) & ~_and_446) ? _add_453[31:0] : _mux_377;
+  wire        [32:0]  _add_458 = {1'b0, _mux_378} + 33'd1;
+  wire        [31:0]  setup_stalled = (running & _and_446) ? _add_458[31:0] : _mux_378;
+  wire        [32:0]  _add_465 = {1'b0, _mux_379} + 33'd1;
+  wire        [31:0]  setup_idle = ((running & ~_or_448) & ~_and_446) ? _add_465[31:0] : _mux_379;
+  wire                _and_469 = walker_span_valid & ~filler_span_ready;
+  wire        [32:0]  _add_475 = {1'b0, _mux_380} + 33'd1;
+  wire        [31:0]  walk_busy = ((running & ~walker_idle) & ~_and_469) ? _add_475[31:0] : _mux_380;
+  wire        [32:0]  _add_480 = {1'b0, _mux_381} + 33'd1;
+  wire        [31:0]  walk_stalled = (running & _and_469) ? _add_480[31:0] : _mux_381;
+  wire                _and_485 = (running & ~(~walker_idle)) & ~_and_469;
+  wire        [32:0]  _add_487 = {1'b0, _mux_382} + 33'd1;
+  wire        [31:0]  walk_idle = _and_485 ? _add_487[31:0] : _mux_382;
+  wire        [32:0]  _add_493 = {1'b0, _mux_383} + 33'd1;
+  wire        [31:0]  fill_busy = (running & ~filler_idle) ? _add_493[31:0] : _mux_383;
+  wire        [32:0]  _add_502 = {1'b0, _mux_385} + 33'd1;
+  wire        [31:0]  fill_idle = (running & ~(~filler_idle)) ? _add_502[31:0] : _mux_385;
   wire signed [32:0]  texels_hits_full = {1'b0, filler_cache_counts_hits} - {1'b0, texels_at_start_hits};
   wire        [31:0]  texels_hits = texels_hits_full[31:0];
   wire signed [32:0]  texels_misses_full = {1'b0, filler_cache_counts_misses} - {1'b0, texels_at_start_misses};
@@ -701,6 +707,8 @@ module colour_raster_gv (
     .triangle_data_shading_texture_clamp_u     (_shr_203[0]),
     .triangle_data_shading_texture_clamp_v     (_shr_205[0]),
     .triangle_data_shading_texture_bilinear    (_shr_207[0]),
+    .triangle_data_shading_texture_border_u    (_shr_209[0]),
+    .triangle_data_shading_texture_border_v    (_shr_211[0]),
     .record_ready                              (walker_record_ready),
     .triangle_ready                            (setup_triangle_ready),
     .record_valid                              (setup_record_valid),
@@ -739,7 +747,9 @@ module colour_raster_gv (
     .record_data_shading_texture_log2_height   (setup_record_data_shading_texture_log2_height),
     .record_data_shading_texture_clamp_u       (setup_record_data_shading_texture_clamp_u),
     .record_data_shading_texture_clamp_v       (setup_record_data_shading_texture_clamp_v),
-    .record_data_shading_texture_bilinear      (setup_record_data_shading_texture_bilinear)
+    .record_data_shading_texture_bilinear      (setup_record_data_shading_texture_bilinear),
+    .record_data_shading_texture_border_u      (setup_record_data_shading_texture_border_u),
+    .record_data_shading_texture_border_v      (setup_record_data_shading_texture_border_v)
   );
 
   colour_walker_gv walker (
@@ -782,6 +792,8 @@ module colour_raster_gv (
     .record_data_shading_texture_clamp_u        (setup_record_data_shading_texture_clamp_u),
     .record_data_shading_texture_clamp_v        (setup_record_data_shading_texture_clamp_v),
     .record_data_shading_texture_bilinear       (setup_record_data_shading_texture_bilinear),
+    .record_data_shading_texture_border_u       (setup_record_data_shading_texture_border_u),
+    .record_data_shading_texture_border_v       (setup_record_data_shading_texture_border_v),
     .span_ready                                 (filler_span_ready),
     .record_ready                               (walker_record_ready),
     .span_valid                                 (walker_span_valid),
@@ -813,6 +825,8 @@ module colour_raster_gv (
     .span_data_look_shading_texture_clamp_u     (walker_span_data_look_shading_texture_clamp_u),
     .span_data_look_shading_texture_clamp_v     (walker_span_data_look_shading_texture_clamp_v),
     .span_data_look_shading_texture_bilinear    (walker_span_data_look_shading_texture_bilinear),
+    .span_data_look_shading_texture_border_u    (walker_span_data_look_shading_texture_border_u),
+    .span_data_look_shading_texture_border_v    (walker_span_data_look_shading_texture_border_v),
     .idle                                       (walker_idle)
   );
 
@@ -848,6 +862,8 @@ module colour_raster_gv (
     .span_data_look_shading_texture_clamp_u     (walker_span_data_look_shading_texture_clamp_u),
     .span_data_look_shading_texture_clamp_v     (walker_span_data_look_shading_texture_clamp_v),
     .span_data_look_shading_texture_bilinear    (walker_span_data_look_shading_texture_bilinear),
+    .span_data_look_shading_texture_border_u    (walker_span_data_look_shading_texture_border_u),
+    .span_data_look_shading_texture_border_v    (walker_span_data_look_shading_texture_border_v),
     .frame_start                                (frame_start),
     .keep_colour                                (latched_keep_colour),
     .keep_depth                                 (latched_keep_depth),
@@ -959,7 +975,7 @@ module colour_raster_gv (
   assign bank_3_read = fetch_bank_3_read ? fetch_bank_3_read : filler_colour_bank_read;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _shr_133[95:17], _shr_136[95:26], _shr_138[95:26], _shr_141[95:26], _shr_144[95:26], _shr_147[95:26], _shr_150[95:26], _shr_152[95:17], _shr_155[95:17], _shr_159[95:26], _shr_162[95:26], _shr_165[95:26], _shr_168[95:26], _shr_171[95:26], _shr_173[95:17], _shr_176[95:17], _shr_178[95:26], _shr_181[95:26], _shr_184[95:26], _shr_187[95:26], _shr_190[95:26], _shr_194[95:1], _shr_196[95:19], _shr_199[95:4], _shr_201[95:4], _shr_203[95:1], _shr_205[95:1], _shr_207[95:1], _add_282[16], _add_402[32], _add_407[32], _add_412[32], _add_422[32], _add_427[32], _add_434[32], _add_445[32], _add_450[32], _add_457[32], _add_467[32], _add_472[32], _add_479[32], _add_485[32], _add_494[32], texels_hits_full[32], texels_misses_full[32], texels_refills_full[32], texels_stall_cycles_full[32], 1'b0};
+  wire _unused = &{1'b0, _shr_133[95:17], _shr_136[95:26], _shr_138[95:26], _shr_141[95:26], _shr_144[95:26], _shr_147[95:26], _shr_150[95:26], _shr_152[95:17], _shr_155[95:17], _shr_159[95:26], _shr_162[95:26], _shr_165[95:26], _shr_168[95:26], _shr_171[95:26], _shr_173[95:17], _shr_176[95:17], _shr_178[95:26], _shr_181[95:26], _shr_184[95:26], _shr_187[95:26], _shr_190[95:26], _shr_194[95:1], _shr_196[95:19], _shr_199[95:4], _shr_201[95:4], _shr_203[95:1], _shr_205[95:1], _shr_207[95:1], _shr_209[95:1], _shr_211[95:1], _add_290[16], _add_410[32], _add_415[32], _add_420[32], _add_430[32], _add_435[32], _add_442[32], _add_453[32], _add_458[32], _add_465[32], _add_475[32], _add_480[32], _add_487[32], _add_493[32], _add_502[32], texels_hits_full[32], texels_misses_full[32], texels_refills_full[32], texels_stall_cycles_full[32], 1'b0};
 
 endmodule
 

@@ -299,6 +299,8 @@ module colour_raster_gv32 (
   wire                setup_record_data_shading_texture_clamp_u;
   wire                setup_record_data_shading_texture_clamp_v;
   wire                setup_record_data_shading_texture_bilinear;
+  wire                setup_record_data_shading_texture_border_u;
+  wire                setup_record_data_shading_texture_border_v;
   wire                walker_record_ready;
   wire                walker_span_valid;
   wire        [8:0]   walker_span_data_y;
@@ -329,6 +331,8 @@ module colour_raster_gv32 (
   wire                walker_span_data_look_shading_texture_clamp_u;
   wire                walker_span_data_look_shading_texture_clamp_v;
   wire                walker_span_data_look_shading_texture_bilinear;
+  wire                walker_span_data_look_shading_texture_border_u;
+  wire                walker_span_data_look_shading_texture_border_v;
   wire                walker_idle;
   wire                filler_span_ready;
   wire        [18:0]  filler_texture_bank_addr;
@@ -421,67 +425,69 @@ module colour_raster_gv32 (
   wire        [95:0]  _shr_206 = _concat_205 >> 2;
   wire        [95:0]  _shr_208 = _concat_205 >> 3;
   wire        [95:0]  _shr_210 = _concat_205 >> 4;
+  wire        [95:0]  _shr_212 = _concat_205 >> 5;
+  wire        [95:0]  _shr_214 = _concat_205 >> 6;
   wire                fetch_triangle_ready = setup_triangle_ready & running;
   wire                record_out = setup_record_valid & walker_record_ready;
-  wire        [16:0]  _add_285 = {1'b0, records_out} + 17'd1;
-  wire        [15:0]  records_out_next = record_out ? _add_285[15:0] : (starting ? 16'd0 : records_out);
-  wire                _and_292 = ((running & ~frame_start) & fetch_done) & (records_out == latched_triangles);
-  wire                all_spans = _and_292 & walker_idle;
+  wire        [16:0]  _add_293 = {1'b0, records_out} + 17'd1;
+  wire        [15:0]  records_out_next = record_out ? _add_293[15:0] : (starting ? 16'd0 : records_out);
+  wire                _and_300 = ((running & ~frame_start) & fetch_done) & (records_out == latched_triangles);
+  wire                all_spans = _and_300 & walker_idle;
   wire                fetch_bank_free_1 = ~(filler_texture_bank_read | filler_texture_bank_write);
   wire                fetch_bank_free_2 = ~(filler_depth_bank_read | filler_depth_bank_write);
   wire                fetch_bank_free_3 = ~(filler_colour_bank_read | filler_colour_bank_write);
   wire                finished = all_spans & filler_idle;
   wire        [1:0]   state_next = finished ? DONE : (starting ? RUN : state);
   wire                done = starting ? 1'd0 : counts_done;
-  wire        [31:0]  _mux_366 = starting ? 32'd0 : counts_cycles;
-  wire        [31:0]  _mux_367 = starting ? 32'd0 : counts_triangles;
-  wire        [31:0]  _mux_368 = starting ? 32'd0 : counts_records;
-  wire        [31:0]  _mux_369 = starting ? 32'd0 : counts_fetch_busy;
-  wire        [31:0]  _mux_370 = starting ? 32'd0 : counts_fetch_stalled;
-  wire        [31:0]  _mux_371 = starting ? 32'd0 : counts_fetch_idle;
-  wire        [31:0]  _mux_372 = starting ? 32'd0 : counts_setup_busy;
-  wire        [31:0]  _mux_373 = starting ? 32'd0 : counts_setup_stalled;
-  wire        [31:0]  _mux_374 = starting ? 32'd0 : counts_setup_idle;
-  wire        [31:0]  _mux_375 = starting ? 32'd0 : counts_walk_busy;
-  wire        [31:0]  _mux_376 = starting ? 32'd0 : counts_walk_stalled;
-  wire        [31:0]  _mux_377 = starting ? 32'd0 : counts_walk_idle;
-  wire        [31:0]  _mux_378 = starting ? 32'd0 : counts_fill_busy;
+  wire        [31:0]  _mux_374 = starting ? 32'd0 : counts_cycles;
+  wire        [31:0]  _mux_375 = starting ? 32'd0 : counts_triangles;
+  wire        [31:0]  _mux_376 = starting ? 32'd0 : counts_records;
+  wire        [31:0]  _mux_377 = starting ? 32'd0 : counts_fetch_busy;
+  wire        [31:0]  _mux_378 = starting ? 32'd0 : counts_fetch_stalled;
+  wire        [31:0]  _mux_379 = starting ? 32'd0 : counts_fetch_idle;
+  wire        [31:0]  _mux_380 = starting ? 32'd0 : counts_setup_busy;
+  wire        [31:0]  _mux_381 = starting ? 32'd0 : counts_setup_stalled;
+  wire        [31:0]  _mux_382 = starting ? 32'd0 : counts_setup_idle;
+  wire        [31:0]  _mux_383 = starting ? 32'd0 : counts_walk_busy;
+  wire        [31:0]  _mux_384 = starting ? 32'd0 : counts_walk_stalled;
+  wire        [31:0]  _mux_385 = starting ? 32'd0 : counts_walk_idle;
+  wire        [31:0]  _mux_386 = starting ? 32'd0 : counts_fill_busy;
   wire        [31:0]  fill_stalled = starting ? 32'd0 : counts_fill_stalled;
-  wire        [31:0]  _mux_380 = starting ? 32'd0 : counts_fill_idle;
-  wire        [32:0]  _add_405 = {1'b0, _mux_366} + 33'd1;
-  wire        [31:0]  cycles = running ? _add_405[31:0] : _mux_366;
-  wire        [32:0]  _add_410 = {1'b0, _mux_367} + 33'd1;
-  wire        [31:0]  triangles = (setup_triangle_valid & setup_triangle_ready) ? _add_410[31:0] : _mux_367;
-  wire        [32:0]  _add_415 = {1'b0, _mux_368} + 33'd1;
-  wire        [31:0]  records = (record_out & setup_record_data_valid) ? _add_415[31:0] : _mux_368;
-  wire                _and_419 = fetch_triangle_valid & ~fetch_triangle_ready;
-  wire                _or_420 = fetch_busy | fetch_triangle_valid;
-  wire        [32:0]  _add_425 = {1'b0, _mux_369} + 33'd1;
-  wire        [31:0]  fetch_busy_2 = ((running & _or_420) & ~_and_419) ? _add_425[31:0] : _mux_369;
-  wire        [32:0]  _add_430 = {1'b0, _mux_370} + 33'd1;
-  wire        [31:0]  fetch_stalled = (running & _and_419) ? _add_430[31:0] : _mux_370;
-  wire        [32:0]  _add_437 = {1'b0, _mux_371} + 33'd1;
-  wire        [31:0]  fetch_idle = ((running & ~_or_420) & ~_and_419) ? _add_437[31:0] : _mux_371;
-  wire                _and_441 = setup_record_valid & ~walker_record_ready;
-  wire                _or_443 = ~setup_triangle_ready | setup_record_valid;
-  wire        [32:0]  _add_448 = {1'b0, _mux_372} + 33'd1;
-  wire        [31:0]  setup_busy = ((running & _or_443) & ~_and_441) ? _add_448[31:0] : _mux_372;
-  wire        [32:0]  _add_453 = {1'b0, _mux_373} + 33'd1;
-  wire        [31:0]  setup_stalled = (running & _and_441) ? _add_453[31:0] : _mux_373;
-  wire        [32:0]  _add_460 = {1'b0, _mux_374} + 33'd1;
-  wire        [31:0]  setup_idle = ((running & ~_or_443) & ~_and_441) ? _add_460[31:0] : _mux_374;
-  wire                _and_464 = walker_span_valid & ~filler_span_ready;
-  wire        [32:0]  _add_470 = {1'b0, _mux_375} + 33'd1;
-  wire        [31:0]  walk_busy = ((running & ~walker_idle) & ~_and_464) ? _add_470[31:0] : _mux_375;
-  wire        [32:0]  _add_475 = {1'b0, _mux_376} + 33'd1;
-  wire        [31:0]  walk_stalled = (running & _and_464) ? _add_475[31:0] : _mux_376;
-  wire                _and_480 = (running & ~(~walker_idle)) & ~_and_464;
-  wire        [32:0]  _add_482 = {1'b0, _mux_377} + 33'd1;
-  wire        [31:0]  walk_idle = _and_480 ? _add_482[31:0] : _mux_377;
-  wire        [32:0]  _add_488 = {1'b0, _mux_378} + 33'd1;
-  wire        [31:0]  fill_busy = (running & ~filler_idle) ? _add_488[31:0] : _mux_378;
-  wire        [32:0]  _add_497 = {1'b0, _mux_380} + 33'd1;
-  wire        [31:0]  fill_idle = (running & ~(~filler_idle)) ? _add_497[31:0] : _mux_380;
+  wire        [31:0]  _mux_388 = starting ? 32'd0 : counts_fill_idle;
+  wire        [32:0]  _add_413 = {1'b0, _mux_374} + 33'd1;
+  wire        [31:0]  cycles = running ? _add_413[31:0] : _mux_374;
+  wire        [32:0]  _add_418 = {1'b0, _mux_375} + 33'd1;
+  wire        [31:0]  triangles = (setup_triangle_valid & setup_triangle_ready) ? _add_418[31:0] : _mux_375;
+  wire        [32:0]  _add_423 = {1'b0, _mux_376} + 33'd1;
+  wire        [31:0]  records = (record_out & setup_record_data_valid) ? _add_423[31:0] : _mux_376;
+  wire                _and_427 = fetch_triangle_valid & ~fetch_triangle_ready;
+  wire                _or_428 = fetch_busy | fetch_triangle_valid;
+  wire        [32:0]  _add_433 = {1'b0, _mux_377} + 33'd1;
+  wire        [31:0]  fetch_busy_2 = ((running & _or_428) & ~_and_427) ? _add_433[31:0] : _mux_377;
+  wire        [32:0]  _add_438 = {1'b0, _mux_378} + 33'd1;
+  wire        [31:0]  fetch_stalled = (running & _and_427) ? _add_438[31:0] : _mux_378;
+  wire        [32:0]  _add_445 = {1'b0, _mux_379} + 33'd1;
+  wire        [31:0]  fetch_idle = ((running & ~_or_428) & ~_and_427) ? _add_445[31:0] : _mux_379;
+  wire                _and_449 = setup_record_valid & ~walker_record_ready;
+  wire                _or_451 = ~setup_triangle_ready | setup_record_valid;
+  wire        [32:0]  _add_456 = {1'b0, _mux_380} + 33'd1;
+  wire        [31:0]  setup_busy = ((running & _or_451) & ~_and_449) ? _add_456[31:0] : _mux_380;
+  wire        [32:0]  _add_461 = {1'b0, _mux_381} + 33'd1;
+  wire        [31:0]  setup_stalled = (running & _and_449) ? _add_461[31:0] : _mux_381;
+  wire        [32:0]  _add_468 = {1'b0, _mux_382} + 33'd1;
+  wire        [31:0]  setup_idle = ((running & ~_or_451) & ~_and_449) ? _add_468[31:0] : _mux_382;
+  wire                _and_472 = walker_span_valid & ~filler_span_ready;
+  wire        [32:0]  _add_478 = {1'b0, _mux_383} + 33'd1;
+  wire        [31:0]  walk_busy = ((running & ~walker_idle) & ~_and_472) ? _add_478[31:0] : _mux_383;
+  wire        [32:0]  _add_483 = {1'b0, _mux_384} + 33'd1;
+  wire        [31:0]  walk_stalled = (running & _and_472) ? _add_483[31:0] : _mux_384;
+  wire                _and_488 = (running & ~(~walker_idle)) & ~_and_472;
+  wire        [32:0]  _add_490 = {1'b0, _mux_385} + 33'd1;
+  wire        [31:0]  walk_idle = _and_488 ? _add_490[31:0] : _mux_385;
+  wire        [32:0]  _add_496 = {1'b0, _mux_386} + 33'd1;
+  wire        [31:0]  fill_busy = (running & ~filler_idle) ? _add_496[31:0] : _mux_386;
+  wire        [32:0]  _add_505 = {1'b0, _mux_388} + 33'd1;
+  wire        [31:0]  fill_idle = (running & ~(~filler_idle)) ? _add_505[31:0] : _mux_388;
   wire signed [32:0]  texels_hits_full = {1'b0, filler_cache_counts_hits} - {1'b0, texels_at_start_hits};
   wire        [31:0]  texels_hits = texels_hits_full[31:0];
   wire signed [32:0]  texels_misses_full = {1'b0, filler_cache_counts_misses} - {1'b0, texels_at_start_misses};
@@ -704,6 +710,8 @@ module colour_raster_gv32 (
     .triangle_data_shading_texture_clamp_u     (_shr_206[0]),
     .triangle_data_shading_texture_clamp_v     (_shr_208[0]),
     .triangle_data_shading_texture_bilinear    (_shr_210[0]),
+    .triangle_data_shading_texture_border_u    (_shr_212[0]),
+    .triangle_data_shading_texture_border_v    (_shr_214[0]),
     .record_ready                              (walker_record_ready),
     .triangle_ready                            (setup_triangle_ready),
     .record_valid                              (setup_record_valid),
@@ -742,7 +750,9 @@ module colour_raster_gv32 (
     .record_data_shading_texture_log2_height   (setup_record_data_shading_texture_log2_height),
     .record_data_shading_texture_clamp_u       (setup_record_data_shading_texture_clamp_u),
     .record_data_shading_texture_clamp_v       (setup_record_data_shading_texture_clamp_v),
-    .record_data_shading_texture_bilinear      (setup_record_data_shading_texture_bilinear)
+    .record_data_shading_texture_bilinear      (setup_record_data_shading_texture_bilinear),
+    .record_data_shading_texture_border_u      (setup_record_data_shading_texture_border_u),
+    .record_data_shading_texture_border_v      (setup_record_data_shading_texture_border_v)
   );
 
   colour_walker_gv32 walker (
@@ -785,6 +795,8 @@ module colour_raster_gv32 (
     .record_data_shading_texture_clamp_u        (setup_record_data_shading_texture_clamp_u),
     .record_data_shading_texture_clamp_v        (setup_record_data_shading_texture_clamp_v),
     .record_data_shading_texture_bilinear       (setup_record_data_shading_texture_bilinear),
+    .record_data_shading_texture_border_u       (setup_record_data_shading_texture_border_u),
+    .record_data_shading_texture_border_v       (setup_record_data_shading_texture_border_v),
     .span_ready                                 (filler_span_ready),
     .record_ready                               (walker_record_ready),
     .span_valid                                 (walker_span_valid),
@@ -816,6 +828,8 @@ module colour_raster_gv32 (
     .span_data_look_shading_texture_clamp_u     (walker_span_data_look_shading_texture_clamp_u),
     .span_data_look_shading_texture_clamp_v     (walker_span_data_look_shading_texture_clamp_v),
     .span_data_look_shading_texture_bilinear    (walker_span_data_look_shading_texture_bilinear),
+    .span_data_look_shading_texture_border_u    (walker_span_data_look_shading_texture_border_u),
+    .span_data_look_shading_texture_border_v    (walker_span_data_look_shading_texture_border_v),
     .idle                                       (walker_idle)
   );
 
@@ -851,6 +865,8 @@ module colour_raster_gv32 (
     .span_data_look_shading_texture_clamp_u     (walker_span_data_look_shading_texture_clamp_u),
     .span_data_look_shading_texture_clamp_v     (walker_span_data_look_shading_texture_clamp_v),
     .span_data_look_shading_texture_bilinear    (walker_span_data_look_shading_texture_bilinear),
+    .span_data_look_shading_texture_border_u    (walker_span_data_look_shading_texture_border_u),
+    .span_data_look_shading_texture_border_v    (walker_span_data_look_shading_texture_border_v),
     .frame_start                                (frame_start),
     .keep_colour                                (latched_keep_colour),
     .keep_depth                                 (latched_keep_depth),
@@ -962,7 +978,7 @@ module colour_raster_gv32 (
   assign bank_3_read = fetch_bank_3_read ? fetch_bank_3_read : filler_colour_bank_read;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _shr_134[95:19], _shr_137[95:26], _shr_141[95:26], _shr_144[95:26], _shr_147[95:26], _shr_150[95:26], _shr_153[95:19], _shr_155[95:19], _shr_158[95:26], _shr_161[95:26], _shr_163[95:26], _shr_166[95:26], _shr_169[95:26], _shr_172[95:26], _shr_175[95:19], _shr_177[95:19], _shr_180[95:26], _shr_183[95:26], _shr_185[95:26], _shr_188[95:26], _shr_191[95:26], _shr_194[95:26], _shr_197[95:1], _shr_199[95:19], _shr_201[95:4], _shr_203[95:4], _shr_206[95:1], _shr_208[95:1], _shr_210[95:1], _add_285[16], _add_405[32], _add_410[32], _add_415[32], _add_425[32], _add_430[32], _add_437[32], _add_448[32], _add_453[32], _add_460[32], _add_470[32], _add_475[32], _add_482[32], _add_488[32], _add_497[32], texels_hits_full[32], texels_misses_full[32], texels_refills_full[32], texels_stall_cycles_full[32], 1'b0};
+  wire _unused = &{1'b0, _shr_134[95:19], _shr_137[95:26], _shr_141[95:26], _shr_144[95:26], _shr_147[95:26], _shr_150[95:26], _shr_153[95:19], _shr_155[95:19], _shr_158[95:26], _shr_161[95:26], _shr_163[95:26], _shr_166[95:26], _shr_169[95:26], _shr_172[95:26], _shr_175[95:19], _shr_177[95:19], _shr_180[95:26], _shr_183[95:26], _shr_185[95:26], _shr_188[95:26], _shr_191[95:26], _shr_194[95:26], _shr_197[95:1], _shr_199[95:19], _shr_201[95:4], _shr_203[95:4], _shr_206[95:1], _shr_208[95:1], _shr_210[95:1], _shr_212[95:1], _shr_214[95:1], _add_293[16], _add_413[32], _add_418[32], _add_423[32], _add_433[32], _add_438[32], _add_445[32], _add_456[32], _add_461[32], _add_468[32], _add_478[32], _add_483[32], _add_490[32], _add_496[32], _add_505[32], texels_hits_full[32], texels_misses_full[32], texels_refills_full[32], texels_stall_cycles_full[32], 1'b0};
 
 endmodule
 

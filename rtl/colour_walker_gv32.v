@@ -45,6 +45,8 @@
 //   input  record_data_shading_texture_clamp_u         uint<1> U1.0
 //   input  record_data_shading_texture_clamp_v         uint<1> U1.0
 //   input  record_data_shading_texture_bilinear        uint<1> U1.0
+//   input  record_data_shading_texture_border_u        uint<1> U1.0
+//   input  record_data_shading_texture_border_v        uint<1> U1.0
 //   input  span_ready                                  uint<1> U1.0
 //   output record_ready                                uint<1> U1.0
 //   output span_valid                                  uint<1> U1.0
@@ -76,9 +78,11 @@
 //   output span_data_look_shading_texture_clamp_u      uint<1> U1.0
 //   output span_data_look_shading_texture_clamp_v      uint<1> U1.0
 //   output span_data_look_shading_texture_bilinear     uint<1> U1.0
+//   output span_data_look_shading_texture_border_u     uint<1> U1.0
+//   output span_data_look_shading_texture_border_v     uint<1> U1.0
 //   output idle                                        uint<1> U1.0
 //
-// State: 1329 register bits.
+// State: 1331 register bits.
 // ==============================================================================
 `default_nettype none
 
@@ -122,6 +126,8 @@ module colour_walker_gv32 (
   input  wire                record_data_shading_texture_clamp_u,
   input  wire                record_data_shading_texture_clamp_v,
   input  wire                record_data_shading_texture_bilinear,
+  input  wire                record_data_shading_texture_border_u,
+  input  wire                record_data_shading_texture_border_v,
   input  wire                span_ready,
   output wire                record_ready,
   output wire                span_valid,
@@ -153,6 +159,8 @@ module colour_walker_gv32 (
   output wire                span_data_look_shading_texture_clamp_u,
   output wire                span_data_look_shading_texture_clamp_v,
   output wire                span_data_look_shading_texture_bilinear,
+  output wire                span_data_look_shading_texture_border_u,
+  output wire                span_data_look_shading_texture_border_v,
   output wire                idle
 );
 
@@ -193,6 +201,8 @@ module colour_walker_gv32 (
   reg                 current_shading_texture_clamp_u;
   reg                 current_shading_texture_clamp_v;
   reg                 current_shading_texture_bilinear;
+  reg                 current_shading_texture_border_u;
+  reg                 current_shading_texture_border_v;
   reg  signed [11:0]  walk_y;
   reg  signed [36:0]  walk_long_x;  // S12.24
   reg  signed [36:0]  walk_short_x;  // S12.24
@@ -201,73 +211,75 @@ module colour_walker_gv32 (
   reg                 busy;
 
   // ---- combinational logic ----
-  wire signed [36:0]  _mux_80 = current_long_is_left ? walk_long_x : walk_short_x;  // S12.24
-  wire signed [36:0]  _mux_81 = current_long_is_left ? walk_short_x : walk_long_x;  // S12.24
-  wire signed [37:0]  _sub_85 = {_mux_80[36], _mux_80} - 38'h800000;
-  wire signed [38:0]  _shr_90 = $signed({_sub_85[37], _sub_85} + 39'hffffff) >>> 24;
-  wire signed [37:0]  _sub_92 = {_mux_81[36], _mux_81} - 38'h800000;
-  wire signed [38:0]  _shr_95 = $signed({_sub_92[37], _sub_92} + 39'hffffff) >>> 24;
-  wire signed [39:0]  _sub_99 = {_shr_95[38], _shr_95} - 40'd1;
-  wire                _and_109 = (($signed({_shr_90[38], _shr_90}) <= _sub_99) & (_shr_90 <= $signed(39'd511))) & ($signed(40'd0) <= _sub_99);
-  wire signed [38:0]  _mux_114 = (_shr_90 < $signed(39'd0)) ? 39'd0 : (($signed(39'd511) < _shr_90) ? 39'd511 : _shr_90);
-  wire signed [39:0]  _mux_120 = (_sub_99 < $signed(40'd0)) ? 40'd0 : (($signed(40'd511) < _sub_99) ? 40'd511 : _sub_99);
-  wire                _le_124 = current_end_line <= walk_y;
-  wire                _and_126 = busy & ~_le_124;
-  wire                _not_128 = ~busy;
-  wire                _or_129 = _not_128 | _le_124;
-  wire                _and_132 = _and_126 & (~_and_109 | span_ready);
-  wire signed [12:0]  _add_135 = {walk_y[11], walk_y} + 13'd1;
-  wire signed [45:0]  _add_139 = {{9{walk_long_x[36]}}, walk_long_x} + {current_long_edge_step[44], current_long_edge_step};  // S21.24
-  wire signed [45:0]  _add_143 = {{9{walk_short_x[36]}}, walk_short_x} + {current_upper_edge_step[44], current_upper_edge_step};  // S21.24
-  wire signed [45:0]  _add_146 = {{9{walk_short_x[36]}}, walk_short_x} + {current_lower_edge_step[44], current_lower_edge_step};  // S21.24
-  wire                _and_150 = ~walk_on_lower & (_add_135[11:0] == current_mid_line);
-  wire signed [62:0]  _add_156 = {walk_c[61], walk_c} + {{22{current_planes_0_dy[40]}}, current_planes_0_dy};  // S46.16
-  wire                _and_165 = record_valid & _or_129;
-  wire                current_valid_next = _and_165 ? record_data_valid : current_valid;
-  wire signed [11:0]  current_first_line_next = _and_165 ? record_data_first_line : current_first_line;
-  wire signed [11:0]  current_mid_line_next = _and_165 ? record_data_mid_line : current_mid_line;
-  wire signed [11:0]  current_end_line_next = _and_165 ? record_data_end_line : current_end_line;
-  wire                current_long_is_left_next = _and_165 ? record_data_long_is_left : current_long_is_left;
-  wire signed [36:0]  current_long_edge_x_next = _and_165 ? record_data_long_edge_x : current_long_edge_x;
-  wire signed [44:0]  current_long_edge_step_next = _and_165 ? record_data_long_edge_step : current_long_edge_step;
-  wire signed [36:0]  current_upper_edge_x_next = _and_165 ? record_data_upper_edge_x : current_upper_edge_x;
-  wire signed [44:0]  current_upper_edge_step_next = _and_165 ? record_data_upper_edge_step : current_upper_edge_step;
-  wire signed [36:0]  current_lower_edge_x_next = _and_165 ? record_data_lower_edge_x : current_lower_edge_x;
-  wire signed [44:0]  current_lower_edge_step_next = _and_165 ? record_data_lower_edge_step : current_lower_edge_step;
-  wire signed [61:0]  current_planes_0_a_next = _and_165 ? record_data_planes_0_a : current_planes_0_a;
-  wire signed [40:0]  current_planes_0_dx_next = _and_165 ? record_data_planes_0_dx : current_planes_0_dx;
-  wire signed [40:0]  current_planes_0_dy_next = _and_165 ? record_data_planes_0_dy : current_planes_0_dy;
-  wire signed [61:0]  current_planes_1_a_next = _and_165 ? record_data_planes_1_a : current_planes_1_a;
-  wire signed [40:0]  current_planes_1_dx_next = _and_165 ? record_data_planes_1_dx : current_planes_1_dx;
-  wire signed [40:0]  current_planes_1_dy_next = _and_165 ? record_data_planes_1_dy : current_planes_1_dy;
-  wire signed [61:0]  current_planes_2_a_next = _and_165 ? record_data_planes_2_a : current_planes_2_a;
-  wire signed [40:0]  current_planes_2_dx_next = _and_165 ? record_data_planes_2_dx : current_planes_2_dx;
-  wire signed [40:0]  current_planes_2_dy_next = _and_165 ? record_data_planes_2_dy : current_planes_2_dy;
-  wire signed [61:0]  current_planes_3_a_next = _and_165 ? record_data_planes_3_a : current_planes_3_a;
-  wire signed [40:0]  current_planes_3_dx_next = _and_165 ? record_data_planes_3_dx : current_planes_3_dx;
-  wire signed [40:0]  current_planes_3_dy_next = _and_165 ? record_data_planes_3_dy : current_planes_3_dy;
-  wire signed [61:0]  current_planes_4_a_next = _and_165 ? record_data_planes_4_a : current_planes_4_a;
-  wire signed [40:0]  current_planes_4_dx_next = _and_165 ? record_data_planes_4_dx : current_planes_4_dx;
-  wire signed [40:0]  current_planes_4_dy_next = _and_165 ? record_data_planes_4_dy : current_planes_4_dy;
-  wire signed [61:0]  current_planes_5_a_next = _and_165 ? record_data_planes_5_a : current_planes_5_a;
-  wire signed [40:0]  current_planes_5_dx_next = _and_165 ? record_data_planes_5_dx : current_planes_5_dx;
-  wire signed [40:0]  current_planes_5_dy_next = _and_165 ? record_data_planes_5_dy : current_planes_5_dy;
-  wire                current_shading_textured_next = _and_165 ? record_data_shading_textured : current_shading_textured;
-  wire        [18:0]  current_shading_texture_base_next = _and_165 ? record_data_shading_texture_base : current_shading_texture_base;
-  wire        [3:0]   current_shading_texture_log2_width_next = _and_165 ? record_data_shading_texture_log2_width : current_shading_texture_log2_width;
-  wire        [3:0]   current_shading_texture_log2_height_next = _and_165 ? record_data_shading_texture_log2_height : current_shading_texture_log2_height;
-  wire                current_shading_texture_clamp_u_next = _and_165 ? record_data_shading_texture_clamp_u : current_shading_texture_clamp_u;
-  wire                current_shading_texture_clamp_v_next = _and_165 ? record_data_shading_texture_clamp_v : current_shading_texture_clamp_v;
-  wire                current_shading_texture_bilinear_next = _and_165 ? record_data_shading_texture_bilinear : current_shading_texture_bilinear;
-  wire                _le_202 = record_data_mid_line <= record_data_first_line;
-  wire signed [52:0]  _mul_206 = record_data_planes_0_dy * record_data_first_line;  // S36.16
-  wire signed [62:0]  _add_209 = {record_data_planes_0_a[61], record_data_planes_0_a} + {{10{_mul_206[52]}}, _mul_206};  // S46.16
-  wire signed [11:0]  walk_y_next = _and_165 ? record_data_first_line : (_and_132 ? _add_135[11:0] : walk_y);
-  wire signed [36:0]  walk_long_x_next = _and_165 ? record_data_long_edge_x : (_and_132 ? _add_139[36:0] : walk_long_x);
-  wire signed [36:0]  walk_short_x_next = _and_165 ? (_le_202 ? record_data_lower_edge_x : record_data_upper_edge_x) : (_and_132 ? (_and_150 ? current_lower_edge_x : (walk_on_lower ? _add_146[36:0] : _add_143[36:0])) : walk_short_x);
-  wire                walk_on_lower_next = _and_165 ? _le_202 : (_and_132 ? (walk_on_lower | _and_150) : walk_on_lower);
-  wire signed [61:0]  walk_c_next = _and_165 ? _add_209[61:0] : (_and_132 ? _add_156[61:0] : walk_c);
-  wire                busy_next = _and_165 ? record_data_valid : ((busy & _le_124) ? 1'd0 : busy);
+  wire signed [36:0]  _mux_84 = current_long_is_left ? walk_long_x : walk_short_x;  // S12.24
+  wire signed [36:0]  _mux_85 = current_long_is_left ? walk_short_x : walk_long_x;  // S12.24
+  wire signed [37:0]  _sub_89 = {_mux_84[36], _mux_84} - 38'h800000;
+  wire signed [38:0]  _shr_94 = $signed({_sub_89[37], _sub_89} + 39'hffffff) >>> 24;
+  wire signed [37:0]  _sub_96 = {_mux_85[36], _mux_85} - 38'h800000;
+  wire signed [38:0]  _shr_99 = $signed({_sub_96[37], _sub_96} + 39'hffffff) >>> 24;
+  wire signed [39:0]  _sub_103 = {_shr_99[38], _shr_99} - 40'd1;
+  wire                _and_113 = (($signed({_shr_94[38], _shr_94}) <= _sub_103) & (_shr_94 <= $signed(39'd511))) & ($signed(40'd0) <= _sub_103);
+  wire signed [38:0]  _mux_118 = (_shr_94 < $signed(39'd0)) ? 39'd0 : (($signed(39'd511) < _shr_94) ? 39'd511 : _shr_94);
+  wire signed [39:0]  _mux_124 = (_sub_103 < $signed(40'd0)) ? 40'd0 : (($signed(40'd511) < _sub_103) ? 40'd511 : _sub_103);
+  wire                _le_128 = current_end_line <= walk_y;
+  wire                _and_130 = busy & ~_le_128;
+  wire                _not_132 = ~busy;
+  wire                _or_133 = _not_132 | _le_128;
+  wire                _and_136 = _and_130 & (~_and_113 | span_ready);
+  wire signed [12:0]  _add_139 = {walk_y[11], walk_y} + 13'd1;
+  wire signed [45:0]  _add_143 = {{9{walk_long_x[36]}}, walk_long_x} + {current_long_edge_step[44], current_long_edge_step};  // S21.24
+  wire signed [45:0]  _add_147 = {{9{walk_short_x[36]}}, walk_short_x} + {current_upper_edge_step[44], current_upper_edge_step};  // S21.24
+  wire signed [45:0]  _add_150 = {{9{walk_short_x[36]}}, walk_short_x} + {current_lower_edge_step[44], current_lower_edge_step};  // S21.24
+  wire                _and_154 = ~walk_on_lower & (_add_139[11:0] == current_mid_line);
+  wire signed [62:0]  _add_160 = {walk_c[61], walk_c} + {{22{current_planes_0_dy[40]}}, current_planes_0_dy};  // S46.16
+  wire                _and_169 = record_valid & _or_133;
+  wire                current_valid_next = _and_169 ? record_data_valid : current_valid;
+  wire signed [11:0]  current_first_line_next = _and_169 ? record_data_first_line : current_first_line;
+  wire signed [11:0]  current_mid_line_next = _and_169 ? record_data_mid_line : current_mid_line;
+  wire signed [11:0]  current_end_line_next = _and_169 ? record_data_end_line : current_end_line;
+  wire                current_long_is_left_next = _and_169 ? record_data_long_is_left : current_long_is_left;
+  wire signed [36:0]  current_long_edge_x_next = _and_169 ? record_data_long_edge_x : current_long_edge_x;
+  wire signed [44:0]  current_long_edge_step_next = _and_169 ? record_data_long_edge_step : current_long_edge_step;
+  wire signed [36:0]  current_upper_edge_x_next = _and_169 ? record_data_upper_edge_x : current_upper_edge_x;
+  wire signed [44:0]  current_upper_edge_step_next = _and_169 ? record_data_upper_edge_step : current_upper_edge_step;
+  wire signed [36:0]  current_lower_edge_x_next = _and_169 ? record_data_lower_edge_x : current_lower_edge_x;
+  wire signed [44:0]  current_lower_edge_step_next = _and_169 ? record_data_lower_edge_step : current_lower_edge_step;
+  wire signed [61:0]  current_planes_0_a_next = _and_169 ? record_data_planes_0_a : current_planes_0_a;
+  wire signed [40:0]  current_planes_0_dx_next = _and_169 ? record_data_planes_0_dx : current_planes_0_dx;
+  wire signed [40:0]  current_planes_0_dy_next = _and_169 ? record_data_planes_0_dy : current_planes_0_dy;
+  wire signed [61:0]  current_planes_1_a_next = _and_169 ? record_data_planes_1_a : current_planes_1_a;
+  wire signed [40:0]  current_planes_1_dx_next = _and_169 ? record_data_planes_1_dx : current_planes_1_dx;
+  wire signed [40:0]  current_planes_1_dy_next = _and_169 ? record_data_planes_1_dy : current_planes_1_dy;
+  wire signed [61:0]  current_planes_2_a_next = _and_169 ? record_data_planes_2_a : current_planes_2_a;
+  wire signed [40:0]  current_planes_2_dx_next = _and_169 ? record_data_planes_2_dx : current_planes_2_dx;
+  wire signed [40:0]  current_planes_2_dy_next = _and_169 ? record_data_planes_2_dy : current_planes_2_dy;
+  wire signed [61:0]  current_planes_3_a_next = _and_169 ? record_data_planes_3_a : current_planes_3_a;
+  wire signed [40:0]  current_planes_3_dx_next = _and_169 ? record_data_planes_3_dx : current_planes_3_dx;
+  wire signed [40:0]  current_planes_3_dy_next = _and_169 ? record_data_planes_3_dy : current_planes_3_dy;
+  wire signed [61:0]  current_planes_4_a_next = _and_169 ? record_data_planes_4_a : current_planes_4_a;
+  wire signed [40:0]  current_planes_4_dx_next = _and_169 ? record_data_planes_4_dx : current_planes_4_dx;
+  wire signed [40:0]  current_planes_4_dy_next = _and_169 ? record_data_planes_4_dy : current_planes_4_dy;
+  wire signed [61:0]  current_planes_5_a_next = _and_169 ? record_data_planes_5_a : current_planes_5_a;
+  wire signed [40:0]  current_planes_5_dx_next = _and_169 ? record_data_planes_5_dx : current_planes_5_dx;
+  wire signed [40:0]  current_planes_5_dy_next = _and_169 ? record_data_planes_5_dy : current_planes_5_dy;
+  wire                current_shading_textured_next = _and_169 ? record_data_shading_textured : current_shading_textured;
+  wire        [18:0]  current_shading_texture_base_next = _and_169 ? record_data_shading_texture_base : current_shading_texture_base;
+  wire        [3:0]   current_shading_texture_log2_width_next = _and_169 ? record_data_shading_texture_log2_width : current_shading_texture_log2_width;
+  wire        [3:0]   current_shading_texture_log2_height_next = _and_169 ? record_data_shading_texture_log2_height : current_shading_texture_log2_height;
+  wire                current_shading_texture_clamp_u_next = _and_169 ? record_data_shading_texture_clamp_u : current_shading_texture_clamp_u;
+  wire                current_shading_texture_clamp_v_next = _and_169 ? record_data_shading_texture_clamp_v : current_shading_texture_clamp_v;
+  wire                current_shading_texture_bilinear_next = _and_169 ? record_data_shading_texture_bilinear : current_shading_texture_bilinear;
+  wire                current_shading_texture_border_u_next = _and_169 ? record_data_shading_texture_border_u : current_shading_texture_border_u;
+  wire                current_shading_texture_border_v_next = _and_169 ? record_data_shading_texture_border_v : current_shading_texture_border_v;
+  wire                _le_208 = record_data_mid_line <= record_data_first_line;
+  wire signed [52:0]  _mul_212 = record_data_planes_0_dy * record_data_first_line;  // S36.16
+  wire signed [62:0]  _add_215 = {record_data_planes_0_a[61], record_data_planes_0_a} + {{10{_mul_212[52]}}, _mul_212};  // S46.16
+  wire signed [11:0]  walk_y_next = _and_169 ? record_data_first_line : (_and_136 ? _add_139[11:0] : walk_y);
+  wire signed [36:0]  walk_long_x_next = _and_169 ? record_data_long_edge_x : (_and_136 ? _add_143[36:0] : walk_long_x);
+  wire signed [36:0]  walk_short_x_next = _and_169 ? (_le_208 ? record_data_lower_edge_x : record_data_upper_edge_x) : (_and_136 ? (_and_154 ? current_lower_edge_x : (walk_on_lower ? _add_150[36:0] : _add_147[36:0])) : walk_short_x);
+  wire                walk_on_lower_next = _and_169 ? _le_208 : (_and_136 ? (walk_on_lower | _and_154) : walk_on_lower);
+  wire signed [61:0]  walk_c_next = _and_169 ? _add_215[61:0] : (_and_136 ? _add_160[61:0] : walk_c);
+  wire                busy_next = _and_169 ? record_data_valid : ((busy & _le_128) ? 1'd0 : busy);
 
   always @(posedge clk) begin
     if (rst) begin
@@ -307,6 +319,8 @@ module colour_walker_gv32 (
       current_shading_texture_clamp_u <= 1'd0;
       current_shading_texture_clamp_v <= 1'd0;
       current_shading_texture_bilinear <= 1'd0;
+      current_shading_texture_border_u <= 1'd0;
+      current_shading_texture_border_v <= 1'd0;
       walk_y <= 12'd0;
       walk_long_x <= 37'd0;
       walk_short_x <= 37'd0;
@@ -350,6 +364,8 @@ module colour_walker_gv32 (
       current_shading_texture_clamp_u <= current_shading_texture_clamp_u_next;
       current_shading_texture_clamp_v <= current_shading_texture_clamp_v_next;
       current_shading_texture_bilinear <= current_shading_texture_bilinear_next;
+      current_shading_texture_border_u <= current_shading_texture_border_u_next;
+      current_shading_texture_border_v <= current_shading_texture_border_v_next;
       walk_y <= walk_y_next;
       walk_long_x <= walk_long_x_next;
       walk_short_x <= walk_short_x_next;
@@ -359,11 +375,11 @@ module colour_walker_gv32 (
     end
   end
 
-  assign record_ready = _or_129;
-  assign span_valid = _and_126 & _and_109;
+  assign record_ready = _or_133;
+  assign span_valid = _and_130 & _and_113;
   assign span_data_y = walk_y[8:0];
-  assign span_data_x0 = _mux_114[8:0];
-  assign span_data_x1 = _mux_120[8:0];
+  assign span_data_x0 = _mux_118[8:0];
+  assign span_data_x1 = _mux_124[8:0];
   assign span_data_look_planes_0_a = current_planes_0_a;
   assign span_data_look_planes_0_dx = current_planes_0_dx;
   assign span_data_look_planes_0_dy = current_planes_0_dy;
@@ -389,10 +405,12 @@ module colour_walker_gv32 (
   assign span_data_look_shading_texture_clamp_u = current_shading_texture_clamp_u;
   assign span_data_look_shading_texture_clamp_v = current_shading_texture_clamp_v;
   assign span_data_look_shading_texture_bilinear = current_shading_texture_bilinear;
-  assign idle = _not_128;
+  assign span_data_look_shading_texture_border_u = current_shading_texture_border_u;
+  assign span_data_look_shading_texture_border_v = current_shading_texture_border_v;
+  assign idle = _not_132;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, _mux_114[38:9], _mux_120[39:9], _add_135[12], _add_139[45:37], _add_143[45:37], _add_146[45:37], _add_156[62], _add_209[62], 1'b0};
+  wire _unused = &{1'b0, _mux_118[38:9], _mux_124[39:9], _add_139[12], _add_143[45:37], _add_147[45:37], _add_150[45:37], _add_160[62], _add_215[62], 1'b0};
 
 endmodule
 

@@ -40,6 +40,8 @@
 //   input  triangle_data_shading_texture_clamp_u      uint<1> U1.0
 //   input  triangle_data_shading_texture_clamp_v      uint<1> U1.0
 //   input  triangle_data_shading_texture_bilinear     uint<1> U1.0
+//   input  triangle_data_shading_texture_border_u     uint<1> U1.0
+//   input  triangle_data_shading_texture_border_v     uint<1> U1.0
 //   input  record_ready                               uint<1> U1.0
 //   output triangle_ready                             uint<1> U1.0
 //   output record_valid                               uint<1> U1.0
@@ -79,8 +81,10 @@
 //   output record_data_shading_texture_clamp_u        uint<1> U1.0
 //   output record_data_shading_texture_clamp_v        uint<1> U1.0
 //   output record_data_shading_texture_bilinear       uint<1> U1.0
+//   output record_data_shading_texture_border_u       uint<1> U1.0
+//   output record_data_shading_texture_border_v       uint<1> U1.0
 //
-// State: 13220 register bits.
+// State: 13246 register bits.
 // Pipeline setup: 13 stages, one item per cycle, all stages advance together.
 // ==============================================================================
 `default_nettype none
@@ -120,6 +124,8 @@ module setup_parallel_gv (
   input  wire                triangle_data_shading_texture_clamp_u,
   input  wire                triangle_data_shading_texture_clamp_v,
   input  wire                triangle_data_shading_texture_bilinear,
+  input  wire                triangle_data_shading_texture_border_u,
+  input  wire                triangle_data_shading_texture_border_v,
   input  wire                record_ready,
   output wire                triangle_ready,
   output wire                record_valid,
@@ -158,7 +164,9 @@ module setup_parallel_gv (
   output wire        [3:0]   record_data_shading_texture_log2_height,
   output wire                record_data_shading_texture_clamp_u,
   output wire                record_data_shading_texture_clamp_v,
-  output wire                record_data_shading_texture_bilinear
+  output wire                record_data_shading_texture_bilinear,
+  output wire                record_data_shading_texture_border_u,
+  output wire                record_data_shading_texture_border_v
 );
 
   // ---- state ----
@@ -806,6 +814,32 @@ module setup_parallel_gv (
   reg                 p11_triangle_data_shading_texture_bilinear;
   reg                 p12_triangle_data_shading_texture_bilinear;
   reg                 p13_triangle_data_shading_texture_bilinear;
+  reg                 p1_triangle_data_shading_texture_border_u;
+  reg                 p2_triangle_data_shading_texture_border_u;
+  reg                 p3_triangle_data_shading_texture_border_u;
+  reg                 p4_triangle_data_shading_texture_border_u;
+  reg                 p5_triangle_data_shading_texture_border_u;
+  reg                 p6_triangle_data_shading_texture_border_u;
+  reg                 p7_triangle_data_shading_texture_border_u;
+  reg                 p8_triangle_data_shading_texture_border_u;
+  reg                 p9_triangle_data_shading_texture_border_u;
+  reg                 p10_triangle_data_shading_texture_border_u;
+  reg                 p11_triangle_data_shading_texture_border_u;
+  reg                 p12_triangle_data_shading_texture_border_u;
+  reg                 p13_triangle_data_shading_texture_border_u;
+  reg                 p1_triangle_data_shading_texture_border_v;
+  reg                 p2_triangle_data_shading_texture_border_v;
+  reg                 p3_triangle_data_shading_texture_border_v;
+  reg                 p4_triangle_data_shading_texture_border_v;
+  reg                 p5_triangle_data_shading_texture_border_v;
+  reg                 p6_triangle_data_shading_texture_border_v;
+  reg                 p7_triangle_data_shading_texture_border_v;
+  reg                 p8_triangle_data_shading_texture_border_v;
+  reg                 p9_triangle_data_shading_texture_border_v;
+  reg                 p10_triangle_data_shading_texture_border_v;
+  reg                 p11_triangle_data_shading_texture_border_v;
+  reg                 p12_triangle_data_shading_texture_border_v;
+  reg                 p13_triangle_data_shading_texture_border_v;
 
   // ---- combinational logic ----
   wire                setup_advance = ~p13_setup_valid | record_ready;
@@ -848,12 +882,12 @@ module setup_parallel_gv (
   wire signed [12:0]  bot_line = bot_line_full[12:0];
   wire signed [35:0]  p1 = p1_dx1 * p1_dy2;
   wire signed [35:0]  p2 = p1_dx2 * p1_dy1;
-  wire signed [17:0]  _sub_144 = {p1_sort_2_lower_y[16], p1_sort_2_lower_y} - {p1_sort_3_upper_y[16], p1_sort_3_upper_y};
-  wire signed [17:0]  _sub_149 = {p1_sort_3_lower_x[16], p1_sort_3_lower_x} - {p1_sort_3_upper_x[16], p1_sort_3_upper_x};
-  wire signed [35:0]  s1 = _sub_149 * _sub_144;
-  wire signed [17:0]  _sub_155 = {p1_sort_2_lower_x[16], p1_sort_2_lower_x} - {p1_sort_3_upper_x[16], p1_sort_3_upper_x};
-  wire signed [17:0]  _sub_158 = {p1_sort_3_lower_y[16], p1_sort_3_lower_y} - {p1_sort_3_upper_y[16], p1_sort_3_upper_y};
-  wire signed [35:0]  s2 = _sub_158 * _sub_155;
+  wire signed [17:0]  _sub_146 = {p1_sort_2_lower_y[16], p1_sort_2_lower_y} - {p1_sort_3_upper_y[16], p1_sort_3_upper_y};
+  wire signed [17:0]  _sub_151 = {p1_sort_3_lower_x[16], p1_sort_3_lower_x} - {p1_sort_3_upper_x[16], p1_sort_3_upper_x};
+  wire signed [35:0]  s1 = _sub_151 * _sub_146;
+  wire signed [17:0]  _sub_157 = {p1_sort_2_lower_x[16], p1_sort_2_lower_x} - {p1_sort_3_upper_x[16], p1_sort_3_upper_x};
+  wire signed [17:0]  _sub_160 = {p1_sort_3_lower_y[16], p1_sort_3_lower_y} - {p1_sort_3_upper_y[16], p1_sort_3_upper_y};
+  wire signed [35:0]  s2 = _sub_160 * _sub_157;
   wire signed [36:0]  area = {p2_p2[35], p2_p2} - {p2_p1[35], p2_p1};
   wire                positive = $signed(37'd0) < area;
   wire                long_is_left = $signed(37'd0) < $signed({p2_s1[35], p2_s1} - {p2_s2[35], p2_s2});
@@ -906,292 +940,292 @@ module setup_parallel_gv (
   wire        [6:0]   lower_height_leading_0_to_28 = lower_height_magnitude[28] ? 7'd0 : lower_height_leading_0_to_27;
   wire signed [7:0]   z_3 = {1'b0, lower_height_leading_0_to_28};
   wire        [28:0]  m_3 = lower_height_magnitude << lower_height_leading_0_to_28;
-  wire        [58:0]  _mul_495 = p3_m_0 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_496 = _mul_495 >> 28;
-  wire signed [59:0]  r_0_full = 60'h5a5a5a5a - {1'b0, _shr_496};
+  wire        [58:0]  _mul_497 = p3_m_0 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_498 = _mul_497 >> 28;
+  wire signed [59:0]  r_0_full = 60'h5a5a5a5a - {1'b0, _shr_498};
   wire signed [31:0]  r_0 = r_0_full[31:0];
-  wire        [58:0]  _mul_504 = p3_m_1 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_505 = _mul_504 >> 28;
-  wire signed [59:0]  r_1_full = 60'h5a5a5a5a - {1'b0, _shr_505};
+  wire        [58:0]  _mul_506 = p3_m_1 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_507 = _mul_506 >> 28;
+  wire signed [59:0]  r_1_full = 60'h5a5a5a5a - {1'b0, _shr_507};
   wire signed [31:0]  r_1 = r_1_full[31:0];
-  wire        [58:0]  _mul_511 = p3_m_2 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_512 = _mul_511 >> 28;
-  wire signed [59:0]  r_2_full = 60'h5a5a5a5a - {1'b0, _shr_512};
+  wire        [58:0]  _mul_513 = p3_m_2 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_514 = _mul_513 >> 28;
+  wire signed [59:0]  r_2_full = 60'h5a5a5a5a - {1'b0, _shr_514};
   wire signed [31:0]  r_2 = r_2_full[31:0];
-  wire        [58:0]  _mul_518 = p3_m_3 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_519 = _mul_518 >> 28;
-  wire signed [59:0]  r_3_full = 60'h5a5a5a5a - {1'b0, _shr_519};
+  wire        [58:0]  _mul_520 = p3_m_3 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_521 = _mul_520 >> 28;
+  wire signed [59:0]  r_3_full = 60'h5a5a5a5a - {1'b0, _shr_521};
   wire signed [31:0]  r_3 = r_3_full[31:0];
-  wire signed [60:0]  _mul_527 = $signed({1'b0, p4_m_0}) * p4_r_0;
-  wire signed [60:0]  _shr_528 = _mul_527 >>> 28;
-  wire signed [61:0]  f_0_full = 62'h80000000 - {_shr_528[60], _shr_528};
+  wire signed [60:0]  _mul_529 = $signed({1'b0, p4_m_0}) * p4_r_0;
+  wire signed [60:0]  _shr_530 = _mul_529 >>> 28;
+  wire signed [61:0]  f_0_full = 62'h80000000 - {_shr_530[60], _shr_530};
   wire signed [31:0]  f_0 = f_0_full[31:0];
-  wire signed [60:0]  _mul_538 = $signed({1'b0, p4_m_1}) * p4_r_1;
-  wire signed [60:0]  _shr_539 = _mul_538 >>> 28;
-  wire signed [61:0]  f_1_full = 62'h80000000 - {_shr_539[60], _shr_539};
+  wire signed [60:0]  _mul_540 = $signed({1'b0, p4_m_1}) * p4_r_1;
+  wire signed [60:0]  _shr_541 = _mul_540 >>> 28;
+  wire signed [61:0]  f_1_full = 62'h80000000 - {_shr_541[60], _shr_541};
   wire signed [31:0]  f_1 = f_1_full[31:0];
-  wire signed [60:0]  _mul_547 = $signed({1'b0, p4_m_2}) * p4_r_2;
-  wire signed [60:0]  _shr_548 = _mul_547 >>> 28;
-  wire signed [61:0]  f_2_full = 62'h80000000 - {_shr_548[60], _shr_548};
+  wire signed [60:0]  _mul_549 = $signed({1'b0, p4_m_2}) * p4_r_2;
+  wire signed [60:0]  _shr_550 = _mul_549 >>> 28;
+  wire signed [61:0]  f_2_full = 62'h80000000 - {_shr_550[60], _shr_550};
   wire signed [31:0]  f_2 = f_2_full[31:0];
-  wire signed [60:0]  _mul_556 = $signed({1'b0, p4_m_3}) * p4_r_3;
-  wire signed [60:0]  _shr_557 = _mul_556 >>> 28;
-  wire signed [61:0]  f_3_full = 62'h80000000 - {_shr_557[60], _shr_557};
+  wire signed [60:0]  _mul_558 = $signed({1'b0, p4_m_3}) * p4_r_3;
+  wire signed [60:0]  _shr_559 = _mul_558 >>> 28;
+  wire signed [61:0]  f_3_full = 62'h80000000 - {_shr_559[60], _shr_559};
   wire signed [31:0]  f_3 = f_3_full[31:0];
-  wire signed [63:0]  _mul_565 = p5_r_0 * p5_f_0;
-  wire signed [63:0]  r_0_full_2 = _mul_565 >>> 30;
+  wire signed [63:0]  _mul_567 = p5_r_0 * p5_f_0;
+  wire signed [63:0]  r_0_full_2 = _mul_567 >>> 30;
   wire signed [31:0]  r_0_2 = r_0_full_2[31:0];
-  wire signed [63:0]  _mul_572 = p5_r_1 * p5_f_1;
-  wire signed [63:0]  r_1_full_2 = _mul_572 >>> 30;
+  wire signed [63:0]  _mul_574 = p5_r_1 * p5_f_1;
+  wire signed [63:0]  r_1_full_2 = _mul_574 >>> 30;
   wire signed [31:0]  r_1_2 = r_1_full_2[31:0];
-  wire signed [63:0]  _mul_579 = p5_r_2 * p5_f_2;
-  wire signed [63:0]  r_2_full_2 = _mul_579 >>> 30;
+  wire signed [63:0]  _mul_581 = p5_r_2 * p5_f_2;
+  wire signed [63:0]  r_2_full_2 = _mul_581 >>> 30;
   wire signed [31:0]  r_2_2 = r_2_full_2[31:0];
-  wire signed [63:0]  _mul_586 = p5_r_3 * p5_f_3;
-  wire signed [63:0]  r_3_full_2 = _mul_586 >>> 30;
+  wire signed [63:0]  _mul_588 = p5_r_3 * p5_f_3;
+  wire signed [63:0]  r_3_full_2 = _mul_588 >>> 30;
   wire signed [31:0]  r_3_2 = r_3_full_2[31:0];
-  wire signed [60:0]  _mul_594 = $signed({1'b0, p6_m_0}) * p6_r_0;
-  wire signed [60:0]  _shr_595 = _mul_594 >>> 28;
-  wire signed [61:0]  f_0_full_2 = 62'h80000000 - {_shr_595[60], _shr_595};
+  wire signed [60:0]  _mul_596 = $signed({1'b0, p6_m_0}) * p6_r_0;
+  wire signed [60:0]  _shr_597 = _mul_596 >>> 28;
+  wire signed [61:0]  f_0_full_2 = 62'h80000000 - {_shr_597[60], _shr_597};
   wire signed [31:0]  f_0_2 = f_0_full_2[31:0];
-  wire signed [60:0]  _mul_604 = $signed({1'b0, p6_m_1}) * p6_r_1;
-  wire signed [60:0]  _shr_605 = _mul_604 >>> 28;
-  wire signed [61:0]  f_1_full_2 = 62'h80000000 - {_shr_605[60], _shr_605};
+  wire signed [60:0]  _mul_606 = $signed({1'b0, p6_m_1}) * p6_r_1;
+  wire signed [60:0]  _shr_607 = _mul_606 >>> 28;
+  wire signed [61:0]  f_1_full_2 = 62'h80000000 - {_shr_607[60], _shr_607};
   wire signed [31:0]  f_1_2 = f_1_full_2[31:0];
-  wire signed [60:0]  _mul_614 = $signed({1'b0, p6_m_2}) * p6_r_2;
-  wire signed [60:0]  _shr_615 = _mul_614 >>> 28;
-  wire signed [61:0]  f_2_full_2 = 62'h80000000 - {_shr_615[60], _shr_615};
+  wire signed [60:0]  _mul_616 = $signed({1'b0, p6_m_2}) * p6_r_2;
+  wire signed [60:0]  _shr_617 = _mul_616 >>> 28;
+  wire signed [61:0]  f_2_full_2 = 62'h80000000 - {_shr_617[60], _shr_617};
   wire signed [31:0]  f_2_2 = f_2_full_2[31:0];
-  wire signed [60:0]  _mul_624 = $signed({1'b0, p6_m_3}) * p6_r_3;
-  wire signed [60:0]  _shr_625 = _mul_624 >>> 28;
-  wire signed [61:0]  f_3_full_2 = 62'h80000000 - {_shr_625[60], _shr_625};
+  wire signed [60:0]  _mul_626 = $signed({1'b0, p6_m_3}) * p6_r_3;
+  wire signed [60:0]  _shr_627 = _mul_626 >>> 28;
+  wire signed [61:0]  f_3_full_2 = 62'h80000000 - {_shr_627[60], _shr_627};
   wire signed [31:0]  f_3_2 = f_3_full_2[31:0];
-  wire signed [63:0]  _mul_633 = p7_r_0 * p7_f_0;
-  wire signed [63:0]  r_0_full_3 = _mul_633 >>> 30;
+  wire signed [63:0]  _mul_635 = p7_r_0 * p7_f_0;
+  wire signed [63:0]  r_0_full_3 = _mul_635 >>> 30;
   wire signed [31:0]  r_0_3 = r_0_full_3[31:0];
-  wire signed [63:0]  _mul_640 = p7_r_1 * p7_f_1;
-  wire signed [63:0]  r_1_full_3 = _mul_640 >>> 30;
+  wire signed [63:0]  _mul_642 = p7_r_1 * p7_f_1;
+  wire signed [63:0]  r_1_full_3 = _mul_642 >>> 30;
   wire signed [31:0]  r_1_3 = r_1_full_3[31:0];
-  wire signed [63:0]  _mul_647 = p7_r_2 * p7_f_2;
-  wire signed [63:0]  r_2_full_3 = _mul_647 >>> 30;
+  wire signed [63:0]  _mul_649 = p7_r_2 * p7_f_2;
+  wire signed [63:0]  r_2_full_3 = _mul_649 >>> 30;
   wire signed [31:0]  r_2_3 = r_2_full_3[31:0];
-  wire signed [63:0]  _mul_654 = p7_r_3 * p7_f_3;
-  wire signed [63:0]  r_3_full_3 = _mul_654 >>> 30;
+  wire signed [63:0]  _mul_656 = p7_r_3 * p7_f_3;
+  wire signed [63:0]  r_3_full_3 = _mul_656 >>> 30;
   wire signed [31:0]  r_3_3 = r_3_full_3[31:0];
-  wire signed [60:0]  _mul_662 = $signed({1'b0, p8_m_0}) * p8_r_0;
-  wire signed [60:0]  _shr_663 = _mul_662 >>> 28;
-  wire signed [61:0]  f_0_full_3 = 62'h80000000 - {_shr_663[60], _shr_663};
+  wire signed [60:0]  _mul_664 = $signed({1'b0, p8_m_0}) * p8_r_0;
+  wire signed [60:0]  _shr_665 = _mul_664 >>> 28;
+  wire signed [61:0]  f_0_full_3 = 62'h80000000 - {_shr_665[60], _shr_665};
   wire signed [31:0]  f_0_3 = f_0_full_3[31:0];
-  wire signed [60:0]  _mul_672 = $signed({1'b0, p8_m_1}) * p8_r_1;
-  wire signed [60:0]  _shr_673 = _mul_672 >>> 28;
-  wire signed [61:0]  f_1_full_3 = 62'h80000000 - {_shr_673[60], _shr_673};
+  wire signed [60:0]  _mul_674 = $signed({1'b0, p8_m_1}) * p8_r_1;
+  wire signed [60:0]  _shr_675 = _mul_674 >>> 28;
+  wire signed [61:0]  f_1_full_3 = 62'h80000000 - {_shr_675[60], _shr_675};
   wire signed [31:0]  f_1_3 = f_1_full_3[31:0];
-  wire signed [60:0]  _mul_682 = $signed({1'b0, p8_m_2}) * p8_r_2;
-  wire signed [60:0]  _shr_683 = _mul_682 >>> 28;
-  wire signed [61:0]  f_2_full_3 = 62'h80000000 - {_shr_683[60], _shr_683};
+  wire signed [60:0]  _mul_684 = $signed({1'b0, p8_m_2}) * p8_r_2;
+  wire signed [60:0]  _shr_685 = _mul_684 >>> 28;
+  wire signed [61:0]  f_2_full_3 = 62'h80000000 - {_shr_685[60], _shr_685};
   wire signed [31:0]  f_2_3 = f_2_full_3[31:0];
-  wire signed [60:0]  _mul_692 = $signed({1'b0, p8_m_3}) * p8_r_3;
-  wire signed [60:0]  _shr_693 = _mul_692 >>> 28;
-  wire signed [61:0]  f_3_full_3 = 62'h80000000 - {_shr_693[60], _shr_693};
+  wire signed [60:0]  _mul_694 = $signed({1'b0, p8_m_3}) * p8_r_3;
+  wire signed [60:0]  _shr_695 = _mul_694 >>> 28;
+  wire signed [61:0]  f_3_full_3 = 62'h80000000 - {_shr_695[60], _shr_695};
   wire signed [31:0]  f_3_3 = f_3_full_3[31:0];
-  wire signed [63:0]  _mul_701 = p9_r_0 * p9_f_0;
-  wire signed [63:0]  r_0_full_4 = _mul_701 >>> 30;
+  wire signed [63:0]  _mul_703 = p9_r_0 * p9_f_0;
+  wire signed [63:0]  r_0_full_4 = _mul_703 >>> 30;
   wire signed [31:0]  r_0_4 = r_0_full_4[31:0];
-  wire signed [63:0]  _mul_708 = p9_r_1 * p9_f_1;
-  wire signed [63:0]  r_1_full_4 = _mul_708 >>> 30;
+  wire signed [63:0]  _mul_710 = p9_r_1 * p9_f_1;
+  wire signed [63:0]  r_1_full_4 = _mul_710 >>> 30;
   wire signed [31:0]  r_1_4 = r_1_full_4[31:0];
-  wire signed [63:0]  _mul_715 = p9_r_2 * p9_f_2;
-  wire signed [63:0]  r_2_full_4 = _mul_715 >>> 30;
+  wire signed [63:0]  _mul_717 = p9_r_2 * p9_f_2;
+  wire signed [63:0]  r_2_full_4 = _mul_717 >>> 30;
   wire signed [31:0]  r_2_4 = r_2_full_4[31:0];
-  wire signed [63:0]  _mul_722 = p9_r_3 * p9_f_3;
-  wire signed [63:0]  r_3_full_4 = _mul_722 >>> 30;
+  wire signed [63:0]  _mul_724 = p9_r_3 * p9_f_3;
+  wire signed [63:0]  r_3_full_4 = _mul_724 >>> 30;
   wire signed [31:0]  r_3_4 = r_3_full_4[31:0];
-  wire signed [49:0]  _mul_737 = p10_dy2 * p10_r_0;
-  wire signed [8:0]   _sub_749 = 9'd28 - {p10_z_0[7], p10_z_0};
-  wire signed [49:0]  _shr_var_751 = _mul_737 >>> _sub_749[6:0];
-  wire signed [50:0]  _neg_753 = -{_shr_var_751[49], _shr_var_751};
-  wire signed [33:0]  _mux_762 = (_neg_753[49] & ~(&_neg_753[49:33])) ? 34'h200000000 : _neg_753[33:0];
-  wire signed [33:0]  w_0 = (~_neg_753[49] & |_neg_753[48:33]) ? 34'h1ffffffff : _mux_762;
-  wire signed [49:0]  _mul_779 = p10_dy1 * p10_r_0;
-  wire signed [49:0]  _shr_var_780 = _mul_779 >>> _sub_749[6:0];
-  wire signed [33:0]  _mux_787 = (_shr_var_780[49] & ~(&_shr_var_780[49:33])) ? 34'h200000000 : _shr_var_780[33:0];
-  wire signed [33:0]  w_1 = (~_shr_var_780[49] & |_shr_var_780[48:33]) ? 34'h1ffffffff : _mux_787;
-  wire signed [49:0]  _mul_803 = p10_dx2 * p10_r_0;
-  wire signed [49:0]  _shr_var_804 = _mul_803 >>> _sub_749[6:0];
-  wire signed [33:0]  _mux_811 = (_shr_var_804[49] & ~(&_shr_var_804[49:33])) ? 34'h200000000 : _shr_var_804[33:0];
-  wire signed [33:0]  w_2 = (~_shr_var_804[49] & |_shr_var_804[48:33]) ? 34'h1ffffffff : _mux_811;
-  wire signed [49:0]  _mul_827 = p10_dx1 * p10_r_0;
-  wire signed [49:0]  _shr_var_828 = _mul_827 >>> _sub_749[6:0];
-  wire signed [50:0]  _neg_830 = -{_shr_var_828[49], _shr_var_828};
-  wire signed [33:0]  _mux_838 = (_neg_830[49] & ~(&_neg_830[49:33])) ? 34'h200000000 : _neg_830[33:0];
-  wire signed [33:0]  w_3 = (~_neg_830[49] & |_neg_830[48:33]) ? 34'h1ffffffff : _mux_838;
-  wire signed [17:0]  _sub_864 = {p10_sort_2_lower_x[16], p10_sort_2_lower_x} - {p10_sort_3_upper_x[16], p10_sort_3_upper_x};
-  wire signed [49:0]  _mul_868 = _sub_864 * p10_r_1;
-  wire signed [8:0]   _sub_880 = 9'd42 - {p10_z_1[7], p10_z_1};
-  wire signed [49:0]  _shr_var_882 = _mul_868 >>> _sub_880[6:0];
-  wire signed [32:0]  _mux_890 = (_shr_var_882[49] & ~(&_shr_var_882[49:32])) ? 33'h100000000 : _shr_var_882[32:0];
-  wire signed [32:0]  slope_0 = (~_shr_var_882[49] & |_shr_var_882[48:32]) ? 33'hffffffff : _mux_890;
-  wire signed [17:0]  _sub_907 = {p10_sort_3_lower_x[16], p10_sort_3_lower_x} - {p10_sort_3_upper_x[16], p10_sort_3_upper_x};
-  wire signed [49:0]  _mul_911 = _sub_907 * p10_r_2;
-  wire signed [8:0]   _sub_921 = 9'd42 - {p10_z_2[7], p10_z_2};
-  wire signed [49:0]  _shr_var_923 = _mul_911 >>> _sub_921[6:0];
-  wire signed [32:0]  _mux_930 = (_shr_var_923[49] & ~(&_shr_var_923[49:32])) ? 33'h100000000 : _shr_var_923[32:0];
-  wire signed [32:0]  slope_1 = (~_shr_var_923[49] & |_shr_var_923[48:32]) ? 33'hffffffff : _mux_930;
-  wire signed [17:0]  _sub_936 = {p10_sort_2_lower_x[16], p10_sort_2_lower_x} - {p10_sort_3_lower_x[16], p10_sort_3_lower_x};
-  wire signed [49:0]  _mul_940 = _sub_936 * p10_r_3;
-  wire signed [8:0]   _sub_950 = 9'd42 - {p10_z_3[7], p10_z_3};
-  wire signed [49:0]  _shr_var_952 = _mul_940 >>> _sub_950[6:0];
-  wire signed [32:0]  _mux_959 = (_shr_var_952[49] & ~(&_shr_var_952[49:32])) ? 33'h100000000 : _shr_var_952[32:0];
-  wire signed [32:0]  slope_2 = (~_shr_var_952[49] & |_shr_var_952[48:32]) ? 33'hffffffff : _mux_959;
+  wire signed [49:0]  _mul_739 = p10_dy2 * p10_r_0;
+  wire signed [8:0]   _sub_751 = 9'd28 - {p10_z_0[7], p10_z_0};
+  wire signed [49:0]  _shr_var_753 = _mul_739 >>> _sub_751[6:0];
+  wire signed [50:0]  _neg_755 = -{_shr_var_753[49], _shr_var_753};
+  wire signed [33:0]  _mux_764 = (_neg_755[49] & ~(&_neg_755[49:33])) ? 34'h200000000 : _neg_755[33:0];
+  wire signed [33:0]  w_0 = (~_neg_755[49] & |_neg_755[48:33]) ? 34'h1ffffffff : _mux_764;
+  wire signed [49:0]  _mul_781 = p10_dy1 * p10_r_0;
+  wire signed [49:0]  _shr_var_782 = _mul_781 >>> _sub_751[6:0];
+  wire signed [33:0]  _mux_789 = (_shr_var_782[49] & ~(&_shr_var_782[49:33])) ? 34'h200000000 : _shr_var_782[33:0];
+  wire signed [33:0]  w_1 = (~_shr_var_782[49] & |_shr_var_782[48:33]) ? 34'h1ffffffff : _mux_789;
+  wire signed [49:0]  _mul_805 = p10_dx2 * p10_r_0;
+  wire signed [49:0]  _shr_var_806 = _mul_805 >>> _sub_751[6:0];
+  wire signed [33:0]  _mux_813 = (_shr_var_806[49] & ~(&_shr_var_806[49:33])) ? 34'h200000000 : _shr_var_806[33:0];
+  wire signed [33:0]  w_2 = (~_shr_var_806[49] & |_shr_var_806[48:33]) ? 34'h1ffffffff : _mux_813;
+  wire signed [49:0]  _mul_829 = p10_dx1 * p10_r_0;
+  wire signed [49:0]  _shr_var_830 = _mul_829 >>> _sub_751[6:0];
+  wire signed [50:0]  _neg_832 = -{_shr_var_830[49], _shr_var_830};
+  wire signed [33:0]  _mux_840 = (_neg_832[49] & ~(&_neg_832[49:33])) ? 34'h200000000 : _neg_832[33:0];
+  wire signed [33:0]  w_3 = (~_neg_832[49] & |_neg_832[48:33]) ? 34'h1ffffffff : _mux_840;
+  wire signed [17:0]  _sub_866 = {p10_sort_2_lower_x[16], p10_sort_2_lower_x} - {p10_sort_3_upper_x[16], p10_sort_3_upper_x};
+  wire signed [49:0]  _mul_870 = _sub_866 * p10_r_1;
+  wire signed [8:0]   _sub_882 = 9'd42 - {p10_z_1[7], p10_z_1};
+  wire signed [49:0]  _shr_var_884 = _mul_870 >>> _sub_882[6:0];
+  wire signed [32:0]  _mux_892 = (_shr_var_884[49] & ~(&_shr_var_884[49:32])) ? 33'h100000000 : _shr_var_884[32:0];
+  wire signed [32:0]  slope_0 = (~_shr_var_884[49] & |_shr_var_884[48:32]) ? 33'hffffffff : _mux_892;
+  wire signed [17:0]  _sub_909 = {p10_sort_3_lower_x[16], p10_sort_3_lower_x} - {p10_sort_3_upper_x[16], p10_sort_3_upper_x};
+  wire signed [49:0]  _mul_913 = _sub_909 * p10_r_2;
+  wire signed [8:0]   _sub_923 = 9'd42 - {p10_z_2[7], p10_z_2};
+  wire signed [49:0]  _shr_var_925 = _mul_913 >>> _sub_923[6:0];
+  wire signed [32:0]  _mux_932 = (_shr_var_925[49] & ~(&_shr_var_925[49:32])) ? 33'h100000000 : _shr_var_925[32:0];
+  wire signed [32:0]  slope_1 = (~_shr_var_925[49] & |_shr_var_925[48:32]) ? 33'hffffffff : _mux_932;
+  wire signed [17:0]  _sub_938 = {p10_sort_2_lower_x[16], p10_sort_2_lower_x} - {p10_sort_3_lower_x[16], p10_sort_3_lower_x};
+  wire signed [49:0]  _mul_942 = _sub_938 * p10_r_3;
+  wire signed [8:0]   _sub_952 = 9'd42 - {p10_z_3[7], p10_z_3};
+  wire signed [49:0]  _shr_var_954 = _mul_942 >>> _sub_952[6:0];
+  wire signed [32:0]  _mux_961 = (_shr_var_954[49] & ~(&_shr_var_954[49:32])) ? 33'h100000000 : _shr_var_954[32:0];
+  wire signed [32:0]  slope_2 = (~_shr_var_954[49] & |_shr_var_954[48:32]) ? 33'hffffffff : _mux_961;
   wire signed [12:0]  edge_line_0 = (p11_top_line < $signed(13'd0)) ? 13'd0 : p11_top_line;
-  wire signed [17:0]  _shl_979 = {{5{edge_line_0[12]}}, edge_line_0} << 6;
-  wire signed [18:0]  _add_983 = {_shl_979[17], _shl_979} + 19'd32;
-  wire signed [19:0]  _sub_995 = {_add_983[18], _add_983} - {{3{p11_sort_3_upper_y[16]}}, p11_sort_3_upper_y};
-  wire signed [50:0]  _mul_1000 = p11_slope_0 * $signed(_sub_995[17:0]);
-  wire signed [34:0]  _shl_1003 = {{18{p11_sort_3_upper_x[16]}}, p11_sort_3_upper_x} << 16;
-  wire signed [51:0]  edge_x_0_full = {{17{_shl_1003[34]}}, _shl_1003} + {_mul_1000[50], _mul_1000};
+  wire signed [17:0]  _shl_981 = {{5{edge_line_0[12]}}, edge_line_0} << 6;
+  wire signed [18:0]  _add_985 = {_shl_981[17], _shl_981} + 19'd32;
+  wire signed [19:0]  _sub_997 = {_add_985[18], _add_985} - {{3{p11_sort_3_upper_y[16]}}, p11_sort_3_upper_y};
+  wire signed [50:0]  _mul_1002 = p11_slope_0 * $signed(_sub_997[17:0]);
+  wire signed [34:0]  _shl_1005 = {{18{p11_sort_3_upper_x[16]}}, p11_sort_3_upper_x} << 16;
+  wire signed [51:0]  edge_x_0_full = {{17{_shl_1005[34]}}, _shl_1005} + {_mul_1002[50], _mul_1002};
   wire signed [34:0]  edge_x_0 = edge_x_0_full[34:0];  // S12.22
-  wire signed [50:0]  _mul_1010 = p11_slope_1 * $signed(_sub_995[17:0]);
-  wire signed [51:0]  edge_x_1_full = {{17{_shl_1003[34]}}, _shl_1003} + {_mul_1010[50], _mul_1010};
+  wire signed [50:0]  _mul_1012 = p11_slope_1 * $signed(_sub_997[17:0]);
+  wire signed [51:0]  edge_x_1_full = {{17{_shl_1005[34]}}, _shl_1005} + {_mul_1012[50], _mul_1012};
   wire signed [34:0]  edge_x_1 = edge_x_1_full[34:0];  // S12.22
   wire signed [12:0]  edge_line_2 = (p11_mid_line < $signed(13'd0)) ? 13'd0 : p11_mid_line;
-  wire signed [17:0]  _shl_1028 = {{5{edge_line_2[12]}}, edge_line_2} << 6;
-  wire signed [18:0]  _add_1030 = {_shl_1028[17], _shl_1028} + 19'd32;
-  wire signed [19:0]  _sub_1042 = {_add_1030[18], _add_1030} - {{3{p11_sort_3_lower_y[16]}}, p11_sort_3_lower_y};
-  wire signed [50:0]  _mul_1047 = p11_slope_2 * $signed(_sub_1042[17:0]);
-  wire signed [34:0]  _shl_1050 = {{18{p11_sort_3_lower_x[16]}}, p11_sort_3_lower_x} << 16;
-  wire signed [51:0]  edge_x_2_full = {{17{_shl_1050[34]}}, _shl_1050} + {_mul_1047[50], _mul_1047};
+  wire signed [17:0]  _shl_1030 = {{5{edge_line_2[12]}}, edge_line_2} << 6;
+  wire signed [18:0]  _add_1032 = {_shl_1030[17], _shl_1030} + 19'd32;
+  wire signed [19:0]  _sub_1044 = {_add_1032[18], _add_1032} - {{3{p11_sort_3_lower_y[16]}}, p11_sort_3_lower_y};
+  wire signed [50:0]  _mul_1049 = p11_slope_2 * $signed(_sub_1044[17:0]);
+  wire signed [34:0]  _shl_1052 = {{18{p11_sort_3_lower_x[16]}}, p11_sort_3_lower_x} << 16;
+  wire signed [51:0]  edge_x_2_full = {{17{_shl_1052[34]}}, _shl_1052} + {_mul_1049[50], _mul_1049};
   wire signed [34:0]  edge_x_2 = edge_x_2_full[34:0];  // S12.22
-  wire signed [60:0]  _mul_1069 = p11_da1_0 * p11_w_0;
-  wire signed [60:0]  _mul_1085 = p11_da2_0 * p11_w_1;
-  wire signed [62:0]  gx_0_full = {{2{_mul_1069[60]}}, _mul_1069} + {{2{_mul_1085[60]}}, _mul_1085};
+  wire signed [60:0]  _mul_1071 = p11_da1_0 * p11_w_0;
+  wire signed [60:0]  _mul_1087 = p11_da2_0 * p11_w_1;
+  wire signed [62:0]  gx_0_full = {{2{_mul_1071[60]}}, _mul_1071} + {{2{_mul_1087[60]}}, _mul_1087};
   wire signed [61:0]  gx_0 = gx_0_full[61:0];
-  wire signed [60:0]  _mul_1092 = p11_da1_0 * p11_w_2;
-  wire signed [60:0]  _mul_1096 = p11_da2_0 * p11_w_3;
-  wire signed [62:0]  gy_0_full = {{2{_mul_1092[60]}}, _mul_1092} + {{2{_mul_1096[60]}}, _mul_1096};
+  wire signed [60:0]  _mul_1094 = p11_da1_0 * p11_w_2;
+  wire signed [60:0]  _mul_1098 = p11_da2_0 * p11_w_3;
+  wire signed [62:0]  gy_0_full = {{2{_mul_1094[60]}}, _mul_1094} + {{2{_mul_1098[60]}}, _mul_1098};
   wire signed [61:0]  gy_0 = gy_0_full[61:0];
-  wire signed [60:0]  _mul_1113 = p11_da1_1 * p11_w_0;
-  wire signed [60:0]  _mul_1127 = p11_da2_1 * p11_w_1;
-  wire signed [62:0]  gx_1_full = {{2{_mul_1113[60]}}, _mul_1113} + {{2{_mul_1127[60]}}, _mul_1127};
+  wire signed [60:0]  _mul_1115 = p11_da1_1 * p11_w_0;
+  wire signed [60:0]  _mul_1129 = p11_da2_1 * p11_w_1;
+  wire signed [62:0]  gx_1_full = {{2{_mul_1115[60]}}, _mul_1115} + {{2{_mul_1129[60]}}, _mul_1129};
   wire signed [61:0]  gx_1 = gx_1_full[61:0];
-  wire signed [60:0]  _mul_1132 = p11_da1_1 * p11_w_2;
-  wire signed [60:0]  _mul_1134 = p11_da2_1 * p11_w_3;
-  wire signed [62:0]  gy_1_full = {{2{_mul_1132[60]}}, _mul_1132} + {{2{_mul_1134[60]}}, _mul_1134};
+  wire signed [60:0]  _mul_1134 = p11_da1_1 * p11_w_2;
+  wire signed [60:0]  _mul_1136 = p11_da2_1 * p11_w_3;
+  wire signed [62:0]  gy_1_full = {{2{_mul_1134[60]}}, _mul_1134} + {{2{_mul_1136[60]}}, _mul_1136};
   wire signed [61:0]  gy_1 = gy_1_full[61:0];
-  wire signed [60:0]  _mul_1151 = p11_da1_2 * p11_w_0;
-  wire signed [60:0]  _mul_1165 = p11_da2_2 * p11_w_1;
-  wire signed [62:0]  gx_2_full = {{2{_mul_1151[60]}}, _mul_1151} + {{2{_mul_1165[60]}}, _mul_1165};
+  wire signed [60:0]  _mul_1153 = p11_da1_2 * p11_w_0;
+  wire signed [60:0]  _mul_1167 = p11_da2_2 * p11_w_1;
+  wire signed [62:0]  gx_2_full = {{2{_mul_1153[60]}}, _mul_1153} + {{2{_mul_1167[60]}}, _mul_1167};
   wire signed [61:0]  gx_2 = gx_2_full[61:0];
-  wire signed [60:0]  _mul_1170 = p11_da1_2 * p11_w_2;
-  wire signed [60:0]  _mul_1172 = p11_da2_2 * p11_w_3;
-  wire signed [62:0]  gy_2_full = {{2{_mul_1170[60]}}, _mul_1170} + {{2{_mul_1172[60]}}, _mul_1172};
+  wire signed [60:0]  _mul_1172 = p11_da1_2 * p11_w_2;
+  wire signed [60:0]  _mul_1174 = p11_da2_2 * p11_w_3;
+  wire signed [62:0]  gy_2_full = {{2{_mul_1172[60]}}, _mul_1172} + {{2{_mul_1174[60]}}, _mul_1174};
   wire signed [61:0]  gy_2 = gy_2_full[61:0];
-  wire signed [60:0]  _mul_1189 = p11_da1_3 * p11_w_0;
-  wire signed [60:0]  _mul_1203 = p11_da2_3 * p11_w_1;
-  wire signed [62:0]  gx_3_full = {{2{_mul_1189[60]}}, _mul_1189} + {{2{_mul_1203[60]}}, _mul_1203};
+  wire signed [60:0]  _mul_1191 = p11_da1_3 * p11_w_0;
+  wire signed [60:0]  _mul_1205 = p11_da2_3 * p11_w_1;
+  wire signed [62:0]  gx_3_full = {{2{_mul_1191[60]}}, _mul_1191} + {{2{_mul_1205[60]}}, _mul_1205};
   wire signed [61:0]  gx_3 = gx_3_full[61:0];
-  wire signed [60:0]  _mul_1208 = p11_da1_3 * p11_w_2;
-  wire signed [60:0]  _mul_1210 = p11_da2_3 * p11_w_3;
-  wire signed [62:0]  gy_3_full = {{2{_mul_1208[60]}}, _mul_1208} + {{2{_mul_1210[60]}}, _mul_1210};
+  wire signed [60:0]  _mul_1210 = p11_da1_3 * p11_w_2;
+  wire signed [60:0]  _mul_1212 = p11_da2_3 * p11_w_3;
+  wire signed [62:0]  gy_3_full = {{2{_mul_1210[60]}}, _mul_1210} + {{2{_mul_1212[60]}}, _mul_1212};
   wire signed [61:0]  gy_3 = gy_3_full[61:0];
-  wire signed [60:0]  _mul_1227 = p11_da1_4 * p11_w_0;
-  wire signed [60:0]  _mul_1241 = p11_da2_4 * p11_w_1;
-  wire signed [62:0]  gx_4_full = {{2{_mul_1227[60]}}, _mul_1227} + {{2{_mul_1241[60]}}, _mul_1241};
+  wire signed [60:0]  _mul_1229 = p11_da1_4 * p11_w_0;
+  wire signed [60:0]  _mul_1243 = p11_da2_4 * p11_w_1;
+  wire signed [62:0]  gx_4_full = {{2{_mul_1229[60]}}, _mul_1229} + {{2{_mul_1243[60]}}, _mul_1243};
   wire signed [61:0]  gx_4 = gx_4_full[61:0];
-  wire signed [60:0]  _mul_1246 = p11_da1_4 * p11_w_2;
-  wire signed [60:0]  _mul_1248 = p11_da2_4 * p11_w_3;
-  wire signed [62:0]  gy_4_full = {{2{_mul_1246[60]}}, _mul_1246} + {{2{_mul_1248[60]}}, _mul_1248};
+  wire signed [60:0]  _mul_1248 = p11_da1_4 * p11_w_2;
+  wire signed [60:0]  _mul_1250 = p11_da2_4 * p11_w_3;
+  wire signed [62:0]  gy_4_full = {{2{_mul_1248[60]}}, _mul_1248} + {{2{_mul_1250[60]}}, _mul_1250};
   wire signed [61:0]  gy_4 = gy_4_full[61:0];
-  wire signed [60:0]  _mul_1265 = p11_da1_5 * p11_w_0;
-  wire signed [60:0]  _mul_1279 = p11_da2_5 * p11_w_1;
-  wire signed [62:0]  gx_5_full = {{2{_mul_1265[60]}}, _mul_1265} + {{2{_mul_1279[60]}}, _mul_1279};
+  wire signed [60:0]  _mul_1267 = p11_da1_5 * p11_w_0;
+  wire signed [60:0]  _mul_1281 = p11_da2_5 * p11_w_1;
+  wire signed [62:0]  gx_5_full = {{2{_mul_1267[60]}}, _mul_1267} + {{2{_mul_1281[60]}}, _mul_1281};
   wire signed [61:0]  gx_5 = gx_5_full[61:0];
-  wire signed [60:0]  _mul_1284 = p11_da1_5 * p11_w_2;
-  wire signed [60:0]  _mul_1286 = p11_da2_5 * p11_w_3;
-  wire signed [62:0]  gy_5_full = {{2{_mul_1284[60]}}, _mul_1284} + {{2{_mul_1286[60]}}, _mul_1286};
+  wire signed [60:0]  _mul_1286 = p11_da1_5 * p11_w_2;
+  wire signed [60:0]  _mul_1288 = p11_da2_5 * p11_w_3;
+  wire signed [62:0]  gy_5_full = {{2{_mul_1286[60]}}, _mul_1286} + {{2{_mul_1288[60]}}, _mul_1288};
   wire signed [61:0]  gy_5 = gy_5_full[61:0];
-  wire signed [61:0]  _shr_1292 = p12_gx_0 >>> 8;
-  wire signed [40:0]  _mux_1300 = (_shr_1292[61] & ~(&_shr_1292[61:40])) ? 41'h10000000000 : _shr_1292[40:0];
-  wire signed [40:0]  dx_0 = (~_shr_1292[61] & |_shr_1292[60:40]) ? 41'hffffffffff : _mux_1300;  // S24.16
-  wire signed [61:0]  _shr_1308 = p12_gy_0 >>> 8;
-  wire signed [40:0]  _mux_1315 = (_shr_1308[61] & ~(&_shr_1308[61:40])) ? 41'h10000000000 : _shr_1308[40:0];
-  wire signed [40:0]  dy_0 = (~_shr_1308[61] & |_shr_1308[60:40]) ? 41'hffffffffff : _mux_1315;  // S24.16
-  wire signed [61:0]  _shr_1322 = p12_gx_1 >>> 8;
-  wire signed [40:0]  _mux_1329 = (_shr_1322[61] & ~(&_shr_1322[61:40])) ? 41'h10000000000 : _shr_1322[40:0];
-  wire signed [40:0]  dx_1 = (~_shr_1322[61] & |_shr_1322[60:40]) ? 41'hffffffffff : _mux_1329;  // S24.16
-  wire signed [61:0]  _shr_1336 = p12_gy_1 >>> 8;
-  wire signed [40:0]  _mux_1343 = (_shr_1336[61] & ~(&_shr_1336[61:40])) ? 41'h10000000000 : _shr_1336[40:0];
-  wire signed [40:0]  dy_1 = (~_shr_1336[61] & |_shr_1336[60:40]) ? 41'hffffffffff : _mux_1343;  // S24.16
-  wire signed [61:0]  _shr_1350 = p12_gx_2 >>> 8;
-  wire signed [40:0]  _mux_1357 = (_shr_1350[61] & ~(&_shr_1350[61:40])) ? 41'h10000000000 : _shr_1350[40:0];
-  wire signed [40:0]  dx_2 = (~_shr_1350[61] & |_shr_1350[60:40]) ? 41'hffffffffff : _mux_1357;  // S24.16
-  wire signed [61:0]  _shr_1364 = p12_gy_2 >>> 8;
-  wire signed [40:0]  _mux_1371 = (_shr_1364[61] & ~(&_shr_1364[61:40])) ? 41'h10000000000 : _shr_1364[40:0];
-  wire signed [40:0]  dy_2 = (~_shr_1364[61] & |_shr_1364[60:40]) ? 41'hffffffffff : _mux_1371;  // S24.16
-  wire signed [61:0]  _shr_1378 = p12_gx_3 >>> 8;
-  wire signed [40:0]  _mux_1385 = (_shr_1378[61] & ~(&_shr_1378[61:40])) ? 41'h10000000000 : _shr_1378[40:0];
-  wire signed [40:0]  dx_3 = (~_shr_1378[61] & |_shr_1378[60:40]) ? 41'hffffffffff : _mux_1385;  // S24.16
-  wire signed [61:0]  _shr_1392 = p12_gy_3 >>> 8;
-  wire signed [40:0]  _mux_1399 = (_shr_1392[61] & ~(&_shr_1392[61:40])) ? 41'h10000000000 : _shr_1392[40:0];
-  wire signed [40:0]  dy_3 = (~_shr_1392[61] & |_shr_1392[60:40]) ? 41'hffffffffff : _mux_1399;  // S24.16
-  wire signed [61:0]  _shr_1406 = p12_gx_4 >>> 8;
-  wire signed [40:0]  _mux_1413 = (_shr_1406[61] & ~(&_shr_1406[61:40])) ? 41'h10000000000 : _shr_1406[40:0];
-  wire signed [40:0]  dx_4 = (~_shr_1406[61] & |_shr_1406[60:40]) ? 41'hffffffffff : _mux_1413;  // S24.16
-  wire signed [61:0]  _shr_1420 = p12_gy_4 >>> 8;
-  wire signed [40:0]  _mux_1427 = (_shr_1420[61] & ~(&_shr_1420[61:40])) ? 41'h10000000000 : _shr_1420[40:0];
-  wire signed [40:0]  dy_4 = (~_shr_1420[61] & |_shr_1420[60:40]) ? 41'hffffffffff : _mux_1427;  // S24.16
-  wire signed [61:0]  _shr_1434 = p12_gx_5 >>> 8;
-  wire signed [40:0]  _mux_1441 = (_shr_1434[61] & ~(&_shr_1434[61:40])) ? 41'h10000000000 : _shr_1434[40:0];
-  wire signed [40:0]  dx_5 = (~_shr_1434[61] & |_shr_1434[60:40]) ? 41'hffffffffff : _mux_1441;  // S24.16
-  wire signed [61:0]  _shr_1448 = p12_gy_5 >>> 8;
-  wire signed [40:0]  _mux_1455 = (_shr_1448[61] & ~(&_shr_1448[61:40])) ? 41'h10000000000 : _shr_1448[40:0];
-  wire signed [40:0]  dy_5 = (~_shr_1448[61] & |_shr_1448[60:40]) ? 41'hffffffffff : _mux_1455;  // S24.16
-  wire signed [17:0]  _sub_1475 = 18'd32 - {p12_triangle_data_v0_x[16], p12_triangle_data_v0_x};
-  wire signed [58:0]  _mul_1478 = dx_0 * _sub_1475;
-  wire signed [17:0]  _sub_1493 = 18'd32 - {p12_triangle_data_v0_y[16], p12_triangle_data_v0_y};
-  wire signed [58:0]  _mul_1496 = dy_0 * _sub_1493;
-  wire signed [59:0]  offset_0_full = {{2{_mul_1478[57]}}, _mul_1478[57:0]} + {_mul_1496[58], _mul_1496};
+  wire signed [61:0]  _shr_1294 = p12_gx_0 >>> 8;
+  wire signed [40:0]  _mux_1302 = (_shr_1294[61] & ~(&_shr_1294[61:40])) ? 41'h10000000000 : _shr_1294[40:0];
+  wire signed [40:0]  dx_0 = (~_shr_1294[61] & |_shr_1294[60:40]) ? 41'hffffffffff : _mux_1302;  // S24.16
+  wire signed [61:0]  _shr_1310 = p12_gy_0 >>> 8;
+  wire signed [40:0]  _mux_1317 = (_shr_1310[61] & ~(&_shr_1310[61:40])) ? 41'h10000000000 : _shr_1310[40:0];
+  wire signed [40:0]  dy_0 = (~_shr_1310[61] & |_shr_1310[60:40]) ? 41'hffffffffff : _mux_1317;  // S24.16
+  wire signed [61:0]  _shr_1324 = p12_gx_1 >>> 8;
+  wire signed [40:0]  _mux_1331 = (_shr_1324[61] & ~(&_shr_1324[61:40])) ? 41'h10000000000 : _shr_1324[40:0];
+  wire signed [40:0]  dx_1 = (~_shr_1324[61] & |_shr_1324[60:40]) ? 41'hffffffffff : _mux_1331;  // S24.16
+  wire signed [61:0]  _shr_1338 = p12_gy_1 >>> 8;
+  wire signed [40:0]  _mux_1345 = (_shr_1338[61] & ~(&_shr_1338[61:40])) ? 41'h10000000000 : _shr_1338[40:0];
+  wire signed [40:0]  dy_1 = (~_shr_1338[61] & |_shr_1338[60:40]) ? 41'hffffffffff : _mux_1345;  // S24.16
+  wire signed [61:0]  _shr_1352 = p12_gx_2 >>> 8;
+  wire signed [40:0]  _mux_1359 = (_shr_1352[61] & ~(&_shr_1352[61:40])) ? 41'h10000000000 : _shr_1352[40:0];
+  wire signed [40:0]  dx_2 = (~_shr_1352[61] & |_shr_1352[60:40]) ? 41'hffffffffff : _mux_1359;  // S24.16
+  wire signed [61:0]  _shr_1366 = p12_gy_2 >>> 8;
+  wire signed [40:0]  _mux_1373 = (_shr_1366[61] & ~(&_shr_1366[61:40])) ? 41'h10000000000 : _shr_1366[40:0];
+  wire signed [40:0]  dy_2 = (~_shr_1366[61] & |_shr_1366[60:40]) ? 41'hffffffffff : _mux_1373;  // S24.16
+  wire signed [61:0]  _shr_1380 = p12_gx_3 >>> 8;
+  wire signed [40:0]  _mux_1387 = (_shr_1380[61] & ~(&_shr_1380[61:40])) ? 41'h10000000000 : _shr_1380[40:0];
+  wire signed [40:0]  dx_3 = (~_shr_1380[61] & |_shr_1380[60:40]) ? 41'hffffffffff : _mux_1387;  // S24.16
+  wire signed [61:0]  _shr_1394 = p12_gy_3 >>> 8;
+  wire signed [40:0]  _mux_1401 = (_shr_1394[61] & ~(&_shr_1394[61:40])) ? 41'h10000000000 : _shr_1394[40:0];
+  wire signed [40:0]  dy_3 = (~_shr_1394[61] & |_shr_1394[60:40]) ? 41'hffffffffff : _mux_1401;  // S24.16
+  wire signed [61:0]  _shr_1408 = p12_gx_4 >>> 8;
+  wire signed [40:0]  _mux_1415 = (_shr_1408[61] & ~(&_shr_1408[61:40])) ? 41'h10000000000 : _shr_1408[40:0];
+  wire signed [40:0]  dx_4 = (~_shr_1408[61] & |_shr_1408[60:40]) ? 41'hffffffffff : _mux_1415;  // S24.16
+  wire signed [61:0]  _shr_1422 = p12_gy_4 >>> 8;
+  wire signed [40:0]  _mux_1429 = (_shr_1422[61] & ~(&_shr_1422[61:40])) ? 41'h10000000000 : _shr_1422[40:0];
+  wire signed [40:0]  dy_4 = (~_shr_1422[61] & |_shr_1422[60:40]) ? 41'hffffffffff : _mux_1429;  // S24.16
+  wire signed [61:0]  _shr_1436 = p12_gx_5 >>> 8;
+  wire signed [40:0]  _mux_1443 = (_shr_1436[61] & ~(&_shr_1436[61:40])) ? 41'h10000000000 : _shr_1436[40:0];
+  wire signed [40:0]  dx_5 = (~_shr_1436[61] & |_shr_1436[60:40]) ? 41'hffffffffff : _mux_1443;  // S24.16
+  wire signed [61:0]  _shr_1450 = p12_gy_5 >>> 8;
+  wire signed [40:0]  _mux_1457 = (_shr_1450[61] & ~(&_shr_1450[61:40])) ? 41'h10000000000 : _shr_1450[40:0];
+  wire signed [40:0]  dy_5 = (~_shr_1450[61] & |_shr_1450[60:40]) ? 41'hffffffffff : _mux_1457;  // S24.16
+  wire signed [17:0]  _sub_1477 = 18'd32 - {p12_triangle_data_v0_x[16], p12_triangle_data_v0_x};
+  wire signed [58:0]  _mul_1480 = dx_0 * _sub_1477;
+  wire signed [17:0]  _sub_1495 = 18'd32 - {p12_triangle_data_v0_y[16], p12_triangle_data_v0_y};
+  wire signed [58:0]  _mul_1498 = dy_0 * _sub_1495;
+  wire signed [59:0]  offset_0_full = {{2{_mul_1480[57]}}, _mul_1480[57:0]} + {_mul_1498[58], _mul_1498};
   wire signed [57:0]  offset_0 = offset_0_full[57:0];
-  wire signed [58:0]  _mul_1502 = dx_1 * _sub_1475;
-  wire signed [58:0]  _mul_1505 = dy_1 * _sub_1493;
-  wire signed [59:0]  offset_1_full = {{2{_mul_1502[57]}}, _mul_1502[57:0]} + {_mul_1505[58], _mul_1505};
+  wire signed [58:0]  _mul_1504 = dx_1 * _sub_1477;
+  wire signed [58:0]  _mul_1507 = dy_1 * _sub_1495;
+  wire signed [59:0]  offset_1_full = {{2{_mul_1504[57]}}, _mul_1504[57:0]} + {_mul_1507[58], _mul_1507};
   wire signed [57:0]  offset_1 = offset_1_full[57:0];
-  wire signed [58:0]  _mul_1511 = dx_2 * _sub_1475;
-  wire signed [58:0]  _mul_1514 = dy_2 * _sub_1493;
-  wire signed [59:0]  offset_2_full = {{2{_mul_1511[57]}}, _mul_1511[57:0]} + {_mul_1514[58], _mul_1514};
+  wire signed [58:0]  _mul_1513 = dx_2 * _sub_1477;
+  wire signed [58:0]  _mul_1516 = dy_2 * _sub_1495;
+  wire signed [59:0]  offset_2_full = {{2{_mul_1513[57]}}, _mul_1513[57:0]} + {_mul_1516[58], _mul_1516};
   wire signed [57:0]  offset_2 = offset_2_full[57:0];
-  wire signed [58:0]  _mul_1520 = dx_3 * _sub_1475;
-  wire signed [58:0]  _mul_1523 = dy_3 * _sub_1493;
-  wire signed [59:0]  offset_3_full = {{2{_mul_1520[57]}}, _mul_1520[57:0]} + {_mul_1523[58], _mul_1523};
+  wire signed [58:0]  _mul_1522 = dx_3 * _sub_1477;
+  wire signed [58:0]  _mul_1525 = dy_3 * _sub_1495;
+  wire signed [59:0]  offset_3_full = {{2{_mul_1522[57]}}, _mul_1522[57:0]} + {_mul_1525[58], _mul_1525};
   wire signed [57:0]  offset_3 = offset_3_full[57:0];
-  wire signed [58:0]  _mul_1529 = dx_4 * _sub_1475;
-  wire signed [58:0]  _mul_1532 = dy_4 * _sub_1493;
-  wire signed [59:0]  offset_4_full = {{2{_mul_1529[57]}}, _mul_1529[57:0]} + {_mul_1532[58], _mul_1532};
+  wire signed [58:0]  _mul_1531 = dx_4 * _sub_1477;
+  wire signed [58:0]  _mul_1534 = dy_4 * _sub_1495;
+  wire signed [59:0]  offset_4_full = {{2{_mul_1531[57]}}, _mul_1531[57:0]} + {_mul_1534[58], _mul_1534};
   wire signed [57:0]  offset_4 = offset_4_full[57:0];
-  wire signed [58:0]  _mul_1538 = dx_5 * _sub_1475;
-  wire signed [58:0]  _mul_1541 = dy_5 * _sub_1493;
-  wire signed [59:0]  offset_5_full = {{2{_mul_1538[57]}}, _mul_1538[57:0]} + {_mul_1541[58], _mul_1541};
+  wire signed [58:0]  _mul_1540 = dx_5 * _sub_1477;
+  wire signed [58:0]  _mul_1543 = dy_5 * _sub_1495;
+  wire signed [59:0]  offset_5_full = {{2{_mul_1540[57]}}, _mul_1540[57:0]} + {_mul_1543[58], _mul_1543};
   wire signed [57:0]  offset_5 = offset_5_full[57:0];
-  wire signed [12:0]  _mux_1549 = (p13_top_line < $signed(13'd0)) ? 13'd0 : p13_top_line;
-  wire signed [12:0]  _mux_1566 = ($signed(13'd384) < p13_bot_line) ? 13'd384 : p13_bot_line;
-  wire signed [57:0]  _shr_1598 = p13_offset_0 >>> 6;
-  wire signed [59:0]  _shl_1613 = {{34{p13_triangle_data_v0_a_0[25]}}, p13_triangle_data_v0_a_0} << 16;
-  wire signed [60:0]  _add_1616 = {_shl_1613[59], _shl_1613} + {{3{_shr_1598[57]}}, _shr_1598};
-  wire signed [57:0]  _shr_1619 = p13_offset_1 >>> 6;
-  wire signed [59:0]  _shl_1634 = {{34{p13_triangle_data_v0_a_1[25]}}, p13_triangle_data_v0_a_1} << 16;
-  wire signed [60:0]  _add_1637 = {_shl_1634[59], _shl_1634} + {{3{_shr_1619[57]}}, _shr_1619};
-  wire signed [57:0]  _shr_1640 = p13_offset_2 >>> 6;
-  wire signed [59:0]  _shl_1655 = {{34{p13_triangle_data_v0_a_2[25]}}, p13_triangle_data_v0_a_2} << 16;
-  wire signed [60:0]  _add_1658 = {_shl_1655[59], _shl_1655} + {{3{_shr_1640[57]}}, _shr_1640};
-  wire signed [57:0]  _shr_1661 = p13_offset_3 >>> 6;
-  wire signed [59:0]  _shl_1676 = {{34{p13_triangle_data_v0_a_3[25]}}, p13_triangle_data_v0_a_3} << 16;
-  wire signed [60:0]  _add_1679 = {_shl_1676[59], _shl_1676} + {{3{_shr_1661[57]}}, _shr_1661};
-  wire signed [57:0]  _shr_1682 = p13_offset_4 >>> 6;
-  wire signed [59:0]  _shl_1697 = {{34{p13_triangle_data_v0_a_4[25]}}, p13_triangle_data_v0_a_4} << 16;
-  wire signed [60:0]  _add_1700 = {_shl_1697[59], _shl_1697} + {{3{_shr_1682[57]}}, _shr_1682};
-  wire signed [57:0]  _shr_1703 = p13_offset_5 >>> 6;
-  wire signed [59:0]  _shl_1718 = {{34{p13_triangle_data_v0_a_5[25]}}, p13_triangle_data_v0_a_5} << 16;
-  wire signed [60:0]  _add_1721 = {_shl_1718[59], _shl_1718} + {{3{_shr_1703[57]}}, _shr_1703};
+  wire signed [12:0]  _mux_1551 = (p13_top_line < $signed(13'd0)) ? 13'd0 : p13_top_line;
+  wire signed [12:0]  _mux_1568 = ($signed(13'd384) < p13_bot_line) ? 13'd384 : p13_bot_line;
+  wire signed [57:0]  _shr_1600 = p13_offset_0 >>> 6;
+  wire signed [59:0]  _shl_1615 = {{34{p13_triangle_data_v0_a_0[25]}}, p13_triangle_data_v0_a_0} << 16;
+  wire signed [60:0]  _add_1618 = {_shl_1615[59], _shl_1615} + {{3{_shr_1600[57]}}, _shr_1600};
+  wire signed [57:0]  _shr_1621 = p13_offset_1 >>> 6;
+  wire signed [59:0]  _shl_1636 = {{34{p13_triangle_data_v0_a_1[25]}}, p13_triangle_data_v0_a_1} << 16;
+  wire signed [60:0]  _add_1639 = {_shl_1636[59], _shl_1636} + {{3{_shr_1621[57]}}, _shr_1621};
+  wire signed [57:0]  _shr_1642 = p13_offset_2 >>> 6;
+  wire signed [59:0]  _shl_1657 = {{34{p13_triangle_data_v0_a_2[25]}}, p13_triangle_data_v0_a_2} << 16;
+  wire signed [60:0]  _add_1660 = {_shl_1657[59], _shl_1657} + {{3{_shr_1642[57]}}, _shr_1642};
+  wire signed [57:0]  _shr_1663 = p13_offset_3 >>> 6;
+  wire signed [59:0]  _shl_1678 = {{34{p13_triangle_data_v0_a_3[25]}}, p13_triangle_data_v0_a_3} << 16;
+  wire signed [60:0]  _add_1681 = {_shl_1678[59], _shl_1678} + {{3{_shr_1663[57]}}, _shr_1663};
+  wire signed [57:0]  _shr_1684 = p13_offset_4 >>> 6;
+  wire signed [59:0]  _shl_1699 = {{34{p13_triangle_data_v0_a_4[25]}}, p13_triangle_data_v0_a_4} << 16;
+  wire signed [60:0]  _add_1702 = {_shl_1699[59], _shl_1699} + {{3{_shr_1684[57]}}, _shr_1684};
+  wire signed [57:0]  _shr_1705 = p13_offset_5 >>> 6;
+  wire signed [59:0]  _shl_1720 = {{34{p13_triangle_data_v0_a_5[25]}}, p13_triangle_data_v0_a_5} << 16;
+  wire signed [60:0]  _add_1723 = {_shl_1720[59], _shl_1720} + {{3{_shr_1705[57]}}, _shr_1705};
 
   always @(posedge clk) begin
     if (rst) begin
@@ -1858,14 +1892,40 @@ module setup_parallel_gv (
     if (setup_advance) p11_triangle_data_shading_texture_bilinear <= p10_triangle_data_shading_texture_bilinear;
     if (setup_advance) p12_triangle_data_shading_texture_bilinear <= p11_triangle_data_shading_texture_bilinear;
     if (setup_advance) p13_triangle_data_shading_texture_bilinear <= p12_triangle_data_shading_texture_bilinear;
+    if (setup_advance) p1_triangle_data_shading_texture_border_u <= triangle_data_shading_texture_border_u;
+    if (setup_advance) p2_triangle_data_shading_texture_border_u <= p1_triangle_data_shading_texture_border_u;
+    if (setup_advance) p3_triangle_data_shading_texture_border_u <= p2_triangle_data_shading_texture_border_u;
+    if (setup_advance) p4_triangle_data_shading_texture_border_u <= p3_triangle_data_shading_texture_border_u;
+    if (setup_advance) p5_triangle_data_shading_texture_border_u <= p4_triangle_data_shading_texture_border_u;
+    if (setup_advance) p6_triangle_data_shading_texture_border_u <= p5_triangle_data_shading_texture_border_u;
+    if (setup_advance) p7_triangle_data_shading_texture_border_u <= p6_triangle_data_shading_texture_border_u;
+    if (setup_advance) p8_triangle_data_shading_texture_border_u <= p7_triangle_data_shading_texture_border_u;
+    if (setup_advance) p9_triangle_data_shading_texture_border_u <= p8_triangle_data_shading_texture_border_u;
+    if (setup_advance) p10_triangle_data_shading_texture_border_u <= p9_triangle_data_shading_texture_border_u;
+    if (setup_advance) p11_triangle_data_shading_texture_border_u <= p10_triangle_data_shading_texture_border_u;
+    if (setup_advance) p12_triangle_data_shading_texture_border_u <= p11_triangle_data_shading_texture_border_u;
+    if (setup_advance) p13_triangle_data_shading_texture_border_u <= p12_triangle_data_shading_texture_border_u;
+    if (setup_advance) p1_triangle_data_shading_texture_border_v <= triangle_data_shading_texture_border_v;
+    if (setup_advance) p2_triangle_data_shading_texture_border_v <= p1_triangle_data_shading_texture_border_v;
+    if (setup_advance) p3_triangle_data_shading_texture_border_v <= p2_triangle_data_shading_texture_border_v;
+    if (setup_advance) p4_triangle_data_shading_texture_border_v <= p3_triangle_data_shading_texture_border_v;
+    if (setup_advance) p5_triangle_data_shading_texture_border_v <= p4_triangle_data_shading_texture_border_v;
+    if (setup_advance) p6_triangle_data_shading_texture_border_v <= p5_triangle_data_shading_texture_border_v;
+    if (setup_advance) p7_triangle_data_shading_texture_border_v <= p6_triangle_data_shading_texture_border_v;
+    if (setup_advance) p8_triangle_data_shading_texture_border_v <= p7_triangle_data_shading_texture_border_v;
+    if (setup_advance) p9_triangle_data_shading_texture_border_v <= p8_triangle_data_shading_texture_border_v;
+    if (setup_advance) p10_triangle_data_shading_texture_border_v <= p9_triangle_data_shading_texture_border_v;
+    if (setup_advance) p11_triangle_data_shading_texture_border_v <= p10_triangle_data_shading_texture_border_v;
+    if (setup_advance) p12_triangle_data_shading_texture_border_v <= p11_triangle_data_shading_texture_border_v;
+    if (setup_advance) p13_triangle_data_shading_texture_border_v <= p12_triangle_data_shading_texture_border_v;
   end
 
   assign triangle_ready = setup_advance;
   assign record_valid = p13_setup_valid;
-  assign record_data_valid = p13_positive & (_mux_1549 < _mux_1566);
-  assign record_data_first_line = _mux_1549[11:0];
+  assign record_data_valid = p13_positive & (_mux_1551 < _mux_1568);
+  assign record_data_first_line = _mux_1551[11:0];
   assign record_data_mid_line = p13_mid_line[11:0];
-  assign record_data_end_line = _mux_1566[11:0];
+  assign record_data_end_line = _mux_1568[11:0];
   assign record_data_long_is_left = p13_long_is_left;
   assign record_data_long_edge_x = p13_edge_x_0;
   assign record_data_long_edge_step = {{8{p13_slope_0[32]}}, p13_slope_0} << 6;
@@ -1873,22 +1933,22 @@ module setup_parallel_gv (
   assign record_data_upper_edge_step = {{8{p13_slope_1[32]}}, p13_slope_1} << 6;
   assign record_data_lower_edge_x = p13_edge_x_2;
   assign record_data_lower_edge_step = {{8{p13_slope_2[32]}}, p13_slope_2} << 6;
-  assign record_data_planes_0_a = _add_1616[59:0];
+  assign record_data_planes_0_a = _add_1618[59:0];
   assign record_data_planes_0_dx = p13_dx_0;
   assign record_data_planes_0_dy = p13_dy_0;
-  assign record_data_planes_1_a = _add_1637[59:0];
+  assign record_data_planes_1_a = _add_1639[59:0];
   assign record_data_planes_1_dx = p13_dx_1;
   assign record_data_planes_1_dy = p13_dy_1;
-  assign record_data_planes_2_a = _add_1658[59:0];
+  assign record_data_planes_2_a = _add_1660[59:0];
   assign record_data_planes_2_dx = p13_dx_2;
   assign record_data_planes_2_dy = p13_dy_2;
-  assign record_data_planes_3_a = _add_1679[59:0];
+  assign record_data_planes_3_a = _add_1681[59:0];
   assign record_data_planes_3_dx = p13_dx_3;
   assign record_data_planes_3_dy = p13_dy_3;
-  assign record_data_planes_4_a = _add_1700[59:0];
+  assign record_data_planes_4_a = _add_1702[59:0];
   assign record_data_planes_4_dx = p13_dx_4;
   assign record_data_planes_4_dy = p13_dy_4;
-  assign record_data_planes_5_a = _add_1721[59:0];
+  assign record_data_planes_5_a = _add_1723[59:0];
   assign record_data_planes_5_dx = p13_dx_5;
   assign record_data_planes_5_dy = p13_dy_5;
   assign record_data_shading_textured = p13_triangle_data_shading_textured;
@@ -1898,9 +1958,11 @@ module setup_parallel_gv (
   assign record_data_shading_texture_clamp_u = p13_triangle_data_shading_texture_clamp_u;
   assign record_data_shading_texture_clamp_v = p13_triangle_data_shading_texture_clamp_v;
   assign record_data_shading_texture_bilinear = p13_triangle_data_shading_texture_bilinear;
+  assign record_data_shading_texture_border_u = p13_triangle_data_shading_texture_border_u;
+  assign record_data_shading_texture_border_v = p13_triangle_data_shading_texture_border_v;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, p13_mid_line[12], top_line_full[17:13], mid_line_full[17:13], bot_line_full[17:13], m_0_full[6:0], r_0_full[59:32], r_1_full[59:32], r_2_full[59:32], r_3_full[59:32], f_0_full[61:32], f_1_full[61:32], f_2_full[61:32], f_3_full[61:32], r_0_full_2[63:32], r_1_full_2[63:32], r_2_full_2[63:32], r_3_full_2[63:32], f_0_full_2[61:32], f_1_full_2[61:32], f_2_full_2[61:32], f_3_full_2[61:32], r_0_full_3[63:32], r_1_full_3[63:32], r_2_full_3[63:32], r_3_full_3[63:32], f_0_full_3[61:32], f_1_full_3[61:32], f_2_full_3[61:32], f_3_full_3[61:32], r_0_full_4[63:32], r_1_full_4[63:32], r_2_full_4[63:32], r_3_full_4[63:32], _sub_749[8:7], _neg_753[50], _neg_830[50], _sub_880[8:7], _sub_921[8:7], _sub_950[8:7], _sub_995[19:18], edge_x_0_full[51:35], edge_x_1_full[51:35], _sub_1042[19:18], edge_x_2_full[51:35], gx_0_full[62], gy_0_full[62], gx_1_full[62], gy_1_full[62], gx_2_full[62], gy_2_full[62], gx_3_full[62], gy_3_full[62], gx_4_full[62], gy_4_full[62], gx_5_full[62], gy_5_full[62], _mul_1478[58], offset_0_full[59:58], _mul_1502[58], offset_1_full[59:58], _mul_1511[58], offset_2_full[59:58], _mul_1520[58], offset_3_full[59:58], _mul_1529[58], offset_4_full[59:58], _mul_1538[58], offset_5_full[59:58], _add_1616[60], _add_1637[60], _add_1658[60], _add_1679[60], _add_1700[60], _add_1721[60], 1'b0};
+  wire _unused = &{1'b0, p13_mid_line[12], top_line_full[17:13], mid_line_full[17:13], bot_line_full[17:13], m_0_full[6:0], r_0_full[59:32], r_1_full[59:32], r_2_full[59:32], r_3_full[59:32], f_0_full[61:32], f_1_full[61:32], f_2_full[61:32], f_3_full[61:32], r_0_full_2[63:32], r_1_full_2[63:32], r_2_full_2[63:32], r_3_full_2[63:32], f_0_full_2[61:32], f_1_full_2[61:32], f_2_full_2[61:32], f_3_full_2[61:32], r_0_full_3[63:32], r_1_full_3[63:32], r_2_full_3[63:32], r_3_full_3[63:32], f_0_full_3[61:32], f_1_full_3[61:32], f_2_full_3[61:32], f_3_full_3[61:32], r_0_full_4[63:32], r_1_full_4[63:32], r_2_full_4[63:32], r_3_full_4[63:32], _sub_751[8:7], _neg_755[50], _neg_832[50], _sub_882[8:7], _sub_923[8:7], _sub_952[8:7], _sub_997[19:18], edge_x_0_full[51:35], edge_x_1_full[51:35], _sub_1044[19:18], edge_x_2_full[51:35], gx_0_full[62], gy_0_full[62], gx_1_full[62], gy_1_full[62], gx_2_full[62], gy_2_full[62], gx_3_full[62], gy_3_full[62], gx_4_full[62], gy_4_full[62], gx_5_full[62], gy_5_full[62], _mul_1480[58], offset_0_full[59:58], _mul_1504[58], offset_1_full[59:58], _mul_1513[58], offset_2_full[59:58], _mul_1522[58], offset_3_full[59:58], _mul_1531[58], offset_4_full[59:58], _mul_1540[58], offset_5_full[59:58], _add_1618[60], _add_1639[60], _add_1660[60], _add_1681[60], _add_1702[60], _add_1723[60], 1'b0};
 
 endmodule
 

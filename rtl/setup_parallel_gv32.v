@@ -40,6 +40,8 @@
 //   input  triangle_data_shading_texture_clamp_u      uint<1> U1.0
 //   input  triangle_data_shading_texture_clamp_v      uint<1> U1.0
 //   input  triangle_data_shading_texture_bilinear     uint<1> U1.0
+//   input  triangle_data_shading_texture_border_u     uint<1> U1.0
+//   input  triangle_data_shading_texture_border_v     uint<1> U1.0
 //   input  record_ready                               uint<1> U1.0
 //   output triangle_ready                             uint<1> U1.0
 //   output record_valid                               uint<1> U1.0
@@ -79,8 +81,10 @@
 //   output record_data_shading_texture_clamp_u        uint<1> U1.0
 //   output record_data_shading_texture_clamp_v        uint<1> U1.0
 //   output record_data_shading_texture_bilinear       uint<1> U1.0
+//   output record_data_shading_texture_border_u       uint<1> U1.0
+//   output record_data_shading_texture_border_v       uint<1> U1.0
 //
-// State: 13518 register bits.
+// State: 13544 register bits.
 // Pipeline setup: 13 stages, one item per cycle, all stages advance together.
 // ==============================================================================
 `default_nettype none
@@ -120,6 +124,8 @@ module setup_parallel_gv32 (
   input  wire                triangle_data_shading_texture_clamp_u,
   input  wire                triangle_data_shading_texture_clamp_v,
   input  wire                triangle_data_shading_texture_bilinear,
+  input  wire                triangle_data_shading_texture_border_u,
+  input  wire                triangle_data_shading_texture_border_v,
   input  wire                record_ready,
   output wire                triangle_ready,
   output wire                record_valid,
@@ -158,7 +164,9 @@ module setup_parallel_gv32 (
   output wire        [3:0]   record_data_shading_texture_log2_height,
   output wire                record_data_shading_texture_clamp_u,
   output wire                record_data_shading_texture_clamp_v,
-  output wire                record_data_shading_texture_bilinear
+  output wire                record_data_shading_texture_bilinear,
+  output wire                record_data_shading_texture_border_u,
+  output wire                record_data_shading_texture_border_v
 );
 
   // ---- state ----
@@ -806,6 +814,32 @@ module setup_parallel_gv32 (
   reg                 p11_triangle_data_shading_texture_bilinear;
   reg                 p12_triangle_data_shading_texture_bilinear;
   reg                 p13_triangle_data_shading_texture_bilinear;
+  reg                 p1_triangle_data_shading_texture_border_u;
+  reg                 p2_triangle_data_shading_texture_border_u;
+  reg                 p3_triangle_data_shading_texture_border_u;
+  reg                 p4_triangle_data_shading_texture_border_u;
+  reg                 p5_triangle_data_shading_texture_border_u;
+  reg                 p6_triangle_data_shading_texture_border_u;
+  reg                 p7_triangle_data_shading_texture_border_u;
+  reg                 p8_triangle_data_shading_texture_border_u;
+  reg                 p9_triangle_data_shading_texture_border_u;
+  reg                 p10_triangle_data_shading_texture_border_u;
+  reg                 p11_triangle_data_shading_texture_border_u;
+  reg                 p12_triangle_data_shading_texture_border_u;
+  reg                 p13_triangle_data_shading_texture_border_u;
+  reg                 p1_triangle_data_shading_texture_border_v;
+  reg                 p2_triangle_data_shading_texture_border_v;
+  reg                 p3_triangle_data_shading_texture_border_v;
+  reg                 p4_triangle_data_shading_texture_border_v;
+  reg                 p5_triangle_data_shading_texture_border_v;
+  reg                 p6_triangle_data_shading_texture_border_v;
+  reg                 p7_triangle_data_shading_texture_border_v;
+  reg                 p8_triangle_data_shading_texture_border_v;
+  reg                 p9_triangle_data_shading_texture_border_v;
+  reg                 p10_triangle_data_shading_texture_border_v;
+  reg                 p11_triangle_data_shading_texture_border_v;
+  reg                 p12_triangle_data_shading_texture_border_v;
+  reg                 p13_triangle_data_shading_texture_border_v;
 
   // ---- combinational logic ----
   wire                setup_advance = ~p13_setup_valid | record_ready;
@@ -848,12 +882,12 @@ module setup_parallel_gv32 (
   wire signed [12:0]  bot_line = bot_line_full[12:0];
   wire signed [39:0]  p1 = p1_dx1 * p1_dy2;
   wire signed [39:0]  p2 = p1_dx2 * p1_dy1;
-  wire signed [19:0]  _sub_144 = {p1_sort_2_lower_y[18], p1_sort_2_lower_y} - {p1_sort_3_upper_y[18], p1_sort_3_upper_y};
-  wire signed [19:0]  _sub_149 = {p1_sort_3_lower_x[18], p1_sort_3_lower_x} - {p1_sort_3_upper_x[18], p1_sort_3_upper_x};
-  wire signed [39:0]  s1 = _sub_149 * _sub_144;
-  wire signed [19:0]  _sub_155 = {p1_sort_2_lower_x[18], p1_sort_2_lower_x} - {p1_sort_3_upper_x[18], p1_sort_3_upper_x};
-  wire signed [19:0]  _sub_158 = {p1_sort_3_lower_y[18], p1_sort_3_lower_y} - {p1_sort_3_upper_y[18], p1_sort_3_upper_y};
-  wire signed [39:0]  s2 = _sub_158 * _sub_155;
+  wire signed [19:0]  _sub_146 = {p1_sort_2_lower_y[18], p1_sort_2_lower_y} - {p1_sort_3_upper_y[18], p1_sort_3_upper_y};
+  wire signed [19:0]  _sub_151 = {p1_sort_3_lower_x[18], p1_sort_3_lower_x} - {p1_sort_3_upper_x[18], p1_sort_3_upper_x};
+  wire signed [39:0]  s1 = _sub_151 * _sub_146;
+  wire signed [19:0]  _sub_157 = {p1_sort_2_lower_x[18], p1_sort_2_lower_x} - {p1_sort_3_upper_x[18], p1_sort_3_upper_x};
+  wire signed [19:0]  _sub_160 = {p1_sort_3_lower_y[18], p1_sort_3_lower_y} - {p1_sort_3_upper_y[18], p1_sort_3_upper_y};
+  wire signed [39:0]  s2 = _sub_160 * _sub_157;
   wire signed [40:0]  area = {p2_p2[39], p2_p2} - {p2_p1[39], p2_p1};
   wire                positive = $signed(41'd0) < area;
   wire                long_is_left = $signed(41'd0) < $signed({p2_s1[39], p2_s1} - {p2_s2[39], p2_s2});
@@ -907,292 +941,292 @@ module setup_parallel_gv32 (
   wire        [6:0]   lower_height_leading_0_to_28 = lower_height_magnitude[28] ? 7'd0 : lower_height_leading_0_to_27;
   wire signed [7:0]   z_3 = {1'b0, lower_height_leading_0_to_28};
   wire        [28:0]  m_3 = lower_height_magnitude << lower_height_leading_0_to_28;
-  wire        [58:0]  _mul_506 = p3_m_0 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_507 = _mul_506 >> 28;
-  wire signed [59:0]  r_0_full = 60'h5a5a5a5a - {1'b0, _shr_507};
+  wire        [58:0]  _mul_508 = p3_m_0 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_509 = _mul_508 >> 28;
+  wire signed [59:0]  r_0_full = 60'h5a5a5a5a - {1'b0, _shr_509};
   wire signed [31:0]  r_0 = r_0_full[31:0];
-  wire        [58:0]  _mul_515 = p3_m_1 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_516 = _mul_515 >> 28;
-  wire signed [59:0]  r_1_full = 60'h5a5a5a5a - {1'b0, _shr_516};
+  wire        [58:0]  _mul_517 = p3_m_1 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_518 = _mul_517 >> 28;
+  wire signed [59:0]  r_1_full = 60'h5a5a5a5a - {1'b0, _shr_518};
   wire signed [31:0]  r_1 = r_1_full[31:0];
-  wire        [58:0]  _mul_522 = p3_m_2 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_523 = _mul_522 >> 28;
-  wire signed [59:0]  r_2_full = 60'h5a5a5a5a - {1'b0, _shr_523};
+  wire        [58:0]  _mul_524 = p3_m_2 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_525 = _mul_524 >> 28;
+  wire signed [59:0]  r_2_full = 60'h5a5a5a5a - {1'b0, _shr_525};
   wire signed [31:0]  r_2 = r_2_full[31:0];
-  wire        [58:0]  _mul_529 = p3_m_3 * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_530 = _mul_529 >> 28;
-  wire signed [59:0]  r_3_full = 60'h5a5a5a5a - {1'b0, _shr_530};
+  wire        [58:0]  _mul_531 = p3_m_3 * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_532 = _mul_531 >> 28;
+  wire signed [59:0]  r_3_full = 60'h5a5a5a5a - {1'b0, _shr_532};
   wire signed [31:0]  r_3 = r_3_full[31:0];
-  wire signed [60:0]  _mul_538 = $signed({1'b0, p4_m_0}) * p4_r_0;
-  wire signed [60:0]  _shr_539 = _mul_538 >>> 28;
-  wire signed [61:0]  f_0_full = 62'h80000000 - {_shr_539[60], _shr_539};
+  wire signed [60:0]  _mul_540 = $signed({1'b0, p4_m_0}) * p4_r_0;
+  wire signed [60:0]  _shr_541 = _mul_540 >>> 28;
+  wire signed [61:0]  f_0_full = 62'h80000000 - {_shr_541[60], _shr_541};
   wire signed [31:0]  f_0 = f_0_full[31:0];
-  wire signed [60:0]  _mul_549 = $signed({1'b0, p4_m_1}) * p4_r_1;
-  wire signed [60:0]  _shr_550 = _mul_549 >>> 28;
-  wire signed [61:0]  f_1_full = 62'h80000000 - {_shr_550[60], _shr_550};
+  wire signed [60:0]  _mul_551 = $signed({1'b0, p4_m_1}) * p4_r_1;
+  wire signed [60:0]  _shr_552 = _mul_551 >>> 28;
+  wire signed [61:0]  f_1_full = 62'h80000000 - {_shr_552[60], _shr_552};
   wire signed [31:0]  f_1 = f_1_full[31:0];
-  wire signed [60:0]  _mul_558 = $signed({1'b0, p4_m_2}) * p4_r_2;
-  wire signed [60:0]  _shr_559 = _mul_558 >>> 28;
-  wire signed [61:0]  f_2_full = 62'h80000000 - {_shr_559[60], _shr_559};
+  wire signed [60:0]  _mul_560 = $signed({1'b0, p4_m_2}) * p4_r_2;
+  wire signed [60:0]  _shr_561 = _mul_560 >>> 28;
+  wire signed [61:0]  f_2_full = 62'h80000000 - {_shr_561[60], _shr_561};
   wire signed [31:0]  f_2 = f_2_full[31:0];
-  wire signed [60:0]  _mul_567 = $signed({1'b0, p4_m_3}) * p4_r_3;
-  wire signed [60:0]  _shr_568 = _mul_567 >>> 28;
-  wire signed [61:0]  f_3_full = 62'h80000000 - {_shr_568[60], _shr_568};
+  wire signed [60:0]  _mul_569 = $signed({1'b0, p4_m_3}) * p4_r_3;
+  wire signed [60:0]  _shr_570 = _mul_569 >>> 28;
+  wire signed [61:0]  f_3_full = 62'h80000000 - {_shr_570[60], _shr_570};
   wire signed [31:0]  f_3 = f_3_full[31:0];
-  wire signed [63:0]  _mul_576 = p5_r_0 * p5_f_0;
-  wire signed [63:0]  r_0_full_2 = _mul_576 >>> 30;
+  wire signed [63:0]  _mul_578 = p5_r_0 * p5_f_0;
+  wire signed [63:0]  r_0_full_2 = _mul_578 >>> 30;
   wire signed [31:0]  r_0_2 = r_0_full_2[31:0];
-  wire signed [63:0]  _mul_583 = p5_r_1 * p5_f_1;
-  wire signed [63:0]  r_1_full_2 = _mul_583 >>> 30;
+  wire signed [63:0]  _mul_585 = p5_r_1 * p5_f_1;
+  wire signed [63:0]  r_1_full_2 = _mul_585 >>> 30;
   wire signed [31:0]  r_1_2 = r_1_full_2[31:0];
-  wire signed [63:0]  _mul_590 = p5_r_2 * p5_f_2;
-  wire signed [63:0]  r_2_full_2 = _mul_590 >>> 30;
+  wire signed [63:0]  _mul_592 = p5_r_2 * p5_f_2;
+  wire signed [63:0]  r_2_full_2 = _mul_592 >>> 30;
   wire signed [31:0]  r_2_2 = r_2_full_2[31:0];
-  wire signed [63:0]  _mul_597 = p5_r_3 * p5_f_3;
-  wire signed [63:0]  r_3_full_2 = _mul_597 >>> 30;
+  wire signed [63:0]  _mul_599 = p5_r_3 * p5_f_3;
+  wire signed [63:0]  r_3_full_2 = _mul_599 >>> 30;
   wire signed [31:0]  r_3_2 = r_3_full_2[31:0];
-  wire signed [60:0]  _mul_605 = $signed({1'b0, p6_m_0}) * p6_r_0;
-  wire signed [60:0]  _shr_606 = _mul_605 >>> 28;
-  wire signed [61:0]  f_0_full_2 = 62'h80000000 - {_shr_606[60], _shr_606};
+  wire signed [60:0]  _mul_607 = $signed({1'b0, p6_m_0}) * p6_r_0;
+  wire signed [60:0]  _shr_608 = _mul_607 >>> 28;
+  wire signed [61:0]  f_0_full_2 = 62'h80000000 - {_shr_608[60], _shr_608};
   wire signed [31:0]  f_0_2 = f_0_full_2[31:0];
-  wire signed [60:0]  _mul_615 = $signed({1'b0, p6_m_1}) * p6_r_1;
-  wire signed [60:0]  _shr_616 = _mul_615 >>> 28;
-  wire signed [61:0]  f_1_full_2 = 62'h80000000 - {_shr_616[60], _shr_616};
+  wire signed [60:0]  _mul_617 = $signed({1'b0, p6_m_1}) * p6_r_1;
+  wire signed [60:0]  _shr_618 = _mul_617 >>> 28;
+  wire signed [61:0]  f_1_full_2 = 62'h80000000 - {_shr_618[60], _shr_618};
   wire signed [31:0]  f_1_2 = f_1_full_2[31:0];
-  wire signed [60:0]  _mul_625 = $signed({1'b0, p6_m_2}) * p6_r_2;
-  wire signed [60:0]  _shr_626 = _mul_625 >>> 28;
-  wire signed [61:0]  f_2_full_2 = 62'h80000000 - {_shr_626[60], _shr_626};
+  wire signed [60:0]  _mul_627 = $signed({1'b0, p6_m_2}) * p6_r_2;
+  wire signed [60:0]  _shr_628 = _mul_627 >>> 28;
+  wire signed [61:0]  f_2_full_2 = 62'h80000000 - {_shr_628[60], _shr_628};
   wire signed [31:0]  f_2_2 = f_2_full_2[31:0];
-  wire signed [60:0]  _mul_635 = $signed({1'b0, p6_m_3}) * p6_r_3;
-  wire signed [60:0]  _shr_636 = _mul_635 >>> 28;
-  wire signed [61:0]  f_3_full_2 = 62'h80000000 - {_shr_636[60], _shr_636};
+  wire signed [60:0]  _mul_637 = $signed({1'b0, p6_m_3}) * p6_r_3;
+  wire signed [60:0]  _shr_638 = _mul_637 >>> 28;
+  wire signed [61:0]  f_3_full_2 = 62'h80000000 - {_shr_638[60], _shr_638};
   wire signed [31:0]  f_3_2 = f_3_full_2[31:0];
-  wire signed [63:0]  _mul_644 = p7_r_0 * p7_f_0;
-  wire signed [63:0]  r_0_full_3 = _mul_644 >>> 30;
+  wire signed [63:0]  _mul_646 = p7_r_0 * p7_f_0;
+  wire signed [63:0]  r_0_full_3 = _mul_646 >>> 30;
   wire signed [31:0]  r_0_3 = r_0_full_3[31:0];
-  wire signed [63:0]  _mul_651 = p7_r_1 * p7_f_1;
-  wire signed [63:0]  r_1_full_3 = _mul_651 >>> 30;
+  wire signed [63:0]  _mul_653 = p7_r_1 * p7_f_1;
+  wire signed [63:0]  r_1_full_3 = _mul_653 >>> 30;
   wire signed [31:0]  r_1_3 = r_1_full_3[31:0];
-  wire signed [63:0]  _mul_658 = p7_r_2 * p7_f_2;
-  wire signed [63:0]  r_2_full_3 = _mul_658 >>> 30;
+  wire signed [63:0]  _mul_660 = p7_r_2 * p7_f_2;
+  wire signed [63:0]  r_2_full_3 = _mul_660 >>> 30;
   wire signed [31:0]  r_2_3 = r_2_full_3[31:0];
-  wire signed [63:0]  _mul_665 = p7_r_3 * p7_f_3;
-  wire signed [63:0]  r_3_full_3 = _mul_665 >>> 30;
+  wire signed [63:0]  _mul_667 = p7_r_3 * p7_f_3;
+  wire signed [63:0]  r_3_full_3 = _mul_667 >>> 30;
   wire signed [31:0]  r_3_3 = r_3_full_3[31:0];
-  wire signed [60:0]  _mul_673 = $signed({1'b0, p8_m_0}) * p8_r_0;
-  wire signed [60:0]  _shr_674 = _mul_673 >>> 28;
-  wire signed [61:0]  f_0_full_3 = 62'h80000000 - {_shr_674[60], _shr_674};
+  wire signed [60:0]  _mul_675 = $signed({1'b0, p8_m_0}) * p8_r_0;
+  wire signed [60:0]  _shr_676 = _mul_675 >>> 28;
+  wire signed [61:0]  f_0_full_3 = 62'h80000000 - {_shr_676[60], _shr_676};
   wire signed [31:0]  f_0_3 = f_0_full_3[31:0];
-  wire signed [60:0]  _mul_683 = $signed({1'b0, p8_m_1}) * p8_r_1;
-  wire signed [60:0]  _shr_684 = _mul_683 >>> 28;
-  wire signed [61:0]  f_1_full_3 = 62'h80000000 - {_shr_684[60], _shr_684};
+  wire signed [60:0]  _mul_685 = $signed({1'b0, p8_m_1}) * p8_r_1;
+  wire signed [60:0]  _shr_686 = _mul_685 >>> 28;
+  wire signed [61:0]  f_1_full_3 = 62'h80000000 - {_shr_686[60], _shr_686};
   wire signed [31:0]  f_1_3 = f_1_full_3[31:0];
-  wire signed [60:0]  _mul_693 = $signed({1'b0, p8_m_2}) * p8_r_2;
-  wire signed [60:0]  _shr_694 = _mul_693 >>> 28;
-  wire signed [61:0]  f_2_full_3 = 62'h80000000 - {_shr_694[60], _shr_694};
+  wire signed [60:0]  _mul_695 = $signed({1'b0, p8_m_2}) * p8_r_2;
+  wire signed [60:0]  _shr_696 = _mul_695 >>> 28;
+  wire signed [61:0]  f_2_full_3 = 62'h80000000 - {_shr_696[60], _shr_696};
   wire signed [31:0]  f_2_3 = f_2_full_3[31:0];
-  wire signed [60:0]  _mul_703 = $signed({1'b0, p8_m_3}) * p8_r_3;
-  wire signed [60:0]  _shr_704 = _mul_703 >>> 28;
-  wire signed [61:0]  f_3_full_3 = 62'h80000000 - {_shr_704[60], _shr_704};
+  wire signed [60:0]  _mul_705 = $signed({1'b0, p8_m_3}) * p8_r_3;
+  wire signed [60:0]  _shr_706 = _mul_705 >>> 28;
+  wire signed [61:0]  f_3_full_3 = 62'h80000000 - {_shr_706[60], _shr_706};
   wire signed [31:0]  f_3_3 = f_3_full_3[31:0];
-  wire signed [63:0]  _mul_712 = p9_r_0 * p9_f_0;
-  wire signed [63:0]  r_0_full_4 = _mul_712 >>> 30;
+  wire signed [63:0]  _mul_714 = p9_r_0 * p9_f_0;
+  wire signed [63:0]  r_0_full_4 = _mul_714 >>> 30;
   wire signed [31:0]  r_0_4 = r_0_full_4[31:0];
-  wire signed [63:0]  _mul_719 = p9_r_1 * p9_f_1;
-  wire signed [63:0]  r_1_full_4 = _mul_719 >>> 30;
+  wire signed [63:0]  _mul_721 = p9_r_1 * p9_f_1;
+  wire signed [63:0]  r_1_full_4 = _mul_721 >>> 30;
   wire signed [31:0]  r_1_4 = r_1_full_4[31:0];
-  wire signed [63:0]  _mul_726 = p9_r_2 * p9_f_2;
-  wire signed [63:0]  r_2_full_4 = _mul_726 >>> 30;
+  wire signed [63:0]  _mul_728 = p9_r_2 * p9_f_2;
+  wire signed [63:0]  r_2_full_4 = _mul_728 >>> 30;
   wire signed [31:0]  r_2_4 = r_2_full_4[31:0];
-  wire signed [63:0]  _mul_733 = p9_r_3 * p9_f_3;
-  wire signed [63:0]  r_3_full_4 = _mul_733 >>> 30;
+  wire signed [63:0]  _mul_735 = p9_r_3 * p9_f_3;
+  wire signed [63:0]  r_3_full_4 = _mul_735 >>> 30;
   wire signed [31:0]  r_3_4 = r_3_full_4[31:0];
-  wire signed [51:0]  _mul_748 = p10_dy2 * p10_r_0;
-  wire signed [8:0]   _sub_760 = 9'd26 - {p10_z_0[7], p10_z_0};
-  wire signed [51:0]  _shr_var_762 = _mul_748 >>> _sub_760[6:0];
-  wire signed [52:0]  _neg_764 = -{_shr_var_762[51], _shr_var_762};
-  wire signed [33:0]  _mux_773 = (_neg_764[51] & ~(&_neg_764[51:33])) ? 34'h200000000 : _neg_764[33:0];
-  wire signed [33:0]  w_0 = (~_neg_764[51] & |_neg_764[50:33]) ? 34'h1ffffffff : _mux_773;
-  wire signed [51:0]  _mul_790 = p10_dy1 * p10_r_0;
-  wire signed [51:0]  _shr_var_791 = _mul_790 >>> _sub_760[6:0];
-  wire signed [33:0]  _mux_798 = (_shr_var_791[51] & ~(&_shr_var_791[51:33])) ? 34'h200000000 : _shr_var_791[33:0];
-  wire signed [33:0]  w_1 = (~_shr_var_791[51] & |_shr_var_791[50:33]) ? 34'h1ffffffff : _mux_798;
-  wire signed [51:0]  _mul_814 = p10_dx2 * p10_r_0;
-  wire signed [51:0]  _shr_var_815 = _mul_814 >>> _sub_760[6:0];
-  wire signed [33:0]  _mux_822 = (_shr_var_815[51] & ~(&_shr_var_815[51:33])) ? 34'h200000000 : _shr_var_815[33:0];
-  wire signed [33:0]  w_2 = (~_shr_var_815[51] & |_shr_var_815[50:33]) ? 34'h1ffffffff : _mux_822;
-  wire signed [51:0]  _mul_838 = p10_dx1 * p10_r_0;
-  wire signed [51:0]  _shr_var_839 = _mul_838 >>> _sub_760[6:0];
-  wire signed [52:0]  _neg_841 = -{_shr_var_839[51], _shr_var_839};
-  wire signed [33:0]  _mux_849 = (_neg_841[51] & ~(&_neg_841[51:33])) ? 34'h200000000 : _neg_841[33:0];
-  wire signed [33:0]  w_3 = (~_neg_841[51] & |_neg_841[50:33]) ? 34'h1ffffffff : _mux_849;
-  wire signed [19:0]  _sub_875 = {p10_sort_2_lower_x[18], p10_sort_2_lower_x} - {p10_sort_3_upper_x[18], p10_sort_3_upper_x};
-  wire signed [51:0]  _mul_879 = _sub_875 * p10_r_1;
-  wire signed [8:0]   _sub_891 = 9'd42 - {p10_z_1[7], p10_z_1};
-  wire signed [51:0]  _shr_var_893 = _mul_879 >>> _sub_891[6:0];
-  wire signed [34:0]  _mux_901 = (_shr_var_893[51] & ~(&_shr_var_893[51:34])) ? 35'h400000000 : _shr_var_893[34:0];
-  wire signed [34:0]  slope_0 = (~_shr_var_893[51] & |_shr_var_893[50:34]) ? 35'h3ffffffff : _mux_901;
-  wire signed [19:0]  _sub_918 = {p10_sort_3_lower_x[18], p10_sort_3_lower_x} - {p10_sort_3_upper_x[18], p10_sort_3_upper_x};
-  wire signed [51:0]  _mul_922 = _sub_918 * p10_r_2;
-  wire signed [8:0]   _sub_932 = 9'd42 - {p10_z_2[7], p10_z_2};
-  wire signed [51:0]  _shr_var_934 = _mul_922 >>> _sub_932[6:0];
-  wire signed [34:0]  _mux_941 = (_shr_var_934[51] & ~(&_shr_var_934[51:34])) ? 35'h400000000 : _shr_var_934[34:0];
-  wire signed [34:0]  slope_1 = (~_shr_var_934[51] & |_shr_var_934[50:34]) ? 35'h3ffffffff : _mux_941;
-  wire signed [19:0]  _sub_947 = {p10_sort_2_lower_x[18], p10_sort_2_lower_x} - {p10_sort_3_lower_x[18], p10_sort_3_lower_x};
-  wire signed [51:0]  _mul_951 = _sub_947 * p10_r_3;
-  wire signed [8:0]   _sub_961 = 9'd42 - {p10_z_3[7], p10_z_3};
-  wire signed [51:0]  _shr_var_963 = _mul_951 >>> _sub_961[6:0];
-  wire signed [34:0]  _mux_970 = (_shr_var_963[51] & ~(&_shr_var_963[51:34])) ? 35'h400000000 : _shr_var_963[34:0];
-  wire signed [34:0]  slope_2 = (~_shr_var_963[51] & |_shr_var_963[50:34]) ? 35'h3ffffffff : _mux_970;
+  wire signed [51:0]  _mul_750 = p10_dy2 * p10_r_0;
+  wire signed [8:0]   _sub_762 = 9'd26 - {p10_z_0[7], p10_z_0};
+  wire signed [51:0]  _shr_var_764 = _mul_750 >>> _sub_762[6:0];
+  wire signed [52:0]  _neg_766 = -{_shr_var_764[51], _shr_var_764};
+  wire signed [33:0]  _mux_775 = (_neg_766[51] & ~(&_neg_766[51:33])) ? 34'h200000000 : _neg_766[33:0];
+  wire signed [33:0]  w_0 = (~_neg_766[51] & |_neg_766[50:33]) ? 34'h1ffffffff : _mux_775;
+  wire signed [51:0]  _mul_792 = p10_dy1 * p10_r_0;
+  wire signed [51:0]  _shr_var_793 = _mul_792 >>> _sub_762[6:0];
+  wire signed [33:0]  _mux_800 = (_shr_var_793[51] & ~(&_shr_var_793[51:33])) ? 34'h200000000 : _shr_var_793[33:0];
+  wire signed [33:0]  w_1 = (~_shr_var_793[51] & |_shr_var_793[50:33]) ? 34'h1ffffffff : _mux_800;
+  wire signed [51:0]  _mul_816 = p10_dx2 * p10_r_0;
+  wire signed [51:0]  _shr_var_817 = _mul_816 >>> _sub_762[6:0];
+  wire signed [33:0]  _mux_824 = (_shr_var_817[51] & ~(&_shr_var_817[51:33])) ? 34'h200000000 : _shr_var_817[33:0];
+  wire signed [33:0]  w_2 = (~_shr_var_817[51] & |_shr_var_817[50:33]) ? 34'h1ffffffff : _mux_824;
+  wire signed [51:0]  _mul_840 = p10_dx1 * p10_r_0;
+  wire signed [51:0]  _shr_var_841 = _mul_840 >>> _sub_762[6:0];
+  wire signed [52:0]  _neg_843 = -{_shr_var_841[51], _shr_var_841};
+  wire signed [33:0]  _mux_851 = (_neg_843[51] & ~(&_neg_843[51:33])) ? 34'h200000000 : _neg_843[33:0];
+  wire signed [33:0]  w_3 = (~_neg_843[51] & |_neg_843[50:33]) ? 34'h1ffffffff : _mux_851;
+  wire signed [19:0]  _sub_877 = {p10_sort_2_lower_x[18], p10_sort_2_lower_x} - {p10_sort_3_upper_x[18], p10_sort_3_upper_x};
+  wire signed [51:0]  _mul_881 = _sub_877 * p10_r_1;
+  wire signed [8:0]   _sub_893 = 9'd42 - {p10_z_1[7], p10_z_1};
+  wire signed [51:0]  _shr_var_895 = _mul_881 >>> _sub_893[6:0];
+  wire signed [34:0]  _mux_903 = (_shr_var_895[51] & ~(&_shr_var_895[51:34])) ? 35'h400000000 : _shr_var_895[34:0];
+  wire signed [34:0]  slope_0 = (~_shr_var_895[51] & |_shr_var_895[50:34]) ? 35'h3ffffffff : _mux_903;
+  wire signed [19:0]  _sub_920 = {p10_sort_3_lower_x[18], p10_sort_3_lower_x} - {p10_sort_3_upper_x[18], p10_sort_3_upper_x};
+  wire signed [51:0]  _mul_924 = _sub_920 * p10_r_2;
+  wire signed [8:0]   _sub_934 = 9'd42 - {p10_z_2[7], p10_z_2};
+  wire signed [51:0]  _shr_var_936 = _mul_924 >>> _sub_934[6:0];
+  wire signed [34:0]  _mux_943 = (_shr_var_936[51] & ~(&_shr_var_936[51:34])) ? 35'h400000000 : _shr_var_936[34:0];
+  wire signed [34:0]  slope_1 = (~_shr_var_936[51] & |_shr_var_936[50:34]) ? 35'h3ffffffff : _mux_943;
+  wire signed [19:0]  _sub_949 = {p10_sort_2_lower_x[18], p10_sort_2_lower_x} - {p10_sort_3_lower_x[18], p10_sort_3_lower_x};
+  wire signed [51:0]  _mul_953 = _sub_949 * p10_r_3;
+  wire signed [8:0]   _sub_963 = 9'd42 - {p10_z_3[7], p10_z_3};
+  wire signed [51:0]  _shr_var_965 = _mul_953 >>> _sub_963[6:0];
+  wire signed [34:0]  _mux_972 = (_shr_var_965[51] & ~(&_shr_var_965[51:34])) ? 35'h400000000 : _shr_var_965[34:0];
+  wire signed [34:0]  slope_2 = (~_shr_var_965[51] & |_shr_var_965[50:34]) ? 35'h3ffffffff : _mux_972;
   wire signed [12:0]  edge_line_0 = (p11_top_line < $signed(13'd0)) ? 13'd0 : p11_top_line;
-  wire signed [19:0]  _shl_990 = {{7{edge_line_0[12]}}, edge_line_0} << 8;
-  wire signed [20:0]  _add_994 = {_shl_990[19], _shl_990} + 21'd128;
-  wire signed [21:0]  _sub_1006 = {_add_994[20], _add_994} - {{3{p11_sort_3_upper_y[18]}}, p11_sort_3_upper_y};
-  wire signed [54:0]  _mul_1011 = p11_slope_0 * $signed(_sub_1006[19:0]);
-  wire signed [36:0]  _shl_1014 = {{18{p11_sort_3_upper_x[18]}}, p11_sort_3_upper_x} << 16;
-  wire signed [55:0]  edge_x_0_full = {{19{_shl_1014[36]}}, _shl_1014} + {_mul_1011[54], _mul_1011};
+  wire signed [19:0]  _shl_992 = {{7{edge_line_0[12]}}, edge_line_0} << 8;
+  wire signed [20:0]  _add_996 = {_shl_992[19], _shl_992} + 21'd128;
+  wire signed [21:0]  _sub_1008 = {_add_996[20], _add_996} - {{3{p11_sort_3_upper_y[18]}}, p11_sort_3_upper_y};
+  wire signed [54:0]  _mul_1013 = p11_slope_0 * $signed(_sub_1008[19:0]);
+  wire signed [36:0]  _shl_1016 = {{18{p11_sort_3_upper_x[18]}}, p11_sort_3_upper_x} << 16;
+  wire signed [55:0]  edge_x_0_full = {{19{_shl_1016[36]}}, _shl_1016} + {_mul_1013[54], _mul_1013};
   wire signed [36:0]  edge_x_0 = edge_x_0_full[36:0];  // S12.24
-  wire signed [54:0]  _mul_1021 = p11_slope_1 * $signed(_sub_1006[19:0]);
-  wire signed [55:0]  edge_x_1_full = {{19{_shl_1014[36]}}, _shl_1014} + {_mul_1021[54], _mul_1021};
+  wire signed [54:0]  _mul_1023 = p11_slope_1 * $signed(_sub_1008[19:0]);
+  wire signed [55:0]  edge_x_1_full = {{19{_shl_1016[36]}}, _shl_1016} + {_mul_1023[54], _mul_1023};
   wire signed [36:0]  edge_x_1 = edge_x_1_full[36:0];  // S12.24
   wire signed [12:0]  edge_line_2 = (p11_mid_line < $signed(13'd0)) ? 13'd0 : p11_mid_line;
-  wire signed [19:0]  _shl_1039 = {{7{edge_line_2[12]}}, edge_line_2} << 8;
-  wire signed [20:0]  _add_1041 = {_shl_1039[19], _shl_1039} + 21'd128;
-  wire signed [21:0]  _sub_1053 = {_add_1041[20], _add_1041} - {{3{p11_sort_3_lower_y[18]}}, p11_sort_3_lower_y};
-  wire signed [54:0]  _mul_1058 = p11_slope_2 * $signed(_sub_1053[19:0]);
-  wire signed [36:0]  _shl_1061 = {{18{p11_sort_3_lower_x[18]}}, p11_sort_3_lower_x} << 16;
-  wire signed [55:0]  edge_x_2_full = {{19{_shl_1061[36]}}, _shl_1061} + {_mul_1058[54], _mul_1058};
+  wire signed [19:0]  _shl_1041 = {{7{edge_line_2[12]}}, edge_line_2} << 8;
+  wire signed [20:0]  _add_1043 = {_shl_1041[19], _shl_1041} + 21'd128;
+  wire signed [21:0]  _sub_1055 = {_add_1043[20], _add_1043} - {{3{p11_sort_3_lower_y[18]}}, p11_sort_3_lower_y};
+  wire signed [54:0]  _mul_1060 = p11_slope_2 * $signed(_sub_1055[19:0]);
+  wire signed [36:0]  _shl_1063 = {{18{p11_sort_3_lower_x[18]}}, p11_sort_3_lower_x} << 16;
+  wire signed [55:0]  edge_x_2_full = {{19{_shl_1063[36]}}, _shl_1063} + {_mul_1060[54], _mul_1060};
   wire signed [36:0]  edge_x_2 = edge_x_2_full[36:0];  // S12.24
-  wire signed [60:0]  _mul_1080 = p11_da1_0 * p11_w_0;
-  wire signed [60:0]  _mul_1096 = p11_da2_0 * p11_w_1;
-  wire signed [62:0]  gx_0_full = {{2{_mul_1080[60]}}, _mul_1080} + {{2{_mul_1096[60]}}, _mul_1096};
+  wire signed [60:0]  _mul_1082 = p11_da1_0 * p11_w_0;
+  wire signed [60:0]  _mul_1098 = p11_da2_0 * p11_w_1;
+  wire signed [62:0]  gx_0_full = {{2{_mul_1082[60]}}, _mul_1082} + {{2{_mul_1098[60]}}, _mul_1098};
   wire signed [61:0]  gx_0 = gx_0_full[61:0];
-  wire signed [60:0]  _mul_1103 = p11_da1_0 * p11_w_2;
-  wire signed [60:0]  _mul_1107 = p11_da2_0 * p11_w_3;
-  wire signed [62:0]  gy_0_full = {{2{_mul_1103[60]}}, _mul_1103} + {{2{_mul_1107[60]}}, _mul_1107};
+  wire signed [60:0]  _mul_1105 = p11_da1_0 * p11_w_2;
+  wire signed [60:0]  _mul_1109 = p11_da2_0 * p11_w_3;
+  wire signed [62:0]  gy_0_full = {{2{_mul_1105[60]}}, _mul_1105} + {{2{_mul_1109[60]}}, _mul_1109};
   wire signed [61:0]  gy_0 = gy_0_full[61:0];
-  wire signed [60:0]  _mul_1124 = p11_da1_1 * p11_w_0;
-  wire signed [60:0]  _mul_1138 = p11_da2_1 * p11_w_1;
-  wire signed [62:0]  gx_1_full = {{2{_mul_1124[60]}}, _mul_1124} + {{2{_mul_1138[60]}}, _mul_1138};
+  wire signed [60:0]  _mul_1126 = p11_da1_1 * p11_w_0;
+  wire signed [60:0]  _mul_1140 = p11_da2_1 * p11_w_1;
+  wire signed [62:0]  gx_1_full = {{2{_mul_1126[60]}}, _mul_1126} + {{2{_mul_1140[60]}}, _mul_1140};
   wire signed [61:0]  gx_1 = gx_1_full[61:0];
-  wire signed [60:0]  _mul_1143 = p11_da1_1 * p11_w_2;
-  wire signed [60:0]  _mul_1145 = p11_da2_1 * p11_w_3;
-  wire signed [62:0]  gy_1_full = {{2{_mul_1143[60]}}, _mul_1143} + {{2{_mul_1145[60]}}, _mul_1145};
+  wire signed [60:0]  _mul_1145 = p11_da1_1 * p11_w_2;
+  wire signed [60:0]  _mul_1147 = p11_da2_1 * p11_w_3;
+  wire signed [62:0]  gy_1_full = {{2{_mul_1145[60]}}, _mul_1145} + {{2{_mul_1147[60]}}, _mul_1147};
   wire signed [61:0]  gy_1 = gy_1_full[61:0];
-  wire signed [60:0]  _mul_1162 = p11_da1_2 * p11_w_0;
-  wire signed [60:0]  _mul_1176 = p11_da2_2 * p11_w_1;
-  wire signed [62:0]  gx_2_full = {{2{_mul_1162[60]}}, _mul_1162} + {{2{_mul_1176[60]}}, _mul_1176};
+  wire signed [60:0]  _mul_1164 = p11_da1_2 * p11_w_0;
+  wire signed [60:0]  _mul_1178 = p11_da2_2 * p11_w_1;
+  wire signed [62:0]  gx_2_full = {{2{_mul_1164[60]}}, _mul_1164} + {{2{_mul_1178[60]}}, _mul_1178};
   wire signed [61:0]  gx_2 = gx_2_full[61:0];
-  wire signed [60:0]  _mul_1181 = p11_da1_2 * p11_w_2;
-  wire signed [60:0]  _mul_1183 = p11_da2_2 * p11_w_3;
-  wire signed [62:0]  gy_2_full = {{2{_mul_1181[60]}}, _mul_1181} + {{2{_mul_1183[60]}}, _mul_1183};
+  wire signed [60:0]  _mul_1183 = p11_da1_2 * p11_w_2;
+  wire signed [60:0]  _mul_1185 = p11_da2_2 * p11_w_3;
+  wire signed [62:0]  gy_2_full = {{2{_mul_1183[60]}}, _mul_1183} + {{2{_mul_1185[60]}}, _mul_1185};
   wire signed [61:0]  gy_2 = gy_2_full[61:0];
-  wire signed [60:0]  _mul_1200 = p11_da1_3 * p11_w_0;
-  wire signed [60:0]  _mul_1214 = p11_da2_3 * p11_w_1;
-  wire signed [62:0]  gx_3_full = {{2{_mul_1200[60]}}, _mul_1200} + {{2{_mul_1214[60]}}, _mul_1214};
+  wire signed [60:0]  _mul_1202 = p11_da1_3 * p11_w_0;
+  wire signed [60:0]  _mul_1216 = p11_da2_3 * p11_w_1;
+  wire signed [62:0]  gx_3_full = {{2{_mul_1202[60]}}, _mul_1202} + {{2{_mul_1216[60]}}, _mul_1216};
   wire signed [61:0]  gx_3 = gx_3_full[61:0];
-  wire signed [60:0]  _mul_1219 = p11_da1_3 * p11_w_2;
-  wire signed [60:0]  _mul_1221 = p11_da2_3 * p11_w_3;
-  wire signed [62:0]  gy_3_full = {{2{_mul_1219[60]}}, _mul_1219} + {{2{_mul_1221[60]}}, _mul_1221};
+  wire signed [60:0]  _mul_1221 = p11_da1_3 * p11_w_2;
+  wire signed [60:0]  _mul_1223 = p11_da2_3 * p11_w_3;
+  wire signed [62:0]  gy_3_full = {{2{_mul_1221[60]}}, _mul_1221} + {{2{_mul_1223[60]}}, _mul_1223};
   wire signed [61:0]  gy_3 = gy_3_full[61:0];
-  wire signed [60:0]  _mul_1238 = p11_da1_4 * p11_w_0;
-  wire signed [60:0]  _mul_1252 = p11_da2_4 * p11_w_1;
-  wire signed [62:0]  gx_4_full = {{2{_mul_1238[60]}}, _mul_1238} + {{2{_mul_1252[60]}}, _mul_1252};
+  wire signed [60:0]  _mul_1240 = p11_da1_4 * p11_w_0;
+  wire signed [60:0]  _mul_1254 = p11_da2_4 * p11_w_1;
+  wire signed [62:0]  gx_4_full = {{2{_mul_1240[60]}}, _mul_1240} + {{2{_mul_1254[60]}}, _mul_1254};
   wire signed [61:0]  gx_4 = gx_4_full[61:0];
-  wire signed [60:0]  _mul_1257 = p11_da1_4 * p11_w_2;
-  wire signed [60:0]  _mul_1259 = p11_da2_4 * p11_w_3;
-  wire signed [62:0]  gy_4_full = {{2{_mul_1257[60]}}, _mul_1257} + {{2{_mul_1259[60]}}, _mul_1259};
+  wire signed [60:0]  _mul_1259 = p11_da1_4 * p11_w_2;
+  wire signed [60:0]  _mul_1261 = p11_da2_4 * p11_w_3;
+  wire signed [62:0]  gy_4_full = {{2{_mul_1259[60]}}, _mul_1259} + {{2{_mul_1261[60]}}, _mul_1261};
   wire signed [61:0]  gy_4 = gy_4_full[61:0];
-  wire signed [60:0]  _mul_1276 = p11_da1_5 * p11_w_0;
-  wire signed [60:0]  _mul_1290 = p11_da2_5 * p11_w_1;
-  wire signed [62:0]  gx_5_full = {{2{_mul_1276[60]}}, _mul_1276} + {{2{_mul_1290[60]}}, _mul_1290};
+  wire signed [60:0]  _mul_1278 = p11_da1_5 * p11_w_0;
+  wire signed [60:0]  _mul_1292 = p11_da2_5 * p11_w_1;
+  wire signed [62:0]  gx_5_full = {{2{_mul_1278[60]}}, _mul_1278} + {{2{_mul_1292[60]}}, _mul_1292};
   wire signed [61:0]  gx_5 = gx_5_full[61:0];
-  wire signed [60:0]  _mul_1295 = p11_da1_5 * p11_w_2;
-  wire signed [60:0]  _mul_1297 = p11_da2_5 * p11_w_3;
-  wire signed [62:0]  gy_5_full = {{2{_mul_1295[60]}}, _mul_1295} + {{2{_mul_1297[60]}}, _mul_1297};
+  wire signed [60:0]  _mul_1297 = p11_da1_5 * p11_w_2;
+  wire signed [60:0]  _mul_1299 = p11_da2_5 * p11_w_3;
+  wire signed [62:0]  gy_5_full = {{2{_mul_1297[60]}}, _mul_1297} + {{2{_mul_1299[60]}}, _mul_1299};
   wire signed [61:0]  gy_5 = gy_5_full[61:0];
-  wire signed [61:0]  _shr_1303 = p12_gx_0 >>> 8;
-  wire signed [40:0]  _mux_1311 = (_shr_1303[61] & ~(&_shr_1303[61:40])) ? 41'h10000000000 : _shr_1303[40:0];
-  wire signed [40:0]  dx_0 = (~_shr_1303[61] & |_shr_1303[60:40]) ? 41'hffffffffff : _mux_1311;  // S24.16
-  wire signed [61:0]  _shr_1319 = p12_gy_0 >>> 8;
-  wire signed [40:0]  _mux_1326 = (_shr_1319[61] & ~(&_shr_1319[61:40])) ? 41'h10000000000 : _shr_1319[40:0];
-  wire signed [40:0]  dy_0 = (~_shr_1319[61] & |_shr_1319[60:40]) ? 41'hffffffffff : _mux_1326;  // S24.16
-  wire signed [61:0]  _shr_1333 = p12_gx_1 >>> 8;
-  wire signed [40:0]  _mux_1340 = (_shr_1333[61] & ~(&_shr_1333[61:40])) ? 41'h10000000000 : _shr_1333[40:0];
-  wire signed [40:0]  dx_1 = (~_shr_1333[61] & |_shr_1333[60:40]) ? 41'hffffffffff : _mux_1340;  // S24.16
-  wire signed [61:0]  _shr_1347 = p12_gy_1 >>> 8;
-  wire signed [40:0]  _mux_1354 = (_shr_1347[61] & ~(&_shr_1347[61:40])) ? 41'h10000000000 : _shr_1347[40:0];
-  wire signed [40:0]  dy_1 = (~_shr_1347[61] & |_shr_1347[60:40]) ? 41'hffffffffff : _mux_1354;  // S24.16
-  wire signed [61:0]  _shr_1361 = p12_gx_2 >>> 8;
-  wire signed [40:0]  _mux_1368 = (_shr_1361[61] & ~(&_shr_1361[61:40])) ? 41'h10000000000 : _shr_1361[40:0];
-  wire signed [40:0]  dx_2 = (~_shr_1361[61] & |_shr_1361[60:40]) ? 41'hffffffffff : _mux_1368;  // S24.16
-  wire signed [61:0]  _shr_1375 = p12_gy_2 >>> 8;
-  wire signed [40:0]  _mux_1382 = (_shr_1375[61] & ~(&_shr_1375[61:40])) ? 41'h10000000000 : _shr_1375[40:0];
-  wire signed [40:0]  dy_2 = (~_shr_1375[61] & |_shr_1375[60:40]) ? 41'hffffffffff : _mux_1382;  // S24.16
-  wire signed [61:0]  _shr_1389 = p12_gx_3 >>> 8;
-  wire signed [40:0]  _mux_1396 = (_shr_1389[61] & ~(&_shr_1389[61:40])) ? 41'h10000000000 : _shr_1389[40:0];
-  wire signed [40:0]  dx_3 = (~_shr_1389[61] & |_shr_1389[60:40]) ? 41'hffffffffff : _mux_1396;  // S24.16
-  wire signed [61:0]  _shr_1403 = p12_gy_3 >>> 8;
-  wire signed [40:0]  _mux_1410 = (_shr_1403[61] & ~(&_shr_1403[61:40])) ? 41'h10000000000 : _shr_1403[40:0];
-  wire signed [40:0]  dy_3 = (~_shr_1403[61] & |_shr_1403[60:40]) ? 41'hffffffffff : _mux_1410;  // S24.16
-  wire signed [61:0]  _shr_1417 = p12_gx_4 >>> 8;
-  wire signed [40:0]  _mux_1424 = (_shr_1417[61] & ~(&_shr_1417[61:40])) ? 41'h10000000000 : _shr_1417[40:0];
-  wire signed [40:0]  dx_4 = (~_shr_1417[61] & |_shr_1417[60:40]) ? 41'hffffffffff : _mux_1424;  // S24.16
-  wire signed [61:0]  _shr_1431 = p12_gy_4 >>> 8;
-  wire signed [40:0]  _mux_1438 = (_shr_1431[61] & ~(&_shr_1431[61:40])) ? 41'h10000000000 : _shr_1431[40:0];
-  wire signed [40:0]  dy_4 = (~_shr_1431[61] & |_shr_1431[60:40]) ? 41'hffffffffff : _mux_1438;  // S24.16
-  wire signed [61:0]  _shr_1445 = p12_gx_5 >>> 8;
-  wire signed [40:0]  _mux_1452 = (_shr_1445[61] & ~(&_shr_1445[61:40])) ? 41'h10000000000 : _shr_1445[40:0];
-  wire signed [40:0]  dx_5 = (~_shr_1445[61] & |_shr_1445[60:40]) ? 41'hffffffffff : _mux_1452;  // S24.16
-  wire signed [61:0]  _shr_1459 = p12_gy_5 >>> 8;
-  wire signed [40:0]  _mux_1466 = (_shr_1459[61] & ~(&_shr_1459[61:40])) ? 41'h10000000000 : _shr_1459[40:0];
-  wire signed [40:0]  dy_5 = (~_shr_1459[61] & |_shr_1459[60:40]) ? 41'hffffffffff : _mux_1466;  // S24.16
-  wire signed [19:0]  _sub_1486 = 20'd128 - {p12_triangle_data_v0_x[18], p12_triangle_data_v0_x};
-  wire signed [60:0]  _mul_1489 = dx_0 * _sub_1486;
-  wire signed [19:0]  _sub_1504 = 20'd128 - {p12_triangle_data_v0_y[18], p12_triangle_data_v0_y};
-  wire signed [60:0]  _mul_1507 = dy_0 * _sub_1504;
-  wire signed [61:0]  offset_0_full = {{2{_mul_1489[59]}}, _mul_1489[59:0]} + {_mul_1507[60], _mul_1507};
+  wire signed [61:0]  _shr_1305 = p12_gx_0 >>> 8;
+  wire signed [40:0]  _mux_1313 = (_shr_1305[61] & ~(&_shr_1305[61:40])) ? 41'h10000000000 : _shr_1305[40:0];
+  wire signed [40:0]  dx_0 = (~_shr_1305[61] & |_shr_1305[60:40]) ? 41'hffffffffff : _mux_1313;  // S24.16
+  wire signed [61:0]  _shr_1321 = p12_gy_0 >>> 8;
+  wire signed [40:0]  _mux_1328 = (_shr_1321[61] & ~(&_shr_1321[61:40])) ? 41'h10000000000 : _shr_1321[40:0];
+  wire signed [40:0]  dy_0 = (~_shr_1321[61] & |_shr_1321[60:40]) ? 41'hffffffffff : _mux_1328;  // S24.16
+  wire signed [61:0]  _shr_1335 = p12_gx_1 >>> 8;
+  wire signed [40:0]  _mux_1342 = (_shr_1335[61] & ~(&_shr_1335[61:40])) ? 41'h10000000000 : _shr_1335[40:0];
+  wire signed [40:0]  dx_1 = (~_shr_1335[61] & |_shr_1335[60:40]) ? 41'hffffffffff : _mux_1342;  // S24.16
+  wire signed [61:0]  _shr_1349 = p12_gy_1 >>> 8;
+  wire signed [40:0]  _mux_1356 = (_shr_1349[61] & ~(&_shr_1349[61:40])) ? 41'h10000000000 : _shr_1349[40:0];
+  wire signed [40:0]  dy_1 = (~_shr_1349[61] & |_shr_1349[60:40]) ? 41'hffffffffff : _mux_1356;  // S24.16
+  wire signed [61:0]  _shr_1363 = p12_gx_2 >>> 8;
+  wire signed [40:0]  _mux_1370 = (_shr_1363[61] & ~(&_shr_1363[61:40])) ? 41'h10000000000 : _shr_1363[40:0];
+  wire signed [40:0]  dx_2 = (~_shr_1363[61] & |_shr_1363[60:40]) ? 41'hffffffffff : _mux_1370;  // S24.16
+  wire signed [61:0]  _shr_1377 = p12_gy_2 >>> 8;
+  wire signed [40:0]  _mux_1384 = (_shr_1377[61] & ~(&_shr_1377[61:40])) ? 41'h10000000000 : _shr_1377[40:0];
+  wire signed [40:0]  dy_2 = (~_shr_1377[61] & |_shr_1377[60:40]) ? 41'hffffffffff : _mux_1384;  // S24.16
+  wire signed [61:0]  _shr_1391 = p12_gx_3 >>> 8;
+  wire signed [40:0]  _mux_1398 = (_shr_1391[61] & ~(&_shr_1391[61:40])) ? 41'h10000000000 : _shr_1391[40:0];
+  wire signed [40:0]  dx_3 = (~_shr_1391[61] & |_shr_1391[60:40]) ? 41'hffffffffff : _mux_1398;  // S24.16
+  wire signed [61:0]  _shr_1405 = p12_gy_3 >>> 8;
+  wire signed [40:0]  _mux_1412 = (_shr_1405[61] & ~(&_shr_1405[61:40])) ? 41'h10000000000 : _shr_1405[40:0];
+  wire signed [40:0]  dy_3 = (~_shr_1405[61] & |_shr_1405[60:40]) ? 41'hffffffffff : _mux_1412;  // S24.16
+  wire signed [61:0]  _shr_1419 = p12_gx_4 >>> 8;
+  wire signed [40:0]  _mux_1426 = (_shr_1419[61] & ~(&_shr_1419[61:40])) ? 41'h10000000000 : _shr_1419[40:0];
+  wire signed [40:0]  dx_4 = (~_shr_1419[61] & |_shr_1419[60:40]) ? 41'hffffffffff : _mux_1426;  // S24.16
+  wire signed [61:0]  _shr_1433 = p12_gy_4 >>> 8;
+  wire signed [40:0]  _mux_1440 = (_shr_1433[61] & ~(&_shr_1433[61:40])) ? 41'h10000000000 : _shr_1433[40:0];
+  wire signed [40:0]  dy_4 = (~_shr_1433[61] & |_shr_1433[60:40]) ? 41'hffffffffff : _mux_1440;  // S24.16
+  wire signed [61:0]  _shr_1447 = p12_gx_5 >>> 8;
+  wire signed [40:0]  _mux_1454 = (_shr_1447[61] & ~(&_shr_1447[61:40])) ? 41'h10000000000 : _shr_1447[40:0];
+  wire signed [40:0]  dx_5 = (~_shr_1447[61] & |_shr_1447[60:40]) ? 41'hffffffffff : _mux_1454;  // S24.16
+  wire signed [61:0]  _shr_1461 = p12_gy_5 >>> 8;
+  wire signed [40:0]  _mux_1468 = (_shr_1461[61] & ~(&_shr_1461[61:40])) ? 41'h10000000000 : _shr_1461[40:0];
+  wire signed [40:0]  dy_5 = (~_shr_1461[61] & |_shr_1461[60:40]) ? 41'hffffffffff : _mux_1468;  // S24.16
+  wire signed [19:0]  _sub_1488 = 20'd128 - {p12_triangle_data_v0_x[18], p12_triangle_data_v0_x};
+  wire signed [60:0]  _mul_1491 = dx_0 * _sub_1488;
+  wire signed [19:0]  _sub_1506 = 20'd128 - {p12_triangle_data_v0_y[18], p12_triangle_data_v0_y};
+  wire signed [60:0]  _mul_1509 = dy_0 * _sub_1506;
+  wire signed [61:0]  offset_0_full = {{2{_mul_1491[59]}}, _mul_1491[59:0]} + {_mul_1509[60], _mul_1509};
   wire signed [59:0]  offset_0 = offset_0_full[59:0];
-  wire signed [60:0]  _mul_1513 = dx_1 * _sub_1486;
-  wire signed [60:0]  _mul_1516 = dy_1 * _sub_1504;
-  wire signed [61:0]  offset_1_full = {{2{_mul_1513[59]}}, _mul_1513[59:0]} + {_mul_1516[60], _mul_1516};
+  wire signed [60:0]  _mul_1515 = dx_1 * _sub_1488;
+  wire signed [60:0]  _mul_1518 = dy_1 * _sub_1506;
+  wire signed [61:0]  offset_1_full = {{2{_mul_1515[59]}}, _mul_1515[59:0]} + {_mul_1518[60], _mul_1518};
   wire signed [59:0]  offset_1 = offset_1_full[59:0];
-  wire signed [60:0]  _mul_1522 = dx_2 * _sub_1486;
-  wire signed [60:0]  _mul_1525 = dy_2 * _sub_1504;
-  wire signed [61:0]  offset_2_full = {{2{_mul_1522[59]}}, _mul_1522[59:0]} + {_mul_1525[60], _mul_1525};
+  wire signed [60:0]  _mul_1524 = dx_2 * _sub_1488;
+  wire signed [60:0]  _mul_1527 = dy_2 * _sub_1506;
+  wire signed [61:0]  offset_2_full = {{2{_mul_1524[59]}}, _mul_1524[59:0]} + {_mul_1527[60], _mul_1527};
   wire signed [59:0]  offset_2 = offset_2_full[59:0];
-  wire signed [60:0]  _mul_1531 = dx_3 * _sub_1486;
-  wire signed [60:0]  _mul_1534 = dy_3 * _sub_1504;
-  wire signed [61:0]  offset_3_full = {{2{_mul_1531[59]}}, _mul_1531[59:0]} + {_mul_1534[60], _mul_1534};
+  wire signed [60:0]  _mul_1533 = dx_3 * _sub_1488;
+  wire signed [60:0]  _mul_1536 = dy_3 * _sub_1506;
+  wire signed [61:0]  offset_3_full = {{2{_mul_1533[59]}}, _mul_1533[59:0]} + {_mul_1536[60], _mul_1536};
   wire signed [59:0]  offset_3 = offset_3_full[59:0];
-  wire signed [60:0]  _mul_1540 = dx_4 * _sub_1486;
-  wire signed [60:0]  _mul_1543 = dy_4 * _sub_1504;
-  wire signed [61:0]  offset_4_full = {{2{_mul_1540[59]}}, _mul_1540[59:0]} + {_mul_1543[60], _mul_1543};
+  wire signed [60:0]  _mul_1542 = dx_4 * _sub_1488;
+  wire signed [60:0]  _mul_1545 = dy_4 * _sub_1506;
+  wire signed [61:0]  offset_4_full = {{2{_mul_1542[59]}}, _mul_1542[59:0]} + {_mul_1545[60], _mul_1545};
   wire signed [59:0]  offset_4 = offset_4_full[59:0];
-  wire signed [60:0]  _mul_1549 = dx_5 * _sub_1486;
-  wire signed [60:0]  _mul_1552 = dy_5 * _sub_1504;
-  wire signed [61:0]  offset_5_full = {{2{_mul_1549[59]}}, _mul_1549[59:0]} + {_mul_1552[60], _mul_1552};
+  wire signed [60:0]  _mul_1551 = dx_5 * _sub_1488;
+  wire signed [60:0]  _mul_1554 = dy_5 * _sub_1506;
+  wire signed [61:0]  offset_5_full = {{2{_mul_1551[59]}}, _mul_1551[59:0]} + {_mul_1554[60], _mul_1554};
   wire signed [59:0]  offset_5 = offset_5_full[59:0];
-  wire signed [12:0]  _mux_1560 = (p13_top_line < $signed(13'd0)) ? 13'd0 : p13_top_line;
-  wire signed [12:0]  _mux_1577 = ($signed(13'd384) < p13_bot_line) ? 13'd384 : p13_bot_line;
-  wire signed [59:0]  _shr_1609 = p13_offset_0 >>> 8;
-  wire signed [61:0]  _shl_1624 = {{36{p13_triangle_data_v0_a_0[25]}}, p13_triangle_data_v0_a_0} << 16;
-  wire signed [62:0]  _add_1627 = {_shl_1624[61], _shl_1624} + {{3{_shr_1609[59]}}, _shr_1609};
-  wire signed [59:0]  _shr_1630 = p13_offset_1 >>> 8;
-  wire signed [61:0]  _shl_1645 = {{36{p13_triangle_data_v0_a_1[25]}}, p13_triangle_data_v0_a_1} << 16;
-  wire signed [62:0]  _add_1648 = {_shl_1645[61], _shl_1645} + {{3{_shr_1630[59]}}, _shr_1630};
-  wire signed [59:0]  _shr_1651 = p13_offset_2 >>> 8;
-  wire signed [61:0]  _shl_1666 = {{36{p13_triangle_data_v0_a_2[25]}}, p13_triangle_data_v0_a_2} << 16;
-  wire signed [62:0]  _add_1669 = {_shl_1666[61], _shl_1666} + {{3{_shr_1651[59]}}, _shr_1651};
-  wire signed [59:0]  _shr_1672 = p13_offset_3 >>> 8;
-  wire signed [61:0]  _shl_1687 = {{36{p13_triangle_data_v0_a_3[25]}}, p13_triangle_data_v0_a_3} << 16;
-  wire signed [62:0]  _add_1690 = {_shl_1687[61], _shl_1687} + {{3{_shr_1672[59]}}, _shr_1672};
-  wire signed [59:0]  _shr_1693 = p13_offset_4 >>> 8;
-  wire signed [61:0]  _shl_1708 = {{36{p13_triangle_data_v0_a_4[25]}}, p13_triangle_data_v0_a_4} << 16;
-  wire signed [62:0]  _add_1711 = {_shl_1708[61], _shl_1708} + {{3{_shr_1693[59]}}, _shr_1693};
-  wire signed [59:0]  _shr_1714 = p13_offset_5 >>> 8;
-  wire signed [61:0]  _shl_1729 = {{36{p13_triangle_data_v0_a_5[25]}}, p13_triangle_data_v0_a_5} << 16;
-  wire signed [62:0]  _add_1732 = {_shl_1729[61], _shl_1729} + {{3{_shr_1714[59]}}, _shr_1714};
+  wire signed [12:0]  _mux_1562 = (p13_top_line < $signed(13'd0)) ? 13'd0 : p13_top_line;
+  wire signed [12:0]  _mux_1579 = ($signed(13'd384) < p13_bot_line) ? 13'd384 : p13_bot_line;
+  wire signed [59:0]  _shr_1611 = p13_offset_0 >>> 8;
+  wire signed [61:0]  _shl_1626 = {{36{p13_triangle_data_v0_a_0[25]}}, p13_triangle_data_v0_a_0} << 16;
+  wire signed [62:0]  _add_1629 = {_shl_1626[61], _shl_1626} + {{3{_shr_1611[59]}}, _shr_1611};
+  wire signed [59:0]  _shr_1632 = p13_offset_1 >>> 8;
+  wire signed [61:0]  _shl_1647 = {{36{p13_triangle_data_v0_a_1[25]}}, p13_triangle_data_v0_a_1} << 16;
+  wire signed [62:0]  _add_1650 = {_shl_1647[61], _shl_1647} + {{3{_shr_1632[59]}}, _shr_1632};
+  wire signed [59:0]  _shr_1653 = p13_offset_2 >>> 8;
+  wire signed [61:0]  _shl_1668 = {{36{p13_triangle_data_v0_a_2[25]}}, p13_triangle_data_v0_a_2} << 16;
+  wire signed [62:0]  _add_1671 = {_shl_1668[61], _shl_1668} + {{3{_shr_1653[59]}}, _shr_1653};
+  wire signed [59:0]  _shr_1674 = p13_offset_3 >>> 8;
+  wire signed [61:0]  _shl_1689 = {{36{p13_triangle_data_v0_a_3[25]}}, p13_triangle_data_v0_a_3} << 16;
+  wire signed [62:0]  _add_1692 = {_shl_1689[61], _shl_1689} + {{3{_shr_1674[59]}}, _shr_1674};
+  wire signed [59:0]  _shr_1695 = p13_offset_4 >>> 8;
+  wire signed [61:0]  _shl_1710 = {{36{p13_triangle_data_v0_a_4[25]}}, p13_triangle_data_v0_a_4} << 16;
+  wire signed [62:0]  _add_1713 = {_shl_1710[61], _shl_1710} + {{3{_shr_1695[59]}}, _shr_1695};
+  wire signed [59:0]  _shr_1716 = p13_offset_5 >>> 8;
+  wire signed [61:0]  _shl_1731 = {{36{p13_triangle_data_v0_a_5[25]}}, p13_triangle_data_v0_a_5} << 16;
+  wire signed [62:0]  _add_1734 = {_shl_1731[61], _shl_1731} + {{3{_shr_1716[59]}}, _shr_1716};
 
   always @(posedge clk) begin
     if (rst) begin
@@ -1859,14 +1893,40 @@ module setup_parallel_gv32 (
     if (setup_advance) p11_triangle_data_shading_texture_bilinear <= p10_triangle_data_shading_texture_bilinear;
     if (setup_advance) p12_triangle_data_shading_texture_bilinear <= p11_triangle_data_shading_texture_bilinear;
     if (setup_advance) p13_triangle_data_shading_texture_bilinear <= p12_triangle_data_shading_texture_bilinear;
+    if (setup_advance) p1_triangle_data_shading_texture_border_u <= triangle_data_shading_texture_border_u;
+    if (setup_advance) p2_triangle_data_shading_texture_border_u <= p1_triangle_data_shading_texture_border_u;
+    if (setup_advance) p3_triangle_data_shading_texture_border_u <= p2_triangle_data_shading_texture_border_u;
+    if (setup_advance) p4_triangle_data_shading_texture_border_u <= p3_triangle_data_shading_texture_border_u;
+    if (setup_advance) p5_triangle_data_shading_texture_border_u <= p4_triangle_data_shading_texture_border_u;
+    if (setup_advance) p6_triangle_data_shading_texture_border_u <= p5_triangle_data_shading_texture_border_u;
+    if (setup_advance) p7_triangle_data_shading_texture_border_u <= p6_triangle_data_shading_texture_border_u;
+    if (setup_advance) p8_triangle_data_shading_texture_border_u <= p7_triangle_data_shading_texture_border_u;
+    if (setup_advance) p9_triangle_data_shading_texture_border_u <= p8_triangle_data_shading_texture_border_u;
+    if (setup_advance) p10_triangle_data_shading_texture_border_u <= p9_triangle_data_shading_texture_border_u;
+    if (setup_advance) p11_triangle_data_shading_texture_border_u <= p10_triangle_data_shading_texture_border_u;
+    if (setup_advance) p12_triangle_data_shading_texture_border_u <= p11_triangle_data_shading_texture_border_u;
+    if (setup_advance) p13_triangle_data_shading_texture_border_u <= p12_triangle_data_shading_texture_border_u;
+    if (setup_advance) p1_triangle_data_shading_texture_border_v <= triangle_data_shading_texture_border_v;
+    if (setup_advance) p2_triangle_data_shading_texture_border_v <= p1_triangle_data_shading_texture_border_v;
+    if (setup_advance) p3_triangle_data_shading_texture_border_v <= p2_triangle_data_shading_texture_border_v;
+    if (setup_advance) p4_triangle_data_shading_texture_border_v <= p3_triangle_data_shading_texture_border_v;
+    if (setup_advance) p5_triangle_data_shading_texture_border_v <= p4_triangle_data_shading_texture_border_v;
+    if (setup_advance) p6_triangle_data_shading_texture_border_v <= p5_triangle_data_shading_texture_border_v;
+    if (setup_advance) p7_triangle_data_shading_texture_border_v <= p6_triangle_data_shading_texture_border_v;
+    if (setup_advance) p8_triangle_data_shading_texture_border_v <= p7_triangle_data_shading_texture_border_v;
+    if (setup_advance) p9_triangle_data_shading_texture_border_v <= p8_triangle_data_shading_texture_border_v;
+    if (setup_advance) p10_triangle_data_shading_texture_border_v <= p9_triangle_data_shading_texture_border_v;
+    if (setup_advance) p11_triangle_data_shading_texture_border_v <= p10_triangle_data_shading_texture_border_v;
+    if (setup_advance) p12_triangle_data_shading_texture_border_v <= p11_triangle_data_shading_texture_border_v;
+    if (setup_advance) p13_triangle_data_shading_texture_border_v <= p12_triangle_data_shading_texture_border_v;
   end
 
   assign triangle_ready = setup_advance;
   assign record_valid = p13_setup_valid;
-  assign record_data_valid = p13_positive & (_mux_1560 < _mux_1577);
-  assign record_data_first_line = _mux_1560[11:0];
+  assign record_data_valid = p13_positive & (_mux_1562 < _mux_1579);
+  assign record_data_first_line = _mux_1562[11:0];
   assign record_data_mid_line = p13_mid_line[11:0];
-  assign record_data_end_line = _mux_1577[11:0];
+  assign record_data_end_line = _mux_1579[11:0];
   assign record_data_long_is_left = p13_long_is_left;
   assign record_data_long_edge_x = p13_edge_x_0;
   assign record_data_long_edge_step = {{10{p13_slope_0[34]}}, p13_slope_0} << 8;
@@ -1874,22 +1934,22 @@ module setup_parallel_gv32 (
   assign record_data_upper_edge_step = {{10{p13_slope_1[34]}}, p13_slope_1} << 8;
   assign record_data_lower_edge_x = p13_edge_x_2;
   assign record_data_lower_edge_step = {{10{p13_slope_2[34]}}, p13_slope_2} << 8;
-  assign record_data_planes_0_a = _add_1627[61:0];
+  assign record_data_planes_0_a = _add_1629[61:0];
   assign record_data_planes_0_dx = p13_dx_0;
   assign record_data_planes_0_dy = p13_dy_0;
-  assign record_data_planes_1_a = _add_1648[61:0];
+  assign record_data_planes_1_a = _add_1650[61:0];
   assign record_data_planes_1_dx = p13_dx_1;
   assign record_data_planes_1_dy = p13_dy_1;
-  assign record_data_planes_2_a = _add_1669[61:0];
+  assign record_data_planes_2_a = _add_1671[61:0];
   assign record_data_planes_2_dx = p13_dx_2;
   assign record_data_planes_2_dy = p13_dy_2;
-  assign record_data_planes_3_a = _add_1690[61:0];
+  assign record_data_planes_3_a = _add_1692[61:0];
   assign record_data_planes_3_dx = p13_dx_3;
   assign record_data_planes_3_dy = p13_dy_3;
-  assign record_data_planes_4_a = _add_1711[61:0];
+  assign record_data_planes_4_a = _add_1713[61:0];
   assign record_data_planes_4_dx = p13_dx_4;
   assign record_data_planes_4_dy = p13_dy_4;
-  assign record_data_planes_5_a = _add_1732[61:0];
+  assign record_data_planes_5_a = _add_1734[61:0];
   assign record_data_planes_5_dx = p13_dx_5;
   assign record_data_planes_5_dy = p13_dy_5;
   assign record_data_shading_textured = p13_triangle_data_shading_textured;
@@ -1899,9 +1959,11 @@ module setup_parallel_gv32 (
   assign record_data_shading_texture_clamp_u = p13_triangle_data_shading_texture_clamp_u;
   assign record_data_shading_texture_clamp_v = p13_triangle_data_shading_texture_clamp_v;
   assign record_data_shading_texture_bilinear = p13_triangle_data_shading_texture_bilinear;
+  assign record_data_shading_texture_border_u = p13_triangle_data_shading_texture_border_u;
+  assign record_data_shading_texture_border_v = p13_triangle_data_shading_texture_border_v;
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, p13_mid_line[12], top_line_full[19:13], mid_line_full[19:13], bot_line_full[19:13], m_0_full[10:0], r_0_full[59:32], r_1_full[59:32], r_2_full[59:32], r_3_full[59:32], f_0_full[61:32], f_1_full[61:32], f_2_full[61:32], f_3_full[61:32], r_0_full_2[63:32], r_1_full_2[63:32], r_2_full_2[63:32], r_3_full_2[63:32], f_0_full_2[61:32], f_1_full_2[61:32], f_2_full_2[61:32], f_3_full_2[61:32], r_0_full_3[63:32], r_1_full_3[63:32], r_2_full_3[63:32], r_3_full_3[63:32], f_0_full_3[61:32], f_1_full_3[61:32], f_2_full_3[61:32], f_3_full_3[61:32], r_0_full_4[63:32], r_1_full_4[63:32], r_2_full_4[63:32], r_3_full_4[63:32], _sub_760[8:7], _neg_764[52], _neg_841[52], _sub_891[8:7], _sub_932[8:7], _sub_961[8:7], _sub_1006[21:20], edge_x_0_full[55:37], edge_x_1_full[55:37], _sub_1053[21:20], edge_x_2_full[55:37], gx_0_full[62], gy_0_full[62], gx_1_full[62], gy_1_full[62], gx_2_full[62], gy_2_full[62], gx_3_full[62], gy_3_full[62], gx_4_full[62], gy_4_full[62], gx_5_full[62], gy_5_full[62], _mul_1489[60], offset_0_full[61:60], _mul_1513[60], offset_1_full[61:60], _mul_1522[60], offset_2_full[61:60], _mul_1531[60], offset_3_full[61:60], _mul_1540[60], offset_4_full[61:60], _mul_1549[60], offset_5_full[61:60], _add_1627[62], _add_1648[62], _add_1669[62], _add_1690[62], _add_1711[62], _add_1732[62], 1'b0};
+  wire _unused = &{1'b0, p13_mid_line[12], top_line_full[19:13], mid_line_full[19:13], bot_line_full[19:13], m_0_full[10:0], r_0_full[59:32], r_1_full[59:32], r_2_full[59:32], r_3_full[59:32], f_0_full[61:32], f_1_full[61:32], f_2_full[61:32], f_3_full[61:32], r_0_full_2[63:32], r_1_full_2[63:32], r_2_full_2[63:32], r_3_full_2[63:32], f_0_full_2[61:32], f_1_full_2[61:32], f_2_full_2[61:32], f_3_full_2[61:32], r_0_full_3[63:32], r_1_full_3[63:32], r_2_full_3[63:32], r_3_full_3[63:32], f_0_full_3[61:32], f_1_full_3[61:32], f_2_full_3[61:32], f_3_full_3[61:32], r_0_full_4[63:32], r_1_full_4[63:32], r_2_full_4[63:32], r_3_full_4[63:32], _sub_762[8:7], _neg_766[52], _neg_843[52], _sub_893[8:7], _sub_934[8:7], _sub_963[8:7], _sub_1008[21:20], edge_x_0_full[55:37], edge_x_1_full[55:37], _sub_1055[21:20], edge_x_2_full[55:37], gx_0_full[62], gy_0_full[62], gx_1_full[62], gy_1_full[62], gx_2_full[62], gy_2_full[62], gx_3_full[62], gy_3_full[62], gx_4_full[62], gy_4_full[62], gx_5_full[62], gy_5_full[62], _mul_1491[60], offset_0_full[61:60], _mul_1515[60], offset_1_full[61:60], _mul_1524[60], offset_2_full[61:60], _mul_1533[60], offset_3_full[61:60], _mul_1542[60], offset_4_full[61:60], _mul_1551[60], offset_5_full[61:60], _add_1629[62], _add_1650[62], _add_1671[62], _add_1692[62], _add_1713[62], _add_1734[62], 1'b0};
 
 endmodule
 

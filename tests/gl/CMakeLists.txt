@@ -85,7 +85,7 @@ endfunction()
 # 39.1-42.5 dB on these programs (35.1-40.8 dB if truncated), so the value here is about 2 dB
 # below that ceiling where the ceiling is under 42 dB. Where softpipe is further from llvmpipe
 # than this value (clipping, culling, matrix_stacks, primitives_smooth, bad_calls), its PSNR is the bar.
-# Three textured images miss the issue's bar (min of softpipe's PSNR and 40 dB) on our library
+# Two textured images miss the issue's bar (min of softpipe's PSNR and 40 dB) on our library
 # today, and primitives_flat, whose RGB555 ceiling is under 40 dB, misses 40 dB;
 # their value here is a regression floor, 1 dB under what the library measured, marked
 # "floor" (docs/gl.md, "Against Mesa", has the table and the reasons). The harness's softpipe
@@ -100,7 +100,7 @@ gl_test(matrix_stacks matrix_stacks.c)
 gl_test(lighting lighting.c PSNR 39)
 gl_test(clipping clipping.c)
 gl_test(vertex_arrays vertex_arrays.c PSNR 38)
-gl_test(texture_overflow texture_overflow.c PSNR 35.7)  # floor: measured 36.78
+gl_test(texture_overflow texture_overflow.c)
 gl_test(display_lists display_lists.c)
 gl_test(colormap_1d colormap_1d.c)
 gl_test(bad_calls bad_calls.c)
@@ -120,7 +120,7 @@ gl_test(matrix_stacks_gv32 matrix_stacks.c CONFIG gv32 EIGHT_BIT)
 gl_test(lighting_gv32 lighting.c CONFIG gv32 EIGHT_BIT)
 gl_test(clipping_gv32 clipping.c CONFIG gv32 EIGHT_BIT)
 gl_test(vertex_arrays_gv32 vertex_arrays.c CONFIG gv32 EIGHT_BIT)
-gl_test(texture_overflow_gv32 texture_overflow.c CONFIG gv32 EIGHT_BIT PSNR 38.6)  # floor: measured 39.63
+gl_test(texture_overflow_gv32 texture_overflow.c CONFIG gv32 EIGHT_BIT)
 gl_test(display_lists_gv32 display_lists.c CONFIG gv32 EIGHT_BIT)
 gl_test(colormap_1d_gv32 colormap_1d.c CONFIG gv32 EIGHT_BIT)
 gl_test(bad_calls_gv32 bad_calls.c CONFIG gv32 EIGHT_BIT)

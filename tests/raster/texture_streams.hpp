@@ -48,6 +48,10 @@ std::vector<texture_descriptor<hls::value_domain>> random_textures(std::mt19937_
     t.clamp_u = hls::uint<1>(rng() & 1);
     t.clamp_v = hls::uint<1>(rng() & 1);
     t.bilinear = hls::uint<1>(rng() % 4 != 0);
+    // GL_CLAMP's border colour on every other texture's clamped axes (no draw from rng, so the
+    // streams are the same as before it was there).
+    t.border_u = hls::uint<1>(i & 1);
+    t.border_v = hls::uint<1>((i >> 1) & 1);
     const std::uint64_t texels = std::uint64_t{1} << (lw + lh);
     next += (Fmt == texel_format::rgb555 ? (texels + 1) / 2 : texels) + rng() % 5;
     out.push_back(t);

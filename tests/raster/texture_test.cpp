@@ -21,7 +21,9 @@ constexpr int I = 10, F = 8;
 using request = sample_request<I, F, V>;
 
 // The reference: the texel centres at integers + 1/2, weights from the real distance, the
-// channels of each texel decoded here on their own.
+// channels of each texel decoded here on their own; GL_CLAMP's border (clamp and border with
+// bilinear): the coordinate clamped to [0, side] first, a texel beyond the edge (0, 0, 0, 0),
+// an opaque format's alpha 255 all the same.
 std::array<double, 4> reference(texel_format fmt, const request& s, const std::vector<std::uint32_t>& bank) {
   const auto& t = s.texture;
   const int lw = std::min<int>(static_cast<int>(t.log2_width.to_uint64()), 10);
@@ -50,13 +52,29 @@ std::array<double, 4> reference(texel_format fmt, const request& s, const std::v
     if (clamp) return std::clamp(i, 0L, side - 1);
     return ((i % side) + side) % side;
   };
-  const double u = static_cast<double>(s.u.raw_int().to_int64()) / (1 << F), v = static_cast<double>(s.v.raw_int().to_int64()) / (1 << F);
+  double u = static_cast<double>(s.u.raw_int().to_int64()) / (1 << F), v = static_cast<double>(s.v.raw_int().to_int64()) / (1 << F);
+  const bool border_u = bilinear && static_cast<bool>(t.clamp_u) && static_cast<bool>(t.border_u);
+  const bool border_v = bilinear && static_cast<bool>(t.clamp_v) && static_cast<bool>(t.border_v);
+  // The coordinate's range ends one step below 1024 texels.
+  const double top = 1024.0 - 1.0 / (1 << F);
+  if (border_u) u = std::clamp(u, 0.0, std::min<double>(1L << lw, top));
+  if (border_v) v = std::clamp(v, 0.0, std::min<double>(1L << lh, top));
   const double cu = bilinear ? u - 0.5 : u, cv = bilinear ? v - 0.5 : v;
   const double fu = std::floor(cu), fv = std::floor(cv);
   const double au = bilinear ? cu - fu : 0, av = bilinear ? cv - fv : 0;
   const long x0 = place(static_cast<long>(fu), lw, static_cast<bool>(t.clamp_u)), x1 = place(static_cast<long>(fu) + 1, lw, static_cast<bool>(t.clamp_u));
   const long y0 = place(static_cast<long>(fv), lh, static_cast<bool>(t.clamp_v)), y1 = place(static_cast<long>(fv) + 1, lh, static_cast<bool>(t.clamp_v));
-  const auto t00 = texel(x0, y0), t10 = texel(x1, y0), t01 = texel(x0, y1), t11 = texel(x1, y1);
+  auto t00 = texel(x0, y0), t10 = texel(x1, y0), t01 = texel(x0, y1), t11 = texel(x1, y1);
+  const bool out_x0 = border_u && fu < 0, out_x1 = border_u && fu + 1 > (1L << lw) - 1;
+  const bool out_y0 = border_v && fv < 0, out_y1 = border_v && fv + 1 > (1L << lh) - 1;
+  const double opaque_alpha = fmt == texel_format::rgb555 ? 255 : 0;
+  auto to_border = [&](std::array<double, 4>& c, bool out) {
+    if (out) c = {0, 0, 0, opaque_alpha};
+  };
+  to_border(t00, out_x0 || out_y0);
+  to_border(t10, out_x1 || out_y0);
+  to_border(t01, out_x0 || out_y1);
+  to_border(t11, out_x1 || out_y1);
   std::array<double, 4> out{};
   for (std::size_t k = 0; k < 4; ++k)
     out[k] = (1 - au) * (1 - av) * t00[k] + au * (1 - av) * t10[k] + (1 - au) * av * t01[k] + au * av * t11[k];
@@ -109,6 +127,16 @@ TEST(Texture, ExpandsFiveBitsByReplicationAndRoundsTiesUp) {
   EXPECT_EQ(mid.a.to_uint64(), 255u);
   s.u = texel_coordinate<I, F, V>::from_raw_int(hls::sint<19>(-5000));  // clamped to texel 0
   EXPECT_EQ(sample_texel<texel_format::rgb555>(s, bank_reader{&bank}).b.to_uint64(), 0u);
+  // GL_CLAMP: at u = 2 texels (the right edge of this 2-texel row), and far beyond it, half
+  // texel 1 (white) and half the border (black); at u = 1/2, texel 0 alone.
+  s.texture.border_u = hls::uint<1>(1);
+  s.u = texel_coordinate<I, F, V>::from_raw_int(hls::sint<19>(512));
+  EXPECT_EQ(sample_texel<texel_format::rgb555>(s, bank_reader{&bank}).g.to_uint64(), 128u);
+  s.u = texel_coordinate<I, F, V>::from_raw_int(hls::sint<19>(5000));  // clamped to the edge, 2
+  EXPECT_EQ(sample_texel<texel_format::rgb555>(s, bank_reader{&bank}).g.to_uint64(), 128u);
+  s.u = texel_coordinate<I, F, V>::from_raw_int(hls::sint<19>(128));
+  EXPECT_EQ(sample_texel<texel_format::rgb555>(s, bank_reader{&bank}).g.to_uint64(), 0u);
+  s.texture.border_u = hls::uint<1>(0);
   bank[100] = 17u << 10;
   s.texture.bilinear = hls::uint<1>(0);
   s.u = texel_coordinate<I, F, V>::from_raw_int(hls::sint<19>(0));
