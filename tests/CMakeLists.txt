@@ -62,6 +62,11 @@ gtest_discover_tests(gv_unit_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIM
 add_executable(gv_frame_tests raster/colour_csim_test.cpp)
 target_link_libraries(gv_frame_tests PRIVATE tailor_host tailor_reference GTest::gtest_main)
 target_compile_definitions(gv_frame_tests PRIVATE TAILOR_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+# Under the sanitizers the per-pixel specification's frames are a third of the release build's
+# (every third plot frame, 16 random frames of 40): the release build runs them all.
+if(TAILOR_SANITIZE)
+  target_compile_definitions(gv_frame_tests PRIVATE TAILOR_FRAME_SAMPLE=3)
+endif()
 gtest_discover_tests(gv_frame_tests PROPERTIES LABELS ${unit_label} DISCOVERY_TIMEOUT 60)
 # The texture sampler: its C-sim function against a reference, its cycle model against the
 # function, and the texel cache's hit rates (printed).

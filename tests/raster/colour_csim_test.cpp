@@ -16,6 +16,14 @@
 
 namespace {
 
+// Every n-th plot frame of the long specification checks, and fewer random frames (3 under the
+// sanitizers: tests/CMakeLists.txt).
+#ifdef TAILOR_FRAME_SAMPLE
+constexpr int frame_sample = TAILOR_FRAME_SAMPLE;
+#else
+constexpr int frame_sample = 1;
+#endif
+
 namespace r = tailor::raster;
 namespace h = tailor::host;
 using C = r::gv_config;
@@ -238,7 +246,7 @@ TEST(ColourCsim, BuiltinPlotFramesAreThoseOfThePerPixelSpecification) {
   ASSERT_EQ(s.frames, 60);
   std::vector<std::uint32_t> got, want;
   const bool print = std::getenv("GV_CSIM_PRINT_HASHES") != nullptr;
-  for (int f = 0; f < s.frames; ++f) {
+  for (int f = 0; f < s.frames; f += frame_sample) {
     const auto window = h::project_lit(s, h::light_gv_frame(s, f, C::width, C::height), C::width, C::height, 256);
     h::gv_quantise_stats q;
     const auto job = h::to_fixed_gv(s, window, textures, q);
@@ -312,7 +320,10 @@ TEST(ColourCsim, RandomFramesAreThoseOfThePerPixelSpecification) {
   per_pixel_csim spec;
   std::vector<std::uint32_t> got, want;
   long long untextured = 0, textured = 0, failed = 0;
-  for (int f = 0; f < 40; ++f) {  // past two real clears of the depth buffer's tags
+  // 40 frames: past two real clears of the depth buffer's tags (15 frames a clear); sampled,
+  // 16: past one.
+  const int frames = frame_sample == 1 ? 40 : 16;
+  for (int f = 0; f < frames; ++f) {
     const auto job = random_job(rng);
     const auto n = sim.render(job, got);
     const auto m = spec.render(job, want);
