@@ -243,13 +243,6 @@ class csim_link final : public gv_link<C> {
   std::optional<ordered_worker<command>> worker_;  // last: its thread starts once the rest is built
 };
 
-// Named apart from ir_links.cpp's ir_top (see there).
-template <class C>
-struct gv_top {
-  template <class D>
-  using type = raster::colour_top<C, D>;
-};
-
 // The hardware draws each batch as a list of triangles with one depth test (control
 // registers); a batch clears the colour (a new frame) and/or takes a new depth frame where
 // the driver cleared them since the batch before, and keeps them otherwise (keep_colour,
@@ -260,7 +253,7 @@ class hardware_link final : public gv_link<C> {
 
  public:
   explicit hardware_link(bool rtl)
-      : rtl_(rtl), design_(hls::trace<gv_top<C>::template type>()), ports_(tb::port_names::of(design_)) {
+      : rtl_(rtl), design_(hls::trace<raster::colour_top_of<C>::template type>()), ports_(tb::port_names::of(design_)) {
     const int reset = tb::reset_to_fill_pipelines(design_);
     if (rtl_) {
       rtl_view_.emplace();

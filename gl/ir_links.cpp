@@ -52,8 +52,9 @@ const std::vector<std::array<std::uint8_t, 3>>& widened_counts() {
   return table;
 }
 
-// Named apart from gv_links.cpp's top: GCC gives an alias template in an anonymous namespace
-// one mangled name in every file, so two of one name make one hls::trace<> instantiation.
+// A name of its own (the colour links use raster::colour_top_of): GCC gives an alias template
+// in an anonymous namespace one mangled name in every file, so two of one name in one library
+// make one hls::trace<> instantiation.
 template <class D>
 using ir_top = raster::raster_top<ir, false, D>;
 

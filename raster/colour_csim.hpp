@@ -70,11 +70,16 @@ class colour_csim {
   // whose state changes within a frame): every word the background; the depth buffer cleared
   // (its next tag); the job's triangles drawn over the frame as it is, with the job's depth test.
   static void clear_colour(const std::array<int, 3>& background_rgb, std::vector<std::uint32_t>& frame) {
+    frame.assign(words, background_word(background_rgb));
+  }
+  // The bank word of every pixel the background (8-bit red, green, blue): the colour clear's,
+  // and the colour top's control_background.
+  static std::uint32_t background_word(const std::array<int, 3>& background_rgb) {
     const auto background = colour_pixel<C>(rgb8<V>{hls::uint<8, V>(background_rgb[0]), hls::uint<8, V>(background_rgb[1]),
                                                     hls::uint<8, V>(background_rgb[2])});
     word_pixels<P, V> slots;
     slots.fill(background);
-    frame.assign(words, static_cast<std::uint32_t>(pack_word<P>(slots).to_uint64()));
+    return static_cast<std::uint32_t>(pack_word<P>(slots).to_uint64());
   }
   void clear_depth() { depth_.new_frame(); }
   // The depth (1 - q, the configuration's depth bits) the depth buffer holds for pixel (x, y) in this frame.

@@ -46,6 +46,17 @@ struct colour_status {
 };
 
 template <class C, class D>
+struct colour_top;
+
+// colour_top of a configuration as a template of the domain alone, for hls::trace and the
+// co-simulation harness: one holder, so that no translation unit needs an alias of its own.
+template <class C>
+struct colour_top_of {
+  template <class D>
+  using type = colour_top<C, D>;
+};
+
+template <class C, class D>
 struct colour_top : hls::block<D> {
   HLS_BLOCK_TYPES(D);
   HLS_STATES(top_phase, idle, run, done);

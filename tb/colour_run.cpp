@@ -99,15 +99,10 @@ long long colour_session_for<C>::write_commands(board& b, const raster::colour_f
 
 template <class C>
 std::map<std::string, hls::u128> colour_session_for<C>::control_of(const raster::colour_frame_job<C>& job) {
-  using P = typename C::pixel_format;
   raster::colour_control<C, V> control;
   control.triangles = hls::uint<C::triangle_bits>(job.triangles.size());
   control.command_base = hls::uint<19>(colour_command_base(job));
-  const auto background = raster::colour_pixel<C>(raster::rgb8<V>{hls::uint<8, V>(job.background[0]), hls::uint<8, V>(job.background[1]),
-                                                                    hls::uint<8, V>(job.background[2])});
-  raster::word_pixels<P, V> slots;
-  slots.fill(background);
-  control.background = raster::pack_word<P>(slots);
+  control.background = hls::uint<32>(raster::colour_csim<C>::background_word(job.background));
   control.depth_function = raster::depth_func_code<V>(job.depth_function);
   control.depth_write = hls::uint<1>(job.depth_write ? 1 : 0);
   control.keep_colour = hls::uint<1>(job.keep_colour ? 1 : 0);

@@ -24,12 +24,6 @@ namespace tailor::gv {
 namespace {
 
 using V = hls::value_domain;
-// Named apart from the GL links' (gl/gv_links.cpp) and the tests' alias templates.
-template <class C>
-struct job_top {
-  template <class D>
-  using type = raster::colour_top<C, D>;
-};
 
 std::uint64_t at(const std::map<std::string, std::uint64_t>& m, const std::string& k) {
   const auto it = m.find(k);
@@ -58,7 +52,7 @@ scene_report run_scene_in(const host::scene& s, const job_options& o, const std:
   report.name = s.name;
   report.timed = o.cycle_model || o.rtl;
   const auto textures = host::place_gv_textures<C>(s);
-  const auto design = hls::trace<job_top<C>::template type>();
+  const auto design = hls::trace<raster::colour_top_of<C>::template type>();
   const auto ports = tb::port_names::of(design);
   const int reset = tb::reset_to_fill_pipelines(design);
   tb::value_view model_view(std::make_unique<raster::colour_top<C, V>>());

@@ -12,6 +12,7 @@
 #include "apps/gv/gv_main.hpp"
 #include "host/scene.hpp"
 #include "raster/config.hpp"
+#include "raster/depth_test.hpp"
 
 namespace {
 
@@ -22,7 +23,8 @@ int colour_main(int argc, char** argv) {
   std::vector<std::string> scenes;
   tailor::gv::job_options o;
   o.configuration = configuration;
-  o.bank_limit = C::spec.depth_bits == 24 ? 0.5 : 1.0;
+  // A depth word's pixels each written cycle pair (a read and a write): 2 -> 1, 1 -> 0.5.
+  o.bank_limit = tailor::raster::depth_format_of<C::spec.depth_bits>::pixels_per_word / 2.0;
   o.out_dir = "out/" + configuration;
   app.add_option("scenes", scenes, "gv scene files (docs/scene.md); none: the built-in plot");
   app.add_option("-o,--out", o.out_dir, "output folder (default: out/" + configuration + ")");
