@@ -149,7 +149,7 @@ class colour_csim {
     auto c = f.colour;
     if (static_cast<bool>(rec.shading.textured)) {
       ++n.textured;
-      const auto uv = perspective_divide<colour_divider>(divide_request(f.s, f.t, f.q));
+      const auto uv = perspective_divide<colour_divider>(divide_request(f.s, f.t, f.q, rec.shading.texture));
       const auto texel = sample_texel<colour_texel_format<C>>(texture_request(uv, rec.shading.texture), [&](const hls::uint<texture_word_bits, V>& w) {
         const auto i = static_cast<std::size_t>(w.to_uint64());
         return hls::uint<32, V>(i < job.texture_words.size() ? job.texture_words[i] : 0);

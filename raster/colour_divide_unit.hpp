@@ -64,7 +64,7 @@ struct colour_divide_unit : hls::block<D> {
   void behaviour() override {
     auto r = pipe.run(in.valid, out.ready, [&](auto& p) {
       divided_pixel<C, D> d;
-      d.uv = perspective_divide<colour_divider>(divide_request(in.data.s, in.data.t, in.data.q), [&] { p.stage(); });
+      d.uv = perspective_divide<colour_divider>(divide_request(in.data.s, in.data.t, in.data.q, in.data.texture), [&] { p.stage(); });
       d.job = in.data.job;
       d.texture = in.data.texture;
       return d;

@@ -67,20 +67,28 @@ colour_fragment<C, D> fragment_of(const attribute_values<C, D>& v) {
   return f;
 }
 
+// The divider's sample: s, t and q, and whether the texture repeats on each axis (a quotient
+// beyond u's range then wraps, which keeps the texel, where clamping saturates it).
 template <class D>
 perspective_sample<colour_divider::s_width, colour_divider::q_frac, D> divide_request(const hls::sint<colour_divider::s_width, D>& s,
                                                                                      const hls::sint<colour_divider::s_width, D>& t,
-                                                                                     const hls::uint<colour_divider::q_width, D>& q) {
+                                                                                     const hls::uint<colour_divider::q_width, D>& q,
+                                                                                     const texture_descriptor<D>& texture) {
+  using namespace hls::literals;
   perspective_sample<colour_divider::s_width, colour_divider::q_frac, D> in;
   in.s = s;
   in.t = t;
   in.q = q;
+  in.repeat_u = hls::name(texture.clamp_u == 0_c, "repeat_u");
+  in.repeat_v = hls::name(texture.clamp_v == 0_c, "repeat_v");
   return in;
 }
 
-// The sampler's request from the divided texel coordinates, to its 8 fraction bits and
-// saturated to its S10.8 range. A nearest texel is the one that holds u (the bits below
-// dropped: floor), so that u's 12 bits decide it; bilinear weights round to nearest.
+// The sampler's request from the divided texel coordinates, to its 8 fraction bits: wrapped
+// to its S10.8 range on an axis that repeats (2048 texels, a multiple of every side, so the
+// texel is the same), saturated on one that clamps. A nearest texel is the one that holds u
+// (the bits below dropped: floor), so that u's 12 bits decide it; bilinear weights round to
+// nearest.
 template <class D>
 sample_request<colour_texel_int_bits, colour_sample_frac, D> texture_request(const texel_coords<colour_divider::uv_width, D>& uv,
                                                                              const texture_descriptor<D>& texture) {
@@ -89,16 +97,18 @@ sample_request<colour_texel_int_bits, colour_sample_frac, D> texture_request(con
   constexpr int drop = colour_divider::uv_frac - colour_sample_frac;
   static_assert(drop >= 1, "texture_request: u and v have more fraction bits than the sampler");
   using uv_raw = hls::sint<colour_divider::uv_width, D>;
-  auto to_sampler = [&](const uv_raw& x, const char* what) {
+  static_assert(colour_texel_int_bits + 1 >= max_log2_side, "texture_request: the wrapped range (2^(I + 1) texels) is a multiple of the largest side");
+  using sampled_raw = hls::sint<width, D>;
+  auto to_sampler = [&](const uv_raw& x, const hls::uint<1, D>& clamp, const char* what) {
     const hls::scope named{what};
     const auto floored = hls::name(x >> drop, "floored");
     const auto rounded = hls::name((x + hls::constant<(1 << (drop - 1))>{}) >> drop, "rounded");
-    return coordinate::from_raw_int(
-        hls::saturate<hls::sint<width, D>>(hls::name(hls::select(texture.bilinear, rounded, floored), "sampled")));
+    const auto sampled = hls::name(hls::select(texture.bilinear, rounded, floored), "sampled");
+    return coordinate::from_raw_int(hls::select(clamp, hls::saturate<sampled_raw>(sampled), hls::wrap<sampled_raw>(sampled)));
   };
   sample_request<colour_texel_int_bits, colour_sample_frac, D> req;
-  req.u = to_sampler(uv.u, "u");
-  req.v = to_sampler(uv.v, "v");
+  req.u = to_sampler(uv.u, texture.clamp_u, "u");
+  req.v = to_sampler(uv.v, texture.clamp_v, "v");
   req.texture = texture;
   return req;
 }

@@ -12,7 +12,9 @@
 // A tie of the quotient itself may go either way: r falls short of 1/m or passes it a little.
 //
 // Policies (docs/raster.md, "Perspective divider"):
-// - out of range: a quotient beyond the output's range saturates to its largest or smallest
+// - out of range: on an axis that repeats, u is kept modulo the output's range (its low UW
+//   bits, 2^(UW - UF) texels: a multiple of every power-of-two side it can address, so the
+//   texel is the same); on one that clamps, the quotient saturates to its largest or smallest
 //   value;
 // - q = 0: the limit of s/q as q falls to 0, the largest value for s > 0 and the smallest for
 //   s < 0; s = 0 gives 0.
@@ -25,12 +27,14 @@
 namespace tailor::raster {
 
 // Signed s and t with SW bits, SF of them fraction; unsigned q with QF fraction bits and one
-// integer bit (q in (0, 1] as near/w is; q up to 2 - 2^-QF divides as well).
+// integer bit (q in (0, 1] as near/w is; q up to 2 - 2^-QF divides as well); and whether u
+// and v repeat (a quotient out of range wraps) or clamp (it saturates).
 template <int SW, int QF, class D>
 struct perspective_sample {
   hls::sint<SW, D> s, t;
   hls::uint<QF + 1, D> q;
-  HLS_FIELDS(s, t, q)
+  hls::uint<1, D> repeat_u, repeat_v;
+  HLS_FIELDS(s, t, q, repeat_u, repeat_v)
 };
 
 // Signed texel coordinates with UW bits, their fraction bits given by the format.
@@ -100,16 +104,17 @@ texel_coords<F::uv_width, D> perspective_divide(const perspective_sample<F::s_wi
   const uv u_at_q_zero = at_q_zero(in.s, "u");
   const uv v_at_q_zero = at_q_zero(in.t, "v");
   cut();
-  auto quotient = [&](const auto& p, const uv& limit, const char* what) {
+  auto quotient = [&](const auto& p, const uv& limit, const bit& repeat, const char* what) {
     const hls::scope named{what};
     // floor(p / 2^(sh - 1)), then (x + 1) / 2: floor(p / 2^sh + 1/2), rounded from the exact product.
     const auto aligned = hls::name(hls::wrap<hls::sint<F::aligned_width, D>>(p >> hls::constant<F::fixed_shift>{}) >> align, "aligned");
     const auto rounded = hls::name((aligned + 1_c) >> 1, "rounded");
-    return hls::name(hls::select(q_zero, limit, hls::saturate<uv>(rounded)), "quotient");
+    const auto in_range = hls::name(hls::select(repeat, hls::wrap<uv>(rounded), hls::saturate<uv>(rounded)), "in_range");
+    return hls::name(hls::select(q_zero, limit, in_range), "quotient");
   };
   texel_coords<F::uv_width, D> out;
-  out.u = quotient(s_product, u_at_q_zero, "u");
-  out.v = quotient(t_product, v_at_q_zero, "v");
+  out.u = quotient(s_product, u_at_q_zero, in.repeat_u, "u");
+  out.v = quotient(t_product, v_at_q_zero, in.repeat_v, "v");
   cut();
   return out;
 }
@@ -139,7 +144,7 @@ struct perspective_divider : hls::block<D> {
       return sign + std::to_string(width - frac - (sign == 'S' ? 1 : 0)) + "." + std::to_string(frac);
     };
     return "perspective divide u = s/q, v = t/q (s, t " + fixed('S', SW, SF) + ", q " + fixed('U', QF + 1, QF) + ", u, v " +
-           fixed('S', UW, UF) + " texels); out of range saturates, q = 0 gives the limit of s's sign (0 for s = 0)";
+           fixed('S', UW, UF) + " texels); out of range wraps where the axis repeats and saturates where it clamps, q = 0 gives the limit of s's sign (0 for s = 0)";
   }
   std::string timing() const override {
     return "latency " + std::to_string(perspective_divider_stages) +

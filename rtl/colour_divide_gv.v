@@ -47,7 +47,7 @@
 //   output divided_data_texture_border_v     uint<1> U1.0
 //   output idle                              uint<1> U1.0
 //
-// State: 2116 register bits.
+// State: 2134 register bits.
 // Pipeline divide: 10 stages, one item per cycle, all stages advance together.
 // ==============================================================================
 `default_nettype none
@@ -148,6 +148,15 @@ module colour_divide_gv (
   reg         [4:0]   p7_align;
   reg         [4:0]   p8_align;
   reg         [4:0]   p9_align;
+  reg                 p1_repeat_u;
+  reg                 p2_repeat_u;
+  reg                 p3_repeat_u;
+  reg                 p4_repeat_u;
+  reg                 p5_repeat_u;
+  reg                 p6_repeat_u;
+  reg                 p7_repeat_u;
+  reg                 p8_repeat_u;
+  reg                 p9_repeat_u;
   reg                 p1_q_zero;
   reg                 p2_q_zero;
   reg                 p3_q_zero;
@@ -159,6 +168,15 @@ module colour_divide_gv (
   reg                 p9_q_zero;
   reg  signed [23:0]  p9_u_at_q_zero;
   reg  signed [67:0]  p9_t_product;
+  reg                 p1_repeat_v;
+  reg                 p2_repeat_v;
+  reg                 p3_repeat_v;
+  reg                 p4_repeat_v;
+  reg                 p5_repeat_v;
+  reg                 p6_repeat_v;
+  reg                 p7_repeat_v;
+  reg                 p8_repeat_v;
+  reg                 p9_repeat_v;
   reg  signed [23:0]  p9_v_at_q_zero;
   reg         [16:0]  p1_pixel_data_job_word;
   reg         [16:0]  p2_pixel_data_job_word;
@@ -305,6 +323,8 @@ module colour_divide_gv (
 
   // ---- combinational logic ----
   wire                divide_advance = ~p10_divide_valid | divided_ready;
+  wire                repeat_u = pixel_data_texture_clamp_u == 1'd0;
+  wire                repeat_v = pixel_data_texture_clamp_v == 1'd0;
   wire        [28:0]  q_magnitude = {{4{1'b0}}, pixel_data_q};
   wire        [6:0]   q_leading_0_to_3 = q_magnitude[3] ? 7'd25 : (q_magnitude[2] ? 7'd26 : (q_magnitude[1] ? 7'd27 : (q_magnitude[0] ? 7'd28 : 7'd0)));
   wire        [6:0]   q_leading_0_to_7 = q_magnitude[7] ? 7'd21 : (q_magnitude[6] ? 7'd22 : (q_magnitude[5] ? 7'd23 : (q_magnitude[4] ? 7'd24 : q_leading_0_to_3)));
@@ -319,47 +339,49 @@ module colour_divide_gv (
   wire signed [8:0]   align_full = 9'd28 - {q_exponent[7], q_exponent};
   wire        [4:0]   align = align_full[4:0];
   wire                q_zero = pixel_data_q == 25'd0;
-  wire        [58:0]  _mul_135 = p1_q_mantissa * 30'h1e1e1e1e;
-  wire        [58:0]  _shr_136 = _mul_135 >> 28;
-  wire signed [59:0]  recip_estimate_full = 60'h5a5a5a5a - {1'b0, _shr_136};
+  wire        [58:0]  _mul_137 = p1_q_mantissa * 30'h1e1e1e1e;
+  wire        [58:0]  _shr_138 = _mul_137 >> 28;
+  wire signed [59:0]  recip_estimate_full = 60'h5a5a5a5a - {1'b0, _shr_138};
   wire signed [31:0]  recip_estimate = recip_estimate_full[31:0];
-  wire signed [60:0]  _mul_146 = $signed({1'b0, p2_q_mantissa}) * p2_recip_estimate;
-  wire signed [60:0]  _shr_147 = _mul_146 >>> 28;
-  wire signed [61:0]  newton_1_factor_full = 62'h80000000 - {_shr_147[60], _shr_147};
+  wire signed [60:0]  _mul_148 = $signed({1'b0, p2_q_mantissa}) * p2_recip_estimate;
+  wire signed [60:0]  _shr_149 = _mul_148 >>> 28;
+  wire signed [61:0]  newton_1_factor_full = 62'h80000000 - {_shr_149[60], _shr_149};
   wire signed [31:0]  newton_1_factor = newton_1_factor_full[31:0];
-  wire signed [63:0]  _mul_157 = p3_recip_estimate * p3_newton_1_factor;
-  wire signed [63:0]  newton_1_recip_full = _mul_157 >>> 30;
+  wire signed [63:0]  _mul_159 = p3_recip_estimate * p3_newton_1_factor;
+  wire signed [63:0]  newton_1_recip_full = _mul_159 >>> 30;
   wire signed [31:0]  newton_1_recip = newton_1_recip_full[31:0];
-  wire signed [60:0]  _mul_165 = $signed({1'b0, p4_q_mantissa}) * p4_newton_1_recip;
-  wire signed [60:0]  _shr_166 = _mul_165 >>> 28;
-  wire signed [61:0]  newton_2_factor_full = 62'h80000000 - {_shr_166[60], _shr_166};
+  wire signed [60:0]  _mul_167 = $signed({1'b0, p4_q_mantissa}) * p4_newton_1_recip;
+  wire signed [60:0]  _shr_168 = _mul_167 >>> 28;
+  wire signed [61:0]  newton_2_factor_full = 62'h80000000 - {_shr_168[60], _shr_168};
   wire signed [31:0]  newton_2_factor = newton_2_factor_full[31:0];
-  wire signed [63:0]  _mul_174 = p5_newton_1_recip * p5_newton_2_factor;
-  wire signed [63:0]  newton_2_recip_full = _mul_174 >>> 30;
+  wire signed [63:0]  _mul_176 = p5_newton_1_recip * p5_newton_2_factor;
+  wire signed [63:0]  newton_2_recip_full = _mul_176 >>> 30;
   wire signed [31:0]  newton_2_recip = newton_2_recip_full[31:0];
-  wire signed [60:0]  _mul_182 = $signed({1'b0, p6_q_mantissa}) * p6_newton_2_recip;
-  wire signed [60:0]  _shr_183 = _mul_182 >>> 28;
-  wire signed [61:0]  newton_3_factor_full = 62'h80000000 - {_shr_183[60], _shr_183};
+  wire signed [60:0]  _mul_184 = $signed({1'b0, p6_q_mantissa}) * p6_newton_2_recip;
+  wire signed [60:0]  _shr_185 = _mul_184 >>> 28;
+  wire signed [61:0]  newton_3_factor_full = 62'h80000000 - {_shr_185[60], _shr_185};
   wire signed [31:0]  newton_3_factor = newton_3_factor_full[31:0];
-  wire signed [63:0]  _mul_191 = p7_newton_2_recip * p7_newton_3_factor;
-  wire signed [63:0]  newton_3_recip_full = _mul_191 >>> 30;
+  wire signed [63:0]  _mul_193 = p7_newton_2_recip * p7_newton_3_factor;
+  wire signed [63:0]  newton_3_recip_full = _mul_193 >>> 30;
   wire signed [31:0]  newton_3_recip = newton_3_recip_full[31:0];
   wire signed [67:0]  s_product = p8_pixel_data_s * p8_newton_3_recip;
   wire signed [67:0]  t_product = p8_pixel_data_t * p8_newton_3_recip;
   wire signed [23:0]  u_at_q_zero = (p8_pixel_data_s < $signed(36'd0)) ? 24'h800000 : ((p8_pixel_data_s == 36'd0) ? 24'd0 : 24'h7fffff);
   wire signed [23:0]  v_at_q_zero = (p8_pixel_data_t < $signed(36'd0)) ? 24'h800000 : ((p8_pixel_data_t == 36'd0) ? 24'd0 : 24'h7fffff);
-  wire signed [67:0]  _shr_229 = p9_s_product >>> 17;
-  wire signed [50:0]  u_aligned = $signed(_shr_229[50:0]) >>> p9_align;
+  wire signed [67:0]  _shr_231 = p9_s_product >>> 17;
+  wire signed [50:0]  u_aligned = $signed(_shr_231[50:0]) >>> p9_align;
   wire signed [51:0]  u_rounded = $signed({u_aligned[50], u_aligned} + 52'd1) >>> 1;
-  wire signed [23:0]  _mux_251 = (u_rounded[51] & ~(&u_rounded[51:23])) ? 24'h800000 : u_rounded[23:0];
-  wire signed [23:0]  u_quotient = p9_q_zero ? p9_u_at_q_zero : ((~u_rounded[51] & |u_rounded[50:23]) ? 24'h7fffff : _mux_251);
-  wire signed [67:0]  _shr_269 = p9_t_product >>> 17;
-  wire signed [50:0]  v_aligned = $signed(_shr_269[50:0]) >>> p9_align;
+  wire signed [23:0]  _mux_253 = (u_rounded[51] & ~(&u_rounded[51:23])) ? 24'h800000 : u_rounded[23:0];
+  wire signed [23:0]  u_in_range = p9_repeat_u ? u_rounded[23:0] : ((~u_rounded[51] & |u_rounded[50:23]) ? 24'h7fffff : _mux_253);
+  wire signed [23:0]  u_quotient = p9_q_zero ? p9_u_at_q_zero : u_in_range;
+  wire signed [67:0]  _shr_281 = p9_t_product >>> 17;
+  wire signed [50:0]  v_aligned = $signed(_shr_281[50:0]) >>> p9_align;
   wire signed [51:0]  v_rounded = $signed({v_aligned[50], v_aligned} + 52'd1) >>> 1;
-  wire signed [23:0]  _mux_281 = (v_rounded[51] & ~(&v_rounded[51:23])) ? 24'h800000 : v_rounded[23:0];
-  wire signed [23:0]  v_quotient = p9_q_zero ? p9_v_at_q_zero : ((~v_rounded[51] & |v_rounded[50:23]) ? 24'h7fffff : _mux_281);
-  wire                _or_434 = (((p1_divide_valid | p2_divide_valid) | p3_divide_valid) | p4_divide_valid) | p5_divide_valid;
-  wire                _or_438 = (((_or_434 | p6_divide_valid) | p7_divide_valid) | p8_divide_valid) | p9_divide_valid;
+  wire signed [23:0]  _mux_293 = (v_rounded[51] & ~(&v_rounded[51:23])) ? 24'h800000 : v_rounded[23:0];
+  wire signed [23:0]  v_in_range = p9_repeat_v ? v_rounded[23:0] : ((~v_rounded[51] & |v_rounded[50:23]) ? 24'h7fffff : _mux_293);
+  wire signed [23:0]  v_quotient = p9_q_zero ? p9_v_at_q_zero : v_in_range;
+  wire                _or_456 = (((p1_divide_valid | p2_divide_valid) | p3_divide_valid) | p4_divide_valid) | p5_divide_valid;
+  wire                _or_460 = (((_or_456 | p6_divide_valid) | p7_divide_valid) | p8_divide_valid) | p9_divide_valid;
 
   always @(posedge clk) begin
     if (rst) begin
@@ -431,6 +453,15 @@ module colour_divide_gv (
     if (divide_advance) p7_align <= p6_align;
     if (divide_advance) p8_align <= p7_align;
     if (divide_advance) p9_align <= p8_align;
+    if (divide_advance) p1_repeat_u <= repeat_u;
+    if (divide_advance) p2_repeat_u <= p1_repeat_u;
+    if (divide_advance) p3_repeat_u <= p2_repeat_u;
+    if (divide_advance) p4_repeat_u <= p3_repeat_u;
+    if (divide_advance) p5_repeat_u <= p4_repeat_u;
+    if (divide_advance) p6_repeat_u <= p5_repeat_u;
+    if (divide_advance) p7_repeat_u <= p6_repeat_u;
+    if (divide_advance) p8_repeat_u <= p7_repeat_u;
+    if (divide_advance) p9_repeat_u <= p8_repeat_u;
     if (divide_advance) p1_q_zero <= q_zero;
     if (divide_advance) p2_q_zero <= p1_q_zero;
     if (divide_advance) p3_q_zero <= p2_q_zero;
@@ -442,6 +473,15 @@ module colour_divide_gv (
     if (divide_advance) p9_q_zero <= p8_q_zero;
     if (divide_advance) p9_u_at_q_zero <= u_at_q_zero;
     if (divide_advance) p9_t_product <= t_product;
+    if (divide_advance) p1_repeat_v <= repeat_v;
+    if (divide_advance) p2_repeat_v <= p1_repeat_v;
+    if (divide_advance) p3_repeat_v <= p2_repeat_v;
+    if (divide_advance) p4_repeat_v <= p3_repeat_v;
+    if (divide_advance) p5_repeat_v <= p4_repeat_v;
+    if (divide_advance) p6_repeat_v <= p5_repeat_v;
+    if (divide_advance) p7_repeat_v <= p6_repeat_v;
+    if (divide_advance) p8_repeat_v <= p7_repeat_v;
+    if (divide_advance) p9_repeat_v <= p8_repeat_v;
     if (divide_advance) p9_v_at_q_zero <= v_at_q_zero;
     if (divide_advance) p1_pixel_data_job_word <= pixel_data_job_word;
     if (divide_advance) p2_pixel_data_job_word <= p1_pixel_data_job_word;
@@ -605,10 +645,10 @@ module colour_divide_gv (
   assign divided_data_texture_bilinear = p10_pixel_data_texture_bilinear;
   assign divided_data_texture_border_u = p10_pixel_data_texture_border_u;
   assign divided_data_texture_border_v = p10_pixel_data_texture_border_v;
-  assign idle = ~(_or_438 | p10_divide_valid);
+  assign idle = ~(_or_460 | p10_divide_valid);
 
   // Bits that are computed but not read (kept so that lint shows nothing else is unused).
-  wire _unused = &{1'b0, align_full[8:5], recip_estimate_full[59:32], newton_1_factor_full[61:32], newton_1_recip_full[63:32], newton_2_factor_full[61:32], newton_2_recip_full[63:32], newton_3_factor_full[61:32], newton_3_recip_full[63:32], _shr_229[67:51], _shr_269[67:51], 1'b0};
+  wire _unused = &{1'b0, align_full[8:5], recip_estimate_full[59:32], newton_1_factor_full[61:32], newton_1_recip_full[63:32], newton_2_factor_full[61:32], newton_2_recip_full[63:32], newton_3_factor_full[61:32], newton_3_recip_full[63:32], _shr_231[67:51], _shr_281[67:51], 1'b0};
 
 endmodule
 

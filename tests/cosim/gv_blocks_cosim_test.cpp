@@ -39,17 +39,20 @@ using setup_serial_gv = raster::setup_serial<raster::gv_config, D>;
 template <class D>
 using walker_gv = raster::span_walker<raster::gv_config, D>;
 
-sample make_sample(long long s, long long t, long long q) {
+// u repeats (wraps out of range) where `repeat` has bit 0, v where it has bit 1.
+sample make_sample(long long s, long long t, long long q, unsigned repeat) {
   sample in;
   in.s = hls::sint<F::s_width>(s);
   in.t = hls::sint<F::s_width>(t);
   in.q = hls::uint<F::q_width>(static_cast<unsigned long long>(q));
+  in.repeat_u = hls::uint<1>(repeat & 1);
+  in.repeat_v = hls::uint<1>((repeat >> 1) & 1);
   return in;
 }
 
 // Edge cases (q = 0, the smallest and largest q, powers of two and their neighbours, s at 0,
 // at its limits and at the edge of u's range) and then random samples, q log-uniform and s
-// mostly where u is in range.
+// mostly where u is in range; each axis repeating or clamping.
 std::vector<sample> directed_samples() {
   constexpr long long s_max = (1ll << (F::s_width - 1)) - 1, s_min = -s_max - 1, q_top = (1ll << F::q_width) - 1;
   std::vector<long long> qs = {0, 1, 2, 3, q_top, q_top - 1, 3ll << 22, 5ll << 21};
@@ -58,7 +61,7 @@ std::vector<sample> directed_samples() {
   for (const long long q : qs) {
     const long long edge = std::min(s_max, q << (F::uv_width - 1 - F::uv_frac));  // s/q at u's largest
     for (const long long s : {0ll, 1ll, -1ll, s_max, s_min, edge, -edge, edge - 1, 1 - edge, edge / 2, -edge / 3})
-      out.push_back(make_sample(s, std::clamp(-s - 1, s_min, s_max), q));
+      for (unsigned repeat = 0; repeat < 4; ++repeat) out.push_back(make_sample(s, std::clamp(-s - 1, s_min, s_max), q, repeat));
   }
   std::mt19937_64 rng(17);
   auto uniform = [&](long long lo, long long hi) { return std::uniform_int_distribution<long long>(lo, hi)(rng); };
@@ -66,7 +69,7 @@ std::vector<sample> directed_samples() {
     const long long q = uniform(0, q_top) >> uniform(0, F::q_width);
     const long long band = std::min(s_max, (q << (F::uv_width - 1 - F::uv_frac)) + q);
     auto s_of = [&] { return uniform(0, 7) == 0 ? uniform(s_min, s_max) : uniform(-band, band); };
-    out.push_back(make_sample(s_of(), s_of(), q));
+    out.push_back(make_sample(s_of(), s_of(), q, static_cast<unsigned>(uniform(0, 3))));
   }
   return out;
 }

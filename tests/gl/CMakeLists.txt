@@ -85,14 +85,14 @@ endfunction()
 # 39.1-42.5 dB on these programs (35.1-40.8 dB if truncated), so the value here is about 2 dB
 # below that ceiling where the ceiling is under 42 dB. Where softpipe is further from llvmpipe
 # than this value (clipping, culling, matrix_stacks, primitives_smooth, bad_calls), its PSNR is the bar.
-# Two textured images miss the issue's bar (min of softpipe's PSNR and 40 dB) on our library
-# today, and primitives_flat, whose RGB555 ceiling is under 40 dB, misses 40 dB;
+# Two textured images miss the issue's bar (min of softpipe's PSNR and 40 dB) on gv, within
+# 1.4 dB of their RGB555 ceilings, and primitives_flat, whose ceiling is under 40 dB, misses 40 dB;
 # their value here is a regression floor, 1 dB under what the library measured, marked
 # "floor" (docs/gl.md, "Against Mesa", has the table and the reasons). The harness's softpipe
 # runs pass these floors trivially.
 gl_test(depth depth.c PSNR 38)
-gl_test(texture_nearest perspective_texture.c PSNR 34.1 DEFINE FILTER=GL_NEAREST)  # floor: measured 35.10
-gl_test(texture_linear perspective_texture.c PSNR 36.5 DEFINE FILTER=GL_LINEAR)  # floor: measured 37.50
+gl_test(texture_nearest perspective_texture.c PSNR 37.8 DEFINE FILTER=GL_NEAREST)  # floor: measured 38.85
+gl_test(texture_linear perspective_texture.c PSNR 38.5 DEFINE FILTER=GL_LINEAR)  # floor: measured 39.53
 gl_test(primitives_flat primitives.c PSNR 37 DEFINE SHADE=GL_FLAT)
 gl_test(primitives_smooth primitives.c DEFINE SHADE=GL_SMOOTH)
 gl_test(culling culling.c)
@@ -105,13 +105,16 @@ gl_test(display_lists display_lists.c)
 gl_test(colormap_1d colormap_1d.c)
 gl_test(bad_calls bad_calls.c)
 gl_test(preload_glu preload_glu.c PSNR 39 GLU)
+# A quad sent whole (GL_REPLACE) whose texel coordinates run past the divider's and the sampler's
+# ranges: a repeating axis wraps there (14.8 dB against llvmpipe when they saturated).
+gl_test(far_floor far_floor.c)
 # The ir configuration: grey 128x128, a span buffer, affine nearest texture (docs/gl.md).
 gl_test(infrared infrared.c CONFIG ir GREY)
 # The gv32 configuration: the colour programs again at 8 bits a channel (RGBA8888 pixels and
 # texels, a 24-bit depth buffer), where no RGB555 ceiling applies: 40 dB, or softpipe's PSNR
-# where softpipe is further from llvmpipe, is the bar of each but the floors marked.
+# where softpipe is further from llvmpipe, is the bar of each, and every one meets it.
 gl_test(depth_gv32 depth.c CONFIG gv32 EIGHT_BIT)
-gl_test(texture_nearest_gv32 perspective_texture.c CONFIG gv32 EIGHT_BIT PSNR 36.1 DEFINE FILTER=GL_NEAREST)  # floor: measured 37.10
+gl_test(texture_nearest_gv32 perspective_texture.c CONFIG gv32 EIGHT_BIT DEFINE FILTER=GL_NEAREST)
 gl_test(texture_linear_gv32 perspective_texture.c CONFIG gv32 EIGHT_BIT DEFINE FILTER=GL_LINEAR)
 gl_test(primitives_flat_gv32 primitives.c CONFIG gv32 EIGHT_BIT DEFINE SHADE=GL_FLAT)
 gl_test(primitives_smooth_gv32 primitives.c CONFIG gv32 EIGHT_BIT DEFINE SHADE=GL_SMOOTH)
@@ -125,6 +128,7 @@ gl_test(display_lists_gv32 display_lists.c CONFIG gv32 EIGHT_BIT)
 gl_test(colormap_1d_gv32 colormap_1d.c CONFIG gv32 EIGHT_BIT)
 gl_test(bad_calls_gv32 bad_calls.c CONFIG gv32 EIGHT_BIT)
 gl_test(preload_glu_gv32 preload_glu.c CONFIG gv32 EIGHT_BIT GLU)
+gl_test(far_floor_gv32 far_floor.c CONFIG gv32 EIGHT_BIT)
 
 add_subdirectory(experiments)
 

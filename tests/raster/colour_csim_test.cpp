@@ -91,7 +91,7 @@ class per_pixel_csim {
     auto c = f.colour;
     if (static_cast<bool>(rec.shading.textured)) {
       ++n.textured;
-      const auto uv = r::perspective_divide<r::colour_divider>(r::divide_request(f.s, f.t, f.q));
+      const auto uv = r::perspective_divide<r::colour_divider>(r::divide_request(f.s, f.t, f.q, rec.shading.texture));
       const auto word_at = [&](const hls::uint<r::texture_word_bits, V>& w) {
         const auto i = static_cast<std::size_t>(w.to_uint64());
         return hls::uint<32, V>(i < job.texture_words.size() ? job.texture_words[i] : 0);

@@ -14,18 +14,23 @@ using namespace tailor::raster;
 using V = hls::value_domain;
 using i128 = __int128;
 
-// The largest error seen, in ulps of u, and where.
+// The largest error seen, in ulps of u, and where; and the largest error of a wrapped
+// quotient beyond its allowance (0 or less when every one keeps it).
 struct error_stats {
   long double worst = 0;
   long long worst_s = 0, worst_q = 0, worst_u = 0;
-  long long divisions = 0, saturated = 0, exact = 0, policy_failures = 0;
+  long long divisions = 0, saturated = 0, wrapped = 0, exact = 0, policy_failures = 0;
+  long double worst_wrapped_excess = -1;
   std::string first_policy_failure;
 };
 
-// |u - clamp(s/q)| in ulps of u, from the integers S, Q and U with exact arithmetic; q = 0
-// must give the documented limit (counted as a policy failure otherwise).
+// |u - clamp(s/q)| in ulps of u where the axis clamps, and the distance from s/q modulo 2^UW
+// ulps where it repeats, from the integers S, Q and U with exact arithmetic; q = 0 must give
+// the documented limit (counted as a policy failure otherwise). A repeating quotient beyond
+// u's range is allowed 0.5 ulp plus r's relative error (2^-28) times |s/q|, which grows with
+// the quotient rather than stopping at the range's edge.
 template <class F>
-void account(error_stats& st, long long s, long long q, long long u) {
+void account(error_stats& st, long long s, long long q, long long u, bool repeat) {
   constexpr long long largest = (1ll << (F::uv_width - 1)) - 1, smallest = -(1ll << (F::uv_width - 1));
   ++st.divisions;
   if (q == 0) {
@@ -38,30 +43,43 @@ void account(error_stats& st, long long s, long long q, long long u) {
   constexpr int e = F::q_frac + F::uv_frac - F::s_frac;
   const i128 num = static_cast<i128>(s) * (static_cast<i128>(1) << (e > 0 ? e : 0));
   const i128 den = static_cast<i128>(q) * (static_cast<i128>(1) << (e < 0 ? -e : 0));
+  const bool beyond = num > largest * den || num < smallest * den;
   long double error = 0;
-  if (num > largest * den) {
+  if (beyond && !repeat) {
     ++st.saturated;
-    error = std::fabs(static_cast<long double>(u - largest));
-  } else if (num < smallest * den) {
-    ++st.saturated;
-    error = std::fabs(static_cast<long double>(u - smallest));
+    error = std::fabs(static_cast<long double>(u - (num > 0 ? largest : smallest)));
   } else {
-    const i128 diff = static_cast<i128>(u) * den - num;
+    // The nearest multiple of 2^UW ulps apart from u's distance: the wrapped error (0 within the range).
+    const i128 period = (static_cast<i128>(1) << F::uv_width) * den;
+    i128 diff = (static_cast<i128>(u) * den - num) % period;
+    if (diff > period / 2) diff -= period;
+    if (diff < -period / 2) diff += period;
     error = std::fabs(static_cast<long double>(diff)) / static_cast<long double>(den);
     if (diff == 0) ++st.exact;
+    if (beyond) {
+      ++st.wrapped;
+      const long double quotient = std::fabs(static_cast<long double>(num) / static_cast<long double>(den));
+      st.worst_wrapped_excess = std::max(st.worst_wrapped_excess, error - (0.5L + quotient * std::ldexp(1.0L, -28)));
+      return;
+    }
   }
-  if (error > st.worst) st = error_stats{error, s, q, u, st.divisions, st.saturated, st.exact, st.policy_failures, st.first_policy_failure};
+  if (error > st.worst)
+    st = error_stats{error,       s,           q,        u, st.divisions, st.saturated, st.wrapped, st.exact, st.policy_failures,
+                     st.worst_wrapped_excess, st.first_policy_failure};
 }
 
+// u repeats where `repeat_u` is set (its quotient wraps), v where `repeat_v` is.
 template <class F>
-void divide_and_account(error_stats& st, long long s, long long t, long long q) {
+void divide_and_account(error_stats& st, long long s, long long t, long long q, bool repeat_u = false, bool repeat_v = false) {
   perspective_sample<F::s_width, F::q_frac, V> in;
   in.s = hls::sint<F::s_width>(s);
   in.t = hls::sint<F::s_width>(t);
   in.q = hls::uint<F::q_width>(static_cast<unsigned long long>(q));
+  in.repeat_u = hls::uint<1>(repeat_u ? 1 : 0);
+  in.repeat_v = hls::uint<1>(repeat_v ? 1 : 0);
   const auto out = perspective_divide<F>(in);
-  account<F>(st, s, q, out.u.to_int64());
-  account<F>(st, t, q, out.v.to_int64());
+  account<F>(st, s, q, out.u.to_int64(), repeat_u);
+  account<F>(st, t, q, out.v.to_int64(), repeat_v);
 }
 
 template <class F>
@@ -69,10 +87,11 @@ void expect_within_bound(const error_stats& st, const char* what) {
   EXPECT_EQ(st.policy_failures, 0) << st.first_policy_failure;
   EXPECT_LE(st.worst, static_cast<long double>(F::error_bound_ulps))
       << what << ": s=" << st.worst_s << " q=" << st.worst_q << " gave u=" << st.worst_u;
-  std::printf("[ measured ] %s: %lld divisions (%lld saturated, %lld exact), max error %.9Lf ulp at s=%lld q=%lld "
-              "(bound 0.5 + 2^%d = %.9f ulp)\n",
-              what, st.divisions, st.saturated, st.exact, st.worst, st.worst_s, st.worst_q, F::error_exponent,
-              F::error_bound_ulps);
+  EXPECT_LE(st.worst_wrapped_excess, 0.0L) << what << ": a wrapped quotient passed 0.5 ulp + |s/q| 2^-28";
+  std::printf("[ measured ] %s: %lld divisions (%lld saturated, %lld wrapped, %lld exact), max error %.9Lf ulp at s=%lld q=%lld "
+              "(bound 0.5 + 2^%d = %.9f ulp); wrapped: worst error less its allowance (0.5 + |s/q| 2^-28) %.9Lf ulp\n",
+              what, st.divisions, st.saturated, st.wrapped, st.exact, st.worst, st.worst_s, st.worst_q, F::error_exponent,
+              F::error_bound_ulps, st.worst_wrapped_excess);
 }
 
 // Every s (t the same values in reverse) against every q, zero included.
@@ -81,7 +100,7 @@ error_stats exhaustive() {
   error_stats st;
   constexpr long long s_min = -(1ll << (F::s_width - 1)), s_max = (1ll << (F::s_width - 1)) - 1;
   for (long long q = 0; q < (1ll << F::q_width); ++q)
-    for (long long s = s_min; s <= s_max; ++s) divide_and_account<F>(st, s, s_min + s_max - s, q);
+    for (long long s = s_min; s <= s_max; ++s) divide_and_account<F>(st, s, s_min + s_max - s, q, (q & 1) != 0, (q & 1) == 0);
   return st;
 }
 
@@ -98,6 +117,7 @@ TEST(Perspective, ExhaustiveAtSmallWidthsWithinTheBound) {
   expect_within_bound<small_saturating>(a, "exhaustive s12.10 / q.10 -> u12.4");
   EXPECT_GT(a.saturated, 0);
   EXPECT_GT(a.divisions - a.saturated, a.divisions / 8);
+  EXPECT_GT(a.wrapped, 0);
   const auto b = exhaustive<small_fine>();
   expect_within_bound<small_fine>(b, "exhaustive s10.4 / q.12 -> u14.8");
   const auto c = exhaustive<small_wide_q>();
@@ -111,6 +131,7 @@ TEST(Perspective, SweepAtTheShippedWidthWithinTheBound) {
   constexpr long long q_top = (1ll << F::q_width) - 1;
   std::mt19937_64 rng(29);
   auto uniform = [&](long long lo, long long hi) { return std::uniform_int_distribution<long long>(lo, hi)(rng); };
+  auto coin = [&] { return uniform(0, 1) == 1; };  // whether an axis repeats
   // An s whose quotient lies in u's range (|s| <= q 2^11 in these units, a few ulps past the
   // edge too), or any s at all.
   auto s_for = [&](long long q) {
@@ -122,7 +143,7 @@ TEST(Perspective, SweepAtTheShippedWidthWithinTheBound) {
   // Dense in q: every q below 2^14 (the far distance, where s/q is large), and 2^16
   // consecutive q at every power of two up to 2^24 (q = 1) and below the largest.
   for (long long q = 0; q < (1ll << 14); ++q)
-    for (int k = 0; k < 32; ++k) divide_and_account<F>(st, s_for(q), s_for(q), q);
+    for (int k = 0; k < 32; ++k) divide_and_account<F>(st, s_for(q), s_for(q), q, coin(), coin());
   for (int p = 14; p <= 25; ++p)
     for (long long q = std::max(1ll << 14, (1ll << p) - (1ll << 15)); q < std::min(q_top + 1, (1ll << p) + (1ll << 15)); ++q)
       divide_and_account<F>(st, s_for(q), s_for(q), q);
@@ -135,10 +156,11 @@ TEST(Perspective, SweepAtTheShippedWidthWithinTheBound) {
   // Random: q log-uniform over its 25 bits, zero included now and then.
   for (int i = 0; i < 3000000; ++i) {
     const long long q = uniform(0, q_top) >> uniform(0, F::q_width);
-    divide_and_account<F>(st, s_for(q), s_for(q), q);
+    divide_and_account<F>(st, s_for(q), s_for(q), q, coin(), coin());
   }
   EXPECT_GT(st.divisions, 10000000);
   EXPECT_GT(st.saturated, 0);
+  EXPECT_GT(st.wrapped, 0);
   expect_within_bound<F>(st, "sweep s36.24 / q.24 -> u24.12 (perspective_divider_gv)");
 }
 
@@ -147,11 +169,13 @@ TEST(Perspective, PoliciesAndExactQuotients) {
   static_assert(F::uv_width == 24 && F::uv_frac == 12);
   constexpr long long largest = (1 << 23) - 1, smallest = -(1 << 23);
   constexpr long long texel = 1ll << F::uv_frac;  // 1.0 in u
-  auto divide = [](long long s, long long t, long long q) {
+  auto divide = [](long long s, long long t, long long q, bool repeat_u = false, bool repeat_v = false) {
     perspective_sample<F::s_width, F::q_frac, V> in;
     in.s = hls::sint<F::s_width>(s);
     in.t = hls::sint<F::s_width>(t);
     in.q = hls::uint<F::q_width>(static_cast<unsigned long long>(q));
+    in.repeat_u = hls::uint<1>(repeat_u ? 1 : 0);
+    in.repeat_v = hls::uint<1>(repeat_v ? 1 : 0);
     const auto out = perspective_divide<F>(in);
     return std::pair<long long, long long>{out.u.to_int64(), out.v.to_int64()};
   };
@@ -163,6 +187,11 @@ TEST(Perspective, PoliciesAndExactQuotients) {
   EXPECT_EQ(divide(1500 * one, -1500 * one, one / 2), std::pair(largest, smallest));
   EXPECT_EQ(divide(1, -1, 1), std::pair(texel, -texel));  // 2^-24 / 2^-24 = 1 texel, in range
   EXPECT_EQ(divide(2048, -2048, 1), std::pair(largest, smallest));
+  // Where an axis repeats, out of range wraps modulo 4096 texels (its low 24 bits): 3000
+  // texels is -1096, -5000.25 is -904.25; the other axis still saturates. q = 0 keeps the limit.
+  EXPECT_EQ(divide(1500 * one, -1500 * one, one / 2, true, false), std::pair(-1096 * texel, smallest));
+  EXPECT_EQ(divide(1500 * one, -(1250 * one + one / 16), one / 4, false, true), std::pair(largest, -904 * texel - texel / 4));
+  EXPECT_EQ(divide(5, -5, 0, true, true), std::pair(largest, smallest));
   // Exact quotients come out exact: q = 1, 1/2, 3/4, and the largest q (just below 2).
   EXPECT_EQ(divide(3 * one + one / 4, -one / 256, one), std::pair(3 * texel + texel / 4, -texel / 256));
   EXPECT_EQ(divide(-3 * one / 2, 1000 * one, one / 2), std::pair(-3 * texel, 2000 * texel));
@@ -213,6 +242,8 @@ TEST(Perspective, BlockHasTheDocumentedLatencyAndStreamsTheFunctionsResults) {
     in.s = hls::sint<F::s_width>::from_bits(rng());
     in.t = hls::sint<F::s_width>::from_bits(rng());
     in.q = hls::uint<F::q_width>::from_bits(rng() >> (rng() % 40));
+    in.repeat_u = hls::uint<1>(rng() & 1);
+    in.repeat_v = hls::uint<1>(rng() & 1);
     return in;
   };
   // One sample alone: its result leaves `stages` cycles after it entered.
