@@ -82,7 +82,7 @@ function(tailor_shading_unit_tests name)
   get_property(config GLOBAL PROPERTY TAILOR_SHADING_UNIT_${name}_CONFIG)
   set(exe ${name}_cosim_tests)
   add_executable(${exe} ${arg_SOURCE})
-  target_link_libraries(${exe} PRIVATE tailor_host tailor_tb tailor_raster GTest::gtest_main)
+  target_link_libraries(${exe} PRIVATE tailor_host tailor_tb tailor_raster tailor_tops GTest::gtest_main)
   target_include_directories(${exe} PRIVATE ${arg_GEN_DIR} ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${exe} PRIVATE
     TAILOR_SHADING_UNIT_HEADER="${header}" TAILOR_SHADING_UNIT_CONFIG=${config} TAILOR_SHADING_UNIT_NAME="${name}"

@@ -7,7 +7,7 @@ pkg_check_modules(GL_HEADERS REQUIRED IMPORTED_TARGET osmesa)
 
 # The static libraries it is made of are position-independent (harmless for the programs
 # that link them too).
-set_target_properties(tailor_hls tailor_host tailor_raster tailor_cosim tailor_tb tailor_verilated
+set_target_properties(tailor_hls tailor_host tailor_raster tailor_tops tailor_cosim tailor_tb tailor_verilated
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Every GL entry point of Mesa 22's libOSMesa.so.8 that the subset does not define, as a
@@ -29,7 +29,7 @@ add_library(tailor_osmesa SHARED
 target_include_directories(tailor_osmesa PRIVATE ${TAILOR_GV_GEN} ${TAILOR_IR_GEN})
 # Mesa's headers only (GL/gl.h, GL/osmesa.h): the library is linked against nothing of Mesa's.
 target_include_directories(tailor_osmesa SYSTEM PRIVATE ${GL_HEADERS_INCLUDE_DIRS})
-target_link_libraries(tailor_osmesa PRIVATE tailor_host tailor_tb tailor_raster Vcolour_raster_gv Vcolour_raster_gv32 Vraster_ir tailor::verilated
+target_link_libraries(tailor_osmesa PRIVATE tailor_host tailor_tb tailor_raster tailor_tops Vcolour_raster_gv Vcolour_raster_gv32 Vraster_ir tailor::verilated
                       nlohmann_json::nlohmann_json)
 add_dependencies(tailor_osmesa Vcolour_raster_gv_verilated Vcolour_raster_gv32_verilated tailor_gv_app Vraster_ir_verilated)
 set_target_properties(tailor_osmesa PROPERTIES

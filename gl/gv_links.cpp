@@ -9,7 +9,7 @@
 #include "gl/board_link.hpp"
 #include "gl/frame_colour.hpp"
 #include "gl/ordered_worker.hpp"
-#include "raster/colour_top.hpp"
+#include "raster/tops.hpp"
 #include "raster/triangle_fetch.hpp"
 #include "tb/colour_run.hpp"
 #include "tb/cosim.hpp"
@@ -253,13 +253,13 @@ class hardware_link final : public gv_link<C> {
 
  public:
   explicit hardware_link(bool rtl)
-      : rtl_(rtl), design_(hls::trace<raster::colour_top_of<C>::template type>()), ports_(tb::port_names::of(design_)) {
+      : rtl_(rtl), design_(raster::trace_colour_top<C>()), ports_(tb::port_names::of(design_)) {
     const int reset = tb::reset_to_fill_pipelines(design_);
     if (rtl_) {
       rtl_view_.emplace();
       session_.emplace(*rtl_view_, ports_, reset);
     } else {
-      model_view_.emplace(std::make_unique<raster::colour_top<C, V>>());
+      model_view_.emplace(raster::make_colour_top_model<C>());
       session_.emplace(*model_view_, ports_, reset);
     }
     job_.texture_words.assign(texture_region_words, 0);

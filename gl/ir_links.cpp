@@ -14,7 +14,7 @@
 #include "host/to_fixed.hpp"
 #include "raster/csim.hpp"
 #include "raster/packing.hpp"
-#include "raster/top.hpp"
+#include "raster/tops.hpp"
 #include "tb/cosim.hpp"
 #include "tb/raster_run.hpp"
 #include "tb/rtl_view.hpp"
@@ -52,12 +52,6 @@ const std::vector<std::array<std::uint8_t, 3>>& widened_counts() {
   return table;
 }
 
-// A name of its own (the colour links use raster::colour_top_of): GCC gives an alias template
-// in an anonymous namespace one mangled name in every file, so two of one name in one library
-// make one hls::trace<> instantiation.
-template <class D>
-using ir_top = raster::raster_top<ir, false, D>;
-
 // One link for every view. A span buffer resolves a frame's triangles together: the hardware
 // views keep the frame's list until the frame is read, then draw it; the C-sim sets up and
 // inserts each triangle as it comes and fills the frame where it is read. It does so on the
@@ -71,13 +65,13 @@ class ir_link final : public board_link {
     job_.texture_words.assign(texture_region_words, 0);
     job_.constants.tau_far = hls::uint<11>(1024);  // transmittance 1: no depth cue (docs/gl.md)
     if (view_ == "cycle" || view_ == "rtl") {
-      design_ = hls::trace<ir_top>();
+      design_ = raster::trace_raster_top<ir, false>();
       ports_ = tb::port_names::of(design_);
       reset_ = tb::reset_to_fill_pipelines(design_);
       if (view_ == "rtl") {
         device_ = std::make_unique<tb::rtl_view<Vraster_ir_adapter>>();
       } else {
-        device_ = std::make_unique<tb::value_view>(std::make_unique<ir_top<V>>());
+        device_ = std::make_unique<tb::value_view>(raster::make_raster_top_model<ir, false>());
       }
     } else if (view_ != "csim") {
       throw std::invalid_argument("TAILOR_VIEW: unknown view '" + view_ + "' (csim, cycle or rtl)");

@@ -1,4 +1,13 @@
-# The span-buffer rasteriser: datapaths and blocks (header templates) and its catalogue.
-add_library(tailor_raster catalogue.cpp)
-target_compile_options(tailor_raster PRIVATE ${TAILOR_CATALOGUE_OPTIMISATION})  # the generator's catalogue (CMakeLists.txt)
+# The rasterisers: datapaths and blocks (header templates), the generator's catalogue, and the
+# shipped tops compiled once (raster/tops.hpp).
+# The catalogue and the tops' traces run once a program: the catalogue's optimisation
+# (CMakeLists.txt) compiles them in about half the build type's time.
+add_library(tailor_raster catalogue.cpp tops_trace_colour.cpp tops_trace_ir.cpp)
+target_compile_options(tailor_raster PRIVATE ${TAILOR_CATALOGUE_OPTIMISATION})
 target_link_libraries(tailor_raster PUBLIC tailor_hls)
+# The tops' cycle models, at the build type's optimisation (they run every cycle). Not in the
+# sanitizer configuration, which has no co-simulation.
+if(NOT TAILOR_SANITIZE)
+  add_library(tailor_tops tops_model_colour.cpp tops_model_ir.cpp)
+  target_link_libraries(tailor_tops PUBLIC tailor_raster)
+endif()

@@ -7,8 +7,8 @@
 #include "raster/pixel_packer_unit.hpp"
 #include "raster/serial_fill_unit.hpp"
 #include "raster/texture_sampler.hpp"
-#include "raster/colour_top.hpp"
 #include "raster/top.hpp"
+#include "raster/tops.hpp"
 
 namespace tailor::raster {
 
@@ -37,10 +37,6 @@ template <class D>
 using counters_ir = raster_counters<ir_config, D>;
 template <class D>
 using span_fifo_ir = hls::reg_fifo<span<ir_config, D>, 4, D>;
-template <class D>
-using raster_ir = raster_top<ir_config, false, D>;
-template <class D>
-using raster_ir_serial = raster_top<ir_config, true, D>;
 
 // The geometric-visualisation units: 512x384, RGB555, 16 fraction bits, a depth buffer.
 template <class D>
@@ -56,10 +52,12 @@ using texture_sampler_gv = texture_sampler<texel_format::rgb555, 10, 8, 7, 3, D>
 template <class D>
 using texture_sampler_small_rgba = texture_sampler<texel_format::rgba8888, 10, 8, 2, 2, D>;
 
-template <class D>
-using colour_raster_gv = colour_top<gv_config, D>;
-template <class D>
-using colour_raster_gv32 = colour_top<gv32_config, D>;
+// A top, traced where it is compiled once (raster/tops.hpp).
+hls::block_entry top_entry(const char* name, const char* help, const char* header, hls::net::design (*trace_top)()) {
+  hls::block_entry e{name, help, header, {}, [trace_top](const hls::param_values&) { return trace_top(); }, {}};
+  e.shipped.push_back({});
+  return e;
+}
 
 template <template <class> class B>
 hls::block_entry entry(const char* name, const char* help, bool shipped, const char* header = "raster/top.hpp") {
@@ -70,8 +68,10 @@ hls::block_entry entry(const char* name, const char* help, bool shipped, const c
 }  // namespace
 
 void register_blocks(hls::registry& r) {
-  r.add(entry<raster_ir>("raster_ir", "infrared rasteriser: parallel setup, span buffer, 6-lane fill (top)", true));
-  r.add(entry<raster_ir_serial>("raster_ir_serial", "infrared rasteriser with the serial (one-multiplier) setup (top)", true));
+  r.add(top_entry("raster_ir", "infrared rasteriser: parallel setup, span buffer, 6-lane fill (top)", "raster/top.hpp",
+                  &trace_raster_top<ir_config, false>));
+  r.add(top_entry("raster_ir_serial", "infrared rasteriser with the serial (one-multiplier) setup (top)", "raster/top.hpp",
+                  &trace_raster_top<ir_config, true>));
   r.add(entry<setup_parallel_ir>("setup_parallel_ir", "polygon setup, pipelined: one triangle a cycle", false));
   r.add(entry<setup_serial_ir>("setup_serial_ir", "polygon setup, one micro-step a cycle through one multiplier", false));
   r.add(entry<walker_ir>("span_walker_ir", "span walker: a triangle's spans, one line a cycle", false));
@@ -101,14 +101,14 @@ void register_blocks(hls::registry& r) {
   r.add(entry<texture_sampler_gv>("texture_sampler_bilinear_rgb555",
                                   "nearest and bilinear RGB555 texture sampling through a 4 KB texel cache, a sample a cycle on hits",
                                   true, "raster/texture_sampler.hpp"));
-  r.add(entry<colour_raster_gv>("colour_raster_gv",
-                                 "geometric-visualisation rasteriser: triangle fetch, parallel setup, span walk, depth-tested "
-                                 "perspective-textured RGB555 fill (top)",
-                                 true, "raster/colour_top.hpp"));
-  r.add(entry<colour_raster_gv32>("colour_raster_gv32",
-                                   "geometric visualisation at 8 bits a channel: the colour rasteriser with RGBA8888 pixels and "
-                                   "texels and a 24-bit depth buffer (top)",
-                                   true, "raster/colour_top.hpp"));
+  r.add(top_entry("colour_raster_gv",
+                  "geometric-visualisation rasteriser: triangle fetch, parallel setup, span walk, depth-tested "
+                  "perspective-textured RGB555 fill (top)",
+                  "raster/colour_top.hpp", &trace_colour_top<gv_config>));
+  r.add(top_entry("colour_raster_gv32",
+                  "geometric visualisation at 8 bits a channel: the colour rasteriser with RGBA8888 pixels and "
+                  "texels and a 24-bit depth buffer (top)",
+                  "raster/colour_top.hpp", &trace_colour_top<gv32_config>));
   r.add(entry<texture_sampler_small_rgba>("texture_sampler_small_rgba8888",
                                           "RGBA8888 texture sampling through a 4-set texel cache (test configuration)", false,
                                           "raster/texture_sampler.hpp"));

@@ -39,6 +39,22 @@ std::vector<port_info> ports_of(const std::vector<hls::net::port>& ports) {
   return out;
 }
 
+cosim design_cosim(const hls::net::design& d, const std::function<std::unique_ptr<hls::block_base>()>& make_model) {
+  cosim harness(ports_of(d.top().inputs), ports_of(d.top().outputs), d.top().name);
+  harness.add_view([make_model](const std::string&) { return std::make_unique<value_view>(make_model()); });
+  // The harness drives and reads ports by index: the model's must be the netlist's, in order.
+  const auto model = make_model();
+  const auto& ins = d.top().inputs;
+  const auto& outs = d.top().outputs;
+  bool same = model->inputs().size() == ins.size() && model->outputs().size() == outs.size();
+  for (std::size_t i = 0; same && i < ins.size(); ++i) same = model->inputs()[i].name == ins[i].name;
+  for (std::size_t i = 0; same && i < outs.size(); ++i) same = model->outputs()[i].name == outs[i].name;
+  if (!same) throw std::logic_error("block_cosim: the value and traced domains list different ports");
+  harness.set_minimum_reset(reset_to_fill_pipelines(d));
+  harness.add_view([d](const std::string&) { return std::make_unique<netlist_view>(d); });
+  return harness;
+}
+
 stimulus random_stimulus(const std::vector<port_info>& inputs, const std::vector<port_info>& outputs,
                          random_options options) {
   const auto streams = find_streams(inputs, outputs);

@@ -108,6 +108,12 @@ int reset_to_fill_pipelines(const hls::net::design& d);
 
 std::vector<port_info> ports_of(const std::vector<hls::net::port>& ports);
 
+// A design's co-simulation: its cycle model (made by `make_model`, whose ports must be the
+// netlist's, in order) and its netlist, each a view; the RTL is added after (cosim::add_view).
+// block_cosim builds one from a block's template; a top compiled once elsewhere
+// (raster/tops.hpp) passes its netlist and its model's maker.
+cosim design_cosim(const hls::net::design& d, const std::function<std::unique_ptr<hls::block_base>()>& make_model);
+
 // A block's cycle model and netlist, and optionally its Verilated RTL, ready to run.
 template <template <class> class B>
 class block_cosim {
@@ -115,15 +121,9 @@ class block_cosim {
   template <class... Args>
   explicit block_cosim(const Args&... args)
       : design_(hls::trace<B>(args...)),
-        harness_(ports_of(design_.top().inputs), ports_of(design_.top().outputs), design_.top().name) {
-    harness_.add_view([args...](const std::string&) {
-      auto b = std::make_unique<B<hls::value_domain>>(args...);
-      return std::make_unique<value_view>(std::move(b));
-    });
-    check_port_order(B<hls::value_domain>(args...));
-    harness_.set_minimum_reset(reset_to_fill_pipelines(design_));
-    harness_.add_view([d = design_](const std::string&) { return std::make_unique<netlist_view>(d); });
-  }
+        harness_(design_cosim(design_, [args...]() -> std::unique_ptr<hls::block_base> {
+          return std::make_unique<B<hls::value_domain>>(args...);
+        })) {}
 
   // Adds the Verilated model (an rtl_view<Adapter>); include tb/rtl_view.hpp first.
   template <class Adapter, template <class> class RtlView>
@@ -152,14 +152,6 @@ class block_cosim {
   const cosim& harness() const { return harness_; }
 
  private:
-  void check_port_order(const B<hls::value_domain>& b) const {
-    const auto& ins = design_.top().inputs;
-    const auto& outs = design_.top().outputs;
-    bool same = b.inputs().size() == ins.size() && b.outputs().size() == outs.size();
-    for (std::size_t i = 0; same && i < ins.size(); ++i) same = b.inputs()[i].name == ins[i].name;
-    for (std::size_t i = 0; same && i < outs.size(); ++i) same = b.outputs()[i].name == outs[i].name;
-    if (!same) throw std::logic_error("block_cosim: the value and traced domains list different ports");
-  }
   hls::net::design design_;
   cosim harness_;
 };

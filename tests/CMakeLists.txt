@@ -166,7 +166,7 @@ gtest_discover_tests(cosim_tests PROPERTIES LABELS cosim DISCOVERY_TIMEOUT 60)
 # The rasteriser in every view (its own executable: the Verilated tops are large; they are
 # built once, for tailor-ir, and linked here).
 add_executable(raster_cosim_tests cosim/raster_cosim_test.cpp)
-target_link_libraries(raster_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster GTest::gtest_main
+target_link_libraries(raster_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster tailor_tops GTest::gtest_main
                       Vraster_ir Vraster_ir_serial tailor_verilated)
 target_include_directories(raster_cosim_tests PRIVATE ${PROJECT_BINARY_DIR}/apps/ir/gen)
 add_dependencies(raster_cosim_tests Vraster_ir_verilated Vraster_ir_serial_verilated)
@@ -291,8 +291,10 @@ foreach(doc hls generator scene ir-model gv-model banks report raster board bitg
             $<TARGET_FILE_DIR:tailor-gen>:$<TARGET_FILE_DIR:tailor-ir>:$<TARGET_FILE_DIR:tailor-link>:$<TARGET_FILE_DIR:tailor-gv-reference>:$<TARGET_FILE_DIR:tailor-gv>:$<TARGET_FILE_DIR:tailor-render>:$<TARGET_FILE_DIR:gv_llvmpipe_bench> $<TARGET_FILE:tailor_tb> $<TARGET_FILE:tailor_cosim> $<TARGET_FILE:tailor_gen> $<TARGET_FILE:tailor_hls> -lfmt)
   set_tests_properties(docs.${doc} PROPERTIES LABELS unit)
 endforeach()
-# The flow's example runs Yosys and nextpnr (about 35 s): with the other tool runs.
-set_tests_properties(docs.bitgen PROPERTIES LABELS synth)
+# The flow's example is the iCEBreaker bitstream over three seeds with its sign-off and the
+# benchmark (minutes of Yosys and nextpnr; the large-FPGA estimates are minutes more, which
+# scripts/bench runs). COST: the longest test; ctest starts it first so the rest run beside it.
+set_tests_properties(docs.bitgen PROPERTIES LABELS synth TIMEOUT 1800 COST 10000)
 
 # ---- the iCEBreaker build: emitted board core inside the hand-written glue, in Verilator ----
 tailor_emit(${GEN}/Vdisplay_board.v ${GEN}/Vdisplay_board_adapter.hpp Vdisplay_board tailor-gen-test display_board)
@@ -311,12 +313,6 @@ add_test(NAME bitgen.signoff_refuses_a_combinational_dsp
           ${CMAKE_CURRENT_BINARY_DIR}/check_routed)
 set_tests_properties(bitgen.signoff_refuses_a_combinational_dsp PROPERTIES LABELS synth)
 
-# The FPGA flow: the iCEBreaker bitstream over three seeds (fails if the clock goal is missed
-# after routing, or the sign-off finds a cell off the design clock). The large-FPGA estimates
-# are minutes more of Yosys: scripts/bench runs them.
-add_test(NAME bitgen.icebreaker COMMAND tailor-bitgen --no-large-fpgas -o ${CMAKE_BINARY_DIR}/bitgen)
-# COST: the longest test (minutes of Yosys and nextpnr); ctest starts it first so the rest run beside it.
-set_tests_properties(bitgen.icebreaker PROPERTIES LABELS synth TIMEOUT 1800 COST 10000)
 
 # Random blocks through every view, lint and Yosys (tests/genfuzz, docs/cosim.md).
 add_subdirectory(genfuzz)
@@ -340,7 +336,7 @@ set_tests_properties(docs.getting-started PROPERTIES LABELS package FIXTURES_REQ
 
 # The colour rasteriser (gv) in every view: cycle model, Verilated RTL, netlist on a sample.
 add_executable(gv_top_cosim_tests cosim/gv_top_cosim_test.cpp)
-target_link_libraries(gv_top_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster GTest::gtest_main)
+target_link_libraries(gv_top_cosim_tests PRIVATE tailor_host tailor_tb tailor_raster tailor_tops GTest::gtest_main)
 # The Verilated top is tailor-gv's (built once).
 target_link_libraries(gv_top_cosim_tests PRIVATE Vcolour_raster_gv Vcolour_raster_gv32 tailor_verilated)
 target_include_directories(gv_top_cosim_tests PRIVATE ${PROJECT_BINARY_DIR}/apps/gv/gen)

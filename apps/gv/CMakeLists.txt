@@ -4,7 +4,7 @@
 set(GV_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(TAILOR_GV_GEN ${GV_GEN} PARENT_SCOPE)
 add_library(tailor_gv_app STATIC gv_main.cpp gv_job.cpp)
-target_link_libraries(tailor_gv_app PUBLIC tailor_host tailor_reference tailor_tb tailor_raster nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(tailor_gv_app PUBLIC tailor_host tailor_reference tailor_tb tailor_raster tailor_tops nlohmann_json::nlohmann_json CLI11::CLI11)
 target_include_directories(tailor_gv_app PRIVATE ${GV_GEN})
 tailor_emit(${GV_GEN}/Vcolour_raster_gv.v ${GV_GEN}/Vcolour_raster_gv_adapter.hpp Vcolour_raster_gv tailor-gen colour_raster_gv)
 target_sources(tailor_gv_app PRIVATE ${GV_GEN}/Vcolour_raster_gv_adapter.hpp)

@@ -13,7 +13,7 @@
 #include "Vcolour_raster_gv32_adapter.hpp"
 #include "Vcolour_raster_gv_adapter.hpp"
 #include "host/gv_to_fixed.hpp"
-#include "raster/colour_top.hpp"
+#include "raster/tops.hpp"
 #include "reference/gv_reference.hpp"
 #include "tb/colour_run.hpp"
 #include "tb/cosim.hpp"
@@ -52,10 +52,10 @@ scene_report run_scene_in(const host::scene& s, const job_options& o, const std:
   report.name = s.name;
   report.timed = o.cycle_model || o.rtl;
   const auto textures = host::place_gv_textures<C>(s);
-  const auto design = hls::trace<raster::colour_top_of<C>::template type>();
+  const auto design = raster::trace_colour_top<C>();
   const auto ports = tb::port_names::of(design);
   const int reset = tb::reset_to_fill_pipelines(design);
-  tb::value_view model_view(std::make_unique<raster::colour_top<C, V>>());
+  tb::value_view model_view(raster::make_colour_top_model<C>());
   tb::rtl_view<Adapter> rtl_view;
   std::optional<tb::colour_session_for<C>> model, rtl;
   if (o.cycle_model) model.emplace(model_view, ports, reset);

@@ -3,7 +3,7 @@
 set(IR_GEN ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(TAILOR_IR_GEN ${IR_GEN} PARENT_SCOPE)
 add_library(tailor_ir_app STATIC ir_main.cpp ir_job.cpp frame_record.cpp)
-target_link_libraries(tailor_ir_app PUBLIC tailor_host tailor_reference tailor_tb tailor_raster nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(tailor_ir_app PUBLIC tailor_host tailor_reference tailor_tb tailor_raster tailor_tops nlohmann_json::nlohmann_json CLI11::CLI11)
 target_include_directories(tailor_ir_app PRIVATE ${IR_GEN})
 foreach(top raster_ir raster_ir_serial)
   tailor_emit(${IR_GEN}/V${top}.v ${IR_GEN}/V${top}_adapter.hpp V${top} tailor-gen ${top})

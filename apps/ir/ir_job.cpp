@@ -12,7 +12,7 @@
 #include "Vraster_ir_serial_adapter.hpp"
 #include "host/image.hpp"
 #include "host/to_fixed.hpp"
-#include "raster/top.hpp"
+#include "raster/tops.hpp"
 #include "reference/reference.hpp"
 #include "tb/cosim.hpp"
 #include "tb/raster_run.hpp"
@@ -24,10 +24,6 @@ namespace {
 
 using C = raster::ir_config;
 using V = hls::value_domain;
-template <class D>
-using top_parallel = raster::raster_top<C, false, D>;
-template <class D>
-using top_serial = raster::raster_top<C, true, D>;
 
 host::grey_image image_of(const std::vector<std::uint16_t>& px) { return {C::width, C::height, px}; }
 
@@ -39,13 +35,13 @@ struct device {
   std::function<std::unique_ptr<tb::view>()> cycle_model, rtl;
 };
 
-template <template <class> class Top, class Adapter>
+template <bool Serial, class Adapter>
 device make_device() {
   device d;
-  d.design = hls::trace<Top>();
+  d.design = raster::trace_raster_top<C, Serial>();
   d.ports = tb::port_names::of(d.design);
   d.reset = tb::reset_to_fill_pipelines(d.design);
-  d.cycle_model = [] { return std::make_unique<tb::value_view>(std::make_unique<Top<V>>()); };
+  d.cycle_model = [] { return std::make_unique<tb::value_view>(raster::make_raster_top_model<C, Serial>()); };
   d.rtl = [] { return std::make_unique<tb::rtl_view<Adapter>>(); };
   return d;
 }
@@ -64,8 +60,7 @@ scene_report run_scene(const host::scene& s, const job_options& o, const std::fu
   const fs::path frames_dir = fs::path(o.out_dir) / "frames";
   if (o.write_frames) fs::create_directories(frames_dir);
   const auto textures = host::place_textures(s);
-  const device dev = o.serial_setup ? make_device<top_serial, Vraster_ir_serial_adapter>()
-                                    : make_device<top_parallel, Vraster_ir_adapter>();
+  const device dev = o.serial_setup ? make_device<true, Vraster_ir_serial_adapter>() : make_device<false, Vraster_ir_adapter>();
   const int count = o.frame_count < 0 ? s.frames - o.first_frame : std::min(o.frame_count, s.frames - o.first_frame);
   for (int i = 0; i < count; ++i) {
     const int f = o.first_frame + i;

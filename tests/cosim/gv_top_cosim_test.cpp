@@ -8,7 +8,7 @@
 #include <cstdlib>
 
 #include "host/gv_to_fixed.hpp"
-#include "raster/colour_top.hpp"
+#include "raster/tops.hpp"
 #include "tb/colour_run.hpp"
 #include "tb/cosim.hpp"
 #ifdef TAILOR_GV_TOP_RTL
@@ -22,10 +22,6 @@ namespace {
 using namespace tailor;
 using gv = raster::gv_config;
 using gv32 = raster::gv32_config;
-template <class D>
-using top = raster::colour_top<gv, D>;
-template <class D>
-using top32 = raster::colour_top<gv32, D>;
 using V = hls::value_domain;
 
 template <class C = gv>
@@ -86,10 +82,10 @@ void print_status(const char* view, int frame, const tb::colour_frame_result& r)
 
 TEST(GvTop, CycleModelDrawsTheCsimFrames) {
   const auto frames = plot_frames({0, 30, 31, 50});
-  const auto design = hls::trace<top>();
+  const auto design = raster::trace_colour_top<gv>();
   const auto ports = tb::port_names::of(design);
   const int reset = tb::reset_to_fill_pipelines(design);
-  tb::value_view model(std::make_unique<top<V>>());
+  tb::value_view model(raster::make_colour_top_model<gv>());
   tb::colour_session session(model, ports, reset);
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const auto r = session.render(frames[i].job);
@@ -106,8 +102,8 @@ TEST(GvTop, CycleModelDrawsTheCsimFrames) {
 // frames in a row from reset.
 TEST(Gv32Top, CycleModelDrawsTheCsimFrames) {
   const auto frames = plot_frames<gv32>({0, 31});
-  const auto design = hls::trace<top32>();
-  tb::value_view model(std::make_unique<top32<V>>());
+  const auto design = raster::trace_colour_top<gv32>();
+  tb::value_view model(raster::make_colour_top_model<gv32>());
   tb::colour_session_gv32 session(model, tb::port_names::of(design), tb::reset_to_fill_pipelines(design));
   expect_csim_frames("cycle model", frames, session);
 }
@@ -115,7 +111,7 @@ TEST(Gv32Top, CycleModelDrawsTheCsimFrames) {
 #ifdef TAILOR_GV_TOP_RTL
 TEST(Gv32Top, VerilatedRtlDrawsTheCsimFrames) {
   const auto frames = plot_frames<gv32>({0, 31});
-  const auto design = hls::trace<top32>();
+  const auto design = raster::trace_colour_top<gv32>();
   tb::rtl_view<Vcolour_raster_gv32_adapter> rtl;
   tb::colour_session_gv32 session(rtl, tb::port_names::of(design), tb::reset_to_fill_pipelines(design));
   expect_csim_frames("Verilated RTL", frames, session);
@@ -125,10 +121,10 @@ TEST(GvTop, VerilatedRtlDrawsTheCsimFrames) {
   // From reset (the full colour clear and the depth buffer's first clear), then two
   // frames in a row (the resolve of the words the first wrote and the second does not).
   const auto frames = plot_frames({0, 30, 31});
-  const auto design = hls::trace<top>();
+  const auto design = raster::trace_colour_top<gv>();
   const auto ports = tb::port_names::of(design);
   const int reset = tb::reset_to_fill_pipelines(design);
-  tb::value_view model(std::make_unique<top<V>>());
+  tb::value_view model(raster::make_colour_top_model<gv>());
   tb::rtl_view<Vcolour_raster_gv_adapter> rtl;
   tb::colour_session model_session(model, ports, reset), rtl_session(rtl, ports, reset);
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -147,13 +143,14 @@ TEST(GvTop, LockstepEveryCycle) {
   // cycle over a whole frame from reset, the board model answering the cycle model's bank
   // requests; the frame left in the colour bank is the C-sim's.
   const auto frames = plot_frames({59});
-  const auto design = hls::trace<top>();
+  const auto design = raster::trace_colour_top<gv>();
   const int reset = tb::reset_to_fill_pipelines(design);
-  tb::value_view model(std::make_unique<top<V>>());
+  tb::value_view model(raster::make_colour_top_model<gv>());
   tb::colour_session session(model, tb::port_names::of(design), reset);
   const auto cycles = session.render(frames[0].job).cycles + 1;
-  const auto cosim = tb::block_cosim<top>().with_rtl<Vcolour_raster_gv_adapter, tb::rtl_view>();
-  const auto ports = tb::port_names::of(cosim.design());
+  auto cosim = tb::design_cosim(design, &raster::make_colour_top_model<gv>);
+  cosim.add_view([](const std::string& fst) { return std::make_unique<tb::rtl_view<Vcolour_raster_gv_adapter>>(fst); });
+  const auto ports = tb::port_names::of(design);
   std::map<std::string, std::size_t> in, out;
   for (std::size_t i = 0; i < ports.inputs.size(); ++i) in[ports.inputs[i]] = i;
   for (std::size_t i = 0; i < ports.outputs.size(); ++i) out[ports.outputs[i]] = i;

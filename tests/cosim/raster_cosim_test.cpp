@@ -6,7 +6,7 @@
 #include "Vraster_ir_adapter.hpp"
 #include "Vraster_ir_serial_adapter.hpp"
 #include "host/to_fixed.hpp"
-#include "raster/top.hpp"
+#include "raster/tops.hpp"
 #include "tb/cosim.hpp"
 #include "tb/raster_run.hpp"
 #include "tb/rtl_view.hpp"
@@ -15,10 +15,6 @@ namespace {
 
 using namespace tailor;
 using ir = raster::ir_config;
-template <class D>
-using top_parallel = raster::raster_top<ir, false, D>;
-template <class D>
-using top_serial = raster::raster_top<ir, true, D>;
 
 struct frame_case {
   raster::frame_job<ir> job;
@@ -43,14 +39,14 @@ int differing(const std::vector<std::uint16_t>& a, const std::vector<std::uint16
   return n;
 }
 
-template <template <class> class Top, class Adapter>
+template <bool Serial, class Adapter>
 void expect_views_match(int frame, tb::partition p, bool with_netlist) {
   const auto c = scene_frame(frame);
-  const auto design = hls::trace<Top>();
+  const auto design = raster::trace_raster_top<ir, Serial>();
   const auto ports = tb::port_names::of(design);
   const auto image = tb::prepare(c.job, p);
   const int reset = tb::reset_to_fill_pipelines(design);
-  tb::value_view cycle_model(std::make_unique<Top<hls::value_domain>>());
+  tb::value_view cycle_model(raster::make_raster_top_model<ir, Serial>());
   const auto model = tb::run_frame(cycle_model, ports, image, reset);
   ASSERT_TRUE(model.finished);
   EXPECT_EQ(differing(model.frame, c.expected), 0) << "cycle model vs C-sim, frame " << frame;
@@ -75,25 +71,27 @@ void expect_views_match(int frame, tb::partition p, bool with_netlist) {
 
 }  // namespace
 
-TEST(RasterViews, AllHardwareParallelSetup) { expect_views_match<top_parallel, Vraster_ir_adapter>(0, tb::partition::all_hardware, true); }
-TEST(RasterViews, FillOnlyParallelSetup) { expect_views_match<top_parallel, Vraster_ir_adapter>(30, tb::partition::fill_only, true); }
-TEST(RasterViews, AllHardwareSerialSetup) { expect_views_match<top_serial, Vraster_ir_serial_adapter>(45, tb::partition::all_hardware, false); }
-TEST(RasterViews, FillOnlySerialSetup) { expect_views_match<top_serial, Vraster_ir_serial_adapter>(59, tb::partition::fill_only, false); }
+TEST(RasterViews, AllHardwareParallelSetup) { expect_views_match<false, Vraster_ir_adapter>(0, tb::partition::all_hardware, true); }
+TEST(RasterViews, FillOnlyParallelSetup) { expect_views_match<false, Vraster_ir_adapter>(30, tb::partition::fill_only, true); }
+TEST(RasterViews, AllHardwareSerialSetup) { expect_views_match<true, Vraster_ir_serial_adapter>(45, tb::partition::all_hardware, false); }
+TEST(RasterViews, FillOnlySerialSetup) { expect_views_match<true, Vraster_ir_serial_adapter>(59, tb::partition::fill_only, false); }
 
 TEST(RasterViews, LockstepEveryCycle) {
   // All outputs of the three views compared every cycle over a whole frame, the board
   // model answering the cycle model's bank requests.
   const auto c = scene_frame(20);
   const auto image = tb::prepare(c.job, tb::partition::all_hardware);
-  const auto cosim = tb::block_cosim<top_parallel>().with_rtl<Vraster_ir_adapter, tb::rtl_view>();
-  const auto ports = tb::port_names::of(cosim.design());
+  const auto design = raster::trace_raster_top<ir, false>();
+  auto cosim = tb::design_cosim(design, &raster::make_raster_top_model<ir, false>);
+  cosim.add_view([](const std::string& fst) { return std::make_unique<tb::rtl_view<Vraster_ir_adapter>>(fst); });
+  const auto ports = tb::port_names::of(design);
   std::map<std::string, std::size_t> in, out;
   for (std::size_t i = 0; i < ports.inputs.size(); ++i) in[ports.inputs[i]] = i;
   for (std::size_t i = 0; i < ports.outputs.size(); ++i) out[ports.outputs[i]] = i;
   auto board = std::make_shared<tb::board>();
   for (const auto& blk : image.blocks) board->host_write(blk.bank, blk.addr, blk.words);
   board->give_all(tb::bank_owner::fpga);
-  const int reset = tb::reset_to_fill_pipelines(cosim.design());
+  const int reset = tb::reset_to_fill_pipelines(design);
   tb::stimulus stim = [&, board](std::uint64_t cycle, std::vector<hls::u128>& inputs, const std::vector<hls::u128>& previous) {
     std::array<tb::bank_access, 4> requests;
     for (int k = 0; k < 4; ++k) {

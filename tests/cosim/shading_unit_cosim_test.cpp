@@ -21,6 +21,7 @@
 #include "host/to_fixed.hpp"
 #include "raster/register_shading_unit.hpp"
 #include "raster/same_records.hpp"
+#include "raster/tops.hpp"
 #include "tb/cosim.hpp"
 #include "tb/frame_tap.hpp"
 #include "tb/raster_run.hpp"
@@ -43,8 +44,6 @@ template <class D>
 using fill = raster::span_filler<C, D>;
 template <class D>
 using top = raster::raster_top<C, false, D>;
-template <class D>
-using ir_top = raster::raster_top<ir, false, D>;
 
 using counts = hls::uint<S::count_bits, V>;
 constexpr int count_values = 1 << S::count_bits;
@@ -149,8 +148,8 @@ TEST(ShadedFrame, FlybyInEveryView) {
   const auto design = hls::trace<top>();
   const auto ports = tb::port_names::of(design);
   const int reset = tb::reset_to_fill_pipelines(design);
-  const auto ir_design = hls::trace<ir_top>();
-  tb::value_view ir_model(std::make_unique<ir_top<V>>());
+  const auto ir_design = raster::trace_raster_top<ir, false>();
+  tb::value_view ir_model(raster::make_raster_top_model<ir, false>());
   const auto ir_run = tb::run_frame(ir_model, tb::port_names::of(ir_design), image, tb::reset_to_fill_pipelines(ir_design));
   ASSERT_TRUE(ir_run.finished);
 
