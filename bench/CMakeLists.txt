@@ -8,7 +8,7 @@ target_link_libraries(hls_types_bench PRIVATE tailor_hls benchmark::benchmark)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(raster_bench EXCLUDE_FROM_ALL raster_bench.cpp)
-target_link_libraries(raster_bench PRIVATE tailor_host tailor_tb tailor_raster benchmark::benchmark PkgConfig::OSMESA
+target_link_libraries(raster_bench PRIVATE tailor_host tailor_tb tailor_raster tailor_tops benchmark::benchmark PkgConfig::OSMESA
                       Vraster_ir tailor_verilated)
 target_include_directories(raster_bench PRIVATE ${PROJECT_BINARY_DIR}/apps/ir/gen)
 add_dependencies(raster_bench Vraster_ir_verilated)

@@ -14,6 +14,7 @@
 #include "Vraster_ir_adapter.hpp"
 #include "host/to_fixed.hpp"
 #include "raster/top.hpp"
+#include "raster/tops.hpp"
 #include "tb/cosim.hpp"
 #include "tb/raster_run.hpp"
 #include "tb/rtl_view.hpp"
@@ -23,8 +24,6 @@ namespace {
 using namespace tailor;
 using C = raster::ir_config;
 using V = hls::value_domain;
-template <class D>
-using top = raster::raster_top<C, false, D>;
 
 struct flyby {
   host::scene scene = host::builtin_ir_flyby();
@@ -44,7 +43,7 @@ const flyby& data() {
   return d;
 }
 const hls::net::design& design() {
-  static const auto d = hls::trace<top>();
+  static const auto d = raster::trace_raster_top<C, false>();
   return d;
 }
 
@@ -248,7 +247,7 @@ void cycle_model_frame(benchmark::State& state) {
   const auto image = tb::prepare(data().jobs[30], tb::partition::all_hardware);
   std::uint64_t cycles = 0, passes = 0;
   for (auto _ : state) {
-    tb::value_view view(std::make_unique<top<V>>());
+    tb::value_view view(raster::make_raster_top_model<C, false>());
     cycles += tb::run_frame(view, ports, image, tb::reset_to_fill_pipelines(design())).cycles;
     passes += view.block().passes();
   }

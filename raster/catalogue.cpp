@@ -52,7 +52,10 @@ using texture_sampler_gv = texture_sampler<texel_format::rgb555, 10, 8, 7, 3, D>
 template <class D>
 using texture_sampler_small_rgba = texture_sampler<texel_format::rgba8888, 10, 8, 2, 2, D>;
 
-// A top, traced where it is compiled once (raster/tops.hpp).
+// A top, traced where it is compiled once (raster/tops.hpp). The sanitizer configuration
+// defines TAILOR_CATALOGUE_WITHOUT_TOPS and lists no top: tracing the four at -O0 under ASan
+// was a fifth of its build, for the generator fuzzer, whose inputs name parameterised blocks
+// (the tops have no parameters; the release build traces and emits them).
 hls::block_entry top_entry(const char* name, const char* help, const char* header, hls::net::design (*trace_top)()) {
   hls::block_entry e{name, help, header, {}, [trace_top](const hls::param_values&) { return trace_top(); }, {}};
   e.shipped.push_back({});
@@ -68,10 +71,12 @@ hls::block_entry entry(const char* name, const char* help, bool shipped, const c
 }  // namespace
 
 void register_blocks(hls::registry& r) {
+#ifndef TAILOR_CATALOGUE_WITHOUT_TOPS
   r.add(top_entry("raster_ir", "infrared rasteriser: parallel setup, span buffer, 6-lane fill (top)", "raster/top.hpp",
                   &trace_raster_top<ir_config, false>));
   r.add(top_entry("raster_ir_serial", "infrared rasteriser with the serial (one-multiplier) setup (top)", "raster/top.hpp",
                   &trace_raster_top<ir_config, true>));
+#endif
   r.add(entry<setup_parallel_ir>("setup_parallel_ir", "polygon setup, pipelined: one triangle a cycle", false));
   r.add(entry<setup_serial_ir>("setup_serial_ir", "polygon setup, one micro-step a cycle through one multiplier", false));
   r.add(entry<walker_ir>("span_walker_ir", "span walker: a triangle's spans, one line a cycle", false));
@@ -101,6 +106,7 @@ void register_blocks(hls::registry& r) {
   r.add(entry<texture_sampler_gv>("texture_sampler_bilinear_rgb555",
                                   "nearest and bilinear RGB555 texture sampling through a 4 KB texel cache, a sample a cycle on hits",
                                   true, "raster/texture_sampler.hpp"));
+#ifndef TAILOR_CATALOGUE_WITHOUT_TOPS
   r.add(top_entry("colour_raster_gv",
                   "geometric-visualisation rasteriser: triangle fetch, parallel setup, span walk, depth-tested "
                   "perspective-textured RGB555 fill (top)",
@@ -109,6 +115,7 @@ void register_blocks(hls::registry& r) {
                   "geometric visualisation at 8 bits a channel: the colour rasteriser with RGBA8888 pixels and "
                   "texels and a 24-bit depth buffer (top)",
                   "raster/colour_top.hpp", &trace_colour_top<gv32_config>));
+#endif
   r.add(entry<texture_sampler_small_rgba>("texture_sampler_small_rgba8888",
                                           "RGBA8888 texture sampling through a 4-set texel cache (test configuration)", false,
                                           "raster/texture_sampler.hpp"));

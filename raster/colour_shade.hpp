@@ -98,6 +98,8 @@ sample_request<colour_texel_int_bits, colour_sample_frac, D> texture_request(con
   static_assert(drop >= 1, "texture_request: u and v have more fraction bits than the sampler");
   using uv_raw = hls::sint<colour_divider::uv_width, D>;
   static_assert(colour_texel_int_bits + 1 >= max_log2_side, "texture_request: the wrapped range (2^(I + 1) texels) is a multiple of the largest side");
+  static_assert(colour_divider::uv_width - colour_divider::uv_frac >= colour_texel_int_bits + 1,
+                "texture_request: the divider's wrapped range (2^(UW - UF) texels) is a multiple of the sampler's");
   using sampled_raw = hls::sint<width, D>;
   auto to_sampler = [&](const uv_raw& x, const hls::uint<1, D>& clamp, const char* what) {
     const hls::scope named{what};

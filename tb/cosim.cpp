@@ -49,7 +49,7 @@ cosim design_cosim(const hls::net::design& d, const std::function<std::unique_pt
   bool same = model->inputs().size() == ins.size() && model->outputs().size() == outs.size();
   for (std::size_t i = 0; same && i < ins.size(); ++i) same = model->inputs()[i].name == ins[i].name;
   for (std::size_t i = 0; same && i < outs.size(); ++i) same = model->outputs()[i].name == outs[i].name;
-  if (!same) throw std::logic_error("block_cosim: the value and traced domains list different ports");
+  if (!same) throw std::logic_error("design_cosim: the cycle model and the netlist of " + d.top().name + " list different ports");
   harness.set_minimum_reset(reset_to_fill_pipelines(d));
   harness.add_view([d](const std::string&) { return std::make_unique<netlist_view>(d); });
   return harness;

@@ -114,6 +114,19 @@ std::vector<port_info> ports_of(const std::vector<hls::net::port>& ports);
 // (raster/tops.hpp) passes its netlist and its model's maker.
 cosim design_cosim(const hls::net::design& d, const std::function<std::unique_ptr<hls::block_base>()>& make_model);
 
+// Adds the Verilated model of d (an RtlView<Adapter>, tb/rtl_view.hpp) to c, once its port
+// counts are checked against the netlist's.
+template <class Adapter, template <class> class RtlView>
+void add_rtl_view(cosim& c, const hls::net::design& d) {
+  static_assert(Adapter::input_count > 0 || Adapter::output_count > 0);
+  if (Adapter::input_count != d.top().inputs.size() || Adapter::output_count != d.top().outputs.size()) {
+    throw std::logic_error(fmt::format("block_cosim: the RTL adapter has {} inputs and {} outputs, block '{}' {} and {}",
+                                       Adapter::input_count, Adapter::output_count, d.top().name, d.top().inputs.size(),
+                                       d.top().outputs.size()));
+  }
+  c.add_view([](const std::string& fst) { return std::make_unique<RtlView<Adapter>>(fst); });
+}
+
 // A block's cycle model and netlist, and optionally its Verilated RTL, ready to run.
 template <template <class> class B>
 class block_cosim {
@@ -128,13 +141,7 @@ class block_cosim {
   // Adds the Verilated model (an rtl_view<Adapter>); include tb/rtl_view.hpp first.
   template <class Adapter, template <class> class RtlView>
   block_cosim& with_rtl() {
-    static_assert(Adapter::input_count > 0 || Adapter::output_count > 0);
-    if (Adapter::input_count != design_.top().inputs.size() || Adapter::output_count != design_.top().outputs.size()) {
-      throw std::logic_error(fmt::format("block_cosim: the RTL adapter has {} inputs and {} outputs, block '{}' {} and {}",
-                                         Adapter::input_count, Adapter::output_count, design_.top().name,
-                                         design_.top().inputs.size(), design_.top().outputs.size()));
-    }
-    harness_.add_view([](const std::string& fst) { return std::make_unique<RtlView<Adapter>>(fst); });
+    add_rtl_view<Adapter, RtlView>(harness_, design_);
     return *this;
   }
   block_cosim& with_view(view_factory f) {

@@ -149,7 +149,7 @@ TEST(GvTop, LockstepEveryCycle) {
   tb::colour_session session(model, tb::port_names::of(design), reset);
   const auto cycles = session.render(frames[0].job).cycles + 1;
   auto cosim = tb::design_cosim(design, &raster::make_colour_top_model<gv>);
-  cosim.add_view([](const std::string& fst) { return std::make_unique<tb::rtl_view<Vcolour_raster_gv_adapter>>(fst); });
+  tb::add_rtl_view<Vcolour_raster_gv_adapter, tb::rtl_view>(cosim, design);
   const auto ports = tb::port_names::of(design);
   std::map<std::string, std::size_t> in, out;
   for (std::size_t i = 0; i < ports.inputs.size(); ++i) in[ports.inputs[i]] = i;

@@ -83,7 +83,7 @@ TEST(RasterViews, LockstepEveryCycle) {
   const auto image = tb::prepare(c.job, tb::partition::all_hardware);
   const auto design = raster::trace_raster_top<ir, false>();
   auto cosim = tb::design_cosim(design, &raster::make_raster_top_model<ir, false>);
-  cosim.add_view([](const std::string& fst) { return std::make_unique<tb::rtl_view<Vraster_ir_adapter>>(fst); });
+  tb::add_rtl_view<Vraster_ir_adapter, tb::rtl_view>(cosim, design);
   const auto ports = tb::port_names::of(design);
   std::map<std::string, std::size_t> in, out;
   for (std::size_t i = 0; i < ports.inputs.size(); ++i) in[ports.inputs[i]] = i;

@@ -104,8 +104,9 @@ error_stats exhaustive() {
   return st;
 }
 
-// Three small formats: s and q alike (u saturates where q < |s|/128), u with more fraction
-// bits than s (a quarter of the quotients saturate), and q wider than s.
+// Three small formats: s and q alike (u is out of range where q < |s|/128), u with more
+// fraction bits than s (a quarter of the quotients out of range), and q wider than s. The
+// policy alternates with q: u repeats (wraps) on odd q and v on even q, so each s meets both.
 using small_saturating = perspective_format<12, 10, 10, 12, 4>;
 using small_fine = perspective_format<10, 4, 12, 14, 8>;
 using small_wide_q = perspective_format<8, 7, 14, 10, 3>;
@@ -116,7 +117,7 @@ TEST(Perspective, ExhaustiveAtSmallWidthsWithinTheBound) {
   const auto a = exhaustive<small_saturating>();
   expect_within_bound<small_saturating>(a, "exhaustive s12.10 / q.10 -> u12.4");
   EXPECT_GT(a.saturated, 0);
-  EXPECT_GT(a.divisions - a.saturated, a.divisions / 8);
+  EXPECT_GT(a.divisions - a.saturated - a.wrapped, a.divisions / 8);
   EXPECT_GT(a.wrapped, 0);
   const auto b = exhaustive<small_fine>();
   expect_within_bound<small_fine>(b, "exhaustive s10.4 / q.12 -> u14.8");
@@ -146,7 +147,7 @@ TEST(Perspective, SweepAtTheShippedWidthWithinTheBound) {
     for (int k = 0; k < 32; ++k) divide_and_account<F>(st, s_for(q), s_for(q), q, coin(), coin());
   for (int p = 14; p <= 25; ++p)
     for (long long q = std::max(1ll << 14, (1ll << p) - (1ll << 15)); q < std::min(q_top + 1, (1ll << p) + (1ll << 15)); ++q)
-      divide_and_account<F>(st, s_for(q), s_for(q), q);
+      divide_and_account<F>(st, s_for(q), s_for(q), q, coin(), coin());
   // Dense in s: 2^18 consecutive s at 0 and at the edge of u's range, for q = 1, 3/4, 1/2,
   // 2^-10 and two random ones.
   for (long long q : {1ll << 24, 3ll << 22, 1ll << 23, 1ll << 14, uniform(1, q_top), uniform(1, 1 << 16)}) {
